@@ -1,0 +1,21 @@
+// The icg commands: one small module each, over the core only. Add a command by adding it here.
+import type { Io } from '../io.ts';
+import { vectorsCommand, solveCommand, barycentricCommand } from './lab1.ts';
+
+export interface Command {
+  name: string;
+  /** One line: name and arguments. */
+  usage: string;
+  run(args: string[], io: Io): void | Promise<void>;
+}
+
+export const commands: Command[] = [
+  vectorsCommand,
+  solveCommand,
+  barycentricCommand,
+  // lab 2, 3
+  // lab 4, 5
+  // lab 6
+  // lab 7
+  // lab 8
+];

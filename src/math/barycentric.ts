@@ -1,0 +1,61 @@
+// Barycentric coordinates of T in triangle ABC by the matrix inverse of section 1.3.
+import * as mat from './mat.ts';
+import * as vec3 from './vec3.ts';
+
+export type BarycentricResult =
+  | {
+      ok: true;
+      t: [number, number, number];
+      /** Which row of the matrix was replaced by t1 + t2 + t3 = 1 (0 = x, 1 = y, 2 = z), or null. */
+      replacedRow: number | null;
+      /** T lies in the plane of the triangle. */
+      inPlane: boolean;
+      /** T lies in the plane and inside the triangle (or on its border). */
+      inside: boolean;
+    }
+  | { ok: false; error: string };
+
+const TOL = 1e-9;
+
+export function barycentric(A: vec3.ReadonlyVec3, B: vec3.ReadonlyVec3, C: vec3.ReadonlyVec3, T: vec3.ReadonlyVec3): BarycentricResult {
+  const e1 = vec3.subtract(vec3.create(), B, A);
+  const e2 = vec3.subtract(vec3.create(), C, A);
+  const n = vec3.cross(vec3.create(), e1, e2);
+  const size = Math.max(vec3.length(e1), vec3.length(e2));
+  if (!(size > 0) || vec3.length(n) <= 1e-12 * size * size)
+    return { ok: false, error: 'the triangle is degenerate: its vertices lie on one line' };
+  // The matrix [Ax Bx Cx; Ay By Cy; Az Bz Cz] of section 1.3.
+  const m = mat.fromRows([
+    [A[0], B[0], C[0]],
+    [A[1], B[1], C[1]],
+    [A[2], B[2], C[2]],
+  ]);
+  const rhs = [T[0], T[1], T[2]];
+  let inv = mat.invert(mat.create(3), m);
+  let replacedRow: number | null = null;
+  let used = m;
+  let usedRhs = rhs;
+  if (!inv) {
+    // The assignment's fallback: replace the problematic row by t1 + t2 + t3 = 1. The row to replace
+    // is the one whose replacement leaves the best-conditioned matrix (largest |det|).
+    let best = -1;
+    for (let r = 0; r < 3; r++) {
+      const cand = Float64Array.from(m);
+      cand[r * 3] = 1; cand[r * 3 + 1] = 1; cand[r * 3 + 2] = 1;
+      const d = Math.abs(mat.determinant(cand));
+      if (d > best) { best = d; replacedRow = r; used = cand; }
+    }
+    usedRhs = rhs.slice();
+    usedRhs[replacedRow!] = 1;
+    inv = mat.invert(mat.create(3), used);
+    if (!inv) return { ok: false, error: 'the triangle is degenerate: no row replacement makes the system solvable' };
+  }
+  const t = mat.timesColumn([0, 0, 0], inv, usedRhs) as number[];
+  // Does t1 A + t2 B + t3 C = T with t1 + t2 + t3 = 1 hold? Then T is in the plane.
+  const back = [0, 1, 2].map((i) => t[0] * A[i] + t[1] * B[i] + t[2] * C[i]);
+  const scaleT = Math.max(1, vec3.length(A), vec3.length(B), vec3.length(C), vec3.length(T));
+  const residual = Math.hypot(back[0] - T[0], back[1] - T[1], back[2] - T[2]);
+  const inPlane = Math.abs(t[0] + t[1] + t[2] - 1) <= 1e-7 && residual <= 1e-7 * scaleT;
+  const inside = inPlane && t.every((x) => x >= -TOL);
+  return { ok: true, t: [t[0], t[1], t[2]], replacedRow, inPlane, inside };
+}

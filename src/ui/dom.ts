@@ -1,0 +1,89 @@
+// Tiny DOM helpers. Text always goes in through textContent: no innerHTML with user text.
+type Attrs = Record<string, string | number | boolean | undefined | null | EventListener>;
+type Child = Node | string | number | null | undefined | false;
+
+export function h<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Attrs = {}, ...children: Child[]): HTMLElementTagNameMap[K] {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v === undefined || v === null || v === false) continue;
+    if (k.startsWith('on') && typeof v === 'function') el.addEventListener(k.slice(2), v as EventListener);
+    else if (k === 'class') el.className = String(v);
+    else if (k === 'text') el.textContent = String(v);
+    else if (k in el && typeof v !== 'string') (el as unknown as Record<string, unknown>)[k] = v;
+    else el.setAttribute(k, v === true ? '' : String(v));
+  }
+  for (const c of children) if (c !== null && c !== undefined && c !== false) el.append(typeof c === 'number' ? String(c) : c);
+  return el;
+}
+
+export function clear(el: Element): void {
+  while (el.firstChild) el.removeChild(el.firstChild);
+}
+
+/** A labelled number field. `onValue` gets only valid numbers; invalid text is marked, not lost. */
+export function numberField(
+  label: string,
+  value: number,
+  onValue: (v: number) => void,
+  opts: { step?: number; min?: number; max?: number; int?: boolean; id?: string; width?: string } = {},
+): { el: HTMLLabelElement; input: HTMLInputElement; set(v: number): void } {
+  const input = h('input', {
+    type: 'text',
+    inputmode: 'decimal',
+    value: String(value),
+    id: opts.id,
+    'aria-label': label,
+    spellcheck: 'false',
+    style: opts.width ? `width:${opts.width}` : undefined,
+  });
+  const el = h('label', { class: 'field' }, h('span', { text: label }), input);
+  input.addEventListener('input', () => {
+    const t = input.value.trim();
+    const v = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t) ? Number(t) : NaN;
+    const ok =
+      Number.isFinite(v) &&
+      (!opts.int || Number.isInteger(v)) &&
+      (opts.min === undefined || v >= opts.min) &&
+      (opts.max === undefined || v <= opts.max);
+    input.classList.toggle('invalid', !ok);
+    let why = '';
+    if (!ok) {
+      why = !Number.isFinite(v) ? 'not a number' : opts.int && !Number.isInteger(v) ? 'not a whole number' : `must be in [${opts.min ?? '−∞'}, ${opts.max ?? '∞'}]`;
+    }
+    input.title = why;
+    input.setAttribute('aria-invalid', ok ? 'false' : 'true');
+    if (ok) onValue(v);
+  });
+  return {
+    el,
+    input,
+    set(v: number) {
+      if (document.activeElement !== input) {
+        input.value = String(v);
+        input.classList.remove('invalid');
+      }
+    },
+  };
+}
+
+export function button(text: string, onClick: () => void, attrs: Attrs = {}): HTMLButtonElement {
+  return h('button', { type: 'button', ...attrs, onclick: () => onClick() }, text);
+}
+
+export function select(label: string, options: readonly (string | [string, string])[], value: string, onChange: (v: string) => void): HTMLLabelElement {
+  const s = h('select', { 'aria-label': label });
+  for (const o of options) {
+    const [v, t] = Array.isArray(o) ? o : [o, o];
+    s.append(h('option', { value: v, text: t }));
+  }
+  s.value = value;
+  s.addEventListener('change', () => onChange(s.value));
+  return h('label', { class: 'field' }, h('span', { text: label }), s);
+}
+
+export function checkbox(label: string, checked: boolean, onChange: (v: boolean) => void): HTMLLabelElement {
+  const c = h('input', { type: 'checkbox' });
+  c.checked = checked;
+  c.addEventListener('change', () => onChange(c.checked));
+  return h('label', { class: 'check' }, c, h('span', { text: label }));
+}
