@@ -61,8 +61,8 @@ export function distance(a: ReadonlyVec3, b: ReadonlyVec3): number {
 /** The unit vector of a; the zero vector stays zero (never NaN). */
 export function normalize<T extends Vec3>(out: T, a: ReadonlyVec3): T {
   const len = length(a);
-  const s = len > 0 ? 1 / len : 0;
-  out[0] = a[0] * s; out[1] = a[1] * s; out[2] = a[2] * s;
+  if (!(len > 0)) { out[0] = 0; out[1] = 0; out[2] = 0; return out; }
+  out[0] = a[0] / len; out[1] = a[1] / len; out[2] = a[2] / len; // divide: 1/len overflows for tiny vectors
   return out;
 }
 /** cos θ between a and b, formula (1.3); 0 when either is the zero vector. */

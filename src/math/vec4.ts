@@ -34,7 +34,8 @@ export function length(a: ReadonlyVec4): number {
 }
 export function normalize<T extends Vec4>(out: T, a: ReadonlyVec4): T {
   const len = length(a);
-  return scale(out, a, len > 0 ? 1 / len : 0);
+  for (let i = 0; i < 4; i++) out[i] = len > 0 ? a[i] / len : 0;
+  return out;
 }
 /** Row vector times a row-major 4x4 matrix: out = a M. */
 export function transformMat4<T extends Vec4>(out: T, a: ReadonlyVec4, m: ArrayLike<number>): T {
