@@ -34,4 +34,5 @@ window.addEventListener('unhandledrejection', (e) => {
   const root = main.querySelector('.page') as HTMLElement | null;
   if (root) router.showError(root, e.reason);
 });
+router.setLabRoutes((path) => findLab(path) !== undefined);
 router.start();

@@ -1,7 +1,8 @@
 // Hash router: '#/<route>?<query>'. Mounts the lab page for a route, gives it a PageContext and
 // cleans up when it is left. An error in a page shows a panel; the rest of the app keeps working.
 import type { PageContext, PageModule } from '../labs/types.ts';
-import { h, clear } from './dom.ts';
+import { h, clear, button } from './dom.ts';
+import { loadState, saveState, clearState, savePrevious, loadPrevious, stateFile, parseStateFile } from './persist.ts';
 
 export interface Route {
   path: string;
@@ -70,6 +71,8 @@ export class Router {
 
   private async mount(route: Route, hash: string): Promise<void> {
     this.leave();
+    const restored = this.restore(route);
+    if (restored) hash = location.hash;
     const gen = ++this.generation;
     const state = { path: route.path, cleanups: [] as (() => void)[], queryFns: [] as ((q: URLSearchParams) => void)[], abort: new AbortController(), lastHash: hash };
     this.current = state;
@@ -77,11 +80,22 @@ export class Router {
     this.onNavigate(route.path);
     const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
     const root = h('div', { class: 'page' });
+    const isLab = route.path !== '' && this.isLab(route.path);
+    if (isLab) this.outlet.append(this.tools(route.path));
     this.outlet.append(notices, root);
+    if (restored === 'stored') notices.append(h('div', { class: 'notice info', text: 'Your last work on this page was restored. “Reset to the assignment’s example” starts again from the assignment.' }));
+    if (restored === 'link') {
+      const undo = button('Go back to my saved work', () => {
+        const prev = loadPrevious(route.path);
+        if (prev !== null) this.go(route.path, new URLSearchParams(prev));
+      }, { class: 'small' });
+      notices.append(h('div', { class: 'notice info' }, 'This page shows the parameters of the link you opened; they replace your saved work on this page (kept one step back). ', undo));
+    }
     const ctx: PageContext = {
       query: route.query,
       setQuery: (q, options) => {
         const next = `#/${route.path}${q.toString() ? '?' + q.toString() : ''}`;
+        if (isLab) saveState(route.path, q.toString());
         if (next === location.hash) return;
         state.lastHash = next;
         if (options?.push) history.pushState(null, '', next);
@@ -137,11 +151,89 @@ export class Router {
     );
   }
 
-  /** Reloads the current page with its defaults (an empty query). */
+  /** Reloads the current page with its defaults (the assignment's example), forgetting stored work. */
   reset(): void {
     const path = this.current?.path ?? '';
+    clearState(path);
+    this.skipRestore = true;
     this.current = null;
     history.replaceState(null, '', `#/${path}`);
     this.sync();
+  }
+
+  private skipRestore = false;
+  private isLab: (path: string) => boolean = () => false;
+  /** Which routes are lab pages (they get the tools bar and persistence). */
+  setLabRoutes(fn: (path: string) => boolean): void {
+    this.isLab = fn;
+  }
+
+  /**
+   * Before a lab page mounts: with no query in the URL, the stored work is put into it ('stored');
+   * a link with a query wins over different stored work, which is kept one step back ('link').
+   */
+  private restore(route: Route): 'stored' | 'link' | null {
+    if (!this.isLab(route.path)) return null;
+    if (this.skipRestore) {
+      this.skipRestore = false;
+      return null;
+    }
+    const stored = loadState(route.path);
+    const q = route.query.toString();
+    if (q === '') {
+      if (!stored) return null;
+      history.replaceState(history.state, '', `#/${route.path}?${stored}`);
+      route.query = new URLSearchParams(stored);
+      return 'stored';
+    }
+    if (stored !== null && stored !== q) {
+      savePrevious(route.path, stored);
+      saveState(route.path, q);
+      return 'link';
+    }
+    return null;
+  }
+
+  /** Opens a route with the given query (a fresh mount). */
+  go(path: string, query: URLSearchParams): void {
+    saveState(path, query.toString());
+    this.skipRestore = true;
+    this.current = null;
+    history.replaceState(null, '', `#/${path}${query.toString() ? '?' + query.toString() : ''}`);
+    this.sync();
+  }
+
+  /** Reset / export / import for a lab page. */
+  private tools(path: string): HTMLElement {
+    const file = h('input', { type: 'file', accept: '.json,application/json', class: 'visually-hidden', 'aria-label': 'import state file' });
+    file.addEventListener('change', async () => {
+      const f = file.files?.[0];
+      file.value = '';
+      if (!f) return;
+      const notices = this.outlet.querySelector('.notices');
+      const say = (text: string, kind: string) => notices?.append(h('div', { class: `notice ${kind}`, text }));
+      if (f.size > 1_000_000) return say(`“${f.name}” is too large for a state file (over 1 MB).`, 'error');
+      const r = parseStateFile(await f.text(), path);
+      if (!r.ok) return say(`Cannot import “${f.name}”: ${r.error}.`, 'error');
+      this.go(path, r.query);
+    });
+    const exportState = () => {
+      const q = parseHash(location.hash).query;
+      const blob = new Blob([JSON.stringify(stateFile(path, q), null, 2) + '\n'], { type: 'application/json' });
+      const url = URL.createObjectURL(blob);
+      const a = h('a', { href: url, download: `icg-${path}.json` });
+      document.body.append(a);
+      a.click();
+      a.remove();
+      setTimeout(() => URL.revokeObjectURL(url), 1000);
+    };
+    return h(
+      'div',
+      { class: 'page-tools' },
+      button('Reset to the assignment’s example', () => this.reset(), { class: 'small', 'data-action': 'reset' }),
+      button('Export state', exportState, { class: 'small', 'data-action': 'export', title: 'save this page’s input as a JSON file' }),
+      button('Import state…', () => file.click(), { class: 'small', 'data-action': 'import', title: 'load a JSON file saved with Export state' }),
+      file,
+    );
   }
 }
