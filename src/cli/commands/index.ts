@@ -1,6 +1,7 @@
 // The icg commands: one small module each, over the core only. Add a command by adding it here.
 import type { Io } from '../io.ts';
 import { vectorsCommand, solveCommand, barycentricCommand } from './lab1.ts';
+import { bezierCommand } from './bezier.ts';
 
 export interface Command {
   name: string;
@@ -16,6 +17,7 @@ export const commands: Command[] = [
   // lab 2, 3
   // lab 4, 5
   // lab 6
+  bezierCommand,
   // lab 7
   // lab 8
 ];
