@@ -1,0 +1,143 @@
+// Rear (back) faces found three ways (assignment 7.1), on plain arrays so every page, the CLI and
+// the tests share them:
+//   1. the angle between the face normal and the vector from the face centre to the eye, (7.1);
+//   2. the side of the face's plane on which the eye lies, (4.9);
+//   3. the orientation of the projected triangle in the projection plane, (7.2)/(7.3).
+//
+// Conventions: faces are triangles (3 vertex indices each, counter-clockwise seen from outside, as
+// the body files of 4.6 are written), planes are A, B, C, D per face with the normal (A, B, C)
+// pointing OUT of the body. Assignment 7.1 speaks of inward normals and of clockwise order seen
+// from outside; with the files' counter-clockwise order and outward normals the same tests read:
+// a face is visible when the angle is below 90°, when the eye is above the plane (VR > 0), and
+// when its projection is counter-clockwise in the y-up projection plane. Zero counts as rear in
+// all three (4.9: "negative or zero, the polygon is not visible").
+//
+// Every function writes 1 (visible) or 0 (rear) per face into `out` and returns it.
+
+/** formula (7.1): cos α = n·(O − c) / (|n| |O − c|) > 0, c the centre of the face. */
+export function visibleFacesByAngle(
+  vertices: ArrayLike<number>,
+  faces: ArrayLike<number>,
+  planes: ArrayLike<number>,
+  eye: ArrayLike<number>,
+  out: Uint8Array = new Uint8Array(faces.length / 3),
+): Uint8Array {
+  const ox = eye[0], oy = eye[1], oz = eye[2];
+  const m = faces.length / 3;
+  for (let f = 0; f < m; f++) {
+    const a = faces[3 * f] * 3, b = faces[3 * f + 1] * 3, c = faces[3 * f + 2] * 3;
+    const cx = (vertices[a] + vertices[b] + vertices[c]) / 3;
+    const cy = (vertices[a + 1] + vertices[b + 1] + vertices[c + 1]) / 3;
+    const cz = (vertices[a + 2] + vertices[b + 2] + vertices[c + 2]) / 3;
+    const vx = ox - cx, vy = oy - cy, vz = oz - cz;
+    const nx = planes[4 * f], ny = planes[4 * f + 1], nz = planes[4 * f + 2];
+    const len = Math.hypot(nx, ny, nz) * Math.hypot(vx, vy, vz);
+    const cos = len > 0 ? (nx * vx + ny * vy + nz * vz) / len : 0;
+    out[f] = cos > 0 ? 1 : 0; // 0°–90°: not a rear face
+  }
+  return out;
+}
+
+/** formula (4.9): the eye O is above the plane, O·R = A·x + B·y + C·z + D > 0. */
+export function visibleFacesByPlane(
+  planes: ArrayLike<number>,
+  eye: ArrayLike<number>,
+  out: Uint8Array = new Uint8Array(planes.length / 4),
+): Uint8Array {
+  const ox = eye[0], oy = eye[1], oz = eye[2];
+  const m = planes.length / 4;
+  for (let f = 0; f < m; f++) {
+    const r = planes[4 * f] * ox + planes[4 * f + 1] * oy + planes[4 * f + 2] * oz + planes[4 * f + 3];
+    out[f] = r > 0 ? 1 : 0;
+  }
+  return out;
+}
+
+/**
+ * formulas (7.2), (7.3): the projected triangle V1 V2 V3 is a rear face when, for the line
+ * B through one edge, every vertex lies on its non-negative side: for a triangle that is
+ * "the order is clockwise" in the y-up projection plane (or degenerate).
+ *
+ * `T` is the view transformation (row-major 4×4, row vectors: [x y z 1] T = eye coordinates) and
+ * `H` the distance of the projection plane (5.8), so x_p = x_o H / z_o, y_p = y_o H / z_o (5.9).
+ * A vertex at or behind the eye (z_o ≤ 0) has no projection; the orientation is then taken from
+ * the homogeneous projected points (x_o, y_o, z_o / H) of (5.10), whose determinant has the sign
+ * of the projected orientation whenever the projection exists, and is defined always.
+ */
+export function visibleFacesByProjection(
+  vertices: ArrayLike<number>,
+  faces: ArrayLike<number>,
+  T: ArrayLike<number>,
+  H: number,
+  out: Uint8Array = new Uint8Array(faces.length / 3),
+): Uint8Array {
+  const m = faces.length / 3;
+  const p = scratch;
+  for (let f = 0; f < m; f++) {
+    let allInFront = true;
+    for (let k = 0; k < 3; k++) {
+      const i = faces[3 * f + k] * 3;
+      const x = vertices[i], y = vertices[i + 1], z = vertices[i + 2];
+      const xo = x * T[0] + y * T[4] + z * T[8] + T[12];
+      const yo = x * T[1] + y * T[5] + z * T[9] + T[13];
+      const zo = x * T[2] + y * T[6] + z * T[10] + T[14];
+      p[3 * k] = xo; p[3 * k + 1] = yo; p[3 * k + 2] = zo / H; // (x_p' y_p' h_p') of (5.10)
+      if (!(zo > 0)) allInFront = false;
+    }
+    let s: number;
+    if (allInFront) {
+      // (5.9), then (7.3) with the edge line B through V1 V2: B·V3 is twice the signed area.
+      const x1 = p[0] / p[2], y1 = p[1] / p[2];
+      const x2 = p[3] / p[5], y2 = p[4] / p[5];
+      const x3 = p[6] / p[8], y3 = p[7] / p[8];
+      s = (x2 - x1) * (y3 - y1) - (y2 - y1) * (x3 - x1);
+    } else {
+      s = p[0] * (p[4] * p[8] - p[5] * p[7]) - p[1] * (p[3] * p[8] - p[5] * p[6]) + p[2] * (p[3] * p[7] - p[4] * p[6]);
+    }
+    out[f] = s > 0 ? 1 : 0; // counter-clockwise in the y-up projection plane: a front face
+  }
+  return out;
+}
+const scratch = new Float64Array(9);
+
+export type BackFaceTest = 'angle' | 'plane' | 'projection';
+
+/** How many faces a visibility array marks as rear. */
+export function countRear(visible: Uint8Array, count = visible.length): number {
+  let n = 0;
+  for (let f = 0; f < count; f++) if (!visible[f]) n++;
+  return n;
+}
+
+export interface BackFaceCounts {
+  faces: number;
+  /** Rear faces found by each test. */
+  angle: number;
+  plane: number;
+  projection: number;
+  /** Faces on which the tests do not all agree (0 unless a face is seen edge-on). */
+  disagree: number;
+}
+
+/** Runs the three tests and counts what each removes; `out` gets the result of the `use` test. */
+export function backFaces(
+  vertices: ArrayLike<number>,
+  faces: ArrayLike<number>,
+  planes: ArrayLike<number>,
+  eye: ArrayLike<number>,
+  T: ArrayLike<number>,
+  H: number,
+  use: BackFaceTest,
+  out: Uint8Array,
+): BackFaceCounts {
+  const m = faces.length / 3;
+  if (work.length < 3 * m) work = new Uint8Array(3 * m);
+  const a = visibleFacesByAngle(vertices, faces, planes, eye, work.subarray(0, m));
+  const p = visibleFacesByPlane(planes, eye, work.subarray(m, 2 * m));
+  const q = visibleFacesByProjection(vertices, faces, T, H, work.subarray(2 * m, 3 * m));
+  let disagree = 0;
+  for (let f = 0; f < m; f++) if (a[f] !== p[f] || a[f] !== q[f]) disagree++;
+  out.set(use === 'angle' ? a : use === 'plane' ? p : q);
+  return { faces: m, angle: countRear(a), plane: countRear(p), projection: countRear(q), disagree };
+}
+let work = new Uint8Array(0);
