@@ -22,7 +22,7 @@ export function parseHash(hash: string): Route {
   return { path: pathPart, query };
 }
 
-export type Resolve = (path: string) => { title: string; load: () => Promise<PageModule> };
+export type Resolve = (path: string) => { title: string; load: () => Promise<PageModule>; help?: HTMLElement };
 
 export class Router {
   private current: { path: string; cleanups: (() => void)[]; queryFns: ((q: URLSearchParams) => void)[]; abort: AbortController; lastHash: string } | null = null;
@@ -109,7 +109,8 @@ export class Router {
       clearNotices: () => clear(notices),
       signal: state.abort.signal,
     };
-    const { title, load } = this.resolve(route.path);
+    const { title, load, help } = this.resolve(route.path);
+    if (help) notices.before(help);
     document.title = `${title} · ICG Lab`;
     try {
       const mod = await load();

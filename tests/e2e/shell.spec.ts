@@ -34,3 +34,14 @@ test('clicking a card opens the lab; Back returns home', async ({ page }) => {
   await page.goBack();
   await expect(page.locator('a.card')).toHaveCount(8);
 });
+
+test('each lab page has an “About this lab” panel whose formulas render with the bundled KaTeX', async ({ page }) => {
+  await page.goto('#/vectors');
+  const help = page.locator('details.help');
+  await expect(help).toHaveCount(1);
+  await help.locator('summary').click();
+  await expect(help.locator('.katex').first()).toBeVisible();
+  expect(await help.locator('.formula').count()).toBeGreaterThanOrEqual(3);
+  await expect(help).toContainText('Try this');
+  await expect(help).toContainText('Controls');
+});
