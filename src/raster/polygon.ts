@@ -1,0 +1,172 @@
+// Convex polygon of assignment 3: edge equations (3.1), orientation (3.2), point test (3.3, 3.4).
+// Coordinates are the assignment's window coordinates (y up). A vertex (x, y) with integer x, y
+// is the centre of pixel (x, y), like the end points of a line; WebGL gets (x + 0.5, y + 0.5).
+// The scanline fill (3.4) is in polygon-fill.ts.
+
+export type Point = readonly [number, number];
+/** Edge b_i as the coefficients [a, b, c] of a·x + b·y + c = 0. */
+export type EdgeCoefficients = [number, number, number];
+
+/**
+ * Formula (3.1) with step 5 of 3.6: b_i = V_i × V_{i+1} with h = 1, i.e.
+ * a = y_i − y_{i+1}, b = −x_i + x_{i+1}, c = x_i·y_{i+1} − x_{i+1}·y_i; the last edge closes to V_0.
+ */
+export function edgeCoefficients(vertices: readonly Point[]): EdgeCoefficients[] {
+  const n = vertices.length;
+  const out: EdgeCoefficients[] = [];
+  if (n < 2) return out;
+  for (let i = 0; i < n; i++) {
+    const [x0, y0] = vertices[i], [x1, y1] = vertices[(i + 1) % n];
+    out.push([y0 - y1, -x0 + x1, x0 * y1 - x1 * y0]);
+  }
+  return out;
+}
+
+/** V · b = a·x + b·y + c (section 2.3): < 0 below / inside, 0 on the line, > 0 above / outside. */
+export function edgeValue(e: readonly number[], x: number, y: number): number {
+  return e[0] * x + e[1] * y + e[2];
+}
+
+/** The values V_j · b_i of criterion (3.2), j = i + 2 (mod n), for each edge i. */
+export function orientationCriterion(vertices: readonly Point[], edges: readonly EdgeCoefficients[] = edgeCoefficients(vertices)): number[] {
+  const n = vertices.length;
+  return edges.map((e, i) => edgeValue(e, vertices[(i + 2) % n][0], vertices[(i + 2) % n][1]));
+}
+
+/**
+ * Criterion (3.2): the order is clockwise when V_{i+2} · b_i < 0 for every edge. We accept a value
+ * of 0 (V_{i+2} on the line of b_i: three vertices on one straight side) as long as at least one
+ * value is negative and none is positive, so a vertex in the middle of a side does not flip the answer.
+ */
+export function isClockwise(vertices: readonly Point[]): boolean {
+  if (vertices.length < 3) return false;
+  const k = orientationCriterion(vertices);
+  return k.every((v) => v <= 0) && k.some((v) => v < 0);
+}
+
+/** Twice the signed area (shoelace); negative for a clockwise order in y-up coordinates. */
+export function signedArea2(vertices: readonly Point[]): number {
+  let s = 0;
+  for (let i = 0, n = vertices.length; i < n; i++) {
+    const [x0, y0] = vertices[i], [x1, y1] = vertices[(i + 1) % n];
+    s += x0 * y1 - x1 * y0;
+  }
+  return s;
+}
+
+export type PointRelation = 'inside' | 'outside' | 'edge';
+
+/**
+ * Relation of point (x, y) to a convex polygon with clockwise edges, (3.3)/(3.4) and step 7 of
+ * 3.6: outside if some a·x + b·y + c > 0; otherwise on the edge if some value is 0; inside.
+ */
+export function testPoint(edges: readonly (readonly number[])[], x: number, y: number): PointRelation {
+  let onEdge = false;
+  for (const e of edges) {
+    const v = edgeValue(e, x, y);
+    if (v > 0) return 'outside';
+    if (v === 0) onEdge = true;
+  }
+  return onEdge ? 'edge' : 'inside';
+}
+
+/** What the assignment prints for the point test. */
+export function pointMessage(r: PointRelation): string {
+  return r === 'inside' ? 'POINT V IS INSIDE OF POLYGON !' : r === 'outside' ? 'POINT V IS OUTSIDE OF POLYGON !' : 'POINT V IS ON THE EDGE OF POLYGON !';
+}
+
+/**
+ * The fill rule (top-left, as WebGL's rasterizer): a point exactly on edge b_i belongs to the
+ * polygon when b_i is a left edge (y_i < y_{i+1}, i.e. a < 0 in a clockwise polygon) or a top edge
+ * (horizontal, traversed left to right in clockwise order: a = 0, b > 0). Right and bottom edges
+ * do not own their points. Two polygons sharing an edge traverse it in opposite directions, so
+ * exactly one of them owns it: no gaps and no pixel painted twice.
+ */
+export function ownsEdge(e: readonly number[]): boolean {
+  return e[0] < 0 || (e[0] === 0 && e[1] > 0);
+}
+
+/** Brute-force version of the fill rule for one pixel (for tests and the naive benchmark). */
+export function coversPixel(edges: readonly (readonly number[])[], x: number, y: number): boolean {
+  for (const e of edges) {
+    const v = edgeValue(e, x, y);
+    if (v > 0 || (v === 0 && !ownsEdge(e))) return false;
+  }
+  return edges.length >= 3;
+}
+
+export type PolygonShape = 'convex' | 'not-convex' | 'collinear' | 'too-few';
+
+export interface PolygonAnalysis {
+  /** The vertices in the order used: clockwise when that could be established. */
+  vertices: Point[];
+  /** Edge coefficients for `vertices`. */
+  edges: EdgeCoefficients[];
+  /** Criterion (3.2) values V_{i+2} · b_i for `vertices` (all ≤ 0 for a convex clockwise polygon). */
+  criterion: number[];
+  /** Whether the input order was clockwise. */
+  clockwise: boolean;
+  /** The input order was reversed (and the edges recomputed), as section 3.2 prescribes. */
+  reversed: boolean;
+  convex: boolean;
+  shape: PolygonShape;
+  /** Why the polygon is not a fillable convex polygon (empty when it is). */
+  reason: string;
+  /** Number of repeated consecutive vertices that were dropped (a double click, say). */
+  dropped: number;
+}
+
+const label = (i: number) => `V${i}`;
+
+/**
+ * Everything the page and the CLI say about a polygon: drops repeated consecutive vertices,
+ * names degenerate input (fewer than three distinct vertices, all on one line), decides convexity
+ * (every vertex on the inner side of, or on, every edge line) and orientation (criterion 3.2 for a
+ * convex polygon, the sign of the area otherwise), and reverses a counter-clockwise order.
+ */
+export function analysePolygon(input: readonly Point[]): PolygonAnalysis {
+  const pts: Point[] = [];
+  for (const p of input) {
+    const last = pts[pts.length - 1];
+    if (!last || last[0] !== p[0] || last[1] !== p[1]) pts.push([p[0], p[1]]);
+  }
+  while (pts.length > 1 && pts[0][0] === pts[pts.length - 1][0] && pts[0][1] === pts[pts.length - 1][1]) pts.pop();
+  const dropped = input.length - pts.length;
+  const result = (vertices: Point[], shape: PolygonShape, reason: string, clockwise: boolean, reversed: boolean): PolygonAnalysis => {
+    const edges = edgeCoefficients(vertices);
+    return { vertices, edges, criterion: vertices.length >= 3 ? orientationCriterion(vertices, edges) : [], clockwise, reversed, convex: shape === 'convex', shape, reason, dropped };
+  };
+  if (pts.length < 3) return result(pts, 'too-few', 'fewer than three distinct vertices', false, false);
+  const [ox, oy] = pts[0];
+  let collinear = true;
+  for (let i = 1; i < pts.length && collinear; i++)
+    for (let j = i + 1; j < pts.length; j++)
+      if ((pts[i][0] - ox) * (pts[j][1] - oy) - (pts[i][1] - oy) * (pts[j][0] - ox) !== 0) { collinear = false; break; }
+  if (collinear) return result(pts, 'collinear', 'all vertices lie on one line', false, false);
+
+  const area = signedArea2(pts);
+  const cwByArea = area < 0;
+  const flip = (why: string): PolygonAnalysis => {
+    const cw = cwByArea;
+    return result(cw ? pts : [...pts].reverse(), 'not-convex', why, cw, !cw && area !== 0);
+  };
+  for (let i = 0; i < pts.length; i++)
+    for (let j = i + 1; j < pts.length; j++)
+      if (pts[i][0] === pts[j][0] && pts[i][1] === pts[j][1]) return flip(`not convex: ${label(j)} repeats ${label(i)}`);
+
+  const edges = edgeCoefficients(pts);
+  let pos = -1, neg = -1; // first (edge, vertex) found on each side, as edge·n + vertex
+  const n = pts.length;
+  for (let i = 0; i < n; i++)
+    for (let j = 0; j < n; j++) {
+      const v = edgeValue(edges[i], pts[j][0], pts[j][1]);
+      if (v > 0 && pos < 0) pos = i * n + j;
+      if (v < 0 && neg < 0) neg = i * n + j;
+    }
+  if (pos < 0) return result(pts, 'convex', '', true, false);
+  if (neg < 0) return result([...pts].reverse(), 'convex', '', false, true);
+  // Name one witness: a vertex on the outer side of an edge of the (area-wise) clockwise order.
+  const w = cwByArea ? pos : neg;
+  const ei = Math.floor(w / n), vj = w % n;
+  return flip(`not convex: ${label(vj)} lies outside the line of edge ${label(ei)}→${label((ei + 1) % n)}`);
+}
