@@ -1,0 +1,171 @@
+// Tiled, progressive, cancellable rendering. The frame is cut into tiles; a coarse pass (one point
+// per block) goes first so a view appears at once, then the full-resolution tiles. Each request
+// carries a job number: when the view changes a new job starts, queued tiles of the old one are
+// dropped and results of old tiles that were already running are ignored when they come back.
+import { renderTile, type Tile } from './escape.ts';
+import type { FractalView } from './view.ts';
+
+export interface TileRequest {
+  type: 'render';
+  job: number;
+  id: number;
+  view: FractalView;
+  tile: Tile;
+  step: number;
+  smooth: boolean;
+}
+
+export interface TileResult {
+  type: 'tile';
+  job: number;
+  id: number;
+  tile: Tile;
+  step: number;
+  /** w·h counts, top row first. */
+  counts: Uint32Array;
+  smooth: Float32Array | null;
+  /** Iterations of the procedure for this tile (Σ (k + 1) over the computed points). */
+  iterations: number;
+}
+
+/** What a worker does with a request (also used directly by Node benchmarks and tests). */
+export function handleRequest(req: TileRequest): TileResult {
+  const n = req.tile.w * req.tile.h;
+  const counts = new Uint32Array(n);
+  const smooth = req.smooth ? new Float32Array(n) : null;
+  const iterations = renderTile(req.view, req.tile, counts, req.step, smooth);
+  return { type: 'tile', job: req.job, id: req.id, tile: req.tile, step: req.step, counts, smooth, iterations };
+}
+
+/** Tiles covering width × height, the top rows first (they appear where the eye starts). */
+export function planTiles(width: number, height: number, tileW = 128, tileH = 32): Tile[] {
+  const tiles: Tile[] = [];
+  for (let top = height; top > 0; top -= tileH) {
+    const y = Math.max(0, top - tileH), h = top - y;
+    for (let x = 0; x < width; x += tileW) tiles.push({ x, y, w: Math.min(tileW, width - x), h });
+  }
+  return tiles;
+}
+
+/** Copies a tile's values into a full frame (row-major, top row first). */
+export function placeTile<T extends Uint32Array | Float32Array>(frame: T, frameW: number, frameH: number, tile: Tile, data: T): void {
+  for (let j = 0; j < tile.h; j++) {
+    const y0 = tile.y + tile.h - 1 - j; // tile row j (top first) is window row y0
+    const dst = (frameH - 1 - y0) * frameW + tile.x;
+    frame.set(data.subarray(j * tile.w, (j + 1) * tile.w), dst);
+  }
+}
+
+/** A worker as the scheduler sees it (a Web Worker, a worker_threads Worker or a fake in tests). */
+export interface TileWorker {
+  post(req: TileRequest): void;
+  onResult(fn: (res: TileResult) => void): void;
+  terminate(): void;
+}
+
+export interface RenderOptions {
+  smooth?: boolean;
+  /** Block size of the coarse pass; 1 or less skips it. */
+  coarseStep?: number;
+  tileW?: number;
+  tileH?: number;
+  /** A finished tile of the current job (coarse tiles only while their fine tile has not come). */
+  onTile(res: TileResult): void;
+  /** All fine tiles of the job are in. */
+  onDone?(stats: { job: number; ms: number; iterations: number; tiles: number }): void;
+}
+
+export class TileScheduler {
+  private workers: TileWorker[] = [];
+  private busy: boolean[] = [];
+  private queue: TileRequest[] = [];
+  private job = 0;
+  private opts: RenderOptions | null = null;
+  private fineLeft = 0;
+  private fineDone = new Set<number>();
+  private started = 0;
+  private iterations = 0;
+  private tileCount = 0;
+  /** Results that arrived for an older job and were thrown away (for tests and the page's stats). */
+  dropped = 0;
+
+  constructor(makeWorker: () => TileWorker, count: number, private now: () => number = () => performance.now()) {
+    for (let i = 0; i < Math.max(1, count); i++) {
+      const w = makeWorker();
+      const index = i;
+      w.onResult((res) => this.receive(index, res));
+      this.workers.push(w);
+      this.busy.push(false);
+    }
+  }
+
+  get size(): number {
+    return this.workers.length;
+  }
+  get currentJob(): number {
+    return this.job;
+  }
+  get pending(): number {
+    return this.queue.length;
+  }
+
+  /** Starts rendering a view; any previous job is cancelled. Returns the new job number. */
+  render(view: FractalView, opts: RenderOptions): number {
+    const job = ++this.job;
+    this.opts = opts;
+    const tiles = planTiles(view.width, view.height, opts.tileW, opts.tileH);
+    const step = opts.coarseStep ?? 8;
+    const smooth = opts.smooth ?? false;
+    const v = { ...view };
+    this.queue = [];
+    if (step > 1) tiles.forEach((tile, id) => this.queue.push({ type: 'render', job, id, view: v, tile, step, smooth }));
+    tiles.forEach((tile, id) => this.queue.push({ type: 'render', job, id, view: v, tile, step: 1, smooth }));
+    this.fineLeft = tiles.length;
+    this.fineDone = new Set();
+    this.started = this.now();
+    this.iterations = 0;
+    this.tileCount = tiles.length;
+    this.pump();
+    return job;
+  }
+
+  /** Drops the queued tiles of the current job; running ones are ignored when they return. */
+  cancel(): void {
+    this.job++;
+    this.queue = [];
+    this.opts = null;
+  }
+
+  dispose(): void {
+    this.cancel();
+    for (const w of this.workers) w.terminate();
+    this.workers = [];
+  }
+
+  private pump(): void {
+    for (let i = 0; i < this.workers.length && this.queue.length > 0; i++) {
+      if (this.busy[i]) continue;
+      this.busy[i] = true;
+      this.workers[i].post(this.queue.shift()!);
+    }
+  }
+
+  private receive(index: number, res: TileResult): void {
+    this.busy[index] = false;
+    const opts = this.opts;
+    if (res.job !== this.job || !opts) {
+      this.dropped++;
+    } else if (res.step > 1) {
+      if (!this.fineDone.has(res.id)) opts.onTile(res);
+    } else {
+      this.fineDone.add(res.id);
+      this.iterations += res.iterations;
+      opts.onTile(res);
+      if (--this.fineLeft === 0) {
+        this.opts = null;
+        opts.onDone?.({ job: res.job, ms: this.now() - this.started, iterations: this.iterations, tiles: this.tileCount });
+      }
+    }
+    this.pump();
+  }
+}
