@@ -24,7 +24,7 @@ function ramp(stops: Stop[], t: number): number {
 
 // Figure 8.2 look: the set black, the outside going from deep blue (escapes at once) through
 // cyan and yellow to white next to the set; with m = 16 every k is its own visible band.
-const ASSIGNMENT: Stop[] = [[0, 0, 7, 100], [0.16, 32, 107, 203], [0.42, 237, 255, 255], [0.6425, 255, 170, 0], [0.8575, 200, 40, 0], [1, 60, 0, 20]];
+const ASSIGNMENT: Stop[] = [[0, 0, 7, 100], [0.2, 32, 107, 203], [0.4, 140, 220, 255], [0.55, 255, 255, 210], [0.7, 255, 200, 40], [0.85, 235, 90, 10], [1, 120, 0, 30]];
 const FIRE: Stop[] = [[0, 0, 0, 0], [0.35, 150, 20, 0], [0.7, 255, 160, 0], [1, 255, 255, 200]];
 
 /** m + 1 colours for counts 0 … m. */
@@ -34,7 +34,7 @@ export function palette(name: PaletteName, m: number): Uint32Array {
     const t = m > 0 ? k / m : 0;
     switch (name) {
       case 'assignment':
-        out[k] = k === m ? rgba(0, 0, 0) : ramp(ASSIGNMENT, Math.sqrt(t));
+        out[k] = k === m ? rgba(0, 0, 0) : ramp(ASSIGNMENT, t);
         break;
       case 'grey': {
         const g = k === m ? 0 : Math.round(255 * (1 - t));

@@ -1,5 +1,6 @@
 // The icg commands: one small module each, over the core only. Add a command by adding it here.
 import type { Io } from '../io.ts';
+import { fractalCommand } from './fractal.ts';
 import { vectorsCommand, solveCommand, barycentricCommand } from './lab1.ts';
 import { bezierCommand } from './bezier.ts';
 
@@ -20,4 +21,5 @@ export const commands: Command[] = [
   bezierCommand,
   // lab 7
   // lab 8
+  fractalCommand,
 ];

@@ -1,0 +1,74 @@
+// icg fractal mandelbrot|julia (lab 8): the assignment's procedure over a view; counts as JSON or
+// a PNG coloured by k (the fast kernel, which gives the same k as the procedure).
+import { deflateSync } from 'node:zlib';
+import { example, viewProblem, renderFast, palette, colorize, PALETTES, type FractalKind, type PaletteName } from '../../fractal/index.ts';
+import { Framebuffer } from '../../raster/framebuffer.ts';
+import { encodePng } from '../../raster/png.ts';
+import { parseArgs, num, tuple, size, toJson, InputError, UsageError } from '../args.ts';
+import type { Command } from './index.ts';
+
+/** Largest side of the CLI's image (the JSON of 4096² counts is already ~50 MB). */
+export const CLI_MAX_SIDE = 4096;
+
+export const fractalCommand: Command = {
+  name: 'fractal',
+  usage: 'fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]',
+  async run(argv, io) {
+    const { positionals, flags } = parseArgs(argv, ['eps', 'max', 'u', 'v', 'c', 'size', 'out', 'palette']);
+    if (positionals.length !== 1) throw new UsageError(positionals.length ? `expected one set, got "${positionals.join(' ')}"` : 'name the set: mandelbrot or julia');
+    const kind = positionals[0];
+    if (kind !== 'mandelbrot' && kind !== 'julia') throw new InputError(`the set must be mandelbrot or julia, not "${kind}"`);
+    const v = example(kind as FractalKind);
+    const str = (name: string) => {
+      const f = flags.get(name);
+      if (f === true) throw new UsageError(`--${name} needs a value`);
+      return f;
+    };
+    const eps = str('eps'), max = str('max'), u = str('u'), w = str('v'), c = str('c'), sz = str('size'), out = str('out'), pal = str('palette');
+    if (eps !== undefined) v.eps = num(eps, '--eps');
+    if (max !== undefined) {
+      v.m = num(max, '--max');
+      if (!Number.isInteger(v.m) || v.m < 1) throw new InputError(`--max (m) must be a whole number ≥ 1, not ${max}`);
+    }
+    if (u !== undefined) [v.uMin, v.uMax] = tuple(u, 2, '--u');
+    if (w !== undefined) [v.vMin, v.vMax] = tuple(w, 2, '--v');
+    if (c !== undefined) {
+      if (kind !== 'julia') throw new InputError('--c is the Julia set’s c; the Mandelbrot set takes c from each pixel');
+      [v.cRe, v.cIm] = tuple(c, 2, '--c');
+    }
+    if (sz !== undefined) [v.width, v.height] = size(sz, CLI_MAX_SIDE);
+    if (!Number.isFinite(v.uMax - v.uMin) || !Number.isFinite(v.vMax - v.vMin)) throw new InputError('the area is too large: u_max − u_min and v_max − v_min must be finite');
+    const problem = viewProblem(v, { maxSide: CLI_MAX_SIDE, maxPixels: CLI_MAX_SIDE * CLI_MAX_SIDE });
+    if (problem) throw new InputError(problem);
+    let palName: PaletteName = 'assignment';
+    if (pal !== undefined) {
+      if (!(PALETTES as readonly string[]).includes(pal)) throw new InputError(`--palette must be one of ${PALETTES.join(', ')}, not "${pal}"`);
+      palName = pal as PaletteName;
+    }
+    if (out !== undefined && !/\.png$/i.test(out)) throw new InputError(`--out must name a .png file, not "${out}"`);
+
+    const counts = renderFast(v); // row-major, top row first: the top row is v_max
+    if (out !== undefined) {
+      const fb = new Framebuffer(v.width, v.height);
+      colorize(counts, palette(palName, v.m), fb.color);
+      await io.writeFile(out, encodePng(fb, (raw) => new Uint8Array(deflateSync(raw))));
+    }
+    if (flags.has('json')) {
+      io.out(toJson({ width: v.width, height: v.height, counts }));
+      return;
+    }
+    let inSet = 0;
+    const hist = new Map<number, number>();
+    for (const k of counts) {
+      if (k === v.m) inSet++;
+      hist.set(k, (hist.get(k) ?? 0) + 1);
+    }
+    const lines = [
+      `${kind} ${v.width}×${v.height}, eps = ${v.eps}, m = ${v.m}, u ∈ (${v.uMin}, ${v.uMax}), v ∈ (${v.vMin}, ${v.vMax})` + (kind === 'julia' ? `, c = ${v.cRe} ${v.cIm < 0 ? '−' : '+'} ${Math.abs(v.cIm)}i` : ''),
+      `${inSet} of ${counts.length} pixels reached k = m (did not escape)`,
+      'k: ' + [...hist.keys()].sort((a, b) => a - b).map((k) => `${k}×${hist.get(k)}`).join(' '),
+    ];
+    if (out !== undefined) lines.push(`wrote ${out}`);
+    io.out(lines.join('\n'));
+  },
+};
