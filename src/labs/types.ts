@@ -21,6 +21,8 @@ export interface PageContext {
 
 export interface PageModule {
   mount(root: HTMLElement, ctx: PageContext): void | Promise<void>;
+  /** The page's URL-hash parameter schema (src/ui/params.ts); exported so tests can reach every key. */
+  schema?: Record<string, unknown>;
 }
 
 export interface LabEntry {

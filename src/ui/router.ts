@@ -115,6 +115,9 @@ export class Router {
     try {
       const mod = await load();
       if (gen !== this.generation) return;
+      // The page's parameter names, for tests that feed garbage to every one of them.
+      const schema = (mod as { schema?: Record<string, unknown> }).schema;
+      if (schema) root.dataset.params = Object.keys(schema).join(',');
       await mod.mount(root, ctx);
     } catch (e) {
       if (gen !== this.generation) return;
