@@ -2,6 +2,8 @@
 import type { Io } from '../io.ts';
 import { fractalCommand } from './fractal.ts';
 import { vectorsCommand, solveCommand, barycentricCommand } from './lab1.ts';
+import { lineCommand } from './line.ts';
+import { polygonCommand } from './polygon.ts';
 import { bezierCommand } from './bezier.ts';
 
 export interface Command {
@@ -16,6 +18,8 @@ export const commands: Command[] = [
   solveCommand,
   barycentricCommand,
   // lab 2, 3
+  lineCommand,
+  polygonCommand,
   // lab 4, 5
   // lab 6
   bezierCommand,

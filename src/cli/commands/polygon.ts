@@ -1,0 +1,70 @@
+// icg polygon (lab 3): edge coefficients, orientation, point test and the scanline fill's spans.
+import { analysePolygon, testPoint, pointMessage, type Point, type PointRelation } from '../../raster/polygon.ts';
+import { polygonSpans, fillConvexPolygon } from '../../raster/polygon-fill.ts';
+import { drawLine } from '../../raster/line.ts';
+import { Framebuffer } from '../../raster/framebuffer.ts';
+import { rgba, BLACK, WHITE } from '../../raster/color.ts';
+import { formatNumber } from '../../math/common.ts';
+import { parseArgs, pointList, tuple, toJson, InputError, UsageError } from '../args.ts';
+import { COORD_LIMIT, pngSize, writePng } from './line.ts';
+import type { Command } from './index.ts';
+
+const FILL = rgba(120, 170, 240);
+
+export const polygonCommand: Command = {
+  name: 'polygon',
+  usage: 'polygon --points "x,y x,y ..." [--test x,y] [--json] [--out FILE.png] [--size WxH]   convex polygon (lab 3)',
+  async run(argv, io) {
+    const { positionals, flags } = parseArgs(argv, ['points', 'test', 'out', 'size']);
+    if (positionals.length) throw new UsageError(`unexpected argument "${positionals[0]}" (give the vertices with --points)`);
+    const pointsText = flags.get('points');
+    if (typeof pointsText !== 'string') throw new UsageError('--points is required');
+    const pts = pointList(pointsText, 2) as unknown as Point[];
+    const check = (v: number, what: string) => { if (Math.abs(v) > COORD_LIMIT) throw new InputError(`${what} ${v} is out of range ±${COORD_LIMIT}`); };
+    pts.forEach((p, i) => p.forEach((v) => check(v, `--points: point ${i + 1} coordinate`)));
+    const testText = flags.get('test');
+    const tp = typeof testText === 'string' ? tuple(testText, 2, '--test') : null;
+    tp?.forEach((v) => check(v, '--test coordinate'));
+
+    const a = analysePolygon(pts);
+    const test: PointRelation | null = tp && a.convex ? testPoint(a.edges, tp[0], tp[1]) : null;
+    const spans = a.convex ? polygonSpans(a.vertices) : [];
+
+    const out = flags.get('out');
+    let note = '';
+    if (typeof out === 'string') {
+      const xs = a.vertices.map((p) => p[0]), ys = a.vertices.map((p) => p[1]);
+      const [w, h] = pngSize(flags.get('size'), xs.length ? Math.max(...xs) : 0, ys.length ? Math.max(...ys) : 0);
+      const fb = new Framebuffer(w, h).clear(WHITE);
+      if (a.convex) fillConvexPolygon(fb, a.vertices, FILL);
+      const n = a.vertices.length;
+      for (let i = 0; i < n; i++) {
+        const p = a.vertices[i], q = a.vertices[(i + 1) % n];
+        drawLine(fb, p[0], p[1], q[0], q[1], BLACK);
+      }
+      await writePng(io, out, fb);
+      note = `wrote ${out} (${w}×${h})`;
+    }
+
+    if (flags.has('json')) {
+      io.out(toJson({ clockwise: a.clockwise, reversed: a.reversed, convex: a.convex, edges: a.edges, test, spans }));
+      return;
+    }
+    const f = (v: number) => formatNumber(v, 10);
+    const lines: string[] = [];
+    if (a.dropped) lines.push(`${a.dropped} repeated vertex${a.dropped > 1 ? 'es' : ''} dropped`);
+    if (a.shape === 'too-few' || a.shape === 'collinear') lines.push(`The polygon is degenerate: ${a.reason}; it is not filled.`);
+    else {
+      lines.push(a.clockwise ? 'The vertices are in clockwise order (criterion 3.2).' : a.reversed ? 'The vertices were not in clockwise order: the list was reversed and the edges recomputed (3.2).' : 'The orientation of the vertices cannot be decided.');
+      if (!a.convex) lines.push(`The polygon is ${a.reason}; it is not filled and no point is tested.`);
+    }
+    if (a.edges.length) {
+      lines.push('edge          a          b          c');
+      a.edges.forEach((e, i) => lines.push(`b${String(i).padEnd(3)} ${e.map((v) => f(v).padStart(10)).join(' ')}`));
+    }
+    if (test) lines.push(pointMessage(test));
+    if (a.convex) lines.push(`${spans.length} scanlines filled, ${spans.reduce((s, [, x0, x1]) => s + x1 - x0 + 1, 0)} pixels`);
+    if (note) lines.push(note);
+    io.out(lines.join('\n'));
+  },
+};
