@@ -181,9 +181,13 @@ export class BezierCurve {
   }
 }
 
+/** The smallest step of t accepted (a million points): a practical limit, not a numerical one. */
+export const MIN_STEP = 1e-6;
+
 /** Checks a step of t: it must be a number in (0, 1]; returns a message otherwise. */
 export function stepProblem(step: number): string | null {
   if (!Number.isFinite(step) || !(step > 0) || step > 1) return `the step of t must be in (0, 1], not ${step}`;
+  if (step < MIN_STEP) return `the step of t must be at least ${MIN_STEP} (at most a million points), not ${step}`;
   return null;
 }
 

@@ -179,7 +179,7 @@ describe('the values of t', () => {
     );
   });
   it('refuse a step outside (0, 1]', () => {
-    for (const s of [0, -0.1, 1.5, NaN, Infinity]) expect(() => tValues(s)).toThrow(/step/);
+    for (const s of [0, -0.1, 1.5, NaN, Infinity, 1e-320, 1e-7]) expect(() => tValues(s)).toThrow(/step/);
   });
   it('bezierCurve samples every t and needs two control points', () => {
     const c = bezierCurve([[0, 0], [1, 1]], 0.25);
