@@ -1,0 +1,200 @@
+// A body of assignment 4: triangles over shared vertices, with the plane of every face (step 2 of
+// 4.10), the bounding box, centre and size of section 7.2, the unique edges, and whether the
+// faces are consistently wound, point outward, close the surface and bound a convex body.
+import type { Mesh } from './obj.ts';
+
+export interface Body {
+  name: string;
+  /** x, y, z per vertex. */
+  vertices: Float64Array;
+  /** Three zero-based vertex indices per triangle, wound counter-clockwise seen from outside when `consistent`. */
+  faces: Uint32Array;
+  vertexCount: number;
+  faceCount: number;
+  /** A, B, C, D per face (step 2 of 4.10); (A B C) points outward when `consistent` and `closed`. */
+  planes: Float64Array;
+  min: [number, number, number];
+  max: [number, number, number];
+  centre: [number, number, number];
+  size: [number, number, number];
+  /** Every edge is used by at most two faces, and in opposite directions by the two. */
+  consistent: boolean;
+  /** Every edge is used by exactly two faces: the surface has no holes. */
+  closed: boolean;
+  /** The faces were wound inward (negative signed volume) and have been reversed. */
+  flipped: boolean;
+  /** Closed, consistent and every vertex on or below every face plane (4.12 then applies). */
+  convex: boolean;
+  /** Signed volume after orientation (positive = outward normals); meaningful for closed bodies. */
+  volume: number;
+  /** Unique edges as vertex index pairs (lo, hi), each edge once. */
+  edges: Uint32Array;
+  /** For face f, edge indices faceEdges[3f + k] of its sides (v_k, v_{k+1}); 0xffffffff for a side from a vertex to itself. */
+  faceEdges: Uint32Array;
+  /** Triangles that repeat a vertex or have three collinear vertices (zero normal). */
+  degenerateFaces: number;
+}
+
+export const NO_EDGE = 0xffffffff;
+
+/** Builds a body from a mesh (the mesh's arrays are copied; faces may be reversed to point outward). */
+export function createBody(mesh: Mesh, name = 'body'): Body {
+  const vertices = Float64Array.from(mesh.vertices);
+  const faces = Uint32Array.from(mesh.faces);
+  return build(name, vertices, faces);
+}
+
+function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
+  const vertexCount = vertices.length / 3, faceCount = faces.length / 3;
+  const min: [number, number, number] = [Infinity, Infinity, Infinity];
+  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < vertexCount; i++)
+    for (let k = 0; k < 3; k++) {
+      const c = vertices[i * 3 + k];
+      if (c < min[k]) min[k] = c;
+      if (c > max[k]) max[k] = c;
+    }
+  if (vertexCount === 0) { min.fill(0); max.fill(0); }
+  // section 7.2: size and centre from the minimax coordinates
+  const size: [number, number, number] = [max[0] - min[0], max[1] - min[1], max[2] - min[2]];
+  const centre: [number, number, number] = [(max[0] + min[0]) / 2, (max[1] + min[1]) / 2, (max[2] + min[2]) / 2];
+
+  const { edges, faceEdges, consistent, closed } = buildEdges(faces, vertexCount);
+
+  // Orientation: the signed volume (sum of v0 · (v1 × v2) / 6, about the centre) is positive when
+  // the faces are counter-clockwise seen from outside, as 4.6 specifies.
+  let volume = signedVolume(vertices, faces, centre);
+  let flipped = false;
+  if (consistent && volume < 0) {
+    for (let f = 0; f < faceCount; f++) {
+      const t = faces[f * 3 + 1]; faces[f * 3 + 1] = faces[f * 3 + 2]; faces[f * 3 + 2] = t;
+      // sides (v0 v1) (v1 v2) (v2 v0) become (v0 v2) (v2 v1) (v1 v0): sides 0 and 2 swap
+      const e = faceEdges[f * 3]; faceEdges[f * 3] = faceEdges[f * 3 + 2]; faceEdges[f * 3 + 2] = e;
+    }
+    volume = -volume;
+    flipped = true;
+  }
+
+  const planes = new Float64Array(faceCount * 4);
+  let degenerateFaces = 0;
+  for (let f = 0; f < faceCount; f++) if (!facePlane(vertices, faces, f, planes, f * 4)) degenerateFaces++;
+
+  const convex = closed && consistent && faceCount >= 4 && isConvex(vertices, planes, faceCount, size);
+  return {
+    name, vertices, faces, vertexCount, faceCount, planes, min, max, centre, size,
+    consistent, closed, flipped, convex, volume, edges, faceEdges, degenerateFaces,
+  };
+}
+
+/**
+ * Plane A B C D of face f by step 2 of 4.10 (formula 4.1 expanded); writes it at out[o..o+3].
+ * Returns false for a degenerate face (A = B = C = 0).
+ */
+export function facePlane(vertices: ArrayLike<number>, faces: ArrayLike<number>, f: number, out: Float64Array, o: number): boolean {
+  const i1 = faces[f * 3] * 3, i2 = faces[f * 3 + 1] * 3, i3 = faces[f * 3 + 2] * 3;
+  const x1 = vertices[i1], y1 = vertices[i1 + 1], z1 = vertices[i1 + 2];
+  const x2 = vertices[i2], y2 = vertices[i2 + 1], z2 = vertices[i2 + 2];
+  const x3 = vertices[i3], y3 = vertices[i3 + 1], z3 = vertices[i3 + 2];
+  const A = (y2 - y1) * (z3 - z1) - (z2 - z1) * (y3 - y1);
+  const B = -(x2 - x1) * (z3 - z1) + (z2 - z1) * (x3 - x1);
+  const C = (x2 - x1) * (y3 - y1) - (y2 - y1) * (x3 - x1);
+  const D = -x1 * A - y1 * B - z1 * C;
+  out[o] = A + 0; out[o + 1] = B + 0; out[o + 2] = C + 0; out[o + 3] = D + 0; // + 0 turns -0 into 0
+  return A !== 0 || B !== 0 || C !== 0;
+}
+
+function signedVolume(v: Float64Array, faces: Uint32Array, c: readonly number[]): number {
+  let s = 0;
+  for (let f = 0; f < faces.length; f += 3) {
+    const a = faces[f] * 3, b = faces[f + 1] * 3, d = faces[f + 2] * 3;
+    const ax = v[a] - c[0], ay = v[a + 1] - c[1], az = v[a + 2] - c[2];
+    const bx = v[b] - c[0], by = v[b + 1] - c[1], bz = v[b + 2] - c[2];
+    const dx = v[d] - c[0], dy = v[d + 1] - c[1], dz = v[d + 2] - c[2];
+    s += ax * (by * dz - bz * dy) + ay * (bz * dx - bx * dz) + az * (bx * dy - by * dx);
+  }
+  return s / 6;
+}
+
+/**
+ * Unique edges by bucketing every side (a, b) under its smaller vertex: O(faces), typed arrays
+ * only. A side used twice in the same direction, or an edge of more than two faces, makes the
+ * winding inconsistent; an edge of one face is a hole.
+ */
+function buildEdges(faces: Uint32Array, vertexCount: number) {
+  const sides = faces.length;
+  const start = new Uint32Array(vertexCount + 1);
+  for (let h = 0; h < sides; h++) {
+    const a = faces[h], b = faces[h - (h % 3) + ((h % 3) + 1) % 3];
+    if (a !== b) start[Math.min(a, b) + 1]++;
+  }
+  for (let v = 0; v < vertexCount; v++) start[v + 1] += start[v];
+  const fill = start.slice(0, vertexCount);
+  const bucket = new Uint32Array(start[vertexCount]);
+  const faceEdges = new Uint32Array(sides).fill(NO_EDGE);
+  for (let h = 0; h < sides; h++) {
+    const a = faces[h], b = faces[h - (h % 3) + ((h % 3) + 1) % 3];
+    if (a !== b) bucket[fill[Math.min(a, b)]++] = h;
+  }
+  const hiOf = new Uint32Array(bucket.length), fwd = new Uint8Array(bucket.length), back = new Uint8Array(bucket.length);
+  let edgeCount = 0, consistent = true, closed = true;
+  for (let v = 0; v < vertexCount; v++) {
+    const first = edgeCount;
+    for (let j = start[v]; j < start[v + 1]; j++) {
+      const h = bucket[j];
+      const a = faces[h], b = faces[h - (h % 3) + ((h % 3) + 1) % 3];
+      const hi = a === v ? b : a;
+      let e = first;
+      while (e < edgeCount && hiOf[e] !== hi) e++;
+      if (e === edgeCount) { hiOf[e] = hi; edgeCount++; }
+      if (a < b) fwd[e]++; else back[e]++;
+      faceEdges[h] = e;
+    }
+    for (let e = first; e < edgeCount; e++) {
+      if (fwd[e] > 1 || back[e] > 1) consistent = false;
+      if (fwd[e] + back[e] !== 2) closed = false;
+    }
+  }
+  // lo of each edge: edges were created in order of their smaller vertex
+  const edges = new Uint32Array(edgeCount * 2);
+  for (let v = 0, e = 0; v < vertexCount; v++)
+    for (let j = start[v]; j < start[v + 1]; j++) {
+      const h = bucket[j];
+      const id = faceEdges[h];
+      if (id === e) { edges[2 * e] = v; edges[2 * e + 1] = hiOf[e]; e++; }
+    }
+  return { edges, faceEdges, consistent, closed };
+}
+
+/** Every vertex on or below every (non-degenerate) face plane, with a tolerance relative to the body's size. */
+function isConvex(v: Float64Array, planes: Float64Array, faceCount: number, size: readonly number[]): boolean {
+  const extent = Math.max(size[0], size[1], size[2]) || 1;
+  for (let f = 0; f < faceCount; f++) {
+    const A = planes[f * 4], B = planes[f * 4 + 1], C = planes[f * 4 + 2], D = planes[f * 4 + 3];
+    const len = Math.hypot(A, B, C);
+    if (len === 0) continue;
+    const tol = 1e-9 * extent * len;
+    for (let i = 0; i < v.length; i += 3) if (A * v[i] + B * v[i + 1] + C * v[i + 2] + D > tol) return false;
+  }
+  return true;
+}
+
+/**
+ * Section 7.2: translate by −centre and scale by 2 / max(size), so the body fits [−1, 1]
+ * (centred; the largest side spans exactly [−1, 1]). A new body; the input is unchanged.
+ */
+export function normalizeBody(body: Body): Body {
+  const s = Math.max(body.size[0], body.size[1], body.size[2]);
+  const k = s > 0 ? 2 / s : 1;
+  const c = body.centre;
+  const v = new Float64Array(body.vertices.length);
+  for (let i = 0; i < v.length; i += 3) {
+    v[i] = (body.vertices[i] - c[0]) * k;
+    v[i + 1] = (body.vertices[i + 1] - c[1]) * k;
+    v[i + 2] = (body.vertices[i + 2] - c[2]) * k;
+  }
+  const out = build(body.name, v, Uint32Array.from(body.faces));
+  out.flipped = out.flipped || body.flipped;
+  return out;
+}
+
+export { pointInBody, type InsideResult, type Verdict } from './inside.ts';

@@ -1,0 +1,79 @@
+// From the scene to the projection plane: points to the eye system (A_o = A_s T, formula 5.1),
+// clipping against a near plane z_o = near > 0 in the eye system BEFORE the division, and the
+// perspective division of formula 5.9, x_p = x_o H / z_o, y_p = y_o H / z_o.
+// Nothing at or behind the eye (z_o ≤ 0) is divided: projectPoint gives null for it, and the
+// clippers cut segments and polygons at z_o = near so what remains is strictly in front.
+
+/** The near plane used by the drawing code, as a fraction of H (z_o = H · NEAR_FRACTION). */
+export const NEAR_FRACTION = 0.01;
+export const nearPlane = (H: number): number => H * NEAR_FRACTION;
+
+/** [x y z 1] T for an affine T (last column 0 0 0 1): writes x_o y_o z_o into out at o. */
+export function toEye(out: Float64Array | number[], T: ArrayLike<number>, x: number, y: number, z: number, o = 0): void {
+  out[o] = x * T[0] + y * T[4] + z * T[8] + T[12];
+  out[o + 1] = x * T[1] + y * T[5] + z * T[9] + T[13];
+  out[o + 2] = x * T[2] + y * T[6] + z * T[10] + T[14];
+}
+
+/** Every vertex (x y z triples) to the eye system; `out` is reused when it is large enough. */
+export function transformVertices(vertices: ArrayLike<number>, T: ArrayLike<number>, out?: Float64Array): Float64Array {
+  const o = out && out.length >= vertices.length ? out : new Float64Array(vertices.length);
+  for (let i = 0; i < vertices.length; i += 3) toEye(o, T, vertices[i], vertices[i + 1], vertices[i + 2], i);
+  return o;
+}
+
+/** Formula 5.9 for an eye-system point: [x_p, y_p], or null at or behind the eye (z_o ≤ 0). */
+export function projectPoint(eyePoint: ArrayLike<number>, H: number): [number, number] | null {
+  const z = eyePoint[2];
+  if (!(z > 0)) return null;
+  return [(eyePoint[0] * H) / z + 0, (eyePoint[1] * H) / z + 0];
+}
+
+/** Scene points through T and formula 5.9: one [x_p, y_p] or null (at/behind the eye) per point. */
+export function projectScenePoints(points: readonly ArrayLike<number>[], T: ArrayLike<number>, H: number): ([number, number] | null)[] {
+  const e = [0, 0, 0];
+  return points.map((p) => {
+    toEye(e, T, p[0], p[1], p[2]);
+    return projectPoint(e, H);
+  });
+}
+
+/**
+ * Clips the eye-system segment a–b to z ≥ near. Writes the kept part as x y z x y z into out
+ * (6 numbers) and returns true, or returns false when nothing is in front of the near plane.
+ */
+export function clipSegmentNear(
+  ax: number, ay: number, az: number, bx: number, by: number, bz: number, near: number, out: Float64Array | number[],
+): boolean {
+  if (az < near && bz < near) return false;
+  if (az < near) {
+    const t = (near - az) / (bz - az);
+    ax += t * (bx - ax); ay += t * (by - ay); az = near;
+  } else if (bz < near) {
+    const t = (near - bz) / (az - bz);
+    bx += t * (ax - bx); by += t * (ay - by); bz = near;
+  }
+  out[0] = ax; out[1] = ay; out[2] = az; out[3] = bx; out[4] = by; out[5] = bz;
+  return true;
+}
+
+/**
+ * Sutherland–Hodgman against the single plane z = near, in the eye system: the n vertices of
+ * `poly` (x y z each) become at most n + 1 vertices in `out` (needs 3(n + 1) numbers). Returns the
+ * number of vertices kept (0, or ≥ 3 for a polygon with area in front of the plane).
+ */
+export function clipPolygonNear(poly: ArrayLike<number>, n: number, near: number, out: Float64Array | number[]): number {
+  let k = 0;
+  for (let i = 0; i < n; i++) {
+    const j = (i + 1) % n;
+    const ax = poly[i * 3], ay = poly[i * 3 + 1], az = poly[i * 3 + 2];
+    const bx = poly[j * 3], by = poly[j * 3 + 1], bz = poly[j * 3 + 2];
+    const aIn = az >= near, bIn = bz >= near;
+    if (aIn) { out[k * 3] = ax; out[k * 3 + 1] = ay; out[k * 3 + 2] = az; k++; }
+    if (aIn !== bIn) {
+      const t = (near - az) / (bz - az);
+      out[k * 3] = ax + t * (bx - ax); out[k * 3 + 1] = ay + t * (by - ay); out[k * 3 + 2] = near; k++;
+    }
+  }
+  return k >= 3 ? k : 0;
+}

@@ -1,0 +1,80 @@
+import { describe, it, expect } from 'vitest';
+import { clipSegmentNear, clipPolygonNear, projectPoint, transformVertices } from '../../../src/view/project.ts';
+import { makeViewport, toPixel, fromPixel, pixelX, pixelY } from '../../../src/view/viewport.ts';
+import { expectClose } from '../../test-utils.ts';
+
+describe('projection and near-plane clipping', () => {
+  it('formula 5.9, and null at or behind the eye', () => {
+    expectClose(projectPoint([1, -2, 4], 2)!, [0.5, -1]);
+    expect(projectPoint([1, 1, 0], 2)).toBeNull();
+    expect(projectPoint([1, 1, -3], 2)).toBeNull();
+  });
+  it('clipSegmentNear keeps the front part and cuts at z = near', () => {
+    const out = new Float64Array(6);
+    expect(clipSegmentNear(0, 0, -1, 2, 4, 3, 1, out)).toBe(true);
+    expectClose(out, [1, 2, 1, 2, 4, 3]);
+    expect(clipSegmentNear(0, 0, -1, 2, 4, 0.5, 1, out)).toBe(false);
+    expect(clipSegmentNear(1, 1, 2, 2, 2, 3, 1, out)).toBe(true);
+    expectClose(out, [1, 1, 2, 2, 2, 3]);
+  });
+  it('clipPolygonNear: a triangle half behind the eye becomes a quadrilateral in front of it', () => {
+    const out = new Float64Array(12);
+    const n = clipPolygonNear([0, 0, 2, 1, 0, -2, 0, 1, -2], 3, 1, out);
+    expect(n).toBe(3); // one vertex in front: a smaller triangle
+    expectClose(out.slice(0, 9), [0, 0, 2, 0.25, 0, 1, 0, 0.25, 1]);
+    const m = clipPolygonNear([0, 0, -2, 1, 0, 2, 0, 1, 2], 3, 1, out);
+    expect(m).toBe(4);
+    for (let i = 0; i < m; i++) expect(out[i * 3 + 2]).toBeGreaterThanOrEqual(1);
+    expect(clipPolygonNear([0, 0, -2, 1, 0, -2, 0, 1, 0.5], 3, 1, out)).toBe(0);
+  });
+  it('transformVertices applies [x y z 1] T', () => {
+    const T = Float64Array.from([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 10, 20, 30, 1]);
+    expectClose(transformVertices([1, 2, 3, 4, 5, 6], T), [11, 22, 33, 14, 25, 36]);
+  });
+});
+
+describe('viewport', () => {
+  it('the plane origin is the centre of the framebuffer, y up, square pixels', () => {
+    const vp = makeViewport(640, 480, 2);
+    expectClose(toPixel(vp, 0, 0), [319.5, 239.5]);
+    expect(vp.scale).toBe(120); // 240 pixels for 2 units
+    expectClose(toPixel(vp, 2, 2), [319.5 + 240, 239.5 + 240]);
+    expectClose([pixelX(vp, -1), pixelY(vp, -1)], [199.5, 119.5]);
+    expectClose(fromPixel(vp, ...(toPixel(vp, 0.3, -1.7) as [number, number])), [0.3, -1.7]);
+    expectClose([vp.halfX, vp.halfY], [320 / 120, 2]);
+  });
+});
+
+import { Framebuffer } from '../../../src/raster/framebuffer.ts';
+import { drawWireframe } from '../../../src/view/wireframe.ts';
+import { loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { viewTransform } from '../../../src/view/transform.ts';
+
+describe('drawWireframe', () => {
+  it("draws the cube's 18 edges; faceVisible selects the edges of visible faces", async () => {
+    const cube = await loadBundledBody('cube');
+    const v = viewTransform([3, 2, 4], [0.5, 0.5, 0.5]);
+    if (!v.ok) throw new Error(v.error);
+    const vp = makeViewport(200, 200, 1);
+    const all = new Framebuffer(200, 200), some = new Framebuffer(200, 200), none = new Framebuffer(200, 200);
+    drawWireframe(all, cube, v.T, v.H, vp, 0xffffffff);
+    drawWireframe(some, cube, v.T, v.H, vp, 0xffffffff, (f) => f < 2); // the two triangles of y = 0
+    drawWireframe(none, cube, v.T, v.H, vp, 0xffffffff, () => false);
+    expect(none.countNot(0)).toBe(0);
+    expect(some.countNot(0)).toBeGreaterThan(0);
+    expect(some.countNot(0)).toBeLessThan(all.countNot(0));
+    for (const [x, y] of some.pixelsOf(0xffffffff)) expect(all.getPixel(x, y)).toBe(0xffffffff);
+    // the gaze (the cube's centre) projects to the framebuffer's centre: the drawing surrounds it
+    const px = all.pixelsOf(0xffffffff);
+    expect(Math.min(...px.map((p) => p[0]))).toBeLessThan(99.5);
+    expect(Math.max(...px.map((p) => p[0]))).toBeGreaterThan(99.5);
+  });
+  it('the eye inside the body: edges behind it are clipped, nothing hangs or turns NaN', async () => {
+    const cube = await loadBundledBody('cube');
+    const v = viewTransform([0.5, 0.5, 0.5], [0.5, 0.5, 2]);
+    if (!v.ok) throw new Error(v.error);
+    const fb = new Framebuffer(100, 100);
+    drawWireframe(fb, cube, v.T, v.H, makeViewport(100, 100, 1), 0xffffffff);
+    expect(fb.countNot(0)).toBeGreaterThan(0); // the far face's edges, seen from inside
+  });
+});
