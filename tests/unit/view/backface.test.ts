@@ -101,3 +101,33 @@ describe('back faces (7.1, 4.9, 7.2/7.3)', () => {
     }
   });
 });
+
+describe('the three tests agree for every bundled body', () => {
+  it('on random eyes around each normalised body', async () => {
+    const { BODY_NAMES, loadBundledBody } = await import('../../../src/geometry/bodies.ts');
+    const { normalizeBody } = await import('../../../src/geometry/body.ts');
+    const { viewTransform } = await import('../../../src/view/transform.ts');
+    let s = 12345;
+    const rnd = () => ((s = (s * 1103515245 + 12345) & 0x7fffffff) / 0x7fffffff) * 2 - 1;
+    for (const name of BODY_NAMES) {
+      const body = normalizeBody(await loadBundledBody(name));
+      const out = new Uint8Array(body.faceCount);
+      let some = 0;
+      for (let trial = 0; trial < 20; trial++) {
+        const d = [rnd(), rnd(), rnd()];
+        const l = Math.hypot(...d);
+        const r = 2 + 6 * Math.abs(rnd());
+        const eye = d.map((c) => (c / l) * r);
+        const view = viewTransform(eye, [rnd() * 0.3, rnd() * 0.3, rnd() * 0.3]);
+        if (!view.ok) continue;
+        const c = backFaces(body.vertices, body.faces, body.planes, eye, view.T, view.H, 'angle', out);
+        // a face seen exactly edge-on may go either way by rounding; none is on random eyes
+        expect(c.disagree, `${name} from ${eye}`).toBe(0);
+        expect(c.plane).toBe(c.angle);
+        expect(c.projection).toBe(c.angle);
+        if (c.angle > 0 && c.angle < body.faceCount) some++;
+      }
+      expect(some, name).toBeGreaterThan(15);
+    }
+  });
+});

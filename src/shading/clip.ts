@@ -1,0 +1,109 @@
+// Triangles with interpolated values (varyings) from the eye system to the rasterizer: clipped in
+// the eye system BEFORE the perspective division (Sutherland–Hodgman), against the near plane
+// z_o = near of src/view/project.ts and against a guard band a little outside the image (so the
+// window coordinates stay small enough for the rasterizer's exact integers), then projected by
+// formula 5.9 and the shared viewport, and rasterized as a fan.
+//
+// src/view/project.ts `clipPolygonNear` clips positions only; here the varyings must be cut
+// with them (linearly in the eye system, where they are affine over the triangle), so this is its
+// sibling with a stride. An intersection is always computed from the inside vertex towards the
+// outside one, so two triangles that share a clipped edge get bit-identical new vertices.
+import type { Framebuffer } from '../raster/framebuffer.ts';
+import { rasterizeTriangle, type FragmentProgram, type RasterState } from '../raster/triangle.ts';
+
+/** Eye system → window coordinates (continuous, y up, pixel (x, y) centred at (x + ½, y + ½)). */
+export interface EyeToWindow {
+  width: number;
+  height: number;
+  /** Window position of the plane's origin (the gaze): (width / 2, height / 2). */
+  cx: number;
+  cy: number;
+  /** Pixels per eye unit at depth z: window x = cx + k · x_o / z_o, with k = H · viewport scale (5.9). */
+  k: number;
+  /** The near plane z_o = near > 0. */
+  near: number;
+}
+
+/** Pixels of guard band around the image. */
+const GUARD = 2048;
+const MAX_VERTS = 9; // 3 + one per plane
+let bufA: Float64Array = new Float64Array(MAX_VERTS * 8), bufB: Float64Array = new Float64Array(MAX_VERTS * 8), tri: Float64Array = new Float64Array(3 * 8);
+const planes = new Float64Array(5 * 4);
+
+function setPlanes(p: EyeToWindow): void {
+  // a·x_o + b·y_o + c·z_o + d ≥ 0 is inside
+  const g = GUARD;
+  planes.set([0, 0, 1, -p.near, p.k, 0, p.cx + g, 0, -p.k, 0, p.width + g - p.cx, 0, 0, p.k, p.cy + g, 0, 0, -p.k, p.height + g - p.cy, 0]);
+}
+
+/**
+ * Clips the eye-system triangle `eyeTri` (per vertex x_o y_o z_o then the varyings, stride 3 + n)
+ * and rasterizes what is in front of the near plane. Returns the painted pixels.
+ */
+export function drawEyeTriangle(fb: Framebuffer, eyeTri: Float64Array, p: EyeToWindow, program: FragmentProgram, face: number, state: RasterState): number {
+  const stride = 3 + program.varyings;
+  if (bufA.length < MAX_VERTS * stride) {
+    bufA = new Float64Array(MAX_VERTS * stride); bufB = new Float64Array(MAX_VERTS * stride); tri = new Float64Array(3 * stride);
+  }
+  setPlanes(p);
+  // which planes does the triangle cross?
+  let mask = 0;
+  for (let q = 0; q < 5; q++) {
+    const a = planes[4 * q], b = planes[4 * q + 1], c = planes[4 * q + 2], d = planes[4 * q + 3];
+    let outside = 0;
+    for (let v = 0; v < 3; v++) if (a * eyeTri[v * stride] + b * eyeTri[v * stride + 1] + c * eyeTri[v * stride + 2] + d < 0) outside++;
+    if (outside === 3) return 0; // wholly outside one plane: nothing to draw
+    if (outside > 0) mask |= 1 << q;
+  }
+  let src: Float64Array = eyeTri, n = 3;
+  if (mask) {
+    bufA.set(eyeTri.subarray(0, 3 * stride));
+    src = bufA;
+    let dst = bufB;
+    for (let q = 0; q < 5 && n > 0; q++) {
+      if (!(mask & (1 << q))) continue;
+      n = clipAgainst(src, n, dst, stride, q);
+      const t = src; src = dst; dst = t;
+    }
+    if (n < 3) return 0;
+  }
+  // project (5.9 and the viewport) the first vertex once, then fan (0, i, i + 1)
+  let painted = 0;
+  project(src, 0, tri, 0, stride, p);
+  for (let i = 1; i + 1 < n; i++) {
+    project(src, i, tri, 1, stride, p);
+    project(src, i + 1, tri, 2, stride, p);
+    painted += rasterizeTriangle(fb, tri, program, face, state);
+  }
+  return painted;
+}
+
+function project(src: Float64Array, i: number, out: Float64Array, j: number, stride: number, p: EyeToWindow): void {
+  const s = i * stride, o = j * stride;
+  const z = src[s + 2];
+  out[o] = p.cx + (p.k * src[s]) / z;
+  out[o + 1] = p.cy + (p.k * src[s + 1]) / z;
+  out[o + 2] = z;
+  for (let k = 3; k < stride; k++) out[o + k] = src[s + k];
+}
+
+function clipAgainst(src: Float64Array, n: number, dst: Float64Array, stride: number, q: number): number {
+  const a = planes[4 * q], b = planes[4 * q + 1], c = planes[4 * q + 2], d = planes[4 * q + 3];
+  let k = 0;
+  for (let i = 0; i < n; i++) {
+    const j = i + 1 === n ? 0 : i + 1;
+    const si = i * stride, sj = j * stride;
+    const di = a * src[si] + b * src[si + 1] + c * src[si + 2] + d;
+    const dj = a * src[sj] + b * src[sj + 1] + c * src[sj + 2] + d;
+    if (di >= 0) { for (let t = 0; t < stride; t++) dst[k * stride + t] = src[si + t]; k++; }
+    if ((di >= 0) !== (dj >= 0)) {
+      // from the inside vertex towards the outside one
+      const inside = di >= 0;
+      const ins = inside ? si : sj, outs = inside ? sj : si;
+      const t = inside ? di / (di - dj) : dj / (dj - di);
+      for (let u = 0; u < stride; u++) dst[k * stride + u] = src[ins + u] + t * (src[outs + u] - src[ins + u]);
+      k++;
+    }
+  }
+  return k;
+}

@@ -1,0 +1,160 @@
+// The lab 7 pipeline in software: the body (already placed into [−1, 1], section 7.2) through the
+// view transformation T and the perspective projection of lab 5, rear faces removed by one of the
+// three tests, then either the wireframe of what remains (step 3) or the faces rasterized with a
+// z-buffer by one of the shading programs (constant, Gouraud, Phong). The body's minimax
+// rectangle (7.1) bounds the work: nothing is rasterized and no depth is cleared outside it, and
+// a body whose rectangle misses the image is skipped whole.
+import type { Framebuffer } from '../raster/framebuffer.ts';
+import { drawLine } from '../raster/line.ts';
+import { fullState, type RasterState } from '../raster/triangle.ts';
+import { viewTransform } from '../view/transform.ts';
+import { transformVertices, nearPlane } from '../view/project.ts';
+import { makeViewport, pixelX, pixelY, type Viewport } from '../view/viewport.ts';
+import { drawWireframe } from '../view/wireframe.ts';
+import type { Body } from '../geometry/body.ts';
+import { backFaces, type BackFaceCounts, type BackFaceTest } from '../view/backface.ts';
+import { faceNormals, faceCentres, vertexNormals } from './normals.ts';
+import { FlatShader, GouraudShader, PhongShader, type ShadedBody, type ShaderProgram } from './shaders.ts';
+import { drawEyeTriangle, type EyeToWindow } from './clip.ts';
+import type { Lighting } from './illumination.ts';
+
+export type ShadingMode = 'wire' | 'flat' | 'gouraud' | 'phong';
+export const SHADING_MODES: readonly ShadingMode[] = ['wire', 'flat', 'gouraud', 'phong'];
+
+export interface SceneBody extends ShadedBody {
+  planes: Float64Array;
+  /** The body itself (its unique edges draw the wireframe). */
+  body: Body;
+}
+
+/** The body (placed into [−1, 1] already) with its unit face normals, centres and (7.4) vertex normals, once per body. */
+export function shadeBody(body: Body): SceneBody {
+  const { vertices, faces, planes } = body;
+  const fn = faceNormals(planes);
+  return { body, vertices, faces, planes, faceNormals: fn, faceCentres: faceCentres(vertices, faces), vertexNormals: vertexNormals(vertices.length / 3, faces, fn) };
+}
+
+export interface SceneOptions {
+  eye: ArrayLike<number>;
+  gaze: ArrayLike<number>;
+  mode: ShadingMode;
+  /** The illumination model's parameters; its `eye` is set to `eye` here. */
+  lighting: Lighting;
+  /** Which test removes rear faces, or 'off' to draw them all. */
+  backFaces: BackFaceTest | 'off';
+  zBuffer: boolean;
+  perspectiveCorrect: boolean;
+  /** Viewport: plane units from the centre to the nearer image edge (src/view/viewport.ts). */
+  halfExtent: number;
+  background: number;
+  wireColor: number;
+}
+
+export const DEFAULT_HALF_EXTENT = 1.6;
+
+/** The body's minimax rectangle in pixels (inclusive), clamped to the image; null when it misses the image. */
+export interface PixelRect { x0: number; y0: number; x1: number; y1: number }
+
+export type SceneStats =
+  | {
+      ok: true;
+      faces: number;
+      /** Rear faces by each test (all three are always run, for the counts). */
+      rear: BackFaceCounts;
+      /** Faces sent to the rasterizer (or drawn as lines). */
+      drawn: number;
+      /** Pixels painted by faces (a pixel painted twice counts twice; 0 in wireframe). */
+      pixels: number;
+      /** Minimax rectangle of the projected body (7.1), or null when it misses the image. */
+      minimax: PixelRect | null;
+      /** False when some vertex is at or behind the near plane: the rectangle is then the whole image. */
+      bounded: boolean;
+      H: number;
+      near: number;
+      viewport: Viewport;
+      /** View transformation (row-major, row vectors). */
+      T: Float64Array;
+    }
+  | { ok: false; error: string };
+
+const programs: Record<Exclude<ShadingMode, 'wire'>, ShaderProgram> = { flat: new FlatShader(), gouraud: new GouraudShader(), phong: new PhongShader() };
+let eyeV: Float64Array = new Float64Array(0);
+let visible = new Uint8Array(0);
+const eyeTri = new Float64Array(3 * 16);
+
+export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): SceneStats {
+  const view = viewTransform(o.eye, o.gaze);
+  if (!view.ok) return { ok: false, error: view.error };
+  const { T, H } = view;
+  const W = fb.width, Hpx = fb.height;
+  const vp = makeViewport(W, Hpx, o.halfExtent);
+  const near = nearPlane(H);
+  const n = body.vertices.length / 3, m = body.faces.length / 3;
+  eyeV = transformVertices(body.vertices, T, eyeV.length >= 3 * n ? eyeV : undefined); // formula 5.1
+  if (visible.length < m) visible = new Uint8Array(m);
+  const vis = visible.subarray(0, m);
+  const rear = backFaces(body.vertices, body.faces, body.planes, o.eye, T, H, o.backFaces === 'off' ? 'angle' : o.backFaces, vis);
+  if (o.backFaces === 'off') vis.fill(1);
+
+  // minimax (7.1) of the projected vertices, in window pixels
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity, bounded = true;
+  for (let i = 0; i < n; i++) {
+    const z = eyeV[3 * i + 2];
+    if (!(z > near)) { bounded = false; break; }
+    const xp = (eyeV[3 * i] * H) / z, yp = (eyeV[3 * i + 1] * H) / z; // (5.9)
+    const px = pixelX(vp, xp), py = pixelY(vp, yp);
+    if (px < minX) minX = px; if (px > maxX) maxX = px;
+    if (py < minY) minY = py; if (py > maxY) maxY = py;
+  }
+  let rect: PixelRect | null;
+  if (!bounded) rect = { x0: 0, y0: 0, x1: W - 1, y1: Hpx - 1 };
+  else {
+    // pixel coordinates name centres: pixel x covers [x − ½, x + ½]
+    const x0 = Math.max(0, Math.floor(minX + 0.5)), x1 = Math.min(W - 1, Math.floor(maxX + 0.5));
+    const y0 = Math.max(0, Math.floor(minY + 0.5)), y1 = Math.min(Hpx - 1, Math.floor(maxY + 0.5));
+    rect = x0 > x1 || y0 > y1 || n === 0 ? null : { x0, y0, x1, y1 };
+  }
+
+  fb.clear(o.background);
+  let drawn = 0, pixels = 0;
+  const base = { ok: true as const, faces: m, rear, minimax: rect, bounded, H, near, viewport: vp, T };
+  if (!rect) return { ...base, drawn, pixels }; // the body misses the image: nothing to do
+
+  if (o.mode === 'wire') {
+    // step 3: the edges of the faces that are not rear faces, each once (src/view/wireframe.ts)
+    for (let f = 0; f < m; f++) drawn += vis[f];
+    drawWireframe(fb, body.body, T, H, vp, o.wireColor, (f) => vis[f] === 1);
+    return { ...base, drawn, pixels };
+  }
+
+  const state: RasterState = fullState(fb, o.perspectiveCorrect, o.zBuffer);
+  state.x0 = rect.x0; state.y0 = rect.y0; state.x1 = rect.x1; state.y1 = rect.y1;
+  if (o.zBuffer) clearDepthRect(fb, rect);
+  const program = programs[o.mode];
+  const lighting = o.lighting;
+  lighting.eye = o.eye;
+  program.begin(body, lighting);
+  const proj: EyeToWindow = { width: W, height: Hpx, cx: W / 2, cy: Hpx / 2, k: H * vp.scale, near };
+  const stride = 3 + program.varyings;
+  const faces = body.faces;
+  for (let f = 0; f < m; f++) {
+    if (!vis[f]) continue; // a rear face: removed before any work
+    program.face(f);
+    for (let k = 0; k < 3; k++) {
+      const v = faces[3 * f + k];
+      eyeTri[k * stride] = eyeV[3 * v]; eyeTri[k * stride + 1] = eyeV[3 * v + 1]; eyeTri[k * stride + 2] = eyeV[3 * v + 2];
+      program.vertex(v, eyeTri, k * stride + 3);
+    }
+    drawn++;
+    pixels += drawEyeTriangle(fb, eyeTri, proj, program, f, state);
+  }
+  return { ...base, drawn, pixels };
+}
+
+function clearDepthRect(fb: Framebuffer, r: PixelRect): void {
+  if (!fb.depth) fb.depth = new Float32Array(fb.width * fb.height);
+  for (let y = r.y0; y <= r.y1; y++) {
+    const s = fb.rowStart(y);
+    fb.depth.fill(Infinity, s + r.x0, s + r.x1 + 1);
+  }
+}

@@ -1,0 +1,100 @@
+// The shading procedures of section 7.5 as small programs over the one triangle rasterizer
+// (src/raster/triangle.ts): a vertex step that writes what is interpolated, a face step, and a
+// fragment step that returns the colour. Constant, Gouraud and Phong differ only here.
+import { rgba } from '../raster/color.ts';
+import type { FragmentProgram } from '../raster/triangle.ts';
+import { illuminate, type Lighting } from './illumination.ts';
+
+/** What the programs read: the body in the scene system with its normals (src/shading/render.ts). */
+export interface ShadedBody {
+  vertices: Float64Array;
+  faces: Uint32Array;
+  /** Unit face normals, 3 per face. */
+  faceNormals: Float64Array;
+  /** Face centres, 3 per face. */
+  faceCentres: Float64Array;
+  /** Vertex normals by (7.4), normalised, 3 per vertex. */
+  vertexNormals: Float64Array;
+}
+
+export interface ShaderProgram extends FragmentProgram {
+  /** Once per frame, before any face. */
+  begin(body: ShadedBody, lighting: Lighting): void;
+  /** Once per drawn face. */
+  face(f: number): void;
+  /** The varyings of vertex `v` (a corner of the current face) into out[o …]. */
+  vertex(v: number, out: Float64Array, o: number): void;
+}
+
+const pack = (r: number, g: number, b: number): number => rgba(Math.round(r), Math.round(g), Math.round(b));
+const I = new Float64Array(3);
+
+/** Constant shading (step 5, 6): one intensity per face from its normal and L from its centre, (7.7). */
+export class FlatShader implements ShaderProgram {
+  readonly varyings = 0;
+  private body!: ShadedBody;
+  private lighting!: Lighting;
+  private colour = 0;
+  begin(body: ShadedBody, lighting: Lighting): void {
+    this.body = body;
+    this.lighting = lighting;
+  }
+  face(f: number): void {
+    const c = this.body.faceCentres, n = this.body.faceNormals;
+    illuminate(I, this.lighting, c[3 * f], c[3 * f + 1], c[3 * f + 2], n[3 * f], n[3 * f + 1], n[3 * f + 2]);
+    this.colour = pack(I[0], I[1], I[2]);
+  }
+  vertex(): void {}
+  fragment(): number {
+    return this.colour;
+  }
+}
+
+/** Gouraud shading (steps 7–9): intensities at the vertices from the (7.4) normals, interpolated. */
+export class GouraudShader implements ShaderProgram {
+  readonly varyings = 3;
+  /** I_r I_g I_b per vertex of the body, computed once per frame. */
+  intensities = new Float64Array(0);
+  begin(body: ShadedBody, lighting: Lighting): void {
+    const n = body.vertices.length / 3;
+    if (this.intensities.length !== 3 * n) this.intensities = new Float64Array(3 * n);
+    const v = body.vertices, vn = body.vertexNormals, out = this.intensities;
+    for (let i = 0; i < n; i++) {
+      illuminate(I, lighting, v[3 * i], v[3 * i + 1], v[3 * i + 2], vn[3 * i], vn[3 * i + 1], vn[3 * i + 2]);
+      out[3 * i] = I[0]; out[3 * i + 1] = I[1]; out[3 * i + 2] = I[2];
+    }
+  }
+  face(): void {}
+  vertex(v: number, out: Float64Array, o: number): void {
+    out[o] = this.intensities[3 * v];
+    out[o + 1] = this.intensities[3 * v + 1];
+    out[o + 2] = this.intensities[3 * v + 2];
+  }
+  fragment(v: Float64Array): number {
+    return pack(v[0], v[1], v[2]);
+  }
+}
+
+/** Phong shading: the (7.4) normals and the position interpolated, the model evaluated per pixel. */
+export class PhongShader implements ShaderProgram {
+  readonly varyings = 6;
+  private body!: ShadedBody;
+  private lighting!: Lighting;
+  begin(body: ShadedBody, lighting: Lighting): void {
+    this.body = body;
+    this.lighting = lighting;
+  }
+  face(): void {}
+  vertex(v: number, out: Float64Array, o: number): void {
+    const n = this.body.vertexNormals, p = this.body.vertices;
+    out[o] = n[3 * v]; out[o + 1] = n[3 * v + 1]; out[o + 2] = n[3 * v + 2];
+    out[o + 3] = p[3 * v]; out[o + 4] = p[3 * v + 1]; out[o + 5] = p[3 * v + 2];
+  }
+  fragment(v: Float64Array): number {
+    let nx = v[0], ny = v[1], nz = v[2];
+    const l = Math.sqrt(nx * nx + ny * ny + nz * nz);
+    if (l > 0) { nx /= l; ny /= l; nz /= l; } // the interpolated normal is shorter than 1
+    illuminate(I, this.lighting, v[3], v[4], v[5], nx, ny, nz);
+    return pack(I[0], I[1], I[2]);
+  }
+}
