@@ -14,21 +14,21 @@ export const labs: LabEntry[] = [
     lab: 2,
     title: 'Bresenham line',
     summary: 'Draw a line pixel by pixel with integer Bresenham and compare it with WebGL gl.LINES.',
-    load: null,
+    load: () => import('./line/page.ts'),
   },
   {
     id: 'polygon',
     lab: 3,
     title: 'Convex polygon',
     summary: 'Click a polygon, get its edge equations, test a point and fill it scanline by scanline.',
-    load: null,
+    load: () => import('./polygon/page.ts'),
   },
   {
     id: 'body',
     lab: 4,
     title: 'Body from an OBJ file',
     summary: 'Load a body, compute its plane equations and test whether a point is inside it.',
-    load: null,
+    load: () => import('./body/page.ts'),
   },
   {
     id: 'projection',
@@ -42,7 +42,7 @@ export const labs: LabEntry[] = [
     lab: 6,
     title: 'Bezier curves',
     summary: 'Drag control points of a spatial Bezier curve and fly the camera along it around a body.',
-    load: null,
+    load: () => import('./bezier/page.ts'),
   },
   {
     id: 'shading',

@@ -1,19 +1,29 @@
 // icg bezier (lab 6): points of a Bezier curve for t = 0, step, …, 1 by one of the three methods.
 import { BEZIER_METHODS, DEFAULT_STEP, bezierCurve, stepProblem, tValues, type BezierMethod } from '../../geometry/bezier.ts';
+import { parsePointList } from '../../geometry/pointlist.ts';
 import { formatNumber } from '../../math/common.ts';
 import { parseArgs, num, pointList, toJson, InputError, UsageError } from '../args.ts';
 import type { Command } from './index.ts';
 
 export const bezierCommand: Command = {
   name: 'bezier',
-  usage: 'bezier --points "x,y,z x,y,z ..." [--step 0.01] [--method bernstein|weights|casteljau] [--json]',
-  run(argv, io) {
-    const { positionals, flags } = parseArgs(argv, ['points', 'step', 'method']);
+  usage: 'bezier (--points "x,y,z x,y,z ..." | --file FILE) [--step 0.01] [--method bernstein|weights|casteljau] [--json]',
+  async run(argv, io) {
+    const { positionals, flags } = parseArgs(argv, ['points', 'file', 'step', 'method']);
     if (positionals.length) throw new UsageError(`bezier takes no positional arguments, got "${positionals[0]}"`);
-    const text = flags.get('points');
-    if (typeof text !== 'string') throw new UsageError('--points is required');
-    const points = pointList(text, 3, '--points', true);
-    if (points.length < 2) throw new InputError(`--points: a Bezier curve needs at least two control points, got ${points.length}`);
+    const text = flags.get('points'), file = flags.get('file');
+    if (typeof text === 'string' && typeof file === 'string') throw new UsageError('give --points or --file, not both');
+    let points: number[][];
+    let what = '--points';
+    if (typeof file === 'string') {
+      // The point-list format: one control point a line, `x y z` or `v x y z`, # comments.
+      const r = parsePointList(new TextDecoder().decode(await io.readFile(file)));
+      if (!r.ok) throw new InputError(`${file}:${r.line}: ${r.error}`);
+      points = r.points;
+      what = file;
+    } else if (typeof text === 'string') points = pointList(text, 3, '--points', true);
+    else throw new UsageError('--points or --file is required');
+    if (points.length < 2) throw new InputError(`${what}: a Bezier curve needs at least two control points, got ${points.length}`);
     const stepFlag = flags.get('step');
     const step = typeof stepFlag === 'string' ? num(stepFlag, '--step') : DEFAULT_STEP;
     const problem = stepProblem(step);

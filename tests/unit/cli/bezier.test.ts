@@ -1,6 +1,16 @@
 import { describe, it, expect } from 'vitest';
 import { runCli, expectClose } from '../../test-utils.ts';
 import { bernstein } from '../../../src/geometry/bezier.ts';
+import { writeFileSync, mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+const dir = mkdtempSync(join(tmpdir(), 'icg-bezier-'));
+function file(name: string, text: string): string {
+  const p = join(dir, name);
+  writeFileSync(p, text);
+  return p;
+}
 
 const cubic = [[0, 0, 0], [1, 2, 0], [3, 3, 1], [4, 0, 0]];
 const arg = cubic.map((p) => p.join(',')).join(' ');
@@ -47,6 +57,7 @@ describe('icg bezier', () => {
     [['--points', '1,2,3 4,5,6', '--step', '0'], /step/],
     [['--points', '1,2,3 4,5,6', '--step', '1.5'], /step/],
     [['--points', '1,2,3 4,5,6', '--step', 'abc'], /step/],
+    [["--points", "1,2,3 4,5,6", "--step", "1e-320"], /step/],
     [['--points', '1,2,3 4,x,6'], /point 2/],
     [['--points', '1,2,3,4 4,5,6'], /point 1/],
     [['--points', '1,2 4,5', '--method', 'magic'], /method/],
@@ -57,6 +68,27 @@ describe('icg bezier', () => {
     expect(r.err.trim().split('\n').length).toBe(1);
     expect(r.err).toMatch(/^icg: /);
     expect(r.err).toMatch(msg);
+  });
+
+  it('reads the control points from a point-list file (x y z or v x y z lines, # comments)', async () => {
+    const f = file('cubic.txt', '# a cubic\nv 0 0 0\n1 2 0   # bare x y z\n\nv 3,3,1\r\nv 4 0 0\n');
+    const a = await runCli(['bezier', '--file', f, '--json']);
+    const b = await runCli(['bezier', '--points', arg, '--json']);
+    expect(a.code).toBe(0);
+    expect(a.out).toBe(b.out);
+  });
+
+  it('a malformed file line exits 1 naming the file and the line', async () => {
+    const f = file('bad.txt', 'v 0 0 0\nv 1 1 1\nv 1 oops 2\n');
+    const r = await runCli(['bezier', '--file', f]);
+    expect(r.code).toBe(1);
+    expect(r.out).toBe('');
+    expect(r.err.trim()).toMatch(new RegExp(`^icg: ${f.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}:3: `));
+    const one = await runCli(['bezier', '--file', file('one.txt', 'v 1 2 3\n')]);
+    expect(one.code).toBe(1);
+    expect(one.err).toMatch(/at least two control points/);
+    const missing = await runCli(['bezier', '--file', join(dir, 'nope.txt')]);
+    expect(missing.code).toBe(1);
   });
 
   it('without --points it is a usage mistake (exit 2)', async () => {

@@ -1,0 +1,225 @@
+// One orthographic editor view of the control polygon and the curve: the top view (x, y) or the
+// side view (x, z). Lines go into a Framebuffer with our Bresenham; the handles, labels and the eye
+// marker are drawn on the CanvasView overlay. Handles are dragged with pointer capture, and the hit
+// radius is larger than the visible dot.
+import { Framebuffer } from '../../raster/framebuffer.ts';
+import { rgba } from '../../raster/color.ts';
+import { drawLine } from '../../raster/line.ts';
+import { CanvasView } from '../../ui/canvas-view.ts';
+
+export interface EditorCallbacks {
+  /** A click on empty space: (u, v) in world units of the view's two axes. */
+  onAdd?(u: number, v: number): void;
+  onSelect(i: number | null): void;
+  onDrag(i: number, u: number, v: number): void;
+  onDragEnd(i: number): void;
+}
+
+export interface EditorScene {
+  /** Control points, flat xyz. */
+  points: Float64Array;
+  /** Curve samples, flat xyz. */
+  curve: Float64Array;
+  selected: number | null;
+  /** Where the camera is (eye) and what it looks at (gaze); null hides the marker. */
+  eye: ArrayLike<number> | null;
+  gaze: ArrayLike<number> | null;
+  /** Which of the two moves along the curve (that one is drawn on the curve). */
+  moving: 'eye' | 'gaze';
+  /** Edges of the body as flat xyz pairs (drawn faintly for orientation). */
+  bodyEdges: Float64Array | null;
+}
+
+const DOT = 5; // visible radius of a handle, CSS px
+const HIT = 12; // hit radius, CSS px: easier to grab than to see
+const C_BG = rgba(255, 255, 255);
+const C_GRID = rgba(236, 239, 244);
+const C_AXIS = rgba(196, 203, 214);
+const C_BODY = rgba(170, 176, 186);
+const C_POLY = rgba(150, 165, 190);
+const C_CURVE = rgba(36, 88, 198);
+
+export class EditorView {
+  readonly view: CanvasView;
+  readonly element: HTMLElement;
+  private fb: Framebuffer;
+  private scene: EditorScene | null = null;
+  private dragging: number | null = null;
+  private readonly sx: number;
+  private readonly sy: number;
+
+  constructor(
+    /** Indices of the world axes shown horizontally and vertically: [0, 1] top, [0, 2] side. */
+    readonly axes: [number, number],
+    /** World range shown: [uMin, uMax, vMin, vMax]. */
+    readonly range: [number, number, number, number],
+    width: number,
+    height: number,
+    label: string,
+    private cb: EditorCallbacks,
+    signal: AbortSignal,
+  ) {
+    this.fb = new Framebuffer(width, height);
+    this.sx = width / (range[1] - range[0]);
+    this.sy = height / (range[3] - range[2]);
+    this.view = new CanvasView(this.fb, { label, toolbar: false });
+    this.element = this.view.element;
+    this.view.addOverlay((ctx) => this.drawOverlay(ctx));
+    const c = this.view.canvas;
+    c.style.cursor = 'crosshair';
+    c.style.touchAction = 'none';
+    c.addEventListener('pointerdown', (e) => this.down(e), { signal });
+    c.addEventListener('pointermove', (e) => this.move(e), { signal });
+    c.addEventListener('pointerup', (e) => this.up(e), { signal });
+    c.addEventListener('pointercancel', (e) => this.up(e), { signal });
+  }
+
+  /** Window coordinates (y up, pixel units) of a world point. */
+  private toWindow(p: ArrayLike<number>, o: number): [number, number] {
+    return [(p[o + this.axes[0]] - this.range[0]) * this.sx, (p[o + this.axes[1]] - this.range[2]) * this.sy];
+  }
+  private toWorld(fx: number, fy: number): [number, number] {
+    return [this.range[0] + fx / this.sx, this.range[2] + fy / this.sy];
+  }
+
+  /** The control point under the pointer (nearest within the hit radius), or null. */
+  hit(e: { clientX: number; clientY: number }): number | null {
+    if (!this.scene) return null;
+    const r = this.view.canvas.getBoundingClientRect();
+    const px = e.clientX - r.left, py = e.clientY - r.top;
+    const pts = this.scene.points;
+    let best: number | null = null, bestD = HIT * HIT;
+    for (let i = 0; i < pts.length / 3; i++) {
+      const [fx, fy] = this.toWindow(pts, i * 3);
+      const [cx, cy] = this.view.toCss(fx, fy);
+      const d = (cx - px) ** 2 + (cy - py) ** 2;
+      if (d <= bestD) { bestD = d; best = i; }
+    }
+    return best;
+  }
+
+  private down(e: PointerEvent): void {
+    if (e.button !== 0) return;
+    const i = this.hit(e);
+    this.view.canvas.focus();
+    if (i !== null) {
+      this.dragging = i;
+      this.view.canvas.setPointerCapture(e.pointerId);
+      this.view.canvas.style.cursor = 'grabbing';
+      this.cb.onSelect(i);
+      e.preventDefault();
+      return;
+    }
+    const p = this.view.toPixel(e);
+    if (this.cb.onAdd && p.inside) {
+      const [u, v] = this.toWorld(p.fx, p.fy);
+      this.cb.onAdd(round2(u), round2(v));
+    } else this.cb.onSelect(null);
+  }
+
+  private move(e: PointerEvent): void {
+    const q = this.view.toPixel(e);
+    const [wu, wv] = this.toWorld(q.fx, q.fy);
+    this.view.coords.textContent = q.inside ? `${'xyz'[this.axes[0]]} = ${wu.toFixed(2)}, ${'xyz'[this.axes[1]]} = ${wv.toFixed(2)}` : '\u00a0';
+    if (this.dragging === null) {
+      this.view.canvas.style.cursor = this.hit(e) !== null ? 'grab' : this.cb.onAdd ? 'crosshair' : 'default';
+      return;
+    }
+    const p = this.view.toPixel(e);
+    const fx = Math.min(Math.max(p.fx, 0), this.fb.width), fy = Math.min(Math.max(p.fy, 0), this.fb.height);
+    const [u, v] = this.toWorld(fx, fy);
+    this.cb.onDrag(this.dragging, round2(u), round2(v));
+  }
+
+  private up(e: PointerEvent): void {
+    if (this.dragging === null) return;
+    const i = this.dragging;
+    this.dragging = null;
+    if (this.view.canvas.hasPointerCapture(e.pointerId)) this.view.canvas.releasePointerCapture(e.pointerId);
+    this.view.canvas.style.cursor = 'grab';
+    this.cb.onDragEnd(i);
+  }
+
+  get isDragging(): boolean {
+    return this.dragging !== null;
+  }
+
+  /** Redraws the lines into the framebuffer and the handles on the overlay. */
+  draw(scene: EditorScene): void {
+    this.scene = scene;
+    const fb = this.fb;
+    fb.clear(C_BG);
+    const [u0, u1, v0, v1] = this.range;
+    for (let u = Math.ceil(u0); u <= u1; u++) {
+      const x = (u - u0) * this.sx;
+      drawLine(fb, x, 0, x, fb.height - 1, u === 0 ? C_AXIS : C_GRID);
+    }
+    for (let v = Math.ceil(v0); v <= v1; v++) {
+      const y = (v - v0) * this.sy;
+      drawLine(fb, 0, y, fb.width - 1, y, v === 0 ? C_AXIS : C_GRID);
+    }
+    const e = scene.bodyEdges;
+    if (e) {
+      for (let k = 0; k + 5 < e.length; k += 6) {
+        const [xa, ya] = this.toWindow(e, k), [xb, yb] = this.toWindow(e, k + 3);
+        drawLine(fb, xa, ya, xb, yb, C_BODY);
+      }
+    }
+    this.polyline(scene.points, C_POLY, false);
+    this.polyline(scene.curve, C_CURVE, true);
+    this.view.present();
+  }
+
+  private polyline(p: Float64Array, color: number, thick: boolean): void {
+    const fb = this.fb;
+    for (let k = 3; k < p.length; k += 3) {
+      const [xa, ya] = this.toWindow(p, k - 3), [xb, yb] = this.toWindow(p, k);
+      drawLine(fb, xa, ya, xb, yb, color);
+      if (thick) {
+        drawLine(fb, xa + 1, ya, xb + 1, yb, color);
+        drawLine(fb, xa, ya + 1, xb, yb + 1, color);
+      }
+    }
+  }
+
+  private drawOverlay(ctx: CanvasRenderingContext2D): void {
+    const s = this.scene;
+    if (!s) return;
+    const css = (p: ArrayLike<number>, o = 0) => {
+      const [fx, fy] = this.toWindow(p, o);
+      return this.view.toCss(fx, fy);
+    };
+    // The eye and the gaze: the moving one sits on the curve; a line shows the view direction.
+    if (s.eye && s.gaze) {
+      const [ex, ey] = css(s.eye), [gx, gy] = css(s.gaze);
+      ctx.strokeStyle = 'rgba(214,110,0,0.85)';
+      ctx.lineWidth = 1.5;
+      ctx.setLineDash([5, 4]);
+      ctx.beginPath(); ctx.moveTo(ex, ey); ctx.lineTo(gx, gy); ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.fillStyle = '#d66e00';
+      ctx.beginPath(); ctx.arc(ex, ey, 7, 0, Math.PI * 2); ctx.fill();
+      ctx.strokeStyle = '#fff'; ctx.lineWidth = 2;
+      ctx.beginPath(); ctx.arc(ex, ey, 3, 0, Math.PI * 2); ctx.stroke();
+      ctx.strokeStyle = '#d66e00'; ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.moveTo(gx - 6, gy); ctx.lineTo(gx + 6, gy); ctx.moveTo(gx, gy - 6); ctx.lineTo(gx, gy + 6);
+      ctx.stroke();
+    }
+    ctx.font = '11px system-ui, sans-serif';
+    for (let i = 0; i < s.points.length / 3; i++) {
+      const [x, y] = css(s.points, i * 3);
+      const sel = i === s.selected;
+      ctx.fillStyle = sel ? '#b3261e' : '#1d232b';
+      ctx.beginPath(); ctx.arc(x, y, sel ? DOT + 1.5 : DOT, 0, Math.PI * 2); ctx.fill();
+      ctx.strokeStyle = '#fff'; ctx.lineWidth = 1.5;
+      ctx.stroke();
+      ctx.fillStyle = '#5b6675';
+      ctx.fillText(String(i), x + 8, y - 7);
+    }
+  }
+}
+
+function round2(v: number): number {
+  return Math.round(v * 100) / 100;
+}

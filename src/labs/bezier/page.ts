@@ -1,0 +1,301 @@
+// Lab 6, #/bezier: a spatial Bezier curve edited by dragging its control points in a top view
+// (x, y) and a side view (x, z), evaluated by three methods that must agree, and flown by the
+// camera: the eye (or the gaze) moves along the curve while the body is drawn as a wireframe with
+// the rear faces removed by the angle test (7.1).
+import { BezierCurve, METHOD_LABELS, BEZIER_METHODS, tValues, maxMethodDifference, flatPoints, type BezierMethod } from '../../geometry/bezier.ts';
+import { BODY_NAMES, loadBundledBody, type BodyName } from '../../geometry/bodies.ts';
+import { createBody, normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { parseObj } from '../../geometry/obj.ts';
+import { parsePointList } from '../../geometry/pointlist.ts';
+import { Framebuffer } from '../../raster/framebuffer.ts';
+import { rgba } from '../../raster/color.ts';
+import { CanvasView } from '../../ui/canvas-view.ts';
+import { h, numberField, select, checkbox, button } from '../../ui/dom.ts';
+import { readParams, writeParams } from '../../ui/params.ts';
+import type { PageContext } from '../types.ts';
+import { EditorView, type EditorScene } from './editor-view.ts';
+import { flightCamera, renderFlight, type Camera } from './flight.ts';
+import { schema, fmt, MIN_POINTS, MAX_POINTS, type Params } from './params.ts';
+import { pointsPanel } from './points-panel.ts';
+import './bezier.css';
+
+export { schema };
+
+const CAM = 480;
+const COLORS = { background: rgba(16, 21, 28), body: rgba(125, 224, 160), path: rgba(70, 92, 128) };
+/** Plane units from the centre of the camera view to its edge (the body fits [−1, 1]). */
+const HALF_EXTENT = 2.6;
+/** While playing, the hash is written at most this often (ms). */
+const SAVE_EVERY = 1000;
+
+export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> {
+  const { values, problems } = readParams(schema, ctx.query);
+  const p: Params = values;
+  for (const pr of problems) ctx.notice(`The link has a bad parameter: ${pr}.`);
+  const signal = ctx.signal;
+
+  const curve = new BezierCurve(p.pts);
+  let params = tValues(p.step);
+  let samples = new Float64Array(0);
+  let pointsFlat: Float64Array = new Float64Array(0);
+  let bodyEdges: Float64Array | null = null;
+  let selected: number | null = null;
+  let body: Body | null = null;
+  let bodyLabel = '';
+  let bodyGen = 0;
+  const cam: Camera = { eye: new Float64Array(3), gaze: new Float64Array(3) };
+
+  const save = () => ctx.setQuery(writeParams(schema, { ...p, t: Math.round(p.t * 1e4) / 1e4 }));
+
+  // --- layout -------------------------------------------------------------------------------
+  const cb = {
+    onSelect: (i: number | null) => select_(i),
+    onDrag: (i: number, u: number, v: number, axes: [number, number]) => {
+      p.pts[i][axes[0]] = u;
+      p.pts[i][axes[1]] = v;
+      curveChanged();
+    },
+    onDragEnd: () => save(),
+  };
+  const top = new EditorView([0, 1], [-8, 8, -8, 8], 480, 480, 'top view of the curve (x right, y up): click to add a point, drag to move one', {
+    ...cb,
+    onDrag: (i, u, v) => cb.onDrag(i, u, v, [0, 1]),
+    onAdd: (u, v) => addPoint([u, v, p.pts.length ? p.pts[p.pts.length - 1][2] : 0]),
+  }, signal);
+  const side = new EditorView([0, 2], [-8, 8, -3, 5], 480, 240, 'side view of the curve (x right, z up): drag a point to change its height', {
+    ...cb,
+    onDrag: (i, u, v) => cb.onDrag(i, u, v, [0, 2]),
+  }, signal);
+  top.view.canvas.id = 'top-view';
+  side.view.canvas.id = 'side-view';
+
+  const camFb = new Framebuffer(CAM, CAM);
+  const camView = new CanvasView(camFb, { label: 'the camera view: the body seen from the eye', toolbar: true, exportName: 'icg-bezier-camera.png', zooms: [1, 2] });
+  camView.canvas.id = 'camera-view';
+  const camStatus = h('p', { class: 'mono small-status', id: 'camera-status' });
+  const diffOut = h('output', { id: 'max-diff', class: 'mono' });
+  const degreeOut = h('span', { id: 'degree', class: 'muted' });
+
+  const playBtn = button('Play', () => setPlaying(!p.play), { id: 'play', class: 'primary' });
+  const scrub = h('input', { type: 'range', min: '0', max: '1', step: '0.001', id: 't', 'aria-label': 't' });
+  const tOut = h('output', { class: 'mono', id: 't-value' });
+  scrub.addEventListener('input', () => { p.t = Number(scrub.value); lastTime = null; requestRender(); save(); }, { signal });
+  const speed = numberField('speed (t per second)', p.speed, (v) => { p.speed = v; save(); }, { min: 0.005, max: 1, id: 'speed' });
+  const fixedFields = (key: 'gaze' | 'eye', label: string) =>
+    h('div', { class: 'fixed-point' }, h('span', { class: 'muted', text: label }),
+      ...[0, 1, 2].map((c) => numberField('xyz'[c], p[key][c], (v) => { p[key][c] = v; save(); requestRender(); }, { id: `${key}${c}`, width: '4.5em' }).el));
+
+  const bodySelect = select('body', BODY_NAMES.map((n) => [n, n] as [string, string]), p.body, (v) => { p.body = v as BodyName; save(); void loadBody(); });
+  const objInput = h('input', { type: 'file', accept: '.obj,text/plain', 'aria-label': 'open an OBJ body' });
+  objInput.addEventListener('change', async () => {
+    const f = objInput.files?.[0];
+    objInput.value = '';
+    if (f) await dropBody(f);
+  }, { signal });
+
+  const panel = pointsPanel({
+    getPoints: () => p.pts,
+    setPoints: (pts) => { p.pts = pts; selected = null; curveChanged(); save(); },
+    setCoord: (i, c, v) => { p.pts[i][c] = v; curveChanged(); save(); },
+    remove: (i) => removePoint(i),
+    notice: (t, k) => ctx.notice(t, k),
+    parse: parsePointList,
+    signal,
+  });
+
+  root.append(
+    h('h1', { text: 'Lab 6: Bezier curves and a camera flight' }),
+    h('p', { class: 'lead', text: 'Click in the top view to add a control point, drag a point to move it (its height in the side view), Delete or Backspace removes the selected one. The curve is sampled for t = 0, step, …, 1 by the chosen method; the camera flies along it.' }),
+    h('div', { class: 'bezier-row' },
+      h('section', { class: 'panel', id: 'editor' },
+        h('h2', { text: 'Control polygon and curve' }),
+        h('div', { class: 'view-label', text: 'top view (x, y), looking down the z axis' }), top.element,
+        h('div', { class: 'view-label', text: 'side view (x, z), looking along the y axis' }), side.element,
+        h('div', {},
+          select('method', BEZIER_METHODS.map((m) => [m, METHOD_LABELS[m]] as [string, string]), p.method, (v) => { p.method = v as BezierMethod; curveChanged(); save(); }),
+          numberField('step of t', p.step, (v) => { p.step = v; params = tValues(v); curveChanged(); save(); }, { min: 0.001, max: 1, id: 'step' }).el,
+        ),
+        h('p', {}, 'largest difference between the three methods: ', diffOut, ' ', degreeOut),
+      ),
+      h('section', { class: 'panel', id: 'flight' },
+        h('h2', { text: 'Camera flight' }),
+        camView.element,
+        camStatus,
+        h('div', { class: 'transport' }, playBtn, h('label', { class: 'field' }, h('span', { text: 't' }), scrub), tOut),
+        h('div', {}, speed.el,
+          checkbox('loop', p.loop, (v) => { p.loop = v; save(); }),
+          select('moves along the curve', [['eye', 'the eye'], ['gaze', 'the gaze']], p.moving, (v) => { p.moving = v as 'eye' | 'gaze'; save(); requestRender(); }),
+          checkbox('show the path', p.path, (v) => { p.path = v; save(); requestRender(); }),
+        ),
+        fixedFields('gaze', 'gaze while the eye moves'),
+        fixedFields('eye', 'eye while the gaze moves'),
+        h('div', {}, bodySelect, h('label', { class: 'field' }, h('span', { text: 'or open an OBJ file' }), objInput)),
+      ),
+    ),
+    panel.element,
+  );
+  // Drop an .obj body or a point-list file anywhere on the page.
+  root.addEventListener('dragover', (e) => { e.preventDefault(); }, { signal });
+  root.addEventListener('drop', (e) => {
+    e.preventDefault();
+    const f = e.dataTransfer?.files?.[0];
+    if (!f) return;
+    if (/\.obj$/i.test(f.name)) void dropBody(f);
+    else void panel.loadFile(f);
+  }, { signal });
+
+  // --- editing ------------------------------------------------------------------------------
+  function select_(i: number | null) {
+    selected = i;
+    panel.setSelected(i);
+    drawEditors();
+  }
+  function addPoint(pt: number[]) {
+    if (p.pts.length >= MAX_POINTS) return ctx.notice(`At most ${MAX_POINTS} control points.`, 'warn');
+    p.pts.push(pt);
+    selected = p.pts.length - 1;
+    panel.setSelected(selected);
+    curveChanged();
+    save();
+  }
+  function removePoint(i: number) {
+    if (p.pts.length <= MIN_POINTS) {
+      ctx.notice(`A Bezier curve needs at least ${MIN_POINTS} control points; add one before removing this one.`, 'warn');
+      return;
+    }
+    p.pts.splice(i, 1);
+    selected = null;
+    panel.setSelected(null);
+    curveChanged();
+    save();
+  }
+  window.addEventListener('keydown', (e) => {
+    if (e.key !== 'Delete' && e.key !== 'Backspace') return;
+    const t = e.target as HTMLElement | null;
+    if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable)) return;
+    if (selected === null) return;
+    e.preventDefault();
+    removePoint(selected);
+  }, { signal });
+
+  function curveChanged() {
+    curve.setPoints(p.pts);
+    pointsFlat = flatPoints(p.pts);
+    if (samples.length !== params.length * 3) samples = new Float64Array(params.length * 3);
+    curve.sample(params, p.method as BezierMethod, samples);
+    const d = maxMethodDifference(curve, params);
+    diffOut.textContent = d === 0 ? '0' : d.toExponential(1);
+    degreeOut.textContent = `(${p.pts.length} control points, degree ${p.pts.length - 1}, ${params.length} values of t)`;
+    panel.refresh(selected);
+    requestRender();
+  }
+
+  // --- body ---------------------------------------------------------------------------------
+  async function loadBody() {
+    const gen = ++bodyGen;
+    camStatus.textContent = `loading the ${p.body}…`;
+    try {
+      const b = normalizeBody(await loadBundledBody(p.body as BodyName));
+      if (gen !== bodyGen || signal.aborted) return;
+      setBody(b, p.body);
+    } catch (e) {
+      if (gen === bodyGen) ctx.notice(`Cannot load the body ${p.body}: ${(e as Error).message}.`, 'error');
+    }
+  }
+  async function dropBody(f: File) {
+    if (f.size > 64 * 1024 * 1024) return ctx.notice(`“${f.name}” is too large (over 64 MB).`, 'error');
+    const r = parseObj(await f.text());
+    if (!r.ok) return ctx.notice(`Cannot read “${f.name}”: line ${r.line}: ${r.error}.`, 'error');
+    bodyGen++;
+    setBody(normalizeBody(createBody(r.mesh, f.name)), `${f.name} (dropped; the link keeps the ${p.body})`);
+  }
+  function setBody(b: Body, label: string) {
+    body = b;
+    bodyLabel = label;
+    const E = b.edges, v = b.vertices;
+    bodyEdges = new Float64Array(E.length * 3);
+    for (let k = 0; k < E.length; k++) bodyEdges.set(v.subarray(E[k] * 3, E[k] * 3 + 3), k * 3);
+    requestRender();
+  }
+
+  // --- drawing and the animation ------------------------------------------------------------
+  const scene: EditorScene = { points: pointsFlat, curve: samples, selected: null, eye: null, gaze: null, moving: 'eye', bodyEdges: null };
+  function drawEditors() {
+    scene.points = pointsFlat; scene.curve = samples; scene.selected = selected;
+    scene.eye = cam.eye; scene.gaze = cam.gaze; scene.moving = p.moving as 'eye' | 'gaze'; scene.bodyEdges = bodyEdges;
+    top.draw(scene);
+    side.draw(scene);
+  }
+  let frames = 0;
+  const times: number[] = [];
+  function drawCamera() {
+    flightCamera(curve, p.t, p.method as BezierMethod, p.moving as 'eye' | 'gaze', p.moving === 'eye' ? p.gaze : p.eye, cam);
+    scrub.value = String(p.t);
+    tOut.textContent = `t = ${p.t.toFixed(3)}`;
+    if (!body) return;
+    const t0 = performance.now();
+    const r = renderFlight(camFb, body, cam, HALF_EXTENT, COLORS, p.path ? samples : null);
+    camView.present();
+    const ms = performance.now() - t0;
+    times.push(ms);
+    if (times.length > 60) times.shift();
+    frames++;
+    camView.canvas.dataset.frames = String(frames);
+    camView.canvas.dataset.ms = (times.reduce((a, b) => a + b, 0) / times.length).toFixed(3);
+    const e = cam.eye;
+    const where = `eye (${fmt(e[0])}, ${fmt(e[1])}, ${fmt(e[2])})`;
+    if (!r.ok) { camStatus.textContent = `${where}: ${r.error}.`; return; }
+    const inside = pointInBody(body, e).verdict !== 'outside';
+    camStatus.textContent = `${bodyLabel} · ${where} · H = ${fmt(r.H)} · faces drawn ${r.visible} of ${r.faces} (${r.faces - r.visible} rear faces removed by the angle test)` +
+      (inside ? ' · the eye is inside the body!' : '');
+    camStatus.classList.toggle('bad', inside);
+  }
+  let pending = 0;
+  function requestRender() {
+    if (p.play || pending) return; // the animation loop draws every frame anyway
+    pending = requestAnimationFrame(() => { pending = 0; renderAll(); });
+  }
+  function renderAll() {
+    drawCamera();
+    drawEditors();
+  }
+
+  let raf = 0;
+  let lastTime: number | null = null;
+  let lastSave = 0;
+  function tick(now: number) {
+    raf = 0;
+    if (!p.play) return;
+    if (lastTime !== null) {
+      p.t += (p.speed * (now - lastTime)) / 1000;
+      if (p.t >= 1) {
+        if (p.loop) p.t -= Math.floor(p.t);
+        else { p.t = 1; p.play = false; playBtn.textContent = 'Play'; save(); }
+      }
+    }
+    lastTime = now;
+    drawCamera();
+    // The curve and handles only change on edits; while flying just the eye marker moves.
+    if (top.isDragging || side.isDragging) drawEditors();
+    else { top.view.drawOverlay(); side.view.drawOverlay(); }
+    if (now - lastSave > SAVE_EVERY) { lastSave = now; save(); }
+    if (p.play) raf = requestAnimationFrame(tick);
+  }
+  function setPlaying(on: boolean) {
+    if (on && !p.loop && p.t >= 1) p.t = 0; // play again from the start
+    p.play = on;
+    playBtn.textContent = on ? 'Pause' : 'Play';
+    playBtn.setAttribute('aria-pressed', on ? 'true' : 'false');
+    lastTime = null;
+    save();
+    if (on) {
+      if (pending) { cancelAnimationFrame(pending); pending = 0; }
+      if (!raf) raf = requestAnimationFrame(tick);
+    } else requestRender();
+  }
+  ctx.onCleanup(() => { cancelAnimationFrame(raf); cancelAnimationFrame(pending); p.play = false; });
+
+  curveChanged();
+  setPlaying(p.play);
+  await loadBody();
+}

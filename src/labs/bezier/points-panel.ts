@@ -1,0 +1,79 @@
+// The control points as numbers: fields for the selected point (its z is the third coordinate
+// the top view cannot show), and all points as text in the point-list format (`v x y z` per line,
+// `#` comments), editable, loadable from a file.
+import { h, numberField, button } from '../../ui/dom.ts';
+import type { PointListResult } from '../../geometry/pointlist.ts';
+import { fmt, MIN_POINTS, MAX_POINTS } from './params.ts';
+
+export interface PointsPanelHooks {
+  getPoints(): number[][];
+  setPoints(points: number[][]): void;
+  setCoord(i: number, c: number, v: number): void;
+  remove(i: number): void;
+  notice(text: string, kind?: 'info' | 'warn' | 'error'): void;
+  parse(text: string): PointListResult;
+  signal: AbortSignal;
+}
+
+export function pointsPanel(hooks: PointsPanelHooks) {
+  let selected: number | null = null;
+  const title = h('span', { id: 'selected-title', text: 'no point selected' });
+  const fields = [0, 1, 2].map((c) =>
+    numberField('xyz'[c], 0, (v) => { if (selected !== null) hooks.setCoord(selected, c, v); }, { id: `p${'xyz'[c]}`, width: '5em' }),
+  );
+  const removeBtn = button('Remove point', () => { if (selected !== null) hooks.remove(selected); }, { id: 'remove-point', class: 'small' });
+  const text = h('textarea', { id: 'points-text', rows: 10, cols: 36, spellcheck: 'false', 'aria-label': 'control points, one a line' });
+  const file = h('input', { type: 'file', accept: '.txt,.pts,text/plain', 'aria-label': 'open a point-list file' });
+
+  const apply = (source: string, what: string) => {
+    const r = hooks.parse(source);
+    if (!r.ok) return hooks.notice(`${what}: line ${r.line}: ${r.error}.`, 'error');
+    if (r.points.length < MIN_POINTS) return hooks.notice(`${what}: a Bezier curve needs at least ${MIN_POINTS} control points, this has ${r.points.length}.`, 'error');
+    if (r.points.length > MAX_POINTS) return hooks.notice(`${what}: at most ${MAX_POINTS} control points, this has ${r.points.length}.`, 'error');
+    hooks.setPoints(r.points);
+  };
+  const loadFile = async (f: File) => {
+    if (f.size > 4 * 1024 * 1024) return hooks.notice(`“${f.name}” is too large for a point list (over 4 MB).`, 'error');
+    apply(await f.text(), `“${f.name}”`);
+  };
+  file.addEventListener('change', async () => {
+    const f = file.files?.[0];
+    file.value = '';
+    if (f) await loadFile(f);
+  }, { signal: hooks.signal });
+
+  const element = h('section', { class: 'panel', id: 'points' },
+    h('h2', { text: 'Control points' }),
+    h('div', { class: 'row' },
+      h('div', {},
+        h('h3', {}, title),
+        h('div', {}, ...fields.map((f) => f.el)),
+        h('p', {}, removeBtn, ' ', h('span', { class: 'muted', text: 'or press Delete / Backspace over the views' })),
+      ),
+      h('div', {},
+        h('h3', { text: 'All points (one a line: v x y z, # comments)' }),
+        text,
+        h('div', {}, button('Apply', () => apply(text.value, 'The point list'), { id: 'apply-points', class: 'small' }), ' ',
+          h('label', { class: 'field' }, h('span', { text: 'or open a file' }), file)),
+      ),
+    ),
+  );
+
+  function setSelected(i: number | null) {
+    selected = i;
+    refresh(i);
+  }
+  function refresh(i: number | null) {
+    const pts = hooks.getPoints();
+    if (i !== null && i >= pts.length) i = selected = null;
+    title.textContent = i === null ? 'no point selected (click one)' : `point ${i}`;
+    for (let c = 0; c < 3; c++) {
+      fields[c].input.disabled = i === null;
+      fields[c].set(i === null ? 0 : Number(fmt(pts[i][c])));
+      if (i === null) fields[c].input.value = '';
+    }
+    removeBtn.disabled = i === null;
+    if (document.activeElement !== text) text.value = pts.map((q) => `v ${q.map(fmt).join(' ')}`).join('\n') + '\n';
+  }
+  return { element, setSelected, refresh, loadFile };
+}
