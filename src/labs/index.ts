@@ -56,7 +56,7 @@ export const labs: LabEntry[] = [
     lab: 8,
     title: 'Fractals',
     summary: 'Explore the Mandelbrot and Julia sets: zoom, pan and pick c, rendered across Web Workers.',
-    load: null,
+    load: () => import('./fractals/page.ts'),
   },
 ];
 

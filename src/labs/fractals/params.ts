@@ -1,0 +1,71 @@
+// The page's parameters, as the URL hash stores them: each view's eps, m, area and resolution,
+// Julia's c, the palette and smooth colouring. Defaults are the assignment's two examples.
+import { example, type FractalKind, type FractalView, PALETTES } from '../../fractal/index.ts';
+import type { Schema, Values } from '../../ui/params.ts';
+import { parseNumberList, formatNumberList } from '../../ui/numlist.ts';
+
+/** Page resolution limits (the PNG export goes further, up to EXPORT_MAX_SIDE). */
+export const PAGE_MAX_SIDE = 2048;
+export const EXPORT_MAX_SIDE = 8192;
+
+const pair = (def: [number, number], ordered: boolean) => ({
+  type: 'custom' as const,
+  default: def,
+  parse: (t: string) => {
+    const v = parseNumberList(t, 2);
+    return v && (!ordered || v[0] < v[1]) ? (v as [number, number]) : null;
+  },
+  format: (v: [number, number]) => formatNumberList(v),
+});
+const sizeParam = (def: [number, number]) => ({
+  type: 'custom' as const,
+  default: def,
+  parse: (t: string) => {
+    const m = /^(\d+)x(\d+)$/.exec(t.trim());
+    if (!m) return null;
+    const w = Number(m[1]), h = Number(m[2]);
+    return w >= 1 && h >= 1 && w <= PAGE_MAX_SIDE && h <= PAGE_MAX_SIDE ? ([w, h] as [number, number]) : null;
+  },
+  format: (v: [number, number]) => `${v[0]}x${v[1]}`,
+});
+
+const M = example('mandelbrot'), J = example('julia');
+/** The views' default on-screen resolutions: the height shared, the width from the area's aspect. */
+export const DEFAULT_SIZE = { mandelbrot: [480, 480] as [number, number], julia: [400, 480] as [number, number] };
+
+export const schema = {
+  meps: { type: 'number', default: M.eps, min: 1e-300 },
+  mm: { type: 'number', default: M.m, min: 1, max: 100000, int: true },
+  mu: pair([M.uMin, M.uMax], true),
+  mv: pair([M.vMin, M.vMax], true),
+  msize: sizeParam(DEFAULT_SIZE.mandelbrot),
+  jeps: { type: 'number', default: J.eps, min: 1e-300 },
+  jm: { type: 'number', default: J.m, min: 1, max: 100000, int: true },
+  ju: pair([J.uMin, J.uMax], true),
+  jv: pair([J.vMin, J.vMax], true),
+  jsize: sizeParam(DEFAULT_SIZE.julia),
+  c: pair([J.cRe, J.cIm], false),
+  palette: { type: 'enum', default: 'assignment', options: PALETTES },
+  smooth: { type: 'bool', default: false },
+} satisfies Schema;
+export type Params = Values<typeof schema>;
+
+const key = (kind: FractalKind) => (kind === 'mandelbrot' ? 'm' : 'j');
+
+/** The view of one set from the parameters. */
+export function viewOf(p: Params, kind: FractalKind): FractalView {
+  const k = key(kind);
+  const [uMin, uMax] = p[`${k}u`], [vMin, vMax] = p[`${k}v`], [width, height] = p[`${k}size`];
+  return { kind, eps: p[`${k}eps`], m: p[`${k}m`], uMin, uMax, vMin, vMax, width, height, cRe: p.c[0], cIm: p.c[1] };
+}
+
+/** Writes a view back into the parameters (the fields and the URL follow the view). */
+export function setView(p: Params, v: FractalView): void {
+  const k = key(v.kind);
+  p[`${k}eps`] = v.eps;
+  p[`${k}m`] = v.m;
+  p[`${k}u`] = [v.uMin, v.uMax];
+  p[`${k}v`] = [v.vMin, v.vMax];
+  p[`${k}size`] = [v.width, v.height];
+  if (v.kind === 'julia') p.c = [v.cRe, v.cIm];
+}
