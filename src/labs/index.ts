@@ -35,7 +35,7 @@ export const labs: LabEntry[] = [
     lab: 5,
     title: 'View transformation and projection',
     summary: 'Build T = T1…T5 and P from the eye and the gaze, project a polygon or a body, orbit the eye.',
-    load: null,
+    load: () => import('./projection/page.ts'),
   },
   {
     id: 'bezier',

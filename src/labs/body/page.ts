@@ -1,0 +1,214 @@
+// Lab 4, #/body: a body from an OBJ file (assignment 4.10). Choose a bundled body or drop an .obj;
+// see its counts, orientation and convexity, the plane equation of every face (step 2), test a
+// point V (4.12/4.13 for a convex body, ray casting otherwise) and see the body drawn with z = 0.
+import { parseObj, MAX_OBJ_BYTES } from '../../geometry/obj.ts';
+import { createBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
+import { formatNumber } from '../../math/common.ts';
+import { Framebuffer } from '../../raster/framebuffer.ts';
+import { CanvasView } from '../../ui/canvas-view.ts';
+import { h, clear, numberField, select, button } from '../../ui/dom.ts';
+import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
+import { parseNumberList, formatNumberList } from '../../ui/numlist.ts';
+import { attachFileDrop } from '../../ui/file-drop.ts';
+import type { PageContext } from '../types.ts';
+import { drawOrthographic, orthoViewport, type DropAxis } from './ortho.ts';
+
+const PAGE_ROWS = 25;
+const SIZE = 420;
+
+export const schema = {
+  body: { type: 'enum', default: 'cube', options: [...BODY_NAMES, 'file'] },
+  /** The test point V; "centre" = the body's centre. */
+  test: {
+    type: 'custom',
+    default: [] as number[],
+    parse: (t: string) => (t === 'centre' || t === '' ? [] : parseNumberList(t, 3)),
+    format: (v: number[]) => (v.length === 3 ? formatNumberList(v) : 'centre'),
+  },
+  drop: { type: 'enum', default: 'z', options: ['z', 'y', 'x'] },
+  page: { type: 'number', default: 0, min: 0, int: true },
+} satisfies Schema;
+type Params = Values<typeof schema>;
+
+const STYLE = `
+.body-page .file-picker { display:inline-block; padding:4px 10px; border:1px solid var(--line); border-radius:6px; background:#f3f6fb; cursor:pointer; font-size:14px; }
+.body-page .drop-zone { border:2px dashed transparent; border-radius:10px; }
+.body-page .drop-zone.drop-hover { border-color: var(--accent); background:#eef3fd; }
+.body-page table.planes td, .body-page table.planes th { padding:2px 8px; text-align:right; font-variant-numeric: tabular-nums; }
+.body-page td.pos { color: var(--bad); } .body-page td.neg { color: var(--ok); } .body-page td.zero { color: var(--warn); font-weight:700; }
+.body-page .facts td { padding: 1px 10px 1px 0; }
+.body-page .verdict { font-size: 17px; }
+`;
+
+export function mount(root: HTMLElement, ctx: PageContext): void {
+  const { values, problems } = readParams(schema, ctx.query);
+  const p = values as Params;
+  for (const pr of problems) ctx.notice(`The link has a bad parameter: ${pr}.`);
+  if (p.body === 'file') {
+    ctx.notice('A dropped file is not stored in the link; showing the cube instead.', 'warn');
+    p.body = 'cube';
+  }
+  const save = () => ctx.setQuery(writeParams(schema, p));
+
+  let body: Body | null = null;
+  let fileName = '';
+  let loadToken = 0;
+
+  const fb = new Framebuffer(SIZE, SIZE);
+  const view = new CanvasView(fb, { label: 'the body drawn with z = 0', exportName: 'icg-body.png', zooms: [1, 2] });
+  view.canvas.id = 'body-canvas';
+  const status = h('p', { class: 'muted', id: 'body-status', text: 'loading…' });
+  const message = h('div', { id: 'body-message' });
+  const facts = h('div', { id: 'body-facts' });
+  const verdict = h('p', { class: 'result verdict', id: 'body-verdict' });
+  const tableBox = h('div', { id: 'planes' });
+
+  const bodySelect = select('body', BODY_NAMES, p.body, (v) => { if (isBodyName(v)) { p.body = v; p.page = 0; p.test = []; save(); load(); } });
+  bodySelect.querySelector('select')!.id = 'body-select';
+  const dropSelect = select('draw with', [['z', 'z = 0 (x, y)'], ['y', 'y = 0 (x, z)'], ['x', 'x = 0 (y, z)']], p.drop, (v) => { p.drop = v as DropAxis; save(); draw(); });
+  const fields = [0, 1, 2].map((i) => numberField(['x', 'y', 'z'][i], 0, (v) => {
+    if (!body) return;
+    if (p.test.length !== 3) p.test = [...body.centre];
+    p.test[i] = v; save(); renderTest(); draw();
+  }, { id: `v${'xyz'[i]}`, width: '6em' }));
+  const centreButton = button('centre', () => { p.test = []; save(); showTest(); renderTest(); draw(); }, { title: "put V at the body's centre", class: 'small' });
+
+  const zone = h('div', { class: 'drop-zone row' });
+  const drop = attachFileDrop(zone, (name, text) => openFile(name, text), {
+    accept: '.obj,text/plain', maxBytes: MAX_OBJ_BYTES, label: 'Open .obj…', signal: ctx.signal,
+    onError: (m) => showMessage(m),
+  });
+  drop.input.id = 'obj-file';
+
+  root.append(
+    h('style', { text: STYLE }),
+    h('div', { class: 'body-page' },
+      h('h1', { text: 'Lab 4: a body from an OBJ file, its planes, a point inside it' }),
+      h('p', { class: 'lead', text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). Drop an .obj file anywhere on the panel below.' }),
+      h('section', { class: 'panel' }, h('div', { class: 'row' }, bodySelect, drop.picker, dropSelect), message),
+      zone,
+    ),
+  );
+  zone.append(
+    h('div', {}, view.element),
+    h('div', { class: 'grow' },
+      h('section', { class: 'panel' }, status, facts),
+      h('section', { class: 'panel' }, h('h2', { text: 'Test point V' }), h('div', {}, ...fields.map((f) => f.el), centreButton), verdict),
+    ),
+  );
+  root.querySelector('.body-page')!.append(h('section', { class: 'panel' }, h('h2', { text: 'Plane equations of the faces' }), tableBox));
+
+  function showMessage(text: string, kind: 'error' | 'warn' | 'info' = 'error') {
+    clear(message);
+    if (text) message.append(h('div', { class: `notice ${kind}`, text }));
+  }
+
+  function openFile(name: string, text: string) {
+    const r = parseObj(text);
+    if (!r.ok) { showMessage(`${name}: line ${r.line}: ${r.error}. The body was not changed.`); return; }
+    loadToken++;
+    fileName = name;
+    body = createBody(r.mesh, name);
+    p.body = 'file'; p.test = []; p.page = 0;
+    save();
+    showMessage(r.warnings.length ? `${name}: ${r.warnings.join('; ')}.` : `${name} loaded.`, r.warnings.length ? 'warn' : 'info');
+    shown();
+  }
+
+  function load() {
+    const name = p.body;
+    if (!isBodyName(name)) return;
+    const token = ++loadToken;
+    status.textContent = `loading ${name}…`;
+    loadBundledBody(name).then(
+      (b) => { if (token !== loadToken || ctx.signal.aborted) return; body = b; fileName = ''; showMessage(''); shown(); },
+      (e: unknown) => { if (token === loadToken) showMessage(`The ${name} body could not be loaded: ${String(e)}`); },
+    );
+  }
+
+  function shown() {
+    if (!body) return;
+    renderFacts(); showTest(); renderTest(); draw();
+  }
+
+  const testPoint = (): number[] => (body && p.test.length !== 3 ? [...body.centre] : p.test);
+
+  function showTest() {
+    const v = testPoint();
+    fields.forEach((f, i) => f.set(Number(formatNumber(v[i], 8))));
+  }
+
+  function renderFacts() {
+    const b = body!;
+    status.textContent = `${fileName || b.name}: ${b.vertexCount} vertices, ${b.faceCount} faces (triangles), ${b.edges.length / 2} edges`;
+    const v3 = (v: readonly number[]) => `(${v.map((x) => formatNumber(x, 5)).join(', ')})`;
+    const yes = (x: boolean) => (x ? 'yes' : 'no');
+    const orientation = !b.consistent ? 'the faces are not consistently wound, so the normals cannot be oriented'
+      : b.flipped ? 'the faces were wound clockwise seen from outside (normals inward); they were reversed, so the normals now point outward'
+      : 'counter-clockwise seen from outside: the normals point outward';
+    clear(facts);
+    facts.append(h('table', { class: 'facts' },
+      ...([
+        ['min', v3(b.min)], ['max', v3(b.max)], ['centre', v3(b.centre)], ['size', v3(b.size)],
+        ['closed', yes(b.closed) + (b.closed ? '' : ' (some edges belong to one face only: the surface has holes)')],
+        ['winding', orientation],
+        ['convex', yes(b.convex) + (b.convex ? ': the test 4.12/4.13 applies' : ': points are tested by ray casting (section 4.8)')],
+        ['signed volume', formatNumber(b.volume, 6)],
+      ] as [string, string][]).map(([k, v]) => h('tr', { 'data-key': k }, h('td', { class: 'muted', text: k }), h('td', { text: v })))));
+  }
+
+  function renderTest() {
+    const b = body!;
+    const v = testPoint();
+    const r = pointInBody(b, v);
+    const how = r.method === 'convex' ? 'test 4.12/4.13 on the plane equations' : 'ray casting, parity of the crossings (4.8)';
+    verdict.textContent = `V = (${v.map((x) => formatNumber(x, 6)).join(', ')}) is ${r.verdict === 'surface' ? 'ON THE SURFACE of' : r.verdict.toUpperCase()} the body — ${how}`;
+    verdict.dataset.verdict = r.verdict;
+    verdict.classList.toggle('bad', r.verdict === 'outside');
+    renderTable();
+  }
+
+  function renderTable() {
+    const b = body!;
+    const v = testPoint();
+    const pages = Math.max(1, Math.ceil(b.faceCount / PAGE_ROWS));
+    if (p.page >= pages) p.page = pages - 1;
+    const first = p.page * PAGE_ROWS;
+    const t = h('table', { class: 'data planes' },
+      h('tr', {}, ...['face', 'vertices', 'A', 'B', 'C', 'D', 'VR_i at V'].map((x) => h('th', { text: x }))));
+    for (let f = first; f < Math.min(b.faceCount, first + PAGE_ROWS); f++) {
+      const [A, B, C, D] = b.planes.subarray(f * 4, f * 4 + 4);
+      const vr = A * v[0] + B * v[1] + C * v[2] + D;
+      const tol = 1e-9 * Math.max(1, ...b.size) * Math.hypot(A, B, C);
+      t.append(h('tr', {},
+        h('td', { text: String(f + 1) }),
+        h('td', { text: `${b.faces[f * 3] + 1} ${b.faces[f * 3 + 1] + 1} ${b.faces[f * 3 + 2] + 1}` }),
+        ...[A, B, C, D].map((x) => h('td', { text: formatNumber(x, 6) })),
+        h('td', { class: vr > tol ? 'pos' : vr < -tol ? 'neg' : 'zero', text: formatNumber(vr, 6) })));
+    }
+    const nav = h('div', { class: 'row' },
+      button('◀ previous', () => { p.page--; save(); renderTable(); }, { disabled: p.page === 0, class: 'small', id: 'planes-prev' }),
+      h('span', { class: 'muted', id: 'planes-page', text: `faces ${first + 1}–${Math.min(b.faceCount, first + PAGE_ROWS)} of ${b.faceCount} (page ${p.page + 1} of ${pages})` }),
+      button('next ▶', () => { p.page++; save(); renderTable(); }, { disabled: p.page >= pages - 1, class: 'small', id: 'planes-next' }));
+    clear(tableBox);
+    tableBox.append(h('p', { class: 'muted', text: 'Indices as in the file (from 1); A B C D by step 2 of 4.10, normals outward. VR_i = A x + B y + C z + D at V: negative (green) below the plane, positive (red) above.' }), nav, t);
+  }
+
+  function draw() {
+    if (!body) return;
+    const axis = p.drop as DropAxis;
+    const vp = orthoViewport(body, axis, SIZE, SIZE);
+    const r = pointInBody(body, testPoint());
+    drawOrthographic(fb, body, axis, vp, testPoint(), r.verdict);
+    view.present();
+  }
+
+  ctx.onQueryChange((q) => {
+    const next = readParams(schema, q).values as Params;
+    const bodyChanged = next.body !== p.body && next.body !== 'file';
+    Object.assign(p, next);
+    if (bodyChanged) load(); else if (body) shown();
+  });
+  load();
+}

@@ -1,0 +1,292 @@
+// Lab 5, #/projection: assignment 5.3. A scene (eye, gaze, polygon vertices, or a body) through
+// T = T1…T5 (5.6) and P (5.10), drawn by our Bresenham lines and, beside it, by WebGL with
+// gl-matrix lookAt + perspective matched to our H and viewport; the page prints the largest
+// distance in pixels between the two projections. Drag to orbit the eye, wheel to move it.
+import { parseScene, DEFAULT_SCENE } from '../../geometry/scene.ts';
+import { parseObj, MAX_OBJ_BYTES } from '../../geometry/obj.ts';
+import { createBody, normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
+import { formatNumber } from '../../math/common.ts';
+import { Framebuffer } from '../../raster/framebuffer.ts';
+import { rgba } from '../../raster/color.ts';
+import { CanvasView } from '../../ui/canvas-view.ts';
+import { h, clear, numberField, select, checkbox } from '../../ui/dom.ts';
+import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
+import { parseNumberList, formatNumberList, numberListParam } from '../../ui/numlist.ts';
+import { attachFileDrop } from '../../ui/file-drop.ts';
+import { createGlView, disposeGlView } from '../../gl/glview.ts';
+import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
+import { toEye, projectPoint } from '../../view/project.ts';
+import { makeViewport, toPixel } from '../../view/viewport.ts';
+import { drawWireframe, drawSceneSegment } from '../../view/wireframe.ts';
+import type { PageContext } from '../types.ts';
+import { GlLines, glMatrices, glPixel } from './gl-lines.ts';
+import { attachOrbit } from './orbit.ts';
+
+const W = 400, HGT = 340, MAX_ROWS = 30;
+const DEFAULT = parseScene(DEFAULT_SCENE);
+if (!DEFAULT.ok) throw new Error('the default scene does not parse');
+
+export const schema = {
+  eye: numberListParam(DEFAULT.eye),
+  gaze: numberListParam(DEFAULT.gaze),
+  show: { type: 'enum', default: 'polygon', options: ['polygon', ...BODY_NAMES, 'file'] },
+  poly: {
+    type: 'custom',
+    default: DEFAULT.points.flat(),
+    parse: (t: string) => { const v = parseNumberList(t); return v && v.length >= 9 && v.length % 3 === 0 && v.length <= 3000 ? v : null; },
+    format: (v: number[]) => formatNumberList(v),
+  },
+  norm: { type: 'bool', default: true },
+  extent: { type: 'number', default: 1.5, min: 0.01, max: 1000 },
+  gl: { type: 'bool', default: true },
+} satisfies Schema;
+type Params = Values<typeof schema>;
+
+const BG = rgba(255, 255, 255), SHAPE = rgba(36, 88, 198);
+const AXES = [rgba(200, 50, 50), rgba(30, 140, 60), rgba(140, 60, 200)];
+const toGl = (c: number): [number, number, number, number] => [(c & 255) / 255, ((c >>> 8) & 255) / 255, ((c >>> 16) & 255) / 255, 1];
+
+const STYLE = `
+.proj-page .file-picker { display:inline-block; padding:4px 10px; border:1px solid var(--line); border-radius:6px; background:#f3f6fb; cursor:pointer; font-size:14px; }
+.proj-page .drop-zone.drop-hover { outline: 2px dashed var(--accent); background:#eef3fd; }
+.proj-page .views canvas { cursor: grab; touch-action: none; } .proj-page .views canvas:active { cursor: grabbing; }
+.proj-page canvas.gl { border: 1px solid var(--line); }
+.proj-page .mats { display:flex; flex-wrap:wrap; gap: 10px 18px; }
+.proj-page table.m td { padding: 1px 6px; text-align:right; font-variant-numeric: tabular-nums; font-size: 13px; }
+.proj-page table.m { border-left: 2px solid #999; border-right: 2px solid #999; }
+.proj-page table.pv td, .proj-page table.pv th { padding: 1px 8px; text-align:right; font-variant-numeric: tabular-nums; font-size: 13px; }
+`;
+
+export function mount(root: HTMLElement, ctx: PageContext): void {
+  const { values, problems } = readParams(schema, ctx.query);
+  const p = values as Params;
+  for (const pr of problems) ctx.notice(`The link has a bad parameter: ${pr}.`);
+  if (p.show === 'file') { ctx.notice('A dropped body is not stored in the link; showing the cube instead.', 'warn'); p.show = 'cube'; }
+  const save = () => ctx.setQuery(writeParams(schema, p));
+
+  let rawBody: Body | null = null; // as loaded
+  let body: Body | null = null; // as drawn (normalised when p.norm)
+  let loadToken = 0;
+  let geometryKey = '';
+
+  const fb = new Framebuffer(W, HGT);
+  const view = new CanvasView(fb, { label: 'our projection (Bresenham lines)', exportName: 'icg-projection.png', zooms: [1, 2] });
+  view.canvas.id = 'proj-canvas';
+  const glv = p.gl ? createGlView(W, HGT, 'WebGL projection (gl-matrix lookAt + perspective)') : { error: 'The WebGL view is switched off.' };
+  let lines: GlLines | null = null;
+  const glBox = h('div', { class: 'gl-box' });
+  if ('error' in glv) glBox.append(h('p', { class: 'muted', text: glv.error }));
+  else {
+    glv.canvas.id = 'gl-canvas';
+    try { lines = new GlLines(glv); glBox.append(glv.canvas); } catch (e) { glBox.append(h('p', { class: 'notice error', text: `WebGL failed: ${String(e)}` })); }
+    ctx.onCleanup(() => { lines?.dispose(); disposeGlView(glv); });
+  }
+
+  const message = h('div', { id: 'proj-message' });
+  const eyeWarn = h('div', { id: 'eye-warning' });
+  const compare = h('p', { class: 'result', id: 'gl-distance' });
+  const mats = h('div', { class: 'mats', id: 'matrices' });
+  const table = h('div', { id: 'projected' });
+
+  const vecFields = (key: 'eye' | 'gaze') => [0, 1, 2].map((i) => numberField(`${key === 'eye' ? 'O' : 'G'}${'xyz'[i]}`, p[key][i], (v) => { p[key][i] = v; save(); schedule(); }, { id: `${key}${'xyz'[i]}`, width: '5.5em' }));
+  const eyeF = vecFields('eye'), gazeF = vecFields('gaze');
+  const showSel = select('draw', ['polygon', ...BODY_NAMES].map((s) => [s, s === 'polygon' ? 'the scene polygon' : s] as [string, string]), p.show, (v) => { p.show = v; save(); loadShape(); });
+  showSel.querySelector('select')!.id = 'show-select';
+  const zone = h('div', { class: 'drop-zone' });
+  const sceneDrop = attachFileDrop(zone, (name, text) => openFile(name, text), {
+    accept: '.txt,.scene,.obj', maxBytes: MAX_OBJ_BYTES, label: 'Open scene or .obj…', signal: ctx.signal, onError: (m) => showMessage(m),
+  });
+  sceneDrop.input.id = 'scene-file';
+  const extentF = numberField('plane half-width', p.extent, (v) => { p.extent = v; save(); schedule(); }, { id: 'extent', min: 0.01, max: 1000, width: '5em' });
+
+  root.append(h('style', { text: STYLE }), h('div', { class: 'proj-page' },
+    h('h1', { text: 'Lab 5: view transformation and perspective projection' }),
+    h('p', { class: 'lead', text: 'The eye O looks at the gaze G. T = T1 T2 T3 T4 T5 (5.6) takes the scene into the eye system, P (5.10) projects it onto the plane at H = |O − G|, x_p = x_o H / z_o, y_p = y_o H / z_o (5.9). Left: our Bresenham lines; right: WebGL with gl-matrix lookAt and perspective. Drag a view to orbit the eye around G, use the wheel to move it closer or farther. A scene file or an .obj can be dropped on this page.' }),
+    zone,
+  ));
+  zone.append(
+    h('section', { class: 'panel' },
+      h('div', { class: 'row' }, h('div', {}, ...eyeF.map((f) => f.el)), h('div', {}, ...gazeF.map((f) => f.el))),
+      h('div', { class: 'row' }, showSel, sceneDrop.picker,
+        checkbox('normalise the body into [−1, 1] (7.2)', p.norm, (v) => { p.norm = v; save(); prepareBody(); }), extentF.el),
+      message, eyeWarn),
+    h('section', { class: 'panel views' }, h('div', { class: 'row' }, view.element, glBox), compare),
+    h('section', { class: 'panel' }, h('h2', { text: 'T1 … T5, T and P' }), mats),
+    h('section', { class: 'panel' }, h('h2', { text: 'Projected vertices' }), table),
+  );
+
+  function showMessage(text: string, kind: 'error' | 'warn' | 'info' = 'error') {
+    clear(message);
+    if (text) message.append(h('div', { class: `notice ${kind}`, text }));
+  }
+
+  function openFile(name: string, text: string) {
+    const looksObj = /^\s*(v|f)\s/m.test(text) && /^\s*f\s/m.test(text);
+    if (/\.obj$/i.test(name) || (looksObj && !/^\s*eye\s/m.test(text))) {
+      const r = parseObj(text);
+      if (!r.ok) { showMessage(`${name}: line ${r.line}: ${r.error}. Nothing was changed.`); return; }
+      loadToken++;
+      rawBody = createBody(r.mesh, name);
+      p.show = 'file';
+      save();
+      showMessage(`${name}: ${r.mesh.faces.length / 3} faces loaded.${r.warnings.length ? ' ' + r.warnings.join('; ') + '.' : ''}`, r.warnings.length ? 'warn' : 'info');
+      prepareBody();
+      return;
+    }
+    const s = parseScene(text);
+    if (!s.ok) { showMessage(`${name}: line ${s.line}: ${s.error}. Nothing was changed.`); return; }
+    if (s.body !== undefined && !isBodyName(s.body)) { showMessage(`${name}: unknown body "${s.body.slice(0, 20)}": use one of ${BODY_NAMES.join(', ')}.`); return; }
+    p.eye = [...s.eye]; p.gaze = [...s.gaze];
+    if (s.points.length >= 3) p.poly = s.points.flat();
+    else if (s.points.length > 0) { showMessage(`${name}: a polygon needs at least 3 vertices, the file has ${s.points.length}.`); return; }
+    p.show = s.body ?? 'polygon';
+    save();
+    syncFields();
+    showMessage(`${name} loaded.`, 'info');
+    loadShape();
+  }
+
+  function syncFields() {
+    eyeF.forEach((f, i) => f.set(Number(formatNumber(p.eye[i], 8))));
+    gazeF.forEach((f, i) => f.set(Number(formatNumber(p.gaze[i], 8))));
+    extentF.set(p.extent);
+    (showSel.querySelector('select') as HTMLSelectElement).value = p.show === 'file' ? 'polygon' : p.show;
+  }
+
+  function loadShape() {
+    const name = p.show;
+    if (name === 'polygon') { rawBody = null; prepareBody(); return; }
+    if (name === 'file') { prepareBody(); return; }
+    if (!isBodyName(name)) return;
+    const token = ++loadToken;
+    loadBundledBody(name).then(
+      (b) => { if (token === loadToken && !ctx.signal.aborted) { rawBody = b; prepareBody(); } },
+      (e: unknown) => showMessage(`The ${name} body could not be loaded: ${String(e)}`),
+    );
+  }
+
+  function prepareBody() {
+    body = rawBody && p.show !== 'polygon' ? (p.norm ? normalizeBody(rawBody) : rawBody) : null;
+    geometryKey = '';
+    schedule();
+  }
+
+  let frame = 0;
+  function schedule() {
+    if (frame) return;
+    frame = requestAnimationFrame(() => { frame = 0; render(); });
+  }
+  ctx.onCleanup(() => cancelAnimationFrame(frame));
+
+  /** Scene vertices and segments of what is drawn, axes first (4 vertices, 3 segments). */
+  function geometry(): { verts: Float64Array; segs: Uint32Array } {
+    const axes = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1];
+    if (body) {
+      const verts = new Float64Array(12 + body.vertices.length);
+      verts.set(axes); verts.set(body.vertices, 12);
+      const segs = new Uint32Array(6 + body.edges.length);
+      segs.set([0, 1, 0, 2, 0, 3]);
+      for (let i = 0; i < body.edges.length; i++) segs[6 + i] = body.edges[i] + 4;
+      return { verts, segs };
+    }
+    const n = p.poly.length / 3;
+    const verts = Float64Array.from([...axes, ...p.poly]);
+    const segs = new Uint32Array(6 + 2 * n);
+    segs.set([0, 1, 0, 2, 0, 3]);
+    for (let i = 0; i < n; i++) { segs[6 + 2 * i] = 4 + i; segs[7 + 2 * i] = 4 + ((i + 1) % n); }
+    return { verts, segs };
+  }
+
+  function render() {
+    const v = viewTransform(p.eye, p.gaze);
+    fb.clear(BG);
+    lines?.clear([1, 1, 1]);
+    clear(mats); clear(table); clear(eyeWarn);
+    if (!v.ok) {
+      view.present();
+      compare.textContent = '—';
+      showMessage(`Cannot build T: ${v.error}. Move the eye away from the gaze.`);
+      return;
+    }
+    if (message.querySelector('.notice.error')?.textContent?.startsWith('Cannot build T')) showMessage('');
+    const { T, H } = v;
+    const vp = makeViewport(W, HGT, p.extent);
+    const { verts, segs } = geometry();
+    for (let a = 0; a < 3; a++) drawSceneSegment(fb, T, H, vp, 0, 0, 0, a === 0 ? 1 : 0, a === 1 ? 1 : 0, a === 2 ? 1 : 0, AXES[a]);
+    if (body) drawWireframe(fb, body, T, H, vp, SHAPE);
+    else for (let i = 6; i < segs.length; i += 2) {
+      const a = segs[i] * 3, b = segs[i + 1] * 3;
+      drawSceneSegment(fb, T, H, vp, verts[a], verts[a + 1], verts[a + 2], verts[b], verts[b + 1], verts[b + 2], SHAPE);
+    }
+    view.present();
+
+    const glm = glMatrices(p.eye, p.gaze, H, vp);
+    if (lines) {
+      const key = body ? `body:${body.name}:${p.norm}:${body.vertexCount}` : `poly:${p.poly.join(',')}`;
+      if (key !== geometryKey) { lines.setGeometry(verts, segs); geometryKey = key; }
+      for (let a = 0; a < 3; a++) lines.draw(glm, toGl(AXES[a]), a * 2, 2);
+      lines.draw(glm, toGl(SHAPE), 6, segs.length - 6);
+    }
+
+    // ours against WebGL's placement of every vertex (in front of the eye)
+    const e = [0, 0, 0], ours = [0, 0];
+    let worst = 0, compared = 0, behind = 0;
+    const rows: HTMLElement[] = [];
+    const n = verts.length / 3;
+    for (let i = 4; i < n; i++) {
+      toEye(e, T, verts[i * 3], verts[i * 3 + 1], verts[i * 3 + 2]);
+      const pp = projectPoint(e, H);
+      const gp = glPixel(glm, vp, verts[i * 3], verts[i * 3 + 1], verts[i * 3 + 2]);
+      let dist = NaN;
+      if (pp) toPixel(vp, pp[0], pp[1], ours);
+      if (pp && gp && e[2] >= H * 0.01) { dist = Math.hypot(ours[0] - gp[0], ours[1] - gp[1]); worst = Math.max(worst, dist); compared++; }
+      if (!pp) behind++;
+      if (rows.length < MAX_ROWS) {
+        const f = (x: number) => formatNumber(x, 5);
+        rows.push(h('tr', {},
+          h('td', { text: String(i - 3) }),
+          h('td', { text: `${f(verts[i * 3])}, ${f(verts[i * 3 + 1])}, ${f(verts[i * 3 + 2])}` }),
+          h('td', { text: `${f(e[0])}, ${f(e[1])}, ${f(e[2])}` }),
+          h('td', { text: pp ? `${f(pp[0])}, ${f(pp[1])}` : 'behind the eye' }),
+          h('td', { text: pp ? `${ours[0].toFixed(2)}, ${ours[1].toFixed(2)}` : '—' }),
+          h('td', { text: gp ? `${gp[0].toFixed(2)}, ${gp[1].toFixed(2)}` : '—' }),
+          h('td', { text: Number.isNaN(dist) ? '—' : dist > 0 && dist < 1e-3 ? dist.toExponential(1) : dist.toFixed(4) })));
+      }
+    }
+    compare.textContent = compared
+      ? `Largest distance between our projected vertices and WebGL's: ${worst > 0 && worst < 1e-3 ? worst.toExponential(1) : worst.toFixed(4)} px over ${compared} vertices${worst < 0.5 ? ' (under half a pixel)' : ''}${behind ? `; ${behind} behind the eye` : ''}.`
+      : 'No vertex is in front of the eye.';
+    compare.dataset.worst = String(worst);
+    compare.classList.toggle('bad', worst >= 0.5);
+
+    table.append(
+      h('p', { class: 'muted', text: `Scene → eye system (x_o, y_o, z_o) = [x y z 1] T → plane (x_p, y_p) by 5.9 → pixels by the shared viewport (y up, integer = pixel centre; ${formatNumber(vp.scale, 5)} px per plane unit). ${n - 4 > MAX_ROWS ? `First ${MAX_ROWS} of ${n - 4} vertices.` : ''}` }),
+      h('table', { class: 'data pv' }, h('tr', {}, ...['#', 'scene x, y, z', 'eye x_o, y_o, z_o', 'plane x_p, y_p', 'our pixel', 'WebGL pixel', 'distance'].map((t) => h('th', { text: t }))), ...rows));
+
+    const mt = (name: string, m: ArrayLike<number>) => h('div', { 'data-matrix': name }, h('div', { class: 'mono', text: `${name} =` }),
+      h('table', { class: 'm' }, ...matrixRows(m).map((r) => h('tr', {}, ...r.map((x) => h('td', { text: formatNumber(x, 5) }))))));
+    mats.append(mt('T1', v.T1), mt('T2', v.T2), mt('T3', v.T3), mt('T4', v.T4), mt('T5', v.T5), mt('T', T), mt('P', perspective(H)),
+      h('div', { class: 'mono', id: 'H-value', text: `H = |O − G| = ${formatNumber(H, 8)}` }));
+
+    if (body) {
+      const r = pointInBody(body, p.eye);
+      if (r.verdict !== 'outside')
+        eyeWarn.append(h('div', { class: 'notice warn', text: `The eye is ${r.verdict === 'inside' ? 'inside' : 'on the surface of'} the body (5.3: "the eye must not be specified inside of the object"). What is behind the eye is clipped at the near plane.` }));
+    }
+  }
+
+  const orbitTargets = [view.canvas, ...('error' in glv ? [] : [glv.canvas])];
+  for (const t of orbitTargets)
+    attachOrbit(t, () => ({ eye: p.eye, gaze: p.gaze }), (eye) => { p.eye = eye; save(); syncFields(); schedule(); }, ctx.signal);
+
+  ctx.onQueryChange((q) => {
+    const next = readParams(schema, q).values as Params;
+    const shapeChanged = next.show !== p.show && next.show !== 'file';
+    const normChanged = next.norm !== p.norm;
+    Object.assign(p, next);
+    syncFields();
+    if (shapeChanged) loadShape(); else if (normChanged) prepareBody(); else { geometryKey = ''; schedule(); }
+  });
+  loadShape();
+}
