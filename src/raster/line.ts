@@ -1,11 +1,12 @@
 // Lines by Bresenham's procedure with integer arithmetic only (assignment 2, question 2.7):
 // every octant, both endpoints drawn, pixels in drawing order from (x1, y1).
 //
-// Tie rule (the ideal line passes exactly half-way between two pixels of the minor axis): an
-// x-major line (|dx| ≥ |dy|) takes the upper pixel, a y-major line the left one. That is what
-// WebGL's top-left rule does with a 1-pixel line (a centre on the top / left edge of the
-// parallelogram is filled), and it does not depend on the direction, so drawing V2 → V1 gives
-// the same set of pixels as V1 → V2.
+// Tie rule (the ideal line passes exactly half-way between two pixels of the minor axis): take the
+// pixel on the left of the line (smaller x at the same y). A steep line takes the left pixel, a
+// flat rising line the upper one, a flat falling line the lower one. That is what WebGL does with
+// a 1-pixel line here (measured on SwiftShader): the line is a thin parallelogram whose left edges
+// own the pixel centres lying on them. The rule does not depend on the direction, so drawing
+// V2 → V1 gives the same set of pixels as V1 → V2.
 import type { Framebuffer } from './framebuffer.ts';
 
 /** Calls plot(x, y) for each pixel of the line from (x1, y1) to (x2, y2), in order. Integer input. */
@@ -15,8 +16,9 @@ export function bresenham(x1: number, y1: number, x2: number, y2: number, plot: 
   let x = x1, y = y1;
   if (dx >= dy) {
     // e = 2·dx·(distance of the line above the midpoint between the two candidate rows), an integer.
-    // Step when e > 0; at a tie (e = 0) step only when that moves up (sy = +1): ties go up.
-    const tie = sy > 0 ? -1 : 0;
+    // Step when e > 0; at a tie (e = 0) step only when the stepped pixel is the left one, which
+    // is the case exactly when the line goes right (sx = +1), whatever the sign of the slope.
+    const tie = sx > 0 ? -1 : 0;
     let e = 2 * dy - dx;
     for (let i = 0; i <= dx; i++) {
       plot(x, y);
@@ -64,7 +66,7 @@ export function drawLine(fb: Framebuffer, x1: number, y1: number, x2: number, y2
   let x = x1, y = y1;
   let i = (H - 1 - y1) * W + x1;
   if (dx >= dy) {
-    const tie = sy > 0 ? -1 : 0;
+    const tie = sx > 0 ? -1 : 0;
     let e = 2 * dy - dx;
     const ex = 2 * dx, ey = 2 * dy;
     if (inside) {

@@ -2,12 +2,13 @@
 // scanline y0 between y_min and y_max, L = the largest intersection with a left edge, D = the
 // smallest intersection with a right edge, fill from L to D.
 //
-// Fill rule (top-left, the rule of WebGL's rasterizer; see ownsEdge in polygon.ts). Pixel (x, y)
-// has its centre at the point (x, y) of the polygon's coordinates. It is painted when that point is
-// strictly inside, or lies on a left or top edge; a point on a right or bottom edge is not painted.
-// On a scanline that gives the half-open run L ≤ x < D, i.e. x = ceil(L) … ceil(D) − 1, and over
-// the rows y_min < y ≤ y_max, i.e. y = floor(y_min) + 1 … floor(y_max) (a bottom edge is not
-// painted, a top edge is; a pointed top or bottom vertex gives L = D, an empty run).
+// Fill rule (WebGL's, see ownsEdge in polygon.ts: the top-left rule of y-down screens, which is
+// bottom-left in our y-up window coordinates). Pixel (x, y) has its centre at the point (x, y) of
+// the polygon's coordinates. It is painted when that point is strictly inside, or lies on a left
+// or bottom edge; a point on a right or top edge is not painted. On a scanline that gives the
+// half-open run L ≤ x < D, i.e. x = ceil(L) … ceil(D) − 1, and over the rows y_min ≤ y < y_max,
+// i.e. y = ceil(y_min) … ceil(y_max) − 1 (a bottom edge is painted, a top edge is not; a pointed
+// bottom vertex gives L = D, an empty run).
 // Polygons that share an edge therefore paint each pixel of it exactly once.
 //
 // The vertices must be a convex polygon in clockwise order (analysePolygon in polygon.ts gives it).
@@ -62,7 +63,7 @@ function scanline(n: number, y0: number, xmin: number, xmax: number): void {
 /** First and last scanline the fill rule can paint (see the header). */
 export function scanlineRange(vertices: readonly Point[]): [number, number] {
   const b = prepare(vertices);
-  return [Math.floor(b.ymin) + 1, Math.floor(b.ymax)];
+  return [Math.ceil(b.ymin), Math.ceil(b.ymax) - 1];
 }
 
 /**
@@ -73,7 +74,7 @@ export function scanlineRange(vertices: readonly Point[]): [number, number] {
 export function walkScanlines(vertices: readonly Point[], visit: (y: number, xFrom: number, xTo: number, L: number, D: number) => void): void {
   const { n, xmin, xmax, ymin, ymax } = prepare(vertices);
   if (n < 3) return;
-  for (let y = Math.floor(ymin) + 1, yEnd = Math.floor(ymax); y <= yEnd; y++) {
+  for (let y = Math.ceil(ymin), yEnd = Math.ceil(ymax) - 1; y <= yEnd; y++) {
     scanline(n, y, xmin, xmax);
     visit(y, Math.ceil(LD.L), Math.ceil(LD.D) - 1, LD.L, LD.D);
   }
@@ -94,7 +95,7 @@ export function fillConvexPolygon(fb: Framebuffer, vertices: readonly Point[], c
   const { n, xmin, xmax, ymin, ymax } = prepare(vertices);
   if (n < 3) return 0;
   const W = fb.width, H = fb.height, c = fb.color;
-  const y0 = Math.max(Math.floor(ymin) + 1, 0), y1 = Math.min(Math.floor(ymax), H - 1, maxY);
+  const y0 = Math.max(Math.ceil(ymin), 0), y1 = Math.min(Math.ceil(ymax) - 1, H - 1, maxY);
   let painted = 0;
   for (let y = y0; y <= y1; y++) {
     scanline(n, y, xmin, xmax);

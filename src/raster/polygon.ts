@@ -76,14 +76,17 @@ export function pointMessage(r: PointRelation): string {
 }
 
 /**
- * The fill rule (top-left, as WebGL's rasterizer): a point exactly on edge b_i belongs to the
- * polygon when b_i is a left edge (y_i < y_{i+1}, i.e. a < 0 in a clockwise polygon) or a top edge
- * (horizontal, traversed left to right in clockwise order: a = 0, b > 0). Right and bottom edges
- * do not own their points. Two polygons sharing an edge traverse it in opposite directions, so
- * exactly one of them owns it: no gaps and no pixel painted twice.
+ * The fill rule, the one WebGL uses here: a point exactly on edge b_i belongs to the polygon when
+ * b_i is a left edge (y_i < y_{i+1}, i.e. a < 0 in a clockwise polygon) or a bottom edge
+ * (horizontal, traversed right to left in clockwise order: a = 0, b < 0). Right and top edges do
+ * not own their points. This is the "top-left rule" of Direct3D / Vulkan, stated there in y-down
+ * screen coordinates; in the assignment's y-up window coordinates it reads bottom-left (measured on
+ * SwiftShader: a square with corners at pixel centres (10,10) and (20,20) fills x, y = 10 … 19).
+ * Two polygons sharing an edge traverse it in opposite directions, so exactly one of them owns
+ * it: no gaps and no pixel painted twice.
  */
 export function ownsEdge(e: readonly number[]): boolean {
-  return e[0] < 0 || (e[0] === 0 && e[1] > 0);
+  return e[0] < 0 || (e[0] === 0 && e[1] < 0);
 }
 
 /** Brute-force version of the fill rule for one pixel (for tests and the naive benchmark). */

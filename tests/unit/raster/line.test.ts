@@ -68,7 +68,7 @@ describe('integer Bresenham (2.7)', () => {
     expect(collect(4, 4, 4, 4)).toEqual([[4, 4]]);
   });
 
-  it('gives the same set V2 → V1 as V1 → V2, with ties going up (x-major) and left (y-major)', () => {
+  it('gives the same set V2 → V1 as V1 → V2, with ties going to the pixel left of the line', () => {
     fc.assert(
       fc.property(fc.integer({ min: -60, max: 60 }), fc.integer({ min: -60, max: 60 }), fc.integer({ min: -60, max: 60 }), fc.integer({ min: -60, max: 60 }), (x1, y1, x2, y2) => {
         const a = collect(x1, y1, x2, y2).map(key).sort();
@@ -77,9 +77,12 @@ describe('integer Bresenham (2.7)', () => {
       }),
       { numRuns: 3000 },
     );
-    // (0,0) → (2,1): at x = 1 the ideal y is 0.5, a tie: the upper pixel.
+    // (0,0) → (2,1): at x = 1 the ideal y is 0.5, a tie: the upper pixel is left of a rising line.
     expect(collect(0, 0, 2, 1)[1]).toEqual([1, 1]);
     expect(collect(2, 1, 0, 0)[1]).toEqual([1, 1]);
+    // (0,1) → (2,0), falling: the lower pixel is left of the line.
+    expect(collect(0, 1, 2, 0)[1]).toEqual([1, 0]);
+    expect(collect(2, 0, 0, 1)[1]).toEqual([1, 0]);
     // (0,0) → (1,2): at y = 1 the ideal x is 0.5, a tie: the left pixel.
     expect(collect(0, 0, 1, 2)[1]).toEqual([0, 1]);
     expect(collect(1, 2, 0, 0)[1]).toEqual([0, 1]);
@@ -129,7 +132,7 @@ describe('the assignment\'s floating-point procedure (2.6.1)', () => {
     expect(floatProcedureLimit(0, 10, 20, 0)).toMatch(/goes down/);
   });
 
-  it('sends ties down where the integer version sends them up', () => {
+  it('sends ties down (D > 0 is strict) where the integer version takes the pixel left of the line', () => {
     expect(collect(0, 0, 2, 1, bresenhamFloat)[1]).toEqual([1, 0]);
     expect(collect(0, 0, 2, 1)[1]).toEqual([1, 1]);
   });

@@ -26,11 +26,12 @@ describe('scanline fill (3.4, steps 8–15 of 3.6)', () => {
     walkScanlines(EXAMPLE, (y, a, b, L, D) => rows.set(y, [a, b, L, D]));
     // left edges V0V1 and V3V0 meet at (50,200); the right edge V1V2 crosses y = 200 at 150 + 150·150/200
     expect(rows.get(200)).toEqual([50, 262, 50, 262.5]);
-    // y_min = 50 is a pointed vertex (no pixel), y_max = 350 likewise; rows run 51 … 350
-    expect(Math.min(...rows.keys())).toBe(51);
-    expect(Math.max(...rows.keys())).toBe(350);
+    // rows run y_min ≤ y < y_max: 50 … 349; y_min = 50 is a pointed vertex, so its row has no pixel
+    expect(Math.min(...rows.keys())).toBe(50);
+    expect(Math.max(...rows.keys())).toBe(349);
+    expect(rows.get(50)![0]).toBeGreaterThan(rows.get(50)![1]);
     const spans = polygonSpans(EXAMPLE);
-    expect(spans[0][0]).toBeGreaterThan(50);
+    expect(spans[0][0]).toBe(51);
     expect(spans.every(([, a, b]) => a <= b)).toBe(true);
   });
 
@@ -74,14 +75,15 @@ describe('scanline fill (3.4, steps 8–15 of 3.6)', () => {
     );
   });
 
-  it('fills a clockwise square [0,10]×[0,10] as 10×10 pixels: left and top edges in, right and bottom out', () => {
+  it('fills a clockwise square [0,10]×[0,10] as 10×10 pixels: left and bottom edges in, right and top out', () => {
     const sq: Point[] = [[0, 0], [0, 10], [10, 10], [10, 0]];
     const px = spanPixels(polygonSpans(sq));
     expect(px.length).toBe(100);
-    expect(px).toContain('0,10');
-    expect(px).toContain('0,1');
+    expect(px).toContain('0,0');
+    expect(px).toContain('0,9');
+    expect(px).toContain('5,0');
     expect(px).not.toContain('10,5');
-    expect(px).not.toContain('5,0');
+    expect(px).not.toContain('5,10');
   });
 
   it('stops after row maxY in step mode', () => {
@@ -89,7 +91,7 @@ describe('scanline fill (3.4, steps 8–15 of 3.6)', () => {
     fillConvexPolygon(fb, EXAMPLE, INK, 100);
     const ys = fb.pixelsOf(INK).map(([, y]) => y);
     expect(Math.max(...ys)).toBe(100);
-    expect(Math.min(...ys)).toBe(51);
+    expect(Math.min(...ys)).toBe(51); // row 50 is the pointed vertex V3: L = D, no pixel
   });
 });
 
@@ -132,11 +134,11 @@ describe('tiling: convex polygons that share edges paint every pixel exactly onc
       const polys = tiles(W, H, 8 + (round % 5), 6 + (round % 4), rnd);
       const count = new Uint8Array((W + 2) * (H + 2));
       for (const p of polys) for (const [y, a, b] of polygonSpans(p)) for (let x = a; x <= b; x++) count[(y + 1) * (W + 2) + x + 1]++;
-      // the rectangle itself under the same rule: x = 0 … W−1, y = 1 … H
+      // the rectangle itself under the same rule: x = 0 … W−1, y = 0 … H−1
       let wrong = 0, first = '';
       for (let y = -1; y <= H; y++)
         for (let x = -1; x <= W; x++) {
-          const want = x >= 0 && x < W && y >= 1 && y <= H ? 1 : 0;
+          const want = x >= 0 && x < W && y >= 0 && y < H ? 1 : 0;
           if (count[(y + 1) * (W + 2) + x + 1] !== want) { wrong++; first ||= `(${x},${y}) painted ${count[(y + 1) * (W + 2) + x + 1]}×`; }
         }
       expect(wrong, first).toBe(0);

@@ -1,0 +1,1 @@
+export function mount(root: HTMLElement): void { root.textContent = 'polygon'; }
