@@ -5,6 +5,8 @@ import { vectorsCommand, solveCommand, barycentricCommand } from './lab1.ts';
 import { lineCommand } from './line.ts';
 import { polygonCommand } from './polygon.ts';
 import { bezierCommand } from './bezier.ts';
+import { bodyCommand } from './body.ts';
+import { projectCommand } from './project.ts';
 
 export interface Command {
   name: string;
@@ -21,6 +23,8 @@ export const commands: Command[] = [
   lineCommand,
   polygonCommand,
   // lab 4, 5
+  bodyCommand,
+  projectCommand,
   // lab 6
   bezierCommand,
   // lab 7

@@ -1,0 +1,77 @@
+// icg body FILE|NAME (lab 4): counts, plane equations in face order (outward), convexity and the
+// verdict of the point-in-body test for --test (default: the body's centre).
+import { parseObj, MAX_OBJ_BYTES, tooLarge } from '../../geometry/obj.ts';
+import { createBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
+import { formatNumber, tidy } from '../../math/common.ts';
+import { parseArgs, tuple, toJson, InputError, UsageError } from '../args.ts';
+import type { Io } from '../io.ts';
+import type { Command } from './index.ts';
+
+/** A file name as it may be printed on one line. */
+export const shownName = (s: string): string => s.replace(/[\u0000-\u001f\u007f]/g, '?').slice(0, 200);
+
+/** The text of FILE, or refuses it (missing, too large, not text) with a one-line InputError. */
+export async function readTextFile(path: string, io: Io): Promise<string> {
+  let data: Uint8Array;
+  try {
+    data = await io.readFile(path);
+  } catch (e) {
+    const code = (e as NodeJS.ErrnoException)?.code;
+    const why = code === 'ENOENT' ? 'no such file' : code === 'EISDIR' ? 'is a directory' : code === 'EACCES' ? 'permission denied' : 'cannot be read';
+    throw new InputError(`${shownName(path)}: ${why}`);
+  }
+  if (data.length > MAX_OBJ_BYTES) throw new InputError(`${shownName(path)}: ${tooLarge(data.length)}`);
+  if (data.includes(0)) throw new InputError(`${shownName(path)}: not a text file`);
+  return new TextDecoder('utf-8').decode(data);
+}
+
+/** A bundled body by name, or an OBJ file; a malformed file is "FILE:LINE: what is wrong". */
+export async function loadBodyArg(arg: string, io: Io): Promise<Body> {
+  if (isBodyName(arg)) return loadBundledBody(arg);
+  let text: string;
+  try {
+    text = await readTextFile(arg, io);
+  } catch (e) {
+    if (e instanceof InputError && /no such file/.test(e.message))
+      throw new InputError(`${e.message} (and not a bundled body: ${BODY_NAMES.join(', ')})`);
+    throw e;
+  }
+  const r = parseObj(text);
+  if (!r.ok) throw new InputError(`${shownName(arg)}:${r.line}: ${r.error}`);
+  return createBody(r.mesh, arg);
+}
+
+export const bodyCommand: Command = {
+  name: 'body',
+  usage: `body FILE|NAME [--test x,y,z] [--json]    planes and point-in-body test (NAME: ${BODY_NAMES.join(', ')})`,
+  async run(argv, io) {
+    const { positionals, flags } = parseArgs(argv, ['test']);
+    if (positionals.length !== 1) throw new UsageError(positionals.length ? `body takes one FILE or NAME, got ${positionals.length}` : 'body needs a FILE or a NAME');
+    const t = flags.get('test');
+    const test = typeof t === 'string' ? tuple(t, 3, '--test') : null;
+    const b = await loadBodyArg(positionals[0], io);
+    const point = test ?? [...b.centre];
+    const r = pointInBody(b, point);
+    const planes: number[][] = [];
+    for (let f = 0; f < b.faceCount; f++) planes.push(Array.from(b.planes.subarray(f * 4, f * 4 + 4), tidy));
+    if (flags.has('json')) {
+      io.out(toJson({
+        vertices: b.vertexCount, faces: b.faceCount, planes, convex: b.convex, test: r.verdict,
+        testPoint: point, method: r.method, consistent: b.consistent, closed: b.closed, flipped: b.flipped,
+        min: b.min, max: b.max, centre: b.centre, size: b.size,
+      }));
+      return;
+    }
+    const v3 = (v: readonly number[]) => `(${v.map((x) => formatNumber(x, 8)).join(', ')})`;
+    const lines = [
+      `${shownName(b.name)}: ${b.vertexCount} vertices, ${b.faceCount} faces, ${b.edges.length / 2} edges`,
+      `bounding box ${v3(b.min)} .. ${v3(b.max)}, centre ${v3(b.centre)}, size ${v3(b.size)}`,
+      `winding: ${!b.consistent ? 'not consistent (normals not oriented)' : b.flipped ? 'was inward, reversed: normals outward' : 'outward'}; ${b.closed ? 'closed' : 'not closed (holes)'}; ${b.convex ? 'convex' : 'not convex'}`,
+      'planes (face: A B C D):',
+      ...planes.map((pl, i) => `  ${String(i + 1).padStart(6)}: ${pl.map((x) => formatNumber(x, 8).padStart(12)).join(' ')}`),
+      `V = ${v3(point)} is ${r.verdict === 'surface' ? 'on the surface of' : r.verdict} the body (${r.method === 'convex' ? 'test 4.12/4.13' : 'ray casting'})`,
+    ];
+    io.out(lines.join('\n'));
+  },
+};

@@ -1,0 +1,73 @@
+// icg project (lab 5): T = T1..T5 and P for the eye and the gaze, and the points (--points, a body
+// by NAME or OBJ FILE, or a scene file) projected onto the plane by formula 5.9, before the pixel
+// viewport; points at or behind the eye are null.
+import { parseObj } from '../../geometry/obj.ts';
+import { createBody, normalizeBody } from '../../geometry/body.ts';
+import { parseScene } from '../../geometry/scene.ts';
+import { isBodyName, loadBundledBody, BODY_NAMES } from '../../geometry/bodies.ts';
+import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
+import { projectScenePoints } from '../../view/project.ts';
+import { formatNumber, tidy } from '../../math/common.ts';
+import { parseArgs, tuple, pointList, toJson, InputError, UsageError } from '../args.ts';
+import { readTextFile, shownName } from './body.ts';
+import type { Command } from './index.ts';
+
+export const projectCommand: Command = {
+  name: 'project',
+  usage: 'project --eye x,y,z --gaze x,y,z (--points "x,y,z x,y,z ..." | FILE|NAME) [--normalize] [--json]   T, P, H and 5.9',
+  async run(argv, io) {
+    const { positionals, flags } = parseArgs(argv, ['eye', 'gaze', 'points'], ['json', 'normalize']);
+    const pts = flags.get('points');
+    if (positionals.length > 1) throw new UsageError(`project takes at most one FILE or NAME, got ${positionals.length}`);
+    if (typeof pts === 'string' && positionals.length) throw new UsageError('give either --points or a FILE/NAME, not both');
+    if (typeof pts !== 'string' && !positionals.length) throw new UsageError('project needs --points or a FILE or NAME');
+    const e = flags.get('eye'), g = flags.get('gaze');
+    let eye = typeof e === 'string' ? tuple(e, 3, '--eye') : null;
+    let gaze = typeof g === 'string' ? tuple(g, 3, '--gaze') : null;
+    let points: number[][];
+    if (typeof pts === 'string') {
+      points = pointList(pts, 3, '--points');
+      if (!points.length) throw new InputError('--points: no points given');
+    } else {
+      const arg = positionals[0];
+      let vertices: Float64Array;
+      if (isBodyName(arg)) vertices = (await loadBundledBody(arg)).vertices;
+      else {
+        const text = await readTextFile(arg, io).catch((err: unknown) => {
+          if (err instanceof InputError && /no such file/.test(err.message)) throw new InputError(`${err.message} (and not a bundled body: ${BODY_NAMES.join(', ')})`);
+          throw err;
+        });
+        const isScene = /^\s*(eye|gaze)\s/m.test(text);
+        if (isScene) {
+          const s = parseScene(text);
+          if (!s.ok) throw new InputError(`${shownName(arg)}:${s.line}: ${s.error}`);
+          eye ??= s.eye; gaze ??= s.gaze;
+          if (s.body !== undefined && !isBodyName(s.body)) throw new InputError(`${shownName(arg)}: unknown body "${shownName(s.body).slice(0, 20)}"`);
+          vertices = s.points.length ? Float64Array.from(s.points.flat()) : (await loadBundledBody(s.body as (typeof BODY_NAMES)[number])).vertices;
+        } else {
+          const r = parseObj(text);
+          if (!r.ok) throw new InputError(`${shownName(arg)}:${r.line}: ${r.error}`);
+          vertices = r.mesh.vertices;
+        }
+      }
+      if (flags.has('normalize')) vertices = normalizeBody(createBody({ vertices, faces: new Uint32Array(0) })).vertices;
+      points = [];
+      for (let i = 0; i < vertices.length; i += 3) points.push([vertices[i], vertices[i + 1], vertices[i + 2]]);
+    }
+    if (!eye) throw new UsageError('--eye x,y,z is required');
+    if (!gaze) throw new UsageError('--gaze x,y,z is required');
+    const v = viewTransform(eye, gaze);
+    if (!v.ok) throw new InputError(v.error);
+    const projected = projectScenePoints(points, v.T, v.H).map((q) => (q ? [tidy(q[0]), tidy(q[1])] : null));
+    const T = matrixRows(v.T).map((r) => r.map(tidy)), P = matrixRows(perspective(v.H)).map((r) => r.map(tidy));
+    if (flags.has('json')) {
+      io.out(toJson({ T, P, H: v.H, projected }));
+      return;
+    }
+    const mat = (name: string, m: number[][]) => [`${name} =`, ...m.map((r) => '  [' + r.map((x) => formatNumber(x, 8).padStart(12)).join(' ') + ' ]')];
+    io.out([
+      ...mat('T', T), ...mat('P', P), `H = ${formatNumber(v.H, 10)}`, 'projected (x_p, y_p):',
+      ...projected.map((q, i) => `  ${String(i + 1).padStart(6)}: ${q ? q.map((x) => formatNumber(x, 8)).join(' ') : 'behind the eye'}`),
+    ].join('\n'));
+  },
+};

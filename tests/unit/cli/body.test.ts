@@ -1,0 +1,60 @@
+import { describe, it, expect, beforeAll } from 'vitest';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { runCli, expectClose } from '../../test-utils.ts';
+import { CUBE_OBJ } from '../../../src/geometry/bodies.ts';
+
+let dir = '';
+beforeAll(() => {
+  dir = mkdtempSync(join(tmpdir(), 'icg-body-'));
+  writeFileSync(join(dir, 'cube.obj'), CUBE_OBJ);
+  writeFileSync(join(dir, 'inward.obj'), CUBE_OBJ.replace(/^f (\d+) (\d+) (\d+)$/gm, 'f $1 $3 $2'));
+  writeFileSync(join(dir, 'bad.obj'), 'v 0 0 0\nv 1 0 0\n# c\nv 0 1 0\nf 1 2 4\n');
+});
+
+describe('icg body', () => {
+  it("the assignment's cube file: 8 vertices, 12 outward planes in face order, convex, centre inside", async () => {
+    const r = await runCli(['body', join(dir, 'cube.obj'), '--json']);
+    expect(r.code).toBe(0);
+    const j = JSON.parse(r.out);
+    expect([j.vertices, j.faces, j.convex, j.test]).toEqual([8, 12, true, 'inside']);
+    expect(j.planes).toHaveLength(12);
+    expectClose(j.planes[0], [0, -1, 0, 0]); // f 1 3 2 in y = 0
+    expectClose(j.planes[2], [1, 0, 0, -1]); // f 3 5 4 in x = 1
+  });
+  it('the bundled name gives the same as the file', async () => {
+    const a = JSON.parse((await runCli(['body', 'cube', '--json'])).out);
+    const b = JSON.parse((await runCli(['body', join(dir, 'cube.obj'), '--json'])).out);
+    expect(a.planes).toEqual(b.planes);
+  });
+  it('an inward-wound file gives the same outward planes and says it was flipped', async () => {
+    const j = JSON.parse((await runCli(['body', join(dir, 'inward.obj'), '--json'])).out);
+    expect(j.flipped).toBe(true);
+    expectClose(j.planes[0], [0, -1, 0, 0]);
+  });
+  it('--test: outside, surface; the torus hole is outside by ray casting', async () => {
+    expect(JSON.parse((await runCli(['body', 'cube', '--test', '2,0.5,0.5', '--json'])).out).test).toBe('outside');
+    expect(JSON.parse((await runCli(['body', 'cube', '--test', '1,0.5,0.5', '--json'])).out).test).toBe('surface');
+    const t = JSON.parse((await runCli(['body', 'torus', '--test', '0,0,0', '--json'])).out);
+    expect([t.test, t.method, t.convex]).toEqual(['outside', 'ray-casting', false]);
+  });
+  it('a malformed file exits 1 with FILE:LINE: what is wrong', async () => {
+    const f = join(dir, 'bad.obj');
+    const r = await runCli(['body', f]);
+    expect(r.code).toBe(1);
+    expect(r.out).toBe('');
+    expect(r.err).toBe(`icg: ${f}:5: vertex index 4 is out of range: the file has 3 vertices\n`);
+  });
+  it('a missing file and a bad --test exit 1; no argument is a usage error', async () => {
+    const m = await runCli(['body', join(dir, 'nope.obj')]);
+    expect([m.code, m.err]).toEqual([1, expect.stringMatching(/^icg: .*nope\.obj: no such file \(and not a bundled body: cube/)]);
+    expect((await runCli(['body', 'cube', '--test', '1,2'])).code).toBe(1);
+    expect((await runCli(['body'])).code).toBe(2);
+  });
+  it('text output lists the planes and the verdict', async () => {
+    const r = await runCli(['body', 'cube', '--test', '0.5,0.5,0.5']);
+    expect(r.out).toMatch(/8 vertices, 12 faces/);
+    expect(r.out).toMatch(/is inside the body \(test 4\.12\/4\.13\)/);
+  });
+});

@@ -1,0 +1,43 @@
+import { describe, it, expect } from 'vitest';
+import fc from 'fast-check';
+import { parseScene, parsePointList, DEFAULT_SCENE } from '../../../src/geometry/scene.ts';
+
+describe('scene and point-list format', () => {
+  it('reads the default scene of 5.3', () => {
+    const s = parseScene(DEFAULT_SCENE);
+    expect(s.ok && [s.eye, s.gaze, s.points.length]).toEqual([[1, 1, 3], [0, 0, 0], 4]);
+  });
+  it('v lines and bare x y z lines, commas, comments, CRLF; body NAME in scenes', () => {
+    const r = parsePointList('# c\r\nv 1 2 3\r\n4,5,6 # trailing\r\n\r\n  -1e-1 .5 +2\r\n');
+    expect(r.ok && r.points).toEqual([[1, 2, 3], [4, 5, 6], [-0.1, 0.5, 2]]);
+    const s = parseScene('eye 0 0 5\ngaze 0 0 0\nbody torus\n');
+    expect(s.ok && s.body).toBe('torus');
+  });
+  it('errors name the line', () => {
+    const cases: [string, number, RegExp][] = [
+      ['v 1 2\n', 1, /needs 3 coordinates/],
+      ['v 1 2 3\nv 1 x 3', 2, /"x" is not a number/],
+      ['eye 1 1 1\neye 2 2 2', 2, /second "eye"/],
+      ['v 1 2 3\nfoo 1', 2, /unknown statement "foo"/],
+      ['body cube', 1, /unknown statement "body"/], // not in point lists
+    ];
+    for (const [t, line, re] of cases) {
+      const r = parsePointList(t);
+      expect(r.ok).toBe(false);
+      if (!r.ok) expect([r.line, r.error]).toEqual([line, expect.stringMatching(re)]);
+    }
+    const noEye = parseScene('gaze 0 0 0\nv 0 0 0');
+    expect(!noEye.ok && noEye.error).toMatch(/no "eye/);
+    const nothing = parseScene('eye 1 1 1\ngaze 0 0 0');
+    expect(!nothing.ok && nothing.error).toMatch(/neither polygon vertices/);
+  });
+  it('property: random points round-trip; random text never throws', () => {
+    const c = fc.double({ noNaN: true, noDefaultInfinity: true });
+    fc.assert(fc.property(fc.array(fc.tuple(c, c, c), { maxLength: 20 }), (pts) => {
+      const text = pts.map((p) => 'v ' + p.map((x) => (Object.is(x, -0) ? '-0' : String(x))).join(' ')).join('\n');
+      const r = parsePointList(text);
+      expect(r.ok && r.points).toEqual(pts);
+    }));
+    fc.assert(fc.property(fc.string(), (t) => { const r = parseScene(t); expect(typeof r.ok).toBe('boolean'); }));
+  });
+});
