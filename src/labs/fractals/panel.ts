@@ -149,9 +149,16 @@ export class FractalPanel {
       },
       onDone: (s) => {
         this.doneCounts = this.counts;
-        this.schedulePresent();
+        cancelAnimationFrame(this.presentPending);
+        this.presentPending = 0;
+        this.cv.present(); // the finished image is on the canvas before the state says 'done'
         const it = s.iterations >= 1e6 ? `${(s.iterations / 1e6).toFixed(1)} M` : `${Math.round(s.iterations / 1e3)} k`;
         this.status.textContent = `${v.width}×${v.height} in ${Math.round(s.ms)} ms on ${this.scheduler.size} worker${this.scheduler.size > 1 ? 's' : ''} (${s.tiles} tiles, ${it} iterations of the procedure)`;
+        if (float64Exhausted(v)) {
+          this.status.textContent += '. Beyond float64: neighbouring pixels here share a point, so the blocks are a precision limit, not the set.';
+          this.status.classList.add('bad');
+          this.element.dataset.limit = 'float64';
+        }
         this.setState('done');
         this.opts.onRendered?.();
       },

@@ -1,0 +1,107 @@
+import { test, expect } from './fixtures.ts';
+import type { Page } from '@playwright/test';
+
+const mandel = (page: Page) => page.locator('.fractal-panel[data-kind="mandelbrot"]');
+const julia = (page: Page) => page.locator('.fractal-panel[data-kind="julia"]');
+const done = async (page: Page) => {
+  await expect(mandel(page)).toHaveAttribute('data-state', 'done');
+  await expect(julia(page)).toHaveAttribute('data-state', 'done');
+};
+const field = (page: Page, id: string) => page.locator(`#${id}`);
+
+test('the two default views are the assignment’s examples', async ({ page }) => {
+  await page.goto('#/fractals');
+  await done(page);
+  await expect(field(page, 'm-umin')).toHaveValue('-1.5');
+  await expect(field(page, 'j-vmax')).toHaveValue('1.2');
+  await expect(field(page, 'c-re')).toHaveValue('0.32');
+  await expect(mandel(page).locator('canvas.fractal-canvas')).toHaveScreenshot('mandelbrot-default.png');
+  await expect(julia(page).locator('canvas.fractal-canvas')).toHaveScreenshot('julia-default.png');
+  await expect(page.locator('#julia-verdict')).toContainText('connected');
+  // the WebGL comparison ran and reports a count with the float32 explanation
+  await expect(page.locator('#gl-compare')).toHaveAttribute('data-differing', /^\d+$/);
+  await expect(page.locator('#gl-compare')).toContainText('float32');
+});
+
+test('wheel zooms about the cursor; the fields follow and Back returns', async ({ page }) => {
+  await page.goto('#/fractals');
+  await done(page);
+  const canvas = mandel(page).locator('canvas.fractal-canvas');
+  const box = (await canvas.boundingBox())!;
+  // the cursor at the centre column: u = −0.5 stays in the middle of the new area
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, -300);
+  await expect(async () => {
+    const uMin = Number(await field(page, 'm-umin').inputValue());
+    const uMax = Number(await field(page, 'm-umax').inputValue());
+    expect(uMax - uMin).toBeLessThan(1.9);
+    expect((uMin + uMax) / 2).toBeCloseTo(-0.5, 6);
+  }).toPass();
+  await done(page);
+  expect(page.url()).toContain('mu=');
+  await page.goBack();
+  await expect(field(page, 'm-umin')).toHaveValue('-1.5');
+  await expect(field(page, 'm-umax')).toHaveValue('0.5');
+  await done(page);
+  await expect(mandel(page).locator('canvas.fractal-canvas')).toHaveScreenshot('mandelbrot-default.png');
+});
+
+test('clicking the Mandelbrot view picks c for the Julia view', async ({ page }) => {
+  await page.goto('#/fractals');
+  await done(page);
+  const canvas = mandel(page).locator('canvas.fractal-canvas');
+  const box = (await canvas.boundingBox())!;
+  // pixel (x0, y0) = (60, 240): u0 = 2/480·60 − 1.5 = −1.25, v0 = 2/480·240 − 1 = 0 (rows from the bottom)
+  await page.mouse.click(box.x + 60.5, box.y + box.height - 240.5);
+  await expect(field(page, 'c-re')).toHaveValue('-1.25');
+  await expect(field(page, 'c-im')).toHaveValue('0');
+  await expect(page.locator('#julia-verdict')).toContainText('is in the Mandelbrot set');
+  await done(page);
+  // a point far outside: (470, 470) -> c = 0.4583… + 0.9583…i escapes
+  await page.mouse.click(box.x + 470.5, box.y + box.height - 470.5);
+  await expect(page.locator('#julia-verdict')).toContainText('not in the Mandelbrot set');
+  await expect(page.locator('#julia-verdict')).toContainText('not connected');
+  await done(page);
+});
+
+test('drag pans, shift-drag zooms into a rectangle, Reset restores the examples', async ({ page }) => {
+  await page.goto('#/fractals');
+  await done(page);
+  const canvas = julia(page).locator('canvas.fractal-canvas');
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.move(box.x + 200, box.y + 240);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 250, box.y + 240, { steps: 5 });
+  await page.mouse.up();
+  // dragged 50 px right: the area moved 50 · 2/400 = 0.25 to the left
+  await expect(field(page, 'j-umin')).toHaveValue('-1.25');
+  await done(page);
+  await page.keyboard.down('Shift');
+  await page.mouse.move(box.x + 100, box.y + 100);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 200, box.y + 220, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.up('Shift');
+  await expect(async () => {
+    const w = Number(await field(page, 'j-umax').inputValue()) - Number(await field(page, 'j-umin').inputValue());
+    expect(w).toBeLessThan(1);
+  }).toPass();
+  await page.locator('#fractal-reset').click();
+  await expect(field(page, 'j-umin')).toHaveValue('-1');
+  await expect(field(page, 'j-umax')).toHaveValue('1');
+  await done(page);
+  await expect(julia(page).locator('canvas.fractal-canvas')).toHaveScreenshot('julia-default.png');
+});
+
+test('the float64 zoom limit is reached with a message, and bad links fall back', async ({ page }) => {
+  await page.goto('#/fractals?mu=-0.7436438870371,-0.7436438870370&mv=0.1318259043,0.1318259044&mm=64&jm=abc');
+  await expect(page.locator('.notice')).toContainText('jm');
+  await done(page);
+  const canvas = mandel(page).locator('canvas.fractal-canvas');
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.move(box.x + 240, box.y + 240);
+  for (let i = 0; i < 6; i++) await page.mouse.wheel(0, -300);
+  await expect(mandel(page)).toHaveAttribute('data-limit', 'float64');
+  await expect(mandel(page).locator('.fractal-status')).toContainText('float64');
+  await expect(page.locator('body')).not.toContainText('NaN');
+});
