@@ -49,7 +49,7 @@ export const labs: LabEntry[] = [
     lab: 7,
     title: 'Shading',
     summary: 'Back-face removal, constant, Gouraud and Phong shading with a z-buffer, beside WebGL.',
-    load: null,
+    load: () => import('./shading/page.ts'),
   },
   {
     id: 'fractals',

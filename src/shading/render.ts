@@ -52,7 +52,20 @@ export interface SceneOptions {
 
 export const DEFAULT_HALF_EXTENT = 1.6;
 
-/** The body's minimax rectangle in pixels (inclusive), clamped to the image; null when it misses the image. */
+/**
+ * A light "above and to the right of the eye": in the eye system at (0.15 H, 0.2 H, 0.6 H), i.e.
+ * right of and above the line of sight, a little in front of the eye, so the lit side faces the
+ * viewer and the light's marker is inside the default view. Falls back to above the eye when the
+ * view is undefined.
+ */
+export function defaultLight(eye: ArrayLike<number>, gaze: ArrayLike<number>): number[] {
+  const v = viewTransform(eye, gaze);
+  if (!v.ok) return [eye[0], eye[1], eye[2] + 2];
+  const T = v.T, H = v.H;
+  // the eye axes in the scene are the columns of T's rotation part
+  return [0, 1, 2].map((i) => eye[i] + H * (0.15 * T[4 * i] + 0.2 * T[4 * i + 1] + 0.6 * T[4 * i + 2]));
+}
+
 export interface PixelRect { x0: number; y0: number; x1: number; y1: number }
 
 export type SceneStats =
@@ -74,6 +87,8 @@ export type SceneStats =
       viewport: Viewport;
       /** View transformation (row-major, row vectors). */
       T: Float64Array;
+      /** 1 per drawn face, 0 per removed one (valid until the next render). */
+      visible: Uint8Array;
     }
   | { ok: false; error: string };
 
@@ -117,7 +132,7 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
 
   fb.clear(o.background);
   let drawn = 0, pixels = 0;
-  const base = { ok: true as const, faces: m, rear, minimax: rect, bounded, H, near, viewport: vp, T };
+  const base = { ok: true as const, faces: m, rear, minimax: rect, bounded, H, near, viewport: vp, T, visible: vis };
   if (!rect) return { ...base, drawn, pixels }; // the body misses the image: nothing to do
 
   if (o.mode === 'wire') {

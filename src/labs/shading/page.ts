@@ -1,0 +1,292 @@
+// Lab 7, #/shading: a body placed into [−1, 1] (7.2), seen through T and P of lab 5, its rear
+// faces removed by one of the three tests (all three counted), drawn as a wireframe or shaded —
+// constant, Gouraud, Phong — by our rasterizer with a z-buffer; beside it WebGL draws the same
+// scene with gl-matrix lookAt + perspective, and a third panel shows where the two differ.
+import { parseObj, MAX_OBJ_BYTES } from '../../geometry/obj.ts';
+import { createBody, normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
+import { Framebuffer } from '../../raster/framebuffer.ts';
+import { rgba } from '../../raster/color.ts';
+import { diffFramebuffers, type DiffResult } from '../../raster/diff.ts';
+import { shadeBody, renderScene, type SceneBody, type SceneOptions, type SceneStats, type ShadingMode } from '../../shading/render.ts';
+import { defaultLighting } from '../../shading/illumination.ts';
+import { createGlView, readFramebuffer, disposeGlView, setGlZoom, type GlView } from '../../gl/glview.ts';
+import { MeshRenderer } from '../../gl/mesh-renderer.ts';
+import { CanvasView } from '../../ui/canvas-view.ts';
+import { h, clear, numberField, select, checkbox } from '../../ui/dom.ts';
+import { readParams, writeParams } from '../../ui/params.ts';
+import { attachFileDrop } from '../../ui/file-drop.ts';
+import type { PageContext } from '../types.ts';
+import { schema, hexToUnit, type Params } from './params.ts';
+import { attachInteraction } from './interaction.ts';
+import { statsPanel } from './stats.ts';
+
+export { schema };
+
+export const BACKGROUND = rgba(28, 30, 38);
+const WIRE = rgba(235, 235, 235);
+/** Re-run the WebGL comparison at most this often while dragging (ours runs every frame). */
+const COMPARE_EVERY_MS = 120;
+
+const STYLE = `
+.shading-page .views { display:flex; flex-wrap:wrap; gap:12px; align-items:flex-start; }
+.shading-page .views figure { margin:0; }
+.shading-page .views figcaption { font-size:13px; color:var(--muted); margin-bottom:4px; }
+.shading-page canvas.fb { background:#1c1e26; touch-action:none; }
+.shading-page .drop-zone { border:2px dashed transparent; border-radius:10px; }
+.shading-page .drop-zone.drop-hover { border-color: var(--accent); background:#eef3fd; }
+.shading-page .file-picker { display:inline-block; padding:4px 10px; border:1px solid var(--line); border-radius:6px; background:#f3f6fb; cursor:pointer; font-size:14px; }
+.shading-page input[type=color] { width:3em; height:1.8em; padding:0; border:1px solid var(--line); }
+.shading-page .stats td { padding:1px 12px 1px 0; font-variant-numeric: tabular-nums; }
+`;
+
+export function mount(root: HTMLElement, ctx: PageContext): void {
+  const { values, problems } = readParams(schema, ctx.query);
+  const p = values as Params;
+  for (const pr of problems) ctx.notice(`The link has a bad parameter: ${pr}.`);
+  if (p.body === 'file') {
+    ctx.notice('A dropped file is not stored in the link; showing the bunny instead.', 'warn');
+    p.body = 'bunny';
+  }
+  const save = () => ctx.setQuery(writeParams(schema, p));
+
+  let body: Body | null = null;
+  let scene: SceneBody | null = null;
+  let loadToken = 0;
+  let fb = new Framebuffer(p.size, p.size, { depth: true });
+  let glFb = new Framebuffer(p.size, p.size);
+  let diffFb = new Framebuffer(p.size, p.size);
+  const ours = new CanvasView(fb, { label: 'our rasterizer', exportName: 'icg-shading.png', zooms: [1, 2] });
+  ours.canvas.id = 'shading-ours';
+  const diffView = new CanvasView(diffFb, { label: 'difference between ours and WebGL', exportName: 'icg-shading-diff.png', zooms: [1, 2] });
+  diffView.canvas.id = 'shading-diff';
+  const glBox = h('div', { id: 'shading-gl-box' });
+  let glv: GlView | null = null;
+  let mesh: MeshRenderer | null = null;
+  const message = h('div', { id: 'shading-message' });
+  const eyeNote = h('div', { id: 'shading-eye-note' });
+  const stats = statsPanel();
+
+  // --- controls
+  const bodySelect = select('body', [...BODY_NAMES, ['file', 'dropped file']], p.body, (v) => { if (isBodyName(v)) { p.body = v; save(); load(); } });
+  bodySelect.querySelector('select')!.id = 'shading-body';
+  const modeSelect = select('mode', [['wire', 'wireframe'], ['flat', 'constant'], ['gouraud', 'Gouraud'], ['phong', 'Phong']], p.mode, (v) => { p.mode = v as ShadingMode; changed(); });
+  modeSelect.querySelector('select')!.id = 'shading-mode';
+  const bfSelect = select('rear faces removed by', [['angle', 'angle (7.1)'], ['plane', 'eye side of plane (4.9)'], ['projection', 'projected orientation (7.3)'], ['off', 'nothing (all drawn)']], p.backfaces, (v) => { p.backfaces = v as Params['backfaces']; changed(); });
+  bfSelect.querySelector('select')!.id = 'shading-backfaces';
+  const toggles = [
+    checkbox('z-buffer', p.zbuffer, (v) => { p.zbuffer = v; changed(); }),
+    checkbox('perspective-correct', p.persp, (v) => { p.persp = v; changed(); }),
+    checkbox('minimax rectangle', p.minimax, (v) => { p.minimax = v; changed(); }),
+    checkbox('specular (7.9)', p.specular, (v) => { p.specular = v; changed(); }),
+    checkbox('distance (7.10)', p.distance, (v) => { p.distance = v; changed(); }),
+    checkbox('RGB', p.rgb, (v) => { p.rgb = v; changed(); }),
+    checkbox('WebGL comparison', p.gl, (v) => { p.gl = v; setupGl(); changed(); }),
+  ];
+  const ids = ['zbuffer', 'persp', 'minimax', 'specular', 'distance', 'rgb', 'gl'];
+  toggles.forEach((t, i) => (t.querySelector('input')!.id = `shading-${ids[i]}`));
+  const vecFields = (key: 'eye' | 'gaze' | 'light') => [0, 1, 2].map((i) => numberField(`${key} ${'xyz'[i]}`, p[key][i], (v) => { p[key][i] = v; changed(); }, { id: `shading-${key}-${'xyz'[i]}`, width: '4.5em' }));
+  const eyeF = vecFields('eye'), gazeF = vecFields('gaze'), lightF = vecFields('light');
+  const num = (key: 'Ia' | 'ka' | 'Ii' | 'kd' | 'ks' | 'n' | 'k' | 'extent', min: number, max: number) =>
+    numberField(key === 'extent' ? 'extent' : key, p[key], (v) => { p[key] = v; changed(); }, { min, max, id: `shading-${key}`, width: '4em' });
+  const numF = [num('Ia', 0, 255), num('ka', 0, 1), num('Ii', 0, 1000), num('kd', 0, 1), num('ks', 0, 1), num('n', 0.1, 1000), num('k', 0, 100), num('extent', 0.05, 50)];
+  const colourInput = (key: 'colour' | 'lightColour', label: string) => {
+    const c = h('input', { type: 'color', value: p[key], id: `shading-${key}`, 'aria-label': label });
+    c.addEventListener('input', () => { p[key] = c.value; changed(); });
+    return h('label', { class: 'field' }, h('span', { text: label }), c);
+  };
+  const zone = h('div', { class: 'drop-zone' });
+  const drop = attachFileDrop(zone, (name, text) => openFile(name, text), {
+    accept: '.obj,text/plain', maxBytes: MAX_OBJ_BYTES, label: 'Open .obj…', signal: ctx.signal, onError: (m) => showMessage(m),
+  });
+  drop.input.id = 'shading-file';
+
+  const glFigure = h('figure', {}, h('figcaption', { text: 'WebGL: gl-matrix lookAt + perspective, GLSL shading' }), glBox);
+  zone.append(h('div', { class: 'views' },
+    h('figure', {}, h('figcaption', { text: 'ours: software rasterizer, z-buffer' }), ours.element),
+    glFigure,
+    h('figure', { id: 'shading-diff-figure' }, h('figcaption', { text: 'difference (magenta: > 2/255)' }), diffView.element),
+  ));
+  root.append(
+    h('style', { text: STYLE }),
+    h('div', { class: 'shading-page' },
+      h('h1', { text: 'Lab 7: back faces, constant, Gouraud and Phong shading' }),
+      h('p', { class: 'lead', text: 'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit, drag the yellow light, use the wheel to zoom; drop an .obj file on the images.' }),
+      h('section', { class: 'panel' },
+        h('div', { class: 'row' }, bodySelect, drop.picker, modeSelect, bfSelect),
+        h('div', { class: 'row' }, ...toggles),
+        h('div', {}, ...eyeF.map((f) => f.el), ...gazeF.map((f) => f.el)),
+        h('div', {}, ...lightF.map((f) => f.el), colourInput('colour', 'body colour'), colourInput('lightColour', 'light colour')),
+        h('div', {}, ...numF.map((f) => f.el)),
+        message,
+        eyeNote,
+      ),
+      zone,
+      stats.element,
+    ),
+  );
+
+  function showMessage(text: string, kind: 'error' | 'warn' | 'info' = 'error') {
+    clear(message);
+    if (text) message.append(h('div', { class: `notice ${kind}`, text }));
+  }
+
+  // --- WebGL side
+  function setupGl() {
+    if (mesh) { mesh.dispose(); mesh = null; }
+    if (glv) { disposeGlView(glv); glv = null; }
+    clear(glBox);
+    glFigure.hidden = !p.gl;
+    diffView.element.parentElement!.hidden = !p.gl;
+    if (!p.gl) return;
+    const v = createGlView(p.size, p.size, 'WebGL rendering');
+    if ('error' in v) { glBox.append(h('p', { class: 'notice warn', text: v.error })); return; }
+    glv = v;
+    v.canvas.id = 'shading-gl';
+    setGlZoom(v, ours.zoom);
+    glBox.append(v.canvas);
+    try {
+      mesh = new MeshRenderer(v);
+      if (scene) mesh.setBody(scene);
+    } catch (e) {
+      glBox.append(h('p', { class: 'notice warn', text: `WebGL comparison is off: ${e instanceof Error ? e.message : String(e)}` }));
+      mesh = null;
+    }
+  }
+
+  // --- the scene
+  const interaction = attachInteraction(ours, () => p, (what, dragging) => {
+    if (what === 'eye') eyeF.forEach((f, i) => f.set(round3(p.eye[i])));
+    if (what === 'light') lightF.forEach((f, i) => f.set(round3(p.light[i])));
+    if (what === 'extent') numF[7].set(round3(p.extent));
+    if (what !== 'extent') p[what] = p[what].map(round3);
+    changed(dragging);
+  }, ctx.signal);
+
+  ours.addOverlay((o) => {
+    const st = lastStats;
+    if (p.minimax && st && st.ok && st.minimax) {
+      const r = st.minimax;
+      const [x0, y0] = ours.toCss(r.x0, r.y1 + 1), [x1, y1] = ours.toCss(r.x1 + 1, r.y0);
+      o.save(); o.setLineDash([5, 4]); o.strokeStyle = '#57d9ff'; o.lineWidth = 1.5;
+      o.strokeRect(x0, y0, x1 - x0, y1 - y0); o.restore();
+    }
+    const m = interaction.lightMarker();
+    if (m) {
+      o.beginPath(); o.arc(m[0], m[1], 7, 0, 2 * Math.PI);
+      o.fillStyle = '#ffd83d'; o.fill(); o.strokeStyle = '#6b5200'; o.lineWidth = 1.5; o.stroke();
+    }
+  });
+
+  function options(): SceneOptions {
+    const L = defaultLighting(p.light, p.eye);
+    L.Ia = p.Ia; L.ka = p.ka; L.Ii = p.Ii; L.kd = p.kd;
+    L.specular = p.specular; L.ks = p.ks; L.n = p.n; L.distance = p.distance; L.k = p.k;
+    if (p.rgb) { L.body = hexToUnit(p.colour); L.lightColor = hexToUnit(p.lightColour); }
+    return { eye: p.eye, gaze: p.gaze, mode: p.mode as ShadingMode, lighting: L, backFaces: p.backfaces as SceneOptions['backFaces'], zBuffer: p.zbuffer, perspectiveCorrect: p.persp, halfExtent: p.extent, background: BACKGROUND, wireColor: WIRE };
+  }
+
+  let lastStats: SceneStats | null = null;
+  let lastDiff: DiffResult | null = null;
+  let lastCompare = 0;
+  let raf = 0, wantCompare = false, saveTimer = 0;
+  function changed(dragging = false) {
+    if (!dragging) save(); else { clearTimeout(saveTimer); saveTimer = window.setTimeout(save, 300); }
+    wantCompare = wantCompare || !dragging || performance.now() - lastCompare > COMPARE_EVERY_MS;
+    if (!raf) raf = requestAnimationFrame(frame);
+  }
+  ctx.onCleanup(() => { cancelAnimationFrame(raf); clearTimeout(saveTimer); mesh?.dispose(); if (glv) disposeGlView(glv); });
+
+  function frame() {
+    raf = 0;
+    if (!scene) return;
+    const o = options();
+    const t0 = performance.now();
+    const st = renderScene(fb, scene, o);
+    const ms = performance.now() - t0;
+    lastStats = st;
+    ours.present();
+    eyeCheck(st.ok ? null : st.error);
+    if (!st.ok) { stats.update(st, ms, null, null); return; }
+    let glError: string | null = null;
+    if (wantCompare && mesh && glv) {
+      wantCompare = false;
+      lastCompare = performance.now();
+      const r = mesh.render(o, st.visible);
+      if (!r.ok) { glError = r.error; lastDiff = null; }
+      else {
+        readFramebuffer(glv, glFb);
+        lastDiff = diffFramebuffers(fb, glFb, { tolerance: 2, out: diffFb, listLimit: 0 });
+      }
+      diffView.present();
+    }
+    stats.update(st, ms, p.gl ? lastDiff : null, glError);
+  }
+
+  /** Says when the view is undefined or the eye is inside the body (checked each frame; cheap). */
+  let lastEyeNote = '';
+  function eyeCheck(viewError: string | null) {
+    let text = viewError ? `The view cannot be built: ${viewError}.` : '';
+    if (!text && body) {
+      const r = pointInBody(body, p.eye);
+      if (r.verdict !== 'outside') text = `The eye (${p.eye.map(round3).join(', ')}) is ${r.verdict === 'inside' ? 'inside the body' : 'on its surface'}: the eye must not be inside the body (5.3), what you see is its inside.`;
+    }
+    if (text === lastEyeNote) return;
+    lastEyeNote = text;
+    clear(eyeNote);
+    if (text) eyeNote.append(h('div', { class: 'notice warn', text }));
+  }
+
+  function use(b: Body, label: string) {
+    body = normalizeBody(b); // section 7.2
+    scene = shadeBody(body);
+    mesh?.setBody(scene);
+    stats.setBody(label, body);
+    changed();
+  }
+
+  function openFile(name: string, text: string) {
+    const r = parseObj(text);
+    if (!r.ok) { showMessage(`${name}: line ${r.line}: ${r.error}. The body was not changed.`); return; }
+    loadToken++;
+    p.body = 'file';
+    (bodySelect.querySelector('select') as HTMLSelectElement).value = 'file';
+    use(createBody(r.mesh, name), name);
+    if (r.warnings.length) showMessage(`${name}: ${r.warnings.join('; ')}.`, 'warn');
+  }
+
+  function load() {
+    const name = p.body;
+    if (!isBodyName(name)) return;
+    const token = ++loadToken;
+    loadBundledBody(name).then(
+      (b) => { if (token === loadToken && !ctx.signal.aborted) use(b, name); },
+      (e: unknown) => { if (token === loadToken) showMessage(`The ${name} body could not be loaded: ${String(e)}`); },
+    );
+  }
+
+  function resize() {
+    fb = new Framebuffer(p.size, p.size, { depth: true });
+    glFb = new Framebuffer(p.size, p.size);
+    diffFb = new Framebuffer(p.size, p.size);
+    ours.setFramebuffer(fb);
+    diffView.setFramebuffer(diffFb);
+    setupGl();
+  }
+
+  ctx.onQueryChange((q) => {
+    const next = readParams(schema, q).values as Params;
+    if (next.body === 'file') next.body = p.body;
+    const bodyChanged = next.body !== p.body;
+    const sizeChanged = next.size !== p.size;
+    Object.assign(p, next);
+    eyeF.forEach((f, i) => f.set(p.eye[i])); gazeF.forEach((f, i) => f.set(p.gaze[i])); lightF.forEach((f, i) => f.set(p.light[i]));
+    if (sizeChanged) resize();
+    if (bodyChanged) load(); else changed();
+  });
+
+  setupGl();
+  load();
+}
+
+const round3 = (x: number): number => Math.round(x * 1000) / 1000 + 0;

@@ -1,0 +1,44 @@
+// The lab 7 page's parameters: one plain object, stored in the URL hash.
+import { BODY_NAMES } from '../../geometry/bodies.ts';
+import { SHADING_MODES, DEFAULT_HALF_EXTENT, defaultLight } from '../../shading/render.ts';
+import { type Schema, type Values } from '../../ui/params.ts';
+import { numberListParam } from '../../ui/numlist.ts';
+
+/** The page's default eye: three sides of the cube in view (the CLI keeps the assignment's (1, 1, 3)). */
+export const PAGE_EYE = [2.2, 1.4, 2.6];
+const round = (v: number[]) => v.map((x) => Math.round(x * 1000) / 1000);
+
+export const schema = {
+  body: { type: 'enum', default: 'bunny', options: [...BODY_NAMES, 'file'] },
+  mode: { type: 'enum', default: 'gouraud', options: SHADING_MODES },
+  eye: numberListParam(PAGE_EYE),
+  gaze: numberListParam([0, 0, 0]),
+  light: numberListParam(round(defaultLight(PAGE_EYE, [0, 0, 0]))),
+  /** Viewport: plane units from the centre to the nearer edge (the wheel changes it). */
+  extent: { type: 'number', default: DEFAULT_HALF_EXTENT, min: 0.05, max: 50 },
+  backfaces: { type: 'enum', default: 'angle', options: ['angle', 'plane', 'projection', 'off'] },
+  zbuffer: { type: 'bool', default: true },
+  persp: { type: 'bool', default: true },
+  minimax: { type: 'bool', default: false },
+  Ia: { type: 'number', default: 255, min: 0, max: 255 },
+  ka: { type: 'number', default: 0.2, min: 0, max: 1 },
+  Ii: { type: 'number', default: 255, min: 0, max: 1000 },
+  kd: { type: 'number', default: 0.8, min: 0, max: 1 },
+  specular: { type: 'bool', default: false },
+  ks: { type: 'number', default: 0.5, min: 0, max: 1 },
+  n: { type: 'number', default: 20, min: 0.1, max: 1000 },
+  distance: { type: 'bool', default: false },
+  k: { type: 'number', default: 1, min: 0, max: 100 },
+  rgb: { type: 'bool', default: false },
+  colour: { type: 'custom', default: '#e0b070', parse: (t: string) => (/^#[0-9a-f]{6}$/i.test(t) ? t.toLowerCase() : null), format: (v: string) => v },
+  lightColour: { type: 'custom', default: '#ffffff', parse: (t: string) => (/^#[0-9a-f]{6}$/i.test(t) ? t.toLowerCase() : null), format: (v: string) => v },
+  size: { type: 'number', default: 400, min: 64, max: 1024, int: true },
+  gl: { type: 'bool', default: true },
+} satisfies Schema;
+export type Params = Values<typeof schema>;
+
+/** "#rrggbb" → [r, g, b] in 0..1. */
+export function hexToUnit(hex: string): [number, number, number] {
+  const v = parseInt(hex.slice(1), 16);
+  return [((v >> 16) & 255) / 255, ((v >> 8) & 255) / 255, (v & 255) / 255];
+}
