@@ -283,6 +283,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   }
   function setPlaying(on: boolean) {
     if (on && !p.loop && p.t >= 1) p.t = 0; // play again from the start
+    if (!on) p.t = Math.round(p.t * 1e4) / 1e4; // what the link stores, so a reload shows this frame
     p.play = on;
     playBtn.textContent = on ? 'Pause' : 'Play';
     playBtn.setAttribute('aria-pressed', on ? 'true' : 'false');

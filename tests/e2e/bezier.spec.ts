@@ -1,0 +1,150 @@
+import { test, expect } from './fixtures.ts';
+import type { Page } from '@playwright/test';
+import { bezierPoint } from '../../src/geometry/bezier.ts';
+import { DEFAULT_POINTS } from '../../src/labs/bezier/params.ts';
+
+// The editor views map world units to CSS pixels at 30 px per unit: the top view shows
+// x, y ∈ [−8, 8], the side view x ∈ [−8, 8], z ∈ [−3, 5] (see page.ts).
+async function at(page: Page, view: 'top' | 'side', u: number, v: number): Promise<[number, number]> {
+  await page.locator(`#${view}-view`).scrollIntoViewIfNeeded();
+  const box = (await page.locator(`#${view}-view`).boundingBox())!;
+  return [box.x + (u + 8) * 30, box.y + ((view === 'top' ? 8 : 5) - v) * 30];
+}
+async function drag(page: Page, view: 'top' | 'side', from: [number, number], to: [number, number]) {
+  const [x0, y0] = await at(page, view, ...from), [x1, y1] = await at(page, view, ...to);
+  await page.mouse.move(x0, y0);
+  await page.mouse.down();
+  for (let k = 1; k <= 8; k++) await page.mouse.move(x0 + ((x1 - x0) * k) / 8, y0 + ((y1 - y0) * k) / 8);
+  await page.mouse.up();
+}
+const degree = async (page: Page) => Number(/degree (\d+)/.exec((await page.locator('#degree').textContent()) ?? '')?.[1]);
+/** The hash as the page wrote it (page.url() may lag behind history.replaceState). */
+const hashQuery = async (page: Page) => new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1] ?? '');
+const hashPoints = async (page: Page) => (await hashQuery(page)).get('pts') ?? '';
+
+test('the default flight: the curve, the three methods agreeing, the cube seen from the start of the path', async ({ page }) => {
+  await page.goto('#/bezier');
+  await expect(page.locator('#camera-status')).toContainText('faces drawn 4 of 12');
+  expect(await degree(page)).toBe(8);
+  const diff = Number(await page.locator('#max-diff').textContent());
+  expect(diff).toBeLessThan(1e-12);
+  for (const m of ['weights', 'casteljau']) {
+    await page.getByLabel('method').selectOption(m);
+    expect(Number(await page.locator('#max-diff').textContent())).toBeLessThan(1e-12);
+  }
+  await page.getByLabel('method').selectOption('bernstein');
+  await expect(page.locator('#top-view')).toHaveScreenshot('top-default.png');
+  await expect(page.locator('#side-view')).toHaveScreenshot('side-default.png');
+  await expect(page.locator('#camera-view')).toHaveScreenshot('camera-default.png');
+});
+
+test('clicking adds control points; Delete removes the selected one', async ({ page }) => {
+  await page.goto('#/bezier');
+  await expect(page.locator('#camera-status')).toContainText('faces drawn');
+  const before = await page.locator('#top-view').screenshot();
+  await page.mouse.click(...(await at(page, 'top', 5, -6)));
+  await page.mouse.click(...(await at(page, 'top', 6, 6)));
+  expect(await degree(page)).toBe(10);
+  expect((await hashPoints(page)).split(';').slice(-2)).toEqual(['5,-6,1.4', '6,6,1.4']); // z of the last point
+  await expect(page.locator('#selected-title')).toHaveText('point 10');
+  expect((await page.locator('#top-view').screenshot()).equals(before)).toBe(false);
+  await expect(page.locator('#top-view')).toHaveScreenshot('top-added.png');
+  await page.keyboard.press('Delete');
+  expect(await degree(page)).toBe(9);
+  await page.mouse.click(...(await at(page, 'top', 5, -6)));
+  await expect(page.locator('#selected-title')).toHaveText('point 9');
+  await page.keyboard.press('Backspace');
+  expect(await degree(page)).toBe(8);
+  expect((await hashPoints(page)).split(';')).toHaveLength(9);
+});
+
+test('dragging a point changes the curve; the side view and the fields edit its height', async ({ page }) => {
+  await page.goto('#/bezier');
+  await expect(page.locator('#camera-status')).toContainText('faces drawn');
+  const before = await page.locator('#top-view').screenshot();
+  await drag(page, 'top', [0, 6], [2, 4]);
+  await expect(page.locator('#selected-title')).toHaveText('point 2');
+  await expect(page.locator('#px')).toHaveValue('2');
+  await expect(page.locator('#py')).toHaveValue('4');
+  expect((await hashPoints(page)).split(';')[2]).toBe('2,4,3.5');
+  expect((await page.locator('#top-view').screenshot()).equals(before)).toBe(false);
+  await expect(page.locator('#top-view')).toHaveScreenshot('top-dragged.png');
+  // the third coordinate: drag the same point down in the side view, then type it
+  await drag(page, 'side', [2, 3.5], [2, 1]);
+  await expect(page.locator('#pz')).toHaveValue('1');
+  await expect(page.locator('#py')).toHaveValue('4');
+  await page.locator('#pz').fill('-2.5');
+  expect((await hashPoints(page)).split(';')[2]).toBe('2,4,-2.5');
+  await expect(page.locator('#side-view')).toHaveScreenshot('side-dragged.png');
+  await page.reload();
+  await expect(page.locator('#camera-status')).toContainText('faces drawn');
+  expect((await hashPoints(page)).split(';')[2]).toBe('2,4,-2.5');
+});
+
+test('play and pause with a fake clock: t advances by speed × time, the eye follows the curve', async ({ page }) => {
+  await page.clock.install({ time: 0 });
+  await page.goto('#/bezier?speed=0.1');
+  await expect(page.locator('#camera-status')).toContainText('faces drawn');
+  await page.clock.pauseAt(10_000); // from here time moves only by runFor
+  await expect(page.locator('#t-value')).toHaveText('t = 0.000');
+  await page.locator('#play').click();
+  await expect(page.locator('#play')).toHaveText('Pause');
+  await page.clock.runFor(3000);
+  await page.locator('#play').click();
+  await expect(page.locator('#play')).toHaveText('Play');
+  const t = Number(/t = ([\d.]+)/.exec((await page.locator('#t-value').textContent()) ?? '')?.[1]);
+  expect(t).toBeGreaterThan(0.28); // 0.1 per second for 3 s, less the first frame (it only starts the clock)
+  expect(t).toBeLessThanOrEqual(0.3);
+  // The status names the eye at p(t) of the default curve.
+  const q = await hashQuery(page);
+  const tq = Number(q.get('t'));
+  expect(q.get('play')).toBe('0');
+  const eye = bezierPoint(DEFAULT_POINTS, tq).map((c) => String(Math.round(c * 1e4) / 1e4 + 0));
+  await expect(page.locator('#camera-status')).toContainText(`eye (${eye.join(', ')})`);
+  await page.clock.runFor(2000); // paused: nothing moves
+  await expect(page.locator('#t-value')).toHaveText(`t = ${t.toFixed(3)}`);
+  await expect(page.locator('#camera-view')).toHaveScreenshot('camera-paused.png');
+  await expect(page.locator('#top-view')).toHaveScreenshot('top-paused.png');
+});
+
+test('dragging while playing reshapes the path live; play resumes; loop wraps t', async ({ page }) => {
+  await page.clock.install({ time: 0 });
+  await page.goto('#/bezier?speed=0.5&t=0.9');
+  await expect(page.locator('#camera-status')).toContainText('faces drawn');
+  await page.clock.pauseAt(10_000);
+  await page.locator('#play').click();
+  await page.clock.runFor(400);
+  await drag(page, 'top', [-7, 0], [-5, 1]);
+  await page.clock.runFor(100);
+  expect((await hashPoints(page)).split(';')[4]).toBe('-5,1,3');
+  await expect(page.locator('#play')).toHaveText('Pause');
+  const t = Number(/t = ([\d.]+)/.exec((await page.locator('#t-value').textContent()) ?? '')?.[1]);
+  expect(t).toBeLessThan(0.9); // wrapped past 1
+  await page.getByLabel('loop').uncheck();
+  await page.clock.runFor(3000);
+  await expect(page.locator('#play')).toHaveText('Play'); // without loop it stops at t = 1
+  await expect(page.locator('#t-value')).toHaveText('t = 1.000');
+});
+
+test('the link reproduces the view: points, body, t, the gaze moving', async ({ page }) => {
+  await page.goto('#/bezier?pts=4,0,1;0,4,2;-4,0,1&body=tetrahedron&t=0.5&moving=gaze&eye=6,-6,4');
+  await expect(page.locator('#camera-status')).toContainText('tetrahedron');
+  await expect(page.locator('#camera-status')).toContainText('eye (6, -6, 4)');
+  expect(await degree(page)).toBe(2);
+  await expect(page.locator('#t')).toHaveValue('0.5');
+  await expect(page.locator('#camera-view')).toHaveScreenshot('camera-gaze.png');
+});
+
+test('the point list: apply a typed list, and a bad line is reported with its number', async ({ page }) => {
+  await page.goto('#/bezier');
+  await expect(page.locator('#camera-status')).toContainText('faces drawn');
+  await page.locator('#points-text').fill('# a cubic\nv 3 0 0\nv 0 3 1\n-3 0 2\nv 0 -3 0\n');
+  await page.locator('#apply-points').click();
+  expect(await degree(page)).toBe(3);
+  expect((await hashPoints(page))).toBe('3,0,0;0,3,1;-3,0,2;0,-3,0');
+  await page.locator('#points-text').fill('v 1 2 3\nv 4 five 6\n');
+  await page.locator('#apply-points').click();
+  await expect(page.locator('.notice.error')).toContainText('line 2');
+  expect(await degree(page)).toBe(3);
+  await expect(page.locator('body')).not.toContainText('NaN');
+});
