@@ -1,0 +1,49 @@
+// Lab 8: 1920×1080, m = 256 over u ∈ (−2.5, 1), v ∈ (−1, 1): the plain procedure, the fast kernel on
+// one thread and the fast kernel in tiles on every core (worker_threads, the browser path's scheduler).
+// Iterations are the procedure's, Σ (k + 1) over the frame: the same work for every variant.
+import { Worker } from 'node:worker_threads';
+import { availableParallelism } from 'node:os';
+import { bench, formatRate } from './harness.ts';
+import { renderPlain, renderFast, procedureIterations, TileScheduler, type FractalView, type TileWorker, type TileResult } from '../src/fractal/index.ts';
+
+export const BENCH_VIEW: FractalView = { kind: 'mandelbrot', eps: 100, m: 256, uMin: -2.5, uMax: 1, vMin: -1, vMax: 1, width: 1920, height: 1080, cRe: 0, cIm: 0 };
+const v = BENCH_VIEW;
+const out = new Uint32Array(v.width * v.height);
+const reference = renderPlain(v);
+const iterations = procedureIterations(reference);
+console.log(`frame ${v.width}×${v.height}, m = ${v.m}: ${formatRate(iterations)}iterations of the procedure per frame`);
+
+bench('plain procedure (escapeCount per pixel, 1 thread)', () => renderPlain(v, out), { units: iterations, unitName: 'iterations', minMs: 2000 });
+bench('fast kernel, 1 thread', () => renderFast(v, out), { units: iterations, unitName: 'iterations', minMs: 2000 });
+for (let i = 0; i < out.length; i++) if (out[i] !== reference[i]) throw new Error(`fast kernel differs at ${i}`);
+
+// --- all cores: TileScheduler over worker_threads ---------------------------------------------
+const TSX_API = import.meta.resolve('tsx/esm/api');
+function threadWorker(): TileWorker {
+  // the worker is TypeScript: a tiny ES module bootstrap registers tsx in the thread, then imports it
+  const url = new URL('./fractal-worker.ts', import.meta.url).href;
+  const boot = `import { register } from ${JSON.stringify(TSX_API)}; register(); await import(${JSON.stringify(url)});`;
+  const w = new Worker(new URL('data:text/javascript,' + encodeURIComponent(boot)));
+  return { post: (req) => w.postMessage(req), onResult: (fn) => w.on('message', (r: TileResult) => fn(r)), terminate: () => void w.terminate() };
+}
+
+export async function benchWorkers(threads: number, runs = 15, tileW = 128, tileH = 32): Promise<number> {
+  const s = new TileScheduler(threadWorker, threads);
+  const frame = (): Promise<number> =>
+    new Promise((resolve) => {
+      const t0 = performance.now();
+      s.render(v, { coarseStep: 1, tileW, tileH, onTile: () => {}, onDone: () => resolve(performance.now() - t0) });
+    });
+  for (let i = 0; i < 4; i++) await frame(); // warm-up: worker start and JIT
+  const times: number[] = [];
+  for (let i = 0; i < runs; i++) times.push(await frame());
+  s.dispose();
+  times.sort((a, b) => a - b);
+  const med = times[Math.floor(times.length / 2)];
+  console.log(`${`fast kernel, ${threads} worker_threads (tiles ${tileW}×${tileH})`.padEnd(56)} median ${med.toFixed(3).padStart(9)} ms  (${runs} runs)  ${formatRate((iterations / med) * 1000)} iterations/s`);
+  return med;
+}
+
+const cores = availableParallelism();
+await benchWorkers(cores);
+if (cores !== 2) await benchWorkers(2);
