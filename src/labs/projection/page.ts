@@ -148,8 +148,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   }
 
   function syncFields() {
-    eyeF.forEach((f, i) => f.set(Number(formatNumber(p.eye[i], 8))));
-    gazeF.forEach((f, i) => f.set(Number(formatNumber(p.gaze[i], 8))));
+    eyeF.forEach((f, i) => f.set(p.eye[i]));
+    gazeF.forEach((f, i) => f.set(p.gaze[i]));
     extentF.set(p.extent);
     (showSel.querySelector('select') as HTMLSelectElement).value = p.show === 'file' ? 'polygon' : p.show;
   }

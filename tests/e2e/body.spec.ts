@@ -1,0 +1,58 @@
+import { test, expect } from './fixtures.ts';
+import type { Page } from '@playwright/test';
+
+const dropText = async (page: Page, selector: string, name: string, text: string) => {
+  const dt = await page.evaluateHandle(([n, t]) => {
+    const d = new DataTransfer();
+    d.items.add(new File([t], n, { type: 'text/plain' }));
+    return d;
+  }, [name, text]);
+  await page.dispatchEvent(selector, 'drop', { dataTransfer: dt });
+};
+
+test("the assignment's cube: counts, outward planes, the centre is inside; canvas", async ({ page }) => {
+  await page.goto('#/body');
+  await expect(page.locator('#body-status')).toContainText('8 vertices, 12 faces');
+  await expect(page.locator('#body-verdict')).toContainText('INSIDE');
+  await expect(page.locator('#body-verdict')).toContainText('4.12');
+  await expect(page.locator('#planes tr')).toHaveCount(13);
+  await expect(page.locator('#planes tr').nth(1)).toContainText('1 3 2');
+  await expect(page.locator('tr[data-key="winding"]')).toContainText('outward');
+  await expect(page.locator('#body-canvas')).toHaveScreenshot('body-cube.png');
+});
+
+test('the torus by ray casting: the hole is outside; the link keeps the point', async ({ page }) => {
+  await page.goto('#/body?body=torus');
+  await expect(page.locator('#body-status')).toContainText('512 vertices, 1024 faces');
+  await expect(page.locator('tr[data-key="convex"]')).toContainText('no');
+  for (const [id, v] of [['vx', '0'], ['vy', '0'], ['vz', '0']]) await page.locator(`#${id}`).fill(v);
+  await expect(page.locator('#body-verdict')).toHaveAttribute('data-verdict', 'outside');
+  await expect(page.locator('#body-verdict')).toContainText('ray casting');
+  await page.locator('#vx').fill('1');
+  await expect(page.locator('#body-verdict')).toHaveAttribute('data-verdict', 'inside');
+  await page.reload();
+  await expect(page.locator('#body-verdict')).toHaveAttribute('data-verdict', 'inside');
+  await expect(page.locator('#planes-page')).toContainText('of 1024');
+  await page.locator('#planes-next').click();
+  await expect(page.locator('#planes-page')).toContainText('faces 26–50');
+  await expect(page.locator('#body-canvas')).toHaveScreenshot('body-torus.png');
+});
+
+test('the bunny loads from its own chunk', async ({ page }) => {
+  await page.goto('#/body');
+  await page.locator('#body-select').selectOption('bunny');
+  await expect(page.locator('#body-status')).toContainText('1839 vertices, 3674 faces');
+  await expect(page.locator('#body-verdict')).toHaveAttribute('data-verdict', /inside|outside/);
+});
+
+test('dropping an OBJ file shows that body; a malformed file names the line and keeps the body', async ({ page }) => {
+  await page.goto('#/body');
+  await expect(page.locator('#body-status')).toContainText('8 vertices');
+  await dropText(page, '.drop-zone', 'tet.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n');
+  await expect(page.locator('#body-status')).toContainText('tet.obj: 4 vertices, 4 faces');
+  await expect(page.locator('tr[data-key="convex"]')).toContainText('yes');
+  await page.locator('#obj-file').setInputFiles({ name: 'broken.obj', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n') });
+  await expect(page.locator('#body-message')).toContainText('broken.obj: line 5: vertex index 9 is out of range');
+  await expect(page.locator('#body-status')).toContainText('tet.obj: 4 vertices');
+  await expect(page.locator('body')).not.toContainText('NaN');
+});

@@ -1,0 +1,69 @@
+import { test, expect } from './fixtures.ts';
+import type { Page } from '@playwright/test';
+
+const worst = async (page: Page) => Number(await page.locator('#gl-distance').getAttribute('data-worst'));
+const eye = async (page: Page) => Promise.all(['eyex', 'eyey', 'eyez'].map(async (id) => Number(await page.locator(`#${id}`).inputValue())));
+
+test("the assignment's setting: T, P, H and the polygon, ours within half a pixel of WebGL", async ({ page }) => {
+  await page.goto('#/projection');
+  await expect(page.locator('#H-value')).toContainText('3.3166248');
+  await expect(page.locator('[data-matrix="T"] tr')).toHaveCount(4);
+  await expect(page.locator('#projected tr')).toHaveCount(5);
+  await expect(page.locator('#gl-distance')).toContainText('under half a pixel');
+  expect(await worst(page)).toBeLessThan(0.5);
+  await expect(page.locator('#proj-canvas')).toHaveScreenshot('projection-polygon.png');
+  await expect(page.locator('#gl-canvas')).toHaveScreenshot('projection-polygon-gl.png');
+});
+
+test('a body: the cube and the bunny, still within half a pixel', async ({ page }) => {
+  await page.goto('#/projection?show=cube');
+  await expect(page.locator('#projected tr')).toHaveCount(9);
+  expect(await worst(page)).toBeLessThan(0.5);
+  await expect(page.locator('#proj-canvas')).toHaveScreenshot('projection-cube.png');
+  await page.locator('#show-select').selectOption('bunny');
+  await expect(page.locator('#gl-distance')).toContainText('over 1839 vertices');
+  expect(await worst(page)).toBeLessThan(0.5);
+});
+
+test('dragging orbits the eye around the gaze, the wheel moves it; the fields and the link follow', async ({ page }) => {
+  await page.goto('#/projection?show=cube');
+  await expect(page.locator('#H-value')).toContainText('3.3166248');
+  const before = await eye(page);
+  const box = (await page.locator('#proj-canvas').boundingBox())!;
+  await page.mouse.move(box.x + 200, box.y + 170);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 260, box.y + 150, { steps: 5 });
+  await page.mouse.up();
+  const after = await eye(page);
+  expect(after).not.toEqual(before);
+  expect(Math.hypot(...after)).toBeCloseTo(Math.sqrt(11), 5); // same distance from G
+  await expect(page.locator('#H-value')).toContainText('3.3166248');
+  expect(page.url()).toContain(`eye=${after.join('%2C')}`);
+  expect(await worst(page)).toBeLessThan(0.5);
+  await page.mouse.move(box.x + 200, box.y + 170);
+  await page.mouse.wheel(0, 100);
+  await expect.poll(async () => Math.hypot(...(await eye(page)))).toBeGreaterThan(Math.sqrt(11) * 1.1);
+});
+
+test('the eye inside the body is warned about; the eye on the gaze is an error, not NaN', async ({ page }) => {
+  await page.goto('#/projection?show=cube&eye=0.1,0.2,0.3');
+  await expect(page.locator('#eye-warning')).toContainText('inside');
+  await page.goto('#/projection?eye=0,0,0');
+  await expect(page.locator('#proj-message')).toContainText('same point');
+  await expect(page.locator('body')).not.toContainText('NaN');
+});
+
+test('dropping a scene file sets the eye, the gaze and the polygon; a malformed one names the line', async ({ page }) => {
+  await page.goto('#/projection');
+  await page.locator('#scene-file').setInputFiles({ name: 'tri.txt', mimeType: 'text/plain', buffer: Buffer.from('eye 2 -3 1\ngaze 0 0 0.5\nv 0 0 0\nv 1 0 0\nv 0 1 1\n') });
+  await expect(page.locator('#projected tr')).toHaveCount(4);
+  expect(await eye(page)).toEqual([2, -3, 1]);
+  const dt = await page.evaluateHandle(() => {
+    const d = new DataTransfer();
+    d.items.add(new File(['eye 1 1 3\ngaze 0 0 0\nv 1 2\n'], 'bad.txt', { type: 'text/plain' }));
+    return d;
+  });
+  await page.dispatchEvent('.drop-zone', 'drop', { dataTransfer: dt });
+  await expect(page.locator('#proj-message')).toContainText('bad.txt: line 3: a point needs 3 coordinates');
+  expect(await eye(page)).toEqual([2, -3, 1]);
+});
