@@ -50,20 +50,21 @@ export interface SceneOptions {
   wireColor: number;
 }
 
-export const DEFAULT_HALF_EXTENT = 1.6;
+export const DEFAULT_HALF_EXTENT = 1.8;
 
 /**
- * A light "above and to the right of the eye": in the eye system at (0.15 H, 0.2 H, 0.6 H), i.e.
- * right of and above the line of sight, a little in front of the eye, so the lit side faces the
- * viewer and the light's marker is inside the default view. Falls back to above the eye when the
- * view is undefined.
+ * A light "above and to the right of the eye": the eye moved by H/2 along the eye system's x
+ * (right) and y (up) axes. With `inView`, at (0.15 H, 0.2 H, 0.6 H) in the eye system instead —
+ * right of and above the line of sight, in front of the eye — so that the page can show and drag
+ * its marker. Falls back to above the eye when the view is undefined.
  */
-export function defaultLight(eye: ArrayLike<number>, gaze: ArrayLike<number>): number[] {
+export function defaultLight(eye: ArrayLike<number>, gaze: ArrayLike<number>, inView = false): number[] {
   const v = viewTransform(eye, gaze);
   if (!v.ok) return [eye[0], eye[1], eye[2] + 2];
   const T = v.T, H = v.H;
+  const [a, b, c] = inView ? [0.15, 0.2, 0.6] : [0.5, 0.5, 0];
   // the eye axes in the scene are the columns of T's rotation part
-  return [0, 1, 2].map((i) => eye[i] + H * (0.15 * T[4 * i] + 0.2 * T[4 * i + 1] + 0.6 * T[4 * i + 2]));
+  return [0, 1, 2].map((i) => eye[i] + H * (a * T[4 * i] + b * T[4 * i + 1] + c * T[4 * i + 2]));
 }
 
 export interface PixelRect { x0: number; y0: number; x1: number; y1: number }

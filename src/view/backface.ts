@@ -10,7 +10,10 @@
 // from outside; with the files' counter-clockwise order and outward normals the same tests read:
 // a face is visible when the angle is below 90°, when the eye is above the plane (VR > 0), and
 // when its projection is counter-clockwise in the y-up projection plane. Zero counts as rear in
-// all three (4.9: "negative or zero, the polygon is not visible").
+// all three (4.9: "negative or zero, the polygon is not visible"), and so is a value within a
+// relative 1e-12 of zero (EDGE_ON): a face seen exactly edge-on (the assignment's eye (1, 1, 3)
+// lies in two side planes of the normalised cube) is then rear by all three tests alike, instead
+// of by whichever way rounding falls in each.
 //
 // Every function writes 1 (visible) or 0 (rear) per face into `out` and returns it.
 
@@ -33,7 +36,7 @@ export function visibleFacesByAngle(
     const nx = planes[4 * f], ny = planes[4 * f + 1], nz = planes[4 * f + 2];
     const len = Math.hypot(nx, ny, nz) * Math.hypot(vx, vy, vz);
     const cos = len > 0 ? (nx * vx + ny * vy + nz * vz) / len : 0;
-    out[f] = cos > 0 ? 1 : 0; // 0°–90°: not a rear face
+    out[f] = cos > EDGE_ON ? 1 : 0; // 0°–90°: not a rear face
   }
   return out;
 }
@@ -47,8 +50,10 @@ export function visibleFacesByPlane(
   const ox = eye[0], oy = eye[1], oz = eye[2];
   const m = planes.length / 4;
   for (let f = 0; f < m; f++) {
-    const r = planes[4 * f] * ox + planes[4 * f + 1] * oy + planes[4 * f + 2] * oz + planes[4 * f + 3];
-    out[f] = r > 0 ? 1 : 0;
+    const A = planes[4 * f], B = planes[4 * f + 1], C = planes[4 * f + 2], D = planes[4 * f + 3];
+    const r = A * ox + B * oy + C * oz + D;
+    // relative to the sizes of the terms, so that the tolerance is one of rounding
+    out[f] = r > EDGE_ON * (Math.abs(A * ox) + Math.abs(B * oy) + Math.abs(C * oz) + Math.abs(D)) ? 1 : 0;
   }
   return out;
 }
@@ -90,15 +95,23 @@ export function visibleFacesByProjection(
       const x1 = p[0] / p[2], y1 = p[1] / p[2];
       const x2 = p[3] / p[5], y2 = p[4] / p[5];
       const x3 = p[6] / p[8], y3 = p[7] / p[8];
-      s = (x2 - x1) * (y3 - y1) - (y2 - y1) * (x3 - x1);
+      // twice the signed area, against the squared size of the projection (an edge seen end-on
+      // makes one side tiny, so the sine at a vertex would not do)
+      const ax = x2 - x1, ay = y2 - y1, bx = x3 - x1, by = y3 - y1;
+      s = ax * by - ay * bx;
+      s = s > EDGE_ON * (ax * ax + ay * ay + bx * bx + by * by) ? 1 : 0;
     } else {
       s = p[0] * (p[4] * p[8] - p[5] * p[7]) - p[1] * (p[3] * p[8] - p[5] * p[6]) + p[2] * (p[3] * p[7] - p[4] * p[6]);
+      s = s > EDGE_ON * Math.hypot(p[0], p[1], p[2]) * Math.hypot(p[3], p[4], p[5]) * Math.hypot(p[6], p[7], p[8]) ? 1 : 0;
     }
-    out[f] = s > 0 ? 1 : 0; // counter-clockwise in the y-up projection plane: a front face
+    out[f] = s; // counter-clockwise in the y-up projection plane: a front face
   }
   return out;
 }
 const scratch = new Float64Array(9);
+
+/** Relative size below which a test's value counts as zero: the face is seen edge-on. */
+export const EDGE_ON = 1e-12;
 
 export type BackFaceTest = 'angle' | 'plane' | 'projection';
 

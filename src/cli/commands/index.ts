@@ -7,6 +7,7 @@ import { polygonCommand } from './polygon.ts';
 import { bezierCommand } from './bezier.ts';
 import { bodyCommand } from './body.ts';
 import { projectCommand } from './project.ts';
+import { renderCommand } from './render.ts';
 
 export interface Command {
   name: string;
@@ -28,6 +29,7 @@ export const commands: Command[] = [
   // lab 6
   bezierCommand,
   // lab 7
+  renderCommand,
   // lab 8
   fractalCommand,
 ];

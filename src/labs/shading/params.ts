@@ -13,7 +13,7 @@ export const schema = {
   mode: { type: 'enum', default: 'gouraud', options: SHADING_MODES },
   eye: numberListParam(PAGE_EYE),
   gaze: numberListParam([0, 0, 0]),
-  light: numberListParam(round(defaultLight(PAGE_EYE, [0, 0, 0]))),
+  light: numberListParam(round(defaultLight(PAGE_EYE, [0, 0, 0], true))),
   /** Viewport: plane units from the centre to the nearer edge (the wheel changes it). */
   extent: { type: 'number', default: DEFAULT_HALF_EXTENT, min: 0.05, max: 50 },
   backfaces: { type: 'enum', default: 'angle', options: ['angle', 'plane', 'projection', 'off'] },

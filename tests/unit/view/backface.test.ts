@@ -42,6 +42,13 @@ function viewMatrix(eye: number[], gaze: number[]): { T: Float64Array; H: number
 describe('back faces (7.1, 4.9, 7.2/7.3)', () => {
   const planes = planesOf(cubeV, cubeF);
 
+  it("from the assignment's eye O = (1, 1, 3) the normalised cube shows its top only: the sides x = 1, y = 1 are edge-on, rear by all three tests", () => {
+    const eye = [1, 1, 3];
+    const { T, H } = viewMatrix(eye, [0, 0, 0]);
+    const c = backFaces(cubeV, cubeF, planes, eye, T, H, 'projection', new Uint8Array(12));
+    expect(c).toEqual({ faces: 12, angle: 10, plane: 10, projection: 10, disagree: 0 });
+  });
+
   it('from the +x axis only the two triangles of the face x = 1 are visible', () => {
     const eye = [5, 0, 0];
     const vis = visibleFacesByAngle(cubeV, cubeF, planes, eye);
