@@ -77,7 +77,8 @@ export interface RenderOptions {
 
 export class TileScheduler {
   private workers: TileWorker[] = [];
-  private busy: boolean[] = [];
+  /** Requests each worker holds (up to `depth`: the next tile is already there when one ends). */
+  private busy: number[] = [];
   private queue: TileRequest[] = [];
   private job = 0;
   private opts: RenderOptions | null = null;
@@ -89,13 +90,13 @@ export class TileScheduler {
   /** Results that arrived for an older job and were thrown away (for tests and the page's stats). */
   dropped = 0;
 
-  constructor(makeWorker: () => TileWorker, count: number, private now: () => number = () => performance.now()) {
+  constructor(makeWorker: () => TileWorker, count: number, private depth = 2, private now: () => number = () => performance.now()) {
     for (let i = 0; i < Math.max(1, count); i++) {
       const w = makeWorker();
       const index = i;
       w.onResult((res) => this.receive(index, res));
       this.workers.push(w);
-      this.busy.push(false);
+      this.busy.push(0);
     }
   }
 
@@ -143,15 +144,17 @@ export class TileScheduler {
   }
 
   private pump(): void {
-    for (let i = 0; i < this.workers.length && this.queue.length > 0; i++) {
-      if (this.busy[i]) continue;
-      this.busy[i] = true;
-      this.workers[i].post(this.queue.shift()!);
-    }
+    // round robin, one request per worker per round, so the tiles spread evenly
+    for (let round = 0; round < this.depth; round++)
+      for (let i = 0; i < this.workers.length && this.queue.length > 0; i++) {
+        if (this.busy[i] > round) continue;
+        this.busy[i]++;
+        this.workers[i].post(this.queue.shift()!);
+      }
   }
 
   private receive(index: number, res: TileResult): void {
-    this.busy[index] = false;
+    this.busy[index]--;
     const opts = this.opts;
     if (res.job !== this.job || !opts) {
       this.dropped++;

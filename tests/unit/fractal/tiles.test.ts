@@ -31,7 +31,7 @@ describe('tiles', () => {
     const frame = new Uint32Array(90 * 70);
     let done = 0;
     s.render(v, { tileW: 32, tileH: 16, coarseStep: 4, onTile: (r) => placeTile(frame, 90, 70, r.tile, r.counts), onDone: () => done++ });
-    expect(pool.inbox.length).toBe(2); // one request per worker at a time
+    expect(pool.inbox.length).toBe(4); // two requests in flight per worker, not the whole queue
     pool.finishAll();
     expect(done).toBe(1);
     expect(Array.from(frame)).toEqual(Array.from(renderPlain(v)));
