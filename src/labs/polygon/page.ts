@@ -279,7 +279,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (e.button !== 0) return;
     const q = view.toPixel(e);
     if (!q.inside) return;
-    view.canvas.focus();
+    view.canvas.focus({ preventScroll: true });
     if (e.shiftKey || p.mode === 'test') { p.tx = q.x; p.ty = q.y; save(); render(); return; }
     const i = hit(e);
     if (i === 0 && !p.closed && p.pts.length >= 3) { closePolygon(); return; }

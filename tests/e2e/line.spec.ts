@@ -1,0 +1,76 @@
+import { test, expect } from './fixtures.ts';
+import type { Page } from '@playwright/test';
+
+const H = 250; // framebuffer height of #/line (y up)
+
+// Tall enough that the whole canvas is in view: mouse events outside the viewport are lost.
+test.use({ viewport: { width: 1280, height: 1400 } });
+
+/** Viewport position of the centre of pixel (x, y) on the canvas. */
+async function at(page: Page, x: number, y: number): Promise<[number, number]> {
+  const box = (await page.locator('#line-canvas').boundingBox())!;
+  const z = box.width / 400;
+  return [box.x + (x + 0.5) * z, box.y + (H - y - 0.5) * z];
+}
+/** The RGB of canvas pixel (x, y), read back from the 2D canvas. */
+const pixel = (page: Page, x: number, y: number) =>
+  page.evaluate(([x, y]) => Array.from((document.querySelector('#line-canvas') as HTMLCanvasElement).getContext('2d')!.getImageData(x, 250 - 1 - y, 1, 1).data.slice(0, 3)), [x, y]);
+
+test('drawing the example line (10,10) → (200,100) by mouse: 191 pixels, WebGL leaves out V2', async ({ page }) => {
+  await page.goto('#/line?x1=300&y1=200&x2=320&y2=230');
+  await expect(page.locator('#line-count')).toContainText('31 pixels');
+  const [ax, ay] = await at(page, 10, 10), [bx, by] = await at(page, 200, 100);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move((ax + bx) / 2, (ay + by) / 2, { steps: 5 });
+  await page.mouse.move(bx, by, { steps: 5 });
+  await page.mouse.up();
+  for (const [id, v] of [['x1', '10'], ['y1', '10'], ['x2', '200'], ['y2', '100']]) await expect(page.locator(`#line-${id}`)).toHaveValue(v);
+  await expect(page.locator('#line-count')).toHaveText('Our line: 191 pixels (max(|dx|, |dy|) + 1 = 191)');
+  await expect(page.locator('#line-diff-count')).toHaveText('1');
+  await expect(page.locator('#line-diff li')).toHaveText(["(200, 100) only ours: the end pixel V2, which WebGL's line rule leaves out"]);
+  // our line at the place, WebGL's read-back 20 pixels higher, without its last pixel
+  expect(await pixel(page, 10, 10)).toEqual([20, 24, 30]);
+  expect(await pixel(page, 200, 100)).toEqual([20, 24, 30]);
+  expect(await pixel(page, 10, 30)).toEqual([36, 110, 235]);
+  expect(await pixel(page, 199, 120)).toEqual([36, 110, 235]);
+  expect(await pixel(page, 200, 120)).toEqual([255, 255, 255]);
+  await expect(page.locator('#line-canvas')).toHaveScreenshot('line.png');
+  // the link keeps the line
+  await page.reload();
+  await expect(page.locator('#line-x2')).toHaveValue('200');
+  await expect(page.locator('#line-diff-count')).toHaveText('1');
+});
+
+test('overlay mode marks the one differing pixel; a steep line going down differs at its upper end', async ({ page }) => {
+  await page.goto('#/line');
+  await page.locator('#line-view').selectOption('overlay');
+  await expect(page.locator('#line-diff-count')).toHaveText('1');
+  expect(await pixel(page, 200, 100)).toEqual([215, 30, 30]); // only ours
+  expect(await pixel(page, 100, 53)).toEqual([70, 70, 70]); // both
+  await expect(page.locator('#line-canvas')).toHaveScreenshot('line-overlay.png');
+  for (const [id, v] of [['x1', '120'], ['y1', '200'], ['x2', '60'], ['y2', '20']]) await page.locator(`#line-${id}`).fill(v);
+  await expect(page.locator('#line-count')).toContainText('181 pixels');
+  await expect(page.locator('#line-diff-count')).toHaveText('1');
+  await expect(page.locator('#line-diff li')).toHaveText([/^\(120, 200\) only ours: the end pixel V1/]);
+});
+
+test('the floating-point procedure of 2.6.1 breaks on a steep line and says so', async ({ page }) => {
+  await page.goto('#/line?x1=20&y1=20&x2=60&y2=200');
+  await expect(page.locator('#line-warning')).toBeHidden();
+  await page.locator('#line-algo').selectOption('float');
+  await expect(page.locator('#line-warning')).toContainText('steeper than 45°');
+  await expect(page.locator('#line-count')).toContainText('Our line: 41 pixels (max(|dx|, |dy|) + 1 = 181)');
+  expect(Number(await page.locator('#line-diff-count').textContent())).toBeGreaterThan(100);
+  await page.locator('#line-algo').selectOption('integer');
+  await expect(page.locator('#line-diff-count')).toHaveText('1');
+});
+
+test('a bad link falls back to the defaults with a notice; a bad field is marked and ignored', async ({ page }) => {
+  await page.goto('#/line?x1=abc&y2=9999&algo=magic');
+  await expect(page.locator('.notice')).toHaveCount(3);
+  await expect(page.locator('#line-count')).toContainText('191 pixels');
+  await page.locator('#line-x1').fill('12.5');
+  await expect(page.locator('#line-x1')).toHaveClass(/invalid/);
+  await expect(page.locator('#line-count')).toContainText('191 pixels');
+});

@@ -1,0 +1,106 @@
+import { test, expect } from './fixtures.ts';
+import type { Page } from '@playwright/test';
+
+const W = 360, H = 380;
+
+// Tall enough that the whole canvas is in view: mouse events outside the viewport are lost.
+test.use({ viewport: { width: 1280, height: 1400 } });
+const EXAMPLE = [[50, 200], [150, 350], [300, 150], [100, 50]];
+
+async function at(page: Page, x: number, y: number): Promise<[number, number]> {
+  const box = (await page.locator('#poly-canvas').boundingBox())!;
+  const z = box.width / W;
+  return [box.x + (x + 0.5) * z, box.y + (H - y - 0.5) * z];
+}
+async function click(page: Page, x: number, y: number, modifiers: ('Shift')[] = []) {
+  const [cx, cy] = await at(page, x, y);
+  for (const m of modifiers) await page.keyboard.down(m);
+  await page.mouse.click(cx, cy);
+  for (const m of modifiers) await page.keyboard.up(m);
+}
+const pixel = (page: Page, x: number, y: number) =>
+  page.evaluate(([x, y, h]) => Array.from((document.querySelector('#poly-canvas') as HTMLCanvasElement).getContext('2d')!.getImageData(x, h - 1 - y, 1, 1).data.slice(0, 3)), [x, y, H]);
+const FILL = [150, 190, 245], WHITE = [255, 255, 255];
+
+test('the example polygon by mouse clicks: clockwise, its edges, V inside, filled like WebGL', async ({ page }) => {
+  await page.goto('#/polygon?pts=&closed=0');
+  await expect(page.locator('#poly-orientation')).toContainText('No vertices yet');
+  for (const [x, y] of EXAMPLE) await click(page, x, y);
+  await expect(page.locator('#poly-vertices')).toHaveValue('50,200 150,350 300,150 100,50');
+  await click(page, 50, 200); // the first vertex closes the polygon
+  await expect(page.locator('#poly-orientation')).toContainText('clockwise order: criterion 3.2 holds');
+  await expect(page.locator('#poly-shape')).toHaveText('The polygon is convex.');
+  await expect(page.locator('#poly-edges tr[data-edge="0"] td.coef')).toHaveText(['-150', '100', '-12500']);
+  await expect(page.locator('#poly-edges tr[data-edge="3"] td.coef')).toHaveText(['-150', '-50', '17500']);
+  await click(page, 150, 200, ['Shift']);
+  await expect(page.locator('#poly-test')).toHaveText('V = (150, 200): POINT V IS INSIDE OF POLYGON !');
+  await expect(page.locator('#poly-diff-count')).toHaveText('0');
+  expect(await pixel(page, 150, 200)).toEqual(FILL);
+  expect(await pixel(page, 10, 10)).toEqual(WHITE);
+  expect(await pixel(page, 200, 300)).toEqual(WHITE); // right of edge V1 V2
+  await expect(page.locator('#poly-canvas')).toHaveScreenshot('polygon.png');
+  await click(page, 20, 350, ['Shift']);
+  await expect(page.locator('#poly-test')).toHaveText('V = (20, 350): POINT V IS OUTSIDE OF POLYGON !');
+  await click(page, 100, 275, ['Shift']); // the midpoint of V0 V1
+  await expect(page.locator('#poly-test')).toContainText('ON THE EDGE');
+});
+
+test('counter-clockwise clicks closed by a double click are reversed; Enter closes too', async ({ page }) => {
+  await page.goto('#/polygon?pts=&closed=0');
+  for (const [x, y] of [...EXAMPLE].reverse().slice(0, 3)) await click(page, x, y);
+  const [lx, ly] = await at(page, 50, 200);
+  await page.mouse.dblclick(lx, ly);
+  await expect(page.locator('#poly-vertices')).toHaveValue('100,50 300,150 150,350 50,200');
+  await expect(page.locator('#poly-orientation')).toContainText('not in clockwise order (criterion 3.2 fails), so the list was reversed');
+  await expect(page.locator('#poly-edges tr[data-edge="0"] td').nth(1)).toHaveText('(50, 200)');
+  await expect(page.locator('#poly-test')).toContainText('INSIDE');
+  await expect(page.locator('#poly-diff-count')).toHaveText('0');
+  // Backspace reopens and removes V3; Enter closes the triangle again
+  await page.keyboard.press('Backspace');
+  await expect(page.locator('#poly-vertices')).toHaveValue('100,50 300,150 150,350');
+  await expect(page.locator('#poly-shape')).toContainText('Close it');
+  await page.keyboard.press('Enter');
+  await expect(page.locator('#poly-shape')).toHaveText('The polygon is convex.');
+  await expect(page.locator('#poly-edges tr')).toHaveCount(4);
+});
+
+test('dragging a vertex moves it; the overlay with WebGL still shows 0 differing pixels', async ({ page }) => {
+  await page.goto('#/polygon');
+  const [ax, ay] = await at(page, 300, 150), [bx, by] = await at(page, 330, 120);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move(bx, by, { steps: 6 });
+  await page.mouse.up();
+  await expect(page.locator('#poly-vertices')).toHaveValue('50,200 150,350 330,120 100,50');
+  await page.locator('#poly-view').selectOption('overlay');
+  await expect(page.locator('#poly-diff-count')).toHaveText('0');
+  expect(await pixel(page, 320, 125)).toEqual(FILL);
+  await expect(page.locator('#poly-canvas')).toHaveScreenshot('polygon-overlay.png');
+});
+
+test('step mode walks the scanlines from y_min and shows L and D', async ({ page }) => {
+  await page.goto('#/polygon');
+  await page.locator('#poly-step-next').click();
+  await expect(page.locator('#poly-step')).toHaveText('y = 50: L = 100, D = 100 → no pixel (L ≥ D)');
+  await page.locator('#poly-step-next').click();
+  await expect(page.locator('#poly-step')).toHaveText('y = 51: L = 99.67, D = 102 → pixels x = 100 … 101');
+  expect(await pixel(page, 150, 200)).toEqual(WHITE); // not filled yet
+  expect(await pixel(page, 100, 51)).not.toEqual(FILL); // the current scanline is highlighted
+  await page.locator('#poly-step-all').click();
+  expect(await pixel(page, 150, 200)).toEqual(FILL);
+});
+
+test('a non-convex polygon is named, drawn in outline and not tested; bad input is marked', async ({ page }) => {
+  await page.goto('#/polygon');
+  await page.locator('#poly-vertices').fill('50,50 150,250 250,50 150,120');
+  await expect(page.locator('#poly-shape')).toContainText('not convex');
+  await expect(page.locator('#poly-test')).toHaveText('No point test: the polygon is not convex.');
+  expect(await pixel(page, 150, 100)).toEqual(WHITE);
+  await page.locator('#poly-vertices').fill('10,10 20,20 30,30');
+  await expect(page.locator('#poly-shape')).toContainText('all vertices lie on one line');
+  await page.locator('#poly-vertices').fill('10,10 20');
+  await expect(page.locator('#poly-vertices')).toHaveClass(/invalid/);
+  await expect(page.locator('#poly-vertices-error')).toContainText('whole-number pairs');
+  await page.locator('#poly-clear').click();
+  await expect(page.locator('#poly-orientation')).toContainText('No vertices yet');
+});
