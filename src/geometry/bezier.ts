@@ -151,18 +151,13 @@ export class BezierCurve {
     if (n < 0) throw new RangeError('a Bezier curve needs at least one control point');
     let x = 0, y = 0, z = 0;
     if (method === 'casteljau') {
-      const q = this.scratch;
-      q.set(this.r.subarray(0, 3 * (n + 1)));
-      const s = 1 - t;
-      for (let k = n; k > 0; k--) {
-        for (let i = 0; i < k; i++) {
-          const j = i * 3;
-          q[j] = s * q[j] + t * q[j + 3];
-          q[j + 1] = s * q[j + 1] + t * q[j + 4];
-          q[j + 2] = s * q[j + 2] + t * q[j + 5];
-        }
+      // Repeated linear interpolation of the polygon's legs, one coordinate at a time.
+      const q = this.scratch, r = this.r, s = 1 - t;
+      for (let c = 0; c < 3; c++) {
+        for (let i = 0; i <= n; i++) q[i] = r[i * 3 + c];
+        for (let k = n; k > 0; k--) for (let i = 0; i < k; i++) q[i] = s * q[i] + t * q[i + 1];
+        if (c === 0) x = q[0]; else if (c === 1) y = q[0]; else z = q[0];
       }
-      x = q[0]; y = q[1]; z = q[2];
     } else {
       const w = method === 'bernstein' ? bernsteinBasis(n, t, this.w) : weightFunctions(n, t, this.w);
       const v = method === 'bernstein' ? this.r : this.a; // formula (4) sums r_i, formula (1) a_i

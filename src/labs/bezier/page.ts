@@ -227,6 +227,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     side.draw(scene);
   }
   let frames = 0;
+  let lastStatus = -Infinity;
   const times: number[] = [];
   function drawCamera() {
     flightCamera(curve, p.t, p.method as BezierMethod, p.moving as 'eye' | 'gaze', p.moving === 'eye' ? p.gaze : p.eye, cam);
@@ -242,6 +243,10 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     frames++;
     camView.canvas.dataset.frames = String(frames);
     camView.canvas.dataset.ms = (times.reduce((a, b) => a + b, 0) / times.length).toFixed(3);
+    // While flying, the status text (and its inside test, ray casting for the bunny) is
+    // refreshed ten times a second: re-laying out text every frame costs more than the drawing.
+    if (p.play && t0 - lastStatus < 100) return;
+    lastStatus = t0;
     const e = cam.eye;
     const where = `eye (${fmt(e[0])}, ${fmt(e[1])}, ${fmt(e[2])})`;
     if (!r.ok) { camStatus.textContent = `${where}: ${r.error}.`; return; }
@@ -263,6 +268,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   let raf = 0;
   let lastTime: number | null = null;
   let lastSave = 0;
+  const tickTimes: number[] = []; // whole animation frames (camera, editors, hash), for the benchmark
   function tick(now: number) {
     raf = 0;
     if (!p.play) return;
@@ -274,10 +280,14 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
       }
     }
     lastTime = now;
+    const t0 = performance.now();
     drawCamera();
     // The curve and handles only change on edits; while flying just the eye marker moves.
     if (top.isDragging || side.isDragging) drawEditors();
     else { top.view.drawOverlay(); side.view.drawOverlay(); }
+    tickTimes.push(performance.now() - t0);
+    if (tickTimes.length > 60) tickTimes.shift();
+    camView.canvas.dataset.tickMs = (tickTimes.reduce((a, b) => a + b, 0) / tickTimes.length).toFixed(3);
     if (now - lastSave > SAVE_EVERY) { lastSave = now; save(); }
     if (p.play) raf = requestAnimationFrame(tick);
   }
