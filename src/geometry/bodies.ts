@@ -116,7 +116,8 @@ export function bundledObjText(name: BodyName): Promise<string> {
       : name === 'tetrahedron' ? Promise.resolve(tetrahedronObj())
       : name === 'icosphere' ? Promise.resolve(icosphereObj())
       : name === 'torus' ? Promise.resolve(torusObj())
-      : bunnyMesh().then((b) => toObj('Stanford bunny (npm package "bunny")', b.positions, b.cells));
+      // the package's bunny is y-up; turned 90° about x (y → z, z → −y) to stand up in our z-up scenes
+      : bunnyMesh().then((b) => toObj('Stanford bunny (npm package "bunny"), turned z-up', b.positions.map(([x, y, z]) => [x, -z, y]), b.cells));
     texts.set(name, t);
   }
   return t;

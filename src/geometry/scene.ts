@@ -38,6 +38,7 @@ function parse(text: string, allowBody: boolean): PointListResult {
     const content = (hash >= 0 ? lines[i].slice(0, hash) : lines[i]).trim();
     if (!content) continue;
     const toks = content.split(/[\s,]+/).filter(Boolean);
+    if (toks.length === 0) continue; // a line of commas only
     const kw = toks[0].toLowerCase();
     if (kw === 'eye' || kw === 'gaze') {
       if ((kw === 'eye' ? eye : gaze) !== undefined) return { ok: false, line, error: `a second "${kw}" line` };

@@ -38,6 +38,7 @@ describe('scene and point-list format', () => {
       const r = parsePointList(text);
       expect(r.ok && r.points).toEqual(pts);
     }));
-    fc.assert(fc.property(fc.string(), (t) => { const r = parseScene(t); expect(typeof r.ok).toBe('boolean'); }));
+    for (const t of [',', ' , ,', '#,', 'v ,,,']) expect(typeof parseScene(t).ok).toBe('boolean');
+    fc.assert(fc.property(fc.oneof(fc.string(), fc.array(fc.constantFrom('eye', 'gaze', 'v', 'body', ',', ' ', '\n', '1', '-', '.', 'e', '#', 'x'), { maxLength: 30 }).map((a) => a.join(''))), (t) => { const r = parseScene(t); expect(typeof r.ok).toBe('boolean'); }), { numRuns: 2000 });
   });
 });
