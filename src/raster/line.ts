@@ -58,6 +58,7 @@ export function linePixels(x1: number, y1: number, x2: number, y2: number): Int3
 export function drawLine(fb: Framebuffer, x1: number, y1: number, x2: number, y2: number, color: number): void {
   x1 = Math.round(x1); y1 = Math.round(y1); x2 = Math.round(x2); y2 = Math.round(y2);
   const W = fb.width, H = fb.height, c = fb.color;
+  const ink = color | 0; // int32 (same bits): stores faster than a heap double such as 0xffffffff
   const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
   const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
   // Whole line inside: no bounds test per pixel. Otherwise test each pixel (still no call).
@@ -71,14 +72,14 @@ export function drawLine(fb: Framebuffer, x1: number, y1: number, x2: number, y2
     const ex = 2 * dx, ey = 2 * dy;
     if (inside) {
       for (let k = 0; k <= dx; k++) {
-        c[i] = color;
+        c[i] = ink;
         if (e > tie) { i += rowStep; e -= ex; }
         e += ey;
         i += sx;
       }
     } else {
       for (let k = 0; k <= dx; k++) {
-        if (x >= 0 && y >= 0 && x < W && y < H) c[(H - 1 - y) * W + x] = color;
+        if (x >= 0 && y >= 0 && x < W && y < H) c[(H - 1 - y) * W + x] = ink;
         if (e > tie) { y += sy; e -= ex; }
         e += ey;
         x += sx;
@@ -90,14 +91,14 @@ export function drawLine(fb: Framebuffer, x1: number, y1: number, x2: number, y2
     const ex = 2 * dx, ey = 2 * dy;
     if (inside) {
       for (let k = 0; k <= dy; k++) {
-        c[i] = color;
+        c[i] = ink;
         if (e > tie) { i += sx; e -= ey; }
         e += ex;
         i += rowStep;
       }
     } else {
       for (let k = 0; k <= dy; k++) {
-        if (x >= 0 && y >= 0 && x < W && y < H) c[(H - 1 - y) * W + x] = color;
+        if (x >= 0 && y >= 0 && x < W && y < H) c[(H - 1 - y) * W + x] = ink;
         if (e > tie) { x += sx; e -= ey; }
         e += ex;
         y += sy;
