@@ -105,3 +105,20 @@ test('the float64 zoom limit is reached with a message, and bad links fall back'
   await expect(mandel(page).locator('.fractal-status')).toContainText('float64');
   await expect(page.locator('body')).not.toContainText('NaN');
 });
+
+test('PNG export at a resolution larger than the screen, rendered on the workers', async ({ page }) => {
+  await page.goto('#/fractals');
+  await done(page);
+  await field(page, 'export-w').fill('2400');
+  await field(page, 'export-h').fill('1800');
+  const download = page.waitForEvent('download', { timeout: 60_000 });
+  await page.locator('#export-png').click();
+  const d = await download;
+  expect(d.suggestedFilename()).toBe('mandelbrot-2400x1800.png');
+  const path = await d.path();
+  const { readFileSync } = await import('node:fs');
+  const png = readFileSync(path);
+  expect(png.subarray(1, 4).toString('latin1')).toBe('PNG');
+  expect([png.readUInt32BE(16), png.readUInt32BE(20)]).toEqual([2400, 1800]);
+  await expect(page.locator('#export-status')).toContainText('saved 2400×1800');
+});
