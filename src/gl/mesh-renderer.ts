@@ -31,7 +31,7 @@ export class MeshRenderer {
     this.program = compileProgram(gl, withIlluminate(MESH_VERTEX_SHADER), withIlluminate(MESH_FRAGMENT_SHADER));
     this.vao = gl.createVertexArray()!;
     this.lineIndex = gl.createBuffer()!;
-    for (const name of ['u_view', 'u_proj', 'u_mode', 'u_wire', 'u_light', 'u_eye', 'u_Ia', 'u_ka', 'u_Ii', 'u_kd', 'u_ks', 'u_n', 'u_k', 'u_specular', 'u_distance', 'u_body', 'u_lightColor'])
+    for (const name of ['u_view', 'u_proj', 'u_mode', 'u_size', 'u_wire', 'u_light', 'u_eye', 'u_Ia', 'u_ka', 'u_Ii', 'u_kd', 'u_ks', 'u_n', 'u_k', 'u_specular', 'u_distance', 'u_body', 'u_lightColor'])
       this.u[name] = gl.getUniformLocation(this.program, name);
   }
 
@@ -97,6 +97,7 @@ export class MeshRenderer {
     gl.uniformMatrix4fv(u.u_view, false, this.view);
     gl.uniformMatrix4fv(u.u_proj, false, this.proj);
     gl.uniform1i(u.u_mode, MODE[o.mode]);
+    gl.uniform2f(u.u_size, this.glv.width, this.glv.height);
     gl.uniform3f(u.u_wire, red(o.wireColor), green(o.wireColor), blue(o.wireColor));
     gl.uniform3f(u.u_light, L.light[0], L.light[1], L.light[2]);
     gl.uniform3f(u.u_eye, o.eye[0], o.eye[1], o.eye[2]);

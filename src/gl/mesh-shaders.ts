@@ -12,6 +12,7 @@ in vec3 a_fc;
 uniform mat4 u_view;
 uniform mat4 u_proj;
 uniform int u_mode;
+uniform vec2 u_size;
 flat out vec3 v_flat;
 out vec3 v_gouraud;
 out vec3 v_n;
@@ -19,6 +20,13 @@ out vec3 v_p;
 #include illuminate
 void main() {
   gl_Position = u_proj * u_view * vec4(a_pos, 1.0);
+  if (u_mode == 0 && gl_Position.w > 0.0) {
+    // wireframe: the end points go to the centre of the pixel they fall in, as our Bresenham
+    // lines start and end on whole pixels (drawLine rounds); lines that GL clips keep theirs
+    vec2 win = (gl_Position.xy / gl_Position.w * 0.5 + 0.5) * u_size;
+    win = floor(win) + 0.5;
+    gl_Position.xy = (win / u_size * 2.0 - 1.0) * gl_Position.w;
+  }
   v_flat = u_mode == 1 ? illuminate(a_fc, a_fn) : vec3(0.0);
   v_gouraud = u_mode == 2 ? illuminate(a_pos, a_vn) : vec3(0.0);
   v_n = a_vn;

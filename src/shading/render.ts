@@ -50,11 +50,11 @@ export interface SceneOptions {
   wireColor: number;
 }
 
-export const DEFAULT_HALF_EXTENT = 1.8;
+export const DEFAULT_HALF_EXTENT = 2;
 
 /**
  * A light "above and to the right of the eye": the eye moved by H/2 along the eye system's x
- * (right) and y (up) axes. With `inView`, at (0.15 H, 0.2 H, 0.6 H) in the eye system instead —
+ * (right) and y (up) axes. With `inView`, at (0.08 H, 0.1 H, 0.25 H) in the eye system instead —
  * right of and above the line of sight, in front of the eye — so that the page can show and drag
  * its marker. Falls back to above the eye when the view is undefined.
  */
@@ -62,7 +62,7 @@ export function defaultLight(eye: ArrayLike<number>, gaze: ArrayLike<number>, in
   const v = viewTransform(eye, gaze);
   if (!v.ok) return [eye[0], eye[1], eye[2] + 2];
   const T = v.T, H = v.H;
-  const [a, b, c] = inView ? [0.15, 0.2, 0.6] : [0.5, 0.5, 0];
+  const [a, b, c] = inView ? [0.08, 0.1, 0.25] : [0.5, 0.5, 0];
   // the eye axes in the scene are the columns of T's rotation part
   return [0, 1, 2].map((i) => eye[i] + H * (a * T[4 * i] + b * T[4 * i + 1] + c * T[4 * i + 2]));
 }

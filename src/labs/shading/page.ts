@@ -172,6 +172,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       o.strokeRect(x0, y0, x1 - x0, y1 - y0); o.restore();
     }
     const m = interaction.lightMarker();
+    ours.canvas.dataset.light = m ? `${m[0].toFixed(1)},${m[1].toFixed(1)}` : '';
     if (m) {
       o.beginPath(); o.arc(m[0], m[1], 7, 0, 2 * Math.PI);
       o.fillStyle = '#ffd83d'; o.fill(); o.strokeStyle = '#6b5200'; o.lineWidth = 1.5; o.stroke();
@@ -188,7 +189,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   let lastStats: SceneStats | null = null;
   let lastDiff: DiffResult | null = null;
-  let lastCompare = 0;
+  let lastCompare = 0, compared = 0;
   let raf = 0, wantCompare = false, saveTimer = 0;
   function changed(dragging = false) {
     if (!dragging) save(); else { clearTimeout(saveTimer); saveTimer = window.setTimeout(save, 300); }
@@ -219,6 +220,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
         lastDiff = diffFramebuffers(fb, glFb, { tolerance: 2, out: diffFb, listLimit: 0 });
       }
       diffView.present();
+      stats.element.dataset.compared = String(++compared); // for tests: a fresh comparison is on screen
     }
     stats.update(st, ms, p.gl ? lastDiff : null, glError);
   }

@@ -13,9 +13,9 @@ export function statsPanel() {
     ms: cell('stat-ms'), diff: cell('diff-share'),
   };
   const row = (label: string, td: HTMLTableCellElement) => h('tr', {}, h('td', { class: 'muted', text: label }), td);
-  const element = h('section', { class: 'panel' },
+  const element = h('section', { class: 'panel', id: 'shading-stats' },
     h('h2', { text: 'What was drawn' }),
-    h('table', { class: 'stats', id: 'shading-stats' },
+    h('table', { class: 'stats' },
       row('body', c.body),
       row('rear faces by the angle of N and O − centre (7.1)', c.angle),
       row('rear faces by the side of the plane the eye is on (4.9)', c.plane),
