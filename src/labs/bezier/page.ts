@@ -11,6 +11,7 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, numberField, select, checkbox, button } from '../../ui/dom.ts';
+import { attachFileDrop } from '../../ui/file-drop.ts';
 import { readParams, writeParams } from '../../ui/params.ts';
 import type { PageContext } from '../types.ts';
 import { EditorView, type EditorScene } from './editor-view.ts';
@@ -27,6 +28,12 @@ const COLORS = { background: rgba(16, 21, 28), body: rgba(125, 224, 160), path: 
 const HALF_EXTENT = 2.6;
 /** While playing, the hash is written at most this often (ms). */
 const SAVE_EVERY = 1000;
+
+/** Appends children to an existing element and returns it (the sections are drop targets). */
+function h2<E extends HTMLElement>(el: E, ...children: (Node | string)[]): E {
+  el.append(...children);
+  return el;
+}
 
 export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> {
   const { values, problems } = readParams(schema, ctx.query);
@@ -86,13 +93,6 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
       ...[0, 1, 2].map((c) => numberField('xyz'[c], p[key][c], (v) => { p[key][c] = v; save(); requestRender(); }, { id: `${key}${c}`, width: '4.5em' }).el));
 
   const bodySelect = select('body', BODY_NAMES.map((n) => [n, n] as [string, string]), p.body, (v) => { p.body = v as BodyName; save(); void loadBody(); });
-  const objInput = h('input', { type: 'file', accept: '.obj,text/plain', 'aria-label': 'open an OBJ body' });
-  objInput.addEventListener('change', async () => {
-    const f = objInput.files?.[0];
-    objInput.value = '';
-    if (f) await dropBody(f);
-  }, { signal });
-
   const panel = pointsPanel({
     getPoints: () => p.pts,
     setPoints: (pts) => { p.pts = pts; selected = null; curveChanged(); save(); },
@@ -103,11 +103,18 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     signal,
   });
 
+  const flightSection = h('section', { class: 'panel', id: 'flight' });
+  const editorSection = h('section', { class: 'panel', id: 'editor' });
+  const bodyDrop = attachFileDrop(flightSection, (name, text) => bodyFromText(name, text), {
+    accept: '.obj', label: 'Open an OBJ body…', onError: (m) => ctx.notice(m, 'error'), signal,
+  });
+  // A point-list file dropped on the editor is the new control polygon, as in the points panel.
+  attachFileDrop(editorSection, (name, text) => panel.applyText(text, `“${name}”`), { maxBytes: 4 * 1024 * 1024, onError: (m) => ctx.notice(m, 'error'), signal });
   root.append(
     h('h1', { text: 'Lab 6: Bezier curves and a camera flight' }),
     h('p', { class: 'lead', text: 'Click in the top view to add a control point, drag a point to move it (its height in the side view), Delete or Backspace removes the selected one. The curve is sampled for t = 0, step, …, 1 by the chosen method; the camera flies along it.' }),
     h('div', { class: 'bezier-row' },
-      h('section', { class: 'panel', id: 'editor' },
+      h2(editorSection,
         h('h2', { text: 'Control polygon and curve' }),
         h('div', { class: 'view-label', text: 'top view (x, y), looking down the z axis' }), top.element,
         h('div', { class: 'view-label', text: 'side view (x, z), looking along the y axis' }), side.element,
@@ -117,7 +124,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
         ),
         h('p', {}, 'largest difference between the three methods: ', diffOut, ' ', degreeOut),
       ),
-      h('section', { class: 'panel', id: 'flight' },
+      h2(flightSection,
         h('h2', { text: 'Camera flight' }),
         camView.element,
         camStatus,
@@ -129,21 +136,11 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
         ),
         fixedFields('gaze', 'gaze while the eye moves'),
         fixedFields('eye', 'eye while the gaze moves'),
-        h('div', {}, bodySelect, h('label', { class: 'field' }, h('span', { text: 'or open an OBJ file' }), objInput)),
+        h('div', { class: 'body-row' }, bodySelect, bodyDrop.picker, h('span', { class: 'muted', text: 'or drop an .obj here' })),
       ),
     ),
     panel.element,
   );
-  // Drop an .obj body or a point-list file anywhere on the page.
-  root.addEventListener('dragover', (e) => { e.preventDefault(); }, { signal });
-  root.addEventListener('drop', (e) => {
-    e.preventDefault();
-    const f = e.dataTransfer?.files?.[0];
-    if (!f) return;
-    if (/\.obj$/i.test(f.name)) void dropBody(f);
-    else void panel.loadFile(f);
-  }, { signal });
-
   // --- editing ------------------------------------------------------------------------------
   function select_(i: number | null) {
     selected = i;
@@ -202,12 +199,11 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
       if (gen === bodyGen) ctx.notice(`Cannot load the body ${p.body}: ${(e as Error).message}.`, 'error');
     }
   }
-  async function dropBody(f: File) {
-    if (f.size > 64 * 1024 * 1024) return ctx.notice(`“${f.name}” is too large (over 64 MB).`, 'error');
-    const r = parseObj(await f.text());
-    if (!r.ok) return ctx.notice(`Cannot read “${f.name}”: line ${r.line}: ${r.error}.`, 'error');
+  function bodyFromText(name: string, text: string) {
+    const r = parseObj(text);
+    if (!r.ok) return ctx.notice(`Cannot read “${name}”: line ${r.line}: ${r.error}.`, 'error');
     bodyGen++;
-    setBody(normalizeBody(createBody(r.mesh, f.name)), `${f.name} (dropped; the link keeps the ${p.body})`);
+    setBody(normalizeBody(createBody(r.mesh, name)), `${name} (dropped; the link keeps the ${p.body})`);
   }
   function setBody(b: Body, label: string) {
     body = b;
@@ -302,7 +298,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     if (on) {
       if (pending) { cancelAnimationFrame(pending); pending = 0; }
       if (!raf) raf = requestAnimationFrame(tick);
-    } else requestRender();
+    } else renderAll(); // at once: the throttled status catches up with the frame shown
   }
   ctx.onCleanup(() => { cancelAnimationFrame(raf); cancelAnimationFrame(pending); p.play = false; });
 

@@ -2,6 +2,7 @@
 // the top view cannot show), and all points as text in the point-list format (`v x y z` per line,
 // `#` comments), editable, loadable from a file.
 import { h, numberField, button } from '../../ui/dom.ts';
+import { attachFileDrop } from '../../ui/file-drop.ts';
 import type { PointListResult } from '../../geometry/pointlist.ts';
 import { fmt, MIN_POINTS, MAX_POINTS } from './params.ts';
 
@@ -23,7 +24,6 @@ export function pointsPanel(hooks: PointsPanelHooks) {
   );
   const removeBtn = button('Remove point', () => { if (selected !== null) hooks.remove(selected); }, { id: 'remove-point', class: 'small' });
   const text = h('textarea', { id: 'points-text', rows: 10, cols: 36, spellcheck: 'false', 'aria-label': 'control points, one a line' });
-  const file = h('input', { type: 'file', accept: '.txt,.pts,text/plain', 'aria-label': 'open a point-list file' });
 
   const apply = (source: string, what: string) => {
     const r = hooks.parse(source);
@@ -32,17 +32,11 @@ export function pointsPanel(hooks: PointsPanelHooks) {
     if (r.points.length > MAX_POINTS) return hooks.notice(`${what}: at most ${MAX_POINTS} control points, this has ${r.points.length}.`, 'error');
     hooks.setPoints(r.points);
   };
-  const loadFile = async (f: File) => {
-    if (f.size > 4 * 1024 * 1024) return hooks.notice(`“${f.name}” is too large for a point list (over 4 MB).`, 'error');
-    apply(await f.text(), `“${f.name}”`);
-  };
-  file.addEventListener('change', async () => {
-    const f = file.files?.[0];
-    file.value = '';
-    if (f) await loadFile(f);
-  }, { signal: hooks.signal });
-
-  const element = h('section', { class: 'panel', id: 'points' },
+  const element = h('section', { class: 'panel', id: 'points' });
+  const drop = attachFileDrop(element, (name, t) => apply(t, `“${name}”`), {
+    accept: '.txt,.pts,text/plain', label: 'Open a point list…', maxBytes: 4 * 1024 * 1024, onError: (m) => hooks.notice(m, 'error'), signal: hooks.signal,
+  });
+  element.append(
     h('h2', { text: 'Control points' }),
     h('div', { class: 'row' },
       h('div', {},
@@ -54,7 +48,7 @@ export function pointsPanel(hooks: PointsPanelHooks) {
         h('h3', { text: 'All points (one a line: v x y z, # comments)' }),
         text,
         h('div', {}, button('Apply', () => apply(text.value, 'The point list'), { id: 'apply-points', class: 'small' }), ' ',
-          h('label', { class: 'field' }, h('span', { text: 'or open a file' }), file)),
+          drop.picker, h('span', { class: 'muted', text: ' or drop a file here' })),
       ),
     ),
   );
@@ -75,5 +69,5 @@ export function pointsPanel(hooks: PointsPanelHooks) {
     removeBtn.disabled = i === null;
     if (document.activeElement !== text) text.value = pts.map((q) => `v ${q.map(fmt).join(' ')}`).join('\n') + '\n';
   }
-  return { element, setSelected, refresh, loadFile };
+  return { element, setSelected, refresh, applyText: apply };
 }
