@@ -16,7 +16,7 @@ import { exportPng, download, type ExportJob } from './export.ts';
 
 const KINDS: FractalKind[] = ['mandelbrot', 'julia'];
 /** Iterations (an upper bound, pixels × m) above which the software WebGL comparison waits for a click. */
-const GL_AUTO_BUDGET = 6e7;
+const GL_AUTO_BUDGET = 2e7;
 const MEMBERSHIP_ITERATIONS = 10000;
 
 const fmt = (x: number) => String(Number(x.toPrecision(15)));
@@ -91,8 +91,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   function viewFields(kind: FractalKind): HTMLElement {
     const pre = kind === 'mandelbrot' ? 'm' : 'j';
     const el = h('div', { class: 'fractal-fields' });
+    // typing replaces the history entry (a gesture pushes one): Back should not replay keystrokes
     const changed = () => {
-      save(true);
+      save(false);
       panels[kind].render(viewOf(p, kind));
       if (kind === 'mandelbrot') { updateVerdict(); panels.mandelbrot.refreshOverlay(); }
     };
@@ -111,7 +112,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     el.append(h('div', {}, f.eps.el, f.m.el, f.w.el, f.hh.el), h('div', {}, f.uMin.el, f.uMax.el), h('div', {}, f.vMin.el, f.vMax.el));
     let cRe: ReturnType<typeof numberField> | null = null, cIm: ReturnType<typeof numberField> | null = null;
     if (kind === 'julia') {
-      const cChanged = () => { save(true); panels.julia.render(viewOf(p, 'julia')); updateVerdict(); panels.mandelbrot.refreshOverlay(); };
+      const cChanged = () => { save(false); panels.julia.render(viewOf(p, 'julia')); updateVerdict(); panels.mandelbrot.refreshOverlay(); };
       cRe = numberField('c_real', p.c[0], (x) => { p.c = [x, p.c[1]]; cChanged(); }, { id: 'c-re', width: '9em' });
       cIm = numberField('c_imag', p.c[1], (x) => { p.c = [p.c[0], x]; cChanged(); }, { id: 'c-im', width: '9em' });
       el.append(h('div', {}, cRe.el, cIm.el));
@@ -161,7 +162,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       (inSet
         ? `|z| stays ≤ 2 for ${MEMBERSHIP_ITERATIONS} iterations, so c is in the Mandelbrot set and this Julia set is connected.`
         : `|z| exceeds 2 after ${deep + 1} iterations, so c is not in the Mandelbrot set and this Julia set is not connected (it is dust).`) +
-      ` In the Mandelbrot view its pixel gets k = ${k}${k === mv.m ? ' = m' : ''}.`;
+      ` With the Mandelbrot view’s eps = ${fmt(mv.eps)} and m = ${mv.m} the procedure gives c k = ${k}${k === mv.m ? ' = m' : ''}.`;
   }
 
   // --- WebGL comparison --------------------------------------------------------------------
@@ -224,8 +225,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
         : 'Zoom in far enough (pixel steps below about 10⁻⁷·|u|) and float32 cannot tell neighbouring pixels apart: the shader’s image turns blocky.');
   }
 
+  // the (synchronous, software) WebGL comparison waits until the view has been still for a moment
+  let compareTimer = 0;
   function onRendered(kind: FractalKind): void {
-    if (kind === compareKind) compare(false);
+    if (kind !== compareKind) return;
+    clearTimeout(compareTimer);
+    compareTimer = window.setTimeout(() => compare(false), 250);
   }
 
   // --- PNG export ----------------------------------------------------------------------------
@@ -287,6 +292,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   });
 
   ctx.onCleanup(() => {
+    clearTimeout(compareTimer);
     job?.cancel();
     for (const k of KINDS) panels[k].dispose();
     gl?.dispose();
