@@ -74,3 +74,20 @@ test('a bad link falls back to the defaults with a notice; a bad field is marked
   await expect(page.locator('#line-x1')).toHaveClass(/invalid/);
   await expect(page.locator('#line-count')).toContainText('191 pixels');
 });
+
+test('random lines: WebGL differs from ours in exactly one pixel, the end with the larger x (flat) or y (steep)', async ({ page }) => {
+  await page.goto('#/line?view=overlay');
+  let seed = 99;
+  const rnd = (n: number) => (seed = (seed * 1103515245 + 12345) & 0x7fffffff) % n;
+  for (let k = 0; k < 40; k++) {
+    const x1 = rnd(400), y1 = rnd(230), x2 = rnd(400), y2 = k % 4 === 0 ? Math.min(229, y1 + Math.floor(Math.abs(x2 - x1) / 2)) : rnd(230); // some ties
+    if (x1 === x2 && y1 === y2) continue;
+    await page.evaluate((hh) => { location.hash = hh; }, `#/line?x1=${x1}&y1=${y1}&x2=${x2}&y2=${y2}&view=overlay`);
+    const n = Math.max(Math.abs(x2 - x1), Math.abs(y2 - y1)) + 1;
+    await expect(page.locator('#line-count')).toContainText(`= ${n})`);
+    const flat = Math.abs(x2 - x1) >= Math.abs(y2 - y1);
+    const [ex, ey] = flat ? (x1 > x2 ? [x1, y1] : [x2, y2]) : (y1 > y2 ? [x1, y1] : [x2, y2]);
+    await expect(page.locator('#line-diff-count'), `(${x1},${y1}) → (${x2},${y2})`).toHaveText('1');
+    await expect(page.locator('#line-diff li')).toHaveText([new RegExp(`^\\(${ex}, ${ey}\\) only ours: the end pixel`)]);
+  }
+});

@@ -104,3 +104,30 @@ test('a non-convex polygon is named, drawn in outline and not tested; bad input 
   await page.locator('#poly-clear').click();
   await expect(page.locator('#poly-orientation')).toContainText('No vertices yet');
 });
+
+test('random convex polygons: WebGL fills exactly our pixels', async ({ page }) => {
+  await page.goto('#/polygon');
+  let seed = 5;
+  const rnd = (n: number) => (seed = (seed * 1103515245 + 12345) & 0x7fffffff) % n;
+  const hull = (pts: number[][]) => {
+    const p = [...new Map(pts.map((q) => [q.join(), q])).values()].sort((a, b) => a[0] - b[0] || a[1] - b[1]);
+    const cr = (o: number[], a: number[], b: number[]) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    const lo: number[][] = [], up: number[][] = [];
+    for (const q of p) { while (lo.length >= 2 && cr(lo[lo.length - 2], lo[lo.length - 1], q) <= 0) lo.pop(); lo.push(q); }
+    for (const q of [...p].reverse()) { while (up.length >= 2 && cr(up[up.length - 2], up[up.length - 1], q) <= 0) up.pop(); up.push(q); }
+    return [...lo.slice(0, -1), ...up.slice(0, -1)];
+  };
+  let tried = 0;
+  for (let k = 0; k < 40; k++) {
+    const s = k % 3 === 0 ? 10 : 1; // a coarse grid gives many horizontal and vertical edges
+    const h = hull(Array.from({ length: 3 + rnd(8) }, () => [rnd(Math.floor(W / s)) * s, rnd(Math.floor(H / s)) * s]));
+    if (h.length < 3) continue;
+    const list = (k % 2 ? h : [...h].reverse()).map((v) => v.join(',')).join(' ');
+    await page.evaluate((hh) => { location.hash = hh; }, `#/polygon?pts=${list.replace(/ /g, ',')}&closed=1`);
+    await expect(page.locator('#poly-vertices')).toHaveValue(list);
+    await expect(page.locator('#poly-shape')).toHaveText('The polygon is convex.');
+    await expect(page.locator('#poly-diff-count'), list).toHaveText('0');
+    tried++;
+  }
+  expect(tried).toBeGreaterThan(30);
+});

@@ -217,7 +217,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       msgShape.textContent = a.convex ? 'The polygon is convex.' : `The polygon is ${a.reason}. It is drawn in outline only, not filled or tested as a convex polygon.`;
       msgShape.className = a.convex ? 'agree' : 'disagree';
     }
-    tableBox.append(edgeTable(a));
+    tableBox.append(h('div', { style: 'overflow-x:auto;max-width:100%' }, edgeTable(a)));
     if (a.convex) {
       const r = testPoint(a.edges, p.tx, p.ty);
       msgTest.textContent = `V = (${p.tx}, ${p.ty}): ${pointMessage(r)}`;
