@@ -17,6 +17,16 @@ bench('plain procedure (escapeCount per pixel, 1 thread)', () => renderPlain(v, 
 bench('fast kernel, 1 thread', () => renderFast(v, out), { units: iterations, unitName: 'iterations', minMs: 2000 });
 for (let i = 0; i < out.length; i++) if (out[i] !== reference[i]) throw new Error(`fast kernel differs at ${i}`);
 
+// CPU time per frame (user + system of this process, no workers alive): what the kernels cost when
+// the machine is shared with other work and wall-clock medians are inflated by waiting for a core.
+for (const [name, fn] of [['plain procedure', () => renderPlain(v, out)], ['fast kernel', () => renderFast(v, out)]] as const) {
+  const runs = 5;
+  const c0 = process.cpuUsage();
+  for (let i = 0; i < runs; i++) fn();
+  const c = process.cpuUsage(c0);
+  console.log(`${(name + ', CPU time per frame').padEnd(56)}        ${((c.user + c.system) / 1000 / runs).toFixed(1).padStart(9)} ms`);
+}
+
 // --- all cores: TileScheduler over worker_threads ---------------------------------------------
 const TSX_API = import.meta.resolve('tsx/esm/api');
 function threadWorker(): TileWorker {
