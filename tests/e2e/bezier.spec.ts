@@ -148,3 +148,17 @@ test('the point list: apply a typed list, and a bad line is reported with its nu
   expect(await degree(page)).toBe(3);
   await expect(page.locator('body')).not.toContainText('NaN');
 });
+
+test('opening files: a point list becomes the control polygon, an OBJ the body, a broken OBJ a message', async ({ page }) => {
+  await page.goto('#/bezier');
+  await expect(page.locator('#camera-status')).toContainText('faces drawn');
+  await page.locator('#points input[type=file]').setInputFiles({ name: 'path.txt', mimeType: 'text/plain', buffer: Buffer.from('# path\nv 3 0 1\nv 0 3 2\nv -3 0 1\n') });
+  await expect(page.locator('#degree')).toContainText('degree 2');
+  const obj = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n';
+  await page.locator('#flight input[type=file]').setInputFiles({ name: 'tet.obj', mimeType: 'text/plain', buffer: Buffer.from(obj) });
+  await expect(page.locator('#camera-status')).toContainText('tet.obj');
+  await expect(page.locator('#camera-status')).toContainText('of 4');
+  await page.locator('#flight input[type=file]').setInputFiles({ name: 'bad.obj', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nf 1 2 x\n') });
+  await expect(page.locator('.notice.error')).toContainText('line 2');
+  await expect(page.locator('#camera-status')).toContainText('tet.obj'); // the previous body stays
+});

@@ -25,7 +25,7 @@ export { schema };
 const CAM = 480;
 const COLORS = { background: rgba(16, 21, 28), body: rgba(125, 224, 160), path: rgba(70, 92, 128) };
 /** Plane units from the centre of the camera view to its edge (the body fits [−1, 1]). */
-const HALF_EXTENT = 2.6;
+const HALF_EXTENT = 2.2;
 /** While playing, the hash is written at most this often (ms). */
 const SAVE_EVERY = 1000;
 
