@@ -79,7 +79,10 @@ function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
   let degenerateFaces = 0;
   for (let f = 0; f < faceCount; f++) if (!facePlane(vertices, faces, f, planes, f * 4)) degenerateFaces++;
 
-  const convex = closed && consistent && faceCount >= 4 && isConvex(vertices, planes, faceCount, size);
+  const convex = closed && consistent && faceCount >= 4 &&
+    (faceCount * vertexCount <= EXACT_CONVEXITY_BUDGET
+      ? isConvex(vertices, planes, faceCount, size)
+      : isLocallyConvex(vertices, faces, planes, faceEdges, edges.length / 2, size));
   return {
     name, vertices, faces, vertexCount, faceCount, planes, min, max, centre, size,
     consistent, closed, flipped, convex, volume, edges, faceEdges, degenerateFaces,
@@ -163,6 +166,44 @@ function buildEdges(faces: Uint32Array, vertexCount: number) {
       if (id === e) { edges[2 * e] = v; edges[2 * e + 1] = hiOf[e]; e++; }
     }
   return { edges, faceEdges, consistent, closed };
+}
+
+/** Faces × vertices up to which convexity is checked exactly (every vertex against every plane). */
+export const EXACT_CONVEXITY_BUDGET = 3e7;
+
+/**
+ * For large closed bodies: every edge is convex (the far vertex of each neighbouring face is on or
+ * below the face's plane) and the surface is one connected piece. A closed, connected, locally
+ * convex surface bounds a convex body (Hadamard), so this is O(faces) instead of O(faces × vertices).
+ */
+function isLocallyConvex(v: Float64Array, faces: Uint32Array, planes: Float64Array, faceEdges: Uint32Array, edgeCount: number, size: readonly number[]): boolean {
+  const extent = Math.max(size[0], size[1], size[2]) || 1;
+  const other = new Int32Array(edgeCount).fill(-1); // the first face seen on each edge
+  const parent = new Int32Array(faces.length / 3);
+  for (let f = 0; f < parent.length; f++) parent[f] = f;
+  const find = (x: number) => { while (parent[x] !== x) { parent[x] = parent[parent[x]]; x = parent[x]; } return x; };
+  const below = (f: number, vi: number) => {
+    const A = planes[f * 4], B = planes[f * 4 + 1], C = planes[f * 4 + 2], D = planes[f * 4 + 3];
+    return A * v[vi * 3] + B * v[vi * 3 + 1] + C * v[vi * 3 + 2] + D <= 1e-9 * extent * Math.hypot(A, B, C);
+  };
+  const far = (face: number, a: number, b: number) => {
+    for (let k = 0; k < 3; k++) { const x = faces[face * 3 + k]; if (x !== a && x !== b) return x; }
+    return faces[face * 3];
+  };
+  for (let h = 0; h < faceEdges.length; h++) {
+    const e = faceEdges[h];
+    if (e === NO_EDGE) continue;
+    const f = (h / 3) | 0;
+    const g = other[e];
+    if (g < 0) { other[e] = f; continue; }
+    // the vertex of each face that is not on the shared edge must be below the other face's plane
+    const a = faces[h], b = faces[h - (h % 3) + ((h % 3) + 1) % 3];
+    if (!below(f, far(g, a, b)) || !below(g, far(f, a, b))) return false;
+    parent[find(f)] = find(g);
+  }
+  const root = find(0);
+  for (let f = 1; f < parent.length; f++) if (find(f) !== root) return false;
+  return true;
 }
 
 /** Every vertex on or below every (non-degenerate) face plane, with a tolerance relative to the body's size. */

@@ -109,3 +109,37 @@ describe('pointInBody', () => {
     }
   });
 });
+
+describe('convexity of large bodies (local test)', () => {
+  it('a finely subdivided sphere is convex, the same with one vertex pushed in is not, two spheres are not', async () => {
+    const { EXACT_CONVEXITY_BUDGET } = await import('../../../src/geometry/body.ts');
+    const ico = await loadBundledBody('icosphere');
+    // subdivide the icosphere until faces × vertices exceeds the exact budget
+    let v = Array.from(ico.vertices), f = Array.from(ico.faces);
+    while ((f.length / 3) * (v.length / 3) <= EXACT_CONVEXITY_BUDGET) {
+      const mid = new Map<number, number>();
+      const m = (a: number, b: number) => {
+        const key = Math.min(a, b) * 1e7 + Math.max(a, b);
+        let i = mid.get(key);
+        if (i === undefined) {
+          const p = [0, 1, 2].map((k) => (v[a * 3 + k] + v[b * 3 + k]) / 2), l = Math.hypot(...p);
+          i = v.length / 3; v.push(...p.map((x) => x / l)); mid.set(key, i);
+        }
+        return i;
+      };
+      const nf: number[] = [];
+      for (let t = 0; t < f.length; t += 3) {
+        const [a, b, c] = [f[t], f[t + 1], f[t + 2]], ab = m(a, b), bc = m(b, c), ca = m(c, a);
+        nf.push(a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca);
+      }
+      f = nf;
+    }
+    const mk = (verts: number[], faces: number[]) => createBody({ vertices: Float64Array.from(verts), faces: Uint32Array.from(faces) });
+    expect(mk(v, f).convex).toBe(true);
+    const dented = v.slice(); for (let k = 0; k < 3; k++) dented[k] *= 0.9;
+    expect(mk(dented, f).convex).toBe(false);
+    const n = v.length / 3;
+    const two = mk([...v, ...v.map((x, i) => (i % 3 === 0 ? x + 5 : x))], [...f, ...f.map((i) => i + n)]);
+    expect([two.closed, two.convex]).toEqual([true, false]);
+  });
+});
