@@ -121,6 +121,16 @@ describe('the fast kernel returns the same k as the procedure', () => {
     }
   });
 
+  it('with eps just above the shortcut’s bound (2.1 … 3) and long orbits, on the whole set', () => {
+    fc.assert(
+      fc.property(fc.double({ min: 2.11, max: 3, noNaN: true }), fc.integer({ min: 200, max: 1500 }), (eps, m) => {
+        const v: FractalView = { kind: 'mandelbrot', eps, m, uMin: -2.1, uMax: 0.6, vMin: -1.2, vMax: 1.2, width: 61, height: 53, cRe: 0, cIm: 0 };
+        return differing(renderPlain(v), renderFast(v)) === 0;
+      }),
+      { numRuns: 12 },
+    );
+  });
+
   it('with small m a point deep in the cardioid still gets k = m, and eps ≤ 2 disables the shortcut', () => {
     expect(insideCardioidOrBulb(0, 0)).toBe(true);
     expect(insideCardioidOrBulb(-1, 0)).toBe(true);
