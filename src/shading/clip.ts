@@ -9,7 +9,7 @@
 // sibling with a stride. An intersection is always computed from the inside vertex towards the
 // outside one, so two triangles that share a clipped edge get bit-identical new vertices.
 import type { Framebuffer } from '../raster/framebuffer.ts';
-import { rasterizeTriangle, type FragmentProgram, type RasterState } from '../raster/triangle.ts';
+import { rasterizeTriangle, type FragmentProgram, type RasterState, type TriangleRasterizer } from '../raster/triangle.ts';
 
 /** Eye system → window coordinates (continuous, y up, pixel (x, y) centred at (x + ½, y + ½)). */
 export interface EyeToWindow {
@@ -38,9 +38,13 @@ function setPlanes(p: EyeToWindow): void {
 
 /**
  * Clips the eye-system triangle `eyeTri` (per vertex x_o y_o z_o then the varyings, stride 3 + n)
- * and rasterizes what is in front of the near plane. Returns the painted pixels.
+ * and rasterizes what is in front of the near plane (with `raster`, the program's own rasterizer
+ * instance). Returns the painted pixels.
  */
-export function drawEyeTriangle(fb: Framebuffer, eyeTri: Float64Array, p: EyeToWindow, program: FragmentProgram, face: number, state: RasterState): number {
+export function drawEyeTriangle(
+  fb: Framebuffer, eyeTri: Float64Array, p: EyeToWindow, program: FragmentProgram, face: number, state: RasterState,
+  raster: TriangleRasterizer = rasterizeTriangle,
+): number {
   const stride = 3 + program.varyings;
   if (bufA.length < MAX_VERTS * stride) {
     bufA = new Float64Array(MAX_VERTS * stride); bufB = new Float64Array(MAX_VERTS * stride); tri = new Float64Array(3 * stride);
@@ -73,7 +77,7 @@ export function drawEyeTriangle(fb: Framebuffer, eyeTri: Float64Array, p: EyeToW
   for (let i = 1; i + 1 < n; i++) {
     project(src, i, tri, 1, stride, p);
     project(src, i + 1, tri, 2, stride, p);
-    painted += rasterizeTriangle(fb, tri, program, face, state);
+    painted += raster(fb, tri, program, face, state);
   }
   return painted;
 }

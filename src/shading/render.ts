@@ -6,7 +6,7 @@
 // a body whose rectangle misses the image is skipped whole.
 import type { Framebuffer } from '../raster/framebuffer.ts';
 import { drawLine } from '../raster/line.ts';
-import { fullState, type RasterState } from '../raster/triangle.ts';
+import { fullState, createTriangleRasterizer, type RasterState } from '../raster/triangle.ts';
 import { viewTransform } from '../view/transform.ts';
 import { transformVertices, nearPlane } from '../view/project.ts';
 import { makeViewport, pixelX, pixelY, type Viewport } from '../view/viewport.ts';
@@ -94,6 +94,8 @@ export type SceneStats =
   | { ok: false; error: string };
 
 const programs: Record<Exclude<ShadingMode, 'wire'>, ShaderProgram> = { flat: new FlatShader(), gouraud: new GouraudShader(), phong: new PhongShader() };
+/** One instance of the one rasterizer per program (see createTriangleRasterizer). */
+const rasterizers = { flat: createTriangleRasterizer(), gouraud: createTriangleRasterizer(), phong: createTriangleRasterizer() };
 let eyeV: Float64Array = new Float64Array(0);
 let visible = new Uint8Array(0);
 const eyeTri = new Float64Array(3 * 16);
@@ -146,7 +148,7 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
   const state: RasterState = fullState(fb, o.perspectiveCorrect, o.zBuffer);
   state.x0 = rect.x0; state.y0 = rect.y0; state.x1 = rect.x1; state.y1 = rect.y1;
   if (o.zBuffer) clearDepthRect(fb, rect);
-  const program = programs[o.mode];
+  const program = programs[o.mode], raster = rasterizers[o.mode];
   const lighting = o.lighting;
   lighting.eye = o.eye;
   program.begin(body, lighting);
@@ -162,7 +164,7 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
       program.vertex(v, eyeTri, k * stride + 3);
     }
     drawn++;
-    pixels += drawEyeTriangle(fb, eyeTri, proj, program, f, state);
+    pixels += drawEyeTriangle(fb, eyeTri, proj, program, f, state, raster);
   }
   return { ...base, drawn, pixels };
 }

@@ -34,7 +34,7 @@ export function visibleFacesByAngle(
     const cz = (vertices[a + 2] + vertices[b + 2] + vertices[c + 2]) / 3;
     const vx = ox - cx, vy = oy - cy, vz = oz - cz;
     const nx = planes[4 * f], ny = planes[4 * f + 1], nz = planes[4 * f + 2];
-    const len = Math.hypot(nx, ny, nz) * Math.hypot(vx, vy, vz);
+    const len = Math.sqrt((nx * nx + ny * ny + nz * nz) * (vx * vx + vy * vy + vz * vz)); // (Math.hypot is slow)
     const cos = len > 0 ? (nx * vx + ny * vy + nz * vz) / len : 0;
     out[f] = cos > EDGE_ON ? 1 : 0; // 0°–90°: not a rear face
   }
@@ -102,7 +102,7 @@ export function visibleFacesByProjection(
       s = s > EDGE_ON * (ax * ax + ay * ay + bx * bx + by * by) ? 1 : 0;
     } else {
       s = p[0] * (p[4] * p[8] - p[5] * p[7]) - p[1] * (p[3] * p[8] - p[5] * p[6]) + p[2] * (p[3] * p[7] - p[4] * p[6]);
-      s = s > EDGE_ON * Math.hypot(p[0], p[1], p[2]) * Math.hypot(p[3], p[4], p[5]) * Math.hypot(p[6], p[7], p[8]) ? 1 : 0;
+      s = s > EDGE_ON * Math.sqrt((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]) * (p[6] * p[6] + p[7] * p[7] + p[8] * p[8])) ? 1 : 0;
     }
     out[f] = s; // counter-clockwise in the y-up projection plane: a front face
   }
