@@ -111,4 +111,36 @@ describe('parseObj', () => {
       { numRuns: 1000 },
     );
   });
+  it('property: every accepted face form, polygons, comments, CRLF and ignored lines give the same mesh', () => {
+    const coord = fc.double({ noNaN: true, noDefaultInfinity: true, min: -1e6, max: 1e6 });
+    const face = (n: number) => fc.array(fc.nat({ max: n - 1 }), { minLength: 3, maxLength: 6 });
+    const form = fc.constantFrom('i', 'i/j', 'i/j/k', 'i//k', '-i', '-i/j', '-i//k');
+    fc.assert(
+      fc.property(
+        fc.array(fc.tuple(coord, coord, coord), { minLength: 3, maxLength: 12 }).chain((verts) =>
+          fc.tuple(fc.constant(verts), fc.array(fc.tuple(face(verts.length), fc.array(form, { minLength: 6, maxLength: 6 })), { minLength: 1, maxLength: 8 }),
+            fc.boolean(), fc.array(fc.constantFrom('# note', '', 'vn 0 0 1', 'vt 0.5 0.5', 'g part', 'o obj', 's 1', 'usemtl m', 'mtllib a.mtl', '   '), { maxLength: 6 }))),
+        ([verts, faces, crlf, noise]) => {
+          const V = verts.length;
+          const num = (x: number) => (Object.is(x, -0) ? '-0' : String(x));
+          const lines: string[] = [noise[0] ?? '# header'];
+          verts.forEach((p, i) => { lines.push(`v ${p.map(num).join(i % 2 ? '  ' : ' ')}${i % 3 ? '' : ' # c'}`); if (noise[i % (noise.length || 1)]) lines.push(noise[i % noise.length]); });
+          const expected: number[] = [];
+          for (const [idx, forms] of faces) {
+            const toks = idx.map((i, k) => {
+              const f = forms[k % forms.length];
+              const n = f.startsWith('-') ? String(i - V) : String(i + 1);
+              return f.replace(/^-?i/, n).replace('j', '1').replace('k', '2');
+            });
+            lines.push(`f ${toks.join(' ')}`);
+            for (let k = 1; k + 1 < idx.length; k++) expected.push(idx[0], idx[k], idx[k + 1]);
+          }
+          const r = ok(lines.join(crlf ? '\r\n' : '\n'));
+          expect(Array.from(r.mesh.vertices)).toEqual(verts.flat());
+          expect(Array.from(r.mesh.faces)).toEqual(expected);
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
 });
