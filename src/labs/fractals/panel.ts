@@ -9,8 +9,12 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h } from '../../ui/dom.ts';
 
-export function webWorker(): TileWorker {
+export function webWorker(onError?: (message: string) => void): TileWorker {
   const w = new Worker(new URL('../../fractal/worker.ts', import.meta.url), { type: 'module' });
+  w.onerror = (e) => {
+    e.preventDefault();
+    onError?.(`a render worker failed (${e.message || 'it could not be loaded'}); reload the page`);
+  };
   return {
     post: (req) => w.postMessage(req),
     onResult: (fn) => { w.onmessage = (e: MessageEvent<TileResult>) => fn(e.data); },
@@ -75,7 +79,10 @@ export class FractalPanel {
     this.cv.canvas.style.cursor = 'crosshair';
     this.cv.canvas.style.touchAction = 'none';
     this.cv.addOverlay((o) => this.drawOverlay(o));
-    this.scheduler = new TileScheduler(webWorker, workerCount());
+    this.scheduler = new TileScheduler(() => webWorker((msg) => {
+      this.status.textContent = `Not drawn: ${msg}.`;
+      this.status.classList.add('bad');
+    }), workerCount());
     this.status = h('div', { class: 'fractal-status muted', 'aria-live': 'polite' });
     this.coords = h('div', { class: 'fractal-coords mono muted', text: '\u00a0' });
     this.element = h('div', { class: 'fractal-panel', 'data-kind': view.kind, 'data-state': 'rendering' }, this.cv.element, this.coords, this.status);
