@@ -10,8 +10,8 @@ export interface FileDropOptions {
   accept?: string;
   /** Text of the picker button. */
   label?: string;
-  /** Called with a user-readable message when a file is refused. */
-  onError: (message: string) => void;
+  /** Called with a user-readable message when a file is refused (default: a notice at the top of target). */
+  onError?: (message: string) => void;
   /** Listeners are removed when it aborts (pass ctx.signal). */
   signal?: AbortSignal;
 }
@@ -25,24 +25,36 @@ export interface FileDrop {
 const mb = (b: number) => (b >= 1048576 ? `${(b / 1048576).toFixed(1)} MB` : b >= 1024 ? `${(b / 1024).toFixed(0)} kB` : `${b} bytes`);
 
 /** Wires a file picker and drag-and-drop onto `target`; onText gets the file's name and text. */
-export function attachFileDrop(target: HTMLElement, onText: (name: string, text: string) => void, opts: FileDropOptions): FileDrop {
+export function attachFileDrop(target: HTMLElement, onText: (name: string, text: string) => void, opts: FileDropOptions = {}): FileDrop {
   const maxBytes = opts.maxBytes ?? 64 * 1024 * 1024;
+  let shown: HTMLElement | null = null;
+  const onError = opts.onError ?? ((m: string) => {
+    shown?.remove();
+    shown = h('div', { class: 'notice error file-drop-error', role: 'alert', text: m });
+    target.prepend(shown);
+  });
+  const accept = (name: string, text: string) => { shown?.remove(); shown = null; onText(name, text); };
   const input = h('input', { type: 'file', accept: opts.accept, class: 'visually-hidden' });
-  const picker = h('label', { class: 'file-picker button small' }, h('span', { text: opts.label ?? 'Open file…' }), input);
+  const picker = h('label', {
+    class: 'file-picker',
+    style: 'display:inline-block;padding:4px 10px;border:1px solid var(--line,#d8dde4);border-radius:6px;background:#f3f6fb;cursor:pointer;font-size:14px',
+  }, h('span', { text: opts.label ?? 'Open file…' }), input);
+  picker.tabIndex = 0;
+  picker.addEventListener('keydown', (e) => { if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); input.click(); } }, opts.signal ? { signal: opts.signal } : {});
   const sig = opts.signal ? { signal: opts.signal } : {};
 
   const take = (files: FileList | null | undefined) => {
     if (!files || files.length === 0) return;
-    if (files.length > 1) { opts.onError(`Drop one file at a time (${files.length} were dropped).`); return; }
+    if (files.length > 1) { onError(`Drop one file at a time (${files.length} were dropped).`); return; }
     const f = files[0];
-    if (f.size > maxBytes) { opts.onError(`${f.name} is too large: ${mb(f.size)}, the limit is ${mb(maxBytes)}.`); return; }
+    if (f.size > maxBytes) { onError(`${f.name} is too large: ${mb(f.size)}, the limit is ${mb(maxBytes)}.`); return; }
     f.text().then(
       (text) => {
         if (opts.signal?.aborted) return;
-        if (text.includes('\u0000')) { opts.onError(`${f.name} is not a text file.`); return; }
-        onText(f.name, text);
+        if (text.includes('\u0000')) { onError(`${f.name} is not a text file.`); return; }
+        accept(f.name, text);
       },
-      () => opts.onError(`${f.name} could not be read.`),
+      () => onError(`${f.name} could not be read.`),
     );
   };
 
