@@ -162,7 +162,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       (inSet
         ? `|z| stays ≤ 2 for ${MEMBERSHIP_ITERATIONS} iterations, so c is in the Mandelbrot set and this Julia set is connected.`
         : `|z| exceeds 2 after ${deep + 1} iterations, so c is not in the Mandelbrot set and this Julia set is not connected (it is dust).`) +
-      ` With the Mandelbrot view’s eps = ${fmt(mv.eps)} and m = ${mv.m} the procedure gives c k = ${k}${k === mv.m ? ' = m' : ''}.`;
+      ` With the Mandelbrot view’s eps = ${fmt(mv.eps)} and m = ${mv.m} the procedure gives c the count k = ${k}${k === mv.m ? ' = m' : ''}.`;
   }
 
   // --- WebGL comparison --------------------------------------------------------------------
