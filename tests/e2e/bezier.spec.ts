@@ -56,6 +56,14 @@ test('clicking adds control points; Delete removes the selected one', async ({ p
   await page.keyboard.press('Backspace');
   expect(await degree(page)).toBe(8);
   expect((await hashPoints(page)).split(';')).toHaveLength(9);
+  // the arrow keys nudge the selected point in the focused view
+  await page.mouse.click(...(await at(page, 'top', -7, 0)));
+  await expect(page.locator('#selected-title')).toHaveText('point 4');
+  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('Shift+ArrowRight');
+  await expect(page.locator('#px')).toHaveValue('-6');
+  await expect(page.locator('#py')).toHaveValue('0.1');
+  expect((await hashPoints(page)).split(';')[4]).toBe('-6,0.1,3');
 });
 
 test('dragging a point changes the curve; the side view and the fields edit its height', async ({ page }) => {

@@ -167,6 +167,14 @@ export class EditorView {
     }
     this.polyline(scene.points, C_POLY, false);
     this.polyline(scene.curve, C_CURVE, true);
+    // With a coarse step the sampled points themselves are marked (6.3 step 4: "plot the points").
+    if (scene.curve.length <= 3 * 60) {
+      for (let k = 0; k < scene.curve.length; k += 3) {
+        const [x, y] = this.toWindow(scene.curve, k);
+        const px = Math.round(x), py = Math.round(y);
+        for (let dy = -2; dy <= 2; dy++) for (let dx = -2; dx <= 2; dx++) if (dx * dx + dy * dy < 8) fb.setPixel(px + dx, py + dy, C_CURVE);
+      }
+    }
     this.view.present();
   }
 

@@ -167,10 +167,22 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     save();
   }
   window.addEventListener('keydown', (e) => {
-    if (e.key !== 'Delete' && e.key !== 'Backspace') return;
     const t = e.target as HTMLElement | null;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable)) return;
     if (selected === null) return;
+    // Arrow keys nudge the selected point in the focused view's plane (Shift: by 1, else 0.1).
+    const view = t === top.view.canvas ? top : t === side.view.canvas ? side : null;
+    const arrow = ({ ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] } as Record<string, number[]>)[e.key];
+    if (view && arrow) {
+      e.preventDefault();
+      const d = e.shiftKey ? 1 : 0.1, q = p.pts[selected];
+      q[view.axes[0]] = Math.round((q[view.axes[0]] + arrow[0] * d) * 100) / 100;
+      q[view.axes[1]] = Math.round((q[view.axes[1]] + arrow[1] * d) * 100) / 100;
+      curveChanged();
+      save();
+      return;
+    }
+    if (e.key !== 'Delete' && e.key !== 'Backspace') return;
+    if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable)) return;
     e.preventDefault();
     removePoint(selected);
   }, { signal });
