@@ -30,7 +30,7 @@ const HALF_EXTENT = 2.2;
 const SAVE_EVERY = 1000;
 
 /** Appends children to an existing element and returns it (the sections are drop targets). */
-function h2<E extends HTMLElement>(el: E, ...children: (Node | string)[]): E {
+function fillIn<E extends HTMLElement>(el: E, ...children: (Node | string)[]): E {
   el.append(...children);
   return el;
 }
@@ -114,7 +114,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     h('h1', { text: 'Lab 6: Bezier curves and a camera flight' }),
     h('p', { class: 'lead', text: 'Click in the top view to add a control point, drag a point to move it (its height in the side view), Delete or Backspace removes the selected one. The curve is sampled for t = 0, step, …, 1 by the chosen method; the camera flies along it.' }),
     h('div', { class: 'bezier-row' },
-      h2(editorSection,
+      fillIn(editorSection,
         h('h2', { text: 'Control polygon and curve' }),
         h('div', { class: 'view-label', text: 'top view (x, y), looking down the z axis' }), top.element,
         h('div', { class: 'view-label', text: 'side view (x, z), looking along the y axis' }), side.element,
@@ -124,7 +124,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
         ),
         h('p', {}, 'largest difference between the three methods: ', diffOut, ' ', degreeOut),
       ),
-      h2(flightSection,
+      fillIn(flightSection,
         h('h2', { text: 'Camera flight' }),
         camView.element,
         camStatus,
