@@ -78,3 +78,31 @@ describe('drawWireframe', () => {
     expect(fb.countNot(0)).toBeGreaterThan(0); // the far face's edges, seen from inside
   });
 });
+
+import { mat4, vec4 } from 'gl-matrix';
+import { glFrustum, ndcX, ndcY } from '../../../src/view/viewport.ts';
+import { nearPlane, toEye } from '../../../src/view/project.ts';
+
+describe('the viewport matches gl-matrix perspective + the GL viewport transform', () => {
+  it('formula 5.9 then toPixel = lookAt, perspective(glFrustum), NDC → window − 0.5', () => {
+    const O = [2, -3, 1.5], G = [0.2, 0.1, -0.3];
+    const v = viewTransform(O, G);
+    if (!v.ok) throw new Error(v.error);
+    for (const [w, hgt, half] of [[400, 340, 1.5], [640, 480, 0.7], [300, 500, 2]]) {
+      const vp = makeViewport(w, hgt, half);
+      const { fovy, aspect } = glFrustum(vp, v.H);
+      const view = mat4.lookAt(mat4.create(), O as [number, number, number], G as [number, number, number], [0, 0, 1]);
+      const proj = mat4.perspective(mat4.create(), fovy, aspect, nearPlane(v.H), 100);
+      for (const p of [[0, 0, 0], [1, 0.5, -0.2], [-0.7, 0.9, 0.4]]) {
+        const e = [0, 0, 0];
+        toEye(e, v.T, p[0], p[1], p[2]);
+        const pp = projectPoint(e, v.H)!;
+        const ours = toPixel(vp, pp[0], pp[1]);
+        const c = vec4.transformMat4(vec4.create(), vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], view), proj);
+        const nx = c[0] / c[3], ny = c[1] / c[3];
+        expectClose([ndcX(vp, pp[0]), ndcY(vp, pp[1])], [nx, ny], 1e-5);
+        expectClose(Array.from(ours), [((nx + 1) / 2) * w - 0.5, ((ny + 1) / 2) * hgt - 0.5], 1e-4);
+      }
+    }
+  });
+});
