@@ -47,7 +47,7 @@ async function main() {
   for (let i = 0; i < 15; i++) t.push(await frame());
   const ms = median(t);
   results.workers = ms;
-  log(`${`fast kernel, ${n} Web Workers (tiles 128×32)`.padEnd(44)} ${ms.toFixed(1).padStart(8)} ms/frame  ${((iterations / ms) / 1e3).toFixed(0)} M iterations/s`);
+  log(`${`fast kernel, ${n} Web Workers (full-height strips)`.padEnd(44)} ${ms.toFixed(1).padStart(8)} ms/frame  ${((iterations / ms) / 1e3).toFixed(0)} M iterations/s`);
   s.dispose();
   (window as unknown as { __bench: unknown }).__bench = { lines, results };
 }

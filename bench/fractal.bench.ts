@@ -4,7 +4,7 @@
 import { Worker } from 'node:worker_threads';
 import { availableParallelism } from 'node:os';
 import { bench, formatRate } from './harness.ts';
-import { renderPlain, renderFast, procedureIterations, TileScheduler, type FractalView, type TileWorker, type TileResult } from '../src/fractal/index.ts';
+import { renderPlain, renderFast, procedureIterations, TileScheduler, defaultTileShape, type FractalView, type TileWorker, type TileResult } from '../src/fractal/index.ts';
 
 export const BENCH_VIEW: FractalView = { kind: 'mandelbrot', eps: 100, m: 256, uMin: -2.5, uMax: 1, vMin: -1, vMax: 1, width: 1920, height: 1080, cRe: 0, cIm: 0 };
 const v = BENCH_VIEW;
@@ -37,7 +37,7 @@ function threadWorker(): TileWorker {
   return { post: (req) => w.postMessage(req), onResult: (fn) => w.on('message', (r: TileResult) => fn(r)), terminate: () => void w.terminate() };
 }
 
-export async function benchWorkers(threads: number, runs = 15, tileW = 128, tileH = 32): Promise<number> {
+export async function benchWorkers(threads: number, runs = 15, tileW?: number, tileH?: number): Promise<number> {
   const s = new TileScheduler(threadWorker, threads);
   const frame = (): Promise<number> =>
     new Promise((resolve) => {
@@ -50,10 +50,12 @@ export async function benchWorkers(threads: number, runs = 15, tileW = 128, tile
   s.dispose();
   times.sort((a, b) => a - b);
   const med = times[Math.floor(times.length / 2)];
-  console.log(`${`fast kernel, ${threads} worker_threads (tiles ${tileW}×${tileH})`.padEnd(56)} median ${med.toFixed(3).padStart(9)} ms  (${runs} runs)  ${formatRate((iterations / med) * 1000)} iterations/s`);
+  const [tw, th] = defaultTileShape(v, tileW, tileH);
+  console.log(`${`fast kernel, ${threads} worker_threads (tiles ${tw}×${th})`.padEnd(56)} median ${med.toFixed(3).padStart(9)} ms  (${runs} runs)  ${formatRate((iterations / med) * 1000)} iterations/s`);
   return med;
 }
 
 const cores = availableParallelism();
 await benchWorkers(cores);
+await benchWorkers(cores, 15, 128, 32); // bands: no mirrored rows inside a tile
 if (cores !== 2) await benchWorkers(2);

@@ -92,6 +92,8 @@ export interface Tile {
 
 const MAX_COLS = 16384;
 const uCol = new Float64Array(MAX_COLS); // u0 of each column of the tile, computed once per tile
+const vRow = new Float64Array(MAX_COLS); // v0 of each row of the tile
+const rowIterations = new Float64Array(MAX_COLS); // Σ (k + 1) of each row, for mirrored rows
 
 /**
  * The fast kernel over one tile; `out` (w·h, top row first) gets the same k as the procedure.
@@ -112,7 +114,25 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
   for (let j = 0; j < h; j += step) {
     const y0 = ty + j;
     const v0 = dv * y0 + v.vMin; // formula (1)
+    vRow[j] = v0;
     const row = (h - 1 - j) * w; // top row first
+    // Mirror: the orbit of conj(c) is the conjugate of the orbit of c, bit for bit (negation is
+    // exact and rounding is symmetric), so a row whose v0 is exactly −v0 of a row done before has
+    // the same k in every column. Only exact negatives count; rows ascend in v0.
+    if (mandel && step === 1 && v0 > 0) {
+      const guess = Math.round((-v0 - v.vMin) / dv) - ty;
+      let mirror = -1;
+      for (let g = guess - 1; g <= guess + 1; g++) if (g >= 0 && g < j && vRow[g] === -v0) mirror = g;
+      if (mirror >= 0) {
+        const src = (h - 1 - mirror) * w;
+        out.copyWithin(row, src, src + w);
+        if (smoothOut) smoothOut.copyWithin(row, src, src + w);
+        rowIterations[j] = rowIterations[mirror];
+        total += rowIterations[j];
+        continue;
+      }
+    }
+    const totalBefore = total;
     for (let i = 0; i < w; i += step) {
       const u0 = uCol[i];
       let cr: number, ci: number, zr: number, zi: number;
@@ -153,6 +173,7 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
         }
       }
     }
+    rowIterations[j] = total - totalBefore;
   }
   return total;
 }

@@ -47,6 +47,15 @@ export function planTiles(width: number, height: number, tileW = 128, tileH = 32
   return tiles;
 }
 
+/**
+ * Mandelbrot tiles are full-height strips, so that the rows mirrored about the real axis are in the
+ * same tile (the kernel copies them instead of iterating); Julia tiles are 128 × 32 bands.
+ */
+export function defaultTileShape(view: { kind: string; height: number }, tileW?: number, tileH?: number): [number, number] {
+  if (tileW && tileH) return [tileW, tileH];
+  return view.kind === 'mandelbrot' ? [tileW ?? 32, tileH ?? view.height] : [tileW ?? 128, tileH ?? 32];
+}
+
 /** Copies a tile's values into a full frame (row-major, top row first). */
 export function placeTile<T extends Uint32Array | Float32Array>(frame: T, frameW: number, frameH: number, tile: Tile, data: T): void {
   for (let j = 0; j < tile.h; j++) {
@@ -114,7 +123,8 @@ export class TileScheduler {
   render(view: FractalView, opts: RenderOptions): number {
     const job = ++this.job;
     this.opts = opts;
-    const tiles = planTiles(view.width, view.height, opts.tileW, opts.tileH);
+    const [tw, th] = defaultTileShape(view, opts.tileW, opts.tileH);
+    const tiles = planTiles(view.width, view.height, tw, th);
     const step = opts.coarseStep ?? 8;
     const smooth = opts.smooth ?? false;
     const v = { ...view };

@@ -1,6 +1,6 @@
 // PNG export at a chosen resolution, larger than the screen: the view's area is rendered again
 // at that size in tiles on the workers (the page stays responsive), assembled, and saved.
-import { TileScheduler, placeTile, palette, colorize, colorizeSmooth, viewProblem, type FractalView, type PaletteName } from '../../fractal/index.ts';
+import { TileScheduler, placeTile, defaultTileShape, palette, colorize, colorizeSmooth, viewProblem, type FractalView, type PaletteName } from '../../fractal/index.ts';
 import { webWorker, workerCount } from './panel.ts';
 import { EXPORT_MAX_SIDE } from './params.ts';
 
@@ -33,12 +33,13 @@ export function exportPng(
   const scheduler = new TileScheduler(webWorker, workerCount());
   let tilesDone = 0, total = 0, cancelled = false;
   let scratch = new Uint32Array(0);
+  const [tw, th] = defaultTileShape(v);
   const finish = () => scheduler.dispose();
   scheduler.render(v, {
     smooth,
     coarseStep: 1,
-    tileW: 256,
-    tileH: 64,
+    tileW: tw,
+    tileH: th,
     onTile: (res) => {
       const n = res.tile.w * res.tile.h;
       if (scratch.length < n) scratch = new Uint32Array(n);
@@ -46,7 +47,7 @@ export function exportPng(
       if (smooth && res.smooth) colorizeSmooth(res.smooth, pal, col); else colorize(res.counts, pal, col);
       placeTile(pixels, width, height, res.tile, col);
       tilesDone++;
-      if (total === 0) total = Math.ceil(width / 256) * Math.ceil(height / 64);
+      if (total === 0) total = Math.ceil(width / tw) * Math.ceil(height / th);
       progress(tilesDone / total);
     },
     onDone: () => {

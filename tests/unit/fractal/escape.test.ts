@@ -2,7 +2,7 @@ import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import {
   escapeCount, pixelCount, renderPlain, renderFast, renderTile, escapeThreshold, insideCardioidOrBulb,
-  example, pixelU, pixelV, storageIndex, type FractalView,
+  example, pixelU, pixelV, storageIndex, procedureIterations, type FractalView,
 } from '../../../src/fractal/index.ts';
 
 function differing(a: Uint32Array, b: Uint32Array): number {
@@ -140,6 +140,17 @@ describe('the fast kernel returns the same k as the procedure', () => {
     expect(renderFast(v)[0]).toBe(0);
     expect(renderPlain(v)[0]).toBe(0);
     expect(renderFast({ ...v, eps: 100, m: 1 })[0]).toBe(1);
+  });
+
+  it('rows mirrored about the real axis are copied, with the same k and the same iteration count', () => {
+    for (const height of [480, 600, 1000, 77]) {
+      const v: FractalView = { kind: 'mandelbrot', eps: 100, m: 64, uMin: -2.5, uMax: 1, vMin: -1, vMax: 1, width: 90, height, cRe: 0, cIm: 0 };
+      const plain = renderPlain(v);
+      const fast = new Uint32Array(plain.length);
+      const iterations = renderTile(v, { x: 0, y: 0, w: v.width, h: v.height }, fast);
+      expect(differing(plain, fast), `height ${height}`).toBe(0);
+      expect(iterations).toBe(procedureIterations(plain));
+    }
   });
 
   it('a tile is the same as that part of the whole frame; the coarse pass repeats the block’s corner', () => {

@@ -37,6 +37,16 @@ describe('tiles', () => {
     expect(Array.from(frame)).toEqual(Array.from(renderPlain(v)));
   });
 
+  it('the default tiles (full-height strips for Mandelbrot) assemble into the plain frame', () => {
+    const pool = fakePool();
+    const s = new TileScheduler(pool.make, 2);
+    const v = { ...example('mandelbrot'), width: 100, height: 80 };
+    const frame = new Uint32Array(100 * 80);
+    s.render(v, { onTile: (r) => placeTile(frame, 100, 80, r.tile, r.counts) });
+    pool.finishAll();
+    expect(Array.from(frame)).toEqual(Array.from(renderPlain(v)));
+  });
+
   it('cancellation: a new view drops the queued tiles and ignores stale ones that come back', () => {
     const pool = fakePool();
     const s = new TileScheduler(pool.make, 2);
