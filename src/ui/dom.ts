@@ -20,12 +20,36 @@ export function clear(el: Element): void {
   while (el.firstChild) el.removeChild(el.firstChild);
 }
 
+export interface NumberFieldOptions {
+  step?: number;
+  min?: number;
+  max?: number;
+  int?: boolean;
+  id?: string;
+  width?: string;
+  /** Told why the text is refused (a sentence), or null once it is a valid number again. */
+  onInvalid?: (why: string | null) => void;
+}
+
+/**
+ * The check behind numberField, without the DOM: the whole text must be a finite number (plain
+ * decimal or exponent notation), whole when `int`, inside [min, max]. Otherwise why it is not.
+ */
+export function parseFieldValue(text: string, opts: Pick<NumberFieldOptions, 'min' | 'max' | 'int'> = {}): { ok: true; value: number } | { ok: false; why: string } {
+  const t = text.trim();
+  const v = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t) ? Number(t) : NaN;
+  if (!Number.isFinite(v)) return { ok: false, why: t === '' ? 'empty' : 'not a number' };
+  if (opts.int && !Number.isInteger(v)) return { ok: false, why: 'not a whole number' };
+  if ((opts.min !== undefined && v < opts.min) || (opts.max !== undefined && v > opts.max)) return { ok: false, why: `must be in [${opts.min ?? '−∞'}, ${opts.max ?? '∞'}]` };
+  return { ok: true, value: v };
+}
+
 /** A labelled number field. `onValue` gets only valid numbers; invalid text is marked, not lost. */
 export function numberField(
   label: string,
   value: number,
   onValue: (v: number) => void,
-  opts: { step?: number; min?: number; max?: number; int?: boolean; id?: string; width?: string } = {},
+  opts: NumberFieldOptions = {},
 ): { el: HTMLLabelElement; input: HTMLInputElement; set(v: number): void } {
   const input = h('input', {
     type: 'text',
@@ -38,21 +62,12 @@ export function numberField(
   });
   const el = h('label', { class: 'field' }, h('span', { text: label }), input);
   input.addEventListener('input', () => {
-    const t = input.value.trim();
-    const v = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t) ? Number(t) : NaN;
-    const ok =
-      Number.isFinite(v) &&
-      (!opts.int || Number.isInteger(v)) &&
-      (opts.min === undefined || v >= opts.min) &&
-      (opts.max === undefined || v <= opts.max);
-    input.classList.toggle('invalid', !ok);
-    let why = '';
-    if (!ok) {
-      why = !Number.isFinite(v) ? 'not a number' : opts.int && !Number.isInteger(v) ? 'not a whole number' : `must be in [${opts.min ?? '−∞'}, ${opts.max ?? '∞'}]`;
-    }
-    input.title = why;
-    input.setAttribute('aria-invalid', ok ? 'false' : 'true');
-    if (ok) onValue(v);
+    const r = parseFieldValue(input.value, opts);
+    input.classList.toggle('invalid', !r.ok);
+    input.title = r.ok ? '' : r.why;
+    input.setAttribute('aria-invalid', r.ok ? 'false' : 'true');
+    opts.onInvalid?.(r.ok ? null : r.why);
+    if (r.ok) onValue(r.value);
   });
   return {
     el,

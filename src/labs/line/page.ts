@@ -10,6 +10,7 @@ import { h, clear, numberField, select } from '../../ui/dom.ts';
 import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
 import type { PageContext } from '../types.ts';
 import { GlLine, compareLines, type LineComparison } from './compare.ts';
+import { canvasKeys } from '../../ui/canvas-keys.ts';
 
 export const WIDTH = 400, HEIGHT = 250;
 /** Step 3 of 2.5: WebGL draws from (x1, y1 + 20) to (x2, y2 + 20). */
@@ -52,8 +53,17 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   else ctx.onCleanup(() => gl.dispose());
 
   // Fields ------------------------------------------------------------------------------------
+  // Limit: the end points lie on the 400 × 250 canvas (a line of at most 400 pixels, drawn at once).
+  const limitMsg = h('p', { id: 'line-limit', class: 'result bad', role: 'status', style: 'font-size:13px;margin:4px 0' });
+  const bad = new Map<string, string>();
   const field = (k: 'x1' | 'y1' | 'x2' | 'y2', label: string) =>
-    numberField(label, p[k], (v) => { p[k] = v; save(); render(); }, { id: `line-${k}`, int: true, min: 0, max: k[0] === 'x' ? WIDTH - 1 : HEIGHT - 1, width: '4.5em' });
+    numberField(label, p[k], (v) => { p[k] = v; save(); render(); }, {
+      id: `line-${k}`, int: true, min: 0, max: k[0] === 'x' ? WIDTH - 1 : HEIGHT - 1, width: '4.5em',
+      onInvalid: (why) => {
+        if (why) bad.set(k, why); else bad.delete(k);
+        limitMsg.textContent = [...bad].map(([f, w]) => `${f}: ${w}`).join('; ') + (bad.size ? ` (the canvas is ${WIDTH} × ${HEIGHT} pixels); the line keeps its last valid end points.` : '');
+      },
+    });
   const fields = { x1: field('x1', 'x1'), y1: field('y1', 'y1'), x2: field('x2', 'x2'), y2: field('y2', 'y2') };
   const algoSel = select('algorithm', [['integer', 'Bresenham, integers only (2.7)'], ['float', 'floating point, 0–45° only (2.6.1)']], p.algo, (v) => { p.algo = v; save(); render(); });
   const viewSel = select('view', [['offset', 'WebGL 20 px higher (2.5, step 3)'], ['overlay', 'overlay: same place, differences marked']], p.view, (v) => { p.view = v; save(); render(); });
@@ -67,9 +77,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   root.append(
     h('h1', { text: 'Lab 2: Bresenham line and WebGL gl.LINES' }),
-    h('p', { class: 'lead', text: 'Press at V1, drag and release at V2 (or type the end points). Our line is drawn pixel by pixel into a framebuffer; WebGL draws the same line with gl.LINES, and its pixels are read back and compared with ours.' }),
+    h('p', { class: 'lead', text: 'Press at V1, drag and release at V2 (or type the end points, or Tab to the canvas: 1 / 2 pick V1 / V2, the arrow keys move it by a pixel, Shift+arrows by ten). Our line is drawn pixel by pixel into a framebuffer; WebGL draws the same line with gl.LINES, and its pixels are read back and compared with ours.' }),
     h('section', { class: 'panel' },
       h('div', {}, h('span', { class: 'muted', text: 'V1 ' }), fields.x1.el, fields.y1.el, h('span', { class: 'muted', text: '  V2 ' }), fields.x2.el, fields.y2.el),
+      limitMsg,
       h('div', {}, algoSel, viewSel),
       legend,
     ),
@@ -170,6 +181,11 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       o.fillStyle = 'rgba(255,255,255,0.6)'; o.strokeStyle = '#0b6b3a'; o.lineWidth = 1.5;
       o.beginPath(); o.arc(cx, cy, Math.max(4, z * 0.8), 0, Math.PI * 2); o.stroke();
       o.fillStyle = '#0b6b3a'; o.fillText(name, cx + 7, cy + 14);
+      if (keys.active && name === (sel === 'v1' ? 'V1' : 'V2')) { // the end point the arrow keys move
+        const r = Math.max(8, z * 1.6);
+        o.strokeStyle = '#e06a00'; o.lineWidth = 2; o.strokeRect(cx - r, cy - r, 2 * r, 2 * r);
+        o.fillStyle = '#e06a00'; o.fillText(`${name} (${x}, ${y}) ← arrow keys`, cx + r + 4, cy - r);
+      }
     }
   });
 
@@ -189,6 +205,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (near(e, p.x2, p.y2)) drag = 'v2';
     else if (near(e, p.x1, p.y1)) drag = 'v1';
     else { drag = 'v2'; p.x1 = q.x; p.y1 = q.y; p.x2 = q.x; p.y2 = q.y; }
+    sel = drag; // the arrow keys go on with the end point last dragged
     view.canvas.setPointerCapture(e.pointerId);
     view.canvas.style.cursor = 'grabbing';
     syncFields(); render();
@@ -205,6 +222,26 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const end = () => { if (!drag) return; drag = null; view.canvas.style.cursor = 'crosshair'; save(); };
   view.canvas.addEventListener('pointerup', end, { signal: ctx.signal });
   view.canvas.addEventListener('pointercancel', end, { signal: ctx.signal });
+
+  // Keys on the canvas: 1 / 2 (or Space, which toggles) pick the end point, arrows move it.
+  let sel: 'v1' | 'v2' = 'v2';
+  const say = () => keys.announce(`${sel === 'v1' ? 'V1' : 'V2'} = (${sel === 'v1' ? p.x1 : p.x2}, ${sel === 'v1' ? p.y1 : p.y2})`);
+  const keys = canvasKeys(view, {
+    signal: ctx.signal,
+    onActiveChange: (on) => { view.drawOverlay(); if (on) say(); },
+    onArrow: (dx, dy) => {
+      if (sel === 'v1') { p.x1 = clampX(p.x1 + dx); p.y1 = clampY(p.y1 + dy); } else { p.x2 = clampX(p.x2 + dx); p.y2 = clampY(p.y2 + dy); }
+      syncFields(); save(); render(); say();
+    },
+    onKey: (e) => {
+      if (e.key === '1' || e.key === '2' || e.key === ' ') {
+        sel = e.key === '1' ? 'v1' : e.key === '2' ? 'v2' : sel === 'v1' ? 'v2' : 'v1';
+        view.drawOverlay(); say();
+        return true;
+      }
+      return false;
+    },
+  });
 
   ctx.onQueryChange((q) => {
     ctx.clearNotices();

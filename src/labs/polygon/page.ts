@@ -14,9 +14,18 @@ import { readParams, writeParams, type Schema, type Values } from '../../ui/para
 import { parseNumberList } from '../../ui/numlist.ts';
 import type { PageContext } from '../types.ts';
 import { GlFill } from './compare.ts';
+import { canvasKeys, drawKeyboardCursor } from '../../ui/canvas-keys.ts';
+import { vertexFileControls } from './file-ui.ts';
+import './polygon.css';
 import { edgeTable } from './table.ts';
 
-export const WIDTH = 360, HEIGHT = 380, MAX_VERTICES = 64;
+export const WIDTH = 360, HEIGHT = 380;
+/**
+ * The most vertices the page takes (clicks, keys, the field, a link, a file). Every redraw is
+ * O(n²) in the convexity test plus a row per edge in the table; 64 keeps that instant and the
+ * link short (≤ 64 × 8 characters). A convex polygon on a 360 × 380 grid rarely needs more.
+ */
+export const MAX_VERTICES = 64;
 export const EXAMPLE: Point[] = [[50, 200], [150, 350], [300, 150], [100, 50]];
 
 /** "x,y x,y …" or a flat comma list; whole numbers inside the canvas; null when not that. */
@@ -77,7 +86,11 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     listError.textContent = v ? '' : `Write whole-number pairs x,y separated by spaces, with 0 ≤ x < ${WIDTH}, 0 ≤ y < ${HEIGHT} (at most ${MAX_VERTICES}).`;
     if (v) { p.pts = v; p.step = -1; save(); render(false); }
   });
-  const tField = (k: 'tx' | 'ty') => numberField(k === 'tx' ? 'x' : 'y', p[k], (v) => { p[k] = v; save(); render(); }, { id: `poly-${k}`, int: true, min: 0, max: k === 'tx' ? WIDTH - 1 : HEIGHT - 1, width: '4.5em' });
+  const limitMsg = h('p', { id: 'poly-limit', class: 'result bad', role: 'status', style: 'font-size:13px;margin:4px 0' });
+  const tField = (k: 'tx' | 'ty') => numberField(k === 'tx' ? 'x' : 'y', p[k], (v) => { p[k] = v; save(); render(); }, {
+    id: `poly-${k}`, int: true, min: 0, max: k === 'tx' ? WIDTH - 1 : HEIGHT - 1, width: '4.5em',
+    onInvalid: (why) => { limitMsg.textContent = why ? `Test point ${k === 'tx' ? 'x' : 'y'}: ${why} (the canvas is ${WIDTH} × ${HEIGHT} pixels); V stays where it was.` : ''; },
+  });
   const tx = tField('tx'), ty = tField('ty');
   const modeSel = select('click adds', [['vertex', 'vertices'], ['test', 'the test point']], p.mode, (v) => { p.mode = v; save(); });
   const viewSel = select('view', [['ours', 'our scanline fill'], ['overlay', 'overlay with WebGL, differences marked']], p.view, (v) => { p.view = v; save(); render(); });
@@ -98,14 +111,23 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const msgTest = h('p', { id: 'poly-test', class: 'result' });
   const diffOut = h('div', { id: 'poly-diff' });
   const tableBox = h('div', {});
+  const files = vertexFileControls({
+    limits: { width: WIDTH, height: HEIGHT, maxVertices: MAX_VERTICES },
+    get: () => ({ pts: p.pts, closed: p.closed, test: [p.tx, p.ty] }),
+    set: (f) => { p.pts = f.pts; p.closed = f.closed; if (f.test) [p.tx, p.ty] = f.test; p.step = -1; save(); render(); },
+    dropTarget: view.element,
+    signal: ctx.signal,
+  });
+  root.classList.add('poly-page');
 
   root.append(
     h('h1', { text: 'Lab 3: convex polygon — edges, point test, scanline fill' }),
-    h('p', { class: 'lead', text: 'Click to add vertices; close the polygon by clicking the first vertex, double-clicking or pressing Enter. Drag a vertex to move it, Backspace removes the last one. Shift-click (or switch the click mode) to place the test point V.' }),
+    h('p', { class: 'lead', text: 'Click to add vertices; close the polygon by clicking the first vertex, double-clicking or pressing Enter. Drag a vertex to move it, Backspace removes the last one. Shift-click (or switch the click mode) to place the test point V. With the keyboard: Tab to the canvas, move the cursor with the arrow keys and press Enter or Space to add a vertex (on V0 it closes); the keys are listed under “About this lab”.' }),
     h('section', { class: 'panel' },
       h('div', {}, h('label', { class: 'field' }, h('span', { text: 'vertices' }), listInput), closeBtn, ' ', button('Clear', () => { p.pts = []; p.closed = false; p.step = -1; save(); render(); }, { id: 'poly-clear' }), ' ', listError),
       h('div', {}, h('span', { class: 'muted', text: 'test point V ' }), tx.el, ty.el, modeSel, viewSel, fillBox),
-      stepBar,
+      stepBar, limitMsg,
+      files.el, files.message,
     ),
     h('div', { class: 'row' }, view.element,
       h('section', { class: 'panel grow', style: 'max-width:520px' }, msgOrientation, msgShape, msgTest, diffOut, tableBox,
@@ -256,6 +278,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
         o.fillText(name, cx - 4, cy - 13);
       }
     }
+    if (keys.active) drawKeyboardCursor(o, v, cur[0], cur[1]);
     if (p.view === 'overlay') {
       o.strokeStyle = '#d0009a'; o.lineWidth = 2;
       for (const [x, y] of diffPixels.slice(0, 200)) { const [cx, cy] = v.pixelCentre(x, y); o.beginPath(); o.arc(cx, cy, Math.max(6, z * 1.2), 0, Math.PI * 2); o.stroke(); }
@@ -280,6 +303,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const q = view.toPixel(e);
     if (!q.inside) return;
     view.canvas.focus({ preventScroll: true });
+    cur[0] = q.x; cur[1] = q.y; // the keyboard cursor continues from the last click
     if (e.shiftKey || p.mode === 'test') { p.tx = q.x; p.ty = q.y; save(); render(); return; }
     const i = hit(e);
     if (i === 0 && !p.closed && p.pts.length >= 3) { closePolygon(); return; }
@@ -302,12 +326,51 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   view.canvas.addEventListener('pointerup', end, { signal: ctx.signal });
   view.canvas.addEventListener('pointercancel', end, { signal: ctx.signal });
   view.canvas.addEventListener('dblclick', () => closePolygon(), { signal: ctx.signal });
+  // Keys on the page outside any control (as before): Enter closes, Backspace removes the last vertex.
   window.addEventListener('keydown', (e) => {
     const t = e.target as HTMLElement | null;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable)) return;
+    if (t && t !== document.body && t !== document.documentElement) return;
     if (e.key === 'Enter') { closePolygon(); e.preventDefault(); }
-    else if (e.key === 'Backspace' && p.pts.length) { p.pts = p.pts.slice(0, -1); p.closed = false; p.step = -1; save(); render(); e.preventDefault(); }
+    else if (e.key === 'Backspace' && p.pts.length) { undo(); e.preventDefault(); }
   }, { signal: ctx.signal });
+  function undo(): void { p.pts = p.pts.slice(0, -1); p.closed = false; p.step = -1; save(); render(); }
+
+  // Keys on the canvas: a keyboard cursor (shown only while the canvas has keyboard focus).
+  const cur: [number, number] = p.pts.length ? [p.pts[p.pts.length - 1][0], p.pts[p.pts.length - 1][1]] : [Math.floor(WIDTH / 2), Math.floor(HEIGHT / 2)];
+  const where = () => `cursor x = ${cur[0]}, y = ${cur[1]}`;
+  const keys = canvasKeys(view, {
+    signal: ctx.signal,
+    onActiveChange: (on) => { view.drawOverlay(); if (on) keys.announce(where()); },
+    onArrow: (dx, dy) => {
+      cur[0] = Math.max(0, Math.min(WIDTH - 1, cur[0] + dx)); cur[1] = Math.max(0, Math.min(HEIGHT - 1, cur[1] + dy));
+      view.drawOverlay(); keys.announce(where());
+    },
+    onKey: (e, wasActive) => {
+      const k = e.key;
+      if (k === 'Enter' && !wasActive) { closePolygon(); return true; } // focused by the mouse: as before
+      if (k === 'Enter' || k === ' ') { keyClick(); return true; }
+      if (k === 't' || k === 'T') { p.tx = cur[0]; p.ty = cur[1]; save(); render(); keys.announce(`test point V = (${p.tx}, ${p.ty})`); return true; }
+      if (k === 'c' || k === 'C') { closePolygon(); keys.announce(p.closed ? 'polygon closed' : 'a polygon needs three vertices'); return true; }
+      if (k === 'Home') { if (p.pts.length) { cur[0] = p.pts[0][0]; cur[1] = p.pts[0][1]; view.drawOverlay(); keys.announce(`${where()} (on V0)`); } return true; }
+      if (k === 'Backspace') { if (p.pts.length) { undo(); keys.announce(`${p.pts.length} vertices`); } return true; }
+      if (k === 'Delete') { p.pts = []; p.closed = false; p.step = -1; save(); render(); keys.announce('cleared'); return true; }
+      if (k === ']' || k === '[') { stepBy(k === ']' ? 1 : -1); keys.announce(stepOut.textContent ?? ''); return true; }
+      if (k === '\\') { p.step = -1; save(); render(); keys.announce('all scanlines'); return true; }
+      return false;
+    },
+  });
+  /** Enter / Space on the canvas: what a click at the cursor does. */
+  function keyClick(): void {
+    const [x, y] = cur;
+    if (p.mode === 'test') { p.tx = x; p.ty = y; save(); render(); keys.announce(`test point V = (${x}, ${y})`); return; }
+    const onFirst = p.pts.length > 0 && p.pts[0][0] === x && p.pts[0][1] === y;
+    if (onFirst && !p.closed && p.pts.length >= 3) { closePolygon(); keys.announce('polygon closed'); return; }
+    if (p.closed) { hint.textContent = 'The polygon is closed: Delete clears it, T moves V, Backspace reopens it.'; keys.announce(hint.textContent); return; }
+    if (p.pts.length >= MAX_VERTICES) { hint.textContent = `At most ${MAX_VERTICES} vertices.`; keys.announce(hint.textContent); return; }
+    p.pts = [...p.pts, [x, y]];
+    save(); render();
+    keys.announce(`V${p.pts.length - 1} = (${x}, ${y})`);
+  }
 
   ctx.onQueryChange((q) => {
     ctx.clearNotices();

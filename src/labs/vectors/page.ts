@@ -80,7 +80,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const matFields = (key: 'A' | 'B', label: string) => {
     const t = h('table', { class: 'matrix-input' });
     for (let r = 0; r < 3; r++)
-      t.append(h('tr', {}, ...[0, 1, 2].map((c) => h('td', {}, numberField('', p[key][r * 3 + c], (v) => { p[key][r * 3 + c] = v; save(); render141(); }, { id: `${key}${r}${c}`, width: '4em' }).input))));
+      t.append(h('tr', {}, ...[0, 1, 2].map((c) => h('td', {}, numberField(`${key} row ${r + 1}, column ${c + 1}`, p[key][r * 3 + c], (v) => { p[key][r * 3 + c] = v; save(); render141(); }, { id: `${key}${r}${c}`, width: '4em' }).input))));
     return h('div', { class: 'mat-fields' }, h('div', { class: 'muted', text: label }), t);
   };
   root.append(

@@ -1,0 +1,90 @@
+// The polygon page's own text file, so a student can hand in (and reload) the input of lab 3:
+//
+//   # comments start with '#', blank lines are ignored
+//   50 200          one vertex "x y" per line (a comma works too: "50,200"), whole numbers
+//   150 350
+//   T 150 200       the test point V (optional, at most one)
+//   open            optional: the polygon is not closed yet (otherwise ≥ 3 vertices are closed)
+//
+// Pure (no DOM): the page, the tests and anything else can read and write it. A malformed file is
+// refused as a whole with the number of the first bad line; nothing half-read reaches the page.
+import type { Point } from '../../raster/polygon.ts';
+
+export interface VertexFileLimits {
+  width: number;
+  height: number;
+  maxVertices: number;
+}
+export interface VertexFile {
+  pts: Point[];
+  closed: boolean;
+  test: Point | null;
+}
+export type VertexFileResult = ({ ok: true } & VertexFile) | { ok: false; line: number; message: string };
+
+/** Longest line we look at; longer ones are refused (a vertex line is a dozen characters). */
+export const MAX_LINE_LENGTH = 200;
+/** Largest file the page opens: far above 64 commented vertices, far below a slow read. */
+export const MAX_FILE_BYTES = 256 * 1024;
+
+const NUM = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+const show = (s: string) => (s.length > 24 ? `"${s.slice(0, 21)}…"` : `"${s}"`);
+
+export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFileResult {
+  const lines = text.replace(/^\uFEFF/, '').split(/\r\n|\r|\n/);
+  const pts: Point[] = [];
+  let test: Point | null = null, open = false;
+  const fail = (line: number, message: string): VertexFileResult => ({ ok: false, line, message });
+  for (let i = 0; i < lines.length; i++) {
+    const n = i + 1;
+    const raw = lines[i];
+    if (raw.length > MAX_LINE_LENGTH) return fail(n, `the line is longer than ${MAX_LINE_LENGTH} characters`);
+    const body = raw.replace(/#.*$/, '').trim();
+    if (body === '') continue;
+    const words = body.split(/[\s,;]+/).filter((w) => w !== '');
+    if (words.length === 0) return fail(n, `expected two numbers "x y", found only separators`);
+    const head = words[0].toLowerCase();
+    if (head === 'open' || head === 'closed') {
+      if (words.length > 1) return fail(n, `"${words[0]}" stands alone on its line`);
+      open = head === 'open';
+      continue;
+    }
+    const isTest = head === 't' || head === 'v' || head === 'test';
+    const nums = isTest ? words.slice(1) : words;
+    if (nums.length !== 2) {
+      return fail(n, nums.length === 0 && isTest ? `"${words[0]}" needs the test point's x y`
+        : `expected two numbers "x y"${isTest ? ' after T' : ''}, found ${nums.length} item${nums.length === 1 ? '' : 's'}`);
+    }
+    const xy: number[] = [];
+    for (const [k, w] of nums.entries()) {
+      const axis = k === 0 ? 'x' : 'y';
+      if (!NUM.test(w)) return fail(n, `${axis} = ${show(w)} is not a number`);
+      const v = Number(w);
+      if (!Number.isFinite(v)) return fail(n, `${axis} = ${show(w)} is too large`);
+      if (!Number.isInteger(v)) return fail(n, `${axis} = ${w} is not a whole number (vertices are pixel centres)`);
+      const max = (k === 0 ? lim.width : lim.height) - 1;
+      if (v < 0 || v > max) return fail(n, `${axis} = ${w} is outside the canvas (0 … ${max})`);
+      xy.push(v);
+    }
+    if (isTest) {
+      if (test) return fail(n, 'a second test point (only one T line is allowed)');
+      test = [xy[0], xy[1]];
+    } else {
+      if (pts.length >= lim.maxVertices) return fail(n, `more than ${lim.maxVertices} vertices; the page takes at most ${lim.maxVertices}`);
+      pts.push([xy[0], xy[1]]);
+    }
+  }
+  if (pts.length === 0 && !test) return fail(lines.length, 'the file has no vertices (one "x y" per line)');
+  return { ok: true, pts, closed: !open && pts.length >= 3, test };
+}
+
+export function formatVertexFile(f: VertexFile): string {
+  const out = [
+    '# ICG Lab, lab 3 (#/polygon): one vertex "x y" per line in window coordinates (y up);',
+    '# "T x y" is the test point V; a line "open" keeps the polygon open.',
+    ...f.pts.map(([x, y]) => `${x} ${y}`),
+  ];
+  if (f.test) out.push(`T ${f.test[0]} ${f.test[1]}`);
+  if (!f.closed && f.pts.length > 0) out.push('open');
+  return out.join('\n') + '\n';
+}

@@ -1,0 +1,81 @@
+import { describe, it, expect } from 'vitest';
+import fc from 'fast-check';
+import { parseVertexFile, formatVertexFile, MAX_LINE_LENGTH } from '../../../src/labs/polygon/vertex-file.ts';
+import { WIDTH, HEIGHT, MAX_VERTICES, EXAMPLE } from '../../../src/labs/polygon/page.ts';
+
+const LIM = { width: WIDTH, height: HEIGHT, maxVertices: MAX_VERTICES };
+const point = fc.tuple(fc.integer({ min: 0, max: WIDTH - 1 }), fc.integer({ min: 0, max: HEIGHT - 1 }));
+
+describe('polygon vertex file', () => {
+  it('reads the assignment example with comments, commas, CRLF, a BOM and a test point', () => {
+    const text = '\uFEFF# lab 3\r\n50 200\r\n150,350   # V1\r\n\r\n  300\t150\r\n100 50\r\nT 150 200\r\n';
+    const r = parseVertexFile(text, LIM);
+    expect(r).toEqual({ ok: true, pts: EXAMPLE, closed: true, test: [150, 200] });
+  });
+  it('"open" keeps the polygon open; fewer than three vertices are never closed', () => {
+    expect(parseVertexFile('1 1\n2 2\n3 1\nopen\n', LIM)).toMatchObject({ ok: true, closed: false });
+    expect(parseVertexFile('1 1\n2 2\n', LIM)).toMatchObject({ ok: true, closed: false, pts: [[1, 1], [2, 2]] });
+  });
+  it('names the first bad line and what is wrong with it', () => {
+    const cases: [string, number, RegExp][] = [
+      ['50 200\n150 abc\n', 2, /y = "abc" is not a number/],
+      ['50 200\n\n# c\n1 2 3\n', 4, /expected two numbers/],
+      ['10 10\n12.5 3\n', 2, /x = 12.5 is not a whole number/],
+      [`10 10\n${WIDTH} 3\n`, 2, /outside the canvas \(0 … 359\)/],
+      ['10 10\n3 -1\n', 2, /y = -1 is outside/],
+      ['T 1 1\nT 2 2\n', 2, /second test point/],
+      ['T\n', 1, /needs the test point/],
+      ['1 1\nopen now\n', 2, /stands alone/],
+      ['1 1\n1e999 2\n', 2, /too large/],
+      ['# nothing\n\n', 3, /no vertices/],
+      [`1 1\n${'7'.repeat(MAX_LINE_LENGTH + 1)}\n`, 2, /longer than/],
+      [Array.from({ length: MAX_VERTICES + 1 }, (_, i) => `${i} 0`).join('\n'), MAX_VERTICES + 1, /more than 64 vertices/],
+    ];
+    for (const [text, line, msg] of cases) {
+      const r = parseVertexFile(text, LIM);
+      expect(r.ok, text).toBe(false);
+      if (!r.ok) { expect(r.line, text).toBe(line); expect(r.message, text).toMatch(msg); }
+    }
+  });
+  it('property: format → parse gives the same polygon and test point back', () => {
+    fc.assert(fc.property(fc.array(point, { maxLength: MAX_VERTICES }), fc.boolean(), fc.option(point, { nil: null }), (pts, closedWish, test) => {
+      const closed = closedWish && pts.length >= 3;
+      if (pts.length === 0 && !test) return;
+      const r = parseVertexFile(formatVertexFile({ pts, closed, test }), LIM);
+      expect(r).toEqual({ ok: true, pts, closed, test });
+    }));
+  });
+  it('property: any text gives a result or a line-numbered message, never a throw, NaN or a point off the canvas', () => {
+    const junk = fc.oneof(
+      fc.string({ maxLength: 300 }),
+      fc.array(fc.oneof(fc.constantFrom('1 2', '#x', 'T 3 4', 'open', '', '-0 0', '1e2 1', '0x10 1', 'NaN 1', 'Infinity 2', '3,4,', ' 5 ; 6 ', '\r', '1.0 2'), fc.string({ maxLength: 8 })), { maxLength: 80 }).map((a) => a.join('\n')),
+    );
+    fc.assert(fc.property(junk, (text) => {
+      const r = parseVertexFile(text, LIM);
+      const lines = text.replace(/^\uFEFF/, '').split(/\r\n|\r|\n/).length;
+      if (!r.ok) {
+        expect(Number.isInteger(r.line) && r.line >= 1 && r.line <= lines).toBe(true);
+        expect(r.message.length).toBeGreaterThan(0);
+        return;
+      }
+      expect(r.pts.length).toBeLessThanOrEqual(MAX_VERTICES);
+      for (const [x, y] of [...r.pts, ...(r.test ? [r.test] : [])]) {
+        expect(Number.isInteger(x) && Number.isInteger(y)).toBe(true);
+        expect(x >= 0 && x < WIDTH && y >= 0 && y < HEIGHT).toBe(true);
+      }
+      expect(r.closed).toBe(r.closed && r.pts.length >= 3);
+    }), { numRuns: 2000 });
+  });
+  it('property: corrupting one vertex line of a good file is reported at exactly that line', () => {
+    fc.assert(fc.property(fc.array(point, { minLength: 1, maxLength: 20 }), fc.nat(), fc.constantFrom('x', '1.5', '-3', '99999', '1 2 3', ''), (pts, k, bad) => {
+      const lines = formatVertexFile({ pts, closed: false, test: null }).split('\n');
+      const first = lines.findIndex((l) => /^\d/.test(l));
+      const i = first + (k % pts.length);
+      lines[i] = bad === '' ? `${bad}` : `${pts[k % pts.length][0]} ${bad}`;
+      const r = parseVertexFile(lines.join('\n'), LIM);
+      if (bad === '') { expect(r.ok || (!r.ok && /no vertices/.test(r.message))).toBe(true); return; }
+      expect(r.ok).toBe(false);
+      if (!r.ok) expect(r.line).toBe(i + 1);
+    }));
+  });
+});
