@@ -40,7 +40,9 @@ test('the torus by ray casting: the hole is outside; the link keeps the point', 
 
 test('the bunny loads from its own chunk', async ({ page }) => {
   await page.goto('#/body');
+  const chunk = page.waitForRequest(/\/assets\/bunny-[\w-]+\.js$/); // the npm package, bundled at build time
   await page.locator('#body-select').selectOption('bunny');
+  await chunk;
   await expect(page.locator('#body-status')).toContainText('1839 vertices, 3674 faces');
   await expect(page.locator('#body-verdict')).toHaveAttribute('data-verdict', /inside|outside/);
 });
