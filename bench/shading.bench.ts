@@ -4,35 +4,12 @@
 //   npx tsx bench/run.ts shading
 import { bench } from './harness.ts';
 import { loadBundledBody } from '../src/geometry/bodies.ts';
-import { createBody, normalizeBody, type Body } from '../src/geometry/body.ts';
+import { normalizeBody } from '../src/geometry/body.ts';
+import { subdivide } from './subdivide.ts';
 import { Framebuffer } from '../src/raster/framebuffer.ts';
 import { rgba } from '../src/raster/color.ts';
 import { shadeBody, renderScene, defaultLight, type ShadingMode, type SceneOptions } from '../src/shading/render.ts';
 import { defaultLighting } from '../src/shading/illumination.ts';
-
-/** Each triangle into four through its edge midpoints (shared midpoints, so the mesh stays closed). */
-function subdivide(b: Body): Body {
-  const v: number[] = Array.from(b.vertices);
-  const f: number[] = [];
-  const mid = new Map<number, number>();
-  const n0 = b.vertexCount;
-  const m = (a: number, c: number) => {
-    const key = Math.min(a, c) * n0 + Math.max(a, c);
-    let i = mid.get(key);
-    if (i === undefined) {
-      i = v.length / 3;
-      v.push((v[3 * a] + v[3 * c]) / 2, (v[3 * a + 1] + v[3 * c + 1]) / 2, (v[3 * a + 2] + v[3 * c + 2]) / 2);
-      mid.set(key, i);
-    }
-    return i;
-  };
-  for (let t = 0; t < b.faceCount; t++) {
-    const [a, c, d] = [b.faces[3 * t], b.faces[3 * t + 1], b.faces[3 * t + 2]];
-    const ac = m(a, c), cd = m(c, d), da = m(d, a);
-    f.push(a, ac, da, ac, c, cd, da, cd, d, ac, cd, da);
-  }
-  return createBody({ vertices: Float64Array.from(v), faces: Uint32Array.from(f) }, `${b.name} ×4`);
-}
 
 const bunny = normalizeBody(await loadBundledBody('bunny'));
 const big = normalizeBody(subdivide(subdivide(bunny)));

@@ -25,8 +25,8 @@ export { schema };
 
 export const BACKGROUND = rgba(28, 30, 38);
 const WIRE = rgba(235, 235, 235);
-/** Re-run the WebGL comparison at most this often while dragging (ours runs every frame). */
-const COMPARE_EVERY_MS = 120;
+/** While dragging, the WebGL comparison runs once the pointer has rested this long (ours runs every frame). */
+const COMPARE_AFTER_MS = 150;
 
 const STYLE = `
 .shading-page .views { display:flex; flex-wrap:wrap; gap:12px; align-items:flex-start; }
@@ -189,14 +189,20 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   let lastStats: SceneStats | null = null;
   let lastDiff: DiffResult | null = null;
-  let lastCompare = 0, compared = 0;
+  let compared = 0, frames = 0;
   let raf = 0, wantCompare = false, saveTimer = 0;
+  let compareTimer = 0;
   function changed(dragging = false) {
     if (!dragging) save(); else { clearTimeout(saveTimer); saveTimer = window.setTimeout(save, 300); }
-    wantCompare = wantCompare || !dragging || performance.now() - lastCompare > COMPARE_EVERY_MS;
+    // while dragging only our image follows (every frame); WebGL and the difference catch up when
+    // the pointer rests for a moment or is released — SwiftShader's frame and the read-back would
+    // otherwise cost more than a frame
+    clearTimeout(compareTimer);
+    if (!dragging) wantCompare = true;
+    else compareTimer = window.setTimeout(() => { wantCompare = true; if (!raf) raf = requestAnimationFrame(frame); }, COMPARE_AFTER_MS);
     if (!raf) raf = requestAnimationFrame(frame);
   }
-  ctx.onCleanup(() => { cancelAnimationFrame(raf); clearTimeout(saveTimer); mesh?.dispose(); if (glv) disposeGlView(glv); });
+  ctx.onCleanup(() => { cancelAnimationFrame(raf); clearTimeout(saveTimer); clearTimeout(compareTimer); mesh?.dispose(); if (glv) disposeGlView(glv); });
 
   function frame() {
     raf = 0;
@@ -206,13 +212,13 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const st = renderScene(fb, scene, o);
     const ms = performance.now() - t0;
     lastStats = st;
+    frames++;
     ours.present();
     eyeCheck(st.ok ? null : st.error);
     if (!st.ok) { stats.update(st, ms, null, null); return; }
     let glError: string | null = null;
     if (wantCompare && mesh && glv) {
       wantCompare = false;
-      lastCompare = performance.now();
       const r = mesh.render(o, st.visible);
       if (!r.ok) { glError = r.error; lastDiff = null; }
       else {
@@ -223,13 +229,23 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       stats.element.dataset.compared = String(++compared); // for tests: a fresh comparison is on screen
     }
     stats.update(st, ms, p.gl ? lastDiff : null, glError);
+    const whole = performance.now() - t0;
+    frameMs = frameMs ? frameMs * 0.9 + whole * 0.1 : whole;
+    stats.element.dataset.frames = String(frames); // for the browser benchmark
+    stats.element.dataset.ms = frameMs.toFixed(2); // running mean of the whole frame (ours + comparison when due)
   }
+  let frameMs = 0;
 
   /** Says when the view is undefined or the eye is inside the body (checked each frame; cheap). */
-  let lastEyeNote = '';
+  let lastEyeNote = '', lastEyeKey = '';
   function eyeCheck(viewError: string | null) {
     let text = viewError ? `The view cannot be built: ${viewError}.` : '';
-    if (!text && body) {
+    const key = `${p.eye.join(',')}|${loadToken}`;
+    if (!text && key === lastEyeKey) return; // the eye has not moved
+    lastEyeKey = text ? '' : key;
+    // outside the bounding box is outside the body: the ray casting (ms for the bunny) only inside it
+    const inBox = body && p.eye.every((c, i) => c >= body!.min[i] && c <= body!.max[i]);
+    if (!text && body && inBox) {
       const r = pointInBody(body, p.eye);
       if (r.verdict !== 'outside') text = `The eye (${p.eye.map(round3).join(', ')}) is ${r.verdict === 'inside' ? 'inside the body' : 'on its surface'}: the eye must not be inside the body (5.3), what you see is its inside.`;
     }
