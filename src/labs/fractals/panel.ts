@@ -201,6 +201,7 @@ export class FractalPanel {
 
   /** A gesture's new view, unless float64 has run out there. */
   private propose(v: FractalView, how: ViewChange, commit: boolean): void {
+    if (!(Math.max(v.uMax - v.uMin, v.vMax - v.vMin) <= 1e6)) return; // zoomed far out: nothing more to see
     if (float64Exhausted(v)) {
       this.status.textContent = 'Zoom limit: here neighbouring pixels would map to the same float64 number (the pixel step is below 16 units in the last place), so the image would turn blocky. This is as deep as double precision goes.';
       this.status.classList.add('bad');
