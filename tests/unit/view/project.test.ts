@@ -106,3 +106,23 @@ describe('the viewport matches gl-matrix perspective + the GL viewport transform
     }
   });
 });
+
+import { orbitEye, MAX_ELEVATION } from '../../../src/view/orbit.ts';
+
+describe('orbitEye', () => {
+  it('turns about the gaze keeping the distance; the wheel scales it; elevation stops short of the pole', () => {
+    const G = [0.5, -1, 2];
+    const O = [3, 1, 4];
+    const r = Math.hypot(O[0] - G[0], O[1] - G[1], O[2] - G[2]);
+    const a = orbitEye(O, G, 0.7, -0.2);
+    expect(Math.hypot(a[0] - G[0], a[1] - G[1], a[2] - G[2])).toBeCloseTo(r, 7);
+    expect(a).not.toEqual(O);
+    const back = orbitEye(a, G, -0.7, 0.2);
+    expectClose(back, O, 1e-8);
+    const far = orbitEye(O, G, 0, 0, 2);
+    expect(Math.hypot(far[0] - G[0], far[1] - G[1], far[2] - G[2])).toBeCloseTo(2 * r, 7);
+    const top = orbitEye(O, G, 0, 10);
+    expect(Math.asin((top[2] - G[2]) / r)).toBeCloseTo(MAX_ELEVATION, 6);
+    expect(viewTransform(top, G).ok).toBe(true);
+  });
+});
