@@ -32,6 +32,7 @@ async function time(fn: () => unknown, runs = 30): Promise<number> {
 try {
   const bunny = normalizeBody(await loadBundledBody('bunny'));
   const big = normalizeBody(subdivide(subdivide(bunny)));
+  big.name = 'bunny subdivided twice';
   const W = 1024, H = 768;
   const fb = new Framebuffer(W, H, { depth: true });
   const glv = createGlView(W, H);

@@ -13,6 +13,7 @@ import { defaultLighting } from '../src/shading/illumination.ts';
 
 const bunny = normalizeBody(await loadBundledBody('bunny'));
 const big = normalizeBody(subdivide(subdivide(bunny)));
+big.name = 'bunny subdivided twice';
 const eye = [1, 1, 3], gaze = [0, 0, 0];
 const fb = new Framebuffer(1024, 768, { depth: true });
 for (const body of [bunny, big]) {
