@@ -5,13 +5,18 @@
 // as before. A polite live region repeats what a key did for screen readers.
 import { h } from './dom.ts';
 import type { CanvasView } from './canvas-view.ts';
+import './canvas-keys.css';
 
 export interface CanvasKeysOptions {
   signal: AbortSignal;
   /** Arrow keys: dx, dy in pixels, y up. */
   onArrow: (dx: number, dy: number) => void;
-  /** Any other key on the canvas; return true when the page used it (the default is then prevented). */
-  onKey?: (e: KeyboardEvent, wasActive: boolean) => boolean;
+  /**
+   * Any other key on the canvas. Return true when the page used it as a cursor key (the canvas
+   * becomes active), 'handled' when it used it without needing the cursor (the state stays), false
+   * when not. A used key's default is prevented.
+   */
+  onKey?: (e: KeyboardEvent, wasActive: boolean) => boolean | 'handled';
   /** Called when the canvas becomes active or inactive (redraw the overlay). */
   onActiveChange?: (active: boolean) => void;
 }
@@ -27,6 +32,7 @@ const ARROWS: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRigh
 
 export function canvasKeys(view: CanvasView, opts: CanvasKeysOptions): CanvasKeys {
   const canvas = view.canvas;
+  canvas.parentElement?.classList.add('kb-canvas');
   const live = h('span', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite' });
   view.element.append(live);
   let active = false;
@@ -54,10 +60,11 @@ export function canvasKeys(view: CanvasView, opts: CanvasKeysOptions): CanvasKey
       opts.onArrow(a[0] * step, a[1] * step);
       return;
     }
-    if (opts.onKey?.(e, wasActive)) {
+    const used = opts.onKey?.(e, wasActive) ?? false;
+    if (used) {
       e.preventDefault();
       e.stopPropagation();
-      set(true);
+      if (used === true) set(true);
     }
   }, sig);
   return {

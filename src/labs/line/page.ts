@@ -54,7 +54,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   // Fields ------------------------------------------------------------------------------------
   // Limit: the end points lie on the 400 × 250 canvas (a line of at most 400 pixels, drawn at once).
-  const limitMsg = h('p', { id: 'line-limit', class: 'result bad', role: 'status', style: 'font-size:13px;margin:4px 0' });
+  const limitMsg = h('p', { id: 'line-limit', class: 'result bad', role: 'status', style: 'font-size:13px;margin:4px 0;display:none' });
   const bad = new Map<string, string>();
   const field = (k: 'x1' | 'y1' | 'x2' | 'y2', label: string) =>
     numberField(label, p[k], (v) => { p[k] = v; save(); render(); }, {
@@ -62,6 +62,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       onInvalid: (why) => {
         if (why) bad.set(k, why); else bad.delete(k);
         limitMsg.textContent = [...bad].map(([f, w]) => `${f}: ${w}`).join('; ') + (bad.size ? ` (the canvas is ${WIDTH} × ${HEIGHT} pixels); the line keeps its last valid end points.` : '');
+        limitMsg.style.display = bad.size ? '' : 'none';
       },
     });
   const fields = { x1: field('x1', 'x1'), y1: field('y1', 'y1'), x2: field('x2', 'x2'), y2: field('y2', 'y2') };

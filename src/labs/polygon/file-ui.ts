@@ -17,8 +17,8 @@ export function vertexFileControls(opts: {
   dropTarget: HTMLElement;
   signal: AbortSignal;
 }): VertexFileControls {
-  const message = h('p', { id: 'poly-file-msg', class: 'result', role: 'status', style: 'font-size:13px;margin:4px 0' });
-  const say = (text: string, bad: boolean) => { message.textContent = text; message.classList.toggle('bad', bad); };
+  const message = h('p', { id: 'poly-file-msg', class: 'result', role: 'status', style: 'font-size:13px;margin:4px 0;display:none' });
+  const say = (text: string, bad: boolean) => { message.textContent = text; message.classList.toggle('bad', bad); message.style.display = ''; };
   const drop = attachFileDrop(opts.dropTarget, (name, text) => {
     const r = parseVertexFile(text, opts.limits);
     if (!r.ok) { say(`${name}, line ${r.line}: ${r.message}. Nothing was changed.`, true); return; }

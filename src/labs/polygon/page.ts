@@ -86,10 +86,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     listError.textContent = v ? '' : `Write whole-number pairs x,y separated by spaces, with 0 ≤ x < ${WIDTH}, 0 ≤ y < ${HEIGHT} (at most ${MAX_VERTICES}).`;
     if (v) { p.pts = v; p.step = -1; save(); render(false); }
   });
-  const limitMsg = h('p', { id: 'poly-limit', class: 'result bad', role: 'status', style: 'font-size:13px;margin:4px 0' });
+  const limitMsg = h('p', { id: 'poly-limit', class: 'result bad', role: 'status', style: 'font-size:13px;margin:4px 0;display:none' });
   const tField = (k: 'tx' | 'ty') => numberField(k === 'tx' ? 'x' : 'y', p[k], (v) => { p[k] = v; save(); render(); }, {
     id: `poly-${k}`, int: true, min: 0, max: k === 'tx' ? WIDTH - 1 : HEIGHT - 1, width: '4.5em',
-    onInvalid: (why) => { limitMsg.textContent = why ? `Test point ${k === 'tx' ? 'x' : 'y'}: ${why} (the canvas is ${WIDTH} × ${HEIGHT} pixels); V stays where it was.` : ''; },
+    onInvalid: (why) => { limitMsg.textContent = why ? `Test point ${k === 'tx' ? 'x' : 'y'}: ${why} (the canvas is ${WIDTH} × ${HEIGHT} pixels); V stays where it was.` : ''; limitMsg.style.display = why ? '' : 'none'; },
   });
   const tx = tField('tx'), ty = tField('ty');
   const modeSel = select('click adds', [['vertex', 'vertices'], ['test', 'the test point']], p.mode, (v) => { p.mode = v; save(); });
@@ -114,7 +114,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const files = vertexFileControls({
     limits: { width: WIDTH, height: HEIGHT, maxVertices: MAX_VERTICES },
     get: () => ({ pts: p.pts, closed: p.closed, test: [p.tx, p.ty] }),
-    set: (f) => { p.pts = f.pts; p.closed = f.closed; if (f.test) [p.tx, p.ty] = f.test; p.step = -1; save(); render(); },
+    set: (f) => {
+      if (document.activeElement === tx.input || document.activeElement === ty.input || document.activeElement === listInput) (document.activeElement as HTMLElement).blur(); // the file wins over half-typed text
+      p.pts = f.pts; p.closed = f.closed; if (f.test) [p.tx, p.ty] = f.test; p.step = -1; save(); render(); },
     dropTarget: view.element,
     signal: ctx.signal,
   });
@@ -221,7 +223,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     clear(tableBox);
     msgShape.className = '';
     if (!a) {
-      msgOrientation.textContent = p.pts.length === 0 ? 'No vertices yet: click in the canvas to add V0.' : `${p.pts.length} vertex${p.pts.length === 1 ? '' : 'es'} so far. ${fillNote}`;
+      msgOrientation.textContent = p.pts.length === 0 ? 'No vertices yet: click in the canvas to add V0.' : `${p.pts.length} ${p.pts.length === 1 ? 'vertex' : 'vertices'} so far. ${fillNote}`;
       msgShape.textContent = p.pts.length >= 3 ? 'Close it by clicking V0, double-clicking, pressing Enter or the Close button.' : 'A polygon needs at least three vertices.';
       msgTest.textContent = 'The point test runs when the polygon is closed.';
       msgTest.classList.add('bad');
@@ -347,15 +349,15 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     },
     onKey: (e, wasActive) => {
       const k = e.key;
-      if (k === 'Enter' && !wasActive) { closePolygon(); return true; } // focused by the mouse: as before
+      if (k === 'Enter' && !wasActive) { closePolygon(); return 'handled'; } // focused by the mouse: as before
       if (k === 'Enter' || k === ' ') { keyClick(); return true; }
       if (k === 't' || k === 'T') { p.tx = cur[0]; p.ty = cur[1]; save(); render(); keys.announce(`test point V = (${p.tx}, ${p.ty})`); return true; }
-      if (k === 'c' || k === 'C') { closePolygon(); keys.announce(p.closed ? 'polygon closed' : 'a polygon needs three vertices'); return true; }
+      if (k === 'c' || k === 'C') { closePolygon(); keys.announce(p.closed ? 'polygon closed' : 'a polygon needs three vertices'); return 'handled'; }
       if (k === 'Home') { if (p.pts.length) { cur[0] = p.pts[0][0]; cur[1] = p.pts[0][1]; view.drawOverlay(); keys.announce(`${where()} (on V0)`); } return true; }
-      if (k === 'Backspace') { if (p.pts.length) { undo(); keys.announce(`${p.pts.length} vertices`); } return true; }
-      if (k === 'Delete') { p.pts = []; p.closed = false; p.step = -1; save(); render(); keys.announce('cleared'); return true; }
-      if (k === ']' || k === '[') { stepBy(k === ']' ? 1 : -1); keys.announce(stepOut.textContent ?? ''); return true; }
-      if (k === '\\') { p.step = -1; save(); render(); keys.announce('all scanlines'); return true; }
+      if (k === 'Backspace') { if (p.pts.length) { undo(); keys.announce(`${p.pts.length} vertices`); } return 'handled'; }
+      if (k === 'Delete') { p.pts = []; p.closed = false; p.step = -1; save(); render(); keys.announce('cleared'); return 'handled'; }
+      if (k === ']' || k === '[') { stepBy(k === ']' ? 1 : -1); keys.announce(stepOut.textContent ?? ''); return 'handled'; }
+      if (k === '\\') { p.step = -1; save(); render(); keys.announce('all scanlines'); return 'handled'; }
       return false;
     },
   });
