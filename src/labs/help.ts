@@ -20,7 +20,11 @@ export const help: Record<string, LabHelp> = {
       'Make the second equation a multiple of the first: no solution, or infinitely many.',
       'Put vertex A at the origin: the matrix is singular and the row-replacement fallback is used.',
     ],
-    controls: ['Type in any field; a value that is not a number is marked red and ignored.', 'Tab / Shift+Tab move between fields.'],
+    controls: [
+      'Type in any field; a value that is not a number is marked red (the reason is in its tooltip) and ignored, the last valid value stays in use.',
+      'Tab / Shift+Tab move through every field in reading order: a, b, c, then A and B row by row, the equations, the triangle; the focused field has a blue ring.',
+      'Export state / Import state… (above the page) save and reload every operand as one JSON file.',
+    ],
   },
   line: {
     asks: 'Draw the line from V1 to V2 with Bresenham’s procedure (integer arithmetic, every octant) and compare it with the line OpenGL draws between the same points, 20 pixels higher (assignment 2.5).',
@@ -29,7 +33,12 @@ export const help: Record<string, LabHelp> = {
       { tex: 'd = 2\\,\\Delta y - \\Delta x,\\quad d \\mathrel{+}= 2\\,\\Delta y \\;(-\\,2\\,\\Delta x \\text{ when } y \\text{ steps})', note: 'Bresenham’s integer decision variable (2.7)' },
     ],
     tryThis: ['Switch to the floating-point version of 2.6.1 and draw a line steeper than 45°: it breaks.', 'Zoom in and turn on the overlay: WebGL leaves out one end pixel.'],
-    controls: ['Press at V1, drag, release at V2.', 'Number fields set the endpoints exactly.'],
+    controls: [
+      'Mouse: press at V1, drag, release at V2; pressing on an end point drags just that end.',
+      'Keyboard: Tab to the canvas (a blue ring shows the focus and an orange box the end point that moves); 1 / 2 pick V1 / V2, Space switches between them; ← → ↑ ↓ move it by 1 pixel, Shift+arrows by 10 (↑ is +y, the window’s y points up).',
+      'The number fields set the end points exactly: whole numbers 0 … 399 for x and 0 … 249 for y (the canvas is 400 × 250); a value outside is refused with a message and the line keeps its last valid end points.',
+      'Export state / Import state… (above the page) save and reload the end points as JSON.',
+    ],
   },
   polygon: {
     asks: 'Enter a convex polygon, compute the equations of its edges, test whether a point is inside and fill it scanline by scanline (assignment 3.5).',
@@ -39,7 +48,13 @@ export const help: Record<string, LabHelp> = {
       { tex: '(\\forall i)\\,(V b_i < 0) \\Rightarrow V \\text{ inside};\\quad (\\exists i)\\,(V b_i > 0) \\Rightarrow V \\text{ outside}', note: 'point test (3.3, 3.4)' },
     ],
     tryThis: ['Enter the vertices counter-clockwise: the list is reversed.', 'Put the test point exactly on an edge.', 'Step through the fill scanline by scanline and watch L and D.'],
-    controls: ['Click to add a vertex; click the first vertex, double-click or press Enter to close.', 'Drag a vertex to move it; Backspace removes the last one.', 'Shift+click (or test mode) places the test point.'],
+    controls: [
+      'Mouse: click to add a vertex; click the first vertex, double-click or press Enter to close. Drag a vertex to move it; Backspace removes the last one. Shift+click (or click adds: the test point) places the test point.',
+      'Keyboard: Tab to the canvas; an orange cursor appears. ← → ↑ ↓ move it by 1 pixel, Shift+arrows by 10. Enter or Space adds a vertex at the cursor (on V0 it closes the polygon; in test-point mode it places V); Home jumps to V0; C closes; T places the test point V at the cursor.',
+      'Backspace removes the last vertex (and reopens the polygon), Delete clears it; ] and [ step the scanline walk up and down from y_min, \\ fills every scanline again.',
+      'Save vertices downloads polygon.txt (one “x y” per line, “T x y” is V); Open vertices… or dropping a file on the canvas loads one. A bad line is named by its number and nothing changes.',
+      'Limits: at most 64 vertices, whole-number coordinates on the 360 × 380 canvas; more is refused with a message.',
+    ],
   },
   body: {
     asks: 'Read a body from an OBJ file, compute the plane equation of every face and decide whether a point V is inside the body; draw it with z = 0 (assignment 4.10).',
