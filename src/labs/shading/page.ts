@@ -156,10 +156,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   // --- the scene
   const interaction = attachInteraction(ours, () => p, (what, dragging) => {
-    if (what === 'eye') eyeF.forEach((f, i) => f.set(round3(p.eye[i])));
-    if (what === 'light') lightF.forEach((f, i) => f.set(round3(p.light[i])));
-    if (what === 'extent') numF[7].set(round3(p.extent));
     if (what !== 'extent') p[what] = p[what].map(round3);
+    fieldsDirty = true; // the fields follow with the numbers (see frame)
     changed(dragging);
   }, ctx.signal);
 
@@ -192,14 +190,15 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   let compared = 0, frames = 0;
   let raf = 0, wantCompare = false, saveTimer = 0;
   let compareTimer = 0;
-  function changed(dragging = false) {
+  function changed(isDrag = false) {
+    dragging = isDrag;
     if (!dragging) save(); else { clearTimeout(saveTimer); saveTimer = window.setTimeout(save, 300); }
     // while dragging only our image follows (every frame); WebGL and the difference catch up when
     // the pointer rests for a moment or is released — SwiftShader's frame and the read-back would
     // otherwise cost more than a frame
     clearTimeout(compareTimer);
     if (!dragging) wantCompare = true;
-    else compareTimer = window.setTimeout(() => { wantCompare = true; if (!raf) raf = requestAnimationFrame(frame); }, COMPARE_AFTER_MS);
+    else compareTimer = window.setTimeout(() => { wantCompare = true; dragging = false; if (!raf) raf = requestAnimationFrame(frame); }, COMPARE_AFTER_MS);
     if (!raf) raf = requestAnimationFrame(frame);
   }
   ctx.onCleanup(() => { cancelAnimationFrame(raf); clearTimeout(saveTimer); clearTimeout(compareTimer); mesh?.dispose(); if (glv) disposeGlView(glv); });
@@ -228,13 +227,22 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       diffView.present();
       stats.element.dataset.compared = String(++compared); // for tests: a fresh comparison is on screen
     }
-    stats.update(st, ms, p.gl ? lastDiff : null, glError);
+    // the numbers follow at most 5 times a second while dragging (a relayout per frame costs frames)
+    const now = performance.now();
+    if (!dragging || now - lastStatsAt > 200) {
+      stats.update(st, ms, p.gl ? lastDiff : null, glError);
+      lastStatsAt = now;
+      if (fieldsDirty) {
+        fieldsDirty = false;
+        eyeF.forEach((f, i) => f.set(p.eye[i])); lightF.forEach((f, i) => f.set(p.light[i])); numF[7].set(round3(p.extent));
+      }
+    }
     const whole = performance.now() - t0;
     frameMs = frameMs ? frameMs * 0.9 + whole * 0.1 : whole;
     stats.element.dataset.frames = String(frames); // for the browser benchmark
     stats.element.dataset.ms = frameMs.toFixed(2); // running mean of the whole frame (ours + comparison when due)
   }
-  let frameMs = 0;
+  let frameMs = 0, lastStatsAt = 0, dragging = false, fieldsDirty = false;
 
   /** Says when the view is undefined or the eye is inside the body (checked each frame; cheap). */
   let lastEyeNote = '', lastEyeKey = '';
