@@ -28,6 +28,8 @@ export interface EditorScene {
   moving: 'eye' | 'gaze';
   /** Edges of the body as flat xyz pairs (drawn faintly for orientation). */
   bodyEdges: Float64Array | null;
+  /** The keyboard cursor in world units of this view's axes; drawn only while it is set. */
+  cursor?: [number, number] | null;
 }
 
 const DOT = 5; // visible radius of a handle, CSS px
@@ -213,6 +215,24 @@ export class EditorView {
       ctx.beginPath();
       ctx.moveTo(gx - 6, gy); ctx.lineTo(gx + 6, gy); ctx.moveTo(gx, gy - 6); ctx.lineTo(gx, gy + 6);
       ctx.stroke();
+    }
+    if (s.cursor) {
+      const [fx, fy] = [(s.cursor[0] - this.range[0]) * this.sx, (s.cursor[1] - this.range[2]) * this.sy];
+      const [cx, cy] = this.view.toCss(fx, fy);
+      ctx.save();
+      ctx.lineWidth = 2;
+      ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+      ctx.strokeRect(cx - 9, cy - 9, 18, 18);
+      ctx.strokeStyle = '#e06a00';
+      ctx.strokeRect(cx - 8, cy - 8, 16, 16);
+      ctx.beginPath();
+      ctx.moveTo(cx - 14, cy); ctx.lineTo(cx - 4, cy); ctx.moveTo(cx + 4, cy); ctx.lineTo(cx + 14, cy);
+      ctx.moveTo(cx, cy - 14); ctx.lineTo(cx, cy - 4); ctx.moveTo(cx, cy + 4); ctx.lineTo(cx, cy + 14);
+      ctx.stroke();
+      ctx.font = '11px system-ui, sans-serif';
+      ctx.fillStyle = '#b04a00';
+      ctx.fillText(`${'xyz'[this.axes[0]]} = ${s.cursor[0]}, ${'xyz'[this.axes[1]]} = ${s.cursor[1]} (Enter adds a point)`, Math.min(cx + 12, this.view.canvas.clientWidth - 190), cy + 22 > this.view.canvas.clientHeight - 4 ? cy - 14 : cy + 22);
+      ctx.restore();
     }
     ctx.font = '11px system-ui, sans-serif';
     for (let i = 0; i < s.points.length / 3; i++) {

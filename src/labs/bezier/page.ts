@@ -3,21 +3,25 @@
 // camera: the eye (or the gaze) moves along the curve while the body is drawn as a wireframe with
 // the rear faces removed by the angle test (7.1).
 import { BezierCurve, METHOD_LABELS, BEZIER_METHODS, tValues, maxMethodDifference, flatPoints, type BezierMethod } from '../../geometry/bezier.ts';
-import { BODY_NAMES, loadBundledBody, type BodyName } from '../../geometry/bodies.ts';
-import { createBody, normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
-import { parseObj } from '../../geometry/obj.ts';
+import { BODY_NAMES, isBodyName, loadBundledBody, type BodyName } from '../../geometry/bodies.ts';
+import { normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
 import { parsePointList } from '../../geometry/pointlist.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, numberField, select, checkbox, button } from '../../ui/dom.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
+import { canvasKeys } from '../../ui/canvas-keys.ts';
+import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../ui/obj-build.ts';
+import { loadObjBody } from '../../ui/obj-load.ts';
+import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
 import { readParams, writeParams } from '../../ui/params.ts';
 import type { PageContext } from '../types.ts';
 import { EditorView, type EditorScene } from './editor-view.ts';
 import { flightCamera, renderFlight, type Camera } from './flight.ts';
 import { schema, fmt, MIN_POINTS, MAX_POINTS, type Params } from './params.ts';
 import { pointsPanel } from './points-panel.ts';
+import { editorKey, nudge } from './keys.ts';
 import './bezier.css';
 
 export { schema };
@@ -92,7 +96,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     h('div', { class: 'fixed-point' }, h('span', { class: 'muted', text: label }),
       ...[0, 1, 2].map((c) => numberField('xyz'[c], p[key][c], (v) => { p[key][c] = v; save(); requestRender(); }, { id: `${key}${c}`, width: '4.5em' }).el));
 
-  const bodySelect = select('body', BODY_NAMES.map((n) => [n, n] as [string, string]), p.body, (v) => { p.body = v as BodyName; save(); void loadBody(); });
+  const bodySelect = select('body', BODY_NAMES.map((n) => [n, n] as [string, string]), p.body, (v) => { if (isBodyName(v)) { p.body = v; save(); void loadBody(); } });
   const panel = pointsPanel({
     getPoints: () => p.pts,
     setPoints: (pts) => { p.pts = pts; selected = null; curveChanged(); save(); },
@@ -105,8 +109,8 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
 
   const flightSection = h('section', { class: 'panel', id: 'flight' });
   const editorSection = h('section', { class: 'panel', id: 'editor' });
-  const bodyDrop = attachFileDrop(flightSection, (name, text) => bodyFromText(name, text), {
-    accept: '.obj', label: 'Open an OBJ body…', onError: (m) => ctx.notice(m, 'error'), signal,
+  const bodyDrop = attachFileDrop(flightSection, (name, text) => { void bodyFromText(name, text, false); }, {
+    accept: '.obj', label: 'Open an OBJ body…', maxBytes: MAX_PAGE_OBJ_BYTES, onError: (m) => ctx.notice(m, 'error'), signal,
   });
   // A point-list file dropped on the editor is the new control polygon, as in the points panel.
   attachFileDrop(editorSection, (name, text) => panel.applyText(text, `“${name}”`), { maxBytes: 4 * 1024 * 1024, onError: (m) => ctx.notice(m, 'error'), signal });
@@ -169,23 +173,70 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   window.addEventListener('keydown', (e) => {
     const t = e.target as HTMLElement | null;
     if (selected === null) return;
-    // Arrow keys nudge the selected point in the focused view's plane (Shift: by 1, else 0.1).
-    const view = t === top.view.canvas ? top : t === side.view.canvas ? side : null;
-    const arrow = ({ ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] } as Record<string, number[]>)[e.key];
-    if (view && arrow) {
-      e.preventDefault();
-      const d = e.shiftKey ? 1 : 0.1, q = p.pts[selected];
-      q[view.axes[0]] = Math.round((q[view.axes[0]] + arrow[0] * d) * 100) / 100;
-      q[view.axes[1]] = Math.round((q[view.axes[1]] + arrow[1] * d) * 100) / 100;
-      curveChanged();
-      save();
-      return;
-    }
     if (e.key !== 'Delete' && e.key !== 'Backspace') return;
     if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable)) return;
     e.preventDefault();
     removePoint(selected);
   }, { signal });
+
+  // Keyboard on the views (src/labs/bezier/keys.ts): arrows nudge the selected point in the
+  // focused view's plane (Shift: by 1, else 0.1) or, with none selected, move the keyboard cursor
+  // of the top view; [ ] select the previous / next point, Escape none; Enter (or Insert, A) adds a
+  // point at the cursor; Space plays / pauses; Home / End put t at 0 / 1. The cursor is drawn only
+  // while the top view has keyboard focus, so mouse users and screenshots see the same picture.
+  let cursor: [number, number] = [0, 0];
+  const keyTargets: { ev: EditorView | null; canvas: HTMLCanvasElement; keys?: { active: boolean; announce(t: string): void } }[] = [];
+  for (const ev of [top, side]) {
+    const entry: (typeof keyTargets)[number] = { ev, canvas: ev.view.canvas };
+    entry.keys = canvasKeys(ev.view, {
+      signal,
+      onArrow: (dx, dy) => {
+        if (selected !== null) {
+          p.pts[selected] = nudge(p.pts[selected], ev.axes, dx / 10, dy / 10);
+          curveChanged();
+          save();
+          entry.keys?.announce(`point ${selected}: ${p.pts[selected].map(fmt).join(', ')}`);
+        } else if (ev === top) {
+          cursor = [clampTo(Math.round((cursor[0] + dx / 10) * 100) / 100, top.range[0], top.range[1]), clampTo(Math.round((cursor[1] + dy / 10) * 100) / 100, top.range[2], top.range[3])];
+          drawEditors();
+          entry.keys?.announce(`cursor x = ${cursor[0]}, y = ${cursor[1]}`);
+        }
+      },
+      onKey: (e) => pageKey(e, ev === top ? 'top' : 'side', (text) => entry.keys?.announce(text)),
+      onActiveChange: () => drawEditors(),
+    });
+    keyTargets.push(entry);
+  }
+  camView.canvas.addEventListener('keydown', (e) => {
+    if (e.altKey || e.ctrlKey || e.metaKey) return;
+    if (pageKey(e, 'camera', () => {})) e.preventDefault();
+  }, { signal });
+  const clampTo = (x: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, x));
+
+  function pageKey(e: KeyboardEvent, where: 'top' | 'side' | 'camera', say: (t: string) => void): boolean {
+    const a = editorKey(e.key, selected, p.pts.length);
+    if (!a) return false;
+    switch (a.kind) {
+      case 'select':
+        select_(a.index);
+        say(a.index === null ? 'no point selected' : `point ${a.index} selected: ${p.pts[a.index].map(fmt).join(', ')}`);
+        if (a.index !== null && where === 'top') cursor = [p.pts[a.index][0], p.pts[a.index][1]];
+        return true;
+      case 'add':
+        if (where !== 'top') return false;
+        addPoint([cursor[0], cursor[1], p.pts.length ? p.pts[p.pts.length - 1][2] : 0]);
+        say(`point ${p.pts.length - 1} added at x = ${cursor[0]}, y = ${cursor[1]}`);
+        return true;
+      case 'play':
+        setPlaying(!p.play);
+        say(p.play ? 'playing' : `paused at t = ${p.t.toFixed(3)}`);
+        return true;
+      case 't':
+        p.t = a.t; lastTime = null; save(); requestRender();
+        say(`t = ${a.t}`);
+        return true;
+    }
+  }
 
   function curveChanged() {
     curve.setPoints(p.pts);
@@ -200,7 +251,8 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   }
 
   // --- body ---------------------------------------------------------------------------------
-  async function loadBody() {
+  async function loadBody(): Promise<void> {
+    if (p.body === 'file') return restoreBody();
     const gen = ++bodyGen;
     camStatus.textContent = `loading the ${p.body}…`;
     try {
@@ -211,11 +263,38 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
       if (gen === bodyGen) ctx.notice(`Cannot load the body ${p.body}: ${(e as Error).message}.`, 'error');
     }
   }
-  function bodyFromText(name: string, text: string) {
-    const r = parseObj(text);
-    if (!r.ok) return ctx.notice(`Cannot read “${name}”: line ${r.line}: ${r.error}.`, 'error');
-    bodyGen++;
-    setBody(normalizeBody(createBody(r.mesh, name)), `${name} (dropped; the link keeps the ${p.body})`);
+  /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
+  async function bodyFromText(name: string, text: string, restored: boolean) {
+    const gen = ++bodyGen;
+    let busy: HTMLElement | null = null;
+    const r = await loadObjBody(name, text, { signal, busy: (el) => { busy?.remove(); busy = el; if (el) camStatus.before(el); } });
+    if (gen !== bodyGen || signal.aborted) return;
+    if (!r.ok) {
+      if ('cancelled' in r) { ctx.notice(`Reading “${name}” was cancelled; the body was not changed.`, 'info'); return; }
+      ctx.notice(`Cannot read ${objErrorText(`“${name}”`, r)}.`, 'error');
+      if (restored) { p.body = 'cube'; save(); void loadBody(); }
+      return;
+    }
+    p.body = 'file';
+    save();
+    setBody(normalizeBody(r.body), restored ? `${name} (your last file, kept in this browser)` : `${name} (opened)`);
+    if (!restored) {
+      const kept = await saveLastObj(name, text, 'bezier');
+      if (kept !== 'saved' && !signal.aborted) ctx.notice(storeMessage(kept, name), 'warn');
+    }
+  }
+  async function restoreBody(): Promise<void> {
+    const gen = ++bodyGen;
+    camStatus.textContent = 'loading your last OBJ file…';
+    const last = await loadLastObj('bezier');
+    if (gen !== bodyGen || signal.aborted) return;
+    if (!last) {
+      ctx.notice('The link shows an opened OBJ file, but this browser does not keep one any more; showing the cube.', 'warn');
+      p.body = 'cube';
+      save();
+      return loadBody();
+    }
+    return bodyFromText(last.name, last.text, true);
   }
   function setBody(b: Body, label: string) {
     body = b;
@@ -229,6 +308,8 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   // --- drawing and the animation ------------------------------------------------------------
   const scene: EditorScene = { points: pointsFlat, curve: samples, selected: null, eye: null, gaze: null, moving: 'eye', bodyEdges: null };
   function drawEditors() {
+    const kbTop = keyTargets[0]?.keys?.active ?? false;
+    scene.cursor = kbTop && selected === null ? cursor : null;
     scene.points = pointsFlat; scene.curve = samples; scene.selected = selected;
     scene.eye = cam.eye; scene.gaze = cam.gaze; scene.moving = p.moving as 'eye' | 'gaze'; scene.bodyEdges = bodyEdges;
     top.draw(scene);

@@ -41,7 +41,8 @@ export function formatPoints(points: readonly (readonly number[])[]): string {
 
 export const schema = {
   pts: { type: 'custom', default: DEFAULT_POINTS, parse: parsePoints, format: formatPoints },
-  body: { type: 'enum', default: 'cube', options: BODY_NAMES },
+  /** A bundled body, or 'file': the last OBJ file opened on this page (kept in IndexedDB). */
+  body: { type: 'enum', default: 'cube', options: [...BODY_NAMES, 'file'] },
   method: { type: 'enum', default: 'bernstein', options: BEZIER_METHODS },
   step: { type: 'number', default: 0.01, min: 0.001, max: 1 },
   t: { type: 'number', default: 0, min: 0, max: 1 },

@@ -3,6 +3,7 @@
 // `#` comments), editable, loadable from a file.
 import { h, numberField, button } from '../../ui/dom.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
+import { downloadText } from '../../ui/download.ts';
 import type { PointListResult } from '../../geometry/pointlist.ts';
 import { fmt, MIN_POINTS, MAX_POINTS } from './params.ts';
 
@@ -48,7 +49,8 @@ export function pointsPanel(hooks: PointsPanelHooks) {
         h('h3', { text: 'All points (one a line: v x y z, # comments)' }),
         text,
         h('div', {}, button('Apply', () => apply(text.value, 'The point list'), { id: 'apply-points', class: 'small' }), ' ',
-          drop.picker, h('span', { class: 'muted', text: ' or drop a file here' })),
+          drop.picker, ' ', button('Save points…', () => downloadText('icg-control-points.txt', formatPointFile(hooks.getPoints())), { id: 'save-points', class: 'small', title: 'download the control points as a point-list text file' }),
+          h('span', { class: 'muted', text: ' or drop a file here' })),
       ),
     ),
   );
@@ -70,4 +72,9 @@ export function pointsPanel(hooks: PointsPanelHooks) {
     if (document.activeElement !== text) text.value = pts.map((q) => `v ${q.map(fmt).join(' ')}`).join('\n') + '\n';
   }
   return { element, setSelected, refresh, applyText: apply };
+}
+
+/** The control points as a point-list file (`v x y z` a line; read back by parsePointList). */
+export function formatPointFile(points: readonly (readonly number[])[]): string {
+  return `# ICG Lab, lab 6 control points (#/bezier): v x y z, one a line, in order\n${points.map((q) => `v ${q.map((x) => String(x + 0)).join(' ')}`).join('\n')}\n`;
 }

@@ -1,8 +1,7 @@
 // Lab 4, #/body: a body from an OBJ file (assignment 4.10). Choose a bundled body or drop an .obj;
 // see its counts, orientation and convexity, the plane equation of every face (step 2), test a
 // point V (4.12/4.13 for a convex body, ray casting otherwise) and see the body drawn with z = 0.
-import { parseObj, MAX_OBJ_BYTES } from '../../geometry/obj.ts';
-import { createBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { pointInBody, type Body } from '../../geometry/body.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { formatNumber } from '../../math/common.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
@@ -11,6 +10,11 @@ import { h, clear, numberField, select, button } from '../../ui/dom.ts';
 import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
 import { parseNumberList, formatNumberList } from '../../ui/numlist.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
+import { canvasKeys } from '../../ui/canvas-keys.ts';
+import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../ui/obj-build.ts';
+import { loadObjBody } from '../../ui/obj-load.ts';
+import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
+import { moveTestPoint, testStep } from './keys.ts';
 import type { PageContext } from '../types.ts';
 import { drawOrthographic, orthoViewport, type DropAxis } from './ortho.ts';
 
@@ -45,10 +49,6 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const { values, problems } = readParams(schema, ctx.query);
   const p = values as Params;
   for (const pr of problems) ctx.notice(`The link has a bad parameter: ${pr}.`);
-  if (p.body === 'file') {
-    ctx.notice('A dropped file is not stored in the link; showing the cube instead.', 'warn');
-    p.body = 'cube';
-  }
   const save = () => ctx.setQuery(writeParams(schema, p));
 
   let body: Body | null = null;
@@ -75,8 +75,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const centreButton = button('centre', () => { p.test = []; save(); showTest(); renderTest(); draw(); }, { title: "put V at the body's centre", class: 'small' });
 
   const zone = h('div', { class: 'drop-zone row' });
-  const drop = attachFileDrop(zone, (name, text) => openFile(name, text), {
-    accept: '.obj,text/plain', maxBytes: MAX_OBJ_BYTES, label: 'Open .obj…', signal: ctx.signal,
+  const drop = attachFileDrop(zone, (name, text) => { void openFile(name, text, false); }, {
+    accept: '.obj,text/plain', maxBytes: MAX_PAGE_OBJ_BYTES, label: 'Open .obj…', signal: ctx.signal,
     onError: (m) => showMessage(m),
   });
   drop.input.id = 'obj-file';
@@ -104,16 +104,41 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (text) message.append(h('div', { class: `notice ${kind}`, text }));
   }
 
-  function openFile(name: string, text: string) {
-    const r = parseObj(text);
-    if (!r.ok) { showMessage(`${name}: line ${r.line}: ${r.error}. The body was not changed.`); return; }
-    loadToken++;
+  /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
+  async function openFile(name: string, text: string, restored: boolean) {
+    const token = ++loadToken;
+    const r = await loadObjBody(name, text, { signal: ctx.signal, busy: (el) => { clear(message); if (el) message.append(el); } });
+    if (token !== loadToken || ctx.signal.aborted) return;
+    if (!r.ok) {
+      if ('cancelled' in r) { showMessage(`Reading ${name} was cancelled. The body was not changed.`, 'info'); return; }
+      showMessage(`${objErrorText(name, r)}. The body was not changed.`);
+      if (restored) { p.body = 'cube'; save(); load(); }
+      return;
+    }
     fileName = name;
-    body = createBody(r.mesh, name);
-    p.body = 'file'; p.test = []; p.page = 0;
+    body = r.body;
+    if (!restored) { p.test = []; p.page = 0; }
+    p.body = 'file';
     save();
-    showMessage(r.warnings.length ? `${name}: ${r.warnings.join('; ')}.` : `${name} loaded.`, r.warnings.length ? 'warn' : 'info');
+    const said = restored ? `${name}: your last file, kept in this browser.` : r.warnings.length ? `${name}: ${r.warnings.join('; ')}.` : `${name} loaded.`;
+    showMessage(said, r.warnings.length && !restored ? 'warn' : 'info');
     shown();
+    if (!restored) {
+      const kept = await saveLastObj(name, text, 'body');
+      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken) message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
+    }
+  }
+
+  async function restoreFile() {
+    status.textContent = 'loading your last file…';
+    const last = await loadLastObj('body');
+    if (ctx.signal.aborted || p.body !== 'file') return;
+    if (!last) {
+      ctx.notice('The link shows a dropped file, but this browser does not keep one any more; showing the cube.', 'warn');
+      p.body = 'cube'; p.test = []; save(); load();
+      return;
+    }
+    void openFile(last.name, last.text, true);
   }
 
   function load() {
@@ -210,5 +235,25 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     Object.assign(p, next);
     if (bodyChanged) load(); else if (body) shown();
   });
-  load();
+
+  // Keyboard on the drawing: arrows move V in the drawn plane, Page Up / Page Down along the
+  // dropped axis (Shift: ten steps), Home puts V back at the centre.
+  const keys = canvasKeys(view, {
+    signal: ctx.signal,
+    onArrow: (dx, dy) => keyMove([dx, dy, 0]),
+    onKey: (e) => {
+      if (!body) return false;
+      if (e.key === 'PageUp' || e.key === 'PageDown') { keyMove([0, 0, (e.key === 'PageUp' ? 1 : -1) * (e.shiftKey ? 10 : 1)]); return true; }
+      if (e.key === 'Home' || e.key === 'c') { p.test = []; save(); showTest(); renderTest(); draw(); say(); return true; }
+      return false;
+    },
+  });
+  function keyMove(d: [number, number, number]) {
+    if (!body) return;
+    p.test = moveTestPoint(testPoint(), d, p.drop as DropAxis, testStep(body.size));
+    save(); showTest(); renderTest(); draw(); say();
+  }
+  const say = () => keys.announce(verdict.textContent ?? '');
+
+  if (p.body === 'file') void restoreFile(); else load();
 }

@@ -3,17 +3,20 @@
 // gl-matrix lookAt + perspective matched to our H and viewport; the page prints the largest
 // distance in pixels between the two projections. Drag to orbit the eye, wheel to move it.
 import { parseScene, DEFAULT_SCENE } from '../../geometry/scene.ts';
-import { parseObj, MAX_OBJ_BYTES } from '../../geometry/obj.ts';
-import { createBody, normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { formatNumber } from '../../math/common.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
-import { h, clear, numberField, select, checkbox } from '../../ui/dom.ts';
+import { h, clear, numberField, select, checkbox, button } from '../../ui/dom.ts';
 import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
 import { parseNumberList, formatNumberList, numberListParam } from '../../ui/numlist.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
+import { downloadText } from '../../ui/download.ts';
+import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../ui/obj-build.ts';
+import { loadObjBody } from '../../ui/obj-load.ts';
+import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
 import { createGlView, disposeGlView } from '../../gl/glview.ts';
 import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
 import { toEye, projectPoint } from '../../view/project.ts';
@@ -21,7 +24,8 @@ import { makeViewport, toPixel } from '../../view/viewport.ts';
 import { drawWireframe, drawSceneSegment } from '../../view/wireframe.ts';
 import type { PageContext } from '../types.ts';
 import { GlLines, glMatrices, glPixel } from './gl-lines.ts';
-import { attachOrbit } from './orbit.ts';
+import { attachOrbit, attachOrbitKeys } from './orbit.ts';
+import { formatScene, pointsOf, MAX_SCENE_POINTS } from './scene-file.ts';
 
 const W = 400, HGT = 340, MAX_ROWS = 30;
 const DEFAULT = parseScene(DEFAULT_SCENE);
@@ -52,6 +56,8 @@ const STYLE = `
 .proj-page .drop-zone.drop-hover { outline: 2px dashed var(--accent); background:#eef3fd; }
 .proj-page .views canvas { cursor: grab; touch-action: none; } .proj-page .views canvas:active { cursor: grabbing; }
 .proj-page canvas.gl { border: 1px solid var(--line); }
+.proj-page .fb-stack:has(canvas.fb:focus-visible) { outline: 3px solid #6ea0ff; outline-offset: 1px; }
+.proj-page canvas.fb:focus-visible { outline: none; }
 .proj-page .mats { display:flex; flex-wrap:wrap; gap: 10px 18px; }
 .proj-page table.m td { padding: 1px 6px; text-align:right; font-variant-numeric: tabular-nums; font-size: 13px; }
 .proj-page table.m { border-left: 2px solid #999; border-right: 2px solid #999; }
@@ -62,10 +68,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const { values, problems } = readParams(schema, ctx.query);
   const p = values as Params;
   for (const pr of problems) ctx.notice(`The link has a bad parameter: ${pr}.`);
-  if (p.show === 'file') { ctx.notice('A dropped body is not stored in the link; showing the cube instead.', 'warn'); p.show = 'cube'; }
   const save = () => ctx.setQuery(writeParams(schema, p));
 
   let rawBody: Body | null = null; // as loaded
+  let fileName = '';
   let body: Body | null = null; // as drawn (normalised when p.norm)
   let loadToken = 0;
   let geometryKey = '';
@@ -95,20 +101,21 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   showSel.querySelector('select')!.id = 'show-select';
   const zone = h('div', { class: 'drop-zone' });
   const sceneDrop = attachFileDrop(zone, (name, text) => openFile(name, text), {
-    accept: '.txt,.scene,.obj', maxBytes: MAX_OBJ_BYTES, label: 'Open scene or .obj…', signal: ctx.signal, onError: (m) => showMessage(m),
+    accept: '.txt,.scene,.obj', maxBytes: MAX_PAGE_OBJ_BYTES, label: 'Open scene or .obj…', signal: ctx.signal, onError: (m) => showMessage(m),
   });
   sceneDrop.input.id = 'scene-file';
+  const saveSceneBtn = button('Save scene…', () => saveScene(), { class: 'small', id: 'save-scene', title: 'download eye, gaze and the polygon (or the body) as a scene text file' });
   const extentF = numberField('plane half-width', p.extent, (v) => { p.extent = v; save(); schedule(); }, { id: 'extent', min: 0.01, max: 1000, width: '5em' });
 
   root.append(h('style', { text: STYLE }), h('div', { class: 'proj-page' },
     h('h1', { text: 'Lab 5: view transformation and perspective projection' }),
-    h('p', { class: 'lead', text: 'The eye O looks at the gaze G. T = T1 T2 T3 T4 T5 (5.6) takes the scene into the eye system, P (5.10) projects it onto the plane at H = |O − G|, x_p = x_o H / z_o, y_p = y_o H / z_o (5.9). Left: our Bresenham lines; right: WebGL with gl-matrix lookAt and perspective. Drag a view to orbit the eye around G, use the wheel to move it closer or farther. A scene file or an .obj can be dropped on this page.' }),
+    h('p', { class: 'lead', text: 'The eye O looks at the gaze G. T = T1 T2 T3 T4 T5 (5.6) takes the scene into the eye system, P (5.10) projects it onto the plane at H = |O − G|, x_p = x_o H / z_o, y_p = y_o H / z_o (5.9). Left: our Bresenham lines; right: WebGL with gl-matrix lookAt and perspective. Drag a view to orbit the eye around G, use the wheel to move it closer or farther; or Tab to a view and use the arrow keys and + / −. A scene file or an .obj can be dropped on this page.' }),
     zone,
   ));
   zone.append(
     h('section', { class: 'panel' },
       h('div', { class: 'row' }, h('div', {}, ...eyeF.map((f) => f.el)), h('div', {}, ...gazeF.map((f) => f.el))),
-      h('div', { class: 'row' }, showSel, sceneDrop.picker,
+      h('div', { class: 'row' }, showSel, sceneDrop.picker, saveSceneBtn,
         checkbox('normalise the body into [−1, 1] (7.2)', p.norm, (v) => { p.norm = v; save(); prepareBody(); }), extentF.el),
       message, eyeWarn),
     h('section', { class: 'panel views' }, h('div', { class: 'row' }, view.element, glBox), compare),
@@ -123,21 +130,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   function openFile(name: string, text: string) {
     const looksObj = /^\s*(v|f)\s/m.test(text) && /^\s*f\s/m.test(text);
-    if (/\.obj$/i.test(name) || (looksObj && !/^\s*eye\s/m.test(text))) {
-      const r = parseObj(text);
-      if (!r.ok) { showMessage(`${name}: line ${r.line}: ${r.error}. Nothing was changed.`); return; }
-      loadToken++;
-      rawBody = createBody(r.mesh, name);
-      p.show = 'file';
-      save();
-      showMessage(`${name}: ${r.mesh.faces.length / 3} faces loaded.${r.warnings.length ? ' ' + r.warnings.join('; ') + '.' : ''}`, r.warnings.length ? 'warn' : 'info');
-      prepareBody();
-      return;
-    }
+    if (/\.obj$/i.test(name) || (looksObj && !/^\s*eye\s/m.test(text))) { void openObj(name, text, false); return; }
     const s = parseScene(text);
     if (!s.ok) { showMessage(`${name}: line ${s.line}: ${s.error}. Nothing was changed.`); return; }
     if (s.body !== undefined && !isBodyName(s.body)) { showMessage(`${name}: unknown body "${s.body.slice(0, 20)}": use one of ${BODY_NAMES.join(', ')}.`); return; }
     p.eye = [...s.eye]; p.gaze = [...s.gaze];
+    if (s.points.length > MAX_SCENE_POINTS) { showMessage(`${name}: the polygon has ${s.points.length} vertices; this page accepts at most ${MAX_SCENE_POINTS}. Nothing was changed.`); return; }
     if (s.points.length >= 3) p.poly = s.points.flat();
     else if (s.points.length > 0) { showMessage(`${name}: a polygon needs at least 3 vertices, the file has ${s.points.length}.`); return; }
     p.show = s.body ?? 'polygon';
@@ -145,6 +143,49 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     syncFields();
     showMessage(`${name} loaded.`, 'info');
     loadShape();
+  }
+
+  /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
+  async function openObj(name: string, text: string, restored: boolean) {
+    const token = ++loadToken;
+    const r = await loadObjBody(name, text, { signal: ctx.signal, busy: (el) => { clear(message); if (el) message.append(el); } });
+    if (token !== loadToken || ctx.signal.aborted) return;
+    if (!r.ok) {
+      if ('cancelled' in r) { showMessage(`Reading ${name} was cancelled. Nothing was changed.`, 'info'); return; }
+      showMessage(`${objErrorText(name, r)}. Nothing was changed.`);
+      if (restored) { p.show = 'cube'; save(); syncFields(); loadShape(); }
+      return;
+    }
+    rawBody = r.body;
+    fileName = name;
+    p.show = 'file';
+    save();
+    syncFields();
+    showMessage(restored ? `${name}: your last file, kept in this browser.`
+      : `${name}: ${r.body.faceCount} faces loaded.${r.warnings.length ? ' ' + r.warnings.join('; ') + '.' : ''}`, r.warnings.length && !restored ? 'warn' : 'info');
+    prepareBody();
+    if (!restored) {
+      const kept = await saveLastObj(name, text, 'projection');
+      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken) message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
+    }
+  }
+
+  async function restoreFile() {
+    const last = await loadLastObj('projection');
+    if (ctx.signal.aborted || p.show !== 'file') return;
+    if (!last) {
+      ctx.notice('The link shows a dropped body, but this browser does not keep one any more; showing the cube.', 'warn');
+      p.show = 'cube'; save(); syncFields(); loadShape();
+      return;
+    }
+    void openObj(last.name, last.text, true);
+  }
+
+  /** The scene as a text file: eye, gaze and the polygon, or `body NAME` for a bundled body. */
+  function saveScene() {
+    const bundled = isBodyName(p.show) ? p.show : undefined;
+    const note = p.show === 'file' ? `the page showed the dropped body ${fileName}; a scene file names only bundled bodies, so the polygon is saved` : undefined;
+    downloadText('icg-scene.txt', formatScene(p.eye, p.gaze, pointsOf(p.poly), bundled, note));
   }
 
   function syncFields() {
@@ -156,12 +197,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   function loadShape() {
     const name = p.show;
-    if (name === 'polygon') { rawBody = null; prepareBody(); return; }
-    if (name === 'file') { prepareBody(); return; }
+    if (name === 'polygon') { rawBody = null; fileName = ''; prepareBody(); return; }
+    if (name === 'file') { if (rawBody && fileName) prepareBody(); else void restoreFile(); return; }
     if (!isBodyName(name)) return;
     const token = ++loadToken;
     loadBundledBody(name).then(
-      (b) => { if (token === loadToken && !ctx.signal.aborted) { rawBody = b; prepareBody(); } },
+      (b) => { if (token === loadToken && !ctx.signal.aborted) { rawBody = b; fileName = ''; prepareBody(); } },
       (e: unknown) => showMessage(`The ${name} body could not be loaded: ${String(e)}`),
     );
   }
@@ -278,7 +319,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   const orbitTargets = [view.canvas, ...('error' in glv ? [] : [glv.canvas])];
   for (const t of orbitTargets)
+  {
     attachOrbit(t, () => ({ eye: p.eye, gaze: p.gaze }), (eye) => { p.eye = eye; save(); syncFields(); schedule(); }, ctx.signal);
+    attachOrbitKeys(t, () => ({ eye: p.eye, gaze: p.gaze }), (eye) => { p.eye = eye; save(); syncFields(); schedule(); }, ctx.signal);
+  }
 
   ctx.onQueryChange((q) => {
     const next = readParams(schema, q).values as Params;

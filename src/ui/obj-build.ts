@@ -1,0 +1,34 @@
+// An OBJ text into a Body with the limits the 3D pages accept (no DOM: runs in the page and in
+// obj-worker.ts). The limits keep a page responsive on a 2-core machine: reading is done off the
+// main thread above WORKER_ABOVE_CHARS, and drawing a wireframe of MAX_OBJ_FACES triangles while
+// orbiting still takes well under a second a frame.
+import { parseObj } from '../geometry/obj.ts';
+import { createBody, type Body } from '../geometry/body.ts';
+
+/** Largest OBJ file a page reads (checked on File.size before reading, and on the text). */
+export const MAX_PAGE_OBJ_BYTES = 64 * 1024 * 1024;
+/** Most triangles (after fans are split) a page accepts. */
+export const MAX_OBJ_FACES = 1_500_000;
+/** Texts longer than this are parsed in a Web Worker, with a Cancel button. */
+export const WORKER_ABOVE_CHARS = 1024 * 1024;
+
+export type ObjBuild =
+  | { ok: true; body: Body; warnings: string[] }
+  | { ok: false; line: number; error: string };
+
+const mb = (n: number) => `${(n / 1048576).toFixed(0)} MB`;
+
+export function buildObjBody(name: string, text: string, limits = { maxChars: MAX_PAGE_OBJ_BYTES, maxFaces: MAX_OBJ_FACES }): ObjBuild {
+  if (text.length > limits.maxChars) return { ok: false, line: 0, error: `the file is larger than ${mb(limits.maxChars)}, the most this page reads` };
+  const r = parseObj(text);
+  if (!r.ok) return r;
+  const faces = r.mesh.faces.length / 3;
+  if (faces > limits.maxFaces)
+    return { ok: false, line: 0, error: `it has ${faces.toLocaleString('en')} triangles; this page accepts at most ${limits.maxFaces.toLocaleString('en')} so that it stays responsive` };
+  return { ok: true, body: createBody(r.mesh, name), warnings: r.warnings };
+}
+
+/** "name: line 5: what is wrong" (line 0: the file as a whole). */
+export function objErrorText(name: string, r: { line: number; error: string }): string {
+  return r.line > 0 ? `${name}: line ${r.line}: ${r.error}` : `${name}: ${r.error}`;
+}
