@@ -115,17 +115,19 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
   if (o.backFaces === 'off') vis.fill(1);
 
   // minimax (7.1) of the projected vertices, in window pixels
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity, bounded = true;
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity, bounded = true, inFront = 0;
   for (let i = 0; i < n; i++) {
     const z = eyeV[3 * i + 2];
-    if (!(z > near)) { bounded = false; break; }
+    if (!(z > near)) { bounded = false; continue; }
+    inFront++;
     const xp = (eyeV[3 * i] * H) / z, yp = (eyeV[3 * i + 1] * H) / z; // (5.9)
     const px = pixelX(vp, xp), py = pixelY(vp, yp);
     if (px < minX) minX = px; if (px > maxX) maxX = px;
     if (py < minY) minY = py; if (py > maxY) maxY = py;
   }
   let rect: PixelRect | null;
-  if (!bounded) rect = { x0: 0, y0: 0, x1: W - 1, y1: Hpx - 1 };
+  if (inFront === 0) rect = null; // the whole body is behind the near plane
+  else if (!bounded) rect = { x0: 0, y0: 0, x1: W - 1, y1: Hpx - 1 };
   else {
     // pixel coordinates name centres: pixel x covers [x − ½, x + ½]
     const x0 = Math.max(0, Math.floor(minX + 0.5)), x1 = Math.min(W - 1, Math.floor(maxX + 0.5));

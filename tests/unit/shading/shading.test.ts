@@ -161,3 +161,68 @@ describe('the illumination model (7.4)', () => {
     expect(out).toEqual([255, 127.5, 0]);
   });
 });
+
+describe('the pipeline: minimax, z-buffer off, perspective switch', () => {
+  it('every painted pixel lies in the minimax rectangle; a body outside the image is skipped whole', async () => {
+    const sb = shadeBody(normalizeBody(await loadBundledBody('torus')));
+    const fb = new Framebuffer(160, 120, { depth: true });
+    const st = renderScene(fb, sb, options([2, -2.5, 1.5], [3, 0, 4], 'gouraud'));
+    if (!st.ok || !st.minimax) throw new Error('expected a drawn body');
+    const r = st.minimax;
+    let painted = 0;
+    for (let y = 0; y < 120; y++)
+      for (let x = 0; x < 160; x++) {
+        if (fb.getPixel(x, y) === BG) continue;
+        painted++;
+        expect(x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1, `${x},${y} outside the rectangle`).toBe(true);
+      }
+    expect(painted).toBeGreaterThan(500);
+    // touches the body on all four sides (it is the body's rectangle, not a loose bound)
+    const rowHas = (y: number) => [...Array(160).keys()].some((x) => fb.getPixel(x, y) !== BG);
+    const colHas = (x: number) => [...Array(120).keys()].some((y) => fb.getPixel(x, y) !== BG);
+    expect(rowHas(r.y0) || rowHas(r.y0 + 1)).toBe(true);
+    expect(rowHas(r.y1) || rowHas(r.y1 - 1)).toBe(true);
+    expect(colHas(r.x0) || colHas(r.x0 + 1)).toBe(true);
+    expect(colHas(r.x1) || colHas(r.x1 - 1)).toBe(true);
+    // look 73° away from the body through a narrow view: the rectangle misses the image and
+    // nothing is rasterized
+    const away = renderScene(fb, sb, { ...options([4, -5, 3], [3, 0, 4], 'gouraud'), gaze: [0, 0, 10], halfExtent: 0.5 });
+    if (!away.ok) throw new Error(away.error);
+    expect(away.minimax).toBeNull();
+    expect(away.pixels).toBe(0);
+    expect(fb.countNot(BG)).toBe(0);
+    // behind the eye altogether: nothing either
+    const behind = renderScene(fb, sb, { ...options([0, -4, 0], [3, 0, 4], 'gouraud'), gaze: [0, -8, 0] });
+    if (!behind.ok) throw new Error(behind.error);
+    expect(behind.minimax).toBeNull();
+    expect(behind.pixels).toBe(0);
+  });
+
+  it('without the z-buffer (and without back-face removal) faces are painted in order, so far ones cover near ones', async () => {
+    const sb = shadeBody(normalizeBody(await loadBundledBody('torus')));
+    const a = new Framebuffer(120, 120, { depth: true }), b = new Framebuffer(120, 120, { depth: true });
+    const o = { ...options([0.5, -3, 2], [2, -2, 4], 'flat'), backFaces: 'off' as const };
+    const withZ = renderScene(a, sb, o), noZ = renderScene(b, sb, { ...o, zBuffer: false });
+    if (!withZ.ok || !noZ.ok) throw new Error('render failed');
+    expect(noZ.drawn).toBe(sb.faces.length / 3);
+    let differ = 0;
+    for (let i = 0; i < a.color.length; i++) if (a.color[i] !== b.color[i]) differ++;
+    expect(differ).toBeGreaterThan(200);
+    // with the z-buffer, the depth kept is the smallest: no pixel changes when drawn a second time
+    const again = new Framebuffer(120, 120, { depth: true });
+    renderScene(again, sb, o);
+    expect(Array.from(again.color)).toEqual(Array.from(a.color));
+  });
+
+  it('perspective-correct and linear interpolation give (slightly) different Gouraud images', async () => {
+    const sb = shadeBody(normalizeBody(await loadBundledBody('cube')));
+    const a = new Framebuffer(200, 200, { depth: true }), b = new Framebuffer(200, 200, { depth: true });
+    const o = options([1.6, 1.1, 1.4], [3, -1, 3], 'gouraud');
+    renderScene(a, sb, o);
+    renderScene(b, sb, { ...o, perspectiveCorrect: false });
+    let differ = 0;
+    for (let i = 0; i < a.color.length; i++) if (a.color[i] !== b.color[i]) differ++;
+    expect(differ).toBeGreaterThan(100);
+    expect(a.countNot(BG)).toBe(b.countNot(BG)); // the same pixels are covered
+  });
+});
