@@ -185,7 +185,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       if (keys.active && name === (sel === 'v1' ? 'V1' : 'V2')) { // the end point the arrow keys move
         const r = Math.max(8, z * 1.6);
         o.strokeStyle = '#e06a00'; o.lineWidth = 2; o.strokeRect(cx - r, cy - r, 2 * r, 2 * r);
-        o.fillStyle = '#e06a00'; o.fillText(`${name} (${x}, ${y}) ← arrow keys`, cx + r + 4, cy - r);
+        o.fillStyle = '#e06a00'; o.fillText(`arrow keys move ${name}`, Math.max(2, cx - r), cy - r - 5 < 12 ? cy + r + 26 : cy - r - 5);
       }
     }
   });
