@@ -115,3 +115,15 @@ test('an eye inside the body is said, not hidden', async ({ page }) => {
   await page.goto('#/shading?body=cube&eye=0.1,0.2,0.3');
   await expect(page.locator('#shading-eye-note')).toContainText('inside the body');
 });
+
+test('from inside the hole of the torus (faces cut by the near plane) ours and WebGL still agree', async ({ page }) => {
+  await page.goto('#/shading?body=torus&eye=0,0,0&gaze=1,0.2,0&mode=phong&backfaces=off&size=512');
+  let { n, share } = await compared(page, 0);
+  expect(share).toBeLessThan(AIM);
+  await expect(page.locator('#stat-minimax')).toContainText('the whole image');
+  for (const mode of ['gouraud', 'flat']) {
+    await page.locator('#shading-mode').selectOption(mode);
+    ({ n, share } = await compared(page, n));
+    expect(share, mode).toBeLessThan(AIM);
+  }
+});
