@@ -122,3 +122,20 @@ test('PNG export at a resolution larger than the screen, rendered on the workers
   expect([png.readUInt32BE(16), png.readUInt32BE(20)]).toEqual([2400, 1800]);
   await expect(page.locator('#export-status')).toContainText('saved 2400×1800');
 });
+
+test('keyboard: + zooms about the centre, an arrow pans, Enter picks the centre as c', async ({ page }) => {
+  await page.goto('#/fractals');
+  await done(page);
+  const canvas = mandel(page).locator('canvas.fractal-canvas');
+  await canvas.focus();
+  await page.keyboard.press('+');
+  await expect(async () => {
+    const span = Number(await field(page, 'm-umax').inputValue()) - Number(await field(page, 'm-umin').inputValue());
+    expect(span).toBeCloseTo(1.6, 9);
+  }).toPass();
+  await page.keyboard.press('ArrowLeft'); // look further left: u_min decreases by a tenth of the span
+  await expect(async () => expect(Number(await field(page, 'm-umin').inputValue())).toBeCloseTo(-1.3 - 0.16, 9)).toPass();
+  await page.keyboard.press('Enter');
+  await expect(field(page, 'c-re')).not.toHaveValue('0.32');
+  await done(page);
+});

@@ -292,6 +292,22 @@ export class FractalPanel {
         this.propose(panBy(d.start, p.fx - d.fx, p.fy - d.fy), 'pan', true);
       }
     };
+    // keyboard: + / − zoom about the centre, arrows pan by a tenth of the view, Enter picks the centre
+    c.addEventListener('keydown', (e) => {
+      const { width: w, height: hh } = this.view;
+      const pan = (dx: number, dy: number) => this.propose(panBy(this.view, dx, dy), 'pan', true);
+      switch (e.key) {
+        case '+': case '=': this.propose(zoomAbout(this.view, w / 2, hh / 2, 0.8), 'zoom', true); break;
+        case '-': case '_': this.propose(zoomAbout(this.view, w / 2, hh / 2, 1.25), 'zoom', true); break;
+        case 'ArrowLeft': pan(w / 10, 0); break; // the content moves right: we look further left
+        case 'ArrowRight': pan(-w / 10, 0); break;
+        case 'ArrowUp': pan(0, -hh / 10); break;
+        case 'ArrowDown': pan(0, hh / 10); break;
+        case 'Enter': this.opts.onPick?.(Math.floor(w / 2), Math.floor(hh / 2), false); break;
+        default: return;
+      }
+      e.preventDefault();
+    });
     c.addEventListener('pointerup', (e) => end(e, false));
     c.addEventListener('pointercancel', (e) => end(e, true));
     c.addEventListener('pointerleave', () => { if (!this.drag) this.coords.textContent = '\u00a0'; });
