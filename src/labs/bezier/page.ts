@@ -193,6 +193,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
       onArrow: (dx, dy) => {
         if (selected !== null) {
           p.pts[selected] = nudge(p.pts[selected], ev.axes, dx / 10, dy / 10);
+          if (ev === top) cursor = [p.pts[selected][0], p.pts[selected][1]]; // the cursor follows the point
           curveChanged();
           save();
           entry.keys?.announce(`point ${selected}: ${p.pts[selected].map(fmt).join(', ')}`);
@@ -271,7 +272,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     if (gen !== bodyGen || signal.aborted) return;
     if (!r.ok) {
       if ('cancelled' in r) { ctx.notice(`Reading “${name}” was cancelled; the body was not changed.`, 'info'); return; }
-      ctx.notice(`Cannot read ${objErrorText(`“${name}”`, r)}.`, 'error');
+      ctx.notice(`Cannot read ${objErrorText(name, r)}.`, 'error');
       if (restored) { p.body = 'cube'; save(); void loadBody(); }
       return;
     }
