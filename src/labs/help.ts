@@ -50,7 +50,7 @@ export const help: Record<string, LabHelp> = {
     tryThis: ['Enter the vertices counter-clockwise: the list is reversed.', 'Put the test point exactly on an edge.', 'Step through the fill scanline by scanline and watch L and D.'],
     controls: [
       'Mouse: click to add a vertex; click the first vertex, double-click or press Enter to close. Drag a vertex to move it; Backspace removes the last one. Shift+click (or click adds: the test point) places the test point.',
-      'Keyboard: Tab to the canvas; an orange cursor appears. ← → ↑ ↓ move it by 1 pixel, Shift+arrows by 10. Enter or Space adds a vertex at the cursor (on V0 it closes the polygon; in test-point mode it places V); Home jumps to V0; C closes; T places the test point V at the cursor.',
+      'Keyboard: Tab to the canvas; an orange cursor appears. ← → ↑ ↓ move it by 1 pixel, Shift+arrows by 10. Enter or Space adds a vertex at the cursor (on V0 it closes the polygon; in test-point mode it places V); Home jumps to V0; C closes; T places the test point V at the cursor. Enter or Space on a vertex picks it up: the arrows carry it, Enter, Space or Escape puts it down.',
       'Backspace removes the last vertex (and reopens the polygon), Delete clears it; ] and [ step the scanline walk up and down from y_min, \\ fills every scanline again.',
       'Save vertices downloads polygon.txt (one “x y” per line, “T x y” is V); Open vertices… or dropping a file on the canvas loads one. A bad line is named by its number and nothing changes.',
       'Limits: at most 64 vertices, whole-number coordinates on the 360 × 380 canvas; more is refused with a message.',
@@ -64,7 +64,11 @@ export const help: Record<string, LabHelp> = {
       { tex: '(\\forall i)(V R_i < 0) \\Rightarrow \\text{inside}; \\quad (\\exists i)(V R_i > 0) \\Rightarrow \\text{outside}', note: 'point in a convex body (4.12, 4.13)' },
     ],
     tryThis: ['Choose the torus and put V in its hole: it is outside, found by ray casting.', 'Drop your own .obj file on the page; a broken line is named with its number.'],
-    controls: ['Choose a body or drop / pick an .obj file.', 'Type the test point V in the fields.'],
+    controls: [
+      'Choose a body, or drop / pick an .obj file (up to 64 MB and 1.5 million triangles; above 1 MB it is read in the background with a Cancel button). The last file is kept in this browser (up to 16 MB) and comes back after a reload.',
+      'Type the test point V in the fields, or Tab to the drawing: ←/→/↑/↓ move V in the drawn plane by 1/100 of the body (Shift: ten times), Page Up / Page Down along the dropped axis, Home (or C) puts V back at the centre.',
+      'Tab / Shift+Tab reach every control; Enter or Space opens the file picker.',
+    ],
   },
   projection: {
     asks: 'From the eye O and the gaze point G build the view transformation T = T1 T2 T3 T4 T5 and the perspective projection P, then project a polygon and a body (assignment 5.3).',
@@ -74,7 +78,11 @@ export const help: Record<string, LabHelp> = {
       { tex: 'x_p = \\frac{x_0}{z_0}H,\\quad y_p = \\frac{y_0}{z_0}H', note: 'perspective projection (5.9)' },
     ],
     tryThis: ['Put the eye straight above the gaze: α is undefined and the page says which α it uses.', 'Orbit the eye by dragging and compare our projected vertices with WebGL’s.'],
-    controls: ['Drag on the view to orbit the eye around the gaze; the wheel moves it closer or farther.', 'Eye and gaze fields; a scene file can be loaded or dropped.'],
+    controls: [
+      'Drag on either view to orbit the eye around the gaze; the wheel moves it closer or farther.',
+      'Keyboard: Tab to a view, then ←/→ turn the eye around the gaze by 5°, ↑/↓ raise / lower it (Shift: 15°), + or Page Up moves it closer, − or Page Down farther.',
+      'Eye and gaze fields; “Save scene…” downloads the scene as a text file (eye, gaze, v lines or body NAME); open or drop a scene file or an .obj (the last .obj is kept in this browser up to 16 MB).',
+    ],
   },
   bezier: {
     asks: 'Draw a spatial Bezier curve from its control polygon (t from 0 to 1 in steps of 0.01) and use it as the path of the eye around the body of lab 4, drawn as a wireframe with the back faces removed (assignment 6.3).',
@@ -83,7 +91,12 @@ export const help: Record<string, LabHelp> = {
       { tex: 'p(t) = \\sum_{i=0}^n a_i f_{i,n}(t),\\quad f_{i,n} = (1-t)f_{i,n-1} + t f_{i-1,n-1}', note: 'Bezier weight functions (1), (3)' },
     ],
     tryThis: ['Switch between the three evaluation methods: the largest difference stays near 1e-15.', 'Drag a control point while the camera flies.'],
-    controls: ['Click to add a control point, drag to move it, Delete / Backspace removes the selected one.', 'Play / pause, the t scrubber and the speed control drive the fly-through.'],
+    controls: [
+      'Click to add a control point, drag to move it, Delete / Backspace removes the selected one.',
+      'Keyboard, with a view focused (Tab): [ / ] select the previous / next point, Escape none; arrows nudge the selected point by 0.1 (Shift: 1) in that view’s plane, or move the orange keyboard cursor of the top view when none is selected; Enter (or Insert, A) adds a point at the cursor; Delete removes the selected point.',
+      'Space plays / pauses, Home / End put t at 0 / 1 (on the views and the camera view); the t slider takes the arrow keys.',
+      '“Save points…” downloads the control points as a point-list file; open or drop one on the editor or the points panel (at most 100 points). An .obj dropped on the camera flight is kept in this browser (up to 16 MB).',
+    ],
   },
   shading: {
     asks: 'Place the body in [−1, 1], view it through the camera of lab 5, remove the back faces, and shade it with constant and Gouraud shading (and Phong) under a point light (assignment 7.6), compared with WebGL.',
