@@ -87,9 +87,18 @@ test('#/polygon: the example polygon with the keyboard only (cursor, Enter, Home
   await expect(page.locator('#poly-step')).toContainText('y = 51:');
   await page.keyboard.press('\\');
   await expect(page.locator('#poly-step')).toContainText('all scanlines filled');
+  // Enter on a vertex picks it up, the arrows carry it, Enter puts it down (the keyboard's drag)
+  await page.keyboard.press('Home');
+  await page.keyboard.press('Enter');
+  await press(page, 'ArrowLeft', 10);
+  await expect(page.locator('.canvas-view .coords').first()).toHaveText('V0 = (40, 200)');
+  await page.keyboard.press('Enter');
+  await expect(page.locator('#poly-vertices')).toHaveValue('40,200 150,350 300,150 100,50');
+  expect(page.url()).toContain('pts=40%2C200');
+  await expect(page.locator('#poly-shape')).toHaveText('The polygon is convex.');
   // Backspace undoes the last vertex (and reopens), Delete clears
   await page.keyboard.press('Backspace');
-  await expect(page.locator('#poly-vertices')).toHaveValue('50,200 150,350 300,150');
+  await expect(page.locator('#poly-vertices')).toHaveValue('40,200 150,350 300,150');
   await page.keyboard.press('c');
   await expect(page.locator('#poly-edges tr')).toHaveCount(4);
   await page.keyboard.press('Delete');

@@ -64,6 +64,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const { values, problems } = readParams(schema, q);
     p = values as Params;
     for (const pr of problems) ctx.notice(`The link has a bad parameter: ${pr}.`);
+    if (problems.some((pr) => pr.startsWith('pts:'))) ctx.notice(`A polygon in a link is at most ${MAX_VERTICES} whole-number vertices x,y with 0 ≤ x < ${WIDTH}, 0 ≤ y < ${HEIGHT}.`);
   };
   load(ctx.query);
   const save = () => ctx.setQuery(writeParams(schema, p));
@@ -280,7 +281,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
         o.fillText(name, cx - 4, cy - 13);
       }
     }
-    if (keys.active) drawKeyboardCursor(o, v, cur[0], cur[1]);
+    if (keys.active) drawKeyboardCursor(o, v, cur[0], cur[1], grab >= 0 ? '#0b3d91' : undefined);
     if (p.view === 'overlay') {
       o.strokeStyle = '#d0009a'; o.lineWidth = 2;
       for (const [x, y] of diffPixels.slice(0, 200)) { const [cx, cy] = v.pixelCentre(x, y); o.beginPath(); o.arc(cx, cy, Math.max(6, z * 1.2), 0, Math.PI * 2); o.stroke(); }
@@ -335,39 +336,49 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (e.key === 'Enter') { closePolygon(); e.preventDefault(); }
     else if (e.key === 'Backspace' && p.pts.length) { undo(); e.preventDefault(); }
   }, { signal: ctx.signal });
-  function undo(): void { p.pts = p.pts.slice(0, -1); p.closed = false; p.step = -1; save(); render(); }
+  function undo(): void { grab = -1; p.pts = p.pts.slice(0, -1); p.closed = false; p.step = -1; save(); render(); }
 
   // Keys on the canvas: a keyboard cursor (shown only while the canvas has keyboard focus).
   const cur: [number, number] = p.pts.length ? [p.pts[p.pts.length - 1][0], p.pts[p.pts.length - 1][1]] : [Math.floor(WIDTH / 2), Math.floor(HEIGHT / 2)];
   const where = () => `cursor x = ${cur[0]}, y = ${cur[1]}`;
   const keys = canvasKeys(view, {
     signal: ctx.signal,
-    onActiveChange: (on) => { view.drawOverlay(); if (on) keys.announce(where()); },
+    onActiveChange: (on) => { if (!on && grab >= 0) drop(); view.drawOverlay(); if (on) keys.announce(where()); },
     onArrow: (dx, dy) => {
       cur[0] = Math.max(0, Math.min(WIDTH - 1, cur[0] + dx)); cur[1] = Math.max(0, Math.min(HEIGHT - 1, cur[1] + dy));
+      if (grab >= 0 && grab < p.pts.length) { // a picked-up vertex goes with the cursor
+        p.pts = p.pts.map((pt, k) => (k === grab ? [cur[0], cur[1]] : pt)); p.step = -1;
+        render(); keys.announce(`V${grab} = (${cur[0]}, ${cur[1]})`); return;
+      }
       view.drawOverlay(); keys.announce(where());
     },
     onKey: (e, wasActive) => {
       const k = e.key;
       if (k === 'Enter' && !wasActive) { closePolygon(); return 'handled'; } // focused by the mouse: as before
       if (k === 'Enter' || k === ' ') { keyClick(); return true; }
+      if (k === 'Escape' && grab >= 0) { drop(); return true; }
       if (k === 't' || k === 'T') { p.tx = cur[0]; p.ty = cur[1]; save(); render(); keys.announce(`test point V = (${p.tx}, ${p.ty})`); return true; }
       if (k === 'c' || k === 'C') { closePolygon(); keys.announce(p.closed ? 'polygon closed' : 'a polygon needs three vertices'); return 'handled'; }
       if (k === 'Home') { if (p.pts.length) { cur[0] = p.pts[0][0]; cur[1] = p.pts[0][1]; view.drawOverlay(); keys.announce(`${where()} (on V0)`); } return true; }
       if (k === 'Backspace') { if (p.pts.length) { undo(); keys.announce(`${p.pts.length} vertices`); } return 'handled'; }
-      if (k === 'Delete') { p.pts = []; p.closed = false; p.step = -1; save(); render(); keys.announce('cleared'); return 'handled'; }
+      if (k === 'Delete') { grab = -1; p.pts = []; p.closed = false; p.step = -1; save(); render(); keys.announce('cleared'); return 'handled'; }
       if (k === ']' || k === '[') { stepBy(k === ']' ? 1 : -1); keys.announce(stepOut.textContent ?? ''); return 'handled'; }
       if (k === '\\') { p.step = -1; save(); render(); keys.announce('all scanlines'); return 'handled'; }
       return false;
     },
   });
   /** Enter / Space on the canvas: what a click at the cursor does. */
+  let grab = -1; // the vertex the arrow keys carry (picked up by Enter / Space on it), or -1
+  function drop(): void { const i = grab; grab = -1; save(); render(); keys.announce(`V${i} put down at (${cur[0]}, ${cur[1]})`); }
   function keyClick(): void {
+    if (grab >= 0) { drop(); return; }
     const [x, y] = cur;
     if (p.mode === 'test') { p.tx = x; p.ty = y; save(); render(); keys.announce(`test point V = (${x}, ${y})`); return; }
     const onFirst = p.pts.length > 0 && p.pts[0][0] === x && p.pts[0][1] === y;
     if (onFirst && !p.closed && p.pts.length >= 3) { closePolygon(); keys.announce('polygon closed'); return; }
-    if (p.closed) { hint.textContent = 'The polygon is closed: Delete clears it, T moves V, Backspace reopens it.'; keys.announce(hint.textContent); return; }
+    const on = p.pts.findIndex(([vx, vy]) => vx === x && vy === y);
+    if (on >= 0) { grab = on; view.drawOverlay(); keys.announce(`V${on} picked up: the arrow keys move it, Enter, Space or Escape puts it down`); return; }
+    if (p.closed) { hint.textContent = 'The polygon is closed: Enter on a vertex picks it up, Delete clears, T moves V, Backspace reopens.'; keys.announce(hint.textContent); return; }
     if (p.pts.length >= MAX_VERTICES) { hint.textContent = `At most ${MAX_VERTICES} vertices.`; keys.announce(hint.textContent); return; }
     p.pts = [...p.pts, [x, y]];
     save(); render();
