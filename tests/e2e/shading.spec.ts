@@ -127,3 +127,14 @@ test('from inside the hole of the torus (faces cut by the near plane) ours and W
     expect(share, mode).toBeLessThan(AIM);
   }
 });
+
+test('the image size can be changed; both paths follow', async ({ page }) => {
+  await page.goto('#/shading?body=icosphere');
+  const { n } = await compared(page, 0);
+  await page.locator('#shading-size').selectOption('256');
+  const r = await compared(page, n);
+  expect(r.share).toBeLessThan(AIM);
+  expect(await page.locator('#shading-ours').evaluate((c) => (c as HTMLCanvasElement).width)).toBe(256);
+  expect(await page.locator('#shading-gl-canvas').evaluate((c) => (c as HTMLCanvasElement).width)).toBe(256);
+  expect(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('size')).toBe('256');
+});

@@ -74,6 +74,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   modeSelect.querySelector('select')!.id = 'shading-mode';
   const bfSelect = select('rear faces removed by', [['angle', 'angle (7.1)'], ['plane', 'eye side of plane (4.9)'], ['projection', 'projected orientation (7.3)'], ['off', 'nothing (all drawn)']], p.backfaces, (v) => { p.backfaces = v as Params['backfaces']; changed(); });
   bfSelect.querySelector('select')!.id = 'shading-backfaces';
+  const sizes = [256, 400, 512, 768, 1024];
+  if (!sizes.includes(p.size)) sizes.push(p.size);
+  const sizeSelect = select('size', sizes.sort((a, b) => a - b).map((n) => [String(n), `${n}×${n}`] as [string, string]), String(p.size), (v) => { p.size = Number(v); resize(); changed(); });
+  sizeSelect.querySelector('select')!.id = 'shading-size';
   const toggles = [
     checkbox('z-buffer', p.zbuffer, (v) => { p.zbuffer = v; changed(); }),
     checkbox('perspective-correct', p.persp, (v) => { p.persp = v; changed(); }),
@@ -113,7 +117,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       h('h1', { text: 'Lab 7: back faces, constant, Gouraud and Phong shading' }),
       h('p', { class: 'lead', text: 'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit, drag the yellow light, use the wheel to zoom; drop an .obj file on the images.' }),
       h('section', { class: 'panel' },
-        h('div', { class: 'row' }, bodySelect, drop.picker, modeSelect, bfSelect),
+        h('div', { class: 'row' }, bodySelect, drop.picker, modeSelect, bfSelect, sizeSelect),
         h('div', { class: 'row' }, ...toggles),
         h('div', {}, ...eyeF.map((f) => f.el), ...gazeF.map((f) => f.el)),
         h('div', {}, ...lightF.map((f) => f.el), colourInput('colour', 'body colour'), colourInput('lightColour', 'light colour')),
@@ -142,7 +146,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const v = createGlView(p.size, p.size, 'WebGL rendering');
     if ('error' in v) { glBox.append(h('p', { class: 'notice warn', text: v.error })); return; }
     glv = v;
-    v.canvas.id = 'shading-gl';
+    v.canvas.id = 'shading-gl-canvas';
     setGlZoom(v, ours.zoom);
     glBox.append(v.canvas);
     try {
@@ -307,7 +311,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const sizeChanged = next.size !== p.size;
     Object.assign(p, next);
     eyeF.forEach((f, i) => f.set(p.eye[i])); gazeF.forEach((f, i) => f.set(p.gaze[i])); lightF.forEach((f, i) => f.set(p.light[i]));
-    if (sizeChanged) resize();
+    if (sizeChanged) { resize(); (sizeSelect.querySelector('select') as HTMLSelectElement).value = String(p.size); }
     if (bodyChanged) load(); else changed();
   });
 
