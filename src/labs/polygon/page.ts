@@ -21,9 +21,9 @@ import { edgeTable } from './table.ts';
 
 export const WIDTH = 360, HEIGHT = 380;
 /**
- * The most vertices the page takes (clicks, keys, the field, a link, a file). Every redraw is
- * O(n²) in the convexity test plus a row per edge in the table; 64 keeps that instant and the
- * link short (≤ 64 × 8 characters). A convex polygon on a 360 × 380 grid rarely needs more.
+ * The most vertices the page takes (clicks, keys, the field, a link, a file). Set by what stays
+ * readable (a table row per edge, every vertex in the link, ≤ 64 × 8 characters), far below what
+ * would slow a redraw (bench/polygon-limits.bench.ts: 0.03 ms at 64, 32 ms at 2000 vertices).
  */
 export const MAX_VERTICES = 64;
 export const EXAMPLE: Point[] = [[50, 200], [150, 350], [300, 150], [100, 50]];
