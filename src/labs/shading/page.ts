@@ -135,6 +135,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (text) message.append(h('div', { class: `notice ${kind}`, text }));
   }
 
+  // the zoom of our view sets the other two panels' (CSS size only)
+  ours.element.querySelector('select.zoom')?.addEventListener('change', () => { if (glv) setGlZoom(glv, ours.zoom); diffView.setZoom(ours.zoom); }, { signal: ctx.signal });
+
   // --- WebGL side
   function setupGl() {
     if (mesh) { mesh.dispose(); mesh = null; }
