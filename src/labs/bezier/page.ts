@@ -12,6 +12,7 @@ import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, numberField, select, checkbox, button } from '../../ui/dom.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
 import { canvasKeys } from '../../ui/canvas-keys.ts';
+import { fileOption } from '../../ui/file-option.ts';
 import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../ui/obj-build.ts';
 import { loadObjBody } from '../../ui/obj-load.ts';
 import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
@@ -259,6 +260,9 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     try {
       const b = normalizeBody(await loadBundledBody(p.body as BodyName));
       if (gen !== bodyGen || signal.aborted) return;
+      const sel = bodySelect.querySelector('select')!;
+      fileOption(sel, null);
+      sel.value = p.body;
       setBody(b, p.body);
     } catch (e) {
       if (gen === bodyGen) ctx.notice(`Cannot load the body ${p.body}: ${(e as Error).message}.`, 'error');
@@ -278,6 +282,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     }
     p.body = 'file';
     save();
+    fileOption(bodySelect.querySelector('select')!, `your file: ${name}`);
     setBody(normalizeBody(r.body), restored ? `${name} (your last file, kept in this browser)` : `${name} (opened)`);
     if (!restored) {
       const kept = await saveLastObj(name, text, 'bezier');

@@ -11,6 +11,7 @@ import { readParams, writeParams, type Schema, type Values } from '../../ui/para
 import { parseNumberList, formatNumberList } from '../../ui/numlist.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
 import { canvasKeys } from '../../ui/canvas-keys.ts';
+import { fileOption } from '../../ui/file-option.ts';
 import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../ui/obj-build.ts';
 import { loadObjBody } from '../../ui/obj-load.ts';
 import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
@@ -65,7 +66,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const tableBox = h('div', { id: 'planes' });
 
   const bodySelect = select('body', BODY_NAMES, p.body, (v) => { if (isBodyName(v)) { p.body = v; p.page = 0; p.test = []; save(); load(); } });
-  bodySelect.querySelector('select')!.id = 'body-select';
+  const bodySel = bodySelect.querySelector('select')!;
+  bodySel.id = 'body-select';
   const dropSelect = select('draw with', [['z', 'z = 0 (x, y)'], ['y', 'y = 0 (x, z)'], ['x', 'x = 0 (y, z)']], p.drop, (v) => { p.drop = v as DropAxis; save(); draw(); });
   const fields = [0, 1, 2].map((i) => numberField(['x', 'y', 'z'][i], 0, (v) => {
     if (!body) return;
@@ -117,6 +119,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     }
     fileName = name;
     body = r.body;
+    fileOption(bodySel, `your file: ${name}`);
     if (!restored) { p.test = []; p.page = 0; }
     p.body = 'file';
     save();
@@ -147,7 +150,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const token = ++loadToken;
     status.textContent = `loading ${name}…`;
     loadBundledBody(name).then(
-      (b) => { if (token !== loadToken || ctx.signal.aborted) return; body = b; fileName = ''; showMessage(''); shown(); },
+      (b) => { if (token !== loadToken || ctx.signal.aborted) return; body = b; fileName = ''; fileOption(bodySel, null); bodySel.value = name; showMessage(''); shown(); },
       (e: unknown) => { if (token === loadToken) showMessage(`The ${name} body could not be loaded: ${String(e)}`); },
     );
   }

@@ -14,6 +14,7 @@ import { readParams, writeParams, type Schema, type Values } from '../../ui/para
 import { parseNumberList, formatNumberList, numberListParam } from '../../ui/numlist.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
 import { downloadText } from '../../ui/download.ts';
+import { fileOption } from '../../ui/file-option.ts';
 import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../ui/obj-build.ts';
 import { loadObjBody } from '../../ui/obj-load.ts';
 import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
@@ -192,7 +193,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     eyeF.forEach((f, i) => f.set(p.eye[i]));
     gazeF.forEach((f, i) => f.set(p.gaze[i]));
     extentF.set(p.extent);
-    (showSel.querySelector('select') as HTMLSelectElement).value = p.show === 'file' ? 'polygon' : p.show;
+    const sel = showSel.querySelector('select') as HTMLSelectElement;
+    if (p.show === 'file' && fileName) fileOption(sel, `your file: ${fileName}`);
+    else { fileOption(sel, null); sel.value = p.show === 'file' ? 'polygon' : p.show; }
   }
 
   function loadShape() {
