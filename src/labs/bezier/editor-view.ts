@@ -216,7 +216,7 @@ export class EditorView {
       ctx.moveTo(gx - 6, gy); ctx.lineTo(gx + 6, gy); ctx.moveTo(gx, gy - 6); ctx.lineTo(gx, gy + 6);
       ctx.stroke();
     }
-    if (s.cursor) {
+    if (s.cursor && this.cb.onAdd) { // the keyboard cursor belongs to the view that adds points (the top view)
       const [fx, fy] = [(s.cursor[0] - this.range[0]) * this.sx, (s.cursor[1] - this.range[2]) * this.sy];
       const [cx, cy] = this.view.toCss(fx, fy);
       ctx.save();
