@@ -27,6 +27,9 @@ export interface CanvasViewOptions {
   zooms?: number[];
 }
 
+/** The largest side of a zoomed view in CSS pixels: larger views cost hundreds of MB of canvas. */
+export const MAX_VIEW_PX = 4096;
+
 export class CanvasView {
   readonly element: HTMLDivElement;
   readonly canvas: HTMLCanvasElement;
@@ -47,7 +50,7 @@ export class CanvasView {
   constructor(fb: Framebuffer, opts: CanvasViewOptions = {}) {
     this.fb = fb;
     this.opts = opts;
-    this.zoomValue = Math.max(1, Math.round(opts.zoom ?? 1));
+    this.zoomValue = Math.min(Math.max(1, Math.floor(MAX_VIEW_PX / Math.max(fb.width, fb.height))), Math.max(1, Math.round(opts.zoom ?? 1)));
     this.gridOn = opts.grid ?? false;
     this.canvas = h('canvas', { class: 'fb', 'aria-label': opts.label ?? 'image', role: 'img', tabindex: 0 });
     this.overlayCanvas = h('canvas', { class: 'fb-overlay', 'aria-hidden': 'true' });
@@ -57,7 +60,9 @@ export class CanvasView {
     const stack = h('div', { class: 'fb-stack' }, this.canvas, this.overlayCanvas);
     const bar = h('div', { class: 'fb-bar' });
     if (opts.toolbar !== false) {
-      const zooms = opts.zooms ?? [1, 2, 3, 4, 6, 8, 12, 16];
+      // Zooms that keep the view within MAX_VIEW_PX per side (the overlay canvas is that size × dpr).
+      const fits = (z: number) => z === 1 || Math.max(fb.width, fb.height) * z <= MAX_VIEW_PX;
+      const zooms = (opts.zooms ?? [1, 2, 3, 4, 6, 8, 12, 16]).filter(fits);
       const zs = h('select', { 'aria-label': 'zoom', class: 'zoom' });
       for (const z of zooms) zs.append(h('option', { value: String(z), text: `${z}×` }));
       if (!zooms.includes(this.zoomValue)) zs.append(h('option', { value: String(this.zoomValue), text: `${this.zoomValue}×` }));
@@ -94,7 +99,8 @@ export class CanvasView {
     this.layout();
   }
   setZoom(z: number): void {
-    this.zoomValue = Math.max(1, Math.round(z));
+    const most = Math.max(1, Math.floor(MAX_VIEW_PX / Math.max(this.fb.width, this.fb.height)));
+    this.zoomValue = Math.min(most, Math.max(1, Math.round(z)));
     if (this.zoomSelect) this.zoomSelect.value = String(this.zoomValue);
     this.layout();
   }
