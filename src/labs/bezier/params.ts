@@ -16,6 +16,11 @@ export const DEFAULT_POINTS: number[][] = [
 ];
 export const MAX_POINTS = 100;
 export const MIN_POINTS = 2;
+/** Largest |coordinate| of a control point: far beyond the views, and no sum of Bernstein terms can overflow. */
+export const MAX_COORD = 1e6;
+
+/** A coordinate as the link keeps it: at most 4 decimals, no float noise, -0 as 0. */
+export const round4 = (x: number): number => Math.round(x * 1e4) / 1e4 + 0;
 
 /** "x,y,z;x,y,z;…" (2D points get z = 0); null unless 2..MAX_POINTS finite points. */
 export function parsePoints(text: string): number[][] | null {
@@ -26,14 +31,14 @@ export function parsePoints(text: string): number[][] | null {
     const parts = g.split(/[\s,]+/).filter(Boolean);
     if (parts.length !== 2 && parts.length !== 3) return null;
     const v = parts.map(parseNumber);
-    if (v.some((x) => x === null)) return null;
-    out.push([v[0]!, v[1]!, v[2] ?? 0]);
+    if (v.some((x) => x === null || Math.abs(x) > MAX_COORD)) return null;
+    out.push([round4(v[0]!), round4(v[1]!), round4(v[2] ?? 0)]); // as it will be written: the link reproduces itself
   }
   return out;
 }
 
 /** Coordinates as short text: at most 4 decimals, no float noise. */
-export const fmt = (x: number): string => String(Math.round(x * 1e4) / 1e4 + 0);
+export const fmt = (x: number): string => String(round4(x));
 
 export function formatPoints(points: readonly (readonly number[])[]): string {
   return points.map((p) => p.map(fmt).join(',')).join(';');

@@ -5,7 +5,7 @@ import { h, numberField, button } from '../../ui/dom.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
 import { downloadText } from '../../ui/download.ts';
 import type { PointListResult } from '../../geometry/pointlist.ts';
-import { fmt, MIN_POINTS, MAX_POINTS } from './params.ts';
+import { fmt, MIN_POINTS, MAX_POINTS, MAX_COORD } from './params.ts';
 
 export interface PointsPanelHooks {
   getPoints(): number[][];
@@ -31,6 +31,8 @@ export function pointsPanel(hooks: PointsPanelHooks) {
     if (!r.ok) return hooks.notice(`${what}: line ${r.line}: ${r.error}.`, 'error');
     if (r.points.length < MIN_POINTS) return hooks.notice(`${what}: a Bezier curve needs at least ${MIN_POINTS} control points, this has ${r.points.length}.`, 'error');
     if (r.points.length > MAX_POINTS) return hooks.notice(`${what}: at most ${MAX_POINTS} control points, this has ${r.points.length}.`, 'error');
+    const far = r.points.findIndex((q) => q.some((x) => Math.abs(x) > MAX_COORD));
+    if (far >= 0) return hooks.notice(`${what}: point ${far} has a coordinate beyond ±${MAX_COORD.toExponential(0)}; keep the control points within ±${MAX_COORD}.`, 'error');
     hooks.setPoints(r.points);
   };
   const element = h('section', { class: 'panel', id: 'points' });

@@ -77,3 +77,13 @@ describe.each(pages)('#/%s hash parameters', (_name, schema, extra) => {
     expect(r.values).toEqual(defaults(schema));
   });
 });
+
+describe('#/bezier pts in the link', () => {
+  it('keeps 4 decimals as it writes them and refuses coordinates beyond ±1e6', async () => {
+    const { parsePoints, formatPoints, MAX_COORD } = await import('../../../src/labs/bezier/params.ts');
+    expect(parsePoints('0.123456,0,-0.00001;1,1,1')).toEqual([[0.1235, 0, 0], [1, 1, 1]]);
+    expect(parsePoints(`${MAX_COORD * 10},0,0;0,0,0`)).toBeNull();
+    const p = parsePoints('5e-324,0;1e6,-1e6,2')!;
+    expect(parsePoints(formatPoints(p))).toEqual(p);
+  });
+});
