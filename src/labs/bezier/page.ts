@@ -117,7 +117,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   attachFileDrop(editorSection, (name, text) => panel.applyText(text, `“${name}”`), { maxBytes: 4 * 1024 * 1024, onError: (m) => ctx.notice(m, 'error'), signal });
   root.append(
     h('h1', { text: 'Lab 6: Bezier curves and a camera flight' }),
-    h('p', { class: 'lead', text: 'Click in the top view to add a control point, drag a point to move it (its height in the side view), Delete or Backspace removes the selected one. The curve is sampled for t = 0, step, …, 1 by the chosen method; the camera flies along it.' }),
+    h('p', { class: 'lead', text: 'Click in the top view to add a control point, drag a point to move it (its height in the side view), Delete or Backspace removes the selected one; with the keyboard, Tab to a view, [ ] select, arrows nudge, Enter adds at the cursor, Space plays. The curve is sampled for t = 0, step, …, 1 by the chosen method; the camera flies along it.' }),
     h('div', { class: 'bezier-row' },
       fillIn(editorSection,
         h('h2', { text: 'Control polygon and curve' }),

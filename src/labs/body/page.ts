@@ -87,7 +87,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     h('style', { text: STYLE }),
     h('div', { class: 'body-page' },
       h('h1', { text: 'Lab 4: a body from an OBJ file, its planes, a point inside it' }),
-      h('p', { class: 'lead', text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). Drop an .obj file anywhere on the panel below.' }),
+      h('p', { class: 'lead', text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). Drop an .obj file anywhere on the panel below; Tab to the drawing and the arrow keys move V.' }),
       h('section', { class: 'panel' }, h('div', { class: 'row' }, bodySelect, drop.picker, dropSelect), message),
       zone,
     ),
