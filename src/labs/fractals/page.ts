@@ -9,7 +9,9 @@ import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, numberField, select, checkbox, button } from '../../ui/dom.ts';
 import { readParams, writeParams, defaults } from '../../ui/params.ts';
 import type { PageContext } from '../types.ts';
-import { schema, viewOf, setView, PAGE_MAX_SIDE, EXPORT_MAX_SIDE, type Params } from './params.ts';
+import { schema, viewOf, setView, PAGE_MAX_SIDE, EXPORT_MAX_SIDE, MAX_COORD, MAX_EPS, type Params } from './params.ts';
+
+export { schema }; // tests/e2e/garbage.spec.ts feeds garbage to each of its keys
 import { FractalPanel, type ViewChange } from './panel.ts';
 import { GlFractal } from './gl-fractal.ts';
 import { exportPng, download, type ExportJob } from './export.ts';
@@ -74,6 +76,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       onView: onView(kind),
       onPick: kind === 'mandelbrot' ? (x0, y0, live) => pickC(x0, y0, live) : undefined,
       onRendered: () => onRendered(kind),
+      home: () => { const d = defaults(schema) as Params; return { ...viewOf(d, kind), cRe: p.c[0], cIm: p.c[1] }; },
       overlay: kind === 'mandelbrot' ? (o, cv, v) => drawCMarker(o, cv, v) : undefined,
     });
     panels[kind] = panel;
@@ -100,12 +103,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const key = <K extends keyof Params>(k: string) => k as K;
     const pairKey = (s: 'u' | 'v' | 'size') => key<'mu'>(`${pre}${s}`);
     const f = {
-      eps: numberField('eps', p[key<'meps'>(`${pre}eps`)], (x) => { p[key<'meps'>(`${pre}eps`)] = x; changed(); }, { id: `${pre}-eps`, min: 1e-300, width: '5em' }),
+      eps: numberField('eps', p[key<'meps'>(`${pre}eps`)], (x) => { p[key<'meps'>(`${pre}eps`)] = x; changed(); }, { id: `${pre}-eps`, min: 1e-300, max: MAX_EPS, width: '5em' }),
       m: numberField('m', p[key<'mm'>(`${pre}m`)], (x) => { p[key<'mm'>(`${pre}m`)] = x; changed(); }, { id: `${pre}-m`, min: 1, max: 100000, int: true, width: '5em' }),
-      uMin: numberField('u_min', p[pairKey('u')][0], (x) => { p[pairKey('u')] = [x, p[pairKey('u')][1]]; changed(); }, { id: `${pre}-umin`, width: '9em' }),
-      uMax: numberField('u_max', p[pairKey('u')][1], (x) => { p[pairKey('u')] = [p[pairKey('u')][0], x]; changed(); }, { id: `${pre}-umax`, width: '9em' }),
-      vMin: numberField('v_min', p[pairKey('v')][0], (x) => { p[pairKey('v')] = [x, p[pairKey('v')][1]]; changed(); }, { id: `${pre}-vmin`, width: '9em' }),
-      vMax: numberField('v_max', p[pairKey('v')][1], (x) => { p[pairKey('v')] = [p[pairKey('v')][0], x]; changed(); }, { id: `${pre}-vmax`, width: '9em' }),
+      uMin: numberField('u_min', p[pairKey('u')][0], (x) => { p[pairKey('u')] = [x, p[pairKey('u')][1]]; changed(); }, { id: `${pre}-umin`, min: -MAX_COORD, max: MAX_COORD, width: '9em' }),
+      uMax: numberField('u_max', p[pairKey('u')][1], (x) => { p[pairKey('u')] = [p[pairKey('u')][0], x]; changed(); }, { id: `${pre}-umax`, min: -MAX_COORD, max: MAX_COORD, width: '9em' }),
+      vMin: numberField('v_min', p[pairKey('v')][0], (x) => { p[pairKey('v')] = [x, p[pairKey('v')][1]]; changed(); }, { id: `${pre}-vmin`, min: -MAX_COORD, max: MAX_COORD, width: '9em' }),
+      vMax: numberField('v_max', p[pairKey('v')][1], (x) => { p[pairKey('v')] = [p[pairKey('v')][0], x]; changed(); }, { id: `${pre}-vmax`, min: -MAX_COORD, max: MAX_COORD, width: '9em' }),
       w: numberField('x_max', p[pairKey('size')][0], (x) => { p[pairKey('size')] = [x, p[pairKey('size')][1]]; changed(); }, { id: `${pre}-w`, min: 1, max: PAGE_MAX_SIDE, int: true, width: '4.5em' }),
       hh: numberField('y_max', p[pairKey('size')][1], (x) => { p[pairKey('size')] = [p[pairKey('size')][0], x]; changed(); }, { id: `${pre}-h`, min: 1, max: PAGE_MAX_SIDE, int: true, width: '4.5em' }),
     };
@@ -113,8 +116,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     let cRe: ReturnType<typeof numberField> | null = null, cIm: ReturnType<typeof numberField> | null = null;
     if (kind === 'julia') {
       const cChanged = () => { save(false); panels.julia.render(viewOf(p, 'julia')); updateVerdict(); panels.mandelbrot.refreshOverlay(); };
-      cRe = numberField('c_real', p.c[0], (x) => { p.c = [x, p.c[1]]; cChanged(); }, { id: 'c-re', width: '9em' });
-      cIm = numberField('c_imag', p.c[1], (x) => { p.c = [p.c[0], x]; cChanged(); }, { id: 'c-im', width: '9em' });
+      cRe = numberField('c_real', p.c[0], (x) => { p.c = [x, p.c[1]]; cChanged(); }, { id: 'c-re', min: -MAX_COORD, max: MAX_COORD, width: '9em' });
+      cIm = numberField('c_imag', p.c[1], (x) => { p.c = [p.c[0], x]; cChanged(); }, { id: 'c-im', min: -MAX_COORD, max: MAX_COORD, width: '9em' });
       el.append(h('div', {}, cRe.el, cIm.el));
     }
     fieldSync[kind] = () => {

@@ -7,6 +7,7 @@ import {
 } from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
+import { drawKeyboardCursor } from '../../ui/canvas-keys.ts';
 import { h } from '../../ui/dom.ts';
 
 export function webWorker(onError?: (message: string) => void): TileWorker {
@@ -37,6 +38,8 @@ export interface PanelOptions {
   onPick?(x0: number, y0: number, live: boolean): void;
   /** The fine pass is complete. */
   onRendered?(): void;
+  /** The view R / Home goes back to (the assignment's example). */
+  home?(): FractalView;
   /** Extra overlay (e.g. the marker of c). */
   overlay?(ctx: CanvasRenderingContext2D, view: CanvasView, v: FractalView): void;
 }
@@ -192,7 +195,11 @@ export class FractalPanel {
       o.setLineDash([]);
     }
     this.opts.overlay?.(o, this.cv, this.view);
+    // the centre, which Enter picks and + / − zoom about: only while the keyboard is used here
+    if (this.keyboard) drawKeyboardCursor(o, this.cv, Math.floor(this.view.width / 2), Math.floor(this.view.height / 2));
   }
+  /** The canvas has the focus from the keyboard (Tab or a key), not from a click. */
+  private keyboard = false;
 
   /** Redraws the overlay only (a moved marker). */
   refreshOverlay(): void {
@@ -292,21 +299,31 @@ export class FractalPanel {
         this.propose(panBy(d.start, p.fx - d.fx, p.fy - d.fy), 'pan', true);
       }
     };
-    // keyboard: + / − zoom about the centre, arrows pan by a tenth of the view, Enter picks the centre
+    // keyboard: + / − zoom about the centre, arrows pan by a tenth of the view (Shift: half),
+    // Enter picks the centre, R / Home back to the example; the centre is marked while in use
+    c.parentElement?.classList.add('kb-canvas');
+    const setKeyboard = (on: boolean) => { if (on !== this.keyboard) { this.keyboard = on; this.cv.drawOverlay(); } };
+    c.addEventListener('focus', () => { let v = false; try { v = c.matches(':focus-visible'); } catch { v = false; } setKeyboard(v); });
+    c.addEventListener('blur', () => setKeyboard(false));
+    c.addEventListener('pointerdown', () => setKeyboard(false));
     c.addEventListener('keydown', (e) => {
+      if (e.altKey || e.ctrlKey || e.metaKey) return; // Ctrl + / − is the browser's zoom
       const { width: w, height: hh } = this.view;
+      const f = e.shiftKey ? 2 : 10;
       const pan = (dx: number, dy: number) => this.propose(panBy(this.view, dx, dy), 'pan', true);
       switch (e.key) {
         case '+': case '=': this.propose(zoomAbout(this.view, w / 2, hh / 2, 0.8), 'zoom', true); break;
         case '-': case '_': this.propose(zoomAbout(this.view, w / 2, hh / 2, 1.25), 'zoom', true); break;
-        case 'ArrowLeft': pan(w / 10, 0); break; // the content moves right: we look further left
-        case 'ArrowRight': pan(-w / 10, 0); break;
-        case 'ArrowUp': pan(0, -hh / 10); break;
-        case 'ArrowDown': pan(0, hh / 10); break;
+        case 'ArrowLeft': pan(w / f, 0); break; // the content moves right: we look further left
+        case 'ArrowRight': pan(-w / f, 0); break;
+        case 'ArrowUp': pan(0, -hh / f); break;
+        case 'ArrowDown': pan(0, hh / f); break;
         case 'Enter': this.opts.onPick?.(Math.floor(w / 2), Math.floor(hh / 2), false); break;
+        case 'r': case 'R': case 'Home': { const v = this.opts.home?.(); if (!v) return; this.propose(v, 'zoom', true); break; }
         default: return;
       }
       e.preventDefault();
+      setKeyboard(true);
     });
     c.addEventListener('pointerup', (e) => end(e, false));
     c.addEventListener('pointercancel', (e) => end(e, true));

@@ -7,13 +7,17 @@ import { parseNumberList, formatNumberList } from '../../ui/numlist.ts';
 /** Page resolution limits (the PNG export goes further, up to EXPORT_MAX_SIDE). */
 export const PAGE_MAX_SIDE = 2048;
 export const EXPORT_MAX_SIDE = 8192;
+/** Largest |u|, |v| and |c| a link may give: the sets lie within |z| ≤ 2, and beyond ±1e6 a span could overflow to Infinity. */
+export const MAX_COORD = 1e6;
+/** Largest eps: above about 1e154 the squared bound |z|² < eps² overflows. */
+export const MAX_EPS = 1e100;
 
 const pair = (def: [number, number], ordered: boolean) => ({
   type: 'custom' as const,
   default: def,
   parse: (t: string) => {
     const v = parseNumberList(t, 2);
-    return v && (!ordered || v[0] < v[1]) ? (v as [number, number]) : null;
+    return v && Math.abs(v[0]) <= MAX_COORD && Math.abs(v[1]) <= MAX_COORD && (!ordered || v[0] < v[1]) ? (v as [number, number]) : null;
   },
   format: (v: [number, number]) => formatNumberList(v),
 });
@@ -34,12 +38,12 @@ const M = example('mandelbrot'), J = example('julia');
 export const DEFAULT_SIZE = { mandelbrot: [480, 480] as [number, number], julia: [400, 480] as [number, number] };
 
 export const schema = {
-  meps: { type: 'number', default: M.eps, min: 1e-300 },
+  meps: { type: 'number', default: M.eps, min: 1e-300, max: MAX_EPS },
   mm: { type: 'number', default: M.m, min: 1, max: 100000, int: true },
   mu: pair([M.uMin, M.uMax], true),
   mv: pair([M.vMin, M.vMax], true),
   msize: sizeParam(DEFAULT_SIZE.mandelbrot),
-  jeps: { type: 'number', default: J.eps, min: 1e-300 },
+  jeps: { type: 'number', default: J.eps, min: 1e-300, max: MAX_EPS },
   jm: { type: 'number', default: J.m, min: 1, max: 100000, int: true },
   ju: pair([J.uMin, J.uMax], true),
   jv: pair([J.vMin, J.vMax], true),

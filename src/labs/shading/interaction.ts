@@ -1,10 +1,12 @@
 // Pointer input on our view of lab 7: drag to orbit the eye about the gaze, drag the light's
 // marker to move the light in the plane parallel to the projection plane, wheel to zoom (the
-// viewport's extent). Pointer capture; pointercancel ends a drag like pointerup.
+// viewport's extent). Pointer capture; pointercancel ends a drag like pointerup. The keyboard's
+// equivalents are keyAction (arrows, Shift + arrows, + / −).
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import { viewTransform } from '../../view/transform.ts';
 import { makeViewport, fromPixel, pixelX, pixelY } from '../../view/viewport.ts';
 import { nearPlane } from '../../view/project.ts';
+import { orbitEye } from '../../view/orbit.ts';
 
 export interface InteractionState {
   eye: number[];
@@ -123,4 +125,43 @@ export function attachInteraction(
   }, { signal, passive: false });
 
   return { lightMarker };
+}
+
+/** Orbit angle per arrow press (radians), as on #/projection; the light moves a tenth of the view per press. */
+export const KEY_ANGLE = (5 * Math.PI) / 180;
+export const KEY_ZOOM = 0.9;
+const LIGHT_STEP = 0.1;
+
+/**
+ * Keyboard on our view (it is focusable): arrows orbit the eye about the gaze (←/→ azimuth,
+ * ↑/↓ elevation), Shift + arrows move the light in the plane parallel to the projection plane
+ * (a tenth of the view per press, its depth kept), + / − zoom (the viewport's extent, like the
+ * wheel). Returns what the key did (for the live region), or null when the key is not one.
+ */
+export function keyAction(s: InteractionState, key: string, shift: boolean): { what: 'eye' | 'light' | 'extent'; said: string } | null {
+  const arrows: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+  const a = arrows[key];
+  if (a && !shift) {
+    const e = orbitEye(s.eye, s.gaze, a[0] * KEY_ANGLE, a[1] * KEY_ANGLE);
+    for (let i = 0; i < 3; i++) s.eye[i] = e[i];
+    return { what: 'eye', said: `eye ${s.eye.map((x) => x.toFixed(2)).join(', ')}` };
+  }
+  if (a) {
+    const r = toEyeSystem(s, s.light);
+    if (!r) return null;
+    // the light's depth stays; x_o, y_o move by a tenth of the plane's half-width at that depth
+    const z = r.e[2] > 0 ? r.e[2] : r.H;
+    const step = (LIGHT_STEP * s.extent * z) / r.H;
+    const xe = r.e[0] + a[0] * step, ye = r.e[1] + a[1] * step, ze = r.e[2];
+    const T = r.T;
+    // back to the scene: p = O + x_o X + y_o Y + z_o Z, the axes being the columns of T
+    for (let i = 0; i < 3; i++) s.light[i] = s.eye[i] + xe * T[4 * i] + ye * T[4 * i + 1] + ze * T[4 * i + 2];
+    return { what: 'light', said: `light ${s.light.map((x) => x.toFixed(2)).join(', ')}` };
+  }
+  if (key === '+' || key === '=' || key === '-' || key === '_') {
+    const k = key === '+' || key === '=' ? KEY_ZOOM : 1 / KEY_ZOOM;
+    s.extent = Math.max(0.05, Math.min(50, s.extent * k));
+    return { what: 'extent', said: `extent ${s.extent.toFixed(3)}` };
+  }
+  return null;
 }

@@ -2,8 +2,7 @@
 // faces removed by one of the three tests (all three counted), drawn as a wireframe or shaded —
 // constant, Gouraud, Phong — by our rasterizer with a z-buffer; beside it WebGL draws the same
 // scene with gl-matrix lookAt + perspective, and a third panel shows where the two differ.
-import { parseObj, MAX_OBJ_BYTES } from '../../geometry/obj.ts';
-import { createBody, normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
@@ -16,9 +15,14 @@ import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, numberField, select, checkbox } from '../../ui/dom.ts';
 import { readParams, writeParams } from '../../ui/params.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
+import { fileOption } from '../../ui/file-option.ts';
+import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../ui/obj-build.ts';
+import { loadObjBody } from '../../ui/obj-load.ts';
+import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
+import '../../ui/canvas-keys.css';
 import type { PageContext } from '../types.ts';
 import { schema, hexToUnit, type Params } from './params.ts';
-import { attachInteraction } from './interaction.ts';
+import { attachInteraction, keyAction } from './interaction.ts';
 import { statsPanel } from './stats.ts';
 
 export { schema };
@@ -27,6 +31,15 @@ export const BACKGROUND = rgba(28, 30, 38);
 const WIRE = rgba(235, 235, 235);
 /** While dragging, the WebGL comparison runs once the pointer has rested this long (ours runs every frame). */
 const COMPARE_AFTER_MS = 150;
+/**
+ * Most triangles of a dropped body this page shades. The bench's 58 784 triangles take 20–28 ms
+ * a frame in Node (more in the browser, and WebGL/SwiftShader 74–120 ms): 300 000 keep a frame of
+ * ours near 150 ms, so orbiting stays usable; the wireframe pages accept more (MAX_OBJ_FACES).
+ */
+export const MAX_SHADING_FACES = 300_000;
+/** Keys on our view for the mode (1–4). */
+const MODE_KEYS: Record<string, ShadingMode> = { 1: 'wire', 2: 'flat', 3: 'gouraud', 4: 'phong' };
+const MODE_LABEL: Record<string, string> = { wire: 'wireframe', flat: 'constant', gouraud: 'Gouraud', phong: 'Phong' };
 
 const STYLE = `
 .shading-page .views { display:flex; flex-wrap:wrap; gap:12px; align-items:flex-start; }
@@ -44,15 +57,13 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const { values, problems } = readParams(schema, ctx.query);
   const p = values as Params;
   for (const pr of problems) ctx.notice(`The link has a bad parameter: ${pr}.`);
-  if (p.body === 'file') {
-    ctx.notice('A dropped file is not stored in the link; showing the bunny instead.', 'warn');
-    p.body = 'bunny';
-  }
   const save = () => ctx.setQuery(writeParams(schema, p));
 
   let body: Body | null = null;
   let scene: SceneBody | null = null;
   let loadToken = 0;
+  let fileName = ''; // the user's file while it is shown
+  let fileBody: Body | null = null;
   let fb = new Framebuffer(p.size, p.size, { depth: true });
   let glFb = new Framebuffer(p.size, p.size);
   let diffFb = new Framebuffer(p.size, p.size);
@@ -68,9 +79,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const stats = statsPanel();
 
   // --- controls
-  const bodySelect = select('body', [...BODY_NAMES, ['file', 'dropped file']], p.body, (v) => { if (isBodyName(v)) { p.body = v; save(); load(); } });
+  const bodySelect = select('body', [...BODY_NAMES], p.body === 'file' ? 'bunny' : p.body, (v) => { if (isBodyName(v)) { p.body = v; save(); load(); } });
   bodySelect.querySelector('select')!.id = 'shading-body';
-  const modeSelect = select('mode', [['wire', 'wireframe'], ['flat', 'constant'], ['gouraud', 'Gouraud'], ['phong', 'Phong']], p.mode, (v) => { p.mode = v as ShadingMode; changed(); });
+  const modeSelect = select('mode', Object.entries(MODE_LABEL), p.mode, (v) => { p.mode = v as ShadingMode; changed(); });
   modeSelect.querySelector('select')!.id = 'shading-mode';
   const bfSelect = select('rear faces removed by', [['angle', 'angle (7.1)'], ['plane', 'eye side of plane (4.9)'], ['projection', 'projected orientation (7.3)'], ['off', 'nothing (all drawn)']], p.backfaces, (v) => { p.backfaces = v as Params['backfaces']; changed(); });
   bfSelect.querySelector('select')!.id = 'shading-backfaces';
@@ -101,7 +112,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   };
   const zone = h('div', { class: 'drop-zone' });
   const drop = attachFileDrop(zone, (name, text) => openFile(name, text), {
-    accept: '.obj,text/plain', maxBytes: MAX_OBJ_BYTES, label: 'Open .obj…', signal: ctx.signal, onError: (m) => showMessage(m),
+    accept: '.obj,text/plain', maxBytes: MAX_PAGE_OBJ_BYTES, label: 'Open .obj…', signal: ctx.signal, onError: (m) => showMessage(m),
   });
   drop.input.id = 'shading-file';
 
@@ -115,7 +126,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     h('style', { text: STYLE }),
     h('div', { class: 'shading-page' },
       h('h1', { text: 'Lab 7: back faces, constant, Gouraud and Phong shading' }),
-      h('p', { class: 'lead', text: 'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit, drag the yellow light, use the wheel to zoom; drop an .obj file on the images.' }),
+      h('p', { class: 'lead', text: 'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit, drag the yellow light, use the wheel to zoom; drop an .obj file on the images. Keyboard: Tab to our image, then arrows orbit, Shift + arrows move the light, + / − zoom, 1–4 the mode, B the rear-face removal, Z the z-buffer.' }),
       h('section', { class: 'panel' },
         h('div', { class: 'row' }, bodySelect, drop.picker, modeSelect, bfSelect, sizeSelect),
         h('div', { class: 'row' }, ...toggles),
@@ -167,6 +178,54 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     fieldsDirty = true; // the fields follow with the numbers (see frame)
     changed(dragging);
   }, ctx.signal);
+
+  // --- the keyboard on our view (focusable): the pointer's gestures and the main switches
+  ours.canvas.parentElement?.classList.add('kb-canvas'); // the focus ring goes on the stack (canvas-keys.css)
+  diffView.canvas.parentElement?.classList.add('kb-canvas');
+  ours.canvas.setAttribute('aria-keyshortcuts', 'ArrowLeft ArrowRight ArrowUp ArrowDown Shift+ArrowLeft Shift+ArrowRight Shift+ArrowUp Shift+ArrowDown + - 1 2 3 4 B Z');
+  const live = h('span', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite', id: 'shading-key-said' });
+  ours.element.append(live);
+  let lastBackfaces: Params['backfaces'] = p.backfaces === 'off' ? 'angle' : p.backfaces;
+  ours.canvas.addEventListener('keydown', (e) => {
+    if (e.altKey || e.ctrlKey || e.metaKey) return;
+    let said = '';
+    const k = keyAction(p, e.key, e.shiftKey);
+    if (k) {
+      if (k.what !== 'extent') p[k.what] = p[k.what].map(round3);
+      said = k.said;
+      fieldsDirty = true;
+    } else if (MODE_KEYS[e.key]) {
+      p.mode = MODE_KEYS[e.key];
+      said = `mode ${MODE_LABEL[p.mode]}`;
+    } else if (e.key === 'b' || e.key === 'B') {
+      if (p.backfaces !== 'off') lastBackfaces = p.backfaces;
+      p.backfaces = p.backfaces === 'off' ? lastBackfaces : 'off';
+      said = p.backfaces === 'off' ? 'rear faces drawn' : `rear faces removed (${p.backfaces})`;
+    } else if (e.key === 'z' || e.key === 'Z') {
+      p.zbuffer = !p.zbuffer;
+      said = `z-buffer ${p.zbuffer ? 'on' : 'off'}`;
+    } else return;
+    e.preventDefault();
+    live.textContent = said;
+    ours.coords.textContent = said;
+    syncControls();
+    changed();
+  }, { signal: ctx.signal });
+
+  /** The selects, switches and fields show p (after a key or a new link). */
+  function syncControls() {
+    (modeSelect.querySelector('select') as HTMLSelectElement).value = p.mode;
+    (bfSelect.querySelector('select') as HTMLSelectElement).value = p.backfaces;
+    const flags = [p.zbuffer, p.persp, p.minimax, p.specular, p.distance, p.rgb, p.gl];
+    toggles.forEach((t, i) => ((t.querySelector('input') as HTMLInputElement).checked = flags[i]));
+    eyeF.forEach((f, i) => f.set(p.eye[i])); gazeF.forEach((f, i) => f.set(p.gaze[i])); lightF.forEach((f, i) => f.set(p.light[i]));
+    const nums = [p.Ia, p.ka, p.Ii, p.kd, p.ks, p.n, p.k, round3(p.extent)];
+    numF.forEach((f, i) => f.set(nums[i]));
+    for (const key of ['colour', 'lightColour'] as const) {
+      const c = root.querySelector<HTMLInputElement>(`#shading-${key}`);
+      if (c) c.value = p[key];
+    }
+  }
 
   ours.addOverlay((o) => {
     const st = lastStats;
@@ -278,19 +337,62 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     changed();
   }
 
-  function openFile(name: string, text: string) {
-    const r = parseObj(text);
-    if (!r.ok) { showMessage(`${name}: line ${r.line}: ${r.error}. The body was not changed.`); return; }
-    loadToken++;
+  function openFile(name: string, text: string) { void openObj(name, text, false); }
+
+  /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
+  async function openObj(name: string, text: string, restored: boolean) {
+    const token = ++loadToken;
+    const r = await loadObjBody(name, text, { signal: ctx.signal, busy: (el) => { clear(message); if (el) message.append(el); } });
+    if (token !== loadToken || ctx.signal.aborted) return;
+    const refuse = (why: string) => {
+      showMessage(`${why}. The body was not changed.`);
+      if (restored || !scene) { p.body = 'bunny'; save(); load(); } // nothing else to show
+    };
+    if (!r.ok) {
+      if ('cancelled' in r) { showMessage(`Reading ${name} was cancelled. The body was not changed.`, 'info'); if (!scene) load(); return; }
+      refuse(objErrorText(name, r));
+      return;
+    }
+    if (r.body.faceCount > MAX_SHADING_FACES) {
+      refuse(`${name}: it has ${r.body.faceCount.toLocaleString('en')} triangles; this page shades at most ${MAX_SHADING_FACES.toLocaleString('en')} so that it stays responsive (#/body and #/projection draw larger files as wireframes)`);
+      return;
+    }
+    fileName = name;
+    fileBody = r.body;
     p.body = 'file';
-    (bodySelect.querySelector('select') as HTMLSelectElement).value = 'file';
-    use(createBody(r.mesh, name), name);
-    if (r.warnings.length) showMessage(`${name}: ${r.warnings.join('; ')}.`, 'warn');
+    fileOption(bodySelect.querySelector('select') as HTMLSelectElement, `your file: ${name}`);
+    use(r.body, name);
+    showMessage(restored ? `${name}: your last file, kept in this browser.` : r.warnings.length ? `${name}: ${r.warnings.join('; ')}.` : '', restored ? 'info' : 'warn');
+    if (!restored) {
+      const kept = await saveLastObj(name, text, 'shading');
+      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken) message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
+    }
+  }
+
+  /** The link says body=file: the last file kept in this browser, or the bunny with a notice. */
+  async function restoreFile() {
+    const token = ++loadToken;
+    const last = await loadLastObj('shading');
+    if (ctx.signal.aborted || token !== loadToken || p.body !== 'file') return;
+    if (!last) {
+      ctx.notice('The link shows a dropped body, but this browser does not keep one any more; showing the bunny.', 'warn');
+      p.body = 'bunny'; save(); load();
+      return;
+    }
+    void openObj(last.name, last.text, true);
   }
 
   function load() {
     const name = p.body;
+    const sel = bodySelect.querySelector('select') as HTMLSelectElement;
+    if (name === 'file') {
+      if (fileBody && fileName) { fileOption(sel, `your file: ${fileName}`); use(fileBody, fileName); } else void restoreFile();
+      return;
+    }
     if (!isBodyName(name)) return;
+    fileOption(sel, null);
+    sel.value = name;
+    fileName = ''; fileBody = null;
     const token = ++loadToken;
     loadBundledBody(name).then(
       (b) => { if (token === loadToken && !ctx.signal.aborted) use(b, name); },
@@ -309,11 +411,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   ctx.onQueryChange((q) => {
     const next = readParams(schema, q).values as Params;
-    if (next.body === 'file') next.body = p.body;
     const bodyChanged = next.body !== p.body;
     const sizeChanged = next.size !== p.size;
+    const glChanged = next.gl !== p.gl;
     Object.assign(p, next);
-    eyeF.forEach((f, i) => f.set(p.eye[i])); gazeF.forEach((f, i) => f.set(p.gaze[i])); lightF.forEach((f, i) => f.set(p.light[i]));
+    syncControls();
+    if (glChanged && !sizeChanged) setupGl();
     if (sizeChanged) { resize(); (sizeSelect.querySelector('select') as HTMLSelectElement).value = String(p.size); }
     if (bodyChanged) load(); else changed();
   });

@@ -7,13 +7,20 @@ import { numberListParam } from '../../ui/numlist.ts';
 /** The page's default eye: three sides of the cube in view (the CLI keeps the assignment's (1, 1, 3)). */
 export const PAGE_EYE = [2.2, 1.4, 2.6];
 const round = (v: number[]) => v.map((x) => Math.round(x * 1000) / 1000);
+/** Largest |coordinate| of the eye, gaze and light a link may give (the body is in [−1, 1]). */
+export const MAX_SCENE_COORD = 1e4;
+/** A point x,y,z of the scene; coordinates beyond ±MAX_SCENE_COORD are refused. */
+const point = (def: number[]) => {
+  const q = numberListParam(def);
+  return { ...q, parse: (t: string) => { const v = q.parse(t); return v && v.every((x) => Math.abs(x) <= MAX_SCENE_COORD) ? v : null; } };
+};
 
 export const schema = {
   body: { type: 'enum', default: 'bunny', options: [...BODY_NAMES, 'file'] },
   mode: { type: 'enum', default: 'gouraud', options: SHADING_MODES },
-  eye: numberListParam(PAGE_EYE),
-  gaze: numberListParam([0, 0, 0]),
-  light: numberListParam(round(defaultLight(PAGE_EYE, [0, 0, 0], true))),
+  eye: point(PAGE_EYE),
+  gaze: point([0, 0, 0]),
+  light: point(round(defaultLight(PAGE_EYE, [0, 0, 0], true))),
   /** Viewport: plane units from the centre to the nearer edge (the wheel changes it). */
   extent: { type: 'number', default: DEFAULT_HALF_EXTENT, min: 0.05, max: 50 },
   backfaces: { type: 'enum', default: 'angle', options: ['angle', 'plane', 'projection', 'off'] },

@@ -1,0 +1,102 @@
+// The URL-hash parameters of #/shading and #/fractals: whatever text a link puts in any key,
+// reading never throws and yields values in range (no NaN, no Infinity, points and areas within
+// the page's limits), each bad key is reported, and what the page writes reads back unchanged.
+import { describe, it, expect } from 'vitest';
+import fc from 'fast-check';
+import { readParams, writeParams, defaults, type Schema, type ParamSpec } from '../../../src/ui/params.ts';
+import { schema as shading, MAX_SCENE_COORD } from '../../../src/labs/shading/params.ts';
+import { schema as fractals, PAGE_MAX_SIDE, MAX_COORD, MAX_EPS } from '../../../src/labs/fractals/params.ts';
+
+const nasty = fc.constantFrom('NaN', 'Infinity', '-Infinity', '1e999', '-1e999', '1e300', '1e300,0', '-1e300,1e300', '0x10', '1e-400', '', ' ', '-0', '+5', '.5', '5.',
+  '1,2', '2,1', '1,1', '1 2 3 4', ',,,', '1,2,3', '1e5,0,0', '0,0,1e4', '[]', 'null', '%', '\u0000', '١٢', 'file', 'bunny', 'phong', 'off', 'true', 'false',
+  '#ABCDEF', '#abc', 'abcdef', '#gggggg', '400x400', '0x0', '4096x10', '10x4096', '2048x2048', '3.5x2', ' 10x10 ');
+const nums = fc.array(fc.oneof(fc.integer({ min: -20, max: 3000 }), fc.double()), { maxLength: 5 });
+const text = fc.oneof(fc.string({ maxLength: 40 }), fc.double().map(String), fc.integer({ min: -1e6, max: 1e6 }).map(String), nasty,
+  fc.tuple(nums, fc.constantFrom(',', ' ', 'x', ', ')).map(([a, sep]) => a.join(sep)));
+
+const finite = (x: unknown) => typeof x === 'number' && Number.isFinite(x);
+
+function checkValue(key: string, spec: ParamSpec, v: unknown): void {
+  switch (spec.type) {
+    case 'number':
+      expect(finite(v), `${key} = ${String(v)}`).toBe(true);
+      if (spec.int) expect(Number.isInteger(v), key).toBe(true);
+      if (spec.min !== undefined) expect(v as number).toBeGreaterThanOrEqual(spec.min);
+      if (spec.max !== undefined) expect(v as number).toBeLessThanOrEqual(spec.max);
+      break;
+    case 'bool': expect(typeof v).toBe('boolean'); break;
+    case 'enum': expect(spec.options).toContain(v); break;
+    case 'string': expect(typeof v).toBe('string'); break;
+    case 'custom':
+      if (typeof v === 'string') expect(v, key).toMatch(/^#[0-9a-f]{6}$/); // the colours
+      else for (const x of (v as unknown[]).flat()) expect(finite(x), `${key} holds ${String(x)}`).toBe(true);
+  }
+}
+
+const pages: [string, Schema, (v: Record<string, unknown>) => void][] = [
+  ['shading', shading, (v) => {
+    for (const k of ['eye', 'gaze', 'light']) {
+      const q = v[k] as number[];
+      expect(q).toHaveLength(3);
+      for (const x of q) expect(Math.abs(x)).toBeLessThanOrEqual(MAX_SCENE_COORD);
+    }
+    expect(v.body === 'file' || typeof v.body === 'string').toBe(true);
+  }],
+  ['fractals', fractals, (v) => {
+    for (const k of ['mu', 'mv', 'ju', 'jv']) {
+      const [a, b] = v[k] as number[];
+      expect(a, k).toBeLessThan(b);
+      expect(Number.isFinite(b - a), `${k}: the span is finite`).toBe(true);
+      expect(Math.max(Math.abs(a), Math.abs(b))).toBeLessThanOrEqual(MAX_COORD);
+    }
+    for (const k of ['msize', 'jsize']) {
+      const s = v[k] as number[];
+      expect(s).toHaveLength(2);
+      for (const n of s) { expect(Number.isInteger(n)).toBe(true); expect(n).toBeGreaterThanOrEqual(1); expect(n).toBeLessThanOrEqual(PAGE_MAX_SIDE); }
+    }
+    expect((v.c as number[]).every((x) => Math.abs(x) <= MAX_COORD)).toBe(true);
+    for (const k of ['meps', 'jeps']) expect(v[k] as number).toBeLessThanOrEqual(MAX_EPS);
+  }],
+];
+
+describe.each(pages)('#/%s hash parameters', (_name, schema, extra) => {
+  const keys = Object.keys(schema);
+  it('property: random text in any keys never throws, gives finite values in range, each bad key reported', () => {
+    fc.assert(fc.property(fc.dictionary(fc.constantFrom(...keys), text, { maxKeys: keys.length }), (dict) => {
+      const { values, problems } = readParams(schema, new URLSearchParams(dict));
+      for (const [k, spec] of Object.entries(schema)) checkValue(k, spec, (values as Record<string, unknown>)[k]);
+      extra(values as Record<string, unknown>);
+      for (const p of problems) expect(keys.some((k) => p.startsWith(`${k}:`))).toBe(true);
+      expect(problems.length).toBeLessThanOrEqual(Object.keys(dict).length);
+    }), { numRuns: 400 });
+  });
+  it('property: what the page writes it reads back unchanged (the link reproduces the view)', () => {
+    fc.assert(fc.property(fc.dictionary(fc.constantFrom(...keys), text, { maxKeys: keys.length }), (dict) => {
+      const first = readParams(schema, new URLSearchParams(dict)).values;
+      const again = readParams(schema, writeParams(schema, first));
+      expect(again.problems).toEqual([]);
+      expect(JSON.parse(JSON.stringify(again.values))).toEqual(JSON.parse(JSON.stringify(first)));
+    }), { numRuns: 400 });
+  });
+  it('the defaults read back without problems', () => {
+    const r = readParams(schema, writeParams(schema, defaults(schema)));
+    expect(r.problems).toEqual([]);
+    expect(r.values).toEqual(defaults(schema));
+  });
+});
+
+describe('limits that a link cannot pass', () => {
+  it('#/shading refuses an eye beyond the scene limit and keeps the default', () => {
+    const r = readParams(shading, new URLSearchParams({ eye: `${MAX_SCENE_COORD * 2},0,0`, light: '1,2,3' }));
+    expect(r.values.eye).toEqual(shading.eye.default);
+    expect(r.values.light).toEqual([1, 2, 3]);
+    expect(r.problems.some((p) => p.startsWith('eye:'))).toBe(true);
+  });
+  it('#/fractals refuses an area whose span would overflow and a resolution above the page limit', () => {
+    const r = readParams(fractals, new URLSearchParams({ mu: '-1.7e308,1.7e308', msize: `${PAGE_MAX_SIDE + 1}x10`, mm: '1e9', jv: '-1,1' }));
+    expect(r.values.mu).toEqual(fractals.mu.default);
+    expect(r.values.msize).toEqual(fractals.msize.default);
+    expect(r.values.jv).toEqual([-1, 1]);
+    expect(r.problems.map((p) => p.split(':')[0]).sort()).toEqual(['mm', 'msize', 'mu']);
+  });
+});
