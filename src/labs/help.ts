@@ -106,8 +106,12 @@ export const help: Record<string, LabHelp> = {
       { tex: 'I = I_a k_a + I_i\\,k_d\\,(\\mathbf{L}\\cdot\\mathbf{N})', note: 'ambient and diffuse (7.7)' },
       { tex: 'I = I_a k_a + \\frac{I_i}{r+k}\\big(k_d(\\mathbf{L}\\cdot\\mathbf{N}) + k_s(\\mathbf{R}\\cdot\\mathbf{V})^n\\big)', note: 'with the specular and distance terms (7.9, 7.10)' },
     ],
-    tryThis: ['Turn the z-buffer off on the torus and see far faces painted over near ones.', 'Compare constant, Gouraud and Phong on the icosphere.'],
-    controls: ['Drag to orbit the eye, wheel to zoom, drag the light marker to move the light.', 'The mode switch and the back-face / z-buffer toggles.'],
+    tryThis: ['Turn the z-buffer off on the torus (Z on the image) and see far faces painted over near ones.', 'Compare constant, Gouraud and Phong on the icosphere (keys 2, 3, 4).', 'Set the rear faces to “nothing” and the z-buffer off: the painter’s order shows the far side.'],
+    controls: [
+      'Mouse: drag the image to orbit the eye about the gaze, drag the yellow light marker to move the light, the wheel zooms; drop or open an .obj (up to 64 MB and 300 000 triangles; the last one is kept in this browser, Reset brings the bunny back).',
+      'Keyboard: Tab to our image (a blue ring shows the focus), then ← → ↑ ↓ orbit the eye, Shift + arrows move the light, + / − zoom.',
+      'On the image: 1 wireframe, 2 constant, 3 Gouraud, 4 Phong; B rear-face removal off / on; Z the z-buffer. Every other control is reached by Tab and used with Space, Enter or the arrows.',
+    ],
   },
   fractals: {
     asks: 'Colour each pixel by how fast z → z² + c escapes: the Mandelbrot set (z0 = 0, c from the pixel) and the Julia set (z0 from the pixel, c fixed), as in assignment 8.',
@@ -115,7 +119,11 @@ export const help: Record<string, LabHelp> = {
       { tex: 'u_0 = \\frac{u_{max} - u_{min}}{x_{max}}\\,x_0 + u_{min},\\quad v_0 = \\frac{v_{max} - v_{min}}{y_{max}}\\,y_0 + v_{min}', note: 'pixel to complex plane (1)' },
       { tex: 'z_{n+1} = z_n^2 + c,\\quad \\text{while } |z_n| < \\varepsilon \\text{ and } k < m', note: 'the escape-time procedure (8.3)' },
     ],
-    tryThis: ['Click on the Mandelbrot set to pick c for the Julia set: inside it the Julia set is connected.', 'Zoom in until float64 runs out.'],
-    controls: ['Wheel zooms about the cursor, drag pans, a dragged rectangle zooms into it.', 'Back / Forward walk the views you visited.'],
+    tryThis: ['Click on the Mandelbrot set to pick c for the Julia set: inside it the Julia set is connected.', 'Raise m to 256 and zoom into the seahorse valley near −0.75 + 0.1i.', 'Zoom in until float64 runs out: the page stops and says so.'],
+    controls: [
+      'Mouse: the wheel zooms about the cursor, drag pans, Shift-drag zooms into a rectangle, a click on the Mandelbrot view picks c (Alt + hover picks it live).',
+      'Keyboard: Tab to a view (a ring and a cursor at the centre show the focus), then + / − zoom about the centre, arrows pan a tenth of the view (Shift: half), Enter picks the centre as c, R or Home back to the example view.',
+      'Back / Forward walk the views you visited. Limits: resolution up to 2048 × 2048 on the page (8192 for the PNG export), m up to 100 000, all rendered in background workers.',
+    ],
   },
 };
