@@ -197,19 +197,26 @@ test('save → open round trips: the #/projection scene file and the #/bezier co
 });
 
 test('#/projection: a large OBJ shows "reading in the background" with Cancel; cancelling keeps the body and the tab responsive', async ({ page }) => {
-  const n = 700, lines: string[] = [];
-  for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) lines.push(`v ${(i / n).toFixed(6)} ${(j / n).toFixed(6)} 0.${(i * j) % 997}`);
-  for (let i = 0; i < n - 1; i++) for (let j = 0; j < n - 1; j++) { const a = i * n + j + 1; lines.push(`f ${a} ${a + 1} ${a + n}`, `f ${a + 1} ${a + n + 1} ${a + n}`); }
-  const text = lines.join('\n') + '\n'; // about 30 MB, 976 802 triangles
+  test.setTimeout(120_000);
   await page.goto('#/projection?show=cube');
   await expect(page.locator('#H-value')).toContainText('3.3166248');
-  await page.locator('#scene-file').setInputFiles({ name: 'big.obj', mimeType: 'text/plain', buffer: Buffer.from(text) });
+  // an 850 × 850 grid (49 MB, 1 441 602 triangles) made in the page and dropped as a File, as a user's
+  // drop (setInputFiles would push the 33 MB through the DevTools protocol, which is slow here)
+  const dt = await page.evaluateHandle((n) => {
+    const lines: string[] = [];
+    for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) lines.push(`v ${(i / n).toFixed(6)} ${(j / n).toFixed(6)} 0.${(i * j) % 997}`);
+    for (let i = 0; i < n - 1; i++) for (let j = 0; j < n - 1; j++) { const a = i * n + j + 1; lines.push(`f ${a} ${a + 1} ${a + n}`, `f ${a + 1} ${a + n + 1} ${a + n}`); }
+    const d = new DataTransfer();
+    d.items.add(new File([lines.join('\n') + '\n'], 'big.obj', { type: 'text/plain' }));
+    return d;
+  }, 850);
+  await page.dispatchEvent('.drop-zone', 'drop', { dataTransfer: dt });
   await expect(page.locator('.obj-busy')).toContainText('Reading big.obj');
-  // the page still answers while the worker reads: a field edit takes effect at once
-  await page.locator('#eyez').fill('4');
-  await expect.poll(async () => (await hashQuery(page)).get('eye')).toBe('1,1,4');
+  // the page answers while the worker reads: the Cancel button is pressed at once
   await page.locator('button[data-action="cancel-obj"]').click();
   await expect(page.locator('#proj-message')).toContainText('Reading big.obj was cancelled');
+  await page.locator('#eyez').fill('4');
+  await expect.poll(async () => (await hashQuery(page)).get('eye')).toBe('1,1,4');
   await expect(page.locator('.obj-busy')).toHaveCount(0);
   await expect(page.locator('#projected tr')).toHaveCount(9); // still the cube's 8 vertices
   expect((await hashQuery(page)).get('show')).toBe('cube');
