@@ -32,9 +32,10 @@ const WIRE = rgba(235, 235, 235);
 /** While dragging, the WebGL comparison runs once the pointer has rested this long (ours runs every frame). */
 const COMPARE_AFTER_MS = 150;
 /**
- * Most triangles of a dropped body this page shades. The bench's 58 784 triangles take 20–28 ms
- * a frame in Node (more in the browser, and WebGL/SwiftShader 74–120 ms): 300 000 keep a frame of
- * ours near 150 ms, so orbiting stays usable; the wireframe pages accept more (MAX_OBJ_FACES).
+ * Most triangles of a dropped body this page shades. `npx tsx bench/run.ts shading-limit`: the
+ * bunny subdivided 3× (235 136 triangles) takes 190–270 ms a 400² Gouraud frame in Node on the
+ * loaded 2-core machine, and the WebGL/SwiftShader comparison 74–120 ms already at 58 784: at
+ * 300 000 orbiting still answers a few times a second; the wireframe pages accept 1.5 M.
  */
 export const MAX_SHADING_FACES = 300_000;
 /** Keys on our view for the mode (1–4). */
