@@ -10,7 +10,7 @@ for (const r of routes) {
     await page.goto(`#/${r}`);
     await expect(page.locator('main h1')).toBeVisible();
     const keys = ((await page.locator('.page').getAttribute('data-params')) ?? '').split(',').filter(Boolean);
-    test.skip(keys.length === 0, `#/${r} has no parameters yet`);
+    expect(keys.length, `#/${r} exports its parameter schema`).toBeGreaterThan(0);
     for (const [i, g] of garbage.entries()) {
       const q = keys.map((k) => `${k}=${encodeURIComponent(g)}`).join('&');
       await page.goto(`about:blank`);
