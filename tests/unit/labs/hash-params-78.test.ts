@@ -3,37 +3,20 @@
 // the page's limits), each bad key is reported, and what the page writes reads back unchanged.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { readParams, writeParams, defaults, type Schema, type ParamSpec } from '../../../src/ui/params.ts';
+import { readParams, type Schema } from '../../../src/ui/params.ts';
+import { describeHashParams, NASTY, type PageParams } from './hash-params-shared.ts';
 import { schema as shading, MAX_SCENE_COORD } from '../../../src/labs/shading/params.ts';
 import { schema as fractals, PAGE_MAX_SIDE, MAX_COORD, MAX_EPS } from '../../../src/labs/fractals/params.ts';
 
-const nasty = fc.constantFrom('NaN', 'Infinity', '-Infinity', '1e999', '-1e999', '1e300', '1e300,0', '-1e300,1e300', '0x10', '1e-400', '', ' ', '-0', '+5', '.5', '5.',
-  '1,2', '2,1', '1,1', '1 2 3 4', ',,,', '1,2,3', '1e5,0,0', '0,0,1e4', '[]', 'null', '%', '\u0000', '١٢', 'file', 'bunny', 'phong', 'off', 'true', 'false',
-  '#ABCDEF', '#abc', 'abcdef', '#gggggg', '400x400', '0x0', '4096x10', '10x4096', '2048x2048', '3.5x2', ' 10x10 ');
+const nasty = fc.constantFrom(...NASTY, '1e300', '1e300,0', '-1e300,1e300', '2,1', '1,1', '1,2,3', '1e5,0,0', '0,0,1e4', 'file', 'bunny', 'phong', 'off', 'true', 'false', '#ABCDEF', '#abc', 'abcdef', '#gggggg', '400x400', '0x0', '4096x10', '10x4096', '2048x2048', '3.5x2', ' 10x10 ');
 const nums = fc.array(fc.oneof(fc.integer({ min: -20, max: 3000 }), fc.double()), { maxLength: 5 });
 const text = fc.oneof(fc.string({ maxLength: 40 }), fc.double().map(String), fc.integer({ min: -1e6, max: 1e6 }).map(String), nasty,
   fc.tuple(nums, fc.constantFrom(',', ' ', 'x', ', ')).map(([a, sep]) => a.join(sep)));
 
 const finite = (x: unknown) => typeof x === 'number' && Number.isFinite(x);
 
-function checkValue(key: string, spec: ParamSpec, v: unknown): void {
-  switch (spec.type) {
-    case 'number':
-      expect(finite(v), `${key} = ${String(v)}`).toBe(true);
-      if (spec.int) expect(Number.isInteger(v), key).toBe(true);
-      if (spec.min !== undefined) expect(v as number).toBeGreaterThanOrEqual(spec.min);
-      if (spec.max !== undefined) expect(v as number).toBeLessThanOrEqual(spec.max);
-      break;
-    case 'bool': expect(typeof v).toBe('boolean'); break;
-    case 'enum': expect(spec.options).toContain(v); break;
-    case 'string': expect(typeof v).toBe('string'); break;
-    case 'custom':
-      if (typeof v === 'string') expect(v, key).toMatch(/^#[0-9a-f]{6}$/); // the colours
-      else for (const x of (v as unknown[]).flat()) expect(finite(x), `${key} holds ${String(x)}`).toBe(true);
-  }
-}
 
-const pages: [string, Schema, (v: Record<string, unknown>) => void][] = [
+const pages: PageParams[] = [
   ['shading', shading, (v) => {
     for (const k of ['eye', 'gaze', 'light']) {
       const q = v[k] as number[];
@@ -59,31 +42,7 @@ const pages: [string, Schema, (v: Record<string, unknown>) => void][] = [
   }],
 ];
 
-describe.each(pages)('#/%s hash parameters', (_name, schema, extra) => {
-  const keys = Object.keys(schema);
-  it('property: random text in any keys never throws, gives finite values in range, each bad key reported', () => {
-    fc.assert(fc.property(fc.dictionary(fc.constantFrom(...keys), text, { maxKeys: keys.length }), (dict) => {
-      const { values, problems } = readParams(schema, new URLSearchParams(dict));
-      for (const [k, spec] of Object.entries(schema)) checkValue(k, spec, (values as Record<string, unknown>)[k]);
-      extra(values as Record<string, unknown>);
-      for (const p of problems) expect(keys.some((k) => p.startsWith(`${k}:`))).toBe(true);
-      expect(problems.length).toBeLessThanOrEqual(Object.keys(dict).length);
-    }), { numRuns: 400 });
-  });
-  it('property: what the page writes it reads back unchanged (the link reproduces the view)', () => {
-    fc.assert(fc.property(fc.dictionary(fc.constantFrom(...keys), text, { maxKeys: keys.length }), (dict) => {
-      const first = readParams(schema, new URLSearchParams(dict)).values;
-      const again = readParams(schema, writeParams(schema, first));
-      expect(again.problems).toEqual([]);
-      expect(JSON.parse(JSON.stringify(again.values))).toEqual(JSON.parse(JSON.stringify(first)));
-    }), { numRuns: 400 });
-  });
-  it('the defaults read back without problems', () => {
-    const r = readParams(schema, writeParams(schema, defaults(schema)));
-    expect(r.problems).toEqual([]);
-    expect(r.values).toEqual(defaults(schema));
-  });
-});
+describeHashParams(pages, text, 400);
 
 describe('limits that a link cannot pass', () => {
   it('#/shading refuses an eye beyond the scene limit and keeps the default', () => {
