@@ -2,6 +2,7 @@
 // reaching every control with a visible focus, the polygon's vertex file saved and opened again
 // (picker and drag-and-drop), malformed files and out-of-range numbers answered with messages.
 import { test, expect } from './fixtures.ts';
+import { expectTabReachesEveryControl } from './helpers.ts';
 import type { Page } from '@playwright/test';
 
 test.use({ viewport: { width: 1280, height: 1400 } });
@@ -110,31 +111,7 @@ for (const route of ['vectors', 'line', 'polygon']) {
   test(`#/${route}: Tab reaches every control of the page, each with a visible focus`, async ({ page }) => {
     await page.goto(`#/${route}`);
     await page.locator('main h1, h1').first().waitFor();
-    const total = await page.evaluate(() => {
-      const all = Array.from(document.querySelectorAll<HTMLElement>('input, select, button, textarea, a[href], summary, [tabindex]'))
-        .filter((el) => !(el as HTMLButtonElement).disabled && el.tabIndex >= 0 && (el.getClientRects().length > 0 || el.matches('input[type=file]')));
-      all.forEach((el, i) => el.setAttribute('data-tab-i', String(i)));
-      return all.length;
-    });
-    expect(total).toBeGreaterThan(5);
-    const seen = new Set<string>();
-    const noRing: string[] = [];
-    for (let i = 0; i < total + 10 && seen.size < total; i++) {
-      await page.keyboard.press('Tab');
-      const r = await page.evaluate(() => {
-        const el = document.activeElement as HTMLElement | null;
-        if (!el || !el.hasAttribute('data-tab-i')) return null;
-        // the ring is on the element, or on what wraps a hidden file input / a canvas in its stack
-        const ringed = [el, el.parentElement].some((x) => x && getComputedStyle(x).outlineStyle !== 'none' && parseFloat(getComputedStyle(x).outlineWidth) >= 1);
-        return { i: el.getAttribute('data-tab-i')!, ringed, what: el.outerHTML.slice(0, 80) };
-      });
-      if (!r) continue;
-      seen.add(r.i);
-      if (!r.ringed) noRing.push(r.what);
-    }
-    expect(noRing, 'focused without a visible ring').toEqual([]);
-    const missed = await page.evaluate((seen) => Array.from(document.querySelectorAll('[data-tab-i]')).filter((el) => !seen.includes(el.getAttribute('data-tab-i')!)).map((el) => el.outerHTML.slice(0, 80)), [...seen]);
-    expect(missed, 'controls Tab never reached').toEqual([]);
+    await expectTabReachesEveryControl(page, { atLeast: 5, extraTabs: 10 });
   });
 }
 

@@ -4,20 +4,11 @@
 // orbits and the control polygon is edited with the keyboard alone; the scene and the control
 // points are saved as text files and opened again.
 import { test, expect } from './fixtures.ts';
+import { dropText, TET, BROKEN } from './helpers.ts';
 import type { Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 
-const TET = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n';
-const BROKEN = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n';
 
-async function dropText(page: Page, selector: string, name: string, text: string) {
-  const dt = await page.evaluateHandle(([n, t]) => {
-    const d = new DataTransfer();
-    d.items.add(new File([t], n, { type: 'text/plain' }));
-    return d;
-  }, [name, text]);
-  await page.dispatchEvent(selector, 'drop', { dataTransfer: dt });
-}
 /** Presses Tab until the element with this id has the focus (keyboard only, as a user would). */
 async function tabTo(page: Page, id: string) {
   for (let i = 0; i < 120; i++) {

@@ -3,19 +3,10 @@
 // the bundled bunny back; the eye, the light, the mode and the switches of #/shading and the
 // view and c of #/fractals are driven by keys alone; Tab reaches every control of both pages.
 import { test, expect } from './fixtures.ts';
+import { dropText, TET, BROKEN, expectTabReachesEveryControl } from './helpers.ts';
 import type { Page } from '@playwright/test';
 
-const TET = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n';
-const BROKEN = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n';
 
-async function dropText(page: Page, selector: string, name: string, text: string) {
-  const dt = await page.evaluateHandle(([n, t]) => {
-    const d = new DataTransfer();
-    d.items.add(new File([t], n, { type: 'text/plain' }));
-    return d;
-  }, [name, text]);
-  await page.dispatchEvent(selector, 'drop', { dataTransfer: dt });
-}
 /** Presses Tab until `selector` has the focus (keyboard only, as a user would). */
 async function tabTo(page: Page, selector: string, max = 200) {
   for (let i = 0; i < max; i++) {
@@ -143,30 +134,6 @@ for (const route of ['shading', 'fractals']) {
     await page.goto(`#/${route}`);
     await page.locator('main h1, h1').first().waitFor();
     await page.waitForTimeout(500); // the WebGL panels are in place
-    const total = await page.evaluate(() => {
-      const all = Array.from(document.querySelectorAll<HTMLElement>('input, select, button, textarea, a[href], summary, [tabindex]'))
-        .filter((el) => !(el as HTMLButtonElement).disabled && el.tabIndex >= 0 && (el.getClientRects().length > 0 || el.matches('input[type=file]')));
-      all.forEach((el, i) => el.setAttribute('data-tab-i', String(i)));
-      return all.length;
-    });
-    expect(total).toBeGreaterThan(10);
-    const seen = new Set<string>();
-    const noRing: string[] = [];
-    for (let i = 0; i < total + 15 && seen.size < total; i++) {
-      await page.keyboard.press('Tab');
-      const r = await page.evaluate(() => {
-        const el = document.activeElement as HTMLElement | null;
-        if (!el || !el.hasAttribute('data-tab-i')) return null;
-        // the ring is on the element, or on what wraps a hidden file input / a canvas in its stack
-        const ringed = [el, el.parentElement].some((x) => x && getComputedStyle(x).outlineStyle !== 'none' && parseFloat(getComputedStyle(x).outlineWidth) >= 1);
-        return { i: el.getAttribute('data-tab-i')!, ringed, what: el.outerHTML.slice(0, 80) };
-      });
-      if (!r) continue;
-      seen.add(r.i);
-      if (!r.ringed) noRing.push(r.what);
-    }
-    expect(noRing, 'focused without a visible ring').toEqual([]);
-    const missed = await page.evaluate((seen) => Array.from(document.querySelectorAll('[data-tab-i]')).filter((el) => !seen.includes(el.getAttribute('data-tab-i')!)).map((el) => el.outerHTML.slice(0, 80)), [...seen]);
-    expect(missed, 'controls Tab never reached').toEqual([]);
+    await expectTabReachesEveryControl(page, { atLeast: 10, extraTabs: 15 });
   });
 }

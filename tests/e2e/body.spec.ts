@@ -1,14 +1,6 @@
 import { test, expect } from './fixtures.ts';
-import type { Page } from '@playwright/test';
+import { dropText } from './helpers.ts';
 
-const dropText = async (page: Page, selector: string, name: string, text: string) => {
-  const dt = await page.evaluateHandle(([n, t]) => {
-    const d = new DataTransfer();
-    d.items.add(new File([t], n, { type: 'text/plain' }));
-    return d;
-  }, [name, text]);
-  await page.dispatchEvent(selector, 'drop', { dataTransfer: dt });
-};
 
 test("the assignment's cube: counts, outward planes, the centre is inside; canvas", async ({ page }) => {
   await page.goto('#/body');
