@@ -9,12 +9,17 @@
 // α = 0 (cos α = 1, sin α = 0), i.e. T2 = I. Then β = 180° (eye above) or 0 (eye below); looking
 // down, the scene's +x axis points up on the screen and +y to the left; looking up, −x points up.
 // It is the limit of the general case as the eye approaches the vertical from the −x side, rather
-// than an error. gl-matrix's lookAt has no answer there (up ∥ view direction).
+// than an error. gl-matrix's lookAt(O, G, (0, 0, 1)) has no answer there (up ∥ view direction):
+// viewUp(T) gives the up vector that makes lookAt agree with T for every eye, vertical ones included.
 
 export type Vec3In = ArrayLike<number>;
 
 export type ViewResult =
-  | { ok: true; T1: Float64Array; T2: Float64Array; T3: Float64Array; T4: Float64Array; T5: Float64Array; T: Float64Array; H: number }
+  | {
+    ok: true; T1: Float64Array; T2: Float64Array; T3: Float64Array; T4: Float64Array; T5: Float64Array; T: Float64Array; H: number;
+    /** The eye is straight above or below the gaze (x_g1 = y_g1 = 0): α of 5.3 is undefined and taken as 0. */
+    vertical: boolean;
+  }
   | { ok: false; error: string };
 
 const rows = (...r: number[][]): Float64Array => Float64Array.from(r.flat());
@@ -60,7 +65,18 @@ export function viewTransform(eye: Vec3In, gaze: Vec3In): ViewResult {
   const T5 = rows([-1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]);
   // formula 5.6
   const T = mul(mul(mul(mul(T1, T2), T3), T4), T5);
-  return { ok: true, T1, T2, T3, T4, T5, T, H };
+  return { ok: true, T1, T2, T3, T4, T5, T, H, vertical: straight };
+}
+
+/**
+ * The scene direction that is up on the screen: the eye system's +y axis in scene coordinates,
+ * column 2 of T's rotation (orthogonal, so its inverse is its transpose). Given to gl-matrix's
+ * lookAt as `up` it reproduces T exactly, also with the eye straight above or below the gaze,
+ * where (0 0 1) is parallel to the view: there it is (1 0 0) looking down and (−1 0 0) looking up
+ * (α = 0). Elsewhere it is (0 0 1) made perpendicular to the view, which lookAt does itself.
+ */
+export function viewUp(T: ArrayLike<number>): [number, number, number] {
+  return [T[1] + 0, T[5] + 0, T[9] + 0];
 }
 
 /** H = |O − G|, the distance of the projection plane from the eye (formula 5.8). */

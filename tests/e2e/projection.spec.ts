@@ -67,3 +67,32 @@ test('dropping a scene file sets the eye, the gaze and the polygon; a malformed 
   await expect(page.locator('#proj-message')).toContainText('bad.txt: line 3: a point needs 3 coordinates');
   expect(await eye(page)).toEqual([2, -3, 1]);
 });
+
+/** Pixels of a panel (ours or WebGL's) that are not the white background. */
+const ink = (page: Page, id: string) => page.locator(`#${id}`).evaluate((c: HTMLCanvasElement) => {
+  const o = document.createElement('canvas');
+  o.width = c.width; o.height = c.height;
+  const g = o.getContext('2d')!;
+  g.drawImage(c, 0, 0);
+  const d = g.getImageData(0, 0, c.width, c.height).data;
+  let n = 0;
+  for (let i = 0; i < d.length; i += 4) if (d[i] < 250 || d[i + 1] < 250 || d[i + 2] < 250) n++;
+  return n;
+});
+
+test('the eye straight above and straight below the gaze: WebGL draws the same picture, the page says which α it uses', async ({ page }) => {
+  for (const [eyeQ, where, up] of [['0,0,4', 'above', '+x'], ['0,0,-4', 'below', '−x'], ['0.5,-0.5,5&gaze=0.5,-0.5,0', 'above', '+x']] as const) {
+    await page.goto(`#/projection?show=cube&eye=${eyeQ}`);
+    await expect(page.locator('#projected tr')).toHaveCount(9);
+    await expect(page.locator('#gl-distance')).toContainText('under half a pixel');
+    expect(await worst(page)).toBeLessThan(0.5);
+    await expect(page.locator('#alpha-note')).toContainText(`straight ${where} the gaze`);
+    await expect(page.locator('#alpha-note')).toContainText('α = 0');
+    await expect(page.locator('#alpha-note')).toContainText(`scene ${up} is up`);
+    const ours = await ink(page, 'proj-canvas');
+    expect(ours).toBeGreaterThan(100);
+    expect(await ink(page, 'gl-canvas')).toBeGreaterThan(ours * 0.7); // not blank: about as many line pixels as ours
+  }
+  await page.goto('#/projection?show=cube');
+  await expect(page.locator('#alpha-note')).toBeEmpty();
+});

@@ -1,11 +1,13 @@
-// The WebGL comparison path of lab 5: the same segments through gl-matrix lookAt(O, G, (0 0 1))
-// and perspective(fovy, aspect, near, far) chosen so the GL frustum matches our H and viewport
+// The WebGL comparison path of lab 5: the same segments through gl-matrix lookAt(O, G, up) with
+// up = viewUp(T) (the scene's (0 0 1) made perpendicular to the view; with the eye straight above
+// or below the gaze, where (0 0 1) is parallel to the view, the up our α = 0 gives) and perspective(fovy, aspect, near, far) chosen so the GL frustum matches our H and viewport
 // (viewport.ts glFrustum), drawn with gl.LINES. Also computes where WebGL puts each vertex on the
 // CPU with the same Float32 matrices, to measure the distance to our projection in pixels.
 import { mat4, vec4 } from 'gl-matrix';
 import { compileProgram, type GlView } from '../../gl/glview.ts';
 import { glFrustum, type Viewport } from '../../view/viewport.ts';
 import { nearPlane } from '../../view/project.ts';
+import { viewTransform, viewUp } from '../../view/transform.ts';
 
 const VS = `#version 300 es
 in vec3 a_pos;
@@ -20,9 +22,14 @@ void main() { outColor = u_color; }`;
 
 export interface GlMatrices { view: mat4; proj: mat4 }
 
-/** lookAt + perspective matched to formula 5.9 with plane distance H and the shared viewport. */
+/**
+ * lookAt + perspective matched to formula 5.9 with plane distance H and the shared viewport; the
+ * up vector is the one of our T (viewUp), so the two agree for every eye. Eye = gaze: identity view.
+ */
 export function glMatrices(eye: readonly number[], gaze: readonly number[], H: number, vp: Viewport): GlMatrices {
-  const view = mat4.lookAt(mat4.create(), eye as [number, number, number], gaze as [number, number, number], [0, 0, 1]);
+  const v = viewTransform(eye, gaze);
+  const up = v.ok ? viewUp(v.T) : [0, 0, 1];
+  const view = mat4.lookAt(mat4.create(), eye as [number, number, number], gaze as [number, number, number], up as [number, number, number]);
   const { fovy, aspect } = glFrustum(vp, H);
   const proj = mat4.perspective(mat4.create(), fovy, aspect, nearPlane(H), H * 1e4);
   return { view, proj };

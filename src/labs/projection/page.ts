@@ -19,7 +19,7 @@ import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../ui/obj-build.ts';
 import { loadObjBody } from '../../ui/obj-load.ts';
 import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
 import { createGlView, disposeGlView } from '../../gl/glview.ts';
-import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
+import { viewTransform, viewUp, perspective, matrixRows } from '../../view/transform.ts';
 import { toEye, projectPoint } from '../../view/project.ts';
 import { makeViewport, toPixel } from '../../view/viewport.ts';
 import { drawWireframe, drawSceneSegment } from '../../view/wireframe.ts';
@@ -92,6 +92,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   const message = h('div', { id: 'proj-message' });
   const eyeWarn = h('div', { id: 'eye-warning' });
+  const alphaNote = h('div', { id: 'alpha-note' });
   const compare = h('p', { class: 'result', id: 'gl-distance' });
   const mats = h('div', { class: 'mats', id: 'matrices' });
   const table = h('div', { id: 'projected' });
@@ -118,7 +119,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       h('div', { class: 'row' }, h('div', {}, ...eyeF.map((f) => f.el)), h('div', {}, ...gazeF.map((f) => f.el))),
       h('div', { class: 'row' }, showSel, sceneDrop.picker, saveSceneBtn,
         checkbox('normalise the body into [−1, 1] (7.2)', p.norm, (v) => { p.norm = v; save(); prepareBody(); }), extentF.el),
-      message, eyeWarn),
+      message, eyeWarn, alphaNote),
     h('section', { class: 'panel views' }, h('div', { class: 'row' }, view.element, glBox), compare),
     h('section', { class: 'panel' }, h('h2', { text: 'T1 … T5, T and P' }), mats),
     h('section', { class: 'panel' }, h('h2', { text: 'Projected vertices' }), table),
@@ -246,7 +247,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const v = viewTransform(p.eye, p.gaze);
     fb.clear(BG);
     lines?.clear([1, 1, 1]);
-    clear(mats); clear(table); clear(eyeWarn);
+    clear(mats); clear(table); clear(eyeWarn); clear(alphaNote);
     if (!v.ok) {
       view.present();
       compare.textContent = '—';
@@ -255,6 +256,11 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     }
     if (message.querySelector('.notice.error')?.textContent?.startsWith('Cannot build T')) showMessage('');
     const { T, H } = v;
+    if (v.vertical) {
+      const above = p.eye[2] > p.gaze[2];
+      const up = viewUp(T).map((c) => formatNumber(c, 5)).join(' ');
+      alphaNote.append(h('div', { class: 'notice info', text: `The eye is straight ${above ? 'above' : 'below'} the gaze (x_g1 = y_g1 = 0), so α of 5.3 is undefined: this page takes α = 0 (T2 = I, β = ${above ? '180' : '0'}°), and scene ${above ? '+x' : '−x'} is up on the screen. WebGL's lookAt gets that up vector, (${up}), since (0 0 1) is parallel to the view.` }));
+    }
     const vp = makeViewport(W, HGT, p.extent);
     const { verts, segs } = geometry();
     for (let a = 0; a < 3; a++) drawSceneSegment(fb, T, H, vp, 0, 0, 0, a === 0 ? 1 : 0, a === 1 ? 1 : 0, a === 2 ? 1 : 0, AXES[a]);
