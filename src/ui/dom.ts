@@ -34,14 +34,20 @@ export interface NumberFieldOptions {
 /**
  * The check behind numberField, without the DOM: the whole text must be a finite number (plain
  * decimal or exponent notation), whole when `int`, inside [min, max]. Otherwise why it is not.
+ * A field holds one number, so a single comma with no dot is a decimal comma: "3,5" is 3.5.
  */
 export function parseFieldValue(text: string, opts: Pick<NumberFieldOptions, 'min' | 'max' | 'int'> = {}): { ok: true; value: number } | { ok: false; why: string } {
-  const t = text.trim();
+  const t = decimalPoint(text.trim());
   const v = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t) ? Number(t) : NaN;
   if (!Number.isFinite(v)) return { ok: false, why: t === '' ? 'empty' : 'not a number' };
   if (opts.int && !Number.isInteger(v)) return { ok: false, why: 'not a whole number' };
   if ((opts.min !== undefined && v < opts.min) || (opts.max !== undefined && v > opts.max)) return { ok: false, why: `must be in [${opts.min ?? '−∞'}, ${opts.max ?? '∞'}]` };
   return { ok: true, value: v };
+}
+
+/** "3,5" → "3.5": one comma and no dot in the text is the decimal separator many students type. */
+function decimalPoint(t: string): string {
+  return /^[^.,]*,[^.,]*$/.test(t) ? t.replace(',', '.') : t;
 }
 
 /** A labelled number field. `onValue` gets only valid numbers; invalid text is marked, not lost. */

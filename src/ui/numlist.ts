@@ -17,12 +17,26 @@ export function formatNumberList(v: readonly number[]): string {
   return v.map((x) => String(x)).join(',');
 }
 
-/** A URL parameter holding exactly `count` numbers. */
-export function numberListParam(def: number[]): { type: 'custom'; default: number[]; parse: (t: string) => number[] | null; format: (v: number[]) => string } {
+/** A URL parameter holding exactly `count` numbers, each within ±`limit` when one is given. */
+export function numberListParam(def: number[], limit?: number): { type: 'custom'; default: number[]; parse: (t: string) => number[] | null; format: (v: number[]) => string; explain: (t: string) => string } {
   return {
     type: 'custom',
     default: def,
-    parse: (t) => parseNumberList(t, def.length),
+    parse: (t) => {
+      const v = parseNumberList(t, def.length);
+      return v && (limit === undefined || v.every((x) => Math.abs(x) <= limit)) ? v : null;
+    },
     format: (v: number[]) => formatNumberList(v),
+    explain: (t) => {
+      const v = parseNumberList(t);
+      if (v && v.length !== def.length) return `cannot be read (it needs ${def.length} numbers)`;
+      if (v && limit !== undefined && v.some((x) => Math.abs(x) > limit)) return `has a number beyond ±${formatLimit(limit)}`;
+      return 'cannot be read';
+    },
   };
+}
+
+/** 1000000 → "1e6", 500 → "500". */
+export function formatLimit(x: number): string {
+  return x >= 1e4 ? x.toExponential().replace('e+', 'e') : String(x);
 }

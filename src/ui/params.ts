@@ -5,7 +5,7 @@ export type ParamSpec =
   | { type: 'bool'; default: boolean }
   | { type: 'enum'; default: string; options: readonly string[] }
   | { type: 'string'; default: string; maxLength?: number }
-  | { type: 'custom'; default: unknown; parse: (text: string) => unknown | null; format: (value: any) => string };
+  | { type: 'custom'; default: unknown; parse: (text: string) => unknown | null; format: (value: any) => string; explain?: (text: string) => string };
 
 export type Schema = Record<string, ParamSpec>;
 
@@ -43,7 +43,11 @@ export function parseParam(spec: ParamSpec, raw: string): { value: unknown } | {
   switch (spec.type) {
     case 'number': {
       const v = parseNumber(raw);
-      if (v === null) return { error: `"${raw}" is not a number` };
+      if (v === null) {
+        // Links are written with "." (a comma separates list items), so a decimal comma is refused, with the fix.
+        const comma = /^\s*[+-]?\d*,\d+\s*$/.test(raw) ? parseNumber(raw.replace(',', '.')) : null;
+        return { error: `"${shorten(raw)}" is not a number${comma !== null ? ` (a link writes the decimal point as ".": ${comma})` : ''}` };
+      }
       if (spec.int && !Number.isInteger(v)) return { error: `${raw} is not a whole number` };
       if (spec.min !== undefined && v < spec.min) return { error: `${raw} is below ${spec.min}` };
       if (spec.max !== undefined && v > spec.max) return { error: `${raw} is above ${spec.max}` };
@@ -64,7 +68,14 @@ export function parseParam(spec: ParamSpec, raw: string): { value: unknown } | {
       } catch {
         v = null;
       }
-      return v === null || v === undefined ? { error: `"${shorten(raw)}" cannot be read` } : { value: v };
+      if (v !== null && v !== undefined) return { value: v };
+      let why = 'cannot be read';
+      try {
+        why = spec.explain?.(raw) ?? why;
+      } catch {
+        /* keep the plain reason */
+      }
+      return { error: `"${shorten(raw)}" ${why}` };
     }
   }
 }

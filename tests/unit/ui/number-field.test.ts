@@ -77,3 +77,21 @@ describe('numberField', () => {
     expect(heard).toEqual(['not a number', 'must be in [0, 399]', 'not a whole number', null]);
   });
 });
+
+describe('decimal comma (issue 11 item 10)', () => {
+  it('a field holding one number takes "3,5" as 3.5, in every spelling a dot would have', () => {
+    expect(parseFieldValue('3,5')).toEqual({ ok: true, value: 3.5 });
+    expect(parseFieldValue(' -0,25 ')).toEqual({ ok: true, value: -0.25 });
+    expect(parseFieldValue(',5')).toEqual({ ok: true, value: 0.5 });
+    expect(parseFieldValue('1,5e3')).toEqual({ ok: true, value: 1500 });
+    expect(parseFieldValue('2,', { int: true })).toEqual({ ok: true, value: 2 });
+    fc.assert(fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), (x) => {
+      if (!String(x).includes('.')) return;
+      expect(parseFieldValue(String(x).replace('.', ','))).toEqual({ ok: true, value: x });
+    }));
+  });
+  it('two separators, a comma and a dot, or a comma alone are still refused, with a reason', () => {
+    for (const t of ['1,2,3', '1.5,3', '1,5.3', ',', '-,', '1,,5', ',e5']) expect(parseFieldValue(t)).toMatchObject({ ok: false });
+    expect(parseFieldValue('3,5', { int: true })).toEqual({ ok: false, why: 'not a whole number' });
+  });
+});

@@ -56,4 +56,19 @@ describe('URL hash parameters', () => {
     expect(parseNumberList('1,2', 3)).toBeNull();
     expect(parseNumberList('1,a')).toBeNull();
   });
+  it('a decimal comma in a link’s single number is refused with a hint (links are written with "."; a comma separates list items)', () => {
+    const { values, problems } = readParams(schema, new URLSearchParams('scale=3,5&pts=1,2,3'));
+    expect(values.scale).toBe(1.5);
+    expect(values.pts).toEqual([1, 2, 3]);
+    expect(problems).toEqual(['scale: "3,5" is not a number (a link writes the decimal point as ".": 3.5); using the default']);
+    expect(parseNumber('3,5')).toBeNull(); // the CLI and number lists keep their meaning of ","
+  });
+  it('a number list can say which range its numbers must keep, and names it when refused', () => {
+    const s2 = { v: numberListParam([1, 2, 3], 1e6) } satisfies Schema;
+    expect(readParams(s2, new URLSearchParams('v=1e6,-1e6,0')).values.v).toEqual([1e6, -1e6, 0]);
+    const r = readParams(s2, new URLSearchParams('v=1e308,1e308,1e308'));
+    expect(r.values.v).toEqual([1, 2, 3]);
+    expect(r.problems).toEqual(['v: "1e308,1e308,1e308" has a number beyond ±1e6; using the default']);
+    expect(readParams(s2, new URLSearchParams('v=1,2')).problems).toEqual(['v: "1,2" cannot be read (it needs 3 numbers); using the default']);
+  });
 });
