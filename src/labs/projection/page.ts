@@ -28,7 +28,9 @@ import { GlLines, glMatrices, glPixel } from './gl-lines.ts';
 import { attachOrbit, attachOrbitKeys } from './orbit.ts';
 import { formatScene, pointsOf, MAX_SCENE_POINTS } from './scene-file.ts';
 
-const W = 400, HGT = 340, MAX_ROWS = 30;
+/** The size of both views (ours and WebGL's), in pixels. */
+export const VIEW_WIDTH = 400, VIEW_HEIGHT = 340;
+const W = VIEW_WIDTH, HGT = VIEW_HEIGHT, MAX_ROWS = 30;
 const DEFAULT = parseScene(DEFAULT_SCENE);
 if (!DEFAULT.ok) throw new Error('the default scene does not parse');
 
@@ -43,7 +45,9 @@ export const schema = {
     format: (v: number[]) => formatNumberList(v),
   },
   norm: { type: 'bool', default: true },
-  extent: { type: 'number', default: 1.5, min: 0.01, max: 1000 },
+  // 2 (as lab 7's default): from the assignment's eye (1 1 3) the normalised cube reaches 1.88
+  // plane units from the centre, so the example of 5.3 is seen whole (1.5 cropped it)
+  extent: { type: 'number', default: 2, min: 0.01, max: 1000 },
   gl: { type: 'bool', default: true },
 } satisfies Schema;
 type Params = Values<typeof schema>;
