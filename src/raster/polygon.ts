@@ -117,6 +117,8 @@ export interface PolygonAnalysis {
   reason: string;
   /** Number of repeated consecutive vertices that were dropped (a double click, say). */
   dropped: number;
+  /** source[k] is the index in the input of `vertices[k]`: V_k of the table is the input's source[k]-th vertex. */
+  source: number[];
 }
 
 const label = (i: number) => `V${i}`;
@@ -126,50 +128,85 @@ const label = (i: number) => `V${i}`;
  * names degenerate input (fewer than three distinct vertices, all on one line), decides convexity
  * (every vertex on the inner side of, or on, every edge line) and orientation (criterion 3.2 for a
  * convex polygon, the sign of the area otherwise), and reverses a counter-clockwise order.
+ * Every vertex and edge named in `reason` is named as in the order used (`vertices`), the order of
+ * the edge table, not the input order.
  */
 export function analysePolygon(input: readonly Point[]): PolygonAnalysis {
-  const pts: Point[] = [];
-  for (const p of input) {
+  const pts: Point[] = [], src: number[] = [];
+  input.forEach((p, i) => {
     const last = pts[pts.length - 1];
-    if (!last || last[0] !== p[0] || last[1] !== p[1]) pts.push([p[0], p[1]]);
-  }
-  while (pts.length > 1 && pts[0][0] === pts[pts.length - 1][0] && pts[0][1] === pts[pts.length - 1][1]) pts.pop();
+    if (!last || last[0] !== p[0] || last[1] !== p[1]) { pts.push([p[0], p[1]]); src.push(i); }
+  });
+  while (pts.length > 1 && pts[0][0] === pts[pts.length - 1][0] && pts[0][1] === pts[pts.length - 1][1]) { pts.pop(); src.pop(); }
   const dropped = input.length - pts.length;
-  const result = (vertices: Point[], shape: PolygonShape, reason: string, clockwise: boolean, reversed: boolean): PolygonAnalysis => {
+  const result = (reverse: boolean, shape: PolygonShape, reason: string, clockwise: boolean, reversed: boolean): PolygonAnalysis => {
+    const vertices = reverse ? [...pts].reverse() : pts, source = reverse ? [...src].reverse() : src;
     const edges = edgeCoefficients(vertices);
-    return { vertices, edges, criterion: vertices.length >= 3 ? orientationCriterion(vertices, edges) : [], clockwise, reversed, convex: shape === 'convex', shape, reason, dropped };
+    return { vertices, edges, criterion: vertices.length >= 3 ? orientationCriterion(vertices, edges) : [], clockwise, reversed, convex: shape === 'convex', shape, reason, dropped, source };
   };
-  if (pts.length < 3) return result(pts, 'too-few', 'fewer than three distinct vertices', false, false);
+  if (pts.length < 3) return result(false, 'too-few', 'fewer than three distinct vertices', false, false);
   const [ox, oy] = pts[0];
   let collinear = true;
   for (let i = 1; i < pts.length && collinear; i++)
     for (let j = i + 1; j < pts.length; j++)
       if ((pts[i][0] - ox) * (pts[j][1] - oy) - (pts[i][1] - oy) * (pts[j][0] - ox) !== 0) { collinear = false; break; }
-  if (collinear) return result(pts, 'collinear', 'all vertices lie on one line', false, false);
+  if (collinear) return result(false, 'collinear', 'all vertices lie on one line', false, false);
 
+  const n = pts.length;
   const area = signedArea2(pts);
   const cwByArea = area < 0;
-  const flip = (why: string): PolygonAnalysis => {
-    const cw = cwByArea;
-    return result(cw ? pts : [...pts].reverse(), 'not-convex', why, cw, !cw && area !== 0);
+  // Not convex: the (area-wise) clockwise order is used, and the reason names its vertices.
+  const notConvex = (why: (order: readonly Point[]) => string): PolygonAnalysis => {
+    const rev = !cwByArea && area !== 0;
+    return result(rev, 'not-convex', why(rev ? [...pts].reverse() : pts), cwByArea, rev);
   };
-  for (let i = 0; i < pts.length; i++)
-    for (let j = i + 1; j < pts.length; j++)
-      if (pts[i][0] === pts[j][0] && pts[i][1] === pts[j][1]) return flip(`not convex: ${label(j)} repeats ${label(i)}`);
+  const same = (p: Point, q: Point) => p[0] === q[0] && p[1] === q[1];
+  for (let i = 0; i < n; i++)
+    for (let j = i + 1; j < n; j++)
+      if (same(pts[i], pts[j])) return notConvex((o) => {
+        for (let a = 0; a < n; a++) for (let b = a + 1; b < n; b++) if (same(o[a], o[b])) return `not convex: ${label(b)} repeats ${label(a)}`;
+        return 'not convex: a vertex repeats';
+      });
 
   const edges = edgeCoefficients(pts);
-  let pos = -1, neg = -1; // first (edge, vertex) found on each side, as edge·n + vertex
-  const n = pts.length;
+  let pos = false, neg = false;
   for (let i = 0; i < n; i++)
     for (let j = 0; j < n; j++) {
       const v = edgeValue(edges[i], pts[j][0], pts[j][1]);
-      if (v > 0 && pos < 0) pos = i * n + j;
-      if (v < 0 && neg < 0) neg = i * n + j;
+      if (v > 0) pos = true;
+      if (v < 0) neg = true;
     }
-  if (pos < 0) return result(pts, 'convex', '', true, false);
-  if (neg < 0) return result([...pts].reverse(), 'convex', '', false, true);
-  // Name one witness: a vertex on the outer side of an edge of the (area-wise) clockwise order.
-  const w = cwByArea ? pos : neg;
-  const ei = Math.floor(w / n), vj = w % n;
-  return flip(`not convex: ${label(vj)} lies outside the line of edge ${label(ei)}→${label((ei + 1) % n)}`);
+  if (!pos) return result(false, 'convex', '', true, false);
+  if (!neg) return result(true, 'convex', '', false, true);
+  // Name one witness: the first vertex on the outer side of an edge of the order used.
+  return notConvex((o) => {
+    const e = edgeCoefficients(o);
+    for (let i = 0; i < n; i++)
+      for (let j = 0; j < n; j++)
+        if (edgeValue(e[i], o[j][0], o[j][1]) > 0) return `not convex: ${label(j)} lies outside the line of edge ${label(i)}→${label((i + 1) % n)}`;
+    return 'not convex';
+  });
+}
+
+const edgeList = (ix: number[]) => `edge${ix.length > 1 ? 's' : ''} ${ix.map((i) => `b${i}`).join(', ')}`;
+
+/**
+ * What criterion (3.2) says about the order used, in words: whether it holds (and where a value is
+ * 0), or which edges break it (V_i+2 · b_i > 0: the polygon turns the other way at V_i+1, so it is
+ * not convex), and whether the list was reversed (section 3.2). For a polygon with three or more
+ * distinct vertices not all on one line; '' otherwise.
+ */
+export function orientationMessage(a: PolygonAnalysis): string {
+  if (a.shape === 'too-few' || a.shape === 'collinear') return '';
+  const breaks = a.criterion.flatMap((v, i) => (v > 0 ? [i] : []));
+  const zeros = a.criterion.flatMap((v, i) => (v === 0 ? [i] : []));
+  if (a.convex) {
+    if (a.reversed) return 'The vertices were not in clockwise order (criterion 3.2 fails), so the list was reversed and the edges recomputed (section 3.2).';
+    return zeros.length === 0 ? 'The vertices are in clockwise order: criterion 3.2 holds (V_i+2 · b_i < 0 for every edge).'
+      : `The vertices are in clockwise order: criterion 3.2 holds (V_i+2 · b_i ≤ 0 for every edge; = 0 at ${edgeList(zeros).slice(5)}, where V_i+2 lies on the line of b_i).`;
+  }
+  const order = a.reversed ? 'By the sign of its area the list was counter-clockwise, so it was reversed (section 3.2); the table shows the reversed list.'
+    : a.clockwise ? 'By the sign of its area the list is clockwise.' : 'Its orientation cannot be decided (its signed area is 0).';
+  if (breaks.length === 0) return `Criterion 3.2 holds at every edge of the table (V_i+2 · b_i ≤ 0), but that does not make it convex. ${order}`;
+  return `The polygon turns the wrong way: criterion 3.2 fails at ${edgeList(breaks)} (V_i+2 · b_i > 0), so it is not convex. ${order}`;
 }

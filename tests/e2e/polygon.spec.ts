@@ -131,3 +131,36 @@ test('random convex polygons: WebGL fills exactly our pixels', async ({ page }) 
   }
   expect(tried).toBeGreaterThan(30);
 });
+
+// Issue 11, item 3: after a counter-clockwise list is reversed, the canvas calls V0 the vertex the
+// table calls V0 (row b0 starts there): the overlay is the one drawn for the clockwise list itself.
+test('a reversed counter-clockwise list: the canvas labels name the vertices as the edge table does', async ({ page }) => {
+  const overlay = () => page.evaluate(() => (document.querySelector('.poly-page canvas.fb-overlay') as HTMLCanvasElement).toDataURL());
+  await page.goto('#/polygon');
+  await page.locator('#poly-vertices').fill('50,200 150,350 300,150 100,50');
+  await expect(page.locator('#poly-orientation')).toContainText('clockwise order: criterion 3.2 holds');
+  const clockwise = await overlay();
+  await page.locator('#poly-vertices').fill('100,50 300,150 150,350 50,200');
+  await expect(page.locator('#poly-orientation')).toContainText('so the list was reversed');
+  await expect(page.locator('#poly-vertices')).toHaveValue('100,50 300,150 150,350 50,200'); // the input is kept as typed
+  await expect(page.locator('#poly-edges tr[data-edge="0"] td').nth(1)).toHaveText('(50, 200)'); // b0 starts at V0 = (50, 200)
+  expect(await overlay() === clockwise, 'the labels V0 … V3 sit where the table puts them').toBe(true);
+  // a different labelling does give a different overlay (the comparison can fail)
+  await page.locator('#poly-vertices').fill('150,350 300,150 100,50 50,200');
+  await expect(page.locator('#poly-edges tr[data-edge="0"] td').nth(1)).toHaveText('(150, 350)');
+  expect(await overlay() === clockwise).toBe(false);
+});
+
+// Issue 11, item 4: a concave polygon is not reported as satisfying criterion 3.2.
+test('a concave polygon: the message names the edge that breaks criterion 3.2, the one the table marks', async ({ page }) => {
+  await page.goto('#/polygon');
+  await page.locator('#poly-vertices').fill('50,50 150,250 250,50 150,120');
+  await expect(page.locator('#poly-shape')).toContainText('not convex');
+  const msg = page.locator('#poly-orientation');
+  await expect(msg).toContainText('criterion 3.2 fails at edge b2 (V_i+2 · b_i > 0)');
+  await expect(msg).not.toContainText('holds');
+  // the table marks exactly that edge: V0 · b2 = 14000 > 0
+  await expect(page.locator('#poly-edges td.disagree')).toHaveCount(1);
+  await expect(page.locator('#poly-edges tr[data-edge="2"] td').last()).toHaveText('14000');
+  await expect(page.locator('#poly-edges tr[data-edge="2"] td').last()).toHaveClass(/disagree/);
+});

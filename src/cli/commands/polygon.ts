@@ -1,5 +1,5 @@
 // icg polygon (lab 3): edge coefficients, orientation, point test and the scanline fill's spans.
-import { analysePolygon, testPoint, pointMessage, type Point, type PointRelation } from '../../raster/polygon.ts';
+import { analysePolygon, testPoint, pointMessage, orientationMessage, type Point, type PointRelation } from '../../raster/polygon.ts';
 import { polygonSpans, fillConvexPolygon } from '../../raster/polygon-fill.ts';
 import { drawLine } from '../../raster/line.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
@@ -55,7 +55,7 @@ export const polygonCommand: Command = {
     if (a.dropped) lines.push(`${a.dropped} repeated vertex${a.dropped > 1 ? 'es' : ''} dropped`);
     if (a.shape === 'too-few' || a.shape === 'collinear') lines.push(`The polygon is degenerate: ${a.reason}; it is not filled.`);
     else {
-      lines.push(a.clockwise ? 'The vertices are in clockwise order (criterion 3.2).' : a.reversed ? 'The vertices were not in clockwise order: the list was reversed and the edges recomputed (3.2).' : 'The orientation of the vertices cannot be decided.');
+      lines.push(orientationMessage(a)); // the page's words: which edges break criterion 3.2, if any
       if (!a.convex) lines.push(`The polygon is ${a.reason}; it is not filled and no point is tested.`);
     }
     if (a.edges.length) {

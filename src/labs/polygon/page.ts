@@ -1,7 +1,7 @@
 // Lab 3, #/polygon: a convex polygon by clicks or fields; its edge equations (3.1), orientation
 // (3.2, reversed when counter-clockwise), the point test (3.3) and the scanline fill (3.4) with a
 // step mode showing L and D, beside WebGL filling the same polygon as a triangle fan.
-import { analysePolygon, testPoint, pointMessage, type Point, type PolygonAnalysis } from '../../raster/polygon.ts';
+import { analysePolygon, testPoint, pointMessage, orientationMessage, type Point, type PolygonAnalysis } from '../../raster/polygon.ts';
 import { fillConvexPolygon, walkScanlines, scanlineRange } from '../../raster/polygon-fill.ts';
 import { drawLine } from '../../raster/line.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
@@ -140,6 +140,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   view.element.querySelector('input[aria-label="pixel grid"]')?.addEventListener('change', (e) => { p.grid = (e.target as HTMLInputElement).checked; save(); });
 
   let analysis: PolygonAnalysis | null = null;
+  /** The name of the i-th vertex of the list as typed or clicked: V_k of the edge table once the polygon is analysed (after a reversal V0 is the table's V0), the click order while it is open; '' for a dropped repeat. */
+  const vertexName = (i: number): string => {
+    if (!analysis || analysis.source.length === 0) return `V${i}`;
+    const k = analysis.source.indexOf(i);
+    return k < 0 ? '' : `V${k}`;
+  };
   let stepInfo: { y: number; L: number; D: number; from: number; to: number } | null = null;
   let diffPixels: [number, number][] = [];
 
@@ -236,9 +242,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       msgShape.textContent = `Degenerate polygon: ${a.reason}. It is drawn in outline only, not filled or tested.`;
       msgShape.className = 'disagree';
     } else {
-      msgOrientation.textContent = (a.clockwise ? 'The vertices are in clockwise order: criterion 3.2 holds (V_i+2 · b_i < 0 for every edge).'
-        : a.reversed ? 'The vertices were not in clockwise order (criterion 3.2 fails), so the list was reversed and the edges recomputed (section 3.2).'
-          : 'The orientation cannot be decided.') + (a.dropped ? ` ${a.dropped} repeated vertex${a.dropped > 1 ? 'es were' : ' was'} ignored.` : '');
+      msgOrientation.textContent = orientationMessage(a) + (a.dropped ? ` ${a.dropped} repeated vertex${a.dropped > 1 ? 'es were' : ' was'} ignored.` : '');
       msgShape.textContent = a.convex ? 'The polygon is convex.' : `The polygon is ${a.reason}. It is drawn in outline only, not filled or tested as a convex polygon.`;
       msgShape.className = a.convex ? 'agree' : 'disagree';
     }
@@ -264,7 +268,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       const [cx, cy] = v.pixelCentre(x, y);
       o.fillStyle = i === 0 && !p.closed ? '#ffd24a' : '#ffffff'; o.strokeStyle = '#0b3d91'; o.lineWidth = 1.5;
       o.beginPath(); o.arc(cx, cy, Math.max(4, z * 1.2), 0, Math.PI * 2); o.fill(); o.stroke();
-      o.fillStyle = '#0b3d91'; o.fillText(`V${i}`, cx + 7, cy - 6);
+      const name = vertexName(i);
+      if (name) { o.fillStyle = '#0b3d91'; o.fillText(name, cx + 7, cy - 6); } // a dropped repeat sits under its twin's label
     });
     {
       const [cx, cy] = v.pixelCentre(p.tx, p.ty), r = Math.max(5, z * 2);
@@ -348,7 +353,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       cur[0] = Math.max(0, Math.min(WIDTH - 1, cur[0] + dx)); cur[1] = Math.max(0, Math.min(HEIGHT - 1, cur[1] + dy));
       if (grab >= 0 && grab < p.pts.length) { // a picked-up vertex goes with the cursor
         p.pts = p.pts.map((pt, k) => (k === grab ? [cur[0], cur[1]] : pt)); p.step = -1;
-        render(); keys.announce(`V${grab} = (${cur[0]}, ${cur[1]})`); return;
+        render(); keys.announce(`${vertexName(grab) || `V${grab}`} = (${cur[0]}, ${cur[1]})`); return;
       }
       view.drawOverlay(); keys.announce(where());
     },
@@ -369,7 +374,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   });
   /** Enter / Space on the canvas: what a click at the cursor does. */
   let grab = -1; // the vertex the arrow keys carry (picked up by Enter / Space on it), or -1
-  function drop(): void { const i = grab; grab = -1; save(); render(); keys.announce(`V${i} put down at (${cur[0]}, ${cur[1]})`); }
+  function drop(): void { const i = grab; grab = -1; save(); render(); keys.announce(`${vertexName(i) || `V${i}`} put down at (${cur[0]}, ${cur[1]})`); }
   function keyClick(): void {
     if (grab >= 0) { drop(); return; }
     const [x, y] = cur;
@@ -377,7 +382,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const onFirst = p.pts.length > 0 && p.pts[0][0] === x && p.pts[0][1] === y;
     if (onFirst && !p.closed && p.pts.length >= 3) { closePolygon(); keys.announce('polygon closed'); return; }
     const on = p.pts.findIndex(([vx, vy]) => vx === x && vy === y);
-    if (on >= 0) { grab = on; view.drawOverlay(); keys.announce(`V${on} picked up: the arrow keys move it, Enter, Space or Escape puts it down`); return; }
+    if (on >= 0) { grab = on; view.drawOverlay(); keys.announce(`${vertexName(on) || `V${on}`} picked up: the arrow keys move it, Enter, Space or Escape puts it down`); return; }
     if (p.closed) { hint.textContent = 'The polygon is closed: Enter on a vertex picks it up, Delete clears, T moves V, Backspace reopens.'; keys.announce(hint.textContent); return; }
     if (p.pts.length >= MAX_VERTICES) { hint.textContent = `At most ${MAX_VERTICES} vertices.`; keys.announce(hint.textContent); return; }
     p.pts = [...p.pts, [x, y]];
