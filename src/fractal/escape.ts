@@ -120,9 +120,12 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
     // exact and rounding is symmetric), so a row whose v0 is exactly −v0 of a row done before has
     // the same k in every column. Only exact negatives count; rows ascend in v0.
     if (mandel && step === 1 && v0 > 0) {
+      // The candidates are clamped to the rows done (0 … j − 1) before the loop, so g stays a small
+      // integer: for a deep view the guess can lie beyond 2^53 (or be NaN), where g++ would not move g.
       const guess = Math.round((-v0 - v.vMin) / dv) - ty;
+      const lo = Math.max(0, guess - 1), hi = Math.min(j - 1, guess + 1);
       let mirror = -1;
-      for (let g = guess - 1; g <= guess + 1; g++) if (g >= 0 && g < j && vRow[g] === -v0) mirror = g;
+      if (lo <= hi) for (let g = lo; g <= hi; g++) if (vRow[g] === -v0) mirror = g;
       if (mirror >= 0) {
         const src = (h - 1 - mirror) * w;
         out.copyWithin(row, src, src + w);

@@ -1,7 +1,7 @@
 // icg fractal mandelbrot|julia (lab 8): the assignment's procedure over a view; counts as JSON or
 // a PNG coloured by k (the fast kernel, which gives the same k as the procedure).
 import { deflateSync } from 'node:zlib';
-import { example, viewProblem, renderFast, palette, colorize, PALETTES, type FractalKind, type PaletteName } from '../../fractal/index.ts';
+import { example, viewProblem, float64Exhausted, MIN_STEPS_PER_ULP, renderFast, palette, colorize, PALETTES, type FractalKind, type PaletteName } from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { encodePng } from '../../raster/png.ts';
 import { parseArgs, num, tuple, size, toJson, InputError, UsageError } from '../args.ts';
@@ -40,6 +40,8 @@ export const fractalCommand: Command = {
     if (!Number.isFinite(v.uMax - v.uMin) || !Number.isFinite(v.vMax - v.vMin)) throw new InputError('the area is too large: u_max − u_min and v_max − v_min must be finite');
     const problem = viewProblem(v, { maxSide: CLI_MAX_SIDE, maxPixels: CLI_MAX_SIDE * CLI_MAX_SIDE });
     if (problem) throw new InputError(problem);
+    // The page's zoom limit: below this neighbouring pixels share a float64 point (blocks, not the set).
+    if (float64Exhausted(v)) throw new InputError(`the area is too small for float64: a pixel step below ${MIN_STEPS_PER_ULP} units in the last place (neighbouring pixels would share a point); widen --u / --v or lower --size`);
     let palName: PaletteName = 'assignment';
     if (pal !== undefined) {
       if (!(PALETTES as readonly string[]).includes(pal)) throw new InputError(`--palette must be one of ${PALETTES.join(', ')}, not "${pal}"`);

@@ -64,3 +64,15 @@ describe('icg fractal', () => {
     expect((await runCli(['fractal', 'julia', '--zoom', '2'])).code).toBe(2);
   });
 });
+
+describe('issue 11 item 16: the page’s float64 limit', () => {
+  it('a view whose pixel step is below 16 units in the last place exits 1 at once, naming the limit', async () => {
+    const r = await runCli(['fractal', 'mandelbrot', '--v', '0.75,0.7500000000000003', '--size', '4x3', '--json']);
+    expect([r.code, r.out]).toEqual([1, '']);
+    expect(r.err).toMatch(/^icg: .*float64/);
+  });
+  it('a deep view still within float64 renders', async () => {
+    const r = await runCli(['fractal', 'mandelbrot', '--u', '-0.75,-0.7499999999', '--v', '0.1,0.1000000001', '--size', '4x3', '--json']);
+    expect(r.code).toBe(0);
+  });
+});

@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
+import { spawnSync } from 'node:child_process';
 import {
   escapeCount, pixelCount, renderPlain, renderFast, renderTile, escapeThreshold, insideCardioidOrBulb,
   example, pixelU, pixelV, storageIndex, procedureIterations, type FractalView,
@@ -182,4 +183,26 @@ describe('the fast kernel returns the same k as the procedure', () => {
     }
     expect(escaping).toBeGreaterThan(100);
   });
+});
+
+describe('issue 11 item 16: the mirrored-row lookup terminates at any depth', () => {
+  // v_min > 0 with a row step of one or two units in the last place: the row guess for the mirror
+  // is about −2·v_min / dv, beyond 2^53, where g++ no longer changes g. A hang in synchronous code
+  // cannot be stopped by vitest's timeout, so the views are rendered in a child process with a time limit.
+  it('renderFast finishes on such views and gives the procedure\'s k', () => {
+    const code = `
+      import { renderFast, renderPlain, example } from './src/fractal/index.ts';
+      const out = [];
+      for (const [vMin, ulps] of [[0.75, 1], [0.75, 2], [0.3, 1], [1.5, 2], [3, 1]]) {
+        const ulp = 2 ** (Math.floor(Math.log2(vMin)) - 52), height = 3;
+        const v = { ...example('mandelbrot'), uMin: -0.5, uMax: 0.5, vMin, vMax: vMin + ulps * ulp * height, width: 4, height, m: 8 };
+        const a = renderFast(v), b = renderPlain(v);
+        out.push(a.every((k, i) => k === b[i]) && a.length === 12);
+      }
+      console.log(JSON.stringify(out));`;
+    const r = spawnSync(process.execPath, ['--import', 'tsx', '--input-type=module', '-e', code], { cwd: process.cwd(), timeout: 30_000, encoding: 'utf8' });
+    expect(r.signal, 'renderFast did not finish within 30 s').toBeNull();
+    expect(r.stderr).toBe('');
+    expect(JSON.parse(r.stdout)).toEqual([true, true, true, true, true]);
+  }, 40_000);
 });
