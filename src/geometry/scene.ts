@@ -5,6 +5,8 @@
 //   body NAME        (scenes only) a bundled body, e.g. `body cube`, drawn instead of / with the polygon
 //   # ...            a comment, also after a statement; blank lines are ignored
 // Numbers are separated by blanks or commas. Errors name the line. Never throws.
+// A scene may also be plain numbers, as assignment 5.3 reads its input: one `x y z` a line, the
+// eye, the gaze, then the polygon's vertices, optionally after a first line with their number.
 
 export type PointListResult =
   | { ok: true; points: number[][]; eye?: [number, number, number]; gaze?: [number, number, number]; body?: string }
@@ -66,13 +68,78 @@ export function parsePointList(text: string): PointListResult {
   return parse(text, false);
 }
 
-/** A lab 5 scene: eye and gaze required, and a polygon (v lines) and/or a `body NAME`. */
+/** The two scene formats, for the messages. */
+export const SCENE_FORMATS = 'a scene is either this app\'s format ("eye x y z", "gaze x y z", then "v x y z" lines and/or "body NAME") '
+  + 'or plain numbers as 5.3 reads them (one "x y z" a line: the eye, the gaze, then the polygon\'s vertices, optionally after a line with their number)';
+
+/** The content lines (comments and blanks removed) of a text, as tokens with their line numbers. */
+function contentLines(text: string): { line: number; toks: string[] }[] {
+  const out: { line: number; toks: string[] }[] = [];
+  text.split(/\r?\n|\r/).forEach((raw, i) => {
+    const hash = raw.indexOf('#');
+    const toks = (hash >= 0 ? raw.slice(0, hash) : raw).trim().split(/[\s,]+/).filter(Boolean);
+    if (toks.length) out.push({ line: i + 1, toks });
+  });
+  return out;
+}
+
+/** A scene of plain numbers (assignment 5.3): [n], eye, gaze, then the vertices, x y z a line. */
+function parsePlainScene(rows: { line: number; toks: string[] }[]): SceneResult {
+  let i = 0, count: number | undefined;
+  if (rows[0].toks.length === 1) {
+    const t = rows[0].toks[0];
+    if (!/^\d{1,7}$/.test(t)) return { ok: false, line: rows[0].line, error: `a plain scene's first line is the eye "x y z" or the number of vertices, not "${t.slice(0, 20)}"` };
+    count = Number(t);
+    i = 1;
+  }
+  const triple = (k: number, what: string): [number, number, number] | SceneResult => {
+    const toks = rows[k].toks, line = rows[k].line;
+    if (toks.length !== 3) return { ok: false, line, error: `${what} needs 3 coordinates x y z, this one has ${toks.length}` };
+    const v = toks.map((t) => (NUMBER.test(t) ? Number(t) : NaN));
+    const bad = v.findIndex((x) => !Number.isFinite(x));
+    if (bad >= 0) return { ok: false, line, error: `${what}: "${toks[bad].slice(0, 20)}" is not a number` };
+    return [v[0], v[1], v[2]];
+  };
+  const lastLine = rows[rows.length - 1].line;
+  if (i >= rows.length) return { ok: false, line: lastLine, error: `the plain scene has no eye x y z line after the number of vertices; ${SCENE_FORMATS}` };
+  const eye = triple(i++, 'the eye');
+  if (!Array.isArray(eye)) return eye;
+  if (i >= rows.length) return { ok: false, line: lastLine, error: `the plain scene has the eye but no gaze x y z line; ${SCENE_FORMATS}` };
+  const gaze = triple(i++, 'the gaze');
+  if (!Array.isArray(gaze)) return gaze;
+  const points: number[][] = [];
+  for (; i < rows.length; i++) {
+    const pt = triple(i, 'a vertex');
+    if (!Array.isArray(pt)) return pt;
+    points.push(pt);
+  }
+  if (points.length === 0) return { ok: false, line: lastLine, error: `the plain scene has the eye and the gaze but no polygon vertices; ${SCENE_FORMATS}` };
+  if (count !== undefined && count !== points.length) return { ok: false, line: lastLine, error: `the first line says ${count} vertices, the file has ${points.length}` };
+  return { ok: true, eye, gaze, points };
+}
+
+/** Whether a text is a scene rather than an OBJ: it has an eye or gaze line, or is plain numbers. */
+export function looksLikeScene(text: string): boolean {
+  if (/^\s*(eye|gaze)\s/m.test(text)) return true;
+  if (text.length > MAX_SCENE_CHARS) return false;
+  const rows = contentLines(text);
+  return rows.length > 0 && rows.every((r) => NUMBER.test(r.toks[0]));
+}
+
+/**
+ * A lab 5 scene: eye and gaze required, and a polygon (v lines) and/or a `body NAME`; or the same
+ * as plain numbers (SCENE_FORMATS), recognised by every line starting with a number.
+ */
 export function parseScene(text: string): SceneResult {
+  if (typeof text === 'string' && text.length <= MAX_SCENE_CHARS) {
+    const rows = contentLines(text);
+    if (rows.length && rows.every((r) => NUMBER.test(r.toks[0]))) return parsePlainScene(rows);
+  }
   const r = parse(text, true);
   if (!r.ok) return r;
   const last = Math.max(1, text.split(/\r?\n|\r/).length);
-  if (!r.eye) return { ok: false, line: last, error: 'the scene has no "eye x y z" line' };
-  if (!r.gaze) return { ok: false, line: last, error: 'the scene has no "gaze x y z" line' };
+  if (!r.eye) return { ok: false, line: last, error: `the scene has no "eye x y z" line; ${SCENE_FORMATS}` };
+  if (!r.gaze) return { ok: false, line: last, error: `the scene has no "gaze x y z" line; ${SCENE_FORMATS}` };
   if (r.points.length === 0 && r.body === undefined) return { ok: false, line: last, error: 'the scene has neither polygon vertices (v x y z) nor a "body NAME" line' };
   return { ok: true, eye: r.eye, gaze: r.gaze, points: r.points, body: r.body };
 }

@@ -96,3 +96,15 @@ test('the eye straight above and straight below the gaze: WebGL draws the same p
   await page.goto('#/projection?show=cube');
   await expect(page.locator('#alpha-note')).toBeEmpty();
 });
+
+test("a scene file of plain numbers (5.3: eye, gaze, then the vertices) is read; a bad one says which formats are understood", async ({ page }) => {
+  await page.goto('#/projection');
+  await page.locator('#scene-file').setInputFiles({ name: 'plain.txt', mimeType: 'text/plain', buffer: Buffer.from('2 -3 1\n0 0 0.5\n0 0 0\n1 0 0\n0 1 1\n') });
+  await expect(page.locator('#proj-message')).toContainText('plain.txt loaded');
+  await expect(page.locator('#projected tr')).toHaveCount(4);
+  expect(await eye(page)).toEqual([2, -3, 1]);
+  await page.locator('#scene-file').setInputFiles({ name: 'noeye.txt', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\n') });
+  await expect(page.locator('#proj-message')).toContainText('noeye.txt: line 4: the scene has no "eye x y z" line');
+  await expect(page.locator('#proj-message')).toContainText('plain numbers as 5.3 reads them');
+  expect(await eye(page)).toEqual([2, -3, 1]);
+});

@@ -3,7 +3,7 @@
 // viewport; points at or behind the eye are null.
 import { parseObj } from '../../geometry/obj.ts';
 import { createBody, normalizeBody } from '../../geometry/body.ts';
-import { parseScene } from '../../geometry/scene.ts';
+import { parseScene, looksLikeScene } from '../../geometry/scene.ts';
 import { isBodyName, loadBundledBody, BODY_NAMES } from '../../geometry/bodies.ts';
 import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
 import { projectScenePoints } from '../../view/project.ts';
@@ -37,7 +37,7 @@ export const projectCommand: Command = {
           if (err instanceof InputError && /no such file/.test(err.message)) throw new InputError(`${err.message} (and not a bundled body: ${BODY_NAMES.join(', ')})`);
           throw err;
         });
-        const isScene = /^\s*(eye|gaze)\s/m.test(text);
+        const isScene = looksLikeScene(text);
         if (isScene) {
           const s = parseScene(text);
           if (!s.ok) throw new InputError(`${shownName(arg)}:${s.line}: ${s.error}`);

@@ -41,4 +41,30 @@ describe('scene and point-list format', () => {
     for (const t of [',', ' , ,', '#,', 'v ,,,']) expect(typeof parseScene(t).ok).toBe('boolean');
     fc.assert(fc.property(fc.oneof(fc.string(), fc.array(fc.constantFrom('eye', 'gaze', 'v', 'body', ',', ' ', '\n', '1', '-', '.', 'e', '#', 'x'), { maxLength: 30 }).map((a) => a.join(''))), (t) => { const r = parseScene(t); expect(typeof r.ok).toBe('boolean'); }), { numRuns: 2000 });
   });
+  it("plain numbers as 5.3 reads them: the eye, the gaze, then the polygon's vertices, one x y z a line", () => {
+    const s = parseScene('1 1 3\n0 0 0\n-0.5 -0.5 0\n0.5, -0.5, 0   # a comment\n\n0.5 0.5 0\r\n-0.5 0.5 0\n');
+    expect(s.ok && [s.eye, s.gaze, s.points]).toEqual([[1, 1, 3], [0, 0, 0], [[-0.5, -0.5, 0], [0.5, -0.5, 0], [0.5, 0.5, 0], [-0.5, 0.5, 0]]]);
+    // with the number of vertices on the first line, as many lab programs write it
+    const c = parseScene('3\n2 -3 1\n0 0 0.5\n0 0 0\n1 0 0\n0 1 1\n');
+    expect(c.ok && [c.eye, c.gaze, c.points.length]).toEqual([[2, -3, 1], [0, 0, 0.5], 3]);
+  });
+  it('plain numbers: errors name the line and say which formats are understood', () => {
+    const cases: [string, number, RegExp][] = [
+      ['1 1 3\n0 0 0\n', 2, /no polygon vertices/],
+      ['1 1 3\n0 0\n1 0 0\n', 2, /the gaze needs 3 coordinates/],
+      ['1 1 3\n0 0 0\n1 0 x\n', 3, /"x" is not a number/],
+      ['4\n1 1 3\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n', 6, /first line says 4 vertices, the file has 3/],
+      ['1 1 3\n0 0 0\n1 0 0\n7\n', 4, /3 coordinates/],
+    ];
+    for (const [t, line, re] of cases) {
+      const r = parseScene(t);
+      expect(r.ok, t).toBe(false);
+      if (!r.ok) expect([r.line, r.error], t).toEqual([line, expect.stringMatching(re)]);
+    }
+    for (const t of ['gaze 0 0 0\nv 0 0 0', 'v 0 0 0\nv 1 0 0\nv 0 1 0', '']) {
+      const r = parseScene(t);
+      expect(!r.ok && r.error, t).toMatch(/plain numbers/);
+      expect(!r.ok && r.error, t).toMatch(/eye x y z/);
+    }
+  });
 });
