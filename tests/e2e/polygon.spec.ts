@@ -164,3 +164,17 @@ test('a concave polygon: the message names the edge that breaks criterion 3.2, t
   await expect(page.locator('#poly-edges tr[data-edge="2"] td').last()).toHaveText('14000');
   await expect(page.locator('#poly-edges tr[data-edge="2"] td').last()).toHaveClass(/disagree/);
 });
+
+// Issue 11, item 5a: a vertex file in the assignment's own layout (the count n first) is read.
+test('a vertex file in the assignment layout (n, then n lines "x y", then V) opens; a foreign one says what is understood', async ({ page }) => {
+  await page.goto('#/polygon?pts=&closed=0');
+  const open = (name: string, text: string) => page.locator('#poly-file-input').setInputFiles({ name, mimeType: 'text/plain', buffer: Buffer.from(text) });
+  await open('lab3.txt', '4\n50 200\n150 350\n300 150\n100 50\n20 350\n');
+  await expect(page.locator('#poly-file-msg')).toHaveText('Opened lab3.txt: 4 vertices, closed, test point (20, 350).');
+  await expect(page.locator('#poly-vertices')).toHaveValue('50,200 150,350 300,150 100,50');
+  await expect(page.locator('#poly-test')).toHaveText('V = (20, 350): POINT V IS OUTSIDE OF POLYGON !');
+  await open('points.csv', 'x;y;z\n');
+  await expect(page.locator('#poly-file-msg')).toContainText('points.csv, line 1: expected two numbers "x y", found 3 items; understood: one vertex "x y" per line');
+  await expect(page.locator('#poly-file-msg')).toContainText('or the assignment\'s: the vertex count n on the first line');
+  await expect(page.locator('#poly-vertices')).toHaveValue('50,200 150,350 300,150 100,50'); // nothing changed
+});

@@ -6,6 +6,10 @@
 //   T 150 200       the test point V (optional, at most one)
 //   open            optional: the polygon is not closed yet (otherwise ≥ 3 vertices are closed)
 //
+// It also reads the layout the assignment's programs read (3.6, steps 1, 2 and 6): the vertex
+// count n alone on the first line, then n lines "x y", then optionally one more "x y", the test
+// point V. Comments, "T x y" and "open" work there too.
+//
 // Pure (no DOM): the page, the tests and anything else can read and write it. A malformed file is
 // refused as a whole with the number of the first bad line; nothing half-read reaches the page.
 import type { Point } from '../../raster/polygon.ts';
@@ -30,10 +34,15 @@ export const MAX_FILE_BYTES = 256 * 1024;
 const NUM = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 const show = (s: string) => (s.length > 24 ? `"${s.slice(0, 21)}…"` : `"${s}"`);
 
+/** Appended to a message about a line that fits neither layout. */
+export const LAYOUTS_UNDERSTOOD = 'understood: one vertex "x y" per line (with "T x y" for the test point V and "open" if it is not closed), or the assignment\'s: the vertex count n on the first line, then n lines "x y" and optionally the "x y" of V';
+
 export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFileResult {
   const lines = text.replace(/^\uFEFF/, '').split(/\r\n|\r|\n/);
   const pts: Point[] = [];
   let test: Point | null = null, open = false;
+  let count = -1, countLine = 0, testLine = 0; // the assignment layout: n from line countLine
+  let first = true; // no data line read yet
   const fail = (line: number, message: string): VertexFileResult => ({ ok: false, line, message });
   for (let i = 0; i < lines.length; i++) {
     const n = i + 1;
@@ -43,17 +52,26 @@ export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFile
     if (body === '') continue;
     const words = body.split(/[\s,;]+/).filter((w) => w !== '');
     if (words.length === 0) return fail(n, `expected two numbers "x y", found only separators`);
+    const wasFirst = first;
+    first = false;
     const head = words[0].toLowerCase();
     if (head === 'open' || head === 'closed') {
       if (words.length > 1) return fail(n, `"${words[0]}" stands alone on its line`);
       open = head === 'open';
       continue;
     }
+    if (wasFirst && words.length === 1 && NUM.test(words[0])) { // the vertex count n of the assignment layout
+      const v = Number(words[0]);
+      if (!Number.isInteger(v)) return fail(n, `the vertex count ${words[0]} is not a whole number`);
+      if (v < 1 || v > lim.maxVertices) return fail(n, `the vertex count ${words[0]} is not 1 … ${lim.maxVertices}`);
+      count = v; countLine = n;
+      continue;
+    }
     const isTest = head === 't' || head === 'v' || head === 'test';
     const nums = isTest ? words.slice(1) : words;
     if (nums.length !== 2) {
       return fail(n, nums.length === 0 && isTest ? `"${words[0]}" needs the test point's x y`
-        : `expected two numbers "x y"${isTest ? ' after T' : ''}, found ${nums.length} item${nums.length === 1 ? '' : 's'}`);
+        : `expected two numbers "x y"${isTest ? ' after T' : ''}, found ${nums.length} item${nums.length === 1 ? '' : 's'}${nums.length === 1 && !isTest ? ' (a vertex count is read only on the first line)' : ''}; ${LAYOUTS_UNDERSTOOD}`);
     }
     const xy: number[] = [];
     for (const [k, w] of nums.entries()) {
@@ -66,15 +84,19 @@ export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFile
       if (v < 0 || v > max) return fail(n, `${axis} = ${w} is outside the canvas (0 … ${max})`);
       xy.push(v);
     }
-    if (isTest) {
+    // In the assignment layout the pair after the n vertices is the test point V (step 6 of 3.6).
+    const afterCount = count >= 0 && !isTest && pts.length === count;
+    if (afterCount && testLine) return fail(n, `line ${countLine} counts ${count} vertices; after them one "x y" is the test point V (line ${testLine}), so this line is one too many`);
+    if (isTest || afterCount) {
       if (test) return fail(n, 'a second test point (only one T line is allowed)');
-      test = [xy[0], xy[1]];
+      test = [xy[0], xy[1]]; testLine = n;
     } else {
       if (pts.length >= lim.maxVertices) return fail(n, `more than ${lim.maxVertices} vertices; the page takes at most ${lim.maxVertices}`);
       pts.push([xy[0], xy[1]]);
     }
   }
-  if (pts.length === 0 && !test) return fail(lines.length, 'the file has no vertices (one "x y" per line)');
+  if (count >= 0 && pts.length < count) return fail(lines.length, `the vertex count on line ${countLine} is ${count}, but only ${pts.length} vert${pts.length === 1 ? 'ex follows' : 'ices follow'}`);
+  if (pts.length === 0 && !test) return fail(lines.length, `the file has no vertices; ${LAYOUTS_UNDERSTOOD}`);
   return { ok: true, pts, closed: !open && pts.length >= 3, test };
 }
 

@@ -37,6 +37,35 @@ describe('polygon vertex file', () => {
       if (!r.ok) { expect(r.line, text).toBe(line); expect(r.message, text).toMatch(msg); }
     }
   });
+  // Issue 11, item 5a: the layout the assignment's programs read (3.6, steps 1, 2 and 6).
+  it('reads the assignment layout: the vertex count n on the first line, n lines "x y", then V', () => {
+    expect(parseVertexFile('4\n50 200\n150 350\n300 150\n100 50\n150 200\n', LIM)).toEqual({ ok: true, pts: EXAMPLE, closed: true, test: [150, 200] });
+    expect(parseVertexFile('4\r\n50 200\r\n150 350\r\n300 150\r\n100 50\r\n', LIM)).toEqual({ ok: true, pts: EXAMPLE, closed: true, test: null });
+    expect(parseVertexFile('# lab 3\n  3  # n\n1 1\n2 5\n6,1\nT 2 2\nopen\n', LIM)).toEqual({ ok: true, pts: [[1, 1], [2, 5], [6, 1]], closed: false, test: [2, 2] });
+  });
+  it('in the assignment layout, names a count that does not match the vertices that follow', () => {
+    const cases: [string, number, RegExp][] = [
+      ['5\n50 200\n150 350\n300 150\n100 50\n', 6, /the vertex count on line 1 is 5, but only 4 vertices follow/],
+      ['3\n1 1\n2 2\n3 1\n4 4\n5 5\n', 6, /line 1 counts 3 vertices; after them one "x y" is the test point V \(line 5\), so this line is one too many/],
+      ['3\n1 1\n2 2\n3 1\n4 4\nT 5 5\n', 6, /second test point/],
+      ['0\n1 1\n', 1, /the vertex count 0 is not 1 … 64/],
+      ['65\n1 1\n', 1, /the vertex count 65 is not 1 … 64/],
+      ['2.5\n1 1\n2 2\n', 1, /the vertex count 2\.5 is not a whole number/],
+      ['3\n1 1\n7\n2 2\n', 3, /expected two numbers "x y", found 1 item .*a vertex count is read only on the first line/],
+    ];
+    for (const [text, line, msg] of cases) {
+      const r = parseVertexFile(text, LIM);
+      expect(r.ok, text).toBe(false);
+      if (!r.ok) { expect(r.line, text).toBe(line); expect(r.message, text).toMatch(msg); }
+    }
+  });
+  it('a line in neither layout says which layouts are understood', () => {
+    for (const text of ['1 2 3\n', '50 200\n150\n', 'polygon\n']) {
+      const r = parseVertexFile(text, LIM);
+      expect(r.ok, text).toBe(false);
+      if (!r.ok) expect(r.message, text).toMatch(/understood: one vertex "x y" per line .*or the assignment's: the vertex count n on the first line, then n lines "x y"/);
+    }
+  });
   it('property: format → parse gives the same polygon and test point back', () => {
     fc.assert(fc.property(fc.array(point, { maxLength: MAX_VERTICES }), fc.boolean(), fc.option(point, { nil: null }), (pts, closedWish, test) => {
       const closed = closedWish && pts.length >= 3;
