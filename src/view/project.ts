@@ -3,6 +3,8 @@
 // perspective division of formula 5.9, x_p = x_o H / z_o, y_p = y_o H / z_o.
 // Nothing at or behind the eye (z_o ≤ 0) is divided: projectPoint gives null for it, and the
 // clippers cut segments and polygons at z_o = near so what remains is strictly in front.
+// Whether a point is at or behind the eye is decided from its depth computed from P − O (toEyeAt),
+// so a point exactly at the eye has z_o = 0 exactly and not the rounding left by [x y z 1] T.
 
 /** The near plane used by the drawing code, as a fraction of H (z_o = H · NEAR_FRACTION). */
 export const NEAR_FRACTION = 0.01;
@@ -13,6 +15,19 @@ export function toEye(out: Float64Array | number[], T: ArrayLike<number>, x: num
   out[o] = x * T[0] + y * T[4] + z * T[8] + T[12];
   out[o + 1] = x * T[1] + y * T[5] + z * T[9] + T[13];
   out[o + 2] = x * T[2] + y * T[6] + z * T[10] + T[14];
+}
+
+/**
+ * The eye-system point of scene point (x y z) for the eye O of T: T1 (5.2) applied exactly as
+ * P − O, then T's rotation part (T2 … T5). Mathematically [x y z 1] T (5.1, 5.6), but the depth
+ * z_o is computed directly, not as the difference of rounded products: a point exactly at the
+ * eye is exactly (0 0 0), so projectPoint calls it at the eye for every eye.
+ */
+export function toEyeAt(out: Float64Array | number[], T: ArrayLike<number>, eye: ArrayLike<number>, x: number, y: number, z: number, o = 0): void {
+  const dx = x - eye[0], dy = y - eye[1], dz = z - eye[2];
+  out[o] = dx * T[0] + dy * T[4] + dz * T[8] + 0;
+  out[o + 1] = dx * T[1] + dy * T[5] + dz * T[9] + 0;
+  out[o + 2] = dx * T[2] + dy * T[6] + dz * T[10] + 0;
 }
 
 /** Every vertex (x y z triples) to the eye system; `out` is reused when it is large enough. */
@@ -29,11 +44,14 @@ export function projectPoint(eyePoint: ArrayLike<number>, H: number): [number, n
   return [(eyePoint[0] * H) / z + 0, (eyePoint[1] * H) / z + 0];
 }
 
-/** Scene points through T and formula 5.9: one [x_p, y_p] or null (at/behind the eye) per point. */
-export function projectScenePoints(points: readonly ArrayLike<number>[], T: ArrayLike<number>, H: number): ([number, number] | null)[] {
+/**
+ * Scene points through T (built for eye O) and formula 5.9: one [x_p, y_p] or null (at or behind
+ * the eye, decided from the depth of P − O, see toEyeAt) per point.
+ */
+export function projectScenePoints(points: readonly ArrayLike<number>[], T: ArrayLike<number>, H: number, eye: ArrayLike<number>): ([number, number] | null)[] {
   const e = [0, 0, 0];
   return points.map((p) => {
-    toEye(e, T, p[0], p[1], p[2]);
+    toEyeAt(e, T, eye, p[0], p[1], p[2]);
     return projectPoint(e, H);
   });
 }

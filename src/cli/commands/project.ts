@@ -58,7 +58,7 @@ export const projectCommand: Command = {
     if (!gaze) throw new UsageError('--gaze x,y,z is required');
     const v = viewTransform(eye, gaze);
     if (!v.ok) throw new InputError(v.error);
-    const projected = projectScenePoints(points, v.T, v.H).map((q) => (q ? [tidy(q[0]), tidy(q[1])] : null));
+    const projected = projectScenePoints(points, v.T, v.H, eye).map((q) => (q ? [tidy(q[0]), tidy(q[1])] : null));
     const T = matrixRows(v.T).map((r) => r.map(tidy)), P = matrixRows(perspective(v.H)).map((r) => r.map(tidy));
     if (flags.has('json')) {
       io.out(toJson({ T, P, H: v.H, projected }));

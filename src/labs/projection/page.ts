@@ -20,7 +20,7 @@ import { loadObjBody } from '../../ui/obj-load.ts';
 import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
 import { createGlView, disposeGlView } from '../../gl/glview.ts';
 import { viewTransform, viewUp, perspective, matrixRows } from '../../view/transform.ts';
-import { toEye, projectPoint } from '../../view/project.ts';
+import { toEyeAt, projectPoint } from '../../view/project.ts';
 import { makeViewport, toPixel } from '../../view/viewport.ts';
 import { drawWireframe, drawSceneSegment } from '../../view/wireframe.ts';
 import type { PageContext } from '../types.ts';
@@ -289,7 +289,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const rows: HTMLElement[] = [];
     const n = verts.length / 3;
     for (let i = 4; i < n; i++) {
-      toEye(e, T, verts[i * 3], verts[i * 3 + 1], verts[i * 3 + 2]);
+      toEyeAt(e, T, p.eye, verts[i * 3], verts[i * 3 + 1], verts[i * 3 + 2]);
       const pp = projectPoint(e, H);
       const gp = glPixel(glm, vp, verts[i * 3], verts[i * 3 + 1], verts[i * 3 + 2]);
       let dist = NaN;

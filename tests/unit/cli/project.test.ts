@@ -29,6 +29,13 @@ describe('icg project', () => {
     expect(j.projected[1]).toBeNull();
     expect(j.projected[2]).not.toBeNull();
   });
+  it('a point exactly at the eye is null, whatever the rounding of T (issue 11 item 18)', async () => {
+    for (const eye of ['3,-2,1.5', '0.698,-1.682,0.708', '-4.79,-1.354,3.048']) {
+      const r = await runCli(['project', '--eye', eye, '--gaze', '0,0,0', '--points', `${eye} 0,0,0`, '--json']);
+      expect(r.code, r.err).toBe(0);
+      expect(JSON.parse(r.out).projected).toEqual([null, [0, 0]]);
+    }
+  });
   it('a scene file gives the eye, the gaze and the points', async () => {
     const a = JSON.parse((await runCli(['project', join(dir, 'scene.txt'), '--json'])).out);
     const b = JSON.parse((await runCli(['project', '--eye', '1,1,3', '--gaze', '0,0,0', '--points', '0,0,0 1,0,0 0,0,1', '--json'])).out);

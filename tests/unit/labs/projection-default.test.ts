@@ -24,7 +24,7 @@ describe('#/projection defaults', () => {
     for (const n of BODY_NAMES) shapes.push([`${n}, normalised`, pointsOf(normalizeBody(await loadBundledBody(n)).vertices)]);
     const axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
     for (const [name, pts] of shapes) {
-      for (const q of projectScenePoints([...pts, ...axes], v.T, v.H)) {
+      for (const q of projectScenePoints([...pts, ...axes], v.T, v.H, schema.eye.default)) {
         expect(q, name).not.toBeNull();
         const [x, y] = toPixel(vp, q![0], q![1]);
         expect(x, name).toBeGreaterThanOrEqual(4); expect(x, name).toBeLessThanOrEqual(VIEW_WIDTH - 5);

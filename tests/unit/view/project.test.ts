@@ -9,6 +9,26 @@ describe('projection and near-plane clipping', () => {
     expect(projectPoint([1, 1, 0], 2)).toBeNull();
     expect(projectPoint([1, 1, -3], 2)).toBeNull();
   });
+  it('a point exactly at the eye is null for every eye: its depth is computed from P − O, not from a rounded [x y z 1] T', async () => {
+    const { viewTransform } = await import('../../../src/view/transform.ts');
+    const { projectScenePoints, toEyeAt } = await import('../../../src/view/project.ts');
+    const fc = (await import('fast-check')).default;
+    const v = viewTransform([3, -2, 1.5], [0, 0, 0]); // [x y z 1] T leaves z_o = 4e-16 here
+    if (!v.ok) throw new Error(v.error);
+    const [atEye, gaze] = projectScenePoints([[3, -2, 1.5], [0, 0, 0]], v.T, v.H, [3, -2, 1.5]);
+    expect(atEye).toBeNull();
+    expectClose(gaze!, [0, 0]);
+    const c = fc.double({ min: -1e6, max: 1e6, noNaN: true });
+    fc.assert(fc.property(c, c, c, c, c, c, (ex, ey, ez, gx, gy, gz) => {
+      const w = viewTransform([ex, ey, ez], [gx, gy, gz]);
+      fc.pre(w.ok);
+      if (!w.ok) return;
+      expect(projectScenePoints([[ex, ey, ez]], w.T, w.H, [ex, ey, ez])).toEqual([null]);
+      const e = [1, 1, 1];
+      toEyeAt(e, w.T, [ex, ey, ez], ex, ey, ez);
+      expect(e).toEqual([0, 0, 0]);
+    }), { numRuns: 3000 });
+  });
   it('clipSegmentNear keeps the front part and cuts at z = near', () => {
     const out = new Float64Array(6);
     expect(clipSegmentNear(0, 0, -1, 2, 4, 3, 1, out)).toBe(true);

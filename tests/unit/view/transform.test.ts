@@ -66,7 +66,7 @@ describe('viewTransform (section 5.1)', () => {
   });
   it("projects the assignment's setting O = (1 1 3), G = origin by formula 5.9", () => {
     const { T, H } = view([1, 1, 3], [0, 0, 0]);
-    const [g, x1, top] = projectScenePoints([[0, 0, 0], [1, 0, 0], [0, 0, 1]], T, H);
+    const [g, x1, top] = projectScenePoints([[0, 0, 0], [1, 0, 0], [0, 0, 1]], T, H, [1, 1, 3]);
     expectClose(g!, [0, 0]);
     // by hand: right s = (−1 1 0)/√2, up u = (−3 −3 2)/√22, view f = (−1 −1 −3)/√11
     expectClose(x1!, [-11 / (10 * Math.SQRT2), -33 / (10 * Math.sqrt(22))]);
