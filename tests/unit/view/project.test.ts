@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
-import { clipSegmentNear, clipPolygonNear, projectPoint, transformVertices } from '../../../src/view/project.ts';
+import fc from 'fast-check';
+import { clipSegmentNear, clipPolygonNear, projectPoint, transformVertices, projectScenePoints, toEyeAt } from '../../../src/view/project.ts';
 import { makeViewport, toPixel, fromPixel, pixelX, pixelY } from '../../../src/view/viewport.ts';
 import { expectClose } from '../../test-utils.ts';
 
@@ -9,10 +10,7 @@ describe('projection and near-plane clipping', () => {
     expect(projectPoint([1, 1, 0], 2)).toBeNull();
     expect(projectPoint([1, 1, -3], 2)).toBeNull();
   });
-  it('a point exactly at the eye is null for every eye: its depth is computed from P − O, not from a rounded [x y z 1] T', async () => {
-    const { viewTransform } = await import('../../../src/view/transform.ts');
-    const { projectScenePoints, toEyeAt } = await import('../../../src/view/project.ts');
-    const fc = (await import('fast-check')).default;
+  it('a point exactly at the eye is null for every eye: its depth is computed from P − O, not from a rounded [x y z 1] T', () => {
     const v = viewTransform([3, -2, 1.5], [0, 0, 0]); // [x y z 1] T leaves z_o = 4e-16 here
     if (!v.ok) throw new Error(v.error);
     const [atEye, gaze] = projectScenePoints([[3, -2, 1.5], [0, 0, 0]], v.T, v.H, [3, -2, 1.5]);
