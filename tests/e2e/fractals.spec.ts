@@ -139,3 +139,17 @@ test('keyboard: + zooms about the centre, an arrow pans, Enter picks the centre 
   await expect(field(page, 'c-re')).not.toHaveValue('0.32');
   await done(page);
 });
+
+test('a picked c is the shortest decimal of its pixel, not float noise (issue 11 item 9)', async ({ page }) => {
+  await page.goto('#/fractals');
+  await done(page);
+  const canvas = mandel(page).locator('canvas.fractal-canvas');
+  const box = (await canvas.boundingBox())!;
+  // pixel (384, 100): formula (1) gives u0 = 2/480·384 − 1.5 = 0.10000000000000009 in float64, v0 = −0.58333…
+  await page.mouse.click(box.x + 384.5, box.y + box.height - 100.5);
+  await expect(field(page, 'c-re')).toHaveValue('0.1');
+  await expect(field(page, 'c-im')).toHaveValue('-0.583'); // the nearest 3-decimal value inside the pixel row
+  await expect(page.locator('#julia-verdict')).toContainText('c = 0.1 − 0.583i');
+  expect(decodeURIComponent(page.url())).toContain('c=0.1,-0.583');
+  await done(page);
+});

@@ -2,7 +2,7 @@
 // (wheel zoom, drag pan, shift-drag rectangle, Reset, Back/Forward), c picked on the Mandelbrot
 // view, a WebGL (float32) rendering compared pixel by pixel, and PNG export at any resolution.
 import './fractals.css';
-import { escapeCount, pixelU, pixelV, palette, colorize, PALETTES, PALETTE_LABELS, float32Exhausted, type FractalKind, type FractalView, type PaletteName } from '../../fractal/index.ts';
+import { escapeCount, palette, colorize, PALETTES, PALETTE_LABELS, float32Exhausted, type FractalKind, type FractalView, type PaletteName } from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { diffFramebuffers } from '../../raster/diff.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
@@ -14,6 +14,7 @@ import { schema, viewOf, setView, PAGE_MAX_SIDE, EXPORT_MAX_SIDE, MAX_COORD, MAX
 export { schema }; // tests/e2e/garbage.spec.ts feeds garbage to each of its keys
 import { FractalPanel, type ViewChange } from './panel.ts';
 import { GlFractal } from './gl-fractal.ts';
+import { shortestInPixel } from './pick.ts';
 import { exportPng, download, type ExportJob } from './export.ts';
 
 const KINDS: FractalKind[] = ['mandelbrot', 'julia'];
@@ -130,7 +131,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   function pickC(x0: number, y0: number, live: boolean): void {
     const mv = panels.mandelbrot.current;
-    p.c = [pixelU(mv, x0), pixelV(mv, y0)]; // formula (1): c is the point of that pixel
+    // formula (1): c is the point of that pixel, written as the shortest decimal that maps back to it
+    p.c = [shortestInPixel(mv.uMin, mv.uMax, mv.width, x0), shortestInPixel(mv.vMin, mv.vMax, mv.height, y0)];
     fieldSync.julia();
     save(!live);
     panels.julia.render(viewOf(p, 'julia'));
