@@ -1,4 +1,5 @@
 // Tiny DOM helpers. Text always goes in through textContent: no innerHTML with user text.
+import { formatLimit } from './params.ts';
 type Attrs = Record<string, string | number | boolean | undefined | null | EventListener>;
 type Child = Node | string | number | null | undefined | false;
 
@@ -41,7 +42,7 @@ export function parseFieldValue(text: string, opts: Pick<NumberFieldOptions, 'mi
   const v = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t) ? Number(t) : NaN;
   if (!Number.isFinite(v)) return { ok: false, why: t === '' ? 'empty' : 'not a number' };
   if (opts.int && !Number.isInteger(v)) return { ok: false, why: 'not a whole number' };
-  if ((opts.min !== undefined && v < opts.min) || (opts.max !== undefined && v > opts.max)) return { ok: false, why: `must be in [${opts.min ?? '−∞'}, ${opts.max ?? '∞'}]` };
+  if ((opts.min !== undefined && v < opts.min) || (opts.max !== undefined && v > opts.max)) return { ok: false, why: `must be in [${opts.min !== undefined ? formatLimit(opts.min) : '−∞'}, ${opts.max !== undefined ? formatLimit(opts.max) : '∞'}]` };
   return { ok: true, value: v };
 }
 

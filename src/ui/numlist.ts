@@ -1,5 +1,5 @@
 // Number lists in URL parameters and CLI arguments: "1,2,3" or "1 2 3" (commas and/or spaces).
-import { parseNumber } from './params.ts';
+import { parseNumber, formatLimit } from './params.ts';
 
 export function parseNumberList(text: string, count?: number): number[] | null {
   const parts = text.trim().split(/[\s,;]+/).filter((p) => p !== '');
@@ -34,9 +34,4 @@ export function numberListParam(def: number[], limit?: number): { type: 'custom'
       return 'cannot be read';
     },
   };
-}
-
-/** 1000000 → "1e6", 500 → "500". */
-export function formatLimit(x: number): string {
-  return x >= 1e4 ? x.toExponential().replace('e+', 'e') : String(x);
 }

@@ -39,6 +39,11 @@ export function parseNumber(text: string): number | null {
   return Number.isFinite(v) ? v : null;
 }
 
+/** A range bound as people write it: 1000000 → "1e6", -1e6 → "-1e6", 399 → "399". */
+export function formatLimit(x: number): string {
+  return Math.abs(x) >= 1e4 && Number.isFinite(x) ? x.toExponential().replace('e+', 'e') : String(x);
+}
+
 export function parseParam(spec: ParamSpec, raw: string): { value: unknown } | { error: string } {
   switch (spec.type) {
     case 'number': {

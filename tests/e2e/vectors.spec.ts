@@ -38,3 +38,21 @@ test('a degenerate triangle says so', async ({ page }) => {
   await page.goto('#/vectors?tri=0,0,0,1,1,1,2,2,2,1,1,1');
   await expect(page.locator('#bary-result')).toContainText('degenerate');
 });
+
+test('huge inputs never show NaN or Infinity: links beyond ±1e6 are refused, fields marked, overflowing results say so (issue 11 item 15)', async ({ page }) => {
+  await page.goto('#/vectors?a=1e308,1e308,1e308');
+  await expect(page.locator('.notice').first()).toContainText('a: "1e308,1e308,1e308" has a number beyond ±1e6; using the default');
+  await expect(page.locator('tr[data-key="v1"] td.ours')).toHaveText('(1  7  -5)');
+  for (const id of ['a0', 'A00', 'eq00', 'triA0']) {
+    await page.locator(`#${id}`).fill('-1e308');
+    await expect(page.locator(`#${id}`)).toHaveClass(/invalid/);
+    await expect(page.locator(`#${id}`)).toHaveAttribute('title', 'must be in [-1e6, 1e6]');
+  }
+  await expect(page.locator('body')).not.toContainText(/NaN|Infinity|undefined/);
+  // within range, a tiny B still overflows A · B⁻¹ (1e6 · 1e306): the cell says so instead of "Infinity"
+  await page.goto('about:blank');
+  await page.goto('#/vectors?A=1e6,0,0,0,1,0,0,0,1&B=1e-306,0,0,0,1e-306,0,0,0,1e-306');
+  await expect(page.locator('tr[data-key="M3"] td.ours')).toContainText('too large');
+  await expect(page.locator('tr[data-key="M3"] td').last()).toHaveText('–');
+  await expect(page.locator('body')).not.toContainText(/NaN|Infinity|undefined/);
+});

@@ -12,14 +12,17 @@ import type { PageContext } from '../types.ts';
 import { drawTriangle } from './triangle-view.ts';
 
 const D = ASSIGNMENT1_DEFAULTS;
+/** Largest |entry| a field or a link may give (as the CLI's coordinates): products and sums of such stay far from overflow. */
+export const MAX_ENTRY = 1e6;
+const range = { min: -MAX_ENTRY, max: MAX_ENTRY } as const;
 export const schema = {
-  a: numberListParam(D.a),
-  b: numberListParam(D.b),
-  c: numberListParam(D.c),
-  A: numberListParam(D.A.flat()),
-  B: numberListParam(D.B.flat()),
-  eq: numberListParam([1, 1, 1, 6, -1, -2, 1, -2, 2, 1, 3, 13]),
-  tri: numberListParam([1, 0, 0, 0, 1, 0, 0, 0, 1, 0.2, 0.3, 0.5]),
+  a: numberListParam(D.a, MAX_ENTRY),
+  b: numberListParam(D.b, MAX_ENTRY),
+  c: numberListParam(D.c, MAX_ENTRY),
+  A: numberListParam(D.A.flat(), MAX_ENTRY),
+  B: numberListParam(D.B.flat(), MAX_ENTRY),
+  eq: numberListParam([1, 1, 1, 6, -1, -2, 1, -2, 2, 1, 3, 13], MAX_ENTRY),
+  tri: numberListParam([1, 0, 0, 0, 1, 0, 0, 0, 1, 0.2, 0.3, 0.5], MAX_ENTRY),
 } satisfies Schema;
 type Params = Values<typeof schema>;
 
@@ -51,13 +54,19 @@ function close(a: number[] | number[][] | number | null, b: number[] | number[][
   return fa.length === fb.length && fa.every((x, i) => Math.abs(x - fb[i]) <= AGREE_TOL * Math.max(1, Math.abs(x)));
 }
 
+/** A result for the screen: a value that overflowed float64 (an entry near ±1e6 divided by a tiny one) says so instead of "Infinity". */
+export const TOO_LARGE = 'too large';
+export function fmt(x: number, digits = 6): string {
+  return Number.isFinite(x) ? formatNumber(x, digits) : TOO_LARGE;
+}
+const finiteAll = (v: unknown): boolean => (typeof v === 'number' ? Number.isFinite(v) : Array.isArray(v) ? v.every(finiteAll) : true);
 function fmtVec(v: number[]): string {
-  return `(${v.map((x) => formatNumber(x, 6)).join('  ')})`;
+  return `(${v.map((x) => fmt(x)).join('  ')})`;
 }
 function matTable(m: number[][] | null): HTMLElement {
   if (!m) return h('span', { class: 'disagree', text: 'B is singular: no inverse' });
   const t = h('table', { class: 'data matrix' });
-  for (const r of m) t.append(h('tr', {}, ...r.map((x) => h('td', { text: formatNumber(x, 6) }))));
+  for (const r of m) t.append(h('tr', {}, ...r.map((x) => h('td', { text: fmt(x) }))));
   return t;
 }
 
@@ -76,11 +85,11 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const results = h('div', { class: 'results' });
   const vecFields = (key: 'a' | 'b' | 'c', label: string) =>
     h('div', { class: 'vec-fields' }, h('span', { class: 'muted', text: label + ' ' }),
-      ...[0, 1, 2].map((i) => numberField(['x', 'y', 'z'][i], p[key][i], (v) => { p[key][i] = v; save(); render141(); }, { id: `${key}${i}`, width: '4.5em' }).el));
+      ...[0, 1, 2].map((i) => numberField(['x', 'y', 'z'][i], p[key][i], (v) => { p[key][i] = v; save(); render141(); }, { id: `${key}${i}`, width: '4.5em', ...range }).el));
   const matFields = (key: 'A' | 'B', label: string) => {
     const t = h('table', { class: 'matrix-input' });
     for (let r = 0; r < 3; r++)
-      t.append(h('tr', {}, ...[0, 1, 2].map((c) => h('td', {}, numberField(`${key} row ${r + 1}, column ${c + 1}`, p[key][r * 3 + c], (v) => { p[key][r * 3 + c] = v; save(); render141(); }, { id: `${key}${r}${c}`, width: '4em' }).input))));
+      t.append(h('tr', {}, ...[0, 1, 2].map((c) => h('td', {}, numberField(`${key} row ${r + 1}, column ${c + 1}`, p[key][r * 3 + c], (v) => { p[key][r * 3 + c] = v; save(); render141(); }, { id: `${key}${r}${c}`, width: '4em', ...range }).input))));
     return h('div', { class: 'mat-fields' }, h('div', { class: 'muted', text: label }), t);
   };
   root.append(
@@ -98,9 +107,13 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const keys: (keyof Assignment1Result)[] = ['v1', 's', 'v2', 'v3', 'v4', 'M1', 'M2', 'M3'];
     for (const k of keys) {
       const a = ours[k], b = theirs[k];
-      const cell = (v: typeof a) => (typeof v === 'number' ? h('span', { text: formatNumber(v, 6) }) : v === null || Array.isArray(v[0]) ? matTable(v as number[][] | null) : h('span', { text: fmtVec(v as number[]) }));
+      const cell = (v: typeof a) => (typeof v === 'number' ? h('span', { text: fmt(v) }) : v === null || Array.isArray(v[0]) ? matTable(v as number[][] | null) : h('span', { text: fmtVec(v as number[]) }));
       const ok = close(a as never, b as never);
-      t.append(h('tr', { 'data-key': k }, h('td', { class: 'label', text: k }), h('td', { class: 'ours' }, cell(a)), h('td', { class: 'glm' }, cell(b)), h('td', { class: ok ? 'agree' : 'disagree', text: ok ? '✓' : '✗' })));
+      const overflow = !finiteAll(a) || !finiteAll(b);
+      const verdict = overflow
+        ? h('td', { class: 'disagree', text: '–', title: 'a result is too large for floating point (beyond about 1.8e308, or 3.4e38 in gl-matrix’s float32), so it cannot be compared' })
+        : h('td', { class: ok ? 'agree' : 'disagree', text: ok ? '✓' : '✗' });
+      t.append(h('tr', { 'data-key': k }, h('td', { class: 'label', text: k }), h('td', { class: 'ours' }, cell(a)), h('td', { class: 'glm' }, cell(b)), verdict));
     }
     clear(results);
     results.append(t);
@@ -113,7 +126,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   for (let r = 0; r < 3; r++) {
     const line = h('div', { class: 'equation' });
     ['x +', 'y +', 'z =', ''].forEach((suffix, c) => {
-      const f = numberField('', p.eq[r * 4 + c], (v) => { p.eq[r * 4 + c] = v; save(); renderSolve(); }, { id: `eq${r}${c}`, width: '4em' });
+      const f = numberField('', p.eq[r * 4 + c], (v) => { p.eq[r * 4 + c] = v; save(); renderSolve(); }, { id: `eq${r}${c}`, width: '4em', ...range });
       f.input.setAttribute('aria-label', `equation ${r + 1}, ${['coefficient of x', 'coefficient of y', 'coefficient of z', 'right-hand side'][c]}`);
       line.append(f.input, h('span', { class: 'mono', text: ` ${suffix} ` }));
     });
@@ -123,7 +136,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   function renderSolve() {
     const r = solveThreeEquations(p.eq);
     solveOut.classList.toggle('bad', r.kind !== 'unique');
-    if (r.kind === 'unique') solveOut.textContent = `[x y z] = [${r.solution.map((x) => formatNumber(x, 6)).join(' ')}]`;
+    if (r.kind === 'unique') solveOut.textContent = `[x y z] = [${r.solution.map((x) => fmt(x)).join(' ')}]`;
     else if (r.kind === 'none') solveOut.textContent = 'The system is singular and inconsistent: it has no solution.';
     else solveOut.textContent = `The system is singular: it has infinitely many solutions (rank ${r.rank}).`;
   }
@@ -135,7 +148,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const triFields = h('div', {});
   ['A', 'B', 'C', 'T'].forEach((name, i) => {
     triFields.append(h('div', {}, h('span', { class: 'mono', text: `${name} = ` }),
-      ...[0, 1, 2].map((c) => numberField(['x', 'y', 'z'][c], p.tri[i * 3 + c], (v) => { p.tri[i * 3 + c] = v; save(); renderBary(); }, { id: `tri${name}${c}`, width: '4.5em' }).el)));
+      ...[0, 1, 2].map((c) => numberField(['x', 'y', 'z'][c], p.tri[i * 3 + c], (v) => { p.tri[i * 3 + c] = v; save(); renderBary(); }, { id: `tri${name}${c}`, width: '4.5em', ...range }).el)));
   });
   root.append(h('section', { class: 'panel', id: 'part3' }, h('h2', { text: '1.4.3 Barycentric coordinates' }), h('div', { class: 'row' }, h('div', {}, triFields, baryOut), triCanvas)));
   function renderBary() {
@@ -146,7 +159,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       baryOut.append(h('p', { class: 'result bad', text: `Cannot compute: ${r.error}.` }));
     } else {
       baryOut.append(
-        h('p', { class: 'result', id: 'bary-t', text: `t1 = ${formatNumber(r.t[0])}, t2 = ${formatNumber(r.t[1])}, t3 = ${formatNumber(r.t[2])}` }),
+        h('p', { class: 'result', id: 'bary-t', text: `t1 = ${fmt(r.t[0])}, t2 = ${fmt(r.t[1])}, t3 = ${fmt(r.t[2])}` }),
         h('p', { class: 'muted', text: r.replacedRow === null ? 'The matrix [A B C] is invertible: t = [A B C]⁻¹ T.' : `The matrix [A B C] is singular, so its ${'xyz'[r.replacedRow]} row was replaced by t1 + t2 + t3 = 1 (section 1.3).` }),
         h('p', { id: 'bary-verdict', text: !r.inPlane ? 'T does not lie in the plane of the triangle.' : r.inside ? 'T lies in the plane of the triangle, inside the triangle.' : 'T lies in the plane of the triangle, outside the triangle.' }),
       );

@@ -37,3 +37,17 @@ describe('polygon vertex list (the field and the pts key)', () => {
     }));
   });
 });
+
+describe('#/vectors entries stay within ±1e6 (issue 11 item 15)', () => {
+  it('property: a link with an entry beyond ±MAX_ENTRY in any key falls back to the default and names the range', () => {
+    const keys = Object.keys(vectors.schema) as (keyof typeof vectors.schema)[];
+    fc.assert(fc.property(fc.constantFrom(...keys), fc.double({ min: 1e6, max: 1e308, noNaN: true, noDefaultInfinity: true }).filter((x) => x > vectors.MAX_ENTRY), fc.boolean(), (k, big, neg) => {
+      const def = vectors.schema[k].default;
+      const text = def.map((x, i) => (i === 0 ? String(neg ? -big : big) : String(x))).join(',');
+      const { values, problems } = readParams(vectors.schema, new URLSearchParams({ [k]: text }));
+      expect(values[k]).toEqual(def);
+      expect(problems).toHaveLength(1);
+      expect(problems[0]).toMatch(new RegExp(`^${k}: .* has a number beyond ±1e6; using the default$`));
+    }));
+  });
+});
