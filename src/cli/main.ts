@@ -1,23 +1,15 @@
 // `icg <command> ...`: the headless core on the command line.
 import { commands } from './commands/index.ts';
 import { InputError, UsageError } from './args.ts';
-import type { Io } from './io.ts';
+import { nodeIo, escapeControls, fileProblem, shownName, type Io } from './io.ts';
+
+export { nodeIo };
 
 export function usage(): string {
   const lines = ['usage: icg <command> [arguments]', '', 'commands:'];
   for (const c of commands) lines.push(`  ${c.usage}`);
   lines.push('', 'Every command takes --json for machine-readable output.');
   return lines.join('\n');
-}
-
-export async function nodeIo(): Promise<Io> {
-  const fs = await import('node:fs/promises');
-  return {
-    out: (t) => process.stdout.write(t.endsWith('\n') ? t : t + '\n'),
-    err: (t) => process.stderr.write(t.endsWith('\n') ? t : t + '\n'),
-    writeFile: (p, d) => fs.writeFile(p, d),
-    readFile: async (p) => new Uint8Array(await fs.readFile(p)),
-  };
 }
 
 /** Runs one command line; returns the exit code (0 ok, 1 bad input, 2 usage mistake). */
@@ -30,7 +22,7 @@ export async function main(argv: string[], io?: Io): Promise<number> {
   }
   const cmd = commands.find((c) => c.name === name);
   if (!cmd) {
-    sink.err(`icg: unknown command "${name}"\n${usage()}`);
+    sink.err(`icg: unknown command "${escapeControls(name)}"\n${usage()}`);
     return 2;
   }
   if (rest.includes('--help') || rest.includes('-h')) {
@@ -45,20 +37,22 @@ export async function main(argv: string[], io?: Io): Promise<number> {
     for (const t of outBuf) sink.out(t);
     return 0;
   } catch (e) {
+    // Messages may quote a file's contents or an argument: control characters are shown escaped.
     if (e instanceof UsageError) {
-      sink.err(`icg: ${e.message}\nusage: icg ${cmd.usage}`);
+      sink.err(`icg: ${escapeControls(e.message)}\nusage: icg ${cmd.usage}`);
       return 2;
     }
     if (e instanceof InputError) {
-      sink.err(`icg: ${e.message}`);
+      sink.err(`icg: ${escapeControls(e.message)}`);
       return 1;
     }
-    const code = (e as NodeJS.ErrnoException)?.code;
-    if (code === 'ENOENT' || code === 'EACCES' || code === 'EISDIR') {
-      sink.err(`icg: ${(e as Error).message}`);
+    // A file error that a command did not turn into words itself (the helpers of io.ts do).
+    const err = e as NodeJS.ErrnoException;
+    if (typeof err?.code === 'string' && /^E[A-Z]+$/.test(err.code)) {
+      sink.err(`icg: ${escapeControls(`${err.path ? `${shownName(err.path)}: ` : ''}${fileProblem(err, err.syscall === 'open' || err.syscall === 'read' ? 'read' : 'write')}`)}`);
       return 1;
     }
-    sink.err(`icg: internal error: ${e instanceof Error ? e.message : String(e)}`);
+    sink.err(`icg: internal error: ${escapeControls(e instanceof Error ? e.message : String(e))}`);
     return 1;
   }
 }

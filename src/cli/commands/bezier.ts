@@ -1,6 +1,7 @@
 // icg bezier (lab 6): points of a Bezier curve for t = 0, step, …, 1 by one of the three methods.
 import { BEZIER_METHODS, DEFAULT_STEP, bezierCurve, stepProblem, tValues, type BezierMethod } from '../../geometry/bezier.ts';
-import { parsePointList } from '../../geometry/pointlist.ts';
+import { parsePointList, MAX_SCENE_CHARS } from '../../geometry/pointlist.ts';
+import { readTextFile, shownName } from '../io.ts';
 import { formatNumber } from '../../math/common.ts';
 import { parseArgs, num, pointList, toJson, InputError, UsageError } from '../args.ts';
 import type { Command } from './index.ts';
@@ -17,10 +18,10 @@ export const bezierCommand: Command = {
     let what = '--points';
     if (typeof file === 'string') {
       // The point-list format: one control point a line, `x y z` or `v x y z`, # comments.
-      const r = parsePointList(new TextDecoder().decode(await io.readFile(file)));
-      if (!r.ok) throw new InputError(`${file}:${r.line}: ${r.error}`);
+      const r = parsePointList(await readTextFile(io, file, MAX_SCENE_CHARS));
+      if (!r.ok) throw new InputError(`${shownName(file)}:${r.line}: ${r.error}`);
       points = r.points;
-      what = file;
+      what = shownName(file);
     } else if (typeof text === 'string') points = pointList(text, 3, '--points', true);
     else throw new UsageError('--points or --file is required');
     if (points.length < 2) throw new InputError(`${what}: a Bezier curve needs at least two control points, got ${points.length}`);

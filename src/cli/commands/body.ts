@@ -1,29 +1,18 @@
 // icg body FILE|NAME (lab 4): counts, plane equations in face order (outward), convexity and the
 // verdict of the point-in-body test for --test (default: the body's centre).
-import { parseObj, MAX_OBJ_BYTES, tooLarge } from '../../geometry/obj.ts';
+import { parseObj, MAX_OBJ_BYTES } from '../../geometry/obj.ts';
 import { createBody, pointInBody, type Body } from '../../geometry/body.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { formatNumber, tidy } from '../../math/common.ts';
 import { parseArgs, tuple, toJson, InputError, UsageError } from '../args.ts';
-import type { Io } from '../io.ts';
+import { readTextFile as readText, shownName, type Io } from '../io.ts';
 import type { Command } from './index.ts';
 
-/** A file name as it may be printed on one line. */
-export const shownName = (s: string): string => s.replace(/[\u0000-\u001f\u007f]/g, '?').slice(0, 200);
+export { shownName };
 
-/** The text of FILE, or refuses it (missing, too large, not text) with a one-line InputError. */
-export async function readTextFile(path: string, io: Io): Promise<string> {
-  let data: Uint8Array;
-  try {
-    data = await io.readFile(path);
-  } catch (e) {
-    const code = (e as NodeJS.ErrnoException)?.code;
-    const why = code === 'ENOENT' ? 'no such file' : code === 'EISDIR' ? 'is a directory' : code === 'EACCES' ? 'permission denied' : 'cannot be read';
-    throw new InputError(`${shownName(path)}: ${why}`);
-  }
-  if (data.length > MAX_OBJ_BYTES) throw new InputError(`${shownName(path)}: ${tooLarge(data.length)}`);
-  if (data.includes(0)) throw new InputError(`${shownName(path)}: not a text file`);
-  return new TextDecoder('utf-8').decode(data);
+/** The text of FILE (an OBJ or scene file, at most MAX_OBJ_BYTES), or a one-line InputError. */
+export function readTextFile(path: string, io: Io): Promise<string> {
+  return readText(io, path, MAX_OBJ_BYTES);
 }
 
 /** A bundled body by name, or an OBJ file; a malformed file is "FILE:LINE: what is wrong". */

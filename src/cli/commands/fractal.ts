@@ -5,6 +5,7 @@ import { example, viewProblem, float64Exhausted, MIN_STEPS_PER_ULP, renderFast, 
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { encodePng } from '../../raster/png.ts';
 import { parseArgs, num, tuple, size, toJson, InputError, UsageError } from '../args.ts';
+import { checkOutput, writeOutput } from '../io.ts';
 import type { Command } from './index.ts';
 
 /** Largest side of the CLI's image (the JSON of 4096² counts is already ~50 MB). */
@@ -48,12 +49,13 @@ export const fractalCommand: Command = {
       palName = pal as PaletteName;
     }
     if (out !== undefined && !/\.png$/i.test(out)) throw new InputError(`--out must name a .png file, not "${out}"`);
+    if (out !== undefined) await checkOutput(io, out); // before any work
 
     const counts = renderFast(v); // row-major, top row first: the top row is v_max
     if (out !== undefined) {
       const fb = new Framebuffer(v.width, v.height);
       colorize(counts, palette(palName, v.m), fb.color);
-      await io.writeFile(out, encodePng(fb, (raw) => new Uint8Array(deflateSync(raw))));
+      await writeOutput(io, out, encodePng(fb, (raw) => new Uint8Array(deflateSync(raw))));
     }
     if (flags.has('json')) {
       io.out(toJson({ width: v.width, height: v.height, counts }));

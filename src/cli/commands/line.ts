@@ -6,7 +6,7 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { encodePng } from '../../raster/png.ts';
 import { BLACK, WHITE } from '../../raster/color.ts';
 import { parseArgs, numbers, size, toJson, InputError } from '../args.ts';
-import type { Io } from '../io.ts';
+import { checkOutput, writeOutput, type Io } from '../io.ts';
 import type { Command } from './index.ts';
 
 /** Largest |coordinate| accepted (a line has at most 2·LIMIT + 1 pixels). */
@@ -36,7 +36,7 @@ export function pngSize(flag: string | true | undefined, maxX: number, maxY: num
 }
 
 export async function writePng(io: Io, path: string, fb: Framebuffer): Promise<void> {
-  await io.writeFile(path, encodePng(fb, deflate));
+  await writeOutput(io, path, encodePng(fb, deflate));
 }
 
 export const lineCommand: Command = {
@@ -45,10 +45,11 @@ export const lineCommand: Command = {
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['out', 'size'], ['json', 'float']);
     const [x1, y1, x2, y2] = pixelCoordinates(positionals, 4, 'line');
+    const out = flags.get('out');
+    if (typeof out === 'string') await checkOutput(io, out); // before any work
     const useFloat = flags.has('float');
     const pixels: [number, number][] = [];
     (useFloat ? bresenhamFloat : bresenham)(x1, y1, x2, y2, (x, y) => pixels.push([x, y]));
-    const out = flags.get('out');
     let note = '';
     if (typeof out === 'string') {
       const [w, h] = pngSize(flags.get('size'), Math.max(x1, x2), Math.max(y1, y2));

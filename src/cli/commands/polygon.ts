@@ -7,6 +7,7 @@ import { rgba, BLACK, WHITE } from '../../raster/color.ts';
 import { formatNumber } from '../../math/common.ts';
 import { parseArgs, pointList, tuple, toJson, InputError, UsageError } from '../args.ts';
 import { COORD_LIMIT, pngSize, writePng } from './line.ts';
+import { checkOutput } from '../io.ts';
 import type { Command } from './index.ts';
 
 const FILL = rgba(120, 170, 240);
@@ -25,12 +26,13 @@ export const polygonCommand: Command = {
     const testText = flags.get('test');
     const tp = typeof testText === 'string' ? tuple(testText, 2, '--test') : null;
     tp?.forEach((v) => check(v, '--test coordinate'));
+    const out = flags.get('out');
+    if (typeof out === 'string') await checkOutput(io, out); // before any work
 
     const a = analysePolygon(pts);
     const test: PointRelation | null = tp && a.convex ? testPoint(a.edges, tp[0], tp[1]) : null;
     const spans = a.convex ? polygonSpans(a.vertices) : [];
 
-    const out = flags.get('out');
     let note = '';
     if (typeof out === 'string') {
       const xs = a.vertices.map((p) => p[0]), ys = a.vertices.map((p) => p[1]);

@@ -10,6 +10,7 @@ import { parseArgs, tuple, size, num, toJson, InputError, UsageError } from '../
 import { formatNumber } from '../../math/common.ts';
 import { loadBodyArg } from './body.ts';
 import { writePng } from './line.ts';
+import { checkOutput } from '../io.ts';
 import type { Command } from './index.ts';
 
 const BACK = ['angle', 'plane', 'projection', 'off'] as const;
@@ -36,6 +37,7 @@ export const renderCommand: Command = {
     for (const [v, what] of [[eye, '--eye'], [gaze, '--gaze'], [light, '--light']] as const)
       if (v.some((c) => Math.abs(c) > 1e6)) throw new InputError(`${what}: coordinates must be within ±1e6`);
 
+    await checkOutput(io, out); // before any work
     const body = normalizeBody(await loadBodyArg(positionals[0] ?? 'cube', io)); // section 7.2
     const where = pointInBody(body, eye);
     if (where.verdict !== 'outside') throw new InputError(`the eye (${fmt(eye)}) is ${where.verdict === 'inside' ? 'inside' : 'on the surface of'} the body (placed into [-1, 1]); put it outside`);
