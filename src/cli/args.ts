@@ -14,7 +14,8 @@ export interface ParsedArgs {
 /**
  * Splits argv into positionals and --flags. `valued` names the flags that take a value
  * (`--out FILE` or `--out=FILE`); `booleans` the ones that do not. Unknown flags are a usage error.
- * A lone "-5" is a positional (a negative number), not a flag.
+ * A lone "-5" is a positional (a negative number), not a flag. A value that is one of these
+ * options (`--out --json`) is a usage error: the value was forgotten.
  */
 export function parseArgs(argv: string[], valued: string[], booleans: string[] = ['json']): ParsedArgs {
   const positionals: string[] = [];
@@ -27,6 +28,11 @@ export function parseArgs(argv: string[], valued: string[], booleans: string[] =
       if (valued.includes(name)) {
         const v = eq >= 0 ? a.slice(eq + 1) : argv[++i];
         if (v === undefined) throw new UsageError(`--${name} needs a value`);
+        // "--out --json": the value is missing, not a file named --json (--out=--json is explicit).
+        if (eq < 0 && v.startsWith('--')) {
+          const other = v.slice(2, v.includes('=') ? v.indexOf('=') : undefined);
+          if (valued.includes(other) || booleans.includes(other)) throw new UsageError(`--${name} needs a value, not the option --${other}`);
+        }
         flags.set(name, v);
       } else if (booleans.includes(name)) {
         if (eq >= 0) throw new UsageError(`--${name} takes no value`);
