@@ -43,7 +43,8 @@ export const bodyCommand: Command = {
     const point = test ?? [...b.centre];
     const r = pointInBody(b, point);
     const planes: number[][] = [];
-    for (let f = 0; f < b.faceCount; f++) planes.push(Array.from(b.planes.subarray(f * 4, f * 4 + 4), tidy));
+    // Full precision in the JSON (JSON.stringify writes the shortest text that parses back to the same double).
+    for (let f = 0; f < b.faceCount; f++) planes.push(Array.from(b.planes.subarray(f * 4, f * 4 + 4), (x) => x + 0));
     if (flags.has('json')) {
       io.out(toJson({
         vertices: b.vertexCount, faces: b.faceCount, planes, convex: b.convex, test: r.verdict,

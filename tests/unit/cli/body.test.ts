@@ -3,7 +3,9 @@ import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runCli, expectClose } from '../../test-utils.ts';
-import { CUBE_OBJ } from '../../../src/geometry/bodies.ts';
+import { CUBE_OBJ, loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { parseObj } from '../../../src/geometry/obj.ts';
+import { createBody } from '../../../src/geometry/body.ts';
 
 let dir = '';
 beforeAll(() => {
@@ -56,5 +58,26 @@ describe('icg body', () => {
     const r = await runCli(['body', 'cube', '--test', '0.5,0.5,0.5']);
     expect(r.out).toMatch(/8 vertices, 12 faces/);
     expect(r.out).toMatch(/is inside the body \(test 4\.12\/4\.13\)/);
+  });
+});
+
+describe('issue 11 item 19: --json planes carry full precision', () => {
+  // A small tetrahedron near (1, 1, 1): coefficients ~1e-12 (below tidy's 1e-9) and D within 1e-9 of an integer.
+  const small = ['v 1 1 1', 'v 1.000001 1 1', 'v 1 1.000001 1', 'v 1 1 1.000001', 'f 1 3 2', 'f 1 2 4', 'f 1 4 3', 'f 2 3 4', ''].join('\n');
+  const exact = (planes: Float64Array) => Array.from(planes, (x) => x + 0); // -0 is written as 0
+  it('the planes parsed back from the JSON are the computed doubles, bit for bit', async () => {
+    const f = join(dir, 'small.obj');
+    writeFileSync(f, small);
+    const j = JSON.parse((await runCli(['body', f, '--json'])).out);
+    const r = parseObj(small);
+    if (!r.ok) throw new Error(r.error);
+    const b = createBody(r.mesh);
+    expect(j.planes.flat()).toEqual(exact(b.planes));
+    expect(Math.abs(j.planes[0][0])).toBeLessThan(1e-9); // would have been printed as 0
+    expect(j.planes.flat().every((x: number) => x !== 0)).toBe(false); // (the face planes x = 1 etc. have zeros)
+  });
+  it('the bunny: every plane exact', async () => {
+    const j = JSON.parse((await runCli(['body', 'bunny', '--json'])).out);
+    expect(j.planes.flat()).toEqual(exact((await loadBundledBody('bunny')).planes));
   });
 });
