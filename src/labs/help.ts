@@ -37,6 +37,7 @@ export const help: Record<string, LabHelp> = {
       'Mouse: press at V1, drag, release at V2; pressing on an end point drags just that end.',
       'Keyboard: Tab to the canvas (a blue ring shows the focus and an orange box the end point that moves); 1 / 2 pick V1 / V2, Space switches between them; ← → ↑ ↓ move it by 1 pixel, Shift+arrows by 10 (↑ is +y, the window’s y points up).',
       'The number fields set the end points exactly: whole numbers 0 … 399 for x and 0 … 249 for y (the canvas is 400 × 250); a value outside is refused with a message and the line keeps its last valid end points.',
+      'Zoom 1× … 16× and the pixel grid (from 4×) show single pixels, with the ideal line drawn over them from 4×; a zoom change scrolls the page so that the line stays on screen (its middle, when the whole line no longer fits).',
       'Export state / Import state… (above the page) save and reload the end points as JSON.',
     ],
   },

@@ -1,5 +1,8 @@
 // Shows a Framebuffer on a canvas through one putImageData, at an integer zoom with crisp pixels,
 // an optional pixel grid, pointer → pixel mapping in window coordinates (y up) and PNG export.
+// The pixels are one canvas of the framebuffer's size scaled by CSS, so a zoom costs no memory;
+// the overlay (handles, labels, grid) is drawn at the device's resolution, so at a high zoom it
+// covers only the part of the view that is on screen and follows the scrolling.
 import { Framebuffer } from '../raster/framebuffer.ts';
 import { h, button } from './dom.ts';
 
@@ -25,10 +28,24 @@ export interface CanvasViewOptions {
   /** Show the zoom / grid / export toolbar. */
   toolbar?: boolean;
   zooms?: number[];
+  /**
+   * The part of the picture to keep on screen when the user changes the zoom, as pixel corners
+   * [x0, y0, x1, y1] in window coordinates (the line's end points, the polygon's box), or null.
+   * Without it a zoom change keeps the scroll position.
+   */
+  keepInView?: () => readonly [number, number, number, number] | null;
 }
 
-/** The largest side of a zoomed view in CSS pixels: larger views cost hundreds of MB of canvas. */
-export const MAX_VIEW_PX = 4096;
+/**
+ * The largest side of a zoomed view in CSS pixels. The view itself is CSS-scaled (no memory per
+ * zoom); this keeps the page's layout sane. 16× of the 400 × 250 line canvas is 6400 pixels wide.
+ */
+export const MAX_VIEW_PX = 8192;
+/**
+ * The most device pixels the overlay canvas gets (64 MB of RGBA). A view whose whole overlay would
+ * be larger gets an overlay of the visible part only, moved and redrawn as the page scrolls.
+ */
+export const MAX_OVERLAY_PIXELS = 4096 * 4096;
 
 export class CanvasView {
   readonly element: HTMLDivElement;
@@ -46,6 +63,19 @@ export class CanvasView {
   private readonly opts: CanvasViewOptions;
   private zoomSelect: HTMLSelectElement | null = null;
   private gridBox: HTMLInputElement | null = null;
+  private readonly stack: HTMLDivElement;
+  /** The overlay covers [ox, ox + ow) × [oy, oy + oh) of the view, in CSS pixels. */
+  private ox = 0;
+  private oy = 0;
+  private ow = 0;
+  private oh = 0;
+  private windowed = false;
+  private following = false;
+  private pending = 0;
+  private readonly onScroll = () => {
+    if (!this.canvas.isConnected) { this.follow(false); return; } // the page is gone
+    if (!this.pending) this.pending = requestAnimationFrame(() => { this.pending = 0; if (this.placeOverlay()) this.drawOverlay(); });
+  };
 
   constructor(fb: Framebuffer, opts: CanvasViewOptions = {}) {
     this.fb = fb;
@@ -58,6 +88,7 @@ export class CanvasView {
     this.octx = this.overlayCanvas.getContext('2d')!;
     this.coords = h('span', { class: 'coords', text: '\u00a0' });
     const stack = h('div', { class: 'fb-stack' }, this.canvas, this.overlayCanvas);
+    this.stack = stack;
     const bar = h('div', { class: 'fb-bar' });
     if (opts.toolbar !== false) {
       // Zooms that keep the view within MAX_VIEW_PX per side (the overlay canvas is that size × dpr).
@@ -67,7 +98,7 @@ export class CanvasView {
       for (const z of zooms) zs.append(h('option', { value: String(z), text: `${z}×` }));
       if (!zooms.includes(this.zoomValue)) zs.append(h('option', { value: String(this.zoomValue), text: `${this.zoomValue}×` }));
       zs.value = String(this.zoomValue);
-      zs.addEventListener('change', () => this.setZoom(Number(zs.value)));
+      zs.addEventListener('change', () => { this.setZoom(Number(zs.value)); this.keepInView(); });
       this.zoomSelect = zs;
       const gb = h('input', { type: 'checkbox', 'aria-label': 'pixel grid' });
       gb.checked = this.gridOn;
@@ -118,17 +149,82 @@ export class CanvasView {
   private layout(): void {
     const { width, height } = this.fb;
     const z = this.zoomValue;
-    const dpr = typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? devicePixelRatio : 1;
     this.canvas.width = width;
     this.canvas.height = height;
-    for (const c of [this.canvas, this.overlayCanvas]) {
-      c.style.width = `${width * z}px`;
-      c.style.height = `${height * z}px`;
-    }
-    this.overlayCanvas.width = Math.round(width * z * dpr);
-    this.overlayCanvas.height = Math.round(height * z * dpr);
-    this.octx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    this.canvas.style.width = `${width * z}px`;
+    this.canvas.style.height = `${height * z}px`;
+    const dpr = this.dpr();
+    this.windowed = width * z * dpr * height * z * dpr > MAX_OVERLAY_PIXELS;
+    this.follow(this.windowed);
+    this.ow = -1; // place anew
+    this.placeOverlay();
     this.present();
+  }
+
+  private dpr(): number {
+    return typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? devicePixelRatio : 1;
+  }
+
+  /** Listens to scrolling (of the page or any box around the view) while the overlay is windowed. */
+  private follow(on: boolean): void {
+    if (on === this.following || typeof window === 'undefined') return;
+    this.following = on;
+    const opts = { capture: true, passive: true } as const;
+    if (on) { window.addEventListener('scroll', this.onScroll, opts); window.addEventListener('resize', this.onScroll, opts); }
+    else { window.removeEventListener('scroll', this.onScroll, opts); window.removeEventListener('resize', this.onScroll, opts); }
+  }
+
+  /** Sizes and places the overlay canvas: the whole view, or (windowed) its visible part. True when it moved. */
+  private placeOverlay(): boolean {
+    const W = this.fb.width * this.zoomValue, H = this.fb.height * this.zoomValue;
+    let x0 = 0, y0 = 0, x1 = W, y1 = H;
+    if (this.windowed) {
+      const c = this.canvas.getBoundingClientRect(), s = this.stack.getBoundingClientRect();
+      const vw = typeof innerWidth === 'number' ? innerWidth : 1024, vh = typeof innerHeight === 'number' ? innerHeight : 768;
+      // the visible part: inside the stack's scroll box and inside the window
+      const left = Math.max(s.left + this.stack.clientLeft, 0), top = Math.max(s.top + this.stack.clientTop, 0);
+      const right = Math.min(s.left + this.stack.clientLeft + this.stack.clientWidth, vw), bottom = Math.min(s.top + this.stack.clientTop + this.stack.clientHeight, vh);
+      x0 = Math.max(0, Math.floor(left - c.left)); y0 = Math.max(0, Math.floor(top - c.top));
+      x1 = Math.min(W, Math.ceil(right - c.left)); y1 = Math.min(H, Math.ceil(bottom - c.top));
+      if (x1 - x0 < 1 || y1 - y0 < 1) { x1 = Math.min(W, x0 + 1); y1 = Math.min(H, y0 + 1); } // off screen: a 1-pixel placeholder
+      const dpr = this.dpr(), most = Math.floor(Math.sqrt(MAX_OVERLAY_PIXELS) / dpr);
+      x1 = Math.min(x1, x0 + most); y1 = Math.min(y1, y0 + most); // a window larger than the budget (a huge screen)
+    }
+    const w = x1 - x0, h = y1 - y0;
+    if (x0 === this.ox && y0 === this.oy && w === this.ow && h === this.oh) return false;
+    this.ox = x0; this.oy = y0; this.ow = w; this.oh = h;
+    const o = this.overlayCanvas, dpr = this.dpr();
+    o.style.left = `${x0}px`;
+    o.style.top = `${y0}px`;
+    o.style.width = `${w}px`;
+    o.style.height = `${h}px`;
+    o.width = Math.round(w * dpr);
+    o.height = Math.round(h * dpr);
+    this.octx.setTransform(dpr, 0, 0, dpr, -x0 * dpr, -y0 * dpr); // overlay layers draw in view coordinates
+    return true;
+  }
+
+  /**
+   * Scrolls the page (and the box around the view) so that the pixel rectangle [x0, x1] × [y0, y1]
+   * (window coordinates) is on screen: all of it when it fits, else its centre.
+   */
+  reveal(x0: number, y0: number, x1: number, y1: number): void {
+    const [ax, ay] = this.toCss(Math.min(x0, x1), Math.max(y0, y1) + 1), [bx, by] = this.toCss(Math.max(x0, x1) + 1, Math.min(y0, y1));
+    const vw = Math.min(this.stack.clientWidth || Infinity, typeof innerWidth === 'number' ? innerWidth : Infinity);
+    const vh = Math.min(this.stack.clientHeight || Infinity, typeof innerHeight === 'number' ? innerHeight : Infinity);
+    const fits = bx - ax <= vw && by - ay <= vh;
+    const m = h('div', { 'aria-hidden': 'true', style: 'position:absolute;pointer-events:none;visibility:hidden' });
+    const [l, t, w, hh] = fits ? [ax, ay, bx - ax, by - ay] : [(ax + bx) / 2 - 1, (ay + by) / 2 - 1, 2, 2];
+    Object.assign(m.style, { left: `${l}px`, top: `${t}px`, width: `${w}px`, height: `${hh}px` });
+    this.stack.append(m);
+    m.scrollIntoView(fits ? { block: 'nearest', inline: 'nearest' } : { block: 'center', inline: 'center' });
+    m.remove();
+    if (this.placeOverlay()) this.drawOverlay(); // at once, not a frame later
+  }
+
+  private keepInView(): void {
+    const r = this.opts.keepInView?.();
+    if (r) this.reveal(r[0], r[1], r[2], r[3]);
   }
 
   /** Copies the framebuffer to the canvas (one putImageData) and redraws the overlay. */
@@ -141,9 +237,10 @@ export class CanvasView {
   }
 
   drawOverlay(): void {
+    if (this.windowed) this.placeOverlay(); // the page may have scrolled or laid out since
     const o = this.octx;
     const z = this.zoomValue;
-    o.clearRect(0, 0, this.fb.width * z, this.fb.height * z);
+    o.clearRect(this.ox, this.oy, this.ow, this.oh);
     if (this.gridOn && z >= 4) {
       o.strokeStyle = 'rgba(128,128,128,0.35)';
       o.lineWidth = 1;

@@ -91,3 +91,44 @@ test('random lines: WebGL differs from ours in exactly one pixel, the end with t
     await expect(page.locator('#line-diff li')).toHaveText([new RegExp(`^\\(${ex}, ${ey}\\) only ours: the end pixel`)]);
   }
 });
+
+// Issue 11, item 8: the zoom goes to 16× (as the help says), and a zoom change keeps the line in view.
+test('zoom up to 16×: the line stays in view and the overlay is drawn where it is, at bounded memory', async ({ page }) => {
+  await page.goto('#/line?x1=330&y1=10&x2=370&y2=30'); // a short line near the bottom right corner
+  const zoom = page.locator('.canvas-view:has(#line-canvas) select.zoom');
+  await expect(zoom.locator('option')).toHaveText(['1×', '2×', '3×', '4×', '6×', '8×', '12×', '16×']);
+  const inView = async (x: number, y: number) => {
+    const [cx, cy] = await at(page, x, y);
+    const vp = page.viewportSize()!;
+    const hit = await page.evaluate(([cx, cy]) => { const e = document.elementFromPoint(cx, cy); return !!e && !!e.closest('.fb-stack'); }, [cx, cy]);
+    return cx >= 0 && cy >= 0 && cx < vp.width && cy < vp.height && hit;
+  };
+  for (const z of ['8', '16', '4', '16']) {
+    await zoom.selectOption(z);
+    await expect(page).toHaveURL(new RegExp(`zoom=${z}`));
+    expect(await inView(330, 10) && await inView(370, 30) && await inView(350, 20), `the whole line is on screen at ${z}×`).toBe(true);
+    expect(await inView(330, 50) && await inView(370, 50), `and WebGL's copy 20 pixels higher at ${z}×`).toBe(true);
+  }
+  // the overlay (the ideal line at ≥ 4×) is drawn at the visible place, and its backing store stays small
+  const overlayAt = async (x: number, y: number) => {
+    const [mx, my] = await at(page, x, y);
+    return page.evaluate(([x, y]) => {
+      const c = document.querySelector('#line-canvas + canvas.fb-overlay') as HTMLCanvasElement;
+      const r = c.getBoundingClientRect();
+      const a = Array.from(c.getContext('2d')!.getImageData(Math.round(x - r.left) - 2, Math.round(y - r.top) - 2, 5, 5).data.filter((_, i) => i % 4 === 3));
+      return { alpha: Math.max(...a), pixels: c.width * c.height };
+    }, [mx, my]);
+  };
+  const mid = await overlayAt(350, 20), off = await overlayAt(350, 12);
+  expect(mid.pixels).toBeLessThanOrEqual(4096 * 4096);
+  expect(mid.alpha, 'the ideal line is drawn in the overlay under the middle of the line').toBeGreaterThan(0);
+  expect(off.alpha, 'and not beside it').toBe(0);
+  // a pointer on the visible canvas still maps to the right pixel
+  const [px, py] = await at(page, 340, 15);
+  await page.mouse.move(px, py);
+  await expect(page.locator('.canvas-view:has(#line-canvas) .coords')).toHaveText('x = 340, y = 15');
+  // a line longer than the screen at 16×: its middle is brought to the centre of the view
+  await page.goto('#/line?x1=10&y1=10&x2=390&y2=240&zoom=2');
+  await zoom.selectOption('16');
+  expect(await inView(200, 125), 'the middle of a long line is on screen at 16×').toBe(true);
+});

@@ -45,7 +45,11 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   const ours = new Framebuffer(WIDTH, HEIGHT); // white where our line is, for the comparison
   const display = new Framebuffer(WIDTH, HEIGHT);
-  const view = new CanvasView(display, { zoom: p.zoom, grid: p.grid, label: 'line canvas: our line and the WebGL line', exportName: 'line.png' });
+  const view = new CanvasView(display, {
+    zoom: p.zoom, grid: p.grid, label: 'line canvas: our line and the WebGL line', exportName: 'line.png',
+    // a zoom change keeps our line (and WebGL's copy 20 pixels higher) on screen
+    keepInView: () => [Math.min(p.x1, p.x2), Math.min(p.y1, p.y2), Math.max(p.x1, p.x2), Math.min(HEIGHT - 1, Math.max(p.y1, p.y2) + (p.view === 'offset' ? GL_OFFSET : 0))],
+  });
   view.canvas.id = 'line-canvas';
   view.canvas.style.cursor = 'crosshair';
   const gl = GlLine.create(WIDTH, HEIGHT);

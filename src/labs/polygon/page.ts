@@ -70,7 +70,14 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const save = () => ctx.setQuery(writeParams(schema, p));
 
   const display = new Framebuffer(WIDTH, HEIGHT), ours = new Framebuffer(WIDTH, HEIGHT);
-  const view = new CanvasView(display, { zoom: p.zoom, grid: p.grid, label: 'polygon canvas', exportName: 'polygon.png' });
+  const view = new CanvasView(display, {
+    zoom: p.zoom, grid: p.grid, label: 'polygon canvas', exportName: 'polygon.png',
+    keepInView: () => { // a zoom change keeps the polygon on screen
+      if (!p.pts.length) return null;
+      const xs = p.pts.map((q) => q[0]), ys = p.pts.map((q) => q[1]);
+      return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+    },
+  });
   view.canvas.id = 'poly-canvas';
   view.canvas.style.cursor = 'crosshair';
   const gl = GlFill.create(WIDTH, HEIGHT);
