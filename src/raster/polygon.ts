@@ -208,5 +208,6 @@ export function orientationMessage(a: PolygonAnalysis): string {
   const order = a.reversed ? 'By the sign of its area the list was counter-clockwise, so it was reversed (section 3.2); the table shows the reversed list.'
     : a.clockwise ? 'By the sign of its area the list is clockwise.' : 'Its orientation cannot be decided (its signed area is 0).';
   if (breaks.length === 0) return `Criterion 3.2 holds at every edge of the table (V_i+2 · b_i ≤ 0), but that does not make it convex. ${order}`;
-  return `The polygon turns the wrong way: criterion 3.2 fails at ${edgeList(breaks)} (V_i+2 · b_i > 0), so it is not convex. ${order}`;
+  const n = a.vertices.length, at = breaks.map((i) => `V${(i + 1) % n}`).join(', ');
+  return `The outline turns the other way at ${at}: criterion 3.2 fails at ${edgeList(breaks)} (V_i+2 · b_i > 0), so the polygon is not convex. ${order}`;
 }

@@ -58,12 +58,13 @@ describe('what the page says about criterion 3.2 (item 4)', () => {
     const m = orientationMessage(a);
     expect(m).not.toMatch(/holds/);
     expect(m).toMatch(/criterion 3\.2 fails at edge b2 \(V_i\+2 · b_i > 0\)/);
+    expect(m).toMatch(/^The outline turns the other way at V3: /); // b2 = V2 V3 and V0 on its outer side: the turn at V3
     const r = orientationMessage(analysePolygon([...DART].reverse()));
     expect(r).toMatch(/criterion 3\.2 fails at edge b2 /);
     expect(r).toMatch(/reversed/);
     // two reflex vertices: two edges named
     const two = analysePolygon([[0, 0], [0, 20], [5, 10], [10, 20], [15, 10], [20, 20], [20, 0]]);
-    expect(orientationMessage(two)).toMatch(/fails at edges b1, b3 /);
+    expect(orientationMessage(two)).toMatch(/other way at V2, V4: criterion 3\.2 fails at edges b1, b3 /);
   });
   it('a pentagram satisfies 3.2 at every edge and is still not convex: the message does not call it convex', () => {
     const star: Point[] = [0, 4, 3, 2, 1].map((k) => [Math.round(100 * Math.cos((4 * Math.PI * k) / 5)), Math.round(100 * Math.sin((4 * Math.PI * k) / 5))]);
