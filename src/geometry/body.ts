@@ -57,7 +57,7 @@ function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
   if (vertexCount === 0) { min.fill(0); max.fill(0); }
   // section 7.2: size and centre from the minimax coordinates
   const size: [number, number, number] = [max[0] - min[0], max[1] - min[1], max[2] - min[2]];
-  const centre: [number, number, number] = [(max[0] + min[0]) / 2, (max[1] + min[1]) / 2, (max[2] + min[2]) / 2];
+  const centre: [number, number, number] = [mid(min[0], max[0]), mid(min[1], max[1]), mid(min[2], max[2])];
 
   const { edges, faceEdges, consistent, closed } = buildEdges(faces, vertexCount);
 
@@ -87,6 +87,34 @@ function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
     name, vertices, faces, vertexCount, faceCount, planes, min, max, centre, size,
     consistent, closed, flipped, convex, volume, edges, faceEdges, degenerateFaces,
   };
+}
+
+/** (a + b) / 2, also where a + b overflows (coordinates near ±1.8e308). */
+function mid(a: number, b: number): number {
+  const m = (a + b) / 2;
+  return Number.isFinite(m) || !Number.isFinite(a) || !Number.isFinite(b) ? m : a / 2 + b / 2;
+}
+
+/** Below this size (the largest side of the bounding box) the products of formula 4.1 underflow. */
+export const MIN_PLANE_EXTENT = 1e-150;
+
+/**
+ * What keeps the body's numbers from being computed in float64, in words, or null: a size or a
+ * face plane that overflows (coordinates too large), or a body so small that the plane
+ * coefficients (products of two coordinate differences, formula 4.1) underflow and faces would
+ * come out as 0 0 0 0. Judged from the body's own size, not from absolute coordinates.
+ */
+export function bodyProblem(b: Body): string | null {
+  const fmt = (x: number) => (Number.isFinite(x) ? x.toPrecision(3).replace(/\.?0+e/, 'e') : 'beyond the largest double (~1.8e308)');
+  const extent = Math.max(b.size[0], b.size[1], b.size[2]);
+  if (!b.size.every(Number.isFinite) || !b.centre.every(Number.isFinite))
+    return `the coordinates are too large: the body's size is ${fmt(extent)}, which overflows; scale the model down`;
+  for (let i = 0; i < b.planes.length; i++)
+    if (!Number.isFinite(b.planes[i]))
+      return `the coordinates are too large to compute the face planes (A B C D of formula 4.1 overflow for face ${(i >> 2) + 1}; the body is ${fmt(extent)} across); scale the model down`;
+  if (b.faceCount > 0 && extent > 0 && extent < MIN_PLANE_EXTENT)
+    return `the coordinates are too small to compute the face planes: the body is ${fmt(extent)} across, and below ${MIN_PLANE_EXTENT} A B C of formula 4.1 underflow to 0; scale the model up`;
+  return null;
 }
 
 /**
@@ -228,10 +256,20 @@ export function normalizeBody(body: Body): Body {
   const k = s > 0 ? 2 / s : 1;
   const c = body.centre;
   const v = new Float64Array(body.vertices.length);
-  for (let i = 0; i < v.length; i += 3) {
-    v[i] = (body.vertices[i] - c[0]) * k;
-    v[i + 1] = (body.vertices[i + 1] - c[1]) * k;
-    v[i + 2] = (body.vertices[i + 2] - c[2]) * k;
+  const src = body.vertices;
+  if (Number.isFinite(s) && Number.isFinite(k)) {
+    for (let i = 0; i < v.length; i += 3) {
+      v[i] = (src[i] - c[0]) * k;
+      v[i + 1] = (src[i + 1] - c[1]) * k;
+      v[i + 2] = (src[i + 2] - c[2]) * k;
+    }
+  } else if (Number.isFinite(s)) {
+    // a tiny (subnormal) size, where 2 / s overflows: divide instead
+    for (let i = 0; i < v.length; i++) v[i] = ((src[i] - c[i % 3]) / s) * 2;
+  } else {
+    // a size beyond the largest double (coordinates near ±1.8e308): work with halves
+    const half = Math.max(...[0, 1, 2].map((a) => body.max[a] / 2 - body.min[a] / 2)); // s / 2
+    for (let i = 0; i < v.length; i++) v[i] = (src[i] / 2 - c[i % 3] / 2) / (half / 2); // (x − c) · 2 / s
   }
   const out = build(body.name, v, Uint32Array.from(body.faces));
   out.flipped = out.flipped || body.flipped;

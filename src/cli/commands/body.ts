@@ -1,9 +1,9 @@
 // icg body FILE|NAME (lab 4): counts, plane equations in face order (outward), convexity and the
 // verdict of the point-in-body test for --test (default: the body's centre).
 import { parseObj, MAX_OBJ_BYTES } from '../../geometry/obj.ts';
-import { createBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { createBody, pointInBody, bodyProblem, type Body } from '../../geometry/body.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
-import { formatNumber, tidy } from '../../math/common.ts';
+import { formatNumber } from '../../math/common.ts';
 import { parseArgs, tuple, toJson, InputError, UsageError } from '../args.ts';
 import { readTextFile as readText, shownName, type Io } from '../io.ts';
 import type { Command } from './index.ts';
@@ -31,6 +31,15 @@ export async function loadBodyArg(arg: string, io: Io): Promise<Body> {
   return createBody(r.mesh, arg);
 }
 
+/** x with 8 significant digits; 0 when it is float noise next to `scale` (|x| ≤ 1e-12 · scale). */
+function readable(x: number, scale: number): string {
+  if (!(scale > 0) || !(scale < Infinity)) return formatNumber(x, 8);
+  if (Math.abs(x) <= 1e-12 * scale) return '0';
+  const r = Math.round(x); // noise next to a whole number (not next to 0: that is the scale's test)
+  if (r !== 0 && Math.abs(x - r) < 1e-9 * Math.abs(x)) return String(r);
+  return String(Number(x.toPrecision(8)) + 0);
+}
+
 export const bodyCommand: Command = {
   name: 'body',
   usage: `body FILE|NAME [--test x,y,z] [--json]    planes and point-in-body test (NAME: ${BODY_NAMES.join(', ')})`,
@@ -40,6 +49,8 @@ export const bodyCommand: Command = {
     const t = flags.get('test');
     const test = typeof t === 'string' ? tuple(t, 3, '--test') : null;
     const b = await loadBodyArg(positionals[0], io);
+    const problem = bodyProblem(b); // overflowing or underflowing planes: refused, in text and JSON alike
+    if (problem) throw new InputError(`${shownName(b.name)}: ${problem}`);
     const point = test ?? [...b.centre];
     const r = pointInBody(b, point);
     const planes: number[][] = [];
@@ -53,13 +64,19 @@ export const bodyCommand: Command = {
       }));
       return;
     }
-    const v3 = (v: readonly number[]) => `(${v.map((x) => formatNumber(x, 8)).join(', ')})`;
+    // Rounded for reading relative to the body's own scale (a 1e-12 model is not printed as zeros).
+    const coordScale = Math.max(...b.min.map(Math.abs), ...b.max.map(Math.abs), ...point.map(Math.abs));
+    const v3 = (v: readonly number[]) => `(${v.map((x) => readable(x, coordScale)).join(', ')})`;
+    const plane = (pl: number[]) => {
+      const n = Math.max(Math.abs(pl[0]), Math.abs(pl[1]), Math.abs(pl[2]));
+      return pl.map((x, i) => readable(x, i < 3 ? n : n * coordScale).padStart(12)).join(' ');
+    };
     const lines = [
       `${shownName(b.name)}: ${b.vertexCount} vertices, ${b.faceCount} faces, ${b.edges.length / 2} edges`,
       `bounding box ${v3(b.min)} .. ${v3(b.max)}, centre ${v3(b.centre)}, size ${v3(b.size)}`,
       `winding: ${!b.consistent ? 'not consistent (normals not oriented)' : b.flipped ? 'was inward, reversed: normals outward' : 'outward'}; ${b.closed ? 'closed' : 'not closed (holes)'}; ${b.convex ? 'convex' : 'not convex'}`,
       'planes (face: A B C D):',
-      ...planes.map((pl, i) => `  ${String(i + 1).padStart(6)}: ${pl.map((x) => formatNumber(x, 8).padStart(12)).join(' ')}`),
+      ...planes.map((pl, i) => `  ${String(i + 1).padStart(6)}: ${plane(pl)}`),
       `V = ${v3(point)} is ${r.verdict === 'surface' ? 'on the surface of' : r.verdict} the body (${r.method === 'convex' ? 'test 4.12/4.13' : 'ray casting'})`,
     ];
     io.out(lines.join('\n'));

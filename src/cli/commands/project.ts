@@ -58,7 +58,13 @@ export const projectCommand: Command = {
     if (!gaze) throw new UsageError('--gaze x,y,z is required');
     const v = viewTransform(eye, gaze);
     if (!v.ok) throw new InputError(v.error);
-    const projected = projectScenePoints(points, v.T, v.H, eye).map((q) => (q ? [tidy(q[0]), tidy(q[1])] : null));
+    // Refused in the plain output as in the JSON: no NaN or Infinity is printed.
+    if (!Number.isFinite(v.H) || !Array.from(v.T).every(Number.isFinite))
+      throw new InputError('the coordinates of --eye / --gaze are too large to compute T and H (formulas 5.2–5.8 overflow); keep them within about ±1e150');
+    const raw = projectScenePoints(points, v.T, v.H, eye);
+    const far = raw.findIndex((q) => q !== null && !(Number.isFinite(q[0]) && Number.isFinite(q[1])));
+    if (far >= 0) throw new InputError(`point ${far + 1} (${points[far].join(', ')}) is too large to project: formula 5.9 overflows`);
+    const projected = raw.map((q) => (q ? [tidy(q[0]), tidy(q[1])] : null));
     const T = matrixRows(v.T).map((r) => r.map(tidy)), P = matrixRows(perspective(v.H)).map((r) => r.map(tidy));
     if (flags.has('json')) {
       io.out(toJson({ T, P, H: v.H, projected }));

@@ -26,7 +26,7 @@ export const renderCommand: Command = {
     if (typeof out !== 'string') throw new UsageError('--out FILE.png is required');
     const eye = flags.has('eye') ? tuple(String(flags.get('eye')), 3, '--eye') : [1, 1, 3]; // the assignment's O (5.3)
     const gaze = flags.has('gaze') ? tuple(String(flags.get('gaze')), 3, '--gaze') : [0, 0, 0];
-    const light = flags.has('light') ? tuple(String(flags.get('light')), 3, '--light') : defaultLight(eye, gaze);
+    const lightFlag = flags.has('light') ? tuple(String(flags.get('light')), 3, '--light') : null;
     const mode = String(flags.get('shading') ?? 'gouraud');
     if (!(SHADING_MODES as readonly string[]).includes(mode)) throw new InputError(`--shading must be one of ${SHADING_MODES.join(', ')}, not "${mode}"`);
     const back = String(flags.get('backfaces') ?? 'angle');
@@ -34,8 +34,11 @@ export const renderCommand: Command = {
     const [w, h] = flags.has('size') ? size(String(flags.get('size')), 4096) : [512, 512];
     const extent = flags.has('extent') ? num(String(flags.get('extent')), '--extent') : DEFAULT_HALF_EXTENT;
     if (!(extent > 0 && extent <= 1000)) throw new InputError(`--extent must be in (0, 1000], not ${extent}`);
-    for (const [v, what] of [[eye, '--eye'], [gaze, '--gaze'], [light, '--light']] as const)
-      if (v.some((c) => Math.abs(c) > 1e6)) throw new InputError(`${what}: coordinates must be within ±1e6`);
+    // Only what was given is checked against the limit: the default light (the eye moved by H/2)
+    // may lie a little beyond ±1e6 when the eye is near it.
+    for (const [v, what] of [[eye, '--eye'], [gaze, '--gaze'], [lightFlag, '--light']] as const)
+      if (v?.some((c) => Math.abs(c) > 1e6)) throw new InputError(`${what}: coordinates must be within ±1e6`);
+    const light = lightFlag ?? defaultLight(eye, gaze);
 
     await checkOutput(io, out); // before any work
     const body = normalizeBody(await loadBodyArg(positionals[0] ?? 'cube', io)); // section 7.2

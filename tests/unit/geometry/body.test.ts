@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { parseObj } from '../../../src/geometry/obj.ts';
-import { createBody, normalizeBody, pointInBody, type Body } from '../../../src/geometry/body.ts';
+import { createBody, normalizeBody, pointInBody, bodyProblem, type Body } from '../../../src/geometry/body.ts';
 import { CUBE_OBJ, BODY_NAMES, loadBundledBody } from '../../../src/geometry/bodies.ts';
 import { expectClose } from '../../test-utils.ts';
 
@@ -141,5 +141,29 @@ describe('convexity of large bodies (local test)', () => {
     const n = v.length / 3;
     const two = mk([...v, ...v.map((x, i) => (i % 3 === 0 ? x + 5 : x))], [...f, ...f.map((i) => i + n)]);
     expect([two.closed, two.convex]).toEqual([true, false]);
+  });
+});
+
+describe('issue 11 items 20, 25: bodies judged at their own size', () => {
+  const cubeAt = (f: (c: number) => number) => {
+    const r = parseObj(CUBE_OBJ.replace(/^v (\S+) (\S+) (\S+)$/gm, (_l, ...c: string[]) => `v ${c.slice(0, 3).map((x) => f(Number(x))).join(' ')}`));
+    if (!r.ok) throw new Error(r.error);
+    return createBody(r.mesh);
+  };
+  it.each([
+    ['±1e308 (the size overflows)', (c: number) => (c ? 1e308 : -1e308)],
+    ['1e-310 (subnormal)', (c: number) => c * 1e-310],
+    ['1.7e308 .. 1.79e308 (the centre sum overflows)', (c: number) => (c ? 1.79e308 : 1.7e308)],
+  ])('normalizeBody of a cube at %s gives the unit cube in [-1, 1]', (_n, f) => {
+    const n = normalizeBody(cubeAt(f));
+    expect(Array.from(n.vertices).every((x) => Math.abs(Math.abs(x) - 1) < 1e-12)).toBe(true); // (subnormal inputs carry few digits)
+    expect(n.convex).toBe(true);
+  });
+  it('bodyProblem: overflow and underflow named, a 1e-12 cube and the unit cube fine', () => {
+    expect(bodyProblem(cubeAt((c) => (c ? 1e308 : -1e308)))).toMatch(/too large/);
+    expect(bodyProblem(cubeAt((c) => c * 1e200))).toMatch(/too large to compute the face planes/);
+    expect(bodyProblem(cubeAt((c) => c * 1e-200))).toMatch(/too small/);
+    expect(bodyProblem(cubeAt((c) => c * 1e-12))).toBeNull();
+    expect(bodyProblem(cubeAt((c) => c))).toBeNull();
   });
 });
