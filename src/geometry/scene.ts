@@ -16,6 +16,12 @@ export type SceneResult =
   | { ok: true; eye: [number, number, number]; gaze: [number, number, number]; points: number[][]; body?: string }
   | { ok: false; line: number; error: string };
 
+/**
+ * Largest |coordinate| a scene or point list may give (as the CLI's --eye, --gaze, --points): far
+ * beyond any view, and H, T and the projections of 5.9 stay finite with it.
+ */
+export const MAX_SCENE_COORD = 1e6;
+
 /** Longest accepted text (characters). */
 export const MAX_SCENE_CHARS = 4 * 1024 * 1024;
 const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
@@ -31,6 +37,8 @@ function parse(text: string, allowBody: boolean): PointListResult {
     const v = toks.map((t) => (NUMBER.test(t) ? Number(t) : NaN));
     const bad = v.findIndex((x) => !Number.isFinite(x));
     if (bad >= 0) return `${what}: "${toks[bad].slice(0, 20)}" is not a number`;
+    const far = v.findIndex((x) => Math.abs(x) > MAX_SCENE_COORD);
+    if (far >= 0) return `${what}: ${toks[far].slice(0, 20)} is beyond ±1e6`;
     void line;
     return [v[0], v[1], v[2]];
   };
@@ -98,6 +106,8 @@ function parsePlainScene(rows: { line: number; toks: string[] }[]): SceneResult 
     const v = toks.map((t) => (NUMBER.test(t) ? Number(t) : NaN));
     const bad = v.findIndex((x) => !Number.isFinite(x));
     if (bad >= 0) return { ok: false, line, error: `${what}: "${toks[bad].slice(0, 20)}" is not a number` };
+    const far = v.findIndex((x) => Math.abs(x) > MAX_SCENE_COORD);
+    if (far >= 0) return { ok: false, line, error: `${what}: ${toks[far].slice(0, 20)} is beyond ±1e6` };
     return [v[0], v[1], v[2]];
   };
   const lastLine = rows[rows.length - 1].line;

@@ -170,3 +170,33 @@ test('opening files: a point list becomes the control polygon, an OBJ the body, 
   await expect(page.locator('.notice.error')).toContainText('line 2');
   await expect(page.locator('#camera-status')).toContainText('tet.obj'); // the previous body stays
 });
+
+test('finite but huge inputs: the eye, the gaze and the point fields take coordinates within ±1e6, nothing shows NaN or Infinity', async ({ page }) => {
+  const clean = async (what: string) => {
+    const text = await page.locator('.page').innerText();
+    expect(text, what).not.toMatch(/\bNaN\b|Infinity|undefined/);
+  };
+  for (const q of ['gaze=1e308,0,0', 'gaze=1e308,1e308,1e308', 'moving=gaze&eye=-1e308,0,0', 'eye=1e300,1e300,1e300&moving=gaze']) {
+    await page.goto('about:blank');
+    await page.goto(`#/bezier?${q}`);
+    await expect(page.locator('#camera-status')).toContainText('H = ');
+    await expect(page.locator('.notice', { hasText: 'beyond ±1e6' }).first()).toBeVisible();
+    await clean(q);
+  }
+  await page.goto('about:blank');
+  await page.goto('#/bezier');
+  await expect(page.locator('#camera-status')).toContainText('H = ');
+  const status = await page.locator('#camera-status').innerText();
+  await page.locator('#gaze0').fill('1e308');
+  await expect(page.locator('#gaze0')).toHaveAttribute('aria-invalid', 'true');
+  await expect(page.locator('#gaze0')).toHaveAttribute('title', /1e6|1000000/);
+  await expect(page.locator('#camera-status')).toHaveText(status); // the gaze stayed
+  await clean('typed gaze 1e308');
+  // a control point's field, too
+  await page.locator('#points-text').fill('0 0 0\n1 1 1\n');
+  await page.locator('#apply-points').click();
+  await page.locator('#top-view').click({ position: { x: 240, y: 240 } }); // selects the point at the origin
+  await page.locator('#px').fill('1e308');
+  await expect(page.locator('#px')).toHaveAttribute('aria-invalid', 'true');
+  await clean('typed a control point 1e308');
+});

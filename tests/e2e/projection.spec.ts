@@ -108,3 +108,27 @@ test("a scene file of plain numbers (5.3: eye, gaze, then the vertices) is read;
   await expect(page.locator('#proj-message')).toContainText('plain numbers as 5.3 reads them');
   expect(await eye(page)).toEqual([2, -3, 1]);
 });
+
+test('finite but huge inputs: the link and the fields take coordinates within ±1e6, nothing on the page is NaN or Infinity', async ({ page }) => {
+  const clean = async (what: string) => {
+    const text = await page.locator('.page').innerText();
+    expect(text, what).not.toMatch(/\bNaN\b|Infinity|undefined/);
+  };
+  for (const q of ['eye=1e308,1e308,1e308', 'eye=1e308,0,0', 'gaze=-1e308,0,0', 'poly=1e308,0,0,0,1,0,0,0,1',
+    'eye=1e6,1e6,1e6&gaze=-1e6,-1e6,-1e6&extent=0.01', 'eye=0,0,0&gaze=0,0,1&extent=0.01&poly=1e6,0,1e-300,0,1,1,1,0,1']) {
+    await page.goto('about:blank');
+    await page.goto(`#/projection?${q}`);
+    await expect(page.locator('#H-value')).toBeVisible();
+    await clean(q);
+  }
+  await page.goto('about:blank');
+  await page.goto('#/projection?eye=1e308,0,0');
+  await expect(page.locator('.notice', { hasText: 'beyond ±1e6' }).first()).toBeVisible();
+  await page.goto('about:blank');
+  await page.goto('#/projection');
+  await page.locator('#eyex').fill('1e308');
+  await expect(page.locator('#eyex')).toHaveAttribute('aria-invalid', 'true');
+  await expect(page.locator('#eyex')).toHaveAttribute('title', /1e6/);
+  await expect(page.locator('#H-value')).toContainText('3.3166248'); // the eye stayed
+  await clean('typed 1e308');
+});

@@ -20,7 +20,7 @@ import { readParams, writeParams } from '../../ui/params.ts';
 import type { PageContext } from '../types.ts';
 import { EditorView, type EditorScene } from './editor-view.ts';
 import { flightCamera, renderFlight, type Camera } from './flight.ts';
-import { schema, fmt, MIN_POINTS, MAX_POINTS, type Params } from './params.ts';
+import { schema, fmt, MIN_POINTS, MAX_POINTS, MAX_COORD, type Params } from './params.ts';
 import { pointsPanel } from './points-panel.ts';
 import { editorKey, nudge } from './keys.ts';
 import './bezier.css';
@@ -95,7 +95,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   const speed = numberField('speed (t per second)', p.speed, (v) => { p.speed = v; save(); }, { min: 0.005, max: 1, id: 'speed' });
   const fixedFields = (key: 'gaze' | 'eye', label: string) =>
     h('div', { class: 'fixed-point' }, h('span', { class: 'muted', text: label }),
-      ...[0, 1, 2].map((c) => numberField('xyz'[c], p[key][c], (v) => { p[key][c] = v; save(); requestRender(); }, { id: `${key}${c}`, width: '4.5em' }).el));
+      ...[0, 1, 2].map((c) => numberField('xyz'[c], p[key][c], (v) => { p[key][c] = v; save(); requestRender(); }, { id: `${key}${c}`, width: '4.5em', min: -MAX_COORD, max: MAX_COORD }).el));
 
   const bodySelect = select('body', BODY_NAMES.map((n) => [n, n] as [string, string]), p.body, (v) => { if (isBodyName(v)) { p.body = v; save(); void loadBody(); } });
   const panel = pointsPanel({

@@ -55,10 +55,10 @@ export const schema = {
   speed: { type: 'number', default: 0.05, min: 0.005, max: 1 },
   loop: { type: 'bool', default: true },
   moving: { type: 'enum', default: 'eye', options: ['eye', 'gaze'] },
-  /** The gaze while the eye moves (the body's centre). */
-  gaze: numberListParam([0, 0, 0]),
-  /** The eye while the gaze moves. */
-  eye: numberListParam([7, -7, 5]),
+  /** The gaze while the eye moves (the body's centre); within ±MAX_COORD so H and the view stay finite. */
+  gaze: numberListParam([0, 0, 0], MAX_COORD),
+  /** The eye while the gaze moves; within ±MAX_COORD. */
+  eye: numberListParam([7, -7, 5], MAX_COORD),
   path: { type: 'bool', default: true },
 } satisfies Schema;
 

@@ -21,7 +21,7 @@ export function pointsPanel(hooks: PointsPanelHooks) {
   let selected: number | null = null;
   const title = h('span', { id: 'selected-title', text: 'no point selected' });
   const fields = [0, 1, 2].map((c) =>
-    numberField('xyz'[c], 0, (v) => { if (selected !== null) hooks.setCoord(selected, c, v); }, { id: `p${'xyz'[c]}`, width: '5em' }),
+    numberField('xyz'[c], 0, (v) => { if (selected !== null) hooks.setCoord(selected, c, v); }, { id: `p${'xyz'[c]}`, width: '5em', min: -MAX_COORD, max: MAX_COORD }),
   );
   const removeBtn = button('Remove point', () => { if (selected !== null) hooks.remove(selected); }, { id: 'remove-point', class: 'small' });
   const text = h('textarea', { id: 'points-text', rows: 10, cols: 36, spellcheck: 'false', 'aria-label': 'control points, one a line' });

@@ -2,7 +2,7 @@
 // T = T1…T5 (5.6) and P (5.10), drawn by our Bresenham lines and, beside it, by WebGL with
 // gl-matrix lookAt + perspective matched to our H and viewport; the page prints the largest
 // distance in pixels between the two projections. Drag to orbit the eye, wheel to move it.
-import { parseScene, DEFAULT_SCENE } from '../../geometry/scene.ts';
+import { parseScene, DEFAULT_SCENE, MAX_SCENE_COORD } from '../../geometry/scene.ts';
 import { normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { formatNumber } from '../../math/common.ts';
@@ -35,14 +35,21 @@ const DEFAULT = parseScene(DEFAULT_SCENE);
 if (!DEFAULT.ok) throw new Error('the default scene does not parse');
 
 export const schema = {
-  eye: numberListParam(DEFAULT.eye),
-  gaze: numberListParam(DEFAULT.gaze),
+  // coordinates within ±1e6 (as the CLI and scene files): H, T and every projection stay finite
+  eye: numberListParam(DEFAULT.eye, MAX_SCENE_COORD),
+  gaze: numberListParam(DEFAULT.gaze, MAX_SCENE_COORD),
   show: { type: 'enum', default: 'polygon', options: ['polygon', ...BODY_NAMES, 'file'] },
   poly: {
     type: 'custom',
     default: DEFAULT.points.flat(),
-    parse: (t: string) => { const v = parseNumberList(t); return v && v.length >= 9 && v.length % 3 === 0 && v.length <= 3000 ? v : null; },
+    parse: (t: string) => { const v = parseNumberList(t); return v && v.length >= 9 && v.length % 3 === 0 && v.length <= 3000 && v.every((x) => Math.abs(x) <= MAX_SCENE_COORD) ? v : null; },
     format: (v: number[]) => formatNumberList(v),
+    explain: (t: string) => {
+      const v = parseNumberList(t);
+      if (!v) return 'cannot be read';
+      if (v.length < 9 || v.length % 3 !== 0 || v.length > 3000) return `cannot be read (it needs 3 to 1000 vertices of 3 numbers, it has ${v.length} numbers)`;
+      return 'has a number beyond ±1e6';
+    },
   },
   norm: { type: 'bool', default: true },
   // 2 (as lab 7's default): from the assignment's eye (1 1 3) the normalised cube reaches 1.88
@@ -52,6 +59,8 @@ export const schema = {
 } satisfies Schema;
 type Params = Values<typeof schema>;
 
+/** Shown instead of a number beyond any double: a vertex with z_o a hair above 0, level with the eye. */
+const TOO_LARGE = 'too large (z_o ≈ 0)';
 const BG = rgba(255, 255, 255), SHAPE = rgba(36, 88, 198);
 const AXES = [rgba(200, 50, 50), rgba(30, 140, 60), rgba(140, 60, 200)];
 const toGl = (c: number): [number, number, number, number] => [(c & 255) / 255, ((c >>> 8) & 255) / 255, ((c >>> 16) & 255) / 255, 1];
@@ -101,7 +110,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const mats = h('div', { class: 'mats', id: 'matrices' });
   const table = h('div', { id: 'projected' });
 
-  const vecFields = (key: 'eye' | 'gaze') => [0, 1, 2].map((i) => numberField(`${key === 'eye' ? 'O' : 'G'}${'xyz'[i]}`, p[key][i], (v) => { p[key][i] = v; save(); schedule(); }, { id: `${key}${'xyz'[i]}`, width: '5.5em' }));
+  const vecFields = (key: 'eye' | 'gaze') => [0, 1, 2].map((i) => numberField(`${key === 'eye' ? 'O' : 'G'}${'xyz'[i]}`, p[key][i], (v) => { p[key][i] = v; save(); schedule(); }, { id: `${key}${'xyz'[i]}`, width: '5.5em', min: -MAX_SCENE_COORD, max: MAX_SCENE_COORD }));
   const eyeF = vecFields('eye'), gazeF = vecFields('gaze');
   const showSel = select('draw', ['polygon', ...BODY_NAMES].map((s) => [s, s === 'polygon' ? 'the scene polygon' : s] as [string, string]), p.show, (v) => { p.show = v; save(); loadShape(); });
   showSel.querySelector('select')!.id = 'show-select';
@@ -263,7 +272,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (v.vertical) {
       const above = p.eye[2] > p.gaze[2];
       const up = viewUp(T).map((c) => formatNumber(c, 5)).join(' ');
-      alphaNote.append(h('div', { class: 'notice info', text: `The eye is straight ${above ? 'above' : 'below'} the gaze (x_g1 = y_g1 = 0), so α of 5.3 is undefined: this page takes α = 0 (T2 = I, β = ${above ? '180' : '0'}°), and scene ${above ? '+x' : '−x'} is up on the screen. WebGL's lookAt gets that up vector, (${up}), since (0 0 1) is parallel to the view.` }));
+      alphaNote.append(h('div', { class: 'notice info', text: `The eye is straight ${above ? 'above' : 'below'} the gaze (x_g1 = y_g1 = 0), so 5.3 gives no α (sin α and cos α are 0/0): this page takes α = 0 (T2 = I, β = ${above ? '180' : '0'}°), and scene ${above ? '+x' : '−x'} is up on the screen. WebGL's lookAt gets that up vector, (${up}), since (0 0 1) is parallel to the view.` }));
     }
     const vp = makeViewport(W, HGT, p.extent);
     const { verts, segs } = geometry();
@@ -294,17 +303,20 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       const gp = glPixel(glm, vp, verts[i * 3], verts[i * 3 + 1], verts[i * 3 + 2]);
       let dist = NaN;
       if (pp) toPixel(vp, pp[0], pp[1], ours);
-      if (pp && gp && e[2] >= H * 0.01) { dist = Math.hypot(ours[0] - gp[0], ours[1] - gp[1]); worst = Math.max(worst, dist); compared++; }
+      if (pp && gp && e[2] >= H * 0.01) dist = Math.hypot(ours[0] - gp[0], ours[1] - gp[1]);
+      // a vertex a hair in front of the eye can land beyond any double on the plane: not compared
+      if (Number.isFinite(dist)) { worst = Math.max(worst, dist); compared++; } else dist = NaN;
       if (!pp) behind++;
       if (rows.length < MAX_ROWS) {
-        const f = (x: number) => formatNumber(x, 5);
+        const f = (x: number) => (Number.isFinite(x) ? formatNumber(x, 5) : TOO_LARGE);
+        const px = (x: number) => (Number.isFinite(x) ? x.toFixed(2) : TOO_LARGE);
         rows.push(h('tr', {},
           h('td', { text: String(i - 3) }),
           h('td', { text: `${f(verts[i * 3])}, ${f(verts[i * 3 + 1])}, ${f(verts[i * 3 + 2])}` }),
           h('td', { text: `${f(e[0])}, ${f(e[1])}, ${f(e[2])}` }),
           h('td', { text: pp ? `${f(pp[0])}, ${f(pp[1])}` : 'behind the eye' }),
-          h('td', { text: pp ? `${ours[0].toFixed(2)}, ${ours[1].toFixed(2)}` : '—' }),
-          h('td', { text: gp ? `${gp[0].toFixed(2)}, ${gp[1].toFixed(2)}` : '—' }),
+          h('td', { text: pp ? `${px(ours[0])}, ${px(ours[1])}` : '—' }),
+          h('td', { text: gp ? `${px(gp[0])}, ${px(gp[1])}` : '—' }),
           h('td', { text: Number.isNaN(dist) ? '—' : dist > 0 && dist < 1e-3 ? dist.toExponential(1) : dist.toFixed(4) })));
       }
     }

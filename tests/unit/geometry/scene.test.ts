@@ -19,6 +19,8 @@ describe('scene and point-list format', () => {
       ['v 1 2 3\nv 1 x 3', 2, /"x" is not a number/],
       ['eye 1 1 1\neye 2 2 2', 2, /second "eye"/],
       ['v 1 2 3\nfoo 1', 2, /unknown statement "foo"/],
+      ['v 1 2 3\nv 1 1e308 3', 2, /1e308 is beyond ±1e6/],
+      ['v 1 2 3\nv 1 -1000000.5 3', 2, /beyond ±1e6/],
       ['body cube', 1, /unknown statement "body"/], // not in point lists
     ];
     for (const [t, line, re] of cases) {
@@ -28,11 +30,16 @@ describe('scene and point-list format', () => {
     }
     const noEye = parseScene('gaze 0 0 0\nv 0 0 0');
     expect(!noEye.ok && noEye.error).toMatch(/no "eye/);
+    const far = parseScene('eye 1 1 1e308\ngaze 0 0 0\nv 0 0 0');
+    expect(!far.ok && [far.line, far.error]).toEqual([1, 'eye: 1e308 is beyond ±1e6']);
+    const farPlain = parseScene('1 1 3\n0 0 -2e6\n0 0 0');
+    expect(!farPlain.ok && [farPlain.line, farPlain.error]).toEqual([2, 'the gaze: -2e6 is beyond ±1e6']);
+    expect(parseScene('eye 1e6 -1e6 1e6\ngaze 0 0 0\nv 0 0 0').ok).toBe(true);
     const nothing = parseScene('eye 1 1 1\ngaze 0 0 0');
     expect(!nothing.ok && nothing.error).toMatch(/neither polygon vertices/);
   });
   it('property: random points round-trip; random text never throws', () => {
-    const c = fc.double({ noNaN: true, noDefaultInfinity: true });
+    const c = fc.double({ noNaN: true, min: -1e6, max: 1e6 }); // coordinates are kept within ±1e6
     fc.assert(fc.property(fc.array(fc.tuple(c, c, c), { maxLength: 20 }), (pts) => {
       const text = pts.map((p) => 'v ' + p.map((x) => (Object.is(x, -0) ? '-0' : String(x))).join(' ')).join('\n');
       const r = parsePointList(text);

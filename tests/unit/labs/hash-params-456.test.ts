@@ -46,3 +46,19 @@ describe('#/bezier pts in the link', () => {
     expect(parsePoints(formatPoints(p))).toEqual(p);
   });
 });
+
+describe('#/projection and #/bezier: coordinates beyond ±1e6 in the link (issue 11 item 15)', () => {
+  it('fall back to the default and name the range; ±1e6 itself is kept', () => {
+    const cases: [Schema, string, string][] = [
+      [projection.schema, 'eye', '1e308,0,0'], [projection.schema, 'gaze', '0,-1000001,0'], [projection.schema, 'poly', '1e308,0,0,0,1,0,0,0,1'],
+      [bezier.schema as Schema, 'gaze', '1e308,1e308,1e308'], [bezier.schema as Schema, 'eye', '0,0,-2e6'],
+    ];
+    for (const [s, k, raw] of cases) {
+      const { values, problems } = readParams(s, new URLSearchParams({ [k]: raw }));
+      expect(values[k], `${k}=${raw}`).toEqual(s[k].default);
+      expect(problems, `${k}=${raw}`).toEqual([expect.stringMatching(new RegExp(`^${k}: .* beyond ±1e6; using the default$`))]);
+    }
+    expect(readParams(projection.schema, new URLSearchParams({ eye: '1e6,-1e6,1e6' })).values.eye).toEqual([1e6, -1e6, 1e6]);
+    expect(readParams(bezier.schema as Schema, new URLSearchParams({ gaze: '-1e6,0,1e6' })).values.gaze).toEqual([-1e6, 0, 1e6]);
+  });
+});
