@@ -143,4 +143,14 @@ describe('orbitEye', () => {
     expect(Math.asin((top[2] - G[2]) / r)).toBeCloseTo(MAX_ELEVATION, 6);
     expect(viewTransform(top, G).ok).toBe(true);
   });
+  it('the wheel never takes the eye beyond ±1e6 (what links and fields accept), however often it is turned', () => {
+    for (const G of [[0, 0, 0], [9e5, -9e5, 0]]) {
+      let O = [G[0] + 1, G[1] + 1, G[2] + 3];
+      for (let i = 0; i < 5000; i++) O = orbitEye(O, G, 0.01, 0, 1.2);
+      for (const c of O) { expect(Number.isFinite(c)).toBe(true); expect(Math.abs(c)).toBeLessThanOrEqual(1e6); }
+      expect(viewTransform(O, G).ok).toBe(true);
+      const nearer = orbitEye(O, G, 0, 0, 0.5); // and it comes back
+      expect(Math.hypot(nearer[0] - G[0], nearer[1] - G[1], nearer[2] - G[2])).toBeLessThan(Math.hypot(O[0] - G[0], O[1] - G[1], O[2] - G[2]));
+    }
+  });
 });
