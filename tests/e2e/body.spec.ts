@@ -50,3 +50,23 @@ test('dropping an OBJ file shows that body; a malformed file names the line and 
   await expect(page.locator('#body-status')).toContainText('tet.obj: 4 vertices');
   await expect(page.locator('body')).not.toContainText('NaN');
 });
+
+test('a body not consistently wound: its planes follow the file unless "orient faces consistently" is ticked', async ({ page }) => {
+  await page.goto('#/body');
+  await expect(page.locator('#body-status')).toContainText('8 vertices');
+  const temple = 'v 0 0 0\nv 0 0 1\nv 1 0 0\nv 1 0 1\nv 1 1 0\nv 1 1 1\nv 0 1 0\nv 0 1 1\n'
+    + 'f 1 3 2\nf 3 4 2\nf 3 4 5\nf 5 6 4\nf 5 6 7\nf 7 8 6\nf 7 1 8\nf 1 2 8\nf 1 5 3\nf 1 7 5\nf 2 6 4\nf 2 6 8\n';
+  await dropText(page, '.drop-zone', 'temple.obj', temple);
+  await expect(page.locator('#body-status')).toContainText('temple.obj: 8 vertices, 12 faces');
+  await expect(page.locator('#body-orient')).not.toBeChecked();
+  await expect(page.locator('tr[data-key="winding"]')).toContainText('not consistently wound');
+  await expect(page.locator('#planes tr').nth(3)).toContainText('3 4 5'); // face 3 as in the file
+  await page.locator('#body-orient').check();
+  await expect(page.locator('tr[data-key="winding"]')).toContainText('3 faces were turned');
+  await expect(page.locator('tr[data-key="convex"]')).toContainText('yes');
+  await expect(page.locator('#planes tr').nth(3)).toContainText('3 5 4');
+  expect(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('orient')).toBe('1');
+  await page.reload();
+  await expect(page.locator('#body-orient')).toBeChecked();
+  await expect(page.locator('#planes tr').nth(3)).toContainText('3 5 4');
+});

@@ -2,11 +2,12 @@
 // see its counts, orientation and convexity, the plane equation of every face (step 2), test a
 // point V (4.12/4.13 for a convex body, ray casting otherwise) and see the body drawn with z = 0.
 import { pointInBody, type Body } from '../../geometry/body.ts';
+import { orientBody, type Orientation } from '../../geometry/orient.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { formatNumber } from '../../math/common.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
-import { h, clear, numberField, select, button } from '../../ui/dom.ts';
+import { h, clear, numberField, select, button, checkbox } from '../../ui/dom.ts';
 import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
 import { parseNumberList, formatNumberList } from '../../ui/numlist.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
@@ -33,6 +34,8 @@ export const schema = {
   },
   drop: { type: 'enum', default: 'z', options: ['z', 'y', 'x'] },
   page: { type: 'number', default: 0, min: 0, int: true },
+  /** Orient the faces of a body not consistently wound (src/geometry/orient.ts); off: the planes follow the file. */
+  orient: { type: 'bool', default: false },
 } satisfies Schema;
 type Params = Values<typeof schema>;
 
@@ -53,6 +56,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const save = () => ctx.setQuery(writeParams(schema, p));
 
   let body: Body | null = null;
+  let raw: Body | null = null; // as read; `body` is it with its faces oriented when asked
+  let orientation: Orientation | null = null;
   let fileName = '';
   let loadToken = 0;
 
@@ -74,6 +79,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (p.test.length !== 3) p.test = [...body.centre];
     p.test[i] = v; save(); renderTest(); draw();
   }, { id: `v${'xyz'[i]}`, width: '6em' }));
+  const orientBox = checkbox('orient faces consistently', p.orient, (v) => { p.orient = v; save(); if (raw) setBody(raw); });
+  const orientInput = orientBox.querySelector('input')!;
+  orientInput.id = 'body-orient';
+  orientBox.title = 'a body whose faces are not consistently wound: turn faces to agree with their neighbours across shared edges, then outward by the signed volume; off, the planes are those of the file';
   const centreButton = button('centre', () => { p.test = []; save(); showTest(); renderTest(); draw(); }, { title: "put V at the body's centre", class: 'small' });
 
   const zone = h('div', { class: 'drop-zone row' });
@@ -88,7 +97,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     h('div', { class: 'body-page' },
       h('h1', { text: 'Lab 4: a body from an OBJ file, its planes, a point inside it' }),
       h('p', { class: 'lead', text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). Drop an .obj file anywhere on the panel below; Tab to the drawing and the arrow keys move V.' }),
-      h('section', { class: 'panel' }, h('div', { class: 'row' }, bodySelect, drop.picker, dropSelect), message),
+      h('section', { class: 'panel' }, h('div', { class: 'row' }, bodySelect, drop.picker, dropSelect, orientBox), message),
       zone,
     ),
   );
@@ -118,7 +127,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       return;
     }
     fileName = name;
-    body = r.body;
+    setBody(r.body, false);
     fileOption(bodySel, `your file: ${name}`);
     if (!restored) { p.test = []; p.page = 0; }
     p.body = 'file';
@@ -150,9 +159,16 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const token = ++loadToken;
     status.textContent = `loading ${name}…`;
     loadBundledBody(name).then(
-      (b) => { if (token !== loadToken || ctx.signal.aborted) return; body = b; fileName = ''; fileOption(bodySel, null); bodySel.value = name; showMessage(''); shown(); },
+      (b) => { if (token !== loadToken || ctx.signal.aborted) return; setBody(b, false); fileName = ''; fileOption(bodySel, null); bodySel.value = name; showMessage(''); shown(); },
       (e: unknown) => { if (token === loadToken) showMessage(`The ${name} body could not be loaded: ${String(e)}`); },
     );
+  }
+
+  /** The body as read; shown with its faces oriented when it is not consistently wound and "orient" is ticked. */
+  function setBody(b: Body, show = true) {
+    raw = b;
+    ({ body, orientation } = !b.consistent && p.orient ? orientBody(b) : { body: b, orientation: null });
+    if (show) shown();
   }
 
   function shown() {
@@ -172,7 +188,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     status.textContent = `${fileName || b.name}: ${b.vertexCount} vertices, ${b.faceCount} faces (triangles), ${b.edges.length / 2} edges`;
     const v3 = (v: readonly number[]) => `(${v.map((x) => formatNumber(x, 5)).join(', ')})`;
     const yes = (x: boolean) => (x ? 'yes' : 'no');
-    const orientation = !b.consistent ? 'the faces are not consistently wound, so the normals cannot be oriented'
+    const o = orientation;
+    const winding = o ? `not consistently wound in the file; ${o.flipped} ${o.flipped === 1 ? 'face was' : 'faces were'} turned to agree with their neighbours${o.closedComponents ? ', outward by the sign of the volume' : ''}${b.consistent ? '' : ' (some edges still disagree: an edge of more than two faces, or a twist like a Möbius strip)'}; the planes below are of the turned faces`
+      : !b.consistent ? 'the faces are not consistently wound, so the normals cannot be oriented (tick "orient faces consistently" to turn them)'
       : b.flipped ? 'the faces were wound clockwise seen from outside (normals inward); they were reversed, so the normals now point outward'
       : 'counter-clockwise seen from outside: the normals point outward';
     clear(facts);
@@ -180,7 +198,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       ...([
         ['min', v3(b.min)], ['max', v3(b.max)], ['centre', v3(b.centre)], ['size', v3(b.size)],
         ['closed', yes(b.closed) + (b.closed ? '' : ' (some edges belong to one face only: the surface has holes)')],
-        ['winding', orientation],
+        ['winding', winding],
         ['convex', yes(b.convex) + (b.convex ? ': the test 4.12/4.13 applies' : ': points are tested by ray casting (section 4.8)')],
         ['signed volume', formatNumber(b.volume, 6)],
       ] as [string, string][]).map(([k, v]) => h('tr', { 'data-key': k }, h('td', { class: 'muted', text: k }), h('td', { text: v })))));
@@ -235,8 +253,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   ctx.onQueryChange((q) => {
     const next = readParams(schema, q).values as Params;
     const bodyChanged = next.body !== p.body && next.body !== 'file';
+    const orientChanged = next.orient !== p.orient;
     Object.assign(p, next);
-    if (bodyChanged) load(); else if (body) shown();
+    orientInput.checked = p.orient;
+    if (bodyChanged) load(); else if (raw && orientChanged) setBody(raw); else if (body) shown();
   });
 
   // Keyboard on the drawing: arrows move V in the drawn plane, Page Up / Page Down along the
