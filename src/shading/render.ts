@@ -54,17 +54,15 @@ export const DEFAULT_HALF_EXTENT = 2;
 
 /**
  * A light "above and to the right of the eye": the eye moved by H/2 along the eye system's x
- * (right) and y (up) axes. With `inView`, at (0.08 H, 0.1 H, 0.25 H) in the eye system instead —
- * right of and above the line of sight, in front of the eye — so that the page can show and drag
- * its marker. Falls back to above the eye when the view is undefined.
+ * (right) and y (up) axes (the CLI's default; the page swings its light with src/shading/light-sphere.ts).
+ * Falls back to above the eye when the view is undefined.
  */
-export function defaultLight(eye: ArrayLike<number>, gaze: ArrayLike<number>, inView = false): number[] {
+export function defaultLight(eye: ArrayLike<number>, gaze: ArrayLike<number>): number[] {
   const v = viewTransform(eye, gaze);
   if (!v.ok) return [eye[0], eye[1], eye[2] + 2];
   const T = v.T, H = v.H;
-  const [a, b, c] = inView ? [0.08, 0.1, 0.25] : [0.5, 0.5, 0];
   // the eye axes in the scene are the columns of T's rotation part
-  return [0, 1, 2].map((i) => eye[i] + H * (a * T[4 * i] + b * T[4 * i + 1] + c * T[4 * i + 2]));
+  return [0, 1, 2].map((i) => eye[i] + H * 0.5 * (T[4 * i] + T[4 * i + 1]));
 }
 
 export interface PixelRect { x0: number; y0: number; x1: number; y1: number }

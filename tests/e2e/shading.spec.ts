@@ -33,7 +33,7 @@ for (const body of ['cube', 'bunny']) {
 }
 
 for (const body of ['tetrahedron', 'icosphere', 'torus']) {
-  test(`${body}: every mode (and Phong with specular) stays under the aim against WebGL`, async ({ page }) => {
+  test(`${body}: every mode (Phong with and without specular) stays under the aim against WebGL`, async ({ page }) => {
     await page.goto(`#/shading?body=${body}&mode=wire&size=512`);
     let { n, share } = await compared(page, 0);
     expect(share).toBeLessThan(AIM);
@@ -42,9 +42,11 @@ for (const body of ['tetrahedron', 'icosphere', 'torus']) {
       ({ n, share } = await compared(page, n));
       expect(share, `${body} ${mode}`).toBeLessThan(AIM);
     }
-    await page.locator('#shading-specular').check();
+    // specular (7.9) is on by default; without it, (7.7) alone
+    await expect(page.locator('#shading-specular')).toBeChecked();
+    await page.locator('#shading-specular').uncheck();
     ({ n, share } = await compared(page, n));
-    expect(share, `${body} phong + specular`).toBeLessThan(AIM);
+    expect(share, `${body} phong without specular`).toBeLessThan(AIM);
   });
 }
 
@@ -137,4 +139,79 @@ test('the image size can be changed; both paths follow', async ({ page }) => {
   expect(await page.locator('#shading-ours').evaluate((c) => (c as HTMLCanvasElement).width)).toBe(256);
   expect(await page.locator('#shading-gl-canvas').evaluate((c) => (c as HTMLCanvasElement).width)).toBe(256);
   expect(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('size')).toBe('256');
+});
+
+// --- issue 11 item 6: the light swings around the body; the body colour does something
+const vec = async (page: Page, key: string) => Promise.all(['x', 'y', 'z'].map(async (c) => Number(await page.locator(`#shading-${key}-${c}`).inputValue())));
+const cosine = (a: number[], b: number[]) => (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / Math.hypot(...a) / Math.hypot(...b);
+async function dragLightTo(page: Page, x: number, y: number) {
+  const [mx, my] = (await page.locator('#shading-ours').getAttribute('data-light'))!.split(',').map(Number);
+  const box = (await page.locator('#shading-ours').boundingBox())!;
+  await page.mouse.move(box.x + mx, box.y + my);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(box.x + mx + ((x - mx) * k) / 10, box.y + my + ((y - my) * k) / 10);
+  await page.mouse.up();
+}
+
+test('dragging the light to the corner of the image lights the body from behind, half-way out from the side', async ({ page }) => {
+  await page.goto('#/shading?body=icosphere&mode=gouraud');
+  let { n } = await compared(page, 0);
+  const eye = await vec(page, 'eye');
+  const front = await page.locator('#shading-ours').screenshot();
+  await dragLightTo(page, 3, 397); // the bottom-left corner of the 400 × 400 image
+  ({ n } = await compared(page, n));
+  const back = await vec(page, 'light');
+  expect(cosine(back, eye), `light ${back} seen from the centre, against the eye ${eye}`).toBeLessThan(-0.9);
+  expect((await page.locator('#shading-ours').screenshot()).equals(front)).toBe(false);
+  // the marker followed the pointer and says the light is behind the body
+  const [bx, by] = (await page.locator('#shading-ours').getAttribute('data-light'))!.split(',').map(Number);
+  expect(Math.hypot(bx - 3, by - 397)).toBeLessThan(3);
+  await expect(page.locator('#shading-ours')).toHaveAttribute('data-light-side', 'behind');
+  // (just inside) half of the way from the centre to the corner: from the side
+  await dragLightTo(page, 200 + 100 * Math.SQRT2 - 4, 200);
+  ({ n } = await compared(page, n));
+  const side = await vec(page, 'light');
+  expect(Math.abs(cosine(side, eye)), `light ${side}`).toBeLessThan(0.1);
+  await expect(page.locator('#shading-ours')).toHaveAttribute('data-light-side', 'front');
+});
+
+test('picking a body colour shows it: RGB is switched on and the image changes', async ({ page }) => {
+  await page.goto('#/shading?body=cube&mode=flat');
+  let { n } = await compared(page, 0);
+  await expect(page.locator('#shading-rgb')).not.toBeChecked();
+  const grey = await page.locator('#shading-ours').screenshot();
+  await page.locator('#shading-colour').fill('#3070e0');
+  ({ n } = await compared(page, n));
+  await expect(page.locator('#shading-rgb')).toBeChecked();
+  expect((await page.locator('#shading-ours').screenshot()).equals(grey)).toBe(false);
+  expect(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('rgb')).toBe('1');
+});
+
+// --- issue 11 item 7: a body whose faces are not consistently wound is oriented for display
+/** The assignment's cube with one triangle of each of the three walls seen from the default eye reversed. */
+const TEMPLE = [
+  'v 0 0 0', 'v 0 0 1', 'v 1 0 0', 'v 1 0 1', 'v 1 1 0', 'v 1 1 1', 'v 0 1 0', 'v 0 1 1',
+  'f 1 3 2', 'f 3 4 2', 'f 3 4 5', 'f 5 6 4', 'f 5 6 7', 'f 7 8 6', 'f 7 1 8', 'f 1 2 8', 'f 1 5 3', 'f 1 7 5', 'f 2 6 4', 'f 2 6 8',
+].join('\n') + '\n';
+
+test('a body not consistently wound is shown oriented (as the consistent file), with a note; its own winding is one click away', async ({ page }) => {
+  await page.goto('#/shading?body=cube&mode=flat');
+  let { n, share } = await compared(page, 0);
+  const right = await page.locator('#shading-ours').screenshot();
+  const drawn = await page.locator('#stat-drawn').textContent();
+  await page.locator('#shading-file').setInputFiles({ name: 'temple.obj', mimeType: 'text/plain', buffer: Buffer.from(TEMPLE) });
+  await expect(page.locator('#stat-body')).toContainText('temple.obj');
+  ({ n, share } = await compared(page, n));
+  await expect(page.locator('#shading-orient')).toBeChecked();
+  await expect(page.locator('#stat-body')).toContainText('3 faces turned');
+  await expect(page.locator('#stat-drawn')).toHaveText(drawn!);
+  expect(share).toBeLessThan(AIM);
+  expect((await page.locator('#shading-ours').screenshot()).equals(right), 'the oriented temple looks like the cube').toBe(true);
+  // the file's own winding: three faces lost to back-face removal, the walls see-through
+  await page.locator('#shading-orient').uncheck();
+  ({ n } = await compared(page, n));
+  await expect(page.locator('#stat-body')).toContainText('not consistently wound');
+  expect(Number(await page.locator('#stat-drawn').textContent())).toBe(Number(drawn) - 3);
+  expect((await page.locator('#shading-ours').screenshot()).equals(right)).toBe(false);
+  expect(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('orient')).toBe('0');
 });

@@ -1,12 +1,11 @@
 // Pointer input on our view of lab 7: drag to orbit the eye about the gaze, drag the light's
-// marker to move the light in the plane parallel to the projection plane, wheel to zoom (the
-// viewport's extent). Pointer capture; pointercancel ends a drag like pointerup. The keyboard's
-// equivalents are keyAction (arrows, Shift + arrows, + / −).
+// marker to swing the light on a sphere about the body's centre (src/shading/light-sphere.ts: at
+// the image centre it shines from the eye's side, half-way to a corner from the side, at a corner
+// from behind), wheel to zoom (the viewport's extent). Pointer capture; pointercancel ends a drag
+// like pointerup. The keyboard's equivalents are keyAction (arrows, Shift + arrows, + / −).
 import type { CanvasView } from '../../ui/canvas-view.ts';
-import { viewTransform } from '../../view/transform.ts';
-import { makeViewport, fromPixel, pixelX, pixelY } from '../../view/viewport.ts';
-import { nearPlane } from '../../view/project.ts';
 import { orbitEye } from '../../view/orbit.ts';
+import { lightHandle, lightAtHandle } from '../../shading/light-sphere.ts';
 
 export interface InteractionState {
   eye: number[];
@@ -16,20 +15,19 @@ export interface InteractionState {
 }
 
 export interface Interaction {
-  /** Where the light's marker is, in canvas CSS pixels, or null when the light is behind the eye. */
+  /** Where the light's marker is, in canvas CSS pixels, or null when the view is undefined. */
   lightMarker(): [number, number] | null;
+  /** The light is being dragged (the page then draws the circle where the light is at the side). */
+  draggingLight(): boolean;
 }
 
 const HIT = 14; // CSS pixels: larger than the drawn marker
 const MAX_ELEVATION = (85 * Math.PI) / 180; // lookAt has no answer straight above the gaze
 
-/** Eye-system coordinates of a scene point, or null when the view is undefined. */
-function toEyeSystem(s: InteractionState, p: number[]): { e: number[]; T: Float64Array; H: number } | null {
-  const v = viewTransform(s.eye, s.gaze);
-  if (!v.ok) return null;
-  const T = v.T;
-  const e = [0, 1, 2].map((j) => p[0] * T[j] + p[1] * T[4 + j] + p[2] * T[8 + j] + T[12 + j]);
-  return { e, T, H: v.H };
+/** Distance of the light from the body's centre; a light at the centre is dragged out to the eye's distance. */
+function lightRadius(s: InteractionState): number {
+  const r = Math.hypot(s.light[0], s.light[1], s.light[2]);
+  return r > 1e-9 ? r : Math.max(1, Math.hypot(s.eye[0], s.eye[1], s.eye[2]));
 }
 
 export function attachInteraction(
@@ -42,14 +40,14 @@ export function attachInteraction(
   const opts = { signal };
   let drag: { kind: 'orbit' | 'light'; x: number; y: number; id: number } | null = null;
 
+  // the handle's unit is half the image's diagonal, from the image's centre (light-sphere.ts)
+  const handleScale = () => Math.hypot(view.framebuffer.width, view.framebuffer.height) / 2;
   const lightMarker = (): [number, number] | null => {
     const s = state();
-    const r = toEyeSystem(s, s.light);
-    if (!r || !(r.e[2] > nearPlane(r.H))) return null;
-    const fb = view.framebuffer;
-    const vp = makeViewport(fb.width, fb.height, s.extent);
-    const px = pixelX(vp, (r.e[0] * r.H) / r.e[2]), py = pixelY(vp, (r.e[1] * r.H) / r.e[2]);
-    return view.pixelCentre(px, py);
+    const u = lightHandle(s.eye, s.gaze, s.light);
+    if (!u) return null;
+    const fb = view.framebuffer, k = handleScale();
+    return view.toCss(fb.width / 2 + u[0] * k, fb.height / 2 + u[1] * k);
   };
 
   const cssOf = (e: PointerEvent): [number, number] => {
@@ -91,18 +89,12 @@ export function attachInteraction(
       s.eye[2] = g[2] + r * Math.sin(el);
       onChange('eye', true);
     } else {
-      // keep the light's depth in the eye system; move it under the pointer
-      const r = toEyeSystem(s, s.light);
-      if (!r) return;
-      const fb = view.framebuffer;
-      const vp = makeViewport(fb.width, fb.height, s.extent);
+      // the handle under the pointer; the light keeps its distance from the body's centre
+      const fb = view.framebuffer, k = handleScale();
       const p = view.toPixel(e);
-      const [xp, yp] = fromPixel(vp, p.fx - 0.5, p.fy - 0.5);
-      const z = r.e[2];
-      const xe = (xp * z) / r.H, ye = (yp * z) / r.H;
-      // back to the scene: p = O + x_o X + y_o Y + z_o Z, the axes being the columns of T
-      const T = r.T;
-      for (let i = 0; i < 3; i++) s.light[i] = s.eye[i] + xe * T[4 * i] + ye * T[4 * i + 1] + z * T[4 * i + 2];
+      const L = lightAtHandle(s.eye, s.gaze, [(p.fx - fb.width / 2) / k, (p.fy - fb.height / 2) / k], lightRadius(s));
+      if (!L) return;
+      for (let i = 0; i < 3; i++) s.light[i] = L[i];
       onChange('light', true);
     }
   }, opts);
@@ -124,19 +116,20 @@ export function attachInteraction(
     onChange('extent', false);
   }, { signal, passive: false });
 
-  return { lightMarker };
+  return { lightMarker, draggingLight: () => drag?.kind === 'light' };
 }
 
-/** Orbit angle per arrow press (radians), as on #/projection; the light moves a tenth of the view per press. */
+/** Orbit angle per arrow press (radians), as on #/projection; the light swings 9° per press. */
 export const KEY_ANGLE = (5 * Math.PI) / 180;
 export const KEY_ZOOM = 0.9;
-const LIGHT_STEP = 0.1;
+const LIGHT_STEP = 0.05; // of the handle's disc: π × 0.05 = 9°
 
 /**
  * Keyboard on our view (it is focusable): arrows orbit the eye about the gaze (←/→ azimuth,
- * ↑/↓ elevation), Shift + arrows move the light in the plane parallel to the projection plane
- * (a tenth of the view per press, its depth kept), + / − zoom (the viewport's extent, like the
- * wheel). Returns what the key did (for the live region), or null when the key is not one.
+ * ↑/↓ elevation), Shift + arrows move the light's handle as the pointer would (the light swings
+ * about the body's centre towards that side of the image, 9° per press; past the side it goes
+ * behind the body), + / − zoom (the viewport's extent, like the wheel). Returns what the key did
+ * (for the live region), or null when the key is not one.
  */
 export function keyAction(s: InteractionState, key: string, shift: boolean): { what: 'eye' | 'light' | 'extent'; said: string } | null {
   const arrows: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
@@ -147,15 +140,11 @@ export function keyAction(s: InteractionState, key: string, shift: boolean): { w
     return { what: 'eye', said: `eye ${s.eye.map((x) => x.toFixed(2)).join(', ')}` };
   }
   if (a) {
-    const r = toEyeSystem(s, s.light);
-    if (!r) return null;
-    // the light's depth stays; x_o, y_o move by a tenth of the plane's half-width at that depth
-    const z = r.e[2] > 0 ? r.e[2] : r.H;
-    const step = (LIGHT_STEP * s.extent * z) / r.H;
-    const xe = r.e[0] + a[0] * step, ye = r.e[1] + a[1] * step, ze = r.e[2];
-    const T = r.T;
-    // back to the scene: p = O + x_o X + y_o Y + z_o Z, the axes being the columns of T
-    for (let i = 0; i < 3; i++) s.light[i] = s.eye[i] + xe * T[4 * i] + ye * T[4 * i + 1] + ze * T[4 * i + 2];
+    const u = lightHandle(s.eye, s.gaze, s.light);
+    if (!u) return null;
+    const L = lightAtHandle(s.eye, s.gaze, [u[0] + a[0] * LIGHT_STEP, u[1] + a[1] * LIGHT_STEP], lightRadius(s));
+    if (!L) return null;
+    for (let i = 0; i < 3; i++) s.light[i] = L[i];
     return { what: 'light', said: `light ${s.light.map((x) => x.toFixed(2)).join(', ')}` };
   }
   if (key === '+' || key === '=' || key === '-' || key === '_') {

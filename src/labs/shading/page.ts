@@ -3,12 +3,12 @@
 // constant, Gouraud, Phong — by our rasterizer with a z-buffer; beside it WebGL draws the same
 // scene with gl-matrix lookAt + perspective, and a third panel shows where the two differ.
 import { normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { orientBody, type Orientation } from '../../geometry/orient.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import { diffFramebuffers, type DiffResult } from '../../raster/diff.ts';
 import { shadeBody, renderScene, type SceneBody, type SceneOptions, type SceneStats, type ShadingMode } from '../../shading/render.ts';
-import { defaultLighting } from '../../shading/illumination.ts';
 import { createGlView, readFramebuffer, disposeGlView, setGlZoom, type GlView } from '../../gl/glview.ts';
 import { MeshRenderer } from '../../gl/mesh-renderer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
@@ -21,7 +21,7 @@ import { loadObjBody } from '../../ui/obj-load.ts';
 import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
 import '../../ui/canvas-keys.css';
 import type { PageContext } from '../types.ts';
-import { schema, hexToUnit, type Params } from './params.ts';
+import { schema, lightingOf, type Params } from './params.ts';
 import { attachInteraction, keyAction } from './interaction.ts';
 import { statsPanel } from './stats.ts';
 
@@ -98,9 +98,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     checkbox('distance (7.10)', p.distance, (v) => { p.distance = v; changed(); }),
     checkbox('RGB', p.rgb, (v) => { p.rgb = v; changed(); }),
     checkbox('WebGL comparison', p.gl, (v) => { p.gl = v; setupGl(); changed(); }),
+    checkbox('orient faces', p.orient, (v) => { p.orient = v; save(); if (rawBody) use(rawBody, rawLabel); }),
   ];
-  const ids = ['zbuffer', 'persp', 'minimax', 'specular', 'distance', 'rgb', 'gl'];
+  const ids = ['zbuffer', 'persp', 'minimax', 'specular', 'distance', 'rgb', 'gl', 'orient'];
   toggles.forEach((t, i) => (t.querySelector('input')!.id = `shading-${ids[i]}`));
+  toggles[5].title = 'the body and light colours scale k_a, k_d and I_i per channel; without RGB the one intensity of the assignment (I_r) is drawn grey';
+  toggles[7].title = 'a body whose faces are not consistently wound: turn faces to agree with their neighbours across shared edges, then outward (for display; untick for the file as it is)';
   const vecFields = (key: 'eye' | 'gaze' | 'light') => [0, 1, 2].map((i) => numberField(`${key} ${'xyz'[i]}`, p[key][i], (v) => { p[key][i] = v; changed(); }, { id: `shading-${key}-${'xyz'[i]}`, width: '4.5em' }));
   const eyeF = vecFields('eye'), gazeF = vecFields('gaze'), lightF = vecFields('light');
   const num = (key: 'Ia' | 'ka' | 'Ii' | 'kd' | 'ks' | 'n' | 'k' | 'extent', min: number, max: number) =>
@@ -108,7 +111,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const numF = [num('Ia', 0, 255), num('ka', 0, 1), num('Ii', 0, 1000), num('kd', 0, 1), num('ks', 0, 1), num('n', 0.1, 1000), num('k', 0, 100), num('extent', 0.05, 50)];
   const colourInput = (key: 'colour' | 'lightColour', label: string) => {
     const c = h('input', { type: 'color', value: p[key], id: `shading-${key}`, 'aria-label': label });
-    c.addEventListener('input', () => { p[key] = c.value; changed(); });
+    c.addEventListener('input', () => {
+      p[key] = c.value;
+      // the colours only act with RGB (without it the assignment's single intensity is drawn grey): picking one turns it on
+      if (!p.rgb) { p.rgb = true; (toggles[5].querySelector('input') as HTMLInputElement).checked = true; ours.coords.textContent = 'RGB on: the colours act per channel'; }
+      changed();
+    });
     return h('label', { class: 'field' }, h('span', { text: label }), c);
   };
   const zone = h('div', { class: 'drop-zone' });
@@ -127,7 +135,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     h('style', { text: STYLE }),
     h('div', { class: 'shading-page' },
       h('h1', { text: 'Lab 7: back faces, constant, Gouraud and Phong shading' }),
-      h('p', { class: 'lead', text: 'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit, drag the yellow light, use the wheel to zoom; drop an .obj file on the images. Keyboard: Tab to our image, then arrows orbit, Shift + arrows move the light, + / − zoom, 1–4 the mode, B the rear-face removal, Z the z-buffer.' }),
+      h('p', { class: 'lead', text: 'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit; drag the yellow light marker to swing the light around the body (at the centre of the image it shines from the eye, on the dashed circle from the side, out at the corners from behind: the marker is then hollow); use the wheel to zoom; drop an .obj file on the images. Keyboard: Tab to our image, then arrows orbit, Shift + arrows swing the light, + / − zoom, 1–4 the mode, B the rear-face removal, Z the z-buffer.' }),
       h('section', { class: 'panel' },
         h('div', { class: 'row' }, bodySelect, drop.picker, modeSelect, bfSelect, sizeSelect),
         h('div', { class: 'row' }, ...toggles),
@@ -217,7 +225,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   function syncControls() {
     (modeSelect.querySelector('select') as HTMLSelectElement).value = p.mode;
     (bfSelect.querySelector('select') as HTMLSelectElement).value = p.backfaces;
-    const flags = [p.zbuffer, p.persp, p.minimax, p.specular, p.distance, p.rgb, p.gl];
+    const flags = [p.zbuffer, p.persp, p.minimax, p.specular, p.distance, p.rgb, p.gl, p.orient];
     toggles.forEach((t, i) => ((t.querySelector('input') as HTMLInputElement).checked = flags[i]));
     eyeF.forEach((f, i) => f.set(p.eye[i])); gazeF.forEach((f, i) => f.set(p.gaze[i])); lightF.forEach((f, i) => f.set(p.light[i]));
     const nums = [p.Ia, p.ka, p.Ii, p.kd, p.ks, p.n, p.k, round3(p.extent)];
@@ -238,17 +246,24 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     }
     const m = interaction.lightMarker();
     ours.canvas.dataset.light = m ? `${m[0].toFixed(1)},${m[1].toFixed(1)}` : '';
+    // beyond the circle where the light is at the side (half-way to the corners) it is behind the body: a hollow marker
+    const [cx, cy] = ours.toCss(fb.width / 2, fb.height / 2);
+    const side = Math.hypot(cx, cy) / 2;
+    const behind = !!m && Math.hypot(m[0] - cx, m[1] - cy) > side;
+    ours.canvas.dataset.lightSide = m ? (behind ? 'behind' : 'front') : '';
+    if (interaction.draggingLight()) {
+      o.save(); o.setLineDash([4, 5]); o.strokeStyle = 'rgba(255, 216, 61, 0.6)'; o.lineWidth = 1;
+      o.beginPath(); o.arc(cx, cy, side, 0, 2 * Math.PI); o.stroke(); o.restore();
+    }
     if (m) {
       o.beginPath(); o.arc(m[0], m[1], 7, 0, 2 * Math.PI);
-      o.fillStyle = '#ffd83d'; o.fill(); o.strokeStyle = '#6b5200'; o.lineWidth = 1.5; o.stroke();
+      if (!behind) { o.fillStyle = '#ffd83d'; o.fill(); }
+      o.strokeStyle = behind ? '#ffd83d' : '#6b5200'; o.lineWidth = behind ? 2.5 : 1.5; o.stroke();
     }
   });
 
   function options(): SceneOptions {
-    const L = defaultLighting(p.light, p.eye);
-    L.Ia = p.Ia; L.ka = p.ka; L.Ii = p.Ii; L.kd = p.kd;
-    L.specular = p.specular; L.ks = p.ks; L.n = p.n; L.distance = p.distance; L.k = p.k;
-    if (p.rgb) { L.body = hexToUnit(p.colour); L.lightColor = hexToUnit(p.lightColour); }
+    const L = lightingOf(p);
     return { eye: p.eye, gaze: p.gaze, mode: p.mode as ShadingMode, lighting: L, backFaces: p.backfaces as SceneOptions['backFaces'], zBuffer: p.zbuffer, perspectiveCorrect: p.persp, halfExtent: p.extent, background: BACKGROUND, wireColor: WIRE };
   }
 
@@ -330,11 +345,16 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (text) eyeNote.append(h('div', { class: 'notice warn', text }));
   }
 
+  /** The body as read (before orientation) and its label, to show it again when "orient faces" changes. */
+  let rawBody: Body | null = null, rawLabel = '';
   function use(b: Body, label: string) {
+    rawBody = b; rawLabel = label;
+    let orientation: Orientation | null = null;
+    if (!b.consistent && p.orient) ({ body: b, orientation } = orientBody(b)); // for display only: the file is not changed
     body = normalizeBody(b); // section 7.2
     scene = shadeBody(body);
     mesh?.setBody(scene);
-    stats.setBody(label, body);
+    stats.setBody(label, body, orientation, rawBody.consistent);
     changed();
   }
 
@@ -415,11 +435,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const bodyChanged = next.body !== p.body;
     const sizeChanged = next.size !== p.size;
     const glChanged = next.gl !== p.gl;
+    const orientChanged = next.orient !== p.orient;
     Object.assign(p, next);
     syncControls();
     if (glChanged && !sizeChanged) setupGl();
     if (sizeChanged) { resize(); (sizeSelect.querySelector('select') as HTMLSelectElement).value = String(p.size); }
-    if (bodyChanged) load(); else changed();
+    if (bodyChanged) load(); else if (orientChanged && rawBody) use(rawBody, rawLabel); else changed();
   });
 
   setupGl();

@@ -1,6 +1,8 @@
 // The lab 7 page's parameters: one plain object, stored in the URL hash.
 import { BODY_NAMES } from '../../geometry/bodies.ts';
-import { SHADING_MODES, DEFAULT_HALF_EXTENT, defaultLight } from '../../shading/render.ts';
+import { SHADING_MODES, DEFAULT_HALF_EXTENT } from '../../shading/render.ts';
+import { lightAtHandle } from '../../shading/light-sphere.ts';
+import { defaultLighting, type Lighting } from '../../shading/illumination.ts';
 import { type Schema, type Values } from '../../ui/params.ts';
 import { numberListParam } from '../../ui/numlist.ts';
 
@@ -20,19 +22,22 @@ export const schema = {
   mode: { type: 'enum', default: 'gouraud', options: SHADING_MODES },
   eye: point(PAGE_EYE),
   gaze: point([0, 0, 0]),
-  light: point(round(defaultLight(PAGE_EYE, [0, 0, 0], true))),
+  /** Up and to the right of the eye seen from the body, 30° from it (handle 0.12, 0.12 of light-sphere.ts), as far away as the eye. */
+  light: point(round(lightAtHandle(PAGE_EYE, [0, 0, 0], [0.12, 0.12], Math.hypot(...PAGE_EYE))!)),
   /** Viewport: plane units from the centre to the nearer edge (the wheel changes it). */
   extent: { type: 'number', default: DEFAULT_HALF_EXTENT, min: 0.05, max: 50 },
   backfaces: { type: 'enum', default: 'angle', options: ['angle', 'plane', 'projection', 'off'] },
   zbuffer: { type: 'bool', default: true },
   persp: { type: 'bool', default: true },
   minimax: { type: 'bool', default: false },
+  // I_a k_a + I_i k_d = 51 + 153 = 204 leaves room for the highlight of (7.9), I_i k_s = 77: a
+  // face turned to the light is not white already; the unlit side (51) stands out from the background
   Ia: { type: 'number', default: 255, min: 0, max: 255 },
   ka: { type: 'number', default: 0.2, min: 0, max: 1 },
   Ii: { type: 'number', default: 255, min: 0, max: 1000 },
-  kd: { type: 'number', default: 0.8, min: 0, max: 1 },
-  specular: { type: 'bool', default: false },
-  ks: { type: 'number', default: 0.5, min: 0, max: 1 },
+  kd: { type: 'number', default: 0.6, min: 0, max: 1 },
+  specular: { type: 'bool', default: true },
+  ks: { type: 'number', default: 0.3, min: 0, max: 1 },
   n: { type: 'number', default: 20, min: 0.1, max: 1000 },
   distance: { type: 'bool', default: false },
   k: { type: 'number', default: 1, min: 0, max: 100 },
@@ -41,6 +46,8 @@ export const schema = {
   lightColour: { type: 'custom', default: '#ffffff', parse: (t: string) => (/^#[0-9a-f]{6}$/i.test(t) ? t.toLowerCase() : null), format: (v: string) => v },
   size: { type: 'number', default: 400, min: 64, max: 1024, int: true },
   gl: { type: 'bool', default: true },
+  /** A body whose faces are not consistently wound is shown with them oriented (src/geometry/orient.ts); 0: the file's own winding. */
+  orient: { type: 'bool', default: true },
 } satisfies Schema;
 export type Params = Values<typeof schema>;
 
@@ -48,4 +55,13 @@ export type Params = Values<typeof schema>;
 export function hexToUnit(hex: string): [number, number, number] {
   const v = parseInt(hex.slice(1), 16);
   return [((v >> 16) & 255) / 255, ((v >> 8) & 255) / 255, (v & 255) / 255];
+}
+
+/** The illumination model's parameters (7.5–7.10) of the page's values; the body and light colours only with RGB. */
+export function lightingOf(p: Params): Lighting {
+  const L = defaultLighting(p.light, p.eye);
+  L.Ia = p.Ia; L.ka = p.ka; L.Ii = p.Ii; L.kd = p.kd;
+  L.specular = p.specular; L.ks = p.ks; L.n = p.n; L.distance = p.distance; L.k = p.k;
+  if (p.rgb) { L.body = hexToUnit(p.colour); L.lightColor = hexToUnit(p.lightColour); }
+  return L;
 }

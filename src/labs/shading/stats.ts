@@ -1,6 +1,7 @@
 // The numbers of lab 7 under the images: the body, the rear faces each test removes (7.1, 4.9,
 // 7.3) and whether they agree, the minimax rectangle, the frame time and the WebGL difference.
 import type { Body } from '../../geometry/body.ts';
+import type { Orientation } from '../../geometry/orient.ts';
 import type { DiffResult } from '../../raster/diff.ts';
 import type { SceneStats } from '../../shading/render.ts';
 import { h } from '../../ui/dom.ts';
@@ -30,8 +31,9 @@ export function statsPanel() {
   );
   return {
     element,
-    setBody(label: string, b: Body) {
-      c.body.textContent = `${label}: ${b.vertexCount} vertices, ${b.faceCount} triangles${b.consistent ? '' : ' (not consistently wound: back-face removal is unreliable)'}`;
+    /** `o`: how the faces were oriented for display, when the file's were not consistently wound. */
+    setBody(label: string, b: Body, o: Orientation | null = null, fileConsistent = b.consistent) {
+      c.body.textContent = `${label}: ${b.vertexCount} vertices, ${b.faceCount} triangles${windingNote(b, o, fileConsistent)}`;
     },
     update(st: SceneStats, ms: number, diff: DiffResult | null, glError: string | null) {
       if (!st.ok) {
@@ -57,4 +59,14 @@ export function statsPanel() {
       } else { c.diff.textContent = 'comparison off'; c.diff.removeAttribute('data-share'); }
     },
   };
+}
+
+/** What the stats say about the winding: nothing for a consistent file, else what orienting did (or could not do). */
+function windingNote(b: Body, o: Orientation | null, fileConsistent: boolean): string {
+  if (fileConsistent) return '';
+  if (!o) return ' (not consistently wound: back-face removal is unreliable, faces go missing; tick "orient faces" to turn them consistently for display)';
+  const turned = `not consistently wound in the file: ${o.flipped} ${o.flipped === 1 ? 'face' : 'faces'} turned to agree with ${o.flipped === 1 ? 'its' : 'their'} neighbours${o.closedComponents > 0 ? ' and point outward' : ''}, for display; untick "orient faces" for the file's own winding`;
+  if (b.consistent) return ` (${turned})`;
+  const why = [o.nonManifoldEdges ? `${o.nonManifoldEdges} ${o.nonManifoldEdges === 1 ? 'edge belongs' : 'edges belong'} to more than two faces` : '', o.nonOrientable ? 'part of the surface has a twist (like a Möbius strip) that no winding fits' : ''].filter(Boolean).join(' and ');
+  return ` (${turned}; still not consistent everywhere: ${why || 'some faces could not be matched'}, so back-face removal stays unreliable there)`;
 }

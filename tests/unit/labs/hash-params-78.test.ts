@@ -51,6 +51,12 @@ describe('limits that a link cannot pass', () => {
     expect(r.values.light).toEqual([1, 2, 3]);
     expect(r.problems.some((p) => p.startsWith('eye:'))).toBe(true);
   });
+  it('#/shading: a link without orient (all links before it) orients faces for display; orient=0 keeps the file\'s winding', () => {
+    expect(readParams(shading, new URLSearchParams({ body: 'file' })).values.orient).toBe(true);
+    const r = readParams(shading, new URLSearchParams({ orient: '0' }));
+    expect(r.values.orient).toBe(false);
+    expect(r.problems).toEqual([]);
+  });
   it('#/fractals refuses an area whose span would overflow and a resolution above the page limit', () => {
     const r = readParams(fractals, new URLSearchParams({ mu: '-1.7e308,1.7e308', msize: `${PAGE_MAX_SIDE + 1}x10`, mm: '1e9', jv: '-1,1' }));
     expect(r.values.mu).toEqual(fractals.mu.default);
