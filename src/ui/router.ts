@@ -2,7 +2,15 @@
 // cleans up when it is left. An error in a page shows a panel; the rest of the app keeps working.
 import type { PageContext, PageModule } from '../labs/types.ts';
 import { h, clear, button } from './dom.ts';
-import { loadState, saveState, clearState, savePrevious, loadPrevious, stateFile, parseStateFile } from './persist.ts';
+import {
+  loadState, saveState, clearState, stateFile, parseStateFile, keepState, dropState, loadHistory, loadTabState, saveTabState,
+  onStorageProblem, summarize, REPLACED_TEXT, HISTORY_MAX, type Replaced,
+} from './persist.ts';
+import { defaults, writeParams, type Schema } from './params.ts';
+
+/** history.state of every entry this app made or adopted: going back to one is not "opening a link". */
+const OWN = { icgLab: 1 } as const;
+const isOwnEntry = () => (history.state as { icgLab?: unknown } | null)?.icgLab === 1;
 
 export interface Route {
   path: string;
@@ -27,6 +35,12 @@ export type Resolve = (path: string) => { title: string; load: () => Promise<Pag
 export class Router {
   private current: { path: string; cleanups: (() => void)[]; queryFns: ((q: URLSearchParams) => void)[]; abort: AbortController; lastHash: string } | null = null;
   private generation = 0;
+  /** The notices of the page on screen, and whether it was told this visit that storage refuses its work. */
+  private notices: HTMLElement | null = null;
+  private storageTold = false;
+  private storageProblem: string | null = null;
+  /** Each lab page's defaults as a query (known once its module is loaded): the history list shows what differs. */
+  private defaultQueries = new Map<string, URLSearchParams>();
 
   constructor(
     private outlet: HTMLElement,
@@ -35,6 +49,17 @@ export class Router {
   ) {
     window.addEventListener('hashchange', () => this.sync());
     window.addEventListener('popstate', () => this.sync());
+    onStorageProblem((why) => {
+      this.storageProblem ??= why;
+      this.tellStorageProblem();
+    });
+  }
+
+  /** Once per page visit, visibly: the work cannot be kept (the page goes on working). */
+  private tellStorageProblem(): void {
+    if (this.storageTold || !this.notices || this.storageProblem === null) return;
+    this.storageTold = true;
+    this.notices.append(h('div', { class: 'notice warn storage-problem', role: 'alert', text: `Your work cannot be kept in this browser: ${this.storageProblem}. The page keeps working; “Export state” saves your input as a file.` }));
   }
 
   start(): void {
@@ -46,6 +71,12 @@ export class Router {
     const route = parseHash(hash);
     if (this.current && this.current.path === route.path) {
       if (this.current.lastHash === hash) return;
+      // A new address typed, pasted or clicked (not Back/Forward to this app's own entries) is a
+      // link: the page is mounted again, so restore() keeps the work it replaces.
+      if (this.isLab(route.path) && !isOwnEntry()) {
+        void this.mount(route, hash);
+        return;
+      }
       this.current.lastHash = hash;
       // A page that listens gets the new query; one that does not is mounted again from it.
       if (this.current.queryFns.length > 0) {
@@ -71,35 +102,51 @@ export class Router {
 
   private async mount(route: Route, hash: string): Promise<void> {
     this.leave();
+    this.notices = null;
+    this.storageTold = false;
+    this.storageProblem = null;
     const restored = this.restore(route);
+    const replaced = this.replaced;
     if (restored) hash = location.hash;
+    if (this.isLab(route.path)) history.replaceState(OWN, '', location.href); // this entry is the tab's own from now on
     const gen = ++this.generation;
     const state = { path: route.path, cleanups: [] as (() => void)[], queryFns: [] as ((q: URLSearchParams) => void)[], abort: new AbortController(), lastHash: hash };
     this.current = state;
     clear(this.outlet);
     this.onNavigate(route.path);
     const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
+    this.notices = notices;
     const root = h('div', { class: 'page' });
     const isLab = route.path !== '' && this.isLab(route.path);
     if (isLab) this.outlet.append(this.tools(route.path));
     this.outlet.append(notices, root);
     if (restored === 'stored') notices.append(h('div', { class: 'notice info', text: 'Your last work on this page was restored. “Reset to the assignment’s example” starts again from the assignment.' }));
-    if (restored === 'link') {
-      const undo = button('Go back to my saved work', () => {
-        const prev = loadPrevious(route.path);
-        if (prev !== null) this.go(route.path, new URLSearchParams(prev));
-      }, { class: 'small' });
-      notices.append(h('div', { class: 'notice info' }, 'This page shows the parameters of the link you opened; they replace your saved work on this page (kept one step back). ', undo));
+    const showEarlier = () => {
+      const d = this.outlet.querySelector<HTMLDetailsElement>('details.earlier-work');
+      if (d) {
+        d.open = true;
+        d.querySelector('summary')?.focus();
+      }
+    };
+    const earlierBtn = () => button('Earlier work…', showEarlier, { class: 'small' });
+    if (restored === 'link' && replaced !== null) {
+      const undo = button('Go back to my saved work', () => this.go(route.path, new URLSearchParams(replaced), 'restore'), { class: 'small' });
+      notices.append(h('div', { class: 'notice info' }, 'This page shows the parameters of the link you opened; your work on this page before it is kept under “Earlier work”. ', undo, ' ', earlierBtn()));
     }
+    if (restored === 'other-tab' && replaced !== null) {
+      const use = button('Use the other tab’s work', () => this.go(route.path, new URLSearchParams(replaced), 'restore'), { class: 'small' });
+      notices.append(h('div', { class: 'notice info' }, 'This tab shows its own work on this page; the work saved since in another tab is kept under “Earlier work”. ', use, ' ', earlierBtn()));
+    }
+    this.tellStorageProblem();
     const ctx: PageContext = {
       query: route.query,
       setQuery: (q, options) => {
         const next = `#/${route.path}${q.toString() ? '?' + q.toString() : ''}`;
-        if (isLab) saveState(route.path, q.toString());
+        if (isLab && gen === this.generation) this.save(route.path, q.toString());
         if (next === location.hash) return;
         state.lastHash = next;
-        if (options?.push) history.pushState(null, '', next);
-        else history.replaceState(history.state, '', next);
+        if (options?.push) history.pushState(OWN, '', next);
+        else history.replaceState(OWN, '', next);
       },
       onQueryChange: (fn) => state.queryFns.push(fn),
       onCleanup: (fn) => state.cleanups.push(fn),
@@ -117,7 +164,14 @@ export class Router {
       if (gen !== this.generation) return;
       // The page's parameter names, for tests that feed garbage to every one of them.
       const schema = (mod as { schema?: Record<string, unknown> }).schema;
-      if (schema) root.dataset.params = Object.keys(schema).join(',');
+      if (schema) {
+        root.dataset.params = Object.keys(schema).join(',');
+        try {
+          this.defaultQueries.set(route.path, writeParams(schema as Schema, defaults(schema as Schema)));
+        } catch {
+          /* the list then shows every parameter */
+        }
+      }
       await mod.mount(root, ctx);
     } catch (e) {
       if (gen !== this.generation) return;
@@ -158,6 +212,10 @@ export class Router {
   /** Reloads the current page with its defaults (the assignment's example), forgetting stored work. */
   reset(): void {
     const path = this.current?.path ?? '';
+    if (this.isLab(path)) {
+      this.keepCurrent(path, 'reset');
+      saveTabState(path, '');
+    }
     clearState(path);
     this.skipRestore = true;
     this.current = null;
@@ -172,39 +230,106 @@ export class Router {
     this.isLab = fn;
   }
 
+  /** The stored state the last restore() replaced (for the notice's button). */
+  private replaced: string | null = null;
+
   /**
-   * Before a lab page mounts: with no query in the URL, the stored work is put into it ('stored');
-   * a link with a query wins over different stored work, which is kept one step back ('link').
+   * Before a lab page mounts: with no query in the URL, the stored work is put into it ('stored').
+   * A query in the URL wins over different stored work, which goes into the page's history: when
+   * the entry is this tab's own (a reload, Back) the stored work came from another tab ('other-tab',
+   * or nothing to say when this tab wrote it), otherwise the address is a link ('link').
    */
-  private restore(route: Route): 'stored' | 'link' | null {
+  private restore(route: Route): 'stored' | 'link' | 'other-tab' | null {
+    this.replaced = null;
     if (!this.isLab(route.path)) return null;
     if (this.skipRestore) {
       this.skipRestore = false;
       return null;
     }
     const stored = loadState(route.path);
+    const mine = loadTabState(route.path);
     const q = route.query.toString();
     if (q === '') {
-      if (!stored) return null;
-      history.replaceState(history.state, '', `#/${route.path}?${stored}`);
+      if (!stored) {
+        saveTabState(route.path, '');
+        return null;
+      }
+      history.replaceState(OWN, '', `#/${route.path}?${stored}`);
       route.query = new URLSearchParams(stored);
+      saveTabState(route.path, stored);
       return 'stored';
     }
-    if (stored !== null && stored !== q) {
-      savePrevious(route.path, stored);
-      saveState(route.path, q);
-      return 'link';
-    }
-    return null;
+    saveTabState(route.path, q);
+    if (stored === null || stored === q) return null;
+    const why: Replaced = !isOwnEntry() ? 'link' : stored !== mine ? 'other-tab' : 'restore';
+    keepState(route.path, stored, why);
+    saveState(route.path, q);
+    this.replaced = stored;
+    return why === 'restore' ? null : why;
   }
 
-  /** Opens a route with the given query (a fresh mount). */
-  go(path: string, query: URLSearchParams): void {
-    saveState(path, query.toString());
+  /** Saves a page's work; work another tab saved since this tab's last write is kept in the history first. */
+  private save(path: string, q: string): void {
+    const stored = loadState(path);
+    if (stored !== null && stored !== q && stored !== loadTabState(path)) keepState(path, stored, 'other-tab');
+    saveState(path, q);
+    saveTabState(path, q);
+  }
+
+  /** Keeps the page's current state (and stored work another tab saved, if different) before it is replaced. */
+  private keepCurrent(path: string, why: Replaced): void {
+    const stored = loadState(path);
+    const shown = parseHash(location.hash).path === path ? parseHash(location.hash).query.toString() : stored;
+    if (stored !== null && stored !== shown && stored !== loadTabState(path)) keepState(path, stored, 'other-tab');
+    keepState(path, shown, why);
+  }
+
+  /**
+   * Opens a lab page with the given query (a fresh mount). The state it replaces goes into the
+   * page's history, `why` naming what replaced it; the query, if it was there, leaves the history.
+   */
+  go(path: string, query: URLSearchParams, why: Replaced = 'restore'): void {
+    const q = query.toString();
+    this.keepCurrent(path, why);
+    dropState(path, q);
+    saveState(path, q);
+    saveTabState(path, q);
     this.skipRestore = true;
     this.current = null;
-    history.replaceState(null, '', `#/${path}${query.toString() ? '?' + query.toString() : ''}`);
+    history.replaceState(OWN, '', `#/${path}${q ? '?' + q : ''}`);
     this.sync();
+  }
+
+  /** “Earlier work”: the page's history, newest first, each entry restorable (which keeps the current state in turn). */
+  private earlierWork(path: string): HTMLDetailsElement {
+    const summary = h('summary', { class: 'small', 'data-action': 'history' });
+    const body = h('div', { class: 'earlier-work-list' });
+    const d = h('details', { class: 'earlier-work' }, summary, body);
+    const fill = () => {
+      const list = loadHistory(path);
+      summary.textContent = `Earlier work (${list.length})`;
+      if (!d.open) return;
+      clear(body);
+      if (list.length === 0) {
+        body.append(h('p', { class: 'muted', text: `Nothing yet. When a link, an import, a reset or another tab replaces this page’s work, it is kept here (the last ${HISTORY_MAX}).` }));
+        return;
+      }
+      const base = this.defaultQueries.get(path);
+      const ol = h('ol', {});
+      for (const e of list) {
+        const when = e.t > 0 ? new Date(e.t) : null;
+        ol.append(h('li', {},
+          when ? h('time', { datetime: when.toISOString(), text: formatWhen(when) }) : h('span', { text: 'earlier' }),
+          ' · ', h('span', { class: 'muted', text: REPLACED_TEXT[e.why] }),
+          ' · ', h('span', { class: 'mono', text: summarize(e.q, base), title: e.q.length > 400 ? e.q.slice(0, 399) + '…' : e.q }),
+          ' ', button('Restore', () => this.go(path, new URLSearchParams(e.q), 'restore'), { class: 'small', 'aria-label': `Restore the work ${REPLACED_TEXT[e.why]} ${when ? formatWhen(when) : 'earlier'}` }),
+        ));
+      }
+      body.append(ol);
+    };
+    d.addEventListener('toggle', fill);
+    fill();
+    return d;
   }
 
   /** Reset / export / import for a lab page. */
@@ -219,7 +344,7 @@ export class Router {
       if (f.size > 1_000_000) return say(`“${f.name}” is too large for a state file (over 1 MB).`, 'error');
       const r = parseStateFile(await f.text(), path);
       if (!r.ok) return say(`Cannot import “${f.name}”: ${r.error}.`, 'error');
-      this.go(path, r.query);
+      this.go(path, r.query, 'import');
     });
     const exportState = () => {
       const q = parseHash(location.hash).query;
@@ -238,6 +363,13 @@ export class Router {
       button('Export state', exportState, { class: 'small', 'data-action': 'export', title: 'save this page’s input as a JSON file' }),
       button('Import state…', () => file.click(), { class: 'small', 'data-action': 'import', title: 'load a JSON file saved with Export state' }),
       file,
+      this.earlierWork(path),
     );
   }
+}
+
+/** A history entry's time: the clock time today, the date and time before. */
+function formatWhen(d: Date): string {
+  const today = new Date().toDateString() === d.toDateString();
+  return today ? d.toLocaleTimeString([], { hour: '2-digit', minute: '2-digit', second: '2-digit' }) : d.toLocaleString([], { dateStyle: 'medium', timeStyle: 'short' });
 }
