@@ -183,6 +183,7 @@ test('picking a body colour shows it: RGB is switched on and the image changes',
   await page.locator('#shading-colour').fill('#3070e0');
   ({ n } = await compared(page, n));
   await expect(page.locator('#shading-rgb')).toBeChecked();
+  await expect(page.locator('#shading-message')).toContainText('RGB is now on');
   expect((await page.locator('#shading-ours').screenshot()).equals(grey)).toBe(false);
   expect(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('rgb')).toBe('1');
 });

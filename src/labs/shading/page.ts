@@ -114,7 +114,11 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     c.addEventListener('input', () => {
       p[key] = c.value;
       // the colours only act with RGB (without it the assignment's single intensity is drawn grey): picking one turns it on
-      if (!p.rgb) { p.rgb = true; (toggles[5].querySelector('input') as HTMLInputElement).checked = true; ours.coords.textContent = 'RGB on: the colours act per channel'; }
+      if (!p.rgb) {
+        p.rgb = true;
+        (toggles[5].querySelector('input') as HTMLInputElement).checked = true;
+        showMessage('RGB is now on: the body colour scales k_a and k_d per channel, the light colour I_i (without RGB the assignment’s single intensity is drawn grey).', 'info');
+      }
       changed();
     });
     return h('label', { class: 'field' }, h('span', { text: label }), c);
