@@ -56,3 +56,14 @@ test('huge inputs never show NaN or Infinity: links beyond ±1e6 are refused, fi
   await expect(page.locator('tr[data-key="M3"] td').last()).toHaveText('–');
   await expect(page.locator('body')).not.toContainText(/NaN|Infinity|undefined/);
 });
+
+test('a decimal comma in a field is a decimal point: "3,5" is 3.5 (issue 11 item 10)', async ({ page }) => {
+  await page.goto('#/vectors');
+  await page.locator('#a0').fill('3,5');
+  await expect(page.locator('#a0')).not.toHaveClass(/invalid/);
+  await expect(page).toHaveURL(/a=3\.5(%2C|,)/);
+  await page.locator('#eq03').fill('6,5');
+  await expect(page.locator('#solve-result')).not.toHaveText('[x y z] = [1 2 3]');
+  await page.locator('#a1').fill('1,2,3');
+  await expect(page.locator('#a1')).toHaveClass(/invalid/);
+});
