@@ -1,14 +1,19 @@
 // icg bezier (lab 6): points of a Bezier curve for t = 0, step, …, 1 by one of the three methods.
-import { BEZIER_METHODS, DEFAULT_STEP, bezierCurve, stepProblem, tValues, type BezierMethod } from '../../geometry/bezier.ts';
+import { BEZIER_METHODS, DEFAULT_STEP, MIN_STEP, bezierCurve, stepProblem, tValues, type BezierMethod } from '../../geometry/bezier.ts';
 import { parsePointList, MAX_SCENE_CHARS } from '../../geometry/pointlist.ts';
 import { readTextFile, shownName } from '../io.ts';
 import { formatNumber } from '../../math/common.ts';
 import { parseArgs, num, pointList, toJson, InputError, UsageError } from '../args.ts';
 import type { Command } from './index.ts';
 
+/** Most control points (the page's limit). */
+export const MAX_CONTROL_POINTS = 100;
+/** Work budget: control points² × intervals of t (de Casteljau is O(n²) per point: about 1 s at the budget). */
+export const MAX_BEZIER_WORK = 1e8;
+
 export const bezierCommand: Command = {
   name: 'bezier',
-  usage: 'bezier (--points "x,y,z x,y,z ..." | --file FILE) [--step 0.01] [--method bernstein|weights|casteljau] [--json]',
+  usage: `bezier (--points "x,y,z x,y,z ..." | --file FILE) [--step 0.01] [--method bernstein|weights|casteljau] [--json]   at most ${MAX_CONTROL_POINTS} control points, step ≥ ${MIN_STEP}, control points² × intervals ≤ 1e8, FILE up to 4 MB`,
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['points', 'file', 'step', 'method']);
     if (positionals.length) throw new UsageError(`bezier takes no positional arguments, got "${positionals[0]}"`);
@@ -25,10 +30,16 @@ export const bezierCommand: Command = {
     } else if (typeof text === 'string') points = pointList(text, 3, '--points', true);
     else throw new UsageError('--points or --file is required');
     if (points.length < 2) throw new InputError(`${what}: a Bezier curve needs at least two control points, got ${points.length}`);
+    if (points.length > MAX_CONTROL_POINTS) throw new InputError(`${what}: at most ${MAX_CONTROL_POINTS} control points, got ${points.length}`);
     const stepFlag = flags.get('step');
     const step = typeof stepFlag === 'string' ? num(stepFlag, '--step') : DEFAULT_STEP;
     const problem = stepProblem(step);
     if (problem) throw new InputError(`--step: ${problem}`);
+    const n = points.length, intervals = tValues(step).length - 1;
+    if (n * n * intervals > MAX_BEZIER_WORK) {
+      const minStep = Number((n * n / MAX_BEZIER_WORK).toPrecision(2));
+      throw new InputError(`--step ${typeof stepFlag === 'string' ? stepFlag : step} with ${n} control points is too much work: control points² × intervals of t must be ≤ 1e8; give --step of at least ${minStep}`);
+    }
     const methodFlag = flags.get('method') ?? 'bernstein';
     if (!BEZIER_METHODS.includes(methodFlag as BezierMethod))
       throw new InputError(`--method must be one of ${BEZIER_METHODS.join(', ')}, not "${String(methodFlag)}"`);

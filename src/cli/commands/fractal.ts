@@ -10,10 +10,12 @@ import type { Command } from './index.ts';
 
 /** Largest side of the CLI's image (the JSON of 4096² counts is already ~50 MB). */
 export const CLI_MAX_SIDE = 4096;
+/** Work budget: pixels × m, the procedure's iterations at worst (every pixel in the set). */
+export const CLI_MAX_WORK = 1e9;
 
 export const fractalCommand: Command = {
   name: 'fractal',
-  usage: 'fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]',
+  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 1e9, a pixel step of at least 16 units in the last place (float64)`,
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['eps', 'max', 'u', 'v', 'c', 'size', 'out', 'palette']);
     if (positionals.length !== 1) throw new UsageError(positionals.length ? `expected one set, got "${positionals.join(' ')}"` : 'name the set: mandelbrot or julia');
@@ -41,6 +43,8 @@ export const fractalCommand: Command = {
     if (!Number.isFinite(v.uMax - v.uMin) || !Number.isFinite(v.vMax - v.vMin)) throw new InputError('the area is too large: u_max − u_min and v_max − v_min must be finite');
     const problem = viewProblem(v, { maxSide: CLI_MAX_SIDE, maxPixels: CLI_MAX_SIDE * CLI_MAX_SIDE });
     if (problem) throw new InputError(problem);
+    if (v.width * v.height * v.m > CLI_MAX_WORK)
+      throw new InputError(`${v.width}×${v.height} pixels at m = ${v.m} is too much work: pixels × m must be ≤ 1e9 (m up to ${Math.floor(CLI_MAX_WORK / (v.width * v.height))} at this size)`);
     // The page's zoom limit: below this neighbouring pixels share a float64 point (blocks, not the set).
     if (float64Exhausted(v)) throw new InputError(`the area is too small for float64: a pixel step below ${MIN_STEPS_PER_ULP} units in the last place (neighbouring pixels would share a point); widen --u / --v or lower --size`);
     let palName: PaletteName = 'assignment';

@@ -11,15 +11,19 @@ import { checkOutput } from '../io.ts';
 import type { Command } from './index.ts';
 
 const FILL = rgba(120, 170, 240);
+/** Most vertices accepted: the convexity test is O(n²) (85 ms at 2000 on the build machine; the page allows 64). */
+export const MAX_POLYGON_VERTICES = 2000;
 
 export const polygonCommand: Command = {
   name: 'polygon',
-  usage: 'polygon --points "x,y x,y ..." [--test x,y] [--json] [--out FILE.png] [--size WxH]   convex polygon (lab 3)',
+  usage: `polygon --points "x,y x,y ..." [--test x,y] [--json] [--out FILE.png] [--size WxH]   convex polygon (lab 3); at most ${MAX_POLYGON_VERTICES} vertices, |coordinates| ≤ ${COORD_LIMIT}`,
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['points', 'test', 'out', 'size']);
     if (positionals.length) throw new UsageError(`unexpected argument "${positionals[0]}" (give the vertices with --points)`);
     const pointsText = flags.get('points');
     if (typeof pointsText !== 'string') throw new UsageError('--points is required');
+    const count = pointsText.trim().split(/\s+/).filter(Boolean).length; // refused before any parsing or work
+    if (count > MAX_POLYGON_VERTICES) throw new InputError(`--points: at most ${MAX_POLYGON_VERTICES} vertices, got ${count}`);
     const pts = pointList(pointsText, 2) as unknown as Point[];
     const check = (v: number, what: string) => { if (Math.abs(v) > COORD_LIMIT) throw new InputError(`${what} ${v} is out of range ±${COORD_LIMIT}`); };
     pts.forEach((p, i) => p.forEach((v) => check(v, `--points: point ${i + 1} coordinate`)));
