@@ -42,7 +42,7 @@ function readable(x: number, scale: number): string {
 
 export const bodyCommand: Command = {
   name: 'body',
-  usage: `body FILE|NAME [--test x,y,z] [--json]    planes and point-in-body test (NAME: ${BODY_NAMES.join(', ')})`,
+  usage: `body FILE|NAME [--test x,y,z] [--json]    planes and point-in-body test (NAME: ${BODY_NAMES.join(', ')}; FILE: a regular file up to ${MAX_OBJ_BYTES / 1048576} MB)`,
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['test']);
     if (positionals.length !== 1) throw new UsageError(positionals.length ? `body takes one FILE or NAME, got ${positionals.length}` : 'body needs a FILE or a NAME');

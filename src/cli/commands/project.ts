@@ -14,7 +14,7 @@ import type { Command } from './index.ts';
 
 export const projectCommand: Command = {
   name: 'project',
-  usage: 'project --eye x,y,z --gaze x,y,z (--points "x,y,z x,y,z ..." | FILE|NAME) [--normalize] [--json]   T, P, H and 5.9',
+  usage: 'project --eye x,y,z --gaze x,y,z (--points "x,y,z x,y,z ..." | FILE|NAME) [--normalize] [--json]   T, P, H and 5.9 (FILE: a regular file up to 128 MB)',
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['eye', 'gaze', 'points'], ['json', 'normalize']);
     const pts = flags.get('points');
