@@ -8,7 +8,7 @@ import { MESH_VERTEX_SHADER, MESH_FRAGMENT_SHADER, withIlluminate } from './mesh
 import type { SceneBody, SceneOptions } from '../shading/render.ts';
 import { nearPlane } from '../view/project.ts';
 import { makeViewport, glFrustum } from '../view/viewport.ts';
-import { eyeDistance } from '../view/transform.ts';
+import { eyeDistance, viewTransform, viewUp } from '../view/transform.ts';
 import { NO_EDGE } from '../geometry/body.ts';
 import { red, green, blue } from '../raster/color.ts';
 
@@ -79,13 +79,14 @@ export class MeshRenderer {
     const gl = this.glv.gl, body = this.body;
     if (!body) return { ok: false, error: 'no body' };
     const H = eyeDistance(o.eye, o.gaze);
-    // lookAt's up (0 0 1) is parallel to the view when the eye is straight above or below the gaze
-    const dx = o.gaze[0] - o.eye[0], dy = o.gaze[1] - o.eye[1];
-    if (!(H > 0) || Math.hypot(dx, dy) <= 1e-9 * H) return { ok: false, error: 'gl-matrix lookAt has no answer with the eye straight above or below the gaze' };
+    // lookAt gets the up vector of our T (viewUp): (0 0 1) made perpendicular to the view, and with
+    // the eye straight above or below the gaze, where (0 0 1) is parallel to it, the axis of α = 0
+    const vt = viewTransform(o.eye, o.gaze);
+    if (!(H > 0) || !vt.ok) return { ok: false, error: vt.ok ? 'the eye is at the gaze' : vt.error };
     const vp = makeViewport(this.glv.width, this.glv.height, o.halfExtent);
     const { fovy, aspect } = glFrustum(vp, H);
     const near = nearPlane(H);
-    mat4.lookAt(this.view, o.eye as [number, number, number], o.gaze as [number, number, number], [0, 0, 1]);
+    mat4.lookAt(this.view, o.eye as [number, number, number], o.gaze as [number, number, number], viewUp(vt.T));
     mat4.perspective(this.proj, fovy, aspect, near, H + 100);
     gl.viewport(0, 0, this.glv.width, this.glv.height);
     const bg = o.background;

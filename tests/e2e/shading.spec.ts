@@ -216,3 +216,15 @@ test('a body not consistently wound is shown oriented (as the consistent file), 
   expect((await page.locator('#shading-ours').screenshot()).equals(right)).toBe(false);
   expect(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('orient')).toBe('0');
 });
+
+// Issue 11, item 1 carried to lab 7: with the eye straight above (or below) the gaze, WebGL's
+// lookAt gets our T's up vector (viewUp), so the comparison is drawn instead of refused.
+for (const eye of ['0,0,4', '0,0,-4']) {
+  test(`the eye straight ${eye.startsWith('0,0,-') ? 'below' : 'above'} the gaze: WebGL draws it and agrees with ours`, async ({ page }) => {
+    await page.goto(`#/shading?body=cube&eye=${eye}&gaze=0,0,0&mode=flat&size=512`);
+    await compared(page, 0);
+    await expect(page.locator('#diff-share')).not.toContainText('lookAt');
+    await expect(page.locator('#diff-share')).toHaveAttribute('data-share', /\d/);
+    expect(Number(await page.locator('#diff-share').getAttribute('data-share'))).toBeLessThan(AIM);
+  });
+}
