@@ -146,6 +146,8 @@ test('two tabs on one page: a reload is not “a link”, and neither tab’s wo
   await expect(items.first()).toContainText('another tab');
   // B edits again, then A edits: B's newer work is kept before A's write replaces it
   await b.locator('#eq03').fill('10');
+  // localStorage reaches another tab's process a moment later; a person edits after that
+  await expect.poll(() => a.evaluate(() => localStorage.getItem('icg-lab:v1:vectors') ?? '')).toContain('1%2C1%2C1%2C10');
   await a.locator('#eq03').fill('6');
   await b.reload();
   await expect(b.locator('#solve-result')).not.toHaveText(seven!);
