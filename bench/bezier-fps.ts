@@ -23,7 +23,11 @@ if (!url) {
   const out = mkdtempSync(join(tmpdir(), 'icg-bezier-fps-'));
   const port = Number(process.env.BENCH_PORT ?? 4359);
   execFileSync('npx', ['vite', 'build', '--outDir', out, '--emptyOutDir', '--logLevel', 'warn'], { stdio: 'inherit' });
-  server = spawn('npx', ['vite', 'preview', '--bypass-lock', '--outDir', out, '--port', String(port), '--strictPort', '--host', '127.0.0.1'], { stdio: 'ignore', detached: true });
+  server = spawn(
+    'npx',
+    ['vite', 'preview', '--bypass-lock', '--outDir', out, '--port', String(port), '--strictPort', '--host', '127.0.0.1'],
+    { stdio: 'ignore', detached: true },
+  );
   url = `http://127.0.0.1:${port}/`;
   for (let i = 0; i < 100; i++) {
     try {
@@ -58,10 +62,15 @@ try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
     await page.goto(`${url}#/bezier?body=${body}&play=1&speed=0.05`);
     const frames = () => page.locator('#camera-view').evaluate((c) => Number((c as HTMLElement).dataset.frames ?? 0));
-    await page.waitForFunction(() => Number(document.querySelector<HTMLElement>('#camera-view')?.dataset.frames ?? 0) >= 30, null, { timeout: 30_000 });
+    await page.waitForFunction(() => Number(document.querySelector<HTMLElement>('#camera-view')?.dataset.frames ?? 0) >= 30, null, {
+      timeout: 30_000,
+    });
     const f0 = await frames();
     const t0 = await page.evaluate(() => performance.now());
-    await page.waitForFunction((n) => Number(document.querySelector<HTMLElement>('#camera-view')?.dataset.frames ?? 0) >= n, f0 + FRAMES, { timeout: 120_000, polling: 250 });
+    await page.waitForFunction((n) => Number(document.querySelector<HTMLElement>('#camera-view')?.dataset.frames ?? 0) >= n, f0 + FRAMES, {
+      timeout: 120_000,
+      polling: 250,
+    });
     const t1 = await page.evaluate(() => performance.now());
     const f1 = await frames();
     const ms = await page.locator('#camera-view').getAttribute('data-ms');
@@ -69,7 +78,9 @@ try {
     const status = await page.locator('#camera-status').textContent();
     const fps = ((f1 - f0) / (t1 - t0)) * 1000;
     const faces = /of (\d+)/.exec(status ?? '')?.[1] ?? '?';
-    console.log(`flight ${body.padEnd(6)} (${faces} faces): ${fps.toFixed(1)} fps over ${f1 - f0} frames; camera render ${ms} ms, whole frame ${tick} ms (means of the last 60) → ${(1000 / Number(tick)).toFixed(0)} frames/s possible`);
+    console.log(
+      `flight ${body.padEnd(6)} (${faces} faces): ${fps.toFixed(1)} fps over ${f1 - f0} frames; camera render ${ms} ms, whole frame ${tick} ms (means of the last 60) → ${(1000 / Number(tick)).toFixed(0)} frames/s possible`,
+    );
     await page.close();
   }
 } finally {

@@ -14,7 +14,8 @@ for (const degree of [3, 8, 40]) {
   const pts = Array.from({ length: degree + 1 }, (_, i) => [Math.cos(i * 0.9) * 4, Math.sin(i * 1.3) * 4, (i % 5) - 2]);
   const curve = new BezierCurve(pts);
   const out = new Float64Array(params.length * 3);
-  for (const m of BEZIER_METHODS) bench(`curve degree ${degree}, ${m}`, () => curve.sample(params, m, out), { units: params.length, unitName: 'points' });
+  for (const m of BEZIER_METHODS)
+    bench(`curve degree ${degree}, ${m}`, () => curve.sample(params, m, out), { units: params.length, unitName: 'points' });
 }
 
 const COLORS = { background: rgba(16, 21, 28), body: rgba(125, 224, 160), path: rgba(70, 92, 128) };
@@ -25,10 +26,14 @@ for (const name of ['cube', 'bunny'] as const) {
   const fb = new Framebuffer(480, 480);
   const cam: Camera = { eye: new Float64Array(3), gaze: new Float64Array(3) };
   let k = 0;
-  bench(`flight frame 480x480, ${name} (${body.faceCount} faces)`, () => {
-    for (let i = 0; i < 10; i++) {
-      flightCamera(path, (k++ % 100) / 100, 'bernstein', 'eye', [0, 0, 0], cam);
-      renderFlight(fb, body, cam, 2.6, COLORS, samples);
-    }
-  }, { units: 10, unitName: 'frames' });
+  bench(
+    `flight frame 480x480, ${name} (${body.faceCount} faces)`,
+    () => {
+      for (let i = 0; i < 10; i++) {
+        flightCamera(path, (k++ % 100) / 100, 'bernstein', 'eye', [0, 0, 0], cam);
+        renderFlight(fb, body, cam, 2.6, COLORS, samples);
+      }
+    },
+    { units: 10, unitName: 'frames' },
+  );
 }

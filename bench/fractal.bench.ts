@@ -4,22 +4,50 @@
 import { Worker } from 'node:worker_threads';
 import { availableParallelism } from 'node:os';
 import { bench, formatRate } from './harness.ts';
-import { renderPlain, renderFast, procedureIterations, TileScheduler, defaultTileShape, type FractalView, type TileWorker, type TileResult } from '../src/fractal/index.ts';
+import {
+  renderPlain,
+  renderFast,
+  procedureIterations,
+  TileScheduler,
+  defaultTileShape,
+  type FractalView,
+  type TileWorker,
+  type TileResult,
+} from '../src/fractal/index.ts';
 
-export const BENCH_VIEW: FractalView = { kind: 'mandelbrot', eps: 100, m: 256, uMin: -2.5, uMax: 1, vMin: -1, vMax: 1, width: 1920, height: 1080, cRe: 0, cIm: 0 };
+export const BENCH_VIEW: FractalView = {
+  kind: 'mandelbrot',
+  eps: 100,
+  m: 256,
+  uMin: -2.5,
+  uMax: 1,
+  vMin: -1,
+  vMax: 1,
+  width: 1920,
+  height: 1080,
+  cRe: 0,
+  cIm: 0,
+};
 const v = BENCH_VIEW;
 const out = new Uint32Array(v.width * v.height);
 const reference = renderPlain(v);
 const iterations = procedureIterations(reference);
 console.log(`frame ${v.width}×${v.height}, m = ${v.m}: ${formatRate(iterations)}iterations of the procedure per frame`);
 
-bench('plain procedure (escapeCount per pixel, 1 thread)', () => renderPlain(v, out), { units: iterations, unitName: 'iterations', minMs: 2000 });
+bench('plain procedure (escapeCount per pixel, 1 thread)', () => renderPlain(v, out), {
+  units: iterations,
+  unitName: 'iterations',
+  minMs: 2000,
+});
 bench('fast kernel, 1 thread', () => renderFast(v, out), { units: iterations, unitName: 'iterations', minMs: 2000 });
 for (let i = 0; i < out.length; i++) if (out[i] !== reference[i]) throw new Error(`fast kernel differs at ${i}`);
 
 // CPU time per frame (user + system of this process, no workers alive): what the kernels cost when
 // the machine is shared with other work and wall-clock medians are inflated by waiting for a core.
-for (const [name, fn] of [['plain procedure', () => renderPlain(v, out)], ['fast kernel', () => renderFast(v, out)]] as const) {
+for (const [name, fn] of [
+  ['plain procedure', () => renderPlain(v, out)],
+  ['fast kernel', () => renderFast(v, out)],
+] as const) {
   const runs = 5;
   const c0 = process.cpuUsage();
   for (let i = 0; i < runs; i++) fn();
@@ -34,7 +62,11 @@ function threadWorker(): TileWorker {
   const url = new URL('./fractal-worker.ts', import.meta.url).href;
   const boot = `import { register } from ${JSON.stringify(TSX_API)}; register(); await import(${JSON.stringify(url)});`;
   const w = new Worker(new URL('data:text/javascript,' + encodeURIComponent(boot)));
-  return { post: (req) => w.postMessage(req), onResult: (fn) => w.on('message', (r: TileResult) => fn(r)), terminate: () => void w.terminate() };
+  return {
+    post: (req) => w.postMessage(req),
+    onResult: (fn) => w.on('message', (r: TileResult) => fn(r)),
+    terminate: () => void w.terminate(),
+  };
 }
 
 export async function benchWorkers(threads: number, runs = 15, tileW?: number, tileH?: number): Promise<number> {
@@ -51,7 +83,9 @@ export async function benchWorkers(threads: number, runs = 15, tileW?: number, t
   times.sort((a, b) => a - b);
   const med = times[Math.floor(times.length / 2)];
   const [tw, th] = defaultTileShape(v, tileW, tileH);
-  console.log(`${`fast kernel, ${threads} worker_threads (tiles ${tw}×${th})`.padEnd(56)} median ${med.toFixed(3).padStart(9)} ms  (${runs} runs)  ${formatRate((iterations / med) * 1000)} iterations/s`);
+  console.log(
+    `${`fast kernel, ${threads} worker_threads (tiles ${tw}×${th})`.padEnd(56)} median ${med.toFixed(3).padStart(9)} ms  (${runs} runs)  ${formatRate((iterations / med) * 1000)} iterations/s`,
+  );
   return med;
 }
 

@@ -7,8 +7,13 @@ export interface BenchResult {
   perSecond?: number;
 }
 
-export function bench(name: string, fn: () => unknown, opts: { minMs?: number; minRuns?: number; units?: number; unitName?: string } = {}): BenchResult {
-  const minMs = opts.minMs ?? 500, minRuns = opts.minRuns ?? 5;
+export function bench(
+  name: string,
+  fn: () => unknown,
+  opts: { minMs?: number; minRuns?: number; units?: number; unitName?: string } = {},
+): BenchResult {
+  const minMs = opts.minMs ?? 500,
+    minRuns = opts.minRuns ?? 5;
   for (let i = 0; i < 2; i++) fn();
   const times: number[] = [];
   const start = performance.now();

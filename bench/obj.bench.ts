@@ -14,11 +14,15 @@ import { drawWireframe } from '../src/view/wireframe.ts';
 function generateObj(n: number): string {
   const parts: string[] = ['# generated grid for the OBJ benchmark'];
   for (let i = 0; i < n; i++)
-    for (let j = 0; j < n; j++) parts.push(`v ${(i / n).toFixed(6)} ${(j / n).toFixed(6)} ${(0.1 * Math.sin(i * 0.1) * Math.cos(j * 0.1)).toFixed(6)}`);
+    for (let j = 0; j < n; j++)
+      parts.push(`v ${(i / n).toFixed(6)} ${(j / n).toFixed(6)} ${(0.1 * Math.sin(i * 0.1) * Math.cos(j * 0.1)).toFixed(6)}`);
   parts.push('vt 0 0', 'vn 0 0 1');
   for (let i = 0; i < n - 1; i++)
     for (let j = 0; j < n - 1; j++) {
-      const a = i * n + j + 1, b = a + 1, c = a + n, d = c + 1;
+      const a = i * n + j + 1,
+        b = a + 1,
+        c = a + n,
+        d = c + 1;
       if ((i + j) % 4 === 0) parts.push(`f ${a}/1/1 ${b}/1/1 ${d}/1/1`, `f ${a}/1/1 ${d}/1/1 ${c}/1/1`);
       else parts.push(`f ${a} ${b} ${d}`, `f ${a} ${d} ${c}`);
     }
@@ -32,8 +36,9 @@ console.log(`generated OBJ: ${mb.toFixed(1)} MB, ${N * N} vertices, ${2 * (N - 1
 const r = parseObj(text);
 if (!r.ok) throw new Error(`the generated file does not parse: line ${r.line}: ${r.error}`);
 
-const Mesh = (OBJLoader as unknown as { Mesh?: new (t: string) => unknown; default?: { Mesh: new (t: string) => unknown } }).Mesh
-  ?? (OBJLoader as unknown as { default: { Mesh: new (t: string) => unknown } }).default.Mesh;
+const Mesh =
+  (OBJLoader as unknown as { Mesh?: new (t: string) => unknown; default?: { Mesh: new (t: string) => unknown } }).Mesh ??
+  (OBJLoader as unknown as { default: { Mesh: new (t: string) => unknown } }).default.Mesh;
 bench(`parseObj (ours), ${mb.toFixed(0)} MB`, () => parseObj(text), { units: mb, unitName: 'MB', minRuns: 5, minMs: 3000 });
 bench(`webgl-obj-loader Mesh, ${mb.toFixed(0)} MB`, () => new Mesh(text), { units: mb, unitName: 'MB', minRuns: 3, minMs: 3000 });
 
@@ -41,10 +46,23 @@ const bunny = await loadBundledBody('bunny');
 const fb = new Framebuffer(640, 480);
 const v = viewTransform([1.5, -12, 8], bunny.centre);
 if (!v.ok) throw new Error(v.error);
-const vp = makeViewport(640, 480, 1.2 * Math.max(...bunny.size) / 2);
-bench(`bunny wireframe 640x480 (${bunny.edges.length / 2} edges)`, () => { fb.clear(0); drawWireframe(fb, bunny, v.T, v.H, vp, 0xffffffff); }, { units: 1, unitName: 'frames' });
+const vp = makeViewport(640, 480, (1.2 * Math.max(...bunny.size)) / 2);
+bench(
+  `bunny wireframe 640x480 (${bunny.edges.length / 2} edges)`,
+  () => {
+    fb.clear(0);
+    drawWireframe(fb, bunny, v.T, v.H, vp, 0xffffffff);
+  },
+  { units: 1, unitName: 'frames' },
+);
 const torus = await loadBundledBody('torus');
-bench(`pointInBody torus, ray casting (${torus.faceCount} faces)`, () => pointInBody(torus, [1, 0.05, 0.02]), { units: 1, unitName: 'tests' });
+bench(`pointInBody torus, ray casting (${torus.faceCount} faces)`, () => pointInBody(torus, [1, 0.05, 0.02]), {
+  units: 1,
+  unitName: 'tests',
+});
 bench(`pointInBody bunny, ray casting (${bunny.faceCount} faces)`, () => pointInBody(bunny, bunny.centre), { units: 1, unitName: 'tests' });
 const ico = await loadBundledBody('icosphere');
-bench(`pointInBody icosphere, convex 4.12 (${ico.faceCount} faces)`, () => pointInBody(ico, [0.1, 0.2, 0.3]), { units: 1, unitName: 'tests' });
+bench(`pointInBody icosphere, convex 4.12 (${ico.faceCount} faces)`, () => pointInBody(ico, [0.1, 0.2, 0.3]), {
+  units: 1,
+  unitName: 'tests',
+});

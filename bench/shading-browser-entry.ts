@@ -13,7 +13,10 @@ import { subdivide } from './subdivide.ts';
 
 const out = document.getElementById('out')!;
 const lines: string[] = [];
-const log = (s: string) => { lines.push(s); out.textContent = lines.join('\n'); };
+const log = (s: string) => {
+  lines.push(s);
+  out.textContent = lines.join('\n');
+};
 const median = (t: number[]) => t.sort((a, b) => a - b)[Math.floor(t.length / 2)];
 const pause = () => new Promise((r) => setTimeout(r, 0));
 
@@ -33,24 +36,40 @@ try {
   const bunny = normalizeBody(await loadBundledBody('bunny'));
   const big = normalizeBody(subdivide(subdivide(bunny)));
   big.name = 'bunny subdivided twice';
-  const W = 1024, H = 768;
+  const W = 1024,
+    H = 768;
   const fb = new Framebuffer(W, H, { depth: true });
   const glv = createGlView(W, H);
   const glFb = new Framebuffer(W, H);
-  const eye = [1, 1, 3], gaze = [0, 0, 0];
+  const eye = [1, 1, 3],
+    gaze = [0, 0, 0];
   for (const body of [bunny, big]) {
     const scene = shadeBody(body);
     const mesh = 'error' in glv ? null : new MeshRenderer(glv);
     mesh?.setBody(scene);
     for (const mode of ['gouraud', 'phong'] as ShadingMode[]) {
       const o: SceneOptions = {
-        eye, gaze, mode, lighting: defaultLighting(defaultLight(eye, gaze), eye), backFaces: 'angle', zBuffer: true,
-        perspectiveCorrect: true, halfExtent: 1.6, background: rgba(0, 0, 0), wireColor: rgba(255, 255, 255),
+        eye,
+        gaze,
+        mode,
+        lighting: defaultLighting(defaultLight(eye, gaze), eye),
+        backFaces: 'angle',
+        zBuffer: true,
+        perspectiveCorrect: true,
+        halfExtent: 1.6,
+        background: rgba(0, 0, 0),
+        wireColor: rgba(255, 255, 255),
       };
       const ours = await time(() => renderScene(fb, scene, o));
       let gl = NaN;
-      if (mesh && !('error' in glv)) gl = await time(() => { mesh.render(o); readFramebuffer(glv, glFb); }, 15);
-      log(`${`${body.name} (${body.faceCount} triangles)`.padEnd(34)} ${mode.padEnd(8)} 1024×768 z-buffer: ours ${ours.toFixed(2).padStart(7)} ms   WebGL (SwiftShader, incl. read-back) ${gl.toFixed(2).padStart(7)} ms`);
+      if (mesh && !('error' in glv))
+        gl = await time(() => {
+          mesh.render(o);
+          readFramebuffer(glv, glFb);
+        }, 15);
+      log(
+        `${`${body.name} (${body.faceCount} triangles)`.padEnd(34)} ${mode.padEnd(8)} 1024×768 z-buffer: ours ${ours.toFixed(2).padStart(7)} ms   WebGL (SwiftShader, incl. read-back) ${gl.toFixed(2).padStart(7)} ms`,
+      );
     }
     mesh?.dispose();
   }

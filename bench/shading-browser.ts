@@ -19,7 +19,13 @@ import { chromiumPath, chromiumArgs } from '../scripts/chromium.js';
 
 const here = fileURLToPath(new URL('.', import.meta.url));
 const outDir = process.env.ICG_BENCH_OUT ?? '/tmp/icg-shading-browser-bench';
-await build({ root: here, configFile: false, logLevel: 'warn', base: './', build: { outDir, emptyOutDir: true, target: 'es2022', rollupOptions: { input: join(here, 'shading-browser.html') } } });
+await build({
+  root: here,
+  configFile: false,
+  logLevel: 'warn',
+  base: './',
+  build: { outDir, emptyOutDir: true, target: 'es2022', rollupOptions: { input: join(here, 'shading-browser.html') } },
+});
 const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
 const server = createServer(async (req, res) => {
   const path = normalize(decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
@@ -37,10 +43,18 @@ const benchPort = (server.address() as { port: number }).port;
 const appOut = mkdtempSync(join(tmpdir(), 'icg-shading-app-'));
 const port = Number(process.env.BENCH_PORT ?? 4362);
 execFileSync('npx', ['vite', 'build', '--outDir', appOut, '--emptyOutDir', '--logLevel', 'warn'], { stdio: 'inherit' });
-const preview: ChildProcess = spawn('npx', ['vite', 'preview', '--bypass-lock', '--outDir', appOut, '--port', String(port), '--strictPort', '--host', '127.0.0.1'], { stdio: 'ignore', detached: true });
+const preview: ChildProcess = spawn(
+  'npx',
+  ['vite', 'preview', '--bypass-lock', '--outDir', appOut, '--port', String(port), '--strictPort', '--host', '127.0.0.1'],
+  { stdio: 'ignore', detached: true },
+);
 const app = `http://127.0.0.1:${port}/`;
 for (let i = 0; i < 100; i++) {
-  try { if ((await fetch(app)).ok) break; } catch { /* not up yet */ }
+  try {
+    if ((await fetch(app)).ok) break;
+  } catch {
+    /* not up yet */
+  }
   await new Promise((r) => setTimeout(r, 200));
 }
 
@@ -63,14 +77,22 @@ try {
     // the reference: how often this browser runs requestAnimationFrame with nothing to do
     const page = await browser.newPage();
     await page.goto(app);
-    const fps = (await page.evaluate(`new Promise((done) => { let k = 0, t0 = 0; const step = (now) => { if (k === 0) t0 = now; if (k++ === 180) return done(180000 / (now - t0)); requestAnimationFrame(step); }; requestAnimationFrame(step); })`)) as number;
+    const fps = (await page.evaluate(
+      `new Promise((done) => { let k = 0, t0 = 0; const step = (now) => { if (k === 0) t0 = now; if (k++ === 180) return done(180000 / (now - t0)); requestAnimationFrame(step); }; requestAnimationFrame(step); })`,
+    )) as number;
     console.log(`empty requestAnimationFrame loop: ${fps.toFixed(1)} fps (the browser's own cap here)`);
     await page.close();
   }
-  for (const [size, mode] of [[400, 'gouraud'], [512, 'gouraud'], [512, 'phong']] as const) {
+  for (const [size, mode] of [
+    [400, 'gouraud'],
+    [512, 'gouraud'],
+    [512, 'phong'],
+  ] as const) {
     const page = await browser.newPage({ viewport: { width: 1700, height: 1000 } });
     await page.goto(`${app}#/shading?body=bunny&mode=${mode}&size=${size}`);
-    await page.waitForFunction(() => Number(document.querySelector<HTMLElement>('#shading-stats')?.dataset.compared ?? 0) > 0, null, { timeout: 30_000 });
+    await page.waitForFunction(() => Number(document.querySelector<HTMLElement>('#shading-stats')?.dataset.compared ?? 0) > 0, null, {
+      timeout: 30_000,
+    });
     const box = (await page.locator('#shading-ours').boundingBox())!;
     await page.mouse.move(box.x + 40, box.y + size - 40);
     await page.mouse.down(); // a real press: the page captures the mouse pointer (id 1)
@@ -94,7 +116,9 @@ try {
     const ms = await data(page, 'ms');
     await page.mouse.up();
     const own = (await page.locator('#stat-ms').textContent()) ?? '';
-    console.log(`page #/shading bunny ${mode} ${size}×${size}, orbiting by drag: ${((r.frames / r.ms) * 1000).toFixed(1)} frames/s rendered (${r.ticks} animation frames in ${(r.ms / 1000).toFixed(1)} s, one pointer move each); whole frame ${ms} ms (running mean), our render alone ${own}`);
+    console.log(
+      `page #/shading bunny ${mode} ${size}×${size}, orbiting by drag: ${((r.frames / r.ms) * 1000).toFixed(1)} frames/s rendered (${r.ticks} animation frames in ${(r.ms / 1000).toFixed(1)} s, one pointer move each); whole frame ${ms} ms (running mean), our render alone ${own}`,
+    );
     await page.close();
   }
   {
@@ -107,7 +131,11 @@ try {
       for (const mode of ['wire', 'flat', 'gouraud', 'phong']) {
         const n = await data(page, 'compared');
         if (mode !== 'wire') await page.locator('#shading-mode').selectOption(mode);
-        await page.waitForFunction((m) => Number(document.querySelector<HTMLElement>('#shading-stats')?.dataset.compared ?? 0) > m, mode === 'wire' ? 0 : n, { timeout: 30_000 });
+        await page.waitForFunction(
+          (m) => Number(document.querySelector<HTMLElement>('#shading-stats')?.dataset.compared ?? 0) > m,
+          mode === 'wire' ? 0 : n,
+          { timeout: 30_000 },
+        );
         const share = Number(await page.locator('#diff-share').getAttribute('data-share'));
         cells.push(`${mode} ${(100 * share).toFixed(3)} %`);
       }

@@ -12,17 +12,38 @@ import { shadeBody, renderScene, defaultLight, type SceneOptions } from '../src/
 import { defaultLighting } from '../src/shading/illumination.ts';
 
 const bunny = normalizeBody(await loadBundledBody('bunny'));
-const eye = [2.2, 1.4, 2.6], gaze = [0, 0, 0];
+const eye = [2.2, 1.4, 2.6],
+  gaze = [0, 0, 0];
 const fb = new Framebuffer(400, 400, { depth: true });
 let body = subdivide(subdivide(bunny));
 for (const times of [3, 4]) {
   body = normalizeBody(subdivide(body));
   const b = body;
-  bench(`bunny subdivided ${times}× (${b.faceCount} triangles): shadeBody (once per file)`, () => { shadeBody(b); }, { minMs: 500 });
+  bench(
+    `bunny subdivided ${times}× (${b.faceCount} triangles): shadeBody (once per file)`,
+    () => {
+      shadeBody(b);
+    },
+    { minMs: 500 },
+  );
   const scene = shadeBody(b);
   const o: SceneOptions = {
-    eye, gaze, mode: 'gouraud', lighting: defaultLighting(defaultLight(eye, gaze), eye), backFaces: 'angle', zBuffer: true,
-    perspectiveCorrect: true, halfExtent: 1.6, background: rgba(0, 0, 0), wireColor: rgba(255, 255, 255),
+    eye,
+    gaze,
+    mode: 'gouraud',
+    lighting: defaultLighting(defaultLight(eye, gaze), eye),
+    backFaces: 'angle',
+    zBuffer: true,
+    perspectiveCorrect: true,
+    halfExtent: 1.6,
+    background: rgba(0, 0, 0),
+    wireColor: rgba(255, 255, 255),
   };
-  bench(`bunny subdivided ${times}× (${b.faceCount} triangles): page frame 400×400 Gouraud`, () => { renderScene(fb, scene, o); }, { minMs: 1000 });
+  bench(
+    `bunny subdivided ${times}× (${b.faceCount} triangles): page frame 400×400 Gouraud`,
+    () => {
+      renderScene(fb, scene, o);
+    },
+    { minMs: 1000 },
+  );
 }

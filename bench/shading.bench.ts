@@ -14,20 +14,33 @@ import { defaultLighting } from '../src/shading/illumination.ts';
 const bunny = normalizeBody(await loadBundledBody('bunny'));
 const big = normalizeBody(subdivide(subdivide(bunny)));
 big.name = 'bunny subdivided twice';
-const eye = [1, 1, 3], gaze = [0, 0, 0];
+const eye = [1, 1, 3],
+  gaze = [0, 0, 0];
 const fb = new Framebuffer(1024, 768, { depth: true });
 for (const body of [bunny, big]) {
   const scene = shadeBody(body);
   for (const mode of ['wire', 'flat', 'gouraud', 'phong'] as ShadingMode[]) {
     const o: SceneOptions = {
-      eye, gaze, mode, lighting: defaultLighting(defaultLight(eye, gaze), eye), backFaces: 'angle', zBuffer: true,
-      perspectiveCorrect: true, halfExtent: 1.6, background: rgba(0, 0, 0), wireColor: rgba(255, 255, 255),
+      eye,
+      gaze,
+      mode,
+      lighting: defaultLighting(defaultLight(eye, gaze), eye),
+      backFaces: 'angle',
+      zBuffer: true,
+      perspectiveCorrect: true,
+      halfExtent: 1.6,
+      background: rgba(0, 0, 0),
+      wireColor: rgba(255, 255, 255),
     };
     let pixels = 0;
-    bench(`${body.name} (${body.faceCount} triangles) ${mode} 1024×768 z-buffer`, () => {
-      const s = renderScene(fb, scene, o);
-      if (s.ok) pixels = s.pixels;
-    }, { minMs: 1000 });
+    bench(
+      `${body.name} (${body.faceCount} triangles) ${mode} 1024×768 z-buffer`,
+      () => {
+        const s = renderScene(fb, scene, o);
+        if (s.ok) pixels = s.pixels;
+      },
+      { minMs: 1000 },
+    );
     if (mode !== 'wire') console.log(`    (${pixels} pixels painted per frame)`);
   }
 }
@@ -37,8 +50,16 @@ for (const body of [bunny, big]) {
   const scene = shadeBody(bunny);
   for (const mode of ['gouraud', 'phong'] as ShadingMode[]) {
     const o: SceneOptions = {
-      eye, gaze, mode, lighting: defaultLighting(defaultLight(eye, gaze), eye), backFaces: 'angle', zBuffer: true,
-      perspectiveCorrect: true, halfExtent: 2, background: rgba(0, 0, 0), wireColor: rgba(255, 255, 255),
+      eye,
+      gaze,
+      mode,
+      lighting: defaultLighting(defaultLight(eye, gaze), eye),
+      backFaces: 'angle',
+      zBuffer: true,
+      perspectiveCorrect: true,
+      halfExtent: 2,
+      background: rgba(0, 0, 0),
+      wireColor: rgba(255, 255, 255),
     };
     bench(`bunny ${mode} 400×400 (the page's default size)`, () => renderScene(small, scene, o), { minMs: 1000 });
   }

@@ -18,8 +18,12 @@ export function subdivide(b: Body): Body {
     return i;
   };
   for (let t = 0; t < b.faceCount; t++) {
-    const a = b.faces[3 * t], c = b.faces[3 * t + 1], d = b.faces[3 * t + 2];
-    const ac = m(a, c), cd = m(c, d), da = m(d, a);
+    const a = b.faces[3 * t],
+      c = b.faces[3 * t + 1],
+      d = b.faces[3 * t + 2];
+    const ac = m(a, c),
+      cd = m(c, d),
+      da = m(d, a);
     f.push(a, ac, da, ac, c, cd, da, cd, d, ac, cd, da);
   }
   return createBody({ vertices: Float64Array.from(v), faces: Uint32Array.from(f) }, `${b.name} subdivided`);

@@ -14,11 +14,15 @@ const found = resolveBrowser({
     }
   },
   install: () => {
-    console.error('icg: no system Chromium; installing Playwright\'s Chromium (npx playwright install chromium)…');
-    const r = spawnSync(process.execPath, [new URL('../node_modules/@playwright/test/cli.js', import.meta.url).pathname, 'install', 'chromium'], {
-      stdio: 'inherit',
-      timeout: 10 * 60_000,
-    });
+    console.error("icg: no system Chromium; installing Playwright's Chromium (npx playwright install chromium)…");
+    const r = spawnSync(
+      process.execPath,
+      [new URL('../node_modules/@playwright/test/cli.js', import.meta.url).pathname, 'install', 'chromium'],
+      {
+        stdio: 'inherit',
+        timeout: 10 * 60_000,
+      },
+    );
     return r.status === 0;
   },
 });

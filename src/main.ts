@@ -10,7 +10,8 @@ import { helpPanel } from './ui/help-panel.ts';
 const app = document.getElementById('app')!;
 const nav = h('nav', { class: 'labs-nav', 'aria-label': 'labs' });
 nav.append(h('a', { href: '#/', class: 'home-link', text: 'ICG Lab' }));
-for (const l of labs) nav.append(h('a', { href: `#/${l.id}`, 'data-route': l.id, title: l.title, text: `${l.lab} ${l.title.split(/[ ,]/)[0]}` }));
+for (const l of labs)
+  nav.append(h('a', { href: `#/${l.id}`, 'data-route': l.id, title: l.title, text: `${l.lab} ${l.title.split(/[ ,]/)[0]}` }));
 const main = h('main', { id: 'main' });
 app.append(h('header', {}, nav), main);
 
@@ -19,12 +20,18 @@ const router = new Router(
   (path) => {
     if (path === '') return { title: 'Home', load: () => import('./labs/home.ts') };
     const lab = findLab(path);
-    if (lab && lab.load) return { title: `Lab ${lab.lab}: ${lab.title}`, load: lab.load, help: help[lab.id] ? helpPanel(`lab ${lab.lab}, ${lab.title.toLowerCase()}`, help[lab.id]) : undefined };
+    if (lab && lab.load)
+      return {
+        title: `Lab ${lab.lab}: ${lab.title}`,
+        load: lab.load,
+        help: help[lab.id] ? helpPanel(`lab ${lab.lab}, ${lab.title.toLowerCase()}`, help[lab.id]) : undefined,
+      };
     if (lab) return { title: `Lab ${lab.lab}: ${lab.title}`, load: async () => (await import('./labs/coming.ts')).comingPage(lab) };
     return { title: 'Not found', load: () => import('./labs/not-found.ts') };
   },
   (path) => {
-    for (const a of nav.querySelectorAll('a')) a.classList.toggle('active', a.getAttribute('data-route') === path || (path === '' && a.classList.contains('home-link')));
+    for (const a of nav.querySelectorAll('a'))
+      a.classList.toggle('active', a.getAttribute('data-route') === path || (path === '' && a.classList.contains('home-link')));
   },
 );
 

@@ -9,11 +9,13 @@ function flat(v: unknown): number[] {
 }
 
 export function expectClose(actual: unknown, expected: unknown, eps = 1e-9): void {
-  const a = flat(actual), e = flat(expected);
+  const a = flat(actual),
+    e = flat(expected);
   expect(a.length, 'length').toBe(e.length);
   for (let i = 0; i < a.length; i++) {
     const tol = eps * Math.max(1, Math.abs(e[i]));
-    if (!(Math.abs(a[i] - e[i]) <= tol)) expect.fail(`entry ${i}: ${a[i]} is not within ${tol} of ${e[i]}\nactual:   ${JSON.stringify(a)}\nexpected: ${JSON.stringify(e)}`);
+    if (!(Math.abs(a[i] - e[i]) <= tol))
+      expect.fail(`entry ${i}: ${a[i]} is not within ${tol} of ${e[i]}\nactual:   ${JSON.stringify(a)}\nexpected: ${JSON.stringify(e)}`);
   }
 }
 
@@ -21,7 +23,8 @@ export function expectClose(actual: unknown, expected: unknown, eps = 1e-9): voi
 export async function runCli(argv: string[]): Promise<{ code: number; out: string; err: string; files: Map<string, Uint8Array> }> {
   const { main } = await import('../src/cli/main.ts');
   const fs = await import('node:fs/promises');
-  let out = '', err = '';
+  let out = '',
+    err = '';
   const files = new Map<string, Uint8Array>();
   const code = await main(argv, {
     out: (t) => (out += t.endsWith('\n') ? t : t + '\n'),

@@ -31,7 +31,8 @@ export function parseArgs(argv: string[], valued: string[], booleans: string[] =
         // "--out --json": the value is missing, not a file named --json (--out=--json is explicit).
         if (eq < 0 && v.startsWith('--')) {
           const other = v.slice(2, v.includes('=') ? v.indexOf('=') : undefined);
-          if (valued.includes(other) || booleans.includes(other)) throw new UsageError(`--${name} needs a value, not the option --${other}`);
+          if (valued.includes(other) || booleans.includes(other))
+            throw new UsageError(`--${name} needs a value, not the option --${other}`);
         }
         flags.set(name, v);
       } else if (booleans.includes(name)) {
@@ -77,7 +78,8 @@ export function pointList(text: string, dims: 2 | 3, what = '--points', allow2d 
 export function size(text: string, max: number, what = '--size'): [number, number] {
   const m = /^(\d+)[x×](\d+)$/i.exec(text.trim());
   if (!m) throw new InputError(`${what} must look like 600x400, not "${text}"`);
-  const w = Number(m[1]), hgt = Number(m[2]);
+  const w = Number(m[1]),
+    hgt = Number(m[2]);
   if (w < 1 || hgt < 1 || w > max || hgt > max || w * hgt > max * max)
     throw new InputError(`${what} ${text} is out of range: each side from 1 to ${max}`);
   return [w, hgt];

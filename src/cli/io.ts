@@ -17,6 +17,7 @@ export interface Io {
 }
 
 /** A file name as it may be printed on one line: control characters shown as "?", at most 200 characters. */
+// eslint-disable-next-line no-control-regex -- control characters are what it replaces
 export const shownName = (s: string): string => s.replace(/[\u0000-\u001f\u007f-\u009f]/g, '?').slice(0, 200);
 
 /**
@@ -24,6 +25,7 @@ export const shownName = (s: string): string => s.replace(/[\u0000-\u001f\u007f-
  * overrides) written as \xNN / \u{NNNN}, so a file's contents cannot drive the terminal.
  */
 export function escapeControls(s: string): string {
+  // eslint-disable-next-line no-control-regex -- control characters are what it escapes
   return s.replace(/[\u0000-\u001f\u007f-\u009f\u200e\u200f\u202a-\u202e\u2066-\u2069]/g, (c) => {
     const n = c.charCodeAt(0);
     return n < 0x100 ? `\\x${n.toString(16).padStart(2, '0')}` : `\\u{${n.toString(16)}}`;
@@ -31,7 +33,8 @@ export function escapeControls(s: string): string {
 }
 
 /** 4194304 → "4 MB" (a limit); with `exact`, one decimal ("4.0 MB", a size near a limit). */
-const mb = (b: number, exact = false) => (b >= 1048576 ? `${exact ? (b / 1048576).toFixed(1) : +(b / 1048576).toFixed(1)} MB` : `${b} bytes`);
+const mb = (b: number, exact = false) =>
+  b >= 1048576 ? `${exact ? (b / 1048576).toFixed(1) : +(b / 1048576).toFixed(1)} MB` : `${b} bytes`;
 
 /** An error with a Node-style code, as the Io functions throw. */
 export function codedError(code: string, message: string, extra: Record<string, unknown> = {}): Error {
@@ -42,22 +45,40 @@ export function codedError(code: string, message: string, extra: Record<string, 
 export function fileProblem(e: unknown, op: 'read' | 'write', maxBytes?: number): string {
   const err = e as NodeJS.ErrnoException & { size?: number };
   switch (err?.code) {
-    case 'ENOENT': return op === 'read' ? 'no such file' : 'no such directory';
-    case 'ENOTDIR': return 'a part of the path is not a directory';
-    case 'EISDIR': return 'is a directory';
-    case 'EACCES': case 'EPERM': return 'permission denied';
-    case 'EROFS': return 'read-only file system';
-    case 'ENOSPC': return 'no space left on the device';
-    case 'EDQUOT': return 'disk quota exceeded';
-    case 'ENOTREG': return 'not a regular file (a device, pipe or socket): give a file';
-    case 'EFBIG': return `the file is too large: ${typeof err.size === 'number' ? `${mb(err.size, true)}, ` : 'over '}the limit is ${mb(maxBytes ?? 0)}`;
-    case 'ELOOP': return 'too many symbolic links';
-    case 'ENAMETOOLONG': return 'the name is too long';
-    case 'EMFILE': case 'ENFILE': return 'too many open files';
-    case 'EIO': return 'input/output error';
-    case 'EBUSY': return 'busy';
-    case 'ETXTBSY': return 'busy (a running program)';
-    default: return `cannot be ${op === 'read' ? 'read' : 'written'}${err?.code ? ` (${err.code})` : ''}`;
+    case 'ENOENT':
+      return op === 'read' ? 'no such file' : 'no such directory';
+    case 'ENOTDIR':
+      return 'a part of the path is not a directory';
+    case 'EISDIR':
+      return 'is a directory';
+    case 'EACCES':
+    case 'EPERM':
+      return 'permission denied';
+    case 'EROFS':
+      return 'read-only file system';
+    case 'ENOSPC':
+      return 'no space left on the device';
+    case 'EDQUOT':
+      return 'disk quota exceeded';
+    case 'ENOTREG':
+      return 'not a regular file (a device, pipe or socket): give a file';
+    case 'EFBIG':
+      return `the file is too large: ${typeof err.size === 'number' ? `${mb(err.size, true)}, ` : 'over '}the limit is ${mb(maxBytes ?? 0)}`;
+    case 'ELOOP':
+      return 'too many symbolic links';
+    case 'ENAMETOOLONG':
+      return 'the name is too long';
+    case 'EMFILE':
+    case 'ENFILE':
+      return 'too many open files';
+    case 'EIO':
+      return 'input/output error';
+    case 'EBUSY':
+      return 'busy';
+    case 'ETXTBSY':
+      return 'busy (a running program)';
+    default:
+      return `cannot be ${op === 'read' ? 'read' : 'written'}${err?.code ? ` (${err.code})` : ''}`;
   }
 }
 
@@ -69,7 +90,8 @@ export async function readTextFile(io: Io, path: string, maxBytes: number): Prom
   } catch (e) {
     throw new InputError(`${shownName(path)}: ${fileProblem(e, 'read', maxBytes)}`);
   }
-  if (data.length > maxBytes) throw new InputError(`${shownName(path)}: ${fileProblem(codedError('EFBIG', '', { size: data.length }), 'read', maxBytes)}`);
+  if (data.length > maxBytes)
+    throw new InputError(`${shownName(path)}: ${fileProblem(codedError('EFBIG', '', { size: data.length }), 'read', maxBytes)}`);
   if (data.includes(0)) throw new InputError(`${shownName(path)}: not a text file`);
   return new TextDecoder('utf-8').decode(data);
 }

@@ -49,7 +49,9 @@ export async function main(argv: string[], io?: Io): Promise<number> {
     // A file error that a command did not turn into words itself (the helpers of io.ts do).
     const err = e as NodeJS.ErrnoException;
     if (typeof err?.code === 'string' && /^E[A-Z]+$/.test(err.code)) {
-      sink.err(`icg: ${escapeControls(`${err.path ? `${shownName(err.path)}: ` : ''}${fileProblem(err, err.syscall === 'open' || err.syscall === 'read' ? 'read' : 'write')}`)}`);
+      sink.err(
+        `icg: ${escapeControls(`${err.path ? `${shownName(err.path)}: ` : ''}${fileProblem(err, err.syscall === 'open' || err.syscall === 'read' ? 'read' : 'write')}`)}`,
+      );
       return 1;
     }
     sink.err(`icg: internal error: ${escapeControls(e instanceof Error ? e.message : String(e))}`);

@@ -9,7 +9,9 @@ import { type FractalView, storageIndex } from './view.ts';
 /** The assignment's procedure for one point: c and z0 as the set prescribes. */
 export function escapeCount(cRe: number, cIm: number, z0Re: number, z0Im: number, eps: number, m: number): number {
   let k = -1;
-  let zr = z0Re, zi = z0Im, r: number;
+  let zr = z0Re,
+    zi = z0Im,
+    r: number;
   do {
     k = k + 1;
     const t = zr * zr - zi * zi + cRe; // z_{n+1} = z_n² + c, formula (2)
@@ -53,11 +55,15 @@ const f64 = new Float64Array(1);
 const u64 = new BigUint64Array(f64.buffer);
 function nextDouble(x: number): number {
   if (x === Infinity) return x;
-  f64[0] = x; u64[0] += 1n; return f64[0];
+  f64[0] = x;
+  u64[0] += 1n;
+  return f64[0];
 }
 function prevDouble(x: number): number {
   if (x <= 0) return 0;
-  f64[0] = x; u64[0] -= 1n; return f64[0];
+  f64[0] = x;
+  u64[0] -= 1n;
+  return f64[0];
 }
 
 /**
@@ -71,10 +77,12 @@ export function insideCardioidOrBulb(cr: number, ci: number): boolean {
   const ci2 = ci * ci;
   if ((cr + 1) * (cr + 1) + ci2 <= (SKIP_MULTIPLIER / 4) ** 2) return true; // period-2 bulb: |c + 1| < 1/4
   // cheap test first: inside the cardioid iff q (q + (x − 1/4)) < y²/4, q = (x − 1/4)² + y²
-  const xq = cr - 0.25, q = xq * xq + ci2;
+  const xq = cr - 0.25,
+    q = xq * xq + ci2;
   if (!(q * (q + xq) < 0.25 * ci2)) return false;
   // then the margin: |λ| = |1 − √(1 − 4c)| ≤ SKIP_MULTIPLIER, principal complex square root
-  const wr = 1 - 4 * cr, wi = -4 * ci;
+  const wr = 1 - 4 * cr,
+    wi = -4 * ci;
   const mod = Math.sqrt(wr * wr + wi * wi);
   const sr = Math.sqrt((mod + wr) / 2);
   const si = (wi < 0 ? -1 : 1) * Math.sqrt(Math.max(0, (mod - wr) / 2));
@@ -104,7 +112,8 @@ const rowIterations = new Float64Array(MAX_COLS); // Σ (k + 1) of each row, for
 export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 1, smoothOut: Float32Array | null = null): number {
   const { eps, m } = v;
   const T = escapeThreshold(eps);
-  const du = (v.uMax - v.uMin) / v.width, dv = (v.vMax - v.vMin) / v.height;
+  const du = (v.uMax - v.uMin) / v.width,
+    dv = (v.vMax - v.vMin) / v.height;
   const mandel = v.kind === 'mandelbrot';
   const skipOk = mandel && T > 4.41; // eps > 2.1
   const logEps = Math.log(eps);
@@ -123,7 +132,8 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
       // The candidates are clamped to the rows done (0 … j − 1) before the loop, so g stays a small
       // integer: for a deep view the guess can lie beyond 2^53 (or be NaN), where g++ would not move g.
       const guess = Math.round((-v0 - v.vMin) / dv) - ty;
-      const lo = Math.max(0, guess - 1), hi = Math.min(j - 1, guess + 1);
+      const lo = Math.max(0, guess - 1),
+        hi = Math.min(j - 1, guess + 1);
       let mirror = -1;
       if (lo <= hi) for (let g = lo; g <= hi; g++) if (vRow[g] === -v0) mirror = g;
       if (mirror >= 0) {
@@ -139,16 +149,29 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
     for (let i = 0; i < w; i += step) {
       const u0 = uCol[i];
       let cr: number, ci: number, zr: number, zi: number;
-      if (mandel) { cr = u0; ci = v0; zr = 0; zi = 0; } else { cr = v.cRe; ci = v.cIm; zr = u0; zi = v0; }
+      if (mandel) {
+        cr = u0;
+        ci = v0;
+        zr = 0;
+        zi = 0;
+      } else {
+        cr = v.cRe;
+        ci = v.cIm;
+        zr = u0;
+        zi = v0;
+      }
       let k = 0;
-      let zr2 = zr * zr, zi2 = zi * zi;
+      let zr2 = zr * zr,
+        zi2 = zi * zi;
       if (skipOk && insideCardioidOrBulb(cr, ci)) {
         k = m;
         if (smoothOut) zr2 = -1;
       } else {
         // Periodicity: the iteration is deterministic in z, so an exact repeat of an earlier z means
         // the orbit cycles through values that all passed the test: it never escapes, k = m.
-        let pr = zr, pi = zi, nextSave = 1;
+        let pr = zr,
+          pi = zi,
+          nextSave = 1;
         for (;;) {
           zi = 2 * zr * zi + ci; // same expressions as escapeCount: bit-identical z
           zr = zr2 - zi2 + cr;
@@ -156,8 +179,16 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
           zi2 = zi * zi;
           if (!(zr2 + zi2 < T) || k >= m) break;
           k++;
-          if (zr === pr && zi === pi) { k = m; zr2 = -1; break; }
-          if (k === nextSave) { pr = zr; pi = zi; nextSave *= 2; }
+          if (zr === pr && zi === pi) {
+            k = m;
+            zr2 = -1;
+            break;
+          }
+          if (k === nextSave) {
+            pr = zr;
+            pi = zi;
+            nextSave *= 2;
+          }
         }
       }
       total += k + 1;
@@ -166,7 +197,8 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
         if (smoothOut) smoothOut[row + i] = smoothValue(k, m, zr2 + zi2, logEps, zr2 < 0);
       } else {
         const s = smoothOut ? smoothValue(k, m, zr2 + zi2, logEps, zr2 < 0) : 0;
-        const jEnd = Math.min(h, j + step), iEnd = Math.min(w, i + step);
+        const jEnd = Math.min(h, j + step),
+          iEnd = Math.min(w, i + step);
         for (let jj = j; jj < jEnd; jj++) {
           const r2 = (h - 1 - jj) * w;
           for (let ii = i; ii < iEnd; ii++) {

@@ -17,15 +17,29 @@ type Stop = [number, number, number, number]; // t, r, g, b
 function ramp(stops: Stop[], t: number): number {
   let i = 0;
   while (i < stops.length - 2 && t > stops[i + 1][0]) i++;
-  const [t0, r0, g0, b0] = stops[i], [t1, r1, g1, b1] = stops[i + 1];
+  const [t0, r0, g0, b0] = stops[i],
+    [t1, r1, g1, b1] = stops[i + 1];
   const f = t1 > t0 ? Math.min(1, Math.max(0, (t - t0) / (t1 - t0))) : 0;
   return rgba(Math.round(r0 + (r1 - r0) * f), Math.round(g0 + (g1 - g0) * f), Math.round(b0 + (b1 - b0) * f));
 }
 
 // Figure 8.2 look: the set black, the outside going from deep blue (escapes at once) through
 // cyan and yellow to white next to the set; with m = 16 every k is its own visible band.
-const ASSIGNMENT: Stop[] = [[0, 0, 7, 100], [0.2, 32, 107, 203], [0.4, 140, 220, 255], [0.55, 255, 255, 210], [0.7, 255, 200, 40], [0.85, 235, 90, 10], [1, 120, 0, 30]];
-const FIRE: Stop[] = [[0, 0, 0, 0], [0.35, 150, 20, 0], [0.7, 255, 160, 0], [1, 255, 255, 200]];
+const ASSIGNMENT: Stop[] = [
+  [0, 0, 7, 100],
+  [0.2, 32, 107, 203],
+  [0.4, 140, 220, 255],
+  [0.55, 255, 255, 210],
+  [0.7, 255, 200, 40],
+  [0.85, 235, 90, 10],
+  [1, 120, 0, 30],
+];
+const FIRE: Stop[] = [
+  [0, 0, 0, 0],
+  [0.35, 150, 20, 0],
+  [0.7, 255, 160, 0],
+  [1, 255, 255, 200],
+];
 
 /** m + 1 colours for counts 0 … m. */
 export function palette(name: PaletteName, m: number): Uint32Array {
@@ -70,9 +84,14 @@ export function colorizeSmooth(nu: Float32Array, pal: Uint32Array, out: Uint32Ar
   const last = pal.length - 1;
   for (let i = 0; i < nu.length; i++) {
     const x = nu[i];
-    if (x >= last) { out[i] = pal[last]; continue; }
-    const k = Math.floor(x), f = x - k;
-    const a = pal[k], b = pal[Math.min(k + 1, last - 1)]; // never blend towards the set's colour
+    if (x >= last) {
+      out[i] = pal[last];
+      continue;
+    }
+    const k = Math.floor(x),
+      f = x - k;
+    const a = pal[k],
+      b = pal[Math.min(k + 1, last - 1)]; // never blend towards the set's colour
     out[i] = lerp(a, b, f);
   }
   return out;

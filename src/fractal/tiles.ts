@@ -41,7 +41,8 @@ export function handleRequest(req: TileRequest): TileResult {
 export function planTiles(width: number, height: number, tileW = 128, tileH = 32): Tile[] {
   const tiles: Tile[] = [];
   for (let top = height; top > 0; top -= tileH) {
-    const y = Math.max(0, top - tileH), h = top - y;
+    const y = Math.max(0, top - tileH),
+      h = top - y;
     for (let x = 0; x < width; x += tileW) tiles.push({ x, y, w: Math.min(tileW, width - x), h });
   }
   return tiles;
@@ -99,7 +100,12 @@ export class TileScheduler {
   /** Results that arrived for an older job and were thrown away (for tests and the page's stats). */
   dropped = 0;
 
-  constructor(makeWorker: () => TileWorker, count: number, private depth = 2, private now: () => number = () => performance.now()) {
+  constructor(
+    makeWorker: () => TileWorker,
+    count: number,
+    private depth = 2,
+    private now: () => number = () => performance.now(),
+  ) {
     for (let i = 0; i < Math.max(1, count); i++) {
       const w = makeWorker();
       const index = i;

@@ -24,11 +24,31 @@ export interface FractalView {
 
 /** The assignment's first example (Mandelbrot) at 600 × 600. */
 export const MANDELBROT_EXAMPLE: Readonly<FractalView> = Object.freeze({
-  kind: 'mandelbrot', eps: 100, m: 16, uMin: -1.5, uMax: 0.5, vMin: -1, vMax: 1, width: 600, height: 600, cRe: 0, cIm: 0,
+  kind: 'mandelbrot',
+  eps: 100,
+  m: 16,
+  uMin: -1.5,
+  uMax: 0.5,
+  vMin: -1,
+  vMax: 1,
+  width: 600,
+  height: 600,
+  cRe: 0,
+  cIm: 0,
 });
 /** The assignment's second example (Julia, c = 0.32 + 0.043i) at 600 × 600. */
 export const JULIA_EXAMPLE: Readonly<FractalView> = Object.freeze({
-  kind: 'julia', eps: 100, m: 16, uMin: -1, uMax: 1, vMin: -1.2, vMax: 1.2, width: 600, height: 600, cRe: 0.32, cIm: 0.043,
+  kind: 'julia',
+  eps: 100,
+  m: 16,
+  uMin: -1,
+  uMax: 1,
+  vMin: -1.2,
+  vMax: 1.2,
+  width: 600,
+  height: 600,
+  cRe: 0.32,
+  cIm: 0.043,
 });
 
 export function example(kind: FractalKind): FractalView {
@@ -42,14 +62,19 @@ export const LIMITS = { maxIterations: 1_000_000, maxSide: 8192, maxPixels: 8192
 export function viewProblem(v: FractalView, limits: { maxSide: number; maxPixels: number } = LIMITS): string | null {
   const fin = (x: number) => Number.isFinite(x);
   if (!fin(v.eps) || v.eps <= 0) return `eps must be a number > 0, not ${v.eps}`;
-  if (!Number.isInteger(v.m) || v.m < 1 || v.m > LIMITS.maxIterations) return `m must be a whole number from 1 to ${LIMITS.maxIterations}, not ${v.m}`;
+  if (!Number.isInteger(v.m) || v.m < 1 || v.m > LIMITS.maxIterations)
+    return `m must be a whole number from 1 to ${LIMITS.maxIterations}, not ${v.m}`;
   if (!fin(v.uMin) || !fin(v.uMax) || !(v.uMin < v.uMax)) return `u_min must be less than u_max (got ${v.uMin}, ${v.uMax})`;
   if (!fin(v.vMin) || !fin(v.vMax) || !(v.vMin < v.vMax)) return `v_min must be less than v_max (got ${v.vMin}, ${v.vMax})`;
-  for (const [name, s] of [['x_max', v.width], ['y_max', v.height]] as const)
+  for (const [name, s] of [
+    ['x_max', v.width],
+    ['y_max', v.height],
+  ] as const)
     if (!Number.isInteger(s) || s < 1 || s > limits.maxSide) return `${name} must be a whole number from 1 to ${limits.maxSide}, not ${s}`;
   if (v.width * v.height > limits.maxPixels) return `${v.width}×${v.height} has more than ${limits.maxPixels} pixels`;
   if (v.kind === 'julia' && (!fin(v.cRe) || !fin(v.cIm))) return 'c must be two finite numbers';
-  if (!((v.uMax - v.uMin) / v.width > 0) || !((v.vMax - v.vMin) / v.height > 0)) return 'the area is too small to give each pixel its own point';
+  if (!((v.uMax - v.uMin) / v.width > 0) || !((v.vMax - v.vMin) / v.height > 0))
+    return 'the area is too small to give each pixel its own point';
   return null;
 }
 
@@ -77,12 +102,19 @@ export function planePoint(v: FractalView, fx: number, fy: number): [number, num
 /** The area scaled by `factor` (< 1 zooms in) about the window point (fx, fy), which stays put. */
 export function zoomAbout(v: FractalView, fx: number, fy: number, factor: number): FractalView {
   const [u, w] = planePoint(v, fx, fy);
-  return { ...v, uMin: u + (v.uMin - u) * factor, uMax: u + (v.uMax - u) * factor, vMin: w + (v.vMin - w) * factor, vMax: w + (v.vMax - w) * factor };
+  return {
+    ...v,
+    uMin: u + (v.uMin - u) * factor,
+    uMax: u + (v.uMax - u) * factor,
+    vMin: w + (v.vMin - w) * factor,
+    vMax: w + (v.vMax - w) * factor,
+  };
 }
 
 /** The area moved so that the content follows a drag of (dx, dy) window pixels (y up). */
 export function panBy(v: FractalView, dx: number, dy: number): FractalView {
-  const du = ((v.uMax - v.uMin) / v.width) * dx, dv = ((v.vMax - v.vMin) / v.height) * dy;
+  const du = ((v.uMax - v.uMin) / v.width) * dx,
+    dv = ((v.vMax - v.vMin) / v.height) * dy;
   return { ...v, uMin: v.uMin - du, uMax: v.uMax - du, vMin: v.vMin - dv, vMax: v.vMax - dv };
 }
 

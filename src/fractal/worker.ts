@@ -2,7 +2,10 @@
 // (the buffers are transferred, not copied).
 import { handleRequest, type TileRequest } from './tiles.ts';
 
-const scope = self as unknown as { onmessage: ((e: MessageEvent<TileRequest>) => void) | null; postMessage(msg: unknown, transfer: Transferable[]): void };
+const scope = self as unknown as {
+  onmessage: ((e: MessageEvent<TileRequest>) => void) | null;
+  postMessage(msg: unknown, transfer: Transferable[]): void;
+};
 
 scope.onmessage = (e) => {
   const res = handleRequest(e.data);

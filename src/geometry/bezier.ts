@@ -63,7 +63,8 @@ export function bernsteinBasis(n: number, t: number, out: Float64Array): Float64
   const s = 1 - t;
   if (n > LOG_DEGREE) {
     const logC = logBinomialRow(n);
-    const lt = Math.log(t), ls = Math.log(s);
+    const lt = Math.log(t),
+      ls = Math.log(s);
     for (let i = 0; i <= n; i++) {
       // i·ln t with i = 0 and t = 0 would be 0·(−∞) = NaN: those factors are 1.
       const e = logC[i] + (i > 0 ? i * lt : 0) + (n - i > 0 ? (n - i) * ls : 0);
@@ -74,9 +75,15 @@ export function bernsteinBasis(n: number, t: number, out: Float64Array): Float64
   // out[i] = t^i first, then times (1-t)^(n-i) from the right, then times C(n, i).
   const C = binomialRow(n);
   let p = 1;
-  for (let i = 0; i <= n; i++) { out[i] = p; p *= t; }
+  for (let i = 0; i <= n; i++) {
+    out[i] = p;
+    p *= t;
+  }
   let q = 1;
-  for (let i = n; i >= 0; i--) { out[i] *= q * C[i]; q *= s; }
+  for (let i = n; i >= 0; i--) {
+    out[i] *= q * C[i];
+    q *= s;
+  }
   return out;
 }
 
@@ -149,24 +156,35 @@ export class BezierCurve {
   point(t: number, method: BezierMethod, out: Float64Array | number[], offset = 0): void {
     const n = this.n;
     if (n < 0) throw new RangeError('a Bezier curve needs at least one control point');
-    let x = 0, y = 0, z = 0;
+    let x = 0,
+      y = 0,
+      z = 0;
     if (method === 'casteljau') {
       // Repeated linear interpolation of the polygon's legs, one coordinate at a time.
-      const q = this.scratch, r = this.r, s = 1 - t;
+      const q = this.scratch,
+        r = this.r,
+        s = 1 - t;
       for (let c = 0; c < 3; c++) {
         for (let i = 0; i <= n; i++) q[i] = r[i * 3 + c];
         for (let k = n; k > 0; k--) for (let i = 0; i < k; i++) q[i] = s * q[i] + t * q[i + 1];
-        if (c === 0) x = q[0]; else if (c === 1) y = q[0]; else z = q[0];
+        if (c === 0) x = q[0];
+        else if (c === 1) y = q[0];
+        else z = q[0];
       }
     } else {
       const w = method === 'bernstein' ? bernsteinBasis(n, t, this.w) : weightFunctions(n, t, this.w);
       const v = method === 'bernstein' ? this.r : this.a; // formula (4) sums r_i, formula (1) a_i
       for (let i = 0; i <= n; i++) {
-        const wi = w[i], j = i * 3;
-        x += v[j] * wi; y += v[j + 1] * wi; z += v[j + 2] * wi;
+        const wi = w[i],
+          j = i * 3;
+        x += v[j] * wi;
+        y += v[j + 1] * wi;
+        z += v[j + 2] * wi;
       }
     }
-    out[offset] = x; out[offset + 1] = y; out[offset + 2] = z;
+    out[offset] = x;
+    out[offset + 1] = y;
+    out[offset + 2] = z;
   }
 
   /** The curve sampled at `params` (see tValues) as flat xyz. */
@@ -207,7 +225,11 @@ export function bezierPoint(points: readonly ControlPoint[], t: number, method: 
 }
 
 /** The curve for t = 0, step, …, 1 as [x, y, z] rows (what `icg bezier` prints). */
-export function bezierCurve(points: readonly ControlPoint[], step = DEFAULT_STEP, method: BezierMethod = 'bernstein'): [number, number, number][] {
+export function bezierCurve(
+  points: readonly ControlPoint[],
+  step = DEFAULT_STEP,
+  method: BezierMethod = 'bernstein',
+): [number, number, number][] {
   if (points.length < 2) throw new RangeError('a Bezier curve needs at least two control points');
   const flat = new BezierCurve(points).sample(tValues(step), method);
   const rows: [number, number, number][] = [];

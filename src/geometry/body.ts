@@ -45,7 +45,8 @@ export function createBody(mesh: Mesh, name = 'body'): Body {
 }
 
 function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
-  const vertexCount = vertices.length / 3, faceCount = faces.length / 3;
+  const vertexCount = vertices.length / 3,
+    faceCount = faces.length / 3;
   const min: [number, number, number] = [Infinity, Infinity, Infinity];
   const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < vertexCount; i++)
@@ -54,7 +55,10 @@ function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
       if (c < min[k]) min[k] = c;
       if (c > max[k]) max[k] = c;
     }
-  if (vertexCount === 0) { min.fill(0); max.fill(0); }
+  if (vertexCount === 0) {
+    min.fill(0);
+    max.fill(0);
+  }
   // section 7.2: size and centre from the minimax coordinates
   const size: [number, number, number] = [max[0] - min[0], max[1] - min[1], max[2] - min[2]];
   const centre: [number, number, number] = [mid(min[0], max[0]), mid(min[1], max[1]), mid(min[2], max[2])];
@@ -67,9 +71,13 @@ function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
   let flipped = false;
   if (consistent && volume < 0) {
     for (let f = 0; f < faceCount; f++) {
-      const t = faces[f * 3 + 1]; faces[f * 3 + 1] = faces[f * 3 + 2]; faces[f * 3 + 2] = t;
+      const t = faces[f * 3 + 1];
+      faces[f * 3 + 1] = faces[f * 3 + 2];
+      faces[f * 3 + 2] = t;
       // sides (v0 v1) (v1 v2) (v2 v0) become (v0 v2) (v2 v1) (v1 v0): sides 0 and 2 swap
-      const e = faceEdges[f * 3]; faceEdges[f * 3] = faceEdges[f * 3 + 2]; faceEdges[f * 3 + 2] = e;
+      const e = faceEdges[f * 3];
+      faceEdges[f * 3] = faceEdges[f * 3 + 2];
+      faceEdges[f * 3 + 2] = e;
     }
     volume = -volume;
     flipped = true;
@@ -79,13 +87,32 @@ function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
   let degenerateFaces = 0;
   for (let f = 0; f < faceCount; f++) if (!facePlane(vertices, faces, f, planes, f * 4)) degenerateFaces++;
 
-  const convex = closed && consistent && faceCount >= 4 &&
+  const convex =
+    closed &&
+    consistent &&
+    faceCount >= 4 &&
     (faceCount * vertexCount <= EXACT_CONVEXITY_BUDGET
       ? isConvex(vertices, planes, faceCount, size)
       : isLocallyConvex(vertices, faces, planes, faceEdges, edges.length / 2, size));
   return {
-    name, vertices, faces, vertexCount, faceCount, planes, min, max, centre, size,
-    consistent, closed, flipped, convex, volume, edges, faceEdges, degenerateFaces,
+    name,
+    vertices,
+    faces,
+    vertexCount,
+    faceCount,
+    planes,
+    min,
+    max,
+    centre,
+    size,
+    consistent,
+    closed,
+    flipped,
+    convex,
+    volume,
+    edges,
+    faceEdges,
+    degenerateFaces,
   };
 }
 
@@ -122,25 +149,44 @@ export function bodyProblem(b: Body): string | null {
  * Returns false for a degenerate face (A = B = C = 0).
  */
 export function facePlane(vertices: ArrayLike<number>, faces: ArrayLike<number>, f: number, out: Float64Array, o: number): boolean {
-  const i1 = faces[f * 3] * 3, i2 = faces[f * 3 + 1] * 3, i3 = faces[f * 3 + 2] * 3;
-  const x1 = vertices[i1], y1 = vertices[i1 + 1], z1 = vertices[i1 + 2];
-  const x2 = vertices[i2], y2 = vertices[i2 + 1], z2 = vertices[i2 + 2];
-  const x3 = vertices[i3], y3 = vertices[i3 + 1], z3 = vertices[i3 + 2];
+  const i1 = faces[f * 3] * 3,
+    i2 = faces[f * 3 + 1] * 3,
+    i3 = faces[f * 3 + 2] * 3;
+  const x1 = vertices[i1],
+    y1 = vertices[i1 + 1],
+    z1 = vertices[i1 + 2];
+  const x2 = vertices[i2],
+    y2 = vertices[i2 + 1],
+    z2 = vertices[i2 + 2];
+  const x3 = vertices[i3],
+    y3 = vertices[i3 + 1],
+    z3 = vertices[i3 + 2];
   const A = (y2 - y1) * (z3 - z1) - (z2 - z1) * (y3 - y1);
   const B = -(x2 - x1) * (z3 - z1) + (z2 - z1) * (x3 - x1);
   const C = (x2 - x1) * (y3 - y1) - (y2 - y1) * (x3 - x1);
   const D = -x1 * A - y1 * B - z1 * C;
-  out[o] = A + 0; out[o + 1] = B + 0; out[o + 2] = C + 0; out[o + 3] = D + 0; // + 0 turns -0 into 0
+  out[o] = A + 0;
+  out[o + 1] = B + 0;
+  out[o + 2] = C + 0;
+  out[o + 3] = D + 0; // + 0 turns -0 into 0
   return A !== 0 || B !== 0 || C !== 0;
 }
 
 function signedVolume(v: Float64Array, faces: Uint32Array, c: readonly number[]): number {
   let s = 0;
   for (let f = 0; f < faces.length; f += 3) {
-    const a = faces[f] * 3, b = faces[f + 1] * 3, d = faces[f + 2] * 3;
-    const ax = v[a] - c[0], ay = v[a + 1] - c[1], az = v[a + 2] - c[2];
-    const bx = v[b] - c[0], by = v[b + 1] - c[1], bz = v[b + 2] - c[2];
-    const dx = v[d] - c[0], dy = v[d + 1] - c[1], dz = v[d + 2] - c[2];
+    const a = faces[f] * 3,
+      b = faces[f + 1] * 3,
+      d = faces[f + 2] * 3;
+    const ax = v[a] - c[0],
+      ay = v[a + 1] - c[1],
+      az = v[a + 2] - c[2];
+    const bx = v[b] - c[0],
+      by = v[b + 1] - c[1],
+      bz = v[b + 2] - c[2];
+    const dx = v[d] - c[0],
+      dy = v[d + 1] - c[1],
+      dz = v[d + 2] - c[2];
     s += ax * (by * dz - bz * dy) + ay * (bz * dx - bx * dz) + az * (bx * dy - by * dx);
   }
   return s / 6;
@@ -155,7 +201,8 @@ function buildEdges(faces: Uint32Array, vertexCount: number) {
   const sides = faces.length;
   const start = new Uint32Array(vertexCount + 1);
   for (let h = 0; h < sides; h++) {
-    const a = faces[h], b = faces[h - (h % 3) + ((h % 3) + 1) % 3];
+    const a = faces[h],
+      b = faces[h - (h % 3) + (((h % 3) + 1) % 3)];
     if (a !== b) start[Math.min(a, b) + 1]++;
   }
   for (let v = 0; v < vertexCount; v++) start[v + 1] += start[v];
@@ -163,21 +210,31 @@ function buildEdges(faces: Uint32Array, vertexCount: number) {
   const bucket = new Uint32Array(start[vertexCount]);
   const faceEdges = new Uint32Array(sides).fill(NO_EDGE);
   for (let h = 0; h < sides; h++) {
-    const a = faces[h], b = faces[h - (h % 3) + ((h % 3) + 1) % 3];
+    const a = faces[h],
+      b = faces[h - (h % 3) + (((h % 3) + 1) % 3)];
     if (a !== b) bucket[fill[Math.min(a, b)]++] = h;
   }
-  const hiOf = new Uint32Array(bucket.length), fwd = new Uint8Array(bucket.length), back = new Uint8Array(bucket.length);
-  let edgeCount = 0, consistent = true, closed = true;
+  const hiOf = new Uint32Array(bucket.length),
+    fwd = new Uint8Array(bucket.length),
+    back = new Uint8Array(bucket.length);
+  let edgeCount = 0,
+    consistent = true,
+    closed = true;
   for (let v = 0; v < vertexCount; v++) {
     const first = edgeCount;
     for (let j = start[v]; j < start[v + 1]; j++) {
       const h = bucket[j];
-      const a = faces[h], b = faces[h - (h % 3) + ((h % 3) + 1) % 3];
+      const a = faces[h],
+        b = faces[h - (h % 3) + (((h % 3) + 1) % 3)];
       const hi = a === v ? b : a;
       let e = first;
       while (e < edgeCount && hiOf[e] !== hi) e++;
-      if (e === edgeCount) { hiOf[e] = hi; edgeCount++; }
-      if (a < b) fwd[e]++; else back[e]++;
+      if (e === edgeCount) {
+        hiOf[e] = hi;
+        edgeCount++;
+      }
+      if (a < b) fwd[e]++;
+      else back[e]++;
       faceEdges[h] = e;
     }
     for (let e = first; e < edgeCount; e++) {
@@ -191,7 +248,11 @@ function buildEdges(faces: Uint32Array, vertexCount: number) {
     for (let j = start[v]; j < start[v + 1]; j++) {
       const h = bucket[j];
       const id = faceEdges[h];
-      if (id === e) { edges[2 * e] = v; edges[2 * e + 1] = hiOf[e]; e++; }
+      if (id === e) {
+        edges[2 * e] = v;
+        edges[2 * e + 1] = hiOf[e];
+        e++;
+      }
     }
   return { edges, faceEdges, consistent, closed };
 }
@@ -204,18 +265,37 @@ export const EXACT_CONVEXITY_BUDGET = 3e7;
  * below the face's plane) and the surface is one connected piece. A closed, connected, locally
  * convex surface bounds a convex body (Hadamard), so this is O(faces) instead of O(faces × vertices).
  */
-function isLocallyConvex(v: Float64Array, faces: Uint32Array, planes: Float64Array, faceEdges: Uint32Array, edgeCount: number, size: readonly number[]): boolean {
+function isLocallyConvex(
+  v: Float64Array,
+  faces: Uint32Array,
+  planes: Float64Array,
+  faceEdges: Uint32Array,
+  edgeCount: number,
+  size: readonly number[],
+): boolean {
   const extent = Math.max(size[0], size[1], size[2]) || 1;
   const other = new Int32Array(edgeCount).fill(-1); // the first face seen on each edge
   const parent = new Int32Array(faces.length / 3);
   for (let f = 0; f < parent.length; f++) parent[f] = f;
-  const find = (x: number) => { while (parent[x] !== x) { parent[x] = parent[parent[x]]; x = parent[x]; } return x; };
+  const find = (x: number) => {
+    while (parent[x] !== x) {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
   const below = (f: number, vi: number) => {
-    const A = planes[f * 4], B = planes[f * 4 + 1], C = planes[f * 4 + 2], D = planes[f * 4 + 3];
+    const A = planes[f * 4],
+      B = planes[f * 4 + 1],
+      C = planes[f * 4 + 2],
+      D = planes[f * 4 + 3];
     return A * v[vi * 3] + B * v[vi * 3 + 1] + C * v[vi * 3 + 2] + D <= 1e-9 * extent * Math.hypot(A, B, C);
   };
   const far = (face: number, a: number, b: number) => {
-    for (let k = 0; k < 3; k++) { const x = faces[face * 3 + k]; if (x !== a && x !== b) return x; }
+    for (let k = 0; k < 3; k++) {
+      const x = faces[face * 3 + k];
+      if (x !== a && x !== b) return x;
+    }
     return faces[face * 3];
   };
   for (let h = 0; h < faceEdges.length; h++) {
@@ -223,9 +303,13 @@ function isLocallyConvex(v: Float64Array, faces: Uint32Array, planes: Float64Arr
     if (e === NO_EDGE) continue;
     const f = (h / 3) | 0;
     const g = other[e];
-    if (g < 0) { other[e] = f; continue; }
+    if (g < 0) {
+      other[e] = f;
+      continue;
+    }
     // the vertex of each face that is not on the shared edge must be below the other face's plane
-    const a = faces[h], b = faces[h - (h % 3) + ((h % 3) + 1) % 3];
+    const a = faces[h],
+      b = faces[h - (h % 3) + (((h % 3) + 1) % 3)];
     if (!below(f, far(g, a, b)) || !below(g, far(f, a, b))) return false;
     parent[find(f)] = find(g);
   }
@@ -238,7 +322,10 @@ function isLocallyConvex(v: Float64Array, faces: Uint32Array, planes: Float64Arr
 function isConvex(v: Float64Array, planes: Float64Array, faceCount: number, size: readonly number[]): boolean {
   const extent = Math.max(size[0], size[1], size[2]) || 1;
   for (let f = 0; f < faceCount; f++) {
-    const A = planes[f * 4], B = planes[f * 4 + 1], C = planes[f * 4 + 2], D = planes[f * 4 + 3];
+    const A = planes[f * 4],
+      B = planes[f * 4 + 1],
+      C = planes[f * 4 + 2],
+      D = planes[f * 4 + 3];
     const len = Math.hypot(A, B, C);
     if (len === 0) continue;
     const tol = 1e-9 * extent * len;

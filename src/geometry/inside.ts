@@ -13,10 +13,11 @@ export interface InsideResult {
 }
 
 // Fixed, "irrational" directions (not along axes or face diagonals of typical models).
+/* eslint-disable no-loss-of-precision -- fixed directions written as generated; the last digits do not matter */
 const DIRECTIONS: readonly (readonly [number, number, number])[] = [
   [0.5773502691896258, 0.6086298199126479, 0.5442226706014745],
   [-0.3129103512906342, 0.8251452340019231, -0.4703928160325116],
-  [0.7216878364870322, -0.2236067977499790, 0.6549285713845238],
+  [0.7216878364870322, -0.223606797749979, 0.6549285713845238],
   [-0.6514587452036214, -0.5129881410349317, 0.5589121401527316],
   [0.1234872910284451, -0.9411285112073391, -0.3147263827219411],
   [0.8714552217304551, 0.3217128911437251, -0.3704198021562137],
@@ -27,10 +28,13 @@ const DIRECTIONS: readonly (readonly [number, number, number])[] = [
   [-0.1129837123981274, -0.2938712398712398, 0.9491283712983712],
   [0.6128371239871293, 0.7812398712398712, 0.1182371298371298],
 ];
+/* eslint-enable no-loss-of-precision */
 
 /** Where p is relative to the body; says which test decided. */
 export function pointInBody(body: Body, p: ArrayLike<number>): InsideResult {
-  const x = p[0], y = p[1], z = p[2];
+  const x = p[0],
+    y = p[1],
+    z = p[2];
   const extent = Math.max(body.size[0], body.size[1], body.size[2]) || 1;
   const tol = 1e-9 * extent;
   const pl = body.planes;
@@ -38,7 +42,10 @@ export function pointInBody(body: Body, p: ArrayLike<number>): InsideResult {
     // formulas (4.12), (4.13), with VR_i divided by |n_i| so the tolerance is a distance
     let worst = -Infinity;
     for (let f = 0; f < body.faceCount; f++) {
-      const A = pl[f * 4], B = pl[f * 4 + 1], C = pl[f * 4 + 2], D = pl[f * 4 + 3];
+      const A = pl[f * 4],
+        B = pl[f * 4 + 1],
+        C = pl[f * 4 + 2],
+        D = pl[f * 4 + 3];
       const len = Math.hypot(A, B, C);
       if (len === 0) continue;
       const d = (A * x + B * y + C * z + D) / len;
@@ -49,7 +56,8 @@ export function pointInBody(body: Body, p: ArrayLike<number>): InsideResult {
   }
   if (onSurface(body, x, y, z, tol)) return { verdict: 'surface', method: 'ray-casting' };
   const needed = body.closed ? 1 : 3;
-  let clean = 0, odd = 0;
+  let clean = 0,
+    odd = 0;
   for (const d of DIRECTIONS) {
     const n = crossings(body, x, y, z, d[0], d[1], d[2]);
     if (n < 0) continue; // grazing: try another direction
@@ -63,28 +71,44 @@ export function pointInBody(body: Body, p: ArrayLike<number>): InsideResult {
 
 /** V within tol of some face (on its plane and within the triangle). */
 function onSurface(body: Body, x: number, y: number, z: number, tol: number): boolean {
-  const v = body.vertices, F = body.faces, pl = body.planes;
+  const v = body.vertices,
+    F = body.faces,
+    pl = body.planes;
   for (let f = 0; f < body.faceCount; f++) {
-    const A = pl[f * 4], B = pl[f * 4 + 1], C = pl[f * 4 + 2], D = pl[f * 4 + 3];
+    const A = pl[f * 4],
+      B = pl[f * 4 + 1],
+      C = pl[f * 4 + 2],
+      D = pl[f * 4 + 3];
     const len2 = A * A + B * B + C * C;
     if (len2 === 0) continue;
     const s = A * x + B * y + C * z + D;
     if (s * s > tol * tol * len2) continue;
     const k = s / len2; // foot of the perpendicular
-    const px = x - k * A, py = y - k * B, pz = z - k * C;
-    const a = F[f * 3] * 3, b = F[f * 3 + 1] * 3, c = F[f * 3 + 2] * 3;
+    const px = x - k * A,
+      py = y - k * B,
+      pz = z - k * C;
+    const a = F[f * 3] * 3,
+      b = F[f * 3 + 1] * 3,
+      c = F[f * 3 + 2] * 3;
     // p is in the triangle when it is on the inner side of all three edges (normal n = A B C)
     const m = -tol * Math.sqrt(len2);
-    if (side(v, a, b, px, py, pz, A, B, C) >= m && side(v, b, c, px, py, pz, A, B, C) >= m && side(v, c, a, px, py, pz, A, B, C) >= m) return true;
+    if (side(v, a, b, px, py, pz, A, B, C) >= m && side(v, b, c, px, py, pz, A, B, C) >= m && side(v, c, a, px, py, pz, A, B, C) >= m)
+      return true;
   }
   return false;
 }
 
 /** ((b − a) × (p − a)) · n / |b − a| = |n| × the distance of p from the edge line, ≥ 0 on the inner side. */
 function side(v: Float64Array, a: number, b: number, px: number, py: number, pz: number, nx: number, ny: number, nz: number): number {
-  const ex = v[b] - v[a], ey = v[b + 1] - v[a + 1], ez = v[b + 2] - v[a + 2];
-  const qx = px - v[a], qy = py - v[a + 1], qz = pz - v[a + 2];
-  const cx = ey * qz - ez * qy, cy = ez * qx - ex * qz, cz = ex * qy - ey * qx;
+  const ex = v[b] - v[a],
+    ey = v[b + 1] - v[a + 1],
+    ez = v[b + 2] - v[a + 2];
+  const qx = px - v[a],
+    qy = py - v[a + 1],
+    qz = pz - v[a + 2];
+  const cx = ey * qz - ez * qy,
+    cy = ez * qx - ex * qz,
+    cz = ex * qy - ey * qx;
   const el = Math.hypot(ex, ey, ez) || 1;
   return (cx * nx + cy * ny + cz * nz) / el;
 }
@@ -93,19 +117,32 @@ const GRAZE = 1e-9;
 
 /** Clean crossings of the ray p + t d (t > 0) with the faces, or −1 if it grazes an edge, a vertex or a face's plane. */
 function crossings(body: Body, ox: number, oy: number, oz: number, dx: number, dy: number, dz: number): number {
-  const v = body.vertices, F = body.faces;
+  const v = body.vertices,
+    F = body.faces;
   let n = 0;
   for (let f = 0; f < body.faceCount; f++) {
-    const a = F[f * 3] * 3, b = F[f * 3 + 1] * 3, c = F[f * 3 + 2] * 3;
+    const a = F[f * 3] * 3,
+      b = F[f * 3 + 1] * 3,
+      c = F[f * 3 + 2] * 3;
     // Möller–Trumbore
-    const e1x = v[b] - v[a], e1y = v[b + 1] - v[a + 1], e1z = v[b + 2] - v[a + 2];
-    const e2x = v[c] - v[a], e2y = v[c + 1] - v[a + 1], e2z = v[c + 2] - v[a + 2];
-    const px = dy * e2z - dz * e2y, py = dz * e2x - dx * e2z, pz = dx * e2y - dy * e2x;
+    const e1x = v[b] - v[a],
+      e1y = v[b + 1] - v[a + 1],
+      e1z = v[b + 2] - v[a + 2];
+    const e2x = v[c] - v[a],
+      e2y = v[c + 1] - v[a + 1],
+      e2z = v[c + 2] - v[a + 2];
+    const px = dy * e2z - dz * e2y,
+      py = dz * e2x - dx * e2z,
+      pz = dx * e2y - dy * e2x;
     const det = e1x * px + e1y * py + e1z * pz;
     const scale = Math.hypot(e1x, e1y, e1z) * Math.hypot(e2x, e2y, e2z);
     if (scale === 0) continue; // degenerate face
-    const tx = ox - v[a], ty = oy - v[a + 1], tz = oz - v[a + 2];
-    const qx = ty * e1z - tz * e1y, qy = tz * e1x - tx * e1z, qz = tx * e1y - ty * e1x;
+    const tx = ox - v[a],
+      ty = oy - v[a + 1],
+      tz = oz - v[a + 2];
+    const qx = ty * e1z - tz * e1y,
+      qy = tz * e1x - tx * e1z,
+      qz = tx * e1y - ty * e1x;
     if (Math.abs(det) <= GRAZE * scale) {
       // ray parallel to the face's plane: harmless unless it runs inside that plane
       const dist = tx * (e1y * e2z - e1z * e2y) + ty * (e1z * e2x - e1x * e2z) + tz * (e1x * e2y - e1y * e2x);

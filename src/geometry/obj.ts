@@ -18,21 +18,49 @@ export interface Mesh {
   faces: Uint32Array;
 }
 
-export type ObjResult =
-  | { ok: true; mesh: Mesh; warnings: string[] }
-  | { ok: false; line: number; error: string };
+export type ObjResult = { ok: true; mesh: Mesh; warnings: string[] } | { ok: false; line: number; error: string };
 
 /** Files larger than this are refused (checked on the text length; a page checks File.size). */
 export const MAX_OBJ_BYTES = 128 * 1024 * 1024;
 
 const IGNORED = new Set(['vn', 'vt', 'vp', 'g', 'o', 's', 'usemtl', 'mtllib']);
 const UNSUPPORTED = new Set([
-  'l', 'p', 'cstype', 'deg', 'bmat', 'step', 'curv', 'curv2', 'surf', 'parm', 'trim', 'hole', 'scrv',
-  'sp', 'end', 'con', 'mg', 'bevel', 'c_interp', 'd_interp', 'lod', 'usemap', 'maplib', 'shadow_obj',
-  'trace_obj', 'ctech', 'stech', 'call', 'csh',
+  'l',
+  'p',
+  'cstype',
+  'deg',
+  'bmat',
+  'step',
+  'curv',
+  'curv2',
+  'surf',
+  'parm',
+  'trim',
+  'hole',
+  'scrv',
+  'sp',
+  'end',
+  'con',
+  'mg',
+  'bevel',
+  'c_interp',
+  'd_interp',
+  'lod',
+  'usemap',
+  'maplib',
+  'shadow_obj',
+  'trace_obj',
+  'ctech',
+  'stech',
+  'call',
+  'csh',
 ]);
 
-const SPACE = 32, TAB = 9, CR = 13, LF = 10, HASH = 35;
+const SPACE = 32,
+  TAB = 9,
+  CR = 13,
+  LF = 10,
+  HASH = 35;
 const isBlank = (c: number) => c === SPACE || c === TAB || c === CR || c === 11 || c === 12;
 
 // Exact powers of ten (10^0 .. 10^22 are exactly representable doubles).
@@ -57,24 +85,49 @@ function skipBlanks(): void {
  */
 function readNumber(): number {
   const start = pos;
-  let i = pos, neg = false;
+  let i = pos,
+    neg = false;
   let c = src.charCodeAt(i);
-  if (c === 45 || c === 43) { neg = c === 45; c = src.charCodeAt(++i); }
-  let mant = 0, digits = 0, frac = 0, sawDigit = false;
-  while (c >= 48 && c <= 57) { mant = mant * 10 + (c - 48); digits++; sawDigit = true; c = src.charCodeAt(++i); }
+  if (c === 45 || c === 43) {
+    neg = c === 45;
+    c = src.charCodeAt(++i);
+  }
+  let mant = 0,
+    frac = 0,
+    sawDigit = false;
+  while (c >= 48 && c <= 57) {
+    mant = mant * 10 + (c - 48);
+    sawDigit = true;
+    c = src.charCodeAt(++i);
+  }
   if (c === 46) {
     c = src.charCodeAt(++i);
-    while (c >= 48 && c <= 57) { mant = mant * 10 + (c - 48); digits++; frac++; sawDigit = true; c = src.charCodeAt(++i); }
+    while (c >= 48 && c <= 57) {
+      mant = mant * 10 + (c - 48);
+      frac++;
+      sawDigit = true;
+      c = src.charCodeAt(++i);
+    }
   }
   let exp = 0;
   if (sawDigit && (c === 101 || c === 69)) {
-    let j = i + 1, eneg = false, ed = 0;
+    let j = i + 1,
+      eneg = false,
+      ed = 0;
     let e = src.charCodeAt(j);
-    if (e === 45 || e === 43) { eneg = e === 45; e = src.charCodeAt(++j); }
-    while (e >= 48 && e <= 57) { exp = exp * 10 + (e - 48); ed++; e = src.charCodeAt(++j); }
+    if (e === 45 || e === 43) {
+      eneg = e === 45;
+      e = src.charCodeAt(++j);
+    }
+    while (e >= 48 && e <= 57) {
+      exp = exp * 10 + (e - 48);
+      ed++;
+      e = src.charCodeAt(++j);
+    }
     if (ed === 0) return NaN;
     if (eneg) exp = -exp;
-    i = j; c = e;
+    i = j;
+    c = e;
   }
   // The token must end here.
   if (!sawDigit || (i < end && !isBlank(c) && c !== HASH)) {
@@ -96,11 +149,20 @@ function readNumber(): number {
 
 /** Reads an optionally signed integer that ends at `/`, a blank or the line end; NaN otherwise. */
 function readIndex(): number {
-  let i = pos, neg = false;
+  let i = pos,
+    neg = false;
   let c = src.charCodeAt(i);
-  if (c === 45 || c === 43) { neg = c === 45; c = src.charCodeAt(++i); }
-  let n = 0, d = 0;
-  while (c >= 48 && c <= 57) { n = n * 10 + (c - 48); d++; c = src.charCodeAt(++i); }
+  if (c === 45 || c === 43) {
+    neg = c === 45;
+    c = src.charCodeAt(++i);
+  }
+  let n = 0,
+    d = 0;
+  while (c >= 48 && c <= 57) {
+    n = n * 10 + (c - 48);
+    d++;
+    c = src.charCodeAt(++i);
+  }
   pos = i;
   if (d === 0 || d > 15) return NaN;
   return neg ? -n : n;
@@ -114,7 +176,10 @@ function keywordAt(): string {
 }
 
 const atTokenEnd = () => pos >= end || isBlank(src.charCodeAt(pos)) || src.charCodeAt(pos) === HASH;
-const restIsEmpty = () => { skipBlanks(); return pos >= end || src.charCodeAt(pos) === HASH; };
+const restIsEmpty = () => {
+  skipBlanks();
+  return pos >= end || src.charCodeAt(pos) === HASH;
+};
 
 /** The message for a file over the limit (also used by pages that check File.size first). */
 export function tooLarge(bytes: number, maxBytes = MAX_OBJ_BYTES): string {
@@ -135,22 +200,30 @@ export function parseObj(text: string, maxBytes = MAX_OBJ_BYTES): ObjResult {
   const n = text.length;
 
   // First pass: count `v` lines and the triangles of `f` lines (a polygon of k vertices gives k - 2).
-  let vCount = 0, triCount = 0;
-  for (let ls = 0; ls < n; ) {
+  let vCount = 0,
+    triCount = 0;
+  for (let ls = 0; ls < n;) {
     let le = text.indexOf('\n', ls);
     if (le < 0) le = n;
     let i = ls;
     while (i < le && isBlank(text.charCodeAt(i))) i++;
-    const c0 = text.charCodeAt(i), c1 = i + 1 < le ? text.charCodeAt(i + 1) : LF;
+    const c0 = text.charCodeAt(i),
+      c1 = i + 1 < le ? text.charCodeAt(i + 1) : LF;
     if (isBlank(c1) || c1 === LF) {
-      if (c0 === 118) vCount++; // 'v'
-      else if (c0 === 102) { // 'f': count the vertex tokens
-        let k = 0, inTok = false;
+      if (c0 === 118)
+        vCount++; // 'v'
+      else if (c0 === 102) {
+        // 'f': count the vertex tokens
+        let k = 0,
+          inTok = false;
         for (let j = i + 1; j < le; j++) {
           const c = text.charCodeAt(j);
           if (c === HASH) break;
           if (isBlank(c)) inTok = false;
-          else if (!inTok) { inTok = true; k++; }
+          else if (!inTok) {
+            inTok = true;
+            k++;
+          }
         }
         if (k >= 3) triCount += k - 2;
       }
@@ -162,14 +235,19 @@ export function parseObj(text: string, maxBytes = MAX_OBJ_BYTES): ObjResult {
   const faces = new Uint32Array(triCount * 3);
   const warnings: string[] = [];
   const unsupported = new Map<string, { count: number; first: number }>();
-  let vi = 0, fi = 0, lineNo = 0, degenerate = 0, firstDegenerate = 0;
+  let vi = 0,
+    fi = 0,
+    lineNo = 0,
+    degenerate = 0,
+    firstDegenerate = 0;
 
   // Second pass: parse and check every line.
-  for (let ls = 0; ls < n; ) {
+  for (let ls = 0; ls < n;) {
     lineNo++;
     let le = text.indexOf('\n', ls);
     if (le < 0) le = n;
-    pos = ls; end = le;
+    pos = ls;
+    end = le;
     ls = le + 1;
     skipBlanks();
     if (pos >= end) continue;
@@ -190,7 +268,9 @@ export function parseObj(text: string, maxBytes = MAX_OBJ_BYTES): ObjResult {
       vi++;
     } else if (c0 === 102 && (isBlank(c1) || c1 === LF)) {
       pos++;
-      let k = 0, first = 0, prev = 0;
+      let k = 0,
+        first = 0,
+        prev = 0;
       while (!restIsEmpty()) {
         let idx = readIndex();
         if (Number.isNaN(idx)) return fail(lineNo, `face vertex ${k + 1} is not an index like 3, 3/1, 3/1/2 or 3//2`);
@@ -200,7 +280,8 @@ export function parseObj(text: string, maxBytes = MAX_OBJ_BYTES): ObjResult {
           if (pos < end && src.charCodeAt(pos) === 47) continue; // i//k: empty texture index
           const s = pos;
           const t = readIndex();
-          if (Number.isNaN(t) && !(part === 1 && pos === s && atTokenEnd())) return fail(lineNo, `face vertex ${k + 1} has a malformed texture or normal index`);
+          if (Number.isNaN(t) && !(part === 1 && pos === s && atTokenEnd()))
+            return fail(lineNo, `face vertex ${k + 1} has a malformed texture or normal index`);
         }
         if (!atTokenEnd()) return fail(lineNo, `face vertex ${k + 1} is not an index like 3, 3/1, 3/1/2 or 3//2`);
         if (idx === 0) return fail(lineNo, 'vertex index 0: OBJ indices start at 1 (or are negative, counting back)');
@@ -213,8 +294,12 @@ export function parseObj(text: string, maxBytes = MAX_OBJ_BYTES): ObjResult {
         }
         if (k === 0) first = idx;
         else if (k >= 2) {
-          faces[fi * 3] = first; faces[fi * 3 + 1] = prev; faces[fi * 3 + 2] = idx; // fan from the first vertex
-          if (first === prev || prev === idx || first === idx) { if (!degenerate++) firstDegenerate = lineNo; }
+          faces[fi * 3] = first;
+          faces[fi * 3 + 1] = prev;
+          faces[fi * 3 + 2] = idx; // fan from the first vertex
+          if (first === prev || prev === idx || first === idx) {
+            if (!degenerate++) firstDegenerate = lineNo;
+          }
           fi++;
         }
         prev = idx;
@@ -238,8 +323,7 @@ export function parseObj(text: string, maxBytes = MAX_OBJ_BYTES): ObjResult {
   if (fi === 0) return { ok: false, line: Math.max(1, lineNo), error: 'the file has no faces' };
   for (const [kw, u] of unsupported)
     warnings.push(`${u.count} "${kw}" statement${u.count > 1 ? 's' : ''} ignored (first on line ${u.first})`);
-  if (degenerate)
-    warnings.push(`${degenerate} triangle${degenerate > 1 ? 's' : ''} repeat a vertex (first on line ${firstDegenerate})`);
+  if (degenerate) warnings.push(`${degenerate} triangle${degenerate > 1 ? 's' : ''} repeat a vertex (first on line ${firstDegenerate})`);
   return { ok: true, mesh: { vertices, faces }, warnings };
 }
 
@@ -247,7 +331,8 @@ export function parseObj(text: string, maxBytes = MAX_OBJ_BYTES): ObjResult {
 export function meshToObj(mesh: Mesh, header = ''): string {
   const out: string[] = [];
   if (header) for (const l of header.split('\n')) out.push('# ' + l);
-  const v = mesh.vertices, f = mesh.faces;
+  const v = mesh.vertices,
+    f = mesh.faces;
   const num = (x: number) => (Object.is(x, -0) ? '-0' : String(x)); // String(-0) is "0"
   for (let i = 0; i < v.length; i += 3) out.push(`v ${num(v[i])} ${num(v[i + 1])} ${num(v[i + 2])}`);
   for (let i = 0; i < f.length; i += 3) out.push(`f ${f[i] + 1} ${f[i + 1] + 1} ${f[i + 2] + 1}`);

@@ -27,21 +27,30 @@ export interface Orientation {
 }
 
 const NONE = 0xffffffff;
-const next = (h: number) => h - (h % 3) + ((h % 3) + 1) % 3;
+const next = (h: number) => h - (h % 3) + (((h % 3) + 1) % 3);
 
 /** Orients the faces of a mesh consistently (see the file's comment); the inputs are not changed. */
 export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number>): Orientation {
-  const sides = faces.length - (faces.length % 3), m = sides / 3;
+  const sides = faces.length - (faces.length % 3),
+    m = sides / 3;
   let vertexCount = 0;
   for (let h = 0; h < sides; h++) if (faces[h] + 1 > vertexCount) vertexCount = faces[h] + 1;
 
   // --- edges: every side (a, b), a ≠ b, bucketed under min(a, b), grouped by the other end
   const start = new Uint32Array(vertexCount + 1);
-  for (let h = 0; h < sides; h++) { const a = faces[h], b = faces[next(h)]; if (a !== b) start[Math.min(a, b) + 1]++; }
+  for (let h = 0; h < sides; h++) {
+    const a = faces[h],
+      b = faces[next(h)];
+    if (a !== b) start[Math.min(a, b) + 1]++;
+  }
   for (let v = 0; v < vertexCount; v++) start[v + 1] += start[v];
   const fill = start.slice(0, vertexCount);
   const bucket = new Uint32Array(start[vertexCount]);
-  for (let h = 0; h < sides; h++) { const a = faces[h], b = faces[next(h)]; if (a !== b) bucket[fill[Math.min(a, b)]++] = h; }
+  for (let h = 0; h < sides; h++) {
+    const a = faces[h],
+      b = faces[next(h)];
+    if (a !== b) bucket[fill[Math.min(a, b)]++] = h;
+  }
   const sideEdge = new Uint32Array(sides).fill(NONE);
   const hiOf = new Uint32Array(bucket.length);
   const edgeSides = new Uint32Array(bucket.length + 1); // counts first, then CSR starts
@@ -49,7 +58,9 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
   for (let v = 0; v < vertexCount; v++) {
     const first = edgeCount;
     for (let j = start[v]; j < start[v + 1]; j++) {
-      const h = bucket[j], a = faces[h], b = faces[next(h)];
+      const h = bucket[j],
+        a = faces[h],
+        b = faces[next(h)];
       const hi = a === v ? b : a;
       let e = first;
       while (e < edgeCount && hiOf[e] !== hi) e++;
@@ -77,8 +88,10 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
     if (flip[s] >= 0) continue;
     const c = components++;
     conflict.push(false);
-    flip[s] = 0; comp[s] = c;
-    let head = 0, tail = 0;
+    flip[s] = 0;
+    comp[s] = c;
+    let head = 0,
+      tail = 0;
     queue[tail++] = s;
     while (head < tail) {
       const f = queue[head++];
@@ -89,8 +102,11 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
         const g = (h2 / 3) | 0;
         if (g === f) continue;
         const want = flip[f] ^ (forward(h) === forward(h2) ? 1 : 0);
-        if (flip[g] < 0) { flip[g] = want; comp[g] = c; queue[tail++] = g; }
-        else if (flip[g] !== want) conflict[c] = true; // a Möbius-like twist: no winding fits
+        if (flip[g] < 0) {
+          flip[g] = want;
+          comp[g] = c;
+          queue[tail++] = g;
+        } else if (flip[g] !== want) conflict[c] = true; // a Möbius-like twist: no winding fits
       }
     }
   }
@@ -98,7 +114,8 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
   // --- closed pieces: every edge of the piece holds an even number (≥ 2) of the piece's sides
   const open = new Uint8Array(components);
   for (let e = 0; e < edgeCount; e++) {
-    const a = eStart[e], b = eStart[e + 1];
+    const a = eStart[e],
+      b = eStart[e + 1];
     if (b - a === 2 && comp[(eSide[a] / 3) | 0] === comp[(eSide[a + 1] / 3) | 0]) continue;
     for (let j = a; j < b; j++) {
       const c = comp[(eSide[j] / 3) | 0];
@@ -113,27 +130,46 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
   const ref = [0, 0, 0];
   if (vertexCount > 0) {
     for (let k = 0; k < 3; k++) {
-      let lo = Infinity, hi = -Infinity;
-      for (let i = k; i < 3 * vertexCount; i += 3) { const x = vertices[i]; if (x < lo) lo = x; if (x > hi) hi = x; }
+      let lo = Infinity,
+        hi = -Infinity;
+      for (let i = k; i < 3 * vertexCount; i += 3) {
+        const x = vertices[i];
+        if (x < lo) lo = x;
+        if (x > hi) hi = x;
+      }
       ref[k] = (lo + hi) / 2;
     }
   }
-  const volume = new Float64Array(components), reversed = new Uint32Array(components), size = new Uint32Array(components);
+  const volume = new Float64Array(components),
+    reversed = new Uint32Array(components),
+    size = new Uint32Array(components);
   for (let f = 0; f < m; f++) {
     const c = comp[f];
-    size[c]++; reversed[c] += flip[f];
-    const a = faces[3 * f] * 3, b = faces[3 * f + (flip[f] ? 2 : 1)] * 3, d = faces[3 * f + (flip[f] ? 1 : 2)] * 3;
-    const ax = vertices[a] - ref[0], ay = vertices[a + 1] - ref[1], az = vertices[a + 2] - ref[2];
-    const bx = vertices[b] - ref[0], by = vertices[b + 1] - ref[1], bz = vertices[b + 2] - ref[2];
-    const dx = vertices[d] - ref[0], dy = vertices[d + 1] - ref[1], dz = vertices[d + 2] - ref[2];
+    size[c]++;
+    reversed[c] += flip[f];
+    const a = faces[3 * f] * 3,
+      b = faces[3 * f + (flip[f] ? 2 : 1)] * 3,
+      d = faces[3 * f + (flip[f] ? 1 : 2)] * 3;
+    const ax = vertices[a] - ref[0],
+      ay = vertices[a + 1] - ref[1],
+      az = vertices[a + 2] - ref[2];
+    const bx = vertices[b] - ref[0],
+      by = vertices[b + 1] - ref[1],
+      bz = vertices[b + 2] - ref[2];
+    const dx = vertices[d] - ref[0],
+      dy = vertices[d + 1] - ref[1],
+      dz = vertices[d + 2] - ref[2];
     volume[c] += ax * (by * dz - bz * dy) + ay * (bz * dx - bx * dz) + az * (bx * dy - by * dx);
   }
   const turn = new Uint8Array(components);
-  let closedComponents = 0, nonOrientable = 0;
+  let closedComponents = 0,
+    nonOrientable = 0;
   for (let c = 0; c < components; c++) {
     if (conflict[c]) nonOrientable++;
-    if (!open[c] && !conflict[c] && volume[c] !== 0) { closedComponents++; turn[c] = volume[c] < 0 ? 1 : 0; }
-    else turn[c] = 2 * reversed[c] > size[c] ? 1 : 0; // fewer faces changed
+    if (!open[c] && !conflict[c] && volume[c] !== 0) {
+      closedComponents++;
+      turn[c] = volume[c] < 0 ? 1 : 0;
+    } else turn[c] = 2 * reversed[c] > size[c] ? 1 : 0; // fewer faces changed
   }
 
   const out = new Uint32Array(sides);
@@ -152,7 +188,8 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
   for (let e = 0; consistent && e < edgeCount; e++) {
     if (eStart[e + 1] - eStart[e] !== 2) continue;
     // the file's side h runs the other way once its face is reversed
-    const h = eSide[eStart[e]], h2 = eSide[eStart[e] + 1];
+    const h = eSide[eStart[e]],
+      h2 = eSide[eStart[e] + 1];
     if ((forward(h) !== (flip[(h / 3) | 0] === 1)) === (forward(h2) !== (flip[(h2 / 3) | 0] === 1))) consistent = false;
   }
   return { faces: out, flipped, components, closedComponents, nonOrientable, nonManifoldEdges, consistent };

@@ -54,7 +54,8 @@ function parse(text: string, allowBody: boolean): PointListResult {
       if ((kw === 'eye' ? eye : gaze) !== undefined) return { ok: false, line, error: `a second "${kw}" line` };
       const r = triple(toks.slice(1), kw, line);
       if (typeof r === 'string') return { ok: false, line, error: r };
-      if (kw === 'eye') eye = r; else gaze = r;
+      if (kw === 'eye') eye = r;
+      else gaze = r;
     } else if (kw === 'v' || NUMBER.test(toks[0])) {
       const r = triple(kw === 'v' ? toks.slice(1) : toks, 'a point', line);
       if (typeof r === 'string') return { ok: false, line, error: r };
@@ -65,7 +66,11 @@ function parse(text: string, allowBody: boolean): PointListResult {
       body = toks[1];
     } else {
       const shown = toks[0].slice(0, 20);
-      return { ok: false, line, error: `unknown statement "${shown}" (expected eye, gaze, v, x y z${allowBody ? ', body' : ''} or a # comment)` };
+      return {
+        ok: false,
+        line,
+        error: `unknown statement "${shown}" (expected eye, gaze, v, x y z${allowBody ? ', body' : ''} or a # comment)`,
+      };
     }
   }
   return { ok: true, points, eye, gaze, body };
@@ -77,15 +82,19 @@ export function parsePointList(text: string): PointListResult {
 }
 
 /** The two scene formats, for the messages. */
-export const SCENE_FORMATS = 'a scene is either this app\'s format ("eye x y z", "gaze x y z", then "v x y z" lines and/or "body NAME") '
-  + 'or plain numbers as 5.3 reads them (one "x y z" a line: the eye, the gaze, then the polygon\'s vertices, optionally after a line with their number)';
+export const SCENE_FORMATS =
+  'a scene is either this app\'s format ("eye x y z", "gaze x y z", then "v x y z" lines and/or "body NAME") ' +
+  'or plain numbers as 5.3 reads them (one "x y z" a line: the eye, the gaze, then the polygon\'s vertices, optionally after a line with their number)';
 
 /** The content lines (comments and blanks removed) of a text, as tokens with their line numbers. */
 function contentLines(text: string): { line: number; toks: string[] }[] {
   const out: { line: number; toks: string[] }[] = [];
   text.split(/\r?\n|\r/).forEach((raw, i) => {
     const hash = raw.indexOf('#');
-    const toks = (hash >= 0 ? raw.slice(0, hash) : raw).trim().split(/[\s,]+/).filter(Boolean);
+    const toks = (hash >= 0 ? raw.slice(0, hash) : raw)
+      .trim()
+      .split(/[\s,]+/)
+      .filter(Boolean);
     if (toks.length) out.push({ line: i + 1, toks });
   });
   return out;
@@ -93,15 +102,22 @@ function contentLines(text: string): { line: number; toks: string[] }[] {
 
 /** A scene of plain numbers (assignment 5.3): [n], eye, gaze, then the vertices, x y z a line. */
 function parsePlainScene(rows: { line: number; toks: string[] }[]): SceneResult {
-  let i = 0, count: number | undefined;
+  let i = 0,
+    count: number | undefined;
   if (rows[0].toks.length === 1) {
     const t = rows[0].toks[0];
-    if (!/^\d{1,7}$/.test(t)) return { ok: false, line: rows[0].line, error: `a plain scene's first line is the eye "x y z" or the number of vertices, not "${t.slice(0, 20)}"` };
+    if (!/^\d{1,7}$/.test(t))
+      return {
+        ok: false,
+        line: rows[0].line,
+        error: `a plain scene's first line is the eye "x y z" or the number of vertices, not "${t.slice(0, 20)}"`,
+      };
     count = Number(t);
     i = 1;
   }
   const triple = (k: number, what: string): [number, number, number] | SceneResult => {
-    const toks = rows[k].toks, line = rows[k].line;
+    const toks = rows[k].toks,
+      line = rows[k].line;
     if (toks.length !== 3) return { ok: false, line, error: `${what} needs 3 coordinates x y z, this one has ${toks.length}` };
     const v = toks.map((t) => (NUMBER.test(t) ? Number(t) : NaN));
     const bad = v.findIndex((x) => !Number.isFinite(x));
@@ -111,7 +127,8 @@ function parsePlainScene(rows: { line: number; toks: string[] }[]): SceneResult 
     return [v[0], v[1], v[2]];
   };
   const lastLine = rows[rows.length - 1].line;
-  if (i >= rows.length) return { ok: false, line: lastLine, error: `the plain scene has no eye x y z line after the number of vertices; ${SCENE_FORMATS}` };
+  if (i >= rows.length)
+    return { ok: false, line: lastLine, error: `the plain scene has no eye x y z line after the number of vertices; ${SCENE_FORMATS}` };
   const eye = triple(i++, 'the eye');
   if (!Array.isArray(eye)) return eye;
   if (i >= rows.length) return { ok: false, line: lastLine, error: `the plain scene has the eye but no gaze x y z line; ${SCENE_FORMATS}` };
@@ -123,8 +140,10 @@ function parsePlainScene(rows: { line: number; toks: string[] }[]): SceneResult 
     if (!Array.isArray(pt)) return pt;
     points.push(pt);
   }
-  if (points.length === 0) return { ok: false, line: lastLine, error: `the plain scene has the eye and the gaze but no polygon vertices; ${SCENE_FORMATS}` };
-  if (count !== undefined && count !== points.length) return { ok: false, line: lastLine, error: `the first line says ${count} vertices, the file has ${points.length}` };
+  if (points.length === 0)
+    return { ok: false, line: lastLine, error: `the plain scene has the eye and the gaze but no polygon vertices; ${SCENE_FORMATS}` };
+  if (count !== undefined && count !== points.length)
+    return { ok: false, line: lastLine, error: `the first line says ${count} vertices, the file has ${points.length}` };
   return { ok: true, eye, gaze, points };
 }
 
@@ -150,7 +169,8 @@ export function parseScene(text: string): SceneResult {
   const last = Math.max(1, text.split(/\r?\n|\r/).length);
   if (!r.eye) return { ok: false, line: last, error: `the scene has no "eye x y z" line; ${SCENE_FORMATS}` };
   if (!r.gaze) return { ok: false, line: last, error: `the scene has no "gaze x y z" line; ${SCENE_FORMATS}` };
-  if (r.points.length === 0 && r.body === undefined) return { ok: false, line: last, error: 'the scene has neither polygon vertices (v x y z) nor a "body NAME" line' };
+  if (r.points.length === 0 && r.body === undefined)
+    return { ok: false, line: last, error: 'the scene has neither polygon vertices (v x y z) nor a "body NAME" line' };
   return { ok: true, eye: r.eye, gaze: r.gaze, points: r.points, body: r.body };
 }
 

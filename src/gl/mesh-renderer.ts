@@ -31,7 +31,26 @@ export class MeshRenderer {
     this.program = compileProgram(gl, withIlluminate(MESH_VERTEX_SHADER), withIlluminate(MESH_FRAGMENT_SHADER));
     this.vao = gl.createVertexArray()!;
     this.lineIndex = gl.createBuffer()!;
-    for (const name of ['u_view', 'u_proj', 'u_mode', 'u_size', 'u_wire', 'u_light', 'u_eye', 'u_Ia', 'u_ka', 'u_Ii', 'u_kd', 'u_ks', 'u_n', 'u_k', 'u_specular', 'u_distance', 'u_body', 'u_lightColor'])
+    for (const name of [
+      'u_view',
+      'u_proj',
+      'u_mode',
+      'u_size',
+      'u_wire',
+      'u_light',
+      'u_eye',
+      'u_Ia',
+      'u_ka',
+      'u_Ii',
+      'u_kd',
+      'u_ks',
+      'u_n',
+      'u_k',
+      'u_specular',
+      'u_distance',
+      'u_body',
+      'u_lightColor',
+    ])
       this.u[name] = gl.getUniformLocation(this.program, name);
   }
 
@@ -41,10 +60,14 @@ export class MeshRenderer {
     for (const b of this.buffers) gl.deleteBuffer(b);
     this.buffers = [];
     const m = body.faces.length / 3;
-    const pos = new Float32Array(9 * m), vn = new Float32Array(9 * m), fn = new Float32Array(9 * m), fc = new Float32Array(9 * m);
+    const pos = new Float32Array(9 * m),
+      vn = new Float32Array(9 * m),
+      fn = new Float32Array(9 * m),
+      fc = new Float32Array(9 * m);
     for (let f = 0; f < m; f++)
       for (let k = 0; k < 3; k++) {
-        const v = body.faces[3 * f + k], o = 9 * f + 3 * k;
+        const v = body.faces[3 * f + k],
+          o = 9 * f + 3 * k;
         for (let c = 0; c < 3; c++) {
           pos[o + c] = body.vertices[3 * v + c];
           vn[o + c] = body.vertexNormals[3 * v + c];
@@ -53,7 +76,12 @@ export class MeshRenderer {
         }
       }
     gl.bindVertexArray(this.vao);
-    const attrs: [string, Float32Array][] = [['a_pos', pos], ['a_vn', vn], ['a_fn', fn], ['a_fc', fc]];
+    const attrs: [string, Float32Array][] = [
+      ['a_pos', pos],
+      ['a_vn', vn],
+      ['a_fn', fn],
+      ['a_fc', fc],
+    ];
     for (const [name, data] of attrs) {
       const b = gl.createBuffer()!;
       gl.bindBuffer(gl.ARRAY_BUFFER, b);
@@ -76,7 +104,8 @@ export class MeshRenderer {
    * no culling of lines: the edges of the visible faces are drawn once each, as src/view/wireframe.ts does.
    */
   render(o: SceneOptions, visible?: Uint8Array): { ok: true } | { ok: false; error: string } {
-    const gl = this.glv.gl, body = this.body;
+    const gl = this.glv.gl,
+      body = this.body;
     if (!body) return { ok: false, error: 'no body' };
     const H = eyeDistance(o.eye, o.gaze);
     // lookAt gets the up vector of our T (viewUp): (0 0 1) made perpendicular to the view, and with
@@ -94,7 +123,8 @@ export class MeshRenderer {
     gl.clearDepth(1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     gl.useProgram(this.program);
-    const u = this.u, L = o.lighting;
+    const u = this.u,
+      L = o.lighting;
     gl.uniformMatrix4fv(u.u_view, false, this.view);
     gl.uniformMatrix4fv(u.u_proj, false, this.proj);
     gl.uniform1i(u.u_mode, MODE[o.mode]);
@@ -102,9 +132,15 @@ export class MeshRenderer {
     gl.uniform3f(u.u_wire, red(o.wireColor), green(o.wireColor), blue(o.wireColor));
     gl.uniform3f(u.u_light, L.light[0], L.light[1], L.light[2]);
     gl.uniform3f(u.u_eye, o.eye[0], o.eye[1], o.eye[2]);
-    gl.uniform1f(u.u_Ia, L.Ia); gl.uniform1f(u.u_ka, L.ka); gl.uniform1f(u.u_Ii, L.Ii); gl.uniform1f(u.u_kd, L.kd);
-    gl.uniform1f(u.u_ks, L.ks); gl.uniform1f(u.u_n, L.n); gl.uniform1f(u.u_k, L.k);
-    gl.uniform1i(u.u_specular, L.specular ? 1 : 0); gl.uniform1i(u.u_distance, L.distance ? 1 : 0);
+    gl.uniform1f(u.u_Ia, L.Ia);
+    gl.uniform1f(u.u_ka, L.ka);
+    gl.uniform1f(u.u_Ii, L.Ii);
+    gl.uniform1f(u.u_kd, L.kd);
+    gl.uniform1f(u.u_ks, L.ks);
+    gl.uniform1f(u.u_n, L.n);
+    gl.uniform1f(u.u_k, L.k);
+    gl.uniform1i(u.u_specular, L.specular ? 1 : 0);
+    gl.uniform1i(u.u_distance, L.distance ? 1 : 0);
     gl.uniform3f(u.u_body, L.body[0], L.body[1], L.body[2]);
     gl.uniform3f(u.u_lightColor, L.lightColor[0], L.lightColor[1], L.lightColor[2]);
     gl.bindVertexArray(this.vao);
@@ -116,8 +152,15 @@ export class MeshRenderer {
       gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, this.lines.subarray(0, n), gl.DYNAMIC_DRAW);
       gl.drawElements(gl.LINES, n, gl.UNSIGNED_INT, 0);
     } else {
-      if (o.zBuffer) { gl.enable(gl.DEPTH_TEST); gl.depthFunc(gl.LESS); } else gl.disable(gl.DEPTH_TEST);
-      if (o.backFaces !== 'off') { gl.enable(gl.CULL_FACE); gl.cullFace(gl.BACK); gl.frontFace(gl.CCW); } else gl.disable(gl.CULL_FACE);
+      if (o.zBuffer) {
+        gl.enable(gl.DEPTH_TEST);
+        gl.depthFunc(gl.LESS);
+      } else gl.disable(gl.DEPTH_TEST);
+      if (o.backFaces !== 'off') {
+        gl.enable(gl.CULL_FACE);
+        gl.cullFace(gl.BACK);
+        gl.frontFace(gl.CCW);
+      } else gl.disable(gl.CULL_FACE);
       gl.drawArrays(gl.TRIANGLES, 0, this.count);
     }
     gl.bindVertexArray(null);

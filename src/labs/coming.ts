@@ -7,7 +7,12 @@ export function comingPage(lab: LabEntry): PageModule {
     mount(root) {
       root.append(
         h('h1', { text: `Lab ${lab.lab}: ${lab.title}` }),
-        h('div', { class: 'panel coming' }, h('p', { text: `Coming: this lab is not built yet. ${lab.summary}` }), h('a', { href: '#/' }, 'Back to all labs')),
+        h(
+          'div',
+          { class: 'panel coming' },
+          h('p', { text: `Coming: this lab is not built yet. ${lab.summary}` }),
+          h('a', { href: '#/' }, 'Back to all labs'),
+        ),
       );
     },
   };

@@ -62,9 +62,15 @@ export function barycentric(A: vec3.ReadonlyVec3, B: vec3.ReadonlyVec3, C: vec3.
     let best = -1;
     for (let r = 0; r < 3; r++) {
       const cand = Float64Array.from(m);
-      cand[r * 3] = k; cand[r * 3 + 1] = k; cand[r * 3 + 2] = k;
+      cand[r * 3] = k;
+      cand[r * 3 + 1] = k;
+      cand[r * 3 + 2] = k;
       const d = Math.abs(mat.determinant(cand));
-      if (d > best) { best = d; replacedRow = r; used = cand; }
+      if (d > best) {
+        best = d;
+        replacedRow = r;
+        used = cand;
+      }
     }
     usedRhs = rhs.slice();
     usedRhs[replacedRow!] = k;

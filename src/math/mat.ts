@@ -88,7 +88,11 @@ export function determinant(a: ReadonlyMat): number {
     const pivot = m[p * n + c];
     if (pivot === 0) return 0;
     if (p !== c) {
-      for (let j = 0; j < n; j++) { const t = m[c * n + j]; m[c * n + j] = m[p * n + j]; m[p * n + j] = t; }
+      for (let j = 0; j < n; j++) {
+        const t = m[c * n + j];
+        m[c * n + j] = m[p * n + j];
+        m[p * n + j] = t;
+      }
       det = -det;
     }
     det *= pivot;
@@ -121,15 +125,25 @@ export function invert(out: Mat, a: ReadonlyMat): Mat | null {
     if (Math.abs(pivot) <= SINGULAR_TOLERANCE * big) return null;
     if (p !== c)
       for (let j = 0; j < n; j++) {
-        let t = m[c * n + j]; m[c * n + j] = m[p * n + j]; m[p * n + j] = t;
-        t = inv[c * n + j]; inv[c * n + j] = inv[p * n + j]; inv[p * n + j] = t;
+        let t = m[c * n + j];
+        m[c * n + j] = m[p * n + j];
+        m[p * n + j] = t;
+        t = inv[c * n + j];
+        inv[c * n + j] = inv[p * n + j];
+        inv[p * n + j] = t;
       }
-    for (let j = 0; j < n; j++) { m[c * n + j] /= pivot; inv[c * n + j] /= pivot; }
+    for (let j = 0; j < n; j++) {
+      m[c * n + j] /= pivot;
+      inv[c * n + j] /= pivot;
+    }
     for (let r = 0; r < n; r++) {
       if (r === c) continue;
       const f = m[r * n + c];
       if (f === 0) continue;
-      for (let j = 0; j < n; j++) { m[r * n + j] -= f * m[c * n + j]; inv[r * n + j] -= f * inv[c * n + j]; }
+      for (let j = 0; j < n; j++) {
+        m[r * n + j] -= f * m[c * n + j];
+        inv[r * n + j] -= f * inv[c * n + j];
+      }
     }
   }
   for (let i = 0; i < inv.length; i++) if (!Number.isFinite(inv[i])) return null;

@@ -18,7 +18,9 @@ export const negate = mat.negate;
 /** Translation by (dx dy dz): the last row holds the offsets. */
 export function translation(dx: number, dy: number, dz: number): Mat4 {
   const m = mat.identity(4);
-  m[12] = dx; m[13] = dy; m[14] = dz;
+  m[12] = dx;
+  m[13] = dy;
+  m[14] = dz;
   return m;
 }
 /** A row-major Float64 matrix as the Float32Array gl-matrix / WebGL take (same memory layout, no transpose). */

@@ -1,8 +1,5 @@
 // Systems of linear equations (assignment 1.4.2), by Gaussian elimination with partial pivoting.
-export type SolveResult =
-  | { kind: 'unique'; solution: number[] }
-  | { kind: 'none'; rank: number }
-  | { kind: 'infinite'; rank: number };
+export type SolveResult = { kind: 'unique'; solution: number[] } | { kind: 'none'; rank: number } | { kind: 'infinite'; rank: number };
 
 /**
  * Solves A x = b for square A (rows of coefficients). A singular system is told apart by ranks:

@@ -7,7 +7,10 @@ export function create(): Float64Array {
 }
 export function fromValues(x: number, y: number, z: number, h: number): Float64Array {
   const out = new Float64Array(4);
-  out[0] = x; out[1] = y; out[2] = z; out[3] = h;
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+  out[3] = h;
   return out;
 }
 export function add<T extends Vec4>(out: T, a: ReadonlyVec4, b: ReadonlyVec4): T {
@@ -39,7 +42,10 @@ export function normalize<T extends Vec4>(out: T, a: ReadonlyVec4): T {
 }
 /** Row vector times a row-major 4x4 matrix: out = a M. */
 export function transformMat4<T extends Vec4>(out: T, a: ReadonlyVec4, m: ArrayLike<number>): T {
-  const x = a[0], y = a[1], z = a[2], w = a[3];
+  const x = a[0],
+    y = a[1],
+    z = a[2],
+    w = a[3];
   out[0] = x * m[0] + y * m[4] + z * m[8] + w * m[12];
   out[1] = x * m[1] + y * m[5] + z * m[9] + w * m[13];
   out[2] = x * m[2] + y * m[6] + z * m[10] + w * m[14];

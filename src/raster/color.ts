@@ -1,15 +1,23 @@
 // Colours packed as 32-bit RGBA in the byte order of ImageData on little-endian machines (0xAABBGGRR).
 export function rgba(r: number, g: number, b: number, a = 255): number {
-  return ((a & 255) << 24 | (b & 255) << 16 | (g & 255) << 8 | (r & 255)) >>> 0;
+  return (((a & 255) << 24) | ((b & 255) << 16) | ((g & 255) << 8) | (r & 255)) >>> 0;
 }
 export function grey(i: number): number {
   const v = Math.max(0, Math.min(255, Math.round(i)));
   return rgba(v, v, v);
 }
-export function red(c: number): number { return c & 255; }
-export function green(c: number): number { return (c >>> 8) & 255; }
-export function blue(c: number): number { return (c >>> 16) & 255; }
-export function alpha(c: number): number { return c >>> 24; }
+export function red(c: number): number {
+  return c & 255;
+}
+export function green(c: number): number {
+  return (c >>> 8) & 255;
+}
+export function blue(c: number): number {
+  return (c >>> 16) & 255;
+}
+export function alpha(c: number): number {
+  return c >>> 24;
+}
 /** "#rrggbb" → packed colour; null when the text is not such a colour. */
 export function parseHexColor(text: string): number | null {
   const m = /^#?([0-9a-f]{6})$/i.exec(text.trim());

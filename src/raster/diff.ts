@@ -28,10 +28,12 @@ export function diffFramebuffers(
   const tol = options.tolerance ?? 0;
   const mark = options.mark ?? rgba(255, 0, 255);
   const limit = options.listLimit ?? 10000;
-  const pa = a.bytes, pb = b.bytes;
+  const pa = a.bytes,
+    pb = b.bytes;
   const out = options.out?.color;
   const channels = options.alpha ? 4 : 3;
-  let count = 0, maxDelta = 0;
+  let count = 0,
+    maxDelta = 0;
   const pixels: [number, number][] = [];
   for (let i = 0, n = a.width * a.height; i < n; i++) {
     let d = 0;

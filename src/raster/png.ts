@@ -22,21 +22,31 @@ function crc32(bytes: Uint8Array, start: number, end: number): number {
 export function zlibStore(data: Uint8Array): Uint8Array {
   const blocks = Math.max(1, Math.ceil(data.length / 65535));
   const out = new Uint8Array(2 + data.length + blocks * 5 + 4);
-  out[0] = 0x78; out[1] = 0x01;
+  out[0] = 0x78;
+  out[1] = 0x01;
   let o = 2;
   for (let b = 0; b < blocks; b++) {
     const start = b * 65535;
     const len = Math.min(65535, data.length - start);
     out[o++] = b === blocks - 1 ? 1 : 0;
-    out[o++] = len & 255; out[o++] = len >>> 8;
-    out[o++] = ~len & 255; out[o++] = (~len >>> 8) & 255;
+    out[o++] = len & 255;
+    out[o++] = len >>> 8;
+    out[o++] = ~len & 255;
+    out[o++] = (~len >>> 8) & 255;
     out.set(data.subarray(start, start + len), o);
     o += len;
   }
-  let a = 1, s = 0;
-  for (let i = 0; i < data.length; i++) { a = (a + data[i]) % 65521; s = (s + a) % 65521; }
+  let a = 1,
+    s = 0;
+  for (let i = 0; i < data.length; i++) {
+    a = (a + data[i]) % 65521;
+    s = (s + a) % 65521;
+  }
   const adler = ((s << 16) | a) >>> 0;
-  out[o++] = adler >>> 24; out[o++] = (adler >>> 16) & 255; out[o++] = (adler >>> 8) & 255; out[o++] = adler & 255;
+  out[o++] = adler >>> 24;
+  out[o++] = (adler >>> 16) & 255;
+  out[o++] = (adler >>> 8) & 255;
+  out[o++] = adler & 255;
   return out;
 }
 
@@ -49,13 +59,21 @@ export function encodePng(fb: Framebuffer, deflate: (raw: Uint8Array) => Uint8Ar
   }
   const idat = deflate(raw);
   const chunks: [string, Uint8Array][] = [
-    ['IHDR', (() => {
-      const h = new Uint8Array(13);
-      const dv = new DataView(h.buffer);
-      dv.setUint32(0, width); dv.setUint32(4, height);
-      h[8] = 8; h[9] = 6; h[10] = 0; h[11] = 0; h[12] = 0;
-      return h;
-    })()],
+    [
+      'IHDR',
+      (() => {
+        const h = new Uint8Array(13);
+        const dv = new DataView(h.buffer);
+        dv.setUint32(0, width);
+        dv.setUint32(4, height);
+        h[8] = 8;
+        h[9] = 6;
+        h[10] = 0;
+        h[11] = 0;
+        h[12] = 0;
+        return h;
+      })(),
+    ],
     ['IDAT', idat],
     ['IEND', new Uint8Array(0)],
   ];

@@ -16,10 +16,18 @@ import type { Framebuffer } from './framebuffer.ts';
 import type { Point } from './polygon.ts';
 
 // Module-scope scratch: a, b, c, and "left edge" flag per edge, grown as needed.
-let EA = new Float64Array(16), EB = new Float64Array(16), EC = new Float64Array(16);
+let EA = new Float64Array(16),
+  EB = new Float64Array(16),
+  EC = new Float64Array(16);
 let LEFT = new Uint8Array(16);
 
-interface Bounds { n: number; xmin: number; xmax: number; ymin: number; ymax: number }
+interface Bounds {
+  n: number;
+  xmin: number;
+  xmax: number;
+  ymin: number;
+  ymax: number;
+}
 const bounds: Bounds = { n: 0, xmin: 0, xmax: 0, ymin: 0, ymax: 0 };
 
 /** Steps 2, 3 and 5 of 3.6: extents and edge coefficients into the scratch arrays. */
@@ -27,12 +35,22 @@ function prepare(vertices: readonly Point[]): Bounds {
   const n = vertices.length;
   if (EA.length < n) {
     const m = Math.max(n, EA.length * 2);
-    EA = new Float64Array(m); EB = new Float64Array(m); EC = new Float64Array(m); LEFT = new Uint8Array(m);
+    EA = new Float64Array(m);
+    EB = new Float64Array(m);
+    EC = new Float64Array(m);
+    LEFT = new Uint8Array(m);
   }
-  let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
+  let xmin = Infinity,
+    xmax = -Infinity,
+    ymin = Infinity,
+    ymax = -Infinity;
   for (let i = 0; i < n; i++) {
-    const p = vertices[i], q = vertices[i + 1 === n ? 0 : i + 1];
-    const x0 = p[0], y0 = p[1], x1 = q[0], y1 = q[1];
+    const p = vertices[i],
+      q = vertices[i + 1 === n ? 0 : i + 1];
+    const x0 = p[0],
+      y0 = p[1],
+      x1 = q[0],
+      y1 = q[1];
     if (x0 < xmin) xmin = x0;
     if (x0 > xmax) xmax = x0;
     if (y0 < ymin) ymin = y0;
@@ -42,22 +60,30 @@ function prepare(vertices: readonly Point[]): Bounds {
     EC[i] = x0 * y1 - x1 * y0; // c(i)
     LEFT[i] = y0 < y1 ? 1 : 0; // step 13: left edge; step 14: right edge (y(i) ≥ y(i+1))
   }
-  bounds.n = n; bounds.xmin = xmin; bounds.xmax = xmax; bounds.ymin = ymin; bounds.ymax = ymax;
+  bounds.n = n;
+  bounds.xmin = xmin;
+  bounds.xmax = xmax;
+  bounds.ymin = ymin;
+  bounds.ymax = ymax;
   return bounds;
 }
 
 /** L and D of one scanline (steps 9–14); scratch output. */
 const LD = { L: 0, D: 0 };
 function scanline(n: number, y0: number, xmin: number, xmax: number): void {
-  let L = xmin, D = xmax; // step 9
+  let L = xmin,
+    D = xmax; // step 9
   for (let i = 0; i < n; i++) {
     const a = EA[i];
     if (a === 0) continue; // step 11: horizontal edge
     const xi = (-EB[i] * y0 - EC[i]) / a; // step 12
-    if (LEFT[i]) { if (xi > L) L = xi; } // step 13
+    if (LEFT[i]) {
+      if (xi > L) L = xi;
+    } // step 13
     else if (xi < D) D = xi; // step 14
   }
-  LD.L = L; LD.D = D;
+  LD.L = L;
+  LD.D = D;
 }
 
 /** First and last scanline the fill rule can paint (see the header). */
@@ -71,7 +97,10 @@ export function scanlineRange(vertices: readonly Point[]): [number, number] {
  * between y_min and y_max, including rows with no pixel (then xFrom > xTo). xFrom..xTo is the
  * inclusive pixel run; L and D are the exact intersections. Pixels are not clipped.
  */
-export function walkScanlines(vertices: readonly Point[], visit: (y: number, xFrom: number, xTo: number, L: number, D: number) => void): void {
+export function walkScanlines(
+  vertices: readonly Point[],
+  visit: (y: number, xFrom: number, xTo: number, L: number, D: number) => void,
+): void {
   const { n, xmin, xmax, ymin, ymax } = prepare(vertices);
   if (n < 3) return;
   for (let y = Math.ceil(ymin), yEnd = Math.ceil(ymax) - 1; y <= yEnd; y++) {
@@ -83,7 +112,9 @@ export function walkScanlines(vertices: readonly Point[], visit: (y: number, xFr
 /** The filled runs [y, xFrom, xTo] (inclusive), one per scanline that has pixels, bottom to top. */
 export function polygonSpans(vertices: readonly Point[]): [number, number, number][] {
   const out: [number, number, number][] = [];
-  walkScanlines(vertices, (y, a, b) => { if (a <= b) out.push([y, a, b]); });
+  walkScanlines(vertices, (y, a, b) => {
+    if (a <= b) out.push([y, a, b]);
+  });
   return out;
 }
 
@@ -94,15 +125,20 @@ export function polygonSpans(vertices: readonly Point[]): [number, number, numbe
 export function fillConvexPolygon(fb: Framebuffer, vertices: readonly Point[], color: number, maxY = Infinity): number {
   const { n, xmin, xmax, ymin, ymax } = prepare(vertices);
   if (n < 3) return 0;
-  const W = fb.width, H = fb.height, c = fb.color;
-  const y0 = Math.max(Math.ceil(ymin), 0), y1 = Math.min(Math.ceil(ymax) - 1, H - 1, maxY);
+  const W = fb.width,
+    H = fb.height,
+    c = fb.color;
+  const y0 = Math.max(Math.ceil(ymin), 0),
+    y1 = Math.min(Math.ceil(ymax) - 1, H - 1, maxY);
   let painted = 0;
   for (let y = y0; y <= y1; y++) {
     scanline(n, y, xmin, xmax);
-    let a = Math.ceil(LD.L), b = Math.ceil(LD.D); // [a, b) in pixels
+    let a = Math.ceil(LD.L),
+      b = Math.ceil(LD.D); // [a, b) in pixels
     if (a < 0) a = 0;
     if (b > W) b = W;
-    if (a < b) { // step 15
+    if (a < b) {
+      // step 15
       const row = (H - 1 - y) * W;
       c.fill(color, row + a, row + b);
       painted += b - a;
@@ -115,7 +151,10 @@ export function fillConvexPolygon(fb: Framebuffer, vertices: readonly Point[], c
 export function fillConvexPolygonNaive(fb: Framebuffer, vertices: readonly Point[], color: number): number {
   let painted = 0;
   walkScanlines(vertices, (y, a, b) => {
-    for (let x = a; x <= b; x++) { fb.setPixel(x, y, color); painted++; }
+    for (let x = a; x <= b; x++) {
+      fb.setPixel(x, y, color);
+      painted++;
+    }
   });
   return painted;
 }

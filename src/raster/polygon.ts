@@ -16,7 +16,8 @@ export function edgeCoefficients(vertices: readonly Point[]): EdgeCoefficients[]
   const out: EdgeCoefficients[] = [];
   if (n < 2) return out;
   for (let i = 0; i < n; i++) {
-    const [x0, y0] = vertices[i], [x1, y1] = vertices[(i + 1) % n];
+    const [x0, y0] = vertices[i],
+      [x1, y1] = vertices[(i + 1) % n];
     out.push([y0 - y1, -x0 + x1, x0 * y1 - x1 * y0]);
   }
   return out;
@@ -28,7 +29,10 @@ export function edgeValue(e: readonly number[], x: number, y: number): number {
 }
 
 /** The values V_j · b_i of criterion (3.2), j = i + 2 (mod n), for each edge i. */
-export function orientationCriterion(vertices: readonly Point[], edges: readonly EdgeCoefficients[] = edgeCoefficients(vertices)): number[] {
+export function orientationCriterion(
+  vertices: readonly Point[],
+  edges: readonly EdgeCoefficients[] = edgeCoefficients(vertices),
+): number[] {
   const n = vertices.length;
   return edges.map((e, i) => edgeValue(e, vertices[(i + 2) % n][0], vertices[(i + 2) % n][1]));
 }
@@ -48,7 +52,8 @@ export function isClockwise(vertices: readonly Point[]): boolean {
 export function signedArea2(vertices: readonly Point[]): number {
   let s = 0;
   for (let i = 0, n = vertices.length; i < n; i++) {
-    const [x0, y0] = vertices[i], [x1, y1] = vertices[(i + 1) % n];
+    const [x0, y0] = vertices[i],
+      [x1, y1] = vertices[(i + 1) % n];
     s += x0 * y1 - x1 * y0;
   }
   return s;
@@ -72,7 +77,11 @@ export function testPoint(edges: readonly (readonly number[])[], x: number, y: n
 
 /** What the assignment prints for the point test. */
 export function pointMessage(r: PointRelation): string {
-  return r === 'inside' ? 'POINT V IS INSIDE OF POLYGON !' : r === 'outside' ? 'POINT V IS OUTSIDE OF POLYGON !' : 'POINT V IS ON THE EDGE OF POLYGON !';
+  return r === 'inside'
+    ? 'POINT V IS INSIDE OF POLYGON !'
+    : r === 'outside'
+      ? 'POINT V IS OUTSIDE OF POLYGON !'
+      : 'POINT V IS ON THE EDGE OF POLYGON !';
 }
 
 /**
@@ -132,24 +141,46 @@ const label = (i: number) => `V${i}`;
  * the edge table, not the input order.
  */
 export function analysePolygon(input: readonly Point[]): PolygonAnalysis {
-  const pts: Point[] = [], src: number[] = [];
+  const pts: Point[] = [],
+    src: number[] = [];
   input.forEach((p, i) => {
     const last = pts[pts.length - 1];
-    if (!last || last[0] !== p[0] || last[1] !== p[1]) { pts.push([p[0], p[1]]); src.push(i); }
+    if (!last || last[0] !== p[0] || last[1] !== p[1]) {
+      pts.push([p[0], p[1]]);
+      src.push(i);
+    }
   });
-  while (pts.length > 1 && pts[0][0] === pts[pts.length - 1][0] && pts[0][1] === pts[pts.length - 1][1]) { pts.pop(); src.pop(); }
+  while (pts.length > 1 && pts[0][0] === pts[pts.length - 1][0] && pts[0][1] === pts[pts.length - 1][1]) {
+    pts.pop();
+    src.pop();
+  }
   const dropped = input.length - pts.length;
   const result = (reverse: boolean, shape: PolygonShape, reason: string, clockwise: boolean, reversed: boolean): PolygonAnalysis => {
-    const vertices = reverse ? [...pts].reverse() : pts, source = reverse ? [...src].reverse() : src;
+    const vertices = reverse ? [...pts].reverse() : pts,
+      source = reverse ? [...src].reverse() : src;
     const edges = edgeCoefficients(vertices);
-    return { vertices, edges, criterion: vertices.length >= 3 ? orientationCriterion(vertices, edges) : [], clockwise, reversed, convex: shape === 'convex', shape, reason, dropped, source };
+    return {
+      vertices,
+      edges,
+      criterion: vertices.length >= 3 ? orientationCriterion(vertices, edges) : [],
+      clockwise,
+      reversed,
+      convex: shape === 'convex',
+      shape,
+      reason,
+      dropped,
+      source,
+    };
   };
   if (pts.length < 3) return result(false, 'too-few', 'fewer than three distinct vertices', false, false);
   const [ox, oy] = pts[0];
   let collinear = true;
   for (let i = 1; i < pts.length && collinear; i++)
     for (let j = i + 1; j < pts.length; j++)
-      if ((pts[i][0] - ox) * (pts[j][1] - oy) - (pts[i][1] - oy) * (pts[j][0] - ox) !== 0) { collinear = false; break; }
+      if ((pts[i][0] - ox) * (pts[j][1] - oy) - (pts[i][1] - oy) * (pts[j][0] - ox) !== 0) {
+        collinear = false;
+        break;
+      }
   if (collinear) return result(false, 'collinear', 'all vertices lie on one line', false, false);
 
   const n = pts.length;
@@ -163,13 +194,16 @@ export function analysePolygon(input: readonly Point[]): PolygonAnalysis {
   const same = (p: Point, q: Point) => p[0] === q[0] && p[1] === q[1];
   for (let i = 0; i < n; i++)
     for (let j = i + 1; j < n; j++)
-      if (same(pts[i], pts[j])) return notConvex((o) => {
-        for (let a = 0; a < n; a++) for (let b = a + 1; b < n; b++) if (same(o[a], o[b])) return `not convex: ${label(b)} repeats ${label(a)}`;
-        return 'not convex: a vertex repeats';
-      });
+      if (same(pts[i], pts[j]))
+        return notConvex((o) => {
+          for (let a = 0; a < n; a++)
+            for (let b = a + 1; b < n; b++) if (same(o[a], o[b])) return `not convex: ${label(b)} repeats ${label(a)}`;
+          return 'not convex: a vertex repeats';
+        });
 
   const edges = edgeCoefficients(pts);
-  let pos = false, neg = false;
+  let pos = false,
+    neg = false;
   for (let i = 0; i < n; i++)
     for (let j = 0; j < n; j++) {
       const v = edgeValue(edges[i], pts[j][0], pts[j][1]);
@@ -183,7 +217,8 @@ export function analysePolygon(input: readonly Point[]): PolygonAnalysis {
     const e = edgeCoefficients(o);
     for (let i = 0; i < n; i++)
       for (let j = 0; j < n; j++)
-        if (edgeValue(e[i], o[j][0], o[j][1]) > 0) return `not convex: ${label(j)} lies outside the line of edge ${label(i)}→${label((i + 1) % n)}`;
+        if (edgeValue(e[i], o[j][0], o[j][1]) > 0)
+          return `not convex: ${label(j)} lies outside the line of edge ${label(i)}→${label((i + 1) % n)}`;
     return 'not convex';
   });
 }
@@ -201,13 +236,20 @@ export function orientationMessage(a: PolygonAnalysis): string {
   const breaks = a.criterion.flatMap((v, i) => (v > 0 ? [i] : []));
   const zeros = a.criterion.flatMap((v, i) => (v === 0 ? [i] : []));
   if (a.convex) {
-    if (a.reversed) return 'The vertices were not in clockwise order (criterion 3.2 fails), so the list was reversed and the edges recomputed (section 3.2).';
-    return zeros.length === 0 ? 'The vertices are in clockwise order: criterion 3.2 holds (V_i+2 · b_i < 0 for every edge).'
+    if (a.reversed)
+      return 'The vertices were not in clockwise order (criterion 3.2 fails), so the list was reversed and the edges recomputed (section 3.2).';
+    return zeros.length === 0
+      ? 'The vertices are in clockwise order: criterion 3.2 holds (V_i+2 · b_i < 0 for every edge).'
       : `The vertices are in clockwise order: criterion 3.2 holds (V_i+2 · b_i ≤ 0 for every edge; = 0 at ${edgeList(zeros).slice(5)}, where V_i+2 lies on the line of b_i).`;
   }
-  const order = a.reversed ? 'By the sign of its area the list was counter-clockwise, so it was reversed (section 3.2); the table shows the reversed list.'
-    : a.clockwise ? 'By the sign of its area the list is clockwise.' : 'Its orientation cannot be decided (its signed area is 0).';
-  if (breaks.length === 0) return `Criterion 3.2 holds at every edge of the table (V_i+2 · b_i ≤ 0), but that does not make it convex. ${order}`;
-  const n = a.vertices.length, at = breaks.map((i) => `V${(i + 1) % n}`).join(', ');
+  const order = a.reversed
+    ? 'By the sign of its area the list was counter-clockwise, so it was reversed (section 3.2); the table shows the reversed list.'
+    : a.clockwise
+      ? 'By the sign of its area the list is clockwise.'
+      : 'Its orientation cannot be decided (its signed area is 0).';
+  if (breaks.length === 0)
+    return `Criterion 3.2 holds at every edge of the table (V_i+2 · b_i ≤ 0), but that does not make it convex. ${order}`;
+  const n = a.vertices.length,
+    at = breaks.map((i) => `V${(i + 1) % n}`).join(', ');
   return `The outline turns the other way at ${at}: criterion 3.2 fails at ${edgeList(breaks)} (V_i+2 · b_i > 0), so the polygon is not convex. ${order}`;
 }

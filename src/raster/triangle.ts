@@ -46,7 +46,13 @@ export const SUBPIXEL = 256;
 /** Vertices must lie within ±GUARD_BAND pixels (the callers clip to it): the integers stay exact. */
 export const GUARD_BAND = 16384;
 
-export type TriangleRasterizer = (fb: Framebuffer, tri: ArrayLike<number>, program: FragmentProgram, face: number, state: RasterState) => number;
+export type TriangleRasterizer = (
+  fb: Framebuffer,
+  tri: ArrayLike<number>,
+  program: FragmentProgram,
+  face: number,
+  state: RasterState,
+) => number;
 
 /**
  * A rasterizer instance. Every instance runs the same code below; a shading program keeps its
@@ -58,22 +64,34 @@ export function createTriangleRasterizer(): TriangleRasterizer {
   return function rasterize(fb: Framebuffer, tri: ArrayLike<number>, program: FragmentProgram, face: number, state: RasterState): number {
     const nv = program.varyings;
     const stride = 3 + nv;
-    let o0 = 0, o1 = stride, o2 = 2 * stride;
+    const o0 = 0;
+    let o1 = stride,
+      o2 = 2 * stride;
     const S = SUBPIXEL;
     for (let k = 0; k < 3; k++) {
-      const x = tri[k * stride], y = tri[k * stride + 1];
+      const x = tri[k * stride],
+        y = tri[k * stride + 1];
       if (!(Math.abs(x) <= GUARD_BAND && Math.abs(y) <= GUARD_BAND)) return 0; // caller clips; NaN lands here too
     }
-    const X0 = Math.round(tri[o0] * S), Y0 = Math.round(tri[o0 + 1] * S);
-    let X1 = Math.round(tri[o1] * S), Y1 = Math.round(tri[o1 + 1] * S);
-    let X2 = Math.round(tri[o2] * S), Y2 = Math.round(tri[o2 + 1] * S);
+    const X0 = Math.round(tri[o0] * S),
+      Y0 = Math.round(tri[o0 + 1] * S);
+    let X1 = Math.round(tri[o1] * S),
+      Y1 = Math.round(tri[o1 + 1] * S);
+    let X2 = Math.round(tri[o2] * S),
+      Y2 = Math.round(tri[o2 + 1] * S);
     let area2 = (X1 - X0) * (Y2 - Y0) - (Y1 - Y0) * (X2 - X0);
     if (area2 === 0) return 0; // degenerate after snapping: no pixel centre is strictly inside
     if (area2 < 0) {
       // make it counter-clockwise (y up) so that "inside" is E ≥ 0 for all three edges
-      let t = X1; X1 = X2; X2 = t;
-      t = Y1; Y1 = Y2; Y2 = t;
-      t = o1; o1 = o2; o2 = t;
+      let t = X1;
+      X1 = X2;
+      X2 = t;
+      t = Y1;
+      Y1 = Y2;
+      Y2 = t;
+      t = o1;
+      o1 = o2;
+      o2 = t;
       area2 = -area2;
     }
     // Scissor ∩ bounding box, in pixels whose centres S·x + S/2 can be inside.
@@ -85,24 +103,34 @@ export function createTriangleRasterizer(): TriangleRasterizer {
     if (xmin > xmax || ymin > ymax) return 0;
 
     // Edge functions E_ab(p) = (b − a) × (p − a): edge 0 is v1→v2 (weight of v0), 1 is v2→v0, 2 is v0→v1.
-    const ax0 = X2 - X1, ay0 = Y2 - Y1;
-    const ax1 = X0 - X2, ay1 = Y0 - Y2;
-    const ax2 = X1 - X0, ay2 = Y1 - Y0;
+    const ax0 = X2 - X1,
+      ay0 = Y2 - Y1;
+    const ax1 = X0 - X2,
+      ay1 = Y0 - Y2;
+    const ax2 = X1 - X0,
+      ay2 = Y1 - Y0;
     // top-left rule in y-up window coordinates, counter-clockwise: left edges go down, top edges go left
     const b0 = ay0 < 0 || (ay0 === 0 && ax0 < 0) ? 0 : -1;
     const b1 = ay1 < 0 || (ay1 === 0 && ax1 < 0) ? 0 : -1;
     const b2 = ay2 < 0 || (ay2 === 0 && ax2 < 0) ? 0 : -1;
-    const dx0 = -ay0 * S, dx1 = -ay1 * S, dx2 = -ay2 * S; // change of E per pixel step in x
+    const dx0 = -ay0 * S,
+      dx1 = -ay1 * S,
+      dx2 = -ay2 * S; // change of E per pixel step in x
 
-    const z0 = tri[o0 + 2], z1 = tri[o1 + 2], z2 = tri[o2 + 2];
-    const iz0 = 1 / z0, iz1 = 1 / z1, iz2 = 1 / z2;
+    const z0 = tri[o0 + 2],
+      z1 = tri[o1 + 2],
+      z2 = tri[o2 + 2];
+    const iz0 = 1 / z0,
+      iz1 = 1 / z1,
+      iz2 = 1 / z2;
     const invArea = 1 / area2;
     const persp = state.perspective;
     const depthTest = state.depthTest;
     const depth = fb.depth;
     if (depthTest && !depth) throw new Error('the z-buffer is on but the framebuffer has no depth buffer');
     const color = fb.color;
-    const W = fb.width, Hh = fb.height;
+    const W = fb.width,
+      Hh = fb.height;
     const v = vary;
     let painted = 0;
 
@@ -115,15 +143,26 @@ export function createTriangleRasterizer(): TriangleRasterizer {
       const r2 = ax2 * (py - Y0) - ay2 * (px - X0) + b2;
       // The span of x where all three are ≥ 0. Exact: r and dx are integers below 2^48, so a
       // quotient that is an integer comes out exactly, and one that is not stays ≥ 1/|dx| away.
-      let lo = 0, hi = xmax - xmin;
-      if (dx0 > 0) lo = Math.max(lo, Math.ceil(-r0 / dx0)); else if (dx0 < 0) hi = Math.min(hi, Math.floor(r0 / -dx0)); else if (r0 < 0) continue;
-      if (dx1 > 0) lo = Math.max(lo, Math.ceil(-r1 / dx1)); else if (dx1 < 0) hi = Math.min(hi, Math.floor(r1 / -dx1)); else if (r1 < 0) continue;
-      if (dx2 > 0) lo = Math.max(lo, Math.ceil(-r2 / dx2)); else if (dx2 < 0) hi = Math.min(hi, Math.floor(r2 / -dx2)); else if (r2 < 0) continue;
+      let lo = 0,
+        hi = xmax - xmin;
+      if (dx0 > 0) lo = Math.max(lo, Math.ceil(-r0 / dx0));
+      else if (dx0 < 0) hi = Math.min(hi, Math.floor(r0 / -dx0));
+      else if (r0 < 0) continue;
+      if (dx1 > 0) lo = Math.max(lo, Math.ceil(-r1 / dx1));
+      else if (dx1 < 0) hi = Math.min(hi, Math.floor(r1 / -dx1));
+      else if (r1 < 0) continue;
+      if (dx2 > 0) lo = Math.max(lo, Math.ceil(-r2 / dx2));
+      else if (dx2 < 0) hi = Math.min(hi, Math.floor(r2 / -dx2));
+      else if (r2 < 0) continue;
       if (lo > hi) continue;
-      let e0 = r0 + lo * dx0 - b0, e1 = r1 + lo * dx1 - b1, e2 = r2 + lo * dx2 - b2; // unbiased
+      let e0 = r0 + lo * dx0 - b0,
+        e1 = r1 + lo * dx1 - b1,
+        e2 = r2 + lo * dx2 - b2; // unbiased
       let idx = (Hh - 1 - y) * W + xmin + lo;
       for (let x = xmin + lo, xe = xmin + hi; x <= xe; x++, idx++, e0 += dx0, e1 += dx1, e2 += dx2) {
-        const q0 = e0 * iz0, q1 = e1 * iz1, q2 = e2 * iz2;
+        const q0 = e0 * iz0,
+          q1 = e1 * iz1,
+          q2 = e2 * iz2;
         const qs = q0 + q1 + q2;
         if (depthTest) {
           const z = area2 / qs; // 1 / Σ l_i / z_i
@@ -133,10 +172,14 @@ export function createTriangleRasterizer(): TriangleRasterizer {
         if (nv > 0) {
           if (persp) {
             const s = 1 / qs;
-            const w0 = q0 * s, w1 = q1 * s, w2 = q2 * s;
+            const w0 = q0 * s,
+              w1 = q1 * s,
+              w2 = q2 * s;
             for (let j = 0; j < nv; j++) v[j] = w0 * tri[o0 + 3 + j] + w1 * tri[o1 + 3 + j] + w2 * tri[o2 + 3 + j];
           } else {
-            const w0 = e0 * invArea, w1 = e1 * invArea, w2 = e2 * invArea;
+            const w0 = e0 * invArea,
+              w1 = e1 * invArea,
+              w2 = e2 * invArea;
             for (let j = 0; j < nv; j++) v[j] = w0 * tri[o0 + 3 + j] + w1 * tri[o1 + 3 + j] + w2 * tri[o2 + 3 + j];
           }
         }

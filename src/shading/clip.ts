@@ -27,7 +27,9 @@ export interface EyeToWindow {
 /** Pixels of guard band around the image. */
 const GUARD = 2048;
 const MAX_VERTS = 9; // 3 + one per plane
-let bufA: Float64Array = new Float64Array(MAX_VERTS * 8), bufB: Float64Array = new Float64Array(MAX_VERTS * 8), tri: Float64Array = new Float64Array(3 * 8);
+let bufA: Float64Array = new Float64Array(MAX_VERTS * 8),
+  bufB: Float64Array = new Float64Array(MAX_VERTS * 8),
+  tri: Float64Array = new Float64Array(3 * 8);
 const planes = new Float64Array(5 * 4);
 
 function setPlanes(p: EyeToWindow): void {
@@ -42,24 +44,35 @@ function setPlanes(p: EyeToWindow): void {
  * instance). Returns the painted pixels.
  */
 export function drawEyeTriangle(
-  fb: Framebuffer, eyeTri: Float64Array, p: EyeToWindow, program: FragmentProgram, face: number, state: RasterState,
+  fb: Framebuffer,
+  eyeTri: Float64Array,
+  p: EyeToWindow,
+  program: FragmentProgram,
+  face: number,
+  state: RasterState,
   raster: TriangleRasterizer = rasterizeTriangle,
 ): number {
   const stride = 3 + program.varyings;
   if (bufA.length < MAX_VERTS * stride) {
-    bufA = new Float64Array(MAX_VERTS * stride); bufB = new Float64Array(MAX_VERTS * stride); tri = new Float64Array(3 * stride);
+    bufA = new Float64Array(MAX_VERTS * stride);
+    bufB = new Float64Array(MAX_VERTS * stride);
+    tri = new Float64Array(3 * stride);
   }
   setPlanes(p);
   // which planes does the triangle cross?
   let mask = 0;
   for (let q = 0; q < 5; q++) {
-    const a = planes[4 * q], b = planes[4 * q + 1], c = planes[4 * q + 2], d = planes[4 * q + 3];
+    const a = planes[4 * q],
+      b = planes[4 * q + 1],
+      c = planes[4 * q + 2],
+      d = planes[4 * q + 3];
     let outside = 0;
     for (let v = 0; v < 3; v++) if (a * eyeTri[v * stride] + b * eyeTri[v * stride + 1] + c * eyeTri[v * stride + 2] + d < 0) outside++;
     if (outside === 3) return 0; // wholly outside one plane: nothing to draw
     if (outside > 0) mask |= 1 << q;
   }
-  let src: Float64Array = eyeTri, n = 3;
+  let src: Float64Array = eyeTri,
+    n = 3;
   if (mask) {
     bufA.set(eyeTri.subarray(0, 3 * stride));
     src = bufA;
@@ -67,7 +80,9 @@ export function drawEyeTriangle(
     for (let q = 0; q < 5 && n > 0; q++) {
       if (!(mask & (1 << q))) continue;
       n = clipAgainst(src, n, dst, stride, q);
-      const t = src; src = dst; dst = t;
+      const t = src;
+      src = dst;
+      dst = t;
     }
     if (n < 3) return 0;
   }
@@ -83,7 +98,8 @@ export function drawEyeTriangle(
 }
 
 function project(src: Float64Array, i: number, out: Float64Array, j: number, stride: number, p: EyeToWindow): void {
-  const s = i * stride, o = j * stride;
+  const s = i * stride,
+    o = j * stride;
   const z = src[s + 2];
   out[o] = p.cx + (p.k * src[s]) / z;
   out[o + 1] = p.cy + (p.k * src[s + 1]) / z;
@@ -92,18 +108,26 @@ function project(src: Float64Array, i: number, out: Float64Array, j: number, str
 }
 
 function clipAgainst(src: Float64Array, n: number, dst: Float64Array, stride: number, q: number): number {
-  const a = planes[4 * q], b = planes[4 * q + 1], c = planes[4 * q + 2], d = planes[4 * q + 3];
+  const a = planes[4 * q],
+    b = planes[4 * q + 1],
+    c = planes[4 * q + 2],
+    d = planes[4 * q + 3];
   let k = 0;
   for (let i = 0; i < n; i++) {
     const j = i + 1 === n ? 0 : i + 1;
-    const si = i * stride, sj = j * stride;
+    const si = i * stride,
+      sj = j * stride;
     const di = a * src[si] + b * src[si + 1] + c * src[si + 2] + d;
     const dj = a * src[sj] + b * src[sj + 1] + c * src[sj + 2] + d;
-    if (di >= 0) { for (let t = 0; t < stride; t++) dst[k * stride + t] = src[si + t]; k++; }
-    if ((di >= 0) !== (dj >= 0)) {
+    if (di >= 0) {
+      for (let t = 0; t < stride; t++) dst[k * stride + t] = src[si + t];
+      k++;
+    }
+    if (di >= 0 !== dj >= 0) {
       // from the inside vertex towards the outside one
       const inside = di >= 0;
-      const ins = inside ? si : sj, outs = inside ? sj : si;
+      const ins = inside ? si : sj,
+        outs = inside ? sj : si;
       const t = inside ? di / (di - dj) : dj / (dj - di);
       for (let u = 0; u < stride; u++) dst[k * stride + u] = src[ins + u] + t * (src[outs + u] - src[ins + u]);
       k++;

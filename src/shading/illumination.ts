@@ -33,8 +33,19 @@ export interface Lighting {
 
 export function defaultLighting(light: ArrayLike<number>, eye: ArrayLike<number>): Lighting {
   return {
-    light, eye, Ia: 255, ka: 0.2, Ii: 255, kd: 0.8, specular: false, ks: 0.5, n: 20, distance: false, k: 1,
-    body: [1, 1, 1], lightColor: [1, 1, 1],
+    light,
+    eye,
+    Ia: 255,
+    ka: 0.2,
+    Ii: 255,
+    kd: 0.8,
+    specular: false,
+    ks: 0.5,
+    n: 20,
+    distance: false,
+    k: 1,
+    body: [1, 1, 1],
+    lightColor: [1, 1, 1],
   };
 }
 
@@ -44,24 +55,48 @@ const clamp255 = (x: number): number => (x > 255 ? 255 : x > 0 ? x : 0);
  * The intensities I_r, I_g, I_b (each 0..255, clamped) at point P with unit normal N; L is the
  * unit vector from P towards the light, V from P towards the eye, R the reflection of L about N.
  */
-export function illuminate(out: Float64Array | number[], m: Lighting, px: number, py: number, pz: number, nx: number, ny: number, nz: number): void {
-  let lx = m.light[0] - px, ly = m.light[1] - py, lz = m.light[2] - pz;
+export function illuminate(
+  out: Float64Array | number[],
+  m: Lighting,
+  px: number,
+  py: number,
+  pz: number,
+  nx: number,
+  ny: number,
+  nz: number,
+): void {
+  let lx = m.light[0] - px,
+    ly = m.light[1] - py,
+    lz = m.light[2] - pz;
   const r = Math.sqrt(lx * lx + ly * ly + lz * lz);
-  if (r > 0) { lx /= r; ly /= r; lz /= r; }
+  if (r > 0) {
+    lx /= r;
+    ly /= r;
+    lz /= r;
+  }
   const ln = lx * nx + ly * ny + lz * nz;
   const diffuse = ln > 0 ? ln : 0; // φ > 90°: the light is behind the surface, no diffuse part
   let spec = 0;
   if (m.specular && ln > 0) {
-    let vx = m.eye[0] - px, vy = m.eye[1] - py, vz = m.eye[2] - pz;
+    let vx = m.eye[0] - px,
+      vy = m.eye[1] - py,
+      vz = m.eye[2] - pz;
     const vl = Math.sqrt(vx * vx + vy * vy + vz * vz);
-    if (vl > 0) { vx /= vl; vy /= vl; vz /= vl; }
-    const rx = 2 * ln * nx - lx, ry = 2 * ln * ny - ly, rz = 2 * ln * nz - lz; // R = 2(L·N)N − L
+    if (vl > 0) {
+      vx /= vl;
+      vy /= vl;
+      vz /= vl;
+    }
+    const rx = 2 * ln * nx - lx,
+      ry = 2 * ln * ny - ly,
+      rz = 2 * ln * nz - lz; // R = 2(L·N)N − L
     const rv = rx * vx + ry * vy + rz * vz;
     if (rv > 0) spec = m.ks * Math.pow(rv, m.n);
   }
   const Ii = m.distance ? m.Ii / (r + m.k) : m.Ii; // (7.10)
   const amb = m.Ia * m.ka;
-  const b = m.body, c = m.lightColor;
+  const b = m.body,
+    c = m.lightColor;
   out[0] = clamp255(amb * b[0] + Ii * c[0] * (m.kd * b[0] * diffuse + spec));
   out[1] = clamp255(amb * b[1] + Ii * c[1] * (m.kd * b[1] * diffuse + spec));
   out[2] = clamp255(amb * b[2] + Ii * c[2] * (m.kd * b[2] * diffuse + spec));

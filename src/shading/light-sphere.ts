@@ -17,7 +17,12 @@ function axes(eye: ArrayLike<number>, gaze: ArrayLike<number>): number[][] | nul
 }
 
 /** The handle of a light at `light` (see the file's comment); the centre for a light at the body's centre. */
-export function lightHandle(eye: ArrayLike<number>, gaze: ArrayLike<number>, light: ArrayLike<number>, centre: ArrayLike<number> = ORIGIN): [number, number] | null {
+export function lightHandle(
+  eye: ArrayLike<number>,
+  gaze: ArrayLike<number>,
+  light: ArrayLike<number>,
+  centre: ArrayLike<number> = ORIGIN,
+): [number, number] | null {
   const ax = axes(eye, gaze);
   if (!ax) return null;
   const d = [light[0] - centre[0], light[1] - centre[1], light[2] - centre[2]];
@@ -30,12 +35,20 @@ export function lightHandle(eye: ArrayLike<number>, gaze: ArrayLike<number>, lig
 }
 
 /** The light at handle u (clamped to the unit disc), at distance r from the body's centre. */
-export function lightAtHandle(eye: ArrayLike<number>, gaze: ArrayLike<number>, u: ArrayLike<number>, r: number, centre: ArrayLike<number> = ORIGIN): number[] | null {
+export function lightAtHandle(
+  eye: ArrayLike<number>,
+  gaze: ArrayLike<number>,
+  u: ArrayLike<number>,
+  r: number,
+  centre: ArrayLike<number> = ORIGIN,
+): number[] | null {
   const ax = axes(eye, gaze);
   if (!ax) return null;
   const len = Math.hypot(u[0], u[1]);
   const theta = Math.PI * Math.min(1, len);
   const s = Math.sin(theta);
-  const a = len > 0 ? (s * u[0]) / len : 0, b = len > 0 ? (s * u[1]) / len : 0, c = -Math.cos(theta);
+  const a = len > 0 ? (s * u[0]) / len : 0,
+    b = len > 0 ? (s * u[1]) / len : 0,
+    c = -Math.cos(theta);
   return [0, 1, 2].map((i) => centre[i] + r * (a * ax[0][i] + b * ax[1][i] + c * ax[2][i]));
 }

@@ -5,7 +5,6 @@
 // rectangle (7.1) bounds the work: nothing is rasterized and no depth is cleared outside it, and
 // a body whose rectangle misses the image is skipped whole.
 import type { Framebuffer } from '../raster/framebuffer.ts';
-import { drawLine } from '../raster/line.ts';
 import { fullState, createTriangleRasterizer, type RasterState } from '../raster/triangle.ts';
 import { viewTransform } from '../view/transform.ts';
 import { transformVertices, nearPlane } from '../view/project.ts';
@@ -31,7 +30,15 @@ export interface SceneBody extends ShadedBody {
 export function shadeBody(body: Body): SceneBody {
   const { vertices, faces, planes } = body;
   const fn = faceNormals(planes);
-  return { body, vertices, faces, planes, faceNormals: fn, faceCentres: faceCentres(vertices, faces), vertexNormals: vertexNormals(vertices.length / 3, faces, fn) };
+  return {
+    body,
+    vertices,
+    faces,
+    planes,
+    faceNormals: fn,
+    faceCentres: faceCentres(vertices, faces),
+    vertexNormals: vertexNormals(vertices.length / 3, faces, fn),
+  };
 }
 
 export interface SceneOptions {
@@ -60,12 +67,18 @@ export const DEFAULT_HALF_EXTENT = 2;
 export function defaultLight(eye: ArrayLike<number>, gaze: ArrayLike<number>): number[] {
   const v = viewTransform(eye, gaze);
   if (!v.ok) return [eye[0], eye[1], eye[2] + 2];
-  const T = v.T, H = v.H;
+  const T = v.T,
+    H = v.H;
   // the eye axes in the scene are the columns of T's rotation part
   return [0, 1, 2].map((i) => eye[i] + H * 0.5 * (T[4 * i] + T[4 * i + 1]));
 }
 
-export interface PixelRect { x0: number; y0: number; x1: number; y1: number }
+export interface PixelRect {
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+}
 
 export type SceneStats =
   | {
@@ -91,7 +104,11 @@ export type SceneStats =
     }
   | { ok: false; error: string };
 
-const programs: Record<Exclude<ShadingMode, 'wire'>, ShaderProgram> = { flat: new FlatShader(), gouraud: new GouraudShader(), phong: new PhongShader() };
+const programs: Record<Exclude<ShadingMode, 'wire'>, ShaderProgram> = {
+  flat: new FlatShader(),
+  gouraud: new GouraudShader(),
+  phong: new PhongShader(),
+};
 /** One instance of the one rasterizer per program (see createTriangleRasterizer). */
 const rasterizers = { flat: createTriangleRasterizer(), gouraud: createTriangleRasterizer(), phong: createTriangleRasterizer() };
 let eyeV: Float64Array = new Float64Array(0);
@@ -102,10 +119,12 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
   const view = viewTransform(o.eye, o.gaze);
   if (!view.ok) return { ok: false, error: view.error };
   const { T, H } = view;
-  const W = fb.width, Hpx = fb.height;
+  const W = fb.width,
+    Hpx = fb.height;
   const vp = makeViewport(W, Hpx, o.halfExtent);
   const near = nearPlane(H);
-  const n = body.vertices.length / 3, m = body.faces.length / 3;
+  const n = body.vertices.length / 3,
+    m = body.faces.length / 3;
   eyeV = transformVertices(body.vertices, T, eyeV.length >= 3 * n ? eyeV : undefined); // formula 5.1
   if (visible.length < m) visible = new Uint8Array(m);
   const vis = visible.subarray(0, m);
@@ -113,28 +132,44 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
   if (o.backFaces === 'off') vis.fill(1);
 
   // minimax (7.1) of the projected vertices, in window pixels
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity, bounded = true, inFront = 0;
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity,
+    bounded = true,
+    inFront = 0;
   for (let i = 0; i < n; i++) {
     const z = eyeV[3 * i + 2];
-    if (!(z > near)) { bounded = false; continue; }
+    if (!(z > near)) {
+      bounded = false;
+      continue;
+    }
     inFront++;
-    const xp = (eyeV[3 * i] * H) / z, yp = (eyeV[3 * i + 1] * H) / z; // (5.9)
-    const px = pixelX(vp, xp), py = pixelY(vp, yp);
-    if (px < minX) minX = px; if (px > maxX) maxX = px;
-    if (py < minY) minY = py; if (py > maxY) maxY = py;
+    const xp = (eyeV[3 * i] * H) / z,
+      yp = (eyeV[3 * i + 1] * H) / z; // (5.9)
+    const px = pixelX(vp, xp),
+      py = pixelY(vp, yp);
+    if (px < minX) minX = px;
+    if (px > maxX) maxX = px;
+    if (py < minY) minY = py;
+    if (py > maxY) maxY = py;
   }
   let rect: PixelRect | null;
-  if (inFront === 0) rect = null; // the whole body is behind the near plane
+  if (inFront === 0)
+    rect = null; // the whole body is behind the near plane
   else if (!bounded) rect = { x0: 0, y0: 0, x1: W - 1, y1: Hpx - 1 };
   else {
     // pixel coordinates name centres: pixel x covers [x − ½, x + ½]
-    const x0 = Math.max(0, Math.floor(minX + 0.5)), x1 = Math.min(W - 1, Math.floor(maxX + 0.5));
-    const y0 = Math.max(0, Math.floor(minY + 0.5)), y1 = Math.min(Hpx - 1, Math.floor(maxY + 0.5));
+    const x0 = Math.max(0, Math.floor(minX + 0.5)),
+      x1 = Math.min(W - 1, Math.floor(maxX + 0.5));
+    const y0 = Math.max(0, Math.floor(minY + 0.5)),
+      y1 = Math.min(Hpx - 1, Math.floor(maxY + 0.5));
     rect = x0 > x1 || y0 > y1 || n === 0 ? null : { x0, y0, x1, y1 };
   }
 
   fb.clear(o.background);
-  let drawn = 0, pixels = 0;
+  let drawn = 0,
+    pixels = 0;
   const base = { ok: true as const, faces: m, rear, minimax: rect, bounded, H, near, viewport: vp, T, visible: vis };
   if (!rect) return { ...base, drawn, pixels }; // the body misses the image: nothing to do
 
@@ -146,9 +181,13 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
   }
 
   const state: RasterState = fullState(fb, o.perspectiveCorrect, o.zBuffer);
-  state.x0 = rect.x0; state.y0 = rect.y0; state.x1 = rect.x1; state.y1 = rect.y1;
+  state.x0 = rect.x0;
+  state.y0 = rect.y0;
+  state.x1 = rect.x1;
+  state.y1 = rect.y1;
   if (o.zBuffer) clearDepthRect(fb, rect);
-  const program = programs[o.mode], raster = rasterizers[o.mode];
+  const program = programs[o.mode],
+    raster = rasterizers[o.mode];
   const lighting = o.lighting;
   lighting.eye = o.eye;
   program.begin(body, lighting);
@@ -160,7 +199,9 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
     program.face(f);
     for (let k = 0; k < 3; k++) {
       const v = faces[3 * f + k];
-      eyeTri[k * stride] = eyeV[3 * v]; eyeTri[k * stride + 1] = eyeV[3 * v + 1]; eyeTri[k * stride + 2] = eyeV[3 * v + 2];
+      eyeTri[k * stride] = eyeV[3 * v];
+      eyeTri[k * stride + 1] = eyeV[3 * v + 1];
+      eyeTri[k * stride + 2] = eyeV[3 * v + 2];
       program.vertex(v, eyeTri, k * stride + 3);
     }
     drawn++;

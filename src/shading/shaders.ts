@@ -40,7 +40,8 @@ export class FlatShader implements ShaderProgram {
     this.lighting = lighting;
   }
   face(f: number): void {
-    const c = this.body.faceCentres, n = this.body.faceNormals;
+    const c = this.body.faceCentres,
+      n = this.body.faceNormals;
     illuminate(I, this.lighting, c[3 * f], c[3 * f + 1], c[3 * f + 2], n[3 * f], n[3 * f + 1], n[3 * f + 2]);
     this.colour = pack(I[0], I[1], I[2]);
   }
@@ -58,10 +59,14 @@ export class GouraudShader implements ShaderProgram {
   begin(body: ShadedBody, lighting: Lighting): void {
     const n = body.vertices.length / 3;
     if (this.intensities.length !== 3 * n) this.intensities = new Float64Array(3 * n);
-    const v = body.vertices, vn = body.vertexNormals, out = this.intensities;
+    const v = body.vertices,
+      vn = body.vertexNormals,
+      out = this.intensities;
     for (let i = 0; i < n; i++) {
       illuminate(I, lighting, v[3 * i], v[3 * i + 1], v[3 * i + 2], vn[3 * i], vn[3 * i + 1], vn[3 * i + 2]);
-      out[3 * i] = I[0]; out[3 * i + 1] = I[1]; out[3 * i + 2] = I[2];
+      out[3 * i] = I[0];
+      out[3 * i + 1] = I[1];
+      out[3 * i + 2] = I[2];
     }
   }
   face(): void {}
@@ -86,14 +91,25 @@ export class PhongShader implements ShaderProgram {
   }
   face(): void {}
   vertex(v: number, out: Float64Array, o: number): void {
-    const n = this.body.vertexNormals, p = this.body.vertices;
-    out[o] = n[3 * v]; out[o + 1] = n[3 * v + 1]; out[o + 2] = n[3 * v + 2];
-    out[o + 3] = p[3 * v]; out[o + 4] = p[3 * v + 1]; out[o + 5] = p[3 * v + 2];
+    const n = this.body.vertexNormals,
+      p = this.body.vertices;
+    out[o] = n[3 * v];
+    out[o + 1] = n[3 * v + 1];
+    out[o + 2] = n[3 * v + 2];
+    out[o + 3] = p[3 * v];
+    out[o + 4] = p[3 * v + 1];
+    out[o + 5] = p[3 * v + 2];
   }
   fragment(v: Float64Array): number {
-    let nx = v[0], ny = v[1], nz = v[2];
+    let nx = v[0],
+      ny = v[1],
+      nz = v[2];
     const l = Math.sqrt(nx * nx + ny * ny + nz * nz);
-    if (l > 0) { nx /= l; ny /= l; nz /= l; } // the interpolated normal is shorter than 1
+    if (l > 0) {
+      nx /= l;
+      ny /= l;
+      nz /= l;
+    } // the interpolated normal is shorter than 1
     illuminate(I, this.lighting, v[3], v[4], v[5], nx, ny, nz);
     return pack(I[0], I[1], I[2]);
   }

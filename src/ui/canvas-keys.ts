@@ -42,33 +42,47 @@ export function canvasKeys(view: CanvasView, opts: CanvasKeysOptions): CanvasKey
     opts.onActiveChange?.(on);
   };
   const sig = { signal: opts.signal };
-  canvas.addEventListener('focus', () => {
-    let visible = false;
-    try { visible = canvas.matches(':focus-visible'); } catch { visible = false; }
-    set(visible);
-  }, sig);
+  canvas.addEventListener(
+    'focus',
+    () => {
+      let visible = false;
+      try {
+        visible = canvas.matches(':focus-visible');
+      } catch {
+        visible = false;
+      }
+      set(visible);
+    },
+    sig,
+  );
   canvas.addEventListener('blur', () => set(false), sig);
   canvas.addEventListener('pointerdown', () => set(false), sig);
-  canvas.addEventListener('keydown', (e) => {
-    if (e.altKey || e.ctrlKey || e.metaKey) return;
-    const wasActive = active;
-    const a = ARROWS[e.key];
-    if (a) {
-      e.preventDefault();
-      set(true);
-      const step = e.shiftKey ? 10 : 1;
-      opts.onArrow(a[0] * step, a[1] * step);
-      return;
-    }
-    const used = opts.onKey?.(e, wasActive) ?? false;
-    if (used) {
-      e.preventDefault();
-      e.stopPropagation();
-      if (used === true) set(true);
-    }
-  }, sig);
+  canvas.addEventListener(
+    'keydown',
+    (e) => {
+      if (e.altKey || e.ctrlKey || e.metaKey) return;
+      const wasActive = active;
+      const a = ARROWS[e.key];
+      if (a) {
+        e.preventDefault();
+        set(true);
+        const step = e.shiftKey ? 10 : 1;
+        opts.onArrow(a[0] * step, a[1] * step);
+        return;
+      }
+      const used = opts.onKey?.(e, wasActive) ?? false;
+      if (used) {
+        e.preventDefault();
+        e.stopPropagation();
+        if (used === true) set(true);
+      }
+    },
+    sig,
+  );
   return {
-    get active() { return active; },
+    get active() {
+      return active;
+    },
     announce(text: string) {
       live.textContent = text;
       view.coords.textContent = text;
@@ -88,10 +102,14 @@ export function drawKeyboardCursor(o: CanvasRenderingContext2D, view: CanvasView
   o.strokeStyle = colour;
   o.strokeRect(cx - r, cy - r, 2 * r, 2 * r);
   o.beginPath();
-  o.moveTo(cx - r - 6, cy); o.lineTo(cx - r + 3, cy);
-  o.moveTo(cx + r - 3, cy); o.lineTo(cx + r + 6, cy);
-  o.moveTo(cx, cy - r - 6); o.lineTo(cx, cy - r + 3);
-  o.moveTo(cx, cy + r - 3); o.lineTo(cx, cy + r + 6);
+  o.moveTo(cx - r - 6, cy);
+  o.lineTo(cx - r + 3, cy);
+  o.moveTo(cx + r - 3, cy);
+  o.lineTo(cx + r + 6, cy);
+  o.moveTo(cx, cy - r - 6);
+  o.lineTo(cx, cy - r + 3);
+  o.moveTo(cx, cy + r - 3);
+  o.lineTo(cx, cy + r + 6);
   o.stroke();
   o.font = '11px system-ui, sans-serif';
   o.fillStyle = colour;

@@ -73,14 +73,24 @@ export class CanvasView {
   private following = false;
   private pending = 0;
   private readonly onScroll = () => {
-    if (!this.canvas.isConnected) { this.follow(false); return; } // the page is gone
-    if (!this.pending) this.pending = requestAnimationFrame(() => { this.pending = 0; if (this.placeOverlay()) this.drawOverlay(); });
+    if (!this.canvas.isConnected) {
+      this.follow(false);
+      return;
+    } // the page is gone
+    if (!this.pending)
+      this.pending = requestAnimationFrame(() => {
+        this.pending = 0;
+        if (this.placeOverlay()) this.drawOverlay();
+      });
   };
 
   constructor(fb: Framebuffer, opts: CanvasViewOptions = {}) {
     this.fb = fb;
     this.opts = opts;
-    this.zoomValue = Math.min(Math.max(1, Math.floor(MAX_VIEW_PX / Math.max(fb.width, fb.height))), Math.max(1, Math.round(opts.zoom ?? 1)));
+    this.zoomValue = Math.min(
+      Math.max(1, Math.floor(MAX_VIEW_PX / Math.max(fb.width, fb.height))),
+      Math.max(1, Math.round(opts.zoom ?? 1)),
+    );
     this.gridOn = opts.grid ?? false;
     this.canvas = h('canvas', { class: 'fb', 'aria-label': opts.label ?? 'image', role: 'img', tabindex: 0 });
     this.overlayCanvas = h('canvas', { class: 'fb-overlay', 'aria-hidden': 'true' });
@@ -98,7 +108,10 @@ export class CanvasView {
       for (const z of zooms) zs.append(h('option', { value: String(z), text: `${z}×` }));
       if (!zooms.includes(this.zoomValue)) zs.append(h('option', { value: String(this.zoomValue), text: `${this.zoomValue}×` }));
       zs.value = String(this.zoomValue);
-      zs.addEventListener('change', () => { this.setZoom(Number(zs.value)); this.keepInView(); });
+      zs.addEventListener('change', () => {
+        this.setZoom(Number(zs.value));
+        this.keepInView();
+      });
       this.zoomSelect = zs;
       const gb = h('input', { type: 'checkbox', 'aria-label': 'pixel grid' });
       gb.checked = this.gridOn;
@@ -170,30 +183,55 @@ export class CanvasView {
     if (on === this.following || typeof window === 'undefined') return;
     this.following = on;
     const opts = { capture: true, passive: true } as const;
-    if (on) { window.addEventListener('scroll', this.onScroll, opts); window.addEventListener('resize', this.onScroll, opts); }
-    else { window.removeEventListener('scroll', this.onScroll, opts); window.removeEventListener('resize', this.onScroll, opts); }
+    if (on) {
+      window.addEventListener('scroll', this.onScroll, opts);
+      window.addEventListener('resize', this.onScroll, opts);
+    } else {
+      window.removeEventListener('scroll', this.onScroll, opts);
+      window.removeEventListener('resize', this.onScroll, opts);
+    }
   }
 
   /** Sizes and places the overlay canvas: the whole view, or (windowed) its visible part. True when it moved. */
   private placeOverlay(): boolean {
-    const W = this.fb.width * this.zoomValue, H = this.fb.height * this.zoomValue;
-    let x0 = 0, y0 = 0, x1 = W, y1 = H;
+    const W = this.fb.width * this.zoomValue,
+      H = this.fb.height * this.zoomValue;
+    let x0 = 0,
+      y0 = 0,
+      x1 = W,
+      y1 = H;
     if (this.windowed) {
-      const c = this.canvas.getBoundingClientRect(), s = this.stack.getBoundingClientRect();
-      const vw = typeof innerWidth === 'number' ? innerWidth : 1024, vh = typeof innerHeight === 'number' ? innerHeight : 768;
+      const c = this.canvas.getBoundingClientRect(),
+        s = this.stack.getBoundingClientRect();
+      const vw = typeof innerWidth === 'number' ? innerWidth : 1024,
+        vh = typeof innerHeight === 'number' ? innerHeight : 768;
       // the visible part: inside the stack's scroll box and inside the window
-      const left = Math.max(s.left + this.stack.clientLeft, 0), top = Math.max(s.top + this.stack.clientTop, 0);
-      const right = Math.min(s.left + this.stack.clientLeft + this.stack.clientWidth, vw), bottom = Math.min(s.top + this.stack.clientTop + this.stack.clientHeight, vh);
-      x0 = Math.max(0, Math.floor(left - c.left)); y0 = Math.max(0, Math.floor(top - c.top));
-      x1 = Math.min(W, Math.ceil(right - c.left)); y1 = Math.min(H, Math.ceil(bottom - c.top));
-      if (x1 - x0 < 1 || y1 - y0 < 1) { x1 = Math.min(W, x0 + 1); y1 = Math.min(H, y0 + 1); } // off screen: a 1-pixel placeholder
-      const dpr = this.dpr(), most = Math.floor(Math.sqrt(MAX_OVERLAY_PIXELS) / dpr);
-      x1 = Math.min(x1, x0 + most); y1 = Math.min(y1, y0 + most); // a window larger than the budget (a huge screen)
+      const left = Math.max(s.left + this.stack.clientLeft, 0),
+        top = Math.max(s.top + this.stack.clientTop, 0);
+      const right = Math.min(s.left + this.stack.clientLeft + this.stack.clientWidth, vw),
+        bottom = Math.min(s.top + this.stack.clientTop + this.stack.clientHeight, vh);
+      x0 = Math.max(0, Math.floor(left - c.left));
+      y0 = Math.max(0, Math.floor(top - c.top));
+      x1 = Math.min(W, Math.ceil(right - c.left));
+      y1 = Math.min(H, Math.ceil(bottom - c.top));
+      if (x1 - x0 < 1 || y1 - y0 < 1) {
+        x1 = Math.min(W, x0 + 1);
+        y1 = Math.min(H, y0 + 1);
+      } // off screen: a 1-pixel placeholder
+      const dpr = this.dpr(),
+        most = Math.floor(Math.sqrt(MAX_OVERLAY_PIXELS) / dpr);
+      x1 = Math.min(x1, x0 + most);
+      y1 = Math.min(y1, y0 + most); // a window larger than the budget (a huge screen)
     }
-    const w = x1 - x0, h = y1 - y0;
+    const w = x1 - x0,
+      h = y1 - y0;
     if (x0 === this.ox && y0 === this.oy && w === this.ow && h === this.oh) return false;
-    this.ox = x0; this.oy = y0; this.ow = w; this.oh = h;
-    const o = this.overlayCanvas, dpr = this.dpr();
+    this.ox = x0;
+    this.oy = y0;
+    this.ow = w;
+    this.oh = h;
+    const o = this.overlayCanvas,
+      dpr = this.dpr();
     o.style.left = `${x0}px`;
     o.style.top = `${y0}px`;
     o.style.width = `${w}px`;
@@ -209,7 +247,8 @@ export class CanvasView {
    * (window coordinates) is on screen: all of it when it fits, else its centre.
    */
   reveal(x0: number, y0: number, x1: number, y1: number): void {
-    const [ax, ay] = this.toCss(Math.min(x0, x1), Math.max(y0, y1) + 1), [bx, by] = this.toCss(Math.max(x0, x1) + 1, Math.min(y0, y1));
+    const [ax, ay] = this.toCss(Math.min(x0, x1), Math.max(y0, y1) + 1),
+      [bx, by] = this.toCss(Math.max(x0, x1) + 1, Math.min(y0, y1));
     const vw = Math.min(this.stack.clientWidth || Infinity, typeof innerWidth === 'number' ? innerWidth : Infinity);
     const vh = Math.min(this.stack.clientHeight || Infinity, typeof innerHeight === 'number' ? innerHeight : Infinity);
     const fits = bx - ax <= vw && by - ay <= vh;
@@ -245,8 +284,14 @@ export class CanvasView {
       o.strokeStyle = 'rgba(128,128,128,0.35)';
       o.lineWidth = 1;
       o.beginPath();
-      for (let x = 0; x <= this.fb.width; x++) { o.moveTo(x * z + 0.5, 0); o.lineTo(x * z + 0.5, this.fb.height * z); }
-      for (let y = 0; y <= this.fb.height; y++) { o.moveTo(0, y * z + 0.5); o.lineTo(this.fb.width * z, y * z + 0.5); }
+      for (let x = 0; x <= this.fb.width; x++) {
+        o.moveTo(x * z + 0.5, 0);
+        o.lineTo(x * z + 0.5, this.fb.height * z);
+      }
+      for (let y = 0; y <= this.fb.height; y++) {
+        o.moveTo(0, y * z + 0.5);
+        o.lineTo(this.fb.width * z, y * z + 0.5);
+      }
       o.stroke();
     }
     for (const fn of this.overlayFns) fn(o, this);

@@ -37,12 +37,19 @@ export interface NumberFieldOptions {
  * decimal or exponent notation), whole when `int`, inside [min, max]. Otherwise why it is not.
  * A field holds one number, so a single comma with no dot is a decimal comma: "3,5" is 3.5.
  */
-export function parseFieldValue(text: string, opts: Pick<NumberFieldOptions, 'min' | 'max' | 'int'> = {}): { ok: true; value: number } | { ok: false; why: string } {
+export function parseFieldValue(
+  text: string,
+  opts: Pick<NumberFieldOptions, 'min' | 'max' | 'int'> = {},
+): { ok: true; value: number } | { ok: false; why: string } {
   const t = decimalPoint(text.trim());
   const v = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t) ? Number(t) : NaN;
   if (!Number.isFinite(v)) return { ok: false, why: t === '' ? 'empty' : 'not a number' };
   if (opts.int && !Number.isInteger(v)) return { ok: false, why: 'not a whole number' };
-  if ((opts.min !== undefined && v < opts.min) || (opts.max !== undefined && v > opts.max)) return { ok: false, why: `must be in [${opts.min !== undefined ? formatLimit(opts.min) : '−∞'}, ${opts.max !== undefined ? formatLimit(opts.max) : '∞'}]` };
+  if ((opts.min !== undefined && v < opts.min) || (opts.max !== undefined && v > opts.max))
+    return {
+      ok: false,
+      why: `must be in [${opts.min !== undefined ? formatLimit(opts.min) : '−∞'}, ${opts.max !== undefined ? formatLimit(opts.max) : '∞'}]`,
+    };
   return { ok: true, value: v };
 }
 
@@ -92,7 +99,12 @@ export function button(text: string, onClick: () => void, attrs: Attrs = {}): HT
   return h('button', { type: 'button', ...attrs, onclick: () => onClick() }, text);
 }
 
-export function select(label: string, options: readonly (string | [string, string])[], value: string, onChange: (v: string) => void): HTMLLabelElement {
+export function select(
+  label: string,
+  options: readonly (string | [string, string])[],
+  value: string,
+  onChange: (v: string) => void,
+): HTMLLabelElement {
   const s = h('select', { 'aria-label': label });
   for (const o of options) {
     const [v, t] = Array.isArray(o) ? o : [o, o];

@@ -28,47 +28,114 @@ const mb = (b: number) => (b >= 1048576 ? `${(b / 1048576).toFixed(1)} MB` : b >
 export function attachFileDrop(target: HTMLElement, onText: (name: string, text: string) => void, opts: FileDropOptions = {}): FileDrop {
   const maxBytes = opts.maxBytes ?? 64 * 1024 * 1024;
   let shown: HTMLElement | null = null;
-  const onError = opts.onError ?? ((m: string) => {
+  const onError =
+    opts.onError ??
+    ((m: string) => {
+      shown?.remove();
+      shown = h('div', { class: 'notice error file-drop-error', role: 'alert', text: m });
+      target.prepend(shown);
+    });
+  const accept = (name: string, text: string) => {
     shown?.remove();
-    shown = h('div', { class: 'notice error file-drop-error', role: 'alert', text: m });
-    target.prepend(shown);
-  });
-  const accept = (name: string, text: string) => { shown?.remove(); shown = null; onText(name, text); };
+    shown = null;
+    onText(name, text);
+  };
   const input = h('input', { type: 'file', accept: opts.accept, class: 'visually-hidden' });
-  const picker = h('label', {
-    class: 'file-picker',
-    style: 'display:inline-block;padding:4px 10px;border:1px solid var(--line,#d8dde4);border-radius:6px;background:#f3f6fb;cursor:pointer;font-size:14px',
-  }, h('span', { text: opts.label ?? 'Open file…' }), input);
+  const picker = h(
+    'label',
+    {
+      class: 'file-picker',
+      style:
+        'display:inline-block;padding:4px 10px;border:1px solid var(--line,#d8dde4);border-radius:6px;background:#f3f6fb;cursor:pointer;font-size:14px',
+    },
+    h('span', { text: opts.label ?? 'Open file…' }),
+    input,
+  );
   picker.tabIndex = 0;
-  picker.addEventListener('keydown', (e) => { if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); input.click(); } }, opts.signal ? { signal: opts.signal } : {});
+  picker.addEventListener(
+    'keydown',
+    (e) => {
+      if (e.key === 'Enter' || e.key === ' ') {
+        e.preventDefault();
+        input.click();
+      }
+    },
+    opts.signal ? { signal: opts.signal } : {},
+  );
   const sig = opts.signal ? { signal: opts.signal } : {};
 
   const take = (files: FileList | null | undefined) => {
     if (!files || files.length === 0) return;
-    if (files.length > 1) { onError(`Drop one file at a time (${files.length} were dropped).`); return; }
+    if (files.length > 1) {
+      onError(`Drop one file at a time (${files.length} were dropped).`);
+      return;
+    }
     const f = files[0];
-    if (f.size > maxBytes) { onError(`${f.name} is too large: ${mb(f.size)}, the limit is ${mb(maxBytes)}.`); return; }
+    if (f.size > maxBytes) {
+      onError(`${f.name} is too large: ${mb(f.size)}, the limit is ${mb(maxBytes)}.`);
+      return;
+    }
     f.text().then(
       (text) => {
         if (opts.signal?.aborted) return;
-        if (text.includes('\u0000')) { onError(`${f.name} is not a text file.`); return; }
+        if (text.includes('\u0000')) {
+          onError(`${f.name} is not a text file.`);
+          return;
+        }
         accept(f.name, text);
       },
       () => onError(`${f.name} could not be read.`),
     );
   };
 
-  input.addEventListener('change', () => { take(input.files); input.value = ''; }, sig);
+  input.addEventListener(
+    'change',
+    () => {
+      take(input.files);
+      input.value = '';
+    },
+    sig,
+  );
   let depth = 0;
-  target.addEventListener('dragenter', (e) => { if (hasFiles(e)) { e.preventDefault(); depth++; target.classList.add('drop-hover'); } }, sig);
-  target.addEventListener('dragover', (e) => { if (hasFiles(e)) { e.preventDefault(); if (e.dataTransfer) e.dataTransfer.dropEffect = 'copy'; } }, sig);
-  target.addEventListener('dragleave', () => { depth = Math.max(0, depth - 1); if (!depth) target.classList.remove('drop-hover'); }, sig);
-  target.addEventListener('drop', (e) => {
-    e.preventDefault();
-    depth = 0;
-    target.classList.remove('drop-hover');
-    take(e.dataTransfer?.files);
-  }, sig);
+  target.addEventListener(
+    'dragenter',
+    (e) => {
+      if (hasFiles(e)) {
+        e.preventDefault();
+        depth++;
+        target.classList.add('drop-hover');
+      }
+    },
+    sig,
+  );
+  target.addEventListener(
+    'dragover',
+    (e) => {
+      if (hasFiles(e)) {
+        e.preventDefault();
+        if (e.dataTransfer) e.dataTransfer.dropEffect = 'copy';
+      }
+    },
+    sig,
+  );
+  target.addEventListener(
+    'dragleave',
+    () => {
+      depth = Math.max(0, depth - 1);
+      if (!depth) target.classList.remove('drop-hover');
+    },
+    sig,
+  );
+  target.addEventListener(
+    'drop',
+    (e) => {
+      e.preventDefault();
+      depth = 0;
+      target.classList.remove('drop-hover');
+      take(e.dataTransfer?.files);
+    },
+    sig,
+  );
   return { picker, input };
 }
 

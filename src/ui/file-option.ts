@@ -4,8 +4,14 @@ import { h } from './dom.ts';
 
 export function fileOption(sel: HTMLSelectElement, label: string | null): void {
   let o = sel.querySelector<HTMLOptionElement>('option[value="file"]');
-  if (label === null) { o?.remove(); return; }
-  if (!o) { o = h('option', { value: 'file' }); sel.append(o); }
+  if (label === null) {
+    o?.remove();
+    return;
+  }
+  if (!o) {
+    o = h('option', { value: 'file' });
+    sel.append(o);
+  }
   o.textContent = label;
   sel.value = 'file';
 }

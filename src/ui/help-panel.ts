@@ -8,7 +8,9 @@ export function helpPanel(title: string, help: LabHelp): HTMLDetailsElement {
     'details',
     { class: 'help' },
     h('summary', { text: `About this lab: ${title}` }),
-    h('div', { class: 'help-body' },
+    h(
+      'div',
+      { class: 'help-body' },
       h('p', { text: help.asks }),
       h('h3', { text: 'Formulas' }),
       formulas,

@@ -2,7 +2,10 @@
 import { parseNumber, formatLimit } from './params.ts';
 
 export function parseNumberList(text: string, count?: number): number[] | null {
-  const parts = text.trim().split(/[\s,;]+/).filter((p) => p !== '');
+  const parts = text
+    .trim()
+    .split(/[\s,;]+/)
+    .filter((p) => p !== '');
   if (count !== undefined && parts.length !== count) return null;
   const out: number[] = [];
   for (const p of parts) {
@@ -18,7 +21,16 @@ export function formatNumberList(v: readonly number[]): string {
 }
 
 /** A URL parameter holding exactly `count` numbers, each within ±`limit` when one is given. */
-export function numberListParam(def: number[], limit?: number): { type: 'custom'; default: number[]; parse: (t: string) => number[] | null; format: (v: number[]) => string; explain: (t: string) => string } {
+export function numberListParam(
+  def: number[],
+  limit?: number,
+): {
+  type: 'custom';
+  default: number[];
+  parse: (t: string) => number[] | null;
+  format: (v: number[]) => string;
+  explain: (t: string) => string;
+} {
   return {
     type: 'custom',
     default: def,

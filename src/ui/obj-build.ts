@@ -12,19 +12,22 @@ export const MAX_OBJ_FACES = 1_500_000;
 /** Texts longer than this are parsed in a Web Worker, with a Cancel button. */
 export const WORKER_ABOVE_CHARS = 1024 * 1024;
 
-export type ObjBuild =
-  | { ok: true; body: Body; warnings: string[] }
-  | { ok: false; line: number; error: string };
+export type ObjBuild = { ok: true; body: Body; warnings: string[] } | { ok: false; line: number; error: string };
 
 const mb = (n: number) => `${(n / 1048576).toFixed(0)} MB`;
 
 export function buildObjBody(name: string, text: string, limits = { maxChars: MAX_PAGE_OBJ_BYTES, maxFaces: MAX_OBJ_FACES }): ObjBuild {
-  if (text.length > limits.maxChars) return { ok: false, line: 0, error: `the file is larger than ${mb(limits.maxChars)}, the most this page reads` };
+  if (text.length > limits.maxChars)
+    return { ok: false, line: 0, error: `the file is larger than ${mb(limits.maxChars)}, the most this page reads` };
   const r = parseObj(text);
   if (!r.ok) return r;
   const faces = r.mesh.faces.length / 3;
   if (faces > limits.maxFaces)
-    return { ok: false, line: 0, error: `it has ${faces.toLocaleString('en')} triangles; this page accepts at most ${limits.maxFaces.toLocaleString('en')} so that it stays responsive` };
+    return {
+      ok: false,
+      line: 0,
+      error: `it has ${faces.toLocaleString('en')} triangles; this page accepts at most ${limits.maxFaces.toLocaleString('en')} so that it stays responsive`,
+    };
   return { ok: true, body: createBody(r.mesh, name), warnings: r.warnings };
 }
 

@@ -38,13 +38,25 @@ export function loadObjBody(name: string, text: string, opts: ObjLoadOptions): P
       resolve(r);
     };
     const cancel = () => finish({ ok: false, cancelled: true });
-    const timer = setInterval(() => { elapsed.textContent = ` ${((performance.now() - t0) / 1000).toFixed(0)} s`; }, 500);
+    const timer = setInterval(() => {
+      elapsed.textContent = ` ${((performance.now() - t0) / 1000).toFixed(0)} s`;
+    }, 500);
     opts.signal.addEventListener('abort', cancel);
     w.onmessage = (e: MessageEvent<ObjBuild>) => finish(e.data);
-    w.onerror = (e) => { e.preventDefault(); finish({ ok: false, line: 0, error: 'the background reader failed' }); };
-    opts.busy(h('div', { class: 'notice info obj-busy', role: 'status' },
-      `Reading ${name} (${mb(text.length)}) in the background…`, elapsed, ' ',
-      button('Cancel', cancel, { class: 'small', 'data-action': 'cancel-obj' })));
+    w.onerror = (e) => {
+      e.preventDefault();
+      finish({ ok: false, line: 0, error: 'the background reader failed' });
+    };
+    opts.busy(
+      h(
+        'div',
+        { class: 'notice info obj-busy', role: 'status' },
+        `Reading ${name} (${mb(text.length)}) in the background…`,
+        elapsed,
+        ' ',
+        button('Cancel', cancel, { class: 'small', 'data-action': 'cancel-obj' }),
+      ),
+    );
     w.postMessage({ name, text });
   });
 }

@@ -56,7 +56,10 @@ function open(): Promise<IDBDatabase | null> {
     };
     req.onsuccess = () => {
       const db = req.result;
-      db.onversionchange = () => { db.close(); dbPromise = null; };
+      db.onversionchange = () => {
+        db.close();
+        dbPromise = null;
+      };
       resolve(db);
     };
     req.onerror = () => resolve(null);
@@ -77,7 +80,9 @@ async function run<T>(mode: IDBTransactionMode, fn: (s: IDBObjectStore) => IDBRe
       const tx = db.transaction(STORE, mode);
       const req = fn(tx.objectStore(STORE));
       let value: T = fallback;
-      req.onsuccess = () => { value = req.result as T; };
+      req.onsuccess = () => {
+        value = req.result as T;
+      };
       tx.oncomplete = () => resolve(mode === 'readonly' ? value : (true as T));
       tx.onerror = () => resolve(fallback);
       tx.onabort = () => resolve(fallback);
@@ -115,6 +120,7 @@ export async function clearLastObj(slot = DEFAULT_SLOT): Promise<void> {
 /** A sentence for the page after saveLastObj. */
 export function storeMessage(r: SaveResult, name: string): string {
   if (r === 'saved') return '';
-  if (r === 'too-large') return `${name} is larger than ${MAX_STORED_OBJ_CHARS / 1048576} MB, so it is not kept: after a reload the page shows a bundled body.`;
+  if (r === 'too-large')
+    return `${name} is larger than ${MAX_STORED_OBJ_CHARS / 1048576} MB, so it is not kept: after a reload the page shows a bundled body.`;
   return 'This browser does not let the page keep files (IndexedDB is unavailable), so the body is not kept across reloads.';
 }

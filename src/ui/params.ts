@@ -5,7 +5,13 @@ export type ParamSpec =
   | { type: 'bool'; default: boolean }
   | { type: 'enum'; default: string; options: readonly string[] }
   | { type: 'string'; default: string; maxLength?: number }
-  | { type: 'custom'; default: unknown; parse: (text: string) => unknown | null; format: (value: any) => string; explain?: (text: string) => string };
+  | {
+      type: 'custom';
+      default: unknown;
+      parse: (text: string) => unknown | null;
+      format: (value: any) => string;
+      explain?: (text: string) => string;
+    };
 
 export type Schema = Record<string, ParamSpec>;
 

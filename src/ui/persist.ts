@@ -33,7 +33,8 @@ export function onStorageProblem(fn: (why: string) => void): void {
 /** A sentence for a refused storage access: what the student can understand of the browser's error. */
 export function storageProblemText(e: unknown): string {
   const name = e instanceof Error || (typeof e === 'object' && e !== null && 'name' in e) ? String((e as { name: unknown }).name) : '';
-  if (name === 'QuotaExceededError' || name === 'NS_ERROR_DOM_QUOTA_REACHED') return 'the browser’s storage for this site is full (QuotaExceededError)';
+  if (name === 'QuotaExceededError' || name === 'NS_ERROR_DOM_QUOTA_REACHED')
+    return 'the browser’s storage for this site is full (QuotaExceededError)';
   if (name === 'SecurityError') return 'the browser blocks storage for this site (SecurityError: cookies and site data may be disabled)';
   const msg = e instanceof Error ? e.message : String(e);
   return `the browser refused to store it (${name ? name + ': ' : ''}${msg})`;
@@ -95,7 +96,17 @@ export function loadHistory(route: string): HistoryEntry[] {
     const j = JSON.parse(read(PREFIX + 'history:' + route) ?? '[]') as unknown;
     if (Array.isArray(j))
       list = j
-        .filter((e): e is HistoryEntry => !!e && typeof e === 'object' && typeof e.q === 'string' && typeof e.t === 'number' && e.t >= 0 && e.t <= 8.64e15 && typeof e.why === 'string' && Object.hasOwn(REPLACED_TEXT, e.why))
+        .filter(
+          (e): e is HistoryEntry =>
+            !!e &&
+            typeof e === 'object' &&
+            typeof e.q === 'string' &&
+            typeof e.t === 'number' &&
+            e.t >= 0 &&
+            e.t <= 8.64e15 &&
+            typeof e.why === 'string' &&
+            Object.hasOwn(REPLACED_TEXT, e.why),
+        )
         .map((e) => ({ q: e.q, t: e.t, why: e.why }));
   } catch {
     /* a damaged list is read as empty; the next write replaces it */
@@ -121,7 +132,11 @@ export function keepState(route: string, query: string | null, why: Replaced, no
 /** Takes a state out of the history (it is the page's state again). */
 export function dropState(route: string, query: string): void {
   const list = loadHistory(route);
-  if (list.some((e) => e.q === query)) saveHistory(route, list.filter((e) => e.q !== query));
+  if (list.some((e) => e.q === query))
+    saveHistory(
+      route,
+      list.filter((e) => e.q !== query),
+    );
 }
 
 /** The query this browser tab last wrote for a page (sessionStorage: per tab, survives a reload). */
@@ -182,12 +197,20 @@ export function parseStateFile(text: string, route: string): { ok: true; query: 
     return { ok: false, error: `the file is not JSON (${(e as Error).message})` };
   }
   const o = j as Partial<StateFile>;
-  if (!o || typeof o !== 'object' || o.app !== 'icg-lab' || typeof o.route !== 'string' || typeof o.params !== 'object' || o.params === null)
+  if (
+    !o ||
+    typeof o !== 'object' ||
+    o.app !== 'icg-lab' ||
+    typeof o.route !== 'string' ||
+    typeof o.params !== 'object' ||
+    o.params === null
+  )
     return { ok: false, error: 'the file is not an ICG Lab state file (it needs "app": "icg-lab", "route" and "params")' };
   if (o.route !== route) return { ok: false, error: `the file is for the page #/${o.route}, not #/${route}` };
   const q = new URLSearchParams();
   for (const [k, v] of Object.entries(o.params)) {
-    if (typeof v !== 'string' && typeof v !== 'number' && typeof v !== 'boolean') return { ok: false, error: `parameter "${k}" is not a plain value` };
+    if (typeof v !== 'string' && typeof v !== 'number' && typeof v !== 'boolean')
+      return { ok: false, error: `parameter "${k}" is not a plain value` };
     q.set(k, String(v));
   }
   return { ok: true, query: q };

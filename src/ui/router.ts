@@ -3,8 +3,21 @@
 import type { PageContext, PageModule } from '../labs/types.ts';
 import { h, clear, button } from './dom.ts';
 import {
-  loadState, saveState, clearState, stateFile, parseStateFile, keepState, dropState, loadHistory, loadTabState, saveTabState,
-  onStorageProblem, summarize, REPLACED_TEXT, HISTORY_MAX, type Replaced,
+  loadState,
+  saveState,
+  clearState,
+  stateFile,
+  parseStateFile,
+  keepState,
+  dropState,
+  loadHistory,
+  loadTabState,
+  saveTabState,
+  onStorageProblem,
+  summarize,
+  REPLACED_TEXT,
+  HISTORY_MAX,
+  type Replaced,
 } from './persist.ts';
 import { defaults, writeParams, type Schema } from './params.ts';
 
@@ -33,7 +46,13 @@ export function parseHash(hash: string): Route {
 export type Resolve = (path: string) => { title: string; load: () => Promise<PageModule>; help?: HTMLElement };
 
 export class Router {
-  private current: { path: string; cleanups: (() => void)[]; queryFns: ((q: URLSearchParams) => void)[]; abort: AbortController; lastHash: string } | null = null;
+  private current: {
+    path: string;
+    cleanups: (() => void)[];
+    queryFns: ((q: URLSearchParams) => void)[];
+    abort: AbortController;
+    lastHash: string;
+  } | null = null;
   private generation = 0;
   /** The notices of the page on screen, and whether it was told this visit that storage refuses its work. */
   private notices: HTMLElement | null = null;
@@ -59,7 +78,13 @@ export class Router {
   private tellStorageProblem(): void {
     if (this.storageTold || !this.notices || this.storageProblem === null) return;
     this.storageTold = true;
-    this.notices.append(h('div', { class: 'notice warn storage-problem', role: 'alert', text: `Your work cannot be kept in this browser: ${this.storageProblem}. The page keeps working; “Export state” saves your input as a file.` }));
+    this.notices.append(
+      h('div', {
+        class: 'notice warn storage-problem',
+        role: 'alert',
+        text: `Your work cannot be kept in this browser: ${this.storageProblem}. The page keeps working; “Export state” saves your input as a file.`,
+      }),
+    );
   }
 
   start(): void {
@@ -110,7 +135,13 @@ export class Router {
     if (restored) hash = location.hash;
     if (this.isLab(route.path)) history.replaceState(OWN, '', location.href); // this entry is the tab's own from now on
     const gen = ++this.generation;
-    const state = { path: route.path, cleanups: [] as (() => void)[], queryFns: [] as ((q: URLSearchParams) => void)[], abort: new AbortController(), lastHash: hash };
+    const state = {
+      path: route.path,
+      cleanups: [] as (() => void)[],
+      queryFns: [] as ((q: URLSearchParams) => void)[],
+      abort: new AbortController(),
+      lastHash: hash,
+    };
     this.current = state;
     clear(this.outlet);
     this.onNavigate(route.path);
@@ -120,7 +151,13 @@ export class Router {
     const isLab = route.path !== '' && this.isLab(route.path);
     if (isLab) this.outlet.append(this.tools(route.path));
     this.outlet.append(notices, root);
-    if (restored === 'stored') notices.append(h('div', { class: 'notice info', text: 'Your last work on this page was restored. “Reset to the assignment’s example” starts again from the assignment.' }));
+    if (restored === 'stored')
+      notices.append(
+        h('div', {
+          class: 'notice info',
+          text: 'Your last work on this page was restored. “Reset to the assignment’s example” starts again from the assignment.',
+        }),
+      );
     const showEarlier = () => {
       const d = this.outlet.querySelector<HTMLDetailsElement>('details.earlier-work');
       if (d) {
@@ -130,12 +167,34 @@ export class Router {
     };
     const earlierBtn = () => button('Earlier work…', showEarlier, { class: 'small' });
     if (restored === 'link' && replaced !== null) {
-      const undo = button('Go back to my saved work', () => this.go(route.path, new URLSearchParams(replaced), 'restore'), { class: 'small' });
-      notices.append(h('div', { class: 'notice info' }, 'This page shows the parameters of the link you opened; your work on this page before it is kept under “Earlier work”. ', undo, ' ', earlierBtn()));
+      const undo = button('Go back to my saved work', () => this.go(route.path, new URLSearchParams(replaced), 'restore'), {
+        class: 'small',
+      });
+      notices.append(
+        h(
+          'div',
+          { class: 'notice info' },
+          'This page shows the parameters of the link you opened; your work on this page before it is kept under “Earlier work”. ',
+          undo,
+          ' ',
+          earlierBtn(),
+        ),
+      );
     }
     if (restored === 'other-tab' && replaced !== null) {
-      const use = button('Use the other tab’s work', () => this.go(route.path, new URLSearchParams(replaced), 'restore'), { class: 'small' });
-      notices.append(h('div', { class: 'notice info' }, 'This tab shows its own work on this page; the work saved since in another tab is kept under “Earlier work”. ', use, ' ', earlierBtn()));
+      const use = button('Use the other tab’s work', () => this.go(route.path, new URLSearchParams(replaced), 'restore'), {
+        class: 'small',
+      });
+      notices.append(
+        h(
+          'div',
+          { class: 'notice info' },
+          'This tab shows its own work on this page; the work saved since in another tab is kept under “Earlier work”. ',
+          use,
+          ' ',
+          earlierBtn(),
+        ),
+      );
     }
     this.tellStorageProblem();
     const ctx: PageContext = {
@@ -201,7 +260,17 @@ export class Router {
         h(
           'p',
           {},
-          h('a', { href: `#/${this.current?.path ?? ''}`, onclick: (ev: Event) => { ev.preventDefault(); this.reset(); } }, 'Reset this page'),
+          h(
+            'a',
+            {
+              href: `#/${this.current?.path ?? ''}`,
+              onclick: (ev: Event) => {
+                ev.preventDefault();
+                this.reset();
+              },
+            },
+            'Reset this page',
+          ),
           ' · ',
           h('a', { href: '#/' }, 'Home'),
         ),
@@ -311,19 +380,34 @@ export class Router {
       if (!d.open) return;
       clear(body);
       if (list.length === 0) {
-        body.append(h('p', { class: 'muted', text: `Nothing yet. When a link, an import, a reset or another tab replaces this page’s work, it is kept here (the last ${HISTORY_MAX}).` }));
+        body.append(
+          h('p', {
+            class: 'muted',
+            text: `Nothing yet. When a link, an import, a reset or another tab replaces this page’s work, it is kept here (the last ${HISTORY_MAX}).`,
+          }),
+        );
         return;
       }
       const base = this.defaultQueries.get(path);
       const ol = h('ol', {});
       for (const e of list) {
         const when = e.t > 0 ? new Date(e.t) : null;
-        ol.append(h('li', {},
-          when ? h('time', { datetime: when.toISOString(), text: formatWhen(when) }) : h('span', { text: 'earlier' }),
-          ' · ', h('span', { class: 'muted', text: REPLACED_TEXT[e.why] }),
-          ' · ', h('span', { class: 'mono', text: summarize(e.q, base), title: e.q.length > 400 ? e.q.slice(0, 399) + '…' : e.q }),
-          ' ', button('Restore', () => this.go(path, new URLSearchParams(e.q), 'restore'), { class: 'small', 'aria-label': `Restore the work ${REPLACED_TEXT[e.why]} ${when ? formatWhen(when) : 'earlier'}` }),
-        ));
+        ol.append(
+          h(
+            'li',
+            {},
+            when ? h('time', { datetime: when.toISOString(), text: formatWhen(when) }) : h('span', { text: 'earlier' }),
+            ' · ',
+            h('span', { class: 'muted', text: REPLACED_TEXT[e.why] }),
+            ' · ',
+            h('span', { class: 'mono', text: summarize(e.q, base), title: e.q.length > 400 ? e.q.slice(0, 399) + '…' : e.q }),
+            ' ',
+            button('Restore', () => this.go(path, new URLSearchParams(e.q), 'restore'), {
+              class: 'small',
+              'aria-label': `Restore the work ${REPLACED_TEXT[e.why]} ${when ? formatWhen(when) : 'earlier'}`,
+            }),
+          ),
+        );
       }
       body.append(ol);
     };
@@ -334,7 +418,12 @@ export class Router {
 
   /** Reset / export / import for a lab page. */
   private tools(path: string): HTMLElement {
-    const file = h('input', { type: 'file', accept: '.json,application/json', class: 'visually-hidden', 'aria-label': 'import state file' });
+    const file = h('input', {
+      type: 'file',
+      accept: '.json,application/json',
+      class: 'visually-hidden',
+      'aria-label': 'import state file',
+    });
     file.addEventListener('change', async () => {
       const f = file.files?.[0];
       file.value = '';
@@ -361,7 +450,11 @@ export class Router {
       { class: 'page-tools' },
       button('Reset to the assignment’s example', () => this.reset(), { class: 'small', 'data-action': 'reset' }),
       button('Export state', exportState, { class: 'small', 'data-action': 'export', title: 'save this page’s input as a JSON file' }),
-      button('Import state…', () => file.click(), { class: 'small', 'data-action': 'import', title: 'load a JSON file saved with Export state' }),
+      button('Import state…', () => file.click(), {
+        class: 'small',
+        'data-action': 'import',
+        title: 'load a JSON file saved with Export state',
+      }),
       file,
       this.earlierWork(path),
     );
@@ -371,5 +464,7 @@ export class Router {
 /** A history entry's time: the clock time today, the date and time before. */
 function formatWhen(d: Date): string {
   const today = new Date().toDateString() === d.toDateString();
-  return today ? d.toLocaleTimeString([], { hour: '2-digit', minute: '2-digit', second: '2-digit' }) : d.toLocaleString([], { dateStyle: 'medium', timeStyle: 'short' });
+  return today
+    ? d.toLocaleTimeString([], { hour: '2-digit', minute: '2-digit', second: '2-digit' })
+    : d.toLocaleString([], { dateStyle: 'medium', timeStyle: 'short' });
 }

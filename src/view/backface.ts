@@ -25,15 +25,23 @@ export function visibleFacesByAngle(
   eye: ArrayLike<number>,
   out: Uint8Array = new Uint8Array(faces.length / 3),
 ): Uint8Array {
-  const ox = eye[0], oy = eye[1], oz = eye[2];
+  const ox = eye[0],
+    oy = eye[1],
+    oz = eye[2];
   const m = faces.length / 3;
   for (let f = 0; f < m; f++) {
-    const a = faces[3 * f] * 3, b = faces[3 * f + 1] * 3, c = faces[3 * f + 2] * 3;
+    const a = faces[3 * f] * 3,
+      b = faces[3 * f + 1] * 3,
+      c = faces[3 * f + 2] * 3;
     const cx = (vertices[a] + vertices[b] + vertices[c]) / 3;
     const cy = (vertices[a + 1] + vertices[b + 1] + vertices[c + 1]) / 3;
     const cz = (vertices[a + 2] + vertices[b + 2] + vertices[c + 2]) / 3;
-    const vx = ox - cx, vy = oy - cy, vz = oz - cz;
-    const nx = planes[4 * f], ny = planes[4 * f + 1], nz = planes[4 * f + 2];
+    const vx = ox - cx,
+      vy = oy - cy,
+      vz = oz - cz;
+    const nx = planes[4 * f],
+      ny = planes[4 * f + 1],
+      nz = planes[4 * f + 2];
     const len = Math.sqrt((nx * nx + ny * ny + nz * nz) * (vx * vx + vy * vy + vz * vz)); // (Math.hypot is slow)
     const cos = len > 0 ? (nx * vx + ny * vy + nz * vz) / len : 0;
     out[f] = cos > EDGE_ON ? 1 : 0; // 0°–90°: not a rear face
@@ -47,10 +55,15 @@ export function visibleFacesByPlane(
   eye: ArrayLike<number>,
   out: Uint8Array = new Uint8Array(planes.length / 4),
 ): Uint8Array {
-  const ox = eye[0], oy = eye[1], oz = eye[2];
+  const ox = eye[0],
+    oy = eye[1],
+    oz = eye[2];
   const m = planes.length / 4;
   for (let f = 0; f < m; f++) {
-    const A = planes[4 * f], B = planes[4 * f + 1], C = planes[4 * f + 2], D = planes[4 * f + 3];
+    const A = planes[4 * f],
+      B = planes[4 * f + 1],
+      C = planes[4 * f + 2],
+      D = planes[4 * f + 3];
     const r = A * ox + B * oy + C * oz + D;
     // relative to the sizes of the terms, so that the tolerance is one of rounding
     out[f] = r > EDGE_ON * (Math.abs(A * ox) + Math.abs(B * oy) + Math.abs(C * oz) + Math.abs(D)) ? 1 : 0;
@@ -82,27 +95,46 @@ export function visibleFacesByProjection(
     let allInFront = true;
     for (let k = 0; k < 3; k++) {
       const i = faces[3 * f + k] * 3;
-      const x = vertices[i], y = vertices[i + 1], z = vertices[i + 2];
+      const x = vertices[i],
+        y = vertices[i + 1],
+        z = vertices[i + 2];
       const xo = x * T[0] + y * T[4] + z * T[8] + T[12];
       const yo = x * T[1] + y * T[5] + z * T[9] + T[13];
       const zo = x * T[2] + y * T[6] + z * T[10] + T[14];
-      p[3 * k] = xo; p[3 * k + 1] = yo; p[3 * k + 2] = zo / H; // (x_p' y_p' h_p') of (5.10)
+      p[3 * k] = xo;
+      p[3 * k + 1] = yo;
+      p[3 * k + 2] = zo / H; // (x_p' y_p' h_p') of (5.10)
       if (!(zo > 0)) allInFront = false;
     }
     let s: number;
     if (allInFront) {
       // (5.9), then (7.3) with the edge line B through V1 V2: B·V3 is twice the signed area.
-      const x1 = p[0] / p[2], y1 = p[1] / p[2];
-      const x2 = p[3] / p[5], y2 = p[4] / p[5];
-      const x3 = p[6] / p[8], y3 = p[7] / p[8];
+      const x1 = p[0] / p[2],
+        y1 = p[1] / p[2];
+      const x2 = p[3] / p[5],
+        y2 = p[4] / p[5];
+      const x3 = p[6] / p[8],
+        y3 = p[7] / p[8];
       // twice the signed area, against the squared size of the projection (an edge seen end-on
       // makes one side tiny, so the sine at a vertex would not do)
-      const ax = x2 - x1, ay = y2 - y1, bx = x3 - x1, by = y3 - y1;
+      const ax = x2 - x1,
+        ay = y2 - y1,
+        bx = x3 - x1,
+        by = y3 - y1;
       s = ax * by - ay * bx;
       s = s > EDGE_ON * (ax * ax + ay * ay + bx * bx + by * by) ? 1 : 0;
     } else {
       s = p[0] * (p[4] * p[8] - p[5] * p[7]) - p[1] * (p[3] * p[8] - p[5] * p[6]) + p[2] * (p[3] * p[7] - p[4] * p[6]);
-      s = s > EDGE_ON * Math.sqrt((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]) * (p[6] * p[6] + p[7] * p[7] + p[8] * p[8])) ? 1 : 0;
+      s =
+        s >
+        EDGE_ON *
+          Math.sqrt(
+            (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) *
+              (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]) *
+              (p[6] * p[6] + p[7] * p[7] + p[8] * p[8]),
+          )
+          ? 1
+          : 0;
     }
     out[f] = s; // counter-clockwise in the y-up projection plane: a front face
   }

@@ -24,4 +24,3 @@ export function orbitEye(eye: readonly number[], gaze: readonly number[], dAz: n
   const round = (x: number) => Math.max(-MAX_ORBIT_COORD, Math.min(MAX_ORBIT_COORD, Number(x.toPrecision(10)))); // short numbers in the fields and the link
   return [round(gaze[0] + r2 * u[0]), round(gaze[1] + r2 * u[1]), round(gaze[2] + r2 * u[2])];
 }
-

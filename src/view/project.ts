@@ -23,8 +23,18 @@ export function toEye(out: Float64Array | number[], T: ArrayLike<number>, x: num
  * z_o is computed directly, not as the difference of rounded products: a point exactly at the
  * eye is exactly (0 0 0), so projectPoint calls it at the eye for every eye.
  */
-export function toEyeAt(out: Float64Array | number[], T: ArrayLike<number>, eye: ArrayLike<number>, x: number, y: number, z: number, o = 0): void {
-  const dx = x - eye[0], dy = y - eye[1], dz = z - eye[2];
+export function toEyeAt(
+  out: Float64Array | number[],
+  T: ArrayLike<number>,
+  eye: ArrayLike<number>,
+  x: number,
+  y: number,
+  z: number,
+  o = 0,
+): void {
+  const dx = x - eye[0],
+    dy = y - eye[1],
+    dz = z - eye[2];
   out[o] = dx * T[0] + dy * T[4] + dz * T[8] + 0;
   out[o + 1] = dx * T[1] + dy * T[5] + dz * T[9] + 0;
   out[o + 2] = dx * T[2] + dy * T[6] + dz * T[10] + 0;
@@ -48,7 +58,12 @@ export function projectPoint(eyePoint: ArrayLike<number>, H: number): [number, n
  * Scene points through T (built for eye O) and formula 5.9: one [x_p, y_p] or null (at or behind
  * the eye, decided from the depth of P − O, see toEyeAt) per point.
  */
-export function projectScenePoints(points: readonly ArrayLike<number>[], T: ArrayLike<number>, H: number, eye: ArrayLike<number>): ([number, number] | null)[] {
+export function projectScenePoints(
+  points: readonly ArrayLike<number>[],
+  T: ArrayLike<number>,
+  H: number,
+  eye: ArrayLike<number>,
+): ([number, number] | null)[] {
   const e = [0, 0, 0];
   return points.map((p) => {
     toEyeAt(e, T, eye, p[0], p[1], p[2]);
@@ -61,17 +76,33 @@ export function projectScenePoints(points: readonly ArrayLike<number>[], T: Arra
  * (6 numbers) and returns true, or returns false when nothing is in front of the near plane.
  */
 export function clipSegmentNear(
-  ax: number, ay: number, az: number, bx: number, by: number, bz: number, near: number, out: Float64Array | number[],
+  ax: number,
+  ay: number,
+  az: number,
+  bx: number,
+  by: number,
+  bz: number,
+  near: number,
+  out: Float64Array | number[],
 ): boolean {
   if (az < near && bz < near) return false;
   if (az < near) {
     const t = (near - az) / (bz - az);
-    ax += t * (bx - ax); ay += t * (by - ay); az = near;
+    ax += t * (bx - ax);
+    ay += t * (by - ay);
+    az = near;
   } else if (bz < near) {
     const t = (near - bz) / (az - bz);
-    bx += t * (ax - bx); by += t * (ay - by); bz = near;
+    bx += t * (ax - bx);
+    by += t * (ay - by);
+    bz = near;
   }
-  out[0] = ax; out[1] = ay; out[2] = az; out[3] = bx; out[4] = by; out[5] = bz;
+  out[0] = ax;
+  out[1] = ay;
+  out[2] = az;
+  out[3] = bx;
+  out[4] = by;
+  out[5] = bz;
   return true;
 }
 
@@ -84,13 +115,26 @@ export function clipPolygonNear(poly: ArrayLike<number>, n: number, near: number
   let k = 0;
   for (let i = 0; i < n; i++) {
     const j = (i + 1) % n;
-    const ax = poly[i * 3], ay = poly[i * 3 + 1], az = poly[i * 3 + 2];
-    const bx = poly[j * 3], by = poly[j * 3 + 1], bz = poly[j * 3 + 2];
-    const aIn = az >= near, bIn = bz >= near;
-    if (aIn) { out[k * 3] = ax; out[k * 3 + 1] = ay; out[k * 3 + 2] = az; k++; }
+    const ax = poly[i * 3],
+      ay = poly[i * 3 + 1],
+      az = poly[i * 3 + 2];
+    const bx = poly[j * 3],
+      by = poly[j * 3 + 1],
+      bz = poly[j * 3 + 2];
+    const aIn = az >= near,
+      bIn = bz >= near;
+    if (aIn) {
+      out[k * 3] = ax;
+      out[k * 3 + 1] = ay;
+      out[k * 3 + 2] = az;
+      k++;
+    }
     if (aIn !== bIn) {
       const t = (near - az) / (bz - az);
-      out[k * 3] = ax + t * (bx - ax); out[k * 3 + 1] = ay + t * (by - ay); out[k * 3 + 2] = near; k++;
+      out[k * 3] = ax + t * (bx - ax);
+      out[k * 3 + 1] = ay + t * (by - ay);
+      out[k * 3 + 2] = near;
+      k++;
     }
   }
   return k >= 3 ? k : 0;

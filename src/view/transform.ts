@@ -16,10 +16,17 @@ export type Vec3In = ArrayLike<number>;
 
 export type ViewResult =
   | {
-    ok: true; T1: Float64Array; T2: Float64Array; T3: Float64Array; T4: Float64Array; T5: Float64Array; T: Float64Array; H: number;
-    /** The eye is straight above or below the gaze (x_g1 = y_g1 = 0): α of 5.3 is undefined and taken as 0. */
-    vertical: boolean;
-  }
+      ok: true;
+      T1: Float64Array;
+      T2: Float64Array;
+      T3: Float64Array;
+      T4: Float64Array;
+      T5: Float64Array;
+      T: Float64Array;
+      H: number;
+      /** The eye is straight above or below the gaze (x_g1 = y_g1 = 0): α of 5.3 is undefined and taken as 0. */
+      vertical: boolean;
+    }
   | { ok: false; error: string };
 
 const rows = (...r: number[][]): Float64Array => Float64Array.from(r.flat());
@@ -43,22 +50,28 @@ const SAME_POINT = 1e-12;
 export function viewTransform(eye: Vec3In, gaze: Vec3In): ViewResult {
   const [xo, yo, zo] = [eye[0], eye[1], eye[2]];
   const [xg, yg, zg] = [gaze[0], gaze[1], gaze[2]];
-  for (const c of [xo, yo, zo, xg, yg, zg]) if (!Number.isFinite(c)) return { ok: false, error: 'the eye and the gaze need finite coordinates' };
+  for (const c of [xo, yo, zo, xg, yg, zg])
+    if (!Number.isFinite(c)) return { ok: false, error: 'the eye and the gaze need finite coordinates' };
   // formula 5.2
   const T1 = rows([1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [-xo, -yo, -zo, 1]);
-  const xg1 = xg - xo, yg1 = yg - yo, zg1 = zg - zo;
+  const xg1 = xg - xo,
+    yg1 = yg - yo,
+    zg1 = zg - zo;
   const H = Math.hypot(xg1, yg1, zg1); // formula 5.8
   const scale = Math.max(1, Math.abs(xo), Math.abs(yo), Math.abs(zo), Math.abs(xg), Math.abs(yg), Math.abs(zg));
   if (H <= SAME_POINT * scale) return { ok: false, error: 'the eye and the gaze are the same point: there is no view direction' };
   // formula 5.3; α = 0 when the eye is straight above or below the gaze
   const r1 = Math.hypot(xg1, yg1);
   const straight = r1 <= SAME_POINT * scale;
-  const sinA = straight ? 0 : yg1 / r1, cosA = straight ? 1 : xg1 / r1;
+  const sinA = straight ? 0 : yg1 / r1,
+    cosA = straight ? 1 : xg1 / r1;
   const T2 = rows([cosA, -sinA, 0, 0], [sinA, cosA, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]);
-  const xg2 = straight ? 0 : r1, zg2 = zg1;
+  const xg2 = straight ? 0 : r1,
+    zg2 = zg1;
   // formula 5.4
   const r2 = Math.hypot(xg2, zg2);
-  const sinB = xg2 / r2, cosB = zg2 / r2;
+  const sinB = xg2 / r2,
+    cosB = zg2 / r2;
   const T3 = rows([cosB, 0, sinB, 0], [0, 1, 0, 0], [-sinB, 0, cosB, 0], [0, 0, 0, 1]);
   // formula 5.5
   const T4 = rows([0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]);

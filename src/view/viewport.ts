@@ -22,7 +22,8 @@ export interface Viewport {
 }
 
 export function makeViewport(width: number, height: number, halfExtent: number): Viewport {
-  if (!(width > 0 && height > 0 && halfExtent > 0)) throw new RangeError(`viewport needs a positive size and extent, not ${width}×${height}, ${halfExtent}`);
+  if (!(width > 0 && height > 0 && halfExtent > 0))
+    throw new RangeError(`viewport needs a positive size and extent, not ${width}×${height}, ${halfExtent}`);
   const scale = Math.min(width, height) / 2 / halfExtent;
   return { width, height, halfExtent, scale, halfX: width / 2 / scale, halfY: height / 2 / scale };
 }

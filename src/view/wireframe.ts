@@ -20,7 +20,12 @@ const clip = new Float64Array(4);
  * only the edges of visible faces are drawn (each still once); without it, every edge.
  */
 export function drawWireframe(
-  fb: Framebuffer, body: Body, T: ArrayLike<number>, H: number, viewport: Viewport, color: number,
+  fb: Framebuffer,
+  body: Body,
+  T: ArrayLike<number>,
+  H: number,
+  viewport: Viewport,
+  color: number,
   faceVisible?: (face: number) => boolean,
 ): void {
   if (eye.length < body.vertices.length) eye = new Float64Array(body.vertices.length);
@@ -32,8 +37,14 @@ export function drawWireframe(
     return;
   }
   const edgeCount = E.length / 2;
-  if (stamp.length < edgeCount) { stamp = new Uint32Array(edgeCount); frame = 0; }
-  if (++frame === 0xffffffff) { stamp.fill(0); frame = 1; }
+  if (stamp.length < edgeCount) {
+    stamp = new Uint32Array(edgeCount);
+    frame = 0;
+  }
+  if (++frame === 0xffffffff) {
+    stamp.fill(0);
+    frame = 1;
+  }
   const FE = body.faceEdges;
   for (let f = 0; f < body.faceCount; f++) {
     if (!faceVisible(f)) continue;
@@ -53,8 +64,17 @@ function drawEyeEdge(fb: Framebuffer, vp: Viewport, H: number, near: number, a: 
 
 /** Draws the scene segment (x1 y1 z1)–(x2 y2 z2) through T, near-clipped, as drawWireframe does. */
 export function drawSceneSegment(
-  fb: Framebuffer, T: ArrayLike<number>, H: number, vp: Viewport,
-  x1: number, y1: number, z1: number, x2: number, y2: number, z2: number, color: number,
+  fb: Framebuffer,
+  T: ArrayLike<number>,
+  H: number,
+  vp: Viewport,
+  x1: number,
+  y1: number,
+  z1: number,
+  x2: number,
+  y2: number,
+  z2: number,
+  color: number,
 ): void {
   toEye(seg, T, x1, y1, z1, 0);
   toEye(seg, T, x2, y2, z2, 3);
@@ -65,16 +85,32 @@ export function drawSceneSegment(
 /** clipSegmentNear of project.ts, into the module's `seg` (kept local so the hot path inlines). */
 function clipSegmentNearInto(ax: number, ay: number, az: number, bx: number, by: number, bz: number, near: number): boolean {
   if (az < near && bz < near) return false;
-  if (az < near) { const t = (near - az) / (bz - az); ax += t * (bx - ax); ay += t * (by - ay); az = near; }
-  else if (bz < near) { const t = (near - bz) / (az - bz); bx += t * (ax - bx); by += t * (ay - by); bz = near; }
-  seg[0] = ax; seg[1] = ay; seg[2] = az; seg[3] = bx; seg[4] = by; seg[5] = bz;
+  if (az < near) {
+    const t = (near - az) / (bz - az);
+    ax += t * (bx - ax);
+    ay += t * (by - ay);
+    az = near;
+  } else if (bz < near) {
+    const t = (near - bz) / (az - bz);
+    bx += t * (ax - bx);
+    by += t * (ay - by);
+    bz = near;
+  }
+  seg[0] = ax;
+  seg[1] = ay;
+  seg[2] = az;
+  seg[3] = bx;
+  seg[4] = by;
+  seg[5] = bz;
   return true;
 }
 
 /** seg (eye system, z ≥ near) → formula 5.9 → pixels → clipped to the framebuffer → drawLine. */
 function drawProjected(fb: Framebuffer, vp: Viewport, H: number, color: number): void {
-  const x0 = pixelX(vp, (seg[0] * H) / seg[2]), y0 = pixelY(vp, (seg[1] * H) / seg[2]);
-  const x1 = pixelX(vp, (seg[3] * H) / seg[5]), y1 = pixelY(vp, (seg[4] * H) / seg[5]);
+  const x0 = pixelX(vp, (seg[0] * H) / seg[2]),
+    y0 = pixelY(vp, (seg[1] * H) / seg[2]);
+  const x1 = pixelX(vp, (seg[3] * H) / seg[5]),
+    y1 = pixelY(vp, (seg[4] * H) / seg[5]);
   if (!clipToRect(x0, y0, x1, y1, -1, -1, fb.width, fb.height)) return;
   drawLine(fb, clip[0], clip[1], clip[2], clip[3], color);
 }
@@ -84,17 +120,28 @@ function drawProjected(fb: Framebuffer, vp: Viewport, H: number, color: number):
  * never walks pixels far outside the framebuffer (a near-clipped edge can end very far away).
  */
 function clipToRect(x0: number, y0: number, x1: number, y1: number, xmin: number, ymin: number, xmax: number, ymax: number): boolean {
-  const dx = x1 - x0, dy = y1 - y0;
-  t0 = 0; t1 = 1;
+  const dx = x1 - x0,
+    dy = y1 - y0;
+  t0 = 0;
+  t1 = 1;
   if (!edge(-dx, x0 - xmin) || !edge(dx, xmax - x0) || !edge(-dy, y0 - ymin) || !edge(dy, ymax - y0)) return false;
-  clip[0] = x0 + t0 * dx; clip[1] = y0 + t0 * dy; clip[2] = x0 + t1 * dx; clip[3] = y0 + t1 * dy;
+  clip[0] = x0 + t0 * dx;
+  clip[1] = y0 + t0 * dy;
+  clip[2] = x0 + t1 * dx;
+  clip[3] = y0 + t1 * dy;
   return true;
 }
-let t0 = 0, t1 = 1;
+let t0 = 0,
+  t1 = 1;
 function edge(p: number, q: number): boolean {
   if (p === 0) return q >= 0;
   const r = q / p;
-  if (p < 0) { if (r > t1) return false; if (r > t0) t0 = r; }
-  else { if (r < t0) return false; if (r < t1) t1 = r; }
+  if (p < 0) {
+    if (r > t1) return false;
+    if (r > t0) t0 = r;
+  } else {
+    if (r < t0) return false;
+    if (r < t1) t1 = r;
+  }
   return true;
 }

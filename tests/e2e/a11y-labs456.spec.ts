@@ -8,7 +8,6 @@ import { dropText, TET, BROKEN } from './helpers.ts';
 import type { Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 
-
 /** Presses Tab until the element with this id has the focus (keyboard only, as a user would). */
 async function tabTo(page: Page, id: string) {
   for (let i = 0; i < 120; i++) {
@@ -22,13 +21,31 @@ const hashQuery = async (page: Page) => new URLSearchParams((await page.evaluate
 const eye = async (page: Page) => Promise.all(['x', 'y', 'z'].map(async (c) => Number(await page.locator(`#eye${c}`).inputValue())));
 
 const pages = [
-  { route: 'body', drop: '.drop-zone', status: '#body-status', message: '#body-message', loaded: 'tet.obj: 4 vertices', bundled: '8 vertices', key: 'body' },
-  { route: 'projection', drop: '.drop-zone', status: '#proj-message', message: '#proj-message', loaded: 'tet.obj', bundled: null, key: 'show' },
+  {
+    route: 'body',
+    drop: '.drop-zone',
+    status: '#body-status',
+    message: '#body-message',
+    loaded: 'tet.obj: 4 vertices',
+    bundled: '8 vertices',
+    key: 'body',
+  },
+  {
+    route: 'projection',
+    drop: '.drop-zone',
+    status: '#proj-message',
+    message: '#proj-message',
+    loaded: 'tet.obj',
+    bundled: null,
+    key: 'show',
+  },
   { route: 'bezier', drop: '#flight', status: '#camera-status', message: '.notice.error', loaded: 'tet.obj', bundled: 'cube', key: 'body' },
 ];
 
 for (const pg of pages) {
-  test(`#/${pg.route}: a malformed OBJ names its line and the previous body stays; the dropped body survives a reload; Reset brings the bundled one back`, async ({ page }) => {
+  test(`#/${pg.route}: a malformed OBJ names its line and the previous body stays; the dropped body survives a reload; Reset brings the bundled one back`, async ({
+    page,
+  }) => {
     await page.goto(`#/${pg.route}`);
     if (pg.route === 'projection') await page.locator('#show-select').selectOption('cube');
     await dropText(page, pg.drop, 'tet.obj', TET);
@@ -36,13 +53,16 @@ for (const pg of pages) {
     await expect.poll(async () => (await hashQuery(page)).get(pg.key)).toBe('file');
     await dropText(page, pg.drop, 'broken.obj', BROKEN);
     await expect(page.locator(pg.message)).toContainText('broken.obj: line 5: vertex index 9 is out of range');
-    if (pg.route === 'projection') await expect(page.locator('#projected tr')).toHaveCount(5); // 4 vertices of the tetrahedron
+    if (pg.route === 'projection')
+      await expect(page.locator('#projected tr')).toHaveCount(5); // 4 vertices of the tetrahedron
     else await expect(page.locator(pg.status)).toContainText(pg.loaded);
     // a reload restores the dropped file from IndexedDB
     await page.waitForTimeout(300); // the save to IndexedDB is asynchronous
     await page.reload();
     await expect(page.locator(pg.status)).toContainText('tet.obj');
-    await expect(page.locator(pg.status)).toContainText(pg.route === 'bezier' ? 'kept in this browser' : pg.route === 'body' ? '4 vertices' : 'kept in this browser');
+    await expect(page.locator(pg.status)).toContainText(
+      pg.route === 'bezier' ? 'kept in this browser' : pg.route === 'body' ? '4 vertices' : 'kept in this browser',
+    );
     if (pg.route === 'projection') await expect(page.locator('#projected tr')).toHaveCount(5);
     await expect(page.locator('body')).not.toContainText('NaN');
     // Reset to the assignment's example: the bundled default again
@@ -55,15 +75,23 @@ for (const pg of pages) {
 }
 
 test('#/body: a 2 MB OBJ is read by the background worker (the CSP allows it); the keys move V', async ({ page }) => {
-  const n = 180, lines: string[] = [];
-  for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) lines.push(`v ${(i / n).toFixed(6)} ${(j / n).toFixed(6)} ${((i * j) % 7 / 7).toFixed(6)}`);
-  for (let i = 0; i < n - 1; i++) for (let j = 0; j < n - 1; j++) { const a = i * n + j + 1; lines.push(`f ${a} ${a + 1} ${a + n}`, `f ${a + 1} ${a + n + 1} ${a + n}`); }
+  const n = 180,
+    lines: string[] = [];
+  for (let i = 0; i < n; i++)
+    for (let j = 0; j < n; j++) lines.push(`v ${(i / n).toFixed(6)} ${(j / n).toFixed(6)} ${(((i * j) % 7) / 7).toFixed(6)}`);
+  for (let i = 0; i < n - 1; i++)
+    for (let j = 0; j < n - 1; j++) {
+      const a = i * n + j + 1;
+      lines.push(`f ${a} ${a + 1} ${a + n}`, `f ${a + 1} ${a + n + 1} ${a + n}`);
+    }
   const text = lines.join('\n') + '\n';
   expect(text.length).toBeGreaterThan(1024 * 1024);
   await page.goto('#/body');
   await expect(page.locator('#body-status')).toContainText('8 vertices');
   await page.locator('#obj-file').setInputFiles({ name: 'grid.obj', mimeType: 'text/plain', buffer: Buffer.from(text) });
-  await expect(page.locator('#body-status')).toContainText(`grid.obj: ${n * n} vertices, ${2 * (n - 1) * (n - 1)} faces`, { timeout: 30_000 });
+  await expect(page.locator('#body-status')).toContainText(`grid.obj: ${n * n} vertices, ${2 * (n - 1) * (n - 1)} faces`, {
+    timeout: 30_000,
+  });
   // the keyboard on the drawing: arrows move V in the drawn plane, Page Up along z, Home back to the centre
   await page.locator('button[data-action="reset"]').click();
   await expect(page.locator('#body-status')).toContainText('8 vertices');
@@ -177,7 +205,9 @@ test('save → open round trips: the #/projection scene file and the #/bezier co
   expect(list).toContain('v 4 5.25 6');
   await page.locator('button[data-action="reset"]').click();
   await expect(page.locator('#degree')).toContainText('degree 8');
-  await page.locator('#points input[type=file]').setInputFiles({ name: 'icg-control-points.txt', mimeType: 'text/plain', buffer: Buffer.from(list) });
+  await page
+    .locator('#points input[type=file]')
+    .setInputFiles({ name: 'icg-control-points.txt', mimeType: 'text/plain', buffer: Buffer.from(list) });
   await expect(page.locator('#degree')).toContainText('degree 2');
   expect((await hashQuery(page)).get('pts')).toBe('1,2,3;4,5.25,6;-7,8,0.5');
   // and dropped on the editor
@@ -187,7 +217,9 @@ test('save → open round trips: the #/projection scene file and the #/bezier co
   await expect(page.locator('#degree')).toContainText('degree 2');
 });
 
-test('#/projection: a large OBJ shows "reading in the background" with Cancel; cancelling keeps the body and the tab responsive', async ({ page }) => {
+test('#/projection: a large OBJ shows "reading in the background" with Cancel; cancelling keeps the body and the tab responsive', async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   await page.goto('#/projection?show=cube');
   await expect(page.locator('#H-value')).toContainText('3.3166248');
@@ -196,7 +228,11 @@ test('#/projection: a large OBJ shows "reading in the background" with Cancel; c
   const dt = await page.evaluateHandle((n) => {
     const lines: string[] = [];
     for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) lines.push(`v ${(i / n).toFixed(6)} ${(j / n).toFixed(6)} 0.${(i * j) % 997}`);
-    for (let i = 0; i < n - 1; i++) for (let j = 0; j < n - 1; j++) { const a = i * n + j + 1; lines.push(`f ${a} ${a + 1} ${a + n}`, `f ${a + 1} ${a + n + 1} ${a + n}`); }
+    for (let i = 0; i < n - 1; i++)
+      for (let j = 0; j < n - 1; j++) {
+        const a = i * n + j + 1;
+        lines.push(`f ${a} ${a + 1} ${a + n}`, `f ${a + 1} ${a + n + 1} ${a + n}`);
+      }
     const d = new DataTransfer();
     d.items.add(new File([lines.join('\n') + '\n'], 'big.obj', { type: 'text/plain' }));
     return d;

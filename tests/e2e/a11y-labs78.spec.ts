@@ -6,7 +6,6 @@ import { test, expect } from './fixtures.ts';
 import { dropText, TET, BROKEN, expectTabReachesEveryControl } from './helpers.ts';
 import type { Page } from '@playwright/test';
 
-
 /** Presses Tab until `selector` has the focus (keyboard only, as a user would). */
 async function tabTo(page: Page, selector: string, max = 200) {
   for (let i = 0; i < max; i++) {
@@ -16,9 +15,12 @@ async function tabTo(page: Page, selector: string, max = 200) {
   throw new Error(`Tab never reached ${selector}`);
 }
 const hashQuery = async (page: Page) => new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1] ?? '');
-const triple = async (page: Page, key: string) => Promise.all(['x', 'y', 'z'].map(async (c) => Number(await page.locator(`#shading-${key}-${c}`).inputValue())));
+const triple = async (page: Page, key: string) =>
+  Promise.all(['x', 'y', 'z'].map(async (c) => Number(await page.locator(`#shading-${key}-${c}`).inputValue())));
 
-test('#/shading: a malformed OBJ names its line and the body stays; the dropped body survives a reload; Reset brings the bunny back', async ({ page }) => {
+test('#/shading: a malformed OBJ names its line and the body stays; the dropped body survives a reload; Reset brings the bunny back', async ({
+  page,
+}) => {
   await page.goto('#/shading');
   await expect(page.locator('#stat-body')).toContainText('bunny');
   await dropText(page, '.shading-page .drop-zone', 'tet.obj', TET);
@@ -50,7 +52,9 @@ test('#/shading: a body above the face limit is refused with a message and the b
   // 301 000 triangles sharing three vertices: small text, over MAX_SHADING_FACES
   const text = 'v 0 0 0\nv 1 0 0\nv 0 1 0\n' + 'f 1 2 3\n'.repeat(301_000);
   await page.locator('#shading-file').setInputFiles({ name: 'many.obj', mimeType: 'text/plain', buffer: Buffer.from(text) });
-  await expect(page.locator('#shading-message')).toContainText('many.obj: it has 301,000 triangles; this page shades at most 300,000', { timeout: 30_000 });
+  await expect(page.locator('#shading-message')).toContainText('many.obj: it has 301,000 triangles; this page shades at most 300,000', {
+    timeout: 30_000,
+  });
   await expect(page.locator('#stat-body')).toContainText('bunny');
   expect((await hashQuery(page)).get('body')).not.toBe('file');
 });
@@ -76,7 +80,12 @@ test('#/shading: keyboard only — orbit, light, zoom, mode, rear faces and z-bu
   const ext0 = Number(await page.locator('#shading-extent').inputValue());
   await page.keyboard.press('+');
   await expect.poll(async () => Number(await page.locator('#shading-extent').inputValue())).toBeLessThan(ext0);
-  for (const [key, mode] of [['1', 'wire'], ['2', 'flat'], ['4', 'phong'], ['3', 'gouraud']]) {
+  for (const [key, mode] of [
+    ['1', 'wire'],
+    ['2', 'flat'],
+    ['4', 'phong'],
+    ['3', 'gouraud'],
+  ]) {
     await page.keyboard.press(key);
     await expect(page.locator('#shading-mode')).toHaveValue(mode);
   }
@@ -106,7 +115,9 @@ test('#/fractals: keyboard only — zoom, pan, pick c, R back to the example', a
   const ring = await page.evaluate(() => getComputedStyle(document.activeElement!.parentElement!).outlineStyle);
   expect(ring).not.toBe('none');
   await page.keyboard.press('+');
-  await expect.poll(async () => Number(await page.locator('#m-umax').inputValue()) - Number(await page.locator('#m-umin').inputValue())).toBeCloseTo((umax0 - umin0) * 0.8, 9);
+  await expect
+    .poll(async () => Number(await page.locator('#m-umax').inputValue()) - Number(await page.locator('#m-umin').inputValue()))
+    .toBeCloseTo((umax0 - umin0) * 0.8, 9);
   const umin1 = Number(await page.locator('#m-umin').inputValue());
   await page.keyboard.press('ArrowLeft');
   await expect.poll(async () => Number(await page.locator('#m-umin').inputValue())).toBeCloseTo(umin1 - (umax0 - umin0) * 0.08, 9);

@@ -11,7 +11,8 @@ async function at(page: Page, view: 'top' | 'side', u: number, v: number): Promi
   return [box.x + (u + 8) * 30, box.y + ((view === 'top' ? 8 : 5) - v) * 30];
 }
 async function drag(page: Page, view: 'top' | 'side', from: [number, number], to: [number, number]) {
-  const [x0, y0] = await at(page, view, ...from), [x1, y1] = await at(page, view, ...to);
+  const [x0, y0] = await at(page, view, ...from),
+    [x1, y1] = await at(page, view, ...to);
   await page.mouse.move(x0, y0);
   await page.mouse.down();
   for (let k = 1; k <= 8; k++) await page.mouse.move(x0 + ((x1 - x0) * k) / 8, y0 + ((y1 - y0) * k) / 8);
@@ -149,7 +150,7 @@ test('the point list: apply a typed list, and a bad line is reported with its nu
   await page.locator('#points-text').fill('# a cubic\nv 3 0 0\nv 0 3 1\n-3 0 2\nv 0 -3 0\n');
   await page.locator('#apply-points').click();
   expect(await degree(page)).toBe(3);
-  expect((await hashPoints(page))).toBe('3,0,0;0,3,1;-3,0,2;0,-3,0');
+  expect(await hashPoints(page)).toBe('3,0,0;0,3,1;-3,0,2;0,-3,0');
   await page.locator('#points-text').fill('v 1 2 3\nv 4 five 6\n');
   await page.locator('#apply-points').click();
   await expect(page.locator('.notice.error')).toContainText('line 2');
@@ -160,18 +161,24 @@ test('the point list: apply a typed list, and a bad line is reported with its nu
 test('opening files: a point list becomes the control polygon, an OBJ the body, a broken OBJ a message', async ({ page }) => {
   await page.goto('#/bezier');
   await expect(page.locator('#camera-status')).toContainText('faces drawn');
-  await page.locator('#points input[type=file]').setInputFiles({ name: 'path.txt', mimeType: 'text/plain', buffer: Buffer.from('# path\nv 3 0 1\nv 0 3 2\nv -3 0 1\n') });
+  await page
+    .locator('#points input[type=file]')
+    .setInputFiles({ name: 'path.txt', mimeType: 'text/plain', buffer: Buffer.from('# path\nv 3 0 1\nv 0 3 2\nv -3 0 1\n') });
   await expect(page.locator('#degree')).toContainText('degree 2');
   const obj = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n';
   await page.locator('#flight input[type=file]').setInputFiles({ name: 'tet.obj', mimeType: 'text/plain', buffer: Buffer.from(obj) });
   await expect(page.locator('#camera-status')).toContainText('tet.obj');
   await expect(page.locator('#camera-status')).toContainText('of 4');
-  await page.locator('#flight input[type=file]').setInputFiles({ name: 'bad.obj', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nf 1 2 x\n') });
+  await page
+    .locator('#flight input[type=file]')
+    .setInputFiles({ name: 'bad.obj', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nf 1 2 x\n') });
   await expect(page.locator('.notice.error')).toContainText('line 2');
   await expect(page.locator('#camera-status')).toContainText('tet.obj'); // the previous body stays
 });
 
-test('finite but huge inputs: the eye, the gaze and the point fields take coordinates within ±1e6, nothing shows NaN or Infinity', async ({ page }) => {
+test('finite but huge inputs: the eye, the gaze and the point fields take coordinates within ±1e6, nothing shows NaN or Infinity', async ({
+  page,
+}) => {
   const clean = async (what: string) => {
     const text = await page.locator('.page').innerText();
     expect(text, what).not.toMatch(/\bNaN\b|Infinity|undefined/);

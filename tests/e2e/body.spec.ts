@@ -1,7 +1,6 @@
 import { test, expect } from './fixtures.ts';
 import { dropText } from './helpers.ts';
 
-
 test("the assignment's cube: counts, outward planes, the centre is inside; canvas", async ({ page }) => {
   await page.goto('#/body');
   await expect(page.locator('#body-status')).toContainText('8 vertices, 12 faces');
@@ -17,7 +16,12 @@ test('the torus by ray casting: the hole is outside; the link keeps the point', 
   await page.goto('#/body?body=torus');
   await expect(page.locator('#body-status')).toContainText('512 vertices, 1024 faces');
   await expect(page.locator('tr[data-key="convex"]')).toContainText('no');
-  for (const [id, v] of [['vx', '0'], ['vy', '0'], ['vz', '0']]) await page.locator(`#${id}`).fill(v);
+  for (const [id, v] of [
+    ['vx', '0'],
+    ['vy', '0'],
+    ['vz', '0'],
+  ])
+    await page.locator(`#${id}`).fill(v);
   await expect(page.locator('#body-verdict')).toHaveAttribute('data-verdict', 'outside');
   await expect(page.locator('#body-verdict')).toContainText('ray casting');
   await page.locator('#vx').fill('1');
@@ -45,7 +49,9 @@ test('dropping an OBJ file shows that body; a malformed file names the line and 
   await dropText(page, '.drop-zone', 'tet.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n');
   await expect(page.locator('#body-status')).toContainText('tet.obj: 4 vertices, 4 faces');
   await expect(page.locator('tr[data-key="convex"]')).toContainText('yes');
-  await page.locator('#obj-file').setInputFiles({ name: 'broken.obj', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n') });
+  await page
+    .locator('#obj-file')
+    .setInputFiles({ name: 'broken.obj', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n') });
   await expect(page.locator('#body-message')).toContainText('broken.obj: line 5: vertex index 9 is out of range');
   await expect(page.locator('#body-status')).toContainText('tet.obj: 4 vertices');
   await expect(page.locator('body')).not.toContainText('NaN');
@@ -54,8 +60,9 @@ test('dropping an OBJ file shows that body; a malformed file names the line and 
 test('a body not consistently wound: its planes follow the file unless "orient faces consistently" is ticked', async ({ page }) => {
   await page.goto('#/body');
   await expect(page.locator('#body-status')).toContainText('8 vertices');
-  const temple = 'v 0 0 0\nv 0 0 1\nv 1 0 0\nv 1 0 1\nv 1 1 0\nv 1 1 1\nv 0 1 0\nv 0 1 1\n'
-    + 'f 1 3 2\nf 3 4 2\nf 3 4 5\nf 5 6 4\nf 5 6 7\nf 7 8 6\nf 7 1 8\nf 1 2 8\nf 1 5 3\nf 1 7 5\nf 2 6 4\nf 2 6 8\n';
+  const temple =
+    'v 0 0 0\nv 0 0 1\nv 1 0 0\nv 1 0 1\nv 1 1 0\nv 1 1 1\nv 0 1 0\nv 0 1 1\n' +
+    'f 1 3 2\nf 3 4 2\nf 3 4 5\nf 5 6 4\nf 5 6 7\nf 7 8 6\nf 7 1 8\nf 1 2 8\nf 1 5 3\nf 1 7 5\nf 2 6 4\nf 2 6 8\n';
   await dropText(page, '.drop-zone', 'temple.obj', temple);
   await expect(page.locator('#body-status')).toContainText('temple.obj: 8 vertices, 12 faces');
   await expect(page.locator('#body-orient')).not.toBeChecked();

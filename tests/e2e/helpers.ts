@@ -7,11 +7,14 @@ export const BROKEN = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n';
 
 /** Drops a text file on the element matching `selector`, as a user dragging it from the desktop. */
 export async function dropText(page: Page, selector: string, name: string, text: string): Promise<void> {
-  const dt = await page.evaluateHandle(([n, t]) => {
-    const d = new DataTransfer();
-    d.items.add(new File([t], n, { type: 'text/plain' }));
-    return d;
-  }, [name, text]);
+  const dt = await page.evaluateHandle(
+    ([n, t]) => {
+      const d = new DataTransfer();
+      d.items.add(new File([t], n, { type: 'text/plain' }));
+      return d;
+    },
+    [name, text],
+  );
   await page.dispatchEvent(selector, 'drop', { dataTransfer: dt });
 }
 
@@ -21,8 +24,9 @@ export async function dropText(page: Page, selector: string, name: string, text:
  */
 export async function expectTabReachesEveryControl(page: Page, opts: { atLeast: number; extraTabs: number }): Promise<void> {
   const total = await page.evaluate(() => {
-    const all = Array.from(document.querySelectorAll<HTMLElement>('input, select, button, textarea, a[href], summary, [tabindex]'))
-      .filter((el) => !(el as HTMLButtonElement).disabled && el.tabIndex >= 0 && (el.getClientRects().length > 0 || el.matches('input[type=file]')));
+    const all = Array.from(document.querySelectorAll<HTMLElement>('input, select, button, textarea, a[href], summary, [tabindex]')).filter(
+      (el) => !(el as HTMLButtonElement).disabled && el.tabIndex >= 0 && (el.getClientRects().length > 0 || el.matches('input[type=file]')),
+    );
     all.forEach((el, i) => el.setAttribute('data-tab-i', String(i)));
     return all.length;
   });
@@ -34,7 +38,9 @@ export async function expectTabReachesEveryControl(page: Page, opts: { atLeast: 
     const r = await page.evaluate(() => {
       const el = document.activeElement as HTMLElement | null;
       if (!el || !el.hasAttribute('data-tab-i')) return null;
-      const ringed = [el, el.parentElement].some((x) => x && getComputedStyle(x).outlineStyle !== 'none' && parseFloat(getComputedStyle(x).outlineWidth) >= 1);
+      const ringed = [el, el.parentElement].some(
+        (x) => x && getComputedStyle(x).outlineStyle !== 'none' && parseFloat(getComputedStyle(x).outlineWidth) >= 1,
+      );
       return { i: el.getAttribute('data-tab-i')!, ringed, what: el.outerHTML.slice(0, 80) };
     });
     if (!r) continue;
@@ -42,6 +48,12 @@ export async function expectTabReachesEveryControl(page: Page, opts: { atLeast: 
     if (!r.ringed) noRing.push(r.what);
   }
   expect(noRing, 'focused without a visible ring').toEqual([]);
-  const missed = await page.evaluate((seen) => Array.from(document.querySelectorAll('[data-tab-i]')).filter((el) => !seen.includes(el.getAttribute('data-tab-i')!)).map((el) => el.outerHTML.slice(0, 80)), [...seen]);
+  const missed = await page.evaluate(
+    (seen) =>
+      Array.from(document.querySelectorAll('[data-tab-i]'))
+        .filter((el) => !seen.includes(el.getAttribute('data-tab-i')!))
+        .map((el) => el.outerHTML.slice(0, 80)),
+    [...seen],
+  );
   expect(missed, 'controls Tab never reached').toEqual([]);
 }

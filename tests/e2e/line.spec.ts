@@ -14,18 +14,34 @@ async function at(page: Page, x: number, y: number): Promise<[number, number]> {
 }
 /** The RGB of canvas pixel (x, y), read back from the 2D canvas. */
 const pixel = (page: Page, x: number, y: number) =>
-  page.evaluate(([x, y]) => Array.from((document.querySelector('#line-canvas') as HTMLCanvasElement).getContext('2d')!.getImageData(x, 250 - 1 - y, 1, 1).data.slice(0, 3)), [x, y]);
+  page.evaluate(
+    ([x, y]) =>
+      Array.from(
+        (document.querySelector('#line-canvas') as HTMLCanvasElement)
+          .getContext('2d')!
+          .getImageData(x, 250 - 1 - y, 1, 1)
+          .data.slice(0, 3),
+      ),
+    [x, y],
+  );
 
 test('drawing the example line (10,10) → (200,100) by mouse: 191 pixels, WebGL leaves out V2', async ({ page }) => {
   await page.goto('#/line?x1=300&y1=200&x2=320&y2=230');
   await expect(page.locator('#line-count')).toContainText('31 pixels');
-  const [ax, ay] = await at(page, 10, 10), [bx, by] = await at(page, 200, 100);
+  const [ax, ay] = await at(page, 10, 10),
+    [bx, by] = await at(page, 200, 100);
   await page.mouse.move(ax, ay);
   await page.mouse.down();
   await page.mouse.move((ax + bx) / 2, (ay + by) / 2, { steps: 5 });
   await page.mouse.move(bx, by, { steps: 5 });
   await page.mouse.up();
-  for (const [id, v] of [['x1', '10'], ['y1', '10'], ['x2', '200'], ['y2', '100']]) await expect(page.locator(`#line-${id}`)).toHaveValue(v);
+  for (const [id, v] of [
+    ['x1', '10'],
+    ['y1', '10'],
+    ['x2', '200'],
+    ['y2', '100'],
+  ])
+    await expect(page.locator(`#line-${id}`)).toHaveValue(v);
   await expect(page.locator('#line-count')).toHaveText('Our line: 191 pixels (max(|dx|, |dy|) + 1 = 191)');
   await expect(page.locator('#line-diff-count')).toHaveText('1');
   await expect(page.locator('#line-diff li')).toHaveText(["(200, 100) only ours: the end pixel V2, which WebGL's line rule leaves out"]);
@@ -49,7 +65,13 @@ test('overlay mode marks the one differing pixel; a steep line going down differ
   expect(await pixel(page, 200, 100)).toEqual([215, 30, 30]); // only ours
   expect(await pixel(page, 100, 53)).toEqual([70, 70, 70]); // both
   await expect(page.locator('#line-canvas')).toHaveScreenshot('line-overlay.png');
-  for (const [id, v] of [['x1', '120'], ['y1', '200'], ['x2', '60'], ['y2', '20']]) await page.locator(`#line-${id}`).fill(v);
+  for (const [id, v] of [
+    ['x1', '120'],
+    ['y1', '200'],
+    ['x2', '60'],
+    ['y2', '20'],
+  ])
+    await page.locator(`#line-${id}`).fill(v);
   await expect(page.locator('#line-count')).toContainText('181 pixels');
   await expect(page.locator('#line-diff-count')).toHaveText('1');
   await expect(page.locator('#line-diff li')).toHaveText([/^\(120, 200\) only ours: the end pixel V1/]);
@@ -80,13 +102,18 @@ test('random lines: WebGL differs from ours in exactly one pixel, the end with t
   let seed = 99;
   const rnd = (n: number) => (seed = (seed * 1103515245 + 12345) & 0x7fffffff) % n;
   for (let k = 0; k < 40; k++) {
-    const x1 = rnd(400), y1 = rnd(230), x2 = rnd(400), y2 = k % 4 === 0 ? Math.min(229, y1 + Math.floor(Math.abs(x2 - x1) / 2)) : rnd(230); // some ties
+    const x1 = rnd(400),
+      y1 = rnd(230),
+      x2 = rnd(400),
+      y2 = k % 4 === 0 ? Math.min(229, y1 + Math.floor(Math.abs(x2 - x1) / 2)) : rnd(230); // some ties
     if (x1 === x2 && y1 === y2) continue;
-    await page.evaluate((hh) => { location.hash = hh; }, `#/line?x1=${x1}&y1=${y1}&x2=${x2}&y2=${y2}&view=overlay`);
+    await page.evaluate((hh) => {
+      location.hash = hh;
+    }, `#/line?x1=${x1}&y1=${y1}&x2=${x2}&y2=${y2}&view=overlay`);
     const n = Math.max(Math.abs(x2 - x1), Math.abs(y2 - y1)) + 1;
     await expect(page.locator('#line-count')).toContainText(`= ${n})`);
     const flat = Math.abs(x2 - x1) >= Math.abs(y2 - y1);
-    const [ex, ey] = flat ? (x1 > x2 ? [x1, y1] : [x2, y2]) : (y1 > y2 ? [x1, y1] : [x2, y2]);
+    const [ex, ey] = flat ? (x1 > x2 ? [x1, y1] : [x2, y2]) : y1 > y2 ? [x1, y1] : [x2, y2];
     await expect(page.locator('#line-diff-count'), `(${x1},${y1}) → (${x2},${y2})`).toHaveText('1');
     await expect(page.locator('#line-diff li')).toHaveText([new RegExp(`^\\(${ex}, ${ey}\\) only ours: the end pixel`)]);
   }
@@ -100,26 +127,43 @@ test('zoom up to 16×: the line stays in view and the overlay is drawn where it 
   const inView = async (x: number, y: number) => {
     const [cx, cy] = await at(page, x, y);
     const vp = page.viewportSize()!;
-    const hit = await page.evaluate(([cx, cy]) => { const e = document.elementFromPoint(cx, cy); return !!e && !!e.closest('.fb-stack'); }, [cx, cy]);
+    const hit = await page.evaluate(
+      ([cx, cy]) => {
+        const e = document.elementFromPoint(cx, cy);
+        return !!e && !!e.closest('.fb-stack');
+      },
+      [cx, cy],
+    );
     return cx >= 0 && cy >= 0 && cx < vp.width && cy < vp.height && hit;
   };
   for (const z of ['8', '16', '4', '16']) {
     await zoom.selectOption(z);
     await expect(page).toHaveURL(new RegExp(`zoom=${z}`));
-    expect(await inView(330, 10) && await inView(370, 30) && await inView(350, 20), `the whole line is on screen at ${z}×`).toBe(true);
-    expect(await inView(330, 50) && await inView(370, 50), `and WebGL's copy 20 pixels higher at ${z}×`).toBe(true);
+    expect((await inView(330, 10)) && (await inView(370, 30)) && (await inView(350, 20)), `the whole line is on screen at ${z}×`).toBe(
+      true,
+    );
+    expect((await inView(330, 50)) && (await inView(370, 50)), `and WebGL's copy 20 pixels higher at ${z}×`).toBe(true);
   }
   // the overlay (the ideal line at ≥ 4×) is drawn at the visible place, and its backing store stays small
   const overlayAt = async (x: number, y: number) => {
     const [mx, my] = await at(page, x, y);
-    return page.evaluate(([x, y]) => {
-      const c = document.querySelector('#line-canvas + canvas.fb-overlay') as HTMLCanvasElement;
-      const r = c.getBoundingClientRect();
-      const a = Array.from(c.getContext('2d')!.getImageData(Math.round(x - r.left) - 2, Math.round(y - r.top) - 2, 5, 5).data.filter((_, i) => i % 4 === 3));
-      return { alpha: Math.max(...a), pixels: c.width * c.height };
-    }, [mx, my]);
+    return page.evaluate(
+      ([x, y]) => {
+        const c = document.querySelector('#line-canvas + canvas.fb-overlay') as HTMLCanvasElement;
+        const r = c.getBoundingClientRect();
+        const a = Array.from(
+          c
+            .getContext('2d')!
+            .getImageData(Math.round(x - r.left) - 2, Math.round(y - r.top) - 2, 5, 5)
+            .data.filter((_, i) => i % 4 === 3),
+        );
+        return { alpha: Math.max(...a), pixels: c.width * c.height };
+      },
+      [mx, my],
+    );
   };
-  const mid = await overlayAt(350, 20), off = await overlayAt(350, 12);
+  const mid = await overlayAt(350, 20),
+    off = await overlayAt(350, 12);
   expect(mid.pixels).toBeLessThanOrEqual(4096 * 4096);
   expect(mid.alpha, 'the ideal line is drawn in the overlay under the middle of the line').toBeGreaterThan(0);
   expect(off.alpha, 'and not beside it').toBe(0);

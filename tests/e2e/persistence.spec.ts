@@ -129,7 +129,8 @@ test('Import state and Reset keep the work they replace in “Earlier work” (i
 });
 
 test('two tabs on one page: a reload is not “a link”, and neither tab’s work is lost (issue 11 item 13)', async ({ context }) => {
-  const a = await context.newPage(), b = await context.newPage();
+  const a = await context.newPage(),
+    b = await context.newPage();
   await a.goto('#/vectors');
   await a.locator('#eq03').fill('7');
   const seven = await a.locator('#solve-result').textContent();
@@ -159,16 +160,28 @@ test('two tabs on one page: a reload is not “a link”, and neither tab’s wo
 });
 
 for (const [what, init, reason] of [
-  ['full', () => {
-    const set = Storage.prototype.setItem;
-    Storage.prototype.setItem = function (this: Storage, k: string, v: string) {
-      if (this === window.localStorage) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
-      return set.call(this, k, v);
-    };
-  }, 'full'],
-  ['blocked', () => {
-    Object.defineProperty(window, 'localStorage', { get() { throw new DOMException('The operation is insecure.', 'SecurityError'); } });
-  }, 'blocks'],
+  [
+    'full',
+    () => {
+      const set = Storage.prototype.setItem;
+      Storage.prototype.setItem = function (this: Storage, k: string, v: string) {
+        if (this === window.localStorage) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+        return set.call(this, k, v);
+      };
+    },
+    'full',
+  ],
+  [
+    'blocked',
+    () => {
+      Object.defineProperty(window, 'localStorage', {
+        get() {
+          throw new DOMException('The operation is insecure.', 'SecurityError');
+        },
+      });
+    },
+    'blocks',
+  ],
 ] as const) {
   test(`storage ${what}: an edit that cannot be saved says so once, and the page keeps working (issue 11 item 14)`, async ({ page }) => {
     await page.addInitScript(init);

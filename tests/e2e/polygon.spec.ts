@@ -1,26 +1,42 @@
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
-const W = 360, H = 380;
+const W = 360,
+  H = 380;
 
 // Tall enough that the whole canvas is in view: mouse events outside the viewport are lost.
 test.use({ viewport: { width: 1280, height: 1400 } });
-const EXAMPLE = [[50, 200], [150, 350], [300, 150], [100, 50]];
+const EXAMPLE = [
+  [50, 200],
+  [150, 350],
+  [300, 150],
+  [100, 50],
+];
 
 async function at(page: Page, x: number, y: number): Promise<[number, number]> {
   const box = (await page.locator('#poly-canvas').boundingBox())!;
   const z = box.width / W;
   return [box.x + (x + 0.5) * z, box.y + (H - y - 0.5) * z];
 }
-async function click(page: Page, x: number, y: number, modifiers: ('Shift')[] = []) {
+async function click(page: Page, x: number, y: number, modifiers: 'Shift'[] = []) {
   const [cx, cy] = await at(page, x, y);
   for (const m of modifiers) await page.keyboard.down(m);
   await page.mouse.click(cx, cy);
   for (const m of modifiers) await page.keyboard.up(m);
 }
 const pixel = (page: Page, x: number, y: number) =>
-  page.evaluate(([x, y, h]) => Array.from((document.querySelector('#poly-canvas') as HTMLCanvasElement).getContext('2d')!.getImageData(x, h - 1 - y, 1, 1).data.slice(0, 3)), [x, y, H]);
-const FILL = [150, 190, 245], WHITE = [255, 255, 255];
+  page.evaluate(
+    ([x, y, h]) =>
+      Array.from(
+        (document.querySelector('#poly-canvas') as HTMLCanvasElement)
+          .getContext('2d')!
+          .getImageData(x, h - 1 - y, 1, 1)
+          .data.slice(0, 3),
+      ),
+    [x, y, H],
+  );
+const FILL = [150, 190, 245],
+  WHITE = [255, 255, 255];
 
 test('the example polygon by mouse clicks: clockwise, its edges, V inside, filled like WebGL', async ({ page }) => {
   await page.goto('#/polygon?pts=&closed=0');
@@ -66,7 +82,8 @@ test('counter-clockwise clicks closed by a double click are reversed; Enter clos
 
 test('dragging a vertex moves it; the overlay with WebGL still shows 0 differing pixels', async ({ page }) => {
   await page.goto('#/polygon');
-  const [ax, ay] = await at(page, 300, 150), [bx, by] = await at(page, 330, 120);
+  const [ax, ay] = await at(page, 300, 150),
+    [bx, by] = await at(page, 330, 120);
   await page.mouse.move(ax, ay);
   await page.mouse.down();
   await page.mouse.move(bx, by, { steps: 6 });
@@ -112,9 +129,16 @@ test('random convex polygons: WebGL fills exactly our pixels', async ({ page }) 
   const hull = (pts: number[][]) => {
     const p = [...new Map(pts.map((q) => [q.join(), q])).values()].sort((a, b) => a[0] - b[0] || a[1] - b[1]);
     const cr = (o: number[], a: number[], b: number[]) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-    const lo: number[][] = [], up: number[][] = [];
-    for (const q of p) { while (lo.length >= 2 && cr(lo[lo.length - 2], lo[lo.length - 1], q) <= 0) lo.pop(); lo.push(q); }
-    for (const q of [...p].reverse()) { while (up.length >= 2 && cr(up[up.length - 2], up[up.length - 1], q) <= 0) up.pop(); up.push(q); }
+    const lo: number[][] = [],
+      up: number[][] = [];
+    for (const q of p) {
+      while (lo.length >= 2 && cr(lo[lo.length - 2], lo[lo.length - 1], q) <= 0) lo.pop();
+      lo.push(q);
+    }
+    for (const q of [...p].reverse()) {
+      while (up.length >= 2 && cr(up[up.length - 2], up[up.length - 1], q) <= 0) up.pop();
+      up.push(q);
+    }
     return [...lo.slice(0, -1), ...up.slice(0, -1)];
   };
   let tried = 0;
@@ -123,7 +147,12 @@ test('random convex polygons: WebGL fills exactly our pixels', async ({ page }) 
     const h = hull(Array.from({ length: 3 + rnd(8) }, () => [rnd(Math.floor(W / s)) * s, rnd(Math.floor(H / s)) * s]));
     if (h.length < 3) continue;
     const list = (k % 2 ? h : [...h].reverse()).map((v) => v.join(',')).join(' ');
-    await page.evaluate((hh) => { location.hash = hh; }, `#/polygon?pts=${list.replace(/ /g, ',')}&closed=1`);
+    await page.evaluate(
+      (hh) => {
+        location.hash = hh;
+      },
+      `#/polygon?pts=${list.replace(/ /g, ',')}&closed=1`,
+    );
     await expect(page.locator('#poly-vertices')).toHaveValue(list);
     await expect(page.locator('#poly-shape')).toHaveText('The polygon is convex.');
     await expect(page.locator('#poly-diff-count'), list).toHaveText('0');
@@ -144,11 +173,11 @@ test('a reversed counter-clockwise list: the canvas labels name the vertices as 
   await expect(page.locator('#poly-orientation')).toContainText('so the list was reversed');
   await expect(page.locator('#poly-vertices')).toHaveValue('100,50 300,150 150,350 50,200'); // the input is kept as typed
   await expect(page.locator('#poly-edges tr[data-edge="0"] td').nth(1)).toHaveText('(50, 200)'); // b0 starts at V0 = (50, 200)
-  expect(await overlay() === clockwise, 'the labels V0 … V3 sit where the table puts them').toBe(true);
+  expect((await overlay()) === clockwise, 'the labels V0 … V3 sit where the table puts them').toBe(true);
   // a different labelling does give a different overlay (the comparison can fail)
   await page.locator('#poly-vertices').fill('150,350 300,150 100,50 50,200');
   await expect(page.locator('#poly-edges tr[data-edge="0"] td').nth(1)).toHaveText('(150, 350)');
-  expect(await overlay() === clockwise).toBe(false);
+  expect((await overlay()) === clockwise).toBe(false);
 });
 
 // Issue 11, item 4: a concave polygon is not reported as satisfying criterion 3.2.
@@ -166,15 +195,20 @@ test('a concave polygon: the message names the edge that breaks criterion 3.2, t
 });
 
 // Issue 11, item 5a: a vertex file in the assignment's own layout (the count n first) is read.
-test('a vertex file in the assignment layout (n, then n lines "x y", then V) opens; a foreign one says what is understood', async ({ page }) => {
+test('a vertex file in the assignment layout (n, then n lines "x y", then V) opens; a foreign one says what is understood', async ({
+  page,
+}) => {
   await page.goto('#/polygon?pts=&closed=0');
-  const open = (name: string, text: string) => page.locator('#poly-file-input').setInputFiles({ name, mimeType: 'text/plain', buffer: Buffer.from(text) });
+  const open = (name: string, text: string) =>
+    page.locator('#poly-file-input').setInputFiles({ name, mimeType: 'text/plain', buffer: Buffer.from(text) });
   await open('lab3.txt', '4\n50 200\n150 350\n300 150\n100 50\n20 350\n');
   await expect(page.locator('#poly-file-msg')).toHaveText('Opened lab3.txt: 4 vertices, closed, test point (20, 350).');
   await expect(page.locator('#poly-vertices')).toHaveValue('50,200 150,350 300,150 100,50');
   await expect(page.locator('#poly-test')).toHaveText('V = (20, 350): POINT V IS OUTSIDE OF POLYGON !');
   await open('points.csv', 'x;y;z\n');
-  await expect(page.locator('#poly-file-msg')).toContainText('points.csv, line 1: expected two numbers "x y", found 3 items; understood: one vertex "x y" per line');
-  await expect(page.locator('#poly-file-msg')).toContainText('or the assignment\'s: the vertex count n on the first line');
+  await expect(page.locator('#poly-file-msg')).toContainText(
+    'points.csv, line 1: expected two numbers "x y", found 3 items; understood: one vertex "x y" per line',
+  );
+  await expect(page.locator('#poly-file-msg')).toContainText("or the assignment's: the vertex count n on the first line");
   await expect(page.locator('#poly-vertices')).toHaveValue('50,200 150,350 300,150 100,50'); // nothing changed
 });

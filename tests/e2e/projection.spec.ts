@@ -2,7 +2,8 @@ import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
 
 const worst = async (page: Page) => Number(await page.locator('#gl-distance').getAttribute('data-worst'));
-const eye = async (page: Page) => Promise.all(['eyex', 'eyey', 'eyez'].map(async (id) => Number(await page.locator(`#${id}`).inputValue())));
+const eye = async (page: Page) =>
+  Promise.all(['eyex', 'eyey', 'eyez'].map(async (id) => Number(await page.locator(`#${id}`).inputValue())));
 
 test("the assignment's setting: T, P, H and the polygon, ours within half a pixel of WebGL", async ({ page }) => {
   await page.goto('#/projection');
@@ -55,7 +56,11 @@ test('the eye inside the body is warned about; the eye on the gaze is an error, 
 
 test('dropping a scene file sets the eye, the gaze and the polygon; a malformed one names the line', async ({ page }) => {
   await page.goto('#/projection');
-  await page.locator('#scene-file').setInputFiles({ name: 'tri.txt', mimeType: 'text/plain', buffer: Buffer.from('eye 2 -3 1\ngaze 0 0 0.5\nv 0 0 0\nv 1 0 0\nv 0 1 1\n') });
+  await page.locator('#scene-file').setInputFiles({
+    name: 'tri.txt',
+    mimeType: 'text/plain',
+    buffer: Buffer.from('eye 2 -3 1\ngaze 0 0 0.5\nv 0 0 0\nv 1 0 0\nv 0 1 1\n'),
+  });
   await expect(page.locator('#projected tr')).toHaveCount(4);
   expect(await eye(page)).toEqual([2, -3, 1]);
   const dt = await page.evaluateHandle(() => {
@@ -69,19 +74,27 @@ test('dropping a scene file sets the eye, the gaze and the polygon; a malformed 
 });
 
 /** Pixels of a panel (ours or WebGL's) that are not the white background. */
-const ink = (page: Page, id: string) => page.locator(`#${id}`).evaluate((c: HTMLCanvasElement) => {
-  const o = document.createElement('canvas');
-  o.width = c.width; o.height = c.height;
-  const g = o.getContext('2d')!;
-  g.drawImage(c, 0, 0);
-  const d = g.getImageData(0, 0, c.width, c.height).data;
-  let n = 0;
-  for (let i = 0; i < d.length; i += 4) if (d[i] < 250 || d[i + 1] < 250 || d[i + 2] < 250) n++;
-  return n;
-});
+const ink = (page: Page, id: string) =>
+  page.locator(`#${id}`).evaluate((c: HTMLCanvasElement) => {
+    const o = document.createElement('canvas');
+    o.width = c.width;
+    o.height = c.height;
+    const g = o.getContext('2d')!;
+    g.drawImage(c, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] < 250 || d[i + 1] < 250 || d[i + 2] < 250) n++;
+    return n;
+  });
 
-test('the eye straight above and straight below the gaze: WebGL draws the same picture, the page says which α it uses', async ({ page }) => {
-  for (const [eyeQ, where, up] of [['0,0,4', 'above', '+x'], ['0,0,-4', 'below', '−x'], ['0.5,-0.5,5&gaze=0.5,-0.5,0', 'above', '+x']] as const) {
+test('the eye straight above and straight below the gaze: WebGL draws the same picture, the page says which α it uses', async ({
+  page,
+}) => {
+  for (const [eyeQ, where, up] of [
+    ['0,0,4', 'above', '+x'],
+    ['0,0,-4', 'below', '−x'],
+    ['0.5,-0.5,5&gaze=0.5,-0.5,0', 'above', '+x'],
+  ] as const) {
     await page.goto(`#/projection?show=cube&eye=${eyeQ}`);
     await expect(page.locator('#projected tr')).toHaveCount(9);
     await expect(page.locator('#gl-distance')).toContainText('under half a pixel');
@@ -97,25 +110,39 @@ test('the eye straight above and straight below the gaze: WebGL draws the same p
   await expect(page.locator('#alpha-note')).toBeEmpty();
 });
 
-test("a scene file of plain numbers (5.3: eye, gaze, then the vertices) is read; a bad one says which formats are understood", async ({ page }) => {
+test('a scene file of plain numbers (5.3: eye, gaze, then the vertices) is read; a bad one says which formats are understood', async ({
+  page,
+}) => {
   await page.goto('#/projection');
-  await page.locator('#scene-file').setInputFiles({ name: 'plain.txt', mimeType: 'text/plain', buffer: Buffer.from('2 -3 1\n0 0 0.5\n0 0 0\n1 0 0\n0 1 1\n') });
+  await page
+    .locator('#scene-file')
+    .setInputFiles({ name: 'plain.txt', mimeType: 'text/plain', buffer: Buffer.from('2 -3 1\n0 0 0.5\n0 0 0\n1 0 0\n0 1 1\n') });
   await expect(page.locator('#proj-message')).toContainText('plain.txt loaded');
   await expect(page.locator('#projected tr')).toHaveCount(4);
   expect(await eye(page)).toEqual([2, -3, 1]);
-  await page.locator('#scene-file').setInputFiles({ name: 'noeye.txt', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\n') });
+  await page
+    .locator('#scene-file')
+    .setInputFiles({ name: 'noeye.txt', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\n') });
   await expect(page.locator('#proj-message')).toContainText('noeye.txt: line 4: the scene has no "eye x y z" line');
   await expect(page.locator('#proj-message')).toContainText('plain numbers as 5.3 reads them');
   expect(await eye(page)).toEqual([2, -3, 1]);
 });
 
-test('finite but huge inputs: the link and the fields take coordinates within ±1e6, nothing on the page is NaN or Infinity', async ({ page }) => {
+test('finite but huge inputs: the link and the fields take coordinates within ±1e6, nothing on the page is NaN or Infinity', async ({
+  page,
+}) => {
   const clean = async (what: string) => {
     const text = await page.locator('.page').innerText();
     expect(text, what).not.toMatch(/\bNaN\b|Infinity|undefined/);
   };
-  for (const q of ['eye=1e308,1e308,1e308', 'eye=1e308,0,0', 'gaze=-1e308,0,0', 'poly=1e308,0,0,0,1,0,0,0,1',
-    'eye=1e6,1e6,1e6&gaze=-1e6,-1e6,-1e6&extent=0.01', 'eye=0,0,0&gaze=0,0,1&extent=0.01&poly=1e6,0,1e-300,0,1,1,1,0,1']) {
+  for (const q of [
+    'eye=1e308,1e308,1e308',
+    'eye=1e308,0,0',
+    'gaze=-1e308,0,0',
+    'poly=1e308,0,0,0,1,0,0,0,1',
+    'eye=1e6,1e6,1e6&gaze=-1e6,-1e6,-1e6&extent=0.01',
+    'eye=0,0,0&gaze=0,0,1&extent=0.01&poly=1e6,0,1e-300,0,1,1,1,0,1',
+  ]) {
     await page.goto('about:blank');
     await page.goto(`#/projection?${q}`);
     await expect(page.locator('#H-value')).toBeVisible();

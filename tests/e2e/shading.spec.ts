@@ -10,7 +10,6 @@ async function compared(page: Page, after: number): Promise<{ share: number; n: 
   const share = Number(await page.locator('#diff-share').getAttribute('data-share'));
   return { share, n };
 }
-const counter = async (page: Page) => Number((await page.locator('#shading-stats').getAttribute('data-compared')) ?? 0);
 
 for (const body of ['cube', 'bunny']) {
   test(`${body}: each mode against WebGL at 512×512, with canvas screenshots`, async ({ page }) => {
@@ -142,7 +141,8 @@ test('the image size can be changed; both paths follow', async ({ page }) => {
 });
 
 // --- issue 11 item 6: the light swings around the body; the body colour does something
-const vec = async (page: Page, key: string) => Promise.all(['x', 'y', 'z'].map(async (c) => Number(await page.locator(`#shading-${key}-${c}`).inputValue())));
+const vec = async (page: Page, key: string) =>
+  Promise.all(['x', 'y', 'z'].map(async (c) => Number(await page.locator(`#shading-${key}-${c}`).inputValue())));
 const cosine = (a: number[], b: number[]) => (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / Math.hypot(...a) / Math.hypot(...b);
 async function dragLightTo(page: Page, x: number, y: number) {
   const [mx, my] = (await page.locator('#shading-ours').getAttribute('data-light'))!.split(',').map(Number);
@@ -190,12 +190,33 @@ test('picking a body colour shows it: RGB is switched on and the image changes',
 
 // --- issue 11 item 7: a body whose faces are not consistently wound is oriented for display
 /** The assignment's cube with one triangle of each of the three walls seen from the default eye reversed. */
-const TEMPLE = [
-  'v 0 0 0', 'v 0 0 1', 'v 1 0 0', 'v 1 0 1', 'v 1 1 0', 'v 1 1 1', 'v 0 1 0', 'v 0 1 1',
-  'f 1 3 2', 'f 3 4 2', 'f 3 4 5', 'f 5 6 4', 'f 5 6 7', 'f 7 8 6', 'f 7 1 8', 'f 1 2 8', 'f 1 5 3', 'f 1 7 5', 'f 2 6 4', 'f 2 6 8',
-].join('\n') + '\n';
+const TEMPLE =
+  [
+    'v 0 0 0',
+    'v 0 0 1',
+    'v 1 0 0',
+    'v 1 0 1',
+    'v 1 1 0',
+    'v 1 1 1',
+    'v 0 1 0',
+    'v 0 1 1',
+    'f 1 3 2',
+    'f 3 4 2',
+    'f 3 4 5',
+    'f 5 6 4',
+    'f 5 6 7',
+    'f 7 8 6',
+    'f 7 1 8',
+    'f 1 2 8',
+    'f 1 5 3',
+    'f 1 7 5',
+    'f 2 6 4',
+    'f 2 6 8',
+  ].join('\n') + '\n';
 
-test('a body not consistently wound is shown oriented (as the consistent file), with a note; its own winding is one click away', async ({ page }) => {
+test('a body not consistently wound is shown oriented (as the consistent file), with a note; its own winding is one click away', async ({
+  page,
+}) => {
   await page.goto('#/shading?body=cube&mode=flat');
   let { n, share } = await compared(page, 0);
   const right = await page.locator('#shading-ours').screenshot();
@@ -220,7 +241,9 @@ test('a body not consistently wound is shown oriented (as the consistent file), 
 // Issue 11, item 1 carried to lab 7: with the eye straight above (or below) the gaze, WebGL's
 // lookAt gets our T's up vector (viewUp), so the comparison is drawn instead of refused.
 for (const eye of ['0,0,4', '0,0,-4']) {
-  test(`the eye straight ${eye.startsWith('0,0,-') ? 'below' : 'above'} the gaze: WebGL draws it and agrees with ours`, async ({ page }) => {
+  test(`the eye straight ${eye.startsWith('0,0,-') ? 'below' : 'above'} the gaze: WebGL draws it and agrees with ours`, async ({
+    page,
+  }) => {
     await page.goto(`#/shading?body=cube&eye=${eye}&gaze=0,0,0&mode=flat&size=512`);
     await compared(page, 0);
     await expect(page.locator('#diff-share')).not.toContainText('lookAt');

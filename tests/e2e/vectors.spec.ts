@@ -15,8 +15,13 @@ test('lab 1 shows the assignment answers, ours agreeing with gl-matrix', async (
 test('typing a singular system shows the message, and the link keeps the input', async ({ page }) => {
   await page.goto('#/vectors');
   // Make the second equation twice the first, with a different right-hand side: no solution.
-  const set = async (id: string, v: string) => { await page.locator(`#${id}`).fill(v); };
-  await set('eq10', '2'); await set('eq11', '2'); await set('eq12', '2'); await set('eq13', '5');
+  const set = async (id: string, v: string) => {
+    await page.locator(`#${id}`).fill(v);
+  };
+  await set('eq10', '2');
+  await set('eq11', '2');
+  await set('eq12', '2');
+  await set('eq13', '5');
   await expect(page.locator('#solve-result')).toContainText('no solution');
   await set('eq13', '12');
   await expect(page.locator('#solve-result')).toContainText('infinitely many');
@@ -39,7 +44,9 @@ test('a degenerate triangle says so', async ({ page }) => {
   await expect(page.locator('#bary-result')).toContainText('degenerate');
 });
 
-test('huge inputs never show NaN or Infinity: links beyond ±1e6 are refused, fields marked, overflowing results say so (issue 11 item 15)', async ({ page }) => {
+test('huge inputs never show NaN or Infinity: links beyond ±1e6 are refused, fields marked, overflowing results say so (issue 11 item 15)', async ({
+  page,
+}) => {
   await page.goto('#/vectors?a=1e308,1e308,1e308');
   await expect(page.locator('.notice').first()).toContainText('a: "1e308,1e308,1e308" has a number beyond ±1e6; using the default');
   await expect(page.locator('tr[data-key="v1"] td.ours')).toHaveText('(1  7  -5)');

@@ -17,7 +17,8 @@ export const bezierCommand: Command = {
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['points', 'file', 'step', 'method']);
     if (positionals.length) throw new UsageError(`bezier takes no positional arguments, got "${positionals[0]}"`);
-    const text = flags.get('points'), file = flags.get('file');
+    const text = flags.get('points'),
+      file = flags.get('file');
     if (typeof text === 'string' && typeof file === 'string') throw new UsageError('give --points or --file, not both');
     let points: number[][];
     let what = '--points';
@@ -30,15 +31,19 @@ export const bezierCommand: Command = {
     } else if (typeof text === 'string') points = pointList(text, 3, '--points', true);
     else throw new UsageError('--points or --file is required');
     if (points.length < 2) throw new InputError(`${what}: a Bezier curve needs at least two control points, got ${points.length}`);
-    if (points.length > MAX_CONTROL_POINTS) throw new InputError(`${what}: at most ${MAX_CONTROL_POINTS} control points, got ${points.length}`);
+    if (points.length > MAX_CONTROL_POINTS)
+      throw new InputError(`${what}: at most ${MAX_CONTROL_POINTS} control points, got ${points.length}`);
     const stepFlag = flags.get('step');
     const step = typeof stepFlag === 'string' ? num(stepFlag, '--step') : DEFAULT_STEP;
     const problem = stepProblem(step);
     if (problem) throw new InputError(`--step: ${problem}`);
-    const n = points.length, intervals = tValues(step).length - 1;
+    const n = points.length,
+      intervals = tValues(step).length - 1;
     if (n * n * intervals > MAX_BEZIER_WORK) {
-      const minStep = Number((n * n / MAX_BEZIER_WORK).toPrecision(2));
-      throw new InputError(`--step ${typeof stepFlag === 'string' ? stepFlag : step} with ${n} control points is too much work: control points² × intervals of t must be ≤ 1e8; give --step of at least ${minStep}`);
+      const minStep = Number(((n * n) / MAX_BEZIER_WORK).toPrecision(2));
+      throw new InputError(
+        `--step ${typeof stepFlag === 'string' ? stepFlag : step} with ${n} control points is too much work: control points² × intervals of t must be ≤ 1e8; give --step of at least ${minStep}`,
+      );
     }
     const methodFlag = flags.get('method') ?? 'bernstein';
     if (!BEZIER_METHODS.includes(methodFlag as BezierMethod))

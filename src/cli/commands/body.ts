@@ -45,7 +45,8 @@ export const bodyCommand: Command = {
   usage: `body FILE|NAME [--test x,y,z] [--json]    planes and point-in-body test (NAME: ${BODY_NAMES.join(', ')}; FILE: a regular file up to ${MAX_OBJ_BYTES / 1048576} MB)`,
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['test']);
-    if (positionals.length !== 1) throw new UsageError(positionals.length ? `body takes one FILE or NAME, got ${positionals.length}` : 'body needs a FILE or a NAME');
+    if (positionals.length !== 1)
+      throw new UsageError(positionals.length ? `body takes one FILE or NAME, got ${positionals.length}` : 'body needs a FILE or a NAME');
     const t = flags.get('test');
     const test = typeof t === 'string' ? tuple(t, 3, '--test') : null;
     const b = await loadBodyArg(positionals[0], io);
@@ -57,11 +58,24 @@ export const bodyCommand: Command = {
     // Full precision in the JSON (JSON.stringify writes the shortest text that parses back to the same double).
     for (let f = 0; f < b.faceCount; f++) planes.push(Array.from(b.planes.subarray(f * 4, f * 4 + 4), (x) => x + 0));
     if (flags.has('json')) {
-      io.out(toJson({
-        vertices: b.vertexCount, faces: b.faceCount, planes, convex: b.convex, test: r.verdict,
-        testPoint: point, method: r.method, consistent: b.consistent, closed: b.closed, flipped: b.flipped,
-        min: b.min, max: b.max, centre: b.centre, size: b.size,
-      }));
+      io.out(
+        toJson({
+          vertices: b.vertexCount,
+          faces: b.faceCount,
+          planes,
+          convex: b.convex,
+          test: r.verdict,
+          testPoint: point,
+          method: r.method,
+          consistent: b.consistent,
+          closed: b.closed,
+          flipped: b.flipped,
+          min: b.min,
+          max: b.max,
+          centre: b.centre,
+          size: b.size,
+        }),
+      );
       return;
     }
     // Rounded for reading relative to the body's own scale (a 1e-12 model is not printed as zeros).

@@ -1,7 +1,18 @@
 // icg fractal mandelbrot|julia (lab 8): the assignment's procedure over a view; counts as JSON or
 // a PNG coloured by k (the fast kernel, which gives the same k as the procedure).
 import { deflateSync } from 'node:zlib';
-import { example, viewProblem, float64Exhausted, MIN_STEPS_PER_ULP, renderFast, palette, colorize, PALETTES, type FractalKind, type PaletteName } from '../../fractal/index.ts';
+import {
+  example,
+  viewProblem,
+  float64Exhausted,
+  MIN_STEPS_PER_ULP,
+  renderFast,
+  palette,
+  colorize,
+  PALETTES,
+  type FractalKind,
+  type PaletteName,
+} from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { encodePng } from '../../raster/png.ts';
 import { parseArgs, num, tuple, size, toJson, InputError, UsageError } from '../args.ts';
@@ -18,7 +29,8 @@ export const fractalCommand: Command = {
   usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 1e9, a pixel step of at least 16 units in the last place (float64)`,
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['eps', 'max', 'u', 'v', 'c', 'size', 'out', 'palette']);
-    if (positionals.length !== 1) throw new UsageError(positionals.length ? `expected one set, got "${positionals.join(' ')}"` : 'name the set: mandelbrot or julia');
+    if (positionals.length !== 1)
+      throw new UsageError(positionals.length ? `expected one set, got "${positionals.join(' ')}"` : 'name the set: mandelbrot or julia');
     const kind = positionals[0];
     if (kind !== 'mandelbrot' && kind !== 'julia') throw new InputError(`the set must be mandelbrot or julia, not "${kind}"`);
     const v = example(kind as FractalKind);
@@ -27,7 +39,14 @@ export const fractalCommand: Command = {
       if (f === true) throw new UsageError(`--${name} needs a value`);
       return f;
     };
-    const eps = str('eps'), max = str('max'), u = str('u'), w = str('v'), c = str('c'), sz = str('size'), out = str('out'), pal = str('palette');
+    const eps = str('eps'),
+      max = str('max'),
+      u = str('u'),
+      w = str('v'),
+      c = str('c'),
+      sz = str('size'),
+      out = str('out'),
+      pal = str('palette');
     if (eps !== undefined) v.eps = num(eps, '--eps');
     if (max !== undefined) {
       v.m = num(max, '--max');
@@ -40,16 +59,23 @@ export const fractalCommand: Command = {
       [v.cRe, v.cIm] = tuple(c, 2, '--c');
     }
     if (sz !== undefined) [v.width, v.height] = size(sz, CLI_MAX_SIDE);
-    if (!Number.isFinite(v.uMax - v.uMin) || !Number.isFinite(v.vMax - v.vMin)) throw new InputError('the area is too large: u_max − u_min and v_max − v_min must be finite');
+    if (!Number.isFinite(v.uMax - v.uMin) || !Number.isFinite(v.vMax - v.vMin))
+      throw new InputError('the area is too large: u_max − u_min and v_max − v_min must be finite');
     const problem = viewProblem(v, { maxSide: CLI_MAX_SIDE, maxPixels: CLI_MAX_SIDE * CLI_MAX_SIDE });
     if (problem) throw new InputError(problem);
     if (v.width * v.height * v.m > CLI_MAX_WORK)
-      throw new InputError(`${v.width}×${v.height} pixels at m = ${v.m} is too much work: pixels × m must be ≤ 1e9 (m up to ${Math.floor(CLI_MAX_WORK / (v.width * v.height))} at this size)`);
+      throw new InputError(
+        `${v.width}×${v.height} pixels at m = ${v.m} is too much work: pixels × m must be ≤ 1e9 (m up to ${Math.floor(CLI_MAX_WORK / (v.width * v.height))} at this size)`,
+      );
     // The page's zoom limit: below this neighbouring pixels share a float64 point (blocks, not the set).
-    if (float64Exhausted(v)) throw new InputError(`the area is too small for float64: a pixel step below ${MIN_STEPS_PER_ULP} units in the last place (neighbouring pixels would share a point); widen --u / --v or lower --size`);
+    if (float64Exhausted(v))
+      throw new InputError(
+        `the area is too small for float64: a pixel step below ${MIN_STEPS_PER_ULP} units in the last place (neighbouring pixels would share a point); widen --u / --v or lower --size`,
+      );
     let palName: PaletteName = 'assignment';
     if (pal !== undefined) {
-      if (!(PALETTES as readonly string[]).includes(pal)) throw new InputError(`--palette must be one of ${PALETTES.join(', ')}, not "${pal}"`);
+      if (!(PALETTES as readonly string[]).includes(pal))
+        throw new InputError(`--palette must be one of ${PALETTES.join(', ')}, not "${pal}"`);
       palName = pal as PaletteName;
     }
     if (out !== undefined && !/\.png$/i.test(out)) throw new InputError(`--out must name a .png file, not "${out}"`);
@@ -59,7 +85,11 @@ export const fractalCommand: Command = {
     if (out !== undefined) {
       const fb = new Framebuffer(v.width, v.height);
       colorize(counts, palette(palName, v.m), fb.color);
-      await writeOutput(io, out, encodePng(fb, (raw) => new Uint8Array(deflateSync(raw))));
+      await writeOutput(
+        io,
+        out,
+        encodePng(fb, (raw) => new Uint8Array(deflateSync(raw))),
+      );
     }
     if (flags.has('json')) {
       io.out(toJson({ width: v.width, height: v.height, counts }));
@@ -72,9 +102,14 @@ export const fractalCommand: Command = {
       hist.set(k, (hist.get(k) ?? 0) + 1);
     }
     const lines = [
-      `${kind} ${v.width}×${v.height}, eps = ${v.eps}, m = ${v.m}, u ∈ (${v.uMin}, ${v.uMax}), v ∈ (${v.vMin}, ${v.vMax})` + (kind === 'julia' ? `, c = ${v.cRe} ${v.cIm < 0 ? '−' : '+'} ${Math.abs(v.cIm)}i` : ''),
+      `${kind} ${v.width}×${v.height}, eps = ${v.eps}, m = ${v.m}, u ∈ (${v.uMin}, ${v.uMax}), v ∈ (${v.vMin}, ${v.vMax})` +
+        (kind === 'julia' ? `, c = ${v.cRe} ${v.cIm < 0 ? '−' : '+'} ${Math.abs(v.cIm)}i` : ''),
       `${inSet} of ${counts.length} pixels reached k = m (did not escape)`,
-      'k: ' + [...hist.keys()].sort((a, b) => a - b).map((k) => `${k}×${hist.get(k)}`).join(' '),
+      'k: ' +
+        [...hist.keys()]
+          .sort((a, b) => a - b)
+          .map((k) => `${k}×${hist.get(k)}`)
+          .join(' '),
     ];
     if (out !== undefined) lines.push(`wrote ${out}`);
     io.out(lines.join('\n'));

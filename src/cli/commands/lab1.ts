@@ -63,7 +63,11 @@ export const barycentricCommand: Command = {
     else
       io.out(
         `t1 = ${formatNumber(t[0], 10)}, t2 = ${formatNumber(t[1], 10)}, t3 = ${formatNumber(t[2], 10)}\n` +
-          (r.inPlane ? (r.inside ? 'T lies inside the triangle.' : 'T lies in the plane of the triangle, outside it.') : 'T does not lie in the plane of the triangle.'),
+          (r.inPlane
+            ? r.inside
+              ? 'T lies inside the triangle.'
+              : 'T lies in the plane of the triangle, outside it.'
+            : 'T does not lie in the plane of the triangle.'),
       );
   },
 };

@@ -20,7 +20,8 @@ export const deflate = (raw: Uint8Array): Uint8Array => new Uint8Array(deflateSy
 export function pixelCoordinates(texts: string[], count: number, what: string): number[] {
   const v = numbers(texts, count, what);
   v.forEach((x, i) => {
-    if (!Number.isInteger(x)) throw new InputError(`${what}: coordinate #${i + 1} (${x}) must be a whole number (integer coordinates name pixels)`);
+    if (!Number.isInteger(x))
+      throw new InputError(`${what}: coordinate #${i + 1} (${x}) must be a whole number (integer coordinates name pixels)`);
     if (Math.abs(x) > COORD_LIMIT) throw new InputError(`${what}: coordinate #${i + 1} (${x}) is out of range ±${COORD_LIMIT}`);
   });
   return v;
@@ -29,9 +30,12 @@ export function pixelCoordinates(texts: string[], count: number, what: string): 
 /** The PNG size: --size, or just large enough for pixels (0,0) … (maxX, maxY). */
 export function pngSize(flag: string | true | undefined, maxX: number, maxY: number): [number, number] {
   if (typeof flag === 'string') return size(flag, PNG_LIMIT);
-  const w = Math.ceil(maxX) + 1, h = Math.ceil(maxY) + 1;
-  if (w < 1 || h < 1) throw new InputError('the drawing lies left of or below pixel (0,0): give --size WxH (the PNG shows pixels from (0,0))');
-  if (w > PNG_LIMIT || h > PNG_LIMIT) throw new InputError(`a PNG of ${w}×${h} is too large: give --size WxH (each side up to ${PNG_LIMIT})`);
+  const w = Math.ceil(maxX) + 1,
+    h = Math.ceil(maxY) + 1;
+  if (w < 1 || h < 1)
+    throw new InputError('the drawing lies left of or below pixel (0,0): give --size WxH (the PNG shows pixels from (0,0))');
+  if (w > PNG_LIMIT || h > PNG_LIMIT)
+    throw new InputError(`a PNG of ${w}×${h} is too large: give --size WxH (each side up to ${PNG_LIMIT})`);
   return [w, h];
 }
 
@@ -66,7 +70,14 @@ export const lineCommand: Command = {
     const limit = useFloat ? floatProcedureLimit(x1, y1, x2, y2) : null;
     if (limit) lines.push(`note: ${limit}`);
     if (note) lines.push(note);
-    else for (let i = 0; i < pixels.length; i += 10) lines.push(pixels.slice(i, i + 10).map(([x, y]) => `${x},${y}`).join(' '));
+    else
+      for (let i = 0; i < pixels.length; i += 10)
+        lines.push(
+          pixels
+            .slice(i, i + 10)
+            .map(([x, y]) => `${x},${y}`)
+            .join(' '),
+        );
     io.out(lines.join('\n'));
   },
 };

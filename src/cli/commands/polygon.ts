@@ -25,7 +25,9 @@ export const polygonCommand: Command = {
     const count = pointsText.trim().split(/\s+/).filter(Boolean).length; // refused before any parsing or work
     if (count > MAX_POLYGON_VERTICES) throw new InputError(`--points: at most ${MAX_POLYGON_VERTICES} vertices, got ${count}`);
     const pts = pointList(pointsText, 2) as unknown as Point[];
-    const check = (v: number, what: string) => { if (Math.abs(v) > COORD_LIMIT) throw new InputError(`${what} ${v} is out of range ±${COORD_LIMIT}`); };
+    const check = (v: number, what: string) => {
+      if (Math.abs(v) > COORD_LIMIT) throw new InputError(`${what} ${v} is out of range ±${COORD_LIMIT}`);
+    };
     pts.forEach((p, i) => p.forEach((v) => check(v, `--points: point ${i + 1} coordinate`)));
     const testText = flags.get('test');
     const tp = typeof testText === 'string' ? tuple(testText, 2, '--test') : null;
@@ -39,13 +41,15 @@ export const polygonCommand: Command = {
 
     let note = '';
     if (typeof out === 'string') {
-      const xs = a.vertices.map((p) => p[0]), ys = a.vertices.map((p) => p[1]);
+      const xs = a.vertices.map((p) => p[0]),
+        ys = a.vertices.map((p) => p[1]);
       const [w, h] = pngSize(flags.get('size'), xs.length ? Math.max(...xs) : 0, ys.length ? Math.max(...ys) : 0);
       const fb = new Framebuffer(w, h).clear(WHITE);
       if (a.convex) fillConvexPolygon(fb, a.vertices, FILL);
       const n = a.vertices.length;
       for (let i = 0; i < n; i++) {
-        const p = a.vertices[i], q = a.vertices[(i + 1) % n];
+        const p = a.vertices[i],
+          q = a.vertices[(i + 1) % n];
         drawLine(fb, p[0], p[1], q[0], q[1], BLACK);
       }
       await writePng(io, out, fb);

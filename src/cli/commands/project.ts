@@ -14,14 +14,16 @@ import type { Command } from './index.ts';
 
 export const projectCommand: Command = {
   name: 'project',
-  usage: 'project --eye x,y,z --gaze x,y,z (--points "x,y,z x,y,z ..." | FILE|NAME) [--normalize] [--json]   T, P, H and 5.9 (FILE: a regular file up to 128 MB)',
+  usage:
+    'project --eye x,y,z --gaze x,y,z (--points "x,y,z x,y,z ..." | FILE|NAME) [--normalize] [--json]   T, P, H and 5.9 (FILE: a regular file up to 128 MB)',
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['eye', 'gaze', 'points'], ['json', 'normalize']);
     const pts = flags.get('points');
     if (positionals.length > 1) throw new UsageError(`project takes at most one FILE or NAME, got ${positionals.length}`);
     if (typeof pts === 'string' && positionals.length) throw new UsageError('give either --points or a FILE/NAME, not both');
     if (typeof pts !== 'string' && !positionals.length) throw new UsageError('project needs --points or a FILE or NAME');
-    const e = flags.get('eye'), g = flags.get('gaze');
+    const e = flags.get('eye'),
+      g = flags.get('gaze');
     let eye = typeof e === 'string' ? tuple(e, 3, '--eye') : null;
     let gaze = typeof g === 'string' ? tuple(g, 3, '--gaze') : null;
     let points: number[][];
@@ -34,16 +36,21 @@ export const projectCommand: Command = {
       if (isBodyName(arg)) vertices = (await loadBundledBody(arg)).vertices;
       else {
         const text = await readTextFile(arg, io).catch((err: unknown) => {
-          if (err instanceof InputError && /no such file/.test(err.message)) throw new InputError(`${err.message} (and not a bundled body: ${BODY_NAMES.join(', ')})`);
+          if (err instanceof InputError && /no such file/.test(err.message))
+            throw new InputError(`${err.message} (and not a bundled body: ${BODY_NAMES.join(', ')})`);
           throw err;
         });
         const isScene = looksLikeScene(text);
         if (isScene) {
           const s = parseScene(text);
           if (!s.ok) throw new InputError(`${shownName(arg)}:${s.line}: ${s.error}`);
-          eye ??= s.eye; gaze ??= s.gaze;
-          if (s.body !== undefined && !isBodyName(s.body)) throw new InputError(`${shownName(arg)}: unknown body "${shownName(s.body).slice(0, 20)}"`);
-          vertices = s.points.length ? Float64Array.from(s.points.flat()) : (await loadBundledBody(s.body as (typeof BODY_NAMES)[number])).vertices;
+          eye ??= s.eye;
+          gaze ??= s.gaze;
+          if (s.body !== undefined && !isBodyName(s.body))
+            throw new InputError(`${shownName(arg)}: unknown body "${shownName(s.body).slice(0, 20)}"`);
+          vertices = s.points.length
+            ? Float64Array.from(s.points.flat())
+            : (await loadBundledBody(s.body as (typeof BODY_NAMES)[number])).vertices;
         } else {
           const r = parseObj(text);
           if (!r.ok) throw new InputError(`${shownName(arg)}:${r.line}: ${r.error}`);
@@ -60,20 +67,31 @@ export const projectCommand: Command = {
     if (!v.ok) throw new InputError(v.error);
     // Refused in the plain output as in the JSON: no NaN or Infinity is printed.
     if (!Number.isFinite(v.H) || !Array.from(v.T).every(Number.isFinite))
-      throw new InputError('the coordinates of --eye / --gaze are too large to compute T and H (formulas 5.2–5.8 overflow); keep them within about ±1e150');
+      throw new InputError(
+        'the coordinates of --eye / --gaze are too large to compute T and H (formulas 5.2–5.8 overflow); keep them within about ±1e150',
+      );
     const raw = projectScenePoints(points, v.T, v.H, eye);
     const far = raw.findIndex((q) => q !== null && !(Number.isFinite(q[0]) && Number.isFinite(q[1])));
     if (far >= 0) throw new InputError(`point ${far + 1} (${points[far].join(', ')}) is too large to project: formula 5.9 overflows`);
     const projected = raw.map((q) => (q ? [tidy(q[0]), tidy(q[1])] : null));
-    const T = matrixRows(v.T).map((r) => r.map(tidy)), P = matrixRows(perspective(v.H)).map((r) => r.map(tidy));
+    const T = matrixRows(v.T).map((r) => r.map(tidy)),
+      P = matrixRows(perspective(v.H)).map((r) => r.map(tidy));
     if (flags.has('json')) {
       io.out(toJson({ T, P, H: v.H, projected }));
       return;
     }
-    const mat = (name: string, m: number[][]) => [`${name} =`, ...m.map((r) => '  [' + r.map((x) => formatNumber(x, 8).padStart(12)).join(' ') + ' ]')];
-    io.out([
-      ...mat('T', T), ...mat('P', P), `H = ${formatNumber(v.H, 10)}`, 'projected (x_p, y_p):',
-      ...projected.map((q, i) => `  ${String(i + 1).padStart(6)}: ${q ? q.map((x) => formatNumber(x, 8)).join(' ') : 'behind the eye'}`),
-    ].join('\n'));
+    const mat = (name: string, m: number[][]) => [
+      `${name} =`,
+      ...m.map((r) => '  [' + r.map((x) => formatNumber(x, 8).padStart(12)).join(' ') + ' ]'),
+    ];
+    io.out(
+      [
+        ...mat('T', T),
+        ...mat('P', P),
+        `H = ${formatNumber(v.H, 10)}`,
+        'projected (x_p, y_p):',
+        ...projected.map((q, i) => `  ${String(i + 1).padStart(6)}: ${q ? q.map((x) => formatNumber(x, 8)).join(' ') : 'behind the eye'}`),
+      ].join('\n'),
+    );
   },
 };

@@ -4,7 +4,15 @@
 import { normalizeBody, pointInBody } from '../../geometry/body.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
-import { shadeBody, renderScene, defaultLight, SHADING_MODES, DEFAULT_HALF_EXTENT, type ShadingMode, type SceneOptions } from '../../shading/render.ts';
+import {
+  shadeBody,
+  renderScene,
+  defaultLight,
+  SHADING_MODES,
+  DEFAULT_HALF_EXTENT,
+  type ShadingMode,
+  type SceneOptions,
+} from '../../shading/render.ts';
 import { defaultLighting } from '../../shading/illumination.ts';
 import { parseArgs, tuple, size, num, toJson, InputError, UsageError } from '../args.ts';
 import { formatNumber } from '../../math/common.ts';
@@ -18,9 +26,14 @@ const fmt = (v: readonly number[]) => v.map((x) => formatNumber(x, 6)).join(', '
 
 export const renderCommand: Command = {
   name: 'render',
-  usage: 'render FILE|NAME [--eye x,y,z] [--gaze x,y,z] [--light x,y,z] [--shading wire|flat|gouraud|phong] [--size WxH] [--backfaces angle|plane|projection|off] [--extent E] [--specular] [--no-zbuffer] [--linear] [--json] --out FILE.png   lab 7',
+  usage:
+    'render FILE|NAME [--eye x,y,z] [--gaze x,y,z] [--light x,y,z] [--shading wire|flat|gouraud|phong] [--size WxH] [--backfaces angle|plane|projection|off] [--extent E] [--specular] [--no-zbuffer] [--linear] [--json] --out FILE.png   lab 7',
   async run(argv, io) {
-    const { positionals, flags } = parseArgs(argv, ['eye', 'gaze', 'light', 'shading', 'size', 'out', 'backfaces', 'extent'], ['json', 'specular', 'no-zbuffer', 'linear']);
+    const { positionals, flags } = parseArgs(
+      argv,
+      ['eye', 'gaze', 'light', 'shading', 'size', 'out', 'backfaces', 'extent'],
+      ['json', 'specular', 'no-zbuffer', 'linear'],
+    );
     if (positionals.length > 1) throw new UsageError(`render takes one body, got ${positionals.length}`);
     const out = flags.get('out');
     if (typeof out !== 'string') throw new UsageError('--out FILE.png is required');
@@ -28,7 +41,8 @@ export const renderCommand: Command = {
     const gaze = flags.has('gaze') ? tuple(String(flags.get('gaze')), 3, '--gaze') : [0, 0, 0];
     const lightFlag = flags.has('light') ? tuple(String(flags.get('light')), 3, '--light') : null;
     const mode = String(flags.get('shading') ?? 'gouraud');
-    if (!(SHADING_MODES as readonly string[]).includes(mode)) throw new InputError(`--shading must be one of ${SHADING_MODES.join(', ')}, not "${mode}"`);
+    if (!(SHADING_MODES as readonly string[]).includes(mode))
+      throw new InputError(`--shading must be one of ${SHADING_MODES.join(', ')}, not "${mode}"`);
     const back = String(flags.get('backfaces') ?? 'angle');
     if (!(BACK as readonly string[]).includes(back)) throw new InputError(`--backfaces must be one of ${BACK.join(', ')}, not "${back}"`);
     const [w, h] = flags.has('size') ? size(String(flags.get('size')), 4096) : [512, 512];
@@ -36,27 +50,59 @@ export const renderCommand: Command = {
     if (!(extent > 0 && extent <= 1000)) throw new InputError(`--extent must be in (0, 1000], not ${extent}`);
     // Only what was given is checked against the limit: the default light (the eye moved by H/2)
     // may lie a little beyond ±1e6 when the eye is near it.
-    for (const [v, what] of [[eye, '--eye'], [gaze, '--gaze'], [lightFlag, '--light']] as const)
+    for (const [v, what] of [
+      [eye, '--eye'],
+      [gaze, '--gaze'],
+      [lightFlag, '--light'],
+    ] as const)
       if (v?.some((c) => Math.abs(c) > 1e6)) throw new InputError(`${what}: coordinates must be within ±1e6`);
     const light = lightFlag ?? defaultLight(eye, gaze);
 
     await checkOutput(io, out); // before any work
     const body = normalizeBody(await loadBodyArg(positionals[0] ?? 'cube', io)); // section 7.2
     const where = pointInBody(body, eye);
-    if (where.verdict !== 'outside') throw new InputError(`the eye (${fmt(eye)}) is ${where.verdict === 'inside' ? 'inside' : 'on the surface of'} the body (placed into [-1, 1]); put it outside`);
+    if (where.verdict !== 'outside')
+      throw new InputError(
+        `the eye (${fmt(eye)}) is ${where.verdict === 'inside' ? 'inside' : 'on the surface of'} the body (placed into [-1, 1]); put it outside`,
+      );
     const lighting = defaultLighting(light, eye);
     lighting.specular = flags.has('specular');
     const o: SceneOptions = {
-      eye, gaze, mode: mode as ShadingMode, lighting, backFaces: back as SceneOptions['backFaces'], zBuffer: !flags.has('no-zbuffer'),
-      perspectiveCorrect: !flags.has('linear'), halfExtent: extent, background: rgba(0, 0, 0), wireColor: rgba(255, 255, 255),
+      eye,
+      gaze,
+      mode: mode as ShadingMode,
+      lighting,
+      backFaces: back as SceneOptions['backFaces'],
+      zBuffer: !flags.has('no-zbuffer'),
+      perspectiveCorrect: !flags.has('linear'),
+      halfExtent: extent,
+      background: rgba(0, 0, 0),
+      wireColor: rgba(255, 255, 255),
     };
     const fb = new Framebuffer(w, h, { depth: true });
     const st = renderScene(fb, shadeBody(body), o);
     if (!st.ok) throw new InputError(st.error);
     await writePng(io, out, fb);
     if (flags.has('json'))
-      io.out(toJson({ out, width: w, height: h, shading: mode, eye, gaze, light, faces: st.faces, drawn: st.drawn, rear: { angle: st.rear.angle, plane: st.rear.plane, projection: st.rear.projection }, pixels: st.pixels, minimax: st.minimax }));
+      io.out(
+        toJson({
+          out,
+          width: w,
+          height: h,
+          shading: mode,
+          eye,
+          gaze,
+          light,
+          faces: st.faces,
+          drawn: st.drawn,
+          rear: { angle: st.rear.angle, plane: st.rear.plane, projection: st.rear.projection },
+          pixels: st.pixels,
+          minimax: st.minimax,
+        }),
+      );
     else
-      io.out(`wrote ${out} (${w}×${h}): ${mode}, ${st.drawn} of ${st.faces} faces drawn; rear faces by angle ${st.rear.angle}, by plane ${st.rear.plane}, by projection ${st.rear.projection}; eye (${fmt(eye)}), light (${fmt(light)})`);
+      io.out(
+        `wrote ${out} (${w}×${h}): ${mode}, ${st.drawn} of ${st.faces} faces drawn; rear faces by angle ${st.rear.angle}, by plane ${st.rear.plane}, by projection ${st.rear.projection}; eye (${fmt(eye)}), light (${fmt(light)})`,
+      );
   },
 };

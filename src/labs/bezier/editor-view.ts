@@ -88,14 +88,19 @@ export class EditorView {
   hit(e: { clientX: number; clientY: number }): number | null {
     if (!this.scene) return null;
     const r = this.view.canvas.getBoundingClientRect();
-    const px = e.clientX - r.left, py = e.clientY - r.top;
+    const px = e.clientX - r.left,
+      py = e.clientY - r.top;
     const pts = this.scene.points;
-    let best: number | null = null, bestD = HIT * HIT;
+    let best: number | null = null,
+      bestD = HIT * HIT;
     for (let i = 0; i < pts.length / 3; i++) {
       const [fx, fy] = this.toWindow(pts, i * 3);
       const [cx, cy] = this.view.toCss(fx, fy);
       const d = (cx - px) ** 2 + (cy - py) ** 2;
-      if (d <= bestD) { bestD = d; best = i; }
+      if (d <= bestD) {
+        bestD = d;
+        best = i;
+      }
     }
     return best;
   }
@@ -122,13 +127,16 @@ export class EditorView {
   private move(e: PointerEvent): void {
     const q = this.view.toPixel(e);
     const [wu, wv] = this.toWorld(q.fx, q.fy);
-    this.view.coords.textContent = q.inside ? `${'xyz'[this.axes[0]]} = ${wu.toFixed(2)}, ${'xyz'[this.axes[1]]} = ${wv.toFixed(2)}` : '\u00a0';
+    this.view.coords.textContent = q.inside
+      ? `${'xyz'[this.axes[0]]} = ${wu.toFixed(2)}, ${'xyz'[this.axes[1]]} = ${wv.toFixed(2)}`
+      : '\u00a0';
     if (this.dragging === null) {
       this.view.canvas.style.cursor = this.hit(e) !== null ? 'grab' : this.cb.onAdd ? 'crosshair' : 'default';
       return;
     }
     const p = this.view.toPixel(e);
-    const fx = Math.min(Math.max(p.fx, 0), this.fb.width), fy = Math.min(Math.max(p.fy, 0), this.fb.height);
+    const fx = Math.min(Math.max(p.fx, 0), this.fb.width),
+      fy = Math.min(Math.max(p.fy, 0), this.fb.height);
     const [u, v] = this.toWorld(fx, fy);
     this.cb.onDrag(this.dragging, round2(u), round2(v));
   }
@@ -163,7 +171,8 @@ export class EditorView {
     const e = scene.bodyEdges;
     if (e) {
       for (let k = 0; k + 5 < e.length; k += 6) {
-        const [xa, ya] = this.toWindow(e, k), [xb, yb] = this.toWindow(e, k + 3);
+        const [xa, ya] = this.toWindow(e, k),
+          [xb, yb] = this.toWindow(e, k + 3);
         drawLine(fb, xa, ya, xb, yb, C_BODY);
       }
     }
@@ -173,7 +182,8 @@ export class EditorView {
     if (scene.curve.length <= 3 * 60) {
       for (let k = 0; k < scene.curve.length; k += 3) {
         const [x, y] = this.toWindow(scene.curve, k);
-        const px = Math.round(x), py = Math.round(y);
+        const px = Math.round(x),
+          py = Math.round(y);
         for (let dy = -2; dy <= 2; dy++) for (let dx = -2; dx <= 2; dx++) if (dx * dx + dy * dy < 8) fb.setPixel(px + dx, py + dy, C_CURVE);
       }
     }
@@ -183,7 +193,8 @@ export class EditorView {
   private polyline(p: Float64Array, color: number, thick: boolean): void {
     const fb = this.fb;
     for (let k = 3; k < p.length; k += 3) {
-      const [xa, ya] = this.toWindow(p, k - 3), [xb, yb] = this.toWindow(p, k);
+      const [xa, ya] = this.toWindow(p, k - 3),
+        [xb, yb] = this.toWindow(p, k);
       drawLine(fb, xa, ya, xb, yb, color);
       if (thick) {
         drawLine(fb, xa + 1, ya, xb + 1, yb, color);
@@ -201,22 +212,36 @@ export class EditorView {
     };
     // The eye and the gaze: the moving one sits on the curve; a line shows the view direction.
     if (s.eye && s.gaze) {
-      const [ex, ey] = css(s.eye), [gx, gy] = css(s.gaze);
+      const [ex, ey] = css(s.eye),
+        [gx, gy] = css(s.gaze);
       ctx.strokeStyle = 'rgba(214,110,0,0.85)';
       ctx.lineWidth = 1.5;
       ctx.setLineDash([5, 4]);
-      ctx.beginPath(); ctx.moveTo(ex, ey); ctx.lineTo(gx, gy); ctx.stroke();
+      ctx.beginPath();
+      ctx.moveTo(ex, ey);
+      ctx.lineTo(gx, gy);
+      ctx.stroke();
       ctx.setLineDash([]);
       ctx.fillStyle = '#d66e00';
-      ctx.beginPath(); ctx.arc(ex, ey, 7, 0, Math.PI * 2); ctx.fill();
-      ctx.strokeStyle = '#fff'; ctx.lineWidth = 2;
-      ctx.beginPath(); ctx.arc(ex, ey, 3, 0, Math.PI * 2); ctx.stroke();
-      ctx.strokeStyle = '#d66e00'; ctx.lineWidth = 2;
       ctx.beginPath();
-      ctx.moveTo(gx - 6, gy); ctx.lineTo(gx + 6, gy); ctx.moveTo(gx, gy - 6); ctx.lineTo(gx, gy + 6);
+      ctx.arc(ex, ey, 7, 0, Math.PI * 2);
+      ctx.fill();
+      ctx.strokeStyle = '#fff';
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.arc(ex, ey, 3, 0, Math.PI * 2);
+      ctx.stroke();
+      ctx.strokeStyle = '#d66e00';
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.moveTo(gx - 6, gy);
+      ctx.lineTo(gx + 6, gy);
+      ctx.moveTo(gx, gy - 6);
+      ctx.lineTo(gx, gy + 6);
       ctx.stroke();
     }
-    if (s.cursor && this.cb.onAdd) { // the keyboard cursor belongs to the view that adds points (the top view)
+    if (s.cursor && this.cb.onAdd) {
+      // the keyboard cursor belongs to the view that adds points (the top view)
       const [fx, fy] = [(s.cursor[0] - this.range[0]) * this.sx, (s.cursor[1] - this.range[2]) * this.sy];
       const [cx, cy] = this.view.toCss(fx, fy);
       ctx.save();
@@ -226,12 +251,22 @@ export class EditorView {
       ctx.strokeStyle = '#e06a00';
       ctx.strokeRect(cx - 8, cy - 8, 16, 16);
       ctx.beginPath();
-      ctx.moveTo(cx - 14, cy); ctx.lineTo(cx - 4, cy); ctx.moveTo(cx + 4, cy); ctx.lineTo(cx + 14, cy);
-      ctx.moveTo(cx, cy - 14); ctx.lineTo(cx, cy - 4); ctx.moveTo(cx, cy + 4); ctx.lineTo(cx, cy + 14);
+      ctx.moveTo(cx - 14, cy);
+      ctx.lineTo(cx - 4, cy);
+      ctx.moveTo(cx + 4, cy);
+      ctx.lineTo(cx + 14, cy);
+      ctx.moveTo(cx, cy - 14);
+      ctx.lineTo(cx, cy - 4);
+      ctx.moveTo(cx, cy + 4);
+      ctx.lineTo(cx, cy + 14);
       ctx.stroke();
       ctx.font = '11px system-ui, sans-serif';
       ctx.fillStyle = '#b04a00';
-      ctx.fillText(`${'xyz'[this.axes[0]]} = ${s.cursor[0]}, ${'xyz'[this.axes[1]]} = ${s.cursor[1]} (Enter adds a point)`, Math.min(cx + 12, this.view.canvas.clientWidth - 190), cy + 22 > this.view.canvas.clientHeight - 4 ? cy - 14 : cy + 22);
+      ctx.fillText(
+        `${'xyz'[this.axes[0]]} = ${s.cursor[0]}, ${'xyz'[this.axes[1]]} = ${s.cursor[1]} (Enter adds a point)`,
+        Math.min(cx + 12, this.view.canvas.clientWidth - 190),
+        cy + 22 > this.view.canvas.clientHeight - 4 ? cy - 14 : cy + 22,
+      );
       ctx.restore();
     }
     ctx.font = '11px system-ui, sans-serif';
@@ -239,8 +274,11 @@ export class EditorView {
       const [x, y] = css(s.points, i * 3);
       const sel = i === s.selected;
       ctx.fillStyle = sel ? '#b3261e' : '#1d232b';
-      ctx.beginPath(); ctx.arc(x, y, sel ? DOT + 1.5 : DOT, 0, Math.PI * 2); ctx.fill();
-      ctx.strokeStyle = '#fff'; ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      ctx.arc(x, y, sel ? DOT + 1.5 : DOT, 0, Math.PI * 2);
+      ctx.fill();
+      ctx.strokeStyle = '#fff';
+      ctx.lineWidth = 1.5;
       ctx.stroke();
       ctx.fillStyle = '#5b6675';
       ctx.fillText(String(i), x + 8, y - 7);

@@ -17,11 +17,20 @@ export interface Camera {
 }
 
 /** Where the camera is at t: the moving point is p(t) on the curve, the other one is `fixed`. */
-export function flightCamera(curve: BezierCurve, t: number, method: BezierMethod, moving: Moving, fixed: ArrayLike<number>, out: Camera): Camera {
+export function flightCamera(
+  curve: BezierCurve,
+  t: number,
+  method: BezierMethod,
+  moving: Moving,
+  fixed: ArrayLike<number>,
+  out: Camera,
+): Camera {
   const onCurve = moving === 'eye' ? out.eye : out.gaze;
   const other = moving === 'eye' ? out.gaze : out.eye;
   curve.point(t, method, onCurve);
-  other[0] = fixed[0]; other[1] = fixed[1]; other[2] = fixed[2];
+  other[0] = fixed[0];
+  other[1] = fixed[1];
+  other[2] = fixed[2];
   return out;
 }
 
@@ -43,9 +52,7 @@ export interface FlightColors {
   path: number;
 }
 
-export type FlightResult =
-  | { ok: true; H: number; visible: number; faces: number }
-  | { ok: false; error: string };
+export type FlightResult = { ok: true; H: number; visible: number; faces: number } | { ok: false; error: string };
 
 let vpCache: Viewport | null = null;
 
@@ -55,7 +62,12 @@ let vpCache: Viewport | null = null;
  * from the centre to the nearer edge.
  */
 export function renderFlight(
-  fb: Framebuffer, body: Body, cam: Camera, halfExtent: number, colors: FlightColors, path: Float64Array | null,
+  fb: Framebuffer,
+  body: Body,
+  cam: Camera,
+  halfExtent: number,
+  colors: FlightColors,
+  path: Float64Array | null,
 ): FlightResult {
   fb.clear(colors.background);
   const view = viewTransform(cam.eye, cam.gaze);

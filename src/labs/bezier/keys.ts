@@ -1,9 +1,5 @@
 // The keys of the bezier editor views (pure, tested): what a key does given the selection.
-export type EditorAction =
-  | { kind: 'select'; index: number | null }
-  | { kind: 'add' }
-  | { kind: 'play' }
-  | { kind: 't'; t: number };
+export type EditorAction = { kind: 'select'; index: number | null } | { kind: 'add' } | { kind: 'play' } | { kind: 't'; t: number };
 
 /** [ / ] previous / next point (wrapping; from none: the last / the first), Escape none, Enter / Insert / A add, Space play, Home / End t. */
 export function editorKey(key: string, selected: number | null, count: number): EditorAction | null {
@@ -14,12 +10,21 @@ export function editorKey(key: string, selected: number | null, count: number): 
     case '[':
       if (count === 0) return null;
       return { kind: 'select', index: selected === null ? count - 1 : (selected - 1 + count) % count };
-    case 'Escape': return selected === null ? null : { kind: 'select', index: null };
-    case 'Enter': case 'Insert': case 'a': case 'A': return { kind: 'add' };
-    case ' ': return { kind: 'play' };
-    case 'Home': return { kind: 't', t: 0 };
-    case 'End': return { kind: 't', t: 1 };
-    default: return null;
+    case 'Escape':
+      return selected === null ? null : { kind: 'select', index: null };
+    case 'Enter':
+    case 'Insert':
+    case 'a':
+    case 'A':
+      return { kind: 'add' };
+    case ' ':
+      return { kind: 'play' };
+    case 'Home':
+      return { kind: 't', t: 0 };
+    case 'End':
+      return { kind: 't', t: 1 };
+    default:
+      return null;
   }
 }
 

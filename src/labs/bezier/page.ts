@@ -2,7 +2,15 @@
 // (x, y) and a side view (x, z), evaluated by three methods that must agree, and flown by the
 // camera: the eye (or the gaze) moves along the curve while the body is drawn as a wireframe with
 // the rear faces removed by the angle test (7.1).
-import { BezierCurve, METHOD_LABELS, BEZIER_METHODS, tValues, maxMethodDifference, flatPoints, type BezierMethod } from '../../geometry/bezier.ts';
+import {
+  BezierCurve,
+  METHOD_LABELS,
+  BEZIER_METHODS,
+  tValues,
+  maxMethodDifference,
+  flatPoints,
+  type BezierMethod,
+} from '../../geometry/bezier.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody, type BodyName } from '../../geometry/bodies.ts';
 import { normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
 import { parsePointList } from '../../geometry/pointlist.ts';
@@ -69,20 +77,41 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     },
     onDragEnd: () => save(),
   };
-  const top = new EditorView([0, 1], [-8, 8, -8, 8], 480, 480, 'top view of the curve (x right, y up): click to add a point, drag to move one', {
-    ...cb,
-    onDrag: (i, u, v) => cb.onDrag(i, u, v, [0, 1]),
-    onAdd: (u, v) => addPoint([u, v, p.pts.length ? p.pts[p.pts.length - 1][2] : 0]),
-  }, signal);
-  const side = new EditorView([0, 2], [-8, 8, -3, 5], 480, 240, 'side view of the curve (x right, z up): drag a point to change its height', {
-    ...cb,
-    onDrag: (i, u, v) => cb.onDrag(i, u, v, [0, 2]),
-  }, signal);
+  const top = new EditorView(
+    [0, 1],
+    [-8, 8, -8, 8],
+    480,
+    480,
+    'top view of the curve (x right, y up): click to add a point, drag to move one',
+    {
+      ...cb,
+      onDrag: (i, u, v) => cb.onDrag(i, u, v, [0, 1]),
+      onAdd: (u, v) => addPoint([u, v, p.pts.length ? p.pts[p.pts.length - 1][2] : 0]),
+    },
+    signal,
+  );
+  const side = new EditorView(
+    [0, 2],
+    [-8, 8, -3, 5],
+    480,
+    240,
+    'side view of the curve (x right, z up): drag a point to change its height',
+    {
+      ...cb,
+      onDrag: (i, u, v) => cb.onDrag(i, u, v, [0, 2]),
+    },
+    signal,
+  );
   top.view.canvas.id = 'top-view';
   side.view.canvas.id = 'side-view';
 
   const camFb = new Framebuffer(CAM, CAM);
-  const camView = new CanvasView(camFb, { label: 'the camera view: the body seen from the eye', toolbar: true, exportName: 'icg-bezier-camera.png', zooms: [1, 2] });
+  const camView = new CanvasView(camFb, {
+    label: 'the camera view: the body seen from the eye',
+    toolbar: true,
+    exportName: 'icg-bezier-camera.png',
+    zooms: [1, 2],
+  });
   camView.canvas.id = 'camera-view';
   const camStatus = h('p', { class: 'mono small-status', id: 'camera-status' });
   const diffOut = h('output', { id: 'max-diff', class: 'mono' });
@@ -91,17 +120,70 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   const playBtn = button('Play', () => setPlaying(!p.play), { id: 'play', class: 'primary' });
   const scrub = h('input', { type: 'range', min: '0', max: '1', step: '0.001', id: 't', 'aria-label': 't' });
   const tOut = h('output', { class: 'mono', id: 't-value' });
-  scrub.addEventListener('input', () => { p.t = Number(scrub.value); lastTime = null; requestRender(); save(); }, { signal });
-  const speed = numberField('speed (t per second)', p.speed, (v) => { p.speed = v; save(); }, { min: 0.005, max: 1, id: 'speed' });
+  scrub.addEventListener(
+    'input',
+    () => {
+      p.t = Number(scrub.value);
+      lastTime = null;
+      requestRender();
+      save();
+    },
+    { signal },
+  );
+  const speed = numberField(
+    'speed (t per second)',
+    p.speed,
+    (v) => {
+      p.speed = v;
+      save();
+    },
+    { min: 0.005, max: 1, id: 'speed' },
+  );
   const fixedFields = (key: 'gaze' | 'eye', label: string) =>
-    h('div', { class: 'fixed-point' }, h('span', { class: 'muted', text: label }),
-      ...[0, 1, 2].map((c) => numberField('xyz'[c], p[key][c], (v) => { p[key][c] = v; save(); requestRender(); }, { id: `${key}${c}`, width: '4.5em', min: -MAX_COORD, max: MAX_COORD }).el));
+    h(
+      'div',
+      { class: 'fixed-point' },
+      h('span', { class: 'muted', text: label }),
+      ...[0, 1, 2].map(
+        (c) =>
+          numberField(
+            'xyz'[c],
+            p[key][c],
+            (v) => {
+              p[key][c] = v;
+              save();
+              requestRender();
+            },
+            { id: `${key}${c}`, width: '4.5em', min: -MAX_COORD, max: MAX_COORD },
+          ).el,
+      ),
+    );
 
-  const bodySelect = select('body', BODY_NAMES.map((n) => [n, n] as [string, string]), p.body, (v) => { if (isBodyName(v)) { p.body = v; save(); void loadBody(); } });
+  const bodySelect = select(
+    'body',
+    BODY_NAMES.map((n) => [n, n] as [string, string]),
+    p.body,
+    (v) => {
+      if (isBodyName(v)) {
+        p.body = v;
+        save();
+        void loadBody();
+      }
+    },
+  );
   const panel = pointsPanel({
     getPoints: () => p.pts,
-    setPoints: (pts) => { p.pts = pts; selected = null; curveChanged(); save(); },
-    setCoord: (i, c, v) => { p.pts[i][c] = v; curveChanged(); save(); },
+    setPoints: (pts) => {
+      p.pts = pts;
+      selected = null;
+      curveChanged();
+      save();
+    },
+    setCoord: (i, c, v) => {
+      p.pts[i][c] = v;
+      curveChanged();
+      save();
+    },
     remove: (i) => removePoint(i),
     notice: (t, k) => ctx.notice(t, k),
     parse: parsePointList,
@@ -110,34 +192,100 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
 
   const flightSection = h('section', { class: 'panel', id: 'flight' });
   const editorSection = h('section', { class: 'panel', id: 'editor' });
-  const bodyDrop = attachFileDrop(flightSection, (name, text) => { void bodyFromText(name, text, false); }, {
-    accept: '.obj', label: 'Open an OBJ body…', maxBytes: MAX_PAGE_OBJ_BYTES, onError: (m) => ctx.notice(m, 'error'), signal,
-  });
+  const bodyDrop = attachFileDrop(
+    flightSection,
+    (name, text) => {
+      void bodyFromText(name, text, false);
+    },
+    {
+      accept: '.obj',
+      label: 'Open an OBJ body…',
+      maxBytes: MAX_PAGE_OBJ_BYTES,
+      onError: (m) => ctx.notice(m, 'error'),
+      signal,
+    },
+  );
   // A point-list file dropped on the editor is the new control polygon, as in the points panel.
-  attachFileDrop(editorSection, (name, text) => panel.applyText(text, `“${name}”`), { maxBytes: 4 * 1024 * 1024, onError: (m) => ctx.notice(m, 'error'), signal });
+  attachFileDrop(editorSection, (name, text) => panel.applyText(text, `“${name}”`), {
+    maxBytes: 4 * 1024 * 1024,
+    onError: (m) => ctx.notice(m, 'error'),
+    signal,
+  });
   root.append(
     h('h1', { text: 'Lab 6: Bezier curves and a camera flight' }),
-    h('p', { class: 'lead', text: 'Click in the top view to add a control point, drag a point to move it (its height in the side view), Delete or Backspace removes the selected one; with the keyboard, Tab to a view, [ ] select, arrows nudge, Enter adds at the cursor, Space plays. The curve is sampled for t = 0, step, …, 1 by the chosen method; the camera flies along it.' }),
-    h('div', { class: 'bezier-row' },
-      fillIn(editorSection,
+    h('p', {
+      class: 'lead',
+      text: 'Click in the top view to add a control point, drag a point to move it (its height in the side view), Delete or Backspace removes the selected one; with the keyboard, Tab to a view, [ ] select, arrows nudge, Enter adds at the cursor, Space plays. The curve is sampled for t = 0, step, …, 1 by the chosen method; the camera flies along it.',
+    }),
+    h(
+      'div',
+      { class: 'bezier-row' },
+      fillIn(
+        editorSection,
         h('h2', { text: 'Control polygon and curve' }),
-        h('div', { class: 'view-label', text: 'top view (x, y), looking down the z axis' }), top.element,
-        h('div', { class: 'view-label', text: 'side view (x, z), looking along the y axis' }), side.element,
-        h('div', {},
-          select('method', BEZIER_METHODS.map((m) => [m, METHOD_LABELS[m]] as [string, string]), p.method, (v) => { p.method = v as BezierMethod; curveChanged(); save(); }),
-          numberField('step of t', p.step, (v) => { p.step = v; params = tValues(v); curveChanged(); save(); }, { min: 0.001, max: 1, id: 'step' }).el,
+        h('div', { class: 'view-label', text: 'top view (x, y), looking down the z axis' }),
+        top.element,
+        h('div', { class: 'view-label', text: 'side view (x, z), looking along the y axis' }),
+        side.element,
+        h(
+          'div',
+          {},
+          select(
+            'method',
+            BEZIER_METHODS.map((m) => [m, METHOD_LABELS[m]] as [string, string]),
+            p.method,
+            (v) => {
+              p.method = v as BezierMethod;
+              curveChanged();
+              save();
+            },
+          ),
+          numberField(
+            'step of t',
+            p.step,
+            (v) => {
+              p.step = v;
+              params = tValues(v);
+              curveChanged();
+              save();
+            },
+            { min: 0.001, max: 1, id: 'step' },
+          ).el,
         ),
         h('p', {}, 'largest difference between the three methods: ', diffOut, ' ', degreeOut),
       ),
-      fillIn(flightSection,
+      fillIn(
+        flightSection,
         h('h2', { text: 'Camera flight' }),
         camView.element,
         camStatus,
         h('div', { class: 'transport' }, playBtn, h('label', { class: 'field' }, h('span', { text: 't' }), scrub), tOut),
-        h('div', {}, speed.el,
-          checkbox('loop', p.loop, (v) => { p.loop = v; save(); }),
-          select('moves along the curve', [['eye', 'the eye'], ['gaze', 'the gaze']], p.moving, (v) => { p.moving = v as 'eye' | 'gaze'; save(); requestRender(); }),
-          checkbox('show the path', p.path, (v) => { p.path = v; save(); requestRender(); }),
+        h(
+          'div',
+          {},
+          speed.el,
+          checkbox('loop', p.loop, (v) => {
+            p.loop = v;
+            save();
+          }),
+          select(
+            'moves along the curve',
+            [
+              ['eye', 'the eye'],
+              ['gaze', 'the gaze'],
+            ],
+            p.moving,
+            (v) => {
+              p.moving = v as 'eye' | 'gaze';
+              save();
+              requestRender();
+            },
+          ),
+          checkbox('show the path', p.path, (v) => {
+            p.path = v;
+            save();
+            requestRender();
+          }),
         ),
         fixedFields('gaze', 'gaze while the eye moves'),
         fixedFields('eye', 'eye while the gaze moves'),
@@ -171,14 +319,18 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     curveChanged();
     save();
   }
-  window.addEventListener('keydown', (e) => {
-    const t = e.target as HTMLElement | null;
-    if (selected === null) return;
-    if (e.key !== 'Delete' && e.key !== 'Backspace') return;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable)) return;
-    e.preventDefault();
-    removePoint(selected);
-  }, { signal });
+  window.addEventListener(
+    'keydown',
+    (e) => {
+      const t = e.target as HTMLElement | null;
+      if (selected === null) return;
+      if (e.key !== 'Delete' && e.key !== 'Backspace') return;
+      if (t && (t.tagName === 'INPUT' || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || t.isContentEditable)) return;
+      e.preventDefault();
+      removePoint(selected);
+    },
+    { signal },
+  );
 
   // Keyboard on the views (src/labs/bezier/keys.ts): arrows nudge the selected point in the
   // focused view's plane (Shift: by 1, else 0.1) or, with none selected, move the keyboard cursor
@@ -199,7 +351,10 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
           save();
           entry.keys?.announce(`point ${selected}: ${p.pts[selected].map(fmt).join(', ')}`);
         } else if (ev === top) {
-          cursor = [clampTo(Math.round((cursor[0] + dx / 10) * 100) / 100, top.range[0], top.range[1]), clampTo(Math.round((cursor[1] + dy / 10) * 100) / 100, top.range[2], top.range[3])];
+          cursor = [
+            clampTo(Math.round((cursor[0] + dx / 10) * 100) / 100, top.range[0], top.range[1]),
+            clampTo(Math.round((cursor[1] + dy / 10) * 100) / 100, top.range[2], top.range[3]),
+          ];
           drawEditors();
           entry.keys?.announce(`cursor x = ${cursor[0]}, y = ${cursor[1]}`);
         }
@@ -209,10 +364,14 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     });
     keyTargets.push(entry);
   }
-  camView.canvas.addEventListener('keydown', (e) => {
-    if (e.altKey || e.ctrlKey || e.metaKey) return;
-    if (pageKey(e, 'camera', () => {})) e.preventDefault();
-  }, { signal });
+  camView.canvas.addEventListener(
+    'keydown',
+    (e) => {
+      if (e.altKey || e.ctrlKey || e.metaKey) return;
+      if (pageKey(e, 'camera', () => {})) e.preventDefault();
+    },
+    { signal },
+  );
   const clampTo = (x: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, x));
 
   function pageKey(e: KeyboardEvent, where: 'top' | 'side' | 'camera', say: (t: string) => void): boolean {
@@ -234,7 +393,10 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
         say(p.play ? 'playing' : `paused at t = ${p.t.toFixed(3)}`);
         return true;
       case 't':
-        p.t = a.t; lastTime = null; save(); requestRender();
+        p.t = a.t;
+        lastTime = null;
+        save();
+        requestRender();
         say(`t = ${a.t}`);
         return true;
     }
@@ -272,12 +434,26 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   async function bodyFromText(name: string, text: string, restored: boolean) {
     const gen = ++bodyGen;
     let busy: HTMLElement | null = null;
-    const r = await loadObjBody(name, text, { signal, busy: (el) => { busy?.remove(); busy = el; if (el) camStatus.before(el); } });
+    const r = await loadObjBody(name, text, {
+      signal,
+      busy: (el) => {
+        busy?.remove();
+        busy = el;
+        if (el) camStatus.before(el);
+      },
+    });
     if (gen !== bodyGen || signal.aborted) return;
     if (!r.ok) {
-      if ('cancelled' in r) { ctx.notice(`Reading “${name}” was cancelled; the body was not changed.`, 'info'); return; }
+      if ('cancelled' in r) {
+        ctx.notice(`Reading “${name}” was cancelled; the body was not changed.`, 'info');
+        return;
+      }
       ctx.notice(`Cannot read ${objErrorText(name, r)}.`, 'error');
-      if (restored) { p.body = 'cube'; save(); void loadBody(); }
+      if (restored) {
+        p.body = 'cube';
+        save();
+        void loadBody();
+      }
       return;
     }
     p.body = 'file';
@@ -305,7 +481,8 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   function setBody(b: Body, label: string) {
     body = b;
     bodyLabel = label;
-    const E = b.edges, v = b.vertices;
+    const E = b.edges,
+      v = b.vertices;
     bodyEdges = new Float64Array(E.length * 3);
     for (let k = 0; k < E.length; k++) bodyEdges.set(v.subarray(E[k] * 3, E[k] * 3 + 3), k * 3);
     requestRender();
@@ -316,8 +493,13 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   function drawEditors() {
     const kbTop = keyTargets[0]?.keys?.active ?? false;
     scene.cursor = kbTop && selected === null ? cursor : null;
-    scene.points = pointsFlat; scene.curve = samples; scene.selected = selected;
-    scene.eye = cam.eye; scene.gaze = cam.gaze; scene.moving = p.moving as 'eye' | 'gaze'; scene.bodyEdges = bodyEdges;
+    scene.points = pointsFlat;
+    scene.curve = samples;
+    scene.selected = selected;
+    scene.eye = cam.eye;
+    scene.gaze = cam.gaze;
+    scene.moving = p.moving as 'eye' | 'gaze';
+    scene.bodyEdges = bodyEdges;
     top.draw(scene);
     side.draw(scene);
   }
@@ -344,16 +526,23 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     lastStatus = t0;
     const e = cam.eye;
     const where = `eye (${fmt(e[0])}, ${fmt(e[1])}, ${fmt(e[2])})`;
-    if (!r.ok) { camStatus.textContent = `${where}: ${r.error}.`; return; }
+    if (!r.ok) {
+      camStatus.textContent = `${where}: ${r.error}.`;
+      return;
+    }
     const inside = pointInBody(body, e).verdict !== 'outside';
-    camStatus.textContent = `${bodyLabel} · ${where} · H = ${fmt(r.H)} · faces drawn ${r.visible} of ${r.faces} (${r.faces - r.visible} rear faces removed by the angle test)` +
+    camStatus.textContent =
+      `${bodyLabel} · ${where} · H = ${fmt(r.H)} · faces drawn ${r.visible} of ${r.faces} (${r.faces - r.visible} rear faces removed by the angle test)` +
       (inside ? ' · the eye is inside the body!' : '');
     camStatus.classList.toggle('bad', inside);
   }
   let pending = 0;
   function requestRender() {
     if (p.play || pending) return; // the animation loop draws every frame anyway
-    pending = requestAnimationFrame(() => { pending = 0; renderAll(); });
+    pending = requestAnimationFrame(() => {
+      pending = 0;
+      renderAll();
+    });
   }
   function renderAll() {
     drawCamera();
@@ -371,7 +560,12 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
       p.t += (p.speed * (now - lastTime)) / 1000;
       if (p.t >= 1) {
         if (p.loop) p.t -= Math.floor(p.t);
-        else { p.t = 1; p.play = false; playBtn.textContent = 'Play'; save(); }
+        else {
+          p.t = 1;
+          p.play = false;
+          playBtn.textContent = 'Play';
+          save();
+        }
       }
     }
     lastTime = now;
@@ -379,11 +573,17 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     drawCamera();
     // The curve and handles only change on edits; while flying just the eye marker moves.
     if (top.isDragging || side.isDragging) drawEditors();
-    else { top.view.drawOverlay(); side.view.drawOverlay(); }
+    else {
+      top.view.drawOverlay();
+      side.view.drawOverlay();
+    }
     tickTimes.push(performance.now() - t0);
     if (tickTimes.length > 60) tickTimes.shift();
     camView.canvas.dataset.tickMs = (tickTimes.reduce((a, b) => a + b, 0) / tickTimes.length).toFixed(3);
-    if (now - lastSave > SAVE_EVERY) { lastSave = now; save(); }
+    if (now - lastSave > SAVE_EVERY) {
+      lastSave = now;
+      save();
+    }
     if (p.play) raf = requestAnimationFrame(tick);
   }
   function setPlaying(on: boolean) {
@@ -395,11 +595,18 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     lastTime = null;
     save();
     if (on) {
-      if (pending) { cancelAnimationFrame(pending); pending = 0; }
+      if (pending) {
+        cancelAnimationFrame(pending);
+        pending = 0;
+      }
       if (!raf) raf = requestAnimationFrame(tick);
     } else renderAll(); // at once: the throttled status catches up with the frame shown
   }
-  ctx.onCleanup(() => { cancelAnimationFrame(raf); cancelAnimationFrame(pending); p.play = false; });
+  ctx.onCleanup(() => {
+    cancelAnimationFrame(raf);
+    cancelAnimationFrame(pending);
+    p.play = false;
+  });
 
   curveChanged();
   setPlaying(p.play);

@@ -11,8 +11,15 @@ import { numberListParam } from '../../ui/numlist.ts';
  * the flight sees the top, the sides and the bottom.
  */
 export const DEFAULT_POINTS: number[][] = [
-  [3.5, 0, 1.4], [3.2, 3.2, 2], [0, 6, 3.5], [-4.9, 4.9, 4], [-7, 0, 3],
-  [-4.9, -4.9, 0], [0, -6, -2], [3.2, -3.2, -1.5], [3.5, 0, 1.4],
+  [3.5, 0, 1.4],
+  [3.2, 3.2, 2],
+  [0, 6, 3.5],
+  [-4.9, 4.9, 4],
+  [-7, 0, 3],
+  [-4.9, -4.9, 0],
+  [0, -6, -2],
+  [3.2, -3.2, -1.5],
+  [3.5, 0, 1.4],
 ];
 export const MAX_POINTS = 100;
 export const MIN_POINTS = 2;
@@ -24,7 +31,10 @@ export const round4 = (x: number): number => Math.round(x * 1e4) / 1e4 + 0;
 
 /** "x,y,z;x,y,z;…" (2D points get z = 0); null unless 2..MAX_POINTS finite points. */
 export function parsePoints(text: string): number[][] | null {
-  const groups = text.split(';').map((g) => g.trim()).filter(Boolean);
+  const groups = text
+    .split(';')
+    .map((g) => g.trim())
+    .filter(Boolean);
   if (groups.length < MIN_POINTS || groups.length > MAX_POINTS) return null;
   const out: number[][] = [];
   for (const g of groups) {

@@ -19,23 +19,39 @@ const kept = (axis: DropAxis): [number, number] => (axis === 'z' ? [0, 1] : axis
 /** Plane units = scene units about the body's centre; the body's larger kept side fills 90 %. */
 export function orthoViewport(body: Body, axis: DropAxis, width: number, height: number): Viewport {
   const [a, b] = kept(axis);
-  const half = (Math.max(body.size[a], body.size[b]) / 2) / 0.9;
+  const half = Math.max(body.size[a], body.size[b]) / 2 / 0.9;
   return makeViewport(width, height, half > 0 ? half : 1);
 }
 
-export function drawOrthographic(fb: Framebuffer, body: Body, axis: DropAxis, vp: Viewport, point: readonly number[], verdict: Verdict): void {
+export function drawOrthographic(
+  fb: Framebuffer,
+  body: Body,
+  axis: DropAxis,
+  vp: Viewport,
+  point: readonly number[],
+  verdict: Verdict,
+): void {
   fb.clear(BACKGROUND);
   const [a, b] = kept(axis);
-  const ca = body.centre[a], cb = body.centre[b];
-  const v = body.vertices, E = body.edges;
+  const ca = body.centre[a],
+    cb = body.centre[b];
+  const v = body.vertices,
+    E = body.edges;
   for (let e = 0; e < E.length; e += 2) {
-    const i = E[e] * 3, j = E[e + 1] * 3;
+    const i = E[e] * 3,
+      j = E[e + 1] * 3;
     drawLine(fb, pixelX(vp, v[i + a] - ca), pixelY(vp, v[i + b] - cb), pixelX(vp, v[j + a] - ca), pixelY(vp, v[j + b] - cb), EDGE);
   }
   // the test point: a cross of 2 × 11 pixels and a ring around it
-  const px = Math.round(pixelX(vp, point[a] - ca)), py = Math.round(pixelY(vp, point[b] - cb));
+  const px = Math.round(pixelX(vp, point[a] - ca)),
+    py = Math.round(pixelY(vp, point[b] - cb));
   const c = MARK[verdict];
-  for (let d = -5; d <= 5; d++) { fb.setPixel(px + d, py, c); fb.setPixel(px, py + d, c); fb.setPixel(px + d, py + 1, c); fb.setPixel(px + 1, py + d, c); }
+  for (let d = -5; d <= 5; d++) {
+    fb.setPixel(px + d, py, c);
+    fb.setPixel(px, py + d, c);
+    fb.setPixel(px + d, py + 1, c);
+    fb.setPixel(px + 1, py + d, c);
+  }
   for (let t = 0; t < 64; t++) {
     const ang = (t / 64) * 2 * Math.PI;
     fb.setPixel(Math.round(px + 8 * Math.cos(ang)), Math.round(py + 8 * Math.sin(ang)), c);

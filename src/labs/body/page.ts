@@ -70,40 +70,102 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const verdict = h('p', { class: 'result verdict', id: 'body-verdict' });
   const tableBox = h('div', { id: 'planes' });
 
-  const bodySelect = select('body', BODY_NAMES, p.body, (v) => { if (isBodyName(v)) { p.body = v; p.page = 0; p.test = []; save(); load(); } });
+  const bodySelect = select('body', BODY_NAMES, p.body, (v) => {
+    if (isBodyName(v)) {
+      p.body = v;
+      p.page = 0;
+      p.test = [];
+      save();
+      load();
+    }
+  });
   const bodySel = bodySelect.querySelector('select')!;
   bodySel.id = 'body-select';
-  const dropSelect = select('draw with', [['z', 'z = 0 (x, y)'], ['y', 'y = 0 (x, z)'], ['x', 'x = 0 (y, z)']], p.drop, (v) => { p.drop = v as DropAxis; save(); draw(); });
-  const fields = [0, 1, 2].map((i) => numberField(['x', 'y', 'z'][i], 0, (v) => {
-    if (!body) return;
-    if (p.test.length !== 3) p.test = [...body.centre];
-    p.test[i] = v; save(); renderTest(); draw();
-  }, { id: `v${'xyz'[i]}`, width: '6em' }));
-  const orientBox = checkbox('orient faces consistently', p.orient, (v) => { p.orient = v; save(); if (raw) setBody(raw); });
+  const dropSelect = select(
+    'draw with',
+    [
+      ['z', 'z = 0 (x, y)'],
+      ['y', 'y = 0 (x, z)'],
+      ['x', 'x = 0 (y, z)'],
+    ],
+    p.drop,
+    (v) => {
+      p.drop = v as DropAxis;
+      save();
+      draw();
+    },
+  );
+  const fields = [0, 1, 2].map((i) =>
+    numberField(
+      ['x', 'y', 'z'][i],
+      0,
+      (v) => {
+        if (!body) return;
+        if (p.test.length !== 3) p.test = [...body.centre];
+        p.test[i] = v;
+        save();
+        renderTest();
+        draw();
+      },
+      { id: `v${'xyz'[i]}`, width: '6em' },
+    ),
+  );
+  const orientBox = checkbox('orient faces consistently', p.orient, (v) => {
+    p.orient = v;
+    save();
+    if (raw) setBody(raw);
+  });
   const orientInput = orientBox.querySelector('input')!;
   orientInput.id = 'body-orient';
-  orientBox.title = 'a body whose faces are not consistently wound: turn faces to agree with their neighbours across shared edges, then outward by the signed volume; off, the planes are those of the file';
-  const centreButton = button('centre', () => { p.test = []; save(); showTest(); renderTest(); draw(); }, { title: "put V at the body's centre", class: 'small' });
+  orientBox.title =
+    'a body whose faces are not consistently wound: turn faces to agree with their neighbours across shared edges, then outward by the signed volume; off, the planes are those of the file';
+  const centreButton = button(
+    'centre',
+    () => {
+      p.test = [];
+      save();
+      showTest();
+      renderTest();
+      draw();
+    },
+    { title: "put V at the body's centre", class: 'small' },
+  );
 
   const zone = h('div', { class: 'drop-zone row' });
-  const drop = attachFileDrop(zone, (name, text) => { void openFile(name, text, false); }, {
-    accept: '.obj,text/plain', maxBytes: MAX_PAGE_OBJ_BYTES, label: 'Open .obj…', signal: ctx.signal,
-    onError: (m) => showMessage(m),
-  });
+  const drop = attachFileDrop(
+    zone,
+    (name, text) => {
+      void openFile(name, text, false);
+    },
+    {
+      accept: '.obj,text/plain',
+      maxBytes: MAX_PAGE_OBJ_BYTES,
+      label: 'Open .obj…',
+      signal: ctx.signal,
+      onError: (m) => showMessage(m),
+    },
+  );
   drop.input.id = 'obj-file';
 
   root.append(
     h('style', { text: STYLE }),
-    h('div', { class: 'body-page' },
+    h(
+      'div',
+      { class: 'body-page' },
       h('h1', { text: 'Lab 4: a body from an OBJ file, its planes, a point inside it' }),
-      h('p', { class: 'lead', text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). Drop an .obj file anywhere on the panel below; Tab to the drawing and the arrow keys move V.' }),
+      h('p', {
+        class: 'lead',
+        text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). Drop an .obj file anywhere on the panel below; Tab to the drawing and the arrow keys move V.',
+      }),
       h('section', { class: 'panel' }, h('div', { class: 'row' }, bodySelect, drop.picker, dropSelect, orientBox), message),
       zone,
     ),
   );
   zone.append(
     h('div', {}, view.element),
-    h('div', { class: 'grow' },
+    h(
+      'div',
+      { class: 'grow' },
       h('section', { class: 'panel' }, status, facts),
       h('section', { class: 'panel' }, h('h2', { text: 'Test point V' }), h('div', {}, ...fields.map((f) => f.el), centreButton), verdict),
     ),
@@ -118,26 +180,47 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
   async function openFile(name: string, text: string, restored: boolean) {
     const token = ++loadToken;
-    const r = await loadObjBody(name, text, { signal: ctx.signal, busy: (el) => { clear(message); if (el) message.append(el); } });
+    const r = await loadObjBody(name, text, {
+      signal: ctx.signal,
+      busy: (el) => {
+        clear(message);
+        if (el) message.append(el);
+      },
+    });
     if (token !== loadToken || ctx.signal.aborted) return;
     if (!r.ok) {
-      if ('cancelled' in r) { showMessage(`Reading ${name} was cancelled. The body was not changed.`, 'info'); return; }
+      if ('cancelled' in r) {
+        showMessage(`Reading ${name} was cancelled. The body was not changed.`, 'info');
+        return;
+      }
       showMessage(`${objErrorText(name, r)}. The body was not changed.`);
-      if (restored) { p.body = 'cube'; save(); load(); }
+      if (restored) {
+        p.body = 'cube';
+        save();
+        load();
+      }
       return;
     }
     fileName = name;
     setBody(r.body, false);
     fileOption(bodySel, `your file: ${name}`);
-    if (!restored) { p.test = []; p.page = 0; }
+    if (!restored) {
+      p.test = [];
+      p.page = 0;
+    }
     p.body = 'file';
     save();
-    const said = restored ? `${name}: your last file, kept in this browser.` : r.warnings.length ? `${name}: ${r.warnings.join('; ')}.` : `${name} loaded.`;
+    const said = restored
+      ? `${name}: your last file, kept in this browser.`
+      : r.warnings.length
+        ? `${name}: ${r.warnings.join('; ')}.`
+        : `${name} loaded.`;
     showMessage(said, r.warnings.length && !restored ? 'warn' : 'info');
     shown();
     if (!restored) {
       const kept = await saveLastObj(name, text, 'body');
-      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken) message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
+      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken)
+        message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
     }
   }
 
@@ -147,7 +230,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (ctx.signal.aborted || p.body !== 'file') return;
     if (!last) {
       ctx.notice('The link shows a dropped file, but this browser does not keep one any more; showing the cube.', 'warn');
-      p.body = 'cube'; p.test = []; save(); load();
+      p.body = 'cube';
+      p.test = [];
+      save();
+      load();
       return;
     }
     void openFile(last.name, last.text, true);
@@ -159,8 +245,18 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const token = ++loadToken;
     status.textContent = `loading ${name}…`;
     loadBundledBody(name).then(
-      (b) => { if (token !== loadToken || ctx.signal.aborted) return; setBody(b, false); fileName = ''; fileOption(bodySel, null); bodySel.value = name; showMessage(''); shown(); },
-      (e: unknown) => { if (token === loadToken) showMessage(`The ${name} body could not be loaded: ${String(e)}`); },
+      (b) => {
+        if (token !== loadToken || ctx.signal.aborted) return;
+        setBody(b, false);
+        fileName = '';
+        fileOption(bodySel, null);
+        bodySel.value = name;
+        showMessage('');
+        shown();
+      },
+      (e: unknown) => {
+        if (token === loadToken) showMessage(`The ${name} body could not be loaded: ${String(e)}`);
+      },
     );
   }
 
@@ -173,7 +269,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   function shown() {
     if (!body) return;
-    renderFacts(); showTest(); renderTest(); draw();
+    renderFacts();
+    showTest();
+    renderTest();
+    draw();
   }
 
   const testPoint = (): number[] => (body && p.test.length !== 3 ? [...body.centre] : p.test);
@@ -189,19 +288,32 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const v3 = (v: readonly number[]) => `(${v.map((x) => formatNumber(x, 5)).join(', ')})`;
     const yes = (x: boolean) => (x ? 'yes' : 'no');
     const o = orientation;
-    const winding = o ? `not consistently wound in the file; ${o.flipped} ${o.flipped === 1 ? 'face was' : 'faces were'} turned to agree with their neighbours${o.closedComponents ? ', outward by the sign of the volume' : ''}${b.consistent ? '' : ' (some edges still disagree: an edge of more than two faces, or a twist like a Möbius strip)'}; the planes below are of the turned faces`
-      : !b.consistent ? 'the faces are not consistently wound, so the normals cannot be oriented (tick "orient faces consistently" to turn them)'
-      : b.flipped ? 'the faces were wound clockwise seen from outside (normals inward); they were reversed, so the normals now point outward'
-      : 'counter-clockwise seen from outside: the normals point outward';
+    const winding = o
+      ? `not consistently wound in the file; ${o.flipped} ${o.flipped === 1 ? 'face was' : 'faces were'} turned to agree with their neighbours${o.closedComponents ? ', outward by the sign of the volume' : ''}${b.consistent ? '' : ' (some edges still disagree: an edge of more than two faces, or a twist like a Möbius strip)'}; the planes below are of the turned faces`
+      : !b.consistent
+        ? 'the faces are not consistently wound, so the normals cannot be oriented (tick "orient faces consistently" to turn them)'
+        : b.flipped
+          ? 'the faces were wound clockwise seen from outside (normals inward); they were reversed, so the normals now point outward'
+          : 'counter-clockwise seen from outside: the normals point outward';
     clear(facts);
-    facts.append(h('table', { class: 'facts' },
-      ...([
-        ['min', v3(b.min)], ['max', v3(b.max)], ['centre', v3(b.centre)], ['size', v3(b.size)],
-        ['closed', yes(b.closed) + (b.closed ? '' : ' (some edges belong to one face only: the surface has holes)')],
-        ['winding', winding],
-        ['convex', yes(b.convex) + (b.convex ? ': the test 4.12/4.13 applies' : ': points are tested by ray casting (section 4.8)')],
-        ['signed volume', formatNumber(b.volume, 6)],
-      ] as [string, string][]).map(([k, v]) => h('tr', { 'data-key': k }, h('td', { class: 'muted', text: k }), h('td', { text: v })))));
+    facts.append(
+      h(
+        'table',
+        { class: 'facts' },
+        ...(
+          [
+            ['min', v3(b.min)],
+            ['max', v3(b.max)],
+            ['centre', v3(b.centre)],
+            ['size', v3(b.size)],
+            ['closed', yes(b.closed) + (b.closed ? '' : ' (some edges belong to one face only: the surface has holes)')],
+            ['winding', winding],
+            ['convex', yes(b.convex) + (b.convex ? ': the test 4.12/4.13 applies' : ': points are tested by ray casting (section 4.8)')],
+            ['signed volume', formatNumber(b.volume, 6)],
+          ] as [string, string][]
+        ).map(([k, v]) => h('tr', { 'data-key': k }, h('td', { class: 'muted', text: k }), h('td', { text: v }))),
+      ),
+    );
   }
 
   function renderTest() {
@@ -221,24 +333,62 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const pages = Math.max(1, Math.ceil(b.faceCount / PAGE_ROWS));
     if (p.page >= pages) p.page = pages - 1;
     const first = p.page * PAGE_ROWS;
-    const t = h('table', { class: 'data planes' },
-      h('tr', {}, ...['face', 'vertices', 'A', 'B', 'C', 'D', 'VR_i at V'].map((x) => h('th', { text: x }))));
+    const t = h(
+      'table',
+      { class: 'data planes' },
+      h('tr', {}, ...['face', 'vertices', 'A', 'B', 'C', 'D', 'VR_i at V'].map((x) => h('th', { text: x }))),
+    );
     for (let f = first; f < Math.min(b.faceCount, first + PAGE_ROWS); f++) {
       const [A, B, C, D] = b.planes.subarray(f * 4, f * 4 + 4);
       const vr = A * v[0] + B * v[1] + C * v[2] + D;
       const tol = 1e-9 * Math.max(1, ...b.size) * Math.hypot(A, B, C);
-      t.append(h('tr', {},
-        h('td', { text: String(f + 1) }),
-        h('td', { text: `${b.faces[f * 3] + 1} ${b.faces[f * 3 + 1] + 1} ${b.faces[f * 3 + 2] + 1}` }),
-        ...[A, B, C, D].map((x) => h('td', { text: formatNumber(x, 6) })),
-        h('td', { class: vr > tol ? 'pos' : vr < -tol ? 'neg' : 'zero', text: formatNumber(vr, 6) })));
+      t.append(
+        h(
+          'tr',
+          {},
+          h('td', { text: String(f + 1) }),
+          h('td', { text: `${b.faces[f * 3] + 1} ${b.faces[f * 3 + 1] + 1} ${b.faces[f * 3 + 2] + 1}` }),
+          ...[A, B, C, D].map((x) => h('td', { text: formatNumber(x, 6) })),
+          h('td', { class: vr > tol ? 'pos' : vr < -tol ? 'neg' : 'zero', text: formatNumber(vr, 6) }),
+        ),
+      );
     }
-    const nav = h('div', { class: 'row' },
-      button('◀ previous', () => { p.page--; save(); renderTable(); }, { disabled: p.page === 0, class: 'small', id: 'planes-prev' }),
-      h('span', { class: 'muted', id: 'planes-page', text: `faces ${first + 1}–${Math.min(b.faceCount, first + PAGE_ROWS)} of ${b.faceCount} (page ${p.page + 1} of ${pages})` }),
-      button('next ▶', () => { p.page++; save(); renderTable(); }, { disabled: p.page >= pages - 1, class: 'small', id: 'planes-next' }));
+    const nav = h(
+      'div',
+      { class: 'row' },
+      button(
+        '◀ previous',
+        () => {
+          p.page--;
+          save();
+          renderTable();
+        },
+        { disabled: p.page === 0, class: 'small', id: 'planes-prev' },
+      ),
+      h('span', {
+        class: 'muted',
+        id: 'planes-page',
+        text: `faces ${first + 1}–${Math.min(b.faceCount, first + PAGE_ROWS)} of ${b.faceCount} (page ${p.page + 1} of ${pages})`,
+      }),
+      button(
+        'next ▶',
+        () => {
+          p.page++;
+          save();
+          renderTable();
+        },
+        { disabled: p.page >= pages - 1, class: 'small', id: 'planes-next' },
+      ),
+    );
     clear(tableBox);
-    tableBox.append(h('p', { class: 'muted', text: 'Indices as in the file (from 1); A B C D by step 2 of 4.10, normals outward. VR_i = A x + B y + C z + D at V: negative (green) below the plane, positive (red) above.' }), nav, t);
+    tableBox.append(
+      h('p', {
+        class: 'muted',
+        text: 'Indices as in the file (from 1); A B C D by step 2 of 4.10, normals outward. VR_i = A x + B y + C z + D at V: negative (green) below the plane, positive (red) above.',
+      }),
+      nav,
+      t,
+    );
   }
 
   function draw() {
@@ -256,7 +406,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const orientChanged = next.orient !== p.orient;
     Object.assign(p, next);
     orientInput.checked = p.orient;
-    if (bodyChanged) load(); else if (raw && orientChanged) setBody(raw); else if (body) shown();
+    if (bodyChanged) load();
+    else if (raw && orientChanged) setBody(raw);
+    else if (body) shown();
   });
 
   // Keyboard on the drawing: arrows move V in the drawn plane, Page Up / Page Down along the
@@ -266,17 +418,33 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     onArrow: (dx, dy) => keyMove([dx, dy, 0]),
     onKey: (e) => {
       if (!body) return false;
-      if (e.key === 'PageUp' || e.key === 'PageDown') { keyMove([0, 0, (e.key === 'PageUp' ? 1 : -1) * (e.shiftKey ? 10 : 1)]); return true; }
-      if (e.key === 'Home' || e.key === 'c') { p.test = []; save(); showTest(); renderTest(); draw(); say(); return true; }
+      if (e.key === 'PageUp' || e.key === 'PageDown') {
+        keyMove([0, 0, (e.key === 'PageUp' ? 1 : -1) * (e.shiftKey ? 10 : 1)]);
+        return true;
+      }
+      if (e.key === 'Home' || e.key === 'c') {
+        p.test = [];
+        save();
+        showTest();
+        renderTest();
+        draw();
+        say();
+        return true;
+      }
       return false;
     },
   });
   function keyMove(d: [number, number, number]) {
     if (!body) return;
     p.test = moveTestPoint(testPoint(), d, p.drop as DropAxis, testStep(body.size));
-    save(); showTest(); renderTest(); draw(); say();
+    save();
+    showTest();
+    renderTest();
+    draw();
+    say();
   }
   const say = () => keys.announce(verdict.textContent ?? '');
 
-  if (p.body === 'file') void restoreFile(); else load();
+  if (p.body === 'file') void restoreFile();
+  else load();
 }

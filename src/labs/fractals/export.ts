@@ -1,6 +1,16 @@
 // PNG export at a chosen resolution, larger than the screen: the view's area is rendered again
 // at that size in tiles on the workers (the page stays responsive), assembled, and saved.
-import { TileScheduler, placeTile, defaultTileShape, palette, colorize, colorizeSmooth, viewProblem, type FractalView, type PaletteName } from '../../fractal/index.ts';
+import {
+  TileScheduler,
+  placeTile,
+  defaultTileShape,
+  palette,
+  colorize,
+  colorizeSmooth,
+  viewProblem,
+  type FractalView,
+  type PaletteName,
+} from '../../fractal/index.ts';
 import { webWorker, workerCount } from './panel.ts';
 import { EXPORT_MAX_SIDE } from './params.ts';
 
@@ -13,8 +23,11 @@ export interface ExportJob {
  * `progress` gets the share of tiles done.
  */
 export function exportPng(
-  v: FractalView, palName: PaletteName, smooth: boolean,
-  progress: (share: number) => void, done: (r: { blob: Blob } | { error: string }) => void,
+  v: FractalView,
+  palName: PaletteName,
+  smooth: boolean,
+  progress: (share: number) => void,
+  done: (r: { blob: Blob } | { error: string }) => void,
 ): ExportJob {
   const problem = viewProblem(v, { maxSide: EXPORT_MAX_SIDE, maxPixels: EXPORT_MAX_SIDE * EXPORT_MAX_SIDE });
   if (problem) {
@@ -31,7 +44,9 @@ export function exportPng(
   }
   const pal = palette(palName, v.m);
   const scheduler = new TileScheduler(webWorker, workerCount());
-  let tilesDone = 0, total = 0, cancelled = false;
+  let tilesDone = 0,
+    total = 0,
+    cancelled = false;
   let scratch = new Uint32Array(0);
   const [tw, th] = defaultTileShape(v);
   const finish = () => scheduler.dispose();
@@ -44,7 +59,8 @@ export function exportPng(
       const n = res.tile.w * res.tile.h;
       if (scratch.length < n) scratch = new Uint32Array(n);
       const col = scratch.subarray(0, n);
-      if (smooth && res.smooth) colorizeSmooth(res.smooth, pal, col); else colorize(res.counts, pal, col);
+      if (smooth && res.smooth) colorizeSmooth(res.smooth, pal, col);
+      else colorize(res.counts, pal, col);
       placeTile(pixels, width, height, res.tile, col);
       tilesDone++;
       if (total === 0) total = Math.ceil(width / tw) * Math.ceil(height / th);

@@ -82,7 +82,8 @@ export class GlFractal {
     this.resize(v.width, v.height);
     const gl = this.view.gl;
     gl.viewport(0, 0, v.width, v.height);
-    const texW = Math.min(1024, pal.length), texH = Math.ceil(pal.length / 1024);
+    const texW = Math.min(1024, pal.length),
+      texH = Math.ceil(pal.length / 1024);
     const texels = new Uint8Array(texW * texH * 4);
     texels.set(new Uint8Array(pal.buffer, pal.byteOffset, pal.length * 4));
     gl.activeTexture(gl.TEXTURE0);

@@ -2,7 +2,17 @@
 // (wheel zoom, drag pan, shift-drag rectangle, Reset, Back/Forward), c picked on the Mandelbrot
 // view, a WebGL (float32) rendering compared pixel by pixel, and PNG export at any resolution.
 import './fractals.css';
-import { escapeCount, palette, colorize, PALETTES, PALETTE_LABELS, float32Exhausted, type FractalKind, type FractalView, type PaletteName } from '../../fractal/index.ts';
+import {
+  escapeCount,
+  palette,
+  colorize,
+  PALETTES,
+  PALETTE_LABELS,
+  float32Exhausted,
+  type FractalKind,
+  type FractalView,
+  type PaletteName,
+} from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { diffFramebuffers } from '../../raster/diff.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
@@ -35,25 +45,37 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   root.append(
     h('h1', { text: 'Lab 8: Mandelbrot and Julia sets' }),
-    h('p', { class: 'lead', text: 'Each pixel (x0, y0) is mapped to u0 + i·v0 by formula (1), y0 counted from the bottom row, and coloured by k from the procedure of 8.3 (k = m: the sequence stayed below eps). Wheel: zoom about the cursor. Drag: pan. Shift-drag: zoom into a rectangle. Click on the Mandelbrot view (or hold Alt and hover) to pick Julia’s c. Keyboard: Tab to a view, then + / − zoom, arrows pan, Enter picks the centre, R resets. Back/Forward walk the views.' }),
+    h('p', {
+      class: 'lead',
+      text: 'Each pixel (x0, y0) is mapped to u0 + i·v0 by formula (1), y0 counted from the bottom row, and coloured by k from the procedure of 8.3 (k = m: the sequence stayed below eps). Wheel: zoom about the cursor. Drag: pan. Shift-drag: zoom into a rectangle. Click on the Mandelbrot view (or hold Alt and hover) to pick Julia’s c. Keyboard: Tab to a view, then + / − zoom, arrows pan, Enter picks the centre, R resets. Back/Forward walk the views.',
+    }),
   );
 
   // --- toolbar -----------------------------------------------------------------------------
-  const palSelect = select('palette', PALETTES.map((n) => [n, PALETTE_LABELS[n]] as [string, string]), p.palette, (v) => {
-    p.palette = v as PaletteName;
-    save(false);
-    for (const k of KINDS) panels[k].setPalette(pal(), p.smooth);
-  });
+  const palSelect = select(
+    'palette',
+    PALETTES.map((n) => [n, PALETTE_LABELS[n]] as [string, string]),
+    p.palette,
+    (v) => {
+      p.palette = v as PaletteName;
+      save(false);
+      for (const k of KINDS) panels[k].setPalette(pal(), p.smooth);
+    },
+  );
   const smoothBox = checkbox('smooth colouring (continuous escape value)', p.smooth, (on) => {
     p.smooth = on;
     save(false);
     for (const k of KINDS) panels[k].setPalette(pal(), p.smooth);
   });
-  const resetBtn = button('Reset', () => {
-    Object.assign(p, defaults(schema));
-    save(true);
-    applyAll();
-  }, { id: 'fractal-reset', title: 'back to the assignment’s two examples' });
+  const resetBtn = button(
+    'Reset',
+    () => {
+      Object.assign(p, defaults(schema));
+      save(true);
+      applyAll();
+    },
+    { id: 'fractal-reset', title: 'back to the assignment’s two examples' },
+  );
   root.append(h('div', { class: 'panel fractal-toolbar' }, palSelect, smoothBox, resetBtn));
 
   // --- the two views ---------------------------------------------------------------------
@@ -77,13 +99,18 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       onView: onView(kind),
       onPick: kind === 'mandelbrot' ? (x0, y0, live) => pickC(x0, y0, live) : undefined,
       onRendered: () => onRendered(kind),
-      home: () => { const d = defaults(schema) as Params; return { ...viewOf(d, kind), cRe: p.c[0], cIm: p.c[1] }; },
+      home: () => {
+        const d = defaults(schema) as Params;
+        return { ...viewOf(d, kind), cRe: p.c[0], cIm: p.c[1] };
+      },
       overlay: kind === 'mandelbrot' ? (o, cv, v) => drawCMarker(o, cv, v) : undefined,
     });
     panels[kind] = panel;
     const fields = viewFields(kind);
     row.append(
-      h('section', { class: 'panel fractal-view', id: `${kind}-section` },
+      h(
+        'section',
+        { class: 'panel fractal-view', id: `${kind}-section` },
         h('h2', { text: kind === 'mandelbrot' ? 'Mandelbrot set: c = u0 + i·v0, z0 = 0' : 'Julia set: z0 = u0 + i·v0, c entered' }),
         fields,
         kind === 'julia' ? verdict : null,
@@ -99,32 +126,129 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const changed = () => {
       save(false);
       panels[kind].render(viewOf(p, kind));
-      if (kind === 'mandelbrot') { updateVerdict(); panels.mandelbrot.refreshOverlay(); }
+      if (kind === 'mandelbrot') {
+        updateVerdict();
+        panels.mandelbrot.refreshOverlay();
+      }
     };
     const key = <K extends keyof Params>(k: string) => k as K;
     const pairKey = (s: 'u' | 'v' | 'size') => key<'mu'>(`${pre}${s}`);
     const f = {
-      eps: numberField('eps', p[key<'meps'>(`${pre}eps`)], (x) => { p[key<'meps'>(`${pre}eps`)] = x; changed(); }, { id: `${pre}-eps`, min: 1e-300, max: MAX_EPS, width: '5em' }),
-      m: numberField('m', p[key<'mm'>(`${pre}m`)], (x) => { p[key<'mm'>(`${pre}m`)] = x; changed(); }, { id: `${pre}-m`, min: 1, max: 100000, int: true, width: '5em' }),
-      uMin: numberField('u_min', p[pairKey('u')][0], (x) => { p[pairKey('u')] = [x, p[pairKey('u')][1]]; changed(); }, { id: `${pre}-umin`, min: -MAX_COORD, max: MAX_COORD, width: '9em' }),
-      uMax: numberField('u_max', p[pairKey('u')][1], (x) => { p[pairKey('u')] = [p[pairKey('u')][0], x]; changed(); }, { id: `${pre}-umax`, min: -MAX_COORD, max: MAX_COORD, width: '9em' }),
-      vMin: numberField('v_min', p[pairKey('v')][0], (x) => { p[pairKey('v')] = [x, p[pairKey('v')][1]]; changed(); }, { id: `${pre}-vmin`, min: -MAX_COORD, max: MAX_COORD, width: '9em' }),
-      vMax: numberField('v_max', p[pairKey('v')][1], (x) => { p[pairKey('v')] = [p[pairKey('v')][0], x]; changed(); }, { id: `${pre}-vmax`, min: -MAX_COORD, max: MAX_COORD, width: '9em' }),
-      w: numberField('x_max', p[pairKey('size')][0], (x) => { p[pairKey('size')] = [x, p[pairKey('size')][1]]; changed(); }, { id: `${pre}-w`, min: 1, max: PAGE_MAX_SIDE, int: true, width: '4.5em' }),
-      hh: numberField('y_max', p[pairKey('size')][1], (x) => { p[pairKey('size')] = [p[pairKey('size')][0], x]; changed(); }, { id: `${pre}-h`, min: 1, max: PAGE_MAX_SIDE, int: true, width: '4.5em' }),
+      eps: numberField(
+        'eps',
+        p[key<'meps'>(`${pre}eps`)],
+        (x) => {
+          p[key<'meps'>(`${pre}eps`)] = x;
+          changed();
+        },
+        { id: `${pre}-eps`, min: 1e-300, max: MAX_EPS, width: '5em' },
+      ),
+      m: numberField(
+        'm',
+        p[key<'mm'>(`${pre}m`)],
+        (x) => {
+          p[key<'mm'>(`${pre}m`)] = x;
+          changed();
+        },
+        { id: `${pre}-m`, min: 1, max: 100000, int: true, width: '5em' },
+      ),
+      uMin: numberField(
+        'u_min',
+        p[pairKey('u')][0],
+        (x) => {
+          p[pairKey('u')] = [x, p[pairKey('u')][1]];
+          changed();
+        },
+        { id: `${pre}-umin`, min: -MAX_COORD, max: MAX_COORD, width: '9em' },
+      ),
+      uMax: numberField(
+        'u_max',
+        p[pairKey('u')][1],
+        (x) => {
+          p[pairKey('u')] = [p[pairKey('u')][0], x];
+          changed();
+        },
+        { id: `${pre}-umax`, min: -MAX_COORD, max: MAX_COORD, width: '9em' },
+      ),
+      vMin: numberField(
+        'v_min',
+        p[pairKey('v')][0],
+        (x) => {
+          p[pairKey('v')] = [x, p[pairKey('v')][1]];
+          changed();
+        },
+        { id: `${pre}-vmin`, min: -MAX_COORD, max: MAX_COORD, width: '9em' },
+      ),
+      vMax: numberField(
+        'v_max',
+        p[pairKey('v')][1],
+        (x) => {
+          p[pairKey('v')] = [p[pairKey('v')][0], x];
+          changed();
+        },
+        { id: `${pre}-vmax`, min: -MAX_COORD, max: MAX_COORD, width: '9em' },
+      ),
+      w: numberField(
+        'x_max',
+        p[pairKey('size')][0],
+        (x) => {
+          p[pairKey('size')] = [x, p[pairKey('size')][1]];
+          changed();
+        },
+        { id: `${pre}-w`, min: 1, max: PAGE_MAX_SIDE, int: true, width: '4.5em' },
+      ),
+      hh: numberField(
+        'y_max',
+        p[pairKey('size')][1],
+        (x) => {
+          p[pairKey('size')] = [p[pairKey('size')][0], x];
+          changed();
+        },
+        { id: `${pre}-h`, min: 1, max: PAGE_MAX_SIDE, int: true, width: '4.5em' },
+      ),
     };
     el.append(h('div', {}, f.eps.el, f.m.el, f.w.el, f.hh.el), h('div', {}, f.uMin.el, f.uMax.el), h('div', {}, f.vMin.el, f.vMax.el));
-    let cRe: ReturnType<typeof numberField> | null = null, cIm: ReturnType<typeof numberField> | null = null;
+    let cRe: ReturnType<typeof numberField> | null = null,
+      cIm: ReturnType<typeof numberField> | null = null;
     if (kind === 'julia') {
-      const cChanged = () => { save(false); panels.julia.render(viewOf(p, 'julia')); updateVerdict(); panels.mandelbrot.refreshOverlay(); };
-      cRe = numberField('c_real', p.c[0], (x) => { p.c = [x, p.c[1]]; cChanged(); }, { id: 'c-re', min: -MAX_COORD, max: MAX_COORD, width: '9em' });
-      cIm = numberField('c_imag', p.c[1], (x) => { p.c = [p.c[0], x]; cChanged(); }, { id: 'c-im', min: -MAX_COORD, max: MAX_COORD, width: '9em' });
+      const cChanged = () => {
+        save(false);
+        panels.julia.render(viewOf(p, 'julia'));
+        updateVerdict();
+        panels.mandelbrot.refreshOverlay();
+      };
+      cRe = numberField(
+        'c_real',
+        p.c[0],
+        (x) => {
+          p.c = [x, p.c[1]];
+          cChanged();
+        },
+        { id: 'c-re', min: -MAX_COORD, max: MAX_COORD, width: '9em' },
+      );
+      cIm = numberField(
+        'c_imag',
+        p.c[1],
+        (x) => {
+          p.c = [p.c[0], x];
+          cChanged();
+        },
+        { id: 'c-im', min: -MAX_COORD, max: MAX_COORD, width: '9em' },
+      );
       el.append(h('div', {}, cRe.el, cIm.el));
     }
     fieldSync[kind] = () => {
       const v = viewOf(p, kind);
-      f.eps.set(v.eps); f.m.set(v.m); f.uMin.set(v.uMin); f.uMax.set(v.uMax); f.vMin.set(v.vMin); f.vMax.set(v.vMax); f.w.set(v.width); f.hh.set(v.height);
-      cRe?.set(p.c[0]); cIm?.set(p.c[1]);
+      f.eps.set(v.eps);
+      f.m.set(v.m);
+      f.uMin.set(v.uMin);
+      f.uMax.set(v.uMax);
+      f.vMin.set(v.vMin);
+      f.vMax.set(v.vMax);
+      f.w.set(v.width);
+      f.hh.set(v.height);
+      cRe?.set(p.c[0]);
+      cIm?.set(p.c[1]);
     };
     return el;
   }
@@ -147,7 +271,14 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const [x, y] = cv.toCss(fx, fy);
     o.lineWidth = 3;
     o.strokeStyle = 'rgba(0,0,0,0.7)';
-    const cross = () => { o.beginPath(); o.moveTo(x - 7, y); o.lineTo(x + 7, y); o.moveTo(x, y - 7); o.lineTo(x, y + 7); o.stroke(); };
+    const cross = () => {
+      o.beginPath();
+      o.moveTo(x - 7, y);
+      o.lineTo(x + 7, y);
+      o.moveTo(x, y - 7);
+      o.lineTo(x, y + 7);
+      o.stroke();
+    };
     cross();
     o.lineWidth = 1.5;
     o.strokeStyle = '#ff3bd4';
@@ -179,11 +310,34 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const compareText = h('div', { id: 'gl-compare', class: 'fractal-compare-text' });
   const compareBtn = button('Compare now', () => compare(true), { class: 'small' });
   root.append(
-    h('section', { class: 'panel', id: 'compare-section' },
+    h(
+      'section',
+      { class: 'panel', id: 'compare-section' },
       h('h2', { text: 'WebGL fragment shader, the same procedure in float32' }),
-      h('div', {}, select('compare', [['mandelbrot', 'Mandelbrot view'], ['julia', 'Julia view']], compareKind, (v) => { compareKind = v as FractalKind; compare(true); }), compareBtn),
+      h(
+        'div',
+        {},
+        select(
+          'compare',
+          [
+            ['mandelbrot', 'Mandelbrot view'],
+            ['julia', 'Julia view'],
+          ],
+          compareKind,
+          (v) => {
+            compareKind = v as FractalKind;
+            compare(true);
+          },
+        ),
+        compareBtn,
+      ),
       compareText,
-      h('div', { class: 'fractal-row' }, h('figure', {}, glHolder, h('figcaption', { class: 'muted', text: 'WebGL (float32)' })), h('figure', {}, diffHolder, h('figcaption', { class: 'muted', text: 'differing pixels in magenta' }))),
+      h(
+        'div',
+        { class: 'fractal-row' },
+        h('figure', {}, glHolder, h('figcaption', { class: 'muted', text: 'WebGL (float32)' })),
+        h('figure', {}, diffHolder, h('figcaption', { class: 'muted', text: 'differing pixels in magenta' })),
+      ),
     ),
   );
 
@@ -196,12 +350,13 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       return;
     }
     if (!force && v.width * v.height * v.m > GL_AUTO_BUDGET) {
-      compareText.textContent = `This view is a lot of work for WebGL here (software rendering, up to ${(v.width * v.height * v.m / 1e6).toFixed(0)} M iterations), so it is not compared automatically: press “Compare now”.`;
+      compareText.textContent = `This view is a lot of work for WebGL here (software rendering, up to ${((v.width * v.height * v.m) / 1e6).toFixed(0)} M iterations), so it is not compared automatically: press “Compare now”.`;
       return;
     }
     if (!gl && !glError) {
       const g = GlFractal.create(v.width, v.height);
-      if ('error' in g) glError = g.error; else gl = g;
+      if ('error' in g) glError = g.error;
+      else gl = g;
     }
     if (!gl) {
       compareText.textContent = glError ?? 'WebGL2 is not available.';
@@ -243,22 +398,69 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   let exportSize: [number, number] = [p.msize[0] * 4, p.msize[1] * 4];
   let job: ExportJob | null = null;
   const exportStatus = h('span', { class: 'muted', id: 'export-status' });
-  const ew = numberField('width', exportSize[0], (x) => (exportSize = [x, exportSize[1]]), { id: 'export-w', min: 1, max: EXPORT_MAX_SIDE, int: true, width: '5em' });
-  const eh = numberField('height', exportSize[1], (x) => (exportSize = [exportSize[0], x]), { id: 'export-h', min: 1, max: EXPORT_MAX_SIDE, int: true, width: '5em' });
+  const ew = numberField('width', exportSize[0], (x) => (exportSize = [x, exportSize[1]]), {
+    id: 'export-w',
+    min: 1,
+    max: EXPORT_MAX_SIDE,
+    int: true,
+    width: '5em',
+  });
+  const eh = numberField('height', exportSize[1], (x) => (exportSize = [exportSize[0], x]), {
+    id: 'export-h',
+    min: 1,
+    max: EXPORT_MAX_SIDE,
+    int: true,
+    width: '5em',
+  });
   const scaleExport = () => {
     const v = panels[exportKind].current;
     exportSize = [Math.min(EXPORT_MAX_SIDE, v.width * 4), Math.min(EXPORT_MAX_SIDE, v.height * 4)];
-    ew.set(exportSize[0]); eh.set(exportSize[1]);
+    ew.set(exportSize[0]);
+    eh.set(exportSize[1]);
   };
-  const cancelBtn = button('Cancel', () => { job?.cancel(); job = null; exportStatus.textContent = 'cancelled'; }, { class: 'small' });
+  const cancelBtn = button(
+    'Cancel',
+    () => {
+      job?.cancel();
+      job = null;
+      exportStatus.textContent = 'cancelled';
+    },
+    { class: 'small' },
+  );
   root.append(
-    h('section', { class: 'panel', id: 'export-section' },
+    h(
+      'section',
+      { class: 'panel', id: 'export-section' },
       h('h2', { text: 'Export as PNG' }),
-      h('div', {},
-        select('view', [['mandelbrot', 'Mandelbrot view'], ['julia', 'Julia view']], exportKind, (v) => { exportKind = v as FractalKind; scaleExport(); }),
-        ew.el, eh.el, button('4× the view', scaleExport, { class: 'small' }), ' ',
-        button('Render and save PNG', startExport, { id: 'export-png', class: 'primary' }), ' ', cancelBtn, ' ', exportStatus),
-      h('p', { class: 'muted', text: `The same area rendered again at this resolution (up to ${EXPORT_MAX_SIDE}×${EXPORT_MAX_SIDE}) in tiles on the workers, so the page keeps responding.` }),
+      h(
+        'div',
+        {},
+        select(
+          'view',
+          [
+            ['mandelbrot', 'Mandelbrot view'],
+            ['julia', 'Julia view'],
+          ],
+          exportKind,
+          (v) => {
+            exportKind = v as FractalKind;
+            scaleExport();
+          },
+        ),
+        ew.el,
+        eh.el,
+        button('4× the view', scaleExport, { class: 'small' }),
+        ' ',
+        button('Render and save PNG', startExport, { id: 'export-png', class: 'primary' }),
+        ' ',
+        cancelBtn,
+        ' ',
+        exportStatus,
+      ),
+      h('p', {
+        class: 'muted',
+        text: `The same area rendered again at this resolution (up to ${EXPORT_MAX_SIDE}×${EXPORT_MAX_SIDE}) in tiles on the workers, so the page keeps responding.`,
+      }),
     ),
   );
   function startExport(): void {
@@ -266,12 +468,21 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const v = { ...panels[exportKind].current, width: exportSize[0], height: exportSize[1] };
     const t0 = performance.now();
     exportStatus.textContent = 'rendering… 0 %';
-    job = exportPng(v, pal(), p.smooth, (s) => (exportStatus.textContent = `rendering… ${Math.round(s * 100)} %`), (r) => {
-      job = null;
-      if ('error' in r) { exportStatus.textContent = `Cannot export: ${r.error}.`; return; }
-      exportStatus.textContent = `saved ${v.width}×${v.height} (${(r.blob.size / 1e6).toFixed(1)} MB) in ${((performance.now() - t0) / 1000).toFixed(1)} s`;
-      download(r.blob, `${v.kind}-${v.width}x${v.height}.png`);
-    });
+    job = exportPng(
+      v,
+      pal(),
+      p.smooth,
+      (s) => (exportStatus.textContent = `rendering… ${Math.round(s * 100)} %`),
+      (r) => {
+        job = null;
+        if ('error' in r) {
+          exportStatus.textContent = `Cannot export: ${r.error}.`;
+          return;
+        }
+        exportStatus.textContent = `saved ${v.width}×${v.height} (${(r.blob.size / 1e6).toFixed(1)} MB) in ${((performance.now() - t0) / 1000).toFixed(1)} s`;
+        download(r.blob, `${v.kind}-${v.width}x${v.height}.png`);
+      },
+    );
   }
 
   // --- state changes from outside (Back/Forward, edited URL) --------------------------------
@@ -283,7 +494,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       fieldSync[k]();
       const v = viewOf(p, k);
       const again = force || panels[k].setPaletteQuiet(pal(), p.smooth);
-      if (again || viewKey(v) !== viewKey(panels[k].current) || panels[k].state === 'invalid' || panels[k].state === 'rendering') panels[k].render(v);
+      if (again || viewKey(v) !== viewKey(panels[k].current) || panels[k].state === 'invalid' || panels[k].state === 'rendering')
+        panels[k].render(v);
     }
     panels.mandelbrot.refreshOverlay();
     updateVerdict();

@@ -2,8 +2,21 @@
 // first, cancelled when the view changes), wheel zoom about the cursor, drag to pan, shift-drag a
 // rectangle to zoom into it, click to pick a point. Pure view arithmetic lives in src/fractal/view.ts.
 import {
-  TileScheduler, placeTile, palette, colorize, colorizeSmooth, zoomAbout, panBy, zoomToRect, float64Exhausted,
-  planePoint, viewProblem, type FractalView, type PaletteName, type TileResult, type TileWorker,
+  TileScheduler,
+  placeTile,
+  palette,
+  colorize,
+  colorizeSmooth,
+  zoomAbout,
+  panBy,
+  zoomToRect,
+  float64Exhausted,
+  planePoint,
+  viewProblem,
+  type FractalView,
+  type PaletteName,
+  type TileResult,
+  type TileWorker,
 } from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
@@ -18,7 +31,9 @@ export function webWorker(onError?: (message: string) => void): TileWorker {
   };
   return {
     post: (req) => w.postMessage(req),
-    onResult: (fn) => { w.onmessage = (e: MessageEvent<TileResult>) => fn(e.data); },
+    onResult: (fn) => {
+      w.onmessage = (e: MessageEvent<TileResult>) => fn(e.data);
+    },
     terminate: () => w.terminate(),
   };
 }
@@ -69,7 +84,12 @@ export class FractalPanel {
   /** Counts of the last complete fine pass (for the WebGL comparison). */
   doneCounts: Uint32Array | null = null;
 
-  constructor(view: FractalView, palName: PaletteName, smooth: boolean, private opts: PanelOptions) {
+  constructor(
+    view: FractalView,
+    palName: PaletteName,
+    smooth: boolean,
+    private opts: PanelOptions,
+  ) {
     this.view = { ...view };
     this.palName = palName;
     this.smooth = smooth;
@@ -82,13 +102,23 @@ export class FractalPanel {
     this.cv.canvas.style.cursor = 'crosshair';
     this.cv.canvas.style.touchAction = 'none';
     this.cv.addOverlay((o) => this.drawOverlay(o));
-    this.scheduler = new TileScheduler(() => webWorker((msg) => {
-      this.status.textContent = `Not drawn: ${msg}.`;
-      this.status.classList.add('bad');
-    }), workerCount());
+    this.scheduler = new TileScheduler(
+      () =>
+        webWorker((msg) => {
+          this.status.textContent = `Not drawn: ${msg}.`;
+          this.status.classList.add('bad');
+        }),
+      workerCount(),
+    );
     this.status = h('div', { class: 'fractal-status muted', 'aria-live': 'polite' });
     this.coords = h('div', { class: 'fractal-coords mono muted', text: '\u00a0' });
-    this.element = h('div', { class: 'fractal-panel', 'data-kind': view.kind, 'data-state': 'rendering' }, this.cv.element, this.coords, this.status);
+    this.element = h(
+      'div',
+      { class: 'fractal-panel', 'data-kind': view.kind, 'data-state': 'rendering' },
+      this.cv.element,
+      this.coords,
+      this.status,
+    );
     this.listen();
   }
 
@@ -165,7 +195,8 @@ export class FractalPanel {
         const it = s.iterations >= 1e6 ? `${(s.iterations / 1e6).toFixed(1)} M` : `${Math.round(s.iterations / 1e3)} k`;
         this.status.textContent = `${v.width}×${v.height} in ${Math.round(s.ms)} ms on ${this.scheduler.size} worker${this.scheduler.size > 1 ? 's' : ''} (${s.tiles} tiles, ${it} iterations of the procedure)`;
         if (float64Exhausted(v)) {
-          this.status.textContent += '. Beyond float64: neighbouring pixels here share a point, so the blocks are a precision limit, not the set.';
+          this.status.textContent +=
+            '. Beyond float64: neighbouring pixels here share a point, so the blocks are a precision limit, not the set.';
           this.status.classList.add('bad');
           this.element.dataset.limit = 'float64';
         }
@@ -210,7 +241,8 @@ export class FractalPanel {
   private propose(v: FractalView, how: ViewChange, commit: boolean): void {
     if (!(Math.max(v.uMax - v.uMin, v.vMax - v.vMin) <= 1e6)) return; // zoomed far out: nothing more to see
     if (float64Exhausted(v)) {
-      this.status.textContent = 'Zoom limit: here neighbouring pixels would map to the same float64 number (the pixel step is below 16 units in the last place), so the image would turn blocky. This is as deep as double precision goes.';
+      this.status.textContent =
+        'Zoom limit: here neighbouring pixels would map to the same float64 number (the pixel step is below 16 units in the last place), so the image would turn blocky. This is as deep as double precision goes.';
       this.status.classList.add('bad');
       this.element.dataset.limit = 'float64';
       return;
@@ -221,26 +253,33 @@ export class FractalPanel {
 
   /** The rectangle of a shift-drag, widened to the view's aspect so that the area is not stretched. */
   private aspectRect(fx0: number, fy0: number, fx1: number, fy1: number): [number, number, number, number] {
-    let w = Math.abs(fx1 - fx0), hh = Math.abs(fy1 - fy0);
+    let w = Math.abs(fx1 - fx0),
+      hh = Math.abs(fy1 - fy0);
     const aspect = this.view.width / this.view.height;
-    if (w / Math.max(hh, 1e-9) < aspect) w = hh * aspect; else hh = w / aspect;
-    const cx = (fx0 + fx1) / 2, cy = (fy0 + fy1) / 2;
+    if (w / Math.max(hh, 1e-9) < aspect) w = hh * aspect;
+    else hh = w / aspect;
+    const cx = (fx0 + fx1) / 2,
+      cy = (fy0 + fy1) / 2;
     return [cx - w / 2, cy - hh / 2, cx + w / 2, cy + hh / 2];
   }
 
   private listen(): void {
     const c = this.cv.canvas;
-    c.addEventListener('wheel', (e) => {
-      e.preventDefault();
-      const p = this.cv.toPixel(e);
-      const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaMode === 2 ? e.deltaY * 400 : e.deltaY;
-      const factor = Math.exp(Math.max(-300, Math.min(300, dy)) * 0.002);
-      // one history entry per wheel gesture: the first event pushes, the ones that follow replace
-      this.propose(zoomAbout(this.view, p.fx, p.fy, factor), 'zoom', !this.wheelGesture);
-      this.wheelGesture = true;
-      clearTimeout(this.wheelTimer);
-      this.wheelTimer = window.setTimeout(() => (this.wheelGesture = false), 400);
-    }, { passive: false });
+    c.addEventListener(
+      'wheel',
+      (e) => {
+        e.preventDefault();
+        const p = this.cv.toPixel(e);
+        const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaMode === 2 ? e.deltaY * 400 : e.deltaY;
+        const factor = Math.exp(Math.max(-300, Math.min(300, dy)) * 0.002);
+        // one history entry per wheel gesture: the first event pushes, the ones that follow replace
+        this.propose(zoomAbout(this.view, p.fx, p.fy, factor), 'zoom', !this.wheelGesture);
+        this.wheelGesture = true;
+        clearTimeout(this.wheelTimer);
+        this.wheelTimer = window.setTimeout(() => (this.wheelGesture = false), 400);
+      },
+      { passive: false },
+    );
     c.addEventListener('pointerdown', (e) => {
       if (e.button !== 0) return;
       const p = this.cv.toPixel(e);
@@ -302,8 +341,21 @@ export class FractalPanel {
     // keyboard: + / − zoom about the centre, arrows pan by a tenth of the view (Shift: half),
     // Enter picks the centre, R / Home back to the example; the centre is marked while in use
     c.parentElement?.classList.add('kb-canvas');
-    const setKeyboard = (on: boolean) => { if (on !== this.keyboard) { this.keyboard = on; this.cv.drawOverlay(); } };
-    c.addEventListener('focus', () => { let v = false; try { v = c.matches(':focus-visible'); } catch { v = false; } setKeyboard(v); });
+    const setKeyboard = (on: boolean) => {
+      if (on !== this.keyboard) {
+        this.keyboard = on;
+        this.cv.drawOverlay();
+      }
+    };
+    c.addEventListener('focus', () => {
+      let v = false;
+      try {
+        v = c.matches(':focus-visible');
+      } catch {
+        v = false;
+      }
+      setKeyboard(v);
+    });
     c.addEventListener('blur', () => setKeyboard(false));
     c.addEventListener('pointerdown', () => setKeyboard(false));
     c.addEventListener('keydown', (e) => {
@@ -312,22 +364,48 @@ export class FractalPanel {
       const f = e.shiftKey ? 2 : 10;
       const pan = (dx: number, dy: number) => this.propose(panBy(this.view, dx, dy), 'pan', true);
       switch (e.key) {
-        case '+': case '=': this.propose(zoomAbout(this.view, w / 2, hh / 2, 0.8), 'zoom', true); break;
-        case '-': case '_': this.propose(zoomAbout(this.view, w / 2, hh / 2, 1.25), 'zoom', true); break;
-        case 'ArrowLeft': pan(w / f, 0); break; // the content moves right: we look further left
-        case 'ArrowRight': pan(-w / f, 0); break;
-        case 'ArrowUp': pan(0, -hh / f); break;
-        case 'ArrowDown': pan(0, hh / f); break;
-        case 'Enter': this.opts.onPick?.(Math.floor(w / 2), Math.floor(hh / 2), false); break;
-        case 'r': case 'R': case 'Home': { const v = this.opts.home?.(); if (!v) return; this.propose(v, 'zoom', true); break; }
-        default: return;
+        case '+':
+        case '=':
+          this.propose(zoomAbout(this.view, w / 2, hh / 2, 0.8), 'zoom', true);
+          break;
+        case '-':
+        case '_':
+          this.propose(zoomAbout(this.view, w / 2, hh / 2, 1.25), 'zoom', true);
+          break;
+        case 'ArrowLeft':
+          pan(w / f, 0);
+          break; // the content moves right: we look further left
+        case 'ArrowRight':
+          pan(-w / f, 0);
+          break;
+        case 'ArrowUp':
+          pan(0, -hh / f);
+          break;
+        case 'ArrowDown':
+          pan(0, hh / f);
+          break;
+        case 'Enter':
+          this.opts.onPick?.(Math.floor(w / 2), Math.floor(hh / 2), false);
+          break;
+        case 'r':
+        case 'R':
+        case 'Home': {
+          const v = this.opts.home?.();
+          if (!v) return;
+          this.propose(v, 'zoom', true);
+          break;
+        }
+        default:
+          return;
       }
       e.preventDefault();
       setKeyboard(true);
     });
     c.addEventListener('pointerup', (e) => end(e, false));
     c.addEventListener('pointercancel', (e) => end(e, true));
-    c.addEventListener('pointerleave', () => { if (!this.drag) this.coords.textContent = '\u00a0'; });
+    c.addEventListener('pointerleave', () => {
+      if (!this.drag) this.coords.textContent = '\u00a0';
+    });
   }
 
   dispose(): void {

@@ -27,13 +27,15 @@ const sizeParam = (def: [number, number]) => ({
   parse: (t: string) => {
     const m = /^(\d+)x(\d+)$/.exec(t.trim());
     if (!m) return null;
-    const w = Number(m[1]), h = Number(m[2]);
+    const w = Number(m[1]),
+      h = Number(m[2]);
     return w >= 1 && h >= 1 && w <= PAGE_MAX_SIDE && h <= PAGE_MAX_SIDE ? ([w, h] as [number, number]) : null;
   },
   format: (v: [number, number]) => `${v[0]}x${v[1]}`,
 });
 
-const M = example('mandelbrot'), J = example('julia');
+const M = example('mandelbrot'),
+  J = example('julia');
 /** The views' default on-screen resolutions: the height shared, the width from the area's aspect. */
 export const DEFAULT_SIZE = { mandelbrot: [480, 480] as [number, number], julia: [400, 480] as [number, number] };
 
@@ -59,7 +61,9 @@ const key = (kind: FractalKind) => (kind === 'mandelbrot' ? 'm' : 'j');
 /** The view of one set from the parameters. */
 export function viewOf(p: Params, kind: FractalKind): FractalView {
   const k = key(kind);
-  const [uMin, uMax] = p[`${k}u`], [vMin, vMax] = p[`${k}v`], [width, height] = p[`${k}size`];
+  const [uMin, uMax] = p[`${k}u`],
+    [vMin, vMax] = p[`${k}v`],
+    [width, height] = p[`${k}size`];
   return { kind, eps: p[`${k}eps`], m: p[`${k}m`], uMin, uMax, vMin, vMax, width, height, cRe: p.c[0], cIm: p.c[1] };
 }
 

@@ -46,7 +46,8 @@ export class GlLine {
 /** Compares two buffers drawn white-on-transparent: `ours` and WebGL's `gl`. */
 export function compareLines(ours: Framebuffer, gl: Framebuffer): LineComparison {
   const d = diffFramebuffers(ours, gl, { alpha: true, tolerance: 127 });
-  const oursOnly: [number, number][] = [], glOnly: [number, number][] = [];
+  const oursOnly: [number, number][] = [],
+    glOnly: [number, number][] = [];
   for (const [x, y] of d.pixels) (ours.getPixel(x, y) >>> 24 > 127 ? oursOnly : glOnly).push([x, y]);
   return { count: d.count, oursOnly, glOnly };
 }

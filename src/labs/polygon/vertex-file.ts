@@ -35,13 +35,17 @@ const NUM = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 const show = (s: string) => (s.length > 24 ? `"${s.slice(0, 21)}…"` : `"${s}"`);
 
 /** Appended to a message about a line that fits neither layout. */
-export const LAYOUTS_UNDERSTOOD = 'understood: one vertex "x y" per line (with "T x y" for the test point V and "open" if it is not closed), or the assignment\'s: the vertex count n on the first line, then n lines "x y" and optionally the "x y" of V';
+export const LAYOUTS_UNDERSTOOD =
+  'understood: one vertex "x y" per line (with "T x y" for the test point V and "open" if it is not closed), or the assignment\'s: the vertex count n on the first line, then n lines "x y" and optionally the "x y" of V';
 
 export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFileResult {
   const lines = text.replace(/^\uFEFF/, '').split(/\r\n|\r|\n/);
   const pts: Point[] = [];
-  let test: Point | null = null, open = false;
-  let count = -1, countLine = 0, testLine = 0; // the assignment layout: n from line countLine
+  let test: Point | null = null,
+    open = false;
+  let count = -1,
+    countLine = 0,
+    testLine = 0; // the assignment layout: n from line countLine
   let first = true; // no data line read yet
   const fail = (line: number, message: string): VertexFileResult => ({ ok: false, line, message });
   for (let i = 0; i < lines.length; i++) {
@@ -60,18 +64,24 @@ export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFile
       open = head === 'open';
       continue;
     }
-    if (wasFirst && words.length === 1 && NUM.test(words[0])) { // the vertex count n of the assignment layout
+    if (wasFirst && words.length === 1 && NUM.test(words[0])) {
+      // the vertex count n of the assignment layout
       const v = Number(words[0]);
       if (!Number.isInteger(v)) return fail(n, `the vertex count ${words[0]} is not a whole number`);
       if (v < 1 || v > lim.maxVertices) return fail(n, `the vertex count ${words[0]} is not 1 … ${lim.maxVertices}`);
-      count = v; countLine = n;
+      count = v;
+      countLine = n;
       continue;
     }
     const isTest = head === 't' || head === 'v' || head === 'test';
     const nums = isTest ? words.slice(1) : words;
     if (nums.length !== 2) {
-      return fail(n, nums.length === 0 && isTest ? `"${words[0]}" needs the test point's x y`
-        : `expected two numbers "x y"${isTest ? ' after T' : ''}, found ${nums.length} item${nums.length === 1 ? '' : 's'}${nums.length === 1 && !isTest ? ' (a vertex count is read only on the first line)' : ''}; ${LAYOUTS_UNDERSTOOD}`);
+      return fail(
+        n,
+        nums.length === 0 && isTest
+          ? `"${words[0]}" needs the test point's x y`
+          : `expected two numbers "x y"${isTest ? ' after T' : ''}, found ${nums.length} item${nums.length === 1 ? '' : 's'}${nums.length === 1 && !isTest ? ' (a vertex count is read only on the first line)' : ''}; ${LAYOUTS_UNDERSTOOD}`,
+      );
     }
     const xy: number[] = [];
     for (const [k, w] of nums.entries()) {
@@ -86,16 +96,25 @@ export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFile
     }
     // In the assignment layout the pair after the n vertices is the test point V (step 6 of 3.6).
     const afterCount = count >= 0 && !isTest && pts.length === count;
-    if (afterCount && testLine) return fail(n, `line ${countLine} counts ${count} vertices; after them one "x y" is the test point V (line ${testLine}), so this line is one too many`);
+    if (afterCount && testLine)
+      return fail(
+        n,
+        `line ${countLine} counts ${count} vertices; after them one "x y" is the test point V (line ${testLine}), so this line is one too many`,
+      );
     if (isTest || afterCount) {
       if (test) return fail(n, 'a second test point (only one T line is allowed)');
-      test = [xy[0], xy[1]]; testLine = n;
+      test = [xy[0], xy[1]];
+      testLine = n;
     } else {
       if (pts.length >= lim.maxVertices) return fail(n, `more than ${lim.maxVertices} vertices; the page takes at most ${lim.maxVertices}`);
       pts.push([xy[0], xy[1]]);
     }
   }
-  if (count >= 0 && pts.length < count) return fail(lines.length, `the vertex count on line ${countLine} is ${count}, but only ${pts.length} vert${pts.length === 1 ? 'ex follows' : 'ices follow'}`);
+  if (count >= 0 && pts.length < count)
+    return fail(
+      lines.length,
+      `the vertex count on line ${countLine} is ${count}, but only ${pts.length} vert${pts.length === 1 ? 'ex follows' : 'ices follow'}`,
+    );
   if (pts.length === 0 && !test) return fail(lines.length, `the file has no vertices; ${LAYOUTS_UNDERSTOOD}`);
   return { ok: true, pts, closed: !open && pts.length >= 3, test };
 }

@@ -20,7 +20,10 @@ uniform vec4 u_color;
 out vec4 outColor;
 void main() { outColor = u_color; }`;
 
-export interface GlMatrices { view: mat4; proj: mat4 }
+export interface GlMatrices {
+  view: mat4;
+  proj: mat4;
+}
 
 /**
  * lookAt + perspective matched to formula 5.9 with plane distance H and the shared viewport; the
@@ -29,7 +32,12 @@ export interface GlMatrices { view: mat4; proj: mat4 }
 export function glMatrices(eye: readonly number[], gaze: readonly number[], H: number, vp: Viewport): GlMatrices {
   const v = viewTransform(eye, gaze);
   const up = v.ok ? viewUp(v.T) : [0, 0, 1];
-  const view = mat4.lookAt(mat4.create(), eye as [number, number, number], gaze as [number, number, number], up as [number, number, number]);
+  const view = mat4.lookAt(
+    mat4.create(),
+    eye as [number, number, number],
+    gaze as [number, number, number],
+    up as [number, number, number],
+  );
   const { fovy, aspect } = glFrustum(vp, H);
   const proj = mat4.perspective(mat4.create(), fovy, aspect, nearPlane(H), H * 1e4);
   return { view, proj };
@@ -42,7 +50,8 @@ export function glPixel(m: GlMatrices, vp: Viewport, x: number, y: number, z: nu
   vec4.transformMat4(tmp, tmp, m.view);
   vec4.transformMat4(tmp, tmp, m.proj);
   if (!(tmp[3] > 0)) return null;
-  const nx = tmp[0] / tmp[3], ny = tmp[1] / tmp[3];
+  const nx = tmp[0] / tmp[3],
+    ny = tmp[1] / tmp[3];
   return [((nx + 1) / 2) * vp.width - 0.5, ((ny + 1) / 2) * vp.height - 0.5]; // window coordinates − 0.5
 }
 

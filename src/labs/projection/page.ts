@@ -29,8 +29,11 @@ import { attachOrbit, attachOrbitKeys } from './orbit.ts';
 import { formatScene, pointsOf, MAX_SCENE_POINTS } from './scene-file.ts';
 
 /** The size of both views (ours and WebGL's), in pixels. */
-export const VIEW_WIDTH = 400, VIEW_HEIGHT = 340;
-const W = VIEW_WIDTH, HGT = VIEW_HEIGHT, MAX_ROWS = 30;
+export const VIEW_WIDTH = 400,
+  VIEW_HEIGHT = 340;
+const W = VIEW_WIDTH,
+  HGT = VIEW_HEIGHT,
+  MAX_ROWS = 30;
 const DEFAULT = parseScene(DEFAULT_SCENE);
 if (!DEFAULT.ok) throw new Error('the default scene does not parse');
 
@@ -42,12 +45,16 @@ export const schema = {
   poly: {
     type: 'custom',
     default: DEFAULT.points.flat(),
-    parse: (t: string) => { const v = parseNumberList(t); return v && v.length >= 9 && v.length % 3 === 0 && v.length <= 3000 && v.every((x) => Math.abs(x) <= MAX_SCENE_COORD) ? v : null; },
+    parse: (t: string) => {
+      const v = parseNumberList(t);
+      return v && v.length >= 9 && v.length % 3 === 0 && v.length <= 3000 && v.every((x) => Math.abs(x) <= MAX_SCENE_COORD) ? v : null;
+    },
     format: (v: number[]) => formatNumberList(v),
     explain: (t: string) => {
       const v = parseNumberList(t);
       if (!v) return 'cannot be read';
-      if (v.length < 9 || v.length % 3 !== 0 || v.length > 3000) return `cannot be read (it needs 3 to 1000 vertices of 3 numbers, it has ${v.length} numbers)`;
+      if (v.length < 9 || v.length % 3 !== 0 || v.length > 3000)
+        return `cannot be read (it needs 3 to 1000 vertices of 3 numbers, it has ${v.length} numbers)`;
       return 'has a number beyond ±1e6';
     },
   },
@@ -61,7 +68,8 @@ type Params = Values<typeof schema>;
 
 /** Shown instead of a number beyond any double: a vertex with z_o a hair above 0, level with the eye. */
 const TOO_LARGE = 'too large (z_o ≈ 0)';
-const BG = rgba(255, 255, 255), SHAPE = rgba(36, 88, 198);
+const BG = rgba(255, 255, 255),
+  SHAPE = rgba(36, 88, 198);
 const AXES = [rgba(200, 50, 50), rgba(30, 140, 60), rgba(140, 60, 200)];
 const toGl = (c: number): [number, number, number, number] => [(c & 255) / 255, ((c >>> 8) & 255) / 255, ((c >>> 16) & 255) / 255, 1];
 
@@ -93,14 +101,24 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const fb = new Framebuffer(W, HGT);
   const view = new CanvasView(fb, { label: 'our projection (Bresenham lines)', exportName: 'icg-projection.png', zooms: [1, 2] });
   view.canvas.id = 'proj-canvas';
-  const glv = p.gl ? createGlView(W, HGT, 'WebGL projection (gl-matrix lookAt + perspective)') : { error: 'The WebGL view is switched off.' };
+  const glv = p.gl
+    ? createGlView(W, HGT, 'WebGL projection (gl-matrix lookAt + perspective)')
+    : { error: 'The WebGL view is switched off.' };
   let lines: GlLines | null = null;
   const glBox = h('div', { class: 'gl-box' });
   if ('error' in glv) glBox.append(h('p', { class: 'muted', text: glv.error }));
   else {
     glv.canvas.id = 'gl-canvas';
-    try { lines = new GlLines(glv); glBox.append(glv.canvas); } catch (e) { glBox.append(h('p', { class: 'notice error', text: `WebGL failed: ${String(e)}` })); }
-    ctx.onCleanup(() => { lines?.dispose(); disposeGlView(glv); });
+    try {
+      lines = new GlLines(glv);
+      glBox.append(glv.canvas);
+    } catch (e) {
+      glBox.append(h('p', { class: 'notice error', text: `WebGL failed: ${String(e)}` }));
+    }
+    ctx.onCleanup(() => {
+      lines?.dispose();
+      disposeGlView(glv);
+    });
   }
 
   const message = h('div', { id: 'proj-message' });
@@ -110,29 +128,92 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const mats = h('div', { class: 'mats', id: 'matrices' });
   const table = h('div', { id: 'projected' });
 
-  const vecFields = (key: 'eye' | 'gaze') => [0, 1, 2].map((i) => numberField(`${key === 'eye' ? 'O' : 'G'}${'xyz'[i]}`, p[key][i], (v) => { p[key][i] = v; save(); schedule(); }, { id: `${key}${'xyz'[i]}`, width: '5.5em', min: -MAX_SCENE_COORD, max: MAX_SCENE_COORD }));
-  const eyeF = vecFields('eye'), gazeF = vecFields('gaze');
-  const showSel = select('draw', ['polygon', ...BODY_NAMES].map((s) => [s, s === 'polygon' ? 'the scene polygon' : s] as [string, string]), p.show, (v) => { p.show = v; save(); loadShape(); });
+  const vecFields = (key: 'eye' | 'gaze') =>
+    [0, 1, 2].map((i) =>
+      numberField(
+        `${key === 'eye' ? 'O' : 'G'}${'xyz'[i]}`,
+        p[key][i],
+        (v) => {
+          p[key][i] = v;
+          save();
+          schedule();
+        },
+        { id: `${key}${'xyz'[i]}`, width: '5.5em', min: -MAX_SCENE_COORD, max: MAX_SCENE_COORD },
+      ),
+    );
+  const eyeF = vecFields('eye'),
+    gazeF = vecFields('gaze');
+  const showSel = select(
+    'draw',
+    ['polygon', ...BODY_NAMES].map((s) => [s, s === 'polygon' ? 'the scene polygon' : s] as [string, string]),
+    p.show,
+    (v) => {
+      p.show = v;
+      save();
+      loadShape();
+    },
+  );
   showSel.querySelector('select')!.id = 'show-select';
   const zone = h('div', { class: 'drop-zone' });
   const sceneDrop = attachFileDrop(zone, (name, text) => openFile(name, text), {
-    accept: '.txt,.scene,.obj', maxBytes: MAX_PAGE_OBJ_BYTES, label: 'Open scene or .obj…', signal: ctx.signal, onError: (m) => showMessage(m),
+    accept: '.txt,.scene,.obj',
+    maxBytes: MAX_PAGE_OBJ_BYTES,
+    label: 'Open scene or .obj…',
+    signal: ctx.signal,
+    onError: (m) => showMessage(m),
   });
   sceneDrop.input.id = 'scene-file';
-  const saveSceneBtn = button('Save scene…', () => saveScene(), { class: 'small', id: 'save-scene', title: 'download eye, gaze and the polygon (or the body) as a scene text file' });
-  const extentF = numberField('plane half-width', p.extent, (v) => { p.extent = v; save(); schedule(); }, { id: 'extent', min: 0.01, max: 1000, width: '5em' });
+  const saveSceneBtn = button('Save scene…', () => saveScene(), {
+    class: 'small',
+    id: 'save-scene',
+    title: 'download eye, gaze and the polygon (or the body) as a scene text file',
+  });
+  const extentF = numberField(
+    'plane half-width',
+    p.extent,
+    (v) => {
+      p.extent = v;
+      save();
+      schedule();
+    },
+    { id: 'extent', min: 0.01, max: 1000, width: '5em' },
+  );
 
-  root.append(h('style', { text: STYLE }), h('div', { class: 'proj-page' },
-    h('h1', { text: 'Lab 5: view transformation and perspective projection' }),
-    h('p', { class: 'lead', text: 'The eye O looks at the gaze G. T = T1 T2 T3 T4 T5 (5.6) takes the scene into the eye system, P (5.10) projects it onto the plane at H = |O − G|, x_p = x_o H / z_o, y_p = y_o H / z_o (5.9). Left: our Bresenham lines; right: WebGL with gl-matrix lookAt and perspective. Drag a view to orbit the eye around G, use the wheel to move it closer or farther; or Tab to a view and use the arrow keys and + / −. A scene file or an .obj can be dropped on this page.' }),
-    zone,
-  ));
+  root.append(
+    h('style', { text: STYLE }),
+    h(
+      'div',
+      { class: 'proj-page' },
+      h('h1', { text: 'Lab 5: view transformation and perspective projection' }),
+      h('p', {
+        class: 'lead',
+        text: 'The eye O looks at the gaze G. T = T1 T2 T3 T4 T5 (5.6) takes the scene into the eye system, P (5.10) projects it onto the plane at H = |O − G|, x_p = x_o H / z_o, y_p = y_o H / z_o (5.9). Left: our Bresenham lines; right: WebGL with gl-matrix lookAt and perspective. Drag a view to orbit the eye around G, use the wheel to move it closer or farther; or Tab to a view and use the arrow keys and + / −. A scene file or an .obj can be dropped on this page.',
+      }),
+      zone,
+    ),
+  );
   zone.append(
-    h('section', { class: 'panel' },
+    h(
+      'section',
+      { class: 'panel' },
       h('div', { class: 'row' }, h('div', {}, ...eyeF.map((f) => f.el)), h('div', {}, ...gazeF.map((f) => f.el))),
-      h('div', { class: 'row' }, showSel, sceneDrop.picker, saveSceneBtn,
-        checkbox('normalise the body into [−1, 1] (7.2)', p.norm, (v) => { p.norm = v; save(); prepareBody(); }), extentF.el),
-      message, eyeWarn, alphaNote),
+      h(
+        'div',
+        { class: 'row' },
+        showSel,
+        sceneDrop.picker,
+        saveSceneBtn,
+        checkbox('normalise the body into [−1, 1] (7.2)', p.norm, (v) => {
+          p.norm = v;
+          save();
+          prepareBody();
+        }),
+        extentF.el,
+      ),
+      message,
+      eyeWarn,
+      alphaNote,
+    ),
     h('section', { class: 'panel views' }, h('div', { class: 'row' }, view.element, glBox), compare),
     h('section', { class: 'panel' }, h('h2', { text: 'T1 … T5, T and P' }), mats),
     h('section', { class: 'panel' }, h('h2', { text: 'Projected vertices' }), table),
@@ -145,14 +226,32 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   function openFile(name: string, text: string) {
     const looksObj = /^\s*(v|f)\s/m.test(text) && /^\s*f\s/m.test(text);
-    if (/\.obj$/i.test(name) || (looksObj && !/^\s*eye\s/m.test(text))) { void openObj(name, text, false); return; }
+    if (/\.obj$/i.test(name) || (looksObj && !/^\s*eye\s/m.test(text))) {
+      void openObj(name, text, false);
+      return;
+    }
     const s = parseScene(text);
-    if (!s.ok) { showMessage(`${name}: line ${s.line}: ${s.error}. Nothing was changed.`); return; }
-    if (s.body !== undefined && !isBodyName(s.body)) { showMessage(`${name}: unknown body "${s.body.slice(0, 20)}": use one of ${BODY_NAMES.join(', ')}.`); return; }
-    p.eye = [...s.eye]; p.gaze = [...s.gaze];
-    if (s.points.length > MAX_SCENE_POINTS) { showMessage(`${name}: the polygon has ${s.points.length} vertices; this page accepts at most ${MAX_SCENE_POINTS}. Nothing was changed.`); return; }
+    if (!s.ok) {
+      showMessage(`${name}: line ${s.line}: ${s.error}. Nothing was changed.`);
+      return;
+    }
+    if (s.body !== undefined && !isBodyName(s.body)) {
+      showMessage(`${name}: unknown body "${s.body.slice(0, 20)}": use one of ${BODY_NAMES.join(', ')}.`);
+      return;
+    }
+    p.eye = [...s.eye];
+    p.gaze = [...s.gaze];
+    if (s.points.length > MAX_SCENE_POINTS) {
+      showMessage(
+        `${name}: the polygon has ${s.points.length} vertices; this page accepts at most ${MAX_SCENE_POINTS}. Nothing was changed.`,
+      );
+      return;
+    }
     if (s.points.length >= 3) p.poly = s.points.flat();
-    else if (s.points.length > 0) { showMessage(`${name}: a polygon needs at least 3 vertices, the file has ${s.points.length}.`); return; }
+    else if (s.points.length > 0) {
+      showMessage(`${name}: a polygon needs at least 3 vertices, the file has ${s.points.length}.`);
+      return;
+    }
     p.show = s.body ?? 'polygon';
     save();
     syncFields();
@@ -163,12 +262,26 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
   async function openObj(name: string, text: string, restored: boolean) {
     const token = ++loadToken;
-    const r = await loadObjBody(name, text, { signal: ctx.signal, busy: (el) => { clear(message); if (el) message.append(el); } });
+    const r = await loadObjBody(name, text, {
+      signal: ctx.signal,
+      busy: (el) => {
+        clear(message);
+        if (el) message.append(el);
+      },
+    });
     if (token !== loadToken || ctx.signal.aborted) return;
     if (!r.ok) {
-      if ('cancelled' in r) { showMessage(`Reading ${name} was cancelled. Nothing was changed.`, 'info'); return; }
+      if ('cancelled' in r) {
+        showMessage(`Reading ${name} was cancelled. Nothing was changed.`, 'info');
+        return;
+      }
       showMessage(`${objErrorText(name, r)}. Nothing was changed.`);
-      if (restored) { p.show = 'cube'; save(); syncFields(); loadShape(); }
+      if (restored) {
+        p.show = 'cube';
+        save();
+        syncFields();
+        loadShape();
+      }
       return;
     }
     rawBody = r.body;
@@ -176,12 +289,17 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     p.show = 'file';
     save();
     syncFields();
-    showMessage(restored ? `${name}: your last file, kept in this browser.`
-      : `${name}: ${r.body.faceCount} faces loaded.${r.warnings.length ? ' ' + r.warnings.join('; ') + '.' : ''}`, r.warnings.length && !restored ? 'warn' : 'info');
+    showMessage(
+      restored
+        ? `${name}: your last file, kept in this browser.`
+        : `${name}: ${r.body.faceCount} faces loaded.${r.warnings.length ? ' ' + r.warnings.join('; ') + '.' : ''}`,
+      r.warnings.length && !restored ? 'warn' : 'info',
+    );
     prepareBody();
     if (!restored) {
       const kept = await saveLastObj(name, text, 'projection');
-      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken) message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
+      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken)
+        message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
     }
   }
 
@@ -190,7 +308,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (ctx.signal.aborted || p.show !== 'file') return;
     if (!last) {
       ctx.notice('The link shows a dropped body, but this browser does not keep one any more; showing the cube.', 'warn');
-      p.show = 'cube'; save(); syncFields(); loadShape();
+      p.show = 'cube';
+      save();
+      syncFields();
+      loadShape();
       return;
     }
     void openObj(last.name, last.text, true);
@@ -199,7 +320,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   /** The scene as a text file: eye, gaze and the polygon, or `body NAME` for a bundled body. */
   function saveScene() {
     const bundled = isBodyName(p.show) ? p.show : undefined;
-    const note = p.show === 'file' ? `the page showed the dropped body ${fileName}; a scene file names only bundled bodies, so the polygon is saved` : undefined;
+    const note =
+      p.show === 'file'
+        ? `the page showed the dropped body ${fileName}; a scene file names only bundled bodies, so the polygon is saved`
+        : undefined;
     downloadText('icg-scene.txt', formatScene(p.eye, p.gaze, pointsOf(p.poly), bundled, note));
   }
 
@@ -209,17 +333,35 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     extentF.set(p.extent);
     const sel = showSel.querySelector('select') as HTMLSelectElement;
     if (p.show === 'file' && fileName) fileOption(sel, `your file: ${fileName}`);
-    else { fileOption(sel, null); sel.value = p.show === 'file' ? 'polygon' : p.show; }
+    else {
+      fileOption(sel, null);
+      sel.value = p.show === 'file' ? 'polygon' : p.show;
+    }
   }
 
   function loadShape() {
     const name = p.show;
-    if (name === 'polygon') { rawBody = null; fileName = ''; prepareBody(); return; }
-    if (name === 'file') { if (rawBody && fileName) prepareBody(); else void restoreFile(); return; }
+    if (name === 'polygon') {
+      rawBody = null;
+      fileName = '';
+      prepareBody();
+      return;
+    }
+    if (name === 'file') {
+      if (rawBody && fileName) prepareBody();
+      else void restoreFile();
+      return;
+    }
     if (!isBodyName(name)) return;
     const token = ++loadToken;
     loadBundledBody(name).then(
-      (b) => { if (token === loadToken && !ctx.signal.aborted) { rawBody = b; fileName = ''; prepareBody(); } },
+      (b) => {
+        if (token === loadToken && !ctx.signal.aborted) {
+          rawBody = b;
+          fileName = '';
+          prepareBody();
+        }
+      },
       (e: unknown) => showMessage(`The ${name} body could not be loaded: ${String(e)}`),
     );
   }
@@ -233,7 +375,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   let frame = 0;
   function schedule() {
     if (frame) return;
-    frame = requestAnimationFrame(() => { frame = 0; render(); });
+    frame = requestAnimationFrame(() => {
+      frame = 0;
+      render();
+    });
   }
   ctx.onCleanup(() => cancelAnimationFrame(frame));
 
@@ -242,7 +387,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const axes = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1];
     if (body) {
       const verts = new Float64Array(12 + body.vertices.length);
-      verts.set(axes); verts.set(body.vertices, 12);
+      verts.set(axes);
+      verts.set(body.vertices, 12);
       const segs = new Uint32Array(6 + body.edges.length);
       segs.set([0, 1, 0, 2, 0, 3]);
       for (let i = 0; i < body.edges.length; i++) segs[6 + i] = body.edges[i] + 4;
@@ -252,7 +398,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const verts = Float64Array.from([...axes, ...p.poly]);
     const segs = new Uint32Array(6 + 2 * n);
     segs.set([0, 1, 0, 2, 0, 3]);
-    for (let i = 0; i < n; i++) { segs[6 + 2 * i] = 4 + i; segs[7 + 2 * i] = 4 + ((i + 1) % n); }
+    for (let i = 0; i < n; i++) {
+      segs[6 + 2 * i] = 4 + i;
+      segs[7 + 2 * i] = 4 + ((i + 1) % n);
+    }
     return { verts, segs };
   }
 
@@ -260,7 +409,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const v = viewTransform(p.eye, p.gaze);
     fb.clear(BG);
     lines?.clear([1, 1, 1]);
-    clear(mats); clear(table); clear(eyeWarn); clear(alphaNote);
+    clear(mats);
+    clear(table);
+    clear(eyeWarn);
+    clear(alphaNote);
     if (!v.ok) {
       view.present();
       compare.textContent = '—';
@@ -271,30 +423,45 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const { T, H } = v;
     if (v.vertical) {
       const above = p.eye[2] > p.gaze[2];
-      const up = viewUp(T).map((c) => formatNumber(c, 5)).join(' ');
-      alphaNote.append(h('div', { class: 'notice info', text: `The eye is straight ${above ? 'above' : 'below'} the gaze (x_g1 = y_g1 = 0), so 5.3 gives no α (sin α and cos α are 0/0): this page takes α = 0 (T2 = I, β = ${above ? '180' : '0'}°), and scene ${above ? '+x' : '−x'} is up on the screen. WebGL's lookAt gets that up vector, (${up}), since (0 0 1) is parallel to the view.` }));
+      const up = viewUp(T)
+        .map((c) => formatNumber(c, 5))
+        .join(' ');
+      alphaNote.append(
+        h('div', {
+          class: 'notice info',
+          text: `The eye is straight ${above ? 'above' : 'below'} the gaze (x_g1 = y_g1 = 0), so 5.3 gives no α (sin α and cos α are 0/0): this page takes α = 0 (T2 = I, β = ${above ? '180' : '0'}°), and scene ${above ? '+x' : '−x'} is up on the screen. WebGL's lookAt gets that up vector, (${up}), since (0 0 1) is parallel to the view.`,
+        }),
+      );
     }
     const vp = makeViewport(W, HGT, p.extent);
     const { verts, segs } = geometry();
     for (let a = 0; a < 3; a++) drawSceneSegment(fb, T, H, vp, 0, 0, 0, a === 0 ? 1 : 0, a === 1 ? 1 : 0, a === 2 ? 1 : 0, AXES[a]);
     if (body) drawWireframe(fb, body, T, H, vp, SHAPE);
-    else for (let i = 6; i < segs.length; i += 2) {
-      const a = segs[i] * 3, b = segs[i + 1] * 3;
-      drawSceneSegment(fb, T, H, vp, verts[a], verts[a + 1], verts[a + 2], verts[b], verts[b + 1], verts[b + 2], SHAPE);
-    }
+    else
+      for (let i = 6; i < segs.length; i += 2) {
+        const a = segs[i] * 3,
+          b = segs[i + 1] * 3;
+        drawSceneSegment(fb, T, H, vp, verts[a], verts[a + 1], verts[a + 2], verts[b], verts[b + 1], verts[b + 2], SHAPE);
+      }
     view.present();
 
     const glm = glMatrices(p.eye, p.gaze, H, vp);
     if (lines) {
       const key = body ? `body:${body.name}:${p.norm}:${body.vertexCount}` : `poly:${p.poly.join(',')}`;
-      if (key !== geometryKey) { lines.setGeometry(verts, segs); geometryKey = key; }
+      if (key !== geometryKey) {
+        lines.setGeometry(verts, segs);
+        geometryKey = key;
+      }
       for (let a = 0; a < 3; a++) lines.draw(glm, toGl(AXES[a]), a * 2, 2);
       lines.draw(glm, toGl(SHAPE), 6, segs.length - 6);
     }
 
     // ours against WebGL's placement of every vertex (in front of the eye)
-    const e = [0, 0, 0], ours = [0, 0];
-    let worst = 0, compared = 0, behind = 0;
+    const e = [0, 0, 0],
+      ours = [0, 0];
+    let worst = 0,
+      compared = 0,
+      behind = 0;
     const rows: HTMLElement[] = [];
     const n = verts.length / 3;
     for (let i = 4; i < n; i++) {
@@ -305,19 +472,27 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       if (pp) toPixel(vp, pp[0], pp[1], ours);
       if (pp && gp && e[2] >= H * 0.01) dist = Math.hypot(ours[0] - gp[0], ours[1] - gp[1]);
       // a vertex a hair in front of the eye can land beyond any double on the plane: not compared
-      if (Number.isFinite(dist)) { worst = Math.max(worst, dist); compared++; } else dist = NaN;
+      if (Number.isFinite(dist)) {
+        worst = Math.max(worst, dist);
+        compared++;
+      } else dist = NaN;
       if (!pp) behind++;
       if (rows.length < MAX_ROWS) {
         const f = (x: number) => (Number.isFinite(x) ? formatNumber(x, 5) : TOO_LARGE);
         const px = (x: number) => (Number.isFinite(x) ? x.toFixed(2) : TOO_LARGE);
-        rows.push(h('tr', {},
-          h('td', { text: String(i - 3) }),
-          h('td', { text: `${f(verts[i * 3])}, ${f(verts[i * 3 + 1])}, ${f(verts[i * 3 + 2])}` }),
-          h('td', { text: `${f(e[0])}, ${f(e[1])}, ${f(e[2])}` }),
-          h('td', { text: pp ? `${f(pp[0])}, ${f(pp[1])}` : 'behind the eye' }),
-          h('td', { text: pp ? `${px(ours[0])}, ${px(ours[1])}` : '—' }),
-          h('td', { text: gp ? `${px(gp[0])}, ${px(gp[1])}` : '—' }),
-          h('td', { text: Number.isNaN(dist) ? '—' : dist > 0 && dist < 1e-3 ? dist.toExponential(1) : dist.toFixed(4) })));
+        rows.push(
+          h(
+            'tr',
+            {},
+            h('td', { text: String(i - 3) }),
+            h('td', { text: `${f(verts[i * 3])}, ${f(verts[i * 3 + 1])}, ${f(verts[i * 3 + 2])}` }),
+            h('td', { text: `${f(e[0])}, ${f(e[1])}, ${f(e[2])}` }),
+            h('td', { text: pp ? `${f(pp[0])}, ${f(pp[1])}` : 'behind the eye' }),
+            h('td', { text: pp ? `${px(ours[0])}, ${px(ours[1])}` : '—' }),
+            h('td', { text: gp ? `${px(gp[0])}, ${px(gp[1])}` : '—' }),
+            h('td', { text: Number.isNaN(dist) ? '—' : dist > 0 && dist < 1e-3 ? dist.toExponential(1) : dist.toFixed(4) }),
+          ),
+        );
       }
     }
     compare.textContent = compared
@@ -327,26 +502,78 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     compare.classList.toggle('bad', worst >= 0.5);
 
     table.append(
-      h('p', { class: 'muted', text: `Scene → eye system (x_o, y_o, z_o) = [x y z 1] T → plane (x_p, y_p) by 5.9 → pixels by the shared viewport (y up, integer = pixel centre; ${formatNumber(vp.scale, 5)} px per plane unit). ${n - 4 > MAX_ROWS ? `First ${MAX_ROWS} of ${n - 4} vertices.` : ''}` }),
-      h('table', { class: 'data pv' }, h('tr', {}, ...['#', 'scene x, y, z', 'eye x_o, y_o, z_o', 'plane x_p, y_p', 'our pixel', 'WebGL pixel', 'distance'].map((t) => h('th', { text: t }))), ...rows));
+      h('p', {
+        class: 'muted',
+        text: `Scene → eye system (x_o, y_o, z_o) = [x y z 1] T → plane (x_p, y_p) by 5.9 → pixels by the shared viewport (y up, integer = pixel centre; ${formatNumber(vp.scale, 5)} px per plane unit). ${n - 4 > MAX_ROWS ? `First ${MAX_ROWS} of ${n - 4} vertices.` : ''}`,
+      }),
+      h(
+        'table',
+        { class: 'data pv' },
+        h(
+          'tr',
+          {},
+          ...['#', 'scene x, y, z', 'eye x_o, y_o, z_o', 'plane x_p, y_p', 'our pixel', 'WebGL pixel', 'distance'].map((t) =>
+            h('th', { text: t }),
+          ),
+        ),
+        ...rows,
+      ),
+    );
 
-    const mt = (name: string, m: ArrayLike<number>) => h('div', { 'data-matrix': name }, h('div', { class: 'mono', text: `${name} =` }),
-      h('table', { class: 'm' }, ...matrixRows(m).map((r) => h('tr', {}, ...r.map((x) => h('td', { text: formatNumber(x, 5) }))))));
-    mats.append(mt('T1', v.T1), mt('T2', v.T2), mt('T3', v.T3), mt('T4', v.T4), mt('T5', v.T5), mt('T', T), mt('P', perspective(H)),
-      h('div', { class: 'mono', id: 'H-value', text: `H = |O − G| = ${formatNumber(H, 8)}` }));
+    const mt = (name: string, m: ArrayLike<number>) =>
+      h(
+        'div',
+        { 'data-matrix': name },
+        h('div', { class: 'mono', text: `${name} =` }),
+        h('table', { class: 'm' }, ...matrixRows(m).map((r) => h('tr', {}, ...r.map((x) => h('td', { text: formatNumber(x, 5) }))))),
+      );
+    mats.append(
+      mt('T1', v.T1),
+      mt('T2', v.T2),
+      mt('T3', v.T3),
+      mt('T4', v.T4),
+      mt('T5', v.T5),
+      mt('T', T),
+      mt('P', perspective(H)),
+      h('div', { class: 'mono', id: 'H-value', text: `H = |O − G| = ${formatNumber(H, 8)}` }),
+    );
 
     if (body) {
       const r = pointInBody(body, p.eye);
       if (r.verdict !== 'outside')
-        eyeWarn.append(h('div', { class: 'notice warn', text: `The eye is ${r.verdict === 'inside' ? 'inside' : 'on the surface of'} the body (5.3: "the eye must not be specified inside of the object"). What is behind the eye is clipped at the near plane.` }));
+        eyeWarn.append(
+          h('div', {
+            class: 'notice warn',
+            text: `The eye is ${r.verdict === 'inside' ? 'inside' : 'on the surface of'} the body (5.3: "the eye must not be specified inside of the object"). What is behind the eye is clipped at the near plane.`,
+          }),
+        );
     }
   }
 
   const orbitTargets = [view.canvas, ...('error' in glv ? [] : [glv.canvas])];
-  for (const t of orbitTargets)
-  {
-    attachOrbit(t, () => ({ eye: p.eye, gaze: p.gaze }), (eye) => { p.eye = eye; save(); syncFields(); schedule(); }, ctx.signal);
-    attachOrbitKeys(t, () => ({ eye: p.eye, gaze: p.gaze }), (eye) => { p.eye = eye; save(); syncFields(); schedule(); }, ctx.signal);
+  for (const t of orbitTargets) {
+    attachOrbit(
+      t,
+      () => ({ eye: p.eye, gaze: p.gaze }),
+      (eye) => {
+        p.eye = eye;
+        save();
+        syncFields();
+        schedule();
+      },
+      ctx.signal,
+    );
+    attachOrbitKeys(
+      t,
+      () => ({ eye: p.eye, gaze: p.gaze }),
+      (eye) => {
+        p.eye = eye;
+        save();
+        syncFields();
+        schedule();
+      },
+      ctx.signal,
+    );
   }
 
   ctx.onQueryChange((q) => {
@@ -355,7 +582,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const normChanged = next.norm !== p.norm;
     Object.assign(p, next);
     syncFields();
-    if (shapeChanged) loadShape(); else if (normChanged) prepareBody(); else { geometryKey = ''; schedule(); }
+    if (shapeChanged) loadShape();
+    else if (normChanged) prepareBody();
+    else {
+      geometryKey = '';
+      schedule();
+    }
   });
   loadShape();
 }

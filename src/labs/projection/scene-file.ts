@@ -6,7 +6,13 @@ export const MAX_SCENE_POINTS = 1000;
 
 const num = (x: number) => String(x + 0); // -0 → 0
 
-export function formatScene(eye: readonly number[], gaze: readonly number[], points: readonly (readonly number[])[], body?: string, comment?: string): string {
+export function formatScene(
+  eye: readonly number[],
+  gaze: readonly number[],
+  points: readonly (readonly number[])[],
+  body?: string,
+  comment?: string,
+): string {
   const lines = ['# ICG Lab, lab 5 scene (#/projection): eye, gaze, polygon vertices v x y z' + (body ? ', body' : '')];
   if (comment) lines.push(`# ${comment.replace(/[\r\n]+/g, ' ')}`);
   lines.push(`eye ${eye.map(num).join(' ')}`, `gaze ${gaze.map(num).join(' ')}`);

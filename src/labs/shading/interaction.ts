@@ -46,7 +46,8 @@ export function attachInteraction(
     const s = state();
     const u = lightHandle(s.eye, s.gaze, s.light);
     if (!u) return null;
-    const fb = view.framebuffer, k = handleScale();
+    const fb = view.framebuffer,
+      k = handleScale();
     return view.toCss(fb.width / 2 + u[0] * k, fb.height / 2 + u[1] * k);
   };
 
@@ -55,49 +56,61 @@ export function attachInteraction(
     return [e.clientX - b.left, e.clientY - b.top];
   };
 
-  c.addEventListener('pointerdown', (e) => {
-    if (e.button !== 0) return;
-    const [x, y] = cssOf(e);
-    const m = lightMarker();
-    const kind = m && Math.hypot(m[0] - x, m[1] - y) <= HIT ? 'light' : 'orbit';
-    drag = { kind, x: e.clientX, y: e.clientY, id: e.pointerId };
-    c.setPointerCapture(e.pointerId);
-    c.style.cursor = 'grabbing';
-    e.preventDefault();
-  }, opts);
-
-  c.addEventListener('pointermove', (e) => {
-    if (!drag || e.pointerId !== drag.id) {
-      const m = lightMarker();
+  c.addEventListener(
+    'pointerdown',
+    (e) => {
+      if (e.button !== 0) return;
       const [x, y] = cssOf(e);
-      c.style.cursor = m && Math.hypot(m[0] - x, m[1] - y) <= HIT ? 'grab' : 'move';
-      return;
-    }
-    const s = state();
-    if (drag.kind === 'orbit') {
-      const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
-      drag.x = e.clientX; drag.y = e.clientY;
-      const g = s.gaze, d = [s.eye[0] - g[0], s.eye[1] - g[1], s.eye[2] - g[2]];
-      const r = Math.hypot(d[0], d[1], d[2]);
-      if (!(r > 0)) return;
-      let az = Math.atan2(d[1], d[0]);
-      let el = Math.asin(Math.max(-1, Math.min(1, d[2] / r)));
-      az -= dx * 0.01;
-      el = Math.max(-MAX_ELEVATION, Math.min(MAX_ELEVATION, el + dy * 0.01));
-      s.eye[0] = g[0] + r * Math.cos(el) * Math.cos(az);
-      s.eye[1] = g[1] + r * Math.cos(el) * Math.sin(az);
-      s.eye[2] = g[2] + r * Math.sin(el);
-      onChange('eye', true);
-    } else {
-      // the handle under the pointer; the light keeps its distance from the body's centre
-      const fb = view.framebuffer, k = handleScale();
-      const p = view.toPixel(e);
-      const L = lightAtHandle(s.eye, s.gaze, [(p.fx - fb.width / 2) / k, (p.fy - fb.height / 2) / k], lightRadius(s));
-      if (!L) return;
-      for (let i = 0; i < 3; i++) s.light[i] = L[i];
-      onChange('light', true);
-    }
-  }, opts);
+      const m = lightMarker();
+      const kind = m && Math.hypot(m[0] - x, m[1] - y) <= HIT ? 'light' : 'orbit';
+      drag = { kind, x: e.clientX, y: e.clientY, id: e.pointerId };
+      c.setPointerCapture(e.pointerId);
+      c.style.cursor = 'grabbing';
+      e.preventDefault();
+    },
+    opts,
+  );
+
+  c.addEventListener(
+    'pointermove',
+    (e) => {
+      if (!drag || e.pointerId !== drag.id) {
+        const m = lightMarker();
+        const [x, y] = cssOf(e);
+        c.style.cursor = m && Math.hypot(m[0] - x, m[1] - y) <= HIT ? 'grab' : 'move';
+        return;
+      }
+      const s = state();
+      if (drag.kind === 'orbit') {
+        const dx = e.clientX - drag.x,
+          dy = e.clientY - drag.y;
+        drag.x = e.clientX;
+        drag.y = e.clientY;
+        const g = s.gaze,
+          d = [s.eye[0] - g[0], s.eye[1] - g[1], s.eye[2] - g[2]];
+        const r = Math.hypot(d[0], d[1], d[2]);
+        if (!(r > 0)) return;
+        let az = Math.atan2(d[1], d[0]);
+        let el = Math.asin(Math.max(-1, Math.min(1, d[2] / r)));
+        az -= dx * 0.01;
+        el = Math.max(-MAX_ELEVATION, Math.min(MAX_ELEVATION, el + dy * 0.01));
+        s.eye[0] = g[0] + r * Math.cos(el) * Math.cos(az);
+        s.eye[1] = g[1] + r * Math.cos(el) * Math.sin(az);
+        s.eye[2] = g[2] + r * Math.sin(el);
+        onChange('eye', true);
+      } else {
+        // the handle under the pointer; the light keeps its distance from the body's centre
+        const fb = view.framebuffer,
+          k = handleScale();
+        const p = view.toPixel(e);
+        const L = lightAtHandle(s.eye, s.gaze, [(p.fx - fb.width / 2) / k, (p.fy - fb.height / 2) / k], lightRadius(s));
+        if (!L) return;
+        for (let i = 0; i < 3; i++) s.light[i] = L[i];
+        onChange('light', true);
+      }
+    },
+    opts,
+  );
 
   const end = (e: PointerEvent) => {
     if (!drag || e.pointerId !== drag.id) return;
@@ -109,12 +122,16 @@ export function attachInteraction(
   c.addEventListener('pointerup', end, opts);
   c.addEventListener('pointercancel', end, opts);
 
-  c.addEventListener('wheel', (e) => {
-    e.preventDefault();
-    const s = state();
-    s.extent = Math.max(0.05, Math.min(50, s.extent * Math.exp(e.deltaY * 0.001)));
-    onChange('extent', false);
-  }, { signal, passive: false });
+  c.addEventListener(
+    'wheel',
+    (e) => {
+      e.preventDefault();
+      const s = state();
+      s.extent = Math.max(0.05, Math.min(50, s.extent * Math.exp(e.deltaY * 0.001)));
+      onChange('extent', false);
+    },
+    { signal, passive: false },
+  );
 
   return { lightMarker, draggingLight: () => drag?.kind === 'light' };
 }

@@ -70,7 +70,11 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   let diffFb = new Framebuffer(p.size, p.size);
   const ours = new CanvasView(fb, { label: 'our rasterizer', exportName: 'icg-shading.png', zooms: [1, 2] });
   ours.canvas.id = 'shading-ours';
-  const diffView = new CanvasView(diffFb, { label: 'difference between ours and WebGL', exportName: 'icg-shading-diff.png', zooms: [1, 2] });
+  const diffView = new CanvasView(diffFb, {
+    label: 'difference between ours and WebGL',
+    exportName: 'icg-shading-diff.png',
+    zooms: [1, 2],
+  });
   diffView.canvas.id = 'shading-diff';
   const glBox = h('div', { id: 'shading-gl-box' });
   let glv: GlView | null = null;
@@ -80,35 +84,124 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const stats = statsPanel();
 
   // --- controls
-  const bodySelect = select('body', [...BODY_NAMES], p.body === 'file' ? 'bunny' : p.body, (v) => { if (isBodyName(v)) { p.body = v; save(); load(); } });
+  const bodySelect = select('body', [...BODY_NAMES], p.body === 'file' ? 'bunny' : p.body, (v) => {
+    if (isBodyName(v)) {
+      p.body = v;
+      save();
+      load();
+    }
+  });
   bodySelect.querySelector('select')!.id = 'shading-body';
-  const modeSelect = select('mode', Object.entries(MODE_LABEL), p.mode, (v) => { p.mode = v as ShadingMode; changed(); });
+  const modeSelect = select('mode', Object.entries(MODE_LABEL), p.mode, (v) => {
+    p.mode = v as ShadingMode;
+    changed();
+  });
   modeSelect.querySelector('select')!.id = 'shading-mode';
-  const bfSelect = select('rear faces removed by', [['angle', 'angle (7.1)'], ['plane', 'eye side of plane (4.9)'], ['projection', 'projected orientation (7.3)'], ['off', 'nothing (all drawn)']], p.backfaces, (v) => { p.backfaces = v as Params['backfaces']; changed(); });
+  const bfSelect = select(
+    'rear faces removed by',
+    [
+      ['angle', 'angle (7.1)'],
+      ['plane', 'eye side of plane (4.9)'],
+      ['projection', 'projected orientation (7.3)'],
+      ['off', 'nothing (all drawn)'],
+    ],
+    p.backfaces,
+    (v) => {
+      p.backfaces = v as Params['backfaces'];
+      changed();
+    },
+  );
   bfSelect.querySelector('select')!.id = 'shading-backfaces';
   const sizes = [256, 400, 512, 768, 1024];
   if (!sizes.includes(p.size)) sizes.push(p.size);
-  const sizeSelect = select('size', sizes.sort((a, b) => a - b).map((n) => [String(n), `${n}×${n}`] as [string, string]), String(p.size), (v) => { p.size = Number(v); resize(); changed(); });
+  const sizeSelect = select(
+    'size',
+    sizes.sort((a, b) => a - b).map((n) => [String(n), `${n}×${n}`] as [string, string]),
+    String(p.size),
+    (v) => {
+      p.size = Number(v);
+      resize();
+      changed();
+    },
+  );
   sizeSelect.querySelector('select')!.id = 'shading-size';
   const toggles = [
-    checkbox('z-buffer', p.zbuffer, (v) => { p.zbuffer = v; changed(); }),
-    checkbox('perspective-correct', p.persp, (v) => { p.persp = v; changed(); }),
-    checkbox('minimax rectangle', p.minimax, (v) => { p.minimax = v; changed(); }),
-    checkbox('specular (7.9)', p.specular, (v) => { p.specular = v; changed(); }),
-    checkbox('distance (7.10)', p.distance, (v) => { p.distance = v; changed(); }),
-    checkbox('RGB', p.rgb, (v) => { p.rgb = v; changed(); }),
-    checkbox('WebGL comparison', p.gl, (v) => { p.gl = v; setupGl(); changed(); }),
-    checkbox('orient faces', p.orient, (v) => { p.orient = v; save(); if (rawBody) use(rawBody, rawLabel); }),
+    checkbox('z-buffer', p.zbuffer, (v) => {
+      p.zbuffer = v;
+      changed();
+    }),
+    checkbox('perspective-correct', p.persp, (v) => {
+      p.persp = v;
+      changed();
+    }),
+    checkbox('minimax rectangle', p.minimax, (v) => {
+      p.minimax = v;
+      changed();
+    }),
+    checkbox('specular (7.9)', p.specular, (v) => {
+      p.specular = v;
+      changed();
+    }),
+    checkbox('distance (7.10)', p.distance, (v) => {
+      p.distance = v;
+      changed();
+    }),
+    checkbox('RGB', p.rgb, (v) => {
+      p.rgb = v;
+      changed();
+    }),
+    checkbox('WebGL comparison', p.gl, (v) => {
+      p.gl = v;
+      setupGl();
+      changed();
+    }),
+    checkbox('orient faces', p.orient, (v) => {
+      p.orient = v;
+      save();
+      if (rawBody) use(rawBody, rawLabel);
+    }),
   ];
   const ids = ['zbuffer', 'persp', 'minimax', 'specular', 'distance', 'rgb', 'gl', 'orient'];
   toggles.forEach((t, i) => (t.querySelector('input')!.id = `shading-${ids[i]}`));
-  toggles[5].title = 'the body and light colours scale k_a, k_d and I_i per channel; without RGB the one intensity of the assignment (I_r) is drawn grey';
-  toggles[7].title = 'a body whose faces are not consistently wound: turn faces to agree with their neighbours across shared edges, then outward (for display; untick for the file as it is)';
-  const vecFields = (key: 'eye' | 'gaze' | 'light') => [0, 1, 2].map((i) => numberField(`${key} ${'xyz'[i]}`, p[key][i], (v) => { p[key][i] = v; changed(); }, { id: `shading-${key}-${'xyz'[i]}`, width: '4.5em' }));
-  const eyeF = vecFields('eye'), gazeF = vecFields('gaze'), lightF = vecFields('light');
+  toggles[5].title =
+    'the body and light colours scale k_a, k_d and I_i per channel; without RGB the one intensity of the assignment (I_r) is drawn grey';
+  toggles[7].title =
+    'a body whose faces are not consistently wound: turn faces to agree with their neighbours across shared edges, then outward (for display; untick for the file as it is)';
+  const vecFields = (key: 'eye' | 'gaze' | 'light') =>
+    [0, 1, 2].map((i) =>
+      numberField(
+        `${key} ${'xyz'[i]}`,
+        p[key][i],
+        (v) => {
+          p[key][i] = v;
+          changed();
+        },
+        { id: `shading-${key}-${'xyz'[i]}`, width: '4.5em' },
+      ),
+    );
+  const eyeF = vecFields('eye'),
+    gazeF = vecFields('gaze'),
+    lightF = vecFields('light');
   const num = (key: 'Ia' | 'ka' | 'Ii' | 'kd' | 'ks' | 'n' | 'k' | 'extent', min: number, max: number) =>
-    numberField(key === 'extent' ? 'extent' : key, p[key], (v) => { p[key] = v; changed(); }, { min, max, id: `shading-${key}`, width: '4em' });
-  const numF = [num('Ia', 0, 255), num('ka', 0, 1), num('Ii', 0, 1000), num('kd', 0, 1), num('ks', 0, 1), num('n', 0.1, 1000), num('k', 0, 100), num('extent', 0.05, 50)];
+    numberField(
+      key === 'extent' ? 'extent' : key,
+      p[key],
+      (v) => {
+        p[key] = v;
+        changed();
+      },
+      { min, max, id: `shading-${key}`, width: '4em' },
+    );
+  const numF = [
+    num('Ia', 0, 255),
+    num('ka', 0, 1),
+    num('Ii', 0, 1000),
+    num('kd', 0, 1),
+    num('ks', 0, 1),
+    num('n', 0.1, 1000),
+    num('k', 0, 100),
+    num('extent', 0.05, 50),
+  ];
   const colourInput = (key: 'colour' | 'lightColour', label: string) => {
     const c = h('input', { type: 'color', value: p[key], id: `shading-${key}`, 'aria-label': label });
     c.addEventListener('input', () => {
@@ -117,7 +210,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       if (!p.rgb) {
         p.rgb = true;
         (toggles[5].querySelector('input') as HTMLInputElement).checked = true;
-        showMessage('RGB is now on: the body colour scales k_a and k_d per channel, the light colour I_i (without RGB the assignment’s single intensity is drawn grey).', 'info');
+        showMessage(
+          'RGB is now on: the body colour scales k_a and k_d per channel, the light colour I_i (without RGB the assignment’s single intensity is drawn grey).',
+          'info',
+        );
       }
       changed();
     });
@@ -125,22 +221,37 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   };
   const zone = h('div', { class: 'drop-zone' });
   const drop = attachFileDrop(zone, (name, text) => openFile(name, text), {
-    accept: '.obj,text/plain', maxBytes: MAX_PAGE_OBJ_BYTES, label: 'Open .obj…', signal: ctx.signal, onError: (m) => showMessage(m),
+    accept: '.obj,text/plain',
+    maxBytes: MAX_PAGE_OBJ_BYTES,
+    label: 'Open .obj…',
+    signal: ctx.signal,
+    onError: (m) => showMessage(m),
   });
   drop.input.id = 'shading-file';
 
   const glFigure = h('figure', {}, h('figcaption', { text: 'WebGL: gl-matrix lookAt + perspective, GLSL shading' }), glBox);
-  zone.append(h('div', { class: 'views' },
-    h('figure', {}, h('figcaption', { text: 'ours: software rasterizer, z-buffer' }), ours.element),
-    glFigure,
-    h('figure', { id: 'shading-diff-figure' }, h('figcaption', { text: 'difference (magenta: > 2/255)' }), diffView.element),
-  ));
+  zone.append(
+    h(
+      'div',
+      { class: 'views' },
+      h('figure', {}, h('figcaption', { text: 'ours: software rasterizer, z-buffer' }), ours.element),
+      glFigure,
+      h('figure', { id: 'shading-diff-figure' }, h('figcaption', { text: 'difference (magenta: > 2/255)' }), diffView.element),
+    ),
+  );
   root.append(
     h('style', { text: STYLE }),
-    h('div', { class: 'shading-page' },
+    h(
+      'div',
+      { class: 'shading-page' },
       h('h1', { text: 'Lab 7: back faces, constant, Gouraud and Phong shading' }),
-      h('p', { class: 'lead', text: 'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit; drag the yellow light marker to swing the light around the body (at the centre of the image it shines from the eye, on the dashed circle from the side, out at the corners from behind: the marker is then hollow); use the wheel to zoom; drop an .obj file on the images. Keyboard: Tab to our image, then arrows orbit, Shift + arrows swing the light, + / − zoom, 1–4 the mode, B the rear-face removal, Z the z-buffer.' }),
-      h('section', { class: 'panel' },
+      h('p', {
+        class: 'lead',
+        text: 'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit; drag the yellow light marker to swing the light around the body (at the centre of the image it shines from the eye, on the dashed circle from the side, out at the corners from behind: the marker is then hollow); use the wheel to zoom; drop an .obj file on the images. Keyboard: Tab to our image, then arrows orbit, Shift + arrows swing the light, + / − zoom, 1–4 the mode, B the rear-face removal, Z the z-buffer.',
+      }),
+      h(
+        'section',
+        { class: 'panel' },
         h('div', { class: 'row' }, bodySelect, drop.picker, modeSelect, bfSelect, sizeSelect),
         h('div', { class: 'row' }, ...toggles),
         h('div', {}, ...eyeF.map((f) => f.el), ...gazeF.map((f) => f.el)),
@@ -160,18 +271,34 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   }
 
   // the zoom of our view sets the other two panels' (CSS size only)
-  ours.element.querySelector('select.zoom')?.addEventListener('change', () => { if (glv) setGlZoom(glv, ours.zoom); diffView.setZoom(ours.zoom); }, { signal: ctx.signal });
+  ours.element.querySelector('select.zoom')?.addEventListener(
+    'change',
+    () => {
+      if (glv) setGlZoom(glv, ours.zoom);
+      diffView.setZoom(ours.zoom);
+    },
+    { signal: ctx.signal },
+  );
 
   // --- WebGL side
   function setupGl() {
-    if (mesh) { mesh.dispose(); mesh = null; }
-    if (glv) { disposeGlView(glv); glv = null; }
+    if (mesh) {
+      mesh.dispose();
+      mesh = null;
+    }
+    if (glv) {
+      disposeGlView(glv);
+      glv = null;
+    }
     clear(glBox);
     glFigure.hidden = !p.gl;
     diffView.element.parentElement!.hidden = !p.gl;
     if (!p.gl) return;
     const v = createGlView(p.size, p.size, 'WebGL rendering');
-    if ('error' in v) { glBox.append(h('p', { class: 'notice warn', text: v.error })); return; }
+    if ('error' in v) {
+      glBox.append(h('p', { class: 'notice warn', text: v.error }));
+      return;
+    }
     glv = v;
     v.canvas.id = 'shading-gl-canvas';
     setGlZoom(v, ours.zoom);
@@ -186,44 +313,56 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   }
 
   // --- the scene
-  const interaction = attachInteraction(ours, () => p, (what, dragging) => {
-    if (what !== 'extent') p[what] = p[what].map(round3);
-    fieldsDirty = true; // the fields follow with the numbers (see frame)
-    changed(dragging);
-  }, ctx.signal);
+  const interaction = attachInteraction(
+    ours,
+    () => p,
+    (what, dragging) => {
+      if (what !== 'extent') p[what] = p[what].map(round3);
+      fieldsDirty = true; // the fields follow with the numbers (see frame)
+      changed(dragging);
+    },
+    ctx.signal,
+  );
 
   // --- the keyboard on our view (focusable): the pointer's gestures and the main switches
   ours.canvas.parentElement?.classList.add('kb-canvas'); // the focus ring goes on the stack (canvas-keys.css)
   diffView.canvas.parentElement?.classList.add('kb-canvas');
-  ours.canvas.setAttribute('aria-keyshortcuts', 'ArrowLeft ArrowRight ArrowUp ArrowDown Shift+ArrowLeft Shift+ArrowRight Shift+ArrowUp Shift+ArrowDown + - 1 2 3 4 B Z');
+  ours.canvas.setAttribute(
+    'aria-keyshortcuts',
+    'ArrowLeft ArrowRight ArrowUp ArrowDown Shift+ArrowLeft Shift+ArrowRight Shift+ArrowUp Shift+ArrowDown + - 1 2 3 4 B Z',
+  );
   const live = h('span', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite', id: 'shading-key-said' });
   ours.element.append(live);
   let lastBackfaces: Params['backfaces'] = p.backfaces === 'off' ? 'angle' : p.backfaces;
-  ours.canvas.addEventListener('keydown', (e) => {
-    if (e.altKey || e.ctrlKey || e.metaKey) return;
-    let said = '';
-    const k = keyAction(p, e.key, e.shiftKey);
-    if (k) {
-      if (k.what !== 'extent') p[k.what] = p[k.what].map(round3);
-      said = k.said;
-      fieldsDirty = true;
-    } else if (MODE_KEYS[e.key]) {
-      p.mode = MODE_KEYS[e.key];
-      said = `mode ${MODE_LABEL[p.mode]}`;
-    } else if (e.key === 'b' || e.key === 'B') {
-      if (p.backfaces !== 'off') lastBackfaces = p.backfaces;
-      p.backfaces = p.backfaces === 'off' ? lastBackfaces : 'off';
-      said = p.backfaces === 'off' ? 'rear faces drawn' : `rear faces removed (${p.backfaces})`;
-    } else if (e.key === 'z' || e.key === 'Z') {
-      p.zbuffer = !p.zbuffer;
-      said = `z-buffer ${p.zbuffer ? 'on' : 'off'}`;
-    } else return;
-    e.preventDefault();
-    live.textContent = said;
-    ours.coords.textContent = said;
-    syncControls();
-    changed();
-  }, { signal: ctx.signal });
+  ours.canvas.addEventListener(
+    'keydown',
+    (e) => {
+      if (e.altKey || e.ctrlKey || e.metaKey) return;
+      let said = '';
+      const k = keyAction(p, e.key, e.shiftKey);
+      if (k) {
+        if (k.what !== 'extent') p[k.what] = p[k.what].map(round3);
+        said = k.said;
+        fieldsDirty = true;
+      } else if (MODE_KEYS[e.key]) {
+        p.mode = MODE_KEYS[e.key];
+        said = `mode ${MODE_LABEL[p.mode]}`;
+      } else if (e.key === 'b' || e.key === 'B') {
+        if (p.backfaces !== 'off') lastBackfaces = p.backfaces;
+        p.backfaces = p.backfaces === 'off' ? lastBackfaces : 'off';
+        said = p.backfaces === 'off' ? 'rear faces drawn' : `rear faces removed (${p.backfaces})`;
+      } else if (e.key === 'z' || e.key === 'Z') {
+        p.zbuffer = !p.zbuffer;
+        said = `z-buffer ${p.zbuffer ? 'on' : 'off'}`;
+      } else return;
+      e.preventDefault();
+      live.textContent = said;
+      ours.coords.textContent = said;
+      syncControls();
+      changed();
+    },
+    { signal: ctx.signal },
+  );
 
   /** The selects, switches and fields show p (after a key or a new link). */
   function syncControls() {
@@ -231,7 +370,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     (bfSelect.querySelector('select') as HTMLSelectElement).value = p.backfaces;
     const flags = [p.zbuffer, p.persp, p.minimax, p.specular, p.distance, p.rgb, p.gl, p.orient];
     toggles.forEach((t, i) => ((t.querySelector('input') as HTMLInputElement).checked = flags[i]));
-    eyeF.forEach((f, i) => f.set(p.eye[i])); gazeF.forEach((f, i) => f.set(p.gaze[i])); lightF.forEach((f, i) => f.set(p.light[i]));
+    eyeF.forEach((f, i) => f.set(p.eye[i]));
+    gazeF.forEach((f, i) => f.set(p.gaze[i]));
+    lightF.forEach((f, i) => f.set(p.light[i]));
     const nums = [p.Ia, p.ka, p.Ii, p.kd, p.ks, p.n, p.k, round3(p.extent)];
     numF.forEach((f, i) => f.set(nums[i]));
     for (const key of ['colour', 'lightColour'] as const) {
@@ -244,9 +385,14 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const st = lastStats;
     if (p.minimax && st && st.ok && st.minimax) {
       const r = st.minimax;
-      const [x0, y0] = ours.toCss(r.x0, r.y1 + 1), [x1, y1] = ours.toCss(r.x1 + 1, r.y0);
-      o.save(); o.setLineDash([5, 4]); o.strokeStyle = '#57d9ff'; o.lineWidth = 1.5;
-      o.strokeRect(x0, y0, x1 - x0, y1 - y0); o.restore();
+      const [x0, y0] = ours.toCss(r.x0, r.y1 + 1),
+        [x1, y1] = ours.toCss(r.x1 + 1, r.y0);
+      o.save();
+      o.setLineDash([5, 4]);
+      o.strokeStyle = '#57d9ff';
+      o.lineWidth = 1.5;
+      o.strokeRect(x0, y0, x1 - x0, y1 - y0);
+      o.restore();
     }
     const m = interaction.lightMarker();
     ours.canvas.dataset.light = m ? `${m[0].toFixed(1)},${m[1].toFixed(1)}` : '';
@@ -256,38 +402,79 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const behind = !!m && Math.hypot(m[0] - cx, m[1] - cy) > side;
     ours.canvas.dataset.lightSide = m ? (behind ? 'behind' : 'front') : '';
     if (interaction.draggingLight()) {
-      o.save(); o.setLineDash([4, 5]); o.strokeStyle = 'rgba(255, 216, 61, 0.6)'; o.lineWidth = 1;
-      o.beginPath(); o.arc(cx, cy, side, 0, 2 * Math.PI); o.stroke(); o.restore();
+      o.save();
+      o.setLineDash([4, 5]);
+      o.strokeStyle = 'rgba(255, 216, 61, 0.6)';
+      o.lineWidth = 1;
+      o.beginPath();
+      o.arc(cx, cy, side, 0, 2 * Math.PI);
+      o.stroke();
+      o.restore();
     }
     if (m) {
-      o.beginPath(); o.arc(m[0], m[1], 7, 0, 2 * Math.PI);
-      if (!behind) { o.fillStyle = '#ffd83d'; o.fill(); }
-      o.strokeStyle = behind ? '#ffd83d' : '#6b5200'; o.lineWidth = behind ? 2.5 : 1.5; o.stroke();
+      o.beginPath();
+      o.arc(m[0], m[1], 7, 0, 2 * Math.PI);
+      if (!behind) {
+        o.fillStyle = '#ffd83d';
+        o.fill();
+      }
+      o.strokeStyle = behind ? '#ffd83d' : '#6b5200';
+      o.lineWidth = behind ? 2.5 : 1.5;
+      o.stroke();
     }
   });
 
   function options(): SceneOptions {
     const L = lightingOf(p);
-    return { eye: p.eye, gaze: p.gaze, mode: p.mode as ShadingMode, lighting: L, backFaces: p.backfaces as SceneOptions['backFaces'], zBuffer: p.zbuffer, perspectiveCorrect: p.persp, halfExtent: p.extent, background: BACKGROUND, wireColor: WIRE };
+    return {
+      eye: p.eye,
+      gaze: p.gaze,
+      mode: p.mode as ShadingMode,
+      lighting: L,
+      backFaces: p.backfaces as SceneOptions['backFaces'],
+      zBuffer: p.zbuffer,
+      perspectiveCorrect: p.persp,
+      halfExtent: p.extent,
+      background: BACKGROUND,
+      wireColor: WIRE,
+    };
   }
 
   let lastStats: SceneStats | null = null;
   let lastDiff: DiffResult | null = null;
-  let compared = 0, frames = 0;
-  let raf = 0, wantCompare = false, saveTimer = 0;
+  let compared = 0,
+    frames = 0;
+  let raf = 0,
+    wantCompare = false,
+    saveTimer = 0;
   let compareTimer = 0;
   function changed(isDrag = false) {
     dragging = isDrag;
-    if (!dragging) save(); else { clearTimeout(saveTimer); saveTimer = window.setTimeout(save, 300); }
+    if (!dragging) save();
+    else {
+      clearTimeout(saveTimer);
+      saveTimer = window.setTimeout(save, 300);
+    }
     // while dragging only our image follows (every frame); WebGL and the difference catch up when
     // the pointer rests for a moment or is released — SwiftShader's frame and the read-back would
     // otherwise cost more than a frame
     clearTimeout(compareTimer);
     if (!dragging) wantCompare = true;
-    else compareTimer = window.setTimeout(() => { wantCompare = true; dragging = false; if (!raf) raf = requestAnimationFrame(frame); }, COMPARE_AFTER_MS);
+    else
+      compareTimer = window.setTimeout(() => {
+        wantCompare = true;
+        dragging = false;
+        if (!raf) raf = requestAnimationFrame(frame);
+      }, COMPARE_AFTER_MS);
     if (!raf) raf = requestAnimationFrame(frame);
   }
-  ctx.onCleanup(() => { cancelAnimationFrame(raf); clearTimeout(saveTimer); clearTimeout(compareTimer); mesh?.dispose(); if (glv) disposeGlView(glv); });
+  ctx.onCleanup(() => {
+    cancelAnimationFrame(raf);
+    clearTimeout(saveTimer);
+    clearTimeout(compareTimer);
+    mesh?.dispose();
+    if (glv) disposeGlView(glv);
+  });
 
   function frame() {
     raf = 0;
@@ -300,13 +487,18 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     frames++;
     ours.present();
     eyeCheck(st.ok ? null : st.error);
-    if (!st.ok) { stats.update(st, ms, null, null); return; }
+    if (!st.ok) {
+      stats.update(st, ms, null, null);
+      return;
+    }
     let glError: string | null = null;
     if (wantCompare && mesh && glv) {
       wantCompare = false;
       const r = mesh.render(o, st.visible);
-      if (!r.ok) { glError = r.error; lastDiff = null; }
-      else {
+      if (!r.ok) {
+        glError = r.error;
+        lastDiff = null;
+      } else {
         readFramebuffer(glv, glFb);
         lastDiff = diffFramebuffers(fb, glFb, { tolerance: 2, out: diffFb, listLimit: 0 });
       }
@@ -320,7 +512,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       lastStatsAt = now;
       if (fieldsDirty) {
         fieldsDirty = false;
-        eyeF.forEach((f, i) => f.set(p.eye[i])); lightF.forEach((f, i) => f.set(p.light[i])); numF[7].set(round3(p.extent));
+        eyeF.forEach((f, i) => f.set(p.eye[i]));
+        lightF.forEach((f, i) => f.set(p.light[i]));
+        numF[7].set(round3(p.extent));
       }
     }
     const whole = performance.now() - t0;
@@ -328,10 +522,14 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     stats.element.dataset.frames = String(frames); // for the browser benchmark
     stats.element.dataset.ms = frameMs.toFixed(2); // running mean of the whole frame (ours + comparison when due)
   }
-  let frameMs = 0, lastStatsAt = 0, dragging = false, fieldsDirty = false;
+  let frameMs = 0,
+    lastStatsAt = 0,
+    dragging = false,
+    fieldsDirty = false;
 
   /** Says when the view is undefined or the eye is inside the body (checked each frame; cheap). */
-  let lastEyeNote = '', lastEyeKey = '';
+  let lastEyeNote = '',
+    lastEyeKey = '';
   function eyeCheck(viewError: string | null) {
     let text = viewError ? `The view cannot be built: ${viewError}.` : '';
     const key = `${p.eye.join(',')}|${loadToken}`;
@@ -341,7 +539,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const inBox = body && p.eye.every((c, i) => c >= body!.min[i] && c <= body!.max[i]);
     if (!text && body && inBox) {
       const r = pointInBody(body, p.eye);
-      if (r.verdict !== 'outside') text = `The eye (${p.eye.map(round3).join(', ')}) is ${r.verdict === 'inside' ? 'inside the body' : 'on its surface'}: the eye must not be inside the body (5.3), what you see is its inside.`;
+      if (r.verdict !== 'outside')
+        text = `The eye (${p.eye.map(round3).join(', ')}) is ${r.verdict === 'inside' ? 'inside the body' : 'on its surface'}: the eye must not be inside the body (5.3), what you see is its inside.`;
     }
     if (text === lastEyeNote) return;
     lastEyeNote = text;
@@ -350,9 +549,11 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   }
 
   /** The body as read (before orientation) and its label, to show it again when "orient faces" changes. */
-  let rawBody: Body | null = null, rawLabel = '';
+  let rawBody: Body | null = null,
+    rawLabel = '';
   function use(b: Body, label: string) {
-    rawBody = b; rawLabel = label;
+    rawBody = b;
+    rawLabel = label;
     let orientation: Orientation | null = null;
     if (!b.consistent && p.orient) ({ body: b, orientation } = orientBody(b)); // for display only: the file is not changed
     body = normalizeBody(b); // section 7.2
@@ -362,24 +563,42 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     changed();
   }
 
-  function openFile(name: string, text: string) { void openObj(name, text, false); }
+  function openFile(name: string, text: string) {
+    void openObj(name, text, false);
+  }
 
   /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
   async function openObj(name: string, text: string, restored: boolean) {
     const token = ++loadToken;
-    const r = await loadObjBody(name, text, { signal: ctx.signal, busy: (el) => { clear(message); if (el) message.append(el); } });
+    const r = await loadObjBody(name, text, {
+      signal: ctx.signal,
+      busy: (el) => {
+        clear(message);
+        if (el) message.append(el);
+      },
+    });
     if (token !== loadToken || ctx.signal.aborted) return;
     const refuse = (why: string) => {
       showMessage(`${why}. The body was not changed.`);
-      if (restored || !scene) { p.body = 'bunny'; save(); load(); } // nothing else to show
+      if (restored || !scene) {
+        p.body = 'bunny';
+        save();
+        load();
+      } // nothing else to show
     };
     if (!r.ok) {
-      if ('cancelled' in r) { showMessage(`Reading ${name} was cancelled. The body was not changed.`, 'info'); if (!scene) load(); return; }
+      if ('cancelled' in r) {
+        showMessage(`Reading ${name} was cancelled. The body was not changed.`, 'info');
+        if (!scene) load();
+        return;
+      }
       refuse(objErrorText(name, r));
       return;
     }
     if (r.body.faceCount > MAX_SHADING_FACES) {
-      refuse(`${name}: it has ${r.body.faceCount.toLocaleString('en')} triangles; this page shades at most ${MAX_SHADING_FACES.toLocaleString('en')} so that it stays responsive (#/body and #/projection draw larger files as wireframes)`);
+      refuse(
+        `${name}: it has ${r.body.faceCount.toLocaleString('en')} triangles; this page shades at most ${MAX_SHADING_FACES.toLocaleString('en')} so that it stays responsive (#/body and #/projection draw larger files as wireframes)`,
+      );
       return;
     }
     fileName = name;
@@ -387,10 +606,14 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     p.body = 'file';
     fileOption(bodySelect.querySelector('select') as HTMLSelectElement, `your file: ${name}`);
     use(r.body, name);
-    showMessage(restored ? `${name}: your last file, kept in this browser.` : r.warnings.length ? `${name}: ${r.warnings.join('; ')}.` : '', restored ? 'info' : 'warn');
+    showMessage(
+      restored ? `${name}: your last file, kept in this browser.` : r.warnings.length ? `${name}: ${r.warnings.join('; ')}.` : '',
+      restored ? 'info' : 'warn',
+    );
     if (!restored) {
       const kept = await saveLastObj(name, text, 'shading');
-      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken) message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
+      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken)
+        message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
     }
   }
 
@@ -401,7 +624,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     if (ctx.signal.aborted || token !== loadToken || p.body !== 'file') return;
     if (!last) {
       ctx.notice('The link shows a dropped body, but this browser does not keep one any more; showing the bunny.', 'warn');
-      p.body = 'bunny'; save(); load();
+      p.body = 'bunny';
+      save();
+      load();
       return;
     }
     void openObj(last.name, last.text, true);
@@ -411,17 +636,25 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const name = p.body;
     const sel = bodySelect.querySelector('select') as HTMLSelectElement;
     if (name === 'file') {
-      if (fileBody && fileName) { fileOption(sel, `your file: ${fileName}`); use(fileBody, fileName); } else void restoreFile();
+      if (fileBody && fileName) {
+        fileOption(sel, `your file: ${fileName}`);
+        use(fileBody, fileName);
+      } else void restoreFile();
       return;
     }
     if (!isBodyName(name)) return;
     fileOption(sel, null);
     sel.value = name;
-    fileName = ''; fileBody = null;
+    fileName = '';
+    fileBody = null;
     const token = ++loadToken;
     loadBundledBody(name).then(
-      (b) => { if (token === loadToken && !ctx.signal.aborted) use(b, name); },
-      (e: unknown) => { if (token === loadToken) showMessage(`The ${name} body could not be loaded: ${String(e)}`); },
+      (b) => {
+        if (token === loadToken && !ctx.signal.aborted) use(b, name);
+      },
+      (e: unknown) => {
+        if (token === loadToken) showMessage(`The ${name} body could not be loaded: ${String(e)}`);
+      },
     );
   }
 
@@ -443,8 +676,13 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     Object.assign(p, next);
     syncControls();
     if (glChanged && !sizeChanged) setupGl();
-    if (sizeChanged) { resize(); (sizeSelect.querySelector('select') as HTMLSelectElement).value = String(p.size); }
-    if (bodyChanged) load(); else if (orientChanged && rawBody) use(rawBody, rawLabel); else changed();
+    if (sizeChanged) {
+      resize();
+      (sizeSelect.querySelector('select') as HTMLSelectElement).value = String(p.size);
+    }
+    if (bodyChanged) load();
+    else if (orientChanged && rawBody) use(rawBody, rawLabel);
+    else changed();
   });
 
   setupGl();

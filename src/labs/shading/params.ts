@@ -14,7 +14,13 @@ export const MAX_SCENE_COORD = 1e4;
 /** A point x,y,z of the scene; coordinates beyond ±MAX_SCENE_COORD are refused. */
 const point = (def: number[]) => {
   const q = numberListParam(def);
-  return { ...q, parse: (t: string) => { const v = q.parse(t); return v && v.every((x) => Math.abs(x) <= MAX_SCENE_COORD) ? v : null; } };
+  return {
+    ...q,
+    parse: (t: string) => {
+      const v = q.parse(t);
+      return v && v.every((x) => Math.abs(x) <= MAX_SCENE_COORD) ? v : null;
+    },
+  };
 };
 
 export const schema = {
@@ -42,8 +48,18 @@ export const schema = {
   distance: { type: 'bool', default: false },
   k: { type: 'number', default: 1, min: 0, max: 100 },
   rgb: { type: 'bool', default: false },
-  colour: { type: 'custom', default: '#e0b070', parse: (t: string) => (/^#[0-9a-f]{6}$/i.test(t) ? t.toLowerCase() : null), format: (v: string) => v },
-  lightColour: { type: 'custom', default: '#ffffff', parse: (t: string) => (/^#[0-9a-f]{6}$/i.test(t) ? t.toLowerCase() : null), format: (v: string) => v },
+  colour: {
+    type: 'custom',
+    default: '#e0b070',
+    parse: (t: string) => (/^#[0-9a-f]{6}$/i.test(t) ? t.toLowerCase() : null),
+    format: (v: string) => v,
+  },
+  lightColour: {
+    type: 'custom',
+    default: '#ffffff',
+    parse: (t: string) => (/^#[0-9a-f]{6}$/i.test(t) ? t.toLowerCase() : null),
+    format: (v: string) => v,
+  },
   size: { type: 'number', default: 400, min: 64, max: 1024, int: true },
   gl: { type: 'bool', default: true },
   /** A body whose faces are not consistently wound is shown with them oriented (src/geometry/orient.ts); 0: the file's own winding. */
@@ -60,8 +76,18 @@ export function hexToUnit(hex: string): [number, number, number] {
 /** The illumination model's parameters (7.5–7.10) of the page's values; the body and light colours only with RGB. */
 export function lightingOf(p: Params): Lighting {
   const L = defaultLighting(p.light, p.eye);
-  L.Ia = p.Ia; L.ka = p.ka; L.Ii = p.Ii; L.kd = p.kd;
-  L.specular = p.specular; L.ks = p.ks; L.n = p.n; L.distance = p.distance; L.k = p.k;
-  if (p.rgb) { L.body = hexToUnit(p.colour); L.lightColor = hexToUnit(p.lightColour); }
+  L.Ia = p.Ia;
+  L.ka = p.ka;
+  L.Ii = p.Ii;
+  L.kd = p.kd;
+  L.specular = p.specular;
+  L.ks = p.ks;
+  L.n = p.n;
+  L.distance = p.distance;
+  L.k = p.k;
+  if (p.rgb) {
+    L.body = hexToUnit(p.colour);
+    L.lightColor = hexToUnit(p.lightColour);
+  }
   return L;
 }

@@ -40,7 +40,8 @@ export function glMatrixResults(p: { a: number[]; b: number[]; c: number[]; A: n
   const v4 = glv3.negate(glv3.create(), v2);
   const col = (rowMajor: number[]) => glm3.transpose(glm3.create(), rowMajor as unknown as glm3);
   const toRows = (m: glm3) => rows3(Array.from(glm3.transpose(glm3.create(), m)));
-  const A = col(p.A), B = col(p.B);
+  const A = col(p.A),
+    B = col(p.B);
   const M1 = glm3.add(glm3.create(), A, B);
   const M2 = glm3.multiply(glm3.create(), A, glm3.transpose(glm3.create(), B));
   const Binv = glm3.invert(glm3.create(), B);
@@ -50,7 +51,8 @@ export function glMatrixResults(p: { a: number[]; b: number[]; c: number[]; A: n
 
 function close(a: number[] | number[][] | number | null, b: number[] | number[][] | number | null): boolean {
   if (a === null || b === null) return a === b;
-  const fa = ([a] as unknown[]).flat(2) as number[], fb = ([b] as unknown[]).flat(2) as number[];
+  const fa = ([a] as unknown[]).flat(2) as number[],
+    fb = ([b] as unknown[]).flat(2) as number[];
   return fa.length === fb.length && fa.every((x, i) => Math.abs(x - fb[i]) <= AGREE_TOL * Math.max(1, Math.abs(x)));
 }
 
@@ -78,42 +80,117 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   root.append(
     h('h1', { text: 'Lab 1: vectors, matrices, linear systems, barycentric coordinates' }),
-    h('p', { class: 'lead', text: 'Each result is computed by our own math module (row vectors, row-major matrices) and, beside it, by gl-matrix. Edit any operand; the results follow.' }),
+    h('p', {
+      class: 'lead',
+      text: 'Each result is computed by our own math module (row vectors, row-major matrices) and, beside it, by gl-matrix. Edit any operand; the results follow.',
+    }),
   );
 
   // 1.4.1 -------------------------------------------------------------------------------
   const results = h('div', { class: 'results' });
   const vecFields = (key: 'a' | 'b' | 'c', label: string) =>
-    h('div', { class: 'vec-fields' }, h('span', { class: 'muted', text: label + ' ' }),
-      ...[0, 1, 2].map((i) => numberField(['x', 'y', 'z'][i], p[key][i], (v) => { p[key][i] = v; save(); render141(); }, { id: `${key}${i}`, width: '4.5em', ...range }).el));
+    h(
+      'div',
+      { class: 'vec-fields' },
+      h('span', { class: 'muted', text: label + ' ' }),
+      ...[0, 1, 2].map(
+        (i) =>
+          numberField(
+            ['x', 'y', 'z'][i],
+            p[key][i],
+            (v) => {
+              p[key][i] = v;
+              save();
+              render141();
+            },
+            { id: `${key}${i}`, width: '4.5em', ...range },
+          ).el,
+      ),
+    );
   const matFields = (key: 'A' | 'B', label: string) => {
     const t = h('table', { class: 'matrix-input' });
     for (let r = 0; r < 3; r++)
-      t.append(h('tr', {}, ...[0, 1, 2].map((c) => h('td', {}, numberField(`${key} row ${r + 1}, column ${c + 1}`, p[key][r * 3 + c], (v) => { p[key][r * 3 + c] = v; save(); render141(); }, { id: `${key}${r}${c}`, width: '4em', ...range }).input))));
+      t.append(
+        h(
+          'tr',
+          {},
+          ...[0, 1, 2].map((c) =>
+            h(
+              'td',
+              {},
+              numberField(
+                `${key} row ${r + 1}, column ${c + 1}`,
+                p[key][r * 3 + c],
+                (v) => {
+                  p[key][r * 3 + c] = v;
+                  save();
+                  render141();
+                },
+                { id: `${key}${r}${c}`, width: '4em', ...range },
+              ).input,
+            ),
+          ),
+        ),
+      );
     return h('div', { class: 'mat-fields' }, h('div', { class: 'muted', text: label }), t);
   };
   root.append(
-    h('section', { class: 'panel', id: 'part1' },
+    h(
+      'section',
+      { class: 'panel', id: 'part1' },
       h('h2', { text: '1.4.1 Vector and matrix operations' }),
-      h('p', { class: 'muted', text: 'v1 = a + b,  s = v1 · b,  v2 = v1 × c,  v3 = v2 / |v2|,  v4 = −v2,  M1 = A + B,  M2 = A · Bᵀ,  M3 = A · B⁻¹' }),
-      h('div', { class: 'row' }, h('div', {}, vecFields('a', 'a ='), vecFields('b', 'b ='), vecFields('c', 'c =')), matFields('A', 'A ='), matFields('B', 'B =')),
+      h('p', {
+        class: 'muted',
+        text: 'v1 = a + b,  s = v1 · b,  v2 = v1 × c,  v3 = v2 / |v2|,  v4 = −v2,  M1 = A + B,  M2 = A · Bᵀ,  M3 = A · B⁻¹',
+      }),
+      h(
+        'div',
+        { class: 'row' },
+        h('div', {}, vecFields('a', 'a ='), vecFields('b', 'b ='), vecFields('c', 'c =')),
+        matFields('A', 'A ='),
+        matFields('B', 'B ='),
+      ),
       results,
     ),
   );
   function render141() {
     const ours = assignment1({ a: p.a, b: p.b, c: p.c, A: rows3(p.A), B: rows3(p.B) });
     const theirs = glMatrixResults(p);
-    const t = h('table', { class: 'data results-table' }, h('tr', {}, h('th', { text: '' }), h('th', { text: 'ours' }), h('th', { text: 'gl-matrix' }), h('th', { text: 'agree' })));
+    const t = h(
+      'table',
+      { class: 'data results-table' },
+      h('tr', {}, h('th', { text: '' }), h('th', { text: 'ours' }), h('th', { text: 'gl-matrix' }), h('th', { text: 'agree' })),
+    );
     const keys: (keyof Assignment1Result)[] = ['v1', 's', 'v2', 'v3', 'v4', 'M1', 'M2', 'M3'];
     for (const k of keys) {
-      const a = ours[k], b = theirs[k];
-      const cell = (v: typeof a) => (typeof v === 'number' ? h('span', { text: fmt(v) }) : v === null || Array.isArray(v[0]) ? matTable(v as number[][] | null) : h('span', { text: fmtVec(v as number[]) }));
+      const a = ours[k],
+        b = theirs[k];
+      const cell = (v: typeof a) =>
+        typeof v === 'number'
+          ? h('span', { text: fmt(v) })
+          : v === null || Array.isArray(v[0])
+            ? matTable(v as number[][] | null)
+            : h('span', { text: fmtVec(v as number[]) });
       const ok = close(a as never, b as never);
       const overflow = !finiteAll(a) || !finiteAll(b);
       const verdict = overflow
-        ? h('td', { class: 'disagree', text: '–', title: 'a result is too large for floating point (beyond about 1.8e308, or 3.4e38 in gl-matrix’s float32), so it cannot be compared' })
+        ? h('td', {
+            class: 'disagree',
+            text: '–',
+            title:
+              'a result is too large for floating point (beyond about 1.8e308, or 3.4e38 in gl-matrix’s float32), so it cannot be compared',
+          })
         : h('td', { class: ok ? 'agree' : 'disagree', text: ok ? '✓' : '✗' });
-      t.append(h('tr', { 'data-key': k }, h('td', { class: 'label', text: k }), h('td', { class: 'ours' }, cell(a)), h('td', { class: 'glm' }, cell(b)), verdict));
+      t.append(
+        h(
+          'tr',
+          { 'data-key': k },
+          h('td', { class: 'label', text: k }),
+          h('td', { class: 'ours' }, cell(a)),
+          h('td', { class: 'glm' }, cell(b)),
+          verdict,
+        ),
+      );
     }
     clear(results);
     results.append(t);
@@ -126,13 +203,33 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   for (let r = 0; r < 3; r++) {
     const line = h('div', { class: 'equation' });
     ['x +', 'y +', 'z =', ''].forEach((suffix, c) => {
-      const f = numberField('', p.eq[r * 4 + c], (v) => { p.eq[r * 4 + c] = v; save(); renderSolve(); }, { id: `eq${r}${c}`, width: '4em', ...range });
-      f.input.setAttribute('aria-label', `equation ${r + 1}, ${['coefficient of x', 'coefficient of y', 'coefficient of z', 'right-hand side'][c]}`);
+      const f = numberField(
+        '',
+        p.eq[r * 4 + c],
+        (v) => {
+          p.eq[r * 4 + c] = v;
+          save();
+          renderSolve();
+        },
+        { id: `eq${r}${c}`, width: '4em', ...range },
+      );
+      f.input.setAttribute(
+        'aria-label',
+        `equation ${r + 1}, ${['coefficient of x', 'coefficient of y', 'coefficient of z', 'right-hand side'][c]}`,
+      );
       line.append(f.input, h('span', { class: 'mono', text: ` ${suffix} ` }));
     });
     eqRows.append(line);
   }
-  root.append(h('section', { class: 'panel', id: 'part2' }, h('h2', { text: '1.4.2 Three linear equations in x, y, z' }), eqRows, h('p', {}, solveOut)));
+  root.append(
+    h(
+      'section',
+      { class: 'panel', id: 'part2' },
+      h('h2', { text: '1.4.2 Three linear equations in x, y, z' }),
+      eqRows,
+      h('p', {}, solveOut),
+    ),
+  );
   function renderSolve() {
     const r = solveThreeEquations(p.eq);
     solveOut.classList.toggle('bad', r.kind !== 'unique');
@@ -147,10 +244,35 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const triCanvas = h('canvas', { class: 'triangle-view', width: 320, height: 240, 'aria-label': 'triangle ABC and point T', role: 'img' });
   const triFields = h('div', {});
   ['A', 'B', 'C', 'T'].forEach((name, i) => {
-    triFields.append(h('div', {}, h('span', { class: 'mono', text: `${name} = ` }),
-      ...[0, 1, 2].map((c) => numberField(['x', 'y', 'z'][c], p.tri[i * 3 + c], (v) => { p.tri[i * 3 + c] = v; save(); renderBary(); }, { id: `tri${name}${c}`, width: '4.5em', ...range }).el)));
+    triFields.append(
+      h(
+        'div',
+        {},
+        h('span', { class: 'mono', text: `${name} = ` }),
+        ...[0, 1, 2].map(
+          (c) =>
+            numberField(
+              ['x', 'y', 'z'][c],
+              p.tri[i * 3 + c],
+              (v) => {
+                p.tri[i * 3 + c] = v;
+                save();
+                renderBary();
+              },
+              { id: `tri${name}${c}`, width: '4.5em', ...range },
+            ).el,
+        ),
+      ),
+    );
   });
-  root.append(h('section', { class: 'panel', id: 'part3' }, h('h2', { text: '1.4.3 Barycentric coordinates' }), h('div', { class: 'row' }, h('div', {}, triFields, baryOut), triCanvas)));
+  root.append(
+    h(
+      'section',
+      { class: 'panel', id: 'part3' },
+      h('h2', { text: '1.4.3 Barycentric coordinates' }),
+      h('div', { class: 'row' }, h('div', {}, triFields, baryOut), triCanvas),
+    ),
+  );
   function renderBary() {
     const P = [0, 1, 2, 3].map((i) => p.tri.slice(i * 3, i * 3 + 3));
     const r = barycentric(P[0], P[1], P[2], P[3]);
@@ -160,12 +282,24 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     } else {
       baryOut.append(
         h('p', { class: 'result', id: 'bary-t', text: `t1 = ${fmt(r.t[0])}, t2 = ${fmt(r.t[1])}, t3 = ${fmt(r.t[2])}` }),
-        h('p', { class: 'muted', text: r.replacedRow === null ? 'The matrix [A B C] is invertible: t = [A B C]⁻¹ T.' : `The matrix [A B C] is singular, so its ${'xyz'[r.replacedRow]} row was replaced by t1 + t2 + t3 = 1 (section 1.3).` }),
-        h('p', { id: 'bary-verdict', text: !r.inPlane ? 'T does not lie in the plane of the triangle.' : r.inside ? 'T lies in the plane of the triangle, inside the triangle.' : 'T lies in the plane of the triangle, outside the triangle.' }),
+        h('p', {
+          class: 'muted',
+          text:
+            r.replacedRow === null
+              ? 'The matrix [A B C] is invertible: t = [A B C]⁻¹ T.'
+              : `The matrix [A B C] is singular, so its ${'xyz'[r.replacedRow]} row was replaced by t1 + t2 + t3 = 1 (section 1.3).`,
+        }),
+        h('p', {
+          id: 'bary-verdict',
+          text: !r.inPlane
+            ? 'T does not lie in the plane of the triangle.'
+            : r.inside
+              ? 'T lies in the plane of the triangle, inside the triangle.'
+              : 'T lies in the plane of the triangle, outside the triangle.',
+        }),
       );
     }
     drawTriangle(triCanvas, P[0], P[1], P[2], P[3]);
   }
   renderBary();
-
 }

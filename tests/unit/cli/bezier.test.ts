@@ -12,7 +12,12 @@ function file(name: string, text: string): string {
   return p;
 }
 
-const cubic = [[0, 0, 0], [1, 2, 0], [3, 3, 1], [4, 0, 0]];
+const cubic = [
+  [0, 0, 0],
+  [1, 2, 0],
+  [3, 3, 1],
+  [4, 0, 0],
+];
 const arg = cubic.map((p) => p.join(',')).join(' ');
 
 describe('icg bezier', () => {
@@ -57,7 +62,7 @@ describe('icg bezier', () => {
     [['--points', '1,2,3 4,5,6', '--step', '0'], /step/],
     [['--points', '1,2,3 4,5,6', '--step', '1.5'], /step/],
     [['--points', '1,2,3 4,5,6', '--step', 'abc'], /step/],
-    [["--points", "1,2,3 4,5,6", "--step", "1e-320"], /step/],
+    [['--points', '1,2,3 4,5,6', '--step', '1e-320'], /step/],
     [['--points', '1,2,3 4,x,6'], /point 2/],
     [['--points', '1,2,3,4 4,5,6'], /point 1/],
     [['--points', '1,2 4,5', '--method', 'magic'], /method/],

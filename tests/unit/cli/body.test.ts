@@ -63,7 +63,9 @@ describe('icg body', () => {
 
 describe('issue 11 item 19: --json planes carry full precision', () => {
   // A small tetrahedron near (1, 1, 1): coefficients ~1e-12 (below tidy's 1e-9) and D within 1e-9 of an integer.
-  const small = ['v 1 1 1', 'v 1.000001 1 1', 'v 1 1.000001 1', 'v 1 1 1.000001', 'f 1 3 2', 'f 1 2 4', 'f 1 4 3', 'f 2 3 4', ''].join('\n');
+  const small = ['v 1 1 1', 'v 1.000001 1 1', 'v 1 1.000001 1', 'v 1 1 1.000001', 'f 1 3 2', 'f 1 2 4', 'f 1 4 3', 'f 2 3 4', ''].join(
+    '\n',
+  );
   const exact = (planes: Float64Array) => Array.from(planes, (x) => x + 0); // -0 is written as 0
   it('the planes parsed back from the JSON are the computed doubles, bit for bit', async () => {
     const f = join(dir, 'small.obj');

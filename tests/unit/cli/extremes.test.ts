@@ -8,13 +8,24 @@ import { runCli } from '../../test-utils.ts';
 import { CUBE_OBJ } from '../../../src/geometry/bodies.ts';
 
 /** The assignment's cube (coordinates 0 and 1) with every coordinate c mapped by f. */
-const cubeMap = (f: (c: number) => number) => CUBE_OBJ.replace(/^v (\S+) (\S+) (\S+)$/gm, (_l, ...c: string[]) => `v ${c.slice(0, 3).map((x) => f(Number(x))).join(' ')}`);
+const cubeMap = (f: (c: number) => number) =>
+  CUBE_OBJ.replace(
+    /^v (\S+) (\S+) (\S+)$/gm,
+    (_l, ...c: string[]) =>
+      `v ${c
+        .slice(0, 3)
+        .map((x) => f(Number(x)))
+        .join(' ')}`,
+  );
 const cube = (scale: number) => cubeMap((c) => c * scale);
 let dir = '';
 const file = (n: string) => join(dir, n);
 beforeAll(() => {
   dir = mkdtempSync(join(tmpdir(), 'icg-extremes-'));
-  writeFileSync(file('huge.obj'), cubeMap((c) => (c ? 1e308 : -1e308))); // ±1e308: the size overflows
+  writeFileSync(
+    file('huge.obj'),
+    cubeMap((c) => (c ? 1e308 : -1e308)),
+  ); // ±1e308: the size overflows
   writeFileSync(file('h200.obj'), cube(1e200)); // finite size, planes overflow
   writeFileSync(file('tiny.obj'), cube(1e-200)); // the planes underflow to 0
   writeFileSync(file('sub.obj'), cube(1e-310)); // subnormal coordinates

@@ -12,7 +12,8 @@ import { CUBE_OBJ } from '../../../src/geometry/bodies.ts';
 
 /** Runs icg with the real file system; stdout and stderr captured; `writes` lists writeFile calls when `fakeWrite`. */
 async function runNode(argv: string[], fakeWrite = false) {
-  let out = '', err = '';
+  let out = '',
+    err = '';
   const writes: string[] = [];
   const real = await nodeIo();
   const io: Io = {
@@ -25,7 +26,8 @@ async function runNode(argv: string[], fakeWrite = false) {
   return { code, out, err, writes };
 }
 
-let dir = '', fifo = '';
+let dir = '',
+  fifo = '';
 beforeAll(() => {
   dir = mkdtempSync(join(tmpdir(), 'icg-files-'));
   mkdirSync(join(dir, 'sub'));
@@ -39,7 +41,11 @@ beforeAll(() => {
 });
 afterAll(() => {
   // Unblocks a reader still waiting on the FIFO (only the code before the fix waits there).
-  try { closeSync(openSync(fifo, constants.O_WRONLY | constants.O_NONBLOCK)); } catch { /* no reader */ }
+  try {
+    closeSync(openSync(fifo, constants.O_WRONLY | constants.O_NONBLOCK));
+  } catch {
+    /* no reader */
+  }
 });
 
 describe('item 17: only regular files are read, and at most the limit', () => {
@@ -48,7 +54,11 @@ describe('item 17: only regular files are read, and at most the limit', () => {
     expect([r.code, r.out, r.err]).toEqual([1, '', 'icg: /dev/null: not a regular file (a device, pipe or socket): give a file\n']);
   });
   it('body and bezier --file of /dev/zero are refused at once', async () => {
-    for (const argv of [['body', '/dev/zero'], ['bezier', '--file', '/dev/zero'], ['project', '/dev/zero', '--eye', '1,1,3', '--gaze', '0,0,0']]) {
+    for (const argv of [
+      ['body', '/dev/zero'],
+      ['bezier', '--file', '/dev/zero'],
+      ['project', '/dev/zero', '--eye', '1,1,3', '--gaze', '0,0,0'],
+    ]) {
       const r = await runNode(argv);
       expect([r.code, r.out, r.err]).toEqual([1, '', 'icg: /dev/zero: not a regular file (a device, pipe or socket): give a file\n']);
     }
@@ -114,12 +124,14 @@ describe('item 21: control characters from a file are shown escaped', () => {
   it('body: the unknown statement of an OBJ line carries no raw ESC or BEL', async () => {
     const r = await runNode(['body', join(dir, 'esc.obj')]);
     expect(r.code).toBe(1);
+    // eslint-disable-next-line no-control-regex -- the test looks for raw control characters
     expect(r.err).not.toMatch(/[\u0000-\u0009\u000b-\u001f\u007f]/);
     expect(r.err).toContain('\\x1b]0;pwned\\x07');
   });
   it('bezier --file: ESC [ 31 m is shown as \\x1b[31m', async () => {
     const r = await runNode(['bezier', '--file', join(dir, 'esc.txt')]);
     expect(r.code).toBe(1);
+    // eslint-disable-next-line no-control-regex -- the test looks for raw control characters
     expect(r.err).not.toMatch(/[\u0000-\u0009\u000b-\u001f\u007f]/);
     expect(r.err).toContain('\\x1b[31m');
   });

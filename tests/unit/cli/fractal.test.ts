@@ -17,7 +17,22 @@ describe('icg fractal', () => {
   });
 
   it('julia takes --c, --u, --v, --eps, --max', async () => {
-    const r = await runCli(['fractal', 'julia', '--c', '-0.8,0.156', '--u', '-1.5,1.5', '--v=-1,1', '--eps', '4', '--max', '50', '--size', '3x2', '--json']);
+    const r = await runCli([
+      'fractal',
+      'julia',
+      '--c',
+      '-0.8,0.156',
+      '--u',
+      '-1.5,1.5',
+      '--v=-1,1',
+      '--eps',
+      '4',
+      '--max',
+      '50',
+      '--size',
+      '3x2',
+      '--json',
+    ]);
     expect(r.code).toBe(0);
     const j = JSON.parse(r.out);
     const v = { ...example('julia'), uMin: -1.5, uMax: 1.5, vMin: -1, vMax: 1, width: 3, height: 2 };

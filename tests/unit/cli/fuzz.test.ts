@@ -6,7 +6,49 @@ import fc from 'fast-check';
 import { commands } from '../../../src/cli/commands/index.ts';
 import { runCli } from '../../test-utils.ts';
 
-const values = ['0', '1', '-1', '2.5', '1e3', '-0', '1e308', '1e-320', 'abc', '', ' ', 'NaN', 'Infinity', '1,2', '1,2,3', '0,0,0', '-1,1', '1,1', '3,3,3', '10x10', '0x0', '99999x99999', '2x3', 'cube', 'torus', 'mandelbrot', 'julia', 'wire', 'flat', 'gouraud', 'phong', 'bernstein', 'casteljau', 'weights', '"1,2 3,4"', '1,2 3,4 5,6', '0,0 10,0 10,10', '0,0,0 1,1,1', '/nonexistent/file.obj', '--', '-'];
+const values = [
+  '0',
+  '1',
+  '-1',
+  '2.5',
+  '1e3',
+  '-0',
+  '1e308',
+  '1e-320',
+  'abc',
+  '',
+  ' ',
+  'NaN',
+  'Infinity',
+  '1,2',
+  '1,2,3',
+  '0,0,0',
+  '-1,1',
+  '1,1',
+  '3,3,3',
+  '10x10',
+  '0x0',
+  '99999x99999',
+  '2x3',
+  'cube',
+  'torus',
+  'mandelbrot',
+  'julia',
+  'wire',
+  'flat',
+  'gouraud',
+  'phong',
+  'bernstein',
+  'casteljau',
+  'weights',
+  '"1,2 3,4"',
+  '1,2 3,4 5,6',
+  '0,0 10,0 10,10',
+  '0,0,0 1,1,1',
+  '/nonexistent/file.obj',
+  '--',
+  '-',
+];
 
 describe.each(commands.map((c) => [c.name, c] as const))('icg %s never crashes', (name, cmd) => {
   const flags = [...new Set(cmd.usage.match(/--[a-z][a-z-]*/g) ?? [])].filter((f) => f !== '--out');

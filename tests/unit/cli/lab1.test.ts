@@ -11,10 +11,25 @@ describe('icg vectors', () => {
     expect(j.v1).toEqual([1, 7, -5]);
     expect(j.s).toBe(32);
     expect(j.v2).toEqual([38, -14, -12]);
-    expectClose(j.v3, [38, -14, -12].map((x) => x / Math.hypot(38, 14, 12)));
-    expect(j.M1).toEqual([[0, 4, 0], [7, -1, 10], [0, 4, 4]]);
-    expect(j.M2).toEqual([[-6, 22, 3], [-9, 29, 0], [3, 17, -18]]);
-    expectClose(j.M3, [[31 / 12, 5 / 4, 2 / 3], [5 / 3, 1, 1 / 3], [14 / 3, 2, 1 / 3]]);
+    expectClose(
+      j.v3,
+      [38, -14, -12].map((x) => x / Math.hypot(38, 14, 12)),
+    );
+    expect(j.M1).toEqual([
+      [0, 4, 0],
+      [7, -1, 10],
+      [0, 4, 4],
+    ]);
+    expect(j.M2).toEqual([
+      [-6, 22, 3],
+      [-9, 29, 0],
+      [3, 17, -18],
+    ]);
+    expectClose(j.M3, [
+      [31 / 12, 5 / 4, 2 / 3],
+      [5 / 3, 1, 1 / 3],
+      [14 / 3, 2, 1 / 3],
+    ]);
   });
   it('prints text without --json', async () => {
     const r = await runCli(['vectors']);

@@ -2,7 +2,12 @@
 import { describe, it, expect, beforeAll } from 'vitest';
 import { runCli } from '../../test-utils.ts';
 
-const ring = (n: number) => Array.from({ length: n }, (_, i) => `${Math.round(50000 + 40000 * Math.cos((-2 * Math.PI * i) / n))},${Math.round(50000 + 40000 * Math.sin((-2 * Math.PI * i) / n))}`).join(' ');
+const ring = (n: number) =>
+  Array.from(
+    { length: n },
+    (_, i) =>
+      `${Math.round(50000 + 40000 * Math.cos((-2 * Math.PI * i) / n))},${Math.round(50000 + 40000 * Math.sin((-2 * Math.PI * i) / n))}`,
+  ).join(' ');
 const wave = (n: number) => Array.from({ length: n }, (_, i) => `${i},${(i * 7) % 5},0`).join(' ');
 const timed = async (argv: string[]) => {
   const t = performance.now();

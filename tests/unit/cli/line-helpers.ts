@@ -6,12 +6,17 @@ import { inflateSync } from 'node:zlib';
 export function decodePng(png: Uint8Array): { width: number; height: number; rgba: Uint8Array } {
   const dv = new DataView(png.buffer, png.byteOffset, png.byteLength);
   expect(Array.from(png.subarray(0, 8))).toEqual([137, 80, 78, 71, 13, 10, 26, 10]);
-  let o = 8, width = 0, height = 0;
+  let o = 8,
+    width = 0,
+    height = 0;
   const idat: Uint8Array[] = [];
   while (o < png.length) {
     const len = dv.getUint32(o);
     const type = String.fromCharCode(...png.subarray(o + 4, o + 8));
-    if (type === 'IHDR') { width = dv.getUint32(o + 8); height = dv.getUint32(o + 12); }
+    if (type === 'IHDR') {
+      width = dv.getUint32(o + 8);
+      height = dv.getUint32(o + 12);
+    }
     if (type === 'IDAT') idat.push(png.subarray(o + 8, o + 8 + len));
     o += 12 + len;
   }
@@ -27,4 +32,3 @@ export function darkPixels(img: { width: number; height: number; rgba: Uint8Arra
     for (let x = 0; x < img.width; x++) if (img.rgba[(row * img.width + x) * 4] < 128) out.push(`${x},${img.height - 1 - row}`);
   return out;
 }
-

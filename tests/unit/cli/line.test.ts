@@ -44,7 +44,13 @@ describe('icg line', () => {
   });
 
   it('refuses bad input with one line on stderr and nothing on stdout', async () => {
-    for (const argv of [['line', '1', '2', '3'], ['line', '1', '2', '3', 'x'], ['line', '0', '0', '1.5', '2'], ['line', '0', '0', '1', '1e9'], ['line', '-5', '-5', '-1', '-1', '--out', 'a.png']]) {
+    for (const argv of [
+      ['line', '1', '2', '3'],
+      ['line', '1', '2', '3', 'x'],
+      ['line', '0', '0', '1.5', '2'],
+      ['line', '0', '0', '1', '1e9'],
+      ['line', '-5', '-5', '-1', '-1', '--out', 'a.png'],
+    ]) {
       const r = await runCli(argv);
       expect(r.code, argv.join(' ')).toBe(1);
       expect(r.out).toBe('');

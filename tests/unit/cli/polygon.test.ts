@@ -12,7 +12,12 @@ describe('icg polygon', () => {
     const j = JSON.parse(r.out);
     expect(Object.keys(j)).toEqual(['clockwise', 'reversed', 'convex', 'edges', 'test', 'spans']);
     expect(j).toMatchObject({ clockwise: true, reversed: false, convex: true, test: 'inside' });
-    const pts: Point[] = [[50, 200], [150, 350], [300, 150], [100, 50]];
+    const pts: Point[] = [
+      [50, 200],
+      [150, 350],
+      [300, 150],
+      [100, 50],
+    ];
     expect(j.edges).toEqual(edgeCoefficients(pts));
     // every span is a maximal run of pixels the per-pixel rule covers, one per row
     const rows = new Set<number>();
@@ -31,9 +36,21 @@ describe('icg polygon', () => {
     const j = JSON.parse((await runCli(['polygon', '--points', '100,50 300,150 150,350 50,200', '--test', '10,10', '--json'])).out);
     expect(j).toMatchObject({ clockwise: false, reversed: true, convex: true, test: 'outside' });
     // the input reversed is the assignment's clockwise list, and the edges are its edges
-    expect(j.edges).toEqual(edgeCoefficients([[50, 200], [150, 350], [300, 150], [100, 50]]));
+    expect(j.edges).toEqual(
+      edgeCoefficients([
+        [50, 200],
+        [150, 350],
+        [300, 150],
+        [100, 50],
+      ]),
+    );
     // edges of the reversed (clockwise) order: every other vertex lies on the inner side
-    const verts = [[50, 200], [100, 50], [300, 150], [150, 350]];
+    const verts = [
+      [50, 200],
+      [100, 50],
+      [300, 150],
+      [150, 350],
+    ];
     for (const e of j.edges) for (const [x, y] of verts) expect(e[0] * x + e[1] * y + e[2]).toBeLessThanOrEqual(0);
   });
 
@@ -60,13 +77,18 @@ describe('icg polygon', () => {
     expect(r.code).toBe(0);
     const img = decodePng(r.files.get('p.png')!);
     expect([img.width, img.height]).toEqual([31, 21]);
-    const at = (x: number, y: number) => Array.from(img.rgba.subarray(((img.height - 1 - y) * img.width + x) * 4, ((img.height - 1 - y) * img.width + x) * 4 + 3));
+    const at = (x: number, y: number) =>
+      Array.from(img.rgba.subarray(((img.height - 1 - y) * img.width + x) * 4, ((img.height - 1 - y) * img.width + x) * 4 + 3));
     expect(at(10, 10)).not.toEqual([255, 255, 255]); // filled
     expect(at(0, 0)).toEqual([255, 255, 255]);
   });
 
   it('refuses unparseable input with exit 1 and one line', async () => {
-    for (const argv of [['polygon', '--points', '1,2 3'], ['polygon', '--points', '1,2 a,b'], ['polygon', '--points', EX, '--test', '1']]) {
+    for (const argv of [
+      ['polygon', '--points', '1,2 3'],
+      ['polygon', '--points', '1,2 a,b'],
+      ['polygon', '--points', EX, '--test', '1'],
+    ]) {
       const r = await runCli(argv);
       expect(r.code).toBe(1);
       expect(r.out).toBe('');

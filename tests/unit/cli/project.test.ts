@@ -19,9 +19,22 @@ describe('icg project', () => {
     const j = JSON.parse(r.out);
     expect(j.H).toBeCloseTo(Math.sqrt(11), 12);
     const gl = Array.from(mat4.lookAt(mat4.create(), [1, 1, 3], [0, 0, 0], [0, 0, 1]));
-    expectClose(j.T.flat().map((x: number, i: number) => (i % 4 === 2 ? -x : x)), gl, 1e-6);
-    expectClose(j.P, [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1 / Math.sqrt(11)], [0, 0, 0, 0]]);
-    expectClose(j.projected, [[0, 0], [-11 / (10 * Math.SQRT2), -33 / (10 * Math.sqrt(22))], [0, Math.sqrt(22) / 8]]);
+    expectClose(
+      j.T.flat().map((x: number, i: number) => (i % 4 === 2 ? -x : x)),
+      gl,
+      1e-6,
+    );
+    expectClose(j.P, [
+      [1, 0, 0, 0],
+      [0, 1, 0, 0],
+      [0, 0, 0, 1 / Math.sqrt(11)],
+      [0, 0, 0, 0],
+    ]);
+    expectClose(j.projected, [
+      [0, 0],
+      [-11 / (10 * Math.SQRT2), -33 / (10 * Math.sqrt(22))],
+      [0, Math.sqrt(22) / 8],
+    ]);
   });
   it('points behind the eye are null', async () => {
     const j = JSON.parse((await runCli(['project', '--eye', '0,0,5', '--gaze', '0,0,0', '--points', '0,0,6 1,1,5 0,0,-1', '--json'])).out);

@@ -8,7 +8,8 @@ import { runCli } from '../../test-utils.ts';
 /** Width, height and RGBA rows (top row first) of a PNG written by encodePng (filter 0). */
 function decode(png: Uint8Array): { w: number; h: number; px: (x: number, yTop: number) => number[] } {
   const dv = new DataView(png.buffer, png.byteOffset);
-  const w = dv.getUint32(16), h = dv.getUint32(20);
+  const w = dv.getUint32(16),
+    h = dv.getUint32(20);
   let o = 8;
   const idat: Uint8Array[] = [];
   while (o < png.length) {
@@ -27,7 +28,14 @@ describe('icg render', () => {
     expect(r.code).toBe(0);
     expect(r.err).toBe('');
     const j = JSON.parse(r.out);
-    expect(j).toMatchObject({ width: 512, height: 512, shading: 'gouraud', faces: 12, drawn: 2, rear: { angle: 10, plane: 10, projection: 10 } });
+    expect(j).toMatchObject({
+      width: 512,
+      height: 512,
+      shading: 'gouraud',
+      faces: 12,
+      drawn: 2,
+      rear: { angle: 10, plane: 10, projection: 10 },
+    });
     const img = decode(r.files.get('cube.png')!);
     expect([img.w, img.h]).toEqual([512, 512]);
     expect(img.px(0, 0)).toEqual([0, 0, 0]);
@@ -39,7 +47,19 @@ describe('icg render', () => {
   it('each shading mode draws; phong differs from gouraud on the icosphere; wire draws lines only', async () => {
     const got: Record<string, number[]> = {};
     for (const s of ['wire', 'flat', 'gouraud', 'phong']) {
-      const r = await runCli(['render', 'icosphere', '--shading', s, '--size', '64x48', '--eye', '2,1.5,2', '--specular', '--out', `${s}.png`]);
+      const r = await runCli([
+        'render',
+        'icosphere',
+        '--shading',
+        s,
+        '--size',
+        '64x48',
+        '--eye',
+        '2,1.5,2',
+        '--specular',
+        '--out',
+        `${s}.png`,
+      ]);
       expect(r.code, r.err).toBe(0);
       expect(r.out).toMatch(new RegExp(`^wrote ${s}\\.png \\(64×48\\): ${s}, `));
       const img = decode(r.files.get(`${s}.png`)!);
@@ -75,7 +95,13 @@ describe('icg render', () => {
   it('usage mistakes exit 2, bad values exit 1', async () => {
     expect((await runCli(['render', 'cube'])).code).toBe(2); // no --out
     expect((await runCli(['render', 'cube', '--out', 'a.png', '--bogus'])).code).toBe(2);
-    const bad = [['--shading', 'toon'], ['--size', '0x10'], ['--eye', '1,2'], ['--eye', '0,0,0', '--gaze', '0,0,0'], ['--backfaces', 'some']];
+    const bad = [
+      ['--shading', 'toon'],
+      ['--size', '0x10'],
+      ['--eye', '1,2'],
+      ['--eye', '0,0,0', '--gaze', '0,0,0'],
+      ['--backfaces', 'some'],
+    ];
     for (const b of bad) {
       const r = await runCli(['render', 'bunny', ...b, '--out', 'a.png']);
       expect(r.code, b.join(' ')).toBe(1);

@@ -2,8 +2,19 @@ import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { spawnSync } from 'node:child_process';
 import {
-  escapeCount, pixelCount, renderPlain, renderFast, renderTile, escapeThreshold, insideCardioidOrBulb,
-  example, pixelU, pixelV, storageIndex, procedureIterations, type FractalView,
+  escapeCount,
+  pixelCount,
+  renderPlain,
+  renderFast,
+  renderTile,
+  escapeThreshold,
+  insideCardioidOrBulb,
+  example,
+  pixelU,
+  pixelV,
+  storageIndex,
+  procedureIterations,
+  type FractalView,
 } from '../../../src/fractal/index.ts';
 
 function differing(a: Uint32Array, b: Uint32Array): number {
@@ -76,7 +87,7 @@ describe('escapeThreshold', () => {
         const u = new BigInt64Array(f.buffer);
         u[0] += BigInt(d);
         const s = f[0];
-        return (Math.sqrt(s) < eps) === (s < t);
+        return Math.sqrt(s) < eps === s < t;
       }),
     );
   });
@@ -94,10 +105,13 @@ describe('the fast kernel returns the same k as the procedure', () => {
     fc.assert(
       fc.property(
         fc.constantFrom('mandelbrot', 'julia'),
-        fc.double({ min: -2.2, max: 1, noNaN: true }), fc.double({ min: -1.5, max: 1.5, noNaN: true }),
+        fc.double({ min: -2.2, max: 1, noNaN: true }),
+        fc.double({ min: -1.5, max: 1.5, noNaN: true }),
         fc.double({ min: 1e-6, max: 3, noNaN: true }),
-        fc.double({ min: 0.05, max: 1e4, noNaN: true }), fc.integer({ min: 1, max: 300 }),
-        fc.double({ min: -1, max: 0.5, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: 0.05, max: 1e4, noNaN: true }),
+        fc.integer({ min: 1, max: 300 }),
+        fc.double({ min: -1, max: 0.5, noNaN: true }),
+        fc.double({ min: -1, max: 1, noNaN: true }),
         (kind, u, w, span, eps, m, cRe, cIm) => {
           const v: FractalView = { kind, eps, m, uMin: u, uMax: u + span, vMin: w, vMax: w + span * 0.8, width: 37, height: 23, cRe, cIm };
           return differing(renderPlain(v), renderFast(v)) === 0;
@@ -117,7 +131,19 @@ describe('the fast kernel returns the same k as the procedure', () => {
       [0.3, 0.4, 0.3, 0.6],
     ];
     for (const [u0, u1, v0, v1] of strips) {
-      const v: FractalView = { kind: 'mandelbrot', eps: 100, m: 2000, uMin: u0, uMax: u1, vMin: v0, vMax: v1, width: 80, height: 60, cRe: 0, cIm: 0 };
+      const v: FractalView = {
+        kind: 'mandelbrot',
+        eps: 100,
+        m: 2000,
+        uMin: u0,
+        uMax: u1,
+        vMin: v0,
+        vMax: v1,
+        width: 80,
+        height: 60,
+        cRe: 0,
+        cIm: 0,
+      };
       expect(differing(renderPlain(v), renderFast(v)), `${u0}..${u1}`).toBe(0);
     }
   });
@@ -125,7 +151,19 @@ describe('the fast kernel returns the same k as the procedure', () => {
   it('with eps just above the shortcut’s bound (2.1 … 3) and long orbits, on the whole set', () => {
     fc.assert(
       fc.property(fc.double({ min: 2.11, max: 3, noNaN: true }), fc.integer({ min: 200, max: 1500 }), (eps, m) => {
-        const v: FractalView = { kind: 'mandelbrot', eps, m, uMin: -2.1, uMax: 0.6, vMin: -1.2, vMax: 1.2, width: 61, height: 53, cRe: 0, cIm: 0 };
+        const v: FractalView = {
+          kind: 'mandelbrot',
+          eps,
+          m,
+          uMin: -2.1,
+          uMax: 0.6,
+          vMin: -1.2,
+          vMax: 1.2,
+          width: 61,
+          height: 53,
+          cRe: 0,
+          cIm: 0,
+        };
         return differing(renderPlain(v), renderFast(v)) === 0;
       }),
       { numRuns: 12 },
@@ -137,7 +175,19 @@ describe('the fast kernel returns the same k as the procedure', () => {
     expect(insideCardioidOrBulb(-1, 0)).toBe(true);
     expect(insideCardioidOrBulb(0.5, 0)).toBe(false);
     // c = −0.7 is in the cardioid, but with eps = 0.5 |z1| = 0.7 ≥ eps: k = 0 by the procedure
-    const v: FractalView = { kind: 'mandelbrot', eps: 0.5, m: 5, uMin: -0.7, uMax: -0.6, vMin: 0, vMax: 0.1, width: 1, height: 1, cRe: 0, cIm: 0 };
+    const v: FractalView = {
+      kind: 'mandelbrot',
+      eps: 0.5,
+      m: 5,
+      uMin: -0.7,
+      uMax: -0.6,
+      vMin: 0,
+      vMax: 0.1,
+      width: 1,
+      height: 1,
+      cRe: 0,
+      cIm: 0,
+    };
     expect(renderFast(v)[0]).toBe(0);
     expect(renderPlain(v)[0]).toBe(0);
     expect(renderFast({ ...v, eps: 100, m: 1 })[0]).toBe(1);
@@ -145,7 +195,19 @@ describe('the fast kernel returns the same k as the procedure', () => {
 
   it('rows mirrored about the real axis are copied, with the same k and the same iteration count', () => {
     for (const height of [480, 600, 1000, 77]) {
-      const v: FractalView = { kind: 'mandelbrot', eps: 100, m: 64, uMin: -2.5, uMax: 1, vMin: -1, vMax: 1, width: 90, height, cRe: 0, cIm: 0 };
+      const v: FractalView = {
+        kind: 'mandelbrot',
+        eps: 100,
+        m: 64,
+        uMin: -2.5,
+        uMax: 1,
+        vMin: -1,
+        vMax: 1,
+        width: 90,
+        height,
+        cRe: 0,
+        cIm: 0,
+      };
       const plain = renderPlain(v);
       const fast = new Uint32Array(plain.length);
       const iterations = renderTile(v, { x: 0, y: 0, w: v.width, h: v.height }, fast);
@@ -169,7 +231,8 @@ describe('the fast kernel returns the same k as the procedure', () => {
 
   it('smooth mode leaves k unchanged and gives ν within [k, k + 1] for escaping points', () => {
     const v = { ...example('mandelbrot'), width: 60, height: 60, m: 64 };
-    const k = new Uint32Array(3600), nu = new Float32Array(3600);
+    const k = new Uint32Array(3600),
+      nu = new Float32Array(3600);
     renderTile(v, { x: 0, y: 0, w: 60, h: 60 }, k, 1, nu);
     expect(differing(k, renderPlain(v))).toBe(0);
     let escaping = 0;
@@ -189,7 +252,7 @@ describe('issue 11 item 16: the mirrored-row lookup terminates at any depth', ()
   // v_min > 0 with a row step of one or two units in the last place: the row guess for the mirror
   // is about −2·v_min / dv, beyond 2^53, where g++ no longer changes g. A hang in synchronous code
   // cannot be stopped by vitest's timeout, so the views are rendered in a child process with a time limit.
-  it('renderFast finishes on such views and gives the procedure\'s k', () => {
+  it("renderFast finishes on such views and gives the procedure's k", () => {
     const code = `
       import { renderFast, renderPlain, example } from './src/fractal/index.ts';
       const out = [];
@@ -200,7 +263,11 @@ describe('issue 11 item 16: the mirrored-row lookup terminates at any depth', ()
         out.push(a.every((k, i) => k === b[i]) && a.length === 12);
       }
       console.log(JSON.stringify(out));`;
-    const r = spawnSync(process.execPath, ['--import', 'tsx', '--input-type=module', '-e', code], { cwd: process.cwd(), timeout: 30_000, encoding: 'utf8' });
+    const r = spawnSync(process.execPath, ['--import', 'tsx', '--input-type=module', '-e', code], {
+      cwd: process.cwd(),
+      timeout: 30_000,
+      encoding: 'utf8',
+    });
     expect(r.signal, 'renderFast did not finish within 30 s').toBeNull();
     expect(r.stderr).toBe('');
     expect(JSON.parse(r.stdout)).toEqual([true, true, true, true, true]);

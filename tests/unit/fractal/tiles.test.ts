@@ -1,5 +1,18 @@
 import { describe, it, expect } from 'vitest';
-import { TileScheduler, handleRequest, planTiles, placeTile, renderPlain, example, palette, colorize, PALETTES, type TileRequest, type TileResult, type TileWorker } from '../../../src/fractal/index.ts';
+import {
+  TileScheduler,
+  handleRequest,
+  planTiles,
+  placeTile,
+  renderPlain,
+  example,
+  palette,
+  colorize,
+  PALETTES,
+  type TileRequest,
+  type TileResult,
+  type TileWorker,
+} from '../../../src/fractal/index.ts';
 
 /** Fake workers that hold requests until the test lets them finish (in any order). */
 function fakePool() {
@@ -12,7 +25,9 @@ function fakePool() {
     const job = inbox.shift()!;
     job.reply(handleRequest(job.req));
   };
-  const finishAll = () => { while (inbox.length) finishOne(); };
+  const finishAll = () => {
+    while (inbox.length) finishOne();
+  };
   return { make, inbox, finishOne, finishAll };
 }
 
@@ -58,7 +73,15 @@ describe('tiles', () => {
     expect(seenJobs).toEqual([jobA]);
     const frame = new Uint32Array(64 * 64);
     let finished = 0;
-    const jobB = s.render(b, { tileW: 16, tileH: 16, onTile: (r) => { seenJobs.push(r.job); placeTile(frame, 64, 64, r.tile, r.counts); }, onDone: () => finished++ });
+    const jobB = s.render(b, {
+      tileW: 16,
+      tileH: 16,
+      onTile: (r) => {
+        seenJobs.push(r.job);
+        placeTile(frame, 64, 64, r.tile, r.counts);
+      },
+      onDone: () => finished++,
+    });
     expect(jobB).toBeGreaterThan(jobA);
     pool.finishAll();
     expect(s.dropped).toBeGreaterThanOrEqual(1); // the A tiles that were running when B started

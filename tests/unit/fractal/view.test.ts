@@ -1,5 +1,14 @@
 import { describe, it, expect } from 'vitest';
-import { example, zoomAbout, panBy, zoomToRect, planePoint, float64Exhausted, float32Exhausted, viewProblem } from '../../../src/fractal/index.ts';
+import {
+  example,
+  zoomAbout,
+  panBy,
+  zoomToRect,
+  planePoint,
+  float64Exhausted,
+  float32Exhausted,
+  viewProblem,
+} from '../../../src/fractal/index.ts';
 import { expectClose } from '../../test-utils.ts';
 
 describe('exploring the view', () => {

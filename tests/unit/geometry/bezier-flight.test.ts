@@ -33,7 +33,8 @@ describe('rear faces from a moving eye (6.3 step 5, formula 7.1)', () => {
     expect(body.faceCount).toBe(12);
     const curve = new BezierCurve(DEFAULT_POINTS);
     const cam = newCam();
-    const fb = new Framebuffer(160, 160), ref = new Framebuffer(160, 160);
+    const fb = new Framebuffer(160, 160),
+      ref = new Framebuffer(160, 160);
     const seen = new Set<string>();
     for (const t of tValues(0.01)) {
       flightCamera(curve, t, 'bernstein', 'eye', [0, 0, 0], cam);
@@ -48,7 +49,10 @@ describe('rear faces from a moving eye (6.3 step 5, formula 7.1)', () => {
       ref.clear(COLORS.background);
       const keep = new Set(want);
       drawWireframe(ref, body, v.T, v.H, makeViewport(160, 160, 2.6), COLORS.body, (f) => keep.has(f));
-      expect(Array.from(fb.color).every((c, i) => c === ref.color[i]), `t = ${t}`).toBe(true);
+      expect(
+        Array.from(fb.color).every((c, i) => c === ref.color[i]),
+        `t = ${t}`,
+      ).toBe(true);
     }
     // The flight really changes the set: it sees the cube from above, the sides and below.
     expect(seen.size).toBeGreaterThan(4);
@@ -73,7 +77,17 @@ describe('rear faces from a moving eye (6.3 step 5, formula 7.1)', () => {
 
   it('an eye on the gaze is a message, not NaN', async () => {
     const body = await cube();
-    const cam = flightCamera(new BezierCurve([[0, 0, 0], [0, 0, 0]]), 0.5, 'bernstein', 'eye', [0, 0, 0], newCam());
+    const cam = flightCamera(
+      new BezierCurve([
+        [0, 0, 0],
+        [0, 0, 0],
+      ]),
+      0.5,
+      'bernstein',
+      'eye',
+      [0, 0, 0],
+      newCam(),
+    );
     const r = renderFlight(new Framebuffer(20, 20), body, cam, 2.6, COLORS, null);
     expect(r.ok).toBe(false);
     if (!r.ok) expect(r.error).toMatch(/same point/);
@@ -84,7 +98,8 @@ describe('the default path', () => {
   it('circles every bundled body and never passes through it', async () => {
     const curve = new BezierCurve(DEFAULT_POINTS);
     const p = [0, 0, 0];
-    let turn = 0, prev: number | null = null;
+    let turn = 0,
+      prev: number | null = null;
     const ts = tValues(0.002);
     for (const name of BODY_NAMES) {
       const body = normalizeBody(await loadBundledBody(name));
@@ -108,7 +123,10 @@ describe('the default path', () => {
 
   it('round-trips through the URL text, which also takes 2D points and refuses garbage', () => {
     expect(parsePoints(formatPoints(DEFAULT_POINTS))).toEqual(DEFAULT_POINTS);
-    expect(parsePoints('1,2;3,4,5')).toEqual([[1, 2, 0], [3, 4, 5]]);
+    expect(parsePoints('1,2;3,4,5')).toEqual([
+      [1, 2, 0],
+      [3, 4, 5],
+    ]);
     for (const bad of ['', '1,2,3', '1,2,x;3,4,5', '1;2', '1,2,3,4;5,6,7', 'NaN,1,2;3,4,5']) expect(parsePoints(bad)).toBeNull();
   });
 });

@@ -22,12 +22,16 @@ const point3 = fc.tuple(coord, coord, coord);
 const polygon = fc.array(point3, { minLength: 2, maxLength: 41 });
 const unitT = fc.double({ min: 0, max: 1, noNaN: true });
 
-describe('the assignment\'s cubic weight functions (6.2)', () => {
+describe("the assignment's cubic weight functions (6.2)", () => {
   it('b0,3 = (1-t)^3, b1,3 = 3t(1-t)^2, b2,3 = 3t^2(1-t), b3,3 = t^3', () => {
     fc.assert(
       fc.property(unitT, (t) => {
         const s = 1 - t;
-        expectClose([0, 1, 2, 3].map((i) => bernstein(i, 3, t)), [s ** 3, 3 * t * s * s, 3 * t * t * s, t ** 3], 1e-14);
+        expectClose(
+          [0, 1, 2, 3].map((i) => bernstein(i, 3, t)),
+          [s ** 3, 3 * t * s * s, 3 * t * t * s, t ** 3],
+          1e-14,
+        );
       }),
     );
   });
@@ -89,7 +93,15 @@ describe('the recursion (3) for the weight functions f_{i,n}', () => {
     );
   });
   it('the vectors a_i of formula (1) run between the control points, a_0 = r_0', () => {
-    expect(Array.from(controlVectors([[1, 2, 3], [4, 6, 3], [4, 6, 0]]))).toEqual([1, 2, 3, 3, 4, 0, 0, 0, -3]);
+    expect(
+      Array.from(
+        controlVectors([
+          [1, 2, 3],
+          [4, 6, 3],
+          [4, 6, 0],
+        ]),
+      ),
+    ).toEqual([1, 2, 3, 3, 4, 0, 0, 0, -3]);
   });
 });
 
@@ -145,7 +157,11 @@ describe('the three evaluation methods', () => {
       const pts = Array.from({ length: n + 1 }, (_, i) => [Math.sin(i), Math.cos(i * 0.7), (i % 11) - 5]);
       const curve = new BezierCurve(pts);
       for (const t of [0.1, 0.5, 0.83]) {
-        const p = BEZIER_METHODS.map((m) => { const o = [0, 0, 0]; curve.point(t, m, o); return o; });
+        const p = BEZIER_METHODS.map((m) => {
+          const o = [0, 0, 0];
+          curve.point(t, m, o);
+          return o;
+        });
         expectClose(p[1], p[2], 1e-9);
         expectClose(p[0], p[2], 1e-9);
       }
@@ -154,7 +170,7 @@ describe('the three evaluation methods', () => {
 });
 
 describe('the values of t', () => {
-  it('with the assignment\'s step 0.01 are 0, 0.01, …, 1: 101 values, 1 exactly once', () => {
+  it("with the assignment's step 0.01 are 0, 0.01, …, 1: 101 values, 1 exactly once", () => {
     const t = tValues();
     expect(t.length).toBe(101);
     expect(t[0]).toBe(0);
@@ -182,8 +198,24 @@ describe('the values of t', () => {
     for (const s of [0, -0.1, 1.5, NaN, Infinity, 1e-320, 1e-7]) expect(() => tValues(s)).toThrow(/step/);
   });
   it('bezierCurve samples every t and needs two control points', () => {
-    const c = bezierCurve([[0, 0], [1, 1]], 0.25);
-    expectClose(c, [[0, 0, 0], [0.25, 0.25, 0], [0.5, 0.5, 0], [0.75, 0.75, 0], [1, 1, 0]], 1e-15);
+    const c = bezierCurve(
+      [
+        [0, 0],
+        [1, 1],
+      ],
+      0.25,
+    );
+    expectClose(
+      c,
+      [
+        [0, 0, 0],
+        [0.25, 0.25, 0],
+        [0.5, 0.5, 0],
+        [0.75, 0.75, 0],
+        [1, 1, 0],
+      ],
+      1e-15,
+    );
     expect(() => bezierCurve([[0, 0, 0]])).toThrow(/two control points/);
   });
 });

@@ -62,20 +62,65 @@ describe('pointInBody', () => {
     for (const p of surface) expect([p, pointInBody(b, p)]).toEqual([p, { verdict: 'surface', method }]);
   };
   it('cube: 4.12 / 4.13', async () => {
-    await cases(await loadBundledBody('cube'), [[0.5, 0.5, 0.5], [0.01, 0.99, 0.5]], [[2, 0.5, 0.5], [-0.01, 0.5, 0.5], [1, 1, 1.0001]], [[0.5, 0.5, 1], [0, 0, 0], [1, 0.5, 0.5]], 'convex');
+    await cases(
+      await loadBundledBody('cube'),
+      [
+        [0.5, 0.5, 0.5],
+        [0.01, 0.99, 0.5],
+      ],
+      [
+        [2, 0.5, 0.5],
+        [-0.01, 0.5, 0.5],
+        [1, 1, 1.0001],
+      ],
+      [
+        [0.5, 0.5, 1],
+        [0, 0, 0],
+        [1, 0.5, 0.5],
+      ],
+      'convex',
+    );
   });
   it('icosphere', async () => {
-    await cases(await loadBundledBody('icosphere'), [[0, 0, 0], [0.5, 0.5, 0.5]], [[1, 1, 0], [0, 0, 1.01]], [], 'convex');
+    await cases(
+      await loadBundledBody('icosphere'),
+      [
+        [0, 0, 0],
+        [0.5, 0.5, 0.5],
+      ],
+      [
+        [1, 1, 0],
+        [0, 0, 1.01],
+      ],
+      [],
+      'convex',
+    );
     const b = await loadBundledBody('icosphere');
     const v = Array.from(b.vertices.slice(0, 3));
     expect(pointInBody(b, v).verdict).toBe('surface');
   });
   it('torus: ray casting; the hole is outside', async () => {
     const b = await loadBundledBody('torus');
-    await cases(b, [[1, 0, 0], [0, -1, 0], [0.7, 0.7, 0.1]], [[0, 0, 0], [0, 0, 0.5], [2, 0, 0], [1, 0, 0.5]], [], 'ray-casting');
+    await cases(
+      b,
+      [
+        [1, 0, 0],
+        [0, -1, 0],
+        [0.7, 0.7, 0.1],
+      ],
+      [
+        [0, 0, 0],
+        [0, 0, 0.5],
+        [2, 0, 0],
+        [1, 0, 0.5],
+      ],
+      [],
+      'ray-casting',
+    );
     // a vertex and a point on an edge are on the surface
     expect(pointInBody(b, Array.from(b.vertices.slice(0, 3))).verdict).toBe('surface');
-    const e0 = b.edges[0] * 3, e1 = b.edges[1] * 3;
+    const e0 = b.edges[0] * 3,
+      e1 = b.edges[1] * 3;
     const mid = [0, 1, 2].map((k) => (b.vertices[e0 + k] + b.vertices[e1 + k]) / 2);
     expect(pointInBody(b, mid).verdict).toBe('surface');
   });
@@ -100,10 +145,26 @@ describe('pointInBody', () => {
       for (let f = 0; f < b.faceCount; f += Math.ceil(b.faceCount / 60)) {
         const [A, B, C] = b.planes.slice(f * 4, f * 4 + 3);
         const l = Math.hypot(A, B, C);
-        const c = [0, 1, 2].map((k) => (b.vertices[b.faces[f * 3] * 3 + k] + b.vertices[b.faces[f * 3 + 1] * 3 + k] + b.vertices[b.faces[f * 3 + 2] * 3 + k]) / 3);
+        const c = [0, 1, 2].map(
+          (k) => (b.vertices[b.faces[f * 3] * 3 + k] + b.vertices[b.faces[f * 3 + 1] * 3 + k] + b.vertices[b.faces[f * 3 + 2] * 3 + k]) / 3,
+        );
         const nrm = [A / l, B / l, C / l];
-        expect([n, f, pointInBody(b, c.map((x, k) => x - d * nrm[k])).verdict]).toEqual([n, f, 'inside']);
-        expect([n, f, pointInBody(b, c.map((x, k) => x + d * nrm[k])).verdict]).toEqual([n, f, 'outside']);
+        expect([
+          n,
+          f,
+          pointInBody(
+            b,
+            c.map((x, k) => x - d * nrm[k]),
+          ).verdict,
+        ]).toEqual([n, f, 'inside']);
+        expect([
+          n,
+          f,
+          pointInBody(
+            b,
+            c.map((x, k) => x + d * nrm[k]),
+          ).verdict,
+        ]).toEqual([n, f, 'outside']);
         expect([n, f, pointInBody(b, c).verdict]).toEqual([n, f, 'surface']);
       }
     }
@@ -115,28 +176,36 @@ describe('convexity of large bodies (local test)', () => {
     const { EXACT_CONVEXITY_BUDGET } = await import('../../../src/geometry/body.ts');
     const ico = await loadBundledBody('icosphere');
     // subdivide the icosphere until faces × vertices exceeds the exact budget
-    let v = Array.from(ico.vertices), f = Array.from(ico.faces);
+    const v = Array.from(ico.vertices);
+    let f = Array.from(ico.faces);
     while ((f.length / 3) * (v.length / 3) <= EXACT_CONVEXITY_BUDGET) {
       const mid = new Map<number, number>();
       const m = (a: number, b: number) => {
         const key = Math.min(a, b) * 1e7 + Math.max(a, b);
         let i = mid.get(key);
         if (i === undefined) {
-          const p = [0, 1, 2].map((k) => (v[a * 3 + k] + v[b * 3 + k]) / 2), l = Math.hypot(...p);
-          i = v.length / 3; v.push(...p.map((x) => x / l)); mid.set(key, i);
+          const p = [0, 1, 2].map((k) => (v[a * 3 + k] + v[b * 3 + k]) / 2),
+            l = Math.hypot(...p);
+          i = v.length / 3;
+          v.push(...p.map((x) => x / l));
+          mid.set(key, i);
         }
         return i;
       };
       const nf: number[] = [];
       for (let t = 0; t < f.length; t += 3) {
-        const [a, b, c] = [f[t], f[t + 1], f[t + 2]], ab = m(a, b), bc = m(b, c), ca = m(c, a);
+        const [a, b, c] = [f[t], f[t + 1], f[t + 2]],
+          ab = m(a, b),
+          bc = m(b, c),
+          ca = m(c, a);
         nf.push(a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca);
       }
       f = nf;
     }
     const mk = (verts: number[], faces: number[]) => createBody({ vertices: Float64Array.from(verts), faces: Uint32Array.from(faces) });
     expect(mk(v, f).convex).toBe(true);
-    const dented = v.slice(); for (let k = 0; k < 3; k++) dented[k] *= 0.9;
+    const dented = v.slice();
+    for (let k = 0; k < 3; k++) dented[k] *= 0.9;
     expect(mk(dented, f).convex).toBe(false);
     const n = v.length / 3;
     const two = mk([...v, ...v.map((x, i) => (i % 3 === 0 ? x + 5 : x))], [...f, ...f.map((i) => i + n)]);
@@ -146,7 +215,16 @@ describe('convexity of large bodies (local test)', () => {
 
 describe('issue 11 items 20, 25: bodies judged at their own size', () => {
   const cubeAt = (f: (c: number) => number) => {
-    const r = parseObj(CUBE_OBJ.replace(/^v (\S+) (\S+) (\S+)$/gm, (_l, ...c: string[]) => `v ${c.slice(0, 3).map((x) => f(Number(x))).join(' ')}`));
+    const r = parseObj(
+      CUBE_OBJ.replace(
+        /^v (\S+) (\S+) (\S+)$/gm,
+        (_l, ...c: string[]) =>
+          `v ${c
+            .slice(0, 3)
+            .map((x) => f(Number(x)))
+            .join(' ')}`,
+      ),
+    );
     if (!r.ok) throw new Error(r.error);
     return createBody(r.mesh);
   };

@@ -37,13 +37,15 @@ describe('parseObj', () => {
     expect(Array.from(r.mesh.faces)).toEqual([0, 1, 2, 0, 2, 3, 0, 3, 4]);
   });
   it('accepts CRLF, comments, blanks, w and ignored statements', () => {
-    const text = '# hi\r\n\r\nmtllib a.mtl\r\no thing\r\ng g1\r\ns off\r\nusemtl red\r\nv 0 0 0 1\r\nv 1 0 0   # trailing\r\nvt 0 0\r\nvn 0 0 1\r\nv 0 1 0\r\n  f 1 2 3\r\n';
+    const text =
+      '# hi\r\n\r\nmtllib a.mtl\r\no thing\r\ng g1\r\ns off\r\nusemtl red\r\nv 0 0 0 1\r\nv 1 0 0   # trailing\r\nvt 0 0\r\nvn 0 0 1\r\nv 0 1 0\r\n  f 1 2 3\r\n';
     const r = ok(text);
     expect(Array.from(r.mesh.faces)).toEqual([0, 1, 2]);
     expect(r.mesh.vertices.length).toBe(9);
   });
   it('reads exponents, signs and leading dots exactly as Number does', () => {
     const r = ok('v 1e-3 -2.5E+2 .5\nv +3 -0.0 123456789.123456789\nv 1e300 4.9e-324 0.1\nf 1 2 3');
+    // eslint-disable-next-line no-loss-of-precision -- the file's digits, as written, beyond a double's
     expect(Array.from(r.mesh.vertices)).toEqual([1e-3, -250, 0.5, 3, -0, 123456789.123456789, 1e300, 4.9e-324, 0.1]);
   });
   it('warns about unsupported statements instead of dropping them silently', () => {
@@ -96,18 +98,24 @@ describe('parseObj', () => {
   it('property: random text never throws and never returns a partial mesh', () => {
     const piece = fc.constantFrom('v', 'f', 'vn', '#', ' ', '\n', '\r\n', '/', '//', '-', '1', '2', '3', '0', '.', 'e', '9', 'x', 'l', 'g');
     fc.assert(
-      fc.property(fc.oneof(fc.string(), fc.array(piece, { maxLength: 60 }).map((a) => a.join(''))), (text) => {
-        const r = parseObj(text);
-        if (r.ok) {
-          const V = r.mesh.vertices.length / 3;
-          expect(r.mesh.faces.length).toBeGreaterThan(0);
-          for (const i of r.mesh.faces) expect(i).toBeLessThan(V);
-          for (const x of r.mesh.vertices) expect(Number.isFinite(x)).toBe(true);
-        } else {
-          expect(r.line).toBeGreaterThanOrEqual(0);
-          expect(r.error.length).toBeGreaterThan(0);
-        }
-      }),
+      fc.property(
+        fc.oneof(
+          fc.string(),
+          fc.array(piece, { maxLength: 60 }).map((a) => a.join('')),
+        ),
+        (text) => {
+          const r = parseObj(text);
+          if (r.ok) {
+            const V = r.mesh.vertices.length / 3;
+            expect(r.mesh.faces.length).toBeGreaterThan(0);
+            for (const i of r.mesh.faces) expect(i).toBeLessThan(V);
+            for (const x of r.mesh.vertices) expect(Number.isFinite(x)).toBe(true);
+          } else {
+            expect(r.line).toBeGreaterThanOrEqual(0);
+            expect(r.error.length).toBeGreaterThan(0);
+          }
+        },
+      ),
       { numRuns: 1000 },
     );
   });
@@ -117,14 +125,27 @@ describe('parseObj', () => {
     const form = fc.constantFrom('i', 'i/j', 'i/j/k', 'i//k', '-i', '-i/j', '-i//k');
     fc.assert(
       fc.property(
-        fc.array(fc.tuple(coord, coord, coord), { minLength: 3, maxLength: 12 }).chain((verts) =>
-          fc.tuple(fc.constant(verts), fc.array(fc.tuple(face(verts.length), fc.array(form, { minLength: 6, maxLength: 6 })), { minLength: 1, maxLength: 8 }),
-            fc.boolean(), fc.array(fc.constantFrom('# note', '', 'vn 0 0 1', 'vt 0.5 0.5', 'g part', 'o obj', 's 1', 'usemtl m', 'mtllib a.mtl', '   '), { maxLength: 6 }))),
+        fc
+          .array(fc.tuple(coord, coord, coord), { minLength: 3, maxLength: 12 })
+          .chain((verts) =>
+            fc.tuple(
+              fc.constant(verts),
+              fc.array(fc.tuple(face(verts.length), fc.array(form, { minLength: 6, maxLength: 6 })), { minLength: 1, maxLength: 8 }),
+              fc.boolean(),
+              fc.array(
+                fc.constantFrom('# note', '', 'vn 0 0 1', 'vt 0.5 0.5', 'g part', 'o obj', 's 1', 'usemtl m', 'mtllib a.mtl', '   '),
+                { maxLength: 6 },
+              ),
+            ),
+          ),
         ([verts, faces, crlf, noise]) => {
           const V = verts.length;
           const num = (x: number) => (Object.is(x, -0) ? '-0' : String(x));
           const lines: string[] = [noise[0] ?? '# header'];
-          verts.forEach((p, i) => { lines.push(`v ${p.map(num).join(i % 2 ? '  ' : ' ')}${i % 3 ? '' : ' # c'}`); if (noise[i % (noise.length || 1)]) lines.push(noise[i % noise.length]); });
+          verts.forEach((p, i) => {
+            lines.push(`v ${p.map(num).join(i % 2 ? '  ' : ' ')}${i % 3 ? '' : ' # c'}`);
+            if (noise[i % (noise.length || 1)]) lines.push(noise[i % noise.length]);
+          });
           const expected: number[] = [];
           for (const [idx, forms] of faces) {
             const toks = idx.map((i, k) => {

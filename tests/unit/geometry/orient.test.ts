@@ -18,7 +18,11 @@ const cube = meshOf(CUBE_OBJ);
 /** The faces with those in `which` reversed (v0 v1 v2 → v0 v2 v1). */
 function flip(faces: ArrayLike<number>, which: Iterable<number>): Uint32Array {
   const out = Uint32Array.from(faces);
-  for (const f of which) { const t = out[3 * f + 1]; out[3 * f + 1] = out[3 * f + 2]; out[3 * f + 2] = t; }
+  for (const f of which) {
+    const t = out[3 * f + 1];
+    out[3 * f + 1] = out[3 * f + 2];
+    out[3 * f + 2] = t;
+  }
   return out;
 }
 /** Each face as its cyclic order starting at its smallest index (so rotations compare equal). */
@@ -32,12 +36,23 @@ function canonical(faces: ArrayLike<number>): string[] {
   return out;
 }
 /** The same triangles regardless of winding. */
-const unordered = (faces: ArrayLike<number>) => canonical(faces).map((s) => s.split(' ').map(Number).sort((a, b) => a - b).join(' '));
+const unordered = (faces: ArrayLike<number>) =>
+  canonical(faces).map((s) =>
+    s
+      .split(' ')
+      .map(Number)
+      .sort((a, b) => a - b)
+      .join(' '),
+  );
 /** Two cubes side by side: the second one's vertices are the first's + 8, moved 3 along x. */
 function twoCubes(): Mesh {
   const v = new Float64Array(48);
   v.set(cube.vertices);
-  for (let i = 0; i < 24; i += 3) { v[24 + i] = cube.vertices[i] + 3; v[25 + i] = cube.vertices[i + 1]; v[26 + i] = cube.vertices[i + 2]; }
+  for (let i = 0; i < 24; i += 3) {
+    v[24 + i] = cube.vertices[i] + 3;
+    v[25 + i] = cube.vertices[i + 1];
+    v[26 + i] = cube.vertices[i + 2];
+  }
   const f = new Uint32Array(72);
   f.set(cube.faces);
   for (let i = 0; i < 36; i++) f[36 + i] = cube.faces[i] + 8;
@@ -45,23 +60,33 @@ function twoCubes(): Mesh {
 }
 /** A strip of n quads (2n triangles) in z = 0, open, all counter-clockwise seen from +z. */
 function strip(n: number): Mesh {
-  const v: number[] = [], f: number[] = [];
+  const v: number[] = [],
+    f: number[] = [];
   for (let i = 0; i <= n; i++) v.push(i, 0, 0, i, 1, 0);
-  for (let i = 0; i < n; i++) { const a = 2 * i, b = a + 1, c = a + 2, d = a + 3; f.push(a, c, d, a, d, b); }
+  for (let i = 0; i < n; i++) {
+    const a = 2 * i,
+      b = a + 1,
+      c = a + 2,
+      d = a + 3;
+    f.push(a, c, d, a, d, b);
+  }
   return { vertices: Float64Array.from(v), faces: Uint32Array.from(f) };
 }
 /** A Möbius strip of n quads: the last quad joins the first with a half twist. */
 function mobius(n: number): Mesh {
-  const v: number[] = [], f: number[] = [];
+  const v: number[] = [],
+    f: number[] = [];
   for (let i = 0; i < n; i++) {
-    const t = (2 * Math.PI * i) / n, w = 0.3;
+    const t = (2 * Math.PI * i) / n,
+      w = 0.3;
     for (const s of [-1, 1]) {
       const r = 1 + s * w * Math.cos(t / 2);
       v.push(r * Math.cos(t), r * Math.sin(t), s * w * Math.sin(t / 2));
     }
   }
   for (let i = 0; i < n; i++) {
-    const a = 2 * i, b = a + 1;
+    const a = 2 * i,
+      b = a + 1;
     // after a full turn the two rails have swapped: the last quad joins (a, b) to (1, 0)
     const [c, d] = i === n - 1 ? [1, 0] : [a + 2, a + 3];
     f.push(a, c, d, a, d, b);
@@ -87,7 +112,10 @@ describe('orientFaces', () => {
 
   it('a cube wound inward everywhere but one face comes back outward (sign of the volume), not to the majority', () => {
     const all = Array.from({ length: 12 }, (_, f) => f);
-    const faces = flip(cube.faces, all.filter((f) => f !== 4)); // 11 of 12 reversed
+    const faces = flip(
+      cube.faces,
+      all.filter((f) => f !== 4),
+    ); // 11 of 12 reversed
     const o = orientFaces(cube.vertices, faces);
     expect(o.flipped).toBe(11);
     expect(Array.from(o.faces)).toEqual(Array.from(cube.faces));
@@ -135,7 +163,8 @@ describe('orientFaces', () => {
     expect(o.nonManifoldEdges).toBe(1);
     expect(o.consistent).toBe(false);
     // the fourth triangle now runs (4, 1) against fin 2's (1, 4)
-    const f3 = canonical(o.faces)[3], f2 = canonical(o.faces)[2];
+    const f3 = canonical(o.faces)[3],
+      f2 = canonical(o.faces)[2];
     expect(f2).toBe(canonical(faces)[2]);
     expect(f3).toBe('1 5 4');
   });
@@ -151,40 +180,47 @@ describe('orientFaces', () => {
 
   it('random flips of every bundled closed body come back consistent and outward (fast-check)', async () => {
     const bodies = await Promise.all(BODY_NAMES.filter((n) => n !== 'bunny').map((n) => loadBundledBody(n)));
-    fc.assert(fc.property(
-      fc.integer({ min: 0, max: bodies.length - 1 }),
-      fc.array(fc.nat(), { maxLength: 200 }),
-      fc.array(fc.integer({ min: 0, max: 2 }), { maxLength: 200 }),
-      (bi, picks, rotations) => {
-        const b = bodies[bi];
-        const m = b.faceCount;
-        const which = new Set(picks.map((k) => k % m));
-        const faces = flip(b.faces, which);
-        // rotate the vertex order of some faces: the same winding, another first vertex
-        rotations.forEach((r, i) => {
-          const f = i % m, t = [faces[3 * f], faces[3 * f + 1], faces[3 * f + 2]];
-          for (let k = 0; k < 3; k++) faces[3 * f + k] = t[(k + r) % 3];
-        });
-        const o = orientFaces(b.vertices, faces);
-        expect(o.flipped).toBe(which.size);
-        expect(o.consistent).toBe(true);
-        expect(o.closedComponents).toBe(o.components);
-        expect(canonical(o.faces)).toEqual(canonical(b.faces));
-        const ob = createBody({ vertices: b.vertices, faces: o.faces });
-        expect([ob.consistent, ob.flipped, ob.volume > 0]).toEqual([true, false, true]);
-      }), { numRuns: 60 });
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 0, max: bodies.length - 1 }),
+        fc.array(fc.nat(), { maxLength: 200 }),
+        fc.array(fc.integer({ min: 0, max: 2 }), { maxLength: 200 }),
+        (bi, picks, rotations) => {
+          const b = bodies[bi];
+          const m = b.faceCount;
+          const which = new Set(picks.map((k) => k % m));
+          const faces = flip(b.faces, which);
+          // rotate the vertex order of some faces: the same winding, another first vertex
+          rotations.forEach((r, i) => {
+            const f = i % m,
+              t = [faces[3 * f], faces[3 * f + 1], faces[3 * f + 2]];
+            for (let k = 0; k < 3; k++) faces[3 * f + k] = t[(k + r) % 3];
+          });
+          const o = orientFaces(b.vertices, faces);
+          expect(o.flipped).toBe(which.size);
+          expect(o.consistent).toBe(true);
+          expect(o.closedComponents).toBe(o.components);
+          expect(canonical(o.faces)).toEqual(canonical(b.faces));
+          const ob = createBody({ vertices: b.vertices, faces: o.faces });
+          expect([ob.consistent, ob.flipped, ob.volume > 0]).toEqual([true, false, true]);
+        },
+      ),
+      { numRuns: 60 },
+    );
   });
 
   it('random open patches with random faces flipped come back consistent (fast-check)', () => {
-    fc.assert(fc.property(fc.integer({ min: 1, max: 12 }), fc.array(fc.nat(), { maxLength: 30 }), (n, picks) => {
-      const m = strip(n);
-      const which = new Set(picks.map((k) => k % (2 * n)));
-      const o = orientFaces(m.vertices, flip(m.faces, which));
-      expect(o.consistent).toBe(true);
-      expect(o.components).toBe(1);
-      expect(o.flipped).toBe(Math.min(which.size, 2 * n - which.size));
-      expect(createBody({ vertices: m.vertices, faces: o.faces }).consistent).toBe(true);
-    }));
+    fc.assert(
+      fc.property(fc.integer({ min: 1, max: 12 }), fc.array(fc.nat(), { maxLength: 30 }), (n, picks) => {
+        const m = strip(n);
+        const which = new Set(picks.map((k) => k % (2 * n)));
+        const o = orientFaces(m.vertices, flip(m.faces, which));
+        expect(o.consistent).toBe(true);
+        expect(o.components).toBe(1);
+        expect(o.flipped).toBe(Math.min(which.size, 2 * n - which.size));
+        expect(createBody({ vertices: m.vertices, faces: o.faces }).consistent).toBe(true);
+      }),
+    );
   });
 });
 

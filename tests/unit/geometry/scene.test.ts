@@ -9,7 +9,11 @@ describe('scene and point-list format', () => {
   });
   it('v lines and bare x y z lines, commas, comments, CRLF; body NAME in scenes', () => {
     const r = parsePointList('# c\r\nv 1 2 3\r\n4,5,6 # trailing\r\n\r\n  -1e-1 .5 +2\r\n');
-    expect(r.ok && r.points).toEqual([[1, 2, 3], [4, 5, 6], [-0.1, 0.5, 2]]);
+    expect(r.ok && r.points).toEqual([
+      [1, 2, 3],
+      [4, 5, 6],
+      [-0.1, 0.5, 2],
+    ]);
     const s = parseScene('eye 0 0 5\ngaze 0 0 0\nbody torus\n');
     expect(s.ok && s.body).toBe('torus');
   });
@@ -40,17 +44,42 @@ describe('scene and point-list format', () => {
   });
   it('property: random points round-trip; random text never throws', () => {
     const c = fc.double({ noNaN: true, min: -1e6, max: 1e6 }); // coordinates are kept within ±1e6
-    fc.assert(fc.property(fc.array(fc.tuple(c, c, c), { maxLength: 20 }), (pts) => {
-      const text = pts.map((p) => 'v ' + p.map((x) => (Object.is(x, -0) ? '-0' : String(x))).join(' ')).join('\n');
-      const r = parsePointList(text);
-      expect(r.ok && r.points).toEqual(pts);
-    }));
+    fc.assert(
+      fc.property(fc.array(fc.tuple(c, c, c), { maxLength: 20 }), (pts) => {
+        const text = pts.map((p) => 'v ' + p.map((x) => (Object.is(x, -0) ? '-0' : String(x))).join(' ')).join('\n');
+        const r = parsePointList(text);
+        expect(r.ok && r.points).toEqual(pts);
+      }),
+    );
     for (const t of [',', ' , ,', '#,', 'v ,,,']) expect(typeof parseScene(t).ok).toBe('boolean');
-    fc.assert(fc.property(fc.oneof(fc.string(), fc.array(fc.constantFrom('eye', 'gaze', 'v', 'body', ',', ' ', '\n', '1', '-', '.', 'e', '#', 'x'), { maxLength: 30 }).map((a) => a.join(''))), (t) => { const r = parseScene(t); expect(typeof r.ok).toBe('boolean'); }), { numRuns: 2000 });
+    fc.assert(
+      fc.property(
+        fc.oneof(
+          fc.string(),
+          fc
+            .array(fc.constantFrom('eye', 'gaze', 'v', 'body', ',', ' ', '\n', '1', '-', '.', 'e', '#', 'x'), { maxLength: 30 })
+            .map((a) => a.join('')),
+        ),
+        (t) => {
+          const r = parseScene(t);
+          expect(typeof r.ok).toBe('boolean');
+        },
+      ),
+      { numRuns: 2000 },
+    );
   });
   it("plain numbers as 5.3 reads them: the eye, the gaze, then the polygon's vertices, one x y z a line", () => {
     const s = parseScene('1 1 3\n0 0 0\n-0.5 -0.5 0\n0.5, -0.5, 0   # a comment\n\n0.5 0.5 0\r\n-0.5 0.5 0\n');
-    expect(s.ok && [s.eye, s.gaze, s.points]).toEqual([[1, 1, 3], [0, 0, 0], [[-0.5, -0.5, 0], [0.5, -0.5, 0], [0.5, 0.5, 0], [-0.5, 0.5, 0]]]);
+    expect(s.ok && [s.eye, s.gaze, s.points]).toEqual([
+      [1, 1, 3],
+      [0, 0, 0],
+      [
+        [-0.5, -0.5, 0],
+        [0.5, -0.5, 0],
+        [0.5, 0.5, 0],
+        [-0.5, 0.5, 0],
+      ],
+    ]);
     // with the number of vertices on the first line, as many lab programs write it
     const c = parseScene('3\n2 -3 1\n0 0 0.5\n0 0 0\n1 0 0\n0 1 1\n');
     expect(c.ok && [c.eye, c.gaze, c.points.length]).toEqual([[2, -3, 1], [0, 0, 0.5], 3]);

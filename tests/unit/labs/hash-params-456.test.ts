@@ -12,27 +12,58 @@ import { MAX_POINTS, MIN_POINTS } from '../../../src/labs/bezier/params.ts';
 
 const nasty = fc.constantFrom(...NASTY, ';;', '1,2;3', 'centre', 'file', 'cube', 'bunny', 'true', 'false', '1,1,3', '0,0,0;1,1,1');
 const nums = fc.array(fc.oneof(fc.integer({ min: -20, max: 500 }), fc.double()), { maxLength: 40 });
-const text = fc.oneof(fc.string({ maxLength: 60 }), fc.double().map(String), fc.integer({ min: -1e6, max: 1e6 }).map(String), nasty,
+const text = fc.oneof(
+  fc.string({ maxLength: 60 }),
+  fc.double().map(String),
+  fc.integer({ min: -1e6, max: 1e6 }).map(String),
+  nasty,
   fc.tuple(nums, fc.constantFrom(',', ' ', ';')).map(([a, sep]) => a.join(sep)),
   // point lists "x,y,z;x,y,z" with garbage mixed in
-  fc.array(fc.tuple(nums.map((a) => a.slice(0, 3).join(',')), fc.boolean()), { maxLength: 120 }).map((g) => g.map(([s, bad]) => (bad ? s + 'x' : s)).join(';')));
+  fc
+    .array(
+      fc.tuple(
+        nums.map((a) => a.slice(0, 3).join(',')),
+        fc.boolean(),
+      ),
+      { maxLength: 120 },
+    )
+    .map((g) => g.map(([s, bad]) => (bad ? s + 'x' : s)).join(';')),
+);
 
-
-const triple = (v: unknown) => { expect(Array.isArray(v) && v.length === 3).toBe(true); };
+const triple = (v: unknown) => {
+  expect(Array.isArray(v) && v.length === 3).toBe(true);
+};
 const pages: PageParams[] = [
-  ['body', body.schema, (v) => { const t = v.test as number[]; expect(t.length === 0 || t.length === 3).toBe(true); }],
-  ['projection', projection.schema, (v) => {
-    triple(v.eye); triple(v.gaze);
-    const poly = v.poly as number[];
-    expect(poly.length % 3 === 0 && poly.length >= 9 && poly.length <= 3000).toBe(true);
-  }],
-  ['bezier', bezier.schema as Schema, (v) => {
-    triple(v.eye); triple(v.gaze);
-    const pts = v.pts as number[][];
-    expect(pts.length).toBeGreaterThanOrEqual(MIN_POINTS);
-    expect(pts.length).toBeLessThanOrEqual(MAX_POINTS);
-    for (const q of pts) expect(q).toHaveLength(3);
-  }],
+  [
+    'body',
+    body.schema,
+    (v) => {
+      const t = v.test as number[];
+      expect(t.length === 0 || t.length === 3).toBe(true);
+    },
+  ],
+  [
+    'projection',
+    projection.schema,
+    (v) => {
+      triple(v.eye);
+      triple(v.gaze);
+      const poly = v.poly as number[];
+      expect(poly.length % 3 === 0 && poly.length >= 9 && poly.length <= 3000).toBe(true);
+    },
+  ],
+  [
+    'bezier',
+    bezier.schema as Schema,
+    (v) => {
+      triple(v.eye);
+      triple(v.gaze);
+      const pts = v.pts as number[][];
+      expect(pts.length).toBeGreaterThanOrEqual(MIN_POINTS);
+      expect(pts.length).toBeLessThanOrEqual(MAX_POINTS);
+      for (const q of pts) expect(q).toHaveLength(3);
+    },
+  ],
 ];
 
 describeHashParams(pages, text, 300);
@@ -40,7 +71,10 @@ describeHashParams(pages, text, 300);
 describe('#/bezier pts in the link', () => {
   it('keeps 4 decimals as it writes them and refuses coordinates beyond ±1e6', async () => {
     const { parsePoints, formatPoints, MAX_COORD } = await import('../../../src/labs/bezier/params.ts');
-    expect(parsePoints('0.123456,0,-0.00001;1,1,1')).toEqual([[0.1235, 0, 0], [1, 1, 1]]);
+    expect(parsePoints('0.123456,0,-0.00001;1,1,1')).toEqual([
+      [0.1235, 0, 0],
+      [1, 1, 1],
+    ]);
     expect(parsePoints(`${MAX_COORD * 10},0,0;0,0,0`)).toBeNull();
     const p = parsePoints('5e-324,0;1e6,-1e6,2')!;
     expect(parsePoints(formatPoints(p))).toEqual(p);
@@ -50,8 +84,11 @@ describe('#/bezier pts in the link', () => {
 describe('#/projection and #/bezier: coordinates beyond ±1e6 in the link (issue 11 item 15)', () => {
   it('fall back to the default and name the range; ±1e6 itself is kept', () => {
     const cases: [Schema, string, string][] = [
-      [projection.schema, 'eye', '1e308,0,0'], [projection.schema, 'gaze', '0,-1000001,0'], [projection.schema, 'poly', '1e308,0,0,0,1,0,0,0,1'],
-      [bezier.schema as Schema, 'gaze', '1e308,1e308,1e308'], [bezier.schema as Schema, 'eye', '0,0,-2e6'],
+      [projection.schema, 'eye', '1e308,0,0'],
+      [projection.schema, 'gaze', '0,-1000001,0'],
+      [projection.schema, 'poly', '1e308,0,0,0,1,0,0,0,1'],
+      [bezier.schema as Schema, 'gaze', '1e308,1e308,1e308'],
+      [bezier.schema as Schema, 'eye', '0,0,-2e6'],
     ];
     for (const [s, k, raw] of cases) {
       const { values, problems } = readParams(s, new URLSearchParams({ [k]: raw }));

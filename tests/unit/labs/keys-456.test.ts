@@ -20,16 +20,25 @@ describe('#/body: moving V with the keys', () => {
     expect(moveTestPoint([0.123, 0, 0], [1, 0, 0], 'z', 0.01)).toEqual([0.13, 0, 0]);
   });
   it('property: n presses then n presses back return to the grid point; the result stays finite', () => {
-    fc.assert(fc.property(fc.constantFrom('x', 'y', 'z') as fc.Arbitrary<'x' | 'y' | 'z'>, fc.integer({ min: -500, max: 500 }), fc.integer({ min: -50, max: 50 }), fc.integer({ min: 0, max: 2 }),
-      (axis, start, n, k) => {
-        const step = 0.01, v = [start * step, start * step, start * step];
-        const d: [number, number, number] = [0, 0, 0]; d[k] = n;
-        const there = moveTestPoint(v, d, axis, step);
-        expect(there[AXES[axis][k]]).toBeCloseTo((start + n) * step, 12);
-        d[k] = -n;
-        const back = moveTestPoint(there, d, axis, step);
-        back.forEach((x, i) => expect(x).toBeCloseTo(v[i], 12));
-      }));
+    fc.assert(
+      fc.property(
+        fc.constantFrom('x', 'y', 'z') as fc.Arbitrary<'x' | 'y' | 'z'>,
+        fc.integer({ min: -500, max: 500 }),
+        fc.integer({ min: -50, max: 50 }),
+        fc.integer({ min: 0, max: 2 }),
+        (axis, start, n, k) => {
+          const step = 0.01,
+            v = [start * step, start * step, start * step];
+          const d: [number, number, number] = [0, 0, 0];
+          d[k] = n;
+          const there = moveTestPoint(v, d, axis, step);
+          expect(there[AXES[axis][k]]).toBeCloseTo((start + n) * step, 12);
+          d[k] = -n;
+          const back = moveTestPoint(there, d, axis, step);
+          back.forEach((x, i) => expect(x).toBeCloseTo(v[i], 12));
+        },
+      ),
+    );
   });
 });
 
@@ -43,16 +52,22 @@ describe('#/projection: orbiting with the keys', () => {
   });
   it('property: any sequence of orbit keys keeps the eye finite, off the gaze, and → ← returns it', () => {
     const key = fc.constantFrom('ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', '+', '-', 'PageUp', 'PageDown');
-    fc.assert(fc.property(fc.array(fc.tuple(key, fc.boolean()), { maxLength: 200 }), (keys) => {
-      let eye = [1, 1, 3];
-      const gaze = [0, 0, 0];
-      for (const [k, s] of keys) { const o = orbitKey(k, s)!; eye = orbitEye(eye, gaze, o[0], o[1], o[2]); }
-      expect(eye.every(Number.isFinite)).toBe(true);
-      expect(Math.hypot(eye[0], eye[1], eye[2])).toBeGreaterThan(0);
-      const r = orbitKey('ArrowRight', false)!, l = orbitKey('ArrowLeft', false)!;
-      const back = orbitEye(orbitEye(eye, gaze, r[0], r[1], r[2]), gaze, l[0], l[1], l[2]);
-      back.forEach((x, i) => expect(x).toBeCloseTo(eye[i], 6));
-    }));
+    fc.assert(
+      fc.property(fc.array(fc.tuple(key, fc.boolean()), { maxLength: 200 }), (keys) => {
+        let eye = [1, 1, 3];
+        const gaze = [0, 0, 0];
+        for (const [k, s] of keys) {
+          const o = orbitKey(k, s)!;
+          eye = orbitEye(eye, gaze, o[0], o[1], o[2]);
+        }
+        expect(eye.every(Number.isFinite)).toBe(true);
+        expect(Math.hypot(eye[0], eye[1], eye[2])).toBeGreaterThan(0);
+        const r = orbitKey('ArrowRight', false)!,
+          l = orbitKey('ArrowLeft', false)!;
+        const back = orbitEye(orbitEye(eye, gaze, r[0], r[1], r[2]), gaze, l[0], l[1], l[2]);
+        back.forEach((x, i) => expect(x).toBeCloseTo(eye[i], 6));
+      }),
+    );
   });
 });
 

@@ -9,7 +9,8 @@ import { makeViewport, toPixel } from '../../../src/view/viewport.ts';
 import { BODY_NAMES, loadBundledBody } from '../../../src/geometry/bodies.ts';
 import { normalizeBody } from '../../../src/geometry/body.ts';
 
-const pointsOf = (flat: ArrayLike<number>) => Array.from({ length: flat.length / 3 }, (_, i) => [flat[i * 3], flat[i * 3 + 1], flat[i * 3 + 2]]);
+const pointsOf = (flat: ArrayLike<number>) =>
+  Array.from({ length: flat.length / 3 }, (_, i) => [flat[i * 3], flat[i * 3 + 1], flat[i * 3 + 2]]);
 
 describe('#/projection defaults', () => {
   it("the assignment's eye and gaze", () => {
@@ -20,15 +21,24 @@ describe('#/projection defaults', () => {
     const v = viewTransform(schema.eye.default, schema.gaze.default);
     if (!v.ok) throw new Error(v.error);
     const vp = makeViewport(VIEW_WIDTH, VIEW_HEIGHT, schema.extent.default);
-    const shapes: [string, number[][]][] = [['the scene polygon', pointsOf(schema.poly.default)], ['kocka.obj as it is', pointsOf((await loadBundledBody('cube')).vertices)]];
+    const shapes: [string, number[][]][] = [
+      ['the scene polygon', pointsOf(schema.poly.default)],
+      ['kocka.obj as it is', pointsOf((await loadBundledBody('cube')).vertices)],
+    ];
     for (const n of BODY_NAMES) shapes.push([`${n}, normalised`, pointsOf(normalizeBody(await loadBundledBody(n)).vertices)]);
-    const axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+    const axes = [
+      [1, 0, 0],
+      [0, 1, 0],
+      [0, 0, 1],
+    ];
     for (const [name, pts] of shapes) {
       for (const q of projectScenePoints([...pts, ...axes], v.T, v.H, schema.eye.default)) {
         expect(q, name).not.toBeNull();
         const [x, y] = toPixel(vp, q![0], q![1]);
-        expect(x, name).toBeGreaterThanOrEqual(4); expect(x, name).toBeLessThanOrEqual(VIEW_WIDTH - 5);
-        expect(y, name).toBeGreaterThanOrEqual(4); expect(y, name).toBeLessThanOrEqual(VIEW_HEIGHT - 5);
+        expect(x, name).toBeGreaterThanOrEqual(4);
+        expect(x, name).toBeLessThanOrEqual(VIEW_WIDTH - 5);
+        expect(y, name).toBeGreaterThanOrEqual(4);
+        expect(y, name).toBeLessThanOrEqual(VIEW_HEIGHT - 5);
       }
     }
   });

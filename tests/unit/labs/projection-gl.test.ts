@@ -17,8 +17,10 @@ function worst(eye: number[], gaze: number[], extent = 1.5): { worst: number; co
   if (!v.ok) throw new Error(v.error);
   const vp = makeViewport(400, 340, extent);
   const glm = glMatrices(eye, gaze, v.H, vp);
-  const e = [0, 0, 0], ours = [0, 0];
-  let w = 0, compared = 0;
+  const e = [0, 0, 0],
+    ours = [0, 0];
+  let w = 0,
+    compared = 0;
   for (const p of POINTS) {
     const q = [p[0] + gaze[0], p[1] + gaze[1], p[2] + gaze[2]];
     toEye(e, v.T, q[0], q[1], q[2]);
@@ -46,17 +48,40 @@ describe('lab 5: ours and WebGL agree', () => {
   });
   it('vertical eyes over a gaze away from the origin, and nearly vertical ones', () => {
     for (const [eye, gaze] of [
-      [[2, -3, 9], [2, -3, 1]], [[2, -3, -9], [2, -3, 1]], [[1e-13, 0, 4], [0, 0, 0]], [[0, -1e-9, 4], [0, 0, 0]], [[1e-9, 1e-9, -4], [0, 0, 0]],
-    ]) expect(worst(eye, gaze).worst, `eye ${eye} gaze ${gaze}`).toBeLessThan(0.5);
+      [
+        [2, -3, 9],
+        [2, -3, 1],
+      ],
+      [
+        [2, -3, -9],
+        [2, -3, 1],
+      ],
+      [
+        [1e-13, 0, 4],
+        [0, 0, 0],
+      ],
+      [
+        [0, -1e-9, 4],
+        [0, 0, 0],
+      ],
+      [
+        [1e-9, 1e-9, -4],
+        [0, 0, 0],
+      ],
+    ])
+      expect(worst(eye, gaze).worst, `eye ${eye} gaze ${gaze}`).toBeLessThan(0.5);
   });
   it('random eyes and gazes (vertical ones mixed in): under half a pixel', () => {
     const c = fc.double({ min: -20, max: 20, noNaN: true });
-    fc.assert(fc.property(c, c, c, c, c, c, fc.boolean(), (ex, ey, ez, gx, gy, gz, vertical) => {
-      const gaze = [gx / 4, gy / 4, gz / 4];
-      const eye = vertical ? [gaze[0], gaze[1], ez] : [ex, ey, ez];
-      const d = Math.hypot(eye[0] - gaze[0], eye[1] - gaze[1], eye[2] - gaze[2]);
-      fc.pre(d > 2); // the eye outside the test points (within ±0.5 of the gaze)
-      expect(worst(eye, gaze).worst).toBeLessThan(0.5);
-    }), { numRuns: 300 });
+    fc.assert(
+      fc.property(c, c, c, c, c, c, fc.boolean(), (ex, ey, ez, gx, gy, gz, vertical) => {
+        const gaze = [gx / 4, gy / 4, gz / 4];
+        const eye = vertical ? [gaze[0], gaze[1], ez] : [ex, ey, ez];
+        const d = Math.hypot(eye[0] - gaze[0], eye[1] - gaze[1], eye[2] - gaze[2]);
+        fc.pre(d > 2); // the eye outside the test points (within ±0.5 of the gaze)
+        expect(worst(eye, gaze).worst).toBeLessThan(0.5);
+      }),
+      { numRuns: 300 },
+    );
   });
 });

@@ -9,15 +9,44 @@ describe('assignment 1.4.1 with the assignment operands', () => {
   it('v1 = (2i+3j-4k) + (-i+4j-k) = (1, 7, -5)', () => expectClose(r.v1, [1, 7, -5]));
   it('s = v1 · (-i+4j-k) = 32', () => expect(r.s).toBe(32));
   it('v2 = v1 × (2i+2j+4k) = (38, -14, -12)', () => expectClose(r.v2, [38, -14, -12]));
-  it('v3 is the unit vector of v2', () => expectClose(r.v3, [38 / Math.hypot(38, 14, 12), -14 / Math.hypot(38, 14, 12), -12 / Math.hypot(38, 14, 12)]));
+  it('v3 is the unit vector of v2', () =>
+    expectClose(r.v3, [38 / Math.hypot(38, 14, 12), -14 / Math.hypot(38, 14, 12), -12 / Math.hypot(38, 14, 12)]));
   it('v4 = -v2', () => expectClose(r.v4, [-38, 14, 12]));
-  it('M1 = A + B', () => expectClose(r.M1, [[0, 4, 0], [7, -1, 10], [0, 4, 4]]));
-  it('M2 = A · Bᵀ', () => expectClose(r.M2, [[-6, 22, 3], [-9, 29, 0], [3, 17, -18]]));
+  it('M1 = A + B', () =>
+    expectClose(r.M1, [
+      [0, 4, 0],
+      [7, -1, 10],
+      [0, 4, 4],
+    ]));
+  it('M2 = A · Bᵀ', () =>
+    expectClose(r.M2, [
+      [-6, 22, 3],
+      [-9, 29, 0],
+      [3, 17, -18],
+    ]));
   it('M3 = A · B⁻¹, and M3 · B = A', () => {
-    expectClose(r.M3!, [[31 / 12, 5 / 4, 2 / 3], [5 / 3, 1, 1 / 3], [14 / 3, 2, 1 / 3]]);
+    expectClose(r.M3!, [
+      [31 / 12, 5 / 4, 2 / 3],
+      [5 / 3, 1, 1 / 3],
+      [14 / 3, 2, 1 / 3],
+    ]);
   });
   it('M3 is null when B is singular', () => {
-    const s = assignment1({ a: [1, 0, 0], b: [0, 1, 0], c: [0, 0, 1], A: [[1, 0, 0], [0, 1, 0], [0, 0, 1]], B: [[1, 2, 3], [2, 4, 6], [0, 0, 1]] });
+    const s = assignment1({
+      a: [1, 0, 0],
+      b: [0, 1, 0],
+      c: [0, 0, 1],
+      A: [
+        [1, 0, 0],
+        [0, 1, 0],
+        [0, 0, 1],
+      ],
+      B: [
+        [1, 2, 3],
+        [2, 4, 6],
+        [0, 0, 1],
+      ],
+    });
     expect(s.M3).toBeNull();
   });
 });
@@ -48,12 +77,20 @@ describe('assignment 1.4.3: barycentric coordinates', () => {
   it('a general triangle: the plain inverse, T inside', () => {
     const r = barycentric([1, 0, 0], [0, 1, 0], [0, 0, 1], [0.2, 0.3, 0.5]);
     expect(r.ok && r.replacedRow).toBeNull();
-    if (r.ok) { expectClose(r.t, [0.2, 0.3, 0.5]); expect(r.inPlane).toBe(true); expect(r.inside).toBe(true); }
+    if (r.ok) {
+      expectClose(r.t, [0.2, 0.3, 0.5]);
+      expect(r.inPlane).toBe(true);
+      expect(r.inside).toBe(true);
+    }
   });
   it('a vertex at the origin: a row is replaced by t1 + t2 + t3 = 1', () => {
     const r = barycentric([0, 0, 0], [1, 0, 0], [0, 1, 0], [0.25, 0.25, 0]);
     expect(r.ok).toBe(true);
-    if (r.ok) { expect(r.replacedRow).not.toBeNull(); expectClose(r.t, [0.5, 0.25, 0.25]); expect(r.inside).toBe(true); }
+    if (r.ok) {
+      expect(r.replacedRow).not.toBeNull();
+      expectClose(r.t, [0.5, 0.25, 0.25]);
+      expect(r.inside).toBe(true);
+    }
   });
   it('triangles in the xz and yz planes', () => {
     const a = barycentric([1, 0, 1], [3, 0, 1], [1, 0, 3], [2, 0, 2]);

@@ -37,7 +37,11 @@ describe('vec3 against gl-matrix', () => {
   it('row vector times 3x3 equals gl-matrix transformMat3 of the same memory', () =>
     fc.assert(
       fc.property(v3, m3, (a, m) => {
-        expectClose(vec3.transformMat3([0, 0, 0], a, m), gv3.transformMat3([0, 0, 0] as unknown as gv3, a, m as unknown as gm3) as number[], 1e-9);
+        expectClose(
+          vec3.transformMat3([0, 0, 0], a, m),
+          gv3.transformMat3([0, 0, 0] as unknown as gv3, a, m as unknown as gm3) as number[],
+          1e-9,
+        );
       }),
       runs,
     ));
@@ -53,7 +57,11 @@ describe('vec4 against gl-matrix', () => {
         expectClose(vec4.dot(a, b), gv4.dot(a, b), 1e-9);
         expectClose(vec4.normalize([0, 0, 0, 0], a), gv4.normalize([0, 0, 0, 0] as unknown as gv4, a) as number[]);
         // A row-major M has gl-matrix's column-major layout of the same transform: v M = transformMat4(v, M).
-        expectClose(vec4.transformMat4([0, 0, 0, 0], a, m), gv4.transformMat4([0, 0, 0, 0] as unknown as gv4, a, m as unknown as gm4) as number[], 1e-9);
+        expectClose(
+          vec4.transformMat4([0, 0, 0, 0], a, m),
+          gv4.transformMat4([0, 0, 0, 0] as unknown as gv4, a, m as unknown as gm4) as number[],
+          1e-9,
+        );
       }),
       runs,
     ));
@@ -66,7 +74,11 @@ describe('matrices against gl-matrix', () => {
     fc.assert(
       fc.property(m3, m3, (a, b) => {
         expectClose(mat.add(mat.create(3), a, b), gm3.add(gm3.create(), a as unknown as gm3, b as unknown as gm3) as number[]);
-        expectClose(mat.multiply(mat.create(3), a, b), gm3.multiply(gm3.create(), b as unknown as gm3, a as unknown as gm3) as number[], 1e-9);
+        expectClose(
+          mat.multiply(mat.create(3), a, b),
+          gm3.multiply(gm3.create(), b as unknown as gm3, a as unknown as gm3) as number[],
+          1e-9,
+        );
         expectClose(mat.transpose(mat.create(3), a), gm3.transpose(gm3.create(), a as unknown as gm3) as number[]);
         expectClose(mat.determinant(a), gm3.determinant(a as unknown as gm3), 1e-7);
         const ours = mat.invert(mat.create(3), a);
@@ -78,7 +90,11 @@ describe('matrices against gl-matrix', () => {
   it('4x4: multiply, transpose, determinant, inverse, and M·M⁻¹ = I', () =>
     fc.assert(
       fc.property(m4, m4, (a, b) => {
-        expectClose(mat.multiply(mat.create(4), a, b), gm4.multiply(gm4.create(), b as unknown as gm4, a as unknown as gm4) as number[], 1e-9);
+        expectClose(
+          mat.multiply(mat.create(4), a, b),
+          gm4.multiply(gm4.create(), b as unknown as gm4, a as unknown as gm4) as number[],
+          1e-9,
+        );
         expectClose(mat.transpose(mat.create(4), a), gm4.transpose(gm4.create(), a as unknown as gm4) as number[]);
         expectClose(mat.determinant(a), gm4.determinant(a as unknown as gm4), 1e-6);
         const inv = mat.invert(mat.create(4), a);
@@ -97,7 +113,10 @@ describe('matrices against gl-matrix', () => {
     expect(mat.determinant([1, 2, 3, 2, 4, 6, 7, 8, 9])).toBe(0);
   });
   it('multiply may write into one of its operands', () => {
-    const a = mat.fromRows([[1, 2], [3, 4]]);
+    const a = mat.fromRows([
+      [1, 2],
+      [3, 4],
+    ]);
     mat.multiply(a, a, a);
     expect(Array.from(a)).toEqual([7, 10, 15, 22]);
   });
@@ -110,11 +129,23 @@ describe('row-vector convention', () => {
     expectClose(vec3.transformPoint([0, 0, 0], [5, 5, 5], T), [6, 7, 8]);
   });
   it('a row-major Float64 matrix converted to Float32 is gl-matrix’s matrix of the same transform (no transpose)', () => {
-    const T = mat.product(mat4.translation(1, 2, 3), mat.fromRows([[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]));
+    const T = mat.product(
+      mat4.translation(1, 2, 3),
+      mat.fromRows([
+        [0, 1, 0, 0],
+        [-1, 0, 0, 0],
+        [0, 0, 1, 0],
+        [0, 0, 0, 1],
+      ]),
+    );
     const f32 = mat4.toFloat32(T);
     // In row-vector terms T first translates, then rotates by +90° about z. gl-matrix (column
     // vectors) writes the same transform as R · Tr.
-    const both = gm4.multiply(gm4.create(), gm4.fromRotation(gm4.create(), Math.PI / 2, [0, 0, 1]), gm4.fromTranslation(gm4.create(), [1, 2, 3]));
+    const both = gm4.multiply(
+      gm4.create(),
+      gm4.fromRotation(gm4.create(), Math.PI / 2, [0, 0, 1]),
+      gm4.fromTranslation(gm4.create(), [1, 2, 3]),
+    );
     expectClose(Array.from(f32), both as number[], 1e-6);
     // And applying both to a point agrees.
     const p = vec3.transformPoint([0, 0, 0], [1, 0, 0], T);

@@ -17,7 +17,9 @@ describe('Framebuffer', () => {
   });
   it('pixels outside are ignored and read as 0', () => {
     const fb = new Framebuffer(2, 2).clear(rgba(1, 2, 3));
-    fb.setPixel(-1, 0, 5); fb.setPixel(2, 0, 5); fb.setPixel(0, 2, 5);
+    fb.setPixel(-1, 0, 5);
+    fb.setPixel(2, 0, 5);
+    fb.setPixel(0, 2, 5);
     expect(fb.countNot(rgba(1, 2, 3))).toBe(0);
     expect(fb.getPixel(5, 5)).toBe(0);
   });
@@ -37,8 +39,14 @@ describe('Framebuffer', () => {
   });
   it('pixelsOf lists window coordinates', () => {
     const fb = new Framebuffer(3, 3);
-    fb.setPixel(1, 2, 7); fb.setPixel(2, 0, 7);
-    expect(fb.pixelsOf(7).sort()).toEqual([[1, 2], [2, 0]].sort());
+    fb.setPixel(1, 2, 7);
+    fb.setPixel(2, 0, 7);
+    expect(fb.pixelsOf(7).sort()).toEqual(
+      [
+        [1, 2],
+        [2, 0],
+      ].sort(),
+    );
   });
 });
 

@@ -6,19 +6,27 @@ import { Framebuffer } from '../../../src/raster/framebuffer.ts';
 import { rgba } from '../../../src/raster/color.ts';
 import { convexHullClockwise } from './polygon-helpers.ts';
 
-const EXAMPLE: Point[] = [[50, 200], [150, 350], [300, 150], [100, 50]];
+const EXAMPLE: Point[] = [
+  [50, 200],
+  [150, 350],
+  [300, 150],
+  [100, 50],
+];
 const INK = rgba(0, 90, 200);
 
 /** Every pixel the brute-force fill rule covers, as "x,y", over a bounding box. */
 function bruteForce(vertices: Point[]): string[] {
   const edges = edgeCoefficients(vertices);
-  const xs = vertices.map((p) => p[0]), ys = vertices.map((p) => p[1]);
+  const xs = vertices.map((p) => p[0]),
+    ys = vertices.map((p) => p[1]);
   const out: string[] = [];
   for (let y = Math.floor(Math.min(...ys)) - 1; y <= Math.ceil(Math.max(...ys)) + 1; y++)
-    for (let x = Math.floor(Math.min(...xs)) - 1; x <= Math.ceil(Math.max(...xs)) + 1; x++) if (coversPixel(edges, x, y)) out.push(`${x},${y}`);
+    for (let x = Math.floor(Math.min(...xs)) - 1; x <= Math.ceil(Math.max(...xs)) + 1; x++)
+      if (coversPixel(edges, x, y)) out.push(`${x},${y}`);
   return out;
 }
-const spanPixels = (spans: [number, number, number][]) => spans.flatMap(([y, a, b]) => Array.from({ length: b - a + 1 }, (_, k) => `${a + k},${y}`));
+const spanPixels = (spans: [number, number, number][]) =>
+  spans.flatMap(([y, a, b]) => Array.from({ length: b - a + 1 }, (_, k) => `${a + k},${y}`));
 
 describe('scanline fill (3.4, steps 8–15 of 3.6)', () => {
   it('fills the example row y = 200 from L = 50 to D = 262.5 (pixels 50 … 262)', () => {
@@ -37,46 +45,64 @@ describe('scanline fill (3.4, steps 8–15 of 3.6)', () => {
 
   it('paints exactly the pixels of the brute-force per-pixel rule on random convex polygons', () => {
     fc.assert(
-      fc.property(fc.array(fc.tuple(fc.integer({ min: 0, max: 40 }), fc.integer({ min: 0, max: 40 })), { minLength: 3, maxLength: 10 }), (raw) => {
-        const hull = convexHullClockwise(raw);
-        if (hull.length < 3) return;
-        expect(spanPixels(polygonSpans(hull)).sort()).toEqual(bruteForce(hull).sort());
-      }),
+      fc.property(
+        fc.array(fc.tuple(fc.integer({ min: 0, max: 40 }), fc.integer({ min: 0, max: 40 })), { minLength: 3, maxLength: 10 }),
+        (raw) => {
+          const hull = convexHullClockwise(raw);
+          if (hull.length < 3) return;
+          expect(spanPixels(polygonSpans(hull)).sort()).toEqual(bruteForce(hull).sort());
+        },
+      ),
       { numRuns: 600 },
     );
   });
 
   it('agrees with the rule for half-integer vertices too (pixel centres off the vertices)', () => {
     fc.assert(
-      fc.property(fc.array(fc.tuple(fc.integer({ min: 0, max: 60 }), fc.integer({ min: 0, max: 60 })), { minLength: 3, maxLength: 8 }), (raw) => {
-        const hull = convexHullClockwise(raw).map(([x, y]) => [x / 2, y / 2] as Point);
-        if (hull.length < 3) return;
-        expect(spanPixels(polygonSpans(hull)).sort()).toEqual(bruteForce(hull).sort());
-      }),
+      fc.property(
+        fc.array(fc.tuple(fc.integer({ min: 0, max: 60 }), fc.integer({ min: 0, max: 60 })), { minLength: 3, maxLength: 8 }),
+        (raw) => {
+          const hull = convexHullClockwise(raw).map(([x, y]) => [x / 2, y / 2] as Point);
+          if (hull.length < 3) return;
+          expect(spanPixels(polygonSpans(hull)).sort()).toEqual(bruteForce(hull).sort());
+        },
+      ),
       { numRuns: 400 },
     );
   });
 
   it('fillConvexPolygon and the naive version paint the spans, clipped to the framebuffer', () => {
     fc.assert(
-      fc.property(fc.array(fc.tuple(fc.integer({ min: -15, max: 45 }), fc.integer({ min: -15, max: 45 })), { minLength: 3, maxLength: 8 }), (raw) => {
-        const hull = convexHullClockwise(raw);
-        if (hull.length < 3) return;
-        const fast = new Framebuffer(30, 25), naive = new Framebuffer(30, 25);
-        const n1 = fillConvexPolygon(fast, hull, INK);
-        fillConvexPolygonNaive(naive, hull, INK);
-        const expected = spanPixels(polygonSpans(hull)).filter((k) => { const [x, y] = k.split(',').map(Number); return fast.inside(x, y); });
-        const got = fast.pixelsOf(INK).map(([x, y]) => `${x},${y}`);
-        expect(got.sort()).toEqual(expected.sort());
-        expect(n1).toBe(expected.length);
-        expect(Array.from(naive.color)).toEqual(Array.from(fast.color));
-      }),
+      fc.property(
+        fc.array(fc.tuple(fc.integer({ min: -15, max: 45 }), fc.integer({ min: -15, max: 45 })), { minLength: 3, maxLength: 8 }),
+        (raw) => {
+          const hull = convexHullClockwise(raw);
+          if (hull.length < 3) return;
+          const fast = new Framebuffer(30, 25),
+            naive = new Framebuffer(30, 25);
+          const n1 = fillConvexPolygon(fast, hull, INK);
+          fillConvexPolygonNaive(naive, hull, INK);
+          const expected = spanPixels(polygonSpans(hull)).filter((k) => {
+            const [x, y] = k.split(',').map(Number);
+            return fast.inside(x, y);
+          });
+          const got = fast.pixelsOf(INK).map(([x, y]) => `${x},${y}`);
+          expect(got.sort()).toEqual(expected.sort());
+          expect(n1).toBe(expected.length);
+          expect(Array.from(naive.color)).toEqual(Array.from(fast.color));
+        },
+      ),
       { numRuns: 300 },
     );
   });
 
   it('fills a clockwise square [0,10]×[0,10] as 10×10 pixels: left and bottom edges in, right and top out', () => {
-    const sq: Point[] = [[0, 0], [0, 10], [10, 10], [10, 0]];
+    const sq: Point[] = [
+      [0, 0],
+      [0, 10],
+      [10, 10],
+      [10, 0],
+    ];
     const px = spanPixels(polygonSpans(sq));
     expect(px.length).toBe(100);
     expect(px).toContain('0,0');
@@ -102,7 +128,8 @@ describe('tiling: convex polygons that share edges paint every pixel exactly onc
     for (let j = 0; j <= ny; j++) {
       const row: Point[] = [];
       for (let i = 0; i <= nx; i++) {
-        let x = Math.round((i * W) / nx), y = Math.round((j * H) / ny);
+        let x = Math.round((i * W) / nx),
+          y = Math.round((j * H) / ny);
         if (i > 0 && i < nx) x += Math.round((rnd() - 0.5) * (W / nx) * 0.8);
         if (j > 0 && j < ny) y += Math.round((rnd() - 0.5) * (H / ny) * 0.8);
         row.push([x, y]);
@@ -112,34 +139,62 @@ describe('tiling: convex polygons that share edges paint every pixel exactly onc
     const out: Point[][] = [];
     for (let j = 0; j < ny; j++)
       for (let i = 0; i < nx; i++) {
-        const p00 = grid[j][i], p10 = grid[j][i + 1], p01 = grid[j + 1][i], p11 = grid[j + 1][i + 1];
+        const p00 = grid[j][i],
+          p10 = grid[j][i + 1],
+          p01 = grid[j + 1][i],
+          p11 = grid[j + 1][i + 1];
         const quad: Point[] = [p00, p01, p11, p10]; // clockwise in y-up
         const q = analysePolygon(quad);
-        if (q.convex && rnd() < 0.5) { out.push(q.vertices); continue; }
+        if (q.convex && rnd() < 0.5) {
+          out.push(q.vertices);
+          continue;
+        }
         // Split along a diagonal that keeps both triangles clockwise as given (a non-convex quad has one).
-        const splits: Point[][][] = [[[p00, p01, p11], [p00, p11, p10]], [[p00, p01, p10], [p01, p11, p10]]];
+        const splits: Point[][][] = [
+          [
+            [p00, p01, p11],
+            [p00, p11, p10],
+          ],
+          [
+            [p00, p01, p10],
+            [p01, p11, p10],
+          ],
+        ];
         if (rnd() < 0.5) splits.reverse();
-        const ok = splits.find((tt) => tt.every((t) => { const a = analysePolygon(t); return a.shape === 'collinear' || (a.convex && !a.reversed); }))!;
+        const ok = splits.find((tt) =>
+          tt.every((t) => {
+            const a = analysePolygon(t);
+            return a.shape === 'collinear' || (a.convex && !a.reversed);
+          }),
+        )!;
         expect(ok, 'a valid split').toBeDefined();
-        for (const t of ok) { const a = analysePolygon(t); if (a.convex) out.push(a.vertices); }
+        for (const t of ok) {
+          const a = analysePolygon(t);
+          if (a.convex) out.push(a.vertices);
+        }
       }
     return out;
   }
 
   it('a 120×90 rectangle tiled by random triangles and quads', () => {
     let seed = 12345;
-    const rnd = () => ((seed = (seed * 1103515245 + 12345) & 0x7fffffff) / 0x80000000);
+    const rnd = () => (seed = (seed * 1103515245 + 12345) & 0x7fffffff) / 0x80000000;
     for (let round = 0; round < 20; round++) {
-      const W = 120, H = 90;
+      const W = 120,
+        H = 90;
       const polys = tiles(W, H, 8 + (round % 5), 6 + (round % 4), rnd);
       const count = new Uint8Array((W + 2) * (H + 2));
       for (const p of polys) for (const [y, a, b] of polygonSpans(p)) for (let x = a; x <= b; x++) count[(y + 1) * (W + 2) + x + 1]++;
       // the rectangle itself under the same rule: x = 0 … W−1, y = 0 … H−1
-      let wrong = 0, first = '';
+      let wrong = 0,
+        first = '';
       for (let y = -1; y <= H; y++)
         for (let x = -1; x <= W; x++) {
           const want = x >= 0 && x < W && y >= 0 && y < H ? 1 : 0;
-          if (count[(y + 1) * (W + 2) + x + 1] !== want) { wrong++; first ||= `(${x},${y}) painted ${count[(y + 1) * (W + 2) + x + 1]}×`; }
+          if (count[(y + 1) * (W + 2) + x + 1] !== want) {
+            wrong++;
+            first ||= `(${x},${y}) painted ${count[(y + 1) * (W + 2) + x + 1]}×`;
+          }
         }
       expect(wrong, first).toBe(0);
     }
@@ -147,17 +202,25 @@ describe('tiling: convex polygons that share edges paint every pixel exactly onc
 
   it('a convex polygon cut along a diagonal into two convex halves', () => {
     fc.assert(
-      fc.property(fc.array(fc.tuple(fc.integer({ min: 0, max: 50 }), fc.integer({ min: 0, max: 50 })), { minLength: 4, maxLength: 12 }), fc.nat(), fc.nat(), (raw, s1, s2) => {
-        const hull = convexHullClockwise(raw);
-        const n = hull.length;
-        if (n < 4) return;
-        const i = s1 % n, j = (i + 2 + (s2 % (n - 3))) % n; // not neighbours
-        const lo = Math.min(i, j), hi = Math.max(i, j);
-        const A = hull.slice(lo, hi + 1), B = [...hull.slice(hi), ...hull.slice(0, lo + 1)];
-        const whole = spanPixels(polygonSpans(hull)).sort();
-        const parts = [...spanPixels(polygonSpans(A)), ...spanPixels(polygonSpans(B))].sort();
-        expect(parts).toEqual(whole); // same multiset: nothing twice, nothing missing
-      }),
+      fc.property(
+        fc.array(fc.tuple(fc.integer({ min: 0, max: 50 }), fc.integer({ min: 0, max: 50 })), { minLength: 4, maxLength: 12 }),
+        fc.nat(),
+        fc.nat(),
+        (raw, s1, s2) => {
+          const hull = convexHullClockwise(raw);
+          const n = hull.length;
+          if (n < 4) return;
+          const i = s1 % n,
+            j = (i + 2 + (s2 % (n - 3))) % n; // not neighbours
+          const lo = Math.min(i, j),
+            hi = Math.max(i, j);
+          const A = hull.slice(lo, hi + 1),
+            B = [...hull.slice(hi), ...hull.slice(0, lo + 1)];
+          const whole = spanPixels(polygonSpans(hull)).sort();
+          const parts = [...spanPixels(polygonSpans(A)), ...spanPixels(polygonSpans(B))].sort();
+          expect(parts).toEqual(whole); // same multiset: nothing twice, nothing missing
+        },
+      ),
       { numRuns: 400 },
     );
   });

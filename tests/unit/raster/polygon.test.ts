@@ -1,9 +1,22 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { convexHullClockwise } from './polygon-helpers.ts';
-import { analysePolygon, edgeCoefficients, isClockwise, testPoint, pointMessage, orientationCriterion, type Point } from '../../../src/raster/polygon.ts';
+import {
+  analysePolygon,
+  edgeCoefficients,
+  isClockwise,
+  testPoint,
+  pointMessage,
+  orientationCriterion,
+  type Point,
+} from '../../../src/raster/polygon.ts';
 
-const EXAMPLE: Point[] = [[50, 200], [150, 350], [300, 150], [100, 50]];
+const EXAMPLE: Point[] = [
+  [50, 200],
+  [150, 350],
+  [300, 150],
+  [100, 50],
+];
 
 describe('the assignment example polygon (3.6)', () => {
   it('has edge coefficients a = y_i − y_{i+1}, b = −x_i + x_{i+1}, c = x_i·y_{i+1} − x_{i+1}·y_i', () => {
@@ -54,24 +67,74 @@ describe('the assignment example polygon (3.6)', () => {
 
 describe('degenerate and non-convex input', () => {
   it('names fewer than three distinct vertices and all-collinear vertices', () => {
-    expect(analysePolygon([[1, 1], [5, 5]]).shape).toBe('too-few');
-    expect(analysePolygon([[1, 1], [5, 5], [5, 5], [1, 1]])).toMatchObject({ shape: 'too-few', dropped: 2, convex: false });
-    expect(analysePolygon([[0, 0], [2, 2], [5, 5], [9, 9]])).toMatchObject({ shape: 'collinear', convex: false });
+    expect(
+      analysePolygon([
+        [1, 1],
+        [5, 5],
+      ]).shape,
+    ).toBe('too-few');
+    expect(
+      analysePolygon([
+        [1, 1],
+        [5, 5],
+        [5, 5],
+        [1, 1],
+      ]),
+    ).toMatchObject({ shape: 'too-few', dropped: 2, convex: false });
+    expect(
+      analysePolygon([
+        [0, 0],
+        [2, 2],
+        [5, 5],
+        [9, 9],
+      ]),
+    ).toMatchObject({ shape: 'collinear', convex: false });
   });
 
   it('calls a dart, a bow tie and a pentagram not convex, and reverses a counter-clockwise dart', () => {
-    const dart: Point[] = [[0, 0], [10, 10], [20, 0], [10, 4]]; // clockwise, reflex vertex at (10,4)
+    const dart: Point[] = [
+      [0, 0],
+      [10, 10],
+      [20, 0],
+      [10, 4],
+    ]; // clockwise, reflex vertex at (10,4)
     expect(analysePolygon(dart)).toMatchObject({ shape: 'not-convex', clockwise: true, reversed: false });
     expect(analysePolygon([...dart].reverse())).toMatchObject({ shape: 'not-convex', clockwise: false, reversed: true });
-    expect(analysePolygon([[0, 0], [10, 10], [10, 0], [0, 10]]).shape).toBe('not-convex');
-    const star: Point[] = [0, 2, 4, 1, 3].map((k) => [Math.round(100 * Math.cos((2 * Math.PI * k) / 5)), Math.round(100 * Math.sin((2 * Math.PI * k) / 5))]);
+    expect(
+      analysePolygon([
+        [0, 0],
+        [10, 10],
+        [10, 0],
+        [0, 10],
+      ]).shape,
+    ).toBe('not-convex');
+    const star: Point[] = [0, 2, 4, 1, 3].map((k) => [
+      Math.round(100 * Math.cos((2 * Math.PI * k) / 5)),
+      Math.round(100 * Math.sin((2 * Math.PI * k) / 5)),
+    ]);
     expect(analysePolygon(star).shape).toBe('not-convex');
     // a triangle listed twice is not a simple polygon
-    expect(analysePolygon([[0, 0], [0, 10], [10, 0], [0, 0], [0, 10], [10, 0]]).shape).toBe('not-convex');
+    expect(
+      analysePolygon([
+        [0, 0],
+        [0, 10],
+        [10, 0],
+        [0, 0],
+        [0, 10],
+        [10, 0],
+      ]).shape,
+    ).toBe('not-convex');
   });
 
   it('accepts a vertex in the middle of a side and drops a repeated click', () => {
-    const sq: Point[] = [[0, 0], [0, 5], [0, 10], [10, 10], [10, 10], [10, 0]];
+    const sq: Point[] = [
+      [0, 0],
+      [0, 5],
+      [0, 10],
+      [10, 10],
+      [10, 10],
+      [10, 0],
+    ];
     const a = analysePolygon(sq);
     expect(a).toMatchObject({ shape: 'convex', clockwise: true, reversed: false, dropped: 1 });
     expect(a.vertices.length).toBe(5);
@@ -79,12 +142,15 @@ describe('degenerate and non-convex input', () => {
 
   it('agrees with the sign of the area on random convex polygons in either order', () => {
     fc.assert(
-      fc.property(fc.array(fc.tuple(fc.integer({ min: -50, max: 50 }), fc.integer({ min: -50, max: 50 })), { minLength: 3, maxLength: 12 }), (raw) => {
-        const hull = convexHullClockwise(raw);
-        if (hull.length < 3) return;
-        expect(analysePolygon(hull)).toMatchObject({ convex: true, clockwise: true, reversed: false });
-        expect(analysePolygon([...hull].reverse())).toMatchObject({ convex: true, clockwise: false, reversed: true });
-      }),
+      fc.property(
+        fc.array(fc.tuple(fc.integer({ min: -50, max: 50 }), fc.integer({ min: -50, max: 50 })), { minLength: 3, maxLength: 12 }),
+        (raw) => {
+          const hull = convexHullClockwise(raw);
+          if (hull.length < 3) return;
+          expect(analysePolygon(hull)).toMatchObject({ convex: true, clockwise: true, reversed: false });
+          expect(analysePolygon([...hull].reverse())).toMatchObject({ convex: true, clockwise: false, reversed: true });
+        },
+      ),
       { numRuns: 500 },
     );
   });

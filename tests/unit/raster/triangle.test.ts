@@ -23,19 +23,26 @@ describe('rasterizeTriangle', () => {
     fc.assert(
       fc.property(fc.integer({ min: 1, max: 1 << 30 }), fc.boolean(), (seed, onCentres) => {
         let s = seed;
-        const rnd = () => ((s = (s * 1103515245 + 12345) & 0x7fffffff) / 0x7fffffff);
+        const rnd = () => (s = (s * 1103515245 + 12345) & 0x7fffffff) / 0x7fffffff;
         const fb = new Framebuffer(64, 64);
         const { count, program } = counter(fb);
         // grid of (N+1)² points over [x0, x1]², inner points jittered (or snapped to pixel centres,
         // which puts many pixel centres exactly on shared edges and vertices)
-        const N = 12, x0 = 3.3, x1 = 60.7;
+        const N = 12,
+          x0 = 3.3,
+          x1 = 60.7;
         const P: number[][] = [];
         for (let j = 0; j <= N; j++)
           for (let i = 0; i <= N; i++) {
-            let x = x0 + ((x1 - x0) * i) / N, y = x0 + ((x1 - x0) * j) / N;
+            let x = x0 + ((x1 - x0) * i) / N,
+              y = x0 + ((x1 - x0) * j) / N;
             if (i > 0 && i < N && j > 0 && j < N) {
-              x += (rnd() - 0.5) * 2; y += (rnd() - 0.5) * 2;
-              if (onCentres) { x = Math.floor(x) + 0.5; y = Math.floor(y) + 0.5; }
+              x += (rnd() - 0.5) * 2;
+              y += (rnd() - 0.5) * 2;
+              if (onCentres) {
+                x = Math.floor(x) + 0.5;
+                y = Math.floor(y) + 0.5;
+              }
             }
             P.push([x, y]);
           }
@@ -43,11 +50,24 @@ describe('rasterizeTriangle', () => {
         let f = 0;
         for (let j = 0; j < N; j++)
           for (let i = 0; i < N; i++) {
-            const a = P[j * (N + 1) + i], b = P[j * (N + 1) + i + 1], c = P[(j + 1) * (N + 1) + i + 1], d = P[(j + 1) * (N + 1) + i];
+            const a = P[j * (N + 1) + i],
+              b = P[j * (N + 1) + i + 1],
+              c = P[(j + 1) * (N + 1) + i + 1],
+              d = P[(j + 1) * (N + 1) + i];
             // alternate diagonals and orientations
-            const [t1, t2] = (i + j) % 2 ? [[a, b, c], [a, c, d]] : [[a, b, d], [b, c, d]];
+            const [t1, t2] =
+              (i + j) % 2
+                ? [
+                    [a, b, c],
+                    [a, c, d],
+                  ]
+                : [
+                    [a, b, d],
+                    [b, c, d],
+                  ];
             const t2r = f % 3 === 0 ? [t2[0], t2[2], t2[1]] : t2;
-            for (const t of [t1, t2r]) rasterizeTriangle(fb, tri(t[0][0], t[0][1], 1, t[1][0], t[1][1], 1, t[2][0], t[2][1], 1), program, f++, st);
+            for (const t of [t1, t2r])
+              rasterizeTriangle(fb, tri(t[0][0], t[0][1], 1, t[1][0], t[1][1], 1, t[2][0], t[2][1], 1), program, f++, st);
           }
         for (let y = 0; y < 64; y++)
           for (let x = 0; x < 64; x++) {
@@ -75,11 +95,21 @@ describe('rasterizeTriangle', () => {
   });
 
   it('depth order of two intersecting triangles is right per pixel', () => {
-    const W = 80, fb = new Framebuffer(W, W, { depth: true });
-    const f = 60, c = W / 2;
+    const W = 80,
+      fb = new Framebuffer(W, W, { depth: true });
+    const f = 60,
+      c = W / 2;
     // two triangles in the eye system that cross each other (a plane z = 3 + x/2 and one z = 3 − x/2)
-    const A = [[-1.5, -1.2, 3 - 0.75], [1.5, -1.2, 3 + 0.75], [0, 1.4, 3]];
-    const B = [[-1.5, 1.2, 3 + 0.75], [1.5, 1.2, 3 - 0.75], [0, -1.4, 3]];
+    const A = [
+      [-1.5, -1.2, 3 - 0.75],
+      [1.5, -1.2, 3 + 0.75],
+      [0, 1.4, 3],
+    ];
+    const B = [
+      [-1.5, 1.2, 3 + 0.75],
+      [1.5, 1.2, 3 - 0.75],
+      [0, -1.4, 3],
+    ];
     const proj = (t: number[][]) => tri(...t.flatMap(([x, y, z]) => [c + (f * x) / z, c + (f * y) / z, z]));
     const program: FragmentProgram = { varyings: 0, fragment: (_v, face) => face + 1 };
     const st = fullState(fb, true, true);
@@ -93,11 +123,16 @@ describe('rasterizeTriangle', () => {
         const got = fb.getPixel(x, y);
         if (got === 0) continue;
         const u = (x + 0.5 - c) / f;
-        const zA = 3 / (1 - u / 2), zB = 3 / (1 + u / 2);
+        const zA = 3 / (1 - u / 2),
+          zB = 3 / (1 + u / 2);
         if (Math.abs(zA - zB) < 1e-6) continue;
         // a pixel painted by both: the nearer wins; by one only: that one
-        const inA = covered(proj(A), x + 0.5, y + 0.5), inB = covered(proj(B), x + 0.5, y + 0.5);
-        if (inA && inB) { expect(got, `${x},${y}`).toBe(zA < zB ? 1 : 2); checked++; }
+        const inA = covered(proj(A), x + 0.5, y + 0.5),
+          inB = covered(proj(B), x + 0.5, y + 0.5);
+        if (inA && inB) {
+          expect(got, `${x},${y}`).toBe(zA < zB ? 1 : 2);
+          checked++;
+        }
         const d = fb.depth![fb.index(x, y)];
         expect(Math.abs(d - (got === 1 ? zA : zB))).toBeLessThan(1e-5 * d);
       }
@@ -105,9 +140,15 @@ describe('rasterizeTriangle', () => {
   });
 
   it('interpolates perspective-correct (and linearly in the window with the option off)', () => {
-    const W = 64, fb = new Framebuffer(W, W, { depth: true });
-    const f = 40, c = W / 2;
-    const E = [[-1, -1, 2], [1, -1, 6], [0, 1.5, 3]];
+    const W = 64,
+      fb = new Framebuffer(W, W, { depth: true });
+    const f = 40,
+      c = W / 2;
+    const E = [
+      [-1, -1, 2],
+      [1, -1, 6],
+      [0, 1.5, 3],
+    ];
     const t = tri(...E.flatMap(([x, y, z]) => [c + (f * x) / z, c + (f * y) / z, z, x, z]));
     for (const persp of [true, false]) {
       const got: [number, number, number, number][] = [];
@@ -137,7 +178,8 @@ describe('rasterizeTriangle', () => {
     const { count, program } = counter(fb);
     const st = { ...fullState(fb, true, false), x0: 5, y0: 6, x1: 10, y1: 20 };
     rasterizeTriangle(fb, tri(-5, -5, 1, 40, -5, 1, 10, 40, 1), program, 0, st);
-    for (let y = 0; y < 32; y++) for (let x = 0; x < 32; x++) expect(count[fb.index(x, y)]).toBe(x >= 5 && x <= 10 && y >= 6 && y <= 20 ? 1 : 0);
+    for (let y = 0; y < 32; y++)
+      for (let x = 0; x < 32; x++) expect(count[fb.index(x, y)]).toBe(x >= 5 && x <= 10 && y >= 6 && y <= 20 ? 1 : 0);
   });
 
   it('a degenerate triangle paints nothing', () => {

@@ -20,7 +20,10 @@ describe('near-plane clipping of triangles (before the division)', () => {
     // the part in front of the eye (z ≥ near) has y_o = −0.5 < 0: every pixel lies below the centre
     for (const [, y] of seen) expect(y + 0.5).toBeLessThan(W / 2);
     // the varying (here: z itself) is cut with it: never below the near plane, never above 2
-    for (const [, , z] of seen) { expect(z).toBeGreaterThanOrEqual(0.1 - 1e-9); expect(z).toBeLessThanOrEqual(2 + 1e-9); }
+    for (const [, , z] of seen) {
+      expect(z).toBeGreaterThanOrEqual(0.1 - 1e-9);
+      expect(z).toBeLessThanOrEqual(2 + 1e-9);
+    }
     // and the bottom of the image is reached (the clipped part comes close to the eye)
     expect(Math.min(...seen.map((s) => s[1]))).toBe(0);
   });

@@ -18,12 +18,24 @@ async function defaultPicture(mode: 'gouraud' | 'phong' | 'flat') {
   const W = 256;
   const fb = new Framebuffer(W, W, { depth: true });
   const st = renderScene(fb, sb, {
-    eye: p.eye, gaze: p.gaze, mode, lighting: lightingOf(p), backFaces: 'angle', zBuffer: true,
-    perspectiveCorrect: true, halfExtent: p.extent, background: BG, wireColor: 0,
+    eye: p.eye,
+    gaze: p.gaze,
+    mode,
+    lighting: lightingOf(p),
+    backFaces: 'angle',
+    zBuffer: true,
+    perspectiveCorrect: true,
+    halfExtent: p.extent,
+    background: BG,
+    wireColor: 0,
   });
   if (!st.ok) throw new Error(st.error);
   const levels: number[] = [];
-  for (let y = 0; y < W; y++) for (let x = 0; x < W; x++) { const c = fb.getPixel(x, y); if (c !== BG) levels.push(red(c)); }
+  for (let y = 0; y < W; y++)
+    for (let x = 0; x < W; x++) {
+      const c = fb.getPixel(x, y);
+      if (c !== BG) levels.push(red(c));
+    }
   levels.sort((a, b) => a - b);
   return { levels, q: (t: number) => levels[Math.floor(t * (levels.length - 1))] };
 }

@@ -11,8 +11,16 @@ import { GouraudShader } from '../../../src/shading/shaders.ts';
 
 const BG = rgba(10, 20, 30);
 const options = (eye: number[], light: number[], mode: SceneOptions['mode']): SceneOptions => ({
-  eye, gaze: [0, 0, 0], mode, lighting: defaultLighting(light, eye), backFaces: 'angle', zBuffer: true,
-  perspectiveCorrect: true, halfExtent: 1.8, background: BG, wireColor: rgba(255, 255, 255),
+  eye,
+  gaze: [0, 0, 0],
+  mode,
+  lighting: defaultLighting(light, eye),
+  backFaces: 'angle',
+  zBuffer: true,
+  perspectiveCorrect: true,
+  halfExtent: 1.8,
+  background: BG,
+  wireColor: rgba(255, 255, 255),
 });
 
 /** Window position (continuous, pixel centres at +0.5) of a scene point, written out by hand: 5.1, 5.9, viewport. */
@@ -33,7 +41,8 @@ describe('constant shading (steps 5, 6)', () => {
   it('the cube from a known eye and light: exactly the visible faces, each of the one intensity of (7.7)', async () => {
     const body = normalizeBody(await loadBundledBody('cube'));
     const sb = shadeBody(body);
-    const eye = [3, 2, 4], light = [4, -1, 5];
+    const eye = [3, 2, 4],
+      light = [4, -1, 5];
     const W = 200;
     const fb = new Framebuffer(W, W, { depth: true });
     const st = renderScene(fb, sb, options(eye, light, 'flat'));
@@ -43,11 +52,13 @@ describe('constant shading (steps 5, 6)', () => {
     if (!view.ok) throw new Error(view.error);
     const vp = makeViewport(W, W, 1.8);
     // by hand: which faces face the eye, and their intensity 255·0.2 + 255·0.8·(L·N), L from the centre
-    const V = body.vertices, F = body.faces;
+    const V = body.vertices,
+      F = body.faces;
     const expected: { tri: number[][]; I: number }[] = [];
     for (let f = 0; f < 12; f++) {
       const P = [0, 1, 2].map((k) => [V[F[3 * f + k] * 3], V[F[3 * f + k] * 3 + 1], V[F[3 * f + k] * 3 + 2]]);
-      const u = P[1].map((c, i) => c - P[0][i]), w = P[2].map((c, i) => c - P[0][i]);
+      const u = P[1].map((c, i) => c - P[0][i]),
+        w = P[2].map((c, i) => c - P[0][i]);
       let N = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
       N = N.map((c) => c / Math.hypot(...N));
       const C = [0, 1, 2].map((i) => (P[0][i] + P[1][i] + P[2][i]) / 3);
@@ -82,18 +93,24 @@ describe('Gouraud shading (steps 7–9)', () => {
   it('on the icosphere the intensity at the vertices is (7.7) with the (7.4) normals', async () => {
     const body = normalizeBody(await loadBundledBody('icosphere'));
     const sb = shadeBody(body);
-    const eye = [2.5, -1.5, 2], light = [3, 1, 4];
+    const eye = [2.5, -1.5, 2],
+      light = [3, 1, 4];
     const L = defaultLighting(light, eye);
     const g = new GouraudShader();
     g.begin(sb, L);
     // (7.4) by hand: the mean of the unit normals of the faces around each vertex, normalised
-    const n = body.vertexCount, sum = new Float64Array(3 * n), cnt = new Uint32Array(n);
+    const n = body.vertexCount,
+      sum = new Float64Array(3 * n),
+      cnt = new Uint32Array(n);
     for (let f = 0; f < body.faceCount; f++) {
       const [A, B, C] = [body.planes[4 * f], body.planes[4 * f + 1], body.planes[4 * f + 2]];
       const l = Math.hypot(A, B, C);
       for (let k = 0; k < 3; k++) {
         const v = body.faces[3 * f + k];
-        sum[3 * v] += A / l; sum[3 * v + 1] += B / l; sum[3 * v + 2] += C / l; cnt[v]++;
+        sum[3 * v] += A / l;
+        sum[3 * v + 1] += B / l;
+        sum[3 * v + 2] += C / l;
+        cnt[v]++;
       }
     }
     for (let v = 0; v < n; v++) {
@@ -106,7 +123,8 @@ describe('Gouraud shading (steps 7–9)', () => {
       for (let ch = 0; ch < 3; ch++) expect(Math.abs(g.intensities[3 * v + ch] - I)).toBeLessThan(1e-9);
     }
     // and the image shows them: the pixel under a visible vertex has about that intensity
-    const W = 256, fb = new Framebuffer(W, W, { depth: true });
+    const W = 256,
+      fb = new Framebuffer(W, W, { depth: true });
     const st = renderScene(fb, sb, options(eye, light, 'gouraud'));
     if (!st.ok) throw new Error(st.error);
     const view = viewTransform(eye, [0, 0, 0]);
@@ -143,15 +161,22 @@ describe('the illumination model (7.4)', () => {
     expect(out[0]).toBeCloseTo(51 + 204 * 0.5, 9);
     // specular: L = (0 0 1) so R = (0 0 1); V = (0 1 1)/√2 → R·V = 1/√2
     m.light = [0, 0, 2];
-    m.specular = true; m.ks = 0.5; m.n = 4; m.kd = 0.3;
+    m.specular = true;
+    m.ks = 0.5;
+    m.n = 4;
+    m.kd = 0.3;
     illuminate(out, m, 0, 0, 0, 0, 0, 1);
     expect(out[0]).toBeCloseTo(51 + 255 * (0.3 + 0.5 * Math.pow(1 / Math.SQRT2, 4)), 9);
     // distance (7.10): r = 2, k = 1 → I_i / 3
-    m.distance = true; m.k = 1;
+    m.distance = true;
+    m.k = 1;
     illuminate(out, m, 0, 0, 0, 0, 0, 1);
     expect(out[0]).toBeCloseTo(51 + (255 / 3) * (0.3 + 0.5 * 0.25), 9);
     // clamping: a result over 255 is 255
-    m.distance = false; m.kd = 1; m.ks = 1; m.ka = 0.5;
+    m.distance = false;
+    m.kd = 1;
+    m.ks = 1;
+    m.ka = 0.5;
     illuminate(out, m, 0, 0, 0, 0, 0, 1);
     expect(out[0]).toBe(255);
     // RGB: the body colour scales k_a and k_d per channel
@@ -200,9 +225,11 @@ describe('the pipeline: minimax, z-buffer off, perspective switch', () => {
 
   it('without the z-buffer (and without back-face removal) faces are painted in order, so far ones cover near ones', async () => {
     const sb = shadeBody(normalizeBody(await loadBundledBody('torus')));
-    const a = new Framebuffer(120, 120, { depth: true }), b = new Framebuffer(120, 120, { depth: true });
+    const a = new Framebuffer(120, 120, { depth: true }),
+      b = new Framebuffer(120, 120, { depth: true });
     const o = { ...options([0.5, -3, 2], [2, -2, 4], 'flat'), backFaces: 'off' as const };
-    const withZ = renderScene(a, sb, o), noZ = renderScene(b, sb, { ...o, zBuffer: false });
+    const withZ = renderScene(a, sb, o),
+      noZ = renderScene(b, sb, { ...o, zBuffer: false });
     if (!withZ.ok || !noZ.ok) throw new Error('render failed');
     expect(noZ.drawn).toBe(sb.faces.length / 3);
     let differ = 0;
@@ -216,7 +243,8 @@ describe('the pipeline: minimax, z-buffer off, perspective switch', () => {
 
   it('perspective-correct and linear interpolation give (slightly) different Gouraud images', async () => {
     const sb = shadeBody(normalizeBody(await loadBundledBody('cube')));
-    const a = new Framebuffer(200, 200, { depth: true }), b = new Framebuffer(200, 200, { depth: true });
+    const a = new Framebuffer(200, 200, { depth: true }),
+      b = new Framebuffer(200, 200, { depth: true });
     const o = options([1.6, 1.1, 1.4], [3, -1, 3], 'gouraud');
     renderScene(a, sb, o);
     renderScene(b, sb, { ...o, perspectiveCorrect: false });

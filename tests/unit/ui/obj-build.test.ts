@@ -17,7 +17,10 @@ describe('buildObjBody', () => {
   it('too many triangles or too long a text is refused with the limit in the message', () => {
     const many = buildObjBody('m.obj', CUBE_OBJ, { maxChars: MAX_PAGE_OBJ_BYTES, maxFaces: 11 });
     expect(many.ok).toBe(false);
-    if (!many.ok) { expect(many.line).toBe(0); expect(objErrorText('m.obj', many)).toBe('m.obj: it has 12 triangles; this page accepts at most 11 so that it stays responsive'); }
+    if (!many.ok) {
+      expect(many.line).toBe(0);
+      expect(objErrorText('m.obj', many)).toBe('m.obj: it has 12 triangles; this page accepts at most 11 so that it stays responsive');
+    }
     const long = buildObjBody('l.obj', CUBE_OBJ, { maxChars: 100, maxFaces: 1e6 });
     expect(!long.ok && long.error).toMatch(/larger than/);
     expect(buildObjBody('ok.obj', CUBE_OBJ, { maxChars: CUBE_OBJ.length, maxFaces: 12 }).ok).toBe(true);

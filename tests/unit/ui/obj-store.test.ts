@@ -8,7 +8,9 @@ function fakeIndexedDB(mode: 'ok' | 'open-error' | 'open-throws' | 'tx-throws' =
   const stores = new Map<string, Store>();
   const db = {
     objectStoreNames: { contains: (n: string) => stores.has(n) },
-    createObjectStore: (n: string) => { stores.set(n, new Map()); },
+    createObjectStore: (n: string) => {
+      stores.set(n, new Map());
+    },
     onversionchange: null as unknown,
     close() {},
     transaction(name: string) {
@@ -17,13 +19,24 @@ function fakeIndexedDB(mode: 'ok' | 'open-error' | 'open-throws' | 'tx-throws' =
       const tx: Record<string, unknown> & { oncomplete?: () => void } = {};
       const req = (fn: () => unknown) => {
         const r: { result?: unknown; onsuccess?: () => void } = {};
-        queueMicrotask(() => { r.result = fn(); r.onsuccess?.(); queueMicrotask(() => tx.oncomplete?.()); });
+        queueMicrotask(() => {
+          r.result = fn();
+          r.onsuccess?.();
+          queueMicrotask(() => tx.oncomplete?.());
+        });
         return r;
       };
       tx.objectStore = () => ({
-        put: (v: unknown, k: unknown) => req(() => { m.set(k, structuredClone(v)); return k; }),
+        put: (v: unknown, k: unknown) =>
+          req(() => {
+            m.set(k, structuredClone(v));
+            return k;
+          }),
         get: (k: unknown) => req(() => m.get(k)),
-        delete: (k: unknown) => req(() => { m.delete(k); }),
+        delete: (k: unknown) =>
+          req(() => {
+            m.delete(k);
+          }),
       });
       return tx;
     },
@@ -34,7 +47,11 @@ function fakeIndexedDB(mode: 'ok' | 'open-error' | 'open-throws' | 'tx-throws' =
       if (mode === 'open-throws') throw new Error('SecurityError');
       const r: { result?: unknown; error?: unknown; onsuccess?: () => void; onerror?: () => void; onupgradeneeded?: () => void } = {};
       setTimeout(() => {
-        if (mode === 'open-error') { r.error = new Error('denied'); r.onerror?.(); return; }
+        if (mode === 'open-error') {
+          r.error = new Error('denied');
+          r.onerror?.();
+          return;
+        }
         r.result = db;
         if (!stores.size) r.onupgradeneeded?.();
         r.onsuccess?.();

@@ -69,6 +69,8 @@ describe('URL hash parameters', () => {
     const r = readParams(s2, new URLSearchParams('v=1e308,1e308,1e308'));
     expect(r.values.v).toEqual([1, 2, 3]);
     expect(r.problems).toEqual(['v: "1e308,1e308,1e308" has a number beyond ±1e6; using the default']);
-    expect(readParams(s2, new URLSearchParams('v=1,2')).problems).toEqual(['v: "1,2" cannot be read (it needs 3 numbers); using the default']);
+    expect(readParams(s2, new URLSearchParams('v=1,2')).problems).toEqual([
+      'v: "1,2" cannot be read (it needs 3 numbers); using the default',
+    ]);
   });
 });

@@ -2,23 +2,54 @@
 // refuses writes, against an in-memory localStorage that can be made full or blocked.
 import { describe, it, expect, beforeEach, afterEach } from 'vitest';
 import fc from 'fast-check';
-import { keepState, dropState, loadHistory, loadState, saveState, onStorageProblem, summarize, storageProblemText, HISTORY_MAX } from '../../../src/ui/persist.ts';
+import {
+  keepState,
+  dropState,
+  loadHistory,
+  loadState,
+  saveState,
+  onStorageProblem,
+  summarize,
+  storageProblemText,
+  HISTORY_MAX,
+} from '../../../src/ui/persist.ts';
 
 class MemoryStorage {
   map = new Map<string, string>();
   full = false;
-  get length() { return this.map.size; }
-  key(i: number) { return [...this.map.keys()][i] ?? null; }
-  getItem(k: string) { return this.map.get(k) ?? null; }
-  setItem(k: string, v: string) { if (this.full) throw Object.assign(new Error('The quota has been exceeded.'), { name: 'QuotaExceededError' }); this.map.set(k, String(v)); }
-  removeItem(k: string) { this.map.delete(k); }
-  clear() { this.map.clear(); }
+  get length() {
+    return this.map.size;
+  }
+  key(i: number) {
+    return [...this.map.keys()][i] ?? null;
+  }
+  getItem(k: string) {
+    return this.map.get(k) ?? null;
+  }
+  setItem(k: string, v: string) {
+    if (this.full) throw Object.assign(new Error('The quota has been exceeded.'), { name: 'QuotaExceededError' });
+    this.map.set(k, String(v));
+  }
+  removeItem(k: string) {
+    this.map.delete(k);
+  }
+  clear() {
+    this.map.clear();
+  }
 }
 const g = globalThis as Record<string, unknown>;
 let mem: MemoryStorage;
 let heard: string[];
-beforeEach(() => { mem = new MemoryStorage(); g.localStorage = mem; heard = []; onStorageProblem((w) => heard.push(w)); });
-afterEach(() => { delete g.localStorage; onStorageProblem(() => {}); });
+beforeEach(() => {
+  mem = new MemoryStorage();
+  g.localStorage = mem;
+  heard = [];
+  onStorageProblem((w) => heard.push(w));
+});
+afterEach(() => {
+  delete g.localStorage;
+  onStorageProblem(() => {});
+});
 
 describe('Earlier work: the history of replaced states', () => {
   it('keeps every replaced state newest first, each query once, the defaults not at all', () => {
@@ -26,19 +57,24 @@ describe('Earlier work: the history of replaced states', () => {
     keepState('line', 'x1=11', 'link', 2000);
     keepState('line', '', 'reset', 3000);
     keepState('line', 'x1=77', 'import', 4000);
-    expect(loadHistory('line')).toEqual([{ q: 'x1=77', t: 4000, why: 'import' }, { q: 'x1=11', t: 2000, why: 'link' }]);
+    expect(loadHistory('line')).toEqual([
+      { q: 'x1=77', t: 4000, why: 'import' },
+      { q: 'x1=11', t: 2000, why: 'link' },
+    ]);
     expect(loadHistory('polygon')).toEqual([]);
     dropState('line', 'x1=77');
     expect(loadHistory('line').map((e) => e.q)).toEqual(['x1=11']);
   });
   it(`property: whatever is kept, the list holds the last ${HISTORY_MAX} distinct states, newest first`, () => {
-    fc.assert(fc.property(fc.array(fc.integer({ min: 0, max: 40 }), { maxLength: 80 }), (qs) => {
-      mem.clear();
-      qs.forEach((n, i) => keepState('p', `x=${n}`, 'link', i + 1));
-      const want: string[] = [];
-      for (const n of [...qs].reverse()) if (!want.includes(`x=${n}`)) want.push(`x=${n}`);
-      expect(loadHistory('p').map((e) => e.q)).toEqual(want.slice(0, HISTORY_MAX));
-    }));
+    fc.assert(
+      fc.property(fc.array(fc.integer({ min: 0, max: 40 }), { maxLength: 80 }), (qs) => {
+        mem.clear();
+        qs.forEach((n, i) => keepState('p', `x=${n}`, 'link', i + 1));
+        const want: string[] = [];
+        for (const n of [...qs].reverse()) if (!want.includes(`x=${n}`)) want.push(`x=${n}`);
+        expect(loadHistory('p').map((e) => e.q)).toEqual(want.slice(0, HISTORY_MAX));
+      }),
+    );
   });
   it('reads the one "previous" slot of the older version, and a damaged list as empty', () => {
     mem.setItem('icg-lab:v1:previous:vectors', 'eq=1,2');
@@ -64,7 +100,12 @@ describe('storage that refuses writes', () => {
     expect(heard[0]).toMatch(/full \(QuotaExceededError\)/);
   });
   it('blocked storage (the getter throws): reads give nothing, writes report it', () => {
-    Object.defineProperty(g, 'localStorage', { configurable: true, get() { throw Object.assign(new Error('insecure'), { name: 'SecurityError' }); } });
+    Object.defineProperty(g, 'localStorage', {
+      configurable: true,
+      get() {
+        throw Object.assign(new Error('insecure'), { name: 'SecurityError' });
+      },
+    });
     expect(loadState('line')).toBeNull();
     expect(loadHistory('line')).toEqual([]);
     expect(saveState('line', 'x1=2')).toBe(false);
@@ -80,6 +121,8 @@ describe('summarize: a state in one line', () => {
     expect(summarize('x1=77&y1=10&algo=integer', base)).toBe('x1=77');
     expect(summarize('x1=10&y1=10&algo=integer', base)).toBe('the assignment’s example');
     expect(summarize('eq=1,1,1,5,-1,-2,1,-2,2,1,3,13')).toBe('eq=1,1,1,5,-1,-2,1,-2,2,1,…');
-    expect(summarize('a=1&b=2&c=3&d=4&e=5&f=6&g=7&h=8&i=9&j=10&k=11&l=12&m=13&n=14&o=15&p=16', undefined, 20)).toBe('a=1, b=2, c=3, d=4, …');
+    expect(summarize('a=1&b=2&c=3&d=4&e=5&f=6&g=7&h=8&i=9&j=10&k=11&l=12&m=13&n=14&o=15&p=16', undefined, 20)).toBe(
+      'a=1, b=2, c=3, d=4, …',
+    );
   });
 });

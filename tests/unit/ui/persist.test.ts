@@ -16,7 +16,12 @@ describe('page state files', () => {
     expect(parseStateFile('{"app":"icg-lab","route":"line","params":{"x":{"y":1}}}', 'line')).toMatchObject({ ok: false });
   });
   it('never throws on any text (property)', () =>
-    fc.assert(fc.property(fc.oneof(fc.string(), fc.json()), (t) => { parseStateFile(t, 'line'); }), { numRuns: 500 }));
+    fc.assert(
+      fc.property(fc.oneof(fc.string(), fc.json()), (t) => {
+        parseStateFile(t, 'line');
+      }),
+      { numRuns: 500 },
+    ));
   it('without localStorage (Node, disabled storage) nothing is kept and nothing throws', () => {
     saveState('line', 'x1=3');
     expect(loadState('line')).toBeNull();

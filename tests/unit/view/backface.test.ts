@@ -3,8 +3,10 @@ import fc from 'fast-check';
 import { visibleFacesByAngle, visibleFacesByPlane, visibleFacesByProjection, backFaces, countRear } from '../../../src/view/backface.ts';
 
 // The cube of 4.6, placed into [-1, 1] (section 7.2: centre (0.5 0.5 0.5), scale 2).
-const cubeV = new Float64Array([0,0,0, 0,0,1, 1,0,0, 1,0,1, 1,1,0, 1,1,1, 0,1,0, 0,1,1].map((c) => 2 * c - 1));
-const cubeF = new Uint32Array([1,3,2, 3,4,2, 3,5,4, 5,6,4, 5,7,6, 7,8,6, 7,1,8, 1,2,8, 1,5,3, 1,7,5, 2,4,6, 2,6,8].map((i) => i - 1));
+const cubeV = new Float64Array([0, 0, 0, 0, 0, 1, 1, 0, 0, 1, 0, 1, 1, 1, 0, 1, 1, 1, 0, 1, 0, 0, 1, 1].map((c) => 2 * c - 1));
+const cubeF = new Uint32Array(
+  [1, 3, 2, 3, 4, 2, 3, 5, 4, 5, 6, 4, 5, 7, 6, 7, 8, 6, 7, 1, 8, 1, 2, 8, 1, 5, 3, 1, 7, 5, 2, 4, 6, 2, 6, 8].map((i) => i - 1),
+);
 
 /** Step 2 of 4.10 written out again, independently of src/geometry. */
 function planesOf(v: Float64Array, f: Uint32Array): Float64Array {
@@ -31,7 +33,11 @@ function viewMatrix(eye: number[], gaze: number[]): { T: Float64Array; H: number
   x = x.map((c) => c / xl);
   const y = [x[1] * zn[2] - x[2] * zn[1], x[2] * zn[0] - x[0] * zn[2], x[0] * zn[1] - x[1] * zn[0]];
   const T = new Float64Array(16);
-  for (let i = 0; i < 3; i++) { T[4 * i] = x[i]; T[4 * i + 1] = y[i]; T[4 * i + 2] = zn[i]; }
+  for (let i = 0; i < 3; i++) {
+    T[4 * i] = x[i];
+    T[4 * i + 1] = y[i];
+    T[4 * i + 2] = zn[i];
+  }
   T[12] = -(eye[0] * x[0] + eye[1] * x[1] + eye[2] * x[2]);
   T[13] = -(eye[0] * y[0] + eye[1] * y[1] + eye[2] * y[2]);
   T[14] = -(eye[0] * zn[0] + eye[1] * zn[1] + eye[2] * zn[2]);
@@ -76,7 +82,12 @@ describe('back faces (7.1, 4.9, 7.2/7.3)', () => {
   it('the three tests agree for random eyes outside the cube', () => {
     fc.assert(
       fc.property(
-        fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: 2, max: 20, noNaN: true })),
+        fc.tuple(
+          fc.double({ min: -1, max: 1, noNaN: true }),
+          fc.double({ min: -1, max: 1, noNaN: true }),
+          fc.double({ min: -1, max: 1, noNaN: true }),
+          fc.double({ min: 2, max: 20, noNaN: true }),
+        ),
         ([dx, dy, dz, r]) => {
           const l = Math.hypot(dx, dy, dz);
           if (l < 1e-3 || Math.hypot(dx, dy) / l < 1e-3) return true; // straight above: T has no defined α

@@ -1,6 +1,13 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { clipSegmentNear, clipPolygonNear, projectPoint, transformVertices, projectScenePoints, toEyeAt } from '../../../src/view/project.ts';
+import {
+  clipSegmentNear,
+  clipPolygonNear,
+  projectPoint,
+  transformVertices,
+  projectScenePoints,
+  toEyeAt,
+} from '../../../src/view/project.ts';
 import { makeViewport, toPixel, fromPixel, pixelX, pixelY } from '../../../src/view/viewport.ts';
 import { expectClose } from '../../test-utils.ts';
 
@@ -13,19 +20,30 @@ describe('projection and near-plane clipping', () => {
   it('a point exactly at the eye is null for every eye: its depth is computed from P − O, not from a rounded [x y z 1] T', () => {
     const v = viewTransform([3, -2, 1.5], [0, 0, 0]); // [x y z 1] T leaves z_o = 4e-16 here
     if (!v.ok) throw new Error(v.error);
-    const [atEye, gaze] = projectScenePoints([[3, -2, 1.5], [0, 0, 0]], v.T, v.H, [3, -2, 1.5]);
+    const [atEye, gaze] = projectScenePoints(
+      [
+        [3, -2, 1.5],
+        [0, 0, 0],
+      ],
+      v.T,
+      v.H,
+      [3, -2, 1.5],
+    );
     expect(atEye).toBeNull();
     expectClose(gaze!, [0, 0]);
     const c = fc.double({ min: -1e6, max: 1e6, noNaN: true });
-    fc.assert(fc.property(c, c, c, c, c, c, (ex, ey, ez, gx, gy, gz) => {
-      const w = viewTransform([ex, ey, ez], [gx, gy, gz]);
-      fc.pre(w.ok);
-      if (!w.ok) return;
-      expect(projectScenePoints([[ex, ey, ez]], w.T, w.H, [ex, ey, ez])).toEqual([null]);
-      const e = [1, 1, 1];
-      toEyeAt(e, w.T, [ex, ey, ez], ex, ey, ez);
-      expect(e).toEqual([0, 0, 0]);
-    }), { numRuns: 3000 });
+    fc.assert(
+      fc.property(c, c, c, c, c, c, (ex, ey, ez, gx, gy, gz) => {
+        const w = viewTransform([ex, ey, ez], [gx, gy, gz]);
+        fc.pre(w.ok);
+        if (!w.ok) return;
+        expect(projectScenePoints([[ex, ey, ez]], w.T, w.H, [ex, ey, ez])).toEqual([null]);
+        const e = [1, 1, 1];
+        toEyeAt(e, w.T, [ex, ey, ez], ex, ey, ez);
+        expect(e).toEqual([0, 0, 0]);
+      }),
+      { numRuns: 3000 },
+    );
   });
   it('clipSegmentNear keeps the front part and cuts at z = near', () => {
     const out = new Float64Array(6);
@@ -74,7 +92,9 @@ describe('drawWireframe', () => {
     const v = viewTransform([3, 2, 4], [0.5, 0.5, 0.5]);
     if (!v.ok) throw new Error(v.error);
     const vp = makeViewport(200, 200, 1);
-    const all = new Framebuffer(200, 200), some = new Framebuffer(200, 200), none = new Framebuffer(200, 200);
+    const all = new Framebuffer(200, 200),
+      some = new Framebuffer(200, 200),
+      none = new Framebuffer(200, 200);
     drawWireframe(all, cube, v.T, v.H, vp, 0xffffffff);
     drawWireframe(some, cube, v.T, v.H, vp, 0xffffffff, (f) => f < 2); // the two triangles of y = 0
     drawWireframe(none, cube, v.T, v.H, vp, 0xffffffff, () => false);
@@ -103,21 +123,31 @@ import { nearPlane, toEye } from '../../../src/view/project.ts';
 
 describe('the viewport matches gl-matrix perspective + the GL viewport transform', () => {
   it('formula 5.9 then toPixel = lookAt, perspective(glFrustum), NDC → window − 0.5', () => {
-    const O = [2, -3, 1.5], G = [0.2, 0.1, -0.3];
+    const O = [2, -3, 1.5],
+      G = [0.2, 0.1, -0.3];
     const v = viewTransform(O, G);
     if (!v.ok) throw new Error(v.error);
-    for (const [w, hgt, half] of [[400, 340, 1.5], [640, 480, 0.7], [300, 500, 2]]) {
+    for (const [w, hgt, half] of [
+      [400, 340, 1.5],
+      [640, 480, 0.7],
+      [300, 500, 2],
+    ]) {
       const vp = makeViewport(w, hgt, half);
       const { fovy, aspect } = glFrustum(vp, v.H);
       const view = mat4.lookAt(mat4.create(), O as [number, number, number], G as [number, number, number], [0, 0, 1]);
       const proj = mat4.perspective(mat4.create(), fovy, aspect, nearPlane(v.H), 100);
-      for (const p of [[0, 0, 0], [1, 0.5, -0.2], [-0.7, 0.9, 0.4]]) {
+      for (const p of [
+        [0, 0, 0],
+        [1, 0.5, -0.2],
+        [-0.7, 0.9, 0.4],
+      ]) {
         const e = [0, 0, 0];
         toEye(e, v.T, p[0], p[1], p[2]);
         const pp = projectPoint(e, v.H)!;
         const ours = toPixel(vp, pp[0], pp[1]);
         const c = vec4.transformMat4(vec4.create(), vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], view), proj);
-        const nx = c[0] / c[3], ny = c[1] / c[3];
+        const nx = c[0] / c[3],
+          ny = c[1] / c[3];
         expectClose([ndcX(vp, pp[0]), ndcY(vp, pp[1])], [nx, ny], 1e-5);
         expectClose(Array.from(ours), [((nx + 1) / 2) * w - 0.5, ((ny + 1) / 2) * hgt - 0.5], 1e-4);
       }
@@ -144,13 +174,21 @@ describe('orbitEye', () => {
     expect(viewTransform(top, G).ok).toBe(true);
   });
   it('the wheel never takes the eye beyond ±1e6 (what links and fields accept), however often it is turned', () => {
-    for (const G of [[0, 0, 0], [9e5, -9e5, 0]]) {
+    for (const G of [
+      [0, 0, 0],
+      [9e5, -9e5, 0],
+    ]) {
       let O = [G[0] + 1, G[1] + 1, G[2] + 3];
       for (let i = 0; i < 5000; i++) O = orbitEye(O, G, 0.01, 0, 1.2);
-      for (const c of O) { expect(Number.isFinite(c)).toBe(true); expect(Math.abs(c)).toBeLessThanOrEqual(1e6); }
+      for (const c of O) {
+        expect(Number.isFinite(c)).toBe(true);
+        expect(Math.abs(c)).toBeLessThanOrEqual(1e6);
+      }
       expect(viewTransform(O, G).ok).toBe(true);
       const nearer = orbitEye(O, G, 0, 0, 0.5); // and it comes back
-      expect(Math.hypot(nearer[0] - G[0], nearer[1] - G[1], nearer[2] - G[2])).toBeLessThan(Math.hypot(O[0] - G[0], O[1] - G[1], O[2] - G[2]));
+      expect(Math.hypot(nearer[0] - G[0], nearer[1] - G[1], nearer[2] - G[2])).toBeLessThan(
+        Math.hypot(O[0] - G[0], O[1] - G[1], O[2] - G[2]),
+      );
     }
   });
 });

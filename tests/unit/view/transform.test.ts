@@ -14,14 +14,27 @@ const mul = (a: ArrayLike<number>, b: ArrayLike<number>) => {
   for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) for (let k = 0; k < 4; k++) o[i * 4 + j] += a[i * 4 + k] * b[k * 4 + j];
   return o;
 };
-const rowTimes = (v: number[], m: ArrayLike<number>) => [0, 1, 2, 3].map((j) => v[0] * m[j] + v[1] * m[4 + j] + v[2] * m[8 + j] + v[3] * m[12 + j]);
+const rowTimes = (v: number[], m: ArrayLike<number>) =>
+  [0, 1, 2, 3].map((j) => v[0] * m[j] + v[1] * m[4 + j] + v[2] * m[8 + j] + v[3] * m[12 + j]);
 const negZ = (m: ArrayLike<number>) => Array.from(m, (x, i) => (i % 4 === 2 ? -x : x));
 
 const settings: [number[], number[]][] = [
-  [[1, 1, 3], [0, 0, 0]],
-  [[-4, 2, 0.5], [1, -1, 2]],
-  [[0, -3, 0], [0, 0, 0]],
-  [[10, 0, -2], [0.5, 0.5, 0.5]],
+  [
+    [1, 1, 3],
+    [0, 0, 0],
+  ],
+  [
+    [-4, 2, 0.5],
+    [1, -1, 2],
+  ],
+  [
+    [0, -3, 0],
+    [0, 0, 0],
+  ],
+  [
+    [10, 0, -2],
+    [0.5, 0.5, 0.5],
+  ],
 ];
 
 describe('viewTransform (section 5.1)', () => {
@@ -35,13 +48,15 @@ describe('viewTransform (section 5.1)', () => {
     for (const [O, G] of settings) {
       const r = view(O, G);
       expectClose(rowTimes([...O, 1], r.T1), [0, 0, 0, 1]);
-      const G1 = rowTimes([...G, 1], r.T1), G2 = rowTimes(G1, r.T2), G3 = rowTimes(G2, r.T3);
+      const G1 = rowTimes([...G, 1], r.T1),
+        G2 = rowTimes(G1, r.T2),
+        G3 = rowTimes(G2, r.T3);
       expectClose(G2[1], 0);
       expectClose(G3, [0, 0, eyeDistance(O, G), 1]);
       expect(r.H).toBeCloseTo(Math.hypot(O[0] - G[0], O[1] - G[1], O[2] - G[2]), 12);
     }
   });
-  it("T equals gl-matrix lookAt(O, G, (0,0,1)) with z negated (ARCHITECTURE.md)", () => {
+  it('T equals gl-matrix lookAt(O, G, (0,0,1)) with z negated (ARCHITECTURE.md)', () => {
     for (const [O, G] of settings) {
       const gl = mat4.lookAt(mat4.create(), O as [number, number, number], G as [number, number, number], [0, 0, 1]);
       expectClose(negZ(view(O, G).T), Array.from(gl), 1e-6);
@@ -50,7 +65,11 @@ describe('viewTransform (section 5.1)', () => {
   it('row-major Float64 T converted to Float32 has gl-matrix memory layout: no transpose', () => {
     const { T } = view([1, 1, 3], [0, 0, 0]);
     const m = Float32Array.from(negZ(T)); // a gl-matrix mat4, as handed to uniformMatrix4fv
-    for (const p of [[1, 0, 0], [0.3, -2, 5], [0, 0, 0]]) {
+    for (const p of [
+      [1, 0, 0],
+      [0.3, -2, 5],
+      [0, 0, 0],
+    ]) {
       const ours = rowTimes([...p, 1], T); // v' = v T
       const theirs = vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], m as unknown as mat4); // M v, column-major
       expectClose(Array.from(theirs), [ours[0], ours[1], -ours[2], ours[3]], 1e-6);
@@ -66,15 +85,30 @@ describe('viewTransform (section 5.1)', () => {
   });
   it("projects the assignment's setting O = (1 1 3), G = origin by formula 5.9", () => {
     const { T, H } = view([1, 1, 3], [0, 0, 0]);
-    const [g, x1, top] = projectScenePoints([[0, 0, 0], [1, 0, 0], [0, 0, 1]], T, H, [1, 1, 3]);
+    const [g, x1, top] = projectScenePoints(
+      [
+        [0, 0, 0],
+        [1, 0, 0],
+        [0, 0, 1],
+      ],
+      T,
+      H,
+      [1, 1, 3],
+    );
     expectClose(g!, [0, 0]);
     // by hand: right s = (−1 1 0)/√2, up u = (−3 −3 2)/√22, view f = (−1 −1 −3)/√11
     expectClose(x1!, [-11 / (10 * Math.SQRT2), -33 / (10 * Math.sqrt(22))]);
     expectClose(top!, [0, Math.sqrt(22) / 8]); // (0 0 1) − O = (−1 −1 −2): y_o = 2/√22, z_o = 8/√11
   });
   it('P of formula 5.10 gives h = z_o / H, and the division gives formula 5.9', () => {
-    const H = 2.5, P = perspective(H);
-    expect(matrixRows(P)).toEqual([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1 / H], [0, 0, 0, 0]]);
+    const H = 2.5,
+      P = perspective(H);
+    expect(matrixRows(P)).toEqual([
+      [1, 0, 0, 0],
+      [0, 1, 0, 0],
+      [0, 0, 0, 1 / H],
+      [0, 0, 0, 0],
+    ]);
     const [xp, yp, zp, hp] = rowTimes([0.4, -0.2, 5, 1], P);
     expectClose([xp / hp, yp / hp, zp], [(0.4 / 5) * H, (-0.2 / 5) * H, 0]);
   });
@@ -85,7 +119,16 @@ describe('viewTransform (section 5.1)', () => {
     expect(viewTransform([NaN, 0, 0], [0, 0, 0]).ok).toBe(false);
   });
   it('the eye straight above or below the gaze: α = 0, T finite and still maps G to (0 0 H)', () => {
-    for (const [O, G] of [[[0, 0, 5], [0, 0, 0]], [[1, 2, -3], [1, 2, 4]]]) {
+    for (const [O, G] of [
+      [
+        [0, 0, 5],
+        [0, 0, 0],
+      ],
+      [
+        [1, 2, -3],
+        [1, 2, 4],
+      ],
+    ]) {
       const r = view(O, G);
       for (const x of r.T) expect(Number.isFinite(x)).toBe(true);
       expectClose(r.T2, mat4.create());
