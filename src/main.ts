@@ -2,7 +2,7 @@
 // a page into its error panel.
 import './style.css';
 import { labs, findLab } from './labs/index.ts';
-import { Router } from './ui/router.ts';
+import { Router } from './app/router.ts';
 import { h } from './ui/dom.ts';
 import { help } from './labs/help.ts';
 import { helpPanel } from './ui/help-panel.ts';
@@ -20,13 +20,12 @@ const router = new Router(
   (path) => {
     if (path === '') return { title: 'Home', load: () => import('./labs/home.ts') };
     const lab = findLab(path);
-    if (lab && lab.load)
+    if (lab)
       return {
         title: `Lab ${lab.lab}: ${lab.title}`,
         load: lab.load,
         help: help[lab.id] ? helpPanel(`lab ${lab.lab}, ${lab.title.toLowerCase()}`, help[lab.id]) : undefined,
       };
-    if (lab) return { title: `Lab ${lab.lab}: ${lab.title}`, load: async () => (await import('./labs/coming.ts')).comingPage(lab) };
     return { title: 'Not found', load: () => import('./labs/not-found.ts') };
   },
   (path) => {

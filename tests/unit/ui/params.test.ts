@@ -1,8 +1,8 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { readParams, writeParams, parseNumber, type Schema } from '../../../src/ui/params.ts';
-import { numberListParam, parseNumberList } from '../../../src/ui/numlist.ts';
-import { parseHash } from '../../../src/ui/router.ts';
+import { readParams, writeParams, parseNumber, type Schema } from '../../../src/formats/params.ts';
+import { numberListParam, parseNumberList } from '../../../src/formats/numlist.ts';
+import { parseHash } from '../../../src/app/router.ts';
 
 const schema = {
   x1: { type: 'number', default: 10, int: true, min: -1000, max: 1000 },

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { stateFile, parseStateFile, loadState, saveState } from '../../../src/ui/persist.ts';
+import { stateFile, parseStateFile, loadState, saveState } from '../../../src/app/persist.ts';
 
 describe('page state files', () => {
   it('round-trip: export then import gives the same parameters', () => {

@@ -1,7 +1,7 @@
 // Hash router: '#/<route>?<query>'. Mounts the lab page for a route, gives it a PageContext and
 // cleans up when it is left. An error in a page shows a panel; the rest of the app keeps working.
 import type { PageContext, PageModule } from '../labs/types.ts';
-import { h, clear, button } from './dom.ts';
+import { h, clear, button } from '../ui/dom.ts';
 import {
   loadState,
   saveState,
@@ -19,7 +19,7 @@ import {
   HISTORY_MAX,
   type Replaced,
 } from './persist.ts';
-import { defaults, writeParams, type Schema } from './params.ts';
+import { defaults, writeParams, type Schema } from '../formats/params.ts';
 
 /** history.state of every entry this app made or adopted: going back to one is not "opening a link". */
 const OWN = { icgLab: 1 } as const;

@@ -12,7 +12,7 @@ import {
   summarize,
   storageProblemText,
   HISTORY_MAX,
-} from '../../../src/ui/persist.ts';
+} from '../../../src/app/persist.ts';
 
 class MemoryStorage {
   map = new Map<string, string>();
