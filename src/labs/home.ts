@@ -28,7 +28,7 @@ export function mount(root: HTMLElement, _ctx: PageContext): void {
         h(
           'div',
           {},
-          h('div', { class: 'num' }, `Lab ${l.lab}`, l.load ? null : h('span', { class: 'badge', text: 'coming' })),
+          h('div', { class: 'num' }, `Lab ${l.lab}`),
           h('div', { class: 'title', text: l.title }),
           h('div', { class: 'sum', text: l.summary }),
         ),

@@ -32,6 +32,6 @@ export interface LabEntry {
   lab: number;
   title: string;
   summary: string;
-  /** Lazily loaded page; null while the lab is not built yet (a "coming" page is shown). */
-  load: (() => Promise<PageModule>) | null;
+  /** Lazily loaded page. */
+  load: () => Promise<PageModule>;
 }
