@@ -1,4 +1,6 @@
 import { test, expect } from './fixtures.ts';
+import { dropText, expectDroppedObjKept, tabTo } from './helpers.ts';
+import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { bezierPoint } from '../../src/geometry/bezier.ts';
 import { DEFAULT_POINTS } from '../../src/labs/bezier/params.ts';
@@ -206,4 +208,85 @@ test('finite but huge inputs: the eye, the gaze and the point fields take coordi
   await page.locator('#px').fill('1e308');
   await expect(page.locator('#px')).toHaveAttribute('aria-invalid', 'true');
   await clean('typed a control point 1e308');
+});
+
+// --- a dropped OBJ kept across a reload; the keyboard; the control points file
+test('#/bezier: a malformed OBJ names its line and the previous body stays; the dropped body survives a reload; Reset brings the bundled one back', async ({
+  page,
+}) => {
+  await expectDroppedObjKept(page, {
+    route: 'bezier',
+    drop: '#flight',
+    status: '#camera-status',
+    message: '.notice.error',
+    loaded: 'tet.obj',
+    bundled: 'cube',
+    key: 'body',
+  });
+});
+
+test('#/bezier: keyboard only, select, nudge, add at the cursor, remove, play / pause, Home / End', async ({ page }) => {
+  await page.goto('#/bezier');
+  await expect(page.locator('#camera-status')).toContainText('faces drawn');
+  const pts = async () => (await hashQuery(page)).get('pts')!.split(';');
+  const noCursor = await page.locator('#top-view').screenshot();
+  await tabTo(page, '#top-view');
+  // the keyboard cursor is drawn only while the view has keyboard focus
+  expect((await page.locator('#top-view').screenshot()).equals(noCursor)).toBe(false);
+  await page.keyboard.press(']');
+  await expect(page.locator('#selected-title')).toHaveText('point 0');
+  await page.keyboard.press(']');
+  await expect(page.locator('#selected-title')).toHaveText('point 1');
+  await page.keyboard.press('[');
+  await page.keyboard.press('[');
+  await expect(page.locator('#selected-title')).toHaveText('point 8');
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('Shift+ArrowDown');
+  await expect.poll(async () => (await pts())[8]).toBe('3.4,-1,1.4');
+  await page.keyboard.press('Escape');
+  await expect(page.locator('#selected-title')).toContainText('no point selected');
+  // the cursor starts at the last selected point's place; move it and add a point there
+  for (let i = 0; i < 2; i++) await page.keyboard.press('Shift+ArrowUp');
+  await page.keyboard.press('Enter');
+  await expect(page.locator('#degree')).toContainText('10 control points');
+  await expect.poll(async () => (await pts())[9]).toBe('3.4,1,1.4');
+  await expect(page.locator('#selected-title')).toHaveText('point 9');
+  await page.keyboard.press('Delete');
+  await expect(page.locator('#degree')).toContainText('9 control points');
+  // the side view nudges the height
+  await tabTo(page, '#side-view');
+  await page.keyboard.press(']');
+  await page.keyboard.press('ArrowUp');
+  await expect.poll(async () => (await pts())[0]).toBe('3.5,0,1.5');
+  // t and the flight
+  await page.keyboard.press('End');
+  await expect(page.locator('#t-value')).toHaveText('t = 1.000');
+  await page.keyboard.press('Home');
+  await expect(page.locator('#t-value')).toHaveText('t = 0.000');
+  await page.keyboard.press(' ');
+  await expect(page.locator('#play')).toHaveText('Pause');
+  await page.keyboard.press(' ');
+  await expect(page.locator('#play')).toHaveText('Play');
+  await expect(page.locator('body')).not.toContainText('NaN');
+});
+
+test('save → open round trip: the #/bezier control points', async ({ page }) => {
+  await page.goto('#/bezier?pts=1,2,3;4,5.25,6;-7,8,0.5');
+  await expect(page.locator('#degree')).toContainText('degree 2');
+  const [dl2] = await Promise.all([page.waitForEvent('download'), page.locator('#save-points').click()]);
+  expect(dl2.suggestedFilename()).toBe('icg-control-points.txt');
+  const list = readFileSync((await dl2.path())!, 'utf8');
+  expect(list).toContain('v 4 5.25 6');
+  await page.locator('button[data-action="reset"]').click();
+  await expect(page.locator('#degree')).toContainText('degree 8');
+  await page
+    .locator('#points input[type=file]')
+    .setInputFiles({ name: 'icg-control-points.txt', mimeType: 'text/plain', buffer: Buffer.from(list) });
+  await expect(page.locator('#degree')).toContainText('degree 2');
+  expect((await hashQuery(page)).get('pts')).toBe('1,2,3;4,5.25,6;-7,8,0.5');
+  // and dropped on the editor
+  await page.locator('button[data-action="reset"]').click();
+  await expect(page.locator('#degree')).toContainText('degree 8');
+  await dropText(page, '#editor', 'icg-control-points.txt', list);
+  await expect(page.locator('#degree')).toContainText('degree 2');
 });

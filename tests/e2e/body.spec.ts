@@ -1,5 +1,5 @@
 import { test, expect } from './fixtures.ts';
-import { dropText } from './helpers.ts';
+import { dropText, expectDroppedObjKept, hashQuery, tabTo } from './helpers.ts';
 
 test("the assignment's cube: counts, outward planes, the centre is inside; canvas", async ({ page }) => {
   await page.goto('#/body');
@@ -76,4 +76,52 @@ test('a body not consistently wound: its planes follow the file unless "orient f
   await page.reload();
   await expect(page.locator('#body-orient')).toBeChecked();
   await expect(page.locator('#planes tr').nth(3)).toContainText('3 5 4');
+});
+
+// --- a dropped OBJ kept across a reload; the background reader; the keyboard
+test('#/body: a malformed OBJ names its line and the previous body stays; the dropped body survives a reload; Reset brings the bundled one back', async ({
+  page,
+}) => {
+  await expectDroppedObjKept(page, {
+    route: 'body',
+    drop: '.drop-zone',
+    status: '#body-status',
+    message: '#body-message',
+    loaded: 'tet.obj: 4 vertices',
+    bundled: '8 vertices',
+    key: 'body',
+  });
+});
+
+test('#/body: a 2 MB OBJ is read by the background worker (the CSP allows it); the keys move V', async ({ page }) => {
+  const n = 180,
+    lines: string[] = [];
+  for (let i = 0; i < n; i++)
+    for (let j = 0; j < n; j++) lines.push(`v ${(i / n).toFixed(6)} ${(j / n).toFixed(6)} ${(((i * j) % 7) / 7).toFixed(6)}`);
+  for (let i = 0; i < n - 1; i++)
+    for (let j = 0; j < n - 1; j++) {
+      const a = i * n + j + 1;
+      lines.push(`f ${a} ${a + 1} ${a + n}`, `f ${a + 1} ${a + n + 1} ${a + n}`);
+    }
+  const text = lines.join('\n') + '\n';
+  expect(text.length).toBeGreaterThan(1024 * 1024);
+  await page.goto('#/body');
+  await expect(page.locator('#body-status')).toContainText('8 vertices');
+  await page.locator('#obj-file').setInputFiles({ name: 'grid.obj', mimeType: 'text/plain', buffer: Buffer.from(text) });
+  await expect(page.locator('#body-status')).toContainText(`grid.obj: ${n * n} vertices, ${2 * (n - 1) * (n - 1)} faces`, {
+    timeout: 30_000,
+  });
+  // the keyboard on the drawing: arrows move V in the drawn plane, Page Up along z, Home back to the centre
+  await page.locator('button[data-action="reset"]').click();
+  await expect(page.locator('#body-status')).toContainText('8 vertices');
+  await tabTo(page, '#body-canvas');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('Shift+ArrowUp');
+  await page.keyboard.press('PageUp');
+  await expect(page.locator('#body-verdict')).toContainText('V = (0.51, 0.6, 0.51)');
+  expect((await hashQuery(page)).get('test')).toBe('0.51,0.6,0.51');
+  for (let i = 0; i < 6; i++) await page.keyboard.press('Shift+ArrowRight');
+  await expect(page.locator('#body-verdict')).toHaveAttribute('data-verdict', 'outside');
+  await page.keyboard.press('Home');
+  await expect(page.locator('#body-verdict')).toContainText('V = (0.5, 0.5, 0.5)');
 });

@@ -1,4 +1,5 @@
 import { test, expect } from './fixtures.ts';
+import { expectTabReachesEveryControl, tabTo } from './helpers.ts';
 import type { Page } from '@playwright/test';
 
 const mandel = (page: Page) => page.locator('.fractal-panel[data-kind="mandelbrot"]');
@@ -152,4 +153,45 @@ test('a picked c is the shortest decimal of its pixel, not float noise (issue 11
   await expect(page.locator('#julia-verdict')).toContainText('c = 0.1 − 0.583i');
   expect(decodeURIComponent(page.url())).toContain('c=0.1,-0.583');
   await done(page);
+});
+
+// --- keyboard and accessibility
+test('#/fractals: keyboard only — zoom, pan, pick c, R back to the example', async ({ page }) => {
+  await page.goto('#/fractals');
+  const umin0 = Number(await page.locator('#m-umin').inputValue());
+  const umax0 = Number(await page.locator('#m-umax').inputValue());
+  await tabTo(page, '.fractal-panel[data-kind="mandelbrot"] canvas.fractal-canvas');
+  const ring = await page.evaluate(() => getComputedStyle(document.activeElement!.parentElement!).outlineStyle);
+  expect(ring).not.toBe('none');
+  await page.keyboard.press('+');
+  await expect
+    .poll(async () => Number(await page.locator('#m-umax').inputValue()) - Number(await page.locator('#m-umin').inputValue()))
+    .toBeCloseTo((umax0 - umin0) * 0.8, 9);
+  const umin1 = Number(await page.locator('#m-umin').inputValue());
+  await page.keyboard.press('ArrowLeft');
+  await expect.poll(async () => Number(await page.locator('#m-umin').inputValue())).toBeCloseTo(umin1 - (umax0 - umin0) * 0.08, 9);
+  const c0 = await page.locator('#c-re').inputValue();
+  await page.keyboard.press('Enter');
+  await expect(page.locator('#c-re')).not.toHaveValue(c0);
+  const c1 = [await page.locator('#c-re').inputValue(), await page.locator('#c-im').inputValue()];
+  await page.keyboard.press('r');
+  await expect.poll(async () => Number(await page.locator('#m-umin').inputValue())).toBeCloseTo(umin0, 12);
+  await expect(page.locator('#m-umax')).toHaveValue(String(umax0));
+  // R resets the view, not the c just picked
+  expect([await page.locator('#c-re').inputValue(), await page.locator('#c-im').inputValue()]).toEqual(c1);
+  // the Julia view has the same keys
+  await tabTo(page, '.fractal-panel[data-kind="julia"] canvas.fractal-canvas');
+  const j0 = Number(await page.locator('#j-umin').inputValue());
+  await page.keyboard.press('-');
+  await expect.poll(async () => Number(await page.locator('#j-umin').inputValue())).toBeLessThan(j0);
+  await page.keyboard.press('Home');
+  await expect.poll(async () => Number(await page.locator('#j-umin').inputValue())).toBeCloseTo(j0, 12);
+  await expect(page.locator('body')).not.toContainText('NaN');
+});
+
+test('#/fractals: Tab reaches every control of the page, each with a visible focus', async ({ page }) => {
+  await page.goto('#/fractals');
+  await page.locator('main h1, h1').first().waitFor();
+  await page.waitForTimeout(500); // the WebGL panels are in place
+  await expectTabReachesEveryControl(page, { atLeast: 10, extraTabs: 15 });
 });

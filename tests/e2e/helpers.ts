@@ -57,3 +57,64 @@ export async function expectTabReachesEveryControl(page: Page, opts: { atLeast: 
   );
   expect(missed, 'controls Tab never reached').toEqual([]);
 }
+
+/** Presses Tab until `selector` has the focus (keyboard only, as a user would); fails after `max` presses. */
+export async function tabTo(page: Page, selector: string, max = 200): Promise<void> {
+  for (let i = 0; i < max; i++) {
+    if (await page.evaluate((s) => !!document.activeElement?.matches(s), selector)) return;
+    await page.keyboard.press('Tab');
+  }
+  throw new Error(`Tab never reached ${selector}`);
+}
+
+/** Presses `key` `times` times. */
+export async function press(page: Page, key: string, times: number): Promise<void> {
+  for (let i = 0; i < times; i++) await page.keyboard.press(key);
+}
+
+/** The parameters of the page's link (the part of the hash after `?`). */
+export const hashQuery = async (page: Page): Promise<URLSearchParams> =>
+  new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1] ?? '');
+
+/** What differs between the pages that take a dropped OBJ, for `expectDroppedObjKept`. */
+export interface ObjDropPage {
+  route: string;
+  drop: string;
+  status: string;
+  message: string;
+  loaded: string;
+  bundled: string | null;
+  key: string;
+}
+
+/**
+ * A malformed OBJ names its line and the previous body stays; the dropped body survives a reload
+ * (IndexedDB); Reset brings the bundled one back. Shared by #/body, #/projection and #/bezier.
+ */
+export async function expectDroppedObjKept(page: Page, pg: ObjDropPage): Promise<void> {
+  await page.goto(`#/${pg.route}`);
+  if (pg.route === 'projection') await page.locator('#show-select').selectOption('cube');
+  await dropText(page, pg.drop, 'tet.obj', TET);
+  await expect(page.locator(pg.status)).toContainText(pg.loaded);
+  await expect.poll(async () => (await hashQuery(page)).get(pg.key)).toBe('file');
+  await dropText(page, pg.drop, 'broken.obj', BROKEN);
+  await expect(page.locator(pg.message)).toContainText('broken.obj: line 5: vertex index 9 is out of range');
+  if (pg.route === 'projection')
+    await expect(page.locator('#projected tr')).toHaveCount(5); // 4 vertices of the tetrahedron
+  else await expect(page.locator(pg.status)).toContainText(pg.loaded);
+  // a reload restores the dropped file from IndexedDB
+  await page.waitForTimeout(300); // the save to IndexedDB is asynchronous
+  await page.reload();
+  await expect(page.locator(pg.status)).toContainText('tet.obj');
+  await expect(page.locator(pg.status)).toContainText(
+    pg.route === 'bezier' ? 'kept in this browser' : pg.route === 'body' ? '4 vertices' : 'kept in this browser',
+  );
+  if (pg.route === 'projection') await expect(page.locator('#projected tr')).toHaveCount(5);
+  await expect(page.locator('body')).not.toContainText('NaN');
+  // Reset to the assignment's example: the bundled default again
+  await page.locator('button[data-action="reset"]').click();
+  await expect.poll(async () => (await hashQuery(page)).get(pg.key)).not.toBe('file');
+  if (pg.bundled) await expect(page.locator(pg.status)).toContainText(pg.bundled);
+  else await expect(page.locator('#projected tr')).toHaveCount(5); // the default square: 4 vertices
+  await expect(page.locator(pg.status)).not.toContainText('tet.obj');
+}

@@ -1,4 +1,5 @@
 import { test, expect } from './fixtures.ts';
+import { expectTabReachesEveryControl, press, tabTo } from './helpers.ts';
 import type { Page } from '@playwright/test';
 
 const H = 250; // framebuffer height of #/line (y up)
@@ -175,4 +176,57 @@ test('zoom up to 16×: the line stays in view and the overlay is drawn where it 
   await page.goto('#/line?x1=10&y1=10&x2=390&y2=240&zoom=2');
   await zoom.selectOption('16');
   expect(await inView(200, 125), 'the middle of a long line is on screen at 16×').toBe(true);
+});
+
+// --- keyboard and accessibility (keys only, messages for values off the canvas)
+test('#/line: the example line (10,10) → (200,100) with the keyboard only', async ({ page }) => {
+  await page.goto('#/line?x1=300&y1=200&x2=320&y2=230');
+  await expect(page.locator('#line-count')).toContainText('31 pixels');
+  await tabTo(page, '#line-canvas');
+  await page.keyboard.press('1'); // V1: (300, 200) → (10, 10)
+  await press(page, 'Shift+ArrowLeft', 29);
+  await press(page, 'Shift+ArrowDown', 19);
+  await expect(page.locator('#line-x1')).toHaveValue('10');
+  await expect(page.locator('#line-y1')).toHaveValue('10');
+  await page.keyboard.press('2'); // V2: (320, 230) → (200, 100)
+  await press(page, 'Shift+ArrowLeft', 12);
+  await press(page, 'Shift+ArrowDown', 12);
+  await press(page, 'ArrowDown', 11);
+  await press(page, 'ArrowUp', 1);
+  for (const [id, v] of [
+    ['x1', '10'],
+    ['y1', '10'],
+    ['x2', '200'],
+    ['y2', '100'],
+  ])
+    await expect(page.locator(`#line-${id}`)).toHaveValue(v);
+  await expect(page.locator('#line-count')).toHaveText('Our line: 191 pixels (max(|dx|, |dy|) + 1 = 191)');
+  await expect(page.locator('#line-diff-count')).toHaveText('1');
+  expect(await pixel(page, 200, 100)).toEqual([20, 24, 30]);
+  // Space toggles the end point the arrows move; the edge of the canvas stops them
+  await page.keyboard.press(' ');
+  await press(page, 'Shift+ArrowLeft', 3);
+  await expect(page.locator('#line-x1')).toHaveValue('0');
+  await expect(page.locator('#line-x2')).toHaveValue('200');
+  await expect(page.locator('.canvas-view .coords').first()).toHaveText('V1 = (0, 10)');
+  expect(page.url()).toContain('x1=0');
+});
+
+test('#/line: an end point off the canvas is refused with a message, the line stays', async ({ page }) => {
+  await page.goto('#/line');
+  await page.locator('#line-x2').fill('400');
+  await expect(page.locator('#line-limit')).toHaveText(
+    'x2: must be in [0, 399] (the canvas is 400 × 250 pixels); the line keeps its last valid end points.',
+  );
+  await expect(page.locator('#line-x2')).toHaveAttribute('aria-invalid', 'true');
+  await expect(page.locator('#line-count')).toContainText('191 pixels');
+  await page.locator('#line-x2').fill('399');
+  await expect(page.locator('#line-limit')).toBeHidden();
+  await expect(page.locator('#line-count')).toContainText('390 pixels');
+});
+
+test('#/line: Tab reaches every control of the page, each with a visible focus', async ({ page }) => {
+  await page.goto('#/line');
+  await page.locator('main h1, h1').first().waitFor();
+  await expectTabReachesEveryControl(page, { atLeast: 5, extraTabs: 10 });
 });

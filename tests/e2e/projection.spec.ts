@@ -1,4 +1,6 @@
 import { test, expect } from './fixtures.ts';
+import { expectDroppedObjKept, hashQuery, tabTo } from './helpers.ts';
+import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 
 const worst = async (page: Page) => Number(await page.locator('#gl-distance').getAttribute('data-worst'));
@@ -158,4 +160,97 @@ test('finite but huge inputs: the link and the fields take coordinates within ±
   await expect(page.locator('#eyex')).toHaveAttribute('title', /1e6/);
   await expect(page.locator('#H-value')).toContainText('3.3166248'); // the eye stayed
   await clean('typed 1e308');
+});
+
+// --- a dropped OBJ kept across a reload; the keyboard; the scene file; the background reader and Cancel
+test('#/projection: a malformed OBJ names its line and the previous body stays; the dropped body survives a reload; Reset brings the bundled one back', async ({
+  page,
+}) => {
+  await expectDroppedObjKept(page, {
+    route: 'projection',
+    drop: '.drop-zone',
+    status: '#proj-message',
+    message: '#proj-message',
+    loaded: 'tet.obj',
+    bundled: null,
+    key: 'show',
+  });
+});
+
+test('#/projection: keyboard only, the eye orbits around the gaze and moves closer; focus is visible', async ({ page }) => {
+  await page.goto('#/projection?show=cube');
+  await expect(page.locator('#H-value')).toContainText('3.3166248');
+  await tabTo(page, '#proj-canvas');
+  const ring = await page.evaluate(() => getComputedStyle(document.getElementById('proj-canvas')!.parentElement!).outlineStyle);
+  expect(ring).toBe('solid');
+  const before = await eye(page);
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowUp');
+  await expect.poll(async () => (await eye(page)).join(',')).not.toBe(before.join(','));
+  const after = await eye(page);
+  expect(Math.hypot(...after)).toBeCloseTo(Math.sqrt(11), 5); // same distance from G
+  expect(Math.atan2(after[1], after[0]) - Math.atan2(before[1], before[0])).toBeCloseTo((10 * Math.PI) / 180, 5);
+  expect((await hashQuery(page)).get('eye')).toBe(after.join(','));
+  await page.keyboard.press('+');
+  await expect.poll(async () => Math.hypot(...(await eye(page)))).toBeCloseTo(Math.sqrt(11) * 0.9, 5);
+  await page.keyboard.press('-');
+  await page.keyboard.press('-');
+  await expect.poll(async () => Math.hypot(...(await eye(page)))).toBeCloseTo(Math.sqrt(11) / 0.9, 4);
+  expect(Number(await page.locator('#gl-distance').getAttribute('data-worst'))).toBeLessThan(0.5);
+  // the WebGL view takes the same keys
+  await tabTo(page, '#gl-canvas');
+  const e1 = await eye(page);
+  await page.keyboard.press('ArrowLeft');
+  await expect.poll(async () => (await eye(page)).join(',')).not.toBe(e1.join(','));
+});
+
+test('save → open round trip: the #/projection scene file', async ({ page }) => {
+  await page.goto('#/projection');
+  await expect(page.locator('#H-value')).toContainText('3.3166248');
+  await page.locator('#eyex').fill('2.5');
+  await page.locator('#eyez').fill('-4');
+  await expect.poll(async () => (await hashQuery(page)).get('eye')).toBe('2.5,1,-4');
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.locator('#save-scene').click()]);
+  expect(dl.suggestedFilename()).toBe('icg-scene.txt');
+  const scene = readFileSync((await dl.path())!, 'utf8');
+  expect(scene).toContain('eye 2.5 1 -4');
+  expect(scene).toContain('v -0.5 -0.5 0');
+  await page.locator('button[data-action="reset"]').click();
+  await expect.poll(async () => (await hashQuery(page)).get('eye')).toBe(null);
+  await page.locator('#scene-file').setInputFiles({ name: 'icg-scene.txt', mimeType: 'text/plain', buffer: Buffer.from(scene) });
+  await expect.poll(async () => (await hashQuery(page)).get('eye')).toBe('2.5,1,-4');
+  await expect(page.locator('#eyez')).toHaveValue('-4');
+});
+
+test('#/projection: a large OBJ shows "reading in the background" with Cancel; cancelling keeps the body and the tab responsive', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  await page.goto('#/projection?show=cube');
+  await expect(page.locator('#H-value')).toContainText('3.3166248');
+  // an 850 × 850 grid (49 MB, 1 441 602 triangles) made in the page and dropped as a File, as a user's
+  // drop (setInputFiles would push the 33 MB through the DevTools protocol, which is slow here)
+  const dt = await page.evaluateHandle((n) => {
+    const lines: string[] = [];
+    for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) lines.push(`v ${(i / n).toFixed(6)} ${(j / n).toFixed(6)} 0.${(i * j) % 997}`);
+    for (let i = 0; i < n - 1; i++)
+      for (let j = 0; j < n - 1; j++) {
+        const a = i * n + j + 1;
+        lines.push(`f ${a} ${a + 1} ${a + n}`, `f ${a + 1} ${a + n + 1} ${a + n}`);
+      }
+    const d = new DataTransfer();
+    d.items.add(new File([lines.join('\n') + '\n'], 'big.obj', { type: 'text/plain' }));
+    return d;
+  }, 850);
+  await page.dispatchEvent('.drop-zone', 'drop', { dataTransfer: dt });
+  await expect(page.locator('.obj-busy')).toContainText('Reading big.obj');
+  // the page answers while the worker reads: the Cancel button is pressed at once
+  await page.locator('button[data-action="cancel-obj"]').click();
+  await expect(page.locator('#proj-message')).toContainText('Reading big.obj was cancelled');
+  await page.locator('#eyez').fill('4');
+  await expect.poll(async () => (await hashQuery(page)).get('eye')).toBe('1,1,4');
+  await expect(page.locator('.obj-busy')).toHaveCount(0);
+  await expect(page.locator('#projected tr')).toHaveCount(9); // still the cube's 8 vertices
+  expect((await hashQuery(page)).get('show')).toBe('cube');
 });

@@ -1,4 +1,5 @@
 import { test, expect } from './fixtures.ts';
+import { dropText, TET, BROKEN, expectTabReachesEveryControl, hashQuery, tabTo } from './helpers.ts';
 import type { Page } from '@playwright/test';
 
 const AIM = 0.01; // under 1 % of the pixels differ from WebGL by more than 2/255
@@ -251,3 +252,100 @@ for (const eye of ['0,0,4', '0,0,-4']) {
     expect(Number(await page.locator('#diff-share').getAttribute('data-share'))).toBeLessThan(AIM);
   });
 }
+
+// --- a dropped OBJ kept across a reload; the face limit; the keyboard
+test('#/shading: a malformed OBJ names its line and the body stays; the dropped body survives a reload; Reset brings the bunny back', async ({
+  page,
+}) => {
+  await page.goto('#/shading');
+  await expect(page.locator('#stat-body')).toContainText('bunny');
+  await dropText(page, '.shading-page .drop-zone', 'tet.obj', TET);
+  await expect(page.locator('#stat-body')).toContainText('tet.obj: 4 vertices, 4 triangles');
+  await expect.poll(async () => (await hashQuery(page)).get('body')).toBe('file');
+  await expect(page.locator('#shading-body')).toHaveValue('file');
+  await expect(page.locator('#shading-body option[value="file"]')).toHaveText('your file: tet.obj');
+  await dropText(page, '.shading-page .drop-zone', 'broken.obj', BROKEN);
+  await expect(page.locator('#shading-message')).toContainText('broken.obj: line 5: vertex index 9 is out of range');
+  await expect(page.locator('#shading-message')).toContainText('The body was not changed');
+  await expect(page.locator('#stat-body')).toContainText('tet.obj: 4 vertices');
+  // a reload restores the dropped file from IndexedDB
+  await page.waitForTimeout(300); // the save to IndexedDB is asynchronous
+  await page.reload();
+  await expect(page.locator('#stat-body')).toContainText('tet.obj: 4 vertices, 4 triangles');
+  await expect(page.locator('#shading-message')).toContainText('kept in this browser');
+  await expect(page.locator('body')).not.toContainText('NaN');
+  // Reset to the assignment's example: the bundled bunny again
+  await page.locator('button[data-action="reset"]').click();
+  await expect.poll(async () => (await hashQuery(page)).get('body')).not.toBe('file');
+  await expect(page.locator('#stat-body')).toContainText('bunny');
+  await expect(page.locator('#shading-body')).toHaveValue('bunny');
+  await expect(page.locator('#shading-body option[value="file"]')).toHaveCount(0);
+});
+
+test('#/shading: a body above the face limit is refused with a message and the bunny stays', async ({ page }) => {
+  await page.goto('#/shading');
+  await expect(page.locator('#stat-body')).toContainText('bunny');
+  // 301 000 triangles sharing three vertices: small text, over MAX_SHADING_FACES
+  const text = 'v 0 0 0\nv 1 0 0\nv 0 1 0\n' + 'f 1 2 3\n'.repeat(301_000);
+  await page.locator('#shading-file').setInputFiles({ name: 'many.obj', mimeType: 'text/plain', buffer: Buffer.from(text) });
+  await expect(page.locator('#shading-message')).toContainText('many.obj: it has 301,000 triangles; this page shades at most 300,000', {
+    timeout: 30_000,
+  });
+  await expect(page.locator('#stat-body')).toContainText('bunny');
+  expect((await hashQuery(page)).get('body')).not.toBe('file');
+});
+
+test('#/shading: keyboard only — orbit, light, zoom, mode, rear faces and z-buffer', async ({ page }) => {
+  await page.goto('#/shading?body=cube');
+  await expect(page.locator('#stat-body')).toContainText('cube');
+  await tabTo(page, '#shading-ours');
+  const ring = await page.evaluate(() => getComputedStyle(document.querySelector('#shading-ours')!.parentElement!).outlineStyle);
+  expect(ring).not.toBe('none');
+  const eye0 = await vec(page, 'eye');
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(async () => (await vec(page, 'eye')).join(',')).not.toBe(eye0.join(','));
+  const eye1 = await vec(page, 'eye');
+  // orbiting keeps the distance to the gaze (0, 0, 0) and the height z
+  expect(Math.hypot(...eye1)).toBeCloseTo(Math.hypot(...eye0), 2);
+  expect(eye1[2]).toBeCloseTo(eye0[2], 2);
+  await page.keyboard.press('ArrowUp');
+  await expect.poll(async () => (await vec(page, 'eye'))[2]).toBeGreaterThan(eye1[2]);
+  const light0 = await vec(page, 'light');
+  await page.keyboard.press('Shift+ArrowLeft');
+  await expect.poll(async () => (await vec(page, 'light')).join(',')).not.toBe(light0.join(','));
+  const ext0 = Number(await page.locator('#shading-extent').inputValue());
+  await page.keyboard.press('+');
+  await expect.poll(async () => Number(await page.locator('#shading-extent').inputValue())).toBeLessThan(ext0);
+  for (const [key, mode] of [
+    ['1', 'wire'],
+    ['2', 'flat'],
+    ['4', 'phong'],
+    ['3', 'gouraud'],
+  ]) {
+    await page.keyboard.press(key);
+    await expect(page.locator('#shading-mode')).toHaveValue(mode);
+  }
+  await page.keyboard.press('4');
+  await expect.poll(async () => (await hashQuery(page)).get('mode')).toBe('phong');
+  await page.keyboard.press('b');
+  await expect(page.locator('#shading-backfaces')).toHaveValue('off');
+  await page.keyboard.press('b');
+  await expect(page.locator('#shading-backfaces')).toHaveValue('angle');
+  await page.keyboard.press('z');
+  await expect(page.locator('#shading-zbuffer')).not.toBeChecked();
+  await expect.poll(async () => (await hashQuery(page)).get('zbuffer')).toBe('0');
+  await page.keyboard.press('z');
+  await expect(page.locator('#shading-zbuffer')).toBeChecked();
+  await expect(page.locator('#shading-key-said')).toHaveText('z-buffer on');
+  // the eye and the light are in the link, as the pointer's orbit puts them
+  const q = await hashQuery(page);
+  expect(q.get('eye')?.split(',').map(Number)).toEqual(await vec(page, 'eye'));
+  await expect(page.locator('body')).not.toContainText('NaN');
+});
+
+test('#/shading: Tab reaches every control of the page, each with a visible focus', async ({ page }) => {
+  await page.goto('#/shading');
+  await page.locator('main h1, h1').first().waitFor();
+  await page.waitForTimeout(500); // the WebGL panels are in place
+  await expectTabReachesEveryControl(page, { atLeast: 10, extraTabs: 15 });
+});

@@ -1,4 +1,5 @@
 import { test, expect } from './fixtures.ts';
+import { expectTabReachesEveryControl } from './helpers.ts';
 
 test('lab 1 shows the assignment answers, ours agreeing with gl-matrix', async ({ page }) => {
   await page.goto('#/vectors');
@@ -73,4 +74,14 @@ test('a decimal comma in a field is a decimal point: "3,5" is 3.5 (issue 11 item
   await expect(page.locator('#solve-result')).not.toHaveText('[x y z] = [1 2 3]');
   await page.locator('#a1').fill('1,2,3');
   await expect(page.locator('#a1')).toHaveClass(/invalid/);
+});
+
+// --- keyboard and accessibility
+test.describe('keyboard', () => {
+  test.use({ viewport: { width: 1280, height: 1400 } });
+  test('#/vectors: Tab reaches every control of the page, each with a visible focus', async ({ page }) => {
+    await page.goto('#/vectors');
+    await page.locator('main h1, h1').first().waitFor();
+    await expectTabReachesEveryControl(page, { atLeast: 5, extraTabs: 10 });
+  });
 });
