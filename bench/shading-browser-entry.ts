@@ -7,8 +7,8 @@ import { Framebuffer } from '../src/raster/framebuffer.ts';
 import { rgba } from '../src/raster/color.ts';
 import { shadeBody, renderScene, defaultLight, type SceneOptions, type ShadingMode } from '../src/shading/render.ts';
 import { defaultLighting } from '../src/shading/illumination.ts';
-import { createGlView, readFramebuffer } from '../src/gl/glview.ts';
-import { MeshRenderer } from '../src/gl/mesh-renderer.ts';
+import { readFramebuffer } from '../src/gl/glview.ts';
+import { createMeshRenderer } from '../src/gl/mesh-renderer.ts';
 import { subdivide } from './subdivide.ts';
 
 const out = document.getElementById('out')!;
@@ -39,13 +39,13 @@ try {
   const W = 1024,
     H = 768;
   const fb = new Framebuffer(W, H, { depth: true });
-  const glv = createGlView(W, H);
   const glFb = new Framebuffer(W, H);
   const eye = [1, 1, 3],
     gaze = [0, 0, 0];
   for (const body of [bunny, big]) {
     const scene = shadeBody(body);
-    const mesh = 'error' in glv ? null : new MeshRenderer(glv);
+    const r = createMeshRenderer(W, H);
+    const mesh = r.ok ? r.value : null;
     mesh?.setBody(scene);
     for (const mode of ['gouraud', 'phong'] as ShadingMode[]) {
       const o: SceneOptions = {
@@ -62,10 +62,10 @@ try {
       };
       const ours = await time(() => renderScene(fb, scene, o));
       let gl = NaN;
-      if (mesh && !('error' in glv))
+      if (mesh)
         gl = await time(() => {
           mesh.render(o);
-          readFramebuffer(glv, glFb);
+          readFramebuffer(mesh.view, glFb);
         }, 15);
       log(
         `${`${body.name} (${body.faceCount} triangles)`.padEnd(34)} ${mode.padEnd(8)} 1024×768 z-buffer: ours ${ours.toFixed(2).padStart(7)} ms   WebGL (SwiftShader, incl. read-back) ${gl.toFixed(2).padStart(7)} ms`,

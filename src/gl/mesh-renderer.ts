@@ -2,63 +2,58 @@
 // body, eye, light and viewport drawn with gl-matrix lookAt + perspective, GL's own clipping,
 // back-face culling (the projected orientation test) and depth test, and shaders that compute the
 // same illumination (src/gl/mesh-shaders.ts). Its image is read back and compared with ours.
-import { mat4 } from 'gl-matrix';
-import { compileProgram, type GlView } from './glview.ts';
+import { disposeGlView, type GlView } from './glview.ts';
 import { MESH_VERTEX_SHADER, MESH_FRAGMENT_SHADER, withIlluminate } from './mesh-shaders.ts';
+import { createRenderer, linkProgram, type GlProgram, type GlResult, type Renderer, type VertexArray } from './program.ts';
 import type { SceneBody, SceneOptions } from '../shading/render.ts';
-import { nearPlane } from '../view/project.ts';
-import { makeViewport, glFrustum } from '../view/viewport.ts';
-import { eyeDistance, viewTransform, viewUp } from '../view/transform.ts';
+import { glMatrices } from '../view/gl-matrices.ts';
+import { makeViewport } from '../view/viewport.ts';
+import { eyeDistance, viewTransform } from '../view/transform.ts';
 import { NO_EDGE } from '../geometry/body.ts';
 import { red, green, blue } from '../raster/color.ts';
 
 const MODE = { wire: 0, flat: 1, gouraud: 2, phong: 3 } as const;
+const UNIFORMS = [
+  'u_view',
+  'u_proj',
+  'u_mode',
+  'u_size',
+  'u_wire',
+  'u_light',
+  'u_eye',
+  'u_Ia',
+  'u_ka',
+  'u_Ii',
+  'u_kd',
+  'u_ks',
+  'u_n',
+  'u_k',
+  'u_specular',
+  'u_distance',
+  'u_body',
+  'u_lightColor',
+] as const;
+type Attribute = 'a_pos' | 'a_vn' | 'a_fn' | 'a_fc';
 
-export class MeshRenderer {
-  private program: WebGLProgram;
-  private vao: WebGLVertexArrayObject;
-  private buffers: WebGLBuffer[] = [];
-  private lineIndex: WebGLBuffer;
+export class MeshRenderer implements Renderer {
+  private program: GlProgram<Attribute, (typeof UNIFORMS)[number]>;
+  private mesh: VertexArray<Attribute>;
   private count = 0;
   private body: SceneBody | null = null;
-  private u: Record<string, WebGLUniformLocation | null> = {};
-  private view = mat4.create();
-  private proj = mat4.create();
   private lines = new Uint32Array(0);
 
-  constructor(private glv: GlView) {
-    const gl = glv.gl;
-    this.program = compileProgram(gl, withIlluminate(MESH_VERTEX_SHADER), withIlluminate(MESH_FRAGMENT_SHADER));
-    this.vao = gl.createVertexArray()!;
-    this.lineIndex = gl.createBuffer()!;
-    for (const name of [
-      'u_view',
-      'u_proj',
-      'u_mode',
-      'u_size',
-      'u_wire',
-      'u_light',
-      'u_eye',
-      'u_Ia',
-      'u_ka',
-      'u_Ii',
-      'u_kd',
-      'u_ks',
-      'u_n',
-      'u_k',
-      'u_specular',
-      'u_distance',
-      'u_body',
-      'u_lightColor',
-    ])
-      this.u[name] = gl.getUniformLocation(this.program, name);
+  constructor(readonly view: GlView) {
+    this.program = linkProgram(view.gl, {
+      vertex: withIlluminate(MESH_VERTEX_SHADER),
+      fragment: withIlluminate(MESH_FRAGMENT_SHADER),
+      attributes: ['a_pos', 'a_vn', 'a_fn', 'a_fc'],
+      uniforms: UNIFORMS,
+    });
+    this.mesh = this.program.vertexArray();
   }
 
   /** Uploads the body as unindexed triangles (face order kept): position, vertex normal, face normal and centre per corner. */
   setBody(body: SceneBody): void {
-    const gl = this.glv.gl;
-    for (const b of this.buffers) gl.deleteBuffer(b);
-    this.buffers = [];
     const m = body.faces.length / 3;
     const pos = new Float32Array(9 * m),
       vn = new Float32Array(9 * m),
@@ -75,25 +70,10 @@ export class MeshRenderer {
           fc[o + c] = body.faceCentres[3 * f + c];
         }
       }
-    gl.bindVertexArray(this.vao);
-    const attrs: [string, Float32Array][] = [
-      ['a_pos', pos],
-      ['a_vn', vn],
-      ['a_fn', fn],
-      ['a_fc', fc],
-    ];
-    for (const [name, data] of attrs) {
-      const b = gl.createBuffer()!;
-      gl.bindBuffer(gl.ARRAY_BUFFER, b);
-      gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
-      const loc = gl.getAttribLocation(this.program, name);
-      if (loc >= 0) {
-        gl.enableVertexAttribArray(loc);
-        gl.vertexAttribPointer(loc, 3, gl.FLOAT, false, 0, 0);
-      }
-      this.buffers.push(b);
-    }
-    gl.bindVertexArray(null);
+    this.mesh.attribute('a_pos', 3, pos);
+    this.mesh.attribute('a_vn', 3, vn);
+    this.mesh.attribute('a_fn', 3, fn);
+    this.mesh.attribute('a_fc', 3, fc);
     this.count = 3 * m;
     this.body = body;
     if (this.lines.length < body.body.edges.length) this.lines = new Uint32Array(body.body.edges.length);
@@ -104,31 +84,27 @@ export class MeshRenderer {
    * no culling of lines: the edges of the visible faces are drawn once each, as src/view/wireframe.ts does.
    */
   render(o: SceneOptions, visible?: Uint8Array): { ok: true } | { ok: false; error: string } {
-    const gl = this.glv.gl,
+    const { gl, width, height } = this.view,
       body = this.body;
     if (!body) return { ok: false, error: 'no body' };
     const H = eyeDistance(o.eye, o.gaze);
-    // lookAt gets the up vector of our T (viewUp): (0 0 1) made perpendicular to the view, and with
-    // the eye straight above or below the gaze, where (0 0 1) is parallel to it, the axis of α = 0
     const vt = viewTransform(o.eye, o.gaze);
     if (!(H > 0) || !vt.ok) return { ok: false, error: vt.ok ? 'the eye is at the gaze' : vt.error };
-    const vp = makeViewport(this.glv.width, this.glv.height, o.halfExtent);
-    const { fovy, aspect } = glFrustum(vp, H);
-    const near = nearPlane(H);
-    mat4.lookAt(this.view, o.eye as [number, number, number], o.gaze as [number, number, number], viewUp(vt.T));
-    mat4.perspective(this.proj, fovy, aspect, near, H + 100);
-    gl.viewport(0, 0, this.glv.width, this.glv.height);
+    // lookAt with the up of our T (viewUp, also for an eye straight above or below the gaze);
+    // far = H + 100, so the depth buffer's precision is spent near the scene
+    const m = glMatrices(o.eye, o.gaze, H, makeViewport(width, height, o.halfExtent), H + 100);
+    gl.viewport(0, 0, width, height);
     const bg = o.background;
     gl.clearColor(red(bg) / 255, green(bg) / 255, blue(bg) / 255, 1);
     gl.clearDepth(1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    gl.useProgram(this.program);
-    const u = this.u,
+    this.program.use();
+    const u = this.program.u,
       L = o.lighting;
-    gl.uniformMatrix4fv(u.u_view, false, this.view);
-    gl.uniformMatrix4fv(u.u_proj, false, this.proj);
+    gl.uniformMatrix4fv(u.u_view, false, m.view);
+    gl.uniformMatrix4fv(u.u_proj, false, m.proj);
     gl.uniform1i(u.u_mode, MODE[o.mode]);
-    gl.uniform2f(u.u_size, this.glv.width, this.glv.height);
+    gl.uniform2f(u.u_size, width, height);
     gl.uniform3f(u.u_wire, red(o.wireColor), green(o.wireColor), blue(o.wireColor));
     gl.uniform3f(u.u_light, L.light[0], L.light[1], L.light[2]);
     gl.uniform3f(u.u_eye, o.eye[0], o.eye[1], o.eye[2]);
@@ -143,13 +119,13 @@ export class MeshRenderer {
     gl.uniform1i(u.u_distance, L.distance ? 1 : 0);
     gl.uniform3f(u.u_body, L.body[0], L.body[1], L.body[2]);
     gl.uniform3f(u.u_lightColor, L.lightColor[0], L.lightColor[1], L.lightColor[2]);
-    gl.bindVertexArray(this.vao);
+    this.mesh.bind();
     if (o.mode === 'wire') {
       gl.disable(gl.DEPTH_TEST);
       gl.disable(gl.CULL_FACE);
       const n = this.edgeIndices(visible);
-      gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, this.lineIndex);
-      gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, this.lines.subarray(0, n), gl.DYNAMIC_DRAW);
+      this.mesh.indices(this.lines.subarray(0, n), gl.DYNAMIC_DRAW);
+      this.mesh.bind();
       gl.drawElements(gl.LINES, n, gl.UNSIGNED_INT, 0);
     } else {
       if (o.zBuffer) {
@@ -186,10 +162,10 @@ export class MeshRenderer {
   }
 
   dispose(): void {
-    const gl = this.glv.gl;
-    for (const b of this.buffers) gl.deleteBuffer(b);
-    gl.deleteBuffer(this.lineIndex);
-    gl.deleteVertexArray(this.vao);
-    gl.deleteProgram(this.program);
+    this.program.dispose();
+    disposeGlView(this.view);
   }
 }
+
+export const createMeshRenderer = (width: number, height: number): GlResult<MeshRenderer> =>
+  createRenderer(width, height, 'WebGL rendering', (v) => new MeshRenderer(v));

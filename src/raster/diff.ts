@@ -54,3 +54,19 @@ export function diffFramebuffers(
   }
   return { count, share: count / (a.width * a.height), maxDelta, pixels };
 }
+
+export interface LineComparison {
+  /** Pixels where our line and WebGL's differ. */
+  count: number;
+  oursOnly: [number, number][];
+  glOnly: [number, number][];
+}
+
+/** Compares two buffers drawn white on transparent, `ours` and WebGL's `gl`: which pixels only one of them has. */
+export function compareLines(ours: Framebuffer, gl: Framebuffer): LineComparison {
+  const d = diffFramebuffers(ours, gl, { alpha: true, tolerance: 127 });
+  const oursOnly: [number, number][] = [],
+    glOnly: [number, number][] = [];
+  for (const [x, y] of d.pixels) (ours.getPixel(x, y) >>> 24 > 127 ? oursOnly : glOnly).push([x, y]);
+  return { count: d.count, oursOnly, glOnly };
+}

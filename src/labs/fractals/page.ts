@@ -23,7 +23,7 @@ import { schema, viewOf, setView, PAGE_MAX_SIDE, EXPORT_MAX_SIDE, MAX_COORD, MAX
 
 export { schema }; // tests/e2e/garbage.spec.ts feeds garbage to each of its keys
 import { FractalPanel, type ViewChange } from './panel.ts';
-import { GlFractal } from './gl-fractal.ts';
+import { createGlFractal, type GlFractal } from '../../gl/fractal.ts';
 import { shortestInPixel } from './pick.ts';
 import { exportPng, download, type ExportJob } from './export.ts';
 
@@ -354,9 +354,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       return;
     }
     if (!gl && !glError) {
-      const g = GlFractal.create(v.width, v.height);
-      if ('error' in g) glError = g.error;
-      else gl = g;
+      const g = createGlFractal(v.width, v.height);
+      if (g.ok) gl = g.value;
+      else glError = g.error;
     }
     if (!gl) {
       compareText.textContent = glError ?? 'WebGL2 is not available.';

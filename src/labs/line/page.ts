@@ -9,7 +9,8 @@ import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, numberField, select } from '../../ui/dom.ts';
 import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
 import type { PageContext } from '../types.ts';
-import { GlLine, compareLines, type LineComparison } from './compare.ts';
+import { createGlLine } from '../../gl/window.ts';
+import { compareLines, type LineComparison } from '../../raster/diff.ts';
 import { canvasKeys } from '../../ui/canvas-keys.ts';
 
 export const WIDTH = 400,
@@ -69,9 +70,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   });
   view.canvas.id = 'line-canvas';
   view.canvas.style.cursor = 'crosshair';
-  const gl = GlLine.create(WIDTH, HEIGHT);
-  if ('error' in gl) ctx.notice(gl.error, 'warn');
-  else ctx.onCleanup(() => gl.dispose());
+  const glr = createGlLine(WIDTH, HEIGHT);
+  if (glr.ok) ctx.onCleanup(() => glr.value.dispose());
+  else ctx.notice(glr.error, 'warn');
+  const gl = glr.ok ? glr.value : null;
 
   // Fields ------------------------------------------------------------------------------------
   // Limit: the end points lie on the 400 × 250 canvas (a line of at most 400 pixels, drawn at once).
@@ -201,7 +203,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const dc = display.color,
       oc = ours.color;
     cmp = null;
-    if (!('error' in gl)) {
+    if (gl) {
       const g = gl.draw(p.x1, p.y1, p.x2, p.y2);
       cmp = compareLines(ours, g);
       if (p.view === 'overlay') {

@@ -13,7 +13,7 @@ import { h, clear, numberField, select, checkbox, button } from '../../ui/dom.ts
 import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
 import { parseNumberList } from '../../ui/numlist.ts';
 import type { PageContext } from '../types.ts';
-import { GlFill } from './compare.ts';
+import { createGlFill } from '../../gl/window.ts';
 import { canvasKeys, drawKeyboardCursor } from '../../ui/canvas-keys.ts';
 import { vertexFileControls } from './file-ui.ts';
 import './polygon.css';
@@ -103,9 +103,10 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   });
   view.canvas.id = 'poly-canvas';
   view.canvas.style.cursor = 'crosshair';
-  const gl = GlFill.create(WIDTH, HEIGHT);
-  if ('error' in gl) ctx.notice(gl.error, 'warn');
-  else ctx.onCleanup(() => gl.dispose());
+  const glr = createGlFill(WIDTH, HEIGHT);
+  if (glr.ok) ctx.onCleanup(() => glr.value.dispose());
+  else ctx.notice(glr.error, 'warn');
+  const gl = glr.ok ? glr.value : null;
 
   // Controls -----------------------------------------------------------------------------------
   const listInput = h('input', {
@@ -348,7 +349,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       ours.clear(0);
       fillConvexPolygon(ours, a.vertices, WHITE);
       let glFb: Framebuffer | null = null;
-      if (!('error' in gl)) {
+      if (gl) {
         glFb = gl.draw(a.vertices);
         const d = diffFramebuffers(ours, glFb, { alpha: true, tolerance: 127, listLimit: 200 });
         diffPixels = d.pixels;

@@ -18,13 +18,13 @@ import { fileOption } from '../../ui/file-option.ts';
 import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../ui/obj-build.ts';
 import { loadObjBody } from '../../ui/obj-load.ts';
 import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
-import { createGlView, disposeGlView } from '../../gl/glview.ts';
+import { createGlLines } from '../../gl/lines.ts';
+import { glMatrices, glPixel } from '../../view/gl-matrices.ts';
 import { viewTransform, viewUp, perspective, matrixRows } from '../../view/transform.ts';
 import { toEyeAt, projectPoint } from '../../view/project.ts';
 import { makeViewport, toPixel } from '../../view/viewport.ts';
 import { drawWireframe, drawSceneSegment } from '../../view/wireframe.ts';
 import type { PageContext } from '../types.ts';
-import { GlLines, glMatrices, glPixel } from './gl-lines.ts';
 import { attachOrbit, attachOrbitKeys } from './orbit.ts';
 import { formatScene, pointsOf, MAX_SCENE_POINTS } from './scene-file.ts';
 
@@ -101,24 +101,14 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const fb = new Framebuffer(W, HGT);
   const view = new CanvasView(fb, { label: 'our projection (Bresenham lines)', exportName: 'icg-projection.png', zooms: [1, 2] });
   view.canvas.id = 'proj-canvas';
-  const glv = p.gl
-    ? createGlView(W, HGT, 'WebGL projection (gl-matrix lookAt + perspective)')
-    : { error: 'The WebGL view is switched off.' };
-  let lines: GlLines | null = null;
+  const glr = p.gl ? createGlLines(W, HGT) : ({ ok: false, error: 'The WebGL view is switched off.' } as const);
+  const lines = glr.ok ? glr.value : null;
   const glBox = h('div', { class: 'gl-box' });
-  if ('error' in glv) glBox.append(h('p', { class: 'muted', text: glv.error }));
+  if (!glr.ok) glBox.append(h('p', { class: 'muted', text: glr.error }));
   else {
-    glv.canvas.id = 'gl-canvas';
-    try {
-      lines = new GlLines(glv);
-      glBox.append(glv.canvas);
-    } catch (e) {
-      glBox.append(h('p', { class: 'notice error', text: `WebGL failed: ${String(e)}` }));
-    }
-    ctx.onCleanup(() => {
-      lines?.dispose();
-      disposeGlView(glv);
-    });
+    glr.value.view.canvas.id = 'gl-canvas';
+    glBox.append(glr.value.view.canvas);
+    ctx.onCleanup(() => glr.value.dispose());
   }
 
   const message = h('div', { id: 'proj-message' });
@@ -550,7 +540,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     }
   }
 
-  const orbitTargets = [view.canvas, ...('error' in glv ? [] : [glv.canvas])];
+  const orbitTargets = [view.canvas, ...(lines ? [lines.view.canvas] : [])];
   for (const t of orbitTargets) {
     attachOrbit(
       t,

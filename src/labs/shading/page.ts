@@ -9,8 +9,8 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import { diffFramebuffers, type DiffResult } from '../../raster/diff.ts';
 import { shadeBody, renderScene, type SceneBody, type SceneOptions, type SceneStats, type ShadingMode } from '../../shading/render.ts';
-import { createGlView, readFramebuffer, disposeGlView, setGlZoom, type GlView } from '../../gl/glview.ts';
-import { MeshRenderer } from '../../gl/mesh-renderer.ts';
+import { readFramebuffer, setGlZoom } from '../../gl/glview.ts';
+import { createMeshRenderer, type MeshRenderer } from '../../gl/mesh-renderer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, numberField, select, checkbox } from '../../ui/dom.ts';
 import { readParams, writeParams } from '../../ui/params.ts';
@@ -77,7 +77,6 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   });
   diffView.canvas.id = 'shading-diff';
   const glBox = h('div', { id: 'shading-gl-box' });
-  let glv: GlView | null = null;
   let mesh: MeshRenderer | null = null;
   const message = h('div', { id: 'shading-message' });
   const eyeNote = h('div', { id: 'shading-eye-note' });
@@ -274,7 +273,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   ours.element.querySelector('select.zoom')?.addEventListener(
     'change',
     () => {
-      if (glv) setGlZoom(glv, ours.zoom);
+      if (mesh) setGlZoom(mesh.view, ours.zoom);
       diffView.setZoom(ours.zoom);
     },
     { signal: ctx.signal },
@@ -282,34 +281,22 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   // --- WebGL side
   function setupGl() {
-    if (mesh) {
-      mesh.dispose();
-      mesh = null;
-    }
-    if (glv) {
-      disposeGlView(glv);
-      glv = null;
-    }
+    mesh?.dispose();
+    mesh = null;
     clear(glBox);
     glFigure.hidden = !p.gl;
     diffView.element.parentElement!.hidden = !p.gl;
     if (!p.gl) return;
-    const v = createGlView(p.size, p.size, 'WebGL rendering');
-    if ('error' in v) {
-      glBox.append(h('p', { class: 'notice warn', text: v.error }));
+    const r = createMeshRenderer(p.size, p.size);
+    if (!r.ok) {
+      glBox.append(h('p', { class: 'notice warn', text: r.error }));
       return;
     }
-    glv = v;
-    v.canvas.id = 'shading-gl-canvas';
-    setGlZoom(v, ours.zoom);
-    glBox.append(v.canvas);
-    try {
-      mesh = new MeshRenderer(v);
-      if (scene) mesh.setBody(scene);
-    } catch (e) {
-      glBox.append(h('p', { class: 'notice warn', text: `WebGL comparison is off: ${e instanceof Error ? e.message : String(e)}` }));
-      mesh = null;
-    }
+    mesh = r.value;
+    mesh.view.canvas.id = 'shading-gl-canvas';
+    setGlZoom(mesh.view, ours.zoom);
+    glBox.append(mesh.view.canvas);
+    if (scene) mesh.setBody(scene);
   }
 
   // --- the scene
@@ -473,7 +460,6 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     clearTimeout(saveTimer);
     clearTimeout(compareTimer);
     mesh?.dispose();
-    if (glv) disposeGlView(glv);
   });
 
   function frame() {
@@ -492,14 +478,14 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       return;
     }
     let glError: string | null = null;
-    if (wantCompare && mesh && glv) {
+    if (wantCompare && mesh) {
       wantCompare = false;
       const r = mesh.render(o, st.visible);
       if (!r.ok) {
         glError = r.error;
         lastDiff = null;
       } else {
-        readFramebuffer(glv, glFb);
+        readFramebuffer(mesh.view, glFb);
         lastDiff = diffFramebuffers(fb, glFb, { tolerance: 2, out: diffFb, listLimit: 0 });
       }
       diffView.present();

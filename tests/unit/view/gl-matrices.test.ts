@@ -3,7 +3,7 @@
 // for every eye — the vertical ones (x_g1 = y_g1 = 0, α undefined) included.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { glMatrices, glPixel } from '../../../src/labs/projection/gl-lines.ts';
+import { glMatrices, glPixel } from '../../../src/view/gl-matrices.ts';
 import { viewTransform } from '../../../src/view/transform.ts';
 import { toEye, projectPoint, nearPlane } from '../../../src/view/project.ts';
 import { makeViewport, toPixel } from '../../../src/view/viewport.ts';

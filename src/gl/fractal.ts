@@ -1,9 +1,10 @@
-// The WebGL path: the same procedure in a fragment shader, in float32, for comparison. Each
+// The WebGL path of lab 8: the same procedure in a fragment shader, in float32, for comparison. Each
 // fragment is pixel (x0, y0) = gl_FragCoord.xy − 0.5 (window coordinates, y up, as formula (1)
 // wants) and looks its colour up in the same palette by k, so a differing pixel is a differing k.
-import { compileProgram, createGlView, readFramebuffer, type GlView } from '../../gl/glview.ts';
-import type { FractalView } from '../../fractal/index.ts';
-import { Framebuffer } from '../../raster/framebuffer.ts';
+import type { FractalView } from '../fractal/index.ts';
+import type { Framebuffer } from '../raster/framebuffer.ts';
+import { readFramebuffer, disposeGlView, type GlView } from './glview.ts';
+import { createRenderer, linkProgram, type GlProgram, type GlResult, type Renderer, type VertexArray } from './program.ts';
 
 const VERTEX = `#version 300 es
 in vec2 a_pos;
@@ -35,36 +36,23 @@ void main() {
   outColor = texelFetch(u_palette, ivec2(k % 1024, k / 1024), 0);
 }`;
 
-export class GlFractal {
-  readonly view: GlView;
-  private program: WebGLProgram;
+type Uniform = 'u_min' | 'u_step' | 'u_c' | 'u_julia' | 'u_eps' | 'u_m' | 'u_palette';
+
+export class GlFractal implements Renderer {
+  private program: GlProgram<'a_pos', Uniform>;
   private texture: WebGLTexture;
-  private vao: WebGLVertexArrayObject;
-  private buffer: WebGLBuffer;
+  private quad: VertexArray<'a_pos'>;
 
-  static create(width: number, height: number): GlFractal | { error: string } {
-    const v = createGlView(width, height, 'WebGL fragment shader rendering');
-    if ('error' in v) return v;
-    try {
-      return new GlFractal(v);
-    } catch (e) {
-      return { error: `The WebGL comparison is off: ${(e as Error).message}` };
-    }
-  }
-
-  private constructor(view: GlView) {
-    this.view = view;
+  constructor(readonly view: GlView) {
     const gl = view.gl;
-    this.program = compileProgram(gl, VERTEX, FRAGMENT);
-    this.vao = gl.createVertexArray()!;
-    this.buffer = gl.createBuffer()!;
-    gl.bindVertexArray(this.vao);
-    gl.bindBuffer(gl.ARRAY_BUFFER, this.buffer);
-    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, -1, 1, -1, -1, 1, 1, 1]), gl.STATIC_DRAW);
-    const loc = gl.getAttribLocation(this.program, 'a_pos');
-    gl.enableVertexAttribArray(loc);
-    gl.vertexAttribPointer(loc, 2, gl.FLOAT, false, 0, 0);
-    gl.bindVertexArray(null);
+    this.program = linkProgram(gl, {
+      vertex: VERTEX,
+      fragment: FRAGMENT,
+      attributes: ['a_pos'],
+      uniforms: ['u_min', 'u_step', 'u_c', 'u_julia', 'u_eps', 'u_m', 'u_palette'],
+    });
+    this.quad = this.program.vertexArray();
+    this.quad.attribute('a_pos', 2, new Float32Array([-1, -1, 1, -1, -1, 1, 1, 1]));
     this.texture = gl.createTexture()!;
   }
 
@@ -80,7 +68,8 @@ export class GlFractal {
   /** Draws the view and reads it back (top row first, like our framebuffer). */
   render(v: FractalView, pal: Uint32Array): Framebuffer {
     this.resize(v.width, v.height);
-    const gl = this.view.gl;
+    const gl = this.view.gl,
+      u = this.program.u;
     gl.viewport(0, 0, v.width, v.height);
     const texW = Math.min(1024, pal.length),
       texH = Math.ceil(pal.length / 1024);
@@ -92,27 +81,26 @@ export class GlFractal {
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, texW, texH, 0, gl.RGBA, gl.UNSIGNED_BYTE, texels);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    gl.useProgram(this.program);
-    const u = (name: string) => gl.getUniformLocation(this.program, name);
-    gl.uniform2f(u('u_min'), v.uMin, v.vMin);
-    gl.uniform2f(u('u_step'), (v.uMax - v.uMin) / v.width, (v.vMax - v.vMin) / v.height);
-    gl.uniform2f(u('u_c'), v.cRe, v.cIm);
-    gl.uniform1i(u('u_julia'), v.kind === 'julia' ? 1 : 0);
-    gl.uniform1f(u('u_eps'), v.eps);
-    gl.uniform1i(u('u_m'), v.m);
-    gl.uniform1i(u('u_palette'), 0);
-    gl.bindVertexArray(this.vao);
+    this.program.use();
+    gl.uniform2f(u.u_min, v.uMin, v.vMin);
+    gl.uniform2f(u.u_step, (v.uMax - v.uMin) / v.width, (v.vMax - v.vMin) / v.height);
+    gl.uniform2f(u.u_c, v.cRe, v.cIm);
+    gl.uniform1i(u.u_julia, v.kind === 'julia' ? 1 : 0);
+    gl.uniform1f(u.u_eps, v.eps);
+    gl.uniform1i(u.u_m, v.m);
+    gl.uniform1i(u.u_palette, 0);
+    this.quad.bind();
     gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
     gl.bindVertexArray(null);
     return readFramebuffer(this.view);
   }
 
   dispose(): void {
-    const gl = this.view.gl;
-    gl.deleteProgram(this.program);
-    gl.deleteTexture(this.texture);
-    gl.deleteBuffer(this.buffer);
-    gl.deleteVertexArray(this.vao);
-    this.view.gl.getExtension('WEBGL_lose_context')?.loseContext();
+    this.program.dispose();
+    this.view.gl.deleteTexture(this.texture);
+    disposeGlView(this.view);
   }
 }
+
+export const createGlFractal = (width: number, height: number): GlResult<GlFractal> =>
+  createRenderer(width, height, 'WebGL fragment shader rendering', (v) => new GlFractal(v));
