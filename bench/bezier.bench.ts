@@ -6,7 +6,7 @@ import { loadBundledBody } from '../src/geometry/bodies.ts';
 import { normalizeBody } from '../src/geometry/body.ts';
 import { Framebuffer } from '../src/raster/framebuffer.ts';
 import { rgba } from '../src/raster/color.ts';
-import { flightCamera, renderFlight, type Camera } from '../src/labs/bezier/flight.ts';
+import { flightCamera, renderFlight, type Camera } from '../src/view/flight.ts';
 import { DEFAULT_POINTS } from '../src/labs/bezier/params.ts';
 
 const params = tValues(0.001); // 1001 points a run

@@ -2,7 +2,7 @@
 // same run; also the bunny's wireframe per frame and the point-in-body tests.
 import * as OBJLoader from 'webgl-obj-loader';
 import { bench } from './harness.ts';
-import { parseObj } from '../src/geometry/obj.ts';
+import { parseObj } from '../src/formats/obj.ts';
 import { pointInBody } from '../src/geometry/body.ts';
 import { loadBundledBody } from '../src/geometry/bodies.ts';
 import { Framebuffer } from '../src/raster/framebuffer.ts';

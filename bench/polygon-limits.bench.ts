@@ -5,7 +5,7 @@ import { bench } from './harness.ts';
 import { analysePolygon, type Point } from '../src/raster/polygon.ts';
 import { fillConvexPolygon } from '../src/raster/polygon-fill.ts';
 import { Framebuffer } from '../src/raster/framebuffer.ts';
-import { parseVertexFile, formatVertexFile } from '../src/labs/polygon/vertex-file.ts';
+import { parseVertexFile, formatVertexFile } from '../src/formats/vertex-file.ts';
 
 const fb = new Framebuffer(360, 380);
 const circle = (n: number): Point[] =>

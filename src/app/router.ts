@@ -6,8 +6,6 @@ import {
   loadState,
   saveState,
   clearState,
-  stateFile,
-  parseStateFile,
   keepState,
   dropState,
   loadHistory,
@@ -19,6 +17,7 @@ import {
   HISTORY_MAX,
   type Replaced,
 } from './persist.ts';
+import { stateFile, parseStateFile } from '../formats/state-file.ts';
 import { defaults, writeParams, type Schema } from '../formats/params.ts';
 
 /** history.state of every entry this app made or adopted: going back to one is not "opening a link". */

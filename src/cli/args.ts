@@ -1,7 +1,7 @@
 // Argument parsing shared by the icg commands. Mistakes become InputError (exit 1: the values are
 // wrong) or UsageError (exit 2: the command line is malformed); never a stack trace.
-import { parseNumber } from '../ui/params.ts';
-import { parseNumberList } from '../ui/numlist.ts';
+import { parseNumber } from '../formats/number.ts';
+import { parseNumberList } from '../formats/numlist.ts';
 
 export class InputError extends Error {}
 export class UsageError extends Error {}

@@ -1,7 +1,7 @@
 // The bundled bodies, by name. All of them go through the OBJ reader, as a user's file does; the
 // cube is exactly the file of assignment 4.6. The bunny comes from the npm package `bunny`, loaded
 // with a dynamic import so Vite puts it in its own chunk at build time (and Node reads it as is).
-import { parseObj, type Mesh } from './obj.ts';
+import { parseObj, type Mesh } from '../formats/obj.ts';
 import { createBody, type Body } from './body.ts';
 
 export const BODY_NAMES = ['cube', 'tetrahedron', 'icosphere', 'torus', 'bunny'] as const;

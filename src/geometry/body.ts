@@ -1,7 +1,7 @@
 // A body of assignment 4: triangles over shared vertices, with the plane of every face (step 2 of
 // 4.10), the bounding box, centre and size of section 7.2, the unique edges, and whether the
 // faces are consistently wound, point outward, close the surface and bound a convex body.
-import type { Mesh } from './obj.ts';
+import type { Mesh } from '../formats/obj.ts';
 
 export interface Body {
   name: string;

@@ -1,5 +1,5 @@
 // Tiny DOM helpers. Text always goes in through textContent: no innerHTML with user text.
-import { formatLimit } from './params.ts';
+import { formatLimit, parseNumber } from '../formats/number.ts';
 type Attrs = Record<string, string | number | boolean | undefined | null | EventListener>;
 type Child = Node | string | number | null | undefined | false;
 
@@ -41,9 +41,8 @@ export function parseFieldValue(
   text: string,
   opts: Pick<NumberFieldOptions, 'min' | 'max' | 'int'> = {},
 ): { ok: true; value: number } | { ok: false; why: string } {
-  const t = decimalPoint(text.trim());
-  const v = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t) ? Number(t) : NaN;
-  if (!Number.isFinite(v)) return { ok: false, why: t === '' ? 'empty' : 'not a number' };
+  const v = parseNumber(text, { decimalComma: true });
+  if (v === null) return { ok: false, why: text.trim() === '' ? 'empty' : 'not a number' };
   if (opts.int && !Number.isInteger(v)) return { ok: false, why: 'not a whole number' };
   if ((opts.min !== undefined && v < opts.min) || (opts.max !== undefined && v > opts.max))
     return {
@@ -51,11 +50,6 @@ export function parseFieldValue(
       why: `must be in [${opts.min !== undefined ? formatLimit(opts.min) : '−∞'}, ${opts.max !== undefined ? formatLimit(opts.max) : '∞'}]`,
     };
   return { ok: true, value: v };
-}
-
-/** "3,5" → "3.5": one comma and no dot in the text is the decimal separator many students type. */
-function decimalPoint(t: string): string {
-  return /^[^.,]*,[^.,]*$/.test(t) ? t.replace(',', '.') : t;
 }
 
 /** A labelled number field. `onValue` gets only valid numbers; invalid text is marked, not lost. */

@@ -2,7 +2,7 @@
 // page shows "reading … [Cancel]" (the tab never freezes; Cancel or leaving the page stops the
 // worker). Resolves the Body, a line-numbered error, or 'cancelled'.
 import { h, button } from './dom.ts';
-import { buildObjBody, WORKER_ABOVE_CHARS, type ObjBuild } from './obj-build.ts';
+import { buildObjBody, WORKER_ABOVE_CHARS, type ObjBuild } from '../formats/obj-build.ts';
 
 export type ObjLoad = ObjBuild | { ok: false; cancelled: true };
 

@@ -1,6 +1,6 @@
 // Web Worker entry: parses an OBJ text and builds its Body off the main thread (obj-load.ts uses
 // it for large files). The Body's typed arrays are transferred back, not copied.
-import { buildObjBody, type ObjBuild } from './obj-build.ts';
+import { buildObjBody, type ObjBuild } from '../formats/obj-build.ts';
 
 const scope = self as unknown as {
   onmessage: ((e: MessageEvent<{ name: string; text: string }>) => void) | null;

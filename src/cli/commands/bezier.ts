@@ -1,6 +1,6 @@
 // icg bezier (lab 6): points of a Bezier curve for t = 0, step, …, 1 by one of the three methods.
 import { BEZIER_METHODS, DEFAULT_STEP, MIN_STEP, bezierCurve, stepProblem, tValues, type BezierMethod } from '../../geometry/bezier.ts';
-import { parsePointList, MAX_SCENE_CHARS } from '../../geometry/pointlist.ts';
+import { parsePointList, MAX_SCENE_CHARS } from '../../formats/scene.ts';
 import { readTextFile, shownName } from '../io.ts';
 import { formatNumber } from '../../math/common.ts';
 import { parseArgs, num, pointList, toJson, InputError, UsageError } from '../args.ts';

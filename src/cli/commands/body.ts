@@ -1,6 +1,6 @@
 // icg body FILE|NAME (lab 4): counts, plane equations in face order (outward), convexity and the
 // verdict of the point-in-body test for --test (default: the body's centre).
-import { parseObj, MAX_OBJ_BYTES } from '../../geometry/obj.ts';
+import { parseObj, MAX_OBJ_BYTES } from '../../formats/obj.ts';
 import { createBody, pointInBody, bodyProblem, type Body } from '../../geometry/body.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { formatNumber } from '../../math/common.ts';

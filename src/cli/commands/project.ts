@@ -1,9 +1,9 @@
 // icg project (lab 5): T = T1..T5 and P for the eye and the gaze, and the points (--points, a body
 // by NAME or OBJ FILE, or a scene file) projected onto the plane by formula 5.9, before the pixel
 // viewport; points at or behind the eye are null.
-import { parseObj } from '../../geometry/obj.ts';
+import { parseObj } from '../../formats/obj.ts';
 import { createBody, normalizeBody } from '../../geometry/body.ts';
-import { parseScene, looksLikeScene } from '../../geometry/scene.ts';
+import { parseScene, looksLikeScene } from '../../formats/scene.ts';
 import { isBodyName, loadBundledBody, BODY_NAMES } from '../../geometry/bodies.ts';
 import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
 import { projectScenePoints } from '../../view/project.ts';

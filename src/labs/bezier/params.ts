@@ -1,8 +1,9 @@
 // The lab 6 page's parameters: one plain object, stored in the URL hash.
 import { BEZIER_METHODS } from '../../geometry/bezier.ts';
 import { BODY_NAMES } from '../../geometry/bodies.ts';
-import { parseNumber, type Schema, type Values } from '../../ui/params.ts';
-import { numberListParam } from '../../ui/numlist.ts';
+import { type Schema, type Values } from '../../formats/params.ts';
+import { parseNumber } from '../../formats/number.ts';
+import { numberListParam } from '../../formats/numlist.ts';
 
 /**
  * The default path: a closed loop (first point = last point, so it loops without a jump) of
@@ -40,7 +41,7 @@ export function parsePoints(text: string): number[][] | null {
   for (const g of groups) {
     const parts = g.split(/[\s,]+/).filter(Boolean);
     if (parts.length !== 2 && parts.length !== 3) return null;
-    const v = parts.map(parseNumber);
+    const v = parts.map((t) => parseNumber(t));
     if (v.some((x) => x === null || Math.abs(x) > MAX_COORD)) return null;
     out.push([round4(v[0]!), round4(v[1]!), round4(v[2] ?? 0)]); // as it will be written: the link reproduces itself
   }

@@ -4,7 +4,7 @@
 import { h, numberField, button } from '../../ui/dom.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
 import { downloadText } from '../../ui/download.ts';
-import type { PointListResult } from '../../geometry/pointlist.ts';
+import { formatPointFile, type PointListResult } from '../../formats/scene.ts';
 import { fmt, MIN_POINTS, MAX_POINTS, MAX_COORD } from './params.ts';
 
 export interface PointsPanelHooks {
@@ -114,9 +114,4 @@ export function pointsPanel(hooks: PointsPanelHooks) {
     if (document.activeElement !== text) text.value = pts.map((q) => `v ${q.map(fmt).join(' ')}`).join('\n') + '\n';
   }
   return { element, setSelected, refresh, applyText: apply };
-}
-
-/** The control points as a point-list file (`v x y z` a line; read back by parsePointList). */
-export function formatPointFile(points: readonly (readonly number[])[]): string {
-  return `# ICG Lab, lab 6 control points (#/bezier): v x y z, one a line, in order\n${points.map((q) => `v ${q.map((x) => String(x + 0)).join(' ')}`).join('\n')}\n`;
 }

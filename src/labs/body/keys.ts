@@ -1,7 +1,7 @@
 // Moving the test point V with the keyboard (pure, tested): d = steps along the two drawn axes
 // (right, up) and along the dropped one, in units of `step`; the result is rounded to the step
 // grid so repeated presses give clean numbers.
-import type { DropAxis } from './ortho.ts';
+import type { DropAxis } from '../../view/ortho.ts';
 
 /** Kept (right, up) and dropped coordinate indices for a drawing with `axis` = 0. */
 export const AXES: Record<DropAxis, [number, number, number]> = { z: [0, 1, 2], y: [0, 2, 1], x: [1, 2, 0] };

@@ -17,14 +17,14 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { diffFramebuffers } from '../../raster/diff.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, numberField, select, checkbox, button } from '../../ui/dom.ts';
-import { readParams, writeParams, defaults } from '../../ui/params.ts';
+import { readParams, writeParams, defaults } from '../../formats/params.ts';
 import type { PageContext } from '../types.ts';
 import { schema, viewOf, setView, PAGE_MAX_SIDE, EXPORT_MAX_SIDE, MAX_COORD, MAX_EPS, type Params } from './params.ts';
 
 export { schema }; // tests/e2e/garbage.spec.ts feeds garbage to each of its keys
 import { FractalPanel, type ViewChange } from './panel.ts';
 import { createGlFractal, type GlFractal } from '../../gl/fractal.ts';
-import { shortestInPixel } from './pick.ts';
+import { shortestInPixel } from '../../fractal/pick.ts';
 import { exportPng, download, type ExportJob } from './export.ts';
 
 const KINDS: FractalKind[] = ['mandelbrot', 'julia'];

@@ -1,8 +1,8 @@
 // The page's parameters, as the URL hash stores them: each view's eps, m, area and resolution,
 // Julia's c, the palette and smooth colouring. Defaults are the assignment's two examples.
 import { example, type FractalKind, type FractalView, PALETTES } from '../../fractal/index.ts';
-import type { Schema, Values } from '../../ui/params.ts';
-import { parseNumberList, formatNumberList } from '../../ui/numlist.ts';
+import type { Schema, Values } from '../../formats/params.ts';
+import { parseNumberList, formatNumberList } from '../../formats/numlist.ts';
 
 /** Page resolution limits (the PNG export goes further, up to EXPORT_MAX_SIDE). */
 export const PAGE_MAX_SIDE = 2048;

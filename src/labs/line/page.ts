@@ -7,7 +7,7 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba, WHITE } from '../../raster/color.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, numberField, select } from '../../ui/dom.ts';
-import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
+import { readParams, writeParams, type Schema, type Values } from '../../formats/params.ts';
 import type { PageContext } from '../types.ts';
 import { createGlLine } from '../../gl/window.ts';
 import { compareLines, type LineComparison } from '../../raster/diff.ts';

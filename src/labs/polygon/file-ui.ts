@@ -3,7 +3,7 @@
 // says which line is wrong.
 import { h, button } from '../../ui/dom.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
-import { parseVertexFile, formatVertexFile, MAX_FILE_BYTES, type VertexFile, type VertexFileLimits } from './vertex-file.ts';
+import { parseVertexFile, formatVertexFile, MAX_FILE_BYTES, type VertexFile, type VertexFileLimits } from '../../formats/vertex-file.ts';
 
 export interface VertexFileControls {
   el: HTMLElement;

@@ -2,7 +2,7 @@
 // T = T1…T5 (5.6) and P (5.10), drawn by our Bresenham lines and, beside it, by WebGL with
 // gl-matrix lookAt + perspective matched to our H and viewport; the page prints the largest
 // distance in pixels between the two projections. Drag to orbit the eye, wheel to move it.
-import { parseScene, DEFAULT_SCENE, MAX_SCENE_COORD } from '../../geometry/scene.ts';
+import { parseScene, DEFAULT_SCENE, MAX_SCENE_COORD } from '../../formats/scene.ts';
 import { normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { formatNumber } from '../../math/common.ts';
@@ -10,12 +10,12 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, numberField, select, checkbox, button } from '../../ui/dom.ts';
-import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
-import { parseNumberList, formatNumberList, numberListParam } from '../../ui/numlist.ts';
+import { readParams, writeParams, type Schema, type Values } from '../../formats/params.ts';
+import { parseNumberList, formatNumberList, numberListParam } from '../../formats/numlist.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
 import { downloadText } from '../../ui/download.ts';
 import { fileOption } from '../../ui/file-option.ts';
-import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../ui/obj-build.ts';
+import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../formats/obj-build.ts';
 import { loadObjBody } from '../../ui/obj-load.ts';
 import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
 import { createGlLines } from '../../gl/lines.ts';
@@ -26,7 +26,7 @@ import { makeViewport, toPixel } from '../../view/viewport.ts';
 import { drawWireframe, drawSceneSegment } from '../../view/wireframe.ts';
 import type { PageContext } from '../types.ts';
 import { attachOrbit, attachOrbitKeys } from './orbit.ts';
-import { formatScene, pointsOf, MAX_SCENE_POINTS } from './scene-file.ts';
+import { formatScene, pointsOf, MAX_SCENE_POINTS } from '../../formats/scene.ts';
 
 /** The size of both views (ours and WebGL's), in pixels. */
 export const VIEW_WIDTH = 400,

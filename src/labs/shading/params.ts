@@ -3,8 +3,8 @@ import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { SHADING_MODES, DEFAULT_HALF_EXTENT } from '../../shading/render.ts';
 import { lightAtHandle } from '../../shading/light-sphere.ts';
 import { defaultLighting, type Lighting } from '../../shading/illumination.ts';
-import { type Schema, type Values } from '../../ui/params.ts';
-import { numberListParam } from '../../ui/numlist.ts';
+import { type Schema, type Values } from '../../formats/params.ts';
+import { numberListParam } from '../../formats/numlist.ts';
 
 /** The page's default eye: three sides of the cube in view (the CLI keeps the assignment's (1, 1, 3)). */
 export const PAGE_EYE = [2.2, 1.4, 2.6];

@@ -6,8 +6,8 @@ import { solveThreeEquations } from '../../math/solve.ts';
 import { barycentric } from '../../math/barycentric.ts';
 import { formatNumber } from '../../math/common.ts';
 import { h, clear, numberField } from '../../ui/dom.ts';
-import { readParams, writeParams, type Schema, type Values } from '../../ui/params.ts';
-import { numberListParam } from '../../ui/numlist.ts';
+import { readParams, writeParams, type Schema, type Values } from '../../formats/params.ts';
+import { numberListParam } from '../../formats/numlist.ts';
 import type { PageContext } from '../types.ts';
 import { drawTriangle } from './triangle-view.ts';
 

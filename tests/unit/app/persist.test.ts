@@ -1,6 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { stateFile, parseStateFile, loadState, saveState } from '../../../src/app/persist.ts';
+import { loadState, saveState } from '../../../src/app/persist.ts';
+import { stateFile, parseStateFile } from '../../../src/formats/state-file.ts';
 
 describe('page state files', () => {
   it('round-trip: export then import gives the same parameters', () => {

@@ -4,7 +4,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runCli, expectClose } from '../../test-utils.ts';
 import { CUBE_OBJ, loadBundledBody } from '../../../src/geometry/bodies.ts';
-import { parseObj } from '../../../src/geometry/obj.ts';
+import { parseObj } from '../../../src/formats/obj.ts';
 import { createBody } from '../../../src/geometry/body.ts';
 
 let dir = '';

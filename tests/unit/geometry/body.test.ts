@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { parseObj } from '../../../src/geometry/obj.ts';
+import { parseObj } from '../../../src/formats/obj.ts';
 import { createBody, normalizeBody, pointInBody, bodyProblem, type Body } from '../../../src/geometry/body.ts';
 import { CUBE_OBJ, BODY_NAMES, loadBundledBody } from '../../../src/geometry/bodies.ts';
 import { expectClose } from '../../test-utils.ts';

@@ -3,7 +3,7 @@
 // non-orientable meshes are handled and reported.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { parseObj, type Mesh } from '../../../src/geometry/obj.ts';
+import { parseObj, type Mesh } from '../../../src/formats/obj.ts';
 import { createBody } from '../../../src/geometry/body.ts';
 import { CUBE_OBJ, BODY_NAMES, loadBundledBody } from '../../../src/geometry/bodies.ts';
 import { orientFaces, orientBody } from '../../../src/geometry/orient.ts';

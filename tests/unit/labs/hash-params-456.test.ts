@@ -3,7 +3,7 @@
 // writes reads back unchanged.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { readParams, type Schema } from '../../../src/ui/params.ts';
+import { readParams, type Schema } from '../../../src/formats/params.ts';
 import { describeHashParams, NASTY, type PageParams } from './hash-params-shared.ts';
 import * as body from '../../../src/labs/body/page.ts';
 import * as projection from '../../../src/labs/projection/page.ts';

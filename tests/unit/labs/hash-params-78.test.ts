@@ -3,7 +3,7 @@
 // the page's limits), each bad key is reported, and what the page writes reads back unchanged.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { readParams } from '../../../src/ui/params.ts';
+import { readParams } from '../../../src/formats/params.ts';
 import { describeHashParams, NASTY, type PageParams } from './hash-params-shared.ts';
 import { schema as shading, MAX_SCENE_COORD } from '../../../src/labs/shading/params.ts';
 import { schema as fractals, PAGE_MAX_SIDE, MAX_COORD, MAX_EPS } from '../../../src/labs/fractals/params.ts';

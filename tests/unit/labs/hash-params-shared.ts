@@ -4,7 +4,7 @@
 // and the defaults read back without problems.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { readParams, writeParams, defaults, type Schema, type ParamSpec } from '../../../src/ui/params.ts';
+import { readParams, writeParams, defaults, type Schema, type ParamSpec } from '../../../src/formats/params.ts';
 
 /** Text that breaks naive parsers; each test file adds its own page-specific values. */
 export const NASTY = [

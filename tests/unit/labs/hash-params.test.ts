@@ -2,7 +2,7 @@
 // reading never throws and yields values in range (no NaN, no Infinity, points on the canvas).
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { readParams, type Schema } from '../../../src/ui/params.ts';
+import { readParams, type Schema } from '../../../src/formats/params.ts';
 import { describeHashParams, NASTY, type PageParams } from './hash-params-shared.ts';
 import * as line from '../../../src/labs/line/page.ts';
 import * as polygon from '../../../src/labs/polygon/page.ts';

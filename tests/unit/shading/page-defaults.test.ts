@@ -7,7 +7,7 @@ import { rgba, red } from '../../../src/raster/color.ts';
 import { loadBundledBody } from '../../../src/geometry/bodies.ts';
 import { normalizeBody } from '../../../src/geometry/body.ts';
 import { shadeBody, renderScene } from '../../../src/shading/render.ts';
-import { defaults } from '../../../src/ui/params.ts';
+import { defaults } from '../../../src/formats/params.ts';
 import { schema, lightingOf, type Params } from '../../../src/labs/shading/params.ts';
 
 const BG = rgba(1, 2, 3);

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { parseObj, meshToObj, MAX_OBJ_BYTES } from '../../../src/geometry/obj.ts';
+import { parseObj, meshToObj, MAX_OBJ_BYTES } from '../../../src/formats/obj.ts';
 import { CUBE_OBJ } from '../../../src/geometry/bodies.ts';
 
 const ok = (text: string) => {

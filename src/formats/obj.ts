@@ -11,6 +11,9 @@
 // (v0 v1 v2) (v0 v2 v3) ... (v0 v_{n-2} v_{n-1}), which keeps the winding; exact for convex
 // polygons, which is what OBJ exporters write.
 
+import { isDecimal } from './number.ts';
+import { countObj, isBlank, IGNORED, UNSUPPORTED, HASH, LF } from './obj-lines.ts';
+
 export interface Mesh {
   /** x, y, z per vertex. */
   vertices: Float64Array;
@@ -23,50 +26,8 @@ export type ObjResult = { ok: true; mesh: Mesh; warnings: string[] } | { ok: fal
 /** Files larger than this are refused (checked on the text length; a page checks File.size). */
 export const MAX_OBJ_BYTES = 128 * 1024 * 1024;
 
-const IGNORED = new Set(['vn', 'vt', 'vp', 'g', 'o', 's', 'usemtl', 'mtllib']);
-const UNSUPPORTED = new Set([
-  'l',
-  'p',
-  'cstype',
-  'deg',
-  'bmat',
-  'step',
-  'curv',
-  'curv2',
-  'surf',
-  'parm',
-  'trim',
-  'hole',
-  'scrv',
-  'sp',
-  'end',
-  'con',
-  'mg',
-  'bevel',
-  'c_interp',
-  'd_interp',
-  'lod',
-  'usemap',
-  'maplib',
-  'shadow_obj',
-  'trace_obj',
-  'ctech',
-  'stech',
-  'call',
-  'csh',
-]);
-
-const SPACE = 32,
-  TAB = 9,
-  CR = 13,
-  LF = 10,
-  HASH = 35;
-const isBlank = (c: number) => c === SPACE || c === TAB || c === CR || c === 11 || c === 12;
-
 // Exact powers of ten (10^0 .. 10^22 are exactly representable doubles).
 const POW10 = Array.from({ length: 23 }, (_, i) => Number(`1e${i}`));
-
-const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
 
 // Scanner state at module scope: the hot loop allocates nothing per number.
 let src = '';
@@ -133,7 +94,7 @@ function readNumber(): number {
   if (!sawDigit || (i < end && !isBlank(c) && c !== HASH)) {
     while (pos < end && !isBlank(src.charCodeAt(pos)) && src.charCodeAt(pos) !== HASH) pos++;
     const tok = src.slice(start, pos);
-    if (!DECIMAL.test(tok)) return NaN; // Number() would take "0x10", "Infinity", "1_0" is NaN anyway
+    if (!isDecimal(tok)) return NaN; // Number() would take "0x10", "Infinity", "1_0" is NaN anyway
     const v = Number(tok);
     return Number.isFinite(v) ? v : NaN;
   }
@@ -199,37 +160,8 @@ export function parseObj(text: string, maxBytes = MAX_OBJ_BYTES): ObjResult {
   src = text;
   const n = text.length;
 
-  // First pass: count `v` lines and the triangles of `f` lines (a polygon of k vertices gives k - 2).
-  let vCount = 0,
-    triCount = 0;
-  for (let ls = 0; ls < n;) {
-    let le = text.indexOf('\n', ls);
-    if (le < 0) le = n;
-    let i = ls;
-    while (i < le && isBlank(text.charCodeAt(i))) i++;
-    const c0 = text.charCodeAt(i),
-      c1 = i + 1 < le ? text.charCodeAt(i + 1) : LF;
-    if (isBlank(c1) || c1 === LF) {
-      if (c0 === 118)
-        vCount++; // 'v'
-      else if (c0 === 102) {
-        // 'f': count the vertex tokens
-        let k = 0,
-          inTok = false;
-        for (let j = i + 1; j < le; j++) {
-          const c = text.charCodeAt(j);
-          if (c === HASH) break;
-          if (isBlank(c)) inTok = false;
-          else if (!inTok) {
-            inTok = true;
-            k++;
-          }
-        }
-        if (k >= 3) triCount += k - 2;
-      }
-    }
-    ls = le + 1;
-  }
+  // First pass: count `v` lines and the triangles of `f` lines, so the arrays are allocated once.
+  const { vCount, triCount } = countObj(text);
 
   const vertices = new Float64Array(vCount * 3);
   const faces = new Uint32Array(triCount * 3);

@@ -1,13 +1,13 @@
 // The camera flight of assignment 6.3, step 5: the eye (or the gaze) moves along the Bezier curve,
 // and the body is drawn from there as a wireframe with the rear faces removed by the angle between
 // the face normal and the vector towards the observer (formula 7.1). No DOM: runs in Node tests.
-import type { BezierCurve, BezierMethod } from '../../geometry/bezier.ts';
-import type { Body } from '../../geometry/body.ts';
-import type { Framebuffer } from '../../raster/framebuffer.ts';
-import { visibleFacesByAngle } from '../../view/backface.ts';
-import { viewTransform } from '../../view/transform.ts';
-import { makeViewport, type Viewport } from '../../view/viewport.ts';
-import { drawWireframe, drawSceneSegment } from '../../view/wireframe.ts';
+import type { BezierCurve, BezierMethod } from '../geometry/bezier.ts';
+import type { Body } from '../geometry/body.ts';
+import type { Framebuffer } from '../raster/framebuffer.ts';
+import { visibleFacesByAngle } from './backface.ts';
+import { viewTransform } from './transform.ts';
+import { makeViewport, type Viewport } from './viewport.ts';
+import { drawWireframe, drawSceneSegment } from './wireframe.ts';
 
 export type Moving = 'eye' | 'gaze';
 

@@ -2,7 +2,7 @@
 // obj-worker.ts). The limits keep a page responsive on a 2-core machine: reading is done off the
 // main thread above WORKER_ABOVE_CHARS, and drawing a wireframe of MAX_OBJ_FACES triangles while
 // orbiting still takes well under a second a frame.
-import { parseObj } from '../geometry/obj.ts';
+import { parseObj } from './obj.ts';
 import { createBody, type Body } from '../geometry/body.ts';
 
 /** Largest OBJ file a page reads (checked on File.size before reading, and on the text). */

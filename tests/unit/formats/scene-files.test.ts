@@ -3,10 +3,7 @@
 // files the pages save read back exactly (save → open is the identity).
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { parseScene, DEFAULT_SCENE } from '../../../src/geometry/scene.ts';
-import { parsePointList } from '../../../src/geometry/pointlist.ts';
-import { formatScene, pointsOf } from '../../../src/labs/projection/scene-file.ts';
-import { formatPointFile } from '../../../src/labs/bezier/points-panel.ts';
+import { parseScene, parsePointList, formatScene, formatPointFile, pointsOf, DEFAULT_SCENE } from '../../../src/formats/scene.ts';
 
 const POINTS_FILE = '# path\nv 3 0 1\nv 0 3 2\n-3, 0, 1   # a bare x y z line\n\nv 1e-3 -2.5 +4\n';
 const SCENE_BODY = 'eye 3 -2 1.5\ngaze 0 0 0\nbody torus\n';

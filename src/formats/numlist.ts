@@ -1,5 +1,5 @@
 // Number lists in URL parameters and CLI arguments: "1,2,3" or "1 2 3" (commas and/or spaces).
-import { parseNumber, formatLimit } from './params.ts';
+import { parseNumber, formatLimit } from './number.ts';
 
 export function parseNumberList(text: string, count?: number): number[] | null {
   const parts = text

@@ -5,8 +5,12 @@
 //   body NAME        (scenes only) a bundled body, e.g. `body cube`, drawn instead of / with the polygon
 //   # ...            a comment, also after a statement; blank lines are ignored
 // Numbers are separated by blanks or commas. Errors name the line. Never throws.
+// Written by formatScene and formatPointFile with String(), which reads back to the same double,
+// so save → open is exact.
 // A scene may also be plain numbers, as assignment 5.3 reads its input: one `x y z` a line, the
 // eye, the gaze, then the polygon's vertices, optionally after a first line with their number.
+
+import { isDecimal, parseNumber } from './number.ts';
 
 export type PointListResult =
   | { ok: true; points: number[][]; eye?: [number, number, number]; gaze?: [number, number, number]; body?: string }
@@ -24,7 +28,17 @@ export const MAX_SCENE_COORD = 1e6;
 
 /** Longest accepted text (characters). */
 export const MAX_SCENE_CHARS = 4 * 1024 * 1024;
-const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
+
+/** Three coordinates x y z, each a number within ±MAX_SCENE_COORD, or why not. */
+function readTriple(toks: string[], what: string): [number, number, number] | string {
+  if (toks.length !== 3) return `${what} needs 3 coordinates x y z, this one has ${toks.length}`;
+  const v = toks.map((t) => parseNumber(t) ?? NaN);
+  const bad = v.findIndex((x) => !Number.isFinite(x));
+  if (bad >= 0) return `${what}: "${toks[bad].slice(0, 20)}" is not a number`;
+  const far = v.findIndex((x) => Math.abs(x) > MAX_SCENE_COORD);
+  if (far >= 0) return `${what}: ${toks[far].slice(0, 20)} is beyond ±1e6`;
+  return [v[0], v[1], v[2]];
+}
 
 function parse(text: string, allowBody: boolean): PointListResult {
   if (typeof text !== 'string') return { ok: false, line: 0, error: 'not text' };
@@ -32,16 +46,6 @@ function parse(text: string, allowBody: boolean): PointListResult {
   const lines = text.split(/\r?\n|\r/);
   const points: number[][] = [];
   let eye: [number, number, number] | undefined, gaze: [number, number, number] | undefined, body: string | undefined;
-  const triple = (toks: string[], what: string, line: number): [number, number, number] | string => {
-    if (toks.length !== 3) return `${what} needs 3 coordinates x y z, this one has ${toks.length}`;
-    const v = toks.map((t) => (NUMBER.test(t) ? Number(t) : NaN));
-    const bad = v.findIndex((x) => !Number.isFinite(x));
-    if (bad >= 0) return `${what}: "${toks[bad].slice(0, 20)}" is not a number`;
-    const far = v.findIndex((x) => Math.abs(x) > MAX_SCENE_COORD);
-    if (far >= 0) return `${what}: ${toks[far].slice(0, 20)} is beyond ±1e6`;
-    void line;
-    return [v[0], v[1], v[2]];
-  };
   for (let i = 0; i < lines.length; i++) {
     const line = i + 1;
     const hash = lines[i].indexOf('#');
@@ -52,12 +56,12 @@ function parse(text: string, allowBody: boolean): PointListResult {
     const kw = toks[0].toLowerCase();
     if (kw === 'eye' || kw === 'gaze') {
       if ((kw === 'eye' ? eye : gaze) !== undefined) return { ok: false, line, error: `a second "${kw}" line` };
-      const r = triple(toks.slice(1), kw, line);
+      const r = readTriple(toks.slice(1), kw);
       if (typeof r === 'string') return { ok: false, line, error: r };
       if (kw === 'eye') eye = r;
       else gaze = r;
-    } else if (kw === 'v' || NUMBER.test(toks[0])) {
-      const r = triple(kw === 'v' ? toks.slice(1) : toks, 'a point', line);
+    } else if (kw === 'v' || isDecimal(toks[0])) {
+      const r = readTriple(kw === 'v' ? toks.slice(1) : toks, 'a point');
       if (typeof r === 'string') return { ok: false, line, error: r };
       points.push(r);
     } else if (kw === 'body' && allowBody) {
@@ -116,15 +120,8 @@ function parsePlainScene(rows: { line: number; toks: string[] }[]): SceneResult 
     i = 1;
   }
   const triple = (k: number, what: string): [number, number, number] | SceneResult => {
-    const toks = rows[k].toks,
-      line = rows[k].line;
-    if (toks.length !== 3) return { ok: false, line, error: `${what} needs 3 coordinates x y z, this one has ${toks.length}` };
-    const v = toks.map((t) => (NUMBER.test(t) ? Number(t) : NaN));
-    const bad = v.findIndex((x) => !Number.isFinite(x));
-    if (bad >= 0) return { ok: false, line, error: `${what}: "${toks[bad].slice(0, 20)}" is not a number` };
-    const far = v.findIndex((x) => Math.abs(x) > MAX_SCENE_COORD);
-    if (far >= 0) return { ok: false, line, error: `${what}: ${toks[far].slice(0, 20)} is beyond ±1e6` };
-    return [v[0], v[1], v[2]];
+    const r = readTriple(rows[k].toks, what);
+    return typeof r === 'string' ? { ok: false, line: rows[k].line, error: r } : r;
   };
   const lastLine = rows[rows.length - 1].line;
   if (i >= rows.length)
@@ -152,7 +149,7 @@ export function looksLikeScene(text: string): boolean {
   if (/^\s*(eye|gaze)\s/m.test(text)) return true;
   if (text.length > MAX_SCENE_CHARS) return false;
   const rows = contentLines(text);
-  return rows.length > 0 && rows.every((r) => NUMBER.test(r.toks[0]));
+  return rows.length > 0 && rows.every((r) => isDecimal(r.toks[0]));
 }
 
 /**
@@ -162,7 +159,7 @@ export function looksLikeScene(text: string): boolean {
 export function parseScene(text: string): SceneResult {
   if (typeof text === 'string' && text.length <= MAX_SCENE_CHARS) {
     const rows = contentLines(text);
-    if (rows.length && rows.every((r) => NUMBER.test(r.toks[0]))) return parsePlainScene(rows);
+    if (rows.length && rows.every((r) => isDecimal(r.toks[0]))) return parsePlainScene(rows);
   }
   const r = parse(text, true);
   if (!r.ok) return r;
@@ -183,3 +180,35 @@ v 0.5 -0.5 0
 v 0.5 0.5 0
 v -0.5 0.5 0
 `;
+
+/** Most polygon vertices a scene may bring (the link keeps at most 1000 × 3 numbers). */
+export const MAX_SCENE_POINTS = 1000;
+
+const num = (x: number) => String(x + 0); // -0 → 0
+
+export function formatScene(
+  eye: readonly number[],
+  gaze: readonly number[],
+  points: readonly (readonly number[])[],
+  body?: string,
+  comment?: string,
+): string {
+  const lines = ['# ICG Lab, lab 5 scene (#/projection): eye, gaze, polygon vertices v x y z' + (body ? ', body' : '')];
+  if (comment) lines.push(`# ${comment.replace(/[\r\n]+/g, ' ')}`);
+  lines.push(`eye ${eye.map(num).join(' ')}`, `gaze ${gaze.map(num).join(' ')}`);
+  for (const p of points) lines.push(`v ${p.map(num).join(' ')}`);
+  if (body) lines.push(`body ${body}`);
+  return lines.join('\n') + '\n';
+}
+
+/** The flat [x y z x y z …] of the page's polygon as points. */
+export function pointsOf(flat: readonly number[]): number[][] {
+  const out: number[][] = [];
+  for (let i = 0; i + 2 < flat.length; i += 3) out.push([flat[i], flat[i + 1], flat[i + 2]]);
+  return out;
+}
+
+/** The control points of lab 6 as a point-list file (`v x y z` a line; read back by parsePointList). */
+export function formatPointFile(points: readonly (readonly number[])[]): string {
+  return `# ICG Lab, lab 6 control points (#/bezier): v x y z, one a line, in order\n${points.map((q) => `v ${q.map(num).join(' ')}`).join('\n')}\n`;
+}

@@ -1,6 +1,6 @@
 // The limits of a user's OBJ file on the 3D pages, and the line-numbered message.
 import { describe, it, expect } from 'vitest';
-import { buildObjBody, objErrorText, MAX_PAGE_OBJ_BYTES } from '../../../src/ui/obj-build.ts';
+import { buildObjBody, objErrorText, MAX_PAGE_OBJ_BYTES } from '../../../src/formats/obj-build.ts';
 import { CUBE_OBJ } from '../../../src/geometry/bodies.ts';
 
 describe('buildObjBody', () => {

@@ -1,6 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { readParams, writeParams, parseNumber, type Schema } from '../../../src/formats/params.ts';
+import { readParams, writeParams, type Schema } from '../../../src/formats/params.ts';
+import { parseNumber } from '../../../src/formats/number.ts';
 import { numberListParam, parseNumberList } from '../../../src/formats/numlist.ts';
 import { parseHash } from '../../../src/app/router.ts';
 

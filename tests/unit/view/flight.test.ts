@@ -9,7 +9,7 @@ import { rgba } from '../../../src/raster/color.ts';
 import { viewTransform } from '../../../src/view/transform.ts';
 import { makeViewport } from '../../../src/view/viewport.ts';
 import { drawWireframe } from '../../../src/view/wireframe.ts';
-import { flightCamera, renderFlight, visibleFaces, type Camera } from '../../../src/labs/bezier/flight.ts';
+import { flightCamera, renderFlight, visibleFaces, type Camera } from '../../../src/view/flight.ts';
 import { DEFAULT_POINTS, parsePoints, formatPoints } from '../../../src/labs/bezier/params.ts';
 
 const cube = async () => normalizeBody(await loadBundledBody('cube'));

@@ -1,5 +1,6 @@
 // Page parameters in the URL hash query. A schema gives each key its type, default and range;
 // reading never yields NaN: unparseable values fall back to the default and are reported.
+import { parseNumber } from './number.ts';
 export type ParamSpec =
   | { type: 'number'; default: number; min?: number; max?: number; int?: boolean }
   | { type: 'bool'; default: boolean }
@@ -37,26 +38,13 @@ function structuredCloneSafe<T>(v: T): T {
   return typeof v === 'object' && v !== null ? (JSON.parse(JSON.stringify(v)) as T) : v;
 }
 
-/** Parses one number strictly: the whole text must be a finite number. */
-export function parseNumber(text: string): number | null {
-  const t = text.trim();
-  if (t === '' || !/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t)) return null;
-  const v = Number(t);
-  return Number.isFinite(v) ? v : null;
-}
-
-/** A range bound as people write it: 1000000 → "1e6", -1e6 → "-1e6", 399 → "399". */
-export function formatLimit(x: number): string {
-  return Math.abs(x) >= 1e4 && Number.isFinite(x) ? x.toExponential().replace('e+', 'e') : String(x);
-}
-
 export function parseParam(spec: ParamSpec, raw: string): { value: unknown } | { error: string } {
   switch (spec.type) {
     case 'number': {
       const v = parseNumber(raw);
       if (v === null) {
         // Links are written with "." (a comma separates list items), so a decimal comma is refused, with the fix.
-        const comma = /^\s*[+-]?\d*,\d+\s*$/.test(raw) ? parseNumber(raw.replace(',', '.')) : null;
+        const comma = /^\s*[+-]?\d*,\d+\s*$/.test(raw) ? parseNumber(raw, { decimalComma: true }) : null;
         return { error: `"${shorten(raw)}" is not a number${comma !== null ? ` (a link writes the decimal point as ".": ${comma})` : ''}` };
       }
       if (spec.int && !Number.isInteger(v)) return { error: `${raw} is not a whole number` };

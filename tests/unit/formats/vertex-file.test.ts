@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { parseVertexFile, formatVertexFile, MAX_LINE_LENGTH } from '../../../src/labs/polygon/vertex-file.ts';
+import { parseVertexFile, formatVertexFile, MAX_LINE_LENGTH } from '../../../src/formats/vertex-file.ts';
 import { WIDTH, HEIGHT, MAX_VERTICES, EXAMPLE } from '../../../src/labs/polygon/page.ts';
 
 const LIM = { width: WIDTH, height: HEIGHT, maxVertices: MAX_VERTICES };

@@ -1,11 +1,11 @@
 // Step 3 of 4.10: the body drawn with one coordinate set to 0 (z = 0 by default), scaled to fit,
 // as a wireframe of our Bresenham lines through the shared viewport; the test point marked.
-import type { Body } from '../../geometry/body.ts';
-import type { Verdict } from '../../geometry/inside.ts';
-import type { Framebuffer } from '../../raster/framebuffer.ts';
-import { drawLine } from '../../raster/line.ts';
-import { rgba } from '../../raster/color.ts';
-import { makeViewport, pixelX, pixelY, type Viewport } from '../../view/viewport.ts';
+import type { Body } from '../geometry/body.ts';
+import type { Verdict } from '../geometry/inside.ts';
+import type { Framebuffer } from '../raster/framebuffer.ts';
+import { drawLine } from '../raster/line.ts';
+import { rgba } from '../raster/color.ts';
+import { makeViewport, pixelX, pixelY, type Viewport } from './viewport.ts';
 
 export type DropAxis = 'x' | 'y' | 'z';
 

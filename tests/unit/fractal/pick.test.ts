@@ -2,7 +2,7 @@
 // the picked pixel, not formula (1)'s float noise.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { shortestInPixel } from '../../../src/labs/fractals/pick.ts';
+import { shortestInPixel } from '../../../src/fractal/pick.ts';
 
 describe('shortestInPixel', () => {
   it('pixel 384 of the default view [-1.5, 0.5] at 480 wide is 0.1, not 0.10000000000000009', () => {

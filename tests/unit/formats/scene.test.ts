@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { parseScene, parsePointList, DEFAULT_SCENE } from '../../../src/geometry/scene.ts';
+import { parseScene, parsePointList, DEFAULT_SCENE } from '../../../src/formats/scene.ts';
 
 describe('scene and point-list format', () => {
   it('reads the default scene of 5.3', () => {

@@ -12,7 +12,8 @@
 //
 // Pure (no DOM): the page, the tests and anything else can read and write it. A malformed file is
 // refused as a whole with the number of the first bad line; nothing half-read reaches the page.
-import type { Point } from '../../raster/polygon.ts';
+import type { Point } from '../raster/polygon.ts';
+import { isDecimal } from './number.ts';
 
 export interface VertexFileLimits {
   width: number;
@@ -31,7 +32,6 @@ export const MAX_LINE_LENGTH = 200;
 /** Largest file the page opens: far above 64 commented vertices, far below a slow read. */
 export const MAX_FILE_BYTES = 256 * 1024;
 
-const NUM = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 const show = (s: string) => (s.length > 24 ? `"${s.slice(0, 21)}…"` : `"${s}"`);
 
 /** Appended to a message about a line that fits neither layout. */
@@ -64,7 +64,7 @@ export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFile
       open = head === 'open';
       continue;
     }
-    if (wasFirst && words.length === 1 && NUM.test(words[0])) {
+    if (wasFirst && words.length === 1 && isDecimal(words[0])) {
       // the vertex count n of the assignment layout
       const v = Number(words[0]);
       if (!Number.isInteger(v)) return fail(n, `the vertex count ${words[0]} is not a whole number`);
@@ -86,7 +86,7 @@ export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFile
     const xy: number[] = [];
     for (const [k, w] of nums.entries()) {
       const axis = k === 0 ? 'x' : 'y';
-      if (!NUM.test(w)) return fail(n, `${axis} = ${show(w)} is not a number`);
+      if (!isDecimal(w)) return fail(n, `${axis} = ${show(w)} is not a number`);
       const v = Number(w);
       if (!Number.isFinite(v)) return fail(n, `${axis} = ${show(w)} is too large`);
       if (!Number.isInteger(v)) return fail(n, `${axis} = ${w} is not a whole number (vertices are pixel centres)`);
