@@ -1,6 +1,6 @@
 // Hash router: '#/<route>?<query>'. Mounts the lab page for a route, gives it a PageContext and
 // cleans up when it is left. An error in a page shows a panel; the rest of the app keeps working.
-import type { PageContext, PageModule } from '../labs/types.ts';
+import type { PageContext, PageModule } from './types.ts';
 import { h, clear, button } from '../ui/dom.ts';
 import {
   loadState,
@@ -209,7 +209,9 @@ export class Router {
       onQueryChange: (fn) => state.queryFns.push(fn),
       onCleanup: (fn) => state.cleanups.push(fn),
       notice: (text, kind = 'warn') => {
-        notices.append(h('div', { class: `notice ${kind}`, text }));
+        const el = h('div', { class: `notice ${kind}`, text });
+        notices.append(el);
+        return () => el.remove();
       },
       clearNotices: () => clear(notices),
       signal: state.abort.signal,

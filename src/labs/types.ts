@@ -1,30 +1,10 @@
 // What a lab page module exports and what the app shell gives it.
-export interface PageContext {
-  /** The route's query (the part of the hash after '?'). */
-  readonly query: URLSearchParams;
-  /**
-   * Writes the page's parameters into the hash. By default the history entry is replaced;
-   * `push` adds one, so Back/Forward walk the states (the fractal explorer uses it).
-   */
-  setQuery(query: URLSearchParams, options?: { push?: boolean }): void;
-  /** Called when the query of this route changes from outside (Back/Forward, an edited URL). */
-  onQueryChange(fn: (query: URLSearchParams) => void): void;
-  /** Registers clean-up for when the page is left (listeners, workers, animation frames). */
-  onCleanup(fn: () => void): void;
-  /** Shows a notice at the top of the page (problems with the hash, loaded files, …). */
-  notice(text: string, kind?: 'info' | 'warn' | 'error'): void;
-  /** Removes the notices. */
-  clearNotices(): void;
-  /** An AbortSignal that fires when the page is left. */
-  readonly signal: AbortSignal;
-}
+import type { PageModule } from '../app/types.ts';
+import type { LabHelp, LabKeys } from '../ui/help-panel.ts';
+import type { Thumbnail } from '../ui/thumbnail.ts';
+export type { PageContext, PageModule } from '../app/types.ts';
 
-export interface PageModule {
-  mount(root: HTMLElement, ctx: PageContext): void | Promise<void>;
-  /** The page's URL-hash parameter schema (src/ui/params.ts); exported so tests can reach every key. */
-  schema?: Record<string, unknown>;
-}
-
+/** A lab's facts, in its labs/<id>/lab.ts: the manifest, the home page and the help panel read them. */
 export interface LabEntry {
   /** Route name: #/<id>. */
   id: string;
@@ -32,6 +12,12 @@ export interface LabEntry {
   lab: number;
   title: string;
   summary: string;
+  /** The "About this lab" panel: what is asked, the formulas, what to try, the controls. */
+  help: LabHelp;
+  /** The keyboard, listed once (the help panel shows it). */
+  keys: LabKeys;
+  /** The home page card's picture. */
+  thumbnail: Thumbnail;
   /** Lazily loaded page. */
   load: () => Promise<PageModule>;
 }

@@ -1,6 +1,15 @@
-import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures.ts';
 import { readFileSync, writeFileSync } from 'node:fs';
+
+/** Types v into x + y + z = v of 1.4.2 and returns the solution once the page has drawn it (the next frame). */
+async function solveWith(page: Page, v: string): Promise<string> {
+  const out = page.locator('#solve-result');
+  const before = await out.textContent();
+  await page.locator('#eq03').fill(v);
+  await expect(out).not.toHaveText(before!);
+  return (await out.textContent())!;
+}
 
 test('a page keeps its work across reloads and visits; Reset brings back the assignment’s example', async ({ page }) => {
   await page.goto('#/vectors');
@@ -24,8 +33,7 @@ test('a page keeps its work across reloads and visits; Reset brings back the ass
 
 test('a shared link wins over the stored state and says so; the stored work is one click away', async ({ page }) => {
   await page.goto('#/vectors');
-  await page.locator('#eq03').fill('9');
-  const mine = await page.locator('#solve-result').textContent();
+  const mine = await solveWith(page, '9');
   await page.goto('#/vectors?eq=2,0,0,2,0,2,0,4,0,0,2,6');
   await expect(page.locator('#solve-result')).toHaveText('[x y z] = [1 2 3]');
   await expect(page.locator('.notice.info')).toContainText('link you opened');
@@ -35,8 +43,7 @@ test('a shared link wins over the stored state and says so; the stored work is o
 
 test('export and import of a page’s state as a JSON file', async ({ page }, info) => {
   await page.goto('#/vectors');
-  await page.locator('#eq03').fill('8');
-  const mine = await page.locator('#solve-result').textContent();
+  const mine = await solveWith(page, '8');
   const download = page.waitForEvent('download');
   await page.locator('button[data-action="export"]').click();
   const file = info.outputPath('state.json');
@@ -104,14 +111,12 @@ test('two links in turn lose nothing: each replaced state is in “Earlier work�
 
 test('Import state and Reset keep the work they replace in “Earlier work” (issue 11 item 12)', async ({ page }, info) => {
   await page.goto('#/vectors');
-  await page.locator('#eq03').fill('8');
-  const eight = await page.locator('#solve-result').textContent();
+  const eight = await solveWith(page, '8');
   const download = page.waitForEvent('download');
   await page.locator('button[data-action="export"]').click();
   const file = info.outputPath('state.json');
   await (await download).saveAs(file);
-  await page.locator('#eq03').fill('5');
-  const five = await page.locator('#solve-result').textContent();
+  const five = await solveWith(page, '5');
   await page.locator('input[type=file][aria-label="import state file"]').setInputFiles(file);
   await expect(page.locator('#solve-result')).toHaveText(eight!);
   let items = await openEarlier(page);
@@ -132,12 +137,10 @@ test('two tabs on one page: a reload is not “a link”, and neither tab’s wo
   const a = await context.newPage(),
     b = await context.newPage();
   await a.goto('#/vectors');
-  await a.locator('#eq03').fill('7');
-  const seven = await a.locator('#solve-result').textContent();
+  const seven = await solveWith(a, '7');
   await b.goto('#/vectors'); // restores 7 from storage
   await expect(b.locator('#solve-result')).toHaveText(seven!);
-  await b.locator('#eq03').fill('9');
-  const nine = await b.locator('#solve-result').textContent();
+  const nine = await solveWith(b, '9');
   await a.reload();
   await expect(a.locator('#solve-result')).toHaveText(seven!); // the tab's own work, from its URL
   await expect(a.locator('.notices')).not.toContainText('link you opened');

@@ -1,0 +1,138 @@
+// The page kit: what every lab page needs from the shell, written once. A page declares its
+// parameter schema and a mount function; the kit reads the parameters from the link (bad values
+// fall back with a notice), binds controls to them, saves after a change (once per frame) and
+// redraws on the next animation frame, and takes link changes (Back/Forward to the app's own
+// entries) for every page, focused fields included.
+import type { PageContext, PageModule } from './types.ts';
+import { readParams, writeParams, type Schema, type Values } from '../formats/params.ts';
+import { bindCheck, bindNumber, bindNumberAt, bindSelect, type Binding } from '../ui/widgets.ts';
+import type { NumberFieldOptions } from '../ui/dom.ts';
+
+type Kind = 'info' | 'warn' | 'error';
+
+export interface Kit<S extends Schema> extends Binding<Values<S>> {
+  /** The page's parameters: one plain object, what the link stores and the controls edit. */
+  readonly p: Values<S>;
+  readonly root: HTMLElement;
+  readonly signal: AbortSignal;
+  onCleanup(fn: () => void): void;
+  /** The parameters changed: save them (once, before the next frame) and redraw. `push` adds a history entry. */
+  changed(options?: { push?: boolean; redraw?: boolean }): void;
+  /** The page's drawing, called at most once per animation frame after a change. */
+  draw(fn: () => void): void;
+  /** Schedules a redraw without saving (a hover, an animation step). */
+  redraw(): void;
+  /** Called after the parameters were replaced from outside, before the redraw. */
+  onLink(fn: () => void): void;
+  /** Shows every bound control's parameter again (`force`: also in a focused control). */
+  refresh(force?: boolean): void;
+  /** One notice per cause: a new text replaces the key's notice, null removes it. */
+  notice(key: string, text: string | null, kind?: Kind): void;
+  number(key: Extract<NumberKeys<S>, string>, label: string, opts?: NumberFieldOptions): ReturnType<typeof bindNumber>;
+  select(
+    key: Extract<StringKeys<S>, string>,
+    label: string,
+    options: readonly (string | readonly [string, string])[],
+    attrs?: { id?: string },
+  ): ReturnType<typeof bindSelect>;
+  /** A number field bound to entry `index` of a list parameter. */
+  numberAt(key: Extract<keyof S, string>, index: number, label: string, opts?: NumberFieldOptions): ReturnType<typeof bindNumberAt>;
+  check(key: Extract<BoolKeys<S>, string>, label: string, attrs?: { id?: string }): ReturnType<typeof bindCheck>;
+}
+type NumberKeys<S extends Schema> = { [K in keyof S]: S[K] extends { type: 'number' } ? K : never }[keyof S];
+type StringKeys<S extends Schema> = { [K in keyof S]: S[K] extends { type: 'enum' } | { type: 'string' } ? K : never }[keyof S];
+type BoolKeys<S extends Schema> = { [K in keyof S]: S[K] extends { type: 'bool' } ? K : never }[keyof S];
+
+export interface DefinedPage<S extends Schema> extends PageModule {
+  schema: S;
+}
+
+/** A lab page: its schema and what it builds. The kit does the parameters, saving, redraws and links. */
+export function definePage<S extends Schema>(schema: S, build: (kit: Kit<S>) => void | Promise<void>): DefinedPage<S> {
+  return { schema, mount: (root, ctx) => mountPage(schema, build, root, ctx) };
+}
+
+async function mountPage<S extends Schema>(
+  schema: S,
+  build: (kit: Kit<S>) => void | Promise<void>,
+  root: HTMLElement,
+  ctx: PageContext,
+): Promise<void> {
+  const p = readParams(schema, ctx.query).values;
+  const refreshers: ((force: boolean) => void)[] = [];
+  const drawers: (() => void)[] = [];
+  const linkHooks: (() => void)[] = [];
+  const notices = new Map<string, () => void>();
+  let raf = 0,
+    dirty = false,
+    push = false;
+
+  const notice = (key: string, text: string | null, kind: Kind = 'warn') => {
+    notices.get(key)?.();
+    notices.delete(key);
+    if (text !== null) notices.set(key, ctx.notice(text, kind));
+  };
+  /** The link's bad values, one notice each; they go away when a later link is read cleanly. */
+  const linkProblems = (q: URLSearchParams) => {
+    const { values, problems } = readParams(schema, q);
+    for (const k of [...notices.keys()]) if (k.startsWith('link:')) notice(k, null);
+    problems.forEach((pr, i) => notice(`link:${i}`, `The link has a bad parameter: ${pr}.`));
+    return values;
+  };
+  linkProblems(ctx.query);
+
+  let wantDraw = false;
+  const save = () => {
+    dirty = false;
+    ctx.setQuery(writeParams(schema, p), { push });
+    push = false;
+  };
+  const frame = () => {
+    raf = 0;
+    if (ctx.signal.aborted) return;
+    if (dirty) save();
+    if (!wantDraw) return;
+    wantDraw = false;
+    for (const fn of drawers) fn();
+  };
+  /** One animation frame does the saving and, when asked, the drawing of everything changed before it. */
+  const schedule = (draw: boolean) => {
+    wantDraw ||= draw;
+    if (!raf && !ctx.signal.aborted) raf = requestAnimationFrame(frame);
+  };
+  ctx.onCleanup(() => {
+    if (raf) cancelAnimationFrame(raf);
+    if (dirty) save(); // a change made just before leaving is kept
+  });
+
+  const kit: Kit<S> = {
+    p,
+    root,
+    signal: ctx.signal,
+    onCleanup: (fn) => ctx.onCleanup(fn),
+    changed(options) {
+      dirty = true;
+      push ||= !!options?.push;
+      schedule(options?.redraw !== false);
+    },
+    draw: (fn) => drawers.push(fn),
+    redraw: () => schedule(true),
+    onLink: (fn) => linkHooks.push(fn),
+    refresh: (force = false) => refreshers.forEach((fn) => fn(force)),
+    onRefresh: (fn) => refreshers.push(fn),
+    notice,
+    number: (key, label, opts) => bindNumber(kit, key as never, label, opts),
+    select: (key, label, options, attrs) => bindSelect(kit, key as never, label, options, attrs),
+    numberAt: (key, index, label, opts) => bindNumberAt(kit, key as never, index, label, opts),
+    check: (key, label, attrs) => bindCheck(kit, key as never, label, attrs),
+  };
+  ctx.onQueryChange((q) => {
+    Object.assign(p, linkProblems(q));
+    kit.refresh(true);
+    for (const fn of linkHooks) fn();
+    schedule(true);
+  });
+
+  await build(kit);
+  if (!ctx.signal.aborted) for (const fn of drawers) fn(); // the first picture at once
+}

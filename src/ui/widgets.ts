@@ -1,0 +1,109 @@
+// Widgets bound to one key of a page's parameter object. Every factory returns the same shape,
+// { el, input, set }, and registers a refresh so that the control shows the parameter again after
+// it changed from outside (a link, Back, a key), as lil-gui's updateDisplay does, also when the
+// control has focus. Pages never reach into a widget with querySelector.
+import { h, numberField, type NumberFieldOptions } from './dom.ts';
+
+export interface Widget<E extends HTMLElement = HTMLElement, V = unknown> {
+  /** The labelled element to put on the page. */
+  el: HTMLElement;
+  /** The control itself (for ids, focus, tests). */
+  input: E;
+  /** Shows a value; `force` also replaces what is typed in a focused control. */
+  set(value: V, force?: boolean): void;
+}
+
+/** A parameter object and the refresh list of the controls bound to it. */
+export interface Binding<P extends object> {
+  readonly p: P;
+  /** Called by a control after it wrote a new value into p. */
+  changed(): void;
+  /** Registers how a control shows p again. */
+  onRefresh(fn: (force: boolean) => void): void;
+}
+
+type KeysOf<P, T> = { [K in keyof P]: P[K] extends T ? K : never }[keyof P] & string;
+
+export function bindNumber<P extends object>(
+  b: Binding<P>,
+  key: KeysOf<P, number>,
+  label: string,
+  opts: NumberFieldOptions = {},
+): Widget<HTMLInputElement, number> {
+  const p = b.p as Record<string, number>;
+  const f = numberField(label, p[key], (v) => ((p[key] = v), b.changed()), opts);
+  const w: Widget<HTMLInputElement, number> = {
+    el: f.el,
+    input: f.input,
+    set: (v, force = false) => showNumber(f.input, v, force, opts),
+  };
+  b.onRefresh((force) => w.set(p[key], force));
+  return w;
+}
+
+export function bindSelect<P extends object>(
+  b: Binding<P>,
+  key: KeysOf<P, string>,
+  label: string,
+  options: readonly (string | readonly [string, string])[],
+  attrs: { id?: string } = {},
+): Widget<HTMLSelectElement, string> {
+  const p = b.p as Record<string, string>;
+  const input = h('select', { 'aria-label': label, id: attrs.id });
+  for (const o of options) {
+    const [v, t] = typeof o === 'string' ? [o, o] : o;
+    input.append(h('option', { value: v, text: t }));
+  }
+  input.value = p[key];
+  input.addEventListener('change', () => ((p[key] = input.value), b.changed()));
+  const w: Widget<HTMLSelectElement, string> = {
+    el: h('label', { class: 'field' }, h('span', { text: label }), input),
+    input,
+    set: (v) => (input.value = v),
+  };
+  b.onRefresh(() => w.set(p[key]));
+  return w;
+}
+
+export function bindCheck<P extends object>(
+  b: Binding<P>,
+  key: KeysOf<P, boolean>,
+  label: string,
+  attrs: { id?: string } = {},
+): Widget<HTMLInputElement, boolean> {
+  const p = b.p as Record<string, boolean>;
+  const input = h('input', { type: 'checkbox', id: attrs.id });
+  input.checked = p[key];
+  input.addEventListener('change', () => ((p[key] = input.checked), b.changed()));
+  const w: Widget<HTMLInputElement, boolean> = {
+    el: h('label', { class: 'check' }, input, h('span', { text: label })),
+    input,
+    set: (v) => (input.checked = v),
+  };
+  b.onRefresh(() => w.set(p[key]));
+  return w;
+}
+
+/** A number field bound to one entry of a list parameter (a vector's coordinate, a matrix cell). */
+export function bindNumberAt<P extends object>(
+  b: Binding<P>,
+  key: KeysOf<P, number[]>,
+  index: number,
+  label: string,
+  opts: NumberFieldOptions = {},
+): Widget<HTMLInputElement, number> {
+  const list = () => (b.p as Record<string, number[]>)[key];
+  const f = numberField(label, list()[index], (v) => ((list()[index] = v), b.changed()), opts);
+  const w: Widget<HTMLInputElement, number> = { el: f.el, input: f.input, set: (v, force = false) => showNumber(f.input, v, force, opts) };
+  b.onRefresh((force) => w.set(list()[index], force));
+  return w;
+}
+
+function showNumber(input: HTMLInputElement, v: number, force: boolean, opts: NumberFieldOptions): void {
+  if (!force && document.activeElement === input) return;
+  input.value = String(v);
+  input.classList.remove('invalid');
+  input.setAttribute('aria-invalid', 'false');
+  input.title = '';
+  opts.onInvalid?.(null);
+}
