@@ -4,7 +4,6 @@ import './style.css';
 import { labs, findLab } from './labs/index.ts';
 import { Router } from './app/router.ts';
 import { h } from './ui/dom.ts';
-import { help } from './labs/help.ts';
 import { helpPanel } from './ui/help-panel.ts';
 
 const app = document.getElementById('app')!;
@@ -24,7 +23,7 @@ const router = new Router(
       return {
         title: `Lab ${lab.lab}: ${lab.title}`,
         load: lab.load,
-        help: help[lab.id] ? helpPanel(`lab ${lab.lab}, ${lab.title.toLowerCase()}`, help[lab.id]) : undefined,
+        help: helpPanel(`lab ${lab.lab}, ${lab.title.toLowerCase()}`, lab.help, lab.keys),
       };
     return { title: 'Not found', load: () => import('./labs/not-found.ts') };
   },

@@ -1,7 +1,7 @@
 // Home page: what ICG Lab is and a card per lab.
 import { labs } from './index.ts';
 import { h } from '../ui/dom.ts';
-import { drawThumbnail } from './thumbnails.ts';
+import { drawThumbnail } from '../ui/thumbnail.ts';
 import type { PageContext } from './types.ts';
 
 export function mount(root: HTMLElement, _ctx: PageContext): void {
@@ -19,7 +19,7 @@ export function mount(root: HTMLElement, _ctx: PageContext): void {
   const cards = h('div', { class: 'cards' });
   for (const l of labs) {
     const pic = h('canvas', { 'aria-hidden': 'true' });
-    drawThumbnail(pic, l.id);
+    drawThumbnail(pic, l.thumbnail);
     cards.append(
       h(
         'a',

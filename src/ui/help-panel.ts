@@ -1,8 +1,40 @@
 // The collapsible "About this lab" panel; formulas are rendered by the bundled KaTeX when it opens.
+// Each lab's text is in its labs/<id>/lab.ts; the keyboard's keys are listed here, in one table.
 import { h } from './dom.ts';
-import type { LabHelp } from '../labs/help.ts';
 
-export function helpPanel(title: string, help: LabHelp): HTMLDetailsElement {
+/** What the assignment asks, its formulas (LaTeX), what to try, and the mouse and field controls. */
+export interface LabHelp {
+  asks: string;
+  formulas: { tex: string; note: string }[];
+  tryThis: string[];
+  controls: string[];
+}
+
+/** The keyboard of a page: where the keys work, then each key (or chord) and what it does. */
+export interface LabKeys {
+  focus: string;
+  keys: [key: string, does: string][];
+}
+
+/** The "Keyboard" part of the panel: the focus sentence and a table of keys. */
+export function keyTable(keys: LabKeys): HTMLElement {
+  return h(
+    'div',
+    { class: 'help-keys' },
+    h('p', { text: keys.focus }),
+    h(
+      'table',
+      { class: 'keys' },
+      h(
+        'tbody',
+        {},
+        ...keys.keys.map(([key, does]) => h('tr', {}, h('th', { scope: 'row' }, h('kbd', { text: key })), h('td', { text: does }))),
+      ),
+    ),
+  );
+}
+
+export function helpPanel(title: string, help: LabHelp, keys?: LabKeys): HTMLDetailsElement {
   const formulas = h('div', { class: 'formulas' });
   const details = h(
     'details',
@@ -18,6 +50,8 @@ export function helpPanel(title: string, help: LabHelp): HTMLDetailsElement {
       h('ul', {}, ...help.tryThis.map((t) => h('li', { text: t }))),
       h('h3', { text: 'Controls' }),
       h('ul', {}, ...help.controls.map((t) => h('li', { text: t }))),
+      keys ? h('h3', { text: 'Keyboard' }) : null,
+      keys ? keyTable(keys) : null,
     ),
   );
   let rendered = false;
