@@ -230,3 +230,17 @@ test('#/line: Tab reaches every control of the page, each with a visible focus',
   await page.locator('main h1, h1').first().waitFor();
   await expectTabReachesEveryControl(page, { atLeast: 5, extraTabs: 10 });
 });
+
+// Issue 12, bug 3: a link pasted (or location.hash set) while a field has focus used to leave that
+// field showing the old value while the drawing used the new one, with no notice and no save.
+test('a link opened while a field has focus: the field shows the link, the notice says so, the link is kept', async ({ page }) => {
+  await page.goto('#/line');
+  await page.locator('#line-x1').fill('77');
+  await expect(page).toHaveURL(/x1=77/);
+  await page.locator('#line-x1').focus();
+  await page.evaluate(() => (location.hash = '#/line?x1=33&y1=10&x2=200&y2=100'));
+  await expect(page.locator('#line-x1')).toHaveValue('33');
+  await expect(page.locator('#line-count')).toContainText('168 pixels');
+  await expect(page.locator('.notices')).toContainText('link you opened');
+  await expect.poll(() => page.evaluate(() => localStorage.getItem('icg-lab:v1:line') ?? '')).toContain('x1=33');
+});
