@@ -56,7 +56,7 @@ describe('viewTransform (section 5.1)', () => {
       expect(r.H).toBeCloseTo(Math.hypot(O[0] - G[0], O[1] - G[1], O[2] - G[2]), 12);
     }
   });
-  it('T equals gl-matrix lookAt(O, G, (0,0,1)) with z negated (ARCHITECTURE.md)', () => {
+  it('T equals gl-matrix lookAt(O, G, (0,0,1)) with z negated (docs/architecture.md)', () => {
     for (const [O, G] of settings) {
       const gl = mat4.lookAt(mat4.create(), O as [number, number, number], G as [number, number, number], [0, 0, 1]);
       expectClose(negZ(view(O, G).T), Array.from(gl), 1e-6);
