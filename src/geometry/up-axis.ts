@@ -46,3 +46,9 @@ export function withUpAxis(body: Body, up: UpAxis): Body {
     size: [body.size[0], body.size[2], body.size[1]],
   };
 }
+
+/** 'y' or 'z' (also '+y', '+z', any case), else null. */
+export function parseUpAxis(text: string): UpAxis | null {
+  const t = text.trim().toLowerCase().replace(/^\+/, '');
+  return t === 'y' || t === 'z' ? t : null;
+}

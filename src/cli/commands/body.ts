@@ -3,6 +3,7 @@
 import { parseObj, MAX_OBJ_BYTES } from '../../formats/obj.ts';
 import { createBody, pointInBody, bodyProblem, type Body } from '../../geometry/body.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
+import { parseUpAxis, withUpAxis } from '../../geometry/up-axis.ts';
 import { formatNumber } from '../../math/common.ts';
 import { parseArgs, tuple, toJson, InputError, UsageError } from '../args.ts';
 import { readTextFile as readText, shownName, type Io } from '../io.ts';
@@ -42,14 +43,16 @@ function readable(x: number, scale: number): string {
 
 export const bodyCommand: Command = {
   name: 'body',
-  usage: `body FILE|NAME [--test x,y,z] [--json]    planes and point-in-body test (NAME: ${BODY_NAMES.join(', ')}; FILE: a regular file up to ${MAX_OBJ_BYTES / 1048576} MB)`,
+  usage: `body FILE|NAME [--test x,y,z] [--up y|z] [--json]    planes and point-in-body test (NAME: ${BODY_NAMES.join(', ')}; FILE: a regular file up to ${MAX_OBJ_BYTES / 1048576} MB; --up y: the file is y-up, turned to z-up by +90° about x, default z)`,
   async run(argv, io) {
-    const { positionals, flags } = parseArgs(argv, ['test']);
+    const { positionals, flags } = parseArgs(argv, ['test', 'up']);
     if (positionals.length !== 1)
       throw new UsageError(positionals.length ? `body takes one FILE or NAME, got ${positionals.length}` : 'body needs a FILE or a NAME');
     const t = flags.get('test');
     const test = typeof t === 'string' ? tuple(t, 3, '--test') : null;
-    const b = await loadBodyArg(positionals[0], io);
+    const up = parseUpAxis(String(flags.get('up') ?? 'z'));
+    if (!up) throw new InputError(`--up must be y or z, not "${String(flags.get('up')).slice(0, 20)}"`);
+    const b = withUpAxis(await loadBodyArg(positionals[0], io), up);
     const problem = bodyProblem(b); // overflowing or underflowing planes: refused, in text and JSON alike
     if (problem) throw new InputError(`${shownName(b.name)}: ${problem}`);
     const point = test ?? [...b.centre];

@@ -5,6 +5,7 @@ import { parseObj } from '../../formats/obj.ts';
 import { createBody, normalizeBody } from '../../geometry/body.ts';
 import { parseScene, looksLikeScene } from '../../formats/scene.ts';
 import { isBodyName, loadBundledBody, BODY_NAMES } from '../../geometry/bodies.ts';
+import { parseUpAxis, yUpToZUp } from '../../geometry/up-axis.ts';
 import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
 import { projectScenePoints } from '../../view/project.ts';
 import { formatNumber, tidy } from '../../math/common.ts';
@@ -15,9 +16,9 @@ import type { Command } from './index.ts';
 export const projectCommand: Command = {
   name: 'project',
   usage:
-    'project --eye x,y,z --gaze x,y,z (--points "x,y,z x,y,z ..." | FILE|NAME) [--normalize] [--json]   T, P, H and 5.9 (FILE: a regular file up to 128 MB)',
+    'project --eye x,y,z --gaze x,y,z (--points "x,y,z x,y,z ..." | FILE|NAME) [--normalize] [--up y|z] [--json]   T, P, H and 5.9 (FILE: a regular file up to 128 MB; --up y: a body read y-up, turned to z-up, default z)',
   async run(argv, io) {
-    const { positionals, flags } = parseArgs(argv, ['eye', 'gaze', 'points'], ['json', 'normalize']);
+    const { positionals, flags } = parseArgs(argv, ['eye', 'gaze', 'points', 'up'], ['json', 'normalize']);
     const pts = flags.get('points');
     if (positionals.length > 1) throw new UsageError(`project takes at most one FILE or NAME, got ${positionals.length}`);
     if (typeof pts === 'string' && positionals.length) throw new UsageError('give either --points or a FILE/NAME, not both');
@@ -26,6 +27,8 @@ export const projectCommand: Command = {
       g = flags.get('gaze');
     let eye = typeof e === 'string' ? tuple(e, 3, '--eye') : null;
     let gaze = typeof g === 'string' ? tuple(g, 3, '--gaze') : null;
+    const up = parseUpAxis(String(flags.get('up') ?? 'z'));
+    if (!up) throw new InputError(`--up must be y or z, not "${String(flags.get('up')).slice(0, 20)}"`);
     let points: number[][];
     if (typeof pts === 'string') {
       points = pointList(pts, 3, '--points');
@@ -33,6 +36,7 @@ export const projectCommand: Command = {
     } else {
       const arg = positionals[0];
       let vertices: Float64Array;
+      let isBody = true; // a body's vertices are turned by --up; a scene's polygon is not
       if (isBodyName(arg)) vertices = (await loadBundledBody(arg)).vertices;
       else {
         const text = await readTextFile(arg, io).catch((err: unknown) => {
@@ -48,6 +52,7 @@ export const projectCommand: Command = {
           gaze ??= s.gaze;
           if (s.body !== undefined && !isBodyName(s.body))
             throw new InputError(`${shownName(arg)}: unknown body "${shownName(s.body).slice(0, 20)}"`);
+          isBody = !s.points.length;
           vertices = s.points.length
             ? Float64Array.from(s.points.flat())
             : (await loadBundledBody(s.body as (typeof BODY_NAMES)[number])).vertices;
@@ -57,6 +62,7 @@ export const projectCommand: Command = {
           vertices = r.mesh.vertices;
         }
       }
+      if (isBody && up === 'y') vertices = yUpToZUp(vertices);
       if (flags.has('normalize')) vertices = normalizeBody(createBody({ vertices, faces: new Uint32Array(0) })).vertices;
       points = [];
       for (let i = 0; i < vertices.length; i += 3) points.push([vertices[i], vertices[i + 1], vertices[i + 2]]);

@@ -2,6 +2,7 @@
 // P of lab 5, rear faces removed, drawn as a wireframe or shaded (constant, Gouraud, Phong) with
 // a z-buffer by our rasterizer, written as a PNG.
 import { normalizeBody, pointInBody } from '../../geometry/body.ts';
+import { parseUpAxis, withUpAxis } from '../../geometry/up-axis.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import {
@@ -27,11 +28,11 @@ const fmt = (v: readonly number[]) => v.map((x) => formatNumber(x, 6)).join(', '
 export const renderCommand: Command = {
   name: 'render',
   usage:
-    'render FILE|NAME [--eye x,y,z] [--gaze x,y,z] [--light x,y,z] [--shading wire|flat|gouraud|phong] [--size WxH] [--backfaces angle|plane|projection|off] [--extent E] [--specular] [--no-zbuffer] [--linear] [--json] --out FILE.png   lab 7',
+    'render FILE|NAME [--eye x,y,z] [--gaze x,y,z] [--light x,y,z] [--shading wire|flat|gouraud|phong] [--size WxH] [--backfaces angle|plane|projection|off] [--extent E] [--up y|z] [--specular] [--no-zbuffer] [--linear] [--json] --out FILE.png   lab 7',
   async run(argv, io) {
     const { positionals, flags } = parseArgs(
       argv,
-      ['eye', 'gaze', 'light', 'shading', 'size', 'out', 'backfaces', 'extent'],
+      ['eye', 'gaze', 'light', 'shading', 'size', 'out', 'backfaces', 'extent', 'up'],
       ['json', 'specular', 'no-zbuffer', 'linear'],
     );
     if (positionals.length > 1) throw new UsageError(`render takes one body, got ${positionals.length}`);
@@ -57,9 +58,11 @@ export const renderCommand: Command = {
     ] as const)
       if (v?.some((c) => Math.abs(c) > 1e6)) throw new InputError(`${what}: coordinates must be within ±1e6`);
     const light = lightFlag ?? defaultLight(eye, gaze);
+    const up = parseUpAxis(String(flags.get('up') ?? 'z'));
+    if (!up) throw new InputError(`--up must be y or z, not "${String(flags.get('up')).slice(0, 20)}"`);
 
     await checkOutput(io, out); // before any work
-    const body = normalizeBody(await loadBodyArg(positionals[0] ?? 'cube', io)); // section 7.2
+    const body = normalizeBody(withUpAxis(await loadBodyArg(positionals[0] ?? 'cube', io), up)); // section 7.2 (--up y: turned z-up first)
     const where = pointInBody(body, eye);
     if (where.verdict !== 'outside')
       throw new InputError(
