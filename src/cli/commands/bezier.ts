@@ -4,7 +4,7 @@ import { parsePointList, MAX_SCENE_CHARS } from '../../formats/scene.ts';
 import { readTextFile, shownName } from '../io.ts';
 import { formatNumber } from '../../math/common.ts';
 import { parseArgs, num, pointList, toJson, InputError, UsageError } from '../args.ts';
-import type { Command } from './index.ts';
+import type { Command } from '../command.ts';
 
 /** Most control points (the page's limit). */
 export const MAX_CONTROL_POINTS = 100;

@@ -1,36 +1,14 @@
 // icg body FILE|NAME (lab 4): counts, plane equations in face order (outward), convexity and the
 // verdict of the point-in-body test for --test (default: the body's centre).
-import { parseObj, MAX_OBJ_BYTES } from '../../formats/obj.ts';
-import { createBody, pointInBody, bodyProblem, type Body } from '../../geometry/body.ts';
-import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
+import { MAX_OBJ_BYTES } from '../../formats/obj.ts';
+import { pointInBody, bodyProblem } from '../../geometry/body.ts';
+import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { parseUpAxis, withUpAxis } from '../../geometry/up-axis.ts';
 import { formatNumber } from '../../math/common.ts';
 import { parseArgs, tuple, toJson, InputError, UsageError } from '../args.ts';
-import { readTextFile as readText, shownName, type Io } from '../io.ts';
-import type { Command } from './index.ts';
-
-export { shownName };
-
-/** The text of FILE (an OBJ or scene file, at most MAX_OBJ_BYTES), or a one-line InputError. */
-export function readTextFile(path: string, io: Io): Promise<string> {
-  return readText(io, path, MAX_OBJ_BYTES);
-}
-
-/** A bundled body by name, or an OBJ file; a malformed file is "FILE:LINE: what is wrong". */
-export async function loadBodyArg(arg: string, io: Io): Promise<Body> {
-  if (isBodyName(arg)) return loadBundledBody(arg);
-  let text: string;
-  try {
-    text = await readTextFile(arg, io);
-  } catch (e) {
-    if (e instanceof InputError && /no such file/.test(e.message))
-      throw new InputError(`${e.message} (and not a bundled body: ${BODY_NAMES.join(', ')})`);
-    throw e;
-  }
-  const r = parseObj(text);
-  if (!r.ok) throw new InputError(`${shownName(arg)}:${r.line}: ${r.error}`);
-  return createBody(r.mesh, arg);
-}
+import { shownName } from '../io.ts';
+import { loadBodyArg } from '../shared.ts';
+import type { Command } from '../command.ts';
 
 /** x with 8 significant digits; 0 when it is float noise next to `scale` (|x| ≤ 1e-12 · scale). */
 function readable(x: number, scale: number): string {

@@ -1,6 +1,5 @@
 // icg fractal mandelbrot|julia (lab 8): the assignment's procedure over a view; counts as JSON or
 // a PNG coloured by k (the fast kernel, which gives the same k as the procedure).
-import { deflateSync } from 'node:zlib';
 import {
   example,
   viewProblem,
@@ -14,10 +13,10 @@ import {
   type PaletteName,
 } from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
-import { encodePng } from '../../raster/png.ts';
 import { parseArgs, num, tuple, size, toJson, InputError, UsageError } from '../args.ts';
-import { checkOutput, writeOutput } from '../io.ts';
-import type { Command } from './index.ts';
+import { checkOutput } from '../io.ts';
+import { writePng } from '../shared.ts';
+import type { Command } from '../command.ts';
 
 /** Largest side of the CLI's image (the JSON of 4096² counts is already ~50 MB). */
 export const CLI_MAX_SIDE = 4096;
@@ -85,11 +84,7 @@ export const fractalCommand: Command = {
     if (out !== undefined) {
       const fb = new Framebuffer(v.width, v.height);
       colorize(counts, palette(palName, v.m), fb.color);
-      await writeOutput(
-        io,
-        out,
-        encodePng(fb, (raw) => new Uint8Array(deflateSync(raw))),
-      );
+      await writePng(io, out, fb);
     }
     if (flags.has('json')) {
       io.out(toJson({ width: v.width, height: v.height, counts }));

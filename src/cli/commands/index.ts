@@ -1,5 +1,6 @@
-// The icg commands: one small module each, over the core only. Add a command by adding it here.
-import type { Io } from '../io.ts';
+// The icg commands: one small module each, over the core only. Add a command by adding it here;
+// a command imports its type from ../command.ts and its helpers from ../shared.ts, never this list.
+import type { Command } from '../command.ts';
 import { fractalCommand } from './fractal.ts';
 import { vectorsCommand, solveCommand, barycentricCommand } from './lab1.ts';
 import { lineCommand } from './line.ts';
@@ -8,13 +9,6 @@ import { bezierCommand } from './bezier.ts';
 import { bodyCommand } from './body.ts';
 import { projectCommand } from './project.ts';
 import { renderCommand } from './render.ts';
-
-export interface Command {
-  name: string;
-  /** One line: name and arguments. */
-  usage: string;
-  run(args: string[], io: Io): void | Promise<void>;
-}
 
 export const commands: Command[] = [
   vectorsCommand,

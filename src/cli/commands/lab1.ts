@@ -4,7 +4,7 @@ import { solveThreeEquations } from '../../math/solve.ts';
 import { barycentric } from '../../math/barycentric.ts';
 import { formatNumber, tidy } from '../../math/common.ts';
 import { parseArgs, numbers, toJson, InputError } from '../args.ts';
-import type { Command } from './index.ts';
+import type { Command } from '../command.ts';
 
 const vec = (v: number[]) => `(${v.map((x) => formatNumber(x, 10)).join(', ')})`;
 const matLines = (m: number[][]) => m.map((r) => '  [' + r.map((x) => formatNumber(x, 10).padStart(12)).join(' ') + ' ]').join('\n');

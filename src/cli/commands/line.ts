@@ -1,20 +1,12 @@
 // icg line (lab 2): the pixels of Bresenham's line, as text, JSON or a PNG.
-import { deflateSync } from 'node:zlib';
 import { bresenham } from '../../raster/line.ts';
 import { bresenhamFloat, floatProcedureLimit } from '../../raster/line-float.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
-import { encodePng } from '../../raster/png.ts';
 import { BLACK, WHITE } from '../../raster/color.ts';
-import { parseArgs, numbers, size, toJson, InputError } from '../args.ts';
-import { checkOutput, writeOutput, type Io } from '../io.ts';
-import type { Command } from './index.ts';
-
-/** Largest |coordinate| accepted (a line has at most 2·LIMIT + 1 pixels). */
-export const COORD_LIMIT = 100000;
-/** Largest side of a PNG the command writes. */
-export const PNG_LIMIT = 8192;
-
-export const deflate = (raw: Uint8Array): Uint8Array => new Uint8Array(deflateSync(raw));
+import { parseArgs, numbers, toJson, InputError } from '../args.ts';
+import { checkOutput } from '../io.ts';
+import { COORD_LIMIT, pngSize, writePng } from '../shared.ts';
+import type { Command } from '../command.ts';
 
 /** Whole-number coordinates within ±COORD_LIMIT. */
 export function pixelCoordinates(texts: string[], count: number, what: string): number[] {
@@ -25,22 +17,6 @@ export function pixelCoordinates(texts: string[], count: number, what: string): 
     if (Math.abs(x) > COORD_LIMIT) throw new InputError(`${what}: coordinate #${i + 1} (${x}) is out of range ±${COORD_LIMIT}`);
   });
   return v;
-}
-
-/** The PNG size: --size, or just large enough for pixels (0,0) … (maxX, maxY). */
-export function pngSize(flag: string | true | undefined, maxX: number, maxY: number): [number, number] {
-  if (typeof flag === 'string') return size(flag, PNG_LIMIT);
-  const w = Math.ceil(maxX) + 1,
-    h = Math.ceil(maxY) + 1;
-  if (w < 1 || h < 1)
-    throw new InputError('the drawing lies left of or below pixel (0,0): give --size WxH (the PNG shows pixels from (0,0))');
-  if (w > PNG_LIMIT || h > PNG_LIMIT)
-    throw new InputError(`a PNG of ${w}×${h} is too large: give --size WxH (each side up to ${PNG_LIMIT})`);
-  return [w, h];
-}
-
-export async function writePng(io: Io, path: string, fb: Framebuffer): Promise<void> {
-  await writeOutput(io, path, encodePng(fb, deflate));
 }
 
 export const lineCommand: Command = {

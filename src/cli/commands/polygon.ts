@@ -6,9 +6,9 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba, BLACK, WHITE } from '../../raster/color.ts';
 import { formatNumber } from '../../math/common.ts';
 import { parseArgs, pointList, tuple, toJson, InputError, UsageError } from '../args.ts';
-import { COORD_LIMIT, pngSize, writePng } from './line.ts';
+import { COORD_LIMIT, pngSize, writePng } from '../shared.ts';
 import { checkOutput } from '../io.ts';
-import type { Command } from './index.ts';
+import type { Command } from '../command.ts';
 
 const FILL = rgba(120, 170, 240);
 /** Most vertices accepted: the convexity test is O(n²) (85 ms at 2000 on the build machine; the page allows 64). */

@@ -10,8 +10,9 @@ import { viewTransform, perspective, matrixRows } from '../../view/transform.ts'
 import { projectScenePoints } from '../../view/project.ts';
 import { formatNumber, tidy } from '../../math/common.ts';
 import { parseArgs, tuple, pointList, toJson, InputError, UsageError } from '../args.ts';
-import { readTextFile, shownName } from './body.ts';
-import type { Command } from './index.ts';
+import { shownName } from '../io.ts';
+import { readTextFile } from '../shared.ts';
+import type { Command } from '../command.ts';
 
 export const projectCommand: Command = {
   name: 'project',

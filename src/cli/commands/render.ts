@@ -17,10 +17,9 @@ import {
 import { defaultLighting } from '../../shading/illumination.ts';
 import { parseArgs, tuple, size, num, toJson, InputError, UsageError } from '../args.ts';
 import { formatNumber } from '../../math/common.ts';
-import { loadBodyArg } from './body.ts';
-import { writePng } from './line.ts';
+import { loadBodyArg, writePng } from '../shared.ts';
 import { checkOutput } from '../io.ts';
-import type { Command } from './index.ts';
+import type { Command } from '../command.ts';
 
 const BACK = ['angle', 'plane', 'projection', 'off'] as const;
 const fmt = (v: readonly number[]) => v.map((x) => formatNumber(x, 6)).join(', ');

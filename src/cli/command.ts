@@ -1,0 +1,10 @@
+// What every icg command is. The commands import this (never commands/index.ts, which lists them),
+// so the list and the commands form no import circle.
+import type { Io } from './io.ts';
+
+export interface Command {
+  name: string;
+  /** One line: name and arguments. */
+  usage: string;
+  run(args: string[], io: Io): void | Promise<void>;
+}
