@@ -1,5 +1,6 @@
-// src/ui/obj-store.ts against a small in-memory IndexedDB (the real one is exercised in
-// tests/e2e/a11y-labs456.spec.ts) and without any: it fails soft, never throws or rejects.
+// src/ui/obj-store.ts against a small in-memory IndexedDB (the real one is exercised by the
+// dropped-OBJ tests of tests/e2e/body, projection and bezier.spec.ts) and without any: it fails
+// soft, never throws or rejects.
 import { describe, it, expect, vi, afterEach } from 'vitest';
 
 type Store = Map<unknown, unknown>;
