@@ -9,7 +9,7 @@ import type { SceneBody, SceneOptions } from '../shading/render.ts';
 import { glMatrices } from '../view/gl-matrices.ts';
 import { makeViewport } from '../view/viewport.ts';
 import { eyeDistance, viewTransform } from '../view/transform.ts';
-import { NO_EDGE } from '../geometry/body.ts';
+import { NO_EDGE } from '../geometry/body-shape.ts';
 import { red, green, blue } from '../raster/color.ts';
 
 const MODE = { wire: 0, flat: 1, gouraud: 2, phong: 3 } as const;

@@ -5,7 +5,7 @@
 import type { Framebuffer } from '../raster/framebuffer.ts';
 import { drawLine } from '../raster/line.ts';
 import type { Body } from '../geometry/body.ts';
-import { NO_EDGE } from '../geometry/body.ts';
+import { NO_EDGE } from '../geometry/body-shape.ts';
 import { nearPlane, transformVertices, toEye } from './project.ts';
 import { pixelX, pixelY, type Viewport } from './viewport.ts';
 

@@ -1,7 +1,8 @@
 // icg body FILE|NAME (lab 4): counts, plane equations in face order (outward), convexity and the
 // verdict of the point-in-body test for --test (default: the body's centre).
 import { MAX_OBJ_BYTES } from '../../formats/obj.ts';
-import { pointInBody, bodyProblem } from '../../geometry/body.ts';
+import { bodyProblem } from '../../geometry/body.ts';
+import { pointInBody } from '../../geometry/inside.ts';
 import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { parseUpAxis, withUpAxis } from '../../geometry/up-axis.ts';
 import { formatNumber } from '../../math/common.ts';

@@ -1,7 +1,8 @@
 // icg render FILE|NAME (lab 7): the body placed into [−1, 1] (7.2), seen from the eye through T and
 // P of lab 5, rear faces removed, drawn as a wireframe or shaded (constant, Gouraud, Phong) with
 // a z-buffer by our rasterizer, written as a PNG.
-import { normalizeBody, pointInBody } from '../../geometry/body.ts';
+import { normalizeBody } from '../../geometry/body.ts';
+import { pointInBody } from '../../geometry/inside.ts';
 import { parseUpAxis, withUpAxis } from '../../geometry/up-axis.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';

@@ -12,7 +12,8 @@ import {
   type BezierMethod,
 } from '../../geometry/bezier.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody, type BodyName } from '../../geometry/bodies.ts';
-import { normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { normalizeBody, type Body } from '../../geometry/body.ts';
+import { pointInBody } from '../../geometry/inside.ts';
 import { parsePointList } from '../../formats/scene.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';

@@ -1,7 +1,8 @@
 // Lab 4, #/body: a body from an OBJ file (assignment 4.10). Choose a bundled body or drop an .obj;
 // see its counts, orientation and convexity, the plane equation of every face (step 2), test a
 // point V (4.12/4.13 for a convex body, ray casting otherwise) and see the body drawn with z = 0.
-import { pointInBody, type Body } from '../../geometry/body.ts';
+import { type Body } from '../../geometry/body.ts';
+import { pointInBody } from '../../geometry/inside.ts';
 import { orientBody, type Orientation } from '../../geometry/orient.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { formatNumber } from '../../math/common.ts';

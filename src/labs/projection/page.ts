@@ -3,7 +3,8 @@
 // gl-matrix lookAt + perspective matched to our H and viewport; the page prints the largest
 // distance in pixels between the two projections. Drag to orbit the eye, wheel to move it.
 import { parseScene, DEFAULT_SCENE, MAX_SCENE_COORD } from '../../formats/scene.ts';
-import { normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { normalizeBody, type Body } from '../../geometry/body.ts';
+import { pointInBody } from '../../geometry/inside.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { formatNumber } from '../../math/common.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';

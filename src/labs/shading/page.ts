@@ -2,7 +2,8 @@
 // faces removed by one of the three tests (all three counted), drawn as a wireframe or shaded —
 // constant, Gouraud, Phong — by our rasterizer with a z-buffer; beside it WebGL draws the same
 // scene with gl-matrix lookAt + perspective, and a third panel shows where the two differ.
-import { normalizeBody, pointInBody, type Body } from '../../geometry/body.ts';
+import { normalizeBody, type Body } from '../../geometry/body.ts';
+import { pointInBody } from '../../geometry/inside.ts';
 import { orientBody, type Orientation } from '../../geometry/orient.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';

@@ -1,6 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { parseObj } from '../../../src/formats/obj.ts';
-import { createBody, normalizeBody, pointInBody, bodyProblem, type Body } from '../../../src/geometry/body.ts';
+import { createBody, normalizeBody, bodyProblem, type Body } from '../../../src/geometry/body.ts';
+import { pointInBody } from '../../../src/geometry/inside.ts';
 import { CUBE_OBJ, BODY_NAMES, loadBundledBody } from '../../../src/geometry/bodies.ts';
 import { expectClose } from '../../test-utils.ts';
 
@@ -173,7 +174,7 @@ describe('pointInBody', () => {
 
 describe('convexity of large bodies (local test)', () => {
   it('a finely subdivided sphere is convex, the same with one vertex pushed in is not, two spheres are not', async () => {
-    const { EXACT_CONVEXITY_BUDGET } = await import('../../../src/geometry/body.ts');
+    const { EXACT_CONVEXITY_BUDGET } = await import('../../../src/geometry/body-shape.ts');
     const ico = await loadBundledBody('icosphere');
     // subdivide the icosphere until faces × vertices exceeds the exact budget
     const v = Array.from(ico.vertices);

@@ -1,6 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { yUpToZUp, withUpAxis } from '../../../src/geometry/up-axis.ts';
-import { createBody, pointInBody } from '../../../src/geometry/body.ts';
+import { createBody } from '../../../src/geometry/body.ts';
+import { pointInBody } from '../../../src/geometry/inside.ts';
 import { parseObj } from '../../../src/formats/obj.ts';
 
 /** A y-up box 0.2 × 1 × 0.2 standing on y = 0, triangles counter-clockwise seen from outside. */
