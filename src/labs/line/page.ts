@@ -12,6 +12,7 @@ import type { PageContext } from '../types.ts';
 import { createGlLine } from '../../gl/window.ts';
 import { compareLines, type LineComparison } from '../../raster/diff.ts';
 import { canvasKeys } from '../../ui/canvas-keys.ts';
+import { attachDrag } from '../../ui/drag.ts';
 
 export const WIDTH = 400,
   HEIGHT = 250;
@@ -323,73 +324,46 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   });
 
   // Pointer: press at V1, drag, release at V2; pressing on an end point drags that end point.
-  let drag: 'v1' | 'v2' | null = null;
   const clampX = (x: number) => Math.max(0, Math.min(WIDTH - 1, x)),
     clampY = (y: number) => Math.max(0, Math.min(HEIGHT - 1, y));
-  const near = (e: PointerEvent, x: number, y: number) => {
-    const r = view.canvas.getBoundingClientRect();
-    const [cx, cy] = view.pixelCentre(x, y);
-    return Math.hypot(e.clientX - r.left - cx, e.clientY - r.top - cy) <= Math.max(8, view.zoom * 1.5);
-  };
   const syncFields = () => {
     fields.x1.set(p.x1);
     fields.y1.set(p.y1);
     fields.x2.set(p.x2);
     fields.y2.set(p.y2);
   };
-  view.canvas.addEventListener(
-    'pointerdown',
-    (e) => {
-      if (e.button !== 0) return;
-      const q = view.toPixel(e);
-      if (!q.inside) return;
-      if (near(e, p.x2, p.y2)) drag = 'v2';
-      else if (near(e, p.x1, p.y1)) drag = 'v1';
-      else {
-        drag = 'v2';
-        p.x1 = q.x;
-        p.y1 = q.y;
-        p.x2 = q.x;
-        p.y2 = q.y;
+  attachDrag<'v1' | 'v2'>(view.canvas, {
+    signal: ctx.signal,
+    cursor: { idle: 'crosshair' },
+    grab: ({ x, y, event }) => {
+      const q = view.toPixel(event);
+      if (!q.inside) return null;
+      const ends = [view.pixelCentre(p.x2, p.y2), view.pixelCentre(p.x1, p.y1)];
+      const r = Math.max(8, view.zoom * 1.5);
+      const i = ends.findIndex(([cx, cy]) => Math.hypot(cx - x, cy - y) <= r); // V2 first, as before
+      const drag = i === 1 ? 'v1' : 'v2';
+      if (i < 0) {
+        p.x1 = p.x2 = q.x;
+        p.y1 = p.y2 = q.y;
       }
       sel = drag; // the arrow keys go on with the end point last dragged
-      view.canvas.setPointerCapture(e.pointerId);
-      view.canvas.style.cursor = 'grabbing';
       syncFields();
       render();
-      e.preventDefault();
+      event.preventDefault();
+      return drag;
     },
-    { signal: ctx.signal },
-  );
-  view.canvas.addEventListener(
-    'pointermove',
-    (e) => {
-      if (!drag) return;
-      const q = view.toPixel(e);
+    move: (drag, { event }) => {
+      const q = view.toPixel(event);
       const x = clampX(q.x),
         y = clampY(q.y);
-      if (drag === 'v1') {
-        if (x === p.x1 && y === p.y1) return;
-        p.x1 = x;
-        p.y1 = y;
-      } else {
-        if (x === p.x2 && y === p.y2) return;
-        p.x2 = x;
-        p.y2 = y;
-      }
+      if (x === p[drag === 'v1' ? 'x1' : 'x2'] && y === p[drag === 'v1' ? 'y1' : 'y2']) return;
+      if (drag === 'v1') [p.x1, p.y1] = [x, y];
+      else [p.x2, p.y2] = [x, y];
       syncFields();
       render();
     },
-    { signal: ctx.signal },
-  );
-  const end = () => {
-    if (!drag) return;
-    drag = null;
-    view.canvas.style.cursor = 'crosshair';
-    save();
-  };
-  view.canvas.addEventListener('pointerup', end, { signal: ctx.signal });
-  view.canvas.addEventListener('pointercancel', end, { signal: ctx.signal });
+    end: () => save(),
+  });
 
   // Keys on the canvas: 1 / 2 (or Space, which toggles) pick the end point, arrows move it.
   let sel: 'v1' | 'v2' = 'v2';

@@ -15,6 +15,7 @@ import { parseNumberList } from '../../formats/numlist.ts';
 import type { PageContext } from '../types.ts';
 import { createGlFill } from '../../gl/window.ts';
 import { canvasKeys, drawKeyboardCursor } from '../../ui/canvas-keys.ts';
+import { attachDrag, nearestHandle } from '../../ui/drag.ts';
 import { vertexFileControls } from './file-ui.ts';
 import './polygon.css';
 import { edgeTable } from './table.ts';
@@ -526,68 +527,46 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   });
 
   // Pointer and keys --------------------------------------------------------------------------
-  let drag = -1;
-  const hit = (e: { clientX: number; clientY: number }): number => {
-    const r = view.canvas.getBoundingClientRect();
-    const rad = Math.max(8, view.zoom * 2);
-    let best = -1,
-      bd = Infinity;
-    p.pts.forEach(([x, y], i) => {
-      const [cx, cy] = view.pixelCentre(x, y);
-      const d = Math.hypot(e.clientX - r.left - cx, e.clientY - r.top - cy);
-      if (d <= rad && d < bd) {
-        best = i;
-        bd = d;
-      }
-    });
-    return best;
-  };
-  view.canvas.addEventListener(
-    'pointerdown',
-    (e) => {
-      if (e.button !== 0) return;
-      const q = view.toPixel(e);
-      if (!q.inside) return;
+  const hit = (x: number, y: number): number =>
+    nearestHandle(
+      p.pts.map(([px, py]) => view.pixelCentre(px, py)),
+      x,
+      y,
+      Math.max(8, view.zoom * 2),
+    );
+  attachDrag<number>(view.canvas, {
+    signal: ctx.signal,
+    cursor: { idle: 'crosshair' },
+    grab: ({ x, y, event }) => {
+      const q = view.toPixel(event);
+      if (!q.inside) return null;
       view.canvas.focus({ preventScroll: true });
       cur[0] = q.x;
       cur[1] = q.y; // the keyboard cursor continues from the last click
-      if (e.shiftKey || p.mode === 'test') {
+      if (event.shiftKey || p.mode === 'test') {
         p.tx = q.x;
         p.ty = q.y;
         save();
         render();
-        return;
+        return null;
       }
-      const i = hit(e);
+      const i = hit(x, y);
       if (i === 0 && !p.closed && p.pts.length >= 3) {
         closePolygon();
-        return;
+        return null;
       }
-      if (i >= 0) {
-        drag = i;
-        view.canvas.setPointerCapture(e.pointerId);
-        view.canvas.style.cursor = 'grabbing';
-        return;
+      if (i >= 0) return i;
+      if (p.closed) hint.textContent = 'The polygon is closed: drag a vertex, Shift-click to move V, or Clear to start a new one.';
+      else if (p.pts.length >= MAX_VERTICES) hint.textContent = `At most ${MAX_VERTICES} vertices.`;
+      else {
+        p.pts = [...p.pts, [q.x, q.y]];
+        save();
+        render();
       }
-      if (p.closed) {
-        hint.textContent = 'The polygon is closed: drag a vertex, Shift-click to move V, or Clear to start a new one.';
-        return;
-      }
-      if (p.pts.length >= MAX_VERTICES) {
-        hint.textContent = `At most ${MAX_VERTICES} vertices.`;
-        return;
-      }
-      p.pts = [...p.pts, [q.x, q.y]];
-      save();
-      render();
+      return null;
     },
-    { signal: ctx.signal },
-  );
-  view.canvas.addEventListener(
-    'pointermove',
-    (e) => {
-      if (drag < 0) return;
-      const q = view.toPixel(e);
+    move: (drag, { event }) => {
+      const q = view.toPixel(event);
       const x = Math.max(0, Math.min(WIDTH - 1, q.x)),
         y = Math.max(0, Math.min(HEIGHT - 1, q.y));
       if (p.pts[drag][0] === x && p.pts[drag][1] === y) return;
@@ -595,16 +574,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       p.step = -1;
       render();
     },
-    { signal: ctx.signal },
-  );
-  const end = () => {
-    if (drag < 0) return;
-    drag = -1;
-    view.canvas.style.cursor = 'crosshair';
-    save();
-  };
-  view.canvas.addEventListener('pointerup', end, { signal: ctx.signal });
-  view.canvas.addEventListener('pointercancel', end, { signal: ctx.signal });
+    end: () => save(),
+  });
   view.canvas.addEventListener('dblclick', () => closePolygon(), { signal: ctx.signal });
   // Keys on the page outside any control (as before): Enter closes, Backspace removes the last vertex.
   window.addEventListener(
