@@ -224,6 +224,9 @@ test('a body not consistently wound is shown oriented (as the consistent file), 
   const drawn = await page.locator('#stat-drawn').textContent();
   await page.locator('#shading-file').setInputFiles({ name: 'temple.obj', mimeType: 'text/plain', buffer: Buffer.from(TEMPLE) });
   await expect(page.locator('#stat-body')).toContainText('temple.obj');
+  // an opened file is taken as y-up (the up axis); this one is z-up as the cube, so it is shown as the file says
+  ({ n } = await compared(page, n));
+  await page.locator('#shading-up').selectOption('z');
   ({ n, share } = await compared(page, n));
   await expect(page.locator('#shading-orient')).toBeChecked();
   await expect(page.locator('#stat-body')).toContainText('3 faces turned');

@@ -11,7 +11,7 @@ import {
   flatPoints,
   type BezierMethod,
 } from '../../geometry/bezier.ts';
-import { BODY_NAMES, isBodyName, loadBundledBody, type BodyName } from '../../geometry/bodies.ts';
+import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { normalizeBody, type Body } from '../../geometry/body.ts';
 import { pointInBody } from '../../geometry/inside.ts';
 import { parsePointList } from '../../formats/scene.ts';
@@ -21,10 +21,7 @@ import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, numberField, select, checkbox, button } from '../../ui/dom.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
 import { canvasKeys } from '../../ui/canvas-keys.ts';
-import { fileOption } from '../../ui/file-option.ts';
-import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../formats/obj-build.ts';
-import { loadObjBody } from '../../ui/obj-load.ts';
-import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
+import { bodySource } from '../../ui/body-source.ts';
 import { readParams, writeParams } from '../../formats/params.ts';
 import type { PageContext } from '../types.ts';
 import { EditorView, type EditorScene } from './editor-view.ts';
@@ -63,7 +60,6 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   let selected: number | null = null;
   let body: Body | null = null;
   let bodyLabel = '';
-  let bodyGen = 0;
   const cam: Camera = { eye: new Float64Array(3), gaze: new Float64Array(3) };
 
   const save = () => ctx.setQuery(writeParams(schema, { ...p, t: Math.round(p.t * 1e4) / 1e4 }));
@@ -115,6 +111,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   });
   camView.canvas.id = 'camera-view';
   const camStatus = h('p', { class: 'mono small-status', id: 'camera-status' });
+  const bodyMessage = h('div', { id: 'bezier-body-message' });
   const diffOut = h('output', { id: 'max-diff', class: 'mono' });
   const degreeOut = h('span', { id: 'degree', class: 'muted' });
 
@@ -164,13 +161,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     'body',
     BODY_NAMES.map((n) => [n, n] as [string, string]),
     p.body,
-    (v) => {
-      if (isBodyName(v)) {
-        p.body = v;
-        save();
-        void loadBody();
-      }
-    },
+    (v) => source.choose(v),
   );
   const panel = pointsPanel({
     getPoints: () => p.pts,
@@ -193,19 +184,25 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
 
   const flightSection = h('section', { class: 'panel', id: 'flight' });
   const editorSection = h('section', { class: 'panel', id: 'editor' });
-  const bodyDrop = attachFileDrop(
-    flightSection,
-    (name, text) => {
-      void bodyFromText(name, text, false);
+  const source = bodySource({
+    p,
+    key: 'body',
+    save,
+    select: bodySelect.querySelector('select')!,
+    dropTarget: flightSection,
+    picker: { label: 'Open an OBJ body…', accept: '.obj' },
+    message: bodyMessage,
+    slot: 'bezier',
+    fallback: 'cube',
+    signal,
+    onBody: (b, info) => {
+      if (b)
+        setBody(
+          normalizeBody(b),
+          info.file ? `${info.name} (${info.restored ? 'your last file, kept in this browser' : 'opened'})` : info.name,
+        );
     },
-    {
-      accept: '.obj',
-      label: 'Open an OBJ body…',
-      maxBytes: MAX_PAGE_OBJ_BYTES,
-      onError: (m) => ctx.notice(m, 'error'),
-      signal,
-    },
-  );
+  });
   // A point-list file dropped on the editor is the new control polygon, as in the points panel.
   attachFileDrop(editorSection, (name, text) => panel.applyText(text, `“${name}”`), {
     maxBytes: 4 * 1024 * 1024,
@@ -216,7 +213,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
     h('h1', { text: 'Lab 6: Bezier curves and a camera flight' }),
     h('p', {
       class: 'lead',
-      text: 'Click in the top view to add a control point, drag a point to move it (its height in the side view), Delete or Backspace removes the selected one; with the keyboard, Tab to a view, [ ] select, arrows nudge, Enter adds at the cursor, Space plays. The curve is sampled for t = 0, step, …, 1 by the chosen method; the camera flies along it.',
+      text: 'Click in the top view to add a control point, drag a point to move it (its height in the side view), Delete or Backspace removes the selected one; with the keyboard, Tab to a view and use the keys listed under “About this lab”. The curve is sampled for t = 0, step, …, 1 by the chosen method; the camera flies along it.',
     }),
     h(
       'div',
@@ -259,6 +256,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
         flightSection,
         h('h2', { text: 'Camera flight' }),
         camView.element,
+        bodyMessage,
         camStatus,
         h('div', { class: 'transport' }, playBtn, h('label', { class: 'field' }, h('span', { text: 't' }), scrub), tOut),
         h(
@@ -290,7 +288,7 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
         ),
         fixedFields('gaze', 'gaze while the eye moves'),
         fixedFields('eye', 'eye while the gaze moves'),
-        h('div', { class: 'body-row' }, bodySelect, bodyDrop.picker, h('span', { class: 'muted', text: 'or drop an .obj here' })),
+        h('div', { class: 'body-row' }, bodySelect, source.el, h('span', { class: 'muted', text: 'or drop an .obj here' })),
       ),
     ),
     panel.element,
@@ -416,69 +414,6 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
   }
 
   // --- body ---------------------------------------------------------------------------------
-  async function loadBody(): Promise<void> {
-    if (p.body === 'file') return restoreBody();
-    const gen = ++bodyGen;
-    camStatus.textContent = `loading the ${p.body}…`;
-    try {
-      const b = normalizeBody(await loadBundledBody(p.body as BodyName));
-      if (gen !== bodyGen || signal.aborted) return;
-      const sel = bodySelect.querySelector('select')!;
-      fileOption(sel, null);
-      sel.value = p.body;
-      setBody(b, p.body);
-    } catch (e) {
-      if (gen === bodyGen) ctx.notice(`Cannot load the body ${p.body}: ${(e as Error).message}.`, 'error');
-    }
-  }
-  /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
-  async function bodyFromText(name: string, text: string, restored: boolean) {
-    const gen = ++bodyGen;
-    let busy: HTMLElement | null = null;
-    const r = await loadObjBody(name, text, {
-      signal,
-      busy: (el) => {
-        busy?.remove();
-        busy = el;
-        if (el) camStatus.before(el);
-      },
-    });
-    if (gen !== bodyGen || signal.aborted) return;
-    if (!r.ok) {
-      if ('cancelled' in r) {
-        ctx.notice(`Reading “${name}” was cancelled; the body was not changed.`, 'info');
-        return;
-      }
-      ctx.notice(`Cannot read ${objErrorText(name, r)}.`, 'error');
-      if (restored) {
-        p.body = 'cube';
-        save();
-        void loadBody();
-      }
-      return;
-    }
-    p.body = 'file';
-    save();
-    fileOption(bodySelect.querySelector('select')!, `your file: ${name}`);
-    setBody(normalizeBody(r.body), restored ? `${name} (your last file, kept in this browser)` : `${name} (opened)`);
-    if (!restored) {
-      const kept = await saveLastObj(name, text, 'bezier');
-      if (kept !== 'saved' && !signal.aborted) ctx.notice(storeMessage(kept, name), 'warn');
-    }
-  }
-  async function restoreBody(): Promise<void> {
-    const gen = ++bodyGen;
-    camStatus.textContent = 'loading your last OBJ file…';
-    const last = await loadLastObj('bezier');
-    if (gen !== bodyGen || signal.aborted) return;
-    if (!last) {
-      ctx.notice('The link shows an opened OBJ file, but this browser does not keep one any more; showing the cube.', 'warn');
-      p.body = 'cube';
-      save();
-      return loadBody();
-    }
-    return bodyFromText(last.name, last.text, true);
-  }
   function setBody(b: Body, label: string) {
     body = b;
     bodyLabel = label;
@@ -611,5 +546,5 @@ export async function mount(root: HTMLElement, ctx: PageContext): Promise<void> 
 
   curveChanged();
   setPlaying(p.play);
-  await loadBody();
+  await source.sync();
 }

@@ -1,6 +1,7 @@
 // The lab 6 page's parameters: one plain object, stored in the URL hash.
 import { BEZIER_METHODS } from '../../geometry/bezier.ts';
 import { BODY_NAMES } from '../../geometry/bodies.ts';
+import { UP_AXES } from '../../geometry/up-axis.ts';
 import { type Schema, type Values } from '../../formats/params.ts';
 import { parseNumber } from '../../formats/number.ts';
 import { numberListParam } from '../../formats/numlist.ts';
@@ -59,6 +60,8 @@ export const schema = {
   pts: { type: 'custom', default: DEFAULT_POINTS, parse: parsePoints, format: formatPoints },
   /** A bundled body, or 'file': the last OBJ file opened on this page (kept in IndexedDB). */
   body: { type: 'enum', default: 'cube', options: [...BODY_NAMES, 'file'] },
+  /** The body's up axis (src/geometry/up-axis.ts): z as the assignment, y as OBJ files (opened files start with y). */
+  up: { type: 'enum', default: 'z', options: UP_AXES },
   method: { type: 'enum', default: 'bernstein', options: BEZIER_METHODS },
   step: { type: 'number', default: 0.01, min: 0.001, max: 1 },
   t: { type: 'number', default: 0, min: 0, max: 1 },

@@ -4,19 +4,16 @@
 import { type Body } from '../../geometry/body.ts';
 import { pointInBody } from '../../geometry/inside.ts';
 import { orientBody, type Orientation } from '../../geometry/orient.ts';
-import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
+import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { formatNumber } from '../../math/common.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, numberField, select, button, checkbox } from '../../ui/dom.ts';
 import { readParams, writeParams, type Schema, type Values } from '../../formats/params.ts';
 import { parseNumberList, formatNumberList } from '../../formats/numlist.ts';
-import { attachFileDrop } from '../../ui/file-drop.ts';
 import { canvasKeys } from '../../ui/canvas-keys.ts';
-import { fileOption } from '../../ui/file-option.ts';
-import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../formats/obj-build.ts';
-import { loadObjBody } from '../../ui/obj-load.ts';
-import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
+import { bodySource } from '../../ui/body-source.ts';
+import { UP_AXES } from '../../geometry/up-axis.ts';
 import { moveTestPoint, testStep } from './keys.ts';
 import type { PageContext } from '../types.ts';
 import { drawOrthographic, orthoViewport, type DropAxis } from '../../view/ortho.ts';
@@ -26,6 +23,8 @@ const SIZE = 420;
 
 export const schema = {
   body: { type: 'enum', default: 'cube', options: [...BODY_NAMES, 'file'] },
+  /** The body's up axis (src/geometry/up-axis.ts): z as the assignment, y as OBJ files (opened files start with y). */
+  up: { type: 'enum', default: 'z', options: UP_AXES },
   /** The test point V; "centre" = the body's centre. */
   test: {
     type: 'custom',
@@ -59,8 +58,6 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   let body: Body | null = null;
   let raw: Body | null = null; // as read; `body` is it with its faces oriented when asked
   let orientation: Orientation | null = null;
-  let fileName = '';
-  let loadToken = 0;
 
   const fb = new Framebuffer(SIZE, SIZE);
   const view = new CanvasView(fb, { label: 'the body drawn with z = 0', exportName: 'icg-body.png', zooms: [1, 2] });
@@ -71,15 +68,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const verdict = h('p', { class: 'result verdict', id: 'body-verdict' });
   const tableBox = h('div', { id: 'planes' });
 
-  const bodySelect = select('body', BODY_NAMES, p.body, (v) => {
-    if (isBodyName(v)) {
-      p.body = v;
-      p.page = 0;
-      p.test = [];
-      save();
-      load();
-    }
-  });
+  const bodySelect = select('body', BODY_NAMES, p.body, (v) => source.choose(v));
   const bodySel = bodySelect.querySelector('select')!;
   bodySel.id = 'body-select';
   const dropSelect = select(
@@ -133,20 +122,27 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   );
 
   const zone = h('div', { class: 'drop-zone row' });
-  const drop = attachFileDrop(
-    zone,
-    (name, text) => {
-      void openFile(name, text, false);
+  const source = bodySource({
+    p,
+    key: 'body',
+    save,
+    select: bodySel,
+    dropTarget: zone,
+    picker: { label: 'Open .obj…', accept: '.obj,text/plain', id: 'obj-file' },
+    message,
+    slot: 'body',
+    fallback: 'cube',
+    signal: ctx.signal,
+    onBody: (b, info) => {
+      if (!b) return;
+      if (info.fresh) {
+        p.test = [];
+        p.page = 0;
+        save();
+      }
+      setBody(b);
     },
-    {
-      accept: '.obj,text/plain',
-      maxBytes: MAX_PAGE_OBJ_BYTES,
-      label: 'Open .obj…',
-      signal: ctx.signal,
-      onError: (m) => showMessage(m),
-    },
-  );
-  drop.input.id = 'obj-file';
+  });
 
   root.append(
     h('style', { text: STYLE }),
@@ -156,9 +152,9 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       h('h1', { text: 'Lab 4: a body from an OBJ file, its planes, a point inside it' }),
       h('p', {
         class: 'lead',
-        text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). Drop an .obj file anywhere on the panel below; Tab to the drawing and the arrow keys move V.',
+        text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). Drop an .obj file anywhere on the panel below; Tab to the drawing to move V with the keys listed under “About this lab”.',
       }),
-      h('section', { class: 'panel' }, h('div', { class: 'row' }, bodySelect, drop.picker, dropSelect, orientBox), message),
+      h('section', { class: 'panel' }, h('div', { class: 'row' }, bodySelect, source.el, dropSelect, orientBox), message),
       zone,
     ),
   );
@@ -172,94 +168,6 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     ),
   );
   root.querySelector('.body-page')!.append(h('section', { class: 'panel' }, h('h2', { text: 'Plane equations of the faces' }), tableBox));
-
-  function showMessage(text: string, kind: 'error' | 'warn' | 'info' = 'error') {
-    clear(message);
-    if (text) message.append(h('div', { class: `notice ${kind}`, text }));
-  }
-
-  /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
-  async function openFile(name: string, text: string, restored: boolean) {
-    const token = ++loadToken;
-    const r = await loadObjBody(name, text, {
-      signal: ctx.signal,
-      busy: (el) => {
-        clear(message);
-        if (el) message.append(el);
-      },
-    });
-    if (token !== loadToken || ctx.signal.aborted) return;
-    if (!r.ok) {
-      if ('cancelled' in r) {
-        showMessage(`Reading ${name} was cancelled. The body was not changed.`, 'info');
-        return;
-      }
-      showMessage(`${objErrorText(name, r)}. The body was not changed.`);
-      if (restored) {
-        p.body = 'cube';
-        save();
-        load();
-      }
-      return;
-    }
-    fileName = name;
-    setBody(r.body, false);
-    fileOption(bodySel, `your file: ${name}`);
-    if (!restored) {
-      p.test = [];
-      p.page = 0;
-    }
-    p.body = 'file';
-    save();
-    const said = restored
-      ? `${name}: your last file, kept in this browser.`
-      : r.warnings.length
-        ? `${name}: ${r.warnings.join('; ')}.`
-        : `${name} loaded.`;
-    showMessage(said, r.warnings.length && !restored ? 'warn' : 'info');
-    shown();
-    if (!restored) {
-      const kept = await saveLastObj(name, text, 'body');
-      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken)
-        message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
-    }
-  }
-
-  async function restoreFile() {
-    status.textContent = 'loading your last file…';
-    const last = await loadLastObj('body');
-    if (ctx.signal.aborted || p.body !== 'file') return;
-    if (!last) {
-      ctx.notice('The link shows a dropped file, but this browser does not keep one any more; showing the cube.', 'warn');
-      p.body = 'cube';
-      p.test = [];
-      save();
-      load();
-      return;
-    }
-    void openFile(last.name, last.text, true);
-  }
-
-  function load() {
-    const name = p.body;
-    if (!isBodyName(name)) return;
-    const token = ++loadToken;
-    status.textContent = `loading ${name}…`;
-    loadBundledBody(name).then(
-      (b) => {
-        if (token !== loadToken || ctx.signal.aborted) return;
-        setBody(b, false);
-        fileName = '';
-        fileOption(bodySel, null);
-        bodySel.value = name;
-        showMessage('');
-        shown();
-      },
-      (e: unknown) => {
-        if (token === loadToken) showMessage(`The ${name} body could not be loaded: ${String(e)}`);
-      },
-    );
-  }
 
   /** The body as read; shown with its faces oriented when it is not consistently wound and "orient" is ticked. */
   function setBody(b: Body, show = true) {
@@ -285,7 +193,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   function renderFacts() {
     const b = body!;
-    status.textContent = `${fileName || b.name}: ${b.vertexCount} vertices, ${b.faceCount} faces (triangles), ${b.edges.length / 2} edges`;
+    status.textContent = `${b.name}: ${b.vertexCount} vertices, ${b.faceCount} faces (triangles), ${b.edges.length / 2} edges`;
     const v3 = (v: readonly number[]) => `(${v.map((x) => formatNumber(x, 5)).join(', ')})`;
     const yes = (x: boolean) => (x ? 'yes' : 'no');
     const o = orientation;
@@ -403,12 +311,11 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   ctx.onQueryChange((q) => {
     const next = readParams(schema, q).values as Params;
-    const bodyChanged = next.body !== p.body && next.body !== 'file';
     const orientChanged = next.orient !== p.orient;
     Object.assign(p, next);
     orientInput.checked = p.orient;
-    if (bodyChanged) load();
-    else if (raw && orientChanged) setBody(raw);
+    source.sync(); // a new body or up axis comes through onBody
+    if (raw && orientChanged) setBody(raw);
     else if (body) shown();
   });
 
@@ -446,6 +353,5 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   }
   const say = () => keys.announce(verdict.textContent ?? '');
 
-  if (p.body === 'file') void restoreFile();
-  else load();
+  source.sync();
 }

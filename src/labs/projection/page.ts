@@ -5,7 +5,7 @@
 import { parseScene, DEFAULT_SCENE, MAX_SCENE_COORD } from '../../formats/scene.ts';
 import { normalizeBody, type Body } from '../../geometry/body.ts';
 import { pointInBody } from '../../geometry/inside.ts';
-import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
+import { BODY_NAMES, isBodyName } from '../../geometry/bodies.ts';
 import { formatNumber } from '../../math/common.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
@@ -13,12 +13,9 @@ import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, numberField, select, checkbox, button } from '../../ui/dom.ts';
 import { readParams, writeParams, type Schema, type Values } from '../../formats/params.ts';
 import { parseNumberList, formatNumberList, numberListParam } from '../../formats/numlist.ts';
-import { attachFileDrop } from '../../ui/file-drop.ts';
 import { downloadText } from '../../ui/download.ts';
-import { fileOption } from '../../ui/file-option.ts';
-import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../formats/obj-build.ts';
-import { loadObjBody } from '../../ui/obj-load.ts';
-import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
+import { bodySource } from '../../ui/body-source.ts';
+import { UP_AXES } from '../../geometry/up-axis.ts';
 import { createGlLines } from '../../gl/lines.ts';
 import { glMatrices, glPixel } from '../../view/gl-matrices.ts';
 import { viewTransform, viewUp, perspective, matrixRows } from '../../view/transform.ts';
@@ -43,6 +40,8 @@ export const schema = {
   eye: numberListParam(DEFAULT.eye, MAX_SCENE_COORD),
   gaze: numberListParam(DEFAULT.gaze, MAX_SCENE_COORD),
   show: { type: 'enum', default: 'polygon', options: ['polygon', ...BODY_NAMES, 'file'] },
+  /** The body's up axis (src/geometry/up-axis.ts): z as the assignment, y as OBJ files (opened files start with y). */
+  up: { type: 'enum', default: 'z', options: UP_AXES },
   poly: {
     type: 'custom',
     default: DEFAULT.points.flat(),
@@ -93,10 +92,8 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   for (const pr of problems) ctx.notice(`The link has a bad parameter: ${pr}.`);
   const save = () => ctx.setQuery(writeParams(schema, p));
 
-  let rawBody: Body | null = null; // as loaded
-  let fileName = '';
+  let rawBody: Body | null = null; // as loaded (turned by the up axis)
   let body: Body | null = null; // as drawn (normalised when p.norm)
-  let loadToken = 0;
   let geometryKey = '';
 
   const fb = new Framebuffer(W, HGT);
@@ -138,22 +135,28 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     'draw',
     ['polygon', ...BODY_NAMES].map((s) => [s, s === 'polygon' ? 'the scene polygon' : s] as [string, string]),
     p.show,
-    (v) => {
-      p.show = v;
-      save();
-      loadShape();
-    },
+    (v) => source.choose(v),
   );
-  showSel.querySelector('select')!.id = 'show-select';
+  const showSelect = showSel.querySelector('select')!;
+  showSelect.id = 'show-select';
   const zone = h('div', { class: 'drop-zone' });
-  const sceneDrop = attachFileDrop(zone, (name, text) => openFile(name, text), {
-    accept: '.txt,.scene,.obj',
-    maxBytes: MAX_PAGE_OBJ_BYTES,
-    label: 'Open scene or .obj…',
+  const source = bodySource({
+    p,
+    key: 'show',
+    save,
+    select: showSelect,
+    dropTarget: zone,
+    picker: { label: 'Open scene or .obj…', accept: '.txt,.scene,.obj', id: 'scene-file' },
+    message,
+    slot: 'projection',
+    fallback: 'cube',
     signal: ctx.signal,
-    onError: (m) => showMessage(m),
+    onText: (name, text) => openFile(name, text),
+    onBody: (b) => {
+      rawBody = b;
+      prepareBody();
+    },
   });
-  sceneDrop.input.id = 'scene-file';
   const saveSceneBtn = button('Save scene…', () => saveScene(), {
     class: 'small',
     id: 'save-scene',
@@ -178,7 +181,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       h('h1', { text: 'Lab 5: view transformation and perspective projection' }),
       h('p', {
         class: 'lead',
-        text: 'The eye O looks at the gaze G. T = T1 T2 T3 T4 T5 (5.6) takes the scene into the eye system, P (5.10) projects it onto the plane at H = |O − G|, x_p = x_o H / z_o, y_p = y_o H / z_o (5.9). Left: our Bresenham lines; right: WebGL with gl-matrix lookAt and perspective. Drag a view to orbit the eye around G, use the wheel to move it closer or farther; or Tab to a view and use the arrow keys and + / −. A scene file or an .obj can be dropped on this page.',
+        text: 'The eye O looks at the gaze G. T = T1 T2 T3 T4 T5 (5.6) takes the scene into the eye system, P (5.10) projects it onto the plane at H = |O − G|, x_p = x_o H / z_o, y_p = y_o H / z_o (5.9). Left: our Bresenham lines; right: WebGL with gl-matrix lookAt and perspective. Drag a view to orbit the eye around G, use the wheel to move it closer or farther; or Tab to a view and use the keys listed under “About this lab”. A scene file or an .obj can be dropped on this page.',
       }),
       zone,
     ),
@@ -192,7 +195,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
         'div',
         { class: 'row' },
         showSel,
-        sceneDrop.picker,
+        source.el,
         saveSceneBtn,
         checkbox('normalise the body into [−1, 1] (7.2)', p.norm, (v) => {
           p.norm = v;
@@ -218,7 +221,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   function openFile(name: string, text: string) {
     const looksObj = /^\s*(v|f)\s/m.test(text) && /^\s*f\s/m.test(text);
     if (/\.obj$/i.test(name) || (looksObj && !/^\s*eye\s/m.test(text))) {
-      void openObj(name, text, false);
+      source.open(name, text);
       return;
     }
     const s = parseScene(text);
@@ -244,68 +247,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       return;
     }
     p.show = s.body ?? 'polygon';
+    p.up = 'z'; // a scene names a bundled body, which keeps its orientation
     save();
     syncFields();
     showMessage(`${name} loaded.`, 'info');
-    loadShape();
-  }
-
-  /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
-  async function openObj(name: string, text: string, restored: boolean) {
-    const token = ++loadToken;
-    const r = await loadObjBody(name, text, {
-      signal: ctx.signal,
-      busy: (el) => {
-        clear(message);
-        if (el) message.append(el);
-      },
-    });
-    if (token !== loadToken || ctx.signal.aborted) return;
-    if (!r.ok) {
-      if ('cancelled' in r) {
-        showMessage(`Reading ${name} was cancelled. Nothing was changed.`, 'info');
-        return;
-      }
-      showMessage(`${objErrorText(name, r)}. Nothing was changed.`);
-      if (restored) {
-        p.show = 'cube';
-        save();
-        syncFields();
-        loadShape();
-      }
-      return;
-    }
-    rawBody = r.body;
-    fileName = name;
-    p.show = 'file';
-    save();
-    syncFields();
-    showMessage(
-      restored
-        ? `${name}: your last file, kept in this browser.`
-        : `${name}: ${r.body.faceCount} faces loaded.${r.warnings.length ? ' ' + r.warnings.join('; ') + '.' : ''}`,
-      r.warnings.length && !restored ? 'warn' : 'info',
-    );
-    prepareBody();
-    if (!restored) {
-      const kept = await saveLastObj(name, text, 'projection');
-      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken)
-        message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
-    }
-  }
-
-  async function restoreFile() {
-    const last = await loadLastObj('projection');
-    if (ctx.signal.aborted || p.show !== 'file') return;
-    if (!last) {
-      ctx.notice('The link shows a dropped body, but this browser does not keep one any more; showing the cube.', 'warn');
-      p.show = 'cube';
-      save();
-      syncFields();
-      loadShape();
-      return;
-    }
-    void openObj(last.name, last.text, true);
+    void source.sync(); // a body the scene names comes through onBody
+    prepareBody(); // the new eye, gaze and polygon
   }
 
   /** The scene as a text file: eye, gaze and the polygon, or `body NAME` for a bundled body. */
@@ -313,7 +260,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     const bundled = isBodyName(p.show) ? p.show : undefined;
     const note =
       p.show === 'file'
-        ? `the page showed the dropped body ${fileName}; a scene file names only bundled bodies, so the polygon is saved`
+        ? `the page showed the dropped body ${source.fileName}; a scene file names only bundled bodies, so the polygon is saved`
         : undefined;
     downloadText('icg-scene.txt', formatScene(p.eye, p.gaze, pointsOf(p.poly), bundled, note));
   }
@@ -322,39 +269,6 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     eyeF.forEach((f, i) => f.set(p.eye[i]));
     gazeF.forEach((f, i) => f.set(p.gaze[i]));
     extentF.set(p.extent);
-    const sel = showSel.querySelector('select') as HTMLSelectElement;
-    if (p.show === 'file' && fileName) fileOption(sel, `your file: ${fileName}`);
-    else {
-      fileOption(sel, null);
-      sel.value = p.show === 'file' ? 'polygon' : p.show;
-    }
-  }
-
-  function loadShape() {
-    const name = p.show;
-    if (name === 'polygon') {
-      rawBody = null;
-      fileName = '';
-      prepareBody();
-      return;
-    }
-    if (name === 'file') {
-      if (rawBody && fileName) prepareBody();
-      else void restoreFile();
-      return;
-    }
-    if (!isBodyName(name)) return;
-    const token = ++loadToken;
-    loadBundledBody(name).then(
-      (b) => {
-        if (token === loadToken && !ctx.signal.aborted) {
-          rawBody = b;
-          fileName = '';
-          prepareBody();
-        }
-      },
-      (e: unknown) => showMessage(`The ${name} body could not be loaded: ${String(e)}`),
-    );
   }
 
   function prepareBody() {
@@ -569,16 +483,15 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   ctx.onQueryChange((q) => {
     const next = readParams(schema, q).values as Params;
-    const shapeChanged = next.show !== p.show && next.show !== 'file';
     const normChanged = next.norm !== p.norm;
     Object.assign(p, next);
     syncFields();
-    if (shapeChanged) loadShape();
-    else if (normChanged) prepareBody();
+    source.sync(); // a new body or up axis comes through onBody
+    if (normChanged) prepareBody();
     else {
       geometryKey = '';
       schedule();
     }
   });
-  loadShape();
+  source.sync();
 }

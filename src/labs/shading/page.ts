@@ -5,7 +5,7 @@
 import { normalizeBody, type Body } from '../../geometry/body.ts';
 import { pointInBody } from '../../geometry/inside.ts';
 import { orientBody, type Orientation } from '../../geometry/orient.ts';
-import { BODY_NAMES, isBodyName, loadBundledBody } from '../../geometry/bodies.ts';
+import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import { diffFramebuffers, type DiffResult } from '../../raster/diff.ts';
@@ -15,11 +15,7 @@ import { createMeshRenderer, type MeshRenderer } from '../../gl/mesh-renderer.ts
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, numberField, select, checkbox } from '../../ui/dom.ts';
 import { readParams, writeParams } from '../../formats/params.ts';
-import { attachFileDrop } from '../../ui/file-drop.ts';
-import { fileOption } from '../../ui/file-option.ts';
-import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../../formats/obj-build.ts';
-import { loadObjBody } from '../../ui/obj-load.ts';
-import { saveLastObj, loadLastObj, storeMessage } from '../../ui/obj-store.ts';
+import { bodySource } from '../../ui/body-source.ts';
 import '../../ui/canvas-keys.css';
 import type { PageContext } from '../types.ts';
 import { schema, lightingOf, type Params } from './params.ts';
@@ -63,9 +59,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   let body: Body | null = null;
   let scene: SceneBody | null = null;
-  let loadToken = 0;
-  let fileName = ''; // the user's file while it is shown
-  let fileBody: Body | null = null;
+  let bodyGen = 0; // counts the bodies shown (the eye check runs again for a new one)
   let fb = new Framebuffer(p.size, p.size, { depth: true });
   let glFb = new Framebuffer(p.size, p.size);
   let diffFb = new Framebuffer(p.size, p.size);
@@ -84,13 +78,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   const stats = statsPanel();
 
   // --- controls
-  const bodySelect = select('body', [...BODY_NAMES], p.body === 'file' ? 'bunny' : p.body, (v) => {
-    if (isBodyName(v)) {
-      p.body = v;
-      save();
-      load();
-    }
-  });
+  const bodySelect = select('body', [...BODY_NAMES], p.body === 'file' ? 'bunny' : p.body, (v) => source.choose(v));
   bodySelect.querySelector('select')!.id = 'shading-body';
   const modeSelect = select('mode', Object.entries(MODE_LABEL), p.mode, (v) => {
     p.mode = v as ShadingMode;
@@ -220,14 +208,20 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     return h('label', { class: 'field' }, h('span', { text: label }), c);
   };
   const zone = h('div', { class: 'drop-zone' });
-  const drop = attachFileDrop(zone, (name, text) => openFile(name, text), {
-    accept: '.obj,text/plain',
-    maxBytes: MAX_PAGE_OBJ_BYTES,
-    label: 'Open .obj…',
+  const source = bodySource({
+    p,
+    key: 'body',
+    save,
+    select: bodySelect.querySelector('select')!,
+    dropTarget: zone,
+    picker: { label: 'Open .obj…', accept: '.obj,text/plain', id: 'shading-file' },
+    message,
+    slot: 'shading',
+    fallback: 'bunny',
     signal: ctx.signal,
-    onError: (m) => showMessage(m),
+    maxFaces: { count: MAX_SHADING_FACES, verb: 'shades', note: ' (#/body and #/projection draw larger files as wireframes)' },
+    onBody: (b, info) => b && use(b, info.name),
   });
-  drop.input.id = 'shading-file';
 
   const glFigure = h('figure', {}, h('figcaption', { text: 'WebGL: gl-matrix lookAt + perspective, GLSL shading' }), glBox);
   zone.append(
@@ -247,12 +241,12 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       h('h1', { text: 'Lab 7: back faces, constant, Gouraud and Phong shading' }),
       h('p', {
         class: 'lead',
-        text: 'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit; drag the yellow light marker to swing the light around the body (at the centre of the image it shines from the eye, on the dashed circle from the side, out at the corners from behind: the marker is then hollow); use the wheel to zoom; drop an .obj file on the images. Keyboard: Tab to our image, then arrows orbit, Shift + arrows swing the light, + / − zoom, 1–4 the mode, B the rear-face removal, Z the z-buffer.',
+        text: 'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit; drag the yellow light marker to swing the light around the body (at the centre of the image it shines from the eye, on the dashed circle from the side, out at the corners from behind: the marker is then hollow); use the wheel to zoom; drop an .obj file on the images. Keyboard: Tab to our image; the keys are listed under “About this lab”.',
       }),
       h(
         'section',
         { class: 'panel' },
-        h('div', { class: 'row' }, bodySelect, drop.picker, modeSelect, bfSelect, sizeSelect),
+        h('div', { class: 'row' }, bodySelect, source.el, modeSelect, bfSelect, sizeSelect),
         h('div', { class: 'row' }, ...toggles),
         h('div', {}, ...eyeF.map((f) => f.el), ...gazeF.map((f) => f.el)),
         h('div', {}, ...lightF.map((f) => f.el), colourInput('colour', 'body colour'), colourInput('lightColour', 'light colour')),
@@ -519,7 +513,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     lastEyeKey = '';
   function eyeCheck(viewError: string | null) {
     let text = viewError ? `The view cannot be built: ${viewError}.` : '';
-    const key = `${p.eye.join(',')}|${loadToken}`;
+    const key = `${p.eye.join(',')}|${bodyGen}`;
     if (!text && key === lastEyeKey) return; // the eye has not moved
     lastEyeKey = text ? '' : key;
     // outside the bounding box is outside the body: the ray casting (ms for the bunny) only inside it
@@ -539,6 +533,7 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   let rawBody: Body | null = null,
     rawLabel = '';
   function use(b: Body, label: string) {
+    bodyGen++;
     rawBody = b;
     rawLabel = label;
     let orientation: Orientation | null = null;
@@ -548,101 +543,6 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
     mesh?.setBody(scene);
     stats.setBody(label, body, orientation, rawBody.consistent);
     changed();
-  }
-
-  function openFile(name: string, text: string) {
-    void openObj(name, text, false);
-  }
-
-  /** A user's OBJ text (dropped, picked, or restored from IndexedDB after a reload). */
-  async function openObj(name: string, text: string, restored: boolean) {
-    const token = ++loadToken;
-    const r = await loadObjBody(name, text, {
-      signal: ctx.signal,
-      busy: (el) => {
-        clear(message);
-        if (el) message.append(el);
-      },
-    });
-    if (token !== loadToken || ctx.signal.aborted) return;
-    const refuse = (why: string) => {
-      showMessage(`${why}. The body was not changed.`);
-      if (restored || !scene) {
-        p.body = 'bunny';
-        save();
-        load();
-      } // nothing else to show
-    };
-    if (!r.ok) {
-      if ('cancelled' in r) {
-        showMessage(`Reading ${name} was cancelled. The body was not changed.`, 'info');
-        if (!scene) load();
-        return;
-      }
-      refuse(objErrorText(name, r));
-      return;
-    }
-    if (r.body.faceCount > MAX_SHADING_FACES) {
-      refuse(
-        `${name}: it has ${r.body.faceCount.toLocaleString('en')} triangles; this page shades at most ${MAX_SHADING_FACES.toLocaleString('en')} so that it stays responsive (#/body and #/projection draw larger files as wireframes)`,
-      );
-      return;
-    }
-    fileName = name;
-    fileBody = r.body;
-    p.body = 'file';
-    fileOption(bodySelect.querySelector('select') as HTMLSelectElement, `your file: ${name}`);
-    use(r.body, name);
-    showMessage(
-      restored ? `${name}: your last file, kept in this browser.` : r.warnings.length ? `${name}: ${r.warnings.join('; ')}.` : '',
-      restored ? 'info' : 'warn',
-    );
-    if (!restored) {
-      const kept = await saveLastObj(name, text, 'shading');
-      if (kept !== 'saved' && !ctx.signal.aborted && token === loadToken)
-        message.append(h('div', { class: 'notice warn', text: storeMessage(kept, name) }));
-    }
-  }
-
-  /** The link says body=file: the last file kept in this browser, or the bunny with a notice. */
-  async function restoreFile() {
-    const token = ++loadToken;
-    const last = await loadLastObj('shading');
-    if (ctx.signal.aborted || token !== loadToken || p.body !== 'file') return;
-    if (!last) {
-      ctx.notice('The link shows a dropped body, but this browser does not keep one any more; showing the bunny.', 'warn');
-      p.body = 'bunny';
-      save();
-      load();
-      return;
-    }
-    void openObj(last.name, last.text, true);
-  }
-
-  function load() {
-    const name = p.body;
-    const sel = bodySelect.querySelector('select') as HTMLSelectElement;
-    if (name === 'file') {
-      if (fileBody && fileName) {
-        fileOption(sel, `your file: ${fileName}`);
-        use(fileBody, fileName);
-      } else void restoreFile();
-      return;
-    }
-    if (!isBodyName(name)) return;
-    fileOption(sel, null);
-    sel.value = name;
-    fileName = '';
-    fileBody = null;
-    const token = ++loadToken;
-    loadBundledBody(name).then(
-      (b) => {
-        if (token === loadToken && !ctx.signal.aborted) use(b, name);
-      },
-      (e: unknown) => {
-        if (token === loadToken) showMessage(`The ${name} body could not be loaded: ${String(e)}`);
-      },
-    );
   }
 
   function resize() {
@@ -656,7 +556,6 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
 
   ctx.onQueryChange((q) => {
     const next = readParams(schema, q).values as Params;
-    const bodyChanged = next.body !== p.body;
     const sizeChanged = next.size !== p.size;
     const glChanged = next.gl !== p.gl;
     const orientChanged = next.orient !== p.orient;
@@ -667,13 +566,13 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
       resize();
       (sizeSelect.querySelector('select') as HTMLSelectElement).value = String(p.size);
     }
-    if (bodyChanged) load();
-    else if (orientChanged && rawBody) use(rawBody, rawLabel);
+    void source.sync(); // a new body or up axis comes through onBody
+    if (orientChanged && rawBody) use(rawBody, rawLabel);
     else changed();
   });
 
   setupGl();
-  load();
+  void source.sync();
 }
 
 const round3 = (x: number): number => Math.round(x * 1000) / 1000 + 0;

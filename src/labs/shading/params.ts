@@ -1,5 +1,6 @@
 // The lab 7 page's parameters: one plain object, stored in the URL hash.
 import { BODY_NAMES } from '../../geometry/bodies.ts';
+import { UP_AXES } from '../../geometry/up-axis.ts';
 import { SHADING_MODES, DEFAULT_HALF_EXTENT } from '../../shading/render.ts';
 import { lightAtHandle } from '../../shading/light-sphere.ts';
 import { defaultLighting, type Lighting } from '../../shading/illumination.ts';
@@ -25,6 +26,8 @@ const point = (def: number[]) => {
 
 export const schema = {
   body: { type: 'enum', default: 'bunny', options: [...BODY_NAMES, 'file'] },
+  /** The body's up axis (src/geometry/up-axis.ts): z as the assignment, y as OBJ files (opened files start with y). */
+  up: { type: 'enum', default: 'z', options: UP_AXES },
   mode: { type: 'enum', default: 'gouraud', options: SHADING_MODES },
   eye: point(PAGE_EYE),
   gaze: point([0, 0, 0]),
