@@ -5,10 +5,8 @@
 // IndexedDB (private mode, Node, a blocked or broken database) save resolves 'unavailable', load
 // resolves null, and nothing throws or rejects.
 //
-// Use on a page (three lines):
-//   import { saveLastObj, loadLastObj } from '../../ui/obj-store.ts';
-//   after a file parsed:     void saveLastObj(name, text, 'shading');
-//   on mount with the flag:  const last = await loadLastObj('shading'); if (last) openFile(last.name, last.text);
+// Pages do not call it themselves: the body source (body-source.ts) keeps a file after it parsed
+// and brings it back for a link that says `<key>=file`, with the page's route as the slot.
 
 const DB_NAME = 'icg-lab';
 const STORE = 'last-obj';
