@@ -34,6 +34,10 @@ export interface CanvasViewOptions {
    * Without it a zoom change keeps the scroll position.
    */
   keepInView?: () => readonly [number, number, number, number] | null;
+  /** Told when the user picks another zoom in the toolbar (pages keep it in their parameters). */
+  onZoom?: (zoom: number) => void;
+  /** Told when the user switches the pixel grid in the toolbar. */
+  onGrid?: (on: boolean) => void;
 }
 
 /**
@@ -111,11 +115,15 @@ export class CanvasView {
       zs.addEventListener('change', () => {
         this.setZoom(Number(zs.value));
         this.keepInView();
+        opts.onZoom?.(this.zoomValue);
       });
       this.zoomSelect = zs;
       const gb = h('input', { type: 'checkbox', 'aria-label': 'pixel grid' });
       gb.checked = this.gridOn;
-      gb.addEventListener('change', () => this.setGrid(gb.checked));
+      gb.addEventListener('change', () => {
+        this.setGrid(gb.checked);
+        opts.onGrid?.(gb.checked);
+      });
       this.gridBox = gb;
       bar.append(
         h('label', { class: 'field' }, h('span', { text: 'zoom' }), zs),
