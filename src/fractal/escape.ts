@@ -5,6 +5,7 @@
 // So k is the index j of the first z_{j+1} with |z_{j+1}| ≥ eps, and k = m when z_1 … z_m all
 // stayed below eps (a point of the set gets m, whatever m is).
 import { type FractalView, storageIndex } from './view.ts';
+import { rowStartOf } from '../raster/framebuffer.ts';
 
 /** The assignment's procedure for one point: c and z0 as the set prescribes. */
 export function escapeCount(cRe: number, cIm: number, z0Re: number, z0Im: number, eps: number, m: number): number {
@@ -124,7 +125,7 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
     const y0 = ty + j;
     const v0 = dv * y0 + v.vMin; // formula (1)
     vRow[j] = v0;
-    const row = (h - 1 - j) * w; // top row first
+    const row = rowStartOf(w, h, j); // top row first
     // Mirror: the orbit of conj(c) is the conjugate of the orbit of c, bit for bit (negation is
     // exact and rounding is symmetric), so a row whose v0 is exactly −v0 of a row done before has
     // the same k in every column. Only exact negatives count; rows ascend in v0.
@@ -137,7 +138,7 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
       let mirror = -1;
       if (lo <= hi) for (let g = lo; g <= hi; g++) if (vRow[g] === -v0) mirror = g;
       if (mirror >= 0) {
-        const src = (h - 1 - mirror) * w;
+        const src = rowStartOf(w, h, mirror);
         out.copyWithin(row, src, src + w);
         if (smoothOut) smoothOut.copyWithin(row, src, src + w);
         rowIterations[j] = rowIterations[mirror];
@@ -200,7 +201,7 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
         const jEnd = Math.min(h, j + step),
           iEnd = Math.min(w, i + step);
         for (let jj = j; jj < jEnd; jj++) {
-          const r2 = (h - 1 - jj) * w;
+          const r2 = rowStartOf(w, h, jj);
           for (let ii = i; ii < iEnd; ii++) {
             out[r2 + ii] = k;
             if (smoothOut) smoothOut[r2 + ii] = s;

@@ -4,6 +4,7 @@
 // dropped and results of old tiles that were already running are ignored when they come back.
 import { renderTile, type Tile } from './escape.ts';
 import type { FractalView } from './view.ts';
+import { rowStartOf } from '../raster/framebuffer.ts';
 
 export interface TileRequest {
   type: 'render';
@@ -61,7 +62,7 @@ export function defaultTileShape(view: { kind: string; height: number }, tileW?:
 export function placeTile<T extends Uint32Array | Float32Array>(frame: T, frameW: number, frameH: number, tile: Tile, data: T): void {
   for (let j = 0; j < tile.h; j++) {
     const y0 = tile.y + tile.h - 1 - j; // tile row j (top first) is window row y0
-    const dst = (frameH - 1 - y0) * frameW + tile.x;
+    const dst = rowStartOf(frameW, frameH, y0) + tile.x;
     frame.set(data.subarray(j * tile.w, (j + 1) * tile.w), dst);
   }
 }

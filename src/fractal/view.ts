@@ -1,6 +1,7 @@
 // The assignment's view of the complex plane (8.1, 8.3): which set, eps, m, the area
 // (u_min, u_max) × (v_min, v_max), the resolution x_max × y_max and, for Julia, c.
 // Pixel (x0, y0) maps by formula (1), with y0 counted from the bottom row (imaginary axis up).
+import { rowStartOf } from '../raster/framebuffer.ts';
 
 export type FractalKind = 'mandelbrot' | 'julia';
 
@@ -89,7 +90,7 @@ export function pixelV(v: FractalView, y0: number): number {
 
 /** Index in a row-major, top-row-first buffer (what canvases and `--json` use) of pixel (x0, y0). */
 export function storageIndex(v: { width: number; height: number }, x0: number, y0: number): number {
-  return (v.height - 1 - y0) * v.width + x0;
+  return rowStartOf(v.width, v.height, y0) + x0;
 }
 
 // --- exploring: new areas from zoom / pan gestures (continuous window coordinates, y up) -------

@@ -1,5 +1,5 @@
 // Pixel-by-pixel comparison of two framebuffers of one size (ours against WebGL's read-back).
-import { Framebuffer } from './framebuffer.ts';
+import { Framebuffer, windowRow } from './framebuffer.ts';
 import { rgba } from './color.ts';
 
 export interface DiffResult {
@@ -44,7 +44,7 @@ export function diffFramebuffers(
       if (out) out[i] = mark;
       if (pixels.length < limit) {
         const row = Math.floor(i / a.width);
-        pixels.push([i - row * a.width, a.height - 1 - row]);
+        pixels.push([i - row * a.width, windowRow(a.height, row)]);
       }
     } else if (out) {
       const g = (pa[i * 4] + pa[i * 4 + 1] + pa[i * 4 + 2]) / 3;

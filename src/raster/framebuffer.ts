@@ -1,6 +1,19 @@
 // The pixel buffer every software renderer draws into. Coordinates are the assignment's window
 // coordinates: integer (x, y) names a pixel, origin bottom-left, y up. Rows are stored top-down, as
 // canvas ImageData wants them; `index` is the one place where y is flipped.
+/**
+ * Index of window pixel (0, y), y up, in a width × height buffer stored top row first (as canvas
+ * ImageData and `--json` want it). The only y flip: Framebuffer and the fractal frames use it.
+ */
+export function rowStartOf(width: number, height: number, y: number): number {
+  return (height - 1 - y) * width;
+}
+
+/** The window row (y up) of storage row r (top row first): rowStartOf undone. */
+export function windowRow(height: number, r: number): number {
+  return height - 1 - r;
+}
+
 export class Framebuffer {
   readonly width: number;
   readonly height: number;
@@ -23,11 +36,11 @@ export class Framebuffer {
 
   /** Index into `color`/`depth` of window pixel (x, y), y up. The only y flip. */
   index(x: number, y: number): number {
-    return (this.height - 1 - y) * this.width + x;
+    return rowStartOf(this.width, this.height, y) + x;
   }
   /** Index of the first pixel of window row y (y up); pixels of the row follow with step +1. */
   rowStart(y: number): number {
-    return (this.height - 1 - y) * this.width;
+    return rowStartOf(this.width, this.height, y);
   }
   inside(x: number, y: number): boolean {
     return x >= 0 && y >= 0 && x < this.width && y < this.height;
@@ -43,11 +56,11 @@ export class Framebuffer {
   }
   /** Sets pixel (x, y); pixels outside the buffer are ignored. */
   setPixel(x: number, y: number, c: number): void {
-    if (x >= 0 && y >= 0 && x < this.width && y < this.height) this.color[(this.height - 1 - y) * this.width + x] = c;
+    if (x >= 0 && y >= 0 && x < this.width && y < this.height) this.color[this.index(x, y)] = c;
   }
   /** The colour of pixel (x, y), 0 outside the buffer. */
   getPixel(x: number, y: number): number {
-    if (x >= 0 && y >= 0 && x < this.width && y < this.height) return this.color[(this.height - 1 - y) * this.width + x];
+    if (x >= 0 && y >= 0 && x < this.width && y < this.height) return this.color[this.index(x, y)];
     return 0;
   }
   /** All pixels of colour c as [x, y] in window coordinates (for tests and comparisons). */

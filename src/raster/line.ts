@@ -85,7 +85,7 @@ export function drawLine(fb: Framebuffer, x1: number, y1: number, x2: number, y2
   const rowStep = -sy * W; // window y up = one row up in memory
   let x = x1,
     y = y1;
-  let i = (H - 1 - y1) * W + x1;
+  let i = fb.rowStart(y1) + x1;
   if (dx >= dy) {
     const tie = sx > 0 ? -1 : 0;
     let e = 2 * dy - dx;
@@ -103,7 +103,7 @@ export function drawLine(fb: Framebuffer, x1: number, y1: number, x2: number, y2
       }
     } else {
       for (let k = 0; k <= dx; k++) {
-        if (x >= 0 && y >= 0 && x < W && y < H) c[(H - 1 - y) * W + x] = ink;
+        if (x >= 0 && y >= 0 && x < W && y < H) c[fb.rowStart(y) + x] = ink;
         if (e > tie) {
           y += sy;
           e -= ex;
@@ -129,7 +129,7 @@ export function drawLine(fb: Framebuffer, x1: number, y1: number, x2: number, y2
       }
     } else {
       for (let k = 0; k <= dy; k++) {
-        if (x >= 0 && y >= 0 && x < W && y < H) c[(H - 1 - y) * W + x] = ink;
+        if (x >= 0 && y >= 0 && x < W && y < H) c[fb.rowStart(y) + x] = ink;
         if (e > tie) {
           x += sx;
           e -= ey;

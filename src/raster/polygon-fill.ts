@@ -139,7 +139,7 @@ export function fillConvexPolygon(fb: Framebuffer, vertices: readonly Point[], c
     if (b > W) b = W;
     if (a < b) {
       // step 15
-      const row = (H - 1 - y) * W;
+      const row = fb.rowStart(y);
       c.fill(color, row + a, row + b);
       painted += b - a;
     }

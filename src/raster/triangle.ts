@@ -129,8 +129,6 @@ export function createTriangleRasterizer(): TriangleRasterizer {
     const depth = fb.depth;
     if (depthTest && !depth) throw new Error('the z-buffer is on but the framebuffer has no depth buffer');
     const color = fb.color;
-    const W = fb.width,
-      Hh = fb.height;
     const v = vary;
     let painted = 0;
 
@@ -158,7 +156,7 @@ export function createTriangleRasterizer(): TriangleRasterizer {
       let e0 = r0 + lo * dx0 - b0,
         e1 = r1 + lo * dx1 - b1,
         e2 = r2 + lo * dx2 - b2; // unbiased
-      let idx = (Hh - 1 - y) * W + xmin + lo;
+      let idx = fb.rowStart(y) + xmin + lo;
       for (let x = xmin + lo, xe = xmin + hi; x <= xe; x++, idx++, e0 += dx0, e1 += dx1, e2 += dx2) {
         const q0 = e0 * iz0,
           q1 = e1 * iz1,

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { inflateSync, deflateSync } from 'node:zlib';
-import { Framebuffer } from '../../../src/raster/framebuffer.ts';
+import { Framebuffer, rowStartOf, windowRow } from '../../../src/raster/framebuffer.ts';
 import { rgba, red, green, blue, alpha, parseHexColor, toHexColor } from '../../../src/raster/color.ts';
 import { encodePng } from '../../../src/raster/png.ts';
 import { diffFramebuffers } from '../../../src/raster/diff.ts';
@@ -96,5 +96,19 @@ describe('diffFramebuffers', () => {
     expect(d.pixels).toEqual([[1, 3]]);
     expect(d.maxDelta).toBe(10);
     expect(diffFramebuffers(a, b).count).toBe(2);
+  });
+});
+
+describe('the one y flip (rowStart)', () => {
+  it('row y of a W × H buffer starts at (H − 1 − y) · W, and index, setPixel and getPixel agree with it', () => {
+    const fb = new Framebuffer(5, 3);
+    expect([0, 1, 2].map((y) => fb.rowStart(y))).toEqual([10, 5, 0]);
+    expect(rowStartOf(5, 3, 0)).toBe(10);
+    expect(windowRow(3, 0)).toBe(2);
+    for (let y = 0; y < 3; y++) expect(windowRow(3, fb.rowStart(y) / 5)).toBe(y);
+    fb.setPixel(4, 0, 7);
+    expect(fb.color[fb.rowStart(0) + 4]).toBe(7);
+    expect(fb.index(4, 0)).toBe(14);
+    expect(fb.getPixel(4, 0)).toBe(7);
   });
 });
