@@ -195,3 +195,21 @@ test('#/fractals: Tab reaches every control of the page, each with a visible foc
   await page.waitForTimeout(500); // the WebGL panels are in place
   await expectTabReachesEveryControl(page, { atLeast: 10, extraTabs: 15 });
 });
+
+// Issue 12: a link opened while a field has focus used to leave that field showing the old value
+// (the field's set() skipped a focused input) while the views used the new one.
+test('a link opened while a field has focus: the fields show the link, the notice says so, the views follow it', async ({ page }) => {
+  await page.goto('#/fractals');
+  await done(page);
+  await field(page, 'm-m').fill('40');
+  await expect(page).toHaveURL(/mm=40/);
+  await field(page, 'm-umin').focus();
+  await page.evaluate(() => (location.hash = '#/fractals?mu=-2,1&c=-1,0'));
+  await expect(field(page, 'm-umin')).toHaveValue('-2');
+  await expect(field(page, 'm-umax')).toHaveValue('1');
+  await expect(field(page, 'c-re')).toHaveValue('-1');
+  await expect(page.locator('#julia-verdict')).toContainText('c = -1 + 0i');
+  await expect(page.locator('.notices')).toContainText('link you opened');
+  await done(page);
+  await expect.poll(() => page.evaluate(() => localStorage.getItem('icg-lab:v1:fractals') ?? '')).toContain('mu=-2');
+});
