@@ -29,7 +29,7 @@ export interface DragOptions<H> {
   end?(h: H, at: DragPoint, cancelled: boolean): void;
   /** Whether a press at (x, y) would grab a handle: the hover cursor is then `grab`. */
   over?(x: number, y: number): boolean;
-  /** Cursors: elsewhere (idle, default unchanged), over a handle (grab), while dragging (grabbing). */
+  /** Cursors: elsewhere (idle; default: as before the drag), over a handle (grab), while dragging (grabbing). */
   cursor?: { idle?: string; grab?: string; grabbing?: string | ((h: H) => string) };
   /** Keyboard equivalents on the same element: return true when the key was used (its default is then prevented). */
   key?(e: KeyboardEvent): boolean;
@@ -68,7 +68,8 @@ export function attachDrag<H>(el: HTMLElement, opts: DragOptions<H>): Drag<H> {
   const setCursor = (s: string | undefined) => {
     if (s !== undefined) el.style.cursor = s;
   };
-  const hover = (x: number, y: number) => setCursor(opts.over?.(x, y) ? (c.grab ?? 'grab') : c.idle);
+  let before = ''; // the cursor before a drag, for a caller without an idle cursor
+  const hover = (x: number, y: number) => setCursor(opts.over?.(x, y) ? (c.grab ?? 'grab') : (c.idle ?? before));
   el.addEventListener(
     'pointerdown',
     (e) => {
@@ -76,6 +77,7 @@ export function attachDrag<H>(el: HTMLElement, opts: DragOptions<H>): Drag<H> {
       const h = opts.grab(at(e));
       if (h === null || h === undefined) return;
       held = { h, id: e.pointerId, x: e.clientX, y: e.clientY };
+      before = el.style.cursor;
       el.setPointerCapture(e.pointerId);
       setCursor(typeof c.grabbing === 'function' ? c.grabbing(h) : (c.grabbing ?? 'grabbing'));
     },

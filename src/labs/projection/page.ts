@@ -23,7 +23,7 @@ import { toEyeAt, projectPoint } from '../../view/project.ts';
 import { makeViewport, toPixel } from '../../view/viewport.ts';
 import { drawWireframe, drawSceneSegment } from '../../view/wireframe.ts';
 import type { PageContext } from '../types.ts';
-import { attachOrbit, attachOrbitKeys } from './orbit.ts';
+import { attachOrbitControl } from '../../ui/orbit-control.ts';
 import { formatScene, pointsOf, MAX_SCENE_POINTS } from '../../formats/scene.ts';
 
 /** The size of both views (ours and WebGL's), in pixels. */
@@ -456,30 +456,17 @@ export function mount(root: HTMLElement, ctx: PageContext): void {
   }
 
   const orbitTargets = [view.canvas, ...(lines ? [lines.view.canvas] : [])];
-  for (const t of orbitTargets) {
-    attachOrbit(
-      t,
-      () => ({ eye: p.eye, gaze: p.gaze }),
-      (eye) => {
+  for (const t of orbitTargets)
+    attachOrbitControl(t, {
+      signal: ctx.signal,
+      get: () => ({ eye: p.eye, gaze: p.gaze }),
+      set: (eye) => {
         p.eye = eye;
         save();
         syncFields();
         schedule();
       },
-      ctx.signal,
-    );
-    attachOrbitKeys(
-      t,
-      () => ({ eye: p.eye, gaze: p.gaze }),
-      (eye) => {
-        p.eye = eye;
-        save();
-        syncFields();
-        schedule();
-      },
-      ctx.signal,
-    );
-  }
+    });
 
   ctx.onQueryChange((q) => {
     const next = readParams(schema, q).values as Params;

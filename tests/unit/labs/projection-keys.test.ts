@@ -1,8 +1,7 @@
 // The keyboard of #/projection: orbiting the eye with the arrows and + / −.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { orbitKey, KEY_ANGLE } from '../../../src/labs/projection/orbit.ts';
-import { orbitEye } from '../../../src/view/orbit.ts';
+import { orbitEye, orbitKey, KEY_ANGLE } from '../../../src/view/orbit.ts';
 
 describe('#/projection: orbiting with the keys', () => {
   it('arrows turn and tilt by 5° (Shift 15°), + / − scale the distance', () => {
