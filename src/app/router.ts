@@ -1,46 +1,26 @@
 // Hash router: '#/<route>?<query>'. Mounts the lab page for a route, gives it a PageContext and
 // cleans up when it is left. An error in a page shows a panel; the rest of the app keeps working.
 import type { PageContext, PageModule } from './types.ts';
-import { h, clear, button } from '../ui/dom.ts';
+import { h, clear } from '../ui/dom.ts';
+import { pageTools } from './tools.ts';
+import { showErrorPanel } from './error-panel.ts';
+import { restoreNotices } from './restore-notices.ts';
 import {
   loadState,
   saveState,
   clearState,
   keepState,
   dropState,
-  loadHistory,
   loadTabState,
   saveTabState,
   onStorageProblem,
-  summarize,
-  REPLACED_TEXT,
-  HISTORY_MAX,
   type Replaced,
 } from './persist.ts';
-import { stateFile, parseStateFile } from '../formats/state-file.ts';
 import { defaults, writeParams, type Schema } from '../formats/params.ts';
 
-/** history.state of every entry this app made or adopted: going back to one is not "opening a link". */
-const OWN = { icgLab: 1 } as const;
-const isOwnEntry = () => (history.state as { icgLab?: unknown } | null)?.icgLab === 1;
+import { parseHash, OWN, isOwnEntry, type Route } from './hash.ts';
 
-export interface Route {
-  path: string;
-  query: URLSearchParams;
-}
-
-export function parseHash(hash: string): Route {
-  const body = hash.replace(/^#/, '');
-  const q = body.indexOf('?');
-  const pathPart = (q >= 0 ? body.slice(0, q) : body).replace(/^\/+/, '').replace(/\/+$/, '');
-  let query: URLSearchParams;
-  try {
-    query = new URLSearchParams(q >= 0 ? body.slice(q + 1) : '');
-  } catch {
-    query = new URLSearchParams();
-  }
-  return { path: pathPart, query };
-}
+export { parseHash, type Route } from './hash.ts';
 
 export type Resolve = (path: string) => { title: string; load: () => Promise<PageModule>; help?: HTMLElement };
 
@@ -150,51 +130,7 @@ export class Router {
     const isLab = route.path !== '' && this.isLab(route.path);
     if (isLab) this.outlet.append(this.tools(route.path));
     this.outlet.append(notices, root);
-    if (restored === 'stored')
-      notices.append(
-        h('div', {
-          class: 'notice info',
-          text: 'Your last work on this page was restored. “Reset to the assignment’s example” starts again from the assignment.',
-        }),
-      );
-    const showEarlier = () => {
-      const d = this.outlet.querySelector<HTMLDetailsElement>('details.earlier-work');
-      if (d) {
-        d.open = true;
-        d.querySelector('summary')?.focus();
-      }
-    };
-    const earlierBtn = () => button('Earlier work…', showEarlier, { class: 'small' });
-    if (restored === 'link' && replaced !== null) {
-      const undo = button('Go back to my saved work', () => this.go(route.path, new URLSearchParams(replaced), 'restore'), {
-        class: 'small',
-      });
-      notices.append(
-        h(
-          'div',
-          { class: 'notice info' },
-          'This page shows the parameters of the link you opened; your work on this page before it is kept under “Earlier work”. ',
-          undo,
-          ' ',
-          earlierBtn(),
-        ),
-      );
-    }
-    if (restored === 'other-tab' && replaced !== null) {
-      const use = button('Use the other tab’s work', () => this.go(route.path, new URLSearchParams(replaced), 'restore'), {
-        class: 'small',
-      });
-      notices.append(
-        h(
-          'div',
-          { class: 'notice info' },
-          'This tab shows its own work on this page; the work saved since in another tab is kept under “Earlier work”. ',
-          use,
-          ' ',
-          earlierBtn(),
-        ),
-      );
-    }
+    notices.append(...restoreNotices(restored, replaced, (q) => this.go(route.path, q, 'restore'), this.outlet));
     this.tellStorageProblem();
     const ctx: PageContext = {
       query: route.query,
@@ -250,33 +186,7 @@ export class Router {
   }
 
   showError(root: HTMLElement, e: unknown): void {
-    const msg = e instanceof Error ? e.message : String(e);
-    clear(root);
-    root.append(
-      h(
-        'div',
-        { class: 'error-panel', role: 'alert' },
-        h('h2', { text: 'This page ran into a problem' }),
-        h('p', { class: 'error-message', text: msg }),
-        h(
-          'p',
-          {},
-          h(
-            'a',
-            {
-              href: `#/${this.current?.path ?? ''}`,
-              onclick: (ev: Event) => {
-                ev.preventDefault();
-                this.reset();
-              },
-            },
-            'Reset this page',
-          ),
-          ' · ',
-          h('a', { href: '#/' }, 'Home'),
-        ),
-      ),
-    );
+    showErrorPanel(root, e, () => this.reset());
   }
 
   /** Reloads the current page with its defaults (the assignment's example), forgetting stored work. */
@@ -370,102 +280,13 @@ export class Router {
     this.sync();
   }
 
-  /** “Earlier work”: the page's history, newest first, each entry restorable (which keeps the current state in turn). */
-  private earlierWork(path: string): HTMLDetailsElement {
-    const summary = h('summary', { class: 'small', 'data-action': 'history' });
-    const body = h('div', { class: 'earlier-work-list' });
-    const d = h('details', { class: 'earlier-work' }, summary, body);
-    const fill = () => {
-      const list = loadHistory(path);
-      summary.textContent = `Earlier work (${list.length})`;
-      if (!d.open) return;
-      clear(body);
-      if (list.length === 0) {
-        body.append(
-          h('p', {
-            class: 'muted',
-            text: `Nothing yet. When a link, an import, a reset or another tab replaces this page’s work, it is kept here (the last ${HISTORY_MAX}).`,
-          }),
-        );
-        return;
-      }
-      const base = this.defaultQueries.get(path);
-      const ol = h('ol', {});
-      for (const e of list) {
-        const when = e.t > 0 ? new Date(e.t) : null;
-        ol.append(
-          h(
-            'li',
-            {},
-            when ? h('time', { datetime: when.toISOString(), text: formatWhen(when) }) : h('span', { text: 'earlier' }),
-            ' · ',
-            h('span', { class: 'muted', text: REPLACED_TEXT[e.why] }),
-            ' · ',
-            h('span', { class: 'mono', text: summarize(e.q, base), title: e.q.length > 400 ? e.q.slice(0, 399) + '…' : e.q }),
-            ' ',
-            button('Restore', () => this.go(path, new URLSearchParams(e.q), 'restore'), {
-              class: 'small',
-              'aria-label': `Restore the work ${REPLACED_TEXT[e.why]} ${when ? formatWhen(when) : 'earlier'}`,
-            }),
-          ),
-        );
-      }
-      body.append(ol);
-    };
-    d.addEventListener('toggle', fill);
-    fill();
-    return d;
-  }
-
-  /** Reset / export / import for a lab page. */
+  /** Reset / export / import / earlier work for a lab page. */
   private tools(path: string): HTMLElement {
-    const file = h('input', {
-      type: 'file',
-      accept: '.json,application/json',
-      class: 'visually-hidden',
-      'aria-label': 'import state file',
+    return pageTools(path, {
+      reset: () => this.reset(),
+      go: (q, why) => this.go(path, q, why),
+      defaults: () => this.defaultQueries.get(path),
+      say: (text, kind) => this.notices?.append(h('div', { class: `notice ${kind}`, text })),
     });
-    file.addEventListener('change', async () => {
-      const f = file.files?.[0];
-      file.value = '';
-      if (!f) return;
-      const notices = this.outlet.querySelector('.notices');
-      const say = (text: string, kind: string) => notices?.append(h('div', { class: `notice ${kind}`, text }));
-      if (f.size > 1_000_000) return say(`“${f.name}” is too large for a state file (over 1 MB).`, 'error');
-      const r = parseStateFile(await f.text(), path);
-      if (!r.ok) return say(`Cannot import “${f.name}”: ${r.error}.`, 'error');
-      this.go(path, r.query, 'import');
-    });
-    const exportState = () => {
-      const q = parseHash(location.hash).query;
-      const blob = new Blob([JSON.stringify(stateFile(path, q), null, 2) + '\n'], { type: 'application/json' });
-      const url = URL.createObjectURL(blob);
-      const a = h('a', { href: url, download: `icg-${path}.json` });
-      document.body.append(a);
-      a.click();
-      a.remove();
-      setTimeout(() => URL.revokeObjectURL(url), 1000);
-    };
-    return h(
-      'div',
-      { class: 'page-tools' },
-      button('Reset to the assignment’s example', () => this.reset(), { class: 'small', 'data-action': 'reset' }),
-      button('Export state', exportState, { class: 'small', 'data-action': 'export', title: 'save this page’s input as a JSON file' }),
-      button('Import state…', () => file.click(), {
-        class: 'small',
-        'data-action': 'import',
-        title: 'load a JSON file saved with Export state',
-      }),
-      file,
-      this.earlierWork(path),
-    );
   }
-}
-
-/** A history entry's time: the clock time today, the date and time before. */
-function formatWhen(d: Date): string {
-  const today = new Date().toDateString() === d.toDateString();
-  return today
-    ? d.toLocaleTimeString([], { hour: '2-digit', minute: '2-digit', second: '2-digit' })
-    : d.toLocaleString([], { dateStyle: 'medium', timeStyle: 'short' });
 }
