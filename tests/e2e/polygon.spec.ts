@@ -105,7 +105,7 @@ test('step mode walks the scanlines from y_min and shows L and D', async ({ page
   expect(await pixel(page, 150, 200)).toEqual(WHITE); // not filled yet
   expect(await pixel(page, 100, 51)).not.toEqual(FILL); // the current scanline is highlighted
   await page.locator('#poly-step-all').click();
-  expect(await pixel(page, 150, 200)).toEqual(FILL);
+  await expect.poll(() => pixel(page, 150, 200)).toEqual(FILL); // drawn on the next animation frame
 });
 
 test('a non-convex polygon is named, drawn in outline and not tested; bad input is marked', async ({ page }) => {
@@ -337,4 +337,22 @@ test('#/polygon: a malformed vertex file names its line and changes nothing; too
     'Test point y: must be in [0, 379] (the canvas is 360 × 380 pixels); V stays where it was.',
   );
   await expect(page.locator('#poly-test')).toContainText('V = (150, 200)');
+});
+
+// Issue 12: a link opened while a field has focus shows the link in that field (the drawing uses it too),
+// also over half-typed, refused text.
+test('#/polygon: a link opened while the vertex list or a test-point field has focus shows the link in the field', async ({ page }) => {
+  await page.goto('#/polygon');
+  await page.locator('#poly-vertices').fill('10,10 100,300 200');
+  await expect(page.locator('#poly-vertices')).toHaveClass(/invalid/);
+  await page.evaluate(() => (location.hash = '#/polygon?pts=20,20,20,200,200,200&closed=1&tx=60&ty=70'));
+  await expect(page.locator('#poly-vertices')).toHaveValue('20,20 20,200 200,200');
+  await expect(page.locator('#poly-vertices')).not.toHaveClass(/invalid/);
+  await expect(page.locator('#poly-vertices-error')).toHaveText('');
+  await expect(page.locator('#poly-edges tr')).toHaveCount(4);
+  await page.locator('#poly-tx').fill('5');
+  await page.evaluate(() => (location.hash = '#/polygon?pts=20,20,20,200,200,200&closed=1&tx=61&ty=71'));
+  await expect(page.locator('#poly-tx')).toHaveValue('61');
+  await expect(page.locator('#poly-ty')).toHaveValue('71');
+  await expect(page.locator('#poly-test')).toContainText('V = (61, 71)');
 });
