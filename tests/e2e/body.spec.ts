@@ -125,3 +125,46 @@ test('#/body: a 2 MB OBJ is read by the background worker (the CSP allows it); t
   await page.keyboard.press('Home');
   await expect(page.locator('#body-verdict')).toContainText('V = (0.5, 0.5, 0.5)');
 });
+
+test('#/body: after the keys moved V and another body is chosen, no readout keeps the old verdict, and the frame fits the drawing', async ({
+  page,
+}) => {
+  await page.goto('#/body');
+  await expect(page.locator('#body-status')).toContainText('8 vertices');
+  const frame = page.locator('.body-page .fb-stack');
+  const canvas = page.locator('#body-canvas');
+  const width = async (l: typeof frame) => (await l.boundingBox())!.width;
+  const fits = async () => expect(await width(frame)).toBeLessThanOrEqual((await width(canvas)) + 2); // its 1 px border
+  await fits();
+  await tabTo(page, '#body-canvas');
+  for (let i = 0; i < 6; i++) await page.keyboard.press('Shift+ArrowRight');
+  const old = 'V = (1.1, 0.5, 0.5) is OUTSIDE';
+  await expect(page.locator('#body-verdict')).toContainText(old);
+  await expect(page.locator('.body-page .coords')).toContainText(old); // the keys say what they did beside the drawing
+  await fits();
+  await page.locator('#body-select').selectOption('tetrahedron');
+  await expect(page.locator('#body-status')).toContainText('4 vertices, 4 faces');
+  await expect(page.locator('#body-verdict')).toContainText('INSIDE');
+  await expect(page.locator('.body-page')).not.toContainText('1.1, 0.5, 0.5');
+  await expect(page.locator('.body-page')).not.toContainText('OUTSIDE');
+  await fits();
+});
+
+test('#/body: Back and Forward to the page’s own entries show V in a focused field too, and the body of that entry', async ({ page }) => {
+  await page.goto('#/body');
+  await expect(page.locator('#body-status')).toContainText('8 vertices');
+  await page.evaluate(() => (location.hash = '#/body?body=torus&test=0.2,0,0'));
+  await expect(page.locator('#body-status')).toContainText('512 vertices');
+  await expect(page.locator('#vx')).toHaveValue('0.2');
+  await page.locator('#vx').focus();
+  await page.goBack();
+  await expect(page.locator('#body-status')).toContainText('8 vertices');
+  await expect(page.locator('#vx')).toBeFocused();
+  await expect(page.locator('#vx')).toHaveValue('0.5');
+  await expect(page.locator('#body-verdict')).toContainText('V = (0.5, 0.5, 0.5) is INSIDE');
+  await page.locator('#vx').focus();
+  await page.goForward();
+  await expect(page.locator('#body-status')).toContainText('512 vertices');
+  await expect(page.locator('#vx')).toHaveValue('0.2');
+  await expect(page.locator('#body-verdict')).toContainText('V = (0.2, 0, 0) is OUTSIDE');
+});

@@ -1,0 +1,48 @@
+// The plane equations of the faces (step 2 of 4.10), a page of PAGE_ROWS at a time, each with
+// VR_i at the test point V: negative (green) below the plane, positive (red) above, zero in it.
+import type { Body } from '../../geometry/body.ts';
+import { formatNumber } from '../../math/common.ts';
+import { h, clear, button } from '../../ui/dom.ts';
+
+export const PAGE_ROWS = 25;
+
+const NOTE =
+  'Indices as in the file (from 1); A B C D by step 2 of 4.10, normals outward. VR_i = A x + B y + C z + D at V: negative (green) below the plane, positive (red) above.';
+
+/** Fills `box` with page `page` of the table (clamped to the body's pages); `turn(±1)` asks for the next or previous page. */
+export function renderPlanes(box: HTMLElement, b: Body, v: readonly number[], page: number, turn: (by: number) => void): number {
+  const pages = Math.max(1, Math.ceil(b.faceCount / PAGE_ROWS));
+  page = Math.min(page, pages - 1);
+  const first = page * PAGE_ROWS;
+  const last = Math.min(b.faceCount, first + PAGE_ROWS);
+  const t = h(
+    'table',
+    { class: 'data planes' },
+    h('tr', {}, ...['face', 'vertices', 'A', 'B', 'C', 'D', 'VR_i at V'].map((x) => h('th', { text: x }))),
+  );
+  for (let f = first; f < last; f++) t.append(planeRow(b, f, v));
+  const nav = h(
+    'div',
+    { class: 'row' },
+    button('◀ previous', () => turn(-1), { disabled: page === 0, class: 'small', id: 'planes-prev' }),
+    h('span', { class: 'muted', id: 'planes-page', text: `faces ${first + 1}–${last} of ${b.faceCount} (page ${page + 1} of ${pages})` }),
+    button('next ▶', () => turn(1), { disabled: page >= pages - 1, class: 'small', id: 'planes-next' }),
+  );
+  clear(box);
+  box.append(h('p', { class: 'muted', text: NOTE }), nav, t);
+  return page;
+}
+
+function planeRow(b: Body, f: number, v: readonly number[]): HTMLElement {
+  const [A, B, C, D] = b.planes.subarray(f * 4, f * 4 + 4);
+  const vr = A * v[0] + B * v[1] + C * v[2] + D;
+  const tol = 1e-9 * Math.max(1, ...b.size) * Math.hypot(A, B, C);
+  return h(
+    'tr',
+    {},
+    h('td', { text: String(f + 1) }),
+    h('td', { text: `${b.faces[f * 3] + 1} ${b.faces[f * 3 + 1] + 1} ${b.faces[f * 3 + 2] + 1}` }),
+    ...[A, B, C, D].map((x) => h('td', { text: formatNumber(x, 6) })),
+    h('td', { class: vr > tol ? 'pos' : vr < -tol ? 'neg' : 'zero', text: formatNumber(vr, 6) }),
+  );
+}
