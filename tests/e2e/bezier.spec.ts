@@ -103,6 +103,7 @@ test('play and pause with a fake clock: t advances by speed × time, the eye fol
   await page.clock.runFor(3000);
   await page.locator('#play').click();
   await expect(page.locator('#play')).toHaveText('Play');
+  await page.clock.runFor(100); // the link is written on the next animation frame
   const t = Number(/t = ([\d.]+)/.exec((await page.locator('#t-value').textContent()) ?? '')?.[1]);
   expect(t).toBeGreaterThan(0.28); // 0.1 per second for 3 s, less the first frame (it only starts the clock)
   expect(t).toBeLessThanOrEqual(0.3);
@@ -158,6 +159,29 @@ test('the point list: apply a typed list, and a bad line is reported with its nu
   await expect(page.locator('.notice.error')).toContainText('line 2');
   expect(await degree(page)).toBe(3);
   await expect(page.locator('body')).not.toContainText('NaN');
+});
+
+test('the point list: the red notice of a bad list goes away when a good list is applied, or a good file opened', async ({ page }) => {
+  await page.goto('#/bezier');
+  await expect(page.locator('#camera-status')).toContainText('faces drawn');
+  await page.locator('#points-text').fill('v 1 2 3\nv 4 x 6\n');
+  await page.locator('#apply-points').click();
+  await expect(page.locator('.notice.error')).toHaveText(/line 2: .*"x" is not a number/);
+  await page.locator('#points-text').fill('v 3 0 0\nv 0 3 1\nv -3 0 2\n');
+  await page.locator('#apply-points').click();
+  await expect(page.locator('#degree')).toContainText('degree 2');
+  await expect(page.locator('.notice.error')).toHaveCount(0);
+  await expect(page.locator('.notice')).toHaveCount(0);
+  // the same for a point-list file: a broken one, then a good one
+  await page
+    .locator('#points input[type=file]')
+    .setInputFiles({ name: 'bad.txt', mimeType: 'text/plain', buffer: Buffer.from('v 1 2 3\nv 4 x 6\n') });
+  await expect(page.locator('.notice.error')).toContainText('“bad.txt”: line 2');
+  await page
+    .locator('#points input[type=file]')
+    .setInputFiles({ name: 'good.txt', mimeType: 'text/plain', buffer: Buffer.from('v 1 0 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\n') });
+  await expect(page.locator('#degree')).toContainText('degree 3');
+  await expect(page.locator('.notice.error')).toHaveCount(0);
 });
 
 test('opening files: a point list becomes the control polygon, an OBJ the body, a broken OBJ a message', async ({ page }) => {
