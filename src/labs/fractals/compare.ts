@@ -16,6 +16,14 @@ export const VIEW_CHOICES: [string, string][] = [
   ['julia', 'Julia view'],
 ];
 
+/** A section of the page with its heading. */
+export const section = (id: string, title: string, ...children: (HTMLElement | string)[]) =>
+  h('section', { class: 'panel', id }, h('h2', { text: title }), ...children);
+
+/** A choice of the Mandelbrot or the Julia view. */
+export const viewSelect = (label: string, onPick: (kind: FractalKind) => void) =>
+  select(label, VIEW_CHOICES, 'mandelbrot', (v) => onPick(v as FractalKind));
+
 export interface CompareSection {
   el: HTMLElement;
   /** A view finished rendering: compare it once it has been still for a moment. */
@@ -75,17 +83,14 @@ export function compareSection(panels: Record<FractalKind, FractalPanel>, pal: (
         : 'Zoom in far enough (pixel steps below about 10⁻⁷·|u|) and float32 cannot tell neighbouring pixels apart: the shader’s image turns blocky.');
   }
 
-  const el = h(
-    'section',
-    { class: 'panel', id: 'compare-section' },
-    h('h2', { text: 'WebGL fragment shader, the same procedure in float32' }),
+  const pick = (k: FractalKind) => ((kind = k), compare(true));
+  const el = section(
+    'compare-section',
+    'WebGL fragment shader, the same procedure in float32',
     h(
       'div',
       {},
-      select('compare', VIEW_CHOICES, kind, (v) => {
-        kind = v as FractalKind;
-        compare(true);
-      }),
+      viewSelect('compare', pick),
       button('Compare now', () => compare(true), { class: 'small' }),
     ),
     text,

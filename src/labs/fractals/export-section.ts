@@ -1,10 +1,10 @@
 // The "Export as PNG" section: a view, a resolution (4× the view by default), rendered again in
 // tiles on the workers (export.ts), with progress and Cancel.
 import type { FractalKind, PaletteName } from '../../fractal/index.ts';
-import { h, numberField, select, button } from '../../ui/dom.ts';
+import { h, numberField, button } from '../../ui/dom.ts';
 import { EXPORT_MAX_SIDE } from './params.ts';
 import { exportPng, download, type ExportJob } from './export.ts';
-import { VIEW_CHOICES } from './compare.ts';
+import { section, viewSelect } from './compare.ts';
 import type { FractalPanel } from './panel.ts';
 
 export function exportSection(
@@ -52,17 +52,13 @@ export function exportSection(
       },
     );
   }
-  const el = h(
-    'section',
-    { class: 'panel', id: 'export-section' },
-    h('h2', { text: 'Export as PNG' }),
+  const el = section(
+    'export-section',
+    'Export as PNG',
     h(
       'div',
       {},
-      select('view', VIEW_CHOICES, kind, (v) => {
-        kind = v as FractalKind;
-        scale();
-      }),
+      viewSelect('view', (k) => ((kind = k), scale())),
       ew.el,
       eh.el,
       button('4× the view', scale, { class: 'small' }),

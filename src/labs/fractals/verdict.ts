@@ -5,6 +5,11 @@ import type { CanvasView } from '../../ui/canvas-view.ts';
 import { viewOf, type Params } from './params.ts';
 
 const MEMBERSHIP_ITERATIONS = 10000;
+/** The marker's two arms, half-lengths in CSS pixels. */
+const ARMS = [
+  [7, 0],
+  [0, 7],
+] as const;
 
 const fmt = (x: number) => String(Number(x.toPrecision(15)));
 const complexText = (re: number, im: number) => `${fmt(re)} ${im < 0 ? '−' : '+'} ${fmt(Math.abs(im))}i`;
@@ -36,10 +41,10 @@ export function drawCMarker(o: CanvasRenderingContext2D, cv: CanvasView, v: Frac
     o.lineWidth = width;
     o.strokeStyle = colour;
     o.beginPath();
-    o.moveTo(x - 7, y);
-    o.lineTo(x + 7, y);
-    o.moveTo(x, y - 7);
-    o.lineTo(x, y + 7);
+    for (const [dx, dy] of ARMS) {
+      o.moveTo(x - dx, y - dy);
+      o.lineTo(x + dx, y + dy);
+    }
     o.stroke();
   };
   cross(3, 'rgba(0,0,0,0.7)');
