@@ -244,3 +244,22 @@ test('a link opened while a field has focus: the field shows the link, the notic
   await expect(page.locator('.notices')).toContainText('link you opened');
   await expect.poll(() => page.evaluate(() => localStorage.getItem('icg-lab:v1:line') ?? '')).toContain('x1=33');
 });
+
+test('a pointercancel mid-drag ends the drag like pointerup: the end point stays where it was, the link keeps it', async ({ page }) => {
+  await page.goto('#/line?x1=10&y1=10&x2=200&y2=100');
+  await expect(page.locator('#line-x2')).toHaveValue('200');
+  const [ax, ay] = await at(page, 200, 100),
+    [bx, by] = await at(page, 150, 60),
+    [cx, cy] = await at(page, 100, 30);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move(bx, by, { steps: 5 });
+  await expect(page.locator('#line-x2')).toHaveValue('150');
+  // the browser takes the gesture over (as it does when a touch turns into a scroll)
+  await page.locator('#line-canvas').dispatchEvent('pointercancel', { pointerId: 1, pointerType: 'mouse', isPrimary: true });
+  await page.mouse.move(cx, cy, { steps: 5 });
+  await page.mouse.up();
+  await expect(page.locator('#line-x2')).toHaveValue('150');
+  await expect(page.locator('#line-y2')).toHaveValue('60');
+  await expect.poll(() => page.evaluate(() => location.hash)).toContain('x2=150');
+});

@@ -1,11 +1,12 @@
 // One orthographic editor view of the control polygon and the curve: the top view (x, y) or the
 // side view (x, z). Lines go into a Framebuffer with our Bresenham; the handles, labels and the eye
-// marker are drawn on the CanvasView overlay. Handles are dragged with pointer capture, and the hit
-// radius is larger than the visible dot.
+// marker are drawn on the CanvasView overlay. Handles are dragged through src/ui/drag.ts, with a
+// hit radius larger than the visible dot.
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import { drawLine } from '../../raster/line.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
+import { attachDrag, nearestHandle, type Drag } from '../../ui/drag.ts';
 
 export interface EditorCallbacks {
   /** A click on empty space: (u, v) in world units of the view's two axes. */
@@ -46,7 +47,7 @@ export class EditorView {
   readonly element: HTMLElement;
   private fb: Framebuffer;
   private scene: EditorScene | null = null;
-  private dragging: number | null = null;
+  private readonly drag: Drag<number>;
   private readonly sx: number;
   private readonly sy: number;
 
@@ -70,10 +71,15 @@ export class EditorView {
     const c = this.view.canvas;
     c.style.cursor = 'crosshair';
     c.style.touchAction = 'none';
-    c.addEventListener('pointerdown', (e) => this.down(e), { signal });
-    c.addEventListener('pointermove', (e) => this.move(e), { signal });
-    c.addEventListener('pointerup', (e) => this.up(e), { signal });
-    c.addEventListener('pointercancel', (e) => this.up(e), { signal });
+    c.addEventListener('pointermove', (e) => this.showCoords(e), { signal });
+    this.drag = attachDrag<number>(c, {
+      signal,
+      cursor: { idle: cb.onAdd ? 'crosshair' : 'default' },
+      over: (x, y) => this.hit(x, y) !== null,
+      grab: ({ x, y, event }) => this.down(x, y, event),
+      move: (i, { event }) => this.move(i, event),
+      end: (i) => this.cb.onDragEnd(i),
+    });
   }
 
   /** Window coordinates (y up, pixel units) of a world point. */
@@ -84,74 +90,50 @@ export class EditorView {
     return [this.range[0] + fx / this.sx, this.range[2] + fy / this.sy];
   }
 
-  /** The control point under the pointer (nearest within the hit radius), or null. */
-  hit(e: { clientX: number; clientY: number }): number | null {
+  /** The control point at (x, y) CSS pixels (nearest within the hit radius; the one drawn on top), or null. */
+  private hit(x: number, y: number): number | null {
     if (!this.scene) return null;
-    const r = this.view.canvas.getBoundingClientRect();
-    const px = e.clientX - r.left,
-      py = e.clientY - r.top;
     const pts = this.scene.points;
-    let best: number | null = null,
-      bestD = HIT * HIT;
-    for (let i = 0; i < pts.length / 3; i++) {
-      const [fx, fy] = this.toWindow(pts, i * 3);
-      const [cx, cy] = this.view.toCss(fx, fy);
-      const d = (cx - px) ** 2 + (cy - py) ** 2;
-      if (d <= bestD) {
-        bestD = d;
-        best = i;
-      }
-    }
-    return best;
+    const css = Array.from({ length: pts.length / 3 }, (_, i) => this.view.toCss(...this.toWindow(pts, i * 3)));
+    const i = nearestHandle(css, x, y, HIT, true);
+    return i < 0 ? null : i;
   }
 
-  private down(e: PointerEvent): void {
-    if (e.button !== 0) return;
-    const i = this.hit(e);
+  /** A press: grabs the control point under it, or adds a point / clears the selection. */
+  private down(x: number, y: number, e: PointerEvent): number | null {
+    const i = this.hit(x, y);
     this.view.canvas.focus();
     if (i !== null) {
-      this.dragging = i;
-      this.view.canvas.setPointerCapture(e.pointerId);
-      this.view.canvas.style.cursor = 'grabbing';
       this.cb.onSelect(i);
       e.preventDefault();
-      return;
+      return i;
     }
     const p = this.view.toPixel(e);
     if (this.cb.onAdd && p.inside) {
       const [u, v] = this.toWorld(p.fx, p.fy);
       this.cb.onAdd(round2(u), round2(v));
     } else this.cb.onSelect(null);
+    return null;
   }
 
-  private move(e: PointerEvent): void {
+  private showCoords(e: PointerEvent): void {
     const q = this.view.toPixel(e);
     const [wu, wv] = this.toWorld(q.fx, q.fy);
     this.view.coords.textContent = q.inside
       ? `${'xyz'[this.axes[0]]} = ${wu.toFixed(2)}, ${'xyz'[this.axes[1]]} = ${wv.toFixed(2)}`
       : '\u00a0';
-    if (this.dragging === null) {
-      this.view.canvas.style.cursor = this.hit(e) !== null ? 'grab' : this.cb.onAdd ? 'crosshair' : 'default';
-      return;
-    }
+  }
+
+  private move(i: number, e: PointerEvent): void {
     const p = this.view.toPixel(e);
     const fx = Math.min(Math.max(p.fx, 0), this.fb.width),
       fy = Math.min(Math.max(p.fy, 0), this.fb.height);
     const [u, v] = this.toWorld(fx, fy);
-    this.cb.onDrag(this.dragging, round2(u), round2(v));
-  }
-
-  private up(e: PointerEvent): void {
-    if (this.dragging === null) return;
-    const i = this.dragging;
-    this.dragging = null;
-    if (this.view.canvas.hasPointerCapture(e.pointerId)) this.view.canvas.releasePointerCapture(e.pointerId);
-    this.view.canvas.style.cursor = 'grab';
-    this.cb.onDragEnd(i);
+    this.cb.onDrag(i, round2(u), round2(v));
   }
 
   get isDragging(): boolean {
-    return this.dragging !== null;
+    return this.drag.held !== null;
   }
 
   /** Redraws the lines into the framebuffer and the handles on the overlay. */

@@ -22,6 +22,7 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { drawKeyboardCursor } from '../../ui/canvas-keys.ts';
 import { h } from '../../ui/dom.ts';
+import { attachDrag } from '../../ui/drag.ts';
 
 export function webWorker(onError?: (message: string) => void): TileWorker {
   const w = new Worker(new URL('../../fractal/worker.ts', import.meta.url), { type: 'module' });
@@ -73,6 +74,7 @@ export class FractalPanel {
   private palName: PaletteName;
   private smooth: boolean;
   private presentPending = 0;
+  private readonly abort = new AbortController(); // ends the drag helper's listeners
   private drag: { x: number; y: number; fx: number; fy: number; start: FractalView; rect: boolean; moved: boolean } | null = null;
   private rectEnd: [number, number] | null = null;
   private wheelTimer = 0;
@@ -280,64 +282,64 @@ export class FractalPanel {
       },
       { passive: false },
     );
-    c.addEventListener('pointerdown', (e) => {
-      if (e.button !== 0) return;
-      const p = this.cv.toPixel(e);
-      c.setPointerCapture(e.pointerId);
-      this.drag = { x: e.clientX, y: e.clientY, fx: p.fx, fy: p.fy, start: { ...this.view }, rect: e.shiftKey, moved: false };
-      this.rectEnd = null;
-      c.style.cursor = e.shiftKey ? 'crosshair' : 'grabbing';
-    });
     c.addEventListener('pointermove', (e) => {
       const p = this.cv.toPixel(e);
       const [u, w] = planePoint(this.view, p.fx, p.fy);
       this.coords.textContent = p.inside ? `x0 = ${p.x}, y0 = ${p.y}   u = ${u.toPrecision(8)}, v = ${w.toPrecision(8)}` : '\u00a0';
-      if (!this.drag) {
-        if (e.altKey && p.inside) this.opts.onPick?.(p.x, p.y, true);
-        return;
-      }
-      const d = this.drag;
-      if (!d.moved && Math.hypot(e.clientX - d.x, e.clientY - d.y) < 4) return;
-      d.moved = true;
-      if (d.rect) {
-        this.rectEnd = [p.fx, p.fy];
-        this.cv.drawOverlay();
-      } else {
-        // pan live, at most once per frame; the history entry is written on release
-        this.pendingPan = panBy(d.start, p.fx - d.fx, p.fy - d.fy);
-        if (!this.livePan)
-          this.livePan = requestAnimationFrame(() => {
-            this.livePan = 0;
-            if (this.pendingPan && this.drag) this.propose(this.pendingPan, 'live-pan', false);
-          });
-      }
+      if (!this.drag && e.altKey && p.inside) this.opts.onPick?.(p.x, p.y, true);
     });
-    const end = (e: PointerEvent, cancelled: boolean) => {
-      const d = this.drag;
-      if (!d) return;
-      this.drag = null;
-      c.style.cursor = 'crosshair';
-      const p = this.cv.toPixel(e);
-      if (cancelled) {
+    type Gesture = NonNullable<typeof this.drag>;
+    attachDrag<Gesture>(c, {
+      signal: this.abort.signal,
+      cursor: { idle: 'crosshair', grabbing: (d) => (d.rect ? 'crosshair' : 'grabbing') },
+      grab: ({ event: e }) => {
+        const p = this.cv.toPixel(e);
+        this.drag = { x: e.clientX, y: e.clientY, fx: p.fx, fy: p.fy, start: { ...this.view }, rect: e.shiftKey, moved: false };
         this.rectEnd = null;
-        this.cv.drawOverlay();
-        if (d.moved && !d.rect) this.propose(d.start, 'pan', false);
-        return;
-      }
-      if (!d.moved) {
-        if (p.inside) this.opts.onPick?.(p.x, p.y, false);
-        return;
-      }
-      if (d.rect) {
-        const r = this.aspectRect(d.fx, d.fy, p.fx, p.fy);
-        this.rectEnd = null;
-        this.cv.drawOverlay();
-        const v = zoomToRect(this.view, r[0], r[1], r[2], r[3]);
-        if (v) this.propose(v, 'rect', true);
-      } else {
-        this.propose(panBy(d.start, p.fx - d.fx, p.fy - d.fy), 'pan', true);
-      }
-    };
+        return this.drag;
+      },
+      move: (d, { event: e }) => {
+        const p = this.cv.toPixel(e);
+        if (!d.moved && Math.hypot(e.clientX - d.x, e.clientY - d.y) < 4) return;
+        d.moved = true;
+        if (d.rect) {
+          this.rectEnd = [p.fx, p.fy];
+          this.cv.drawOverlay();
+        } else {
+          // pan live, at most once per frame; the history entry is written on release
+          this.pendingPan = panBy(d.start, p.fx - d.fx, p.fy - d.fy);
+          if (!this.livePan)
+            this.livePan = requestAnimationFrame(() => {
+              this.livePan = 0;
+              if (this.pendingPan && this.drag) this.propose(this.pendingPan, 'live-pan', false);
+            });
+        }
+      },
+      end: (d, { event: e }, cancelled) => {
+        this.drag = null;
+        const p = this.cv.toPixel(e);
+        if (cancelled) {
+          // the browser took the gesture: the view goes back to where the drag began
+          this.rectEnd = null;
+          this.cv.drawOverlay();
+          if (d.moved && !d.rect) this.propose(d.start, 'pan', false);
+          return;
+        }
+        if (!d.moved) {
+          if (p.inside) this.opts.onPick?.(p.x, p.y, false);
+          return;
+        }
+        if (d.rect) {
+          const r = this.aspectRect(d.fx, d.fy, p.fx, p.fy);
+          this.rectEnd = null;
+          this.cv.drawOverlay();
+          const v = zoomToRect(this.view, r[0], r[1], r[2], r[3]);
+          if (v) this.propose(v, 'rect', true);
+        } else {
+          this.propose(panBy(d.start, p.fx - d.fx, p.fy - d.fy), 'pan', true);
+        }
+      },
+    });
     // keyboard: + / − zoom about the centre, arrows pan by a tenth of the view (Shift: half),
     // Enter picks the centre, R / Home back to the example; the centre is marked while in use
     c.parentElement?.classList.add('kb-canvas');
@@ -401,14 +403,13 @@ export class FractalPanel {
       e.preventDefault();
       setKeyboard(true);
     });
-    c.addEventListener('pointerup', (e) => end(e, false));
-    c.addEventListener('pointercancel', (e) => end(e, true));
     c.addEventListener('pointerleave', () => {
       if (!this.drag) this.coords.textContent = '\u00a0';
     });
   }
 
   dispose(): void {
+    this.abort.abort();
     cancelAnimationFrame(this.presentPending);
     cancelAnimationFrame(this.livePan);
     clearTimeout(this.wheelTimer);
