@@ -314,3 +314,14 @@ test('save → open round trip: the #/bezier control points', async ({ page }) =
   await dropText(page, '#editor', 'icg-control-points.txt', list);
   await expect(page.locator('#degree')).toContainText('degree 2');
 });
+
+test('a link opened while a field has focus shows the link in the field, the views and the point list', async ({ page }) => {
+  await page.goto('#/bezier');
+  await expect(page.locator('#camera-status')).toContainText('faces drawn');
+  await page.locator('#speed').focus();
+  await page.evaluate(() => (location.hash = '#/bezier?speed=0.2&pts=1,0,0;0,1,0;-1,0,0&step=0.5'));
+  await expect(page.locator('#speed')).toHaveValue('0.2');
+  await expect(page.locator('#step')).toHaveValue('0.5');
+  await expect(page.locator('#degree')).toContainText('3 control points, degree 2, 3 values of t');
+  await expect(page.locator('#points-text')).toHaveValue('v 1 0 0\nv 0 1 0\nv -1 0 0\n');
+});
