@@ -254,3 +254,18 @@ test('#/projection: a large OBJ shows "reading in the background" with Cancel; c
   await expect(page.locator('#projected tr')).toHaveCount(9); // still the cube's 8 vertices
   expect((await hashQuery(page)).get('show')).toBe('cube');
 });
+
+// Issue 12, bug 3 on this page: a link opened (or location.hash set) while a field has focus shows
+// the link's values in the fields, draws them and keeps them.
+test('#/projection: a link opened while the eye field has focus: the field, the drawing and the saved link follow it', async ({ page }) => {
+  await page.goto('#/projection');
+  await page.locator('#eyey').fill('2');
+  await expect(page.locator('#H-value')).toContainText('3.7416574');
+  await page.locator('#eyex').focus();
+  await page.evaluate(() => (location.hash = '#/projection?eye=3,0,4&extent=3'));
+  await expect(page.locator('#H-value')).toContainText('H = |O − G| = 5');
+  await expect(page.locator('#eyex')).toHaveValue('3');
+  await expect(page.locator('#eyez')).toHaveValue('4');
+  await expect(page.locator('#extent')).toHaveValue('3');
+  await expect.poll(() => page.evaluate(() => localStorage.getItem('icg-lab:v1:projection') ?? '')).toMatch(/eye=3(,|%2C)0(,|%2C)4/);
+});

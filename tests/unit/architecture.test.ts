@@ -19,7 +19,6 @@ const LONG_FOR_NOW = new Set([
   'labs/body/page.ts',
   'labs/fractals/panel.ts',
   'labs/polygon/page.ts',
-  'labs/projection/page.ts',
   'labs/shading/page.ts',
   'ui/canvas-view.ts',
 ]);
