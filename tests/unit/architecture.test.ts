@@ -17,7 +17,6 @@ const LONG_FOR_NOW = new Set([
   'app/router.ts',
   'labs/bezier/page.ts',
   'labs/body/page.ts',
-  'labs/fractals/panel.ts',
   'labs/polygon/page.ts',
   'labs/shading/page.ts',
   'ui/canvas-view.ts',

@@ -11,7 +11,7 @@ import {
   type FractalView,
   type PaletteName,
 } from '../../fractal/index.ts';
-import { webWorker, workerCount } from './panel.ts';
+import { webWorker, workerCount } from './workers.ts';
 import { EXPORT_MAX_SIDE } from './params.ts';
 
 export interface ExportJob {

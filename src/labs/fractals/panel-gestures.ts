@@ -1,0 +1,217 @@
+// The gestures of a FractalPanel's canvas: wheel zoom about the cursor (one history entry per wheel
+// gesture), the coordinates under the pointer, drag to pan (live, once a frame), shift-drag a
+// rectangle to zoom into it, click (or Alt-hover) to pick a point, and the keyboard with its
+// focus-visible cursor mode.
+import { zoomAbout, panBy, zoomToRect, planePoint, type FractalView } from '../../fractal/index.ts';
+import type { CanvasView } from '../../ui/canvas-view.ts';
+import { attachDrag } from '../../ui/drag.ts';
+
+export type ViewChange = 'zoom' | 'pan' | 'rect' | 'live-pan';
+
+/** What the gestures need of the panel. */
+export interface GestureHost {
+  readonly cv: CanvasView;
+  readonly coords: HTMLElement;
+  /** The view shown now. */
+  view(): FractalView;
+  /** A gesture's new view (the panel checks it before passing it on). */
+  propose(v: FractalView, how: ViewChange, commit: boolean): void;
+  onPick?(x0: number, y0: number, live: boolean): void;
+  /** The view R / Home goes back to, if any. */
+  home?(): FractalView | undefined;
+}
+
+export interface PanelGestures {
+  /** The canvas has the focus from the keyboard (Tab or a key), not from a click. */
+  readonly keyboard: boolean;
+  /** The shift-drag rectangle in framebuffer pixels (x0, y0, x1, y1), while one is being drawn. */
+  rect(): [number, number, number, number] | null;
+  dispose(): void;
+}
+
+/** The rectangle of a shift-drag, widened to the view's aspect so that the area is not stretched. */
+export function aspectRect(view: FractalView, fx0: number, fy0: number, fx1: number, fy1: number): [number, number, number, number] {
+  let w = Math.abs(fx1 - fx0),
+    hh = Math.abs(fy1 - fy0);
+  const aspect = view.width / view.height;
+  if (w / Math.max(hh, 1e-9) < aspect) w = hh * aspect;
+  else hh = w / aspect;
+  const cx = (fx0 + fx1) / 2,
+    cy = (fy0 + fy1) / 2;
+  return [cx - w / 2, cy - hh / 2, cx + w / 2, cy + hh / 2];
+}
+
+interface Gesture {
+  x: number;
+  y: number;
+  fx: number;
+  fy: number;
+  start: FractalView;
+  rect: boolean;
+  moved: boolean;
+}
+
+export function listenGestures(host: GestureHost): PanelGestures {
+  const { cv, coords } = host;
+  const c = cv.canvas;
+  const abort = new AbortController(); // ends the drag helper's listeners
+  let drag: Gesture | null = null;
+  let rectEnd: [number, number] | null = null;
+  let wheelTimer = 0;
+  let wheelGesture = false;
+  let livePan = 0;
+  let pendingPan: FractalView | null = null;
+  let keyboard = false;
+
+  c.addEventListener(
+    'wheel',
+    (e) => {
+      e.preventDefault();
+      const p = cv.toPixel(e);
+      const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaMode === 2 ? e.deltaY * 400 : e.deltaY;
+      const factor = Math.exp(Math.max(-300, Math.min(300, dy)) * 0.002);
+      // one history entry per wheel gesture: the first event pushes, the ones that follow replace
+      host.propose(zoomAbout(host.view(), p.fx, p.fy, factor), 'zoom', !wheelGesture);
+      wheelGesture = true;
+      clearTimeout(wheelTimer);
+      wheelTimer = window.setTimeout(() => (wheelGesture = false), 400);
+    },
+    { passive: false },
+  );
+  c.addEventListener('pointermove', (e) => {
+    const p = cv.toPixel(e);
+    const [u, w] = planePoint(host.view(), p.fx, p.fy);
+    coords.textContent = p.inside ? `x0 = ${p.x}, y0 = ${p.y}   u = ${u.toPrecision(8)}, v = ${w.toPrecision(8)}` : '\u00a0';
+    if (!drag && e.altKey && p.inside) host.onPick?.(p.x, p.y, true);
+  });
+  attachDrag<Gesture>(c, {
+    signal: abort.signal,
+    cursor: { idle: 'crosshair', grabbing: (d) => (d.rect ? 'crosshair' : 'grabbing') },
+    grab: ({ event: e }) => {
+      const p = cv.toPixel(e);
+      drag = { x: e.clientX, y: e.clientY, fx: p.fx, fy: p.fy, start: { ...host.view() }, rect: e.shiftKey, moved: false };
+      rectEnd = null;
+      return drag;
+    },
+    move: (d, { event: e }) => {
+      const p = cv.toPixel(e);
+      if (!d.moved && Math.hypot(e.clientX - d.x, e.clientY - d.y) < 4) return;
+      d.moved = true;
+      if (d.rect) {
+        rectEnd = [p.fx, p.fy];
+        cv.drawOverlay();
+      } else {
+        // pan live, at most once per frame; the history entry is written on release
+        pendingPan = panBy(d.start, p.fx - d.fx, p.fy - d.fy);
+        if (!livePan)
+          livePan = requestAnimationFrame(() => {
+            livePan = 0;
+            if (pendingPan && drag) host.propose(pendingPan, 'live-pan', false);
+          });
+      }
+    },
+    end: (d, { event: e }, cancelled) => {
+      drag = null;
+      const p = cv.toPixel(e);
+      if (cancelled) {
+        // the browser took the gesture: the view goes back to where the drag began
+        rectEnd = null;
+        cv.drawOverlay();
+        if (d.moved && !d.rect) host.propose(d.start, 'pan', false);
+        return;
+      }
+      if (!d.moved) {
+        if (p.inside) host.onPick?.(p.x, p.y, false);
+        return;
+      }
+      if (d.rect) {
+        const r = aspectRect(host.view(), d.fx, d.fy, p.fx, p.fy);
+        rectEnd = null;
+        cv.drawOverlay();
+        const v = zoomToRect(host.view(), r[0], r[1], r[2], r[3]);
+        if (v) host.propose(v, 'rect', true);
+      } else {
+        host.propose(panBy(d.start, p.fx - d.fx, p.fy - d.fy), 'pan', true);
+      }
+    },
+  });
+  // keyboard: + / − zoom about the centre, arrows pan by a tenth of the view (Shift: half),
+  // Enter picks the centre, R / Home back to the example; the centre is marked while in use
+  c.parentElement?.classList.add('kb-canvas');
+  const setKeyboard = (on: boolean) => {
+    if (on !== keyboard) {
+      keyboard = on;
+      cv.drawOverlay();
+    }
+  };
+  c.addEventListener('focus', () => {
+    let v = false;
+    try {
+      v = c.matches(':focus-visible');
+    } catch {
+      v = false;
+    }
+    setKeyboard(v);
+  });
+  c.addEventListener('blur', () => setKeyboard(false));
+  c.addEventListener('pointerdown', () => setKeyboard(false));
+  c.addEventListener('keydown', (e) => {
+    if (e.altKey || e.ctrlKey || e.metaKey) return; // Ctrl + / − is the browser's zoom
+    const view = host.view();
+    const { width: w, height: hh } = view;
+    const f = e.shiftKey ? 2 : 10;
+    const pan = (dx: number, dy: number) => host.propose(panBy(view, dx, dy), 'pan', true);
+    switch (e.key) {
+      case '+':
+      case '=':
+        host.propose(zoomAbout(view, w / 2, hh / 2, 0.8), 'zoom', true);
+        break;
+      case '-':
+      case '_':
+        host.propose(zoomAbout(view, w / 2, hh / 2, 1.25), 'zoom', true);
+        break;
+      case 'ArrowLeft':
+        pan(w / f, 0);
+        break; // the content moves right: we look further left
+      case 'ArrowRight':
+        pan(-w / f, 0);
+        break;
+      case 'ArrowUp':
+        pan(0, -hh / f);
+        break;
+      case 'ArrowDown':
+        pan(0, hh / f);
+        break;
+      case 'Enter':
+        host.onPick?.(Math.floor(w / 2), Math.floor(hh / 2), false);
+        break;
+      case 'r':
+      case 'R':
+      case 'Home': {
+        const v = host.home?.();
+        if (!v) return;
+        host.propose(v, 'zoom', true);
+        break;
+      }
+      default:
+        return;
+    }
+    e.preventDefault();
+    setKeyboard(true);
+  });
+  c.addEventListener('pointerleave', () => {
+    if (!drag) coords.textContent = '\u00a0';
+  });
+
+  return {
+    get keyboard() {
+      return keyboard;
+    },
+    rect: () => (drag?.rect && rectEnd ? aspectRect(host.view(), drag.fx, drag.fy, rectEnd[0], rectEnd[1]) : null),
+    dispose: () => {
+      abort.abort();
+      cancelAnimationFrame(livePan);
+      clearTimeout(wheelTimer);
+    },
+  };
+}
