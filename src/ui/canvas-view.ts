@@ -5,6 +5,9 @@
 // covers only the part of the view that is on screen and follows the scrolling.
 import { Framebuffer } from '../raster/framebuffer.ts';
 import { h, button } from './dom.ts';
+import { WindowedOverlay } from './canvas-overlay.ts';
+
+export { MAX_OVERLAY_PIXELS } from './canvas-overlay.ts';
 
 export interface PixelPoint {
   /** Pixel column, 0 at the left. */
@@ -45,11 +48,6 @@ export interface CanvasViewOptions {
  * zoom); this keeps the page's layout sane. 16× of the 400 × 250 line canvas is 6400 pixels wide.
  */
 export const MAX_VIEW_PX = 8192;
-/**
- * The most device pixels the overlay canvas gets (64 MB of RGBA). A view whose whole overlay would
- * be larger gets an overlay of the visible part only, moved and redrawn as the page scrolls.
- */
-export const MAX_OVERLAY_PIXELS = 4096 * 4096;
 
 export class CanvasView {
   readonly element: HTMLDivElement;
@@ -58,7 +56,6 @@ export class CanvasView {
   readonly overlayCanvas: HTMLCanvasElement;
   readonly coords: HTMLSpanElement;
   private ctx: CanvasRenderingContext2D;
-  private octx: CanvasRenderingContext2D;
   private image: ImageData | null = null;
   private fb: Framebuffer;
   private zoomValue: number;
@@ -68,25 +65,7 @@ export class CanvasView {
   private zoomSelect: HTMLSelectElement | null = null;
   private gridBox: HTMLInputElement | null = null;
   private readonly stack: HTMLDivElement;
-  /** The overlay covers [ox, ox + ow) × [oy, oy + oh) of the view, in CSS pixels. */
-  private ox = 0;
-  private oy = 0;
-  private ow = 0;
-  private oh = 0;
-  private windowed = false;
-  private following = false;
-  private pending = 0;
-  private readonly onScroll = () => {
-    if (!this.canvas.isConnected) {
-      this.follow(false);
-      return;
-    } // the page is gone
-    if (!this.pending)
-      this.pending = requestAnimationFrame(() => {
-        this.pending = 0;
-        if (this.placeOverlay()) this.drawOverlay();
-      });
-  };
+  private readonly overlay: WindowedOverlay;
 
   constructor(fb: Framebuffer, opts: CanvasViewOptions = {}) {
     this.fb = fb;
@@ -99,10 +78,10 @@ export class CanvasView {
     this.canvas = h('canvas', { class: 'fb', 'aria-label': opts.label ?? 'image', role: 'img', tabindex: 0 });
     this.overlayCanvas = h('canvas', { class: 'fb-overlay', 'aria-hidden': 'true' });
     this.ctx = this.canvas.getContext('2d')!;
-    this.octx = this.overlayCanvas.getContext('2d')!;
     this.coords = h('span', { class: 'coords', text: '\u00a0' });
     const stack = h('div', { class: 'fb-stack' }, this.canvas, this.overlayCanvas);
     this.stack = stack;
+    this.overlay = new WindowedOverlay(this.overlayCanvas, this.canvas, stack, () => this.drawOverlay());
     const bar = h('div', { class: 'fb-bar' });
     if (opts.toolbar !== false) {
       // Zooms that keep the view within MAX_VIEW_PX per side (the overlay canvas is that size × dpr).
@@ -174,80 +153,8 @@ export class CanvasView {
     this.canvas.height = height;
     this.canvas.style.width = `${width * z}px`;
     this.canvas.style.height = `${height * z}px`;
-    const dpr = this.dpr();
-    this.windowed = width * z * dpr * height * z * dpr > MAX_OVERLAY_PIXELS;
-    this.follow(this.windowed);
-    this.ow = -1; // place anew
-    this.placeOverlay();
+    this.overlay.layout(width, height, z);
     this.present();
-  }
-
-  private dpr(): number {
-    return typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? devicePixelRatio : 1;
-  }
-
-  /** Listens to scrolling (of the page or any box around the view) while the overlay is windowed. */
-  private follow(on: boolean): void {
-    if (on === this.following || typeof window === 'undefined') return;
-    this.following = on;
-    const opts = { capture: true, passive: true } as const;
-    if (on) {
-      window.addEventListener('scroll', this.onScroll, opts);
-      window.addEventListener('resize', this.onScroll, opts);
-    } else {
-      window.removeEventListener('scroll', this.onScroll, opts);
-      window.removeEventListener('resize', this.onScroll, opts);
-    }
-  }
-
-  /** Sizes and places the overlay canvas: the whole view, or (windowed) its visible part. True when it moved. */
-  private placeOverlay(): boolean {
-    const W = this.fb.width * this.zoomValue,
-      H = this.fb.height * this.zoomValue;
-    let x0 = 0,
-      y0 = 0,
-      x1 = W,
-      y1 = H;
-    if (this.windowed) {
-      const c = this.canvas.getBoundingClientRect(),
-        s = this.stack.getBoundingClientRect();
-      const vw = typeof innerWidth === 'number' ? innerWidth : 1024,
-        vh = typeof innerHeight === 'number' ? innerHeight : 768;
-      // the visible part: inside the stack's scroll box and inside the window
-      const left = Math.max(s.left + this.stack.clientLeft, 0),
-        top = Math.max(s.top + this.stack.clientTop, 0);
-      const right = Math.min(s.left + this.stack.clientLeft + this.stack.clientWidth, vw),
-        bottom = Math.min(s.top + this.stack.clientTop + this.stack.clientHeight, vh);
-      x0 = Math.max(0, Math.floor(left - c.left));
-      y0 = Math.max(0, Math.floor(top - c.top));
-      x1 = Math.min(W, Math.ceil(right - c.left));
-      y1 = Math.min(H, Math.ceil(bottom - c.top));
-      if (x1 - x0 < 1 || y1 - y0 < 1) {
-        x1 = Math.min(W, x0 + 1);
-        y1 = Math.min(H, y0 + 1);
-      } // off screen: a 1-pixel placeholder
-      const dpr = this.dpr(),
-        most = Math.floor(Math.sqrt(MAX_OVERLAY_PIXELS) / dpr);
-      x1 = Math.min(x1, x0 + most);
-      y1 = Math.min(y1, y0 + most); // a window larger than the budget (a huge screen)
-    }
-    const w = x1 - x0,
-      h = y1 - y0;
-    if (x0 === this.ox && y0 === this.oy && w === this.ow && h === this.oh) return false;
-    this.ox = x0;
-    this.oy = y0;
-    this.ow = w;
-    this.oh = h;
-    const o = this.overlayCanvas,
-      dpr = this.dpr();
-    o.style.left = `${x0}px`;
-    o.style.top = `${y0}px`;
-    o.style.width = `${w}px`;
-    o.style.height = `${h}px`;
-    o.width = Math.round(w * dpr);
-    o.height = Math.round(h * dpr);
-    this.octx.setTransform(dpr, 0, 0, dpr, -x0 * dpr, -y0 * dpr); // overlay layers draw in view coordinates
-    return true;
   }
 
   /**
@@ -266,7 +173,7 @@ export class CanvasView {
     this.stack.append(m);
     m.scrollIntoView(fits ? { block: 'nearest', inline: 'nearest' } : { block: 'center', inline: 'center' });
     m.remove();
-    if (this.placeOverlay()) this.drawOverlay(); // at once, not a frame later
+    if (this.overlay.place()) this.drawOverlay(); // at once, not a frame later
   }
 
   private keepInView(): void {
@@ -284,10 +191,11 @@ export class CanvasView {
   }
 
   drawOverlay(): void {
-    if (this.windowed) this.placeOverlay(); // the page may have scrolled or laid out since
-    const o = this.octx;
+    const ov = this.overlay;
+    if (ov.windowed) ov.place(); // the page may have scrolled or laid out since
+    const o = ov.ctx;
     const z = this.zoomValue;
-    o.clearRect(this.ox, this.oy, this.ow, this.oh);
+    o.clearRect(ov.x, ov.y, ov.w, ov.h);
     if (this.gridOn && z >= 4) {
       o.strokeStyle = 'rgba(128,128,128,0.35)';
       o.lineWidth = 1;
