@@ -39,7 +39,7 @@ test('wheel zooms about the cursor; the fields follow and Back returns', async (
     expect((uMin + uMax) / 2).toBeCloseTo(-0.5, 6);
   }).toPass();
   await done(page);
-  expect(page.url()).toContain('mu=');
+  await expect.poll(() => page.url()).toContain('mu=');
   await page.goBack();
   await expect(field(page, 'm-umin')).toHaveValue('-1.5');
   await expect(field(page, 'm-umax')).toHaveValue('0.5');
@@ -151,7 +151,7 @@ test('a picked c is the shortest decimal of its pixel, not float noise (issue 11
   await expect(field(page, 'c-re')).toHaveValue('0.1');
   await expect(field(page, 'c-im')).toHaveValue('-0.583'); // the nearest 3-decimal value inside the pixel row
   await expect(page.locator('#julia-verdict')).toContainText('c = 0.1 − 0.583i');
-  expect(decodeURIComponent(page.url())).toContain('c=0.1,-0.583');
+  await expect.poll(() => decodeURIComponent(page.url())).toContain('c=0.1,-0.583');
   await done(page);
 });
 

@@ -209,7 +209,7 @@ test('#/line: the example line (10,10) → (200,100) with the keyboard only', as
   await expect(page.locator('#line-x1')).toHaveValue('0');
   await expect(page.locator('#line-x2')).toHaveValue('200');
   await expect(page.locator('.canvas-view .coords').first()).toHaveText('V1 = (0, 10)');
-  expect(page.url()).toContain('x1=0');
+  await expect.poll(() => page.url()).toContain('x1=0');
 });
 
 test('#/line: an end point off the canvas is refused with a message, the line stays', async ({ page }) => {

@@ -258,7 +258,7 @@ test('#/polygon: the example polygon with the keyboard only (cursor, Enter, Home
   await expect(page.locator('.canvas-view .coords').first()).toHaveText('V0 = (40, 200)');
   await page.keyboard.press('Enter');
   await expect(page.locator('#poly-vertices')).toHaveValue('40,200 150,350 300,150 100,50');
-  expect(page.url()).toContain('pts=40%2C200');
+  await expect.poll(() => page.url()).toContain('pts=40%2C200');
   await expect(page.locator('#poly-shape')).toHaveText('The polygon is convex.');
   // Backspace undoes the last vertex (and reopens), Delete clears
   await page.keyboard.press('Backspace');
@@ -267,7 +267,7 @@ test('#/polygon: the example polygon with the keyboard only (cursor, Enter, Home
   await expect(page.locator('#poly-edges tr')).toHaveCount(4);
   await page.keyboard.press('Delete');
   await expect(page.locator('#poly-orientation')).toContainText('No vertices yet');
-  expect(page.url()).toContain('pts=&');
+  await expect.poll(() => page.url()).toContain('pts=&');
 });
 
 test('#/polygon: Tab reaches every control of the page, each with a visible focus', async ({ page }) => {

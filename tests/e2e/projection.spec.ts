@@ -41,7 +41,7 @@ test('dragging orbits the eye around the gaze, the wheel moves it; the fields an
   expect(after).not.toEqual(before);
   expect(Math.hypot(...after)).toBeCloseTo(Math.sqrt(11), 5); // same distance from G
   await expect(page.locator('#H-value')).toContainText('3.3166248');
-  expect(page.url()).toContain(`eye=${after.join('%2C')}`);
+  await expect.poll(() => page.url()).toContain(`eye=${after.join('%2C')}`);
   expect(await worst(page)).toBeLessThan(0.5);
   await page.mouse.move(box.x + 200, box.y + 170);
   await page.mouse.wheel(0, 100);
