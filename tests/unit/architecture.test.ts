@@ -12,7 +12,7 @@ const MAX_LINES = 300;
  * Files allowed over MAX_LINES for now: the lab pages and the router the page kit is replacing
  * (issue 12 makes each page at most ~200 lines). Remove a name once its file is short; never add one.
  */
-const LONG_FOR_NOW = new Set(['app/router.ts', 'labs/bezier/page.ts', 'labs/body/page.ts', 'labs/polygon/page.ts', 'labs/shading/page.ts']);
+const LONG_FOR_NOW = new Set(['app/router.ts', 'labs/bezier/page.ts', 'labs/body/page.ts', 'labs/polygon/page.ts']);
 
 function walk(dir: string, out: string[] = []): string[] {
   for (const name of readdirSync(dir)) {
