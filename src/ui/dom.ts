@@ -93,25 +93,19 @@ export function button(text: string, onClick: () => void, attrs: Attrs = {}): HT
   return h('button', { type: 'button', ...attrs, onclick: () => onClick() }, text);
 }
 
+/** A select for a choice that is not a page parameter; the same { el, input, set } shape as every widget. */
 export function select(
   label: string,
   options: readonly (string | [string, string])[],
   value: string,
   onChange: (v: string) => void,
-): HTMLLabelElement {
-  const s = h('select', { 'aria-label': label });
+): { el: HTMLLabelElement; input: HTMLSelectElement; set(v: string): void } {
+  const input = h('select', { 'aria-label': label });
   for (const o of options) {
     const [v, t] = Array.isArray(o) ? o : [o, o];
-    s.append(h('option', { value: v, text: t }));
+    input.append(h('option', { value: v, text: t }));
   }
-  s.value = value;
-  s.addEventListener('change', () => onChange(s.value));
-  return h('label', { class: 'field' }, h('span', { text: label }), s);
-}
-
-export function checkbox(label: string, checked: boolean, onChange: (v: boolean) => void): HTMLLabelElement {
-  const c = h('input', { type: 'checkbox' });
-  c.checked = checked;
-  c.addEventListener('change', () => onChange(c.checked));
-  return h('label', { class: 'check' }, c, h('span', { text: label }));
+  input.value = value;
+  input.addEventListener('change', () => onChange(input.value));
+  return { el: h('label', { class: 'field' }, h('span', { text: label }), input), input, set: (v) => (input.value = v) };
 }

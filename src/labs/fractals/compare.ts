@@ -22,7 +22,7 @@ export const section = (id: string, title: string, ...children: (HTMLElement | s
 
 /** A choice of the Mandelbrot or the Julia view. */
 export const viewSelect = (label: string, onPick: (kind: FractalKind) => void) =>
-  select(label, VIEW_CHOICES, 'mandelbrot', (v) => onPick(v as FractalKind));
+  select(label, VIEW_CHOICES, 'mandelbrot', (v) => onPick(v as FractalKind)).el;
 
 export interface CompareSection {
   el: HTMLElement;
