@@ -28,7 +28,7 @@ const hashPoints = async (page: Page) => (await hashQuery(page)).get('pts') ?? '
 test('the default flight: the curve, the three methods agreeing, the cube seen from the start of the path', async ({ page }) => {
   await page.goto('#/bezier');
   await expect(page.locator('#camera-status')).toContainText('faces drawn 4 of 12');
-  expect(await degree(page)).toBe(8);
+  await expect.poll(() => degree(page)).toBe(8);
   const diff = Number(await page.locator('#max-diff').textContent());
   expect(diff).toBeLessThan(1e-12);
   for (const m of ['weights', 'casteljau']) {
@@ -47,18 +47,18 @@ test('clicking adds control points; Delete removes the selected one', async ({ p
   const before = await page.locator('#top-view').screenshot();
   await page.mouse.click(...(await at(page, 'top', 5, -6)));
   await page.mouse.click(...(await at(page, 'top', 6, 6)));
-  expect(await degree(page)).toBe(10);
-  expect((await hashPoints(page)).split(';').slice(-2)).toEqual(['5,-6,1.4', '6,6,1.4']); // z of the last point
+  await expect.poll(() => degree(page)).toBe(10);
+  await expect.poll(async () => (await hashPoints(page)).split(';').slice(-2)).toEqual(['5,-6,1.4', '6,6,1.4']); // z of the last point
   await expect(page.locator('#selected-title')).toHaveText('point 10');
   expect((await page.locator('#top-view').screenshot()).equals(before)).toBe(false);
   await expect(page.locator('#top-view')).toHaveScreenshot('top-added.png');
   await page.keyboard.press('Delete');
-  expect(await degree(page)).toBe(9);
+  await expect.poll(() => degree(page)).toBe(9);
   await page.mouse.click(...(await at(page, 'top', 5, -6)));
   await expect(page.locator('#selected-title')).toHaveText('point 9');
   await page.keyboard.press('Backspace');
-  expect(await degree(page)).toBe(8);
-  expect((await hashPoints(page)).split(';')).toHaveLength(9);
+  await expect.poll(() => degree(page)).toBe(8);
+  await expect.poll(async () => (await hashPoints(page)).split(';')).toHaveLength(9);
   // the arrow keys nudge the selected point in the focused view
   await page.mouse.click(...(await at(page, 'top', -7, 0)));
   await expect(page.locator('#selected-title')).toHaveText('point 4');
@@ -66,7 +66,7 @@ test('clicking adds control points; Delete removes the selected one', async ({ p
   await page.keyboard.press('Shift+ArrowRight');
   await expect(page.locator('#px')).toHaveValue('-6');
   await expect(page.locator('#py')).toHaveValue('0.1');
-  expect((await hashPoints(page)).split(';')[4]).toBe('-6,0.1,3');
+  await expect.poll(async () => (await hashPoints(page)).split(';')[4]).toBe('-6,0.1,3');
 });
 
 test('dragging a point changes the curve; the side view and the fields edit its height', async ({ page }) => {
@@ -77,7 +77,7 @@ test('dragging a point changes the curve; the side view and the fields edit its 
   await expect(page.locator('#selected-title')).toHaveText('point 2');
   await expect(page.locator('#px')).toHaveValue('2');
   await expect(page.locator('#py')).toHaveValue('4');
-  expect((await hashPoints(page)).split(';')[2]).toBe('2,4,3.5');
+  await expect.poll(async () => (await hashPoints(page)).split(';')[2]).toBe('2,4,3.5');
   expect((await page.locator('#top-view').screenshot()).equals(before)).toBe(false);
   await expect(page.locator('#top-view')).toHaveScreenshot('top-dragged.png');
   // the third coordinate: drag the same point down in the side view, then type it
@@ -85,11 +85,11 @@ test('dragging a point changes the curve; the side view and the fields edit its 
   await expect(page.locator('#pz')).toHaveValue('1');
   await expect(page.locator('#py')).toHaveValue('4');
   await page.locator('#pz').fill('-2.5');
-  expect((await hashPoints(page)).split(';')[2]).toBe('2,4,-2.5');
+  await expect.poll(async () => (await hashPoints(page)).split(';')[2]).toBe('2,4,-2.5');
   await expect(page.locator('#side-view')).toHaveScreenshot('side-dragged.png');
   await page.reload();
   await expect(page.locator('#camera-status')).toContainText('faces drawn');
-  expect((await hashPoints(page)).split(';')[2]).toBe('2,4,-2.5');
+  await expect.poll(async () => (await hashPoints(page)).split(';')[2]).toBe('2,4,-2.5');
 });
 
 test('play and pause with a fake clock: t advances by speed × time, the eye follows the curve', async ({ page }) => {
@@ -128,7 +128,7 @@ test('dragging while playing reshapes the path live; play resumes; loop wraps t'
   await page.clock.runFor(400);
   await drag(page, 'top', [-7, 0], [-5, 1]);
   await page.clock.runFor(100);
-  expect((await hashPoints(page)).split(';')[4]).toBe('-5,1,3');
+  await expect.poll(async () => (await hashPoints(page)).split(';')[4]).toBe('-5,1,3');
   await expect(page.locator('#play')).toHaveText('Pause');
   const t = Number(/t = ([\d.]+)/.exec((await page.locator('#t-value').textContent()) ?? '')?.[1]);
   expect(t).toBeLessThan(0.9); // wrapped past 1
@@ -142,7 +142,7 @@ test('the link reproduces the view: points, body, t, the gaze moving', async ({ 
   await page.goto('#/bezier?pts=4,0,1;0,4,2;-4,0,1&body=tetrahedron&t=0.5&moving=gaze&eye=6,-6,4');
   await expect(page.locator('#camera-status')).toContainText('tetrahedron');
   await expect(page.locator('#camera-status')).toContainText('eye (6, -6, 4)');
-  expect(await degree(page)).toBe(2);
+  await expect.poll(() => degree(page)).toBe(2);
   await expect(page.locator('#t')).toHaveValue('0.5');
   await expect(page.locator('#camera-view')).toHaveScreenshot('camera-gaze.png');
 });
@@ -152,12 +152,12 @@ test('the point list: apply a typed list, and a bad line is reported with its nu
   await expect(page.locator('#camera-status')).toContainText('faces drawn');
   await page.locator('#points-text').fill('# a cubic\nv 3 0 0\nv 0 3 1\n-3 0 2\nv 0 -3 0\n');
   await page.locator('#apply-points').click();
-  expect(await degree(page)).toBe(3);
-  expect(await hashPoints(page)).toBe('3,0,0;0,3,1;-3,0,2;0,-3,0');
+  await expect.poll(() => degree(page)).toBe(3);
+  await expect.poll(() => hashPoints(page)).toBe('3,0,0;0,3,1;-3,0,2;0,-3,0');
   await page.locator('#points-text').fill('v 1 2 3\nv 4 five 6\n');
   await page.locator('#apply-points').click();
   await expect(page.locator('.notice.error')).toContainText('line 2');
-  expect(await degree(page)).toBe(3);
+  await expect.poll(() => degree(page)).toBe(3);
   await expect(page.locator('body')).not.toContainText('NaN');
 });
 
