@@ -153,6 +153,8 @@ test('two tabs on one page: a reload is not “a link”, and neither tab’s wo
   // localStorage reaches another tab's process a moment later; a person edits after that
   await expect.poll(() => a.evaluate(() => localStorage.getItem('icg-lab:v1:vectors') ?? '')).toContain('1%2C1%2C1%2C10');
   await a.locator('#eq03').fill('6');
+  // A writes in its next frame (and first keeps B's newer work); B reloads once it can see that write
+  await expect.poll(() => b.evaluate(() => localStorage.getItem('icg-lab:v1:vectors') ?? '')).toContain('1%2C1%2C1%2C6');
   await b.reload();
   await expect(b.locator('#solve-result')).not.toHaveText(seven!);
   await expect(b.locator('.notices')).not.toContainText('link you opened');
