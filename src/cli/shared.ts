@@ -4,6 +4,7 @@ import { deflateSync } from 'node:zlib';
 import { parseObj, MAX_OBJ_BYTES } from '../formats/obj.ts';
 import { createBody, type Body } from '../geometry/body.ts';
 import { BODY_NAMES, isBodyName, loadBundledBody } from '../geometry/bodies.ts';
+import { parseUpAxis, type UpAxis } from '../geometry/up-axis.ts';
 import type { Framebuffer } from '../raster/framebuffer.ts';
 import { encodePng } from '../raster/png.ts';
 import { size, InputError } from './args.ts';
@@ -52,4 +53,11 @@ export async function loadBodyArg(arg: string, io: Io): Promise<Body> {
   const r = parseObj(text);
   if (!r.ok) throw new InputError(`${shownName(arg)}:${r.line}: ${r.error}`);
   return createBody(r.mesh, arg);
+}
+
+/** The `--up y|z` flag of the commands that read bodies (default z, the assignment's axis). */
+export function upFlag(flag: string | true | undefined): UpAxis {
+  const up = parseUpAxis(String(flag ?? 'z'));
+  if (!up) throw new InputError(`--up must be y or z, not "${String(flag).slice(0, 20)}"`);
+  return up;
 }

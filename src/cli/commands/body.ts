@@ -4,11 +4,11 @@ import { MAX_OBJ_BYTES } from '../../formats/obj.ts';
 import { bodyProblem } from '../../geometry/body.ts';
 import { pointInBody } from '../../geometry/inside.ts';
 import { BODY_NAMES } from '../../geometry/bodies.ts';
-import { parseUpAxis, withUpAxis } from '../../geometry/up-axis.ts';
+import { withUpAxis } from '../../geometry/up-axis.ts';
 import { formatNumber } from '../../math/common.ts';
 import { parseArgs, tuple, toJson, InputError, UsageError } from '../args.ts';
 import { shownName } from '../io.ts';
-import { loadBodyArg } from '../shared.ts';
+import { loadBodyArg, upFlag } from '../shared.ts';
 import type { Command } from '../command.ts';
 
 /** x with 8 significant digits; 0 when it is float noise next to `scale` (|x| ≤ 1e-12 · scale). */
@@ -29,8 +29,7 @@ export const bodyCommand: Command = {
       throw new UsageError(positionals.length ? `body takes one FILE or NAME, got ${positionals.length}` : 'body needs a FILE or a NAME');
     const t = flags.get('test');
     const test = typeof t === 'string' ? tuple(t, 3, '--test') : null;
-    const up = parseUpAxis(String(flags.get('up') ?? 'z'));
-    if (!up) throw new InputError(`--up must be y or z, not "${String(flags.get('up')).slice(0, 20)}"`);
+    const up = upFlag(flags.get('up'));
     const b = withUpAxis(await loadBodyArg(positionals[0], io), up);
     const problem = bodyProblem(b); // overflowing or underflowing planes: refused, in text and JSON alike
     if (problem) throw new InputError(`${shownName(b.name)}: ${problem}`);

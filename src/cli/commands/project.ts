@@ -5,13 +5,13 @@ import { parseObj } from '../../formats/obj.ts';
 import { createBody, normalizeBody } from '../../geometry/body.ts';
 import { parseScene, looksLikeScene } from '../../formats/scene.ts';
 import { isBodyName, loadBundledBody, BODY_NAMES } from '../../geometry/bodies.ts';
-import { parseUpAxis, yUpToZUp } from '../../geometry/up-axis.ts';
+import { yUpToZUp } from '../../geometry/up-axis.ts';
 import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
 import { projectScenePoints } from '../../view/project.ts';
 import { formatNumber, tidy } from '../../math/common.ts';
 import { parseArgs, tuple, pointList, toJson, InputError, UsageError } from '../args.ts';
 import { shownName } from '../io.ts';
-import { readTextFile } from '../shared.ts';
+import { readTextFile, upFlag } from '../shared.ts';
 import type { Command } from '../command.ts';
 
 export const projectCommand: Command = {
@@ -28,8 +28,7 @@ export const projectCommand: Command = {
       g = flags.get('gaze');
     let eye = typeof e === 'string' ? tuple(e, 3, '--eye') : null;
     let gaze = typeof g === 'string' ? tuple(g, 3, '--gaze') : null;
-    const up = parseUpAxis(String(flags.get('up') ?? 'z'));
-    if (!up) throw new InputError(`--up must be y or z, not "${String(flags.get('up')).slice(0, 20)}"`);
+    const up = upFlag(flags.get('up'));
     let points: number[][];
     if (typeof pts === 'string') {
       points = pointList(pts, 3, '--points');

@@ -3,7 +3,7 @@
 // a z-buffer by our rasterizer, written as a PNG.
 import { normalizeBody } from '../../geometry/body.ts';
 import { pointInBody } from '../../geometry/inside.ts';
-import { parseUpAxis, withUpAxis } from '../../geometry/up-axis.ts';
+import { withUpAxis } from '../../geometry/up-axis.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import {
@@ -18,7 +18,7 @@ import {
 import { defaultLighting } from '../../shading/illumination.ts';
 import { parseArgs, tuple, size, num, toJson, InputError, UsageError } from '../args.ts';
 import { formatNumber } from '../../math/common.ts';
-import { loadBodyArg, writePng } from '../shared.ts';
+import { loadBodyArg, upFlag, writePng } from '../shared.ts';
 import { checkOutput } from '../io.ts';
 import type { Command } from '../command.ts';
 
@@ -58,8 +58,7 @@ export const renderCommand: Command = {
     ] as const)
       if (v?.some((c) => Math.abs(c) > 1e6)) throw new InputError(`${what}: coordinates must be within ±1e6`);
     const light = lightFlag ?? defaultLight(eye, gaze);
-    const up = parseUpAxis(String(flags.get('up') ?? 'z'));
-    if (!up) throw new InputError(`--up must be y or z, not "${String(flags.get('up')).slice(0, 20)}"`);
+    const up = upFlag(flags.get('up'));
 
     await checkOutput(io, out); // before any work
     const body = normalizeBody(withUpAxis(await loadBodyArg(positionals[0] ?? 'cube', io), up)); // section 7.2 (--up y: turned z-up first)
