@@ -6,7 +6,7 @@ import type { Framebuffer } from '../raster/framebuffer.ts';
 import { drawLine } from '../raster/line.ts';
 import type { Body } from '../geometry/body.ts';
 import { NO_EDGE } from '../geometry/body-shape.ts';
-import { nearPlane, transformVertices, toEye } from './project.ts';
+import { clipSegmentNear, nearPlane, transformVertices, toEye } from './project.ts';
 import { pixelX, pixelY, type Viewport } from './viewport.ts';
 
 let eye = new Float64Array(0);
@@ -58,7 +58,7 @@ export function drawWireframe(
 }
 
 function drawEyeEdge(fb: Framebuffer, vp: Viewport, H: number, near: number, a: number, b: number, color: number): void {
-  if (!clipSegmentNearInto(eye[a], eye[a + 1], eye[a + 2], eye[b], eye[b + 1], eye[b + 2], near)) return;
+  if (!clipSegmentNear(eye[a], eye[a + 1], eye[a + 2], eye[b], eye[b + 1], eye[b + 2], near, seg)) return;
   drawProjected(fb, vp, H, color);
 }
 
@@ -78,31 +78,8 @@ export function drawSceneSegment(
 ): void {
   toEye(seg, T, x1, y1, z1, 0);
   toEye(seg, T, x2, y2, z2, 3);
-  if (!clipSegmentNearInto(seg[0], seg[1], seg[2], seg[3], seg[4], seg[5], nearPlane(H))) return;
+  if (!clipSegmentNear(seg[0], seg[1], seg[2], seg[3], seg[4], seg[5], nearPlane(H), seg)) return;
   drawProjected(fb, vp, H, color);
-}
-
-/** clipSegmentNear of project.ts, into the module's `seg` (kept local so the hot path inlines). */
-function clipSegmentNearInto(ax: number, ay: number, az: number, bx: number, by: number, bz: number, near: number): boolean {
-  if (az < near && bz < near) return false;
-  if (az < near) {
-    const t = (near - az) / (bz - az);
-    ax += t * (bx - ax);
-    ay += t * (by - ay);
-    az = near;
-  } else if (bz < near) {
-    const t = (near - bz) / (az - bz);
-    bx += t * (ax - bx);
-    by += t * (ay - by);
-    bz = near;
-  }
-  seg[0] = ax;
-  seg[1] = ay;
-  seg[2] = az;
-  seg[3] = bx;
-  seg[4] = by;
-  seg[5] = bz;
-  return true;
 }
 
 /** seg (eye system, z ≥ near) → formula 5.9 → pixels → clipped to the framebuffer → drawLine. */
