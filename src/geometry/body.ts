@@ -173,22 +173,25 @@ export function facePlane(vertices: ArrayLike<number>, faces: ArrayLike<number>,
 
 function signedVolume(v: Float64Array, faces: Uint32Array, c: readonly number[]): number {
   let s = 0;
-  for (let f = 0; f < faces.length; f += 3) {
-    const a = faces[f] * 3,
-      b = faces[f + 1] * 3,
-      d = faces[f + 2] * 3;
-    const ax = v[a] - c[0],
-      ay = v[a + 1] - c[1],
-      az = v[a + 2] - c[2];
-    const bx = v[b] - c[0],
-      by = v[b + 1] - c[1],
-      bz = v[b + 2] - c[2];
-    const dx = v[d] - c[0],
-      dy = v[d + 1] - c[1],
-      dz = v[d + 2] - c[2];
-    s += ax * (by * dz - bz * dy) + ay * (bz * dx - bx * dz) + az * (bx * dy - by * dx);
-  }
+  for (let f = 0; f < faces.length; f += 3) s += tripleProductAbout(v, faces[f] * 3, faces[f + 1] * 3, faces[f + 2] * 3, c);
   return s / 6;
+}
+
+/**
+ * (a − c) · ((b − c) × (d − c)) for the vertices at offsets a, b, d of v (x y z triples): six
+ * times the signed volume of the tetrahedron c a b d, one face's term of a body's signed volume.
+ */
+export function tripleProductAbout(v: ArrayLike<number>, a: number, b: number, d: number, c: ArrayLike<number>): number {
+  const ax = v[a] - c[0],
+    ay = v[a + 1] - c[1],
+    az = v[a + 2] - c[2];
+  const bx = v[b] - c[0],
+    by = v[b + 1] - c[1],
+    bz = v[b + 2] - c[2];
+  const dx = v[d] - c[0],
+    dy = v[d + 1] - c[1],
+    dz = v[d + 2] - c[2];
+  return ax * (by * dz - bz * dy) + ay * (bz * dx - bx * dz) + az * (bx * dy - by * dx);
 }
 
 /**

@@ -7,7 +7,7 @@
 // keeps the winding most of its faces had in the file. An edge of more than two faces
 // (non-manifold) is not crossed; a piece that cannot be wound consistently (a Möbius strip) is
 // reported. O(faces) with typed arrays; nothing here touches the DOM.
-import { createBody, type Body } from './body.ts';
+import { createBody, tripleProductAbout, type Body } from './body.ts';
 
 export interface Orientation {
   /** The faces, three vertex indices each, some reversed (v0 v1 v2 → v0 v2 v1). A new array. */
@@ -147,19 +147,9 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
     const c = comp[f];
     size[c]++;
     reversed[c] += flip[f];
-    const a = faces[3 * f] * 3,
-      b = faces[3 * f + (flip[f] ? 2 : 1)] * 3,
+    const b = faces[3 * f + (flip[f] ? 2 : 1)] * 3,
       d = faces[3 * f + (flip[f] ? 1 : 2)] * 3;
-    const ax = vertices[a] - ref[0],
-      ay = vertices[a + 1] - ref[1],
-      az = vertices[a + 2] - ref[2];
-    const bx = vertices[b] - ref[0],
-      by = vertices[b + 1] - ref[1],
-      bz = vertices[b + 2] - ref[2];
-    const dx = vertices[d] - ref[0],
-      dy = vertices[d + 1] - ref[1],
-      dz = vertices[d + 2] - ref[2];
-    volume[c] += ax * (by * dz - bz * dy) + ay * (bz * dx - bx * dz) + az * (bx * dy - by * dx);
+    volume[c] += tripleProductAbout(vertices, faces[3 * f] * 3, b, d, ref);
   }
   const turn = new Uint8Array(components);
   let closedComponents = 0,
