@@ -34,3 +34,30 @@ export async function runCli(argv: string[]): Promise<{ code: number; out: strin
   });
   return { code, out, err, files };
 }
+
+/**
+ * A y-up box 0.2 × 1 × 0.2 standing on y = 0 as an OBJ text, triangles counter-clockwise seen from
+ * outside: tall along y, so it stands upright only once turned y-up to z-up (--up y).
+ */
+export const TALL_BOX_Y_UP_OBJ = [
+  'v 0 0 0',
+  'v 0.2 0 0',
+  'v 0.2 0 0.2',
+  'v 0 0 0.2',
+  'v 0 1 0',
+  'v 0.2 1 0',
+  'v 0.2 1 0.2',
+  'v 0 1 0.2',
+  'f 1 2 3',
+  'f 1 3 4',
+  'f 5 8 7',
+  'f 5 7 6',
+  'f 1 5 6',
+  'f 1 6 2',
+  'f 2 6 7',
+  'f 2 7 3',
+  'f 3 7 8',
+  'f 3 8 4',
+  'f 4 8 5',
+  'f 4 5 1',
+].join('\n');

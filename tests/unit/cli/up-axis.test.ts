@@ -4,35 +4,12 @@ import { describe, it, expect } from 'vitest';
 import { writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { runCli } from '../../test-utils.ts';
+import { runCli, TALL_BOX_Y_UP_OBJ } from '../../test-utils.ts';
 import { decodePng } from './line-helpers.ts';
-
-const TALL_BOX_Y_UP = [
-  'v 0 0 0',
-  'v 0.2 0 0',
-  'v 0.2 0 0.2',
-  'v 0 0 0.2',
-  'v 0 1 0',
-  'v 0.2 1 0',
-  'v 0.2 1 0.2',
-  'v 0 1 0.2',
-  'f 1 2 3',
-  'f 1 3 4',
-  'f 5 8 7',
-  'f 5 7 6',
-  'f 1 5 6',
-  'f 1 6 2',
-  'f 2 6 7',
-  'f 2 7 3',
-  'f 3 7 8',
-  'f 3 8 4',
-  'f 4 8 5',
-  'f 4 5 1',
-].join('\n');
 
 const file = () => {
   const f = join(mkdtempSync(join(tmpdir(), 'icg-up-')), 'tall.obj');
-  writeFileSync(f, TALL_BOX_Y_UP + '\n');
+  writeFileSync(f, TALL_BOX_Y_UP_OBJ + '\n');
   return f;
 };
 

@@ -3,33 +3,10 @@ import { yUpToZUp, withUpAxis } from '../../../src/geometry/up-axis.ts';
 import { createBody } from '../../../src/geometry/body.ts';
 import { pointInBody } from '../../../src/geometry/inside.ts';
 import { parseObj } from '../../../src/formats/obj.ts';
-
-/** A y-up box 0.2 × 1 × 0.2 standing on y = 0, triangles counter-clockwise seen from outside. */
-const TALL_BOX_Y_UP = [
-  'v 0 0 0',
-  'v 0.2 0 0',
-  'v 0.2 0 0.2',
-  'v 0 0 0.2',
-  'v 0 1 0',
-  'v 0.2 1 0',
-  'v 0.2 1 0.2',
-  'v 0 1 0.2',
-  'f 1 2 3',
-  'f 1 3 4',
-  'f 5 8 7',
-  'f 5 7 6',
-  'f 1 5 6',
-  'f 1 6 2',
-  'f 2 6 7',
-  'f 2 7 3',
-  'f 3 7 8',
-  'f 3 8 4',
-  'f 4 8 5',
-  'f 4 5 1',
-].join('\n');
+import { TALL_BOX_Y_UP_OBJ } from '../../test-utils.ts';
 
 const box = () => {
-  const r = parseObj(TALL_BOX_Y_UP);
+  const r = parseObj(TALL_BOX_Y_UP_OBJ);
   if (!r.ok) throw new Error(r.error);
   return createBody(r.mesh, 'tall');
 };
