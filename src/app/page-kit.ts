@@ -1,8 +1,9 @@
 // The page kit: what every lab page needs from the shell, written once. A page declares its
 // parameter schema and a mount function; the kit reads the parameters from the link (bad values
-// fall back with a notice), binds controls to them, saves after a change (once per frame) and
-// redraws on the next animation frame, and takes link changes (Back/Forward to the app's own
-// entries) for every page, focused fields included.
+// fall back with a notice), binds controls to them, saves after a change (at the next animation
+// frame or after SAVE_AFTER_MS, whichever comes first: a hidden tab runs no frames) and redraws on
+// the next animation frame, and takes link changes (Back/Forward to the app's own entries) for
+// every page, focused fields included.
 import type { PageContext, PageModule } from './types.ts';
 import { readParams, writeParams, type Schema, type Values } from '../formats/params.ts';
 import { bindCheck, bindNumber, bindNumberAt, bindSelect, type Binding } from '../ui/widgets.ts';
@@ -10,13 +11,20 @@ import type { NumberFieldOptions } from '../ui/dom.ts';
 
 type Kind = 'info' | 'warn' | 'error';
 
+/**
+ * A change is saved at the next animation frame, or after this long if no frame came first (a
+ * hidden or background tab runs no animation frames). The time counts from the first unsaved
+ * change, so a stream of changes is still saved at least this often.
+ */
+export const SAVE_AFTER_MS = 150;
+
 export interface Kit<S extends Schema> extends Binding<Values<S>> {
   /** The page's parameters: one plain object, what the link stores and the controls edit. */
   readonly p: Values<S>;
   readonly root: HTMLElement;
   readonly signal: AbortSignal;
   onCleanup(fn: () => void): void;
-  /** The parameters changed: save them (once, before the next frame) and redraw. `push` adds a history entry. */
+  /** The parameters changed: save them (once, at the next frame or after SAVE_AFTER_MS) and redraw. `push` adds a history entry. */
   changed(options?: { push?: boolean; redraw?: boolean }): void;
   /** The page's drawing, called at most once per animation frame after a change. */
   draw(fn: () => void): void;
@@ -64,6 +72,7 @@ async function mountPage<S extends Schema>(
   const linkHooks: (() => void)[] = [];
   const notices = new Map<string, () => void>();
   let raf = 0,
+    saveTimer: ReturnType<typeof setTimeout> | undefined,
     dirty = false,
     push = false;
 
@@ -82,8 +91,11 @@ async function mountPage<S extends Schema>(
   linkProblems(ctx.query);
 
   let wantDraw = false;
+  /** Saves the parameters once for everything changed since the last save; the other way of saving is called off. */
   const save = () => {
     dirty = false;
+    if (saveTimer !== undefined) clearTimeout(saveTimer);
+    saveTimer = undefined;
     ctx.setQuery(writeParams(schema, p), { push });
     push = false;
   };
@@ -95,6 +107,16 @@ async function mountPage<S extends Schema>(
     wantDraw = false;
     for (const fn of drawers) fn();
   };
+  /** The timer came before a frame: save now; the frame is still wanted only for a drawing. */
+  const saveLate = () => {
+    saveTimer = undefined;
+    if (ctx.signal.aborted || !dirty) return;
+    save();
+    if (raf && !wantDraw) {
+      cancelAnimationFrame(raf);
+      raf = 0;
+    }
+  };
   /** One animation frame does the saving and, when asked, the drawing of everything changed before it. */
   const schedule = (draw: boolean) => {
     wantDraw ||= draw;
@@ -102,6 +124,9 @@ async function mountPage<S extends Schema>(
   };
   ctx.onCleanup(() => {
     if (raf) cancelAnimationFrame(raf);
+    raf = 0;
+    if (saveTimer !== undefined) clearTimeout(saveTimer);
+    saveTimer = undefined;
     if (dirty) save(); // a change made just before leaving is kept
   });
 
@@ -113,6 +138,7 @@ async function mountPage<S extends Schema>(
     changed(options) {
       dirty = true;
       push ||= !!options?.push;
+      if (saveTimer === undefined && !ctx.signal.aborted) saveTimer = setTimeout(saveLate, SAVE_AFTER_MS);
       schedule(options?.redraw !== false);
     },
     draw: (fn) => drawers.push(fn),
