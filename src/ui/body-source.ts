@@ -26,12 +26,19 @@ export interface BodyInfo {
   fresh: boolean;
 }
 
+/** What the source needs of the page (the page kit is one): its parameters, how to save them, when it is left. */
+export interface BodyPage {
+  /** p[key] is a bundled body's name, "file", or a value the page handles (then onBody gets null); p.up the up axis. */
+  readonly p: object;
+  /** Writes the parameters to the link (and storage); `redraw: false` when the page draws from onBody only. */
+  changed(options?: { redraw?: boolean }): void;
+  readonly signal: AbortSignal;
+}
+
 export interface BodySourceOptions {
-  /** The page's parameters: p[key] is a bundled body's name, "file", or a value the page handles (then onBody gets null). */
-  p: { up: string } & Record<string, unknown>;
   key: string;
-  /** Writes the parameters to the link (and storage). */
-  save(): void;
+  /** The page draws from onBody only: saving the parameters does not redraw (default: it does). */
+  saveOnly?: boolean;
   /** The page's select of bodies; "your file: NAME" is added to it (value "file") while a file is shown. */
   select: HTMLSelectElement;
   /** Where a file may be dropped. */
@@ -41,9 +48,8 @@ export interface BodySourceOptions {
   message: HTMLElement;
   /** IndexedDB slot of the kept file (the page's route). */
   slot: string;
-  /** Shown when a kept file is missing or cannot be read again. */
-  fallback: BodyName;
-  signal: AbortSignal;
+  /** Shown when a kept file is missing or cannot be read again (default: the cube). */
+  fallback?: BodyName;
   /** Most triangles this page takes, and what it does with them ("shades"), with a note for larger files. */
   maxFaces?: { count: number; verb: string; note?: string };
   /** A dropped or opened text that need not be OBJ (a scene file); default: source.open. */
@@ -72,8 +78,12 @@ const UP_CHOICES: [UpAxis, string][] = [
   ['y', '+y (OBJ files)'],
 ];
 
-export function bodySource(o: BodySourceOptions): BodySource {
-  const { p, key, signal } = o;
+export function bodySource(page: BodyPage, o: BodySourceOptions): BodySource {
+  const { key } = o;
+  const { signal } = page;
+  const p = page.p as { up?: unknown } & Record<string, unknown>;
+  const fallback = o.fallback ?? 'cube';
+  const save = () => page.changed(o.saveOnly ? { redraw: false } : undefined);
   let token = 0;
   let raw: Body | null = null; // as read, before the up axis
   let shownValue = '';
@@ -125,9 +135,9 @@ export function bodySource(o: BodySourceOptions): BodySource {
   /** Back to the fallback body after a kept file could not be shown (or when nothing is shown yet). */
   function fallBack(): Promise<void> {
     keepNote = true;
-    p[key] = o.fallback;
+    p[key] = fallback;
     p.up = 'z';
-    o.save();
+    save();
     return load();
   }
 
@@ -164,7 +174,7 @@ export function bodySource(o: BodySourceOptions): BodySource {
     const last = await loadLastObj(o.slot);
     if (t !== token || signal.aborted || value() !== 'file') return;
     if (!last) {
-      say(`The link shows an opened file, but this browser does not keep one any more; showing the ${o.fallback}.`, 'warn');
+      say(`The link shows an opened file, but this browser does not keep one any more; showing the ${fallback}.`, 'warn');
       fileName = '';
       return fallBack();
     }
@@ -204,7 +214,7 @@ export function bodySource(o: BodySourceOptions): BodySource {
     fileName = name;
     p[key] = 'file';
     if (!restored) p.up = 'y'; // an opened file is taken as the OBJ convention; a kept one keeps the link's choice
-    o.save();
+    save();
     const w = r.warnings.length && !restored ? `${name}: ${r.warnings.join('; ')}.` : '';
     say(restored ? `${name}: your last file, kept in this browser.` : w || `${name} loaded.`, w ? 'warn' : 'info');
     present(restored, !restored);
@@ -230,7 +240,7 @@ export function bodySource(o: BodySourceOptions): BodySource {
     'change',
     () => {
       p.up = upSelect.value;
-      o.save();
+      save();
       if (raw) present(false, true);
     },
     { signal },
@@ -250,7 +260,7 @@ export function bodySource(o: BodySourceOptions): BodySource {
     choose(v) {
       p[key] = v;
       if (v !== 'file') p.up = 'z';
-      o.save();
+      save();
       void load(true);
     },
     async sync() {

@@ -48,21 +48,12 @@ export function bindSelect<P extends object>(
   options: readonly (string | readonly [string, string])[],
   attrs: { id?: string } = {},
 ): Widget<HTMLSelectElement, string> {
-  const p = b.p as Record<string, string>;
   const input = h('select', { 'aria-label': label, id: attrs.id });
   for (const o of options) {
     const [v, t] = typeof o === 'string' ? [o, o] : o;
     input.append(h('option', { value: v, text: t }));
   }
-  input.value = p[key];
-  input.addEventListener('change', () => ((p[key] = input.value), b.changed()));
-  const w: Widget<HTMLSelectElement, string> = {
-    el: h('label', { class: 'field' }, h('span', { text: label }), input),
-    input,
-    set: (v) => (input.value = v),
-  };
-  b.onRefresh(() => w.set(p[key]));
-  return w;
+  return bound(b, key, input, 'value', h('label', { class: 'field' }, h('span', { text: label }), input));
 }
 
 export function bindCheck<P extends object>(
@@ -71,17 +62,24 @@ export function bindCheck<P extends object>(
   label: string,
   attrs: { id?: string } = {},
 ): Widget<HTMLInputElement, boolean> {
-  const p = b.p as Record<string, boolean>;
   const input = h('input', { type: 'checkbox', id: attrs.id });
-  input.checked = p[key];
-  input.addEventListener('change', () => ((p[key] = input.checked), b.changed()));
-  const w: Widget<HTMLInputElement, boolean> = {
-    el: h('label', { class: 'check' }, input, h('span', { text: label })),
-    input,
-    set: (v) => (input.checked = v),
-  };
-  b.onRefresh(() => w.set(p[key]));
-  return w;
+  return bound(b, key, input, 'checked', h('label', { class: 'check' }, input, h('span', { text: label })));
+}
+
+/** A select or checkbox bound to p[key] through one property of the control (value or checked). */
+function bound<P extends object, E extends HTMLSelectElement | HTMLInputElement, K extends 'value' | 'checked'>(
+  b: Binding<P>,
+  key: string,
+  input: E,
+  prop: K,
+  el: HTMLElement,
+): Widget<E, E[K & keyof E]> {
+  const p = b.p as Record<string, unknown>;
+  const show = (v: unknown) => ((input as unknown as Record<string, unknown>)[prop] = v);
+  show(p[key]);
+  input.addEventListener('change', () => ((p[key] = (input as unknown as Record<string, unknown>)[prop]), b.changed()));
+  b.onRefresh(() => show(p[key]));
+  return { el, input, set: show };
 }
 
 /** A number field bound to one entry of a list parameter (a vector's coordinate, a matrix cell). */

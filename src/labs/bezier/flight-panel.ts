@@ -42,17 +42,13 @@ export function flightPanel(kit: BezierKit, flight: Flight, onBody: () => void):
 
   const bodySelect = kit.select('body', 'body', BODY_NAMES);
   const bodyMessage = h('div', { id: 'bezier-body-message' });
-  const source = bodySource({
-    p,
+  const source = bodySource(kit, {
     key: 'body',
-    save: () => kit.changed(),
     select: bodySelect.input,
     dropTarget: element,
     picker: { label: 'Open an OBJ body…', accept: '.obj' },
     message: bodyMessage,
     slot: 'bezier',
-    fallback: 'cube',
-    signal: kit.signal,
     onBody: (b, info) => {
       if (!b) return;
       const restored = info.restored ? 'your last file, kept in this browser' : 'opened';

@@ -84,17 +84,13 @@ const page = definePage(schema, (kit) => {
   const centre = button('centre', () => ((p.test = []), moved()), { title: "put V at the body's centre", class: 'small' });
 
   const zone = h('div', { class: 'drop-zone row' });
-  const source = bodySource({
-    p,
+  const source = bodySource(kit, {
     key: 'body',
-    save: () => kit.changed(),
     select: bodySel,
     dropTarget: zone,
     picker: { label: 'Open .obj…', accept: '.obj,text/plain', id: 'obj-file' },
     message,
     slot: 'body',
-    fallback: 'cube',
-    signal: kit.signal,
     onBody: (b, info) => {
       if (!b) return;
       raw = b;

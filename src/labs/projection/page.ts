@@ -45,17 +45,13 @@ const page = definePage(schema, (kit) => {
   );
   showSel.input.addEventListener('change', () => source.choose(showSel.input.value), { signal: kit.signal });
   const zone = h('div', { class: 'drop-zone' });
-  const source = bodySource({
-    p,
+  const source = bodySource(kit, {
     key: 'show',
-    save: () => kit.changed(),
     select: showSel.input,
     dropTarget: zone,
     picker: { label: 'Open scene or .obj…', accept: '.txt,.scene,.obj', id: 'scene-file' },
     message,
     slot: 'projection',
-    fallback: 'cube',
-    signal: kit.signal,
     onText: (name, text) => openText(name, text),
     onBody: (b) => ((raw = b), kit.redraw()),
   });

@@ -73,17 +73,15 @@ const page = definePage(schema, (kit) => {
     },
   };
   const zone = h('div', { class: 'drop-zone' });
-  const source = bodySource({
-    p,
+  const source = bodySource(kit, {
     key: 'body',
-    save: () => kit.changed({ redraw: false }),
+    saveOnly: true,
     select: bodyInput,
     dropTarget: zone,
     picker: { label: 'Open .obj…', accept: '.obj,text/plain', id: 'shading-file' },
     message,
     slot: 'shading',
     fallback: 'bunny',
-    signal: kit.signal,
     maxFaces: { count: MAX_SHADING_FACES, verb: 'shades', note: ' (#/body and #/projection draw larger files as wireframes)' },
     onBody: (b, info) => b && use(b, info.name),
   });
