@@ -1,0 +1,111 @@
+// The program that runs inside the sandbox, beside the student's code: in the page's Web Worker
+// (src/app/your-code/sandbox-worker.ts) and in the CLI's vm context (src/cli/check-sandbox.ts).
+// It is plain JavaScript kept as a string, so that both run exactly the same lines. Nothing but
+// strings crosses the wall: the arguments come in as JSON and every answer leaves as JSON made by
+// plain(), so no object of the host realm is ever reachable from the student's code.
+//
+// It defines one global, __icg, with
+//   load(code, name)            -> JSON {ok: true} | {ok: false, message, line}
+//   call(style, argsJson, limit) -> JSON Outcome (src/check/types.ts), without 'timeout'
+// A runaway call is stopped from outside (the worker is terminated, or vm's timeout).
+
+export const SANDBOX_PROGRAM = String.raw`
+(function (global) {
+  'use strict';
+  var fn = null;
+  var OVER = { over: true };
+  var MAX_ITEMS = 100000;
+  var lineOffset = (function () {
+    try { new Function('throw new Error("probe")\n//# sourceURL=icg-probe.js')(); } catch (e) {
+      var m = /icg-probe\.js:(\d+)/.exec(String(e && e.stack));
+      if (m) return Number(m[1]) - 1;
+    }
+    return 2;
+  })();
+  function plain(v, depth) {
+    if (typeof v === 'number') return isFinite(v) ? v : { nonFinite: String(v) };
+    if (v === null || typeof v === 'boolean') return v;
+    if (typeof v === 'string') return v.length > 1000 ? v.slice(0, 1000) + '…' : v;
+    if (v === undefined) return { undefined: true };
+    if (typeof v === 'function') return { function: true };
+    if (typeof v === 'bigint') return { bigint: String(v) };
+    if (typeof v === 'symbol') return { symbol: true };
+    if (depth > 6) return { tooDeep: true };
+    if (ArrayBuffer.isView(v) && typeof v.length === 'number') v = Array.prototype.slice.call(v);
+    if (Array.isArray(v)) {
+      if (v.length > MAX_ITEMS) return { tooLong: v.length };
+      var out = [];
+      for (var i = 0; i < v.length; i++) out.push(plain(v[i], depth + 1));
+      return out;
+    }
+    if (typeof v.then === 'function') return { promise: true };
+    var o = {};
+    var keys = Object.keys(v).slice(0, 100);
+    for (var k = 0; k < keys.length; k++) o[keys[k]] = plain(v[keys[k]], depth + 1);
+    return o;
+  }
+  function errorOf(e) {
+    var message;
+    try { message = e && typeof e === 'object' && 'message' in e ? String(e.name || 'Error') + ': ' + String(e.message) : 'threw ' + String(e); }
+    catch (_) { message = 'threw a value that cannot be shown'; }
+    var line = null;
+    try {
+      var m = /your-code\.js:(\d+)/.exec(String(e && e.stack));
+      if (m) line = Number(m[1]) - lineOffset;
+    } catch (_) { /* no stack */ }
+    return { message: message.length > 500 ? message.slice(0, 500) + '…' : message, line: line };
+  }
+  function strip(code) {
+    // "export" is optional in the student's file: take it away, keeping every line where it was.
+    return code
+      .replace(/^([ \t]*)export[ \t]+default[ \t]+(?=(async[ \t]+)?function|class)/gm, '$1')
+      .replace(/^([ \t]*)export[ \t]+(?=(async[ \t]+)?function|const|let|var|class)/gm, '$1')
+      .replace(/^[ \t]*export[ \t]*\{[^}\n]*\}[ \t]*;?/gm, '');
+  }
+  function load(code, name) {
+    if (!/^[A-Za-z_$][\w$]*$/.test(name)) return JSON.stringify({ ok: false, message: 'bad function name', line: null });
+    var make;
+    try {
+      make = new Function(strip(String(code)) + '\n;return typeof ' + name + " === 'function' ? " + name + ' : undefined;\n//# sourceURL=your-code.js');
+    } catch (e) {
+      return JSON.stringify({ ok: false, message: errorOf(e).message, line: null });
+    }
+    try { fn = make(); } catch (e) {
+      var err = errorOf(e);
+      return JSON.stringify({ ok: false, message: err.message, line: err.line });
+    }
+    if (typeof fn !== 'function') return JSON.stringify({ ok: false, message: 'the code defines no function named ' + name, line: null });
+    return JSON.stringify({ ok: true });
+  }
+  function call(style, argsJson, limit) {
+    if (!fn) return JSON.stringify({ kind: 'error', message: 'no function loaded', line: null });
+    var args = JSON.parse(argsJson);
+    var pixels = [];
+    var over = false;
+    if (style === 'pixels') {
+      args.push(function setPixel(x, y) {
+        if (over || pixels.length >= limit) { over = true; throw OVER; }
+        pixels.push([plain(x, 1), plain(y, 1)]);
+      });
+    }
+    var r;
+    try { r = fn.apply(undefined, args); } catch (e) {
+      if (over) return JSON.stringify({ kind: 'output', limit: limit });
+      var err = errorOf(e);
+      return JSON.stringify({ kind: 'error', message: err.message, line: err.line });
+    }
+    if (over) return JSON.stringify({ kind: 'output', limit: limit });
+    if (r && typeof r.then === 'function') return JSON.stringify({ kind: 'error', message: 'the function returned a Promise: return the answer itself (no async)', line: null });
+    if (style === 'pixels') return JSON.stringify({ kind: 'pixels', pixels: pixels });
+    return JSON.stringify({ kind: 'value', value: plain(r, 0) });
+  }
+  if (typeof global.console === 'undefined') {
+    var quiet = function () {};
+    global.console = { log: quiet, info: quiet, warn: quiet, error: quiet, debug: quiet };
+  }
+  Object.defineProperty(global, '__icg', { value: Object.freeze({ load: load, call: call }) });
+})(typeof globalThis !== 'undefined' ? globalThis : this);
+`;
+
+/** Largest number of setPixel calls one case may make (a line has at most a few thousand pixels). */
+export const OUTPUT_LIMIT = 1_000_000;

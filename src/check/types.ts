@@ -1,0 +1,117 @@
+// The contract of "Your code, checked": a student's function held against ours. DOM-free, so the
+// same checks run on the page (the student's code in a Web Worker) and in `icg check` (in a
+// worker_thread with a fresh vm context).
+import type { Arbitrary } from 'fast-check';
+
+/** A value that crosses the sandbox's wall: JSON, plus the markers `plain()` writes for what JSON cannot hold. */
+export type Json = null | boolean | number | string | Json[] | { [key: string]: Json };
+
+/** The names of the checked functions (one per check, the table of the issue). */
+export type FunctionName =
+  | 'solve'
+  | 'barycentric'
+  | 'line'
+  | 'edges'
+  | 'insidePolygon'
+  | 'fillPolygon'
+  | 'planes'
+  | 'insideBody'
+  | 'viewMatrix'
+  | 'project'
+  | 'bezier'
+  | 'backFacing'
+  | 'intensity'
+  | 'escape';
+
+/**
+ * How the student's function is called: 'value' returns its answer; 'pixels' gets a `setPixel(x, y)`
+ * as its last argument and its answer is the list of calls.
+ */
+export type CallStyle = 'value' | 'pixels';
+
+/**
+ * What one call of the student's function gave, as the sandbox reports it.
+ * `value` is the returned value passed through `plain()` (src/check/sandbox-program.ts): numbers
+ * that JSON cannot hold come as { nonFinite: 'NaN' | 'Infinity' | '-Infinity' }, undefined as
+ * { undefined: true }, a function as { function: true }, typed arrays as arrays. `pixels` holds the
+ * setPixel calls in order, each [x, y] passed through `plain()` (the spec checks they are integers).
+ */
+export type Outcome =
+  | { kind: 'value'; value: Json }
+  | { kind: 'pixels'; pixels: Json[] }
+  | { kind: 'error'; message: string; line: number | null }
+  | { kind: 'timeout'; ms: number }
+  | { kind: 'output'; limit: number };
+
+/** The verdict on one case. `got` is what `icg check --json` prints as "got" for it. */
+export interface CaseResult {
+  ok: boolean;
+  /** Why it failed ("pixel (3, 2) is missing", "returned NaN in row 2"), or '' when ok. */
+  why: string;
+  /** Set when the case passed by an answer the assignment also allows (the note names it). */
+  note?: string;
+  got: Json;
+}
+
+/**
+ * One checked function. `I` is the case: the arguments themselves as plain JSON (for `line`,
+ * [x1, y1, x2, y2]), so fast-check can shrink a failing case without context.
+ */
+export interface CheckSpec<I extends Json[] = Json[]> {
+  name: FunctionName;
+  /** The lab (1–8) and its route ('line'). */
+  lab: number;
+  route: string;
+  /** 'line(x1, y1, x2, y2, setPixel)' */
+  signature: string;
+  /** The starter shown in the editor: the exact signature, a comment with what it receives and returns and the formula numbers, a body that does nothing useful. */
+  starter: string;
+  style: CallStyle;
+  /** Generated cases of this lab's inputs. */
+  arbitrary(fc: typeof import('fast-check')): Arbitrary<I>;
+  /** Always run first: the assignment's own example and the edge cases that catch the usual mistakes. */
+  examples: I[];
+  /** The arguments given to the student's function (setPixel is appended for 'pixels'). Default: the case itself. */
+  args?(input: I): Json[];
+  /** Our answer for the case, as printed in "expected". */
+  expected(input: I): Json;
+  /** Judges the student's outcome (timeouts, errors and output overflows are judged by the runner). */
+  judge(input: I, outcome: Outcome & { kind: 'value' | 'pixels' }): CaseResult;
+}
+
+/** Runs the student's function on one case; the sandbox behind it enforces the time and output limits. */
+export interface Caller {
+  call(style: CallStyle, args: Json[]): Promise<Outcome>;
+}
+
+export interface CheckOptions {
+  /** Cases in all, the examples included (default 300). */
+  cases?: number;
+  /** The seed of the generated cases (default 1): the same seed, the same cases. */
+  seed?: number;
+  /** The whole check's time limit in ms (default 60 000); past it the verdict says it ran out of time. */
+  deadlineMs?: number;
+  signal?: AbortSignal;
+  onProgress?(done: number, total: number): void;
+}
+
+export interface Failure {
+  /** The (shrunk) case, as the spec's arguments. */
+  input: Json[];
+  expected: Json;
+  got: Json;
+  why: string;
+}
+
+/** The verdict of a check; `icg check --json` prints it without `why` and `stopped` (see src/cli/commands/check.ts). */
+export interface Verdict {
+  function: FunctionName;
+  cases: number;
+  passed: number;
+  failed: number;
+  /** The accepted alternative answers the student's code gave (the tie convention…), or null. */
+  note: string | null;
+  firstFailure: Failure | null;
+  /** Why the check stopped before running every case ('deadline', 'aborted'), or null. */
+  stopped: 'deadline' | 'aborted' | null;
+}
