@@ -1,0 +1,161 @@
+// Shared helpers of the checks (src/check/specs/*): validating what a student's function gave
+// (NaN, wrong shape, wrong type → a message saying what was wrong) and comparing it with ours.
+// Every validator returns either the validated value or a string: the reason it is not valid.
+import type { CaseResult, Json, Outcome } from './types.ts';
+
+/** Relative tolerance of numbers (matrices, vectors, coordinates). */
+export const REL = 1e-9;
+/** The absolute floor of the tolerance, for numbers near 0. */
+export const ABS = 1e-9;
+
+/** A passing case. */
+export const pass = (got: Json, note?: string): CaseResult => (note ? { ok: true, why: '', note, got } : { ok: true, why: '', got });
+/** A failing case. */
+export const fail = (why: string, got: Json): CaseResult => ({ ok: false, why, got });
+
+/** Whether got is within the tolerance of want: |got − want| ≤ max(rel·max(|got|, |want|, scale), abs). */
+export function closeNumber(got: number, want: number, rel = REL, abs = ABS, scale = 0): boolean {
+  if (got === want) return true;
+  return Math.abs(got - want) <= Math.max(rel * Math.max(Math.abs(got), Math.abs(want), scale), abs);
+}
+
+/** A short description of a value, for messages: NaN, undefined, "a string", [1, 2]… */
+export function describe(v: Json, depth = 0): string {
+  if (v === null) return 'null';
+  if (typeof v === 'number') return String(v);
+  if (typeof v === 'boolean') return String(v);
+  if (typeof v === 'string') return JSON.stringify(v.length > 40 ? v.slice(0, 40) + '…' : v);
+  if (Array.isArray(v)) {
+    if (depth > 2) return '[…]';
+    const shown = v.slice(0, 6).map((x) => describe(x, depth + 1));
+    return `[${shown.join(', ')}${v.length > 6 ? ', …' : ''}]`;
+  }
+  const marker = special(v);
+  if (marker) return marker;
+  const keys = Object.keys(v);
+  return keys.length ? `{${keys.slice(0, 4).join(', ')}${keys.length > 4 ? ', …' : ''}}` : '{}';
+}
+
+/** The name of a sandbox marker (src/check/sandbox-program.ts plain()), or null for a plain object. */
+function special(v: { [key: string]: Json }): string | null {
+  if ('nonFinite' in v) return String(v.nonFinite);
+  if ('undefined' in v) return 'undefined';
+  if ('function' in v) return 'a function';
+  if ('bigint' in v) return `a BigInt ${String(v.bigint)}n`;
+  if ('symbol' in v) return 'a Symbol';
+  if ('promise' in v) return 'a Promise';
+  if ('tooLong' in v) return `a list of ${String(v.tooLong)} items`;
+  if ('tooDeep' in v) return 'a value nested too deep';
+  return null;
+}
+
+/** What kind of value v is, for "returned …, expected …" messages. */
+export function kindOf(v: Json): string {
+  if (v === null) return 'null';
+  if (typeof v === 'number') return 'a number';
+  if (typeof v === 'boolean') return v ? 'true' : 'false';
+  if (typeof v === 'string') return 'a string';
+  if (Array.isArray(v)) return `a list of ${v.length}`;
+  return special(v) ?? 'an object';
+}
+
+/** `v` as a finite number, or why not ("NaN at [1]", "a string at [1]"). `at` names where it is. */
+export function number(v: Json, at = ''): number | string {
+  const where = at ? ` at ${at}` : '';
+  if (typeof v === 'number') return v;
+  if (v && typeof v === 'object' && !Array.isArray(v) && 'nonFinite' in v) return `returned ${String(v.nonFinite)}${where}`;
+  return `returned ${kindOf(v)}${where}, expected a number`;
+}
+
+/** `v` as a list of exactly n finite numbers, or why not ("returned 2 numbers, expected 3", "returned NaN at [1]"). */
+export function numberList(v: Json, n: number, what = `a list of ${n} numbers`, at = ''): number[] | string {
+  if (!Array.isArray(v)) return `returned ${kindOf(v)}${at ? ` at ${at}` : ''}, expected ${what}`;
+  if (v.length !== n) return `returned ${v.length} ${v.length === 1 ? 'number' : 'numbers'}${at ? ` at ${at}` : ''}, expected ${n}`;
+  const out: number[] = [];
+  for (let i = 0; i < n; i++) {
+    const x = number(v[i], `${at}[${i}]`);
+    if (typeof x === 'string') return x;
+    out.push(x);
+  }
+  return out;
+}
+
+/** `v` as `rows` lists of `cols` finite numbers, or why not ("returned 2 rows, expected 3", "returned NaN at [1][2]"). */
+export function matrix(v: Json, rows: number, cols: number, what = `${rows} rows of ${cols} numbers`): number[][] | string {
+  if (!Array.isArray(v)) return `returned ${kindOf(v)}, expected ${what}`;
+  if (v.length !== rows) return `returned ${v.length} ${v.length === 1 ? 'row' : 'rows'}, expected ${rows}`;
+  const out: number[][] = [];
+  for (let r = 0; r < rows; r++) {
+    const row = numberList(v[r], cols, `a list of ${cols} numbers`, `[${r}]`);
+    if (typeof row === 'string') return row;
+    out.push(row);
+  }
+  return out;
+}
+
+/** `v` as a boolean, or why not ("returned 1, expected true or false"). */
+export function boolean(v: Json): boolean | string {
+  return typeof v === 'boolean' ? v : `returned ${describe(v)}, expected true or false`;
+}
+
+/**
+ * The index of the first number of `got` not within the tolerance of `want`, or -1 when all are.
+ * The relative tolerance is taken of the largest |want| too (`scaled`), so a component near 0 of a
+ * large vector is not held to a tighter bound than its rounding allows.
+ */
+export function firstDifference(got: readonly number[], want: readonly number[], rel = REL, abs = ABS, scaled = true): number {
+  const scale = scaled ? Math.max(0, ...want.map(Math.abs)) : 0;
+  for (let i = 0; i < want.length; i++) if (!closeNumber(got[i], want[i], rel, abs, scale)) return i;
+  return -1;
+}
+
+/** "x,y", the key of a pixel in a set. */
+export const pixelKey = (x: number, y: number) => `${x},${y}`;
+
+/** The setPixel calls as a set of integer pixels (duplicates allowed), or why not ("setPixel(1.5, 2): pixels are integers"). */
+export function pixelSet(pixels: readonly Json[]): Set<string> | string {
+  const out = new Set<string>();
+  for (const p of pixels) {
+    const [x, y] = Array.isArray(p) ? p : [p, undefined];
+    if (typeof x !== 'number' || typeof y !== 'number' || !Number.isInteger(x) || !Number.isInteger(y))
+      return `called setPixel(${describe(x ?? { undefined: true })}, ${describe(y ?? { undefined: true })}): a pixel is two integers`;
+    out.add(pixelKey(x === 0 ? 0 : x, y === 0 ? 0 : y));
+  }
+  return out;
+}
+
+/** A set of pixels from [x, y] pairs. */
+export const pixelsOf = (list: Iterable<readonly [number, number]>) => new Set(Array.from(list, ([x, y]) => pixelKey(x, y)));
+
+/** The first difference of two pixel sets as a message ("pixel (3, 2) is missing", "pixel (4, 1) should not be set"), or ''. */
+export function pixelDifference(
+  got: ReadonlySet<string>,
+  want: ReadonlySet<string>,
+  missing = 'is missing',
+  extra = 'should not be set',
+): string {
+  const show = (k: string) => `(${k.replace(',', ', ')})`;
+  const lacking = [...want].filter((k) => !got.has(k)).sort(byPixel);
+  const more = [...got].filter((k) => !want.has(k)).sort(byPixel);
+  if (!lacking.length && !more.length) return '';
+  const parts: string[] = [];
+  if (lacking.length) parts.push(`pixel ${show(lacking[0])} ${missing}${lacking.length > 1 ? ` (and ${lacking.length - 1} more)` : ''}`);
+  if (more.length) parts.push(`pixel ${show(more[0])} ${extra}${more.length > 1 ? ` (and ${more.length - 1} more)` : ''}`);
+  return parts.join('; ');
+}
+
+function byPixel(a: string, b: string): number {
+  const [ax, ay] = a.split(',').map(Number);
+  const [bx, by] = b.split(',').map(Number);
+  return ay - by || ax - bx;
+}
+
+/** The sorted [x, y] list of a pixel set, for "expected" and "got". */
+export function pixelList(set: ReadonlySet<string>): [number, number][] {
+  return [...set].sort(byPixel).map((k) => k.split(',').map(Number) as [number, number]);
+}
+
+/** The value a 'value' outcome holds (null for a 'pixels' one). */
+export const valueOf = (o: Outcome & { kind: 'value' | 'pixels' }): Json => (o.kind === 'value' ? o.value : null);
+/** The pixels a 'pixels' outcome holds (empty for a 'value' one). */
+export const pixelsOfOutcome = (o: Outcome & { kind: 'value' | 'pixels' }): Json[] => (o.kind === 'pixels' ? o.pixels : []);
