@@ -57,13 +57,21 @@ test('dragging the light changes the image and the light fields', async ({ page 
   const lx = await page.locator('#shading-light-x').inputValue();
   const [mx, my] = (await page.locator('#shading-ours').getAttribute('data-light'))!.split(',').map(Number);
   const box = (await page.locator('#shading-ours').boundingBox())!;
+  const linkLight = async () => (await hashQuery(page)).get('light');
+  const linkBefore = await linkLight();
+  expect(linkBefore).not.toBeNull();
   await page.mouse.move(box.x + mx, box.y + my);
   await page.mouse.down();
   for (let k = 1; k <= 10; k++) await page.mouse.move(box.x + mx - 25 * k, box.y + my + 15 * k);
+  // the pointer rests, still down: the link is saved (by the kit) without waiting for the release
+  await expect.poll(linkLight).not.toBe(linkBefore);
   await page.mouse.up();
   const after = await compared(page, n.n);
   expect(after.share).toBeLessThan(AIM);
   expect(await page.locator('#shading-light-x').inputValue()).not.toBe(lx);
+  // the link keeps the light the fields show
+  const fields = await vec(page, 'light');
+  await expect.poll(async () => (await linkLight())?.split(',').map(Number)).toEqual(fields);
   expect((await page.locator('#shading-ours').screenshot()).equals(before)).toBe(false);
   // the marker followed the pointer
   const [nx, ny] = (await page.locator('#shading-ours').getAttribute('data-light'))!.split(',').map(Number);
@@ -138,7 +146,7 @@ test('the image size can be changed; both paths follow', async ({ page }) => {
   expect(r.share).toBeLessThan(AIM);
   expect(await page.locator('#shading-ours').evaluate((c) => (c as HTMLCanvasElement).width)).toBe(256);
   expect(await page.locator('#shading-gl-canvas').evaluate((c) => (c as HTMLCanvasElement).width)).toBe(256);
-  expect(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('size')).toBe('256');
+  await expect.poll(async () => (await hashQuery(page)).get('size')).toBe('256');
 });
 
 // --- issue 11 item 6: the light swings around the body; the body colour does something
@@ -186,7 +194,7 @@ test('picking a body colour shows it: RGB is switched on and the image changes',
   await expect(page.locator('#shading-rgb')).toBeChecked();
   await expect(page.locator('#shading-message')).toContainText('RGB is now on');
   expect((await page.locator('#shading-ours').screenshot()).equals(grey)).toBe(false);
-  expect(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('rgb')).toBe('1');
+  await expect.poll(async () => (await hashQuery(page)).get('rgb')).toBe('1');
 });
 
 // --- issue 11 item 7: a body whose faces are not consistently wound is oriented for display
@@ -239,7 +247,7 @@ test('a body not consistently wound is shown oriented (as the consistent file), 
   await expect(page.locator('#stat-body')).toContainText('not consistently wound');
   expect(Number(await page.locator('#stat-drawn').textContent())).toBe(Number(drawn) - 3);
   expect((await page.locator('#shading-ours').screenshot()).equals(right)).toBe(false);
-  expect(new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1]).get('orient')).toBe('0');
+  await expect.poll(async () => (await hashQuery(page)).get('orient')).toBe('0');
 });
 
 // Issue 11, item 1 carried to lab 7: with the eye straight above (or below) the gaze, WebGL's
