@@ -20,6 +20,13 @@ async function drag(page: Page, view: 'top' | 'side', from: [number, number], to
   for (let k = 1; k <= 8; k++) await page.mouse.move(x0 + ((x1 - x0) * k) / 8, y0 + ((y1 - y0) * k) / 8);
   await page.mouse.up();
 }
+/** The largest difference between the three methods as shown; NaN until it is shown. */
+const maxDiff = async (page: Page) => {
+  const text = await page.locator('#max-diff').textContent();
+  return text ? Number(text) : NaN;
+};
+/** The t shown under the camera view. */
+const tValue = async (page: Page) => Number(/t = ([\d.]+)/.exec((await page.locator('#t-value').textContent()) ?? '')?.[1]);
 const degree = async (page: Page) => Number(/degree (\d+)/.exec((await page.locator('#degree').textContent()) ?? '')?.[1]);
 /** The hash as the page wrote it (page.url() may lag behind history.replaceState). */
 const hashQuery = async (page: Page) => new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1] ?? '');
@@ -29,11 +36,11 @@ test('the default flight: the curve, the three methods agreeing, the cube seen f
   await page.goto('#/bezier');
   await expect(page.locator('#camera-status')).toContainText('faces drawn 4 of 12');
   await expect.poll(() => degree(page)).toBe(8);
-  const diff = Number(await page.locator('#max-diff').textContent());
-  expect(diff).toBeLessThan(1e-12);
+  await expect.poll(() => maxDiff(page)).toBeLessThan(1e-12);
   for (const m of ['weights', 'casteljau']) {
     await page.getByLabel('method').selectOption(m);
-    expect(Number(await page.locator('#max-diff').textContent())).toBeLessThan(1e-12);
+    await expect.poll(async () => (await hashQuery(page)).get('method')).toBe(m); // the frame that saves it draws it
+    await expect.poll(() => maxDiff(page)).toBeLessThan(1e-12);
   }
   await page.getByLabel('method').selectOption('bernstein');
   await expect(page.locator('#top-view')).toHaveScreenshot('top-default.png');
@@ -104,13 +111,12 @@ test('play and pause with a fake clock: t advances by speed × time, the eye fol
   await page.locator('#play').click();
   await expect(page.locator('#play')).toHaveText('Play');
   await page.clock.runFor(100); // the link is written on the next animation frame
-  const t = Number(/t = ([\d.]+)/.exec((await page.locator('#t-value').textContent()) ?? '')?.[1]);
+  await expect.poll(async () => (await hashQuery(page)).get('play')).toBe('0'); // that frame also drew the paused t
+  const t = await tValue(page);
   expect(t).toBeGreaterThan(0.28); // 0.1 per second for 3 s, less the first frame (it only starts the clock)
   expect(t).toBeLessThanOrEqual(0.3);
   // The status names the eye at p(t) of the default curve.
-  const q = await hashQuery(page);
-  const tq = Number(q.get('t'));
-  expect(q.get('play')).toBe('0');
+  const tq = Number((await hashQuery(page)).get('t'));
   const eye = bezierPoint(DEFAULT_POINTS, tq).map((c) => String(Math.round(c * 1e4) / 1e4 + 0));
   await expect(page.locator('#camera-status')).toContainText(`eye (${eye.join(', ')})`);
   await page.clock.runFor(2000); // paused: nothing moves
@@ -130,8 +136,7 @@ test('dragging while playing reshapes the path live; play resumes; loop wraps t'
   await page.clock.runFor(100);
   await expect.poll(async () => (await hashPoints(page)).split(';')[4]).toBe('-5,1,3');
   await expect(page.locator('#play')).toHaveText('Pause');
-  const t = Number(/t = ([\d.]+)/.exec((await page.locator('#t-value').textContent()) ?? '')?.[1]);
-  expect(t).toBeLessThan(0.9); // wrapped past 1
+  await expect.poll(() => tValue(page)).toBeLessThan(0.9); // wrapped past 1
   await page.getByLabel('loop').uncheck();
   await page.clock.runFor(3000);
   await expect(page.locator('#play')).toHaveText('Play'); // without loop it stops at t = 1

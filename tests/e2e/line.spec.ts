@@ -63,8 +63,9 @@ test('overlay mode marks the one differing pixel; a steep line going down differ
   await page.goto('#/line');
   await page.locator('#line-view').selectOption('overlay');
   await expect(page.locator('#line-diff-count')).toHaveText('1');
-  expect(await pixel(page, 200, 100)).toEqual([215, 30, 30]); // only ours
-  expect(await pixel(page, 100, 53)).toEqual([70, 70, 70]); // both
+  // the count is 1 in both views: the overlay is drawn in the next frame, so the pixels are polled
+  await expect.poll(() => pixel(page, 200, 100)).toEqual([215, 30, 30]); // only ours
+  await expect.poll(() => pixel(page, 100, 53)).toEqual([70, 70, 70]); // both
   await expect(page.locator('#line-canvas')).toHaveScreenshot('line-overlay.png');
   for (const [id, v] of [
     ['x1', '120'],
@@ -84,7 +85,7 @@ test('the floating-point procedure of 2.6.1 breaks on a steep line and says so',
   await page.locator('#line-algo').selectOption('float');
   await expect(page.locator('#line-warning')).toContainText('steeper than 45°');
   await expect(page.locator('#line-count')).toContainText('Our line: 41 pixels (max(|dx|, |dy|) + 1 = 181)');
-  expect(Number(await page.locator('#line-diff-count').textContent())).toBeGreaterThan(100);
+  await expect.poll(async () => Number(await page.locator('#line-diff-count').textContent())).toBeGreaterThan(100);
   await page.locator('#line-algo').selectOption('integer');
   await expect(page.locator('#line-diff-count')).toHaveText('1');
 });
