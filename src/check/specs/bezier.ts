@@ -1,4 +1,134 @@
-// placeholder until this lab's checks are written
+// Lab 6's check: bezier, the curve's point at t by formulas (4) and (5) (or by (1) and (3), or de
+// Casteljau: all give the same point). The expected answer is src/geometry/bezier.ts bezierPoint.
+// Numbers are compared with a relative 1e-9 of the control polygon's size (the Bernstein weights
+// are a convex combination, so rounding is relative to the largest coordinate, not to the point).
+import type { Arbitrary } from 'fast-check';
 import type { CheckSpec } from '../types.ts';
+import { bezierPoint } from '../../geometry/bezier.ts';
+import { ABS, closeNumber, fail, numberList, pass, REL, valueOf } from '../compare.ts';
 
-export const specs: CheckSpec[] = [];
+type V3 = [number, number, number];
+type BezierCase = [V3[], number];
+
+function point(fc: typeof import('fast-check')): Arbitrary<V3> {
+  const c = fc.oneof(
+    { arbitrary: fc.integer({ min: -100, max: 100 }), weight: 3 },
+    { arbitrary: fc.double({ min: -100, max: 100, noNaN: true }), weight: 1 },
+  );
+  return fc.tuple(c, c, c);
+}
+
+const size = (points: readonly V3[]) => Math.max(0, ...points.flat().map(Math.abs));
+
+const bezier: CheckSpec<BezierCase> = {
+  name: 'bezier',
+  lab: 6,
+  route: 'bezier',
+  signature: 'bezier(points, t)',
+  starter: `// Lab 6: a point of the Bezier curve (6.2).
+// points are the n + 1 control points [[x, y, z], ...] (n = points.length - 1, the degree),
+// t is a number from 0 to 1.
+// Return p(t) = sum of r_i b_i,n(t) for i = 0..n (4), as [x, y, z], with the Bernstein polynomials
+//   b_i,n(t) = n! / (i! (n - i)!) t^i (1 - t)^(n - i)   (5)
+// (or by the weight functions f_i,n of (1) and (3): the same point).
+function bezier(points, t) {
+  return points[0];
+}
+`,
+  style: 'value',
+  arbitrary: (fc) =>
+    fc.tuple(
+      fc.array(point(fc), { minLength: 2, maxLength: 9 }),
+      fc.oneof(fc.constantFrom(0, 1, 0.5), fc.double({ min: 0, max: 1, noNaN: true })),
+    ),
+  examples: [
+    // a cubic as in Figure 1 of 6.2, at the assignment's steps of t (6.3)
+    [
+      [
+        [0, 0, 0],
+        [1, 3, 0],
+        [3, 3, 1],
+        [4, 0, 2],
+      ],
+      0.01,
+    ],
+    [
+      [
+        [0, 0, 0],
+        [1, 3, 0],
+        [3, 3, 1],
+        [4, 0, 2],
+      ],
+      0.5,
+    ],
+    // the ends: p(0) = r_0, p(1) = r_n (0^0 = 1)
+    [
+      [
+        [0, 0, 0],
+        [1, 3, 0],
+        [3, 3, 1],
+        [4, 0, 2],
+      ],
+      0,
+    ],
+    [
+      [
+        [0, 0, 0],
+        [1, 3, 0],
+        [3, 3, 1],
+        [4, 0, 2],
+      ],
+      1,
+    ],
+    // degree 1: the segment
+    [
+      [
+        [1, 2, 3],
+        [5, -2, 7],
+      ],
+      0.25,
+    ],
+    // degree 4 and 8: binomials that are not n (C(4, 2) = 6, C(8, 4) = 70)
+    [
+      [
+        [0, 0, 0],
+        [1, 0, 0],
+        [0, 5, 0],
+        [0, 0, 1],
+        [2, 2, 2],
+      ],
+      0.3,
+    ],
+    [
+      [
+        [0, 0, 0],
+        [1, 1, 0],
+        [2, 0, 1],
+        [3, 1, 0],
+        [4, 10, 0],
+        [5, 1, 1],
+        [6, 0, 0],
+        [7, 1, 1],
+        [8, 0, 0],
+      ],
+      0.6,
+    ],
+  ],
+  expected: ([points, t]) => bezierPoint(points, t),
+  judge([points, t], o) {
+    const got = valueOf(o);
+    const xyz = numberList(got, 3, 'a point [x, y, z]');
+    if (typeof xyz === 'string') return fail(xyz, got);
+    const want = bezierPoint(points, t);
+    const s = size(points);
+    const at = [0, 1, 2].findIndex((i) => !closeNumber(xyz[i], want[i], REL, ABS, s));
+    if (at < 0) return pass(got);
+    let why = `${'xyz'[at]} is ${xyz[at]}, expected ${want[at]}`;
+    if (t === 0) why += ': p(0) is the first control point (0^0 = 1 in (5))';
+    else if (t === 1) why += ': p(1) is the last control point (0^0 = 1 in (5))';
+    else why += ` (degree n = ${points.length - 1}, ${points.length} control points)`;
+    return fail(why, got);
+  },
+};
+
+export const specs: CheckSpec[] = [bezier] as unknown as CheckSpec[];
