@@ -4,7 +4,10 @@ import type { LabHelp, LabKeys } from '../ui/help-panel.ts';
 import type { Thumbnail } from '../ui/thumbnail.ts';
 export type { PageContext, PageModule } from '../app/types.ts';
 
-/** A lab's facts, in its labs/<id>/lab.ts: the manifest, the home page and the help panel read them. */
+/** A lab's words, kept as data in labs/<id>/about.json: title, card summary, help panel and keys. */
+export type LabAbout = Pick<LabEntry, 'id' | 'lab' | 'title' | 'summary' | 'help' | 'keys'>;
+
+/** A lab's facts, in its labs/<id>/lab.ts (the words from about.json beside it): the manifest, the home page and the help panel read them. */
 export interface LabEntry {
   /** Route name: #/<id>. */
   id: string;
@@ -20,4 +23,9 @@ export interface LabEntry {
   thumbnail: Thumbnail;
   /** Lazily loaded page. */
   load: () => Promise<PageModule>;
+}
+
+/** A lab's entry from its words (about.json, shape checked by tests/unit/labs/about.test.ts), thumbnail and loader. */
+export function labEntry(about: unknown, thumbnail: Thumbnail, load: () => Promise<PageModule>): LabEntry {
+  return { ...(about as LabAbout), thumbnail, load };
 }
