@@ -4,31 +4,9 @@
 import { Worker } from 'node:worker_threads';
 import { availableParallelism } from 'node:os';
 import { bench, formatRate } from './harness.ts';
-import {
-  renderPlain,
-  renderFast,
-  procedureIterations,
-  TileScheduler,
-  defaultTileShape,
-  type FractalView,
-  type TileWorker,
-  type TileResult,
-} from '../src/fractal/index.ts';
+import { renderPlain, renderFast, procedureIterations, type TileWorker, type TileResult } from '../src/fractal/index.ts';
+import { FRACTAL_VIEW as v, timeTiledFrames } from './cases.ts';
 
-export const BENCH_VIEW: FractalView = {
-  kind: 'mandelbrot',
-  eps: 100,
-  m: 256,
-  uMin: -2.5,
-  uMax: 1,
-  vMin: -1,
-  vMax: 1,
-  width: 1920,
-  height: 1080,
-  cRe: 0,
-  cIm: 0,
-};
-const v = BENCH_VIEW;
 const out = new Uint32Array(v.width * v.height);
 const reference = renderPlain(v);
 const iterations = procedureIterations(reference);
@@ -69,24 +47,12 @@ function threadWorker(): TileWorker {
   };
 }
 
-export async function benchWorkers(threads: number, runs = 15, tileW?: number, tileH?: number): Promise<number> {
-  const s = new TileScheduler(threadWorker, threads);
-  const frame = (): Promise<number> =>
-    new Promise((resolve) => {
-      const t0 = performance.now();
-      s.render(v, { coarseStep: 1, tileW, tileH, onTile: () => {}, onDone: () => resolve(performance.now() - t0) });
-    });
-  for (let i = 0; i < 4; i++) await frame(); // warm-up: worker start and JIT
-  const times: number[] = [];
-  for (let i = 0; i < runs; i++) times.push(await frame());
-  s.dispose();
-  times.sort((a, b) => a - b);
-  const med = times[Math.floor(times.length / 2)];
-  const [tw, th] = defaultTileShape(v, tileW, tileH);
+async function benchWorkers(threads: number, runs = 15, tileW?: number, tileH?: number): Promise<number> {
+  const { ms, tileW: tw, tileH: th } = await timeTiledFrames(threadWorker, threads, v, runs, tileW, tileH);
   console.log(
-    `${`fast kernel, ${threads} worker_threads (tiles ${tw}×${th})`.padEnd(56)} median ${med.toFixed(3).padStart(9)} ms  (${runs} runs)  ${formatRate((iterations / med) * 1000)} iterations/s`,
+    `${`fast kernel, ${threads} worker_threads (tiles ${tw}×${th})`.padEnd(56)} median ${ms.toFixed(3).padStart(9)} ms  (${runs} runs)  ${formatRate((iterations / ms) * 1000)} iterations/s`,
   );
-  return med;
+  return ms;
 }
 
 const cores = availableParallelism();

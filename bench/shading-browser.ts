@@ -1,43 +1,20 @@
 // Browser benchmark for lab 7: `npx tsx bench/shading-browser.ts`. In the system Chromium
 // (Playwright, SwiftShader WebGL):
-//   1. bench/shading-browser.html: Gouraud and Phong frame times at 1024×768 for the bunny and
+//   1. bench/browser.html?bench=shading: Gouraud and Phong frame times at 1024×768 for the bunny and
 //      the bunny subdivided twice, ours and WebGL's;
 //   2. the #/shading page itself: frames per second while the eye is orbited by a continuous
 //      mouse drag over the bunny (ours every frame; the WebGL comparison and difference once the
 //      pointer rests), and the difference share against WebGL for every bundled body and mode.
 // It measures and prints; it never fails on time.
-import { createServer } from 'node:http';
 import { spawn, execFileSync, type ChildProcess } from 'node:child_process';
-import { readFile } from 'node:fs/promises';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { extname, join, normalize } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { build } from 'vite';
+import { join } from 'node:path';
 import { chromium, type Page } from '@playwright/test';
 import { chromiumPath, chromiumArgs } from '../scripts/chromium.js';
+import { serveBenchPage, runBenchPage } from './browser-page.ts';
 
-const here = fileURLToPath(new URL('.', import.meta.url));
-const outDir = process.env.ICG_BENCH_OUT ?? '/tmp/icg-shading-browser-bench';
-await build({
-  root: here,
-  configFile: false,
-  logLevel: 'warn',
-  base: './',
-  build: { outDir, emptyOutDir: true, target: 'es2022', rollupOptions: { input: join(here, 'shading-browser.html') } },
-});
-const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
-const server = createServer(async (req, res) => {
-  const path = normalize(decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
-  try {
-    const body = await readFile(join(outDir, path === '/' ? 'shading-browser.html' : path));
-    res.writeHead(200, { 'content-type': types[extname(path)] ?? 'application/octet-stream' }).end(body);
-  } catch {
-    res.writeHead(404).end();
-  }
-});
-await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
-const benchPort = (server.address() as { port: number }).port;
+const server = await serveBenchPage(process.env.ICG_BENCH_OUT ?? '/tmp/icg-shading-browser-bench');
 
 // the app, for the page measurements
 const appOut = mkdtempSync(join(tmpdir(), 'icg-shading-app-'));
@@ -65,12 +42,7 @@ try {
   console.log(`## shading (Chromium ${browser.version()})`);
   {
     const page = await browser.newPage();
-    page.on('pageerror', (e) => console.error('page error:', e.message));
-    await page.goto(`http://127.0.0.1:${benchPort}/shading-browser.html`);
-    await page.waitForFunction(() => (window as unknown as { __bench?: unknown }).__bench, null, { timeout: 300_000 });
-    const r = (await page.evaluate(() => (window as unknown as { __bench: unknown }).__bench)) as { lines?: string[]; error?: string };
-    if (r.error) throw new Error(r.error);
-    for (const l of r.lines ?? []) console.log(l);
+    for (const l of await runBenchPage(page, server.url, 'shading')) console.log(l);
     await page.close();
   }
   {

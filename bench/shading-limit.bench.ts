@@ -7,9 +7,8 @@ import { loadBundledBody } from '../src/geometry/bodies.ts';
 import { normalizeBody } from '../src/geometry/body.ts';
 import { subdivide } from './subdivide.ts';
 import { Framebuffer } from '../src/raster/framebuffer.ts';
-import { rgba } from '../src/raster/color.ts';
-import { shadeBody, renderScene, defaultLight, type SceneOptions } from '../src/shading/render.ts';
-import { defaultLighting } from '../src/shading/illumination.ts';
+import { shadeBody, renderScene } from '../src/shading/render.ts';
+import { sceneOptions } from './cases.ts';
 
 const bunny = normalizeBody(await loadBundledBody('bunny'));
 const eye = [2.2, 1.4, 2.6],
@@ -27,18 +26,7 @@ for (const times of [3, 4]) {
     { minMs: 500 },
   );
   const scene = shadeBody(b);
-  const o: SceneOptions = {
-    eye,
-    gaze,
-    mode: 'gouraud',
-    lighting: defaultLighting(defaultLight(eye, gaze), eye),
-    backFaces: 'angle',
-    zBuffer: true,
-    perspectiveCorrect: true,
-    halfExtent: 1.6,
-    background: rgba(0, 0, 0),
-    wireColor: rgba(255, 255, 255),
-  };
+  const o = sceneOptions('gouraud', 1.6, eye, gaze);
   bench(
     `bunny subdivided ${times}× (${b.faceCount} triangles): page frame 400×400 Gouraud`,
     () => {

@@ -3,35 +3,16 @@
 // (3 674 triangles) and the bunny subdivided twice (58 784 triangles), per mode.
 //   npx tsx bench/run.ts shading
 import { bench } from './harness.ts';
-import { loadBundledBody } from '../src/geometry/bodies.ts';
-import { normalizeBody } from '../src/geometry/body.ts';
-import { subdivide } from './subdivide.ts';
 import { Framebuffer } from '../src/raster/framebuffer.ts';
-import { rgba } from '../src/raster/color.ts';
-import { shadeBody, renderScene, defaultLight, type ShadingMode, type SceneOptions } from '../src/shading/render.ts';
-import { defaultLighting } from '../src/shading/illumination.ts';
+import { shadeBody, renderScene, type ShadingMode } from '../src/shading/render.ts';
+import { shadingBodies, sceneOptions } from './cases.ts';
 
-const bunny = normalizeBody(await loadBundledBody('bunny'));
-const big = normalizeBody(subdivide(subdivide(bunny)));
-big.name = 'bunny subdivided twice';
-const eye = [1, 1, 3],
-  gaze = [0, 0, 0];
+const [bunny, big] = await shadingBodies();
 const fb = new Framebuffer(1024, 768, { depth: true });
 for (const body of [bunny, big]) {
   const scene = shadeBody(body);
   for (const mode of ['wire', 'flat', 'gouraud', 'phong'] as ShadingMode[]) {
-    const o: SceneOptions = {
-      eye,
-      gaze,
-      mode,
-      lighting: defaultLighting(defaultLight(eye, gaze), eye),
-      backFaces: 'angle',
-      zBuffer: true,
-      perspectiveCorrect: true,
-      halfExtent: 1.6,
-      background: rgba(0, 0, 0),
-      wireColor: rgba(255, 255, 255),
-    };
+    const o = sceneOptions(mode);
     let pixels = 0;
     bench(
       `${body.name} (${body.faceCount} triangles) ${mode} 1024×768 z-buffer`,
@@ -49,18 +30,7 @@ for (const body of [bunny, big]) {
   const small = new Framebuffer(400, 400, { depth: true });
   const scene = shadeBody(bunny);
   for (const mode of ['gouraud', 'phong'] as ShadingMode[]) {
-    const o: SceneOptions = {
-      eye,
-      gaze,
-      mode,
-      lighting: defaultLighting(defaultLight(eye, gaze), eye),
-      backFaces: 'angle',
-      zBuffer: true,
-      perspectiveCorrect: true,
-      halfExtent: 2,
-      background: rgba(0, 0, 0),
-      wireColor: rgba(255, 255, 255),
-    };
+    const o = sceneOptions(mode, 2);
     bench(`bunny ${mode} 400×400 (the page's default size)`, () => renderScene(small, scene, o), { minMs: 1000 });
   }
 }
