@@ -1,0 +1,88 @@
+// The check of lab 8 held against right and deliberately broken solutions (written here, not in the app).
+import { describe, expect, it } from 'vitest';
+import { runCheck } from '../../../src/check/runner.ts';
+import { specByName } from '../../../src/check/index.ts';
+import type { CheckSpec } from '../../../src/check/types.ts';
+import { vmCaller } from '../../check-utils.ts';
+
+const spec = (): CheckSpec => {
+  const s = specByName('escape');
+  if (!s) throw new Error('no check escape');
+  return s;
+};
+
+/** The procedure of 8.3 as written; the parts in capitals are replaced by the broken versions. */
+const PROCEDURE = `
+function escape(cRe, cIm, z0Re, z0Im, eps, m) {
+  var k = START, x = z0Re, y = z0Im, r;
+  do {
+    k = k + 1;
+    var t = x * x - y * y + cRe;
+    y = 2 * x * y + cIm;
+    x = t;
+    r = R;
+  } while (r < eps && k < m);
+  return RESULT;
+}
+`;
+const procedure = (o: { start?: string; r?: string; result?: string } = {}) =>
+  PROCEDURE.replace('START', o.start ?? '-1')
+    .replace('R;', (o.r ?? 'Math.sqrt(x * x + y * y)') + ';')
+    .replace('RESULT', o.result ?? 'k');
+
+describe('escape check', () => {
+  const s = spec();
+
+  it('passes a right solution on every case, also one written with Math.hypot and (x + y)(x − y)', async () => {
+    const v = await runCheck(s, vmCaller(procedure(), 'escape'), { cases: 300 });
+    expect(v).toMatchObject({ cases: 300, passed: 300, failed: 0, note: null, firstFailure: null });
+    const other = procedure({ r: 'Math.hypot(x, y)' }).replace('x * x - y * y', '(x + y) * (x - y)');
+    const w = await runCheck(s, vmCaller(other, 'escape'), { cases: 300 });
+    expect(w).toMatchObject({ cases: 300, passed: 300, failed: 0, firstFailure: null });
+  });
+
+  it('fails a count from 1 (a while loop that tests before it iterates), shrunk to a Mandelbrot point that escapes', async () => {
+    const from1 = `
+function escape(cRe, cIm, z0Re, z0Im, eps, m) {
+  var k = 0, x = z0Re, y = z0Im;
+  while (Math.sqrt(x * x + y * y) < eps && k < m) {
+    var t = x * x - y * y + cRe;
+    y = 2 * x * y + cIm;
+    x = t;
+    k++;
+  }
+  return k;
+}`;
+    const v = await runCheck(s, vmCaller(from1, 'escape'), { cases: 300 });
+    expect(v.failed).toBeGreaterThan(0);
+    const f = v.firstFailure!;
+    expect(f.got).toBe((f.expected as number) + 1);
+    expect(f.why).toMatch(/one more than ours/);
+    const [, , z0Re, z0Im, , m] = f.input as number[];
+    expect([z0Re, z0Im]).toEqual([0, 0]); // shrunk to a Mandelbrot point
+    expect(f.expected).toBeLessThan(m); // one that escapes: the count is the index of the first z outside
+  });
+
+  it('fails an off-by-one at the end (k + 1 returned), shrunk to c = 0 and m = 1', async () => {
+    const v = await runCheck(s, vmCaller(procedure({ result: 'k + 1' }), 'escape'), { cases: 50 });
+    expect(v.failed).toBe(50);
+    expect(v.firstFailure).toMatchObject({ input: [0, 0, 0, 0, 2, 1], expected: 1, got: 2 });
+    expect(v.firstFailure!.why).toMatch(/at most m = 1/);
+  });
+
+  it('fails a Julia set computed with z0 = 0, shrunk to a point with z0 ≠ 0', async () => {
+    const v = await runCheck(s, vmCaller(procedure().replace('x = z0Re, y = z0Im', 'x = 0, y = 0'), 'escape'), { cases: 300 });
+    expect(v.failed).toBeGreaterThan(0);
+    const [, , z0Re, z0Im] = v.firstFailure!.input as number[];
+    expect(z0Re !== 0 || z0Im !== 0).toBe(true);
+  });
+
+  it('fails NaN, a fraction and a string, saying what was wrong', async () => {
+    const nan = await runCheck(s, vmCaller(procedure({ result: 'NaN' }), 'escape'), { cases: 5 });
+    expect(nan.firstFailure!.why).toBe('returned NaN');
+    const half = await runCheck(s, vmCaller(procedure({ result: 'k + 0.5' }), 'escape'), { cases: 5 });
+    expect(half.firstFailure!.why).toMatch(/expected a whole number/);
+    const str = await runCheck(s, vmCaller(procedure({ result: 'String(k)' }), 'escape'), { cases: 5 });
+    expect(str.firstFailure!.why).toBe('returned a string, expected a number');
+  });
+});
