@@ -6,5 +6,6 @@ export interface Command {
   name: string;
   /** One line: name and arguments. */
   usage: string;
-  run(args: string[], io: Io): void | Promise<void>;
+  /** May return the exit code of a run that went through (icg check: 3 when a case failed); else 0. */
+  run(args: string[], io: Io): void | number | Promise<void | number>;
 }

@@ -12,7 +12,7 @@ export function usage(): string {
   return lines.join('\n');
 }
 
-/** Runs one command line; returns the exit code (0 ok, 1 bad input, 2 usage mistake). */
+/** Runs one command line; returns the exit code (0 ok, 1 bad input, 2 usage mistake, or the command's own: icg check's 3). */
 export async function main(argv: string[], io?: Io): Promise<number> {
   const sink = io ?? (await nodeIo());
   const [name, ...rest] = argv;
@@ -33,9 +33,9 @@ export async function main(argv: string[], io?: Io): Promise<number> {
   const outBuf: string[] = [];
   const buffered: Io = { ...sink, out: (t) => outBuf.push(t) };
   try {
-    await cmd.run(rest, buffered);
+    const code = await cmd.run(rest, buffered);
     for (const t of outBuf) sink.out(t);
-    return 0;
+    return typeof code === 'number' ? code : 0;
   } catch (e) {
     // Messages may quote a file's contents or an argument: control characters are shown escaped.
     if (e instanceof UsageError) {
