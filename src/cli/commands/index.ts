@@ -9,6 +9,7 @@ import { bezierCommand } from './bezier.ts';
 import { bodyCommand } from './body.ts';
 import { projectCommand } from './project.ts';
 import { renderCommand } from './render.ts';
+import { checkCommand } from './check.ts';
 
 export const commands: Command[] = [
   vectorsCommand,
@@ -26,4 +27,6 @@ export const commands: Command[] = [
   renderCommand,
   // lab 8
   fractalCommand,
+  // issue 13: your code, checked
+  checkCommand,
 ];

@@ -1,0 +1,119 @@
+// icg check NAME --code FILE.js: a student's own function held against ours, headless (issue 13).
+// The same checks as the pages' "Your code" panel (src/check), the code in the sandbox of
+// ../check-sandbox.ts. Exit 0 when every case passed, 3 when one failed (the verdict is printed
+// either way), 1 when the file cannot be read or defines no such function, 2 for usage mistakes.
+import { SPECS, specByName } from '../../check/index.ts';
+import { runCheck } from '../../check/runner.ts';
+import type { Json, Verdict } from '../../check/types.ts';
+import { parseArgs, InputError, UsageError } from '../args.ts';
+import { escapeControls, readTextFile, shownName } from '../io.ts';
+import { startSandbox } from '../check-sandbox.ts';
+import type { Command } from '../command.ts';
+
+/** Largest student file read (a lab function is a few kB). */
+export const MAX_CODE_BYTES = 1024 * 1024;
+export const MAX_CASES = 100_000;
+export const MAX_TIMEOUT_MS = 60_000;
+/** Exit code of a check that ran and found a failing case. */
+export const EXIT_FAILED = 3;
+
+/** The whole number of flag `--name` in [min, max], or a usage error that says what it must be. */
+function wholeFlag(flag: string | true | undefined, name: string, fallback: number, min: number, max: number): number {
+  if (flag === undefined) return fallback;
+  const text = String(flag).trim();
+  const v = /^[+-]?\d+$/.test(text) ? Number(text) : NaN;
+  if (!Number.isSafeInteger(v) || v < min || v > max)
+    throw new UsageError(`--${name} must be a whole number from ${min} to ${max}, not "${escapeControls(String(flag).slice(0, 40))}"`);
+  return v;
+}
+
+/** What `--json` prints: the verdict without `why` and `stopped` (the issue's contract, exactly these keys). */
+export function verdictJson(v: Verdict): {
+  function: string;
+  cases: number;
+  passed: number;
+  failed: number;
+  note: string | null;
+  firstFailure: { input: Json[]; expected: Json; got: Json } | null;
+} {
+  const f = v.firstFailure;
+  return {
+    function: v.function,
+    cases: v.cases,
+    passed: v.passed,
+    failed: v.failed,
+    note: v.note,
+    firstFailure: f ? { input: f.input, expected: f.expected, got: f.got } : null,
+  };
+}
+
+/**
+ * JSON for a terminal: JSON.stringify escapes the C0 controls; the C1 controls and the
+ * bidirectional overrides (a student's error message may hold them) are written as \u escapes too.
+ */
+function safeJson(value: unknown): string {
+  return JSON.stringify(value).replace(
+    /[\u007f-\u009f\u200e\u200f\u202a-\u202e\u2066-\u2069]/g,
+    (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`,
+  );
+}
+
+/** A value in the plain output: JSON, cut at `max` characters. */
+function shown(value: Json, max = 2000): string {
+  const t = escapeControls(JSON.stringify(value));
+  return t.length > max ? `${t.slice(0, max)}… (${t.length} characters)` : t;
+}
+
+/** The plain verdict: one line, then the failing case with expected and got, then the note. */
+export function verdictText(v: Verdict): string {
+  const head = `${v.function}: ${v.passed} of ${v.cases} cases passed`;
+  const lines: string[] = [];
+  const f = v.firstFailure;
+  if (f) {
+    lines.push(`${head}; first failing case (shrunk): ${v.function}(${f.input.map((a) => shown(a, 400)).join(', ')})`);
+    lines.push(`  expected: ${shown(f.expected)}`);
+    lines.push(`  got:      ${shown(f.got)}`);
+    if (f.why) lines.push(`  why:      ${escapeControls(f.why)}`);
+  } else lines.push(head);
+  if (v.stopped === 'deadline') lines.push('stopped: the whole check ran out of time before every case was run');
+  if (v.note) lines.push(`note: ${escapeControls(v.note)}`);
+  return lines.join('\n');
+}
+
+const names = () => SPECS.map((s) => s.name).join(', ');
+
+export const checkCommand: Command = {
+  name: 'check',
+  usage:
+    'check NAME --code FILE.js [--cases N] [--seed S] [--timeout MS] [--json]   your function held against ours (exit 3 when a case fails)',
+  async run(argv, io) {
+    const { positionals, flags } = parseArgs(argv, ['code', 'cases', 'seed', 'timeout'], ['json']);
+    if (positionals.length === 0) throw new UsageError(`give the function to check: one of ${names()}`);
+    if (positionals.length > 1)
+      throw new UsageError(`one function at a time, not "${escapeControls(positionals.slice(1).join(' ').slice(0, 60))}"`);
+    const name = positionals[0];
+    const spec = specByName(name);
+    if (!spec) throw new UsageError(`no check named "${escapeControls(name.slice(0, 40))}": the functions are ${names()}`);
+    const file = flags.get('code');
+    if (typeof file !== 'string') throw new UsageError('--code FILE.js is missing: the file with your function');
+    if (file === '') throw new UsageError('--code: the file name is empty');
+    const cases = wholeFlag(flags.get('cases'), 'cases', 300, 1, MAX_CASES);
+    const seed = wholeFlag(flags.get('seed'), 'seed', 1, -(2 ** 31), 2 ** 31 - 1);
+    const timeout = wholeFlag(flags.get('timeout'), 'timeout', 1000, 1, MAX_TIMEOUT_MS);
+
+    const code = await readTextFile(io, file, MAX_CODE_BYTES);
+    const started = await startSandbox(code, spec.name, timeout);
+    if (!started.ok) {
+      const at = started.line === null ? '' : `:${started.line}`;
+      throw new InputError(`${shownName(file)}${at}: ${started.message}`);
+    }
+    let verdict: Verdict;
+    try {
+      verdict = await runCheck(spec, started.caller, { cases, seed });
+    } finally {
+      await started.caller.dispose();
+    }
+    io.out(flags.has('json') ? safeJson(verdictJson(verdict)) : verdictText(verdict));
+    return verdict.failed > 0 || verdict.stopped ? EXIT_FAILED : 0;
+  },
+};
