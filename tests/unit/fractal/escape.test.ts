@@ -170,7 +170,7 @@ describe('the fast kernel returns the same k as the procedure', () => {
     );
   });
 
-  it('with small m a point deep in the cardioid still gets k = m, and eps ≤ 2 disables the shortcut', () => {
+  it('with small m a point deep in the cardioid still gets k = m, and eps < 2 disables the shortcut', () => {
     expect(insideCardioidOrBulb(0, 0)).toBe(true);
     expect(insideCardioidOrBulb(-1, 0)).toBe(true);
     expect(insideCardioidOrBulb(0.5, 0)).toBe(false);
