@@ -20,11 +20,18 @@ type V3 = [number, number, number];
 type ViewCase = [V3, V3];
 type ProjectCase = [V3, V3, V3];
 
-/** Coordinates: mostly small integers (cases shrink to readable ones), sometimes any number in −10..10. */
+/**
+ * Coordinates: mostly small integers (cases shrink to readable ones), sometimes any number in
+ * −10..10 at least 1e-3 from a whole number: no square of 1e-162 that underflows to 0, and no eye
+ * 1e-14 off the vertical through the gaze (fast-check likes the bounds, 9.99999999999998).
+ */
 function vec(fc: typeof import('fast-check')): Arbitrary<V3> {
   const c = fc.oneof(
     { arbitrary: fc.integer({ min: -10, max: 10 }), weight: 3 },
-    { arbitrary: fc.double({ min: -10, max: 10, noNaN: true }), weight: 1 },
+    {
+      arbitrary: fc.double({ min: -10, max: 10, noNaN: true }).filter((x) => Number.isInteger(x) || Math.abs(x - Math.round(x)) >= 1e-3),
+      weight: 1,
+    },
   );
   return fc.tuple(c, c, c);
 }
@@ -219,7 +226,11 @@ function project(eye, gaze, point) {
     if (want === null && xy === null) return pass(got);
     if (want === null) return fail('the point is at or behind the eye (z_o ≤ 0): expected null', got);
     if (xy === null) return fail('returned null, but the point is in front of the eye (z_o > 0)', got);
-    if (firstDifference(xy, want) < 0) return pass(got);
+    // x_p = x_o H / z_o: a z_o small against |P − O| |G − O| magnifies rounding (any solution's)
+    const d = sub(p, eye),
+      g = sub(gaze, eye);
+    const cond = (len(d) * len(g)) / Math.abs(dot(d, g));
+    if (firstDifference(xy, want, Math.max(REL, 1e-13 * cond)) < 0) return pass(got);
     if (v.vertical && closeNumber(Math.hypot(xy[0], xy[1]), Math.hypot(want[0], want[1])))
       return pass(
         got,
