@@ -6,6 +6,9 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runCli } from '../../test-utils.ts';
 import { startSandbox } from '../../../src/cli/check-sandbox.ts';
+import { specByName } from '../../../src/check/index.ts';
+import { TIE_NOTE } from '../../../src/check/specs/line.ts';
+import { bresenham } from '../../../src/raster/line.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'icg-check-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
@@ -136,6 +139,118 @@ describe('icg check: verdicts and exit codes', () => {
       ],
       [6, -2, 13],
     ]);
+  });
+});
+
+// Lab 2's line, right (integer D, every octant, ties to the left as ours), and the same loop one
+// pixel short (i < dx: the last pixel is never drawn).
+const LINE = `function line(x1, y1, x2, y2, setPixel) {
+  const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
+  const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
+  let x = x1, y = y1;
+  if (dx >= dy) {
+    let e = 2 * dy - dx; const tie = sx > 0 ? -1 : 0;
+    for (let i = 0; i <= dx; i++) { setPixel(x, y); if (e > tie) { y += sy; e -= 2 * dx; } e += 2 * dy; x += sx; }
+  } else {
+    let e = 2 * dx - dy; const tie = sx < 0 ? -1 : 0;
+    for (let i = 0; i <= dy; i++) { setPixel(x, y); if (e > tie) { x += sx; e -= 2 * dy; } e += 2 * dx; y += sy; }
+  }
+}
+`;
+// The assignment's 2.6.1 as written (float D, a step only when D > 0): ties the other way.
+const LINE_261 = `function line(x1, y1, x2, y2, setPixel) {
+  const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
+  const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
+  const steep = dy > dx, major = steep ? dy : dx, minor = steep ? dx : dy;
+  let x = x1, y = y1, D = major ? minor / major - 0.5 : -0.5;
+  for (let i = 0; i <= major; i++) {
+    setPixel(x, y);
+    if (D > 0) { if (steep) x += sx; else y += sy; D -= 1; }
+    if (steep) y += sy; else x += sx;
+    D += major ? minor / major : 0;
+  }
+}
+`;
+// Lab 8's procedure of 8.3, right, and counted from 1 (a while loop that tests before it iterates).
+const ESCAPE = `function escape(cRe, cIm, z0Re, z0Im, eps, m) {
+  let k = -1, x = z0Re, y = z0Im, r;
+  do {
+    k = k + 1;
+    const t = x * x - y * y + cRe;
+    y = 2 * x * y + cIm;
+    x = t;
+    r = Math.sqrt(x * x + y * y);
+  } while (r < eps && k < m);
+  return k;
+}
+`;
+const ESCAPE_FROM_1 = `function escape(cRe, cIm, z0Re, z0Im, eps, m) {
+  let k = 0, x = z0Re, y = z0Im;
+  while (Math.sqrt(x * x + y * y) < eps && k < m) {
+    const t = x * x - y * y + cRe;
+    y = 2 * x * y + cIm;
+    x = t;
+    k++;
+  }
+  return k;
+}
+`;
+
+describe('icg check on the labs’ own checks: line (pixels) and escape (a value)', () => {
+  it('line: a right Bresenham passes the default 300 cases; the assignment’s ties pass with the note', async () => {
+    const r = await runCli(['check', 'line', '--code', file(LINE), '--json']);
+    expect(r.code).toBe(0);
+    expect(json(r.out)).toEqual({ function: 'line', cases: 300, passed: 300, failed: 0, note: null, firstFailure: null });
+    const ties = await runCli(['check', 'line', '--code', file(LINE_261), '--json']);
+    expect(ties.code).toBe(0);
+    expect(json(ties.out)).toMatchObject({ passed: 300, note: TIE_NOTE, firstFailure: null });
+    const plain = await runCli(['check', 'line', '--code', file(LINE_261), '--cases', '20']);
+    expect(plain.out).toBe(`line: 20 of 20 cases passed\nnote: ${TIE_NOTE}\n`);
+  });
+
+  it('line: one pixel short fails (exit 3) with the shrunk case [x1, y1, x2, y2], our pixels and theirs', async () => {
+    const f = file(LINE.replaceAll('i <= d', 'i < d'));
+    const r = await runCli(['check', 'line', '--code', f, '--json']);
+    expect(r.code).toBe(3);
+    const v = json(r.out);
+    expect(v).toMatchObject({ function: 'line', cases: 300, note: null });
+    expect(v.failed).toBeGreaterThan(0);
+    const { input, expected, got } = v.firstFailure;
+    expect(input).toHaveLength(4); // no setPixel in it
+    expect(input.every(Number.isInteger)).toBe(true);
+    const ours: number[][] = [];
+    bresenham(input[0], input[1], input[2], input[3], (x, y) => ours.push([x, y]));
+    expect(expected).toEqual(ours);
+    expect(got).toHaveLength(ours.length - 1);
+    const plain = await runCli(['check', 'line', '--code', f]);
+    expect(plain.code).toBe(3);
+    expect(plain.out.split('\n')[0]).toBe(`line: ${v.passed} of 300 cases passed; first failing case (shrunk): line(${input.join(', ')})`);
+  });
+
+  it('line: a setPixel loop that never ends is stopped by the output cap', { timeout: 60_000 }, async () => {
+    // Only on the first example, so that shrinking it costs no more million-pixel runs.
+    const first = JSON.stringify(specByName('line')!.examples[0]);
+    const f = file(
+      LINE.replace('{\n  const dx', `{\n  if (JSON.stringify([x1, y1, x2, y2]) === '${first}') for (;;) setPixel(0, 0);\n  const dx`),
+    );
+    const r = await runCli(['check', 'line', '--code', f, '--cases', '2', '--timeout', '30000', '--json']);
+    expect(r.code).toBe(3);
+    expect(json(r.out)).toMatchObject({
+      passed: 1,
+      failed: 1,
+      firstFailure: { input: JSON.parse(first), got: { error: 'setPixel called more than 1000000 times' } },
+    });
+  });
+
+  it('escape: the procedure of 8.3 passes; counting from 1 fails with got one more than expected', async () => {
+    const ok = await runCli(['check', 'escape', '--code', file(ESCAPE), '--json']);
+    expect(ok.code).toBe(0);
+    expect(json(ok.out)).toMatchObject({ function: 'escape', cases: 300, passed: 300, failed: 0, firstFailure: null });
+    const r = await runCli(['check', 'escape', '--code', file(ESCAPE_FROM_1), '--json']);
+    expect(r.code).toBe(3);
+    const f = json(r.out).firstFailure;
+    expect(f.input).toHaveLength(6);
+    expect(f.got).toBe(f.expected + 1);
   });
 });
 
