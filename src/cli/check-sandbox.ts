@@ -46,6 +46,8 @@ const vm = require('node:vm');
 let program = null;
 // A promise the student's code rejects and leaves must not end the child; its reason is not touched.
 process.on('unhandledRejection', () => {});
+// The CLI gone (killed, crashed): nothing is left to answer.
+process.on('disconnect', () => process.exit(0));
 let ctx = null;
 let denied = null;
 function deny() { throw denied(); }
@@ -57,8 +59,10 @@ function run(src, timeout) {
 function fresh() {
   ctx = vm.createContext(Object.create(null), { microtaskMode: 'afterEvaluate', codeGeneration: { strings: true, wasm: false } });
   run(program, 0);
-  // An error of the context's own realm, for import(): its constructor leads nowhere outside.
-  denied = vm.runInContext('(function () { return new TypeError("import() is not available in the check"); })', ctx);
+  // An error of the context's own realm, for import(): its constructor leads nowhere outside. Made
+  // with the context's TypeError as it is now, before the student's code could replace it.
+  const make = '(function (E) { return function () { return new E("import() is not available in the check"); }; })(TypeError)';
+  denied = vm.runInContext(make, ctx);
 }
 // Calls __icg inside the context; whatever the student's code throws is caught there, so only
 // vm's time-out reaches this side.
