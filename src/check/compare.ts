@@ -134,25 +134,35 @@ export function pixelDifference(
   missing = 'is missing',
   extra = 'should not be set',
 ): string {
-  const show = (k: string) => `(${k.replace(',', ', ')})`;
-  const lacking = [...want].filter((k) => !got.has(k)).sort(byPixel);
-  const more = [...got].filter((k) => !want.has(k)).sort(byPixel);
+  const show = (p: [number, number]) => `(${p[0]}, ${p[1]})`;
+  const lacking = [...want].filter((k) => !got.has(k));
+  const more = [...got].filter((k) => !want.has(k));
   if (!lacking.length && !more.length) return '';
   const parts: string[] = [];
-  if (lacking.length) parts.push(`pixel ${show(lacking[0])} ${missing}${lacking.length > 1 ? ` (and ${lacking.length - 1} more)` : ''}`);
-  if (more.length) parts.push(`pixel ${show(more[0])} ${extra}${more.length > 1 ? ` (and ${more.length - 1} more)` : ''}`);
+  const and = (n: number) => (n > 1 ? ` (and ${n - 1} more)` : '');
+  if (lacking.length) parts.push(`pixel ${show(lowest(lacking))} ${missing}${and(lacking.length)}`);
+  if (more.length) parts.push(`pixel ${show(lowest(more))} ${extra}${and(more.length)}`);
   return parts.join('; ');
 }
 
-function byPixel(a: string, b: string): number {
-  const [ax, ay] = a.split(',').map(Number);
-  const [bx, by] = b.split(',').map(Number);
-  return ay - by || ax - bx;
+const parse = (k: string): [number, number] => {
+  const i = k.indexOf(',');
+  return [Number(k.slice(0, i)), Number(k.slice(i + 1))];
+};
+const byPixel = (a: readonly number[], b: readonly number[]) => a[1] - b[1] || a[0] - b[0];
+/** The bottom-left pixel of a non-empty list of keys (bottom row first, then left). */
+function lowest(keys: readonly string[]): [number, number] {
+  let best = parse(keys[0]);
+  for (let i = 1; i < keys.length; i++) {
+    const p = parse(keys[i]);
+    if (byPixel(p, best) < 0) best = p;
+  }
+  return best;
 }
 
-/** The sorted [x, y] list of a pixel set, for "expected" and "got". */
+/** The sorted [x, y] list of a pixel set (bottom row first), for "expected" and "got". */
 export function pixelList(set: ReadonlySet<string>): [number, number][] {
-  return [...set].sort(byPixel).map((k) => k.split(',').map(Number) as [number, number]);
+  return [...set].map(parse).sort(byPixel);
 }
 
 /** The value a 'value' outcome holds (null for a 'pixels' one). */

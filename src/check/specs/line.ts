@@ -132,7 +132,7 @@ const line: CheckSpec<LineCase> = {
     const same = pixelDifference(set, want) === '';
     if (same) return pass(got);
     if (onLineEitherTie(set, c)) return pass(got, TIE_NOTE);
-    if (!raw.length) return fail('never called setPixel', got);
+    if (!raw.length) return fail(`never called setPixel: ${pixelDifference(set, want)}`, got);
     // measure the difference against the nearer reference: ours, or 2.6.1 from either end
     const refs = [want, collect(bresenham261, c), collect(bresenham261, [c[2], c[3], c[0], c[1]])];
     const far = (r: ReadonlySet<string>) => [...r].filter((k) => !set.has(k)).length + [...set].filter((k) => !r.has(k)).length;

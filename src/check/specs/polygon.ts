@@ -19,7 +19,6 @@ import {
   matrix,
   pass,
   pixelDifference,
-  pixelList,
   pixelSet,
   pixelsOf,
   pixelsOfOutcome,
@@ -52,7 +51,7 @@ const EXAMPLE: Pts = [
   [300, 150],
   [100, 50],
 ]; // the assignment's polygon (3.6 results), clockwise
-const SMALL: Pts = EXAMPLE.map(([x, y]) => [x / 10, y / 10]); // the same, a tenth of the size
+const SMALL: Pts = EXAMPLE.map(([x, y]) => [x / 10 - 15, y / 10 - 15]); // the same, a tenth of the size, about the origin
 const ccw = (p: Pts): Pts => [...p].reverse();
 const SQUARE: Pts = [
   [0, 0],
@@ -175,26 +174,24 @@ const insidePolygon: CheckSpec<InsideCase> = {
   },
 };
 
-/** Our fill's pixels (the polygon put in clockwise order first, as 3.2 says). */
-function ourFill([p]: FillCase): Set<string> {
+/** Our fill's pixels, bottom row first (the polygon put in clockwise order first, as 3.2 says). */
+function ourFillList([p]: FillCase): [number, number][] {
   const out: [number, number][] = [];
   for (const [y, a, b] of polygonSpans(analysePolygon(p).vertices)) for (let x = a; x <= b; x++) out.push([x, y]);
-  return pixelsOf(out);
+  return out;
 }
 
-/** The assignment's border convention: every pixel whose centre is inside or on the polygon; `apex` false leaves out the row of a pointed top or bottom vertex. */
-function closedFill([p]: FillCase, apex: boolean): Set<string> {
+/** The assignment's border convention: every pixel whose centre is inside or on the polygon; and the same without the row of a pointed top or bottom vertex. */
+function closedFill([p]: FillCase): [Set<string>, Set<string>] {
   const e = analysePolygon(p).edges;
   const ys = p.map((q) => q[1]);
   const [x0, x1] = [Math.min(...p.map((q) => q[0])), Math.max(...p.map((q) => q[0]))];
   const [y0, y1] = [Math.min(...ys), Math.max(...ys)];
-  const pointed = (y: number) => ys.filter((v) => v === y).length === 1;
-  const out: [number, number][] = [];
-  for (let y = Math.ceil(y0); y <= y1; y++) {
-    if (!apex && (y === y0 || y === y1) && pointed(y)) continue;
-    for (let x = Math.ceil(x0); x <= x1; x++) if (testPoint(e, x, y) !== 'outside') out.push([x, y]);
-  }
-  return pixelsOf(out);
+  const pointed = (y: number) => (y === y0 || y === y1) && ys.filter((v) => v === y).length === 1;
+  const all: [number, number][] = [];
+  for (let y = Math.ceil(y0); y <= y1; y++)
+    for (let x = Math.ceil(x0); x <= x1; x++) if (testPoint(e, x, y) !== 'outside') all.push([x, y]);
+  return [pixelsOf(all), pixelsOf(all.filter(([, y]) => !pointed(y)))];
 }
 
 export const BORDER_NOTE =
@@ -207,18 +204,18 @@ const fillPolygon: CheckSpec<FillCase> = {
   signature: 'fillPolygon(points, setPixel)',
   starter: FILL_STARTER,
   style: 'pixels',
-  arbitrary: (fc) => fc.tuple(convex(fc, fc.integer({ min: -35, max: 35 }))),
+  arbitrary: (fc) => fc.tuple(convex(fc, fc.integer({ min: -20, max: 20 }))),
   examples: [[SMALL], [ccw(SMALL)], [SQUARE], [TRIANGLE], [ccw(TRIANGLE)], [SIDE], [EXAMPLE]],
-  expected: (c) => pixelList(ourFill(c)),
+  expected: ourFillList,
   judge: (c, o) => {
     const raw = pixelsOfOutcome(o);
     const got: Json = raw.length > 200 ? [...raw.slice(0, 200), { tooLong: raw.length }] : raw;
     const set = pixelSet(raw);
     if (typeof set === 'string') return fail(set, got);
-    const want = ourFill(c);
+    const want = pixelsOf(ourFillList(c));
     if (!pixelDifference(set, want)) return pass(got);
-    if (!pixelDifference(set, closedFill(c, true)) || !pixelDifference(set, closedFill(c, false))) return pass(got, BORDER_NOTE);
-    if (!raw.length) return fail('never called setPixel', got);
+    if (closedFill(c).some((alt) => !pixelDifference(set, alt))) return pass(got, BORDER_NOTE);
+    if (!raw.length) return fail(`never called setPixel: ${pixelDifference(set, want)}`, got);
     return fail(pixelDifference(set, want, 'is missing', 'is outside the polygon (or on its right or top edge)'), got);
   },
 };

@@ -93,7 +93,7 @@ describe('fillPolygon', () => {
 
   it('fails a fill missing its top row, shrunk to a small polygon', async () => {
     const v = await check('fillPolygon', FILL.replace('y < ymax', 'y < ymax - 1'), 100);
-    expect(v.firstFailure?.why).toMatch(/^pixel \(-?\d+, -?\d+\) is missing/);
+    expect(v.firstFailure?.why).toMatch(/pixel \(-?\d+, -?\d+\) is missing/);
     const pts = v.firstFailure!.input[0] as number[][];
     expect(pts.length).toBeLessThanOrEqual(4);
     expect(pts.flat().every((c) => Math.abs(c) <= 10)).toBe(true);

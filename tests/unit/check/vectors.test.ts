@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { runCheck } from '../../../src/check/runner.ts';
-import { specByName } from '../../../src/check/index.ts';
+import { judgeOutcome, runCheck } from '../../../src/check/runner.ts';
+import { specByName, specsOf } from '../../../src/check/index.ts';
 import { closeNumber, matrix, numberList, pixelSet } from '../../../src/check/compare.ts';
 import { vmCaller } from '../../check-utils.ts';
 
@@ -86,5 +86,36 @@ describe('barycentric', () => {
   it('fails coordinates in the wrong order and says which one is off', async () => {
     const v = await check('barycentric', BARY.replace('return [1 - t2 - t3, t2, t3]', 'return [t2, 1 - t2 - t3, t3]'), 50);
     expect(v.firstFailure?.why).toMatch(/^t1 = .*, expected/);
+  });
+});
+
+describe('the starters of labs 1–4', () => {
+  const specs = ['vectors', 'line', 'polygon', 'body'].flatMap((route) => specsOf(route));
+
+  it('are there for every function of the table, with its exact signature', () => {
+    expect(specs.map((s) => s.name)).toEqual([
+      'solve',
+      'barycentric',
+      'line',
+      'edges',
+      'insidePolygon',
+      'fillPolygon',
+      'planes',
+      'insideBody',
+    ]);
+    for (const s of specs) expect(s.starter).toContain(`function ${s.signature} {`);
+  });
+
+  it('load in the sandbox and fail their check (a body that does nothing useful)', async () => {
+    for (const s of specs) {
+      const caller = vmCaller(s.starter, s.name);
+      const results = await Promise.all(
+        s.examples.map(async (c) => judgeOutcome(s, c, await caller.call(s.style, s.args ? s.args(c) : c))),
+      );
+      expect(
+        results.some((r) => !r.ok),
+        s.name,
+      ).toBe(true);
+    }
   });
 });
