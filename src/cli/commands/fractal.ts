@@ -5,7 +5,6 @@ import {
   viewProblem,
   float64Exhausted,
   MIN_STEPS_PER_ULP,
-  renderFast,
   palette,
   colorize,
   PALETTES,
@@ -13,6 +12,7 @@ import {
   type PaletteName,
 } from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
+import { renderOnThreads } from '../fractal-workers.ts';
 import { parseArgs, num, tuple, size, toJson, InputError, UsageError } from '../args.ts';
 import { checkOutput } from '../io.ts';
 import { writePng } from '../shared.ts';
@@ -20,12 +20,12 @@ import type { Command } from '../command.ts';
 
 /** Largest side of the CLI's image (the JSON of 4096² counts is already ~50 MB). */
 export const CLI_MAX_SIDE = 4096;
-/** Work budget: pixels × m, the procedure's iterations at worst (every pixel in the set). */
-export const CLI_MAX_WORK = 1e9;
+/** Work budget: pixels × m, the procedure's iterations at worst (every pixel in the set); a few seconds on two cores. */
+export const CLI_MAX_WORK = 5e9;
 
 export const fractalCommand: Command = {
   name: 'fractal',
-  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 1e9, a pixel step of at least 16 units in the last place (float64)`,
+  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 5e9, a pixel step of at least 16 units in the last place (float64)`,
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['eps', 'max', 'u', 'v', 'c', 'size', 'out', 'palette']);
     if (positionals.length !== 1)
@@ -64,7 +64,7 @@ export const fractalCommand: Command = {
     if (problem) throw new InputError(problem);
     if (v.width * v.height * v.m > CLI_MAX_WORK)
       throw new InputError(
-        `${v.width}×${v.height} pixels at m = ${v.m} is too much work: pixels × m must be ≤ 1e9 (m up to ${Math.floor(CLI_MAX_WORK / (v.width * v.height))} at this size)`,
+        `${v.width}×${v.height} pixels at m = ${v.m} is too much work: pixels × m must be ≤ 5e9 (m up to ${Math.floor(CLI_MAX_WORK / (v.width * v.height))} at this size)`,
       );
     // The page's zoom limit: below this neighbouring pixels share a float64 point (blocks, not the set).
     if (float64Exhausted(v))
@@ -80,7 +80,8 @@ export const fractalCommand: Command = {
     if (out !== undefined && !/\.png$/i.test(out)) throw new InputError(`--out must name a .png file, not "${out}"`);
     if (out !== undefined) await checkOutput(io, out); // before any work
 
-    const counts = renderFast(v); // row-major, top row first: the top row is v_max
+    // the fast kernel on every core (worker_threads); row-major, top row first: the top row is v_max
+    const counts = await renderOnThreads(v);
     if (out !== undefined) {
       const fb = new Framebuffer(v.width, v.height);
       colorize(counts, palette(palName, v.m), fb.color);

@@ -48,9 +48,9 @@ describe('item 22: the fractal work budget', () => {
   it('m = 1e6 over 4096 × 4096 (1.7e13 iterations at worst) is refused at once; the limit is in --help', async () => {
     const r = await timed(['fractal', 'julia', '--max', '1000000', '--size', '4096x4096', '--json']);
     expect([r.code, r.out]).toEqual([1, '']);
-    expect(r.err).toMatch(/^icg: .*pixels × m .* 1e9/);
+    expect(r.err).toMatch(/^icg: .*pixels × m .* 5e9/);
     expect(r.ms).toBeLessThan(2000);
-    expect((await runCli(['fractal', '--help'])).out).toMatch(/pixels × m ≤ 1e9/);
+    expect((await runCli(['fractal', '--help'])).out).toMatch(/pixels × m ≤ 5e9/);
   });
   it('the budget itself is allowed: 100 × 100 pixels at m = 100 000', async () => {
     expect((await runCli(['fractal', 'mandelbrot', '--max', '100000', '--size', '100x100', '--u', '2,3', '--json'])).code).toBe(0);
