@@ -1,7 +1,10 @@
 // The tools bar above every lab page: Reset to the assignment's example, Export state, Import
-// state… and “Earlier work”, the page's history of replaced states, each restorable.
+// state… and “Earlier work”, the page's history of replaced states, each restorable. The state
+// file also carries the page's “Your code” sources; imported code goes into the editor and
+// storage, and never runs until the student presses Run or Check.
 import { h, clear, button } from '../ui/dom.ts';
 import { stateFile, parseStateFile } from '../formats/state-file.ts';
+import { codesOf, saveCode } from './your-code/store.ts';
 import { loadHistory, summarize, REPLACED_TEXT, HISTORY_MAX, type Replaced } from './persist.ts';
 
 export interface ToolsHost {
@@ -22,11 +25,18 @@ export function pageTools(path: string, host: ToolsHost): HTMLElement {
     if (f.size > 1_000_000) return host.say(`“${f.name}” is too large for a state file (over 1 MB).`, 'error');
     const r = parseStateFile(await f.text(), path);
     if (!r.ok) return host.say(`Cannot import “${f.name}”: ${r.error}.`, 'error');
+    const names = Object.keys(r.code);
+    for (const name of names) {
+      const refused = saveCode(path, name, r.code[name]);
+      if (refused) host.say(`The code of ${name} from “${f.name}” could not be kept (${refused}).`, 'error');
+    }
     host.go(r.query, 'import');
+    if (names.length)
+      host.say(`Imported your code for ${names.join(', ')} into “Your code”; it runs only when you press Run or Check.`, 'info');
   });
   const exportState = () => {
     const q = new URLSearchParams(location.hash.includes('?') ? location.hash.slice(location.hash.indexOf('?') + 1) : '');
-    const blob = new Blob([JSON.stringify(stateFile(path, q), null, 2) + '\n'], { type: 'application/json' });
+    const blob = new Blob([JSON.stringify(stateFile(path, q, codesOf(path)), null, 2) + '\n'], { type: 'application/json' });
     const url = URL.createObjectURL(blob);
     const a = h('a', { href: url, download: `icg-${path}.json` });
     document.body.append(a);
@@ -38,7 +48,11 @@ export function pageTools(path: string, host: ToolsHost): HTMLElement {
     'div',
     { class: 'page-tools' },
     button('Reset to the assignment’s example', () => host.reset(), { class: 'small', 'data-action': 'reset' }),
-    button('Export state', exportState, { class: 'small', 'data-action': 'export', title: 'save this page’s input as a JSON file' }),
+    button('Export state', exportState, {
+      class: 'small',
+      'data-action': 'export',
+      title: 'save this page’s input (and your code) as a JSON file',
+    }),
     button('Import state…', () => file.click(), {
       class: 'small',
       'data-action': 'import',

@@ -1,18 +1,30 @@
-// The exported state file of a page ("Save state…" / "Open state…"): small JSON a student can hand
-// in or load again, holding the page's route and its link parameters as text.
+// The exported state file of a page ("Export state" / "Import state…"): small JSON a student can
+// hand in or load again, holding the page's route, its link parameters as text and, when there is
+// any, the code the student wrote in the "Your code" panel ({ function name: source }).
 /** The exported state file: small JSON a student can hand in or load again. */
 export interface StateFile {
   app: 'icg-lab';
   version: 1;
   route: string;
   params: Record<string, string>;
+  /** The page's "Your code" sources by function name; absent in files without code (and older ones). */
+  code?: Record<string, string>;
 }
 
-export function stateFile(route: string, query: URLSearchParams): StateFile {
-  return { app: 'icg-lab', version: 1, route, params: Object.fromEntries(query.entries()) };
+/** Largest source taken from a state file per function. */
+export const MAX_FILE_CODE_CHARS = 200_000;
+const NAME = /^[A-Za-z_$][\w$]{0,63}$/;
+
+export function stateFile(route: string, query: URLSearchParams, code?: Record<string, string>): StateFile {
+  const f: StateFile = { app: 'icg-lab', version: 1, route, params: Object.fromEntries(query.entries()) };
+  if (code && Object.keys(code).length) f.code = { ...code };
+  return f;
 }
 
-export function parseStateFile(text: string, route: string): { ok: true; query: URLSearchParams } | { ok: false; error: string } {
+export function parseStateFile(
+  text: string,
+  route: string,
+): { ok: true; query: URLSearchParams; code: Record<string, string> } | { ok: false; error: string } {
   let j: unknown;
   try {
     j = JSON.parse(text);
@@ -36,5 +48,17 @@ export function parseStateFile(text: string, route: string): { ok: true; query: 
       return { ok: false, error: `parameter "${k}" is not a plain value` };
     q.set(k, String(v));
   }
-  return { ok: true, query: q };
+  const code: Record<string, string> = {};
+  if (o.code !== undefined) {
+    if (!o.code || typeof o.code !== 'object' || Array.isArray(o.code))
+      return { ok: false, error: '"code" is not a list of { function name: source }' };
+    for (const [name, src] of Object.entries(o.code)) {
+      if (!NAME.test(name)) return { ok: false, error: `"code" names a function "${name.slice(0, 40)}" that is not a JavaScript name` };
+      if (typeof src !== 'string') return { ok: false, error: `the code of "${name}" is not text` };
+      if (src.length > MAX_FILE_CODE_CHARS)
+        return { ok: false, error: `the code of "${name}" is too long (over ${MAX_FILE_CODE_CHARS} characters)` };
+      code[name] = src;
+    }
+  }
+  return { ok: true, query: q, code };
 }

@@ -9,6 +9,8 @@ import { createGlLine } from '../../gl/window.ts';
 import { LinePicture, WIDTH, HEIGHT, GL_OFFSET, type Selection } from './picture.ts';
 import { LineReadout } from './readout.ts';
 import { lineInput } from './pointer.ts';
+import { yourCode } from '../../app/your-code/panel.ts';
+import { lineCodeHooks } from './code.ts';
 
 export { WIDTH, HEIGHT, GL_OFFSET } from './picture.ts';
 
@@ -72,6 +74,8 @@ const page = definePage(schema, (kit) => {
       ),
     ),
   );
+
+  yourCode(kit, lineCodeHooks(kit));
 
   lineInput(view, sel, {
     p,

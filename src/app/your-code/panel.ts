@@ -1,0 +1,218 @@
+// "Your code": the panel every lab page opens with one call, yourCode(kit, hooks). The student
+// writes the lab's function in an editor (starting from the spec's starter), Runs it on the page's
+// current input (their answer drawn beside ours), or Checks it on a few hundred cases (in a Web
+// Worker, with a Stop button); a failing case, shrunk, can be put on the page. The code is kept per
+// lab and function in localStorage, never in the link, and never runs before Run or Check.
+import { h, clear, button } from '../../ui/dom.ts';
+import { codeEditor, type CodeEditor } from '../../ui/code-editor.ts';
+import { runCheck, judgeOutcome } from '../../check/runner.ts';
+import type { Caller, Json, Outcome } from '../../check/types.ts';
+import type { CodeHooks } from './types.ts';
+import { workerSandbox } from './sandbox-worker.ts';
+import { loadCode, saveCode } from './store.ts';
+import { callText, sideBySide, verdictView } from './verdict.ts';
+import { pastePart } from './paste.ts';
+import './panel.css';
+
+/** What the panel needs of the page kit (src/app/page-kit.ts). */
+export interface PanelKit {
+  readonly root: HTMLElement;
+  readonly signal: AbortSignal;
+  notice(key: string, text: string | null, kind?: 'info' | 'warn' | 'error'): void;
+}
+
+export const CHECK_CASES = 300;
+export const CHECK_DEADLINE_MS = 60_000;
+
+export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null {
+  if (!hooks.length) return null;
+  const route = hooks[0].spec.route;
+  let hook = hooks[0];
+  const codeOf = (hk: CodeHooks) => loadCode(route, hk.spec.name) ?? hk.spec.starter;
+
+  const live = h('p', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite', 'data-testid': 'yc-live' });
+  const say = (text: string) => {
+    live.textContent = '';
+    requestAnimationFrame(() => (live.textContent = text));
+  };
+  const signature = h('p', { class: 'yc-signature muted' });
+  const editor: CodeEditor = codeEditor(codeOf(hook), { label: 'your code', describedBy: 'yc-keys' });
+  editor.onChange((text) => keep(text));
+  kit.signal.addEventListener('abort', () => editor.destroy(), { once: true });
+  const keep = (text: string | null) => {
+    const refused = saveCode(route, hook.spec.name, text);
+    kit.notice(
+      'your-code',
+      refused ? `Your code could not be kept in this browser (${refused}); export the state to keep it.` : null,
+      'warn',
+    );
+  };
+
+  const progress = h('p', { class: 'yc-progress', 'data-testid': 'yc-progress' });
+  const out = h('div', { class: 'yc-out', 'data-testid': 'yc-out' });
+  const show = (...nodes: (Node | string)[]) => (clear(out), out.append(...nodes));
+
+  /** Our answer beside the student's outcome for the page's current input. */
+  const showAnswer = (outcome: Outcome, from: string) => {
+    const input = hook.current();
+    if (typeof input === 'string') return show(h('p', { class: 'yc-problem', text: input }));
+    const spec = hook.spec;
+    const r = judgeOutcome(spec, input, outcome);
+    const text = `${from} for ${callText(spec, input)}: ${r.ok ? 'the same as ours' : r.why}${r.note ? ` (${r.note})` : ''}.`;
+    show(
+      h('p', { class: `yc-verdict-line ${r.ok ? 'good' : 'bad'}`, 'data-testid': 'yc-run', text }),
+      sideBySide(spec, spec.expected(input), r.got ?? null, `ours and yours for ${callText(spec, input)}`),
+    );
+    say(text);
+  };
+
+  let running: AbortController | null = null;
+  const runBtn = button('Run', () => void run(), { 'data-action': 'yc-run', title: 'run your function on the page’s current input' });
+  const checkBtn = button('Check', () => void check(), { 'data-action': 'yc-check', title: `check your function on ${CHECK_CASES} cases` });
+  const stopBtn = button('Stop', () => stop(), { 'data-action': 'yc-stop', disabled: true });
+  const resetBtn = button(
+    'Reset to starter',
+    () => {
+      editor.setValue(hook.spec.starter);
+      keep(null);
+      say('Your code is the starter again.');
+    },
+    { class: 'small', 'data-action': 'yc-reset' },
+  );
+  const busy = (on: boolean) => {
+    runBtn.disabled = checkBtn.disabled = on;
+    stopBtn.disabled = !on;
+  };
+  const stop = () => running?.abort();
+  kit.signal.addEventListener('abort', stop, { once: true });
+
+  async function run() {
+    const input = hook.current();
+    if (typeof input === 'string') return show(h('p', { class: 'yc-problem', text: input }));
+    const ac = (running = new AbortController());
+    busy(true);
+    progress.textContent = 'Running your code…';
+    const sandbox = workerSandbox(editor.getValue(), hook.spec.name, { signal: ac.signal });
+    try {
+      const outcome = await sandbox.call(hook.spec.style, hook.spec.args ? hook.spec.args(input) : input);
+      if (!ac.signal.aborted) showAnswer(outcome, 'Your result');
+      progress.textContent = ac.signal.aborted ? 'Stopped.' : '';
+    } finally {
+      sandbox.dispose();
+      running = null;
+      busy(false);
+    }
+  }
+
+  async function check() {
+    const spec = hook.spec;
+    const ac = (running = new AbortController());
+    busy(true);
+    clear(out);
+    progress.textContent = `Checking ${spec.name} on ${CHECK_CASES} cases…`;
+    say(progress.textContent);
+    const sandbox = workerSandbox(editor.getValue(), spec.name, { signal: ac.signal });
+    let timedOut = false;
+    const caller: Caller = {
+      async call(style, args) {
+        const o = await sandbox.call(style, args);
+        if (o.kind === 'timeout') {
+          timedOut = true; // an endless loop: stop here
+          ac.abort();
+        }
+        return o;
+      },
+    };
+    let stoppedByUser = false;
+    ac.signal.addEventListener('abort', () => (stoppedByUser = !timedOut), { once: true });
+    try {
+      const v = await runCheck(spec, caller, {
+        cases: CHECK_CASES,
+        deadlineMs: CHECK_DEADLINE_MS,
+        signal: ac.signal,
+        onProgress: (done, total) => (progress.textContent = `Checking ${spec.name}: case ${done} of ${total}…`),
+      });
+      if (kit.signal.aborted) return;
+      const view = verdictView(spec, v, { stoppedByUser, timedOut, show: (input) => hook.show(input) });
+      progress.textContent = '';
+      show(view.el);
+      say(view.say);
+    } catch (e) {
+      show(h('p', { class: 'yc-problem', text: `The check failed: ${e instanceof Error ? e.message : String(e)}` }));
+    } finally {
+      sandbox.dispose();
+      running = null;
+      busy(false);
+    }
+  }
+
+  // the function chooser, when the lab has several
+  const chooser =
+    hooks.length > 1
+      ? h(
+          'label',
+          { class: 'yc-chooser' },
+          'function ',
+          h(
+            'select',
+            {
+              'data-action': 'yc-function',
+              onchange: (e: Event) => {
+                const name = (e.target as HTMLSelectElement).value;
+                hook = hooks.find((hk) => hk.spec.name === name) ?? hook;
+                editor.setValue(codeOf(hook));
+                clear(out);
+                describe();
+              },
+            },
+            ...hooks.map((hk) => h('option', { value: hk.spec.name, text: hk.spec.signature })),
+          ),
+        )
+      : null;
+  const paste = h('div', { class: 'yc-paste-slot' });
+  const describe = () => {
+    signature.textContent = `Write ${hook.spec.signature} in plain JavaScript (export is optional). Run tries it on the page’s input; Check tries ${CHECK_CASES} cases.`;
+    clear(paste);
+    if (hook.paste) paste.append(pastePart(hook.paste, (o) => showAnswer(o, 'Your program’s output')));
+  };
+  describe();
+
+  const body = h(
+    'div',
+    { class: 'yc-body', id: `yc-body-${route}`, hidden: true },
+    h('div', { class: 'yc-bar' }, chooser, runBtn, checkBtn, stopBtn, resetBtn),
+    signature,
+    h(
+      'div',
+      { class: 'yc-cols' },
+      h(
+        'div',
+        { class: 'yc-editor-col' },
+        editor.el,
+        h('p', { class: 'yc-keys muted', id: 'yc-keys', text: 'Tab indents; Escape, then Tab, leaves the editor.' }),
+      ),
+      h('div', { class: 'yc-result-col' }, progress, out),
+    ),
+    paste,
+    live,
+  );
+  const toggle = h('button', {
+    type: 'button',
+    class: 'yc-toggle',
+    'aria-expanded': 'false',
+    'aria-controls': body.id,
+    'data-action': 'your-code',
+    text: 'Your code',
+  });
+  toggle.addEventListener('click', () => {
+    const open = body.hidden;
+    body.hidden = !open;
+    toggle.setAttribute('aria-expanded', String(open));
+    if (open) editor.focus();
+  });
+  const section = h('section', { class: 'panel your-code', 'aria-label': 'your code panel' }, toggle, body);
+  kit.root.append(section);
+  return section;
+}
+
+export type { Json };

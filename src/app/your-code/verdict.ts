@@ -1,0 +1,86 @@
+// The words of a check's verdict and of one answer: "300 of 300 cases passed", or the first failing
+// case (shrunk) with expected and got side by side and a button that puts it on the page.
+import { h } from '../../ui/dom.ts';
+import type { CheckSpec, Json, Verdict } from '../../check/types.ts';
+import { pixelPairs, pixelView, valueView } from './compare.ts';
+
+/** The call as the student would write it: line(0, 0, 3, 1). */
+export function callText(spec: CheckSpec, input: Json[]): string {
+  const args = input.map((a) => JSON.stringify(a)).join(', ');
+  return `${spec.name}(${args}${spec.style === 'pixels' ? (args ? ', setPixel' : 'setPixel') : ''})`;
+}
+
+/** What `got` says when it is not an answer: the student's error, or that it ran out of time. */
+export function gotProblem(got: Json): string | null {
+  if (got && typeof got === 'object' && !Array.isArray(got)) {
+    if ('timeout' in got)
+      return `Your code ran out of time: no answer within ${String(got.timeout)} ms (an endless loop?). It was stopped.`;
+    if ('error' in got) return `Your code threw: ${String(got.error)}`;
+  }
+  return null;
+}
+
+/** Expected and got side by side: the pixel picture, or the value table. */
+export function sideBySide(spec: CheckSpec, expected: Json, got: Json, label: string): HTMLElement {
+  const problem = gotProblem(got);
+  if (problem) return h('p', { class: 'yc-problem', 'data-testid': 'yc-problem', text: problem });
+  const ours = spec.style === 'pixels' ? pixelPairs(expected) : null;
+  const theirs = spec.style === 'pixels' ? pixelPairs(got) : null;
+  if (ours && theirs) return pixelView(ours, theirs, label);
+  return valueView(expected, got);
+}
+
+export interface VerdictView {
+  el: HTMLElement;
+  /** One sentence for the live region. */
+  say: string;
+}
+
+export function verdictView(
+  spec: CheckSpec,
+  v: Verdict,
+  how: { stoppedByUser: boolean; timedOut: boolean; show(input: Json[]): void },
+): VerdictView {
+  const f = v.firstFailure && !(how.stoppedByUser && /stopped/.test(JSON.stringify(v.firstFailure.got))) ? v.firstFailure : null;
+  const head = h('p', { class: 'yc-verdict-line', 'data-testid': 'yc-verdict' });
+  const el = h('div', { class: `yc-verdict ${f || v.stopped ? 'bad' : 'good'}` }, head);
+  let say: string;
+  const fTimedOut = !!f && !!f.got && typeof f.got === 'object' && !Array.isArray(f.got) && 'timeout' in f.got;
+  if (fTimedOut && f) say = `Out of time: ${callText(spec, f.input)} did not answer in time, so the check stopped there.`;
+  else if (how.timedOut) say = `${v.passed} of ${v.cases} cases passed; then a case ran out of time, so the check stopped there.`;
+  else if (how.stoppedByUser) say = `Stopped: ${v.passed} of ${v.cases} cases passed before you stopped the check.`;
+  else if (v.stopped === 'deadline') say = `Out of time: the check's time limit ran out after ${v.cases} cases (${v.passed} passed).`;
+  else if (!f) say = `${v.passed} of ${v.cases} cases passed.`;
+  else say = `${v.passed} of ${v.cases} cases passed; ${v.failed} failed.`;
+  head.textContent = say;
+  if (v.note && !f) el.append(h('p', { class: 'yc-note', 'data-testid': 'yc-note', text: `Note: ${v.note}` }));
+  if (f) {
+    el.append(
+      h(
+        'p',
+        {},
+        'The first failing case, shrunk to the smallest input that still fails: ',
+        h('code', { 'data-testid': 'yc-case', text: callText(spec, f.input) }),
+      ),
+      h('p', { class: 'yc-why', 'data-testid': 'yc-why', text: f.why }),
+      h('div', { class: 'yc-sides' }, sideBySide(spec, f.expected, f.got, `expected and got for ${callText(spec, f.input)}`)),
+      h('details', { class: 'yc-raw' }, h('summary', { text: 'expected and got as JSON' }), rawPair(f.expected, f.got)),
+      h('button', { type: 'button', class: 'small', 'data-action': 'show-case', text: 'Show this case', onclick: () => how.show(f.input) }),
+    );
+    say += ` First failing case ${callText(spec, f.input)}: ${f.why}`;
+  }
+  return { el, say };
+}
+
+function rawPair(expected: Json, got: Json): HTMLElement {
+  const clip = (v: Json) => {
+    const s = JSON.stringify(v);
+    return s.length > 4000 ? s.slice(0, 4000) + '…' : s;
+  };
+  return h(
+    'div',
+    { class: 'yc-raw-pair' },
+    h('div', {}, h('strong', { text: 'expected' }), h('pre', { class: 'mono', text: clip(expected) })),
+    h('div', {}, h('strong', { text: 'got' }), h('pre', { class: 'mono', text: clip(got) })),
+  );
+}
