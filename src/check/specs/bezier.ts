@@ -131,4 +131,4 @@ function bezier(points, t) {
   },
 };
 
-export const specs: CheckSpec[] = [bezier] as unknown as CheckSpec[];
+export const specs: CheckSpec[] = [bezier];

@@ -98,4 +98,4 @@ function escape(cRe, cIm, z0Re, z0Im, eps, m) {
   },
 };
 
-export const specs: CheckSpec[] = [escape] as unknown as CheckSpec[];
+export const specs: CheckSpec[] = [escape];

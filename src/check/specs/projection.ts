@@ -242,4 +242,4 @@ function project(eye, gaze, point) {
   },
 };
 
-export const specs: CheckSpec[] = [viewMatrix, project] as unknown as CheckSpec[];
+export const specs: CheckSpec[] = [viewMatrix, project];

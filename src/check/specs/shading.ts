@@ -194,4 +194,4 @@ function intensity(N, L, { Ia, ka, Ii, kd }) {
   },
 };
 
-export const specs: CheckSpec[] = [backFacing, intensity] as unknown as CheckSpec[];
+export const specs: CheckSpec[] = [backFacing, intensity];
