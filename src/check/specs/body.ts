@@ -244,4 +244,4 @@ const insideBody: CheckSpec<InsideCase> = {
   },
 };
 
-export const specs: CheckSpec[] = [planes, insideBody] as unknown as CheckSpec[];
+export const specs: CheckSpec[] = [planes, insideBody];

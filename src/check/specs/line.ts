@@ -141,4 +141,4 @@ const line: CheckSpec<LineCase> = {
   },
 };
 
-export const specs: CheckSpec[] = [line] as unknown as CheckSpec[];
+export const specs: CheckSpec[] = [line];

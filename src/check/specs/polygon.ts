@@ -220,4 +220,4 @@ const fillPolygon: CheckSpec<FillCase> = {
   },
 };
 
-export const specs: CheckSpec[] = [edges, insidePolygon, fillPolygon] as unknown as CheckSpec[];
+export const specs: CheckSpec[] = [edges, insidePolygon, fillPolygon];

@@ -204,4 +204,4 @@ const barycentric: CheckSpec<BaryCase> = {
   },
 };
 
-export const specs: CheckSpec[] = [solve, barycentric] as unknown as CheckSpec[];
+export const specs: CheckSpec[] = [solve, barycentric];
