@@ -148,7 +148,7 @@ const intensity: CheckSpec<LightCase> = {
 // (0-1) the light's intensity and the diffuse coefficient (7.6).
 // Return I = Ia ka + Ii kd (L.N) (7.7), the diffuse part 0 when L.N < 0 (the light is behind),
 // and a result above 255 given 255 ("the maximum value is associated to that result").
-function intensity(N, L, { Ia, ka, Ii, kd }) {
+function intensity(N, L, {Ia, ka, Ii, kd}) {
   return 0;
 }
 `,

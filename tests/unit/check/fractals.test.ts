@@ -1,7 +1,7 @@
 // The check of lab 8 held against right and deliberately broken solutions (written here, not in the app).
 import { describe, expect, it } from 'vitest';
-import { runCheck } from '../../../src/check/runner.ts';
-import { specByName } from '../../../src/check/index.ts';
+import { judgeOutcome, runCheck } from '../../../src/check/runner.ts';
+import { specByName, specsOf } from '../../../src/check/index.ts';
 import type { CheckSpec } from '../../../src/check/types.ts';
 import { vmCaller } from '../../check-utils.ts';
 
@@ -84,5 +84,27 @@ function escape(cRe, cIm, z0Re, z0Im, eps, m) {
     expect(half.firstFailure!.why).toMatch(/expected a whole number/);
     const str = await runCheck(s, vmCaller(procedure({ result: 'String(k)' }), 'escape'), { cases: 5 });
     expect(str.firstFailure!.why).toBe('returned a string, expected a number');
+  });
+});
+
+describe('the starters of labs 5–8', () => {
+  const specs = ['projection', 'bezier', 'shading', 'fractals'].flatMap((route) => specsOf(route));
+
+  it('are there for every function of the table, with its exact signature', () => {
+    expect(specs.map((s) => s.name)).toEqual(['viewMatrix', 'project', 'bezier', 'backFacing', 'intensity', 'escape']);
+    for (const s of specs) expect(s.starter).toContain(`function ${s.signature} {`);
+  });
+
+  it('load in the sandbox and fail their check (a body that does nothing useful)', async () => {
+    for (const s of specs) {
+      const caller = vmCaller(s.starter, s.name);
+      const results = await Promise.all(
+        s.examples.map(async (c) => judgeOutcome(s, c, await caller.call(s.style, s.args ? s.args(c) : c))),
+      );
+      expect(
+        results.some((r) => !r.ok),
+        s.name,
+      ).toBe(true);
+    }
   });
 });
