@@ -36,6 +36,8 @@ export function diffPixels(ours: [number, number][], theirs: [number, number][])
   return { both, oursOnly, theirsOnly };
 }
 
+const plural = (n: number, what: string) => `${n} ${what}${n === 1 ? '' : 's'}`;
+
 const swatch = (colour: string, text: string) =>
   h('span', { class: 'yc-legend-item' }, h('span', { class: 'yc-swatch', style: `background:${colour}` }), text);
 
@@ -45,7 +47,7 @@ export function pixelView(ours: [number, number][], theirs: [number, number][], 
   const counts = h(
     'p',
     { class: 'yc-counts', 'data-testid': 'yc-pixel-counts' },
-    `Ours ${ours.length} pixels, yours ${theirs.length}: `,
+    `Ours ${plural(ours.length, 'pixel')}, yours ${theirs.length}: `,
     h('strong', { text: `${d.oursOnly.length} only ours, ${d.theirsOnly.length} only yours` }),
   );
   const legend = h(
@@ -68,18 +70,24 @@ export function pixelView(ours: [number, number][], theirs: [number, number][], 
     x1 = Math.max(x1, x);
     y1 = Math.max(y1, y);
   }
-  const m = 2,
-    w = x1 - x0 + 1 + 2 * m,
-    ht = y1 - y0 + 1 + 2 * m;
+  const w = x1 - x0 + 1,
+    ht = y1 - y0 + 1;
   if (w > MAX_SPAN || ht > MAX_SPAN)
     return h('div', { class: 'yc-compare' }, counts, h('p', { class: 'muted', text: `The pixels span ${w} × ${ht}: too wide to draw.` }));
-  const z = Math.max(1, Math.min(16, Math.floor(Math.min(440 / w, 260 / ht))));
-  const c = h('canvas', { class: 'yc-canvas', width: String(w * z), height: String(ht * z), role: 'img', 'aria-label': label });
+  const z = Math.max(1, Math.min(16, Math.floor(Math.min(420 / w, 240 / ht))));
+  const pad = Math.max(8, Math.ceil(z * 1.2) + 3); // room for the rings at the edges
+  const c = h('canvas', {
+    class: 'yc-canvas',
+    width: String(w * z + 2 * pad),
+    height: String(ht * z + 2 * pad),
+    role: 'img',
+    'aria-label': label,
+  });
   const g = c.getContext('2d');
   if (g) {
     g.fillStyle = '#fff';
     g.fillRect(0, 0, c.width, c.height);
-    const at = (x: number, y: number): [number, number] => [(x - x0 + m) * z, (y1 + m - y) * z];
+    const at = (x: number, y: number): [number, number] => [pad + (x - x0) * z, pad + (y1 - y) * z];
     const cells = (list: [number, number][], colour: string) => {
       g.fillStyle = colour;
       const gap = z >= 4 ? 1 : 0;

@@ -207,10 +207,18 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   toggle.addEventListener('click', () => {
     const open = body.hidden;
     body.hidden = !open;
+    hint.hidden = open;
     toggle.setAttribute('aria-expanded', String(open));
     if (open) editor.focus();
   });
-  const section = h('section', { class: 'panel your-code', 'aria-label': 'your code panel' }, toggle, body);
+  const hint = h('span', {
+    class: 'yc-hint muted',
+    text:
+      hooks.length > 1
+        ? `Write your own ${hooks.map((hk) => hk.spec.name).join(', ')} and check them against ours.`
+        : `Write your own ${hook.spec.signature} and check it against ours.`,
+  });
+  const section = h('section', { class: 'panel your-code', 'aria-label': 'your code panel' }, toggle, hint, body);
   kit.root.append(section);
   return section;
 }
