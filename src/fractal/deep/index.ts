@@ -1,0 +1,4 @@
+// Lab 8 past float64: deep views by perturbation from one BigInt reference orbit (see view.ts).
+export * from './view.ts';
+export { parseDecimal, formatDecimal, formatFixed, toFixed, precisionBits, DecimalError, type Decimal } from './decimal.ts';
+export { fixedToNumber } from './reference.ts';
