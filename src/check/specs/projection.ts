@@ -144,7 +144,7 @@ function viewMatrix(eye, gaze) {
 
 const inEyePlane = (eye: V3, gaze: V3, p: V3) => {
   const d = sub(p, eye);
-  return Math.abs(dot(d, sub(gaze, eye))) <= 1e-9 * len(d) * len(sub(gaze, eye));
+  return len(d) > 0 && Math.abs(dot(d, sub(gaze, eye))) <= 1e-9 * len(d) * len(sub(gaze, eye)); // the eye itself is null, no doubt
 };
 
 const project: CheckSpec<ProjectCase> = {

@@ -117,6 +117,14 @@ describe('project check', () => {
     const [eye, , p] = behind.firstFailure!.input as number[][];
     expect(p).toEqual(eye); // at the eye: 0 / 0
     expect(behind.firstFailure!.why).toMatch(/NaN at \[0\].*expected null/);
+    const origin = await runCheck(s, vmCaller(PROJECT('return e[2] > 0 ? [e[0] * H / e[2], e[1] * H / e[2]] : [0, 0];'), 'project'), {
+      cases: 10,
+    });
+    expect(origin.firstFailure).toMatchObject({
+      expected: null,
+      got: [0, 0],
+      why: 'the point is at or behind the eye (z_o ≤ 0): expected null',
+    });
     const nan = await runCheck(s, vmCaller(PROJECT('return [NaN, 0];'), 'project'), { cases: 10 });
     expect(nan.firstFailure!.why).toMatch(/returned NaN at \[0\]/);
   });
