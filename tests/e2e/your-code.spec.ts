@@ -3,6 +3,7 @@
 import { test, expect } from './fixtures.ts';
 import { checkCode, editorText, openYourCode, putCode, run } from './your-code-helpers.ts';
 import { hashQuery } from './helpers.ts';
+import { readFileSync, writeFileSync } from 'node:fs';
 
 test.use({ viewport: { width: 1280, height: 1400 } });
 
@@ -150,4 +151,33 @@ test('Escape then Tab leaves the editor', async ({ page }) => {
   await page.keyboard.press('Escape');
   await page.keyboard.press('Tab');
   await expect(page.locator('.your-code .cm-content')).not.toBeFocused();
+});
+
+test('Export state carries the code; Import puts it back in the editor without running it; old files still import', async ({
+  page,
+}, info) => {
+  await page.goto('#/line?x1=5&y1=6&x2=30&y2=20');
+  await openYourCode(page);
+  const mine = '// exported\n' + RIGHT_LINE;
+  await putCode(page, mine);
+  const download = page.waitForEvent('download');
+  await page.locator('button[data-action="export"]').click();
+  const file = info.outputPath('state.json');
+  await (await download).saveAs(file);
+  const saved = JSON.parse(readFileSync(file, 'utf8'));
+  expect(saved).toMatchObject({ app: 'icg-lab', route: 'line', params: { x1: '5' }, code: { line: mine } });
+  await page.locator('button[data-action="yc-reset"]').click();
+  await expect.poll(() => editorText(page)).not.toContain('// exported');
+  await page.locator('input[type=file][aria-label="import state file"]').setInputFiles(file);
+  await openYourCode(page);
+  await expect.poll(() => editorText(page)).toBe(mine);
+  await expect(page.locator('.notice.info').last()).toContainText('runs only when you press Run or Check');
+  await expect(page.locator('[data-testid="yc-out"]')).toBeEmpty();
+  // a state file from before "Your code" (no "code"): the parameters come in, the code stays
+  const old = info.outputPath('old.json');
+  writeFileSync(old, JSON.stringify({ app: 'icg-lab', version: 1, route: 'line', params: { x1: '7', y1: '6', x2: '30', y2: '20' } }));
+  await page.locator('input[type=file][aria-label="import state file"]').setInputFiles(old);
+  await expect(page.locator('#line-x1')).toHaveValue('7');
+  await openYourCode(page);
+  await expect.poll(() => editorText(page)).toBe(mine);
 });
