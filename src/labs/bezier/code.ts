@@ -30,7 +30,8 @@ const point3 = (v: Json): number[] | null =>
     ? (v as number[])
     : null;
 
-export function bezierCode(kit: BezierKit, linked: () => void): CodeHooks[] {
+/** `parts`: what follows a link (the editing and the flight), told when a case is shown. */
+export function bezierCode(kit: BezierKit, parts: { linked(): void }[]): CodeHooks[] {
   const p = kit.p;
   const spec = specByName('bezier');
   if (!spec) return [];
@@ -48,7 +49,7 @@ export function bezierCode(kit: BezierKit, linked: () => void): CodeHooks[] {
         if (ok) p.pts = pts.map((q) => [...q!]);
         if (typeof t === 'number' && t >= 0 && t <= 1) p.t = t;
         p.play = false;
-        linked(); // as after a link: the curve, the point list and the flight follow
+        parts.forEach((x) => x.linked()); // as after a link: the curve, the point list and the flight follow
         kit.refresh(true);
         kit.changed();
       },

@@ -16,6 +16,8 @@ import { editorKeys } from './editor-keys.ts';
 import { pointsPanel, type PointsPanel } from './points-panel.ts';
 import { Flight } from './flight.ts';
 import { flightPanel, type FlightPanel } from './flight-panel.ts';
+import { yourCode } from '../../app/your-code/panel.ts';
+import { bezierCode } from './code.ts';
 import './bezier.css';
 
 export { schema };
@@ -46,6 +48,7 @@ const page = definePage(schema, async (kit) => {
     flight.linked();
     void flying.source.sync();
   });
+  yourCode(kit, bezierCode(kit, [ed, flight]));
   if (kit.p.play) flight.setPlaying(true);
   await flying.source.sync();
 });

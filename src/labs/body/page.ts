@@ -18,6 +18,8 @@ import { moveTestPoint, testStep } from './keys.ts';
 import { renderFacts } from './facts.ts';
 import { renderPlanes } from './planes.ts';
 import { showVerdict, testPointFields } from './test-point.ts';
+import { yourCode } from '../../app/your-code/panel.ts';
+import { bodyCode } from './code.ts';
 import './body.css';
 
 const SIZE = 420;
@@ -177,6 +179,7 @@ const page = definePage(schema, (kit) => {
     view.present();
   });
 
+  yourCode(kit, bodyCode(kit, { body: () => current()?.body ?? null, point: testPoint, open: source.open }));
   void source.sync();
 });
 export const mount = page.mount;

@@ -13,6 +13,8 @@ import { viewFields } from './view-fields.ts';
 import { showVerdict, drawCMarker } from './verdict.ts';
 import { compareSection } from './compare.ts';
 import { exportSection } from './export-section.ts';
+import { yourCode } from '../../app/your-code/panel.ts';
+import { fractalsCode } from './code.ts';
 
 export { schema }; // tests/e2e/garbage.spec.ts feeds garbage to each of its keys
 
@@ -96,6 +98,7 @@ const page = definePage(schema, (kit) => {
   }
   const exporter = exportSection(panels, () => ({ palette: pal(), smooth: p.smooth }), p.msize);
   kit.root.append(row, compare.el, exporter.el);
+  yourCode(kit, fractalsCode(kit));
 
   kit.draw(drawAll);
   kit.onLink(drawAll); // Back/Forward and pasted links render at once, as a gesture does

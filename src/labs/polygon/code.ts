@@ -2,9 +2,10 @@
 // (3.4), each on the page's polygon (and its test point V); "Show this case" puts a case's polygon
 // and point on the page, and fillPolygon takes a pasted list of pixels "x y", one a line.
 import { specByName } from '../../check/index.ts';
-import type { FunctionName, Json, Outcome } from '../../check/types.ts';
+import type { FunctionName, Json } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
 import type { Point } from '../../raster/polygon.ts';
+import { parsePixels } from '../line/code.ts';
 import { analysis } from './model.ts';
 import { WIDTH, HEIGHT, type PolyKit } from './params.ts';
 
@@ -15,21 +16,6 @@ function withSpecs(list: [FunctionName, Hook][]): CodeHooks[] {
     const spec = specByName(name);
     return spec ? [{ spec, ...hook }] : [];
   });
-}
-
-/** Pixels "x y" one a line (also "x, y" or "(x, y)"); blank lines and lines starting with # are skipped. */
-export function parsePixelList(text: string): Outcome | { error: string } {
-  const pixels: Json[] = [];
-  const lines = text.split(/\r?\n/);
-  for (let i = 0; i < lines.length; i++) {
-    const t = lines[i].trim();
-    if (t === '' || t.startsWith('#')) continue;
-    const m = /^\(?\s*(-?\d+)\s*[,;\s]\s*(-?\d+)\s*\)?$/.exec(t);
-    if (!m) return { error: `Line ${i + 1} is not a pixel "x y" of two whole numbers: “${t.slice(0, 40)}”.` };
-    pixels.push([Number(m[1]), Number(m[2])]);
-  }
-  if (!pixels.length) return { error: 'No pixels: paste the lines "x y" your program printed, one pixel a line.' };
-  return { kind: 'pixels', pixels };
 }
 
 const inCanvas = (x: number, y: number) => Number.isInteger(x) && Number.isInteger(y) && x >= 0 && y >= 0 && x < WIDTH && y < HEIGHT;
@@ -89,7 +75,7 @@ export function polygonCode(kit: PolyKit): CodeHooks[] {
         show: (input) => show(input[0]),
         paste: {
           hint: 'Paste the pixels your program filled for the polygon on the page, "x y" one a line.',
-          parse: parsePixelList,
+          parse: parsePixels, // as lab 2's
         },
       },
     ],

@@ -15,6 +15,8 @@ import { controls } from './controls.ts';
 import { attachPointer } from './pointer.ts';
 import { canvasCursorKeys, newCursor, pageKeys } from './keys.ts';
 import { vertexFileControls } from './file-ui.ts';
+import { yourCode } from '../../app/your-code/panel.ts';
+import { polygonCode } from './code.ts';
 import './polygon.css';
 
 export { schema, WIDTH, HEIGHT, MAX_VERTICES, EXAMPLE, parseVertexList } from './params.ts';
@@ -91,6 +93,7 @@ const page = definePage(schema, (kit) => {
       ),
     ),
   );
+  yourCode(kit, polygonCode(kit));
 });
 export const mount = page.mount;
 

@@ -13,6 +13,8 @@ import { schema } from './params.ts';
 import { ProjectionPicture } from './picture.ts';
 import { ProjectionReadout } from './readouts.ts';
 import { isObjText, readSceneFile, saveScene } from './scene-file.ts';
+import { yourCode } from '../../app/your-code/panel.ts';
+import { projectionCode } from './code.ts';
 import './projection.css';
 
 export { schema } from './params.ts';
@@ -123,6 +125,7 @@ const page = definePage(schema, (kit) => {
     say('view', drawn.ok ? null : `Cannot build T: ${drawn.error}. Move the eye away from the gaze.`);
     readout.show(drawn, p.eye, p.gaze, body);
   });
+  yourCode(kit, projectionCode(kit, current));
   void source.sync();
 });
 export const mount = page.mount;

@@ -28,6 +28,9 @@ const vec3 = (v: Json): V3 | null =>
 const clamp = (x: unknown, lo: number, hi: number, def: number) =>
   typeof x === 'number' && Number.isFinite(x) ? Math.min(hi, Math.max(lo, x)) : def;
 
+/** k (0..1) in hundredths, without the float noise of k · 100 (0.2 · 100 = 20.000000000000004). */
+const hundredths = (k: number) => Number((k * 100).toPrecision(12));
+
 /** The first face of a body: its vertices, its centre and its unit normal (from the plane of 4.10), or null. */
 export function firstFace(b: Body | null): { abc: V3[]; centre: V3; N: V3 } | null {
   if (!b || b.faceCount < 1) return null;
@@ -38,8 +41,9 @@ export function firstFace(b: Body | null): { abc: V3[]; centre: V3; N: V3 } | nu
   return { abc, centre, N };
 }
 
-/** `body` is the body as shaded (placed into [−1, 1]), or null while it loads. */
-export function shadingCode(kit: Kit<typeof schema>, body: () => Body | null): CodeHooks[] {
+/** `page.body()` is the body as shaded (placed into [−1, 1]), or null while it loads. */
+export function shadingCode(kit: Kit<typeof schema>, page: { body(): Body | null }): CodeHooks[] {
+  const body = () => page.body();
   const p = kit.p;
   const NO_FACE = 'The body is still loading (or its first face has no normal).';
   const put = () => (kit.refresh(true), kit.changed());
@@ -77,16 +81,19 @@ export function shadingCode(kit: Kit<typeof schema>, body: () => Body | null): C
           const f = firstFace(body());
           const L = f && unit([0, 1, 2].map((i) => p.light[i] - f.centre[i]));
           if (!f || !L) return f ? 'The light is at the centre of the first face: L has no direction.' : NO_FACE;
-          return [f.N, L, { Ia: p.Ia, ka: p.ka, Ii: p.Ii, kd: p.kd }];
+          // the case holds k_a and k_d in hundredths (src/check/specs/shading.ts): its args() divides them by 100
+          return [f.N, L, { Ia: p.Ia, ka: hundredths(p.ka), Ii: p.Ii, kd: hundredths(p.kd) }];
         },
         show: ([N, L, k]) => {
           const f = firstFace(body());
           const l = unit(vec3(L) ?? [0, 0, 0]);
           const c = k && typeof k === 'object' && !Array.isArray(k) ? k : {};
           p.Ia = clamp(c.Ia, 0, 255, p.Ia);
-          p.ka = clamp(c.ka, 0, 1, p.ka);
+          // the panel shows a failing case by its arguments (k_a, k_d in 0..1); a case itself has them in hundredths
+          const hundred = [c.ka, c.kd].some((x) => typeof x === 'number' && x > 1) ? 100 : 1;
+          p.ka = clamp(typeof c.ka === 'number' ? c.ka / hundred : null, 0, 1, p.ka);
           p.Ii = clamp(c.Ii, 0, 1000, p.Ii);
-          p.kd = clamp(c.kd, 0, 1, p.kd);
+          p.kd = clamp(typeof c.kd === 'number' ? c.kd / hundred : null, 0, 1, p.kd);
           // (7.7) alone, as intensity computes it: no highlight, no distance term, the grey of the assignment, constant shading
           p.specular = false;
           p.distance = false;
@@ -96,7 +103,7 @@ export function shadingCode(kit: Kit<typeof schema>, body: () => Body | null): C
             const r = Math.hypot(...[0, 1, 2].map((i) => p.light[i] - f.centre[i])) || 2;
             p.light = [0, 1, 2].map((i) => f.centre[i] + l[i] * r);
           }
-          const n = vec3(N);
+          const n = unit(vec3(N) ?? [0, 0, 0]);
           const same = f && n && n.every((x, i) => Math.abs(x - f.N[i]) <= 1e-9);
           kit.notice(
             'code-case',

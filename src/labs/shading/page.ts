@@ -17,6 +17,8 @@ import { EyeNote, round3 } from './eye-note.ts';
 import { attachKeys } from './keys.ts';
 import { colourInput, modeSelects, numberFields, sizeSelect, toggles, vecFields } from './controls.ts';
 import { Changes } from './changes.ts';
+import { yourCode } from '../../app/your-code/panel.ts';
+import { shadingCode } from './code.ts';
 import './shading.css';
 
 export { schema };
@@ -197,6 +199,7 @@ const page = definePage(schema, (kit) => {
     else changed();
   });
 
+  yourCode(kit, shadingCode(kit, { body: () => body }));
   setupGl();
   void source.sync();
 });

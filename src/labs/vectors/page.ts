@@ -9,6 +9,8 @@ import { numberListParam } from '../../formats/numlist.ts';
 import { definePage, type Kit } from '../../app/page-kit.ts';
 import { drawTriangle } from './triangle-view.ts';
 import { glMatrixResults, rows3, fmt, cell, verdict } from './compare.ts';
+import { yourCode } from '../../app/your-code/panel.ts';
+import { vectorsCode } from './code.ts';
 
 export { glMatrixResults, fmt, TOO_LARGE } from './compare.ts';
 
@@ -41,6 +43,7 @@ const page = definePage(schema, (kit) => {
     part2(kit),
     part3(kit),
   );
+  yourCode(kit, vectorsCode(kit));
 });
 export const mount = page.mount;
 
