@@ -13,6 +13,7 @@ import {
 } from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { renderOnThreads } from '../fractal-workers.ts';
+import { wantsDeep, runDeepFractal } from '../fractal-deep.ts';
 import { parseArgs, num, tuple, size, toJson, InputError, UsageError } from '../args.ts';
 import { checkOutput } from '../io.ts';
 import { writePng } from '../shared.ts';
@@ -25,13 +26,14 @@ export const CLI_MAX_WORK = 5e9;
 
 export const fractalCommand: Command = {
   name: 'fractal',
-  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 5e9, a pixel step of at least 16 units in the last place (float64)`,
+  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 5e9, a pixel step of at least 16 units in the last place (float64); deep zoom past float64: --center re,im --width W instead of --u/--v, decimal strings of any length (--width 1e-50), --c re,im too`,
   async run(argv, io) {
-    const { positionals, flags } = parseArgs(argv, ['eps', 'max', 'u', 'v', 'c', 'size', 'out', 'palette']);
+    const { positionals, flags } = parseArgs(argv, ['eps', 'max', 'u', 'v', 'c', 'size', 'out', 'palette', 'center', 'width']);
     if (positionals.length !== 1)
       throw new UsageError(positionals.length ? `expected one set, got "${positionals.join(' ')}"` : 'name the set: mandelbrot or julia');
     const kind = positionals[0];
     if (kind !== 'mandelbrot' && kind !== 'julia') throw new InputError(`the set must be mandelbrot or julia, not "${kind}"`);
+    if (wantsDeep(flags)) return runDeepFractal(kind, flags, io, { maxSide: CLI_MAX_SIDE, maxWork: CLI_MAX_WORK }); // src/cli/fractal-deep.ts
     const v = example(kind as FractalKind);
     const str = (name: string) => {
       const f = flags.get(name);
@@ -69,7 +71,7 @@ export const fractalCommand: Command = {
     // The page's zoom limit: below this neighbouring pixels share a float64 point (blocks, not the set).
     if (float64Exhausted(v))
       throw new InputError(
-        `the area is too small for float64: a pixel step below ${MIN_STEPS_PER_ULP} units in the last place (neighbouring pixels would share a point); widen --u / --v or lower --size`,
+        `the area is too small for float64: a pixel step below ${MIN_STEPS_PER_ULP} units in the last place (neighbouring pixels would share a point); widen --u / --v or lower --size, or give the view as --center re,im --width W (deep zoom)`,
       );
     let palName: PaletteName = 'assignment';
     if (pal !== undefined) {

@@ -134,16 +134,27 @@ function bitsOf(v: DeepView, p: Parsed): number {
 /**
  * Whether the float64 kernels are no longer exact for this view: the pixel step is below
  * MIN_STEPS_PER_ULP (16) units in the last place of the largest coordinate of the area (the test
- * float64Exhausted makes for float views), or the area does not fit doubles at all.
+ * float64Exhausted makes for float views), or the area does not fit doubles at all. For Julia also
+ * when the first step loses the pixels: z1 = z0² + c differs from pixel to pixel by about
+ * (2|z0| + step)·step, which must be 16 ulps of |z1| too (a view around z0 = 0 narrower than ~1e-8).
  */
 export function isDeep(v: DeepView): boolean {
   const p = parse(v);
   const step = log2Abs(p.w) - Math.log2(v.pixelsX); // log2 of the pixel step
   const halfW = decimalToNumber(p.w) / 2,
     halfH = (halfW * v.pixelsY) / v.pixelsX;
-  const mag = Math.max(Math.abs(decimalToNumber(p.re)) + halfW, Math.abs(decimalToNumber(p.im)) + halfH, 2 ** -1000);
+  const re = Math.abs(decimalToNumber(p.re)),
+    im = Math.abs(decimalToNumber(p.im));
+  const mag = Math.max(re + halfW, im + halfH, 2 ** -1000);
   const ulp = Math.floor(Math.log2(mag)) - 52; // log2 of the spacing of doubles there
-  return !(step - ulp >= Math.log2(MIN_STEPS_PER_ULP)) || !(halfW > 0);
+  const minSteps = Math.log2(MIN_STEPS_PER_ULP);
+  if (!(step - ulp >= minSteps) || !(halfW > 0)) return true;
+  if (v.kind !== 'julia') return false;
+  const z0 = Math.max(re, im);
+  const d1 = Math.log2(2 * z0 + 2 ** step) + step; // log2 of the differences of z1
+  const c = Math.max(Math.abs(decimalToNumber(p.cRe)), Math.abs(decimalToNumber(p.cIm)));
+  const z1 = Math.max(c, z0 * z0, 2 ** -1000);
+  return !(d1 - (Math.floor(Math.log2(z1)) - 52) >= minSteps);
 }
 
 /** The same area as a float view (u_min = RE − W/2 …), for the float64 kernels while !isDeep(v). */

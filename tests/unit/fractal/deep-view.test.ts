@@ -79,6 +79,11 @@ describe('deep views: the API around the perturbation', () => {
     expect(isDeep(view('1e-12'))).toBe(false);
     expect(isDeep(view('1e-16'))).toBe(true);
     expect(isDeep(view('1e-400'))).toBe(true);
+    // Julia around z0 = 0: z1 = z0² + c keeps the pixels apart only while (2|z0| + step)·step is 16 ulps of |c|
+    const julia = (w: string) => view(w, { kind: 'julia', centerRe: '0', centerIm: '0', cRe: '0', cIm: '1' });
+    expect(isDeep(julia('1e-3'))).toBe(false);
+    expect(isDeep(julia('1e-9'))).toBe(true);
+    expect(float64Exhausted(toFloatView(julia('1e-9')))).toBe(false); // the area alone would still pass
   });
 
   it('pixelCenter: u = RE − W/2 + x0·W/x_max, v = IM − H/2 + y0·H/y_max, as exact decimals', () => {
