@@ -261,3 +261,30 @@ test('#/polygon: pasted pixels "x y" are compared with our fill of the page’s 
   await page.locator('[data-action="yc-compare"]').click();
   await expect(page.getByTestId('yc-run')).toContainText('missing');
 });
+
+test('#/vectors: the console output "[x y z] = [1 2 3]" is read as the solution, and words for no solution as null', async ({ page }) => {
+  await page.goto('/#/vectors?eq=1,1,1,6,-1,-2,1,-2,2,1,3,13');
+  await openYourCode(page, 'solve');
+  await page.locator('details.yc-paste summary').click();
+  await page.getByTestId('yc-paste').fill('Enter the equations: 1 1 1 6 -1 -2 1 -2 2 1 3 13\n[x y z] = [1 2 3]\n');
+  await page.locator('[data-action="yc-compare"]').click();
+  await expect(page.getByTestId('yc-run')).toContainText('the same as ours');
+  await page.getByTestId('yc-paste').fill('The system has no solution.');
+  await page.locator('[data-action="yc-compare"]').click();
+  await expect(page.getByTestId('yc-run')).not.toContainText('the same as ours');
+  await expect(page.getByTestId('yc-run')).toContainText('null');
+});
+
+test('#/bezier: a pasted curve "x y z" a line is compared at the page’s t', async ({ page }) => {
+  // a quadratic curve; t = 0.5 is the middle of the three printed points (t = 0, 0.5, 1)
+  await page.goto('/#/bezier?pts=0,0,0;2,4,0;4,0,2&t=0.5');
+  await openYourCode(page);
+  await page.locator('details.yc-paste summary').click();
+  const mid = [0, 1, 2].map((i) => 0.25 * [0, 0, 0][i] + 0.5 * [2, 4, 0][i] + 0.25 * [4, 0, 2][i]); // (5): b = (1/4, 1/2, 1/4)
+  await page.getByTestId('yc-paste').fill(`0 0 0\n${mid.join(' ')}\n4 0 2\n`);
+  await page.locator('[data-action="yc-compare"]').click();
+  await expect(page.getByTestId('yc-run')).toContainText('the same as ours');
+  await page.getByTestId('yc-paste').fill(`0 0 0\n${mid.map((x) => x + 0.5).join(' ')}\n4 0 2\n`);
+  await page.locator('[data-action="yc-compare"]').click();
+  await expect(page.getByTestId('yc-run')).not.toContainText('the same as ours');
+});
