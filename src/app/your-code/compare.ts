@@ -42,12 +42,14 @@ const swatch = (colour: string, text: string) =>
   h('span', { class: 'yc-legend-item' }, h('span', { class: 'yc-swatch', style: `background:${colour}` }), text);
 
 /** The pixel comparison: the counts, a legend and the canvas (window coordinates, y up). */
-export function pixelView(ours: [number, number][], theirs: [number, number][], label: string): HTMLElement {
+export function pixelView(ours: [number, number][], theirs: [number, number][], label: string, theirCalls = theirs.length): HTMLElement {
   const d = diffPixels(ours, theirs);
   const counts = h(
     'p',
     { class: 'yc-counts', 'data-testid': 'yc-pixel-counts' },
-    `Ours ${plural(ours.length, 'pixel')}, yours ${theirs.length}: `,
+    `Ours ${plural(ours.length, 'pixel')}, yours ${theirs.length}` +
+      (theirCalls > theirs.length ? ` (and ${theirCalls - theirs.length} calls that are not two integers)` : '') +
+      ': ',
     h('strong', { text: `${d.oursOnly.length} only ours, ${d.theirsOnly.length} only yours` }),
   );
   const legend = h(
@@ -75,7 +77,7 @@ export function pixelView(ours: [number, number][], theirs: [number, number][], 
   if (w > MAX_SPAN || ht > MAX_SPAN)
     return h('div', { class: 'yc-compare' }, counts, h('p', { class: 'muted', text: `The pixels span ${w} × ${ht}: too wide to draw.` }));
   const z = Math.max(1, Math.min(16, Math.floor(Math.min(420 / w, 240 / ht))));
-  const pad = Math.max(8, Math.ceil(z * 1.2) + 3); // room for the rings at the edges
+  const pad = Math.max(8, Math.ceil(z * 0.8) + 5); // room for the rings at the edges
   const c = h('canvas', {
     class: 'yc-canvas',
     width: String(w * z + 2 * pad),
@@ -104,14 +106,16 @@ export function pixelView(ours: [number, number][], theirs: [number, number][], 
     for (const [x, y] of [...d.oursOnly, ...d.theirsOnly].slice(0, 500)) {
       const [px, py] = at(x, y);
       g.beginPath();
-      g.arc(px + z / 2, py + z / 2, Math.max(5, z * 1.2), 0, Math.PI * 2);
+      g.arc(px + z / 2, py + z / 2, Math.max(5, z * 0.8 + 2), 0, Math.PI * 2);
       g.stroke();
     }
   }
   const list = [
-    ...d.oursOnly.slice(0, 8).map(([x, y]) => `(${x}, ${y}) only ours`),
-    ...d.theirsOnly.slice(0, 8).map(([x, y]) => `(${x}, ${y}) only yours`),
+    ...d.oursOnly.slice(0, 5).map(([x, y]) => `(${x}, ${y}) only ours`),
+    ...d.theirsOnly.slice(0, 5).map(([x, y]) => `(${x}, ${y}) only yours`),
   ];
+  const more = d.oursOnly.length + d.theirsOnly.length - list.length;
+  if (more > 0) list.push(`… and ${more} more`);
   return h(
     'div',
     { class: 'yc-compare' },

@@ -82,6 +82,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   const busy = (on: boolean) => {
     runBtn.disabled = checkBtn.disabled = on;
     stopBtn.disabled = !on;
+    if (chooserSelect) chooserSelect.disabled = on; // the function stays the one being checked
   };
   const stop = () => running?.abort();
   kit.signal.addEventListener('abort', stop, { once: true });
@@ -147,28 +148,24 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   }
 
   // the function chooser, when the lab has several
-  const chooser =
+  const chooserSelect =
     hooks.length > 1
       ? h(
-          'label',
-          { class: 'yc-chooser' },
-          'function ',
-          h(
-            'select',
-            {
-              'data-action': 'yc-function',
-              onchange: (e: Event) => {
-                const name = (e.target as HTMLSelectElement).value;
-                hook = hooks.find((hk) => hk.spec.name === name) ?? hook;
-                editor.setValue(codeOf(hook));
-                clear(out);
-                describe();
-              },
+          'select',
+          {
+            'data-action': 'yc-function',
+            onchange: (e: Event) => {
+              const name = (e.target as HTMLSelectElement).value;
+              hook = hooks.find((hk) => hk.spec.name === name) ?? hook;
+              editor.setValue(codeOf(hook));
+              clear(out);
+              describe();
             },
-            ...hooks.map((hk) => h('option', { value: hk.spec.name, text: hk.spec.signature })),
-          ),
+          },
+          ...hooks.map((hk) => h('option', { value: hk.spec.name, text: hk.spec.signature })),
         )
       : null;
+  const chooser = chooserSelect ? h('label', { class: 'yc-chooser' }, 'function ', chooserSelect) : null;
   const paste = h('div', { class: 'yc-paste-slot' });
   const describe = () => {
     signature.textContent = `Write ${hook.spec.signature} in plain JavaScript (export is optional). Run tries it on the page’s input; Check tries ${CHECK_CASES} cases.`;

@@ -26,7 +26,8 @@ export function sideBySide(spec: CheckSpec, expected: Json, got: Json, label: st
   if (problem) return h('p', { class: 'yc-problem', 'data-testid': 'yc-problem', text: problem });
   const ours = spec.style === 'pixels' ? pixelPairs(expected) : null;
   const theirs = spec.style === 'pixels' ? pixelPairs(got) : null;
-  if (ours && theirs) return pixelView(ours, theirs, label);
+  if (ours && theirs)
+    return pixelView(ours, theirs, label, Array.isArray(got) ? got.filter((p) => Array.isArray(p)).length : theirs.length);
   return valueView(expected, got);
 }
 
