@@ -1,15 +1,19 @@
 // The controls above the canvas, bound to the page's parameters: the vertex list, Close and
-// Clear, the test point V, the click mode, the view, the fill, and the scanline walk's buttons.
+// Clear, the test point V, the click mode, the view, the fill, and the scanline walk
+// (the kit's step-through controls, walk.ts).
 import { h, button } from '../../ui/dom.ts';
 import type { Widget } from '../../ui/widgets.ts';
 import { WIDTH, HEIGHT, VERTEX_BOUNDS, parseVertexList, formatVertices, type PolyKit } from './params.ts';
 import type { Edits } from './model.ts';
+import { scanlineWalk, type Walk } from './walk.ts';
 
 export interface Controls {
   el: HTMLElement[];
   list: Widget<HTMLInputElement, string>;
   /** A short line beside the walk (why a click did nothing); cleared by the next drawing. */
   hint: HTMLElement;
+  /** The scanline walk on the kit's step-through controls. */
+  walk: Walk;
 }
 
 /** The vertex list as text, bound to `pts`: typing a valid list sets it, a bad one is marked and kept. */
@@ -87,18 +91,7 @@ export function controls(kit: PolyKit, edit: Edits, stepLine: HTMLElement): Cont
   const close = button('Close polygon', () => edit.close(), { id: 'poly-close' });
   kit.onRefresh(() => (close.disabled = !edit.canClose()));
   const hint = h('span', { id: 'poly-hint', class: 'muted', style: 'font-size:13px;margin-left:8px' });
-  const small = (text: string, id: string, title: string | undefined, fn: () => void) => button(text, fn, { class: 'small', id, title });
-  const walk = h(
-    'div',
-    { style: 'margin-top:6px' },
-    h('span', { class: 'muted', text: 'scanlines: ' }),
-    small('◀', 'poly-step-prev', 'previous scanline', () => edit.step(-1)),
-    small('▶', 'poly-step-next', 'next scanline (starts at y_min)', () => edit.step(1)),
-    small('all', 'poly-step-all', undefined, () => edit.allScanlines()),
-    ' ',
-    stepLine,
-    hint,
-  );
+  const walk = scanlineWalk(kit, edit, stepLine, hint);
   const polygonRow = h(
     'div',
     {},
@@ -119,5 +112,5 @@ export function controls(kit: PolyKit, edit: Edits, stepLine: HTMLElement): Cont
     view.el,
     kit.check('fill', 'fill').el,
   );
-  return { el: [polygonRow, pointRow, walk, limit], list, hint };
+  return { el: [polygonRow, pointRow, h('div', { style: 'margin-top:6px' }, walk.st.el, walk.edges), limit], list, hint, walk };
 }

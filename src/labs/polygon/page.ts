@@ -71,6 +71,7 @@ const page = definePage(schema, (kit) => {
     view.setGrid(p.grid);
     view.present();
     out.show(p, cmp);
+    ui.walk.show();
   });
 
   kit.root.classList.add('poly-page');

@@ -1,0 +1,209 @@
+// The one step-through control set every page uses to walk its procedure: Back, Step, Play/Pause
+// with a speed (steps per second), a button that leaves the walk and shows the whole result, the
+// position "step i of n", and a polite live region that reads each step's sentence. The keys work
+// while the focus is in the control set, the same on every page:
+//   → or .  step        ← or ,  back        Space  play / pause
+//   Home    first step  End     last step   Escape the whole result (leave the walk)
+// (on the speed slider the arrows, Home and End move the slider, as a slider's keys do).
+// The page owns what a step is: `show(i)` puts step i on the page (i = -1: the whole result, no
+// walk) and returns its sentence. Play runs on animation frames, pauses at the last step and
+// stops when the page is left (the kit's signal).
+import { h, button } from '../ui/dom.ts';
+import './step-through.css';
+
+export interface StepSource {
+  /** The prefix of the controls' ids: `${id}-prev`, `${id}-next`, `${id}-play`, `${id}-speed`, `${id}-all`, `${id}-pos`, `${id}-live`. */
+  id: string;
+  /** The group's accessible name, e.g. "scanline walk". */
+  label: string;
+  /** The number of steps of the current input (0: nothing to walk). */
+  count(): number;
+  /** Puts step i on the page (-1: the whole result) and says it in one sentence. */
+  show(i: number): { sentence: string };
+  /** What the steps are called in the readout: "step" gives "step 3 of 12". */
+  unit?: string;
+  /** The text of the button that leaves the walk (default "all"). */
+  allText?: string;
+  /** The buttons' titles (tooltips), e.g. "next scanline (starts at y_min)". */
+  titles?: { prev?: string; next?: string; all?: string };
+  /** The readout while not walking (default "not stepping"). */
+  idleText?: string;
+  /** The speed at start, steps per second (default 4). */
+  speed?: number;
+  /** Nodes shown after the controls on the same line (the page's own line for the step). */
+  extra?: Node[];
+}
+
+export interface StepThrough {
+  readonly el: HTMLElement;
+  /** The current step (-1: the whole result). */
+  readonly index: number;
+  readonly playing: boolean;
+  /** Goes to step i (clamped; -1 leaves the walk), shows it and reads its sentence. */
+  set(i: number): void;
+  /** The page moved to step i itself (its own keys, a link): the readout follows, show() is not called. */
+  sync(i: number): void;
+  /** The input changed: stop playing and leave the walk (show(-1) is called). */
+  reset(): void;
+  play(): void;
+  pause(): void;
+}
+
+export const SPEED_MIN = 1,
+  SPEED_MAX = 30;
+
+/** The control set for `src`; `kit` gives the page's signal (play stops when the page is left). */
+export function stepThrough(kit: { signal: AbortSignal }, src: StepSource): StepThrough {
+  const id = src.id;
+  const unit = src.unit ?? 'step';
+  let index = -1,
+    playing = false,
+    raf = 0,
+    last = 0,
+    speed = clampSpeed(src.speed ?? 4);
+  const small = (text: string, suffix: string, title: string | undefined, fn: () => void) =>
+    button(text, fn, { class: 'small', id: `${id}-${suffix}`, title });
+  const prev = small('◀', 'prev', src.titles?.prev ?? `previous ${unit}`, () => back());
+  const next = small('▶', 'next', src.titles?.next ?? `next ${unit}`, () => step());
+  prev.setAttribute('aria-keyshortcuts', 'ArrowLeft');
+  next.setAttribute('aria-keyshortcuts', 'ArrowRight');
+  const playBtn = small('Play', 'play', 'play / pause (Space)', () => (playing ? pause() : play()));
+  playBtn.setAttribute('aria-pressed', 'false');
+  const all = small(src.allText ?? 'all', 'all', src.titles?.all, () => set(-1));
+  const slider = h('input', {
+    type: 'range',
+    id: `${id}-speed`,
+    min: SPEED_MIN,
+    max: SPEED_MAX,
+    step: 1,
+    value: String(speed),
+    'aria-label': `speed, ${unit}s per second`,
+    style: 'width:6em;vertical-align:middle',
+  });
+  const speedText = h('span', { class: 'muted mono step-speed', text: `${speed}/s` });
+  slider.addEventListener('input', () => {
+    speed = clampSpeed(Number(slider.value));
+    speedText.textContent = `${speed}/s`;
+    slider.setAttribute('aria-valuetext', `${speed} ${unit}s per second`);
+  });
+  const pos = h('span', { id: `${id}-pos`, class: 'mono step-pos', 'aria-live': 'off' });
+  const live = h('span', { id: `${id}-live`, class: 'visually-hidden', role: 'status', 'aria-live': 'polite' });
+  const el = h(
+    'div',
+    { class: 'step-through', role: 'group', 'aria-label': `${src.label}: ← → or , . step, Space plays, Home / End, Escape shows all` },
+    h('span', { class: 'muted', text: `${src.label}: ` }),
+    prev,
+    next,
+    playBtn,
+    h('label', { class: 'step-speed-label muted' }, ' speed ', slider, speedText),
+    all,
+    ' ',
+    pos,
+    ' ',
+    ...(src.extra ?? []),
+    live,
+  );
+
+  const readout = () => {
+    const n = src.count();
+    pos.textContent = index < 0 ? (src.idleText ?? 'not stepping') : `${unit} ${index + 1} of ${n}`;
+    prev.disabled = n === 0;
+    next.disabled = n === 0 || index >= n - 1;
+    playBtn.disabled = n === 0;
+    all.disabled = index < 0;
+    playBtn.textContent = playing ? 'Pause' : 'Play';
+    playBtn.setAttribute('aria-pressed', String(playing));
+  };
+  const go = (i: number, say: boolean) => {
+    const n = src.count();
+    index = n === 0 ? -1 : Math.max(-1, Math.min(n - 1, Math.round(i)));
+    const { sentence } = src.show(index);
+    if (say) live.textContent = sentence;
+    if (playing && index >= n - 1) stopPlay();
+    readout();
+  };
+  const set = (i: number) => go(i, true);
+  const step = () => set(index < 0 ? 0 : index + 1);
+  const back = () => set(index < 0 ? 0 : index - 1 < 0 ? 0 : index - 1);
+  const stopPlay = () => {
+    playing = false;
+    if (raf) cancelAnimationFrame(raf);
+    raf = 0;
+  };
+  const tick = (t: number) => {
+    raf = 0;
+    if (!playing || kit.signal.aborted || !el.isConnected) return stopPlay();
+    if (t - last >= 1000 / speed) {
+      last = t;
+      step();
+      if (!playing) return;
+    }
+    raf = requestAnimationFrame(tick);
+  };
+  const play = () => {
+    const n = src.count();
+    if (n === 0 || kit.signal.aborted) return;
+    playing = true;
+    if (index < 0 || index >= n - 1) set(0); // from the start (again)
+    last = performance.now();
+    if (!raf && playing) raf = requestAnimationFrame(tick);
+    readout();
+  };
+  const pause = () => {
+    stopPlay();
+    readout();
+  };
+  kit.signal.addEventListener('abort', stopPlay);
+
+  el.addEventListener(
+    'keydown',
+    (e) => {
+      if (e.altKey || e.ctrlKey || e.metaKey) return;
+      const onSlider = e.target === slider;
+      const n = src.count();
+      let used = true;
+      if (e.key === '.' || (e.key === 'ArrowRight' && !onSlider)) step();
+      else if (e.key === ',' || (e.key === 'ArrowLeft' && !onSlider)) back();
+      else if (e.key === ' ' && !onSlider) playBtn.click();
+      else if (e.key === 'Home' && !onSlider) set(0);
+      else if (e.key === 'End' && !onSlider) set(n - 1);
+      else if (e.key === 'Escape') set(-1);
+      else used = false;
+      if (used) {
+        e.preventDefault();
+        e.stopPropagation();
+      }
+    },
+    { signal: kit.signal },
+  );
+  // a button's own Space (a click on keyup) would act a second time
+  el.addEventListener('keyup', (e) => e.key === ' ' && e.target !== slider && e.preventDefault(), { signal: kit.signal });
+  readout();
+
+  return {
+    el,
+    get index() {
+      return index;
+    },
+    get playing() {
+      return playing;
+    },
+    set,
+    sync(i: number) {
+      const n = src.count();
+      index = n === 0 ? -1 : Math.max(-1, Math.min(n - 1, i));
+      if (playing && (index < 0 || index >= n - 1)) stopPlay();
+      readout();
+    },
+    reset() {
+      stopPlay();
+      go(-1, false);
+    },
+    play,
+    pause,
+  };
+}
+
+function clampSpeed(v: number): number {
+  return Number.isFinite(v) ? Math.max(SPEED_MIN, Math.min(SPEED_MAX, Math.round(v))) : 4;
+}
