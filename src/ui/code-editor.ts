@@ -30,6 +30,7 @@ export function codeEditor(doc: string, opts: { label?: string; describedBy?: st
     extensions: [
       basicSetup,
       javascript(),
+      EditorView.lineWrapping, // the starters' long comment lines stay readable without scrolling sideways
       keymap.of([indentWithTab]),
       // Escape first: the next Tab (within two seconds) moves the focus instead of indenting.
       Prec.high(keymap.of([{ key: 'Escape', run: temporarilySetTabFocusMode }])),
