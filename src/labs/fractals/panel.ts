@@ -12,6 +12,7 @@ import {
   viewProblem,
   type FractalView,
   type PaletteName,
+  type Tile,
 } from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
@@ -21,6 +22,9 @@ import { listenGestures, type PanelGestures, type ViewChange } from './panel-ges
 import { webWorker, workerCount } from './workers.ts';
 
 export type { ViewChange } from './panel-gestures.ts';
+
+/** Canvas pixels per millisecond between two presents (see markDirty). */
+const PIXELS_PER_MS = 65536;
 
 export interface PanelOptions {
   label: string;
@@ -50,6 +54,13 @@ export class FractalPanel {
   private palName: PaletteName;
   private smooth: boolean;
   private presentPending = 0;
+  /** The pixels as an ImageData over the framebuffer's own bytes (no copy per present). */
+  private image: ImageData | null = null;
+  /** Tiles placed since the last present (window coordinates, y up), or 'all'. */
+  private dirty: Tile[] = [];
+  /** Presents so far (the browser bench counts them per second). */
+  presents = 0;
+  private lastPresent = -Infinity;
   private readonly gestures: PanelGestures;
   /** 'rendering' | 'done' | 'invalid': e2e tests wait for 'done'. */
   state = 'rendering';
@@ -141,6 +152,7 @@ export class FractalPanel {
       this.fb = new Framebuffer(v.width, v.height).clear(0xff202020);
       this.counts = new Uint32Array(v.width * v.height);
       this.nu = new Float32Array(v.width * v.height);
+      this.dirty = [];
       this.cv.setFramebuffer(this.fb);
     }
     this.pal = palette(this.palName, v.m);
@@ -164,13 +176,11 @@ export class FractalPanel {
           placeTile(this.counts, v.width, v.height, tile, res.counts);
           if (res.smooth) placeTile(this.nu, v.width, v.height, tile, res.smooth);
         }
-        this.schedulePresent();
+        this.markDirty(tile);
       },
       onDone: (s) => {
         this.doneCounts = this.counts;
-        cancelAnimationFrame(this.presentPending);
-        this.presentPending = 0;
-        this.cv.present(); // the finished image is on the canvas before the state says 'done'
+        this.presentNow(); // the finished image is on the canvas before the state says 'done'
         const it = s.iterations >= 1e6 ? `${(s.iterations / 1e6).toFixed(1)} M` : `${Math.round(s.iterations / 1e3)} k`;
         this.status.textContent = `${v.width}×${v.height} in ${Math.round(s.ms)} ms on ${this.scheduler.size} worker${this.scheduler.size > 1 ? 's' : ''} (${s.tiles} tiles, ${it} iterations of the procedure)`;
         if (float64Exhausted(v)) {
@@ -185,12 +195,42 @@ export class FractalPanel {
     });
   }
 
-  private schedulePresent(): void {
+  /**
+   * A tile was placed in the framebuffer: it goes to the canvas at the next animation frame, with
+   * the other tiles that came before it. A present copies only those tiles (putImageData of their
+   * rectangles from an ImageData over the framebuffer's bytes) and leaves the overlay alone: at
+   * 2048 × 2048 a whole-canvas copy and overlay clear per tile kept the main thread busy.
+   */
+  private markDirty(tile: Tile): void {
+    this.dirty.push(tile);
+    if (this.dirty.length > 32) this.dirty = [boundingTile(this.dirty)];
     if (this.presentPending) return;
-    this.presentPending = requestAnimationFrame(() => {
-      this.presentPending = 0;
-      this.cv.present();
-    });
+    // a large canvas costs the compositor a copy of all of it per present: space those out
+    // (2048 × 2048: about 15 a second; 600 × 600: every frame)
+    const gap = (this.fb.width * this.fb.height) / PIXELS_PER_MS - (performance.now() - this.lastPresent);
+    const frame = () => (this.presentPending = requestAnimationFrame(() => this.presentNow()));
+    if (gap <= 0) frame();
+    else this.presentPending = -window.setTimeout(frame, gap);
+  }
+
+  private cancelPresent(): void {
+    if (this.presentPending > 0) cancelAnimationFrame(this.presentPending);
+    else if (this.presentPending < 0) clearTimeout(-this.presentPending);
+    this.presentPending = 0;
+  }
+
+  private presentNow(): void {
+    this.cancelPresent();
+    this.lastPresent = performance.now();
+    if (this.dirty.length === 0) return;
+    const { width, height } = this.fb;
+    if (!this.image || this.image.data !== this.fb.bytes) {
+      this.image = new ImageData(this.fb.bytes as Uint8ClampedArray<ArrayBuffer>, width, height);
+    }
+    const ctx = this.cv.canvas.getContext('2d')!;
+    for (const t of this.dirty) ctx.putImageData(this.image, 0, 0, t.x, height - t.y - t.h, t.w, t.h);
+    this.dirty = [];
+    this.presents++;
   }
 
   private drawOverlay(o: CanvasRenderingContext2D): void {
@@ -229,8 +269,24 @@ export class FractalPanel {
   }
 
   dispose(): void {
+    this.dirty = [];
     this.gestures.dispose();
-    cancelAnimationFrame(this.presentPending);
+    this.cancelPresent();
     this.scheduler.dispose();
   }
+}
+
+/** The smallest tile holding all of them. */
+function boundingTile(tiles: Tile[]): Tile {
+  let x0 = Infinity,
+    y0 = Infinity,
+    x1 = -Infinity,
+    y1 = -Infinity;
+  for (const t of tiles) {
+    x0 = Math.min(x0, t.x);
+    y0 = Math.min(y0, t.y);
+    x1 = Math.max(x1, t.x + t.w);
+    y1 = Math.max(y1, t.y + t.h);
+  }
+  return { x: x0, y: y0, w: x1 - x0, h: y1 - y0 };
 }
