@@ -14,6 +14,7 @@ import {
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { renderOnThreads } from '../fractal-workers.ts';
 import { wantsDeep, runDeepFractal } from '../fractal-deep.ts';
+import { runFractalOrbit, ORBIT_USAGE } from './fractal-orbit.ts';
 import { parseArgs, num, tuple, size, toJson, InputError, UsageError } from '../args.ts';
 import { checkOutput } from '../io.ts';
 import { writePng } from '../shared.ts';
@@ -26,8 +27,9 @@ export const CLI_MAX_WORK = 5e9;
 
 export const fractalCommand: Command = {
   name: 'fractal',
-  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 5e9, a pixel step of at least 16 units in the last place (float64); deep zoom past float64: --center re,im --width W instead of --u/--v, decimal strings of any length (--width 1e-50), --c re,im too`,
+  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 5e9, a pixel step of at least 16 units in the last place (float64); deep zoom past float64: --center re,im --width W instead of --u/--v, decimal strings of any length (--width 1e-50), --c re,im too; or ${ORBIT_USAGE}`,
   async run(argv, io) {
+    if (argv[0] === 'orbit') return runFractalOrbit(argv.slice(1), io); // src/cli/commands/fractal-orbit.ts
     const { positionals, flags } = parseArgs(argv, ['eps', 'max', 'u', 'v', 'c', 'size', 'out', 'palette', 'center', 'width']);
     if (positionals.length !== 1)
       throw new UsageError(positionals.length ? `expected one set, got "${positionals.join(' ')}"` : 'name the set: mandelbrot or julia');

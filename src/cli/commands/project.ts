@@ -8,18 +8,22 @@ import { isBodyName, loadBundledBody, BODY_NAMES } from '../../geometry/bodies.t
 import { yUpToZUp } from '../../geometry/up-axis.ts';
 import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
 import { projectScenePoints } from '../../view/project.ts';
+import { viewStages } from '../../view/stages.ts';
 import { formatNumber, tidy } from '../../math/common.ts';
 import { parseArgs, tuple, pointList, toJson, InputError, UsageError } from '../args.ts';
 import { shownName } from '../io.ts';
 import { readTextFile, upFlag } from '../shared.ts';
 import type { Command } from '../command.ts';
 
+/** Points per stage in the plain --steps output (--json lists them all). */
+export const STEPS_TABLE_POINTS = 20;
+
 export const projectCommand: Command = {
   name: 'project',
   usage:
-    'project --eye x,y,z --gaze x,y,z (--points "x,y,z x,y,z ..." | FILE|NAME) [--normalize] [--up y|z] [--json]   T, P, H and 5.9 (FILE: a regular file up to 128 MB; --up y: a body read y-up, turned to z-up, default z)',
+    'project --eye x,y,z --gaze x,y,z (--points "x,y,z x,y,z ..." | FILE|NAME) [--normalize] [--up y|z] [--steps] [--json]   T, P, H and 5.9; --steps: the points after T1, T1 T2, …, T, then projected (FILE: a regular file up to 128 MB; --up y: a body read y-up, turned to z-up, default z)',
   async run(argv, io) {
-    const { positionals, flags } = parseArgs(argv, ['eye', 'gaze', 'points', 'up'], ['json', 'normalize']);
+    const { positionals, flags } = parseArgs(argv, ['eye', 'gaze', 'points', 'up'], ['json', 'normalize', 'steps']);
     const pts = flags.get('points');
     if (positionals.length > 1) throw new UsageError(`project takes at most one FILE or NAME, got ${positionals.length}`);
     if (typeof pts === 'string' && positionals.length) throw new UsageError('give either --points or a FILE/NAME, not both');
@@ -82,14 +86,40 @@ export const projectCommand: Command = {
     const projected = raw.map((q) => (q ? [tidy(q[0]), tidy(q[1])] : null));
     const T = matrixRows(v.T).map((r) => r.map(tidy)),
       P = matrixRows(perspective(v.H)).map((r) => r.map(tidy));
-    if (flags.has('json')) {
-      io.out(toJson({ T, P, H: v.H, projected }));
-      return;
-    }
     const mat = (name: string, m: number[][]) => [
       `${name} =`,
       ...m.map((r) => '  [' + r.map((x) => formatNumber(x, 8).padStart(12)).join(' ') + ' ]'),
     ];
+    if (flags.has('steps')) {
+      // each stage the previous times its matrix; the last is the eye coordinates, then P's (5.9, as above)
+      const stages = [
+        ...viewStages(points, v).map((s) => ({ name: s.name, matrix: matrixRows(s.matrix).map((r) => r.map(tidy)), points: s.points })),
+        { name: 'P', matrix: P, points: projected },
+      ];
+      if (flags.has('json')) {
+        io.out(toJson({ stages }));
+        return;
+      }
+      const shown = Math.min(points.length, STEPS_TABLE_POINTS);
+      const lines = [`H = ${formatNumber(v.H, 10)}; ${points.length} points, the first ${shown} listed (--json lists them all)`];
+      for (const s of stages) {
+        lines.push(
+          '',
+          ...mat(s.name, s.matrix),
+          s.name === 'P' ? 'projected (x_p, y_p):' : `after ${s.name === 'T1' ? 'T1' : 'T1 … ' + s.name}:`,
+        );
+        for (let i = 0; i < shown; i++) {
+          const q = s.points[i];
+          lines.push(`  ${String(i + 1).padStart(6)}: ${q ? q.map((x) => formatNumber(x, 8)).join(' ') : 'behind the eye'}`);
+        }
+      }
+      io.out(lines.join('\n'));
+      return;
+    }
+    if (flags.has('json')) {
+      io.out(toJson({ T, P, H: v.H, projected }));
+      return;
+    }
     io.out(
       [
         ...mat('T', T),
