@@ -64,7 +64,13 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
   let firstFailure: Failure | null = null;
   if (first) {
     const shrunk = isTimeout(first.result) ? first : await shrink(spec, first, judge, deadline, seed, o.signal);
-    firstFailure = { input: args(shrunk.input), expected: spec.expected(shrunk.input), got: shrunk.result.got, why: shrunk.result.why };
+    firstFailure = {
+      input: args(shrunk.input),
+      case: shrunk.input,
+      expected: spec.expected(shrunk.input),
+      got: shrunk.result.got,
+      why: shrunk.result.why,
+    };
   }
   return {
     function: spec.name,

@@ -96,8 +96,10 @@ export interface CheckOptions {
 }
 
 export interface Failure {
-  /** The (shrunk) case, as the spec's arguments. */
+  /** The (shrunk) case, as the spec's arguments (what the student's function got). */
   input: Json[];
+  /** The same case as the spec holds it (what "Show this case" puts on the page; equal to input unless the spec has args()). */
+  case: Json[];
   expected: Json;
   got: Json;
   why: string;

@@ -66,7 +66,7 @@ export function verdictView(
       h('p', { class: 'yc-why', 'data-testid': 'yc-why', text: f.why }),
       h('div', { class: 'yc-sides' }, sideBySide(spec, f.expected, f.got, `expected and got for ${callText(spec, f.input)}`)),
       h('details', { class: 'yc-raw' }, h('summary', { text: 'expected and got as JSON' }), rawPair(f.expected, f.got)),
-      h('button', { type: 'button', class: 'small', 'data-action': 'show-case', text: 'Show this case', onclick: () => how.show(f.input) }),
+      h('button', { type: 'button', class: 'small', 'data-action': 'show-case', text: 'Show this case', onclick: () => how.show(f.case) }),
     );
     say += ` First failing case ${callText(spec, f.input)}: ${f.why}`;
   }

@@ -89,8 +89,7 @@ export function shadingCode(kit: Kit<typeof schema>, page: { body(): Body | null
           const l = unit(vec3(L) ?? [0, 0, 0]);
           const c = k && typeof k === 'object' && !Array.isArray(k) ? k : {};
           p.Ia = clamp(c.Ia, 0, 255, p.Ia);
-          // the panel shows a failing case by its arguments (k_a, k_d in 0..1); a case itself has them in hundredths
-          const hundred = [c.ka, c.kd].some((x) => typeof x === 'number' && x > 1) ? 100 : 1;
+          const hundred = 100; // a case holds k_a and k_d in hundredths (src/check/specs/shading.ts)
           p.ka = clamp(typeof c.ka === 'number' ? c.ka / hundred : null, 0, 1, p.ka);
           p.Ii = clamp(c.Ii, 0, 1000, p.Ii);
           p.kd = clamp(typeof c.kd === 'number' ? c.kd / hundred : null, 0, 1, p.kd);

@@ -30,7 +30,7 @@ describe('runCheck', () => {
     const v = await runCheck(add, vmCaller('function add(a, b) { return a > 10 && b > 3 ? a + b + 1 : a + b; }', 'add'), { cases: 200 });
     expect(v.failed).toBeGreaterThan(0);
     expect(v.passed + v.failed).toBe(200);
-    expect(v.firstFailure).toMatchObject({ input: [11, 4], expected: 15, got: 16 });
+    expect(v.firstFailure).toMatchObject({ input: [11, 4], case: [11, 4], expected: 15, got: 16 });
   });
 
   it('reports a thrown error with the student’s message and line, and an endless loop as a time-out', async () => {
