@@ -2,7 +2,7 @@
 // fixed point (deep-procedure.ts) at widths 1e-20, 1e-50 and 1e-100 (and 1e-400, past the doubles),
 // around Misiurewicz points, where the boundary of the set has structure at every scale.
 import { describe, it, expect } from 'vitest';
-import { renderDeep, deepReference, deepBits, type DeepView } from '../../../src/fractal/deep/index.ts';
+import { renderDeep, renderDeepTile, deepReference, deepBits, type DeepView } from '../../../src/fractal/deep/index.ts';
 import { exactRender, exactCount, exactPixel } from './deep-procedure.ts';
 
 // c = i (z: 0, i, −1 + i, −i, −1 + i, …), and two points z_(k+1) = z_k after k steps, refined by
@@ -56,6 +56,7 @@ cases.push([
 describe('deep views: perturbation gives the procedure’s k', () => {
   it.each(cases)('%s: ≥ 99.5 % exact, every other pixel within 1, and the image has structure', (_name, v) => {
     const [share, worst, distinct] = compare(v);
+    if (process.env.DEEP_REPORT) console.log(`${_name}: ${(share * 100).toFixed(2)} % exact, worst ${worst}, ${distinct} distinct k`);
     expect(distinct).toBeGreaterThan(10); // real structure, not a flat image
     expect(share).toBeGreaterThanOrEqual(0.995);
     expect(worst).toBeLessThanOrEqual(1);
@@ -67,6 +68,33 @@ describe('deep views: perturbation gives the procedure’s k', () => {
     expect(distinct).toBeGreaterThan(5);
     expect(share).toBeGreaterThanOrEqual(0.995);
     expect(worst).toBeLessThanOrEqual(1);
+  });
+
+  // Rebasing at work: near the minibrot of the Seahorse valley point the pixels' orbits pass close
+  // to 0 where the reference's does not; without the rebase on |z| < |δ| these pixels get counts
+  // off by tens to thousands (checked by disabling it), with it the procedure's.
+  it('rebasing on |Z_n + δ_n| < |δ_n|: long orbits near a minibrot (width 1e-15, m = 20000) get the procedure’s k', () => {
+    const v: DeepView = {
+      kind: 'mandelbrot',
+      centerRe: '-0.743643887037158704752191506114774',
+      centerIm: '0.131825904205311970493132056385139',
+      width: '1e-15',
+      pixelsX: 33,
+      pixelsY: 25,
+      eps: 2,
+      m: 20000,
+    };
+    const ref = deepReference(v);
+    const bits = deepBits(v) + 64;
+    for (const [x0, y0] of [
+      [24, 24],
+      [20, 20],
+      [19, 19],
+      [24, 23],
+      [7, 10],
+      [4, 12],
+    ])
+      expect(renderDeepTile(v, ref, { x: x0, y: y0, w: 1, h: 1 })[0]).toBe(exactPixel(v, x0, y0, bits));
   });
 
   it('the test’s own procedure is the procedure: small cases by hand', () => {
