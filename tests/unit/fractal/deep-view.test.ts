@@ -8,6 +8,9 @@ import {
   toFloatView,
   pixelCenter,
   parseDecimal,
+  deepZoomAbout,
+  deepPanBy,
+  deepFromFloatView,
   type DeepView,
 } from '../../../src/fractal/deep/index.ts';
 import { renderFast, float64Exhausted, placeTile, planTiles } from '../../../src/fractal/index.ts';
@@ -117,5 +120,64 @@ describe('deep views: the API around the perturbation', () => {
     expect(deepViewProblem(view('1e-5', { pixelsX: 0 }))).toMatch(/x_max/);
     expect(deepViewProblem(view('1e-5', { kind: 'julia' }))).toMatch(/c’s real part/);
     expect(() => deepReference(view('nope'))).toThrow(RangeError);
+  });
+});
+
+describe('deep views: zoom and pan in exact decimals', () => {
+  const v: DeepView = {
+    kind: 'mandelbrot',
+    centerRe: '-0.5',
+    centerIm: '0.25',
+    width: '1e-40',
+    pixelsX: 1000,
+    pixelsY: 500,
+    eps: 2,
+    m: 100,
+  };
+  it('zooming about a window point keeps that point put, with digits enough for the new step', () => {
+    const z = deepZoomAbout(v, 0, 0, 0.5); // about the bottom-left corner
+    expect(z.width).toBe('5e-41');
+    expect(pixelCenter(z, 0, 0)).toEqual(pixelCenter(v, 0, 0));
+    expect(z.centerRe).toBe('-0.500000000000000000000000000000000000000025');
+    const deeper = deepZoomAbout(v, 500, 250, 1e-60);
+    expect(deeper.width).toBe('1e-100');
+    expect([deeper.centerRe, deeper.centerIm]).toEqual(['-0.5', '0.25']);
+    const z3 = deepZoomAbout(v, 1000, 500, 0.8);
+    expect(pixelCenter(z3, 1000, 500)).toEqual(pixelCenter(v, 1000, 500));
+  });
+  it('panning moves the content with the drag', () => {
+    const p = deepPanBy(v, 10, -5);
+    // −0.5 − 10·1e-40/1000 and 0.25 + 5·1e-40/1000
+    expect(p.centerRe).toBe('-0.5' + '0'.repeat(40) + '1');
+    expect(p.centerIm).toBe('0.25' + '0'.repeat(40) + '5');
+    expect(pixelCenter(p, 20, 20)).toEqual(pixelCenter(v, 10, 25));
+  });
+  it('a float view becomes the deep view of the same area', () => {
+    const d = deepFromFloatView({
+      kind: 'julia',
+      eps: 4,
+      m: 50,
+      uMin: -1.5,
+      uMax: 0.5,
+      vMin: -1,
+      vMax: 1,
+      width: 60,
+      height: 60,
+      cRe: 0.32,
+      cIm: 0.043,
+    });
+    expect(d).toEqual({
+      kind: 'julia',
+      centerRe: '-0.5',
+      centerIm: '0',
+      width: '2',
+      pixelsX: 60,
+      pixelsY: 60,
+      eps: 4,
+      m: 50,
+      cRe: '0.32',
+      cIm: '0.043',
+    });
+    expect(toFloatView(d)).toMatchObject({ uMin: -1.5, uMax: 0.5, vMin: -1, vMax: 1 });
   });
 });
