@@ -12,6 +12,7 @@
 //   renderDeepTile(view, ref, tile, out)   counts of one tile
 //   renderDeep(view)               counts of the whole view
 //   pixelCenter(view, x0, y0)      the pixel's point as decimal strings (Julia's c at depth)
+//   deepZoomAbout, deepPanBy, deepFromFloatView (explore.ts)   gestures in exact decimals
 import { escapeThreshold, type Tile } from '../escape.ts';
 import { MIN_STEPS_PER_ULP, type FractalKind, type FractalView } from '../view.ts';
 import {
