@@ -43,6 +43,9 @@ export function fullState(fb: Framebuffer, perspective = true, depthTest = true)
 
 /** Sub-pixel steps per pixel. */
 export const SUBPIXEL = 256;
+const INV_SUBPIXEL = 1 / SUBPIXEL;
+/** Bounding boxes narrower than this many pixels are tested pixel by pixel (no span divisions). */
+const NARROW = 8;
 /** Vertices must lie within ±GUARD_BAND pixels (the callers clip to it): the integers stay exact. */
 export const GUARD_BAND = 16384;
 
@@ -55,30 +58,87 @@ export type TriangleRasterizer = (
 ) => number;
 
 /**
+ * Window vertices shared by the faces of a mesh (src/shading/render.ts projects every vertex once
+ * per frame): per vertex its snapped window position X = round(S·x), Y = round(S·y) and its eye
+ * depth z; the varyings of vertex i are vary[nv·i …] of the mesh rasterizer's caller.
+ */
+export interface WindowVertices {
+  X: Float64Array;
+  Y: Float64Array;
+  z: Float64Array;
+}
+
+/**
+ * A rasterizer of one mesh face (vertices a, b, c of `w`, varyings nv per vertex in `vary`),
+ * exactly what the triangle rasterizer does with the same vertices written out one by one, but
+ * without copying them: the vertices must lie within the guard band (the caller checks).
+ */
+export type MeshRasterizer = (
+  fb: Framebuffer,
+  w: WindowVertices,
+  a: number,
+  b: number,
+  c: number,
+  vary: Float64Array,
+  program: FragmentProgram,
+  face: number,
+  state: RasterState,
+) => number;
+
+/**
  * A rasterizer instance. Every instance runs the same code below; a shading program keeps its
  * own, so that the JavaScript engine sees one program type at the per-pixel `fragment` call of
  * each instance (a call site shared by three program types is several times slower in V8).
+ * The triangle is written into the instance's own three window vertices and drawn by its own
+ * mesh rasterizer: one inner loop for both.
  */
 export function createTriangleRasterizer(): TriangleRasterizer {
-  const vary = new Float64Array(64);
+  const rasterizeFace = createMeshRasterizer();
+  const w: WindowVertices = { X: new Float64Array(3), Y: new Float64Array(3), z: new Float64Array(3) };
+  let vary = new Float64Array(3 * 8);
   return function rasterize(fb: Framebuffer, tri: ArrayLike<number>, program: FragmentProgram, face: number, state: RasterState): number {
     const nv = program.varyings;
     const stride = 3 + nv;
-    const o0 = 0;
-    let o1 = stride,
-      o2 = 2 * stride;
     const S = SUBPIXEL;
     for (let k = 0; k < 3; k++) {
       const x = tri[k * stride],
         y = tri[k * stride + 1];
       if (!(Math.abs(x) <= GUARD_BAND && Math.abs(y) <= GUARD_BAND)) return 0; // caller clips; NaN lands here too
     }
-    const X0 = Math.round(tri[o0] * S),
-      Y0 = Math.round(tri[o0 + 1] * S);
-    let X1 = Math.round(tri[o1] * S),
-      Y1 = Math.round(tri[o1 + 1] * S);
-    let X2 = Math.round(tri[o2] * S),
-      Y2 = Math.round(tri[o2 + 1] * S);
+    if (vary.length < 3 * nv) vary = new Float64Array(3 * nv);
+    for (let k = 0; k < 3; k++) {
+      w.X[k] = Math.round(tri[k * stride] * S);
+      w.Y[k] = Math.round(tri[k * stride + 1] * S);
+      w.z[k] = tri[k * stride + 2];
+      for (let j = 0; j < nv; j++) vary[k * nv + j] = tri[k * stride + 3 + j];
+    }
+    return rasterizeFace(fb, w, 0, 1, 2, vary, program, face, state);
+  };
+}
+
+/** A mesh rasterizer instance (one per shading program, as createTriangleRasterizer). */
+export function createMeshRasterizer(): MeshRasterizer {
+  const vary = new Float64Array(64);
+  return function rasterizeFace(fb, w, a, b, c, src, program, face, state): number {
+    const S = SUBPIXEL;
+    const X = w.X,
+      Y = w.Y;
+    const X0 = X[a],
+      Y0 = Y[a];
+    let X1 = X[b],
+      Y1 = Y[b],
+      X2 = X[c],
+      Y2 = Y[c];
+    // Scissor ∩ bounding box, in pixels whose centres S·x + S/2 can be inside: the usual exit of
+    // a face below a pixel, before anything else is read.
+    // (×1/S is ÷S exactly: S is a power of two)
+    const half = S / 2;
+    const xmin = Math.max(state.x0, Math.ceil((Math.min(X0, X1, X2) - half) * INV_SUBPIXEL));
+    const xmax = Math.min(state.x1, Math.floor((Math.max(X0, X1, X2) - half) * INV_SUBPIXEL));
+    if (xmin > xmax) return 0;
+    const ymin = Math.max(state.y0, Math.ceil((Math.min(Y0, Y1, Y2) - half) * INV_SUBPIXEL));
+    const ymax = Math.min(state.y1, Math.floor((Math.max(Y0, Y1, Y2) - half) * INV_SUBPIXEL));
+    if (ymin > ymax) return 0;
     let area2 = (X1 - X0) * (Y2 - Y0) - (Y1 - Y0) * (X2 - X0);
     if (area2 === 0) return 0; // degenerate after snapping: no pixel centre is strictly inside
     if (area2 < 0) {
@@ -89,18 +149,11 @@ export function createTriangleRasterizer(): TriangleRasterizer {
       t = Y1;
       Y1 = Y2;
       Y2 = t;
-      t = o1;
-      o1 = o2;
-      o2 = t;
+      t = b;
+      b = c;
+      c = t;
       area2 = -area2;
     }
-    // Scissor ∩ bounding box, in pixels whose centres S·x + S/2 can be inside.
-    const half = S / 2;
-    const xmin = Math.max(state.x0, Math.ceil((Math.min(X0, X1, X2) - half) / S));
-    const xmax = Math.min(state.x1, Math.floor((Math.max(X0, X1, X2) - half) / S));
-    const ymin = Math.max(state.y0, Math.ceil((Math.min(Y0, Y1, Y2) - half) / S));
-    const ymax = Math.min(state.y1, Math.floor((Math.max(Y0, Y1, Y2) - half) / S));
-    if (xmin > xmax || ymin > ymax) return 0;
 
     // Edge functions E_ab(p) = (b − a) × (p − a): edge 0 is v1→v2 (weight of v0), 1 is v2→v0, 2 is v0→v1.
     const ax0 = X2 - X1,
@@ -117,13 +170,14 @@ export function createTriangleRasterizer(): TriangleRasterizer {
       dx1 = -ay1 * S,
       dx2 = -ay2 * S; // change of E per pixel step in x
 
-    const z0 = tri[o0 + 2],
-      z1 = tri[o1 + 2],
-      z2 = tri[o2 + 2];
-    const iz0 = 1 / z0,
-      iz1 = 1 / z1,
-      iz2 = 1 / z2;
+    const iz0 = 1 / w.z[a],
+      iz1 = 1 / w.z[b],
+      iz2 = 1 / w.z[c];
     const invArea = 1 / area2;
+    const nv = program.varyings;
+    const s0 = nv * a,
+      s1 = nv * b,
+      s2 = nv * c;
     const persp = state.perspective;
     const depthTest = state.depthTest;
     const depth = fb.depth;
@@ -132,6 +186,10 @@ export function createTriangleRasterizer(): TriangleRasterizer {
     const v = vary;
     let painted = 0;
 
+    // A narrow box (a face of a few pixels, most faces of a big body) is tested pixel by pixel;
+    // a wider one row by row from the span where the three edge values are ≥ 0. Both paint exactly
+    // the pixels whose biased edge values are all ≥ 0 (exact integers either way), left to right.
+    const narrow = xmax - xmin < NARROW;
     for (let y = ymin; y <= ymax; y++) {
       const py = y * S + half;
       const px = xmin * S + half;
@@ -139,25 +197,28 @@ export function createTriangleRasterizer(): TriangleRasterizer {
       const r0 = ax0 * (py - Y1) - ay0 * (px - X1) + b0;
       const r1 = ax1 * (py - Y2) - ay1 * (px - X2) + b1;
       const r2 = ax2 * (py - Y0) - ay2 * (px - X0) + b2;
-      // The span of x where all three are ≥ 0. Exact: r and dx are integers below 2^48, so a
-      // quotient that is an integer comes out exactly, and one that is not stays ≥ 1/|dx| away.
       let lo = 0,
         hi = xmax - xmin;
-      if (dx0 > 0) lo = Math.max(lo, Math.ceil(-r0 / dx0));
-      else if (dx0 < 0) hi = Math.min(hi, Math.floor(r0 / -dx0));
-      else if (r0 < 0) continue;
-      if (dx1 > 0) lo = Math.max(lo, Math.ceil(-r1 / dx1));
-      else if (dx1 < 0) hi = Math.min(hi, Math.floor(r1 / -dx1));
-      else if (r1 < 0) continue;
-      if (dx2 > 0) lo = Math.max(lo, Math.ceil(-r2 / dx2));
-      else if (dx2 < 0) hi = Math.min(hi, Math.floor(r2 / -dx2));
-      else if (r2 < 0) continue;
-      if (lo > hi) continue;
+      if (!narrow) {
+        // The span of x where all three are ≥ 0. Exact: r and dx are integers below 2^48, so a
+        // quotient that is an integer comes out exactly, and one that is not stays ≥ 1/|dx| away.
+        if (dx0 > 0) lo = Math.max(lo, Math.ceil(-r0 / dx0));
+        else if (dx0 < 0) hi = Math.min(hi, Math.floor(r0 / -dx0));
+        else if (r0 < 0) continue;
+        if (dx1 > 0) lo = Math.max(lo, Math.ceil(-r1 / dx1));
+        else if (dx1 < 0) hi = Math.min(hi, Math.floor(r1 / -dx1));
+        else if (r1 < 0) continue;
+        if (dx2 > 0) lo = Math.max(lo, Math.ceil(-r2 / dx2));
+        else if (dx2 < 0) hi = Math.min(hi, Math.floor(r2 / -dx2));
+        else if (r2 < 0) continue;
+        if (lo > hi) continue;
+      }
       let e0 = r0 + lo * dx0 - b0,
         e1 = r1 + lo * dx1 - b1,
         e2 = r2 + lo * dx2 - b2; // unbiased
       let idx = fb.rowStart(y) + xmin + lo;
       for (let x = xmin + lo, xe = xmin + hi; x <= xe; x++, idx++, e0 += dx0, e1 += dx1, e2 += dx2) {
+        if (narrow && !(e0 + b0 >= 0 && e1 + b1 >= 0 && e2 + b2 >= 0)) continue; // the centre is outside
         const q0 = e0 * iz0,
           q1 = e1 * iz1,
           q2 = e2 * iz2;
@@ -167,18 +228,34 @@ export function createTriangleRasterizer(): TriangleRasterizer {
           if (!(z < depth![idx])) continue;
           depth![idx] = z;
         }
-        if (nv > 0) {
+        if (nv === 3) {
+          // (Gouraud's three intensities, written out: the same sums as the loop below)
+          let w0: number, w1: number, w2: number;
+          if (persp) {
+            const s = 1 / qs;
+            w0 = q0 * s;
+            w1 = q1 * s;
+            w2 = q2 * s;
+          } else {
+            w0 = e0 * invArea;
+            w1 = e1 * invArea;
+            w2 = e2 * invArea;
+          }
+          v[0] = w0 * src[s0] + w1 * src[s1] + w2 * src[s2];
+          v[1] = w0 * src[s0 + 1] + w1 * src[s1 + 1] + w2 * src[s2 + 1];
+          v[2] = w0 * src[s0 + 2] + w1 * src[s1 + 2] + w2 * src[s2 + 2];
+        } else if (nv > 0) {
           if (persp) {
             const s = 1 / qs;
             const w0 = q0 * s,
               w1 = q1 * s,
               w2 = q2 * s;
-            for (let j = 0; j < nv; j++) v[j] = w0 * tri[o0 + 3 + j] + w1 * tri[o1 + 3 + j] + w2 * tri[o2 + 3 + j];
+            for (let j = 0; j < nv; j++) v[j] = w0 * src[s0 + j] + w1 * src[s1 + j] + w2 * src[s2 + j];
           } else {
             const w0 = e0 * invArea,
               w1 = e1 * invArea,
               w2 = e2 * invArea;
-            for (let j = 0; j < nv; j++) v[j] = w0 * tri[o0 + 3 + j] + w1 * tri[o1 + 3 + j] + w2 * tri[o2 + 3 + j];
+            for (let j = 0; j < nv; j++) v[j] = w0 * src[s0 + j] + w1 * src[s1 + j] + w2 * src[s2 + j];
           }
         }
         color[idx] = program.fragment(v, face, x, y);

@@ -9,7 +9,15 @@
 // sibling with a stride. An intersection is always computed from the inside vertex towards the
 // outside one, so two triangles that share a clipped edge get bit-identical new vertices.
 import type { Framebuffer } from '../raster/framebuffer.ts';
-import { rasterizeTriangle, type FragmentProgram, type RasterState, type TriangleRasterizer } from '../raster/triangle.ts';
+import {
+  rasterizeTriangle,
+  GUARD_BAND,
+  SUBPIXEL,
+  type FragmentProgram,
+  type RasterState,
+  type TriangleRasterizer,
+  type WindowVertices,
+} from '../raster/triangle.ts';
 
 /** Eye system → window coordinates (continuous, y up, pixel (x, y) centred at (x + ½, y + ½)). */
 export interface EyeToWindow {
@@ -35,7 +43,17 @@ const planes = new Float64Array(5 * 4);
 function setPlanes(p: EyeToWindow): void {
   // a·x_o + b·y_o + c·z_o + d ≥ 0 is inside
   const g = GUARD;
-  planes.set([0, 0, 1, -p.near, p.k, 0, p.cx + g, 0, -p.k, 0, p.width + g - p.cx, 0, 0, p.k, p.cy + g, 0, 0, -p.k, p.height + g - p.cy, 0]);
+  planes.fill(0);
+  planes[2] = 1;
+  planes[3] = -p.near;
+  planes[4] = p.k;
+  planes[6] = p.cx + g;
+  planes[8] = -p.k;
+  planes[10] = p.width + g - p.cx;
+  planes[13] = p.k;
+  planes[14] = p.cy + g;
+  planes[17] = -p.k;
+  planes[18] = p.height + g - p.cy;
 }
 
 /**
@@ -95,6 +113,71 @@ export function drawEyeTriangle(
     painted += raster(fb, tri, program, face, state);
   }
   return painted;
+}
+
+/** Bit of a vertex's outcode: its window position is beyond the rasterizer's range (or NaN). */
+export const OUT_OF_RANGE = 1 << 5;
+
+/**
+ * Every vertex of a mesh once (the eye-system vertices `eyeV`, 3 per vertex): its outcode (bit q
+ * set when it is outside clip plane q, tested as drawEyeTriangle tests it, and OUT_OF_RANGE) and,
+ * for the mesh rasterizer, its window position snapped as the triangle rasterizer snaps it and its
+ * depth. A face whose three outcodes are 0 is drawn by drawEyeTriangle without clipping, from
+ * exactly these numbers; one whose outcodes share a plane bit lies wholly outside that plane.
+ */
+export function projectVertices(eyeV: Float64Array, n: number, p: EyeToWindow, w: WindowVertices, code: Uint8Array): void {
+  setPlanes(p);
+  const S = SUBPIXEL,
+    G = GUARD_BAND,
+    OUT = OUT_OF_RANGE;
+  const X = w.X,
+    Y = w.Y,
+    Z = w.z;
+  const cx = p.cx,
+    cy = p.cy,
+    k = p.k;
+  // the planes' coefficients as drawEyeTriangle multiplies them (zeros included, so that every
+  // sum is the same, to the last bit and for every input)
+  const P = planes;
+  const a0 = P[0],
+    b0 = P[1],
+    c0 = P[2],
+    d0 = P[3];
+  const a1 = P[4],
+    b1 = P[5],
+    c1 = P[6],
+    d1 = P[7];
+  const a2 = P[8],
+    b2 = P[9],
+    c2 = P[10],
+    d2 = P[11];
+  const a3 = P[12],
+    b3 = P[13],
+    c3 = P[14],
+    d3 = P[15];
+  const a4 = P[16],
+    b4 = P[17],
+    c4 = P[18],
+    d4 = P[19];
+  for (let i = 0; i < n; i++) {
+    const x = eyeV[3 * i],
+      y = eyeV[3 * i + 1],
+      z = eyeV[3 * i + 2];
+    let c = 0;
+    if (a0 * x + b0 * y + c0 * z + d0 < 0) c |= 1;
+    if (a1 * x + b1 * y + c1 * z + d1 < 0) c |= 2;
+    if (a2 * x + b2 * y + c2 * z + d2 < 0) c |= 4;
+    if (a3 * x + b3 * y + c3 * z + d3 < 0) c |= 8;
+    if (a4 * x + b4 * y + c4 * z + d4 < 0) c |= 16;
+    // as project() below, then the rasterizer's snapping
+    const wx = cx + (k * x) / z,
+      wy = cy + (k * y) / z;
+    if (!(Math.abs(wx) <= G && Math.abs(wy) <= G)) c |= OUT;
+    X[i] = Math.round(wx * S);
+    Y[i] = Math.round(wy * S);
+    Z[i] = z;
+    code[i] = c;
+  }
 }
 
 function project(src: Float64Array, i: number, out: Float64Array, j: number, stride: number, p: EyeToWindow): void {

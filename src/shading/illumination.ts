@@ -65,6 +65,36 @@ export function illuminate(
   ny: number,
   nz: number,
 ): void {
+  const s = scalars;
+  s[0] = px;
+  s[1] = py;
+  s[2] = pz;
+  s[3] = nx;
+  s[4] = ny;
+  s[5] = nz;
+  illuminateAt(out, m, s, 0, s, 3);
+}
+const scalars = new Float64Array(6);
+
+/**
+ * illuminate with P = (p[i], p[i + 1], p[i + 2]) and N = (n[j], n[j + 1], n[j + 2]) read from
+ * arrays (a body's vertices and normals): the same numbers, without passing six of them to a call
+ * (which costs an allocation each in V8 when the call is not inlined).
+ */
+export function illuminateAt(
+  out: Float64Array | number[],
+  m: Lighting,
+  p: ArrayLike<number>,
+  i: number,
+  n: ArrayLike<number>,
+  j: number,
+): void {
+  const px = p[i],
+    py = p[i + 1],
+    pz = p[i + 2];
+  const nx = n[j],
+    ny = n[j + 1],
+    nz = n[j + 2];
   let lx = m.light[0] - px,
     ly = m.light[1] - py,
     lz = m.light[2] - pz;

@@ -5,16 +5,23 @@
 // rectangle (7.1) bounds the work: nothing is rasterized and no depth is cleared outside it, and
 // a body whose rectangle misses the image is skipped whole.
 import type { Framebuffer } from '../raster/framebuffer.ts';
-import { fullState, createTriangleRasterizer, type RasterState } from '../raster/triangle.ts';
+import {
+  fullState,
+  createTriangleRasterizer,
+  createMeshRasterizer,
+  SUBPIXEL,
+  type RasterState,
+  type WindowVertices,
+} from '../raster/triangle.ts';
 import { viewTransform } from '../view/transform.ts';
 import { transformVertices, nearPlane } from '../view/project.ts';
 import { makeViewport, pixelX, pixelY, type Viewport } from '../view/viewport.ts';
 import { drawWireframe } from '../view/wireframe.ts';
 import type { Body } from '../geometry/body.ts';
-import { backFaces, type BackFaceCounts, type BackFaceTest } from '../view/backface.ts';
+import { backFacesShared, type BackFaceCounts, type BackFaceTest } from '../view/backface.ts';
 import { faceNormals, faceCentres, vertexNormals } from './normals.ts';
 import { FlatShader, GouraudShader, PhongShader, type ShadedBody, type ShaderProgram } from './shaders.ts';
-import { drawEyeTriangle, type EyeToWindow } from './clip.ts';
+import { drawEyeTriangle, projectVertices, type EyeToWindow } from './clip.ts';
 import type { Lighting } from './illumination.ts';
 
 export type ShadingMode = 'wire' | 'flat' | 'gouraud' | 'phong';
@@ -109,12 +116,26 @@ const programs: Record<Exclude<ShadingMode, 'wire'>, ShaderProgram> = {
   gouraud: new GouraudShader(),
   phong: new PhongShader(),
 };
-/** One instance of the one rasterizer per program (see createTriangleRasterizer). */
+/** One instance of the one rasterizer per program (see createTriangleRasterizer), and of the mesh rasterizer. */
 const rasterizers = { flat: createTriangleRasterizer(), gouraud: createTriangleRasterizer(), phong: createTriangleRasterizer() };
+const meshRasterizers = { flat: createMeshRasterizer(), gouraud: createMeshRasterizer(), phong: createMeshRasterizer() };
+// Per-vertex and per-face work arrays, grown as bodies need and reused from frame to frame.
 let eyeV: Float64Array = new Float64Array(0);
 let visible = new Uint8Array(0);
+let projScratch = new Float64Array(0);
+let codes = new Uint8Array(0);
+const win: WindowVertices = { X: new Float64Array(0), Y: new Float64Array(0), z: new Float64Array(0) };
 const eyeTri = new Float64Array(3 * 16);
+const HALF = SUBPIXEL / 2,
+  INV_S = 1 / SUBPIXEL;
 
+// Speed (issue 14): a big body's faces mostly cover a pixel or less, so the cost is per face.
+// Every vertex is transformed, projected, snapped and classified against the clip planes once per
+// frame and shared by its faces; the three back-face tests run in one pass from those values; a
+// face inside every clip plane goes to the mesh rasterizer straight from the shared vertices (no
+// copy, no clipping), which leaves at once when no pixel centre can be covered; only faces across
+// a clip plane take drawEyeTriangle. Every number is computed as before, so the picture is the same
+// (tests/unit/shading/frame-equal.test.ts keeps the previous pipeline to compare).
 export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): SceneStats {
   const view = viewTransform(o.eye, o.gaze);
   if (!view.ok) return { ok: false, error: view.error };
@@ -127,11 +148,24 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
     m = body.faces.length / 3;
   eyeV = transformVertices(body.vertices, T, eyeV.length >= 3 * n ? eyeV : undefined); // formula 5.1
   if (visible.length < m) visible = new Uint8Array(m);
+  if (projScratch.length < 3 * n) projScratch = new Float64Array(3 * n);
   const vis = visible.subarray(0, m);
-  const rear = backFaces(body.vertices, body.faces, body.planes, o.eye, T, H, o.backFaces === 'off' ? 'angle' : o.backFaces, vis);
+  const rear = backFacesShared(
+    body.faces,
+    body.planes,
+    body.faceCentres,
+    eyeV.subarray(0, 3 * n),
+    o.eye,
+    H,
+    o.backFaces === 'off' ? 'angle' : o.backFaces,
+    vis,
+    projScratch,
+  );
   if (o.backFaces === 'off') vis.fill(1);
 
   // minimax (7.1) of the projected vertices, in window pixels
+  const toPixelX = pixelX,
+    toPixelY = pixelY; // (read once: an imported binding may be a getter)
   let minX = Infinity,
     minY = Infinity,
     maxX = -Infinity,
@@ -147,8 +181,8 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
     inFront++;
     const xp = (eyeV[3 * i] * H) / z,
       yp = (eyeV[3 * i + 1] * H) / z; // (5.9)
-    const px = pixelX(vp, xp),
-      py = pixelY(vp, yp);
+    const px = toPixelX(vp, xp),
+      py = toPixelY(vp, yp);
     if (px < minX) minX = px;
     if (px > maxX) maxX = px;
     if (py < minY) minY = py;
@@ -187,15 +221,47 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
   state.y1 = rect.y1;
   if (o.zBuffer) clearDepthRect(fb, rect);
   const program = programs[o.mode],
-    raster = rasterizers[o.mode];
+    raster = rasterizers[o.mode],
+    meshRaster = meshRasterizers[o.mode];
   const lighting = o.lighting;
   lighting.eye = o.eye;
-  program.begin(body, lighting);
+  program.begin(body, lighting, true); // vertex values when a face needs them
   const proj: EyeToWindow = { width: W, height: Hpx, cx: W / 2, cy: Hpx / 2, k: H * vp.scale, near };
+  if (win.X.length < n) {
+    win.X = new Float64Array(n);
+    win.Y = new Float64Array(n);
+    win.z = new Float64Array(n);
+    codes = new Uint8Array(n);
+  }
+  projectVertices(eyeV, n, proj, win, codes);
   const stride = 3 + program.varyings;
-  const faces = body.faces;
+  const faces = body.faces,
+    wx = win.X;
+  const perVertex = program.perVertex; // (after begin: a program may replace its arrays there)
   for (let f = 0; f < m; f++) {
     if (!vis[f]) continue; // a rear face: removed before any work
+    drawn++;
+    const a = faces[3 * f],
+      b = faces[3 * f + 1],
+      c = faces[3 * f + 2];
+    const ca = codes[a],
+      cb = codes[b],
+      cc = codes[c];
+    if (ca & cb & cc & 31) continue; // wholly outside one clip plane: nothing to draw
+    if ((ca | cb | cc) === 0) {
+      // The quick exit of a face that covers no pixel centre (the rasterizer's bounding box, in
+      // the scissor): most faces of a big body, before the program or the rasterizer is called.
+      const X0 = wx[a],
+        X1 = wx[b],
+        X2 = wx[c];
+      const lo = X0 < X1 ? (X0 < X2 ? X0 : X2) : X1 < X2 ? X1 : X2,
+        hi = X0 > X1 ? (X0 > X2 ? X0 : X2) : X1 > X2 ? X1 : X2;
+      if (Math.ceil((lo - HALF) * INV_S) > Math.floor((hi - HALF) * INV_S)) continue;
+      program.face(f);
+      pixels += meshRaster(fb, win, a, b, c, perVertex, program, f, state);
+      continue;
+    }
+    // across a clip plane (or beyond the rasterizer's range): clipped in the eye system
     program.face(f);
     for (let k = 0; k < 3; k++) {
       const v = faces[3 * f + k];
@@ -204,7 +270,6 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
       eyeTri[k * stride + 2] = eyeV[3 * v + 2];
       program.vertex(v, eyeTri, k * stride + 3);
     }
-    drawn++;
     pixels += drawEyeTriangle(fb, eyeTri, proj, program, f, state, raster);
   }
   return { ...base, drawn, pixels };

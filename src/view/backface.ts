@@ -144,6 +144,8 @@ const scratch = new Float64Array(9);
 
 /** Relative size below which a test's value counts as zero: the face is seen edge-on. */
 export const EDGE_ON = 1e-12;
+/** (2·EDGE_ON)²: a squared cosine above it is above EDGE_ON whatever the rounding. */
+const SURE_COS2 = 4 * EDGE_ON * EDGE_ON;
 
 export type BackFaceTest = 'angle' | 'plane' | 'projection';
 
@@ -186,3 +188,106 @@ export function backFaces(
   return { faces: m, angle: countRear(a), plane: countRear(p), projection: countRear(q), disagree };
 }
 let work = new Uint8Array(0);
+
+/**
+ * backFaces from values a frame has already: the face centres (as visibleFacesByAngle computes
+ * them) and the vertices in the eye system (`eyeV`, [x y z 1] T per vertex, as
+ * visibleFacesByProjection computes them), in one pass over the faces with the projection (5.9)
+ * of each vertex done once. The same three tests, number for number: the same results and counts.
+ * `proj` is scratch of at least 3 numbers per vertex.
+ */
+export function backFacesShared(
+  faces: ArrayLike<number>,
+  planes: ArrayLike<number>,
+  centres: ArrayLike<number>,
+  eyeV: ArrayLike<number>,
+  eye: ArrayLike<number>,
+  H: number,
+  use: BackFaceTest,
+  out: Uint8Array,
+  proj: Float64Array,
+): BackFaceCounts {
+  const n = eyeV.length / 3;
+  // per vertex: x_p, y_p of (5.9) computed as visibleFacesByProjection does, and z_o > 0 as 1 / 0
+  for (let i = 0; i < n; i++) {
+    const zo = eyeV[3 * i + 2];
+    const h = zo / H;
+    proj[3 * i] = eyeV[3 * i] / h;
+    proj[3 * i + 1] = eyeV[3 * i + 1] / h;
+    proj[3 * i + 2] = zo > 0 ? 1 : 0;
+  }
+  const ox = eye[0],
+    oy = eye[1],
+    oz = eye[2];
+  const m = faces.length / 3;
+  let ra = 0,
+    rp = 0,
+    rq = 0,
+    disagree = 0;
+  const p = scratch;
+  for (let f = 0; f < m; f++) {
+    // (7.1), as visibleFacesByAngle
+    const vx = ox - centres[3 * f],
+      vy = oy - centres[3 * f + 1],
+      vz = oz - centres[3 * f + 2];
+    const A = planes[4 * f],
+      B = planes[4 * f + 1],
+      C = planes[4 * f + 2],
+      D = planes[4 * f + 3];
+    // cos α > EDGE_ON decided without the root and the division where the answer is certain:
+    // n·v ≤ 0 gives cos ≤ 0 (or 0 for a zero length), and (n·v)² > 4·EDGE_ON²·|n|²|v|², far from
+    // rounding and from under- and overflow, gives cos > 2·EDGE_ON; otherwise cos as computed there
+    const P = (A * A + B * B + C * C) * (vx * vx + vy * vy + vz * vz);
+    const dot = A * vx + B * vy + C * vz;
+    let a: number;
+    if (dot <= 0) a = 0;
+    else if (P > 1e-300 && P < 1e300 && dot * dot > SURE_COS2 * P) a = 1;
+    else {
+      const len = Math.sqrt(P);
+      const cos = len > 0 ? dot / len : 0;
+      a = cos > EDGE_ON ? 1 : 0;
+    }
+    // (4.9), as visibleFacesByPlane
+    const r = A * ox + B * oy + C * oz + D;
+    const pl = r > EDGE_ON * (Math.abs(A * ox) + Math.abs(B * oy) + Math.abs(C * oz) + Math.abs(D)) ? 1 : 0;
+    // (7.2)/(7.3), as visibleFacesByProjection
+    const i1 = 3 * faces[3 * f],
+      i2 = 3 * faces[3 * f + 1],
+      i3 = 3 * faces[3 * f + 2];
+    let q: number;
+    if (proj[i1 + 2] + proj[i2 + 2] + proj[i3 + 2] === 3) {
+      const x1 = proj[i1],
+        y1 = proj[i1 + 1];
+      const ax = proj[i2] - x1,
+        ay = proj[i2 + 1] - y1,
+        bx = proj[i3] - x1,
+        by = proj[i3 + 1] - y1;
+      const s = ax * by - ay * bx;
+      q = s > EDGE_ON * (ax * ax + ay * ay + bx * bx + by * by) ? 1 : 0;
+    } else {
+      for (let k = 0; k < 3; k++) {
+        const i = 3 * faces[3 * f + k];
+        p[3 * k] = eyeV[i];
+        p[3 * k + 1] = eyeV[i + 1];
+        p[3 * k + 2] = eyeV[i + 2] / H;
+      }
+      const s = p[0] * (p[4] * p[8] - p[5] * p[7]) - p[1] * (p[3] * p[8] - p[5] * p[6]) + p[2] * (p[3] * p[7] - p[4] * p[6]);
+      q =
+        s >
+        EDGE_ON *
+          Math.sqrt(
+            (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) *
+              (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]) *
+              (p[6] * p[6] + p[7] * p[7] + p[8] * p[8]),
+          )
+          ? 1
+          : 0;
+    }
+    ra += 1 - a;
+    rp += 1 - pl;
+    rq += 1 - q;
+    if (a !== pl || a !== q) disagree++;
+    out[f] = use === 'angle' ? a : use === 'plane' ? pl : q;
+  }
+  return { faces: m, angle: ra, plane: rp, projection: rq, disagree };
+}
