@@ -4,7 +4,7 @@
 import { specByName } from '../../check/index.ts';
 import type { Json, Outcome } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
-import { printedNumbers } from '../vectors/code.ts';
+import { printedNumbers } from '../../check/printed.ts';
 import { MAX_COORD, MAX_POINTS, MIN_POINTS, type BezierKit } from './params.ts';
 
 /**

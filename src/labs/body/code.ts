@@ -1,20 +1,11 @@
 // Lab 4's functions for the "Your code" panel: planes (4.10 step 2) of the shown body's faces and
 // insideBody (4.12) of the test point V. "Show this case" opens the case's body as an OBJ file on
 // the page (and puts V at the case's point once it is shown).
-import { specByName } from '../../check/index.ts';
-import type { FunctionName, Json } from '../../check/types.ts';
+import type { Json } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
+import { withSpecs } from '../../app/your-code/hooks.ts';
 import type { Body } from '../../geometry/body.ts';
 import { meshToObj } from '../../formats/obj.ts';
-
-type Hook = Omit<CodeHooks, 'spec'>;
-/** The hooks of the functions whose checks exist (a missing spec leaves its function out). */
-function withSpecs(list: [FunctionName, Hook][]): CodeHooks[] {
-  return list.flatMap(([name, hook]) => {
-    const spec = specByName(name);
-    return spec ? [{ spec, ...hook }] : [];
-  });
-}
 
 /** Most faces of a body handed to the student's function on Run (each is a row of JSON both ways). */
 export const MAX_RUN_FACES = 5000;

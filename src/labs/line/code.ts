@@ -2,9 +2,9 @@
 // end points; a failing case is put on the canvas, and a C++/Python/Java program's output (one
 // pixel "x y" a line) can be pasted instead.
 import { specByName } from '../../check/index.ts';
-import type { CheckSpec, Json, Outcome } from '../../check/types.ts';
+import type { CheckSpec } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
-import { OUTPUT_LIMIT } from '../../check/sandbox-program.ts';
+import { parsePixels } from '../../check/printed.ts';
 import { WIDTH, HEIGHT } from './picture.ts';
 
 type LineCase = [number, number, number, number];
@@ -23,22 +23,6 @@ export function onCanvas([x1, y1, x2, y2]: LineCase): { ends: LineCase; shift: [
   const sx = Math.min(x1, x2) < 0 ? -Math.min(x1, x2) : Math.max(x1, x2) > WIDTH - 1 ? WIDTH - 1 - Math.max(x1, x2) : 0;
   const sy = Math.min(y1, y2) < 0 ? -Math.min(y1, y2) : Math.max(y1, y2) > HEIGHT - 1 ? HEIGHT - 1 - Math.max(y1, y2) : 0;
   return { ends: [x1 + sx, y1 + sy, x2 + sx, y2 + sy], shift: [sx, sy] };
-}
-
-/** Pasted output: one pixel a line, "x y" (or "x, y", "(x, y)"); blank lines and # comments skipped. */
-export function parsePixels(text: string): Outcome | { error: string } {
-  const pixels: Json[] = [];
-  const lines = text.split(/\r?\n/);
-  for (let i = 0; i < lines.length; i++) {
-    const s = lines[i].replace(/#.*$/, '').trim();
-    if (!s) continue;
-    const m = /^\(?\s*(-?\d+)\s*[,;\s]\s*(-?\d+)\s*\)?$/.exec(s);
-    if (!m) return { error: `line ${i + 1} is not a pixel “x y”: “${s.slice(0, 40)}”` };
-    if (pixels.length >= OUTPUT_LIMIT) return { error: `more than ${OUTPUT_LIMIT} pixels` };
-    pixels.push([Number(m[1]), Number(m[2])]);
-  }
-  if (!pixels.length) return { error: 'there is no pixel in it: paste one pixel “x y” a line' };
-  return { kind: 'pixels', pixels };
 }
 
 export function lineCodeHooks(kit: LineCodeKit): CodeHooks[] {

@@ -1,22 +1,13 @@
 // Lab 3's functions for the "Your code" panel: edges (3.1), insidePolygon (3.3) and fillPolygon
 // (3.4), each on the page's polygon (and its test point V); "Show this case" puts a case's polygon
 // and point on the page, and fillPolygon takes a pasted list of pixels "x y", one a line.
-import { specByName } from '../../check/index.ts';
-import type { FunctionName, Json } from '../../check/types.ts';
+import type { Json } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
+import { withSpecs } from '../../app/your-code/hooks.ts';
 import type { Point } from '../../raster/polygon.ts';
-import { parsePixels } from '../line/code.ts';
+import { parsePixels } from '../../check/printed.ts';
 import { analysis } from './model.ts';
 import { WIDTH, HEIGHT, type PolyKit } from './params.ts';
-
-type Hook = Omit<CodeHooks, 'spec'>;
-/** The hooks of the functions whose checks exist (a missing spec leaves its function out). */
-function withSpecs(list: [FunctionName, Hook][]): CodeHooks[] {
-  return list.flatMap(([name, hook]) => {
-    const spec = specByName(name);
-    return spec ? [{ spec, ...hook }] : [];
-  });
-}
 
 const inCanvas = (x: number, y: number) => Number.isInteger(x) && Number.isInteger(y) && x >= 0 && y >= 0 && x < WIDTH && y < HEIGHT;
 

@@ -2,23 +2,14 @@
 // eye and gaze, and project (5.9) of the first scene vertex (the polygon's first vertex, or the
 // drawn body's). "Show this case" writes the case's eye, gaze (and point, as the polygon's first
 // vertex); paste mode reads the numbers of the assignment's console output.
-import { specByName } from '../../check/index.ts';
-import type { FunctionName, Json, Outcome } from '../../check/types.ts';
+import type { Json, Outcome } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
+import { withSpecs } from '../../app/your-code/hooks.ts';
 import type { Kit } from '../../app/page-kit.ts';
 import type { Body } from '../../geometry/body.ts';
 import { MAX_SCENE_COORD } from '../../formats/scene.ts';
-import { printedNumbers } from '../vectors/code.ts';
+import { printedNumbers } from '../../check/printed.ts';
 import type { schema } from './params.ts';
-
-type Hook = Omit<CodeHooks, 'spec'>;
-/** The hooks of the functions whose checks exist (a missing spec leaves its function out). */
-function withSpecs(list: [FunctionName, Hook][]): CodeHooks[] {
-  return list.flatMap(([name, hook]) => {
-    const spec = specByName(name);
-    return spec ? [{ spec, ...hook }] : [];
-  });
-}
 
 /** T printed last (after T1 … T5, P or the scene), row by row: the last 16 numbers as 4 rows of 4. */
 export function parseViewMatrix(text: string): Outcome | { error: string } {

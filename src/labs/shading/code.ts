@@ -2,21 +2,12 @@
 // [−1, 1], 7.2): backFacing (7.1) seen from the page's eye, and intensity (7.7) with its unit
 // normal N, the unit vector L from its centre to the page's light and the page's I_a, k_a, I_i, k_d.
 // "Show this case" writes the eye, or the constants and a light in the direction L.
-import { specByName } from '../../check/index.ts';
-import type { FunctionName, Json } from '../../check/types.ts';
+import type { Json } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
+import { withSpecs } from '../../app/your-code/hooks.ts';
 import type { Kit } from '../../app/page-kit.ts';
 import type { Body } from '../../geometry/body.ts';
 import { MAX_SCENE_COORD, type schema } from './params.ts';
-
-type Hook = Omit<CodeHooks, 'spec'>;
-/** The hooks of the functions whose checks exist (a missing spec leaves its function out). */
-function withSpecs(list: [FunctionName, Hook][]): CodeHooks[] {
-  return list.flatMap(([name, hook]) => {
-    const spec = specByName(name);
-    return spec ? [{ spec, ...hook }] : [];
-  });
-}
 
 type V3 = [number, number, number];
 const unit = (v: readonly number[]): V3 | null => {

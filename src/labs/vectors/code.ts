@@ -2,39 +2,10 @@
 // barycentric (1.4.3, the page's A, B, C and T). "Show this case" writes a case into the fields;
 // paste mode reads the numbers of the assignment's console output ("[x y z] = [1 2 3]", the
 // three barycentric coordinates).
-import { specByName } from '../../check/index.ts';
-import type { FunctionName, Json, Outcome } from '../../check/types.ts';
+import type { Json } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
-
-type Hook = Omit<CodeHooks, 'spec'>;
-/** The hooks of the functions whose checks exist (a missing spec leaves its function out). */
-function withSpecs(list: [FunctionName, Hook][]): CodeHooks[] {
-  return list.flatMap(([name, hook]) => {
-    const spec = specByName(name);
-    return spec ? [{ spec, ...hook }] : [];
-  });
-}
-
-/** A number standing alone (not part of a word such as "t1" or of a label such as "1.4.2"), or nan / inf as C, C++, Java and Python print them. */
-const NUMBER = /(?<![\w.])([-+]?)(?:(nan|inf(?:inity)?)|(\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?))(?![\w.])/gi;
-
-/** Every number printed in a console's output, in order; NaN and infinities as the sandbox's markers. */
-export function printedNumbers(text: string): Json[] {
-  const out: Json[] = [];
-  for (const m of text.matchAll(NUMBER)) {
-    const sign = m[1] === '-' ? -1 : 1;
-    if (m[2]) out.push({ nonFinite: m[2].toLowerCase() === 'nan' ? 'NaN' : sign < 0 ? '-Infinity' : 'Infinity' });
-    else out.push(sign * Number(m[3]) + 0);
-  }
-  return out;
-}
-
-/** The last `count` numbers of a console's output (the result is printed after what was read in). */
-export function lastNumbers(text: string, count: number, what: string): Outcome | { error: string } {
-  const v = printedNumbers(text);
-  if (v.length < count) return { error: `Found ${v.length} number${v.length === 1 ? '' : 's'} in the text; ${what} needs ${count}.` };
-  return { kind: 'value', value: v.slice(-count) };
-}
+import { withSpecs } from '../../app/your-code/hooks.ts';
+import { lastNumbers, printedNumbers } from '../../check/printed.ts';
 
 /** The system has no single solution: words a program prints for it (English or Croatian). */
 const NO_SOLUTION = /\b(no (single |unique )?solution|singular|infinit|inconsistent|none|null|nema|beskona)/i;

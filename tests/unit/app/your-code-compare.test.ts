@@ -2,7 +2,8 @@
 // #/line's hooks: pasted output read into pixels, a failing case moved onto the canvas.
 import { describe, it, expect } from 'vitest';
 import { diffPixels, leaves, pixelPairs, sameLeaf, showLeaf } from '../../../src/app/your-code/compare.ts';
-import { onCanvas, parsePixels } from '../../../src/labs/line/code.ts';
+import { onCanvas } from '../../../src/labs/line/code.ts';
+import { parsePixels } from '../../../src/check/printed.ts';
 
 describe('pixels, ours against theirs', () => {
   it('splits into both, only ours and only theirs (a pixel set twice counts once)', () => {
