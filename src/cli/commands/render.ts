@@ -23,21 +23,32 @@ import { checkOutput } from '../io.ts';
 import type { Command } from '../command.ts';
 
 const BACK = ['angle', 'plane', 'projection', 'off'] as const;
+const MAX_FRAMES = 10000;
 const fmt = (v: readonly number[]) => v.map((x) => formatNumber(x, 6)).join(', ');
 
 export const renderCommand: Command = {
   name: 'render',
   usage:
-    'render FILE|NAME [--eye x,y,z] [--gaze x,y,z] [--light x,y,z] [--shading wire|flat|gouraud|phong] [--size WxH] [--backfaces angle|plane|projection|off] [--extent E] [--up y|z] [--specular] [--no-zbuffer] [--linear] [--json] --out FILE.png   lab 7',
+    'render FILE|NAME [--eye x,y,z] [--gaze x,y,z] [--light x,y,z] [--shading wire|flat|gouraud|phong] [--size WxH] [--backfaces angle|plane|projection|off] [--extent E] [--up y|z] [--specular] [--no-zbuffer] [--linear] [--frames N] [--json] --out FILE.png   lab 7 (--out optional with --frames)',
   async run(argv, io) {
     const { positionals, flags } = parseArgs(
       argv,
-      ['eye', 'gaze', 'light', 'shading', 'size', 'out', 'backfaces', 'extent', 'up'],
+      ['eye', 'gaze', 'light', 'shading', 'size', 'out', 'backfaces', 'extent', 'up', 'frames'],
       ['json', 'specular', 'no-zbuffer', 'linear'],
     );
     if (positionals.length > 1) throw new UsageError(`render takes one body, got ${positionals.length}`);
-    const out = flags.get('out');
-    if (typeof out !== 'string') throw new UsageError('--out FILE.png is required');
+    const outFlag = flags.get('out');
+    if (flags.has('out') && typeof outFlag !== 'string') throw new UsageError('--out needs a FILE.png');
+    const out = typeof outFlag === 'string' ? outFlag : null;
+    // --frames N: the scene rendered N times and the median frame time reported (no PNG unless --out)
+    let frames = 0;
+    if (flags.has('frames')) {
+      const t = String(flags.get('frames'));
+      if (!/^\d+$/.test(t) || !(Number(t) >= 1 && Number(t) <= MAX_FRAMES))
+        throw new InputError(`--frames must be a whole number from 1 to ${MAX_FRAMES}, not "${t}"`);
+      frames = Number(t);
+    }
+    if (out === null && frames === 0) throw new UsageError('--out FILE.png is required (or --frames N to time the frame)');
     const eye = flags.has('eye') ? tuple(String(flags.get('eye')), 3, '--eye') : [1, 1, 3]; // the assignment's O (5.3)
     const gaze = flags.has('gaze') ? tuple(String(flags.get('gaze')), 3, '--gaze') : [0, 0, 0];
     const lightFlag = flags.has('light') ? tuple(String(flags.get('light')), 3, '--light') : null;
@@ -60,7 +71,7 @@ export const renderCommand: Command = {
     const light = lightFlag ?? defaultLight(eye, gaze);
     const up = upFlag(flags.get('up'));
 
-    await checkOutput(io, out); // before any work
+    if (out !== null) await checkOutput(io, out); // before any work
     const body = normalizeBody(withUpAxis(await loadBodyArg(positionals[0] ?? 'cube', io), up)); // section 7.2 (--up y: turned z-up first)
     const where = pointInBody(body, eye);
     if (where.verdict !== 'outside')
@@ -82,13 +93,27 @@ export const renderCommand: Command = {
       wireColor: rgba(255, 255, 255),
     };
     const fb = new Framebuffer(w, h, { depth: true });
-    const st = renderScene(fb, shadeBody(body), o);
+    const scene = shadeBody(body);
+    let st = renderScene(fb, scene, o);
     if (!st.ok) throw new InputError(st.error);
-    await writePng(io, out, fb);
+    let frameMs: number | null = null;
+    if (frames > 0) {
+      // the first frame above is not timed (it warms up the code); each timed one is the whole renderScene
+      const times: number[] = [];
+      for (let i = 0; i < frames; i++) {
+        const t0 = performance.now();
+        st = renderScene(fb, scene, o);
+        times.push(performance.now() - t0);
+      }
+      if (!st.ok) throw new InputError(st.error);
+      times.sort((a, b) => a - b);
+      frameMs = frames % 2 ? times[(frames - 1) / 2] : (times[frames / 2 - 1] + times[frames / 2]) / 2;
+    }
+    if (out !== null) await writePng(io, out, fb);
     if (flags.has('json'))
       io.out(
         toJson({
-          out,
+          ...(out !== null ? { out } : {}),
           width: w,
           height: h,
           shading: mode,
@@ -100,11 +125,13 @@ export const renderCommand: Command = {
           rear: { angle: st.rear.angle, plane: st.rear.plane, projection: st.rear.projection },
           pixels: st.pixels,
           minimax: st.minimax,
+          ...(frameMs !== null ? { frames, frameMs } : {}),
         }),
       );
     else
       io.out(
-        `wrote ${out} (${w}×${h}): ${mode}, ${st.drawn} of ${st.faces} faces drawn; rear faces by angle ${st.rear.angle}, by plane ${st.rear.plane}, by projection ${st.rear.projection}; eye (${fmt(eye)}), light (${fmt(light)})`,
+        `${out !== null ? `wrote ${out}` : 'rendered'} (${w}×${h}): ${mode}, ${st.drawn} of ${st.faces} faces drawn; rear faces by angle ${st.rear.angle}, by plane ${st.rear.plane}, by projection ${st.rear.projection}; eye (${fmt(eye)}), light (${fmt(light)})` +
+          (frameMs !== null ? `; median frame ${frameMs.toFixed(2)} ms over ${frames} frames` : ''),
       );
   },
 };
