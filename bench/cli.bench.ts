@@ -7,12 +7,21 @@
 // Medians of wall-clock times, runs interleaved; and the CPU time of the children (user + system,
 // from /proc/self/stat), which a busy shared machine inflates less than the wall clock.
 import { spawnSync } from 'node:child_process';
-import { readFileSync, statSync } from 'node:fs';
+import { cpSync, mkdtempSync, readFileSync, rmSync, statSync, symlinkSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { dirname, join } from 'node:path';
 import { renderPlain, example, type FractalView } from '../src/fractal/index.ts';
 
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const here = join(dirname(fileURLToPath(import.meta.url)), '..');
+// A snapshot of the project (src, bin, scripts, package.json; node_modules linked), built there: edits
+// in the working tree while this runs (it takes minutes) cannot make the build stale, which would
+// send bin/icg.js to tsx. The same bin/icg.js and build script as the tree's.
+const root = mkdtempSync(join(tmpdir(), 'icg-bench-cli-'));
+for (const d of ['src', 'bin', 'scripts']) cpSync(join(here, d), join(root, d), { recursive: true });
+cpSync(join(here, 'package.json'), join(root, 'package.json'));
+symlinkSync(join(here, 'node_modules'), join(root, 'node_modules'));
+process.on('exit', () => rmSync(root, { recursive: true, force: true }));
 const icg = join(root, 'bin/icg.js');
 
 /** CPU time of the waited-for children of this process so far, in ms (cutime + cstime). */
@@ -57,7 +66,7 @@ function line(name: string, r: Run): string {
   return `${name.padEnd(56)} median ${median(r.wall).toFixed(1).padStart(9)} ms  (${r.wall.length} runs)  CPU ${mean(r.cpu).toFixed(1)} ms a run`;
 }
 
-/** Builds the compiled CLI (quick and idempotent), so that bin/icg.js runs it rather than tsx. */
+/** Builds the compiled CLI in the snapshot, so that bin/icg.js runs it rather than tsx. */
 function buildCli(): void {
   const built = spawnSync(process.execPath, [join(root, 'scripts/build-cli.js')], { cwd: root, encoding: 'utf8' });
   console.log(built.status === 0 ? built.stdout.trim() : `build-cli failed (the fallback is measured): ${built.stderr.trim()}`);
@@ -74,7 +83,7 @@ function buildCurrent(): boolean {
     return false;
   }
 }
-const staleNote = () => (buildCurrent() ? '' : '  (NOTE: a source file changed during the runs: some ran through tsx)');
+const staleNote = () => (buildCurrent() ? '' : '  (NOTE: the build is not current: these ran through tsx)');
 
 // --- 1. icg fractal at eps = 2, m = 1000, 1920×1080 -----------------------------------------
 {
@@ -115,7 +124,6 @@ const staleNote = () => (buildCurrent() ? '' : '  (NOTE: a source file changed d
 
 // --- 2. start-up --------------------------------------------------------------------------------
 {
-  buildCli();
   const tsxBoot = `import { register } from 'tsx/esm/api'; register(); const { main } = await import('./src/cli/main.ts'); process.exitCode = await main(['vectors']);`;
   const r = interleaved(
     [
