@@ -95,20 +95,18 @@ export const fractalCommand: Command = {
       io.out(toJson({ width: v.width, height: v.height, counts }));
       return;
     }
-    let inSet = 0;
-    const hist = new Map<number, number>();
-    for (const k of counts) {
-      if (k === v.m) inSet++;
-      hist.set(k, (hist.get(k) ?? 0) + 1);
-    }
+    // k ranges over 0..m: a counting array (a Map costs more than the render at 1920×1080, eps = 2)
+    const hist = new Uint32Array(v.m + 1);
+    for (let i = 0; i < counts.length; i++) hist[counts[i]]++;
+    const inSet = hist[v.m];
     const lines = [
       `${kind} ${v.width}×${v.height}, eps = ${v.eps}, m = ${v.m}, u ∈ (${v.uMin}, ${v.uMax}), v ∈ (${v.vMin}, ${v.vMax})` +
         (kind === 'julia' ? `, c = ${v.cRe} ${v.cIm < 0 ? '−' : '+'} ${Math.abs(v.cIm)}i` : ''),
       `${inSet} of ${counts.length} pixels reached k = m (did not escape)`,
       'k: ' +
-        [...hist.keys()]
-          .sort((a, b) => a - b)
-          .map((k) => `${k}×${hist.get(k)}`)
+        Array.from(hist.keys())
+          .filter((k) => hist[k] > 0)
+          .map((k) => `${k}×${hist[k]}`)
           .join(' '),
     ];
     if (out !== undefined) lines.push(`wrote ${out}`);
