@@ -107,10 +107,10 @@ export function stepThrough(kit: { signal: AbortSignal }, src: StepSource): Step
   const readout = () => {
     const n = src.count();
     pos.textContent = index < 0 ? (src.idleText ?? 'not stepping') : `${unit} ${index + 1} of ${n}`;
-    prev.disabled = n === 0;
-    next.disabled = n === 0 || index >= n - 1;
-    playBtn.disabled = n === 0;
-    all.disabled = index < 0;
+    // not disabled at the ends (a focused button that is disabled loses the keys); aria-disabled says it
+    prev.disabled = next.disabled = playBtn.disabled = n === 0;
+    prev.setAttribute('aria-disabled', String(n > 0 && index === 0));
+    next.setAttribute('aria-disabled', String(n > 0 && index >= n - 1));
     playBtn.textContent = playing ? 'Pause' : 'Play';
     playBtn.setAttribute('aria-pressed', String(playing));
   };

@@ -11,6 +11,7 @@ import { LineReadout } from './readout.ts';
 import { lineInput } from './pointer.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { lineCodeHooks } from './code.ts';
+import { lineSteps } from './steps.ts';
 
 export { WIDTH, HEIGHT, GL_OFFSET } from './picture.ts';
 
@@ -76,6 +77,7 @@ const page = definePage(schema, (kit) => {
   );
 
   yourCode(kit, lineCodeHooks(kit));
+  lineSteps(kit, view); // the step-through above the canvas (steps.ts)
 
   lineInput(view, sel, {
     p,
