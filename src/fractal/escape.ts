@@ -69,39 +69,39 @@ function prevDouble(x: number): number {
 
 /**
  * Skipping whole points is allowed only where it cannot change k: c well inside the main cardioid
- * (attracting fixed point, multiplier |1 − √(1−4c)| ≤ 0.98) or the period-2 bulb (multiplier
- * 4|c + 1| ≤ 0.98), and only when eps ≥ 2 (SKIP_MIN_EPS). Points close to the boundary (slow
+ * (attracting fixed point, multiplier |1 − √(1−4c)| ≤ 0.995) or the period-2 bulb (multiplier
+ * 4|c + 1| ≤ 0.995), and only when eps ≥ 2 (SKIP_MIN_EPS). Points close to the boundary (slow
  * convergence) are iterated. Why the procedure gives k = m to every skipped point:
  *
  * 1. The skip region is inside M: the closed cardioid and the closed period-2 bulb are in M, and the
- *    region is a smaller closed set strictly inside them (multiplier ≤ 0.98 < 1), so it is in M's
+ *    region is a smaller closed set strictly inside them (multiplier ≤ 0.995 < 1), so it is in M's
  *    interior, where the orbit of 0 is attracted to a cycle.
  * 2. For c in M, |z_n| ≤ 2 for every n: if |z_n| > 2 ≥ |c| (|c| ≤ 2 on M), then
  *    |z_{n+1}| ≥ |z_n|² − |c| > |z_n| and the orbit runs off to ∞, so c ∉ M. Equality |z_n| = 2
  *    forces |z_{n+1}| ≥ 4 − |c| > 2 unless |c| = 2, and the only such point of M is c = −2, which
- *    is not in the region (the bulb part is |c + 1| ≤ 0.245, so Re c ≥ −1.245; the cardioid part is
+ *    is not in the region (the bulb part is |c + 1| ≤ 0.249, so Re c ≥ −1.249; the cardioid part is
  *    in |c| ≤ 3/4). So r = |z_n| < 2 ≤ eps at every step and the loop runs until k = m.
  * 3. The region even has a margin: the orbit stays in the filled Julia set K_c, and K_c lies in
  *    |z| ≤ R_c = (1 + √(1 + 4|c|)) / 2 (beyond R_c, |z|² − |c| > |z| and the orbit grows), with
- *    |c| ≤ 1.245 on the region, so every z_n has |z_n| ≤ 1.723 < 2 — for exact arithmetic. (The
- *    largest |z_n| actually met on the region is |z_1| = |c| ≈ 1.245, at the bulb's left end.)
+ *    |c| ≤ 1.249 on the region, so every z_n has |z_n| ≤ 1.725 < 2 — for exact arithmetic. (The
+ *    largest |z_n| actually met on the region is |z_1| = |c| ≈ 1.249, at the bulb's left end.)
  * 4. Floating point: the kernel tests the rounded orbit. Each step rounds with a relative error of
  *    a few 2⁻⁵³ (about 1e-15 absolute here), against a margin of 0.27 below 2. Near the attracting
  *    fixed point z* of a cardioid point the map contracts: f(z) − z* = (z − z*)(z + z*) and
- *    |z + z*| ≤ |2z*| + |z − z*| = |λ| + |z − z*|, so the disc of radius 0.005 about z* maps into
- *    radius 0.005 · (0.98 + 0.005), a slack of 7e-5, ten orders of magnitude above the rounding
+ *    |z + z*| ≤ |2z*| + |z − z*| = |λ| + |z − z*|, so the disc of radius 0.002 about z* maps into
+ *    radius 0.002 · (0.995 + 0.002), a slack of 6e-6, ten orders of magnitude above the rounding
  *    (the same holds for f∘f about the 2-cycle of a bulb point); once there the float orbit stays
  *    there, and the transient before it follows the exact orbit to within rounding.
  *    tests/unit/fractal/escape.test.ts checks it: the float orbits of a fine grid over the region
  *    and along its edge (where convergence is slowest) are iterated until they cycle, and the largest
  *    |z|² they reach stays below 3 (|z| < 1.74); and the fast kernel equals the procedure pixel for
  *    pixel at eps = 2 on views across the region's edge.
- * The region's own test is computed in floats: a point a rounding error outside multiplier 0.98 is
+ * The region's own test is computed in floats: a point a rounding error outside multiplier 0.995 is
  * still deep inside M, so the closed inequality (≤) is kept; no further margin is needed.
  * Below eps = 2 the skip is off: points of the cardioid such as c = −0.7 reach |z| ≥ eps.
  */
 export const SKIP_MIN_EPS = 2;
-export const SKIP_MULTIPLIER = 0.98;
+export const SKIP_MULTIPLIER = 0.995; // 0.98 before issue 14: a quarter of the eps = 2 frame's time
 /** Whether the kernel may skip points of the cardioid and bulb (Mandelbrot only) at this eps. */
 export function skipAllowed(eps: number): boolean {
   return eps >= SKIP_MIN_EPS;

@@ -85,7 +85,7 @@ describe('the skip from eps = 2 on', () => {
     };
     // a grid over the bounding box of the cardioid and the bulb
     for (let i = 0; i <= 300; i++) for (let j = 0; j <= 150; j++) check(-1.26 + (1.52 * i) / 300, (0.7 * j) / 150);
-    // the region's edge, just inside (slowest convergence): multiplier 0.98·(1 − 1e-9)·e^{iθ}
+    // the region's edge, just inside (slowest convergence): multiplier SKIP_MULTIPLIER·(1 − 1e-9)·e^{iθ}
     let edge = 0;
     const r = SKIP_MULTIPLIER * (1 - 1e-9);
     for (let s = 0; s <= 2000; s++) {
@@ -100,7 +100,7 @@ describe('the skip from eps = 2 on', () => {
     expect(edge).toBeGreaterThan(3900); // the edge points are indeed in the region (as floats)
     expect(points).toBeGreaterThan(10_000);
     expect(notCycled).toBe(0);
-    expect(worst).toBeLessThan(3); // |z| < 1.74 < 2 (the bound for exact orbits: 1.723; measured: 1.245, z_1 = c)
+    expect(worst).toBeLessThan(3); // |z| < 1.74 < 2 (the bound for exact orbits: 1.725; measured: 1.249, z_1 = c)
     expect(worst).toBeGreaterThan(1.5); // the check sees the bulb's wide orbits (c ≈ −1.245)
   });
 
