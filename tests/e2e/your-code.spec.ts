@@ -85,8 +85,8 @@ test('an endless loop is stopped, the verdict says it ran out of time, and the p
 test('Stop ends a check that is running', async ({ page }) => {
   await page.goto('#/line');
   await openYourCode(page);
-  // slow but finite: each case takes a while, so the check is still running when Stop is pressed
-  await putCode(page, RIGHT_LINE.replace('{\n  const dx', '{\n  const t = Date.now(); while (Date.now() - t < 150) {}\n  const dx'));
+  // slow but finite: 300 cases of 30 ms each, so the check is still running when Stop is pressed
+  await putCode(page, RIGHT_LINE.replace('{\n  const dx', '{\n  const t = Date.now(); while (Date.now() - t < 30) {}\n  const dx'));
   await page.locator('button[data-action="yc-check"]').click();
   await expect(page.locator('[data-testid="yc-progress"]')).toContainText('case');
   await page.locator('button[data-action="yc-stop"]').click();

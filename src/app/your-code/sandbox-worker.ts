@@ -7,6 +7,8 @@ import type { Caller, CallStyle, Json, Outcome } from '../../check/types.ts';
 import { workerSource, readLoad, readOutcome, syntaxLine, OUTPUT_LIMIT } from './sandbox-source.ts';
 
 export const CASE_LIMIT_MS = 1000;
+/** A fresh worker's start plus the code's top level (a loop there is stopped after this). */
+export const LOAD_LIMIT_MS = 10_000;
 
 export interface Sandbox extends Caller {
   /** Terminates the worker; a call still waiting is answered as stopped. Later calls start none. */
@@ -69,10 +71,10 @@ export function workerSandbox(code: string, name: string, o: { caseMs?: number; 
   };
   o.signal?.addEventListener('abort', dispose, { once: true });
 
-  /** Runs `fn` with a time limit: past it the worker is terminated and the case timed out. */
-  const timed = <T>(p: Promise<T>, onTime: () => T): Promise<T> =>
+  /** `p`, or onTime() when it has not settled within `ms`. */
+  const timed = <T>(p: Promise<T>, ms: number, onTime: () => T): Promise<T> =>
     new Promise<T>((res) => {
-      const t = setTimeout(() => res(onTime()), caseMs);
+      const t = setTimeout(() => res(onTime()), ms);
       void p.then((v) => (clearTimeout(t), res(v)));
     });
 
@@ -85,21 +87,26 @@ export function workerSandbox(code: string, name: string, o: { caseMs?: number; 
       live ??= start();
       const l = live;
       const id = nextId++;
-      // the load (the code's top level) and the call share the case's time limit
+      // A fresh worker's start and the code's top level get their own, longer limit (a busy
+      // machine can take a second just to start a worker); the call then gets the case's limit.
+      const loadMs = Math.max(caseMs, LOAD_LIMIT_MS);
+      const loaded = await timed(l.ready, loadMs, (): Load | null => null);
+      if (loaded === null) {
+        if (live === l) stop({ kind: 'timeout', ms: loadMs });
+        return { kind: 'timeout', ms: loadMs };
+      }
+      if (!loaded.ok) {
+        loadError = loaded;
+        stop(timeout);
+        return { kind: 'error', message: loaded.message, line: loaded.line };
+      }
+      if (live !== l) return { kind: 'error', message: 'stopped', line: null };
       return timed(
-        (async (): Promise<Outcome> => {
-          const loaded = await l.ready;
-          if (!loaded.ok) {
-            loadError = loaded;
-            stop(timeout);
-            return { kind: 'error', message: loaded.message, line: loaded.line };
-          }
-          if (live !== l) return { kind: 'error', message: 'stopped', line: null };
-          return new Promise<Outcome>((res) => {
-            l.waiting.set(id, res);
-            l.w.postMessage({ id, style, args: JSON.stringify(args), limit: OUTPUT_LIMIT });
-          });
-        })(),
+        new Promise<Outcome>((res) => {
+          l.waiting.set(id, res);
+          l.w.postMessage({ id, style, args: JSON.stringify(args), limit: OUTPUT_LIMIT });
+        }),
+        caseMs,
         () => {
           if (live === l) stop(timeout);
           return timeout;
