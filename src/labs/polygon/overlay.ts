@@ -1,10 +1,11 @@
 // The canvas overlay: the vertices with the names the edge table gives them, the test point V,
-// L and D of the walk's scanline, the keyboard cursor and, in the overlay view, rings around the
+// L and D of the walk's scanline (and where the other edges' lines cross it), the keyboard cursor and, in the overlay view, rings around the
 // pixels where WebGL differs from our fill.
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import { drawKeyboardCursor } from '../../ui/canvas-keys.ts';
 import type { Params } from './params.ts';
 import { vertexName, type StepInfo } from './model.ts';
+import { crossings } from './walk.ts';
 
 export interface OverlayState {
   step: StepInfo | null;
@@ -31,7 +32,10 @@ export function drawOverlay(o: CanvasRenderingContext2D, v: CanvasView, p: Param
     } // a dropped repeat sits under its twin's label
   });
   testPoint(o, v, p.tx, p.ty);
-  if (st.step) scanlineEnds(o, v, st.step);
+  if (st.step) {
+    otherCrossings(o, v, p, st.step);
+    scanlineEnds(o, v, st.step);
+  }
   if (st.cursor) drawKeyboardCursor(o, v, st.cursor.x, st.cursor.y, st.cursor.carrying ? '#0b3d91' : undefined);
   if (p.view === 'overlay') {
     o.strokeStyle = '#d0009a';
@@ -78,5 +82,20 @@ function scanlineEnds(o: CanvasRenderingContext2D, v: CanvasView, s: StepInfo): 
     o.lineTo(cx, cy + 10);
     o.stroke();
     o.fillText(name, cx - 4, cy - 13);
+  }
+}
+
+/** The other edges' lines crossing the walk's scanline (steps 12–14): a hollow ring and the edge's name, L-side ones blue, D-side ones orange. */
+function otherCrossings(o: CanvasRenderingContext2D, v: CanvasView, p: Params, s: StepInfo): void {
+  o.lineWidth = 1.5;
+  o.font = '11px system-ui, sans-serif';
+  for (const c of crossings(p, s.y)) {
+    if (c.x === null || c.wins || c.x < -1 || c.x > v.framebuffer.width + 1) continue;
+    const [cx, cy] = v.toCss(c.x, s.y + 0.5);
+    o.strokeStyle = o.fillStyle = c.kind === 'L' ? '#3a6fd8' : '#b35c00';
+    o.beginPath();
+    o.arc(cx, cy, 4, 0, Math.PI * 2);
+    o.stroke();
+    o.fillText(`b${c.edge}`, cx - 6, cy + 16);
   }
 }
