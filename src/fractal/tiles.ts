@@ -2,8 +2,13 @@
 // per block) goes first so a view appears at once, then the full-resolution tiles. Each request
 // carries a job number: when the view changes a new job starts, queued tiles of the old one are
 // dropped and results of old tiles that were already running are ignored when they come back.
+//
+// Deep views (src/fractal/deep) go through the same scheduler: a request then carries the deep view,
+// and the first request of a job that each worker gets carries the reference orbit too (computed
+// once per view, elsewhere); the worker keeps it for the job's other tiles.
 import { renderTile, type Tile } from './escape.ts';
 import type { FractalView } from './view.ts';
+import { renderDeepTile, type DeepView, type DeepReference } from './deep/view.ts';
 import { rowStartOf } from '../raster/framebuffer.ts';
 
 export interface TileRequest {
@@ -14,6 +19,8 @@ export interface TileRequest {
   tile: Tile;
   step: number;
   smooth: boolean;
+  /** A deep view: its tiles by perturbation (`view` then only gives the kind and the size). */
+  deep?: { view: DeepView; ref?: DeepReference };
 }
 
 export interface TileResult {
@@ -31,11 +38,24 @@ export interface TileResult {
 
 /** What a worker does with a request (also used directly by Node benchmarks and tests). */
 export function handleRequest(req: TileRequest): TileResult {
+  if (req.deep) return handleDeep(req, req.deep.view, req.deep.ref);
   const n = req.tile.w * req.tile.h;
   const counts = new Uint32Array(n);
   const smooth = req.smooth ? new Float32Array(n) : null;
   const iterations = renderTile(req.view, req.tile, counts, req.step, smooth);
   return { type: 'tile', job: req.job, id: req.id, tile: req.tile, step: req.step, counts, smooth, iterations };
+}
+
+/** The reference orbit of the deep job this worker is on (sent once per job with its first tile). */
+let deepRef: { job: number; ref: DeepReference } | null = null;
+
+function handleDeep(req: TileRequest, view: DeepView, ref: DeepReference | undefined): TileResult {
+  if (ref) deepRef = { job: req.job, ref };
+  if (!deepRef || deepRef.job !== req.job) throw new Error(`no reference orbit for job ${req.job}`);
+  const counts = renderDeepTile(view, deepRef.ref, req.tile);
+  let iterations = 0;
+  for (let i = 0; i < counts.length; i++) iterations += counts[i] + 1;
+  return { type: 'tile', job: req.job, id: req.id, tile: req.tile, step: 1, counts, smooth: null, iterations };
 }
 
 /** Tiles covering width × height, the top rows first (they appear where the eye starts). */
@@ -84,6 +104,8 @@ export interface RenderOptions {
   onTile(res: TileResult): void;
   /** All fine tiles of the job are in. */
   onDone?(stats: { job: number; ms: number; iterations: number; tiles: number }): void;
+  /** A deep view and its reference orbit: every tile by perturbation (no coarse pass). */
+  deep?: { view: DeepView; ref: DeepReference };
 }
 
 export class TileScheduler {
@@ -98,6 +120,9 @@ export class TileScheduler {
   private started = 0;
   private iterations = 0;
   private tileCount = 0;
+  /** The deep job's reference orbit, until each worker has had it once. */
+  private deep: { view: DeepView; ref: DeepReference } | null = null;
+  private refSent: boolean[] = [];
   /** Results that arrived for an older job and were thrown away (for tests and the page's stats). */
   dropped = 0;
 
@@ -132,12 +157,15 @@ export class TileScheduler {
     this.opts = opts;
     const [tw, th] = defaultTileShape(view, opts.tileW, opts.tileH);
     const tiles = planTiles(view.width, view.height, tw, th);
-    const step = opts.coarseStep ?? 8;
+    const step = opts.deep ? 1 : (opts.coarseStep ?? 8);
     const smooth = opts.smooth ?? false;
     const v = { ...view };
     this.queue = [];
+    this.deep = opts.deep ?? null;
+    this.refSent = this.workers.map(() => false);
+    const deep = opts.deep ? { view: opts.deep.view } : undefined;
     if (step > 1) tiles.forEach((tile, id) => this.queue.push({ type: 'render', job, id, view: v, tile, step, smooth }));
-    tiles.forEach((tile, id) => this.queue.push({ type: 'render', job, id, view: v, tile, step: 1, smooth }));
+    tiles.forEach((tile, id) => this.queue.push({ type: 'render', job, id, view: v, tile, step: 1, smooth, deep }));
     this.fineLeft = tiles.length;
     this.fineDone = new Set();
     this.started = this.now();
@@ -166,7 +194,12 @@ export class TileScheduler {
       for (let i = 0; i < this.workers.length && this.queue.length > 0; i++) {
         if (this.busy[i] > round) continue;
         this.busy[i]++;
-        this.workers[i].post(this.queue.shift()!);
+        let req = this.queue.shift()!;
+        if (req.deep && this.deep && !this.refSent[i]) {
+          req = { ...req, deep: { view: req.deep.view, ref: this.deep.ref } }; // once per worker and job
+          this.refSent[i] = true;
+        }
+        this.workers[i].post(req);
       }
   }
 

@@ -7,6 +7,7 @@ import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, select, button } from '../../ui/dom.ts';
 import { createGlFractal, type GlFractal } from '../../gl/fractal.ts';
 import type { FractalPanel } from './panel.ts';
+import { widthText } from './exact.ts';
 
 /** Iterations (an upper bound, pixels × m) above which the software WebGL comparison waits for a click. */
 const GL_AUTO_BUDGET = 2e7;
@@ -44,6 +45,16 @@ export function compareSection(panels: Record<FractalKind, FractalPanel>, pal: (
     const panel = panels[kind];
     const counts = panel.doneCounts;
     const v = panel.current;
+    if (panel.exact) {
+      // past float64 the shader (float32) has nothing to offer: say so rather than draw its blocks
+      clear(glHolder);
+      clear(diffHolder);
+      delete text.dataset.differing;
+      text.dataset.deep = 'true';
+      text.textContent = `This view is ${widthText(panel.exact)} wide, past float64 (drawn by perturbation) and far past float32: the shader does not go that deep (its 24 significant bits cannot tell the pixels apart), so it is not compared here.`;
+      return;
+    }
+    delete text.dataset.deep;
     if (!counts || counts.length !== v.width * v.height) {
       text.textContent = 'Waiting for our rendering to finish…';
       return;

@@ -32,6 +32,10 @@ export function exportSection(
   };
   function start(): void {
     job?.cancel();
+    if (panels[kind].exact) {
+      status.textContent = 'Cannot export this view yet: it is past float64 (drawn by perturbation), and the export renders in float64.';
+      return;
+    }
     const v = { ...panels[kind].current, width: size[0], height: size[1] };
     const { palette, smooth } = colouring();
     const t0 = performance.now();

@@ -6,7 +6,9 @@ import { PALETTES, PALETTE_LABELS, type FractalKind, type PaletteName } from '..
 import { h, button } from '../../ui/dom.ts';
 import { defaults } from '../../formats/params.ts';
 import { definePage, type Kit } from '../../app/page-kit.ts';
-import { schema, viewOf, setView, type Params } from './params.ts';
+import { schema, viewOf, setView, deepOf, setDeep, type Params } from './params.ts';
+import { isDeep, approxFloat, toFloatView, autoM, type DeepView } from './exact.ts';
+import { pixelCenter } from '../../fractal/deep/index.ts';
 import { FractalPanel, type ViewChange } from './panel.ts';
 import { shortestInPixel } from '../../fractal/pick.ts';
 import { viewFields } from './view-fields.ts';
@@ -42,23 +44,54 @@ const page = definePage(schema, (kit) => {
 
   // what each panel shows: it renders again only when its view or the colouring changed
   const shown: Record<FractalKind, string> = { mandelbrot: '', julia: '' };
+  /** The view of one set: the float area, or past float64 the exact centre and width of the link. */
+  const resolve = (kind: FractalKind): { v: ReturnType<typeof viewOf>; deep: DeepView | null } => {
+    const d = deepOf(p, kind);
+    if (!d) return { v: viewOf(p, kind), deep: null };
+    return isDeep(d) ? { v: approxFloat(d), deep: d } : { v: toFloatView(d), deep: null };
+  };
   const show = (kind: FractalKind) => {
-    const v = viewOf(p, kind);
-    const key = JSON.stringify({ ...v, cRe: kind === 'julia' ? v.cRe : 0, cIm: kind === 'julia' ? v.cIm : 0, pal: p.palette, s: p.smooth });
+    const { v, deep } = resolve(kind);
+    const key = JSON.stringify({
+      ...v,
+      cRe: kind === 'julia' ? v.cRe : 0,
+      cIm: kind === 'julia' ? v.cIm : 0,
+      deep,
+      pal: p.palette,
+      s: p.smooth,
+    });
     if (key === shown[kind] && panels[kind].state !== 'invalid') return;
     shown[kind] = key;
     panels[kind].setPaletteQuiet(pal(), p.smooth);
-    panels[kind].render(v);
+    panels[kind].render(v, deep);
+  };
+  /** A view given by its exact centre and width (a link): the area's fields show its nearest doubles. */
+  const syncFields = (kind: FractalKind) => {
+    if (!deepOf(p, kind)) return;
+    const f = viewOf(p, kind),
+      { v } = resolve(kind);
+    if (f.uMin === v.uMin && f.uMax === v.uMax && f.vMin === v.vMin && f.vMax === v.vMax) return;
+    setView(p, { ...f, uMin: v.uMin, uMax: v.uMax, vMin: v.vMin, vMax: v.vMax });
+    kit.refresh();
   };
   const drawAll = () => {
+    for (const k of KINDS) syncFields(k);
     for (const k of KINDS) show(k);
     panels.mandelbrot.refreshOverlay();
     showVerdict(verdict, p);
   };
 
   // a gesture renders its view at once; the fields follow, the link is written on the next frame
-  const onView = (kind: FractalKind) => (v: ReturnType<typeof viewOf>, how: ViewChange, commit: boolean) => {
+  const onView = (kind: FractalKind) => (v: ReturnType<typeof viewOf>, deep: DeepView | null, how: ViewChange, commit: boolean) => {
+    if (p.autom && how !== 'live-pan') {
+      // auto m: m grows with the zoom's depth (never lowered)
+      const w = deep ? deep.width : String(v.uMax - v.uMin);
+      const m = autoM(v.m, w);
+      v = { ...v, m };
+      if (deep) deep = { ...deep, m };
+    }
     setView(p, v);
+    setDeep(p, kind, deep);
     kit.refresh();
     show(kind);
     if (how === 'live-pan') kit.redraw();
@@ -66,8 +99,18 @@ const page = definePage(schema, (kit) => {
   };
   const pickC = (x0: number, y0: number, live: boolean) => {
     const mv = panels.mandelbrot.current;
-    // formula (1): c is the point of that pixel, written as the shortest decimal that maps back to it
-    p.c = [shortestInPixel(mv.uMin, mv.uMax, mv.width, x0), shortestInPixel(mv.vMin, mv.vMax, mv.height, y0)];
+    const deep = panels.mandelbrot.exact;
+    if (deep) {
+      // past float64: the pixel's exact point (formula (1) in decimals), c holds its nearest doubles
+      const c = pixelCenter(deep, x0, y0);
+      p.cre = c.re;
+      p.cim = c.im;
+      p.c = [Number(c.re), Number(c.im)];
+    } else {
+      // formula (1): c is the point of that pixel, written as the shortest decimal that maps back to it
+      p.c = [shortestInPixel(mv.uMin, mv.uMax, mv.width, x0), shortestInPixel(mv.vMin, mv.vMax, mv.height, y0)];
+      p.cre = p.cim = '';
+    }
     kit.refresh();
     show('julia');
     kit.changed({ push: !live });
@@ -126,6 +169,7 @@ function toolbar(kit: Kit<typeof schema>): HTMLElement {
       PALETTES.map((n) => [n, PALETTE_LABELS[n]] as const),
     ).el,
     kit.check('smooth', 'smooth colouring (continuous escape value)').el,
+    kit.check('autom', 'auto m (raise m as you zoom in)', { id: 'auto-m' }).el,
     button('Reset', reset, { id: 'fractal-reset', title: 'back to the assignment’s two examples' }),
   );
 }

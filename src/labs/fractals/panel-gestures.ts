@@ -2,11 +2,26 @@
 // gesture), the coordinates under the pointer, drag to pan (live, once a frame), shift-drag a
 // rectangle to zoom into it, click (or Alt-hover) to pick a point, and the keyboard with its
 // focus-visible cursor mode.
-import { zoomAbout, panBy, zoomToRect, planePoint, type FractalView } from '../../fractal/index.ts';
+import { planePoint, type FractalView } from '../../fractal/index.ts';
+import type { DeepView } from '../../fractal/deep/index.ts';
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import { attachDrag } from '../../ui/drag.ts';
 
 export type ViewChange = 'zoom' | 'pan' | 'rect' | 'live-pan';
+
+/** What a panel shows: the float view, and the exact one while past float64. */
+export interface ViewState {
+  float: FractalView;
+  deep: DeepView | null;
+}
+
+/** A gesture, for the panel to apply in float64 or, past it, in exact decimals. */
+export type GestureOp =
+  | { op: 'zoom'; fx: number; fy: number; factor: number }
+  | { op: 'pan'; from: ViewState; dx: number; dy: number }
+  | { op: 'rect'; r: [number, number, number, number] }
+  | { op: 'home'; view: FractalView }
+  | { op: 'restore'; from: ViewState };
 
 /** What the gestures need of the panel. */
 export interface GestureHost {
@@ -14,8 +29,12 @@ export interface GestureHost {
   readonly coords: HTMLElement;
   /** The view shown now. */
   view(): FractalView;
-  /** A gesture's new view (the panel checks it before passing it on). */
-  propose(v: FractalView, how: ViewChange, commit: boolean): void;
+  /** The float and the exact view shown now (a drag pans from it). */
+  state(): ViewState;
+  /** A gesture (the panel makes the new view and checks it before passing it on). */
+  propose(op: GestureOp, how: ViewChange, commit: boolean): void;
+  /** The text of the coordinates under the pointer. */
+  coordsText?(x: number, y: number, fx: number, fy: number): string | null;
   onPick?(x0: number, y0: number, live: boolean): void;
   /** The view R / Home goes back to, if any. */
   home?(): FractalView | undefined;
@@ -46,7 +65,7 @@ interface Gesture {
   y: number;
   fx: number;
   fy: number;
-  start: FractalView;
+  start: ViewState;
   rect: boolean;
   moved: boolean;
 }
@@ -60,7 +79,7 @@ export function listenGestures(host: GestureHost): PanelGestures {
   let wheelTimer = 0;
   let wheelGesture = false;
   let livePan = 0;
-  let pendingPan: FractalView | null = null;
+  let pendingPan: GestureOp | null = null;
   let keyboard = false;
 
   c.addEventListener(
@@ -71,7 +90,7 @@ export function listenGestures(host: GestureHost): PanelGestures {
       const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaMode === 2 ? e.deltaY * 400 : e.deltaY;
       const factor = Math.exp(Math.max(-300, Math.min(300, dy)) * 0.002);
       // one history entry per wheel gesture: the first event pushes, the ones that follow replace
-      host.propose(zoomAbout(host.view(), p.fx, p.fy, factor), 'zoom', !wheelGesture);
+      host.propose({ op: 'zoom', fx: p.fx, fy: p.fy, factor }, 'zoom', !wheelGesture);
       wheelGesture = true;
       clearTimeout(wheelTimer);
       wheelTimer = window.setTimeout(() => (wheelGesture = false), 400);
@@ -81,7 +100,8 @@ export function listenGestures(host: GestureHost): PanelGestures {
   c.addEventListener('pointermove', (e) => {
     const p = cv.toPixel(e);
     const [u, w] = planePoint(host.view(), p.fx, p.fy);
-    coords.textContent = p.inside ? `x0 = ${p.x}, y0 = ${p.y}   u = ${u.toPrecision(8)}, v = ${w.toPrecision(8)}` : '\u00a0';
+    const text = host.coordsText?.(p.x, p.y, p.fx, p.fy) ?? `u = ${u.toPrecision(8)}, v = ${w.toPrecision(8)}`;
+    coords.textContent = p.inside ? `x0 = ${p.x}, y0 = ${p.y}   ${text}` : '\u00a0';
     if (!drag && e.altKey && p.inside) host.onPick?.(p.x, p.y, true);
   });
   attachDrag<Gesture>(c, {
@@ -89,7 +109,7 @@ export function listenGestures(host: GestureHost): PanelGestures {
     cursor: { idle: 'crosshair', grabbing: (d) => (d.rect ? 'crosshair' : 'grabbing') },
     grab: ({ event: e }) => {
       const p = cv.toPixel(e);
-      drag = { x: e.clientX, y: e.clientY, fx: p.fx, fy: p.fy, start: { ...host.view() }, rect: e.shiftKey, moved: false };
+      drag = { x: e.clientX, y: e.clientY, fx: p.fx, fy: p.fy, start: host.state(), rect: e.shiftKey, moved: false };
       rectEnd = null;
       return drag;
     },
@@ -102,7 +122,7 @@ export function listenGestures(host: GestureHost): PanelGestures {
         cv.drawOverlay();
       } else {
         // pan live, at most once per frame; the history entry is written on release
-        pendingPan = panBy(d.start, p.fx - d.fx, p.fy - d.fy);
+        pendingPan = { op: 'pan', from: d.start, dx: p.fx - d.fx, dy: p.fy - d.fy };
         if (!livePan)
           livePan = requestAnimationFrame(() => {
             livePan = 0;
@@ -117,7 +137,7 @@ export function listenGestures(host: GestureHost): PanelGestures {
         // the browser took the gesture: the view goes back to where the drag began
         rectEnd = null;
         cv.drawOverlay();
-        if (d.moved && !d.rect) host.propose(d.start, 'pan', false);
+        if (d.moved && !d.rect) host.propose({ op: 'restore', from: d.start }, 'pan', false);
         return;
       }
       if (!d.moved) {
@@ -128,10 +148,9 @@ export function listenGestures(host: GestureHost): PanelGestures {
         const r = aspectRect(host.view(), d.fx, d.fy, p.fx, p.fy);
         rectEnd = null;
         cv.drawOverlay();
-        const v = zoomToRect(host.view(), r[0], r[1], r[2], r[3]);
-        if (v) host.propose(v, 'rect', true);
+        host.propose({ op: 'rect', r }, 'rect', true);
       } else {
-        host.propose(panBy(d.start, p.fx - d.fx, p.fy - d.fy), 'pan', true);
+        host.propose({ op: 'pan', from: d.start, dx: p.fx - d.fx, dy: p.fy - d.fy }, 'pan', true);
       }
     },
   });
@@ -160,15 +179,15 @@ export function listenGestures(host: GestureHost): PanelGestures {
     const view = host.view();
     const { width: w, height: hh } = view;
     const f = e.shiftKey ? 2 : 10;
-    const pan = (dx: number, dy: number) => host.propose(panBy(view, dx, dy), 'pan', true);
+    const pan = (dx: number, dy: number) => host.propose({ op: 'pan', from: host.state(), dx, dy }, 'pan', true);
     switch (e.key) {
       case '+':
       case '=':
-        host.propose(zoomAbout(view, w / 2, hh / 2, 0.8), 'zoom', true);
+        host.propose({ op: 'zoom', fx: w / 2, fy: hh / 2, factor: 0.8 }, 'zoom', true);
         break;
       case '-':
       case '_':
-        host.propose(zoomAbout(view, w / 2, hh / 2, 1.25), 'zoom', true);
+        host.propose({ op: 'zoom', fx: w / 2, fy: hh / 2, factor: 1.25 }, 'zoom', true);
         break;
       case 'ArrowLeft':
         pan(w / f, 0);
@@ -190,7 +209,7 @@ export function listenGestures(host: GestureHost): PanelGestures {
       case 'Home': {
         const v = host.home?.();
         if (!v) return;
-        host.propose(v, 'zoom', true);
+        host.propose({ op: 'home', view: v }, 'zoom', true);
         break;
       }
       default:

@@ -2,6 +2,9 @@
 // first, cancelled when the view changes), wheel zoom about the cursor, drag to pan, shift-drag a
 // rectangle to zoom into it, click to pick a point. Pure view arithmetic lives in src/fractal/view.ts;
 // the gestures are in panel-gestures.ts, the workers in workers.ts.
+// Past float64 (issue 14) the view is a deep one (exact centre and width, exact.ts): the gestures
+// move it in decimals, a worker computes its reference orbit once, and the tile workers render it
+// by perturbation; the switch is seamless both ways.
 import {
   TileScheduler,
   placeTile,
@@ -10,6 +13,9 @@ import {
   colorizeSmooth,
   float64Exhausted,
   viewProblem,
+  zoomAbout,
+  panBy,
+  zoomToRect,
   type FractalView,
   type PaletteName,
   type Tile,
@@ -18,8 +24,20 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { drawKeyboardCursor } from '../../ui/canvas-keys.ts';
 import { h } from '../../ui/dom.ts';
-import { listenGestures, type PanelGestures, type ViewChange } from './panel-gestures.ts';
-import { webWorker, workerCount } from './workers.ts';
+import { listenGestures, type GestureOp, type PanelGestures, type ViewChange, type ViewState } from './panel-gestures.ts';
+import { webWorker, workerCount, referenceWorker, type ReferenceWorker } from './workers.ts';
+import {
+  exactOfFloat,
+  zoomAboutExact,
+  panByExact,
+  zoomToRectExact,
+  approxFloat,
+  widthText,
+  isDeep,
+  deepBits,
+  type DeepView,
+} from './exact.ts';
+import { pixelCenter } from '../../fractal/deep/index.ts';
 
 export type { ViewChange } from './panel-gestures.ts';
 
@@ -28,8 +46,8 @@ const PIXELS_PER_MS = 65536;
 
 export interface PanelOptions {
   label: string;
-  /** A view change from a gesture; `commit` false while a drag is still going on. */
-  onView(v: FractalView, how: ViewChange, commit: boolean): void;
+  /** A view change from a gesture (`deep`: the exact view, past float64); `commit` false while a drag is still going on. */
+  onView(v: FractalView, deep: DeepView | null, how: ViewChange, commit: boolean): void;
   /** A click (no drag) at pixel (x0, y0), or a hover with Alt held (`live`). */
   onPick?(x0: number, y0: number, live: boolean): void;
   /** The fine pass is complete. */
@@ -50,6 +68,9 @@ export class FractalPanel {
   private nu: Float32Array;
   private scheduler: TileScheduler;
   private view: FractalView;
+  /** The exact view while past float64, else null. */
+  private deep: DeepView | null = null;
+  private refWorker: ReferenceWorker | null = null;
   private pal: Uint32Array;
   private palName: PaletteName;
   private smooth: boolean;
@@ -106,7 +127,14 @@ export class FractalPanel {
       cv: this.cv,
       coords: this.coords,
       view: () => this.view,
-      propose: (v, how, commit) => this.propose(v, how, commit),
+      state: () => ({ float: { ...this.view }, deep: this.deep }),
+      propose: (op, how, commit) => this.propose(op, how, commit),
+      coordsText: (x, y) => {
+        if (!this.deep) return null;
+        const c = pixelCenter(this.deep, x, y);
+        const cut = (t: string) => (t.length > 40 ? `${t.slice(0, 40)}…` : t);
+        return `u = ${cut(c.re)}, v = ${cut(c.im)}`;
+      },
       onPick: (x0, y0, live) => this.opts.onPick?.(x0, y0, live),
       home: () => this.opts.home?.(),
     });
@@ -114,6 +142,10 @@ export class FractalPanel {
 
   get current(): FractalView {
     return { ...this.view };
+  }
+  /** The exact view while past float64, else null. */
+  get exact(): DeepView | null {
+    return this.deep;
   }
 
   /** Takes a palette without rendering; true when it differs from the one shown. */
@@ -135,9 +167,9 @@ export class FractalPanel {
     this.element.dataset.state = s;
   }
 
-  /** Renders a view (cancels whatever was rendering). Problems are shown, not thrown. */
-  render(v: FractalView): void {
-    const problem = viewProblem(v, { maxSide: 2048, maxPixels: 2048 * 2048 });
+  /** Renders a view (cancels whatever was rendering); `deep` past float64. Problems are shown, not thrown. */
+  render(v: FractalView, deep: DeepView | null = null): void {
+    const problem = deep ? null : viewProblem(v, { maxSide: 2048, maxPixels: 2048 * 2048 });
     if (problem) {
       this.scheduler.cancel();
       this.status.textContent = `Not drawn: ${problem}.`;
@@ -148,6 +180,7 @@ export class FractalPanel {
     this.status.classList.remove('bad');
     const resized = v.width !== this.view.width || v.height !== this.view.height;
     this.view = { ...v };
+    this.deep = deep ? { ...deep } : null;
     if (resized || this.fb.width !== v.width || this.fb.height !== v.height) {
       this.fb = new Framebuffer(v.width, v.height).clear(0xff202020);
       this.counts = new Uint32Array(v.width * v.height);
@@ -159,11 +192,33 @@ export class FractalPanel {
     this.doneCounts = null;
     this.setState('rendering');
     this.status.textContent = 'rendering…';
+    if (deep)
+      this.element.dataset.limit = 'float64'; // past float64: drawn by perturbation
+    else delete this.element.dataset.limit;
+    if (deep) {
+      // the reference orbit first (BigInt, in a worker), then the tiles by perturbation from it
+      this.status.textContent = `width ${widthText(deep)}: computing the reference orbit (${deepBits(deep)} bits)…`;
+      this.refWorker ??= referenceWorker();
+      const want = { ...deep };
+      this.scheduler.cancel();
+      this.refWorker.compute(want, (ref, ms) => {
+        if (this.deep !== null && JSON.stringify(this.deep) === JSON.stringify(want)) this.renderTiles(v, { view: want, ref, ms });
+      });
+      return;
+    }
+    this.renderTiles(v, null);
+  }
+
+  private renderTiles(
+    v: FractalView,
+    deep: { view: DeepView; ref: import('../../fractal/deep/index.ts').DeepReference; ms: number } | null,
+  ): void {
     const tileFb = { w: 0, h: 0, color: new Uint32Array(0) };
-    const smooth = this.smooth;
+    const smooth = this.smooth && !deep; // perturbation gives counts only
     this.scheduler.render(this.view, {
       smooth,
       coarseStep: 8,
+      deep: deep ? { view: deep.view, ref: deep.ref } : undefined,
       onTile: (res) => {
         const { tile } = res;
         const n = tile.w * tile.h;
@@ -183,7 +238,12 @@ export class FractalPanel {
         this.presentNow(); // the finished image is on the canvas before the state says 'done'
         const it = s.iterations >= 1e6 ? `${(s.iterations / 1e6).toFixed(1)} M` : `${Math.round(s.iterations / 1e3)} k`;
         this.status.textContent = `${v.width}×${v.height} in ${Math.round(s.ms)} ms on ${this.scheduler.size} worker${this.scheduler.size > 1 ? 's' : ''} (${s.tiles} tiles, ${it} iterations of the procedure)`;
-        if (float64Exhausted(v)) {
+        if (deep) {
+          const d = deep.view;
+          this.status.textContent =
+            `width ${widthText(d)}, past float64: perturbation from one reference orbit (${deep.ref.bits}-bit fixed point, ${deep.ref.length - 1} steps, ${Math.round(deep.ms)} ms), every pixel a float64 delta from it. ` +
+            this.status.textContent;
+        } else if (float64Exhausted(v)) {
           this.status.textContent +=
             '. Beyond float64: neighbouring pixels here share a point, so the blocks are a precision limit, not the set.';
           this.status.classList.add('bad');
@@ -254,18 +314,36 @@ export class FractalPanel {
     this.cv.drawOverlay();
   }
 
-  /** A gesture's new view, unless float64 has run out there. */
-  private propose(v: FractalView, how: ViewChange, commit: boolean): void {
-    if (!(Math.max(v.uMax - v.uMin, v.vMax - v.vMin) <= 1e6)) return; // zoomed far out: nothing more to see
-    if (float64Exhausted(v)) {
-      this.status.textContent =
-        'Zoom limit: here neighbouring pixels would map to the same float64 number (the pixel step is below 16 units in the last place), so the image would turn blocky. This is as deep as double precision goes.';
-      this.status.classList.add('bad');
-      this.element.dataset.limit = 'float64';
-      return;
+  /**
+   * A gesture's new view: in float64 while it is exact there (the same arithmetic as before deep
+   * views), in exact decimals past it (and from a deep view), back to float64 when zoomed out again.
+   */
+  private propose(op: GestureOp, how: ViewChange, commit: boolean): void {
+    const from: ViewState = op.op === 'pan' || op.op === 'restore' ? op.from : { float: this.view, deep: this.deep };
+    if (op.op === 'restore') return this.opts.onView(from.float, from.deep, how, commit);
+    if (op.op === 'home') return this.opts.onView(op.view, null, how, commit);
+    if (!from.deep) {
+      const v =
+        op.op === 'zoom'
+          ? zoomAbout(from.float, op.fx, op.fy, op.factor)
+          : op.op === 'pan'
+            ? panBy(from.float, op.dx, op.dy)
+            : zoomToRect(from.float, op.r[0], op.r[1], op.r[2], op.r[3]);
+      if (!v) return;
+      if (!(Math.max(v.uMax - v.uMin, v.vMax - v.vMin) <= 1e6)) return; // zoomed far out: nothing more to see
+      if (!float64Exhausted(v)) return this.opts.onView(v, null, how, commit);
     }
-    delete this.element.dataset.limit;
-    this.opts.onView(v, how, commit);
+    // past float64: the same gesture in exact decimals
+    const d0 = from.deep ?? exactOfFloat(from.float);
+    const d =
+      op.op === 'zoom'
+        ? zoomAboutExact(d0, op.fx, op.fy, op.factor)
+        : op.op === 'pan'
+          ? panByExact(d0, op.dx, op.dy)
+          : zoomToRectExact(d0, op.r[0], op.r[1], op.r[2], op.r[3]);
+    if (!d) return;
+    if (isDeep(d)) this.opts.onView(approxFloat(d), d, how, commit);
+    else this.opts.onView(approxFloat(d), null, how, commit); // zoomed out of the deep: float64 again
   }
 
   dispose(): void {
@@ -273,6 +351,7 @@ export class FractalPanel {
     this.gestures.dispose();
     this.cancelPresent();
     this.scheduler.dispose();
+    this.refWorker?.dispose();
   }
 }
 

@@ -3,6 +3,7 @@
 import { example, type FractalKind, type FractalView, PALETTES } from '../../fractal/index.ts';
 import type { Schema, Values } from '../../formats/params.ts';
 import { parseNumberList, formatNumberList } from '../../formats/numlist.ts';
+import { deepViewProblem, type DeepView } from '../../fractal/deep/index.ts';
 
 /** Page resolution limits (the PNG export goes further, up to EXPORT_MAX_SIDE). */
 export const PAGE_MAX_SIDE = 2048;
@@ -34,6 +35,9 @@ const sizeParam = (def: [number, number]) => ({
   format: (v: [number, number]) => `${v[0]}x${v[1]}`,
 });
 
+/** A decimal string of a deep view (checked when the view is made: a bad one falls back to mu/mv). */
+const deepText = { type: 'string' as const, default: '', maxLength: 12000 };
+
 const M = example('mandelbrot'),
   J = example('julia');
 /** The views' default on-screen resolutions: the height shared, the width from the area's aspect. */
@@ -53,6 +57,19 @@ export const schema = {
   c: pair([J.cRe, J.cIm], false),
   palette: { type: 'enum', default: 'assignment', options: PALETTES },
   smooth: { type: 'bool', default: false },
+  // deep views (issue 14): the centre and width as exact decimal strings (mre=-0.74364…&mw=3.2e-87),
+  // set while a view is past float64 (then mu/mv hold only the nearest doubles); empty: mu/mv rule
+  mre: deepText,
+  mim: deepText,
+  mw: deepText,
+  jre: deepText,
+  jim: deepText,
+  jw: deepText,
+  /** Julia's c exactly, when it was picked on a deep Mandelbrot view (c holds the nearest doubles). */
+  cre: deepText,
+  cim: deepText,
+  /** Raise m as the zoom deepens. */
+  autom: { type: 'bool', default: false },
 } satisfies Schema;
 export type Params = Values<typeof schema>;
 
@@ -76,4 +93,34 @@ export function setView(p: Params, v: FractalView): void {
   p[`${k}v`] = [v.vMin, v.vMax];
   p[`${k}size`] = [v.width, v.height];
   if (v.kind === 'julia') p.c = [v.cRe, v.cIm];
+}
+
+const deepKeys = (kind: FractalKind) => (kind === 'mandelbrot' ? (['mre', 'mim', 'mw'] as const) : (['jre', 'jim', 'jw'] as const));
+
+/** The deep view of one set when the link or a gesture gave one (a valid centre and width), else null. */
+export function deepOf(p: Params, kind: FractalKind): DeepView | null {
+  const [re, im, w] = deepKeys(kind).map((k) => p[k]);
+  if (!re || !im || !w) return null;
+  const f = viewOf(p, kind);
+  const exactC = p.cre && p.cim;
+  const v: DeepView = {
+    kind,
+    centerRe: re,
+    centerIm: im,
+    width: w,
+    pixelsX: f.width,
+    pixelsY: f.height,
+    eps: f.eps,
+    m: f.m,
+    ...(kind === 'julia' ? { cRe: exactC ? p.cre : String(p.c[0]), cIm: exactC ? p.cim : String(p.c[1]) } : {}),
+  };
+  return deepViewProblem(v, { maxSide: PAGE_MAX_SIDE, maxPixels: PAGE_MAX_SIDE * PAGE_MAX_SIDE }) === null ? v : null;
+}
+
+/** Writes a deep view's strings (null: clears them, the float area rules). */
+export function setDeep(p: Params, kind: FractalKind, v: DeepView | null): void {
+  const [re, im, w] = deepKeys(kind);
+  p[re] = v?.centerRe ?? '';
+  p[im] = v?.centerIm ?? '';
+  p[w] = v?.width ?? '';
 }

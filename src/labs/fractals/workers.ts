@@ -1,5 +1,7 @@
 // The Web Workers that fill fractal tiles: one module worker per slot, at most 16.
 import type { TileResult, TileWorker } from '../../fractal/index.ts';
+import type { DeepView, DeepReference } from '../../fractal/deep/index.ts';
+import type { ReferenceRequest, ReferenceResult } from '../../fractal/worker.ts';
 
 export function webWorker(onError?: (message: string) => void): TileWorker {
   const w = new Worker(new URL('../../fractal/worker.ts', import.meta.url), { type: 'module' });
@@ -19,4 +21,43 @@ export function webWorker(onError?: (message: string) => void): TileWorker {
 export function workerCount(): number {
   const n = typeof navigator !== 'undefined' ? navigator.hardwareConcurrency : 2;
   return Math.max(1, Math.min(16, n || 2));
+}
+
+/** The worker that computes deep views' reference orbits (one at a time; a newer request wins). */
+export interface ReferenceWorker {
+  compute(view: DeepView, done: (ref: DeepReference, ms: number) => void): void;
+  dispose(): void;
+}
+
+export function referenceWorker(): ReferenceWorker {
+  let w: Worker | null = null;
+  let job = 0;
+  let pending: ((ref: DeepReference, ms: number) => void) | null = null;
+  const start = () => {
+    w = new Worker(new URL('../../fractal/worker.ts', import.meta.url), { type: 'module' });
+    w.onmessage = (e: MessageEvent<ReferenceResult>) => {
+      if (e.data.type !== 'reference' || e.data.job !== job || !pending) return;
+      const fn = pending;
+      pending = null;
+      fn(e.data.ref, e.data.ms);
+    };
+  };
+  return {
+    compute(view, done) {
+      // a long orbit still being computed for an older view is abandoned: a fresh worker takes the new one
+      if (pending && w) {
+        w.terminate();
+        w = null;
+      }
+      if (!w) start();
+      pending = done;
+      const req: ReferenceRequest = { type: 'reference', job: ++job, view };
+      w!.postMessage(req);
+    },
+    dispose() {
+      w?.terminate();
+      w = null;
+      pending = null;
+    },
+  };
 }

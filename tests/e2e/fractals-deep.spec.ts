@@ -1,0 +1,85 @@
+// Issue 14 on #/fractals: deep zoom past float64 (perturbation, exact centre and width in the
+// link), old u/v links, auto m, and a heavy view that leaves the page answering input.
+import { test, expect } from './fixtures.ts';
+import type { Page } from '@playwright/test';
+
+const mandel = (page: Page) => page.locator('.fractal-panel[data-kind="mandelbrot"]');
+const status = (page: Page) => mandel(page).locator('.fractal-status');
+const canvas = (page: Page) => mandel(page).locator('canvas.fractal-canvas');
+
+/** The number of distinct colours on the Mandelbrot canvas. */
+const distinctColours = (page: Page) =>
+  canvas(page).evaluate((c: HTMLCanvasElement) => {
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    const seen = new Set<number>();
+    for (let i = 0; i < d.length; i += 4) seen.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    return seen.size;
+  });
+const pixels = (page: Page) =>
+  canvas(page).evaluate((c: HTMLCanvasElement) => Array.from(c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data).join(','));
+
+test('the wheel zooms on past the float64 limit without a message; the link keeps the exact centre and width', async ({ page }) => {
+  await page.goto('#/fractals?mu=-0.7436438870371,-0.7436438870370&mv=0.1318259043,0.1318259044&mm=64&msize=240x240');
+  await expect(mandel(page)).toHaveAttribute('data-state', 'done');
+  const box = (await canvas(page).boundingBox())!;
+  await page.mouse.move(box.x + 120, box.y + 120);
+  for (let i = 0; i < 8; i++) await page.mouse.wheel(0, -300);
+  await expect.poll(() => decodeURIComponent(page.url())).toMatch(/mw=[0-9.]+e-1[5-9]/);
+  await expect(mandel(page)).toHaveAttribute('data-state', 'done');
+  await expect(status(page)).toContainText(/width \d(\.\d+)?e-1[5-9]/);
+  await expect(status(page)).toContainText('perturbation');
+  await expect(status(page)).not.toContainText('Zoom limit');
+  await expect(status(page)).not.toHaveClass(/bad/);
+  const url = decodeURIComponent(page.url());
+  expect(url).toMatch(/mre=-0\.7436438870370\d+/);
+  expect(url).toMatch(/mim=0\.1318259043\d*/);
+  await expect(page.locator('body')).not.toContainText('NaN');
+});
+
+test('a link with mre, mim, mw at 1e-30 draws structure, the status gives the width and the precision', async ({ page }) => {
+  await page.goto('#/fractals?mre=0&mim=1&mw=1e-30&mm=300&meps=2&msize=160x160');
+  await expect(mandel(page)).toHaveAttribute('data-state', 'done', { timeout: 60_000 });
+  await expect(status(page)).toContainText('width 1e-30');
+  await expect(status(page)).toContainText(/\d+-bit/);
+  expect(await distinctColours(page)).toBeGreaterThan(8); // not a flat image
+  // the WebGL comparison says it does not go that deep instead of drawing float32's blocks
+  await page.locator('#compare-section button', { hasText: 'Compare now' }).click();
+  await expect(page.locator('#gl-compare')).toHaveAttribute('data-deep', 'true');
+  await expect(page.locator('#gl-compare')).toContainText('does not go that deep');
+});
+
+test('an old u/v link opens the same view as the centre and width of it', async ({ page }) => {
+  await page.goto('#/fractals?mu=-1,0&mv=-0.5,0.5&mm=40&msize=120x120');
+  await expect(mandel(page)).toHaveAttribute('data-state', 'done');
+  await expect(page.locator('#m-umin')).toHaveValue('-1');
+  await expect(page.locator('#m-vmax')).toHaveValue('0.5');
+  const old = await pixels(page);
+  await page.goto('#/fractals?mre=-0.5&mim=0&mw=1&mm=40&msize=120x120');
+  await expect(mandel(page)).toHaveAttribute('data-state', 'done');
+  await expect(page.locator('#m-umin')).toHaveValue('-1');
+  expect(await pixels(page)).toBe(old);
+});
+
+test('auto m raises m as the view is zoomed in', async ({ page }) => {
+  await page.goto('#/fractals?autom=1&msize=120x120');
+  await expect(mandel(page)).toHaveAttribute('data-state', 'done');
+  await expect(page.locator('#auto-m')).toBeChecked();
+  const m0 = Number(await page.locator('#m-m').inputValue());
+  const box = (await canvas(page).boundingBox())!;
+  await page.mouse.move(box.x + 40, box.y + 60);
+  await page.mouse.wheel(0, -300);
+  await expect.poll(async () => Number(await page.locator('#m-m').inputValue())).toBeGreaterThan(m0);
+  await expect.poll(() => page.url()).toContain('autom=1');
+});
+
+test('a heavy view (2048² at m = 20 000 on both views) leaves the page answering input while it renders', async ({ page }) => {
+  await page.goto('#/fractals?msize=2048x2048&mm=20000&jsize=2048x2048&jm=20000');
+  await expect(mandel(page)).toHaveAttribute('data-state', 'rendering');
+  // a click and typing are handled while both views are still rendering (minutes of work)
+  await page.locator('#auto-m').click();
+  await expect(page.locator('#auto-m')).toBeChecked();
+  await page.locator('#export-w').fill('1234');
+  await expect(page.locator('#export-w')).toHaveValue('1234');
+  await expect(mandel(page)).toHaveAttribute('data-state', 'rendering');
+  await expect(page.locator('.fractal-panel[data-kind="julia"]')).toHaveAttribute('data-state', 'rendering');
+});
