@@ -12,10 +12,12 @@ import {
   SUBPIXEL,
   type RasterState,
   type WindowVertices,
+  type TriangleRasterizer,
+  type MeshRasterizer,
 } from '../raster/triangle.ts';
 import { viewTransform } from '../view/transform.ts';
 import { transformVertices, nearPlane } from '../view/project.ts';
-import { makeViewport, pixelX, pixelY, type Viewport } from '../view/viewport.ts';
+import { makeViewport, type Viewport } from '../view/viewport.ts';
 import { drawWireframe } from '../view/wireframe.ts';
 import type { Body } from '../geometry/body.ts';
 import { backFacesShared, type BackFaceCounts, type BackFaceTest } from '../view/backface.ts';
@@ -164,30 +166,8 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
   if (o.backFaces === 'off') vis.fill(1);
 
   // minimax (7.1) of the projected vertices, in window pixels
-  const toPixelX = pixelX,
-    toPixelY = pixelY; // (read once: an imported binding may be a getter)
-  let minX = Infinity,
-    minY = Infinity,
-    maxX = -Infinity,
-    maxY = -Infinity,
-    bounded = true,
-    inFront = 0;
-  for (let i = 0; i < n; i++) {
-    const z = eyeV[3 * i + 2];
-    if (!(z > near)) {
-      bounded = false;
-      continue;
-    }
-    inFront++;
-    const xp = (eyeV[3 * i] * H) / z,
-      yp = (eyeV[3 * i + 1] * H) / z; // (5.9)
-    const px = toPixelX(vp, xp),
-      py = toPixelY(vp, yp);
-    if (px < minX) minX = px;
-    if (px > maxX) maxX = px;
-    if (py < minY) minY = py;
-    if (py > maxY) maxY = py;
-  }
+  projectedBounds(eyeV, n, H, near, vp);
+  const { minX, minY, maxX, maxY, bounded, inFront } = bounds;
   let rect: PixelRect | null;
   if (inFront === 0)
     rect = null; // the whole body is behind the near plane
@@ -209,7 +189,7 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
 
   if (o.mode === 'wire') {
     // step 3: the edges of the faces that are not rear faces, each once (src/view/wireframe.ts)
-    for (let f = 0; f < m; f++) drawn += vis[f];
+    drawn = o.backFaces === 'off' ? m : m - rear[o.backFaces]; // the faces marked visible
     drawWireframe(fb, body.body, T, H, vp, o.wireColor, (f) => vis[f] === 1);
     return { ...base, drawn, pixels };
   }
@@ -234,19 +214,80 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
     codes = new Uint8Array(n);
   }
   projectVertices(eyeV, n, proj, win, codes);
+  drawn = o.backFaces === 'off' ? m : m - rear[o.backFaces]; // the faces marked visible
+  pixels = drawFaces(fb, body.faces, m, vis, program, raster, meshRaster, state, proj);
+  return { ...base, drawn, pixels };
+}
+
+// The two hot loops live in functions of their own: V8 then optimises each whole, instead of
+// replacing renderScene mid-loop (on-stack replacement), which deoptimised at every frame.
+
+const bounds = { minX: 0, minY: 0, maxX: 0, maxY: 0, bounded: true, inFront: 0 };
+
+/** The extremes of the projected vertices in window pixels (those in front of the near plane) into `bounds`. */
+function projectedBounds(eyeV: Float64Array, n: number, H: number, near: number, vp: Viewport): void {
+  // pixelX and pixelY of src/view/viewport.ts written out (the same sums), so that nothing is
+  // passed to a call per vertex
+  const ox = vp.width / 2 - 0.5,
+    oy = vp.height / 2 - 0.5,
+    sc = vp.scale;
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity,
+    bounded = true,
+    inFront = 0;
+  for (let i = 0; i < n; i++) {
+    const z = eyeV[3 * i + 2];
+    if (!(z > near)) {
+      bounded = false;
+      continue;
+    }
+    inFront++;
+    const xp = (eyeV[3 * i] * H) / z,
+      yp = (eyeV[3 * i + 1] * H) / z; // (5.9)
+    const px = ox + xp * sc,
+      py = oy + yp * sc;
+    if (px < minX) minX = px;
+    if (px > maxX) maxX = px;
+    if (py < minY) minY = py;
+    if (py > maxY) maxY = py;
+  }
+  bounds.minX = minX;
+  bounds.minY = minY;
+  bounds.maxX = maxX;
+  bounds.maxY = maxY;
+  bounds.bounded = bounded;
+  bounds.inFront = inFront;
+}
+
+/** The visible faces through the program (win and codes filled for this frame); returns the painted pixels. */
+function drawFaces(
+  fb: Framebuffer,
+  faces: Uint32Array,
+  m: number,
+  vis: Uint8Array,
+  program: ShaderProgram,
+  raster: TriangleRasterizer,
+  meshRaster: MeshRasterizer,
+  state: RasterState,
+  proj: EyeToWindow,
+): number {
   const stride = 3 + program.varyings;
-  const faces = body.faces,
-    wx = win.X;
+  const wx = win.X,
+    wy = win.Y,
+    code = codes,
+    eye = eyeV;
   const perVertex = program.perVertex; // (after begin: a program may replace its arrays there)
+  let pixels = 0;
   for (let f = 0; f < m; f++) {
     if (!vis[f]) continue; // a rear face: removed before any work
-    drawn++;
     const a = faces[3 * f],
       b = faces[3 * f + 1],
       c = faces[3 * f + 2];
-    const ca = codes[a],
-      cb = codes[b],
-      cc = codes[c];
+    const ca = code[a],
+      cb = code[b],
+      cc = code[c];
     if (ca & cb & cc & 31) continue; // wholly outside one clip plane: nothing to draw
     if ((ca | cb | cc) === 0) {
       // The quick exit of a face that covers no pixel centre (the rasterizer's bounding box, in
@@ -257,6 +298,12 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
       const lo = X0 < X1 ? (X0 < X2 ? X0 : X2) : X1 < X2 ? X1 : X2,
         hi = X0 > X1 ? (X0 > X2 ? X0 : X2) : X1 > X2 ? X1 : X2;
       if (Math.ceil((lo - HALF) * INV_S) > Math.floor((hi - HALF) * INV_S)) continue;
+      const Y0 = wy[a],
+        Y1 = wy[b],
+        Y2 = wy[c];
+      const bottom = Y0 < Y1 ? (Y0 < Y2 ? Y0 : Y2) : Y1 < Y2 ? Y1 : Y2,
+        top = Y0 > Y1 ? (Y0 > Y2 ? Y0 : Y2) : Y1 > Y2 ? Y1 : Y2;
+      if (Math.ceil((bottom - HALF) * INV_S) > Math.floor((top - HALF) * INV_S)) continue;
       program.face(f);
       pixels += meshRaster(fb, win, a, b, c, perVertex, program, f, state);
       continue;
@@ -265,14 +312,14 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
     program.face(f);
     for (let k = 0; k < 3; k++) {
       const v = faces[3 * f + k];
-      eyeTri[k * stride] = eyeV[3 * v];
-      eyeTri[k * stride + 1] = eyeV[3 * v + 1];
-      eyeTri[k * stride + 2] = eyeV[3 * v + 2];
+      eyeTri[k * stride] = eye[3 * v];
+      eyeTri[k * stride + 1] = eye[3 * v + 1];
+      eyeTri[k * stride + 2] = eye[3 * v + 2];
       program.vertex(v, eyeTri, k * stride + 3);
     }
     pixels += drawEyeTriangle(fb, eyeTri, proj, program, f, state, raster);
   }
-  return { ...base, drawn, pixels };
+  return pixels;
 }
 
 function clearDepthRect(fb: Framebuffer, r: PixelRect): void {
@@ -281,4 +328,14 @@ function clearDepthRect(fb: Framebuffer, r: PixelRect): void {
     const s = fb.rowStart(y);
     fb.depth.fill(Infinity, s + r.x0, s + r.x1 + 1);
   }
+}
+
+// Each of the frame's loops over vertices or faces runs once per frame, so V8 compiles it by
+// on-stack replacement, in the middle of the loop; code after the loop that has never run then has
+// no type feedback, and the compiled code was thrown away at that point at every frame (seen with
+// --trace-deopt). One run of each over nothing, here, gives that code its feedback first.
+{
+  const none = new Float64Array(0);
+  projectedBounds(none, 0, 1, 0.01, makeViewport(1, 1, 1));
+  backFacesShared(new Uint32Array(0), none, none, none, [0, 0, 0], 1, 'angle', new Uint8Array(0), none);
 }
