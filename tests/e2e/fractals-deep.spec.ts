@@ -83,3 +83,15 @@ test('a heavy view (2048² at m = 20 000 on both views) leaves the page answerin
   await expect(mandel(page)).toHaveAttribute('data-state', 'rendering');
   await expect(page.locator('.fractal-panel[data-kind="julia"]')).toHaveAttribute('data-state', 'rendering');
 });
+
+test("picking Julia's c on a deep view takes the pixel's exact point", async ({ page }) => {
+  await page.goto('#/fractals?mre=0&mim=1&mw=1e-30&mm=300&meps=2&msize=160x160&jm=40&jsize=100x100');
+  await expect(mandel(page)).toHaveAttribute('data-state', 'done', { timeout: 60_000 });
+  const box = (await canvas(page).boundingBox())!;
+  // pixel (40, 120): u = 0 − W/2 + 40·W/160 = −2.5e-31, v = 1 − W/2 + 120·W/160 = 1 + 2.5e-31
+  await page.mouse.click(box.x + 40.5, box.y + box.height - 120.5);
+  await expect.poll(() => decodeURIComponent(page.url())).toContain('cim=1.00000000000000000000000000000025');
+  expect(decodeURIComponent(page.url())).toContain('cre=-2.5e-31');
+  await expect(page.locator('#c-im')).toHaveValue('1');
+  await expect(page.locator('.fractal-panel[data-kind="julia"]')).toHaveAttribute('data-state', 'done');
+});
