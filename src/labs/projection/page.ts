@@ -15,6 +15,7 @@ import { ProjectionReadout } from './readouts.ts';
 import { isObjText, readSceneFile, saveScene } from './scene-file.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { projectionCode } from './code.ts';
+import { projectionSteps } from './steps.ts';
 import './projection.css';
 
 export { schema } from './params.ts';
@@ -30,6 +31,7 @@ const page = definePage(schema, (kit) => {
   const readout = new ProjectionReadout();
   const message = h('div', { id: 'proj-message' });
   const say = notices(message);
+  const steps = projectionSteps(kit, picture); // the T1 … T5, P walk (steps.ts)
 
   let raw: Body | null = null; // as loaded (turned by the up axis)
   let shown: { raw: Body | null; norm: boolean; body: Body | null } = { raw, norm: p.norm, body: null }; // as drawn (normalised when p.norm)
@@ -102,7 +104,14 @@ const page = definePage(schema, (kit) => {
       readout.eyeWarning,
       readout.alphaNote,
     ),
-    h('section', { class: 'panel views' }, h('div', { class: 'row' }, picture.view.element, picture.glBox), readout.compare),
+    h(
+      'section',
+      { class: 'panel views' },
+      steps.st.el,
+      h('div', { class: 'row' }, picture.view.element, picture.glBox, steps.mats),
+      steps.legend,
+      readout.compare,
+    ),
     h('section', { class: 'panel' }, h('h2', { text: 'T1 … T5, T and P' }), readout.mats),
     h('section', { class: 'panel' }, h('h2', { text: 'Projected vertices' }), readout.table),
   );
@@ -124,6 +133,7 @@ const page = definePage(schema, (kit) => {
     const drawn = picture.draw(p, body);
     say('view', drawn.ok ? null : `Cannot build T: ${drawn.error}. Move the eye away from the gaze.`);
     readout.show(drawn, p.eye, p.gaze, body);
+    steps.drawn(drawn, p.eye, p.gaze);
   });
   yourCode(kit, projectionCode(kit, current));
   void source.sync();

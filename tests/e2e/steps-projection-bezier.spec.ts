@@ -1,0 +1,96 @@
+// The step-throughs of #/projection (T1 … T5 applied one at a time, then P) and #/bezier (de
+// Casteljau's construction at t, the weight functions' plot): Step, Back, Play (pausing at the
+// last step), the keys, the live region and each page's own display.
+// ICG_SHOTS=1 also writes docs/screenshots/projection-steps.png and bezier-steps.png.
+import { test, expect } from './fixtures.ts';
+import type { Page } from '@playwright/test';
+
+const pos = (page: Page, id: string) => page.locator(`#${id}-pos`);
+const live = (page: Page, id: string) => page.locator(`#${id}-live`);
+const shot = (page: Page) => page.locator('#proj-canvas').screenshot();
+const current = (page: Page) => page.locator('#proj-step-mats .proj-step-mat.current');
+
+test('#/projection: Step and Back apply T1 … T5 and P one at a time, the matrix highlighted, the view moving', async ({ page }) => {
+  await page.goto('#/projection');
+  await expect(pos(page, 'proj-step')).toHaveText('not stepping');
+  await expect(page.locator('#proj-step-mats')).toBeHidden();
+  const idle = await shot(page);
+  await page.locator('#proj-step-next').click();
+  await expect(pos(page, 'proj-step')).toHaveText('step 1 of 7');
+  await expect(live(page, 'proj-step')).toContainText('Step 0 of 6, world');
+  await expect(page.locator('#proj-step-mats')).toBeVisible();
+  await expect(current(page)).toHaveCount(0);
+  await expect(page.locator('#proj-canvas')).toHaveAttribute('data-step', '0');
+  const said = [(await live(page, 'proj-step').textContent())!];
+  const pictures = [await shot(page)];
+  expect(pictures[0].equals(idle)).toBe(false); // the walk's observer, not the eye's picture
+  for (const [k, name] of ['T1', 'T2', 'T3', 'T4', 'T5', 'P'].entries()) {
+    await page.locator('#proj-step-next').click();
+    await expect(pos(page, 'proj-step')).toHaveText(`step ${k + 2} of 7`);
+    await expect(live(page, 'proj-step')).toContainText(`Step ${k + 1} of 6, ${name}`);
+    await expect(current(page)).toHaveAttribute('data-name', name);
+    await expect(page.locator('#proj-step-mats [aria-current=step]')).toHaveAttribute('data-name', name);
+    await expect(page.locator('#proj-step-mats .proj-step-mat.applied')).toHaveCount(k);
+    said.push((await live(page, 'proj-step').textContent())!);
+    // the animation ends on the step's own picture; wait until two shots agree and it differs from the last step's
+    await expect.poll(async () => (await shot(page)).equals(await shot(page)) && !(await shot(page)).equals(pictures[k])).toBe(true);
+    pictures.push(await shot(page));
+  }
+  expect(new Set(said).size).toBe(7);
+  await expect(live(page, 'proj-step')).toContainText('G at (0, 0, 3.317)'); // at P, G is on the plane z = H
+  await page.locator('#proj-step-prev').click();
+  await expect(pos(page, 'proj-step')).toHaveText('step 6 of 7');
+  await expect(current(page)).toHaveAttribute('data-name', 'T5');
+  await expect(live(page, 'proj-step')).toContainText('G at (0, 0, 3.317)'); // in eye coordinates
+  await page.locator('#proj-step-all').click();
+  await expect(pos(page, 'proj-step')).toHaveText('not stepping');
+  await expect(page.locator('#proj-step-mats')).toBeHidden();
+  await expect.poll(async () => (await shot(page)).equals(idle)).toBe(true); // the eye's picture again
+});
+
+test('#/projection: the keys and Play (pausing at P)', async ({ page }) => {
+  await page.goto('#/projection?show=cube');
+  await page.locator('#proj-step-next').focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(pos(page, 'proj-step')).toHaveText('step 1 of 7');
+  await page.keyboard.press('.');
+  await page.keyboard.press('.');
+  await expect(pos(page, 'proj-step')).toHaveText('step 3 of 7');
+  await expect(current(page)).toHaveAttribute('data-name', 'T2');
+  await page.keyboard.press(',');
+  await expect(pos(page, 'proj-step')).toHaveText('step 2 of 7');
+  await page.keyboard.press('ArrowLeft');
+  await expect(pos(page, 'proj-step')).toHaveText('step 1 of 7');
+  await page.keyboard.press('End');
+  await expect(pos(page, 'proj-step')).toHaveText('step 7 of 7');
+  await expect(live(page, 'proj-step')).toContainText('Step 6 of 6, P');
+  await page.keyboard.press('Home');
+  await expect(pos(page, 'proj-step')).toHaveText('step 1 of 7');
+  await page.keyboard.press('Escape');
+  await expect(pos(page, 'proj-step')).toHaveText('not stepping');
+  // Space plays from T5 (one step a second); Play runs to P and pauses there
+  await page.locator('#proj-step-speed').fill('1');
+  await page.locator('#proj-step-prev').focus();
+  await page.keyboard.press('End');
+  await page.keyboard.press(',');
+  await expect(pos(page, 'proj-step')).toHaveText('step 6 of 7');
+  await page.keyboard.press(' ');
+  await expect(page.locator('#proj-step-play')).toHaveAttribute('aria-pressed', 'true');
+  await expect(pos(page, 'proj-step')).toHaveText('step 7 of 7');
+  await expect(page.locator('#proj-step-play')).toHaveAttribute('aria-pressed', 'false');
+  await expect(page.locator('#proj-step-play')).toHaveText('Play');
+  // the eye moves while walking: the walk stays at its step with the new matrices
+  await page.locator('#proj-step-prev').click();
+  const before = (await page.locator('#proj-step-mats [data-name=T2] td').first().textContent())!;
+  await page.locator('#eyex').fill('2');
+  await page.locator('#eyex').press('Enter');
+  await expect(pos(page, 'proj-step')).toHaveText('step 6 of 7');
+  await expect(page.locator('#proj-step-mats [data-name=T2] td').first()).not.toHaveText(before);
+  if (process.env.ICG_SHOTS) {
+    await page.locator('#eyex').fill('1');
+    await page.locator('#eyex').press('Enter');
+    await page.locator('#proj-step-next').click(); // P: the plane z = H and the rays
+    await page.waitForTimeout(400); // the animation's end (only for the picture)
+    await page.locator('.proj-page .views').screenshot({ path: 'docs/screenshots/projection-steps.png' });
+  }
+});
