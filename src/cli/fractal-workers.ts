@@ -7,7 +7,8 @@ import { Worker } from 'node:worker_threads';
 import { availableParallelism } from 'node:os';
 import { handleRequest, placeTile, TileScheduler, type TileResult, type TileWorker } from '../fractal/tiles.ts';
 import { renderFast } from '../fractal/escape.ts';
-import { example, type FractalView } from '../fractal/view.ts';
+import type { FractalView } from '../fractal/view.ts';
+import { warmUpKernel } from '../fractal/warm-up.ts';
 
 /** Below this much work at worst (pixels × m) one thread is quicker than starting workers. */
 export const THREADS_MIN_WORK = 2e7;
@@ -30,7 +31,7 @@ function startWorker(): Worker {
   const entry = new URL('./fractal-worker.ts', here).href;
   const tsx = import.meta.resolve('tsx/esm/api');
   const boot = `import { register } from ${JSON.stringify(tsx)}; register(); await import(${JSON.stringify(entry)});`;
-  return new Worker(new URL('data:text/javascript,' + encodeURIComponent(boot)));
+  return new Worker(new URL(DATA_JS + encodeURIComponent(boot))); // a data: URL of the two lines above, not a file
 }
 
 function threadWorker(onError: (e: Error) => void): TileWorker {
@@ -68,22 +69,11 @@ function mainThreadWorker(): TileWorker {
 }
 
 /**
- * A tiny render of both sets through every path of the kernel (the skip, mirrored rows, cycles,
- * escapes): V8 then compiles the kernel with complete type feedback, instead of compiling it early
- * in the big render and throwing the code away each time a path runs for the first time (a third
- * of a cold 1920×1080 frame at eps = 2). Costs well under a millisecond; the counts are not used.
- */
-export function warmUpKernel(): void {
-  for (const kind of ['mandelbrot', 'julia'] as const) {
-    const v = { ...example(kind), eps: 2, m: 200, width: 48, height: 27 };
-    handleRequest({ type: 'render', job: 0, id: 0, view: v, tile: { x: 0, y: 0, w: v.width, h: v.height }, step: 1, smooth: false });
-  }
-}
-
-/**
  * The counts of a view (row-major, top row first: exactly renderFast's), on `threads` threads: the
  * main thread and threads − 1 workers. One thread, or a small view, renders on the main thread.
  */
+const DATA_JS = 'data:text/javascript,';
+
 export async function renderOnThreads(v: FractalView, threads = threadCount()): Promise<Uint32Array> {
   if (v.width * v.height * v.m >= THREADS_MIN_WORK) warmUpKernel();
   if (threads <= 1 || v.width * v.height * v.m < THREADS_MIN_WORK) return renderFast(v);
