@@ -1,10 +1,10 @@
 // One explorable fractal view: a CanvasView filled tile by tile from Web Workers (coarse pass
 // first, cancelled when the view changes), wheel zoom about the cursor, drag to pan, shift-drag a
 // rectangle to zoom into it, click to pick a point. Pure view arithmetic lives in src/fractal/view.ts;
-// the gestures are in panel-gestures.ts, the workers in workers.ts.
-// Past float64 (issue 14) the view is a deep one (exact centre and width, exact.ts): the gestures
-// move it in decimals, a worker computes its reference orbit once, and the tile workers render it
-// by perturbation; the switch is seamless both ways.
+// the gestures are in panel-gestures.ts, the workers in workers.ts, the presenting of tiles in
+// panel-present.ts. Past float64 (issue 14) the view is a deep one (exact centre and width): the
+// gestures move it in decimals (panel-deep.ts), a worker computes its reference orbit once, and the
+// tile workers render it by perturbation; the switch is seamless both ways.
 import {
   TileScheduler,
   placeTile,
@@ -13,36 +13,20 @@ import {
   colorizeSmooth,
   float64Exhausted,
   viewProblem,
-  zoomAbout,
-  panBy,
-  zoomToRect,
   type FractalView,
   type PaletteName,
-  type Tile,
 } from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { drawKeyboardCursor } from '../../ui/canvas-keys.ts';
 import { h } from '../../ui/dom.ts';
-import { listenGestures, type GestureOp, type PanelGestures, type ViewChange, type ViewState } from './panel-gestures.ts';
+import { listenGestures, type GestureOp, type PanelGestures, type ViewChange } from './panel-gestures.ts';
 import { webWorker, workerCount, referenceWorker, type ReferenceWorker } from './workers.ts';
-import {
-  exactOfFloat,
-  zoomAboutExact,
-  panByExact,
-  zoomToRectExact,
-  approxFloat,
-  widthText,
-  isDeep,
-  deepBits,
-  type DeepView,
-} from './exact.ts';
-import { pixelCenter } from '../../fractal/deep/index.ts';
+import { TilePresenter } from './panel-present.ts';
+import { gestureView, referenceStatus, deepDoneStatus } from './panel-deep.ts';
+import { pixelCenter, type DeepReference, type DeepView } from '../../fractal/deep/index.ts';
 
 export type { ViewChange } from './panel-gestures.ts';
-
-/** Canvas pixels per millisecond between two presents (see markDirty). */
-const PIXELS_PER_MS = 65536;
 
 export interface PanelOptions {
   label: string;
@@ -74,14 +58,7 @@ export class FractalPanel {
   private pal: Uint32Array;
   private palName: PaletteName;
   private smooth: boolean;
-  private presentPending = 0;
-  /** The pixels as an ImageData over the framebuffer's own bytes (no copy per present). */
-  private image: ImageData | null = null;
-  /** Tiles placed since the last present (window coordinates, y up), or 'all'. */
-  private dirty: Tile[] = [];
-  /** Presents so far (the browser bench counts them per second). */
-  presents = 0;
-  private lastPresent = -Infinity;
+  private readonly presenter: TilePresenter;
   private readonly gestures: PanelGestures;
   /** 'rendering' | 'done' | 'invalid': e2e tests wait for 'done'. */
   state = 'rendering';
@@ -106,6 +83,10 @@ export class FractalPanel {
     this.cv.canvas.style.cursor = 'crosshair';
     this.cv.canvas.style.touchAction = 'none';
     this.cv.addOverlay((o) => this.drawOverlay(o));
+    this.presenter = new TilePresenter(
+      () => this.cv.canvas,
+      () => this.fb,
+    );
     this.scheduler = new TileScheduler(
       () =>
         webWorker((msg) => {
@@ -138,6 +119,11 @@ export class FractalPanel {
       onPick: (x0, y0, live) => this.opts.onPick?.(x0, y0, live),
       home: () => this.opts.home?.(),
     });
+  }
+
+  /** Presents so far (the browser bench counts them per second). */
+  get presents(): number {
+    return this.presenter.presents;
   }
 
   get current(): FractalView {
@@ -185,7 +171,7 @@ export class FractalPanel {
       this.fb = new Framebuffer(v.width, v.height).clear(0xff202020);
       this.counts = new Uint32Array(v.width * v.height);
       this.nu = new Float32Array(v.width * v.height);
-      this.dirty = [];
+      this.presenter.clear();
       this.cv.setFramebuffer(this.fb);
     }
     this.pal = palette(this.palName, v.m);
@@ -197,7 +183,7 @@ export class FractalPanel {
     else delete this.element.dataset.limit;
     if (deep) {
       // the reference orbit first (BigInt, in a worker), then the tiles by perturbation from it
-      this.status.textContent = `width ${widthText(deep)}: computing the reference orbit (${deepBits(deep)} bits)…`;
+      this.status.textContent = referenceStatus(deep);
       this.refWorker ??= referenceWorker();
       const want = { ...deep };
       this.scheduler.cancel();
@@ -209,10 +195,7 @@ export class FractalPanel {
     this.renderTiles(v, null);
   }
 
-  private renderTiles(
-    v: FractalView,
-    deep: { view: DeepView; ref: import('../../fractal/deep/index.ts').DeepReference; ms: number } | null,
-  ): void {
+  private renderTiles(v: FractalView, deep: { view: DeepView; ref: DeepReference; ms: number } | null): void {
     const tileFb = { w: 0, h: 0, color: new Uint32Array(0) };
     const smooth = this.smooth && !deep; // perturbation gives counts only
     this.scheduler.render(this.view, {
@@ -231,19 +214,15 @@ export class FractalPanel {
           placeTile(this.counts, v.width, v.height, tile, res.counts);
           if (res.smooth) placeTile(this.nu, v.width, v.height, tile, res.smooth);
         }
-        this.markDirty(tile);
+        this.presenter.markDirty(tile);
       },
       onDone: (s) => {
         this.doneCounts = this.counts;
-        this.presentNow(); // the finished image is on the canvas before the state says 'done'
+        this.presenter.presentNow(); // the finished image is on the canvas before the state says 'done'
         const it = s.iterations >= 1e6 ? `${(s.iterations / 1e6).toFixed(1)} M` : `${Math.round(s.iterations / 1e3)} k`;
         this.status.textContent = `${v.width}×${v.height} in ${Math.round(s.ms)} ms on ${this.scheduler.size} worker${this.scheduler.size > 1 ? 's' : ''} (${s.tiles} tiles, ${it} iterations of the procedure)`;
-        if (deep) {
-          const d = deep.view;
-          this.status.textContent =
-            `width ${widthText(d)}, past float64: perturbation from one reference orbit (${deep.ref.bits}-bit fixed point, ${deep.ref.length - 1} steps, ${Math.round(deep.ms)} ms), every pixel a float64 delta from it. ` +
-            this.status.textContent;
-        } else if (float64Exhausted(v)) {
+        if (deep) this.status.textContent = deepDoneStatus(deep.view, deep.ref, deep.ms) + this.status.textContent;
+        else if (float64Exhausted(v)) {
           this.status.textContent +=
             '. Beyond float64: neighbouring pixels here share a point, so the blocks are a precision limit, not the set.';
           this.status.classList.add('bad');
@@ -253,44 +232,6 @@ export class FractalPanel {
         this.opts.onRendered?.();
       },
     });
-  }
-
-  /**
-   * A tile was placed in the framebuffer: it goes to the canvas at the next animation frame, with
-   * the other tiles that came before it. A present copies only those tiles (putImageData of their
-   * rectangles from an ImageData over the framebuffer's bytes) and leaves the overlay alone: at
-   * 2048 × 2048 a whole-canvas copy and overlay clear per tile kept the main thread busy.
-   */
-  private markDirty(tile: Tile): void {
-    this.dirty.push(tile);
-    if (this.dirty.length > 32) this.dirty = [boundingTile(this.dirty)];
-    if (this.presentPending) return;
-    // a large canvas costs the compositor a copy of all of it per present: space those out
-    // (2048 × 2048: about 15 a second; 600 × 600: every frame)
-    const gap = (this.fb.width * this.fb.height) / PIXELS_PER_MS - (performance.now() - this.lastPresent);
-    const frame = () => (this.presentPending = requestAnimationFrame(() => this.presentNow()));
-    if (gap <= 0) frame();
-    else this.presentPending = -window.setTimeout(frame, gap);
-  }
-
-  private cancelPresent(): void {
-    if (this.presentPending > 0) cancelAnimationFrame(this.presentPending);
-    else if (this.presentPending < 0) clearTimeout(-this.presentPending);
-    this.presentPending = 0;
-  }
-
-  private presentNow(): void {
-    this.cancelPresent();
-    this.lastPresent = performance.now();
-    if (this.dirty.length === 0) return;
-    const { width, height } = this.fb;
-    if (!this.image || this.image.data !== this.fb.bytes) {
-      this.image = new ImageData(this.fb.bytes as Uint8ClampedArray<ArrayBuffer>, width, height);
-    }
-    const ctx = this.cv.canvas.getContext('2d')!;
-    for (const t of this.dirty) ctx.putImageData(this.image, 0, 0, t.x, height - t.y - t.h, t.w, t.h);
-    this.dirty = [];
-    this.presents++;
   }
 
   private drawOverlay(o: CanvasRenderingContext2D): void {
@@ -314,58 +255,19 @@ export class FractalPanel {
     this.cv.drawOverlay();
   }
 
-  /**
-   * A gesture's new view: in float64 while it is exact there (the same arithmetic as before deep
-   * views), in exact decimals past it (and from a deep view), back to float64 when zoomed out again.
-   */
+  /** A gesture's new view (panel-deep.ts), handed to onView. */
   private propose(op: GestureOp, how: ViewChange, commit: boolean): void {
-    const from: ViewState = op.op === 'pan' || op.op === 'restore' ? op.from : { float: this.view, deep: this.deep };
-    if (op.op === 'restore') return this.opts.onView(from.float, from.deep, how, commit);
+    if (op.op === 'restore') return this.opts.onView(op.from.float, op.from.deep, how, commit);
     if (op.op === 'home') return this.opts.onView(op.view, null, how, commit);
-    if (!from.deep) {
-      const v =
-        op.op === 'zoom'
-          ? zoomAbout(from.float, op.fx, op.fy, op.factor)
-          : op.op === 'pan'
-            ? panBy(from.float, op.dx, op.dy)
-            : zoomToRect(from.float, op.r[0], op.r[1], op.r[2], op.r[3]);
-      if (!v) return;
-      if (!(Math.max(v.uMax - v.uMin, v.vMax - v.vMin) <= 1e6)) return; // zoomed far out: nothing more to see
-      if (!float64Exhausted(v)) return this.opts.onView(v, null, how, commit);
-    }
-    // past float64: the same gesture in exact decimals
-    const d0 = from.deep ?? exactOfFloat(from.float);
-    const d =
-      op.op === 'zoom'
-        ? zoomAboutExact(d0, op.fx, op.fy, op.factor)
-        : op.op === 'pan'
-          ? panByExact(d0, op.dx, op.dy)
-          : zoomToRectExact(d0, op.r[0], op.r[1], op.r[2], op.r[3]);
-    if (!d) return;
-    if (isDeep(d)) this.opts.onView(approxFloat(d), d, how, commit);
-    else this.opts.onView(approxFloat(d), null, how, commit); // zoomed out of the deep: float64 again
+    const next = gestureView(op, op.op === 'pan' ? op.from : { float: this.view, deep: this.deep });
+    if (next) this.opts.onView(next.float, next.deep, how, commit);
   }
 
   dispose(): void {
-    this.dirty = [];
+    this.presenter.clear();
     this.gestures.dispose();
-    this.cancelPresent();
+    this.presenter.cancel();
     this.scheduler.dispose();
     this.refWorker?.dispose();
   }
-}
-
-/** The smallest tile holding all of them. */
-function boundingTile(tiles: Tile[]): Tile {
-  let x0 = Infinity,
-    y0 = Infinity,
-    x1 = -Infinity,
-    y1 = -Infinity;
-  for (const t of tiles) {
-    x0 = Math.min(x0, t.x);
-    y0 = Math.min(y0, t.y);
-    x1 = Math.max(x1, t.x + t.w);
-    y1 = Math.max(y1, t.y + t.h);
-  }
-  return { x: x0, y: y0, w: x1 - x0, h: y1 - y0 };
 }

@@ -1,0 +1,44 @@
+// A panel's views past float64 (issue 14): a gesture's new view — in float64 while it is exact
+// there (the same arithmetic as before deep views), in exact decimals past it (and from a deep view,
+// the core's deep/explore.ts), back to float64 when zoomed out again — and the deep status lines.
+// DOM-free.
+import { float64Exhausted, zoomAbout, panBy, zoomToRect } from '../../fractal/index.ts';
+import { deepZoomAbout, deepPanBy, deepZoomToRect, deepFromFloatView } from '../../fractal/deep/explore.ts';
+import type { DeepReference } from '../../fractal/deep/index.ts';
+import type { GestureOp, ViewState } from './panel-gestures.ts';
+import { approxFloat, widthText, isDeep, deepBits, type DeepView } from './exact.ts';
+
+/** The view a zoom, pan or rectangle gesture leads to from `from`; null when there is none (degenerate, or zoomed far out). */
+export function gestureView(op: Exclude<GestureOp, { op: 'home' } | { op: 'restore' }>, from: ViewState): ViewState | null {
+  if (!from.deep) {
+    const v =
+      op.op === 'zoom'
+        ? zoomAbout(from.float, op.fx, op.fy, op.factor)
+        : op.op === 'pan'
+          ? panBy(from.float, op.dx, op.dy)
+          : zoomToRect(from.float, op.r[0], op.r[1], op.r[2], op.r[3]);
+    if (!v) return null;
+    if (!(Math.max(v.uMax - v.uMin, v.vMax - v.vMin) <= 1e6)) return null; // zoomed far out: nothing more to see
+    if (!float64Exhausted(v)) return { float: v, deep: null };
+  }
+  // past float64: the same gesture in exact decimals
+  const d0 = from.deep ?? deepFromFloatView(from.float);
+  const d =
+    op.op === 'zoom'
+      ? deepZoomAbout(d0, op.fx, op.fy, op.factor)
+      : op.op === 'pan'
+        ? deepPanBy(d0, op.dx, op.dy)
+        : deepZoomToRect(d0, op.r[0], op.r[1], op.r[2], op.r[3]);
+  if (!d) return null;
+  return { float: approxFloat(d), deep: isDeep(d) ? d : null }; // not deep: zoomed out of the deep, float64 again
+}
+
+/** The status while the reference orbit is computed. */
+export function referenceStatus(deep: DeepView): string {
+  return `width ${widthText(deep)}: computing the reference orbit (${deepBits(deep)} bits)…`;
+}
+
+/** The start of the status of a finished deep view. */
+export function deepDoneStatus(d: DeepView, ref: DeepReference, ms: number): string {
+  return `width ${widthText(d)}, past float64: perturbation from one reference orbit (${ref.bits}-bit fixed point, ${ref.length - 1} steps, ${Math.round(ms)} ms), every pixel a float64 delta from it. `;
+}
