@@ -94,3 +94,94 @@ test('#/projection: the keys and Play (pausing at P)', async ({ page }) => {
     await page.locator('.proj-page .views').screenshot({ path: 'docs/screenshots/projection-steps.png' });
   }
 });
+
+// four control points; at t = 0.5: level 1 (−4, 0, 1) (0, 4, 2) (4, 0, 1), level 2 (−2, 2, 1.5) (2, 2, 1.5), p(t) = (0, 2, 1.5)
+const CUBIC = '#/bezier?pts=-4,-4,0;-4,4,2;4,4,2;4,-4,0&t=0.5';
+const top = (page: Page) => page.locator('#top-view').screenshot();
+
+test("#/bezier: Step and Back walk de Casteljau's levels at t; the views draw them; t moves the construction", async ({ page }) => {
+  await page.goto(CUBIC);
+  await expect(pos(page, 'casteljau-step')).toHaveText('not stepping');
+  const idle = await top(page);
+  await page.locator('#casteljau-step-next').click();
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 1 of 4');
+  await expect(live(page, 'casteljau-step')).toContainText('Level 0 of 3 at t = 0.5: the control polygon, 4 points.');
+  await page.locator('#casteljau-step-next').click();
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 2 of 4');
+  await expect(live(page, 'casteljau-step')).toContainText('Level 1 of 3 at t = 0.5: 3 points');
+  await expect(live(page, 'casteljau-step')).toContainText('(-4, 0, 1) (0, 4, 2) (4, 0, 1)');
+  const level1 = await top(page);
+  expect(level1.equals(idle)).toBe(false);
+  await page.locator('#casteljau-step-next').click();
+  await expect(live(page, 'casteljau-step')).toContainText('(-2, 2, 1.5) (2, 2, 1.5)');
+  await page.locator('#casteljau-step-next').click();
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 4 of 4');
+  await expect(live(page, 'casteljau-step')).toContainText("Level 3 of 3 at t = 0.5: the curve's point p(t) = (0, 2, 1.5).");
+  await expect(page.locator('#casteljau-now')).toContainText('p(t) = (0, 2, 1.5)');
+  const last = await top(page);
+  expect(last.equals(level1)).toBe(false);
+  await page.locator('#casteljau-step-prev').click();
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 3 of 4');
+  // dragging t moves the construction: the walk stays at its level
+  await page.locator('#t').fill('0.25');
+  await expect(page.locator('#casteljau-now')).toContainText('Level 2 of 3 at t = 0.25');
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 3 of 4');
+  await page.locator('#casteljau-step-all').click();
+  await expect(pos(page, 'casteljau-step')).toHaveText('not stepping');
+  await expect(page.locator('#casteljau-now')).toBeHidden();
+});
+
+test('#/bezier: the weight functions plot follows t and the degree, each curve named', async ({ page }) => {
+  await page.goto(CUBIC);
+  await expect(page.locator('#bernstein-plot')).toBeVisible();
+  await expect(page.locator('#weights-plot')).toBeVisible();
+  await expect(page.locator('#weights-caption')).toContainText(
+    'At t = 0.500: b0,3 = 0.125, b1,3 = 0.375, b2,3 = 0.375, b3,3 = 0.125; f0,3 = 1.000, f1,3 = 0.875, f2,3 = 0.500, f3,3 = 0.125.',
+  );
+  const before = await page.locator('#bernstein-plot').screenshot();
+  await page.locator('#t').fill('0.25');
+  await expect(page.locator('#bernstein-plot')).toHaveAttribute('data-t', '0.25');
+  await expect(page.locator('#weights-caption')).toContainText('b0,3 = 0.422');
+  await expect(page.locator('#weights-caption')).toContainText('f1,3 = 0.578');
+  expect((await page.locator('#bernstein-plot').screenshot()).equals(before)).toBe(false); // the t marker moved
+  await page.goto('#/bezier?pts=-4,-4,0;-4,4,2;4,-4,0&t=0.5');
+  await expect(page.locator('#bernstein-plot')).toHaveAttribute('data-n', '2');
+  await expect(page.locator('#weights-caption')).toContainText('b0,2 = 0.250, b1,2 = 0.500, b2,2 = 0.250');
+});
+
+test('#/bezier: the keys and Play (pausing at p(t))', async ({ page }) => {
+  await page.goto(CUBIC);
+  await page.locator('#casteljau-step-next').focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 1 of 4');
+  await page.keyboard.press('.');
+  await page.keyboard.press('.');
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 3 of 4');
+  await page.keyboard.press(',');
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 2 of 4');
+  await page.keyboard.press('ArrowLeft');
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 1 of 4');
+  await page.keyboard.press('End');
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 4 of 4');
+  await page.keyboard.press('Home');
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 1 of 4');
+  await page.keyboard.press('Escape');
+  await expect(pos(page, 'casteljau-step')).toHaveText('not stepping');
+  // Space plays from level 2 of 3 (one level a second) and pauses at p(t)
+  await page.locator('#casteljau-step-speed').fill('1');
+  await page.locator('#casteljau-step-prev').focus();
+  await page.keyboard.press('End');
+  await page.keyboard.press(',');
+  await page.keyboard.press(' ');
+  await expect(page.locator('#casteljau-step-play')).toHaveAttribute('aria-pressed', 'true');
+  await expect(pos(page, 'casteljau-step')).toHaveText('level 4 of 4');
+  await expect(page.locator('#casteljau-step-play')).toHaveAttribute('aria-pressed', 'false');
+  await expect(live(page, 'casteljau-step')).toContainText('p(t) = (0, 2, 1.5)');
+  if (process.env.ICG_SHOTS) {
+    await page.setViewportSize({ width: 1280, height: 1500 }); // the whole section below the sticky header
+    await page.goto('#/bezier?t=0.4');
+    await page.locator('#casteljau-step-next').click();
+    for (let k = 0; k < 5; k++) await page.locator('#casteljau-step-next').click();
+    await page.locator('#editor').screenshot({ path: 'docs/screenshots/bezier-steps.png' });
+  }
+});

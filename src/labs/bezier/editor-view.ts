@@ -45,6 +45,8 @@ const C_CURVE = rgba(36, 88, 198);
 export class EditorView {
   readonly view: CanvasView;
   readonly element: HTMLElement;
+  /** More drawing on the overlay under the handles (steps.ts: de Casteljau's levels); `css` maps a world point to CSS pixels. */
+  extraOverlay: ((ctx: CanvasRenderingContext2D, css: (p: ArrayLike<number>) => [number, number]) => void) | null = null;
   private fb: Framebuffer;
   private scene: EditorScene | null = null;
   private readonly drag: Drag<number>;
@@ -251,6 +253,7 @@ export class EditorView {
       );
       ctx.restore();
     }
+    this.extraOverlay?.(ctx, (q) => css(q));
     ctx.font = '11px system-ui, sans-serif';
     for (let i = 0; i < s.points.length / 3; i++) {
       const [x, y] = css(s.points, i * 3);

@@ -18,6 +18,7 @@ import { Flight } from './flight.ts';
 import { flightPanel, type FlightPanel } from './flight-panel.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { bezierCode } from './code.ts';
+import { bezierSteps } from './steps.ts';
 import './bezier.css';
 
 export { schema };
@@ -35,6 +36,8 @@ const page = definePage(schema, async (kit) => {
   const points = pointsPanel(kit, ed);
   const flying = flightPanel(kit, flight, () => ed.touch());
   const editor = editorSection(kit, views, points);
+  const steps = bezierSteps(kit, [views.top, views.side]); // de Casteljau at t and the weights' plot (steps.ts)
+  editor.element.append(steps.element);
 
   kit.root.append(
     h('h1', { text: 'Lab 6: Bezier curves and a camera flight' }),
@@ -42,7 +45,11 @@ const page = definePage(schema, async (kit) => {
     h('div', { class: 'bezier-row' }, editor.element, flying.element),
     points.element,
   );
-  kit.draw(frame(kit, model, ed, views, points, flight, flying, editor.readouts));
+  const draw = frame(kit, model, ed, views, points, flight, flying, editor.readouts);
+  kit.draw(() => {
+    draw();
+    steps.draw();
+  });
   kit.onLink(() => {
     ed.linked();
     flight.linked();

@@ -1,0 +1,106 @@
+// Lab 6's step-through (issue 15): de Casteljau's construction at the page's t, one level per
+// step. Step 0 is the control polygon (level 0), step j the n + 1 − j points (1 − t)·P_i + t·P_i+1
+// of level j (src/geometry/casteljau.ts), the last step the one point p(t). Every level so far is
+// drawn on both editor views; moving t (the flight's slider, the keys) moves the construction with
+// it. Beside it the weight functions' plot (weights-plot.ts), always shown.
+import { casteljauLevels, type Point3 } from '../../geometry/casteljau.ts';
+import { formatNumber } from '../../math/common.ts';
+import { h } from '../../ui/dom.ts';
+import { stepThrough, type StepThrough } from '../../app/step-through.ts';
+import type { EditorView } from './editor-view.ts';
+import { weightsPlot } from './weights-plot.ts';
+import type { BezierKit } from './params.ts';
+import './steps.css';
+
+/** The colours of levels 1, 2, … (cycled); level 0 is the control polygon as the views draw it. */
+export const LEVEL_COLORS = ['#e07000', '#1b8f3a', '#8a3cc8', '#c0306a', '#00879a', '#7a6a00'];
+
+export interface BezierSteps {
+  st: StepThrough;
+  element: HTMLElement;
+  /** After each frame: the construction at the current t on the views, the plot, the controls. */
+  draw(): void;
+}
+
+export function bezierSteps(kit: BezierKit, views: EditorView[]): BezierSteps {
+  const p = kit.p;
+  const now = h('p', { id: 'casteljau-now', class: 'mono casteljau-now' });
+  const plot = weightsPlot();
+  let levels: Point3[][] = [];
+  let seen = '';
+  const compute = () => (levels = p.pts.length ? casteljauLevels(p.pts, p.t) : []);
+  const st = stepThrough(kit, {
+    id: 'casteljau-step',
+    label: 'de Casteljau at t',
+    unit: 'level',
+    titles: { prev: 'previous level', next: 'next level (starts at the control polygon)', all: 'the curve only (leave the walk)' },
+    count: () => p.pts.length,
+    show: (i) => {
+      compute();
+      paint(i);
+      return { sentence: sentence(i) };
+    },
+  });
+  const fmt = (q: readonly number[]) => `(${q.map((x) => formatNumber(x, 4)).join(', ')})`;
+  function sentence(i: number): string {
+    if (i < 0 || !levels.length) return 'not stepping: the curve only';
+    const n = levels.length - 1,
+      t = formatNumber(p.t, 4);
+    if (i === 0) return `Level 0 of ${n} at t = ${t}: the control polygon, ${n + 1} points.`;
+    const pts = levels[i];
+    if (i === n) return `Level ${n} of ${n} at t = ${t}: the curve's point p(t) = ${fmt(pts[0])}.`;
+    return `Level ${i} of ${n} at t = ${t}: ${pts.length} points (1 − t)·P_k + t·P_k+1 of level ${i - 1}: ${pts.map(fmt).join(' ')}.`;
+  }
+  function paint(i: number) {
+    const shown = i < 0 ? null : levels.slice(0, i + 1);
+    for (const v of views) {
+      v.extraOverlay = shown ? (ctx, css) => drawLevels(ctx, shown, css) : null;
+      v.view.drawOverlay();
+    }
+    now.textContent = i < 0 ? '' : sentence(i);
+    now.hidden = i < 0;
+    if (views[0]) views[0].view.canvas.dataset.level = i < 0 ? '' : String(i);
+  }
+  const element = h('div', { class: 'casteljau', id: 'casteljau' }, st.el, now, plot.element);
+  return {
+    st,
+    element,
+    draw() {
+      const key = `${p.t} ${JSON.stringify(p.pts)}`;
+      plot.draw(Math.max(0, p.pts.length - 1), p.t);
+      if (key === seen) return; // the views drew again: their overlay callback still draws the levels
+      seen = key;
+      compute();
+      const i = Math.min(st.index, levels.length - 1);
+      st.sync(i);
+      paint(i);
+    },
+  };
+}
+
+/** Levels 1 … of the construction: each a polyline with its points; the last level's one point large. */
+function drawLevels(ctx: CanvasRenderingContext2D, levels: readonly Point3[][], css: (p: ArrayLike<number>) => [number, number]): void {
+  ctx.save();
+  for (let j = 1; j < levels.length; j++) {
+    const color = LEVEL_COLORS[(j - 1) % LEVEL_COLORS.length];
+    const pts = levels[j].map((q) => css(q));
+    const final = levels[j].length === 1;
+    ctx.strokeStyle = color;
+    ctx.fillStyle = color;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    pts.forEach(([x, y], k) => (k ? ctx.lineTo(x, y) : ctx.moveTo(x, y)));
+    ctx.stroke();
+    for (const [x, y] of pts) {
+      ctx.beginPath();
+      ctx.arc(x, y, final ? 6 : 3.5, 0, Math.PI * 2);
+      ctx.fill();
+      if (final) {
+        ctx.strokeStyle = '#fff';
+        ctx.lineWidth = 2;
+        ctx.stroke();
+      }
+    }
+  }
+  ctx.restore();
+}
