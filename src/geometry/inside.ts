@@ -116,7 +116,7 @@ function side(v: Float64Array, a: number, b: number, px: number, py: number, pz:
 const GRAZE = 1e-9;
 
 /** Clean crossings of the ray p + t d (t > 0) with the faces, or −1 if it grazes an edge, a vertex or a face's plane. */
-function crossings(body: Body, ox: number, oy: number, oz: number, dx: number, dy: number, dz: number): number {
+function crossings(body: Body, ox: number, oy: number, oz: number, dx: number, dy: number, dz: number, hits?: RayCrossing[]): number {
   const v = body.vertices,
     F = body.faces;
   let n = 0;
@@ -157,6 +157,47 @@ function crossings(body: Body, ox: number, oy: number, oz: number, dx: number, d
     if (u < -GRAZE || w < -GRAZE || u + w > 1 + GRAZE) continue; // clearly misses
     if (u < GRAZE || w < GRAZE || u + w > 1 - GRAZE) return -1; // through an edge or a vertex
     n++;
+    hits?.push({ face: f, t, point: [ox + t * dx, oy + t * dy, oz + t * dz] });
   }
   return n;
+}
+
+/** One clean crossing of the parity ray: the face (from 0), the ray's parameter t (> 0) and the point V + t d. */
+export interface RayCrossing {
+  face: number;
+  t: number;
+  point: [number, number, number];
+}
+
+/** The parity test as pointInBody does it, for showing: the first clean ray and its crossings along it. */
+export interface ParityRay {
+  /** The ray's direction (one of the fixed directions, near unit length), null when V is on the surface or every ray grazed. */
+  direction: readonly [number, number, number] | null;
+  /** Directions thrown away before it because they grazed an edge, a vertex or a face's plane. */
+  grazed: number;
+  /** The clean crossings, nearest first. */
+  crossings: RayCrossing[];
+  /** pointInBody's verdict (for a body that is not closed, the majority of three rays). */
+  verdict: Verdict;
+}
+
+/** The ray of the parity test from p (section 4.8) and its crossings in order along it. */
+export function parityRay(body: Body, p: ArrayLike<number>): ParityRay {
+  const x = p[0],
+    y = p[1],
+    z = p[2];
+  const verdict = pointInBody(body, p).verdict;
+  const extent = Math.max(body.size[0], body.size[1], body.size[2]) || 1;
+  if (onSurface(body, x, y, z, 1e-9 * extent)) return { direction: null, grazed: 0, crossings: [], verdict };
+  let grazed = 0;
+  for (const d of DIRECTIONS) {
+    const hits: RayCrossing[] = [];
+    if (crossings(body, x, y, z, d[0], d[1], d[2], hits) < 0) {
+      grazed++;
+      continue;
+    }
+    hits.sort((a, b) => a.t - b.t);
+    return { direction: d, grazed, crossings: hits, verdict };
+  }
+  return { direction: null, grazed, crossings: [], verdict };
 }

@@ -20,6 +20,7 @@ import { renderPlanes } from './planes.ts';
 import { showVerdict, testPointFields } from './test-point.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { bodyCode } from './code.ts';
+import { bodySteps } from './steps.ts';
 import './body.css';
 
 const SIZE = 420;
@@ -70,6 +71,7 @@ const page = definePage(schema, (kit) => {
   const facts = h('div', { id: 'body-facts' });
   const verdict = h('p', { class: 'result verdict', id: 'body-verdict' });
   const tableBox = h('div', { id: 'planes' });
+  const steps = bodySteps(kit, view); // 4.12 plane by plane, or the parity ray's crossings (steps.ts)
 
   const bodySel = h('select', { 'aria-label': 'body', id: 'body-select', onchange: () => source.choose(bodySel.value) });
   for (const n of BODY_NAMES) bodySel.append(h('option', { value: n, text: n }));
@@ -135,7 +137,14 @@ const page = definePage(schema, (kit) => {
       'div',
       { class: 'grow' },
       h('section', { class: 'panel' }, status, facts),
-      h('section', { class: 'panel' }, h('h2', { text: 'Test point V' }), h('div', {}, ...fields.map((f) => f.el), centre), verdict),
+      h(
+        'section',
+        { class: 'panel' },
+        h('div', { class: 'body-step-head' }, h('h2', { text: 'Test point V' }), steps.el), // the controls beside the heading
+        h('div', {}, ...fields.map((f) => f.el), centre),
+        verdict,
+        steps.now, // shown while stepping
+      ),
     ),
   );
 
@@ -173,8 +182,9 @@ const page = definePage(schema, (kit) => {
     if (keyed || said) keys.announce(keyed ? r.text : '');
     said = keyed;
     keyed = false;
-    p.page = renderPlanes(tableBox, s.body, v, p.page, (by) => ((p.page += by), kit.changed()));
     const axis = p.drop as DropAxis;
+    const hi = steps.update(s.body, v, axis, SIZE);
+    p.page = renderPlanes(tableBox, s.body, v, p.page, (by) => ((p.page += by), kit.changed()), hi);
     drawOrthographic(fb, s.body, axis, orthoViewport(s.body, axis, SIZE, SIZE), v, r.verdict);
     view.present();
   });

@@ -9,9 +9,20 @@ export const PAGE_ROWS = 25;
 const NOTE =
   'Indices as in the file (from 1); A B C D by step 2 of 4.10, normals outward. VR_i = A x + B y + C z + D at V: negative (green) below the plane, positive (red) above.';
 
-/** Fills `box` with page `page` of the table (clamped to the body's pages); `turn(±1)` asks for the next or previous page. */
-export function renderPlanes(box: HTMLElement, b: Body, v: readonly number[], page: number, turn: (by: number) => void): number {
+/**
+ * Fills `box` with page `page` of the table (clamped to the body's pages); `turn(±1)` asks for the next or previous page.
+ * `current` ≥ 0: that face's row is highlighted (the step-through's plane) and the table shows its page.
+ */
+export function renderPlanes(
+  box: HTMLElement,
+  b: Body,
+  v: readonly number[],
+  page: number,
+  turn: (by: number) => void,
+  current = -1,
+): number {
   const pages = Math.max(1, Math.ceil(b.faceCount / PAGE_ROWS));
+  if (current >= 0 && current < b.faceCount) page = Math.floor(current / PAGE_ROWS);
   page = Math.min(page, pages - 1);
   const first = page * PAGE_ROWS;
   const last = Math.min(b.faceCount, first + PAGE_ROWS);
@@ -20,7 +31,14 @@ export function renderPlanes(box: HTMLElement, b: Body, v: readonly number[], pa
     { class: 'data planes' },
     h('tr', {}, ...['face', 'vertices', 'A', 'B', 'C', 'D', 'VR_i at V'].map((x) => h('th', { text: x }))),
   );
-  for (let f = first; f < last; f++) t.append(planeRow(b, f, v));
+  for (let f = first; f < last; f++) {
+    const row = planeRow(b, f, v);
+    if (f === current) {
+      row.classList.add('current');
+      row.setAttribute('aria-current', 'step');
+    }
+    t.append(row);
+  }
   const nav = h(
     'div',
     { class: 'row' },

@@ -1,0 +1,196 @@
+// #/body's step-through (issue 15) on the kit's control set. A convex body: one step per plane,
+// VR_i = A x + B y + C z + D at V (4.12), its sign coloured, the face outlined on the drawing and
+// its row of the planes table highlighted (the table turns to its page). Any other body: the ray
+// of the parity test (4.8) drawn from V, then one step per crossing along it, counted, the last
+// step saying the parity and the verdict.
+import type { Body } from '../../geometry/body.ts';
+import { parityRay, type ParityRay } from '../../geometry/inside.ts';
+import { formatNumber } from '../../math/common.ts';
+import { orthoViewport, type DropAxis } from '../../view/ortho.ts';
+import { pixelX, pixelY } from '../../view/viewport.ts';
+import type { CanvasView } from '../../ui/canvas-view.ts';
+import { h } from '../../ui/dom.ts';
+import { stepThrough, type StepThrough } from '../../app/step-through.ts';
+import { AXES } from './keys.ts';
+import './steps.css';
+
+const num = (v: number) => formatNumber(v, 4);
+const pt = (v: ArrayLike<number>) => `(${num(v[0])}, ${num(v[1])}, ${num(v[2])})`;
+
+/** VR_i at v with its sign: −1 below the plane, +1 above, 0 in it (the planes table's tolerance). */
+export function planeValue(b: Body, f: number, v: readonly number[]): { vr: number; sign: -1 | 0 | 1 } {
+  const [A, B, C, D] = b.planes.subarray(f * 4, f * 4 + 4);
+  const vr = A * v[0] + B * v[1] + C * v[2] + D;
+  const tol = 1e-9 * Math.max(1, ...b.size) * Math.hypot(A, B, C);
+  return { vr, sign: vr > tol ? 1 : vr < -tol ? -1 : 0 };
+}
+
+const verdictWord = (v: string) => (v === 'surface' ? 'ON THE SURFACE' : v.toUpperCase());
+
+/** Step i's sentence for a convex body (one plane per step). */
+export function planeSentence(b: Body, v: readonly number[], i: number): string {
+  const { vr, sign } = planeValue(b, i, v);
+  const F = b.faces;
+  const head = `Plane ${i + 1} of ${b.faceCount} (face ${F[i * 3] + 1} ${F[i * 3 + 1] + 1} ${F[i * 3 + 2] + 1}): VR_${i + 1} = ${num(vr)}`;
+  const where =
+    sign < 0 ? ' < 0, V is below this plane' : sign > 0 ? ' > 0, V is above this plane: outside (4.13)' : ' = 0, V is in this plane';
+  if (i < b.faceCount - 1) return `${head}${where}.`;
+  let worst = -1;
+  for (let f = 0; f < b.faceCount; f++) worst = Math.max(worst, planeValue(b, f, v).sign);
+  const end =
+    worst < 0
+      ? 'every VR_i < 0: V is INSIDE (4.12)'
+      : worst > 0
+        ? 'some VR_i > 0: V is OUTSIDE (4.13)'
+        : 'no VR_i > 0, some = 0: V is ON THE SURFACE';
+  return `${head}${where}; the last plane: ${end}.`;
+}
+
+/** Step i's sentence for the parity test (step 0: the ray, step k: its k-th crossing). */
+export function raySentence(r: ParityRay, i: number): string {
+  const n = r.crossings.length;
+  if (!r.direction) return `V is on the surface: no ray is cast; V is ${verdictWord(r.verdict)} the body.`;
+  const parity = (k: number) => (k % 2 ? 'odd' : 'even');
+  const end = i === n ? ` That is all: ${n} crossing${n === 1 ? '' : 's'}, ${parity(n)}, so V is ${verdictWord(r.verdict)} the body.` : '';
+  if (i === 0) {
+    const thrown = r.grazed
+      ? ` (${r.grazed} direction${r.grazed > 1 ? 's' : ''} before it grazed an edge or a vertex and ${r.grazed > 1 ? 'were' : 'was'} thrown away)`
+      : '';
+    return `The ray from V along d = ${pt(r.direction)}${thrown}; crossings counted: 0.${end}`;
+  }
+  const c = r.crossings[i - 1];
+  return `Crossing ${i} of ${n}: face ${c.face + 1} at t = ${num(c.t)}, the point ${pt(c.point)}; count ${i} (${parity(i)}).${end}`;
+}
+
+export interface BodyStepsKit {
+  readonly signal: AbortSignal;
+  redraw(): void;
+}
+
+export interface BodySteps {
+  readonly el: HTMLElement;
+  /** The current step's sentence (hidden while not stepping). */
+  readonly now: HTMLElement;
+  readonly st: StepThrough;
+  /** The page's drawing calls this first with what it shows; returns the face whose row to highlight (convex, stepping), else -1. */
+  update(body: Body, v: readonly number[], axis: DropAxis, size: number): number;
+  /** The face index of the current step's row (or -1), to turn the table's page to. */
+  readonly face: number;
+}
+
+export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
+  let body: Body | null = null,
+    v: readonly number[] = [0, 0, 0],
+    axis: DropAxis = 'z',
+    size = 0,
+    ray: ParityRay | null = null,
+    key = '',
+    inDraw = false;
+  const convex = () => !!body?.convex;
+  const now = h('p', { id: 'body-step-now', class: 'body-step-now', hidden: true });
+  const st = stepThrough(kit, {
+    id: 'body-step',
+    label: 'step through',
+    unit: 'step',
+    allText: 'verdict',
+    titles: { next: 'next step (convex: the next plane; otherwise: the next crossing of the ray)', all: 'leave the walk: the verdict' },
+    idleText: 'the verdict',
+    count: () => (!body ? 0 : convex() ? body.faceCount : (ray?.crossings.length ?? 0) + 1),
+    show: (i) => {
+      const s = sentence(i);
+      now.textContent = i < 0 ? idle() : s;
+      now.hidden = i < 0; // the layout at rest stays as it was
+      now.dataset.sign = i >= 0 && body && convex() ? String(planeValue(body, i, v).sign) : '';
+      if (!inDraw) kit.redraw(); // the table's row and the overlay
+      return { sentence: s };
+    },
+  });
+  const idle = () =>
+    !body
+      ? ''
+      : convex()
+        ? `The body is convex: Step walks its ${body.faceCount} planes, VR_i at V for each (4.12).`
+        : `The body is not convex: Step casts the ray of the parity test from V and counts its crossings (4.8).`;
+  const sentence = (i: number) => (!body || i < 0 ? 'the verdict' : convex() ? planeSentence(body, v, i) : raySentence(ray!, i));
+  const el = h('div', { class: 'body-steps', id: 'body-steps' }, st.el, now);
+
+  const toCss = (q: ArrayLike<number>): [number, number] => {
+    const vp = orthoViewport(body!, axis, size, size);
+    const [a, b] = AXES[axis];
+    return view.toCss(pixelX(vp, q[a] - body!.centre[a]) + 0.5, pixelY(vp, q[b] - body!.centre[b]) + 0.5);
+  };
+  view.addOverlay((o) => {
+    const i = st.index;
+    if (!body || i < 0) return;
+    o.save();
+    if (convex()) {
+      const F = body.faces,
+        V = body.vertices;
+      const sign = planeValue(body, i, v).sign;
+      const colour = sign < 0 ? '27,127,59' : sign > 0 ? '179,38,30' : '214,120,0';
+      o.beginPath();
+      for (let k = 0; k < 3; k++) {
+        const [x, y] = toCss(V.subarray(F[i * 3 + k] * 3, F[i * 3 + k] * 3 + 3));
+        if (k) o.lineTo(x, y);
+        else o.moveTo(x, y);
+      }
+      o.closePath();
+      o.fillStyle = `rgba(${colour},0.25)`;
+      o.fill();
+      o.strokeStyle = `rgb(${colour})`;
+      o.lineWidth = 3;
+      o.stroke();
+    } else if (ray?.direction) {
+      const d = ray.direction;
+      const far = 4 * Math.max(...body.size, 1e-9);
+      const [x0, y0] = toCss(v),
+        [x1, y1] = toCss([v[0] + far * d[0], v[1] + far * d[1], v[2] + far * d[2]]);
+      o.strokeStyle = '#e06a00';
+      o.lineWidth = 2;
+      o.setLineDash([6, 4]);
+      o.beginPath();
+      o.moveTo(x0, y0);
+      o.lineTo(x1, y1);
+      o.stroke();
+      o.setLineDash([]);
+      o.font = '12px system-ui, sans-serif';
+      for (let k = 0; k < i && k < ray.crossings.length; k++) {
+        const [x, y] = toCss(ray.crossings[k].point);
+        const current = k === i - 1;
+        o.fillStyle = current ? '#c01870' : '#7a4fc4';
+        o.beginPath();
+        o.arc(x, y, current ? 6 : 4, 0, Math.PI * 2);
+        o.fill();
+        o.fillStyle = 'rgba(255,255,255,0.85)';
+        o.fillRect(x + 6, y - 17, o.measureText(String(k + 1)).width + 4, 14);
+        o.fillStyle = current ? '#c01870' : '#7a4fc4';
+        o.fillText(String(k + 1), x + 8, y - 6);
+      }
+    }
+    o.restore();
+  });
+
+  return {
+    el,
+    now,
+    st,
+    get face() {
+      return body && convex() && st.index >= 0 ? st.index : -1;
+    },
+    update(b, point, ax, sz) {
+      axis = ax;
+      size = sz;
+      const k = point.join(',');
+      if (b !== body || k !== key) {
+        body = b;
+        v = [...point];
+        key = k;
+        ray = b.convex ? null : parityRay(b, point);
+        inDraw = true;
+        st.reset(); // a new body or V: leave the walk
+        inDraw = false;
+      }
+      return this.face;
+    },
+  };
+}
