@@ -19,6 +19,7 @@ import { colourInput, modeSelects, numberFields, sizeSelect, toggles, vecFields 
 import { Changes } from './changes.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { shadingCode } from './code.ts';
+import { shadingSteps } from './steps.ts';
 import './shading.css';
 
 export { schema };
@@ -200,6 +201,7 @@ const page = definePage(schema, (kit) => {
   });
 
   yourCode(kit, shadingCode(kit, { body: () => body }));
+  shadingSteps(kit, picture); // the frame's stages (steps.ts), after the drawing: it draws over it
   setupGl();
   void source.sync();
 });

@@ -12,7 +12,7 @@ import { lightingOf, type Params } from './params.ts';
 import type { Interaction } from './interaction.ts';
 
 export const BACKGROUND = rgba(28, 30, 38);
-const WIRE = rgba(235, 235, 235);
+export const WIRE = rgba(235, 235, 235);
 
 /** The scene options of the page's values. */
 export function sceneOptions(p: Params): SceneOptions {
@@ -116,6 +116,11 @@ export class ShadingPicture {
   setBody(scene: SceneBody): void {
     this.scene = scene;
     this.mesh?.setBody(scene);
+  }
+
+  /** The scene being drawn (the step-through draws its stages from it). */
+  get sceneBody(): SceneBody | null {
+    return this.scene;
   }
 
   get hasScene(): boolean {
