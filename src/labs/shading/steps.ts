@@ -33,6 +33,9 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture): { e
     key = '',
     visible = new Uint8Array(0),
     order: Uint32Array = new Uint32Array(0),
+    nVis = 0,
+    /** The frame's visibility, copied and put in order at the first step (not at every frame of an orbit). */
+    pending: Uint8Array | null = null,
     chunk = 1,
     T: Float64Array = new Float64Array(16),
     H = 1,
@@ -52,7 +55,13 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture): { e
   picture.ours.element.closest('.views')?.append(zfig);
   const now = h('p', { id: 'shading-step-now', class: 'shading-step-now' });
   const info = h('div', { id: 'shading-step-face', class: 'shading-step-face mono' });
-  const count = () => (scene && vp ? 1 + Math.ceil(order.length / chunk) : 0);
+  const count = () => (scene && vp ? 1 + Math.ceil(nVis / chunk) : 0);
+  const ensure = () => {
+    if (!pending) return;
+    visible = pending.slice();
+    order = drawOrder(visible);
+    pending = null;
+  };
   const st = stepThrough(kit, {
     id: 'shading-step',
     label: 'step through the frame',
@@ -97,7 +106,7 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture): { e
     info.textContent = '';
     shownFace = -1;
     if (!scene || !vp || i < 0) {
-      now.textContent = scene ? `Step walks this frame: the rear faces first, then the ${order.length} visible triangles in order.` : '';
+      now.textContent = scene ? `Step walks this frame: the rear faces first, then the ${nVis} visible triangles in order.` : '';
       if (scene && !inDraw) {
         renderScene(picture.fb, scene, options()); // the whole frame again
         picture.ours.present();
@@ -105,6 +114,7 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture): { e
       drawnNow = 0;
       return 'the whole frame';
     }
+    ensure();
     const o = options();
     const rear = visible.length - order.length;
     if (i === 0) {
@@ -178,9 +188,9 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture): { e
     if (s !== scene || k !== key) {
       scene = s;
       key = k;
-      visible = last.visible.slice();
-      order = drawOrder(visible);
-      chunk = chunkSize(order.length, MAX_STEPS - 1);
+      pending = last.visible;
+      nVis = last.drawn;
+      chunk = chunkSize(nVis, MAX_STEPS - 1);
       T = Float64Array.from(last.T);
       H = last.H;
       vp = last.viewport;
