@@ -8,6 +8,7 @@
 //   load(code, name)            -> JSON {ok: true} | {ok: false, message, line}
 //   call(style, argsJson, limit) -> JSON Outcome (src/check/types.ts), without 'timeout'
 // A runaway call is stopped from outside (the worker is terminated, or vm's timeout).
+import { exportRulesSource } from './strip-exports.ts';
 
 export const SANDBOX_PROGRAM = String.raw`
 (function (global) {
@@ -56,11 +57,8 @@ export const SANDBOX_PROGRAM = String.raw`
     return { message: message.length > 500 ? message.slice(0, 500) + '…' : message, line: line };
   }
   function strip(code) {
-    // "export" is optional in the student's file: take it away, keeping every line where it was.
-    return code
-      .replace(/^([ \t]*)export[ \t]+default[ \t]+(?=(async[ \t]+)?function|class)/gm, '$1')
-      .replace(/^([ \t]*)export[ \t]+(?=(async[ \t]+)?function|const|let|var|class)/gm, '$1')
-      .replace(/^[ \t]*export[ \t]*\{[^}\n]*\}[ \t]*;?/gm, '');
+    // "export" is optional in the student's file: the rules of src/check/strip-exports.ts
+    return code${exportRulesSource()};
   }
   function load(code, name) {
     if (!/^[A-Za-z_$][\w$]*$/.test(name)) return JSON.stringify({ ok: false, message: 'bad function name', line: null });

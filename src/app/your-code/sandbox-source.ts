@@ -5,6 +5,7 @@
 // written into the worker's own script, inside a function that is only called by __icg.load
 // (through a stand-in for `Function` while it loads), after the network and storage are gone.
 import { SANDBOX_PROGRAM, OUTPUT_LIMIT } from '../../check/sandbox-program.ts';
+import { stripExports } from '../../check/strip-exports.ts';
 import type { Json, Outcome } from '../../check/types.ts';
 
 /** What the worker may no longer reach once it starts: network, storage, other workers, messages out. */
@@ -32,13 +33,8 @@ export const REMOVED_GLOBALS = [
 /** The sandbox program numbers the student's lines from the script's line 3 (its `lineOffset` of 2). */
 export const CODE_FIRST_LINE = 3;
 
-/** "export" is optional in the student's file: the same three rules as the sandbox program's strip(). */
-export function stripExports(code: string): string {
-  return code
-    .replace(/^([ \t]*)export[ \t]+default[ \t]+(?=(async[ \t]+)?function|class)/gm, '$1')
-    .replace(/^([ \t]*)export[ \t]+(?=(async[ \t]+)?function|const|let|var|class)/gm, '$1')
-    .replace(/^[ \t]*export[ \t]*\{[^}\n]*\}[ \t]*;?/gm, '');
-}
+/** "export" is optional in the student's file: the rules the sandbox program's strip() applies too. */
+export { stripExports };
 
 const NAME = /^[A-Za-z_$][\w$]*$/;
 
