@@ -52,6 +52,15 @@ export interface StepThrough {
 export const SPEED_MIN = 1,
   SPEED_MAX = 30;
 
+/**
+ * The source of a walk whose "all" button leaves it for the whole result (the whole line, the
+ * verdict, the whole frame): the button says `result`, the readout at rest "the <result>" and its
+ * title "leave the walk: the <result>"; `src` may still set any of them.
+ */
+export function towardsResult(result: string, src: StepSource): StepSource {
+  return { allText: result, idleText: `the ${result}`, ...src, titles: { all: `leave the walk: the ${result}`, ...src.titles } };
+}
+
 /** The control set for `src`; `kit` gives the page's signal (play stops when the page is left). */
 export function stepThrough(kit: { signal: AbortSignal }, src: StepSource): StepThrough {
   const id = src.id;

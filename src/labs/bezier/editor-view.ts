@@ -7,6 +7,7 @@ import { rgba } from '../../raster/color.ts';
 import { drawLine } from '../../raster/line.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { attachDrag, nearestHandle, type Drag } from '../../ui/drag.ts';
+import { dashedLine } from '../../ui/overlay-marks.ts';
 
 export interface EditorCallbacks {
   /** A click on empty space: (u, v) in world units of the view's two axes. */
@@ -198,14 +199,7 @@ export class EditorView {
     if (s.eye && s.gaze) {
       const [ex, ey] = css(s.eye),
         [gx, gy] = css(s.gaze);
-      ctx.strokeStyle = 'rgba(214,110,0,0.85)';
-      ctx.lineWidth = 1.5;
-      ctx.setLineDash([5, 4]);
-      ctx.beginPath();
-      ctx.moveTo(ex, ey);
-      ctx.lineTo(gx, gy);
-      ctx.stroke();
-      ctx.setLineDash([]);
+      dashedLine(ctx, [ex, ey], [gx, gy], { color: 'rgba(214,110,0,0.85)', width: 1.5, dash: [5, 4] });
       ctx.fillStyle = '#d66e00';
       ctx.beginPath();
       ctx.arc(ex, ey, 7, 0, Math.PI * 2);

@@ -10,7 +10,8 @@ import { orthoViewport, type DropAxis } from '../../view/ortho.ts';
 import { pixelX, pixelY } from '../../view/viewport.ts';
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import { h } from '../../ui/dom.ts';
-import { stepThrough, type StepThrough } from '../../app/step-through.ts';
+import { dashedLine } from '../../ui/overlay-marks.ts';
+import { stepThrough, towardsResult, type StepThrough } from '../../app/step-through.ts';
 import { AXES } from './keys.ts';
 import './steps.css';
 
@@ -88,23 +89,23 @@ export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
     inDraw = false;
   const convex = () => !!body?.convex;
   const now = h('p', { id: 'body-step-now', class: 'body-step-now', hidden: true });
-  const st = stepThrough(kit, {
-    id: 'body-step',
-    label: 'step through',
-    unit: 'step',
-    allText: 'verdict',
-    titles: { next: 'next step (convex: the next plane; otherwise: the next crossing of the ray)', all: 'leave the walk: the verdict' },
-    idleText: 'the verdict',
-    count: () => (!body ? 0 : convex() ? body.faceCount : (ray?.crossings.length ?? 0) + 1),
-    show: (i) => {
-      const s = sentence(i);
-      now.textContent = i < 0 ? idle() : s;
-      now.hidden = i < 0; // the layout at rest stays as it was
-      now.dataset.sign = i >= 0 && body && convex() ? String(planeValue(body, i, v).sign) : '';
-      if (!inDraw) kit.redraw(); // the table's row and the overlay
-      return { sentence: s };
-    },
-  });
+  const st = stepThrough(
+    kit,
+    towardsResult('verdict', {
+      id: 'body-step',
+      label: 'step through',
+      titles: { next: 'next step (convex: the next plane; otherwise: the next crossing of the ray)' },
+      count: () => (!body ? 0 : convex() ? body.faceCount : (ray?.crossings.length ?? 0) + 1),
+      show: (i) => {
+        const s = sentence(i);
+        now.textContent = i < 0 ? idle() : s;
+        now.hidden = i < 0; // the layout at rest stays as it was
+        now.dataset.sign = i >= 0 && body && convex() ? String(planeValue(body, i, v).sign) : '';
+        if (!inDraw) kit.redraw(); // the table's row and the overlay
+        return { sentence: s };
+      },
+    }),
+  );
   const idle = () =>
     !body
       ? ''
@@ -143,16 +144,11 @@ export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
     } else if (ray?.direction) {
       const d = ray.direction;
       const far = 4 * Math.max(...body.size, 1e-9);
-      const [x0, y0] = toCss(v),
-        [x1, y1] = toCss([v[0] + far * d[0], v[1] + far * d[1], v[2] + far * d[2]]);
-      o.strokeStyle = '#e06a00';
-      o.lineWidth = 2;
-      o.setLineDash([6, 4]);
-      o.beginPath();
-      o.moveTo(x0, y0);
-      o.lineTo(x1, y1);
-      o.stroke();
-      o.setLineDash([]);
+      dashedLine(o, toCss(v), toCss([v[0] + far * d[0], v[1] + far * d[1], v[2] + far * d[2]]), {
+        color: '#e06a00',
+        width: 2,
+        dash: [6, 4],
+      });
       o.font = '12px system-ui, sans-serif';
       for (let k = 0; k < i && k < ray.crossings.length; k++) {
         const [x, y] = toCss(ray.crossings[k].point);

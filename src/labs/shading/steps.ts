@@ -11,7 +11,7 @@ import { rgba } from '../../raster/color.ts';
 import { formatNumber } from '../../math/common.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h } from '../../ui/dom.ts';
-import { stepThrough, type StepThrough } from '../../app/step-through.ts';
+import { stepThrough, towardsResult, type StepThrough } from '../../app/step-through.ts';
 import { BACKGROUND, WIRE, sceneOptions, type ShadingPicture } from './picture.ts';
 import type { Params } from './params.ts';
 import './steps.css';
@@ -62,16 +62,17 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture): { e
     order = drawOrder(visible);
     pending = null;
   };
-  const st = stepThrough(kit, {
-    id: 'shading-step',
-    label: 'step through the frame',
-    unit: 'stage',
-    allText: 'whole frame',
-    titles: { next: 'next stage (rear faces first, then the triangles in order)', all: 'leave the walk: the whole frame' },
-    idleText: 'the whole frame',
-    count,
-    show: (i) => ({ sentence: show(i) }),
-  });
+  const st = stepThrough(
+    kit,
+    towardsResult('whole frame', {
+      id: 'shading-step',
+      label: 'step through the frame',
+      unit: 'stage',
+      titles: { next: 'next stage (rear faces first, then the triangles in order)' },
+      count,
+      show: (i) => ({ sentence: show(i) }),
+    }),
+  );
   const el = h(
     'section',
     { class: 'panel shading-steps', id: 'shading-steps', 'aria-label': 'Step through the frame' },
