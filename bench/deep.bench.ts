@@ -2,9 +2,13 @@
 // every core (worker_threads; the reference orbit in BigInt included in the frame's time), against
 // a plain double-precision loop doing the same number of iterations on one core: the same Σ (k + 1)
 // z = z² + c steps with the escape test, for a c inside the set capped at each pixel's k + 1.
-// Target: the deep frame costs no more than about twice the plain loop.
+// Target: the deep frame costs no more than about twice the plain loop. Then the same frame as the
+// whole command a user types, `icg fractal mandelbrot --center … --width 1e-60 …` (compiled CLI: start-up,
+// the reference, every core through src/cli/fractal-workers.ts, the summary), against the same loop.
 import { Worker } from 'node:worker_threads';
 import { availableParallelism } from 'node:os';
+import { spawnSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
 import { formatRate } from './harness.ts';
 import { deepReference, renderDeep, deepBits, type DeepView, type DeepReference } from '../src/fractal/deep/index.ts';
 import { escapeThreshold, placeTile, procedureIterations, type Tile } from '../src/fractal/index.ts';
@@ -149,3 +153,33 @@ console.log(
 console.log(
   `${`deep frame CPU / ${threads} cores ÷ plain loop CPU (target ≤ ~2)`.padEnd(56)} ratio  ${(deepCpuMs / threads / plainCpuMs).toFixed(2).padStart(9)}`,
 );
+
+// --- the whole command ------------------------------------------------------------------------
+const root = fileURLToPath(new URL('..', import.meta.url));
+const built = spawnSync(process.execPath, ['scripts/build-cli.js'], { cwd: root, encoding: 'utf8' });
+if (built.status !== 0) throw new Error(`build-cli failed: ${built.stderr}`);
+const args = [
+  'bin/icg.js',
+  'fractal',
+  'mandelbrot',
+  '--center',
+  `${VIEW.centerRe},${VIEW.centerIm}`,
+  '--width',
+  VIEW.width,
+  '--size',
+  `${VIEW.pixelsX}x${VIEW.pixelsY}`,
+  '--max',
+  String(VIEW.m),
+  '--eps',
+  String(VIEW.eps),
+];
+const cmdTimes: number[] = [];
+for (let i = 0; i < RUNS; i++) {
+  const t = performance.now();
+  const r = spawnSync(process.execPath, args, { cwd: root, encoding: 'utf8' });
+  cmdTimes.push(performance.now() - t);
+  if (r.status !== 0 || !/perturbation from a reference orbit/.test(r.stdout)) throw new Error(`icg fractal failed: ${r.stderr}`);
+}
+const cmdMs = median(cmdTimes);
+line('icg fractal mandelbrot --center … --width 1e-60 (whole command)', cmdMs, RUNS, iterations);
+console.log(`${'whole command / plain loop, wall time (target ≤ ~2)'.padEnd(56)} ratio  ${(cmdMs / plainMs).toFixed(2).padStart(9)}`);

@@ -5,22 +5,12 @@
 // (1)); below, every pixel is iterated by perturbation from one BigInt reference orbit. Either way
 // the counts are the procedure's (8.3), laid out as `--u/--v` lays them: row-major, top row first.
 // fractal.ts hands the command over here when --center or --width is given.
-import {
-  deepViewProblem,
-  isDeep,
-  toFloatView,
-  deepReference,
-  renderDeep,
-  formatDecimal,
-  parseDecimal,
-  type DeepView,
-} from '../fractal/deep/index.ts';
+import { deepViewProblem, isDeep, toFloatView, deepReference, formatDecimal, parseDecimal, type DeepView } from '../fractal/deep/index.ts';
 import { renderOnThreads } from './fractal-workers.ts';
-import { example, palette, colorize, PALETTES, type FractalKind, type PaletteName } from '../fractal/index.ts';
-import { Framebuffer } from '../raster/framebuffer.ts';
-import { num, size, toJson, InputError, UsageError } from './args.ts';
-import { checkOutput, type Io } from './io.ts';
-import { writePng } from './shared.ts';
+import { fractalOutputFlags, writeFractalOutput } from './fractal-output.ts';
+import { example, type FractalKind } from '../fractal/index.ts';
+import { num, size, InputError, UsageError } from './args.ts';
+import type { Io } from './io.ts';
 
 /** The flags that make a view deep-capable (decimal centre and width). */
 export const DEEP_FLAGS = ['center', 'width'] as const;
@@ -92,62 +82,30 @@ export function deepViewFromFlags(kind: FractalKind, flags: Map<string, string |
 }
 
 /**
- * Counts of a deep-capable view: the float kernel (on every core, as --u/--v) while float64 is
- * exact, perturbation below (one thread).
+ * Counts of a deep-capable view, on every core: the float kernel while float64 is exact,
+ * perturbation from one reference orbit (computed on the main thread, sent once to each worker) below.
  */
 export async function renderDeepCapable(
   v: DeepView,
 ): Promise<{ counts: Uint32Array; deep: boolean; bits: number; referenceLength: number }> {
-  if (!isDeep(v)) return { counts: await renderOnThreads(toFloatView(v)), deep: false, bits: 52, referenceLength: 0 };
+  const flat = toFloatView(v);
+  if (!isDeep(v)) return { counts: await renderOnThreads(flat), deep: false, bits: 52, referenceLength: 0 };
   const ref = deepReference(v);
-  return { counts: renderDeep(v, ref), deep: true, bits: ref.bits, referenceLength: ref.length };
+  const counts = await renderOnThreads(flat, { deep: { view: v, ref } });
+  return { counts, deep: true, bits: ref.bits, referenceLength: ref.length };
 }
 
 /** The --center/--width form of icg fractal (flags already parsed by fractal.ts). */
 export async function runDeepFractal(kind: FractalKind, flags: Map<string, string | true>, io: Io, limits: DeepCliLimits): Promise<void> {
   const v = deepViewFromFlags(kind, flags, limits);
-  const out = flags.get('out'),
-    pal = flags.get('palette');
-  if (out === true || pal === true) throw new UsageError(`--${out === true ? 'out' : 'palette'} needs a value`);
-  let palName: PaletteName = 'assignment';
-  if (pal !== undefined) {
-    if (!(PALETTES as readonly string[]).includes(pal))
-      throw new InputError(`--palette must be one of ${PALETTES.join(', ')}, not "${pal}"`);
-    palName = pal as PaletteName;
-  }
-  if (out !== undefined && !/\.png$/i.test(out)) throw new InputError(`--out must name a .png file, not "${out}"`);
-  if (out !== undefined) await checkOutput(io, out); // before any work
-
+  const output = await fractalOutputFlags(flags, io); // before any work
   const r = await renderDeepCapable(v);
-  if (out !== undefined) {
-    const fb = new Framebuffer(v.pixelsX, v.pixelsY);
-    colorize(r.counts, palette(palName, v.m), fb.color);
-    await writePng(io, out, fb);
-  }
-  if (flags.has('json')) {
-    io.out(toJson({ width: v.pixelsX, height: v.pixelsY, counts: r.counts }));
-    return;
-  }
-  let inSet = 0;
-  const hist = new Map<number, number>();
-  for (const k of r.counts) {
-    if (k === v.m) inSet++;
-    hist.set(k, (hist.get(k) ?? 0) + 1);
-  }
   const short = (s: string) => formatDecimal(parseDecimal(s), 20);
-  const lines = [
+  await writeFractalOutput(io, output, { width: v.pixelsX, height: v.pixelsY, m: v.m }, r.counts, [
     `${kind} ${v.pixelsX}×${v.pixelsY}, eps = ${v.eps}, m = ${v.m}, centre ${short(v.centerRe)}, ${short(v.centerIm)}, width ${formatDecimal(parseDecimal(v.width), 6)}` +
       (kind === 'julia' ? `, c = ${short(v.cRe!)}, ${short(v.cIm!)}` : ''),
     r.deep
       ? `perturbation from a reference orbit of ${r.referenceLength} points at ${r.bits} bits (below float64)`
       : 'float64 kernel (the view is within float64)',
-    `${inSet} of ${r.counts.length} pixels reached k = m (did not escape)`,
-    'k: ' +
-      [...hist.keys()]
-        .sort((a, b) => a - b)
-        .map((k) => `${k}×${hist.get(k)}`)
-        .join(' '),
-  ];
-  if (out !== undefined) lines.push(`wrote ${out}`);
-  io.out(lines.join('\n'));
+  ]);
 }

@@ -1,17 +1,27 @@
 // `icg fractal` on every core: the frame is cut into the page's tiles (full-height strips for the
-// Mandelbrot set, so mirrored rows stay in one tile; bands for Julia) and handed out by the page's
-// TileScheduler to worker_threads, with the main thread working as one of them (no thread to wait
-// for at start, no idle core). Every tile runs the same fast kernel as renderFast, so the counts are
-// the same as the one-thread render's, pixel for pixel (tests/unit/fractal/threads.test.ts).
+// Mandelbrot set, so mirrored rows stay in one tile; bands for Julia and for deep views) and handed
+// out to worker_threads, with the main thread working as one of them from the first moment. A worker
+// is online some 40 ms after it is started and at full speed (its kernel compiled) some 100 ms after,
+// so on a short frame the main thread would end up waiting for the few tiles a cold worker still
+// holds; instead, once no tile is left to hand out, the main thread renders the tiles the workers
+// still hold, from the last handed out, and whichever result comes first is kept. Two threads are
+// then never much slower than one, and nearly twice as fast on a long frame. Every tile runs the
+// kernel renderFast (or renderDeep) runs, so the counts are the one-thread render's, pixel for pixel
+// (tests/unit/fractal/threads.test.ts).
 import { Worker } from 'node:worker_threads';
 import { availableParallelism } from 'node:os';
-import { handleRequest, placeTile, TileScheduler, type TileResult, type TileWorker } from '../fractal/tiles.ts';
+import { handleRequest, placeTile, planTiles, defaultTileShape, type TileRequest, type TileResult } from '../fractal/tiles.ts';
 import { renderFast } from '../fractal/escape.ts';
 import type { FractalView } from '../fractal/view.ts';
+import { renderDeep, type DeepView, type DeepReference } from '../fractal/deep/index.ts';
 import { warmUpKernel } from '../fractal/warm-up.ts';
 
 /** Below this much work at worst (pixels × m) one thread is quicker than starting workers. */
 export const THREADS_MIN_WORK = 2e7;
+/** Tiles a worker holds at once (the next is there when one ends). */
+const DEPTH = 2;
+/** Deep tiles: bands (no mirrored rows to keep together). */
+const DEEP_TILE: [number, number] = [128, 32];
 
 /** Threads to use: ICG_THREADS when set (1 renders on the main thread only), else every core. */
 export function threadCount(env: NodeJS.ProcessEnv = process.env): number {
@@ -20,8 +30,10 @@ export function threadCount(env: NodeJS.ProcessEnv = process.env): number {
   return availableParallelism();
 }
 
+const DATA_JS = 'data:text/javascript,';
+
 /**
- * The worker's code. Compiled (this module bundled into dist-cli/icg.mjs), the entry is the file
+ * The worker's code. Compiled (this module bundled into dist-cli/icg.cjs), the entry is the file
  * built beside it; run as TypeScript (tsx, vitest), a small ES module registers tsx in the thread
  * first and then imports fractal-worker.ts.
  */
@@ -34,67 +46,108 @@ function startWorker(): Worker {
   return new Worker(new URL(DATA_JS + encodeURIComponent(boot))); // a data: URL of the two lines above, not a file
 }
 
-function threadWorker(onError: (e: Error) => void): TileWorker {
-  const w = startWorker();
-  w.on('error', onError);
-  w.on('exit', (code) => {
-    if (code !== 0) onError(new Error(`a fractal worker stopped (exit code ${code})`));
-  });
-  return {
-    post: (req) => w.postMessage(req),
-    onResult: (fn) => w.on('message', (r: TileResult) => fn(r)),
-    terminate: () => {
-      w.removeAllListeners('exit');
-      void w.terminate();
-    },
-  };
-}
+/** Jobs of this process: the main thread keeps the reference orbit of the deep job it is on by number. */
+let jobs = 0;
 
-/** The main thread as a worker: each tile after the current task, so results of the others get in. */
-function mainThreadWorker(): TileWorker {
-  let deliver: (r: TileResult) => void = () => {};
-  let stopped = false;
-  return {
-    post: (req) =>
-      setImmediate(() => {
-        if (!stopped) deliver(handleRequest(req));
-      }),
-    onResult: (fn) => {
-      deliver = fn;
-    },
-    terminate: () => {
-      stopped = true;
-    },
-  };
+export interface ThreadOptions {
+  /** Threads in all, the main thread included (threadCount() unless given). */
+  threads?: number;
+  /** A deep view and its reference orbit: every tile by perturbation (`v` then gives only the kind and the size). */
+  deep?: { view: DeepView; ref: DeepReference };
+  /** false: the main thread only hands out tiles (tests use it to see the workers' counts). */
+  mainThread?: boolean;
+  /** Filled in with the tiles whose results were kept, by who rendered them. */
+  stats?: { tiles: number; byMain: number; byWorkers: number };
 }
 
 /**
- * The counts of a view (row-major, top row first: exactly renderFast's), on `threads` threads: the
- * main thread and threads − 1 workers. One thread, or a small view, renders on the main thread.
+ * The counts of a view (row-major, top row first: exactly renderFast's, or renderDeep's for a deep
+ * view), on the main thread and threads − 1 workers. One thread, or a small view, renders on the main
+ * thread alone.
  */
-const DATA_JS = 'data:text/javascript,';
-
-export async function renderOnThreads(v: FractalView, threads = threadCount()): Promise<Uint32Array> {
-  if (v.width * v.height * v.m >= THREADS_MIN_WORK) warmUpKernel();
-  if (threads <= 1 || v.width * v.height * v.m < THREADS_MIN_WORK) return renderFast(v);
+export async function renderOnThreads(v: FractalView, opts: ThreadOptions = {}): Promise<Uint32Array> {
+  const { deep, stats } = opts;
+  const threads = opts.threads ?? threadCount();
+  const mainWorks = opts.mainThread ?? true;
+  const small = v.width * v.height * v.m < THREADS_MIN_WORK;
+  if (!deep && !small) warmUpKernel();
+  if (threads <= 1 || small) {
+    if (stats) Object.assign(stats, { tiles: 1, byMain: 1, byWorkers: 0 });
+    return deep ? renderDeep(deep.view, deep.ref) : renderFast(v);
+  }
+  const [tw, th] = deep ? DEEP_TILE : defaultTileShape(v);
+  const tiles = planTiles(v.width, v.height, tw, th);
+  const job = ++jobs;
+  const request = (id: number, withRef: boolean): TileRequest => ({
+    type: 'render',
+    job,
+    id,
+    view: v,
+    tile: tiles[id],
+    step: 1,
+    smooth: false,
+    ...(deep ? { deep: { view: deep.view, ...(withRef ? { ref: deep.ref } : {}) } } : {}),
+  });
   const frame = new Uint32Array(v.width * v.height);
+  const done = new Uint8Array(tiles.length);
+  let left = tiles.length;
+  let next = 0; // the first tile not handed out yet
+  let mainHasRef = false;
+  const workers: Worker[] = [];
+
   return new Promise<Uint32Array>((resolve, reject) => {
-    let failed = false;
-    const fail = (e: Error) => {
-      if (failed) return;
-      failed = true;
-      scheduler.dispose();
-      reject(e);
+    let over = false;
+    const finish = (e?: Error) => {
+      if (over) return;
+      over = true;
+      for (const w of workers) {
+        w.removeAllListeners('exit');
+        void w.terminate();
+      }
+      if (e) reject(e);
+      else resolve(frame);
     };
-    let made = 0;
-    const scheduler = new TileScheduler(() => (made++ === 0 ? mainThreadWorker() : threadWorker(fail)), threads);
-    scheduler.render(v, {
-      coarseStep: 1,
-      onTile: (res) => placeTile(frame, v.width, v.height, res.tile, res.counts),
-      onDone: () => {
-        scheduler.dispose();
-        resolve(frame);
-      },
-    });
+    if (stats) Object.assign(stats, { tiles: tiles.length, byMain: 0, byWorkers: 0 });
+    const take = (res: TileResult, byMain: boolean) => {
+      if (over || done[res.id]) return; // a tile both threads rendered: the first result counts
+      done[res.id] = 1;
+      if (stats) stats[byMain ? 'byMain' : 'byWorkers']++;
+      placeTile(frame, v.width, v.height, res.tile, res.counts);
+      if (--left === 0) finish();
+    };
+    for (let i = 1; i < threads; i++) {
+      const w = startWorker();
+      let held = 0,
+        sent = 0; // the first request to a worker carries the deep job's reference orbit
+      const feed = () => {
+        for (; held < DEPTH && next < tiles.length; held++) w.postMessage(request(next++, sent++ === 0));
+      };
+      w.on('message', (res: TileResult) => {
+        held--;
+        take(res, false);
+        if (!over) feed();
+      });
+      w.on('error', (e: unknown) => finish(e instanceof Error ? e : new Error(String(e))));
+      w.on('exit', (code) => finish(new Error(`a fractal worker stopped (exit code ${code})`)));
+      workers.push(w);
+      feed();
+    }
+    // The main thread: one tile a task, so that the workers' results get in between.
+    const step = () => {
+      if (over) return;
+      let id = -1;
+      if (next < tiles.length) id = next++;
+      else for (let j = tiles.length - 1; j >= 0 && id < 0; j--) if (!done[j]) id = j; // held by a worker
+      if (id < 0) return; // cannot happen: left > 0 means some tile is not done
+      try {
+        take(handleRequest(request(id, !mainHasRef)), true);
+        mainHasRef = true;
+      } catch (e) {
+        finish(e instanceof Error ? e : new Error(String(e)));
+        return;
+      }
+      if (!over) setImmediate(step);
+    };
+    if (mainWorks) setImmediate(step);
   });
 }

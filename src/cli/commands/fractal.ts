@@ -1,23 +1,11 @@
 // icg fractal mandelbrot|julia (lab 8): the assignment's procedure over a view; counts as JSON or
 // a PNG coloured by k (the fast kernel, which gives the same k as the procedure).
-import {
-  example,
-  viewProblem,
-  float64Exhausted,
-  MIN_STEPS_PER_ULP,
-  palette,
-  colorize,
-  PALETTES,
-  type FractalKind,
-  type PaletteName,
-} from '../../fractal/index.ts';
-import { Framebuffer } from '../../raster/framebuffer.ts';
+import { example, viewProblem, float64Exhausted, MIN_STEPS_PER_ULP, type FractalKind } from '../../fractal/index.ts';
 import { renderOnThreads } from '../fractal-workers.ts';
 import { wantsDeep, runDeepFractal } from '../fractal-deep.ts';
 import { runFractalOrbit, ORBIT_USAGE } from './fractal-orbit.ts';
-import { parseArgs, num, tuple, size, toJson, InputError, UsageError } from '../args.ts';
-import { checkOutput } from '../io.ts';
-import { writePng } from '../shared.ts';
+import { fractalOutputFlags, writeFractalOutput } from '../fractal-output.ts';
+import { parseArgs, num, tuple, size, InputError, UsageError } from '../args.ts';
 import type { Command } from '../command.ts';
 
 /** Largest side of the CLI's image (the JSON of 4096² counts is already ~50 MB). */
@@ -47,9 +35,7 @@ export const fractalCommand: Command = {
       u = str('u'),
       w = str('v'),
       c = str('c'),
-      sz = str('size'),
-      out = str('out'),
-      pal = str('palette');
+      sz = str('size');
     if (eps !== undefined) v.eps = num(eps, '--eps');
     if (max !== undefined) {
       v.m = num(max, '--max');
@@ -75,41 +61,12 @@ export const fractalCommand: Command = {
       throw new InputError(
         `the area is too small for float64: a pixel step below ${MIN_STEPS_PER_ULP} units in the last place (neighbouring pixels would share a point); widen --u / --v or lower --size, or give the view as --center re,im --width W (deep zoom)`,
       );
-    let palName: PaletteName = 'assignment';
-    if (pal !== undefined) {
-      if (!(PALETTES as readonly string[]).includes(pal))
-        throw new InputError(`--palette must be one of ${PALETTES.join(', ')}, not "${pal}"`);
-      palName = pal as PaletteName;
-    }
-    if (out !== undefined && !/\.png$/i.test(out)) throw new InputError(`--out must name a .png file, not "${out}"`);
-    if (out !== undefined) await checkOutput(io, out); // before any work
+    const output = await fractalOutputFlags(flags, io); // before any work
 
     // the fast kernel on every core (worker_threads); row-major, top row first: the top row is v_max
     const counts = await renderOnThreads(v);
-    if (out !== undefined) {
-      const fb = new Framebuffer(v.width, v.height);
-      colorize(counts, palette(palName, v.m), fb.color);
-      await writePng(io, out, fb);
-    }
-    if (flags.has('json')) {
-      io.out(toJson({ width: v.width, height: v.height, counts }));
-      return;
-    }
-    // k ranges over 0..m: a counting array (a Map costs more than the render at 1920×1080, eps = 2)
-    const hist = new Uint32Array(v.m + 1);
-    for (let i = 0; i < counts.length; i++) hist[counts[i]]++;
-    const inSet = hist[v.m];
-    const lines = [
-      `${kind} ${v.width}×${v.height}, eps = ${v.eps}, m = ${v.m}, u ∈ (${v.uMin}, ${v.uMax}), v ∈ (${v.vMin}, ${v.vMax})` +
-        (kind === 'julia' ? `, c = ${v.cRe} ${v.cIm < 0 ? '−' : '+'} ${Math.abs(v.cIm)}i` : ''),
-      `${inSet} of ${counts.length} pixels reached k = m (did not escape)`,
-      'k: ' +
-        Array.from(hist.keys())
-          .filter((k) => hist[k] > 0)
-          .map((k) => `${k}×${hist[k]}`)
-          .join(' '),
-    ];
-    if (out !== undefined) lines.push(`wrote ${out}`);
-    io.out(lines.join('\n'));
+    const area = `${kind} ${v.width}×${v.height}, eps = ${v.eps}, m = ${v.m}, u ∈ (${v.uMin}, ${v.uMax}), v ∈ (${v.vMin}, ${v.vMax})`;
+    const julia = kind === 'julia' ? `, c = ${v.cRe} ${v.cIm < 0 ? '−' : '+'} ${Math.abs(v.cIm)}i` : '';
+    await writeFractalOutput(io, output, v, counts, [area + julia]);
   },
 };
