@@ -58,13 +58,13 @@ export function stepText(p: Params): string {
 
 export type Edits = ReturnType<typeof edits>;
 
-/** The edits of the polygon, the test point and the walk; a vertex list edit restarts the walk. */
+/** The edits of the polygon, the test point and the walk; a vertex list edit leaves both walks. */
 export function edits(kit: PolyKit) {
   const p = kit.p;
   const setPolygon = (pts: Point[], closed = p.closed) => {
     p.pts = pts;
     p.closed = closed;
-    p.step = -1;
+    p.step = p.tstep = -1;
     kit.changed();
   };
   return {
@@ -87,7 +87,7 @@ export function edits(kit: PolyKit) {
     move(i: number, x: number, y: number, save = true): void {
       if (p.pts[i][0] === x && p.pts[i][1] === y) return;
       p.pts = p.pts.map((pt, k) => (k === i ? [x, y] : pt));
-      p.step = -1;
+      p.step = p.tstep = -1;
       if (save) kit.changed();
       else kit.redraw();
     },
@@ -102,6 +102,7 @@ export function edits(kit: PolyKit) {
       if (!a?.convex) return;
       const [y0, y1] = scanlineRange(a.vertices);
       p.step = p.step < 0 ? y0 : Math.max(y0, Math.min(y1, p.step + d));
+      p.tstep = -1; // one walk at a time
       kit.changed();
     },
     allScanlines(): void {

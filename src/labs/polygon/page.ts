@@ -1,6 +1,7 @@
 // Lab 3, #/polygon: a convex polygon by clicks or fields; its edge equations (3.1), orientation
 // (3.2, reversed when counter-clockwise), the point test (3.3) and the scanline fill (3.4) with a
-// step mode showing L and D, beside WebGL filling the same polygon as a triangle fan.
+// step mode showing L and D, and the point test walked edge by edge (point-test-ui.ts), beside
+// WebGL filling the same polygon as a triangle fan.
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h } from '../../ui/dom.ts';
@@ -17,6 +18,7 @@ import { canvasCursorKeys, newCursor, pageKeys } from './keys.ts';
 import { vertexFileControls } from './file-ui.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { polygonCode } from './code.ts';
+import { pointTestWalk } from './point-test-ui.ts';
 import './polygon.css';
 
 export { schema, WIDTH, HEIGHT, MAX_VERTICES, EXAMPLE, parseVertexList } from './params.ts';
@@ -54,6 +56,7 @@ const page = definePage(schema, (kit) => {
   attachPointer(kit, view, edit, cursor, hint);
   pageKeys(kit, edit, cursor);
   const keys = canvasCursorKeys(kit, view, edit, cursor, hint);
+  const ptest = pointTestWalk(kit, view, () => ui.walk.st.pause()); // its overlay goes under the vertices
   const shown: OverlayState = { step: null, diff: [], cursor: null };
   view.addOverlay((o, v) => {
     shown.cursor = keys.active ? { x: cursor.x, y: cursor.y, carrying: cursor.grab >= 0 } : null;
@@ -63,6 +66,7 @@ const page = definePage(schema, (kit) => {
   kit.draw(() => {
     ui.hint.textContent = '';
     kit.refresh(); // the fields show what the mouse, the keys or a file did (a focused one keeps its text)
+    ptest.resolve(); // one walk at a time
     const s = stepInfo(p);
     const cmp = drawPicture(display, ours, gl, p, analysis(p), s);
     shown.step = s;
@@ -72,6 +76,7 @@ const page = definePage(schema, (kit) => {
     view.present();
     out.show(p, cmp);
     ui.walk.show();
+    ptest.show();
   });
 
   kit.root.classList.add('poly-page');
@@ -81,7 +86,7 @@ const page = definePage(schema, (kit) => {
       class: 'lead',
       text: 'Click to add vertices; close the polygon by clicking the first vertex, double-clicking or pressing Enter. Drag a vertex to move it, Backspace removes the last one. Shift-click (or switch the click mode) to place the test point V. With the keyboard: Tab to the canvas; the keys are listed under “About this lab”.',
     }),
-    h('section', { class: 'panel' }, ...ui.el, files.el, files.message),
+    h('section', { class: 'panel' }, ...ui.el, ptest.el, files.el, files.message),
     h(
       'div',
       { class: 'row' },

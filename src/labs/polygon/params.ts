@@ -1,5 +1,5 @@
 // Lab 3's link parameters: the canvas size, the vertex list (the field's and the link's text), the
-// test point, the click mode, the view and the scanline walk.
+// test point, the click mode, the view, the scanline walk and the point test's walk.
 import type { Point } from '../../raster/polygon.ts';
 import { parseNumberList } from '../../formats/numlist.ts';
 import type { Schema, Values } from '../../formats/params.ts';
@@ -52,6 +52,8 @@ export const schema = {
   fill: { type: 'bool', default: true },
   view: { type: 'enum', default: 'ours', options: ['ours', 'overlay'] },
   step: { type: 'number', default: -1, min: -1, max: HEIGHT - 1, int: true },
+  /** The point test's walk (3.3): the edge b_i it stands on, -1 when not walking. */
+  tstep: { type: 'number', default: -1, min: -1, max: MAX_VERTICES - 1, int: true },
   zoom: { type: 'number', default: 2, min: 1, max: 16, int: true },
   grid: { type: 'bool', default: false },
 } satisfies Schema;
