@@ -189,6 +189,13 @@ test('V on an edge: the value 0 is orange, the verdict the page’s; a counter-c
   await expect(pos(page)).toHaveText('edge 2 of 4'); // tstep in the link
   const order = [...ccw].reverse(); // the table's order: the reversed list
   await checkRows(page, order, 150, 200, 1);
+  // a link's tstep past the last edge is named and ignored
+  await page.goto('#/polygon?tstep=7');
+  await expect(page.locator('.notice', { hasText: 'tstep = 7 is past the last edge, b3' })).toBeVisible();
+  await expect(pos(page)).toHaveText('');
+  await page.locator('#poly-test-step-next').click();
+  await expect(pos(page)).toHaveText('edge 1 of 4');
+  await expect(page.locator('.notice', { hasText: 'tstep' })).toHaveCount(0);
 });
 
 test('one walk at a time; a polygon that is not convex is walked without a verdict; an open one has no walk', async ({ page }) => {

@@ -40,6 +40,7 @@ export function pointTestWalk(kit: PolyKit, view: CanvasView, leaveOther: () => 
     const a = walkable();
     return a ? `Left the point test. ${verdictSentence(a, p.tx, p.ty)}` : 'Left the point test.';
   };
+  kit.onLink(() => kit.notice('tstep', null)); // a new link is judged anew
   const why = h('span', { id: 'poly-test-step-why', class: 'muted', style: 'font-size:13px' });
   const st = stepThrough(kit, {
     id: 'poly-test-step',
@@ -51,6 +52,7 @@ export function pointTestWalk(kit: PolyKit, view: CanvasView, leaveOther: () => 
     count,
     show: (i) => {
       const a = walkable();
+      kit.notice('tstep', null);
       if (i < 0 || !a) {
         if (p.tstep !== -1) {
           p.tstep = -1;
@@ -171,7 +173,11 @@ export function pointTestWalk(kit: PolyKit, view: CanvasView, leaveOther: () => 
         else p.step = -1;
         kit.changed({ redraw: false }); // the link keeps the walk that won
       }
-      if (p.tstep >= count()) {
+      const n = count();
+      if (p.tstep >= n) {
+        // only a link can put it there (an edit of the polygon leaves the walk)
+        const why = n ? `past the last edge, b${n - 1}` : 'but this polygon has no point test to walk';
+        kit.notice('tstep', `The link's tstep = ${p.tstep} is ${why}: the point test is not walked.`, 'warn');
         p.tstep = -1;
         kit.changed({ redraw: false });
       }
