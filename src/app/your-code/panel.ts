@@ -2,16 +2,17 @@
 // writes the lab's function in an editor (starting from the spec's starter), Runs it on the page's
 // current input (their answer drawn beside ours), or Checks it on a few hundred cases (in a Web
 // Worker, with a Stop button); a failing case, shrunk, can be put on the page. The code is kept per
-// lab and function in localStorage, never in the link, and never runs before Run or Check.
+// lab and function in localStorage, never in the link, and never runs before Run or Check. The
+// editor and the runner are loaded when the panel is first opened (lazy.ts).
 import { h, clear, button } from '../../ui/dom.ts';
-import { codeEditor, type CodeEditor } from '../../ui/code-editor.ts';
-import { runCheck, judgeOutcome } from '../../check/runner.ts';
+import type { CodeEditor } from '../../ui/code-editor.ts';
 import type { Caller, Json, Outcome } from '../../check/types.ts';
 import type { CodeHooks } from './types.ts';
 import { workerSandbox } from './sandbox-worker.ts';
 import { loadCode, saveCode } from './store.ts';
 import { callText, sideBySide, verdictView } from './verdict.ts';
 import { pastePart } from './paste.ts';
+import { loadEditor, loadRunner, loadFailure, type RunnerPart } from './lazy.ts';
 import './panel.css';
 
 /** What the panel needs of the page kit (src/app/page-kit.ts). */
@@ -36,9 +37,9 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     requestAnimationFrame(() => (live.textContent = text));
   };
   const signature = h('p', { class: 'yc-signature muted' });
-  const editor: CodeEditor = codeEditor(codeOf(hook), { label: 'your code', describedBy: 'yc-keys' });
-  editor.onChange((text) => keep(text));
-  kit.signal.addEventListener('abort', () => editor.destroy(), { once: true });
+  let editor: CodeEditor | null = null; // made when the panel is first opened
+  let runner: RunnerPart | null = null;
+  const slot = h('div', { class: 'yc-editor-slot' });
   const keep = (text: string | null) => {
     const refused = saveCode(route, hook.spec.name, text);
     kit.notice(
@@ -53,7 +54,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   const show = (...nodes: (Node | string)[]) => (clear(out), out.append(...nodes));
 
   /** Our answer beside the student's outcome for the page's current input. */
-  const showAnswer = (outcome: Outcome, from: string) => {
+  const showAnswer = (judgeOutcome: RunnerPart['judgeOutcome'], outcome: Outcome, from: string) => {
     const input = hook.current();
     if (typeof input === 'string') return show(h('p', { class: 'yc-problem', text: input }));
     const spec = hook.spec;
@@ -73,14 +74,14 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   const resetBtn = button(
     'Reset to starter',
     () => {
-      editor.setValue(hook.spec.starter);
+      editor?.setValue(hook.spec.starter);
       keep(null);
       say('Your code is the starter again.');
     },
     { class: 'small', 'data-action': 'yc-reset' },
   );
   const busy = (on: boolean) => {
-    runBtn.disabled = checkBtn.disabled = on;
+    runBtn.disabled = checkBtn.disabled = resetBtn.disabled = on || !editor || !runner;
     stopBtn.disabled = !on;
     if (chooserSelect) chooserSelect.disabled = on; // the function stays the one being checked
   };
@@ -90,13 +91,15 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   async function run() {
     const input = hook.current();
     if (typeof input === 'string') return show(h('p', { class: 'yc-problem', text: input }));
+    if (!editor || !runner) return;
+    const { judgeOutcome } = runner;
     const ac = (running = new AbortController());
     busy(true);
     progress.textContent = 'Running your code…';
     const sandbox = workerSandbox(editor.getValue(), hook.spec.name, { signal: ac.signal });
     try {
       const outcome = await sandbox.call(hook.spec.style, hook.spec.args ? hook.spec.args(input) : input);
-      if (!ac.signal.aborted) showAnswer(outcome, 'Your result');
+      if (!ac.signal.aborted) showAnswer(judgeOutcome, outcome, 'Your result');
       progress.textContent = ac.signal.aborted ? 'Stopped.' : '';
     } finally {
       sandbox.dispose();
@@ -106,6 +109,8 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   }
 
   async function check() {
+    if (!editor || !runner) return;
+    const { runCheck } = runner;
     const spec = hook.spec;
     const ac = (running = new AbortController());
     busy(true);
@@ -157,7 +162,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
             onchange: (e: Event) => {
               const name = (e.target as HTMLSelectElement).value;
               hook = hooks.find((hk) => hk.spec.name === name) ?? hook;
-              editor.setValue(codeOf(hook));
+              editor?.setValue(codeOf(hook));
               clear(out);
               describe();
             },
@@ -170,9 +175,59 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   const describe = () => {
     signature.textContent = `Write ${hook.spec.signature} in plain JavaScript (export is optional). Run tries it on the page’s input; Check tries ${CHECK_CASES} cases.`;
     clear(paste);
-    if (hook.paste) paste.append(pastePart(hook.paste, (o) => showAnswer(o, 'Your program’s output')));
+    if (hook.paste) paste.append(pastePart(hook.paste, (o) => void compareOutput(o)));
   };
   describe();
+
+  /** Paste mode needs the runner only (a student who writes C++ needs no editor). */
+  async function compareOutput(o: Outcome) {
+    try {
+      runner ??= await loadRunner();
+    } catch (e) {
+      return show(h('p', { class: 'yc-problem', role: 'alert', text: loadFailure('checker', e) }));
+    }
+    if (!kit.signal.aborted) showAnswer(runner.judgeOutcome, o, 'Your program’s output');
+  }
+
+  /** Loads the editor and the runner (once): "Loading the editor…" until then, a clear message if it fails. */
+  let loading = false;
+  async function openEditor() {
+    if ((editor && runner) || loading) return;
+    loading = true;
+    clear(slot);
+    slot.append(h('p', { class: 'yc-editor-state muted', role: 'status', 'data-testid': 'yc-loading', text: 'Loading the editor…' }));
+    busy(false);
+    try {
+      const [ed, rn] = await Promise.all([loadEditor(), loadRunner()]);
+      if (kit.signal.aborted) return;
+      runner = rn;
+      if (!editor) {
+        const made = (editor = ed.codeEditor(codeOf(hook), { label: 'your code', describedBy: 'yc-keys' }));
+        made.onChange((text) => keep(text));
+        kit.signal.addEventListener('abort', () => made.destroy(), { once: true });
+      }
+      clear(slot);
+      slot.append(editor.el);
+      busy(false);
+      if (!body.hidden) editor.focus();
+    } catch (e) {
+      if (kit.signal.aborted) return;
+      const text = loadFailure('editor', e);
+      clear(slot);
+      slot.append(
+        h(
+          'div',
+          { class: 'yc-editor-state yc-problem', role: 'alert', 'data-testid': 'yc-load-failed' },
+          h('p', { text }),
+          button('Try again', () => void openEditor(), { class: 'small', 'data-action': 'yc-load-again' }),
+        ),
+      );
+      say(text);
+    } finally {
+      loading = false;
+    }
+  }
+  busy(false);
 
   const body = h(
     'div',
@@ -185,7 +240,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
       h(
         'div',
         { class: 'yc-editor-col' },
-        editor.el,
+        slot,
         h('p', { class: 'yc-keys muted', id: 'yc-keys', text: 'Tab indents; Escape, then Tab, leaves the editor.' }),
       ),
       h('div', { class: 'yc-result-col' }, progress, out),
@@ -206,7 +261,8 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     body.hidden = !open;
     hint.hidden = open;
     toggle.setAttribute('aria-expanded', String(open));
-    if (open) editor.focus();
+    if (open && editor && runner) editor.focus();
+    else if (open) void openEditor();
   });
   const hint = h('span', {
     class: 'yc-hint muted',
