@@ -17,6 +17,7 @@ import { compareSection } from './compare.ts';
 import { exportSection } from './export-section.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { fractalsCode } from './code.ts';
+import { orbitSteps } from './orbit.ts';
 
 export { schema }; // tests/e2e/garbage.spec.ts feeds garbage to each of its keys
 
@@ -41,6 +42,7 @@ const page = definePage(schema, (kit) => {
   const panels = {} as Record<FractalKind, FractalPanel>;
   const compare = compareSection(panels, pal);
   const verdict = h('p', { class: 'fractal-verdict', id: 'julia-verdict' });
+  const orbit = orbitSteps(kit, panels); // the step-through of one pixel's orbit (orbit.ts)
 
   // what each panel shows: it renders again only when its view or the colouring changed
   const shown: Record<FractalKind, string> = { mandelbrot: '', julia: '' };
@@ -79,6 +81,7 @@ const page = definePage(schema, (kit) => {
     for (const k of KINDS) show(k);
     panels.mandelbrot.refreshOverlay();
     showVerdict(verdict, p);
+    orbit.sync();
   };
 
   // a gesture renders its view at once; the fields follow, the link is written on the next frame
@@ -111,6 +114,7 @@ const page = definePage(schema, (kit) => {
       p.c = [shortestInPixel(mv.uMin, mv.uMax, mv.width, x0), shortestInPixel(mv.vMin, mv.vMax, mv.height, y0)];
       p.cre = p.cim = '';
     }
+    if (!live) orbit.trace('mandelbrot', x0, y0);
     kit.refresh();
     show('julia');
     kit.changed({ push: !live });
@@ -122,7 +126,7 @@ const page = definePage(schema, (kit) => {
     const panel = new FractalPanel(viewOf(p, kind), pal(), p.smooth, {
       label: mandelbrot ? 'Mandelbrot set' : 'Julia set',
       onView: onView(kind),
-      onPick: mandelbrot ? pickC : undefined,
+      onPick: mandelbrot ? pickC : (x0, y0, live) => !live && orbit.trace('julia', x0, y0),
       onRendered: () => compare.onRendered(kind),
       home: () => ({ ...viewOf(defaults(schema) as Params, kind), cRe: p.c[0], cIm: p.c[1] }),
       overlay: mandelbrot ? (o, cv, v) => drawCMarker(o, cv, v, p.c) : undefined,
@@ -139,8 +143,9 @@ const page = definePage(schema, (kit) => {
       ),
     );
   }
+  orbit.attach();
   const exporter = exportSection(panels, () => ({ palette: pal(), smooth: p.smooth }), p.msize);
-  kit.root.append(row, compare.el, exporter.el);
+  kit.root.append(row, orbit.el, compare.el, exporter.el);
   yourCode(kit, fractalsCode(kit));
 
   kit.draw(drawAll);

@@ -70,6 +70,8 @@ export const schema = {
   cim: deepText,
   /** Raise m as the zoom deepens. */
   autom: { type: 'bool', default: false },
+  /** The pixel the orbit step-through traces (issue 15): "m:x0,y0" or "j:x0,y0"; empty: none (orbit-trace.ts). */
+  orbit: { type: 'string', default: '', maxLength: 40 },
 } satisfies Schema;
 export type Params = Values<typeof schema>;
 

@@ -1,0 +1,187 @@
+// The orbit behind one pixel's k on #/fractals (issue 15, lab 8's step-through), DOM-free: z_0 and
+// every z the procedure of 8.3 computes, z_1 … z_{k+1} (k + 2 points), kept in two Float64Arrays so
+// that m up to 1e6 costs 16 MB and no garbage. The arithmetic is escapeCount's (escape.ts) and the
+// point is the pixel's by formula (1) as the kernel computes it, so k is the image's. Past float64
+// the pixel's exact point (deep/view.ts pixelCenter) is iterated in BigInt fixed point by the deep
+// reference code (deepReference) and the values kept as doubles.
+import type { FractalKind, FractalView } from '../../fractal/index.ts';
+import { pixelCenter, deepReference, type DeepView } from '../../fractal/deep/index.ts';
+
+export interface OrbitTrace {
+  kind: FractalKind;
+  /** The pixel (x0, y0), y0 from the bottom row. */
+  x0: number;
+  y0: number;
+  /** c and z_0 as doubles (past float64: the nearest doubles of the exact point). */
+  c: [number, number];
+  z0: [number, number];
+  /** The exact point as decimals past float64 (c for Mandelbrot, z_0 for Julia), else null. */
+  exact: { re: string; im: string } | null;
+  eps: number;
+  m: number;
+  /** The procedure's k. */
+  k: number;
+  /** Points z_0 … z_{n−1}, n = k + 2. */
+  n: number;
+  re: Float64Array;
+  im: Float64Array;
+  /** Whether z_{k+1} is outside the eps circle (false: k = m and it stayed). */
+  escaped: boolean;
+}
+
+/** u0 + i·v0 of pixel (x0, y0) by formula (1), with the kernel's arithmetic (renderTile, pixelCount). */
+export function pixelPoint(v: FractalView, x0: number, y0: number): [number, number] {
+  return [((v.uMax - v.uMin) / v.width) * x0 + v.uMin, ((v.vMax - v.vMin) / v.height) * y0 + v.vMin];
+}
+
+/** The procedure of 8.3 from z_0 with c, every z kept (the loop of escapeCount, statement for statement). */
+export function orbitOf(cRe: number, cIm: number, z0Re: number, z0Im: number, eps: number, m: number) {
+  let cap = Math.min(m + 2, 1024);
+  let re: Float64Array = new Float64Array(cap),
+    im: Float64Array = new Float64Array(cap);
+  re[0] = z0Re;
+  im[0] = z0Im;
+  let k = -1,
+    zr = z0Re,
+    zi = z0Im,
+    r: number;
+  do {
+    k = k + 1;
+    const t = zr * zr - zi * zi + cRe; // z_{n+1} = z_n² + c, formula (2)
+    zi = 2 * zr * zi + cIm;
+    zr = t;
+    if (k + 1 >= cap) {
+      cap = Math.min(m + 2, cap * 4);
+      re = grow(re, cap);
+      im = grow(im, cap);
+    }
+    re[k + 1] = zr;
+    im[k + 1] = zi;
+    r = Math.sqrt(zr * zr + zi * zi);
+  } while (r < eps && k < m);
+  const n = k + 2;
+  return { k, n, re: re.subarray(0, n), im: im.subarray(0, n), escaped: !(r < eps) };
+}
+
+function grow(a: Float64Array, cap: number): Float64Array {
+  const b = new Float64Array(cap);
+  b.set(a);
+  return b;
+}
+
+/** The orbit of pixel (x0, y0) of a float view: Mandelbrot c = u0 + i·v0, z_0 = 0; Julia z_0 = u0 + i·v0, c the view's. */
+export function traceFloat(v: FractalView, x0: number, y0: number): OrbitTrace {
+  const p = pixelPoint(v, x0, y0);
+  const mandel = v.kind === 'mandelbrot';
+  const c: [number, number] = mandel ? p : [v.cRe, v.cIm];
+  const z0: [number, number] = mandel ? [0, 0] : p;
+  const o = orbitOf(c[0], c[1], z0[0], z0[1], v.eps, v.m);
+  return { kind: v.kind, x0, y0, c, z0, exact: null, eps: v.eps, m: v.m, ...o };
+}
+
+/**
+ * The orbit of pixel (x0, y0) of a deep view, from its exact point: BigInt fixed point at the
+ * view's precision (deepReference stops at the first |Z| ≥ max(eps, 2), exactly tested). For
+ * eps ≥ 2 that is the procedure's stop; for eps < 2 the first |z| ≥ eps is found in the doubles.
+ * Where the exact orbit ends before the procedure does (it stayed for all m steps, or Julia's z_0
+ * was outside), the procedure goes on in doubles: z_{m+1}, computed before the test k < m.
+ */
+export function traceDeep(d: DeepView, x0: number, y0: number): OrbitTrace {
+  const p = pixelCenter(d, x0, y0);
+  const ref = deepReference({ ...d, centerRe: p.re, centerIm: p.im });
+  const { eps, m } = d;
+  const mandel = d.kind === 'mandelbrot';
+  const cRe = mandel ? Number(p.re) : Number(d.cRe ?? 0),
+    cIm = mandel ? Number(p.im) : Number(d.cIm ?? 0);
+  const len = ref.length,
+    O = ref.orbit;
+  let last = -1; // the index of z_{k+1}
+  if (eps >= 2 && ref.escapedAt >= 1) last = ref.escapedAt;
+  else for (let j = 1; j < len && last < 0; j++) if (!(Math.sqrt(O[2 * j] * O[2 * j] + O[2 * j + 1] * O[2 * j + 1]) < eps)) last = j;
+  let k: number, n: number, escaped: boolean;
+  let re = new Float64Array(0),
+    im = re;
+  const copy = (count: number, extra: number) => {
+    re = new Float64Array(count + extra);
+    im = new Float64Array(count + extra);
+    for (let j = 0; j < count; j++) [re[j], im[j]] = [O[2 * j], O[2 * j + 1]];
+  };
+  if (last >= 1) {
+    k = last - 1;
+    n = last + 1;
+    escaped = true;
+    copy(n, 0);
+  } else {
+    // z_1 … z_j all stayed (j = len − 1, at k = j − 1): the procedure goes on from z_j in doubles
+    // (z_{m+1} when the reference did all m steps)
+    const j = len - 1;
+    const rest = orbitOf(cRe, cIm, O[2 * j], O[2 * j + 1], eps, m - j);
+    k = j + rest.k;
+    n = j + rest.n;
+    escaped = rest.escaped;
+    copy(j, rest.n);
+    re.set(rest.re, j);
+    im.set(rest.im, j);
+  }
+  return {
+    kind: d.kind,
+    x0,
+    y0,
+    c: [cRe, cIm],
+    z0: [re[0], im[0]],
+    exact: p,
+    eps,
+    m,
+    k,
+    n,
+    re,
+    im,
+    escaped,
+  };
+}
+
+/** |z_i| for the page: hypot, which does not overflow where the procedure's r may read Infinity. */
+export const modulus = (t: OrbitTrace, i: number): number => Math.hypot(t.re[i], t.im[i]);
+/** Whether z_i is outside the eps circle as the procedure tests it (r < eps false). */
+export const outside = (t: OrbitTrace, i: number): boolean => !(Math.sqrt(t.re[i] * t.re[i] + t.im[i] * t.im[i]) < t.eps);
+
+const fmt = (x: number) => (Number.isFinite(x) ? String(Number(x.toPrecision(6))) : x > 0 ? '∞' : '−∞');
+/** z as text: "0.32 + 0.043i", "−1.25 − 0i". */
+export function complexText(re: number, im: number): string {
+  return `${fmt(re).replace('-', '−')} ${im < 0 || Object.is(im, -0) ? '−' : '+'} ${fmt(Math.abs(im))}i`;
+}
+export const numText = (x: number): string => fmt(x).replace('-', '−');
+
+/** The verdict of the whole orbit: "escaped at k = 2 …" or "did not escape in m = 16 iterations". */
+export function verdictText(t: OrbitTrace): string {
+  const last = t.n - 1;
+  return t.k < t.m
+    ? `escaped at k = ${t.k}: |z_${last}| = ${numText(modulus(t, last))} ≥ eps = ${numText(t.eps)}`
+    : `did not escape in m = ${t.m} iterations: k = m${t.escaped ? ` (z_${last}, computed before the test k < m, lies outside)` : ''}`;
+}
+
+/** Step i's sentence (step i shows z_i), for the live region and the line under the controls. */
+export function stepSentence(t: OrbitTrace, i: number): string {
+  const z = `z_${i} = ${complexText(t.re[i], t.im[i])}, |z_${i}| = ${numText(modulus(t, i))}`;
+  if (i === 0) return `${z}: the start (${t.kind === 'mandelbrot' ? 'z_0 = 0, c = the pixel’s point' : 'z_0 = the pixel’s point'}).`;
+  const head = `k = ${i - 1}: ${z}`;
+  const last = i === t.n - 1;
+  const out = outside(t, i);
+  if (last && t.k < t.m) return `${head} ≥ eps: escaped, k = ${t.k}.`;
+  if (last) return `${head} ${out ? '≥' : '<'} eps; k = m = ${t.m}: did not escape in ${t.m} iterations.`;
+  return `${head} < eps: go on.`;
+}
+
+/** The window of table rows to show for step `upto` (all of them up to `most`; else the last `most` ending there). */
+export function rowWindow(n: number, upto: number, most: number): [number, number] {
+  const end = Math.max(0, Math.min(n - 1, upto));
+  return [Math.max(0, end - most + 1), end];
+}
+
+/** The `orbit` link parameter: "m:x0,y0" or "j:x0,y0" (empty: no trace). */
+export function parseOrbitParam(text: string): { kind: FractalKind; x0: number; y0: number } | null {
+  const r = /^([mj]):(\d{1,4}),(\d{1,4})$/.exec(text.trim());
+  if (!r) return null;
+  return { kind: r[1] === 'm' ? 'mandelbrot' : 'julia', x0: Number(r[2]), y0: Number(r[3]) };
+}
+export const formatOrbitParam = (kind: FractalKind, x0: number, y0: number): string => `${kind === 'mandelbrot' ? 'm' : 'j'}:${x0},${y0}`;
