@@ -3,6 +3,7 @@
 // ICG_SHOTS=1 also writes docs/screenshots/line-steps.png.
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
+import { hashQuery } from './helpers.ts';
 
 // 7 pixels: (10,10) (11,11) (12,11) (13,12) (14,12) (15,13) (16,13); d = 0, −6, 0, −6, …
 const SHORT = '#/line?x1=10&y1=10&x2=16&y2=13&zoom=8';
@@ -47,6 +48,61 @@ test('#/line: Step and Back walk the pixels; the live region reads each step and
   await expect(pos(page, 'line-step')).toHaveText('the whole line');
   await page.locator('#line-step-next').click();
   await expect(pos(page, 'line-step')).toHaveText('pixel 1 of 11');
+});
+
+test('#/line: the link keeps the walk’s pixel (step, 0 = V1): it reopens there, Step and Back update it, beyond the line it clamps', async ({
+  page,
+}) => {
+  await page.goto(`${SHORT}&step=3`);
+  await expect(pos(page, 'line-step')).toHaveText('pixel 4 of 7');
+  await expect(page.locator('#line-step-now')).toContainText('Pixel 4 of 7: (13, 12).');
+  await expect(rows(page)).toHaveCount(4);
+  await page.locator('#line-step-next').click();
+  await expect(pos(page, 'line-step')).toHaveText('pixel 5 of 7');
+  await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('4');
+  await page.locator('#line-step-prev').click();
+  await page.locator('#line-step-prev').click();
+  await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('2');
+  // the link reproduces the walk: a reload opens it at the same pixel
+  await page.reload();
+  await expect(pos(page, 'line-step')).toHaveText('pixel 3 of 7');
+  await expect(live(page, 'line-step')).toContainText('Pixel 3 of 7: (12, 11).');
+  // Play to the end: the link follows to the last pixel
+  await page.locator('#line-step-speed').fill('30');
+  await page.locator('#line-step-play').click();
+  await expect(pos(page, 'line-step')).toHaveText('pixel 7 of 7');
+  await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('6');
+  // leaving the walk, or a new end point, writes -1: not walking
+  await page.locator('#line-step-all').click();
+  await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('-1');
+  await page.locator('#line-step-next').click();
+  await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('0');
+  await page.locator('#line-x2').fill('20');
+  await expect(pos(page, 'line-step')).toHaveText('the whole line');
+  await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('-1');
+  // a step past this line's last pixel (it depends on the end points) clamps to it
+  await page.goto('#/line?x1=10&y1=10&x2=16&y2=13&step=300');
+  await expect(pos(page, 'line-step')).toHaveText('pixel 7 of 7');
+  await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('6');
+  await expect(page.locator('.notice', { hasText: 'bad parameter' })).toHaveCount(0);
+  // a link pasted over the page (Back / Forward alike) moves the walk
+  await page.evaluate(() => (location.hash = '#/line?x1=10&y1=10&x2=16&y2=13&step=1'));
+  await expect(pos(page, 'line-step')).toHaveText('pixel 2 of 7');
+  await page.evaluate(() => (location.hash = '#/line?x1=10&y1=10&x2=16&y2=13'));
+  await expect(pos(page, 'line-step')).toHaveText('the whole line');
+});
+
+test('#/line: a bad step in the link is named in a notice and ignored (the whole line)', async ({ page }) => {
+  for (const [bad, why] of [
+    ['abc', 'step: "abc" is not a number; using the default'],
+    ['400', 'step: 400 is above 399; using the default'],
+    ['2.5', 'step: 2.5 is not a whole number; using the default'],
+  ]) {
+    await page.goto(`${SHORT}&step=${bad}`);
+    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
+    await expect(pos(page, 'line-step')).toHaveText('the whole line');
+    await expect(page.locator('#line-canvas')).toBeVisible();
+  }
 });
 
 test('#/line: the keys of the step-through (→ ← . , Home End Escape, Space)', async ({ page }) => {

@@ -4,6 +4,7 @@
 // ICG_SHOTS=1 also writes docs/screenshots/projection-steps.png and bezier-steps.png.
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
+import { hashQuery } from './helpers.ts';
 
 const pos = (page: Page, id: string) => page.locator(`#${id}-pos`);
 const live = (page: Page, id: string) => page.locator(`#${id}-live`);
@@ -17,7 +18,7 @@ test('#/projection: Step and Back apply T1 … T5 and P one at a time, the matri
   const idle = await shot(page);
   await page.locator('#proj-step-next').click();
   await expect(pos(page, 'proj-step')).toHaveText('step 1 of 7');
-  await expect(live(page, 'proj-step')).toContainText('Step 0 of 6, world');
+  await expect(live(page, 'proj-step')).toContainText('Step 1 of 7, world');
   await expect(page.locator('#proj-step-mats')).toBeVisible();
   await expect(current(page)).toHaveCount(0);
   await expect(page.locator('#proj-canvas')).toHaveAttribute('data-step', '0');
@@ -27,7 +28,7 @@ test('#/projection: Step and Back apply T1 … T5 and P one at a time, the matri
   for (const [k, name] of ['T1', 'T2', 'T3', 'T4', 'T5', 'P'].entries()) {
     await page.locator('#proj-step-next').click();
     await expect(pos(page, 'proj-step')).toHaveText(`step ${k + 2} of 7`);
-    await expect(live(page, 'proj-step')).toContainText(`Step ${k + 1} of 6, ${name}`);
+    await expect(live(page, 'proj-step')).toContainText(`Step ${k + 2} of 7, ${name}`);
     await expect(current(page)).toHaveAttribute('data-name', name);
     await expect(page.locator('#proj-step-mats [aria-current=step]')).toHaveAttribute('data-name', name);
     await expect(page.locator('#proj-step-mats .proj-step-mat.applied')).toHaveCount(k);
@@ -63,7 +64,7 @@ test('#/projection: the keys and Play (pausing at P)', async ({ page }) => {
   await expect(pos(page, 'proj-step')).toHaveText('step 1 of 7');
   await page.keyboard.press('End');
   await expect(pos(page, 'proj-step')).toHaveText('step 7 of 7');
-  await expect(live(page, 'proj-step')).toContainText('Step 6 of 6, P');
+  await expect(live(page, 'proj-step')).toContainText('Step 7 of 7, P');
   await page.keyboard.press('Home');
   await expect(pos(page, 'proj-step')).toHaveText('step 1 of 7');
   await page.keyboard.press('Escape');
@@ -95,6 +96,48 @@ test('#/projection: the keys and Play (pausing at P)', async ({ page }) => {
   }
 });
 
+test('#/projection: the link keeps the step (0 the world, 1 … 5 after T1 … T5, 6 P): it reopens there, Step and Back update it', async ({
+  page,
+}) => {
+  await page.goto('#/projection?step=3');
+  await expect(pos(page, 'proj-step')).toHaveText('step 4 of 7');
+  await expect(current(page)).toHaveAttribute('data-name', 'T3');
+  await expect(page.locator('#proj-canvas')).toHaveAttribute('data-step', '3');
+  await expect(page.locator('#proj-step-mats')).toBeVisible();
+  await expect(live(page, 'proj-step')).toContainText('Step 4 of 7, T3: T3 (5.4), the rotation about y');
+  await page.locator('#proj-step-next').click();
+  await expect(current(page)).toHaveAttribute('data-name', 'T4');
+  await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('4');
+  await page.locator('#proj-step-prev').click();
+  await page.locator('#proj-step-prev').click();
+  await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('2');
+  await page.reload();
+  await expect(pos(page, 'proj-step')).toHaveText('step 3 of 7');
+  await expect(current(page)).toHaveAttribute('data-name', 'T2');
+  // with a body too (it loads after the page): the walk opens once it is there
+  await page.goto('#/projection?show=cube&step=6');
+  await expect(pos(page, 'proj-step')).toHaveText('step 7 of 7');
+  await expect(current(page)).toHaveAttribute('data-name', 'P');
+  await page.locator('#proj-step-all').click();
+  await expect(pos(page, 'proj-step')).toHaveText('not stepping');
+  await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('-1');
+  // a link moved over the page moves the walk
+  await page.evaluate(() => (location.hash = '#/projection?show=cube&step=1'));
+  await expect(current(page)).toHaveAttribute('data-name', 'T1');
+});
+
+test('#/projection: a bad step in the link is named in a notice and ignored', async ({ page }) => {
+  for (const [bad, why] of [
+    ['7', 'step: 7 is above 6; using the default'],
+    ['T2', 'step: "T2" is not a number; using the default'],
+  ]) {
+    await page.goto(`#/projection?step=${bad}`);
+    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
+    await expect(pos(page, 'proj-step')).toHaveText('not stepping');
+    await expect(page.locator('#proj-step-mats')).toBeHidden();
+  }
+});
+
 // four control points; at t = 0.5: level 1 (−4, 0, 1) (0, 4, 2) (4, 0, 1), level 2 (−2, 2, 1.5) (2, 2, 1.5), p(t) = (0, 2, 1.5)
 const CUBIC = '#/bezier?pts=-4,-4,0;-4,4,2;4,4,2;4,-4,0&t=0.5';
 const top = (page: Page) => page.locator('#top-view').screenshot();
@@ -104,31 +147,68 @@ test("#/bezier: Step and Back walk de Casteljau's levels at t; the views draw th
   await expect(pos(page, 'casteljau-step')).toHaveText('not stepping');
   const idle = await top(page);
   await page.locator('#casteljau-step-next').click();
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 1 of 4');
-  await expect(live(page, 'casteljau-step')).toContainText('Level 0 of 3 at t = 0.5: the control polygon, 4 points.');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 1 of 4');
+  await expect(live(page, 'casteljau-step')).toContainText('Step 1 of 4 at t = 0.5: r⁰, the control polygon r_0 … r_3, 4 points.');
   await page.locator('#casteljau-step-next').click();
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 2 of 4');
-  await expect(live(page, 'casteljau-step')).toContainText('Level 1 of 3 at t = 0.5: 3 points');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 2 of 4');
+  await expect(live(page, 'casteljau-step')).toContainText('Step 2 of 4 at t = 0.5: r¹, 3 points r¹_k = (1 − t)·r⁰_k + t·r⁰_k+1: ');
   await expect(live(page, 'casteljau-step')).toContainText('(-4, 0, 1) (0, 4, 2) (4, 0, 1)');
   const level1 = await top(page);
   expect(level1.equals(idle)).toBe(false);
   await page.locator('#casteljau-step-next').click();
   await expect(live(page, 'casteljau-step')).toContainText('(-2, 2, 1.5) (2, 2, 1.5)');
   await page.locator('#casteljau-step-next').click();
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 4 of 4');
-  await expect(live(page, 'casteljau-step')).toContainText("Level 3 of 3 at t = 0.5: the curve's point p(t) = (0, 2, 1.5).");
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 4 of 4');
+  await expect(live(page, 'casteljau-step')).toContainText("Step 4 of 4 at t = 0.5: r³, one point: the curve's point p(t) = (0, 2, 1.5).");
   await expect(page.locator('#casteljau-now')).toContainText('p(t) = (0, 2, 1.5)');
   const last = await top(page);
   expect(last.equals(level1)).toBe(false);
   await page.locator('#casteljau-step-prev').click();
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 3 of 4');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 3 of 4');
   // dragging t moves the construction: the walk stays at its level
   await page.locator('#t').fill('0.25');
-  await expect(page.locator('#casteljau-now')).toContainText('Level 2 of 3 at t = 0.25');
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 3 of 4');
+  await expect(page.locator('#casteljau-now')).toContainText('Step 3 of 4 at t = 0.25: r²');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 3 of 4');
   await page.locator('#casteljau-step-all').click();
   await expect(pos(page, 'casteljau-step')).toHaveText('not stepping');
   await expect(page.locator('#casteljau-now')).toBeHidden();
+});
+
+test('#/bezier: the link keeps the level (0 the control polygon): it reopens there, Step and Back update it, past the degree it clamps', async ({
+  page,
+}) => {
+  await page.goto(`${CUBIC}&level=2`);
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 3 of 4');
+  await expect(page.locator('#casteljau-now')).toContainText('Step 3 of 4 at t = 0.5: r², 2 points');
+  await expect(page.locator('#casteljau-now')).toContainText('(-2, 2, 1.5) (2, 2, 1.5)');
+  await page.locator('#casteljau-step-next').click();
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 4 of 4');
+  await expect.poll(async () => (await hashQuery(page)).get('level')).toBe('3');
+  await page.locator('#casteljau-step-prev').click();
+  await page.locator('#casteljau-step-prev').click();
+  await expect.poll(async () => (await hashQuery(page)).get('level')).toBe('1');
+  await page.reload();
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 2 of 4');
+  await expect(page.locator('#casteljau-now')).toContainText('r¹, 3 points');
+  // the walk depends on the points: a level past this curve's degree clamps to p(t); t comes from the link too
+  await page.goto('#/bezier?pts=-4,-4,0;-4,4,2;4,4,2;4,-4,0&t=0.25&level=50');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 4 of 4');
+  await expect(page.locator('#casteljau-now')).toContainText("Step 4 of 4 at t = 0.25: r³, one point: the curve's point p(t)");
+  await expect.poll(async () => (await hashQuery(page)).get('level')).toBe('3');
+  await expect(page.locator('.notice', { hasText: 'bad parameter' })).toHaveCount(0);
+  await page.locator('#casteljau-step-all').click();
+  await expect.poll(async () => (await hashQuery(page)).get('level')).toBe('-1');
+  // a bad level is named and ignored
+  for (const [bad, why] of [
+    ['100', 'level: 100 is above 99; using the default'],
+    ['-2', 'level: -2 is below -1; using the default'],
+    ['two', 'level: "two" is not a number; using the default'],
+  ]) {
+    await page.goto(`${CUBIC}&level=${bad}`);
+    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
+    await expect(pos(page, 'casteljau-step')).toHaveText('not stepping');
+    await expect(page.locator('#casteljau-now')).toBeHidden();
+  }
 });
 
 test('#/bezier: the weight functions plot follows t and the degree, each curve named', async ({ page }) => {
@@ -153,28 +233,28 @@ test('#/bezier: the keys and Play (pausing at p(t))', async ({ page }) => {
   await page.goto(CUBIC);
   await page.locator('#casteljau-step-next').focus();
   await page.keyboard.press('ArrowRight');
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 1 of 4');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 1 of 4');
   await page.keyboard.press('.');
   await page.keyboard.press('.');
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 3 of 4');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 3 of 4');
   await page.keyboard.press(',');
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 2 of 4');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 2 of 4');
   await page.keyboard.press('ArrowLeft');
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 1 of 4');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 1 of 4');
   await page.keyboard.press('End');
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 4 of 4');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 4 of 4');
   await page.keyboard.press('Home');
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 1 of 4');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 1 of 4');
   await page.keyboard.press('Escape');
   await expect(pos(page, 'casteljau-step')).toHaveText('not stepping');
-  // Space plays from level 2 of 3 (one level a second) and pauses at p(t)
+  // Space plays from r² (step 3 of 4, one step a second) and pauses at p(t)
   await page.locator('#casteljau-step-speed').fill('1');
   await page.locator('#casteljau-step-prev').focus();
   await page.keyboard.press('End');
   await page.keyboard.press(',');
   await page.keyboard.press(' ');
   await expect(page.locator('#casteljau-step-play')).toHaveAttribute('aria-pressed', 'true');
-  await expect(pos(page, 'casteljau-step')).toHaveText('level 4 of 4');
+  await expect(pos(page, 'casteljau-step')).toHaveText('step 4 of 4');
   await expect(page.locator('#casteljau-step-play')).toHaveAttribute('aria-pressed', 'false');
   await expect(live(page, 'casteljau-step')).toContainText('p(t) = (0, 2, 1.5)');
   if (process.env.ICG_SHOTS) {

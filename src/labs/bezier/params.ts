@@ -75,6 +75,8 @@ export const schema = {
   /** The eye while the gaze moves; within ±MAX_COORD. */
   eye: numberListParam([7, -7, 5], MAX_COORD),
   path: { type: 'bool', default: true },
+  /** de Casteljau's step-through at t: the level shown, 0 = the control polygon (-1: not walking); past the degree it clamps. */
+  level: { type: 'number', default: -1, min: -1, max: MAX_POINTS - 1, int: true },
 } satisfies Schema;
 
 export type Params = Values<typeof schema>;

@@ -1,16 +1,21 @@
 // Lab 6's step-through (issue 15): de Casteljau's construction at the page's t, one level per
-// step. Step 0 is the control polygon (level 0), step j the n + 1 − j points (1 − t)·P_i + t·P_i+1
-// of level j (src/geometry/casteljau.ts), the last step the one point p(t). Every level so far is
-// drawn on both editor views; moving t (the flight's slider, the keys) moves the construction with
-// it. Beside it the weight functions' plot (weights-plot.ts), always shown.
+// step. Level 0 (read "step 1 of n + 1") is the control polygon r_0 … r_n = r⁰, level j the n + 1 − j
+// points r^j_k = (1 − t)·r^(j−1)_k + t·r^(j−1)_k+1 (src/geometry/casteljau.ts), the last level the one
+// point rⁿ_0 = p(t); the link's `level` is j. Every level so far is drawn on both editor views; moving
+// t (the flight's slider, the keys) moves the construction with it. Beside it the weight functions'
+// plot (weights-plot.ts), always shown.
 import { casteljauLevels, type Point3 } from '../../geometry/casteljau.ts';
 import { formatNumber } from '../../math/common.ts';
 import { h } from '../../ui/dom.ts';
 import { stepThrough, type StepThrough } from '../../app/step-through.ts';
+import { stepLink } from '../../app/step-link.ts';
 import type { EditorView } from './editor-view.ts';
 import { weightsPlot } from './weights-plot.ts';
 import type { BezierKit } from './params.ts';
 import './steps.css';
+
+/** Level j's name as the assignment's r_i with the level as a superscript: r⁰ (the control polygon), r¹, …, r¹². */
+export const r = (j: number): string => `r${[...String(j)].map((d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]).join('')}`;
 
 /** The colours of levels 1, 2, … (cycled); level 0 is the control polygon as the views draw it. */
 export const LEVEL_COLORS = ['#e07000', '#1b8f3a', '#8a3cc8', '#c0306a', '#00879a', '#7a6a00'];
@@ -32,24 +37,25 @@ export function bezierSteps(kit: BezierKit, views: EditorView[]): BezierSteps {
   const st = stepThrough(kit, {
     id: 'casteljau-step',
     label: 'de Casteljau at t',
-    unit: 'level',
     titles: { prev: 'previous level', next: 'next level (starts at the control polygon)', all: 'the curve only (leave the walk)' },
     count: () => p.pts.length,
     show: (i) => {
       compute();
       paint(i);
+      link.moved(i);
       return { sentence: sentence(i) };
     },
   });
+  const link = stepLink(kit, 'level', () => st.playing); // the link's `level`: a shared link reopens the walk there
   const fmt = (q: readonly number[]) => `(${q.map((x) => formatNumber(x, 4)).join(', ')})`;
   function sentence(i: number): string {
     if (i < 0 || !levels.length) return 'not stepping: the curve only';
     const n = levels.length - 1,
-      t = formatNumber(p.t, 4);
-    if (i === 0) return `Level 0 of ${n} at t = ${t}: the control polygon, ${n + 1} points.`;
+      head = `Step ${i + 1} of ${n + 1} at t = ${formatNumber(p.t, 4)}: ${r(i)}`;
+    if (i === 0) return `${head}, the control polygon r_0 … r_${n}, ${n + 1} points.`;
     const pts = levels[i];
-    if (i === n) return `Level ${n} of ${n} at t = ${t}: the curve's point p(t) = ${fmt(pts[0])}.`;
-    return `Level ${i} of ${n} at t = ${t}: ${pts.length} points (1 − t)·P_k + t·P_k+1 of level ${i - 1}: ${pts.map(fmt).join(' ')}.`;
+    if (i === n) return `${head}, one point: the curve's point p(t) = ${fmt(pts[0])}.`;
+    return `${head}, ${pts.length} points ${r(i)}_k = (1 − t)·${r(i - 1)}_k + t·${r(i - 1)}_k+1: ${pts.map(fmt).join(' ')}.`;
   }
   function paint(i: number) {
     const shown = i < 0 ? null : levels.slice(0, i + 1);
@@ -68,12 +74,15 @@ export function bezierSteps(kit: BezierKit, views: EditorView[]): BezierSteps {
     draw() {
       const key = `${p.t} ${JSON.stringify(p.pts)}`;
       plot.draw(Math.max(0, p.pts.length - 1), p.t);
-      if (key === seen) return; // the views drew again: their overlay callback still draws the levels
+      const wanted = link.take(); // a link's level (at the start, Back / Forward), clamped to the degree
+      if (key === seen && wanted === null) return; // the views drew again: their overlay callback still draws the levels
       seen = key;
       compute();
+      if (wanted !== null && wanted !== st.index) return st.set(wanted);
       const i = Math.min(st.index, levels.length - 1);
       st.sync(i);
       paint(i);
+      link.moved(i); // fewer points: the last level
     },
   };
 }

@@ -24,6 +24,8 @@ export const schema = {
   view: { type: 'enum', default: 'offset', options: ['offset', 'overlay'] },
   zoom: { type: 'number', default: 2, min: 1, max: 16, int: true },
   grid: { type: 'bool', default: false },
+  /** The step-through's pixel, 0 = V1 (-1: not walking); a line has at most max(W, H) pixels, a longer walk clamps. */
+  step: { type: 'number', default: -1, min: -1, max: Math.max(WIDTH, HEIGHT) - 1, int: true },
 } satisfies Schema;
 type K = Kit<typeof schema>;
 

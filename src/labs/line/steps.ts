@@ -8,13 +8,13 @@ import { bresenhamTrace, bresenhamFloatTrace, type LineStep, type LineTrace } fr
 import { formatNumber } from '../../math/common.ts';
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear } from '../../ui/dom.ts';
-import { stepThrough, type StepThrough } from '../../app/step-through.ts';
+import { stepThrough, towardsResult, type StepThrough } from '../../app/step-through.ts';
+import { stepLink, type StepLinkKit } from '../../app/step-link.ts';
 import type { LineParams } from './picture.ts';
 import './steps.css';
 
-export interface LineStepsKit {
-  readonly p: LineParams;
-  readonly signal: AbortSignal;
+export interface LineStepsKit extends StepLinkKit<'step'> {
+  readonly p: LineParams & { step: number };
   draw(fn: () => void): void;
 }
 
@@ -66,21 +66,24 @@ export function lineSteps(kit: LineStepsKit, view: CanvasView): LineSteps {
   const body = h('tbody', {});
   const table = h('table', { class: 'data line-step-table', id: 'line-step-table' }, h('thead', {}, head), body);
   const box = h('div', { class: 'line-step-box', tabindex: '0', role: 'region', 'aria-label': 'the steps so far' }, table);
-  const st = stepThrough(kit, {
-    id: 'line-step',
-    label: 'step through',
-    unit: 'pixel',
-    allText: 'whole line',
-    titles: { prev: 'previous pixel', next: 'next pixel (starts at V1)', all: 'leave the walk: the whole line' },
-    idleText: 'the whole line',
-    count: () => tr.steps.length,
-    show: (i) => {
-      showStep(i);
-      view.drawOverlay();
-      if (i >= 0) reveal(i);
-      return { sentence: i < 0 ? 'the whole line' : stepSentence(tr, i, dName()) };
-    },
-  });
+  const st = stepThrough(
+    kit,
+    towardsResult('whole line', {
+      id: 'line-step',
+      label: 'step through',
+      unit: 'pixel',
+      titles: { prev: 'previous pixel', next: 'next pixel (starts at V1)' },
+      count: () => tr.steps.length,
+      show: (i) => {
+        showStep(i);
+        view.drawOverlay();
+        if (i >= 0) reveal(i);
+        link.moved(i);
+        return { sentence: i < 0 ? 'the whole line' : stepSentence(tr, i, dName()) };
+      },
+    }),
+  );
+  const link = stepLink(kit, 'step', () => st.playing); // the link's `step`: a shared link reopens the walk there
   const inner = h('div', {}, h('h2', { text: 'Step through', style: 'font-size:15px;margin:0 0 4px' }), st.el, now, box);
   const el = h('section', { class: 'panel line-steps', id: 'line-steps', 'aria-label': 'Step through the procedure' }, inner);
   // a whole number of pixels high, so that the canvas below stays on whole pixels (crisp, and its screenshots one size)
@@ -146,11 +149,13 @@ export function lineSteps(kit: LineStepsKit, view: CanvasView): LineSteps {
     el.style.setProperty('--line-steps-top', `${header ? Math.round(header.getBoundingClientRect().height) : 0}px`);
   };
   kit.draw(() => {
-    if (keyOf() === key) return;
+    const wanted = link.take(); // a link's step (at the start, Back / Forward), clamped to the line's last pixel
+    if (keyOf() === key && wanted === null) return;
     stickBelowHeader();
+    if (keyOf() !== key) tr = traceOf(p);
     key = keyOf();
-    tr = traceOf(p);
-    st.reset(); // a new line: leave the walk
+    if (wanted !== null && wanted >= 0) st.set(wanted);
+    else st.reset(); // a new line (or a link without a step): leave the walk
   });
 
   const overlay = (o: CanvasRenderingContext2D, v: CanvasView) => {

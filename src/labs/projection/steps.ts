@@ -1,13 +1,14 @@
-// Lab 5's step-through (issue 15): T1 … T5 applied one at a time, then P. Step 0 is the scene in
-// world coordinates, steps 1…5 the scene after T1, T1 T2, …, T (src/view/step-scene.ts), step 6
-// the points projected onto the plane z = H, drawn with the plane. While walking, our view shows
-// the steps through one fixed observer camera (the eye's axes and the scene move, animated over
-// 300 ms between steps); the matrix applied at the step is highlighted in the small table beside
-// the views. The WebGL view keeps the eye's picture.
+// Lab 5's step-through (issue 15): T1 … T5 applied one at a time, then P. Index 0 (read "step 1 of
+// 7") is the scene in world coordinates, 1…5 the scene after T1, T1 T2, …, T (src/view/step-scene.ts),
+// 6 the points projected onto the plane z = H, drawn with the plane; the link's `step` is the index.
+// While walking, our view shows the steps through one fixed observer camera (the eye's axes and the
+// scene move, animated over 300 ms between steps); the matrix applied at the step is highlighted in
+// the small table beside the views. The WebGL view keeps the eye's picture.
 import { formatNumber } from '../../math/common.ts';
 import { rgba } from '../../raster/color.ts';
 import { h, clear } from '../../ui/dom.ts';
 import { stepThrough, type StepThrough } from '../../app/step-through.ts';
+import { stepLink, type StepLinkKit } from '../../app/step-link.ts';
 import { stepScene, lerpPoints, observerFor, STEP_COUNT, type P3, type StepScene } from '../../view/step-scene.ts';
 import { perspective, viewTransform } from '../../view/transform.ts';
 import { makeViewport } from '../../view/viewport.ts';
@@ -47,7 +48,7 @@ export interface ProjectionSteps {
   drawn(d: Drawn, eye: readonly number[], gaze: readonly number[]): void;
 }
 
-export function projectionSteps(kit: { signal: AbortSignal; redraw(): void }, picture: ProjectionPicture): ProjectionSteps {
+export function projectionSteps(kit: StepLinkKit<'step'> & { redraw(): void }, picture: ProjectionPicture): ProjectionSteps {
   const mats = h('div', { id: 'proj-step-mats', class: 'proj-step-mats', hidden: true });
   const legend = h('p', {
     id: 'proj-step-legend',
@@ -72,6 +73,7 @@ export function projectionSteps(kit: { signal: AbortSignal; redraw(): void }, pi
     count: () => (last?.ok ? STEP_COUNT : 0),
     show: (i) => {
       stop();
+      link.moved(i);
       if (i < 0 || !scene || !last?.ok) {
         shown = null;
         delete picture.view.canvas.dataset.step;
@@ -98,10 +100,11 @@ export function projectionSteps(kit: { signal: AbortSignal; redraw(): void }, pi
       return { sentence: sentence(i) };
     },
   });
+  const link = stepLink(kit, 'step', () => st.playing); // the link's `step`: a shared link reopens the walk there
 
   function sentence(i: number): string {
     const g = scene!.points[i][scene!.eyeStart + 4];
-    return `Step ${i} of 6, ${NAMES[i]}: ${WHAT[i]}. G at (${g.map((x) => formatNumber(x, 4)).join(', ')}).`;
+    return `Step ${i + 1} of ${STEP_COUNT}, ${NAMES[i]}: ${WHAT[i]}. G at (${g.map((x) => formatNumber(x, 4)).join(', ')}).`;
   }
 
   /** Step i's picture with the points `pts` (the step's own, or on the way to them). */
@@ -178,6 +181,8 @@ export function projectionSteps(kit: { signal: AbortSignal; redraw(): void }, pi
         if (st.index >= 0) st.reset();
         return;
       }
+      const wanted = link.take(); // a link's step (at the start, Back / Forward)
+      if (wanted !== null && wanted !== st.index) return st.set(wanted);
       const i = st.index;
       st.sync(i); // the buttons follow (there is a T now)
       if (i < 0) return;
