@@ -1,15 +1,6 @@
 // The check of lab 6 held against right and deliberately broken solutions (written here, not in the app).
 import { describe, expect, it } from 'vitest';
-import { runCheck } from '../../../src/check/runner.ts';
-import { specByName } from '../../../src/check/index.ts';
-import type { CheckSpec } from '../../../src/check/types.ts';
-import { vmCaller } from '../../check-utils.ts';
-
-const spec = (): CheckSpec => {
-  const s = specByName('bezier');
-  if (!s) throw new Error('no check bezier');
-  return s;
-};
+import { checkCode } from '../../check-utils.ts';
 
 /** Formulas (4) and (5) with factorials; BINOMIAL is replaced by the broken versions. */
 const BERNSTEIN = `
@@ -35,17 +26,15 @@ export function bezier(points, t) {
 `;
 
 describe('bezier check', () => {
-  const s = spec();
-
   it('passes a right solution on every case, by Bernstein polynomials and by de Casteljau', async () => {
     for (const code of [bernstein(), CASTELJAU]) {
-      const v = await runCheck(s, vmCaller(code, 'bezier'), { cases: 300 });
+      const v = await checkCode('bezier', code, 300);
       expect(v).toMatchObject({ cases: 300, passed: 300, failed: 0, note: null, firstFailure: null });
     }
   });
 
   it('fails binomials that are n for every inner i, shrunk to degree 4 (the first n where C(n, i) ≠ n)', async () => {
-    const v = await runCheck(s, vmCaller(bernstein('(i === 0 || i === n ? 1 : n)'), 'bezier'), { cases: 300 });
+    const v = await checkCode('bezier', bernstein('(i === 0 || i === n ? 1 : n)'), 300);
     expect(v.failed).toBeGreaterThan(0);
     const [points, t] = v.firstFailure!.input as [number[][], number];
     expect(points).toHaveLength(5);
@@ -56,15 +45,15 @@ describe('bezier check', () => {
 
   it('fails a degree taken as the number of points, shrunk to a segment (two control points)', async () => {
     const wrong = bernstein().replace('var n = points.length - 1', 'var n = points.length').replace('i <= n', 'i < n');
-    const v = await runCheck(s, vmCaller(wrong, 'bezier'), { cases: 100 });
+    const v = await checkCode('bezier', wrong, 100);
     expect(v.failed).toBeGreaterThan(0);
     expect(v.firstFailure!.input[0]).toHaveLength(2);
   });
 
   it('fails NaN and a point of two numbers, saying what was wrong', async () => {
-    const nan = await runCheck(s, vmCaller('function bezier(points, t) { return [NaN, 0, 0]; }', 'bezier'), { cases: 5 });
+    const nan = await checkCode('bezier', 'function bezier(points, t) { return [NaN, 0, 0]; }', 5);
     expect(nan.firstFailure!.why).toBe('returned NaN at [0]');
-    const flat = await runCheck(s, vmCaller(CASTELJAU.replace('return q[0];', 'return q[0].slice(0, 2);'), 'bezier'), { cases: 5 });
+    const flat = await checkCode('bezier', CASTELJAU.replace('return q[0];', 'return q[0].slice(0, 2);'), 5);
     expect(flat.firstFailure!.why).toBe('returned 2 numbers, expected 3');
   });
 });

@@ -1,12 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import * as fc from 'fast-check';
-import { runCheck } from '../../../src/check/runner.ts';
-import { specByName } from '../../../src/check/index.ts';
 import { CUBE_FACES, CUBE_VERTICES, SURFACE_NOTE } from '../../../src/check/specs/body.ts';
 import { createBody } from '../../../src/geometry/body.ts';
-import { vmCaller } from '../../check-utils.ts';
-
-const check = (name: string, code: string, cases = 300) => runCheck(specByName(name)!, vmCaller(code, name), { cases });
+import { checkCode as check, specNamed } from '../../check-utils.ts';
 
 const PLANES = `function planes(vertices, faces) {
   return faces.map(([i, j, k]) => {
@@ -37,7 +33,7 @@ function insideBody(vertices, faces, point) {
 
 describe('the generated bodies', () => {
   it('are convex with outward faces, the assignment’s cube among them', () => {
-    const arb = specByName('planes')!.arbitrary(fc);
+    const arb = specNamed('planes').arbitrary(fc);
     for (const [v, f] of [[CUBE_VERTICES, CUBE_FACES], ...fc.sample(arb, { seed: 3, numRuns: 60 })] as number[][][][]) {
       const b = createBody({ vertices: Float64Array.from(v.flat()), faces: Uint32Array.from(f.flat()) });
       expect(b).toMatchObject({ convex: true, flipped: false, closed: true });

@@ -1,15 +1,7 @@
 // The check of lab 8 held against right and deliberately broken solutions (written here, not in the app).
 import { describe, expect, it } from 'vitest';
-import { judgeOutcome, runCheck } from '../../../src/check/runner.ts';
-import { specByName, specsOf } from '../../../src/check/index.ts';
-import type { CheckSpec } from '../../../src/check/types.ts';
-import { vmCaller } from '../../check-utils.ts';
-
-const spec = (): CheckSpec => {
-  const s = specByName('escape');
-  if (!s) throw new Error('no check escape');
-  return s;
-};
+import { specsOf } from '../../../src/check/index.ts';
+import { checkCode, ESCAPE_FROM_1, expectStartersFail } from '../../check-utils.ts';
 
 /** The procedure of 8.3 as written; the parts in capitals are replaced by the broken versions. */
 const PROCEDURE = `
@@ -31,29 +23,16 @@ const procedure = (o: { start?: string; r?: string; result?: string } = {}) =>
     .replace('RESULT', o.result ?? 'k');
 
 describe('escape check', () => {
-  const s = spec();
-
   it('passes a right solution on every case, also one written with Math.hypot and (x + y)(x − y)', async () => {
-    const v = await runCheck(s, vmCaller(procedure(), 'escape'), { cases: 300 });
+    const v = await checkCode('escape', procedure(), 300);
     expect(v).toMatchObject({ cases: 300, passed: 300, failed: 0, note: null, firstFailure: null });
     const other = procedure({ r: 'Math.hypot(x, y)' }).replace('x * x - y * y', '(x + y) * (x - y)');
-    const w = await runCheck(s, vmCaller(other, 'escape'), { cases: 300 });
+    const w = await checkCode('escape', other, 300);
     expect(w).toMatchObject({ cases: 300, passed: 300, failed: 0, firstFailure: null });
   });
 
   it('fails a count from 1 (a while loop that tests before it iterates), shrunk to a Mandelbrot point that escapes', async () => {
-    const from1 = `
-function escape(cRe, cIm, z0Re, z0Im, eps, m) {
-  var k = 0, x = z0Re, y = z0Im;
-  while (Math.sqrt(x * x + y * y) < eps && k < m) {
-    var t = x * x - y * y + cRe;
-    y = 2 * x * y + cIm;
-    x = t;
-    k++;
-  }
-  return k;
-}`;
-    const v = await runCheck(s, vmCaller(from1, 'escape'), { cases: 300 });
+    const v = await checkCode('escape', ESCAPE_FROM_1, 300);
     expect(v.failed).toBeGreaterThan(0);
     const f = v.firstFailure!;
     expect(f.got).toBe((f.expected as number) + 1);
@@ -64,25 +43,25 @@ function escape(cRe, cIm, z0Re, z0Im, eps, m) {
   });
 
   it('fails an off-by-one at the end (k + 1 returned), shrunk to c = 0 and m = 1', async () => {
-    const v = await runCheck(s, vmCaller(procedure({ result: 'k + 1' }), 'escape'), { cases: 50 });
+    const v = await checkCode('escape', procedure({ result: 'k + 1' }), 50);
     expect(v.failed).toBe(50);
     expect(v.firstFailure).toMatchObject({ input: [0, 0, 0, 0, 2, 1], expected: 1, got: 2 });
     expect(v.firstFailure!.why).toMatch(/at most m = 1/);
   });
 
   it('fails a Julia set computed with z0 = 0, shrunk to a point with z0 ≠ 0', async () => {
-    const v = await runCheck(s, vmCaller(procedure().replace('x = z0Re, y = z0Im', 'x = 0, y = 0'), 'escape'), { cases: 300 });
+    const v = await checkCode('escape', procedure().replace('x = z0Re, y = z0Im', 'x = 0, y = 0'), 300);
     expect(v.failed).toBeGreaterThan(0);
     const [, , z0Re, z0Im] = v.firstFailure!.input as number[];
     expect(z0Re !== 0 || z0Im !== 0).toBe(true);
   });
 
   it('fails NaN, a fraction and a string, saying what was wrong', async () => {
-    const nan = await runCheck(s, vmCaller(procedure({ result: 'NaN' }), 'escape'), { cases: 5 });
+    const nan = await checkCode('escape', procedure({ result: 'NaN' }), 5);
     expect(nan.firstFailure!.why).toBe('returned NaN');
-    const half = await runCheck(s, vmCaller(procedure({ result: 'k + 0.5' }), 'escape'), { cases: 5 });
+    const half = await checkCode('escape', procedure({ result: 'k + 0.5' }), 5);
     expect(half.firstFailure!.why).toMatch(/expected a whole number/);
-    const str = await runCheck(s, vmCaller(procedure({ result: 'String(k)' }), 'escape'), { cases: 5 });
+    const str = await checkCode('escape', procedure({ result: 'String(k)' }), 5);
     expect(str.firstFailure!.why).toBe('returned a string, expected a number');
   });
 });
@@ -96,15 +75,6 @@ describe('the starters of labs 5–8', () => {
   });
 
   it('load in the sandbox and fail their check (a body that does nothing useful)', async () => {
-    for (const s of specs) {
-      const caller = vmCaller(s.starter, s.name);
-      const results = await Promise.all(
-        s.examples.map(async (c) => judgeOutcome(s, c, await caller.call(s.style, s.args ? s.args(c) : c))),
-      );
-      expect(
-        results.some((r) => !r.ok),
-        s.name,
-      ).toBe(true);
-    }
+    await expectStartersFail(specs);
   });
 });

@@ -1,54 +1,24 @@
 import { describe, expect, it } from 'vitest';
-import { runCheck } from '../../../src/check/runner.ts';
-import { specByName } from '../../../src/check/index.ts';
 import { bresenham261, onLineEitherTie, TIE_NOTE } from '../../../src/check/specs/line.ts';
 import { pixelsOf } from '../../../src/check/compare.ts';
 import { bresenham } from '../../../src/raster/line.ts';
-import { vmCaller } from '../../check-utils.ts';
+import { checkCode, LINE_261, LINE_RIGHT } from '../../check-utils.ts';
 
-const check = (code: string, cases = 300) => runCheck(specByName('line')!, vmCaller(code, 'line'), { cases });
-
-// A right solution in the course's style: integer D, every octant by swapping roles; ties go left.
-const OURS_STYLE = `function line(x1, y1, x2, y2, setPixel) {
-  const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
-  const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
-  let x = x1, y = y1;
-  if (dx >= dy) {
-    let e = 2 * dy - dx; const tie = sx > 0 ? -1 : 0;
-    for (let i = 0; i <= dx; i++) { setPixel(x, y); if (e > tie) { y += sy; e -= 2 * dx; } e += 2 * dy; x += sx; }
-  } else {
-    let e = 2 * dx - dy; const tie = sx < 0 ? -1 : 0;
-    for (let i = 0; i <= dy; i++) { setPixel(x, y); if (e > tie) { x += sx; e -= 2 * dy; } e += 2 * dx; y += sy; }
-  }
-}`;
-
-// The assignment's 2.6.1 literally (float D, step only when D > 0), every octant.
-const ASSIGNMENT_STYLE = `function line(x1, y1, x2, y2, setPixel) {
-  const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
-  const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
-  const steep = dy > dx, major = steep ? dy : dx, minor = steep ? dx : dy;
-  let x = x1, y = y1, D = major ? minor / major - 0.5 : -0.5;
-  for (let i = 0; i <= major; i++) {
-    setPixel(x, y);
-    if (D > 0) { if (steep) x += sx; else y += sy; D -= 1; }
-    if (steep) y += sy; else x += sx;
-    D += major ? minor / major : 0;
-  }
-}`;
+const check = (code: string, cases = 300) => checkCode('line', code, cases);
 
 describe('line', () => {
   it('passes a right solution on every case, with no note', async () => {
-    const v = await check(OURS_STYLE);
+    const v = await check(LINE_RIGHT);
     expect(v).toMatchObject({ cases: 300, passed: 300, note: null, firstFailure: null });
   });
 
   it('passes the assignment’s own tie convention (2.6.1, D > 0), with a note naming it', async () => {
-    const v = await check(ASSIGNMENT_STYLE);
+    const v = await check(LINE_261);
     expect(v).toMatchObject({ passed: 300, firstFailure: null, note: TIE_NOTE });
   });
 
   it('passes 2.6.1 drawn from the other end (the end points swapped so that x grows)', async () => {
-    const swapped = ASSIGNMENT_STYLE.replace(
+    const swapped = LINE_261.replace(
       '{\n  const dx',
       '{\n  if (Math.abs(x2 - x1) >= Math.abs(y2 - y1) ? x1 > x2 : y1 > y2) { [x1, x2] = [x2, x1]; [y1, y2] = [y2, y1]; }\n  const dx',
     );
@@ -57,7 +27,7 @@ describe('line', () => {
   });
 
   it('fails a line without its last pixel, shrunk to a tiny line', async () => {
-    const v = await check(OURS_STYLE.replaceAll('i <= d', 'i < d'));
+    const v = await check(LINE_RIGHT.replaceAll('i <= d', 'i < d'));
     const [x1, y1, x2, y2] = v.firstFailure!.input as number[];
     expect(Math.max(Math.abs(x2 - x1), Math.abs(y2 - y1))).toBeLessThanOrEqual(1);
     expect(v.firstFailure?.why).toMatch(/is missing|never called/);
@@ -74,7 +44,7 @@ describe('line', () => {
   });
 
   it('fails a steep line whose x steps the wrong way (a swapped octant), naming a pixel', async () => {
-    const v = await check(OURS_STYLE.replace('{ x += sx; e -= 2 * dy; }', '{ x -= sx; e -= 2 * dy; }'));
+    const v = await check(LINE_RIGHT.replace('{ x += sx; e -= 2 * dy; }', '{ x -= sx; e -= 2 * dy; }'));
     expect(v.firstFailure?.why).toMatch(/pixel \(-?\d+, -?\d+\) (is missing|is not on the line)/);
     const [x1, y1, x2, y2] = v.firstFailure!.input as number[];
     expect(Math.abs(y2 - y1)).toBeGreaterThan(Math.abs(x2 - x1));
@@ -84,7 +54,7 @@ describe('line', () => {
     const half = await check('function line(x1, y1, x2, y2, setPixel) { setPixel(x1 + 0.5, y1); }', 5);
     expect(half.firstFailure?.why).toMatch(/a pixel is two integers/);
     const both = await check(
-      OURS_STYLE.replace('setPixel(x, y); if (e > tie)', 'setPixel(x, y); if (e === 0 || e === -1) setPixel(x, y + sy); if (e > tie)'),
+      LINE_RIGHT.replace('setPixel(x, y); if (e > tie)', 'setPixel(x, y); if (e === 0 || e === -1) setPixel(x, y + sy); if (e > tie)'),
     );
     expect(both.failed).toBeGreaterThan(0);
   });

@@ -1,10 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { runCheck } from '../../../src/check/runner.ts';
-import { specByName } from '../../../src/check/index.ts';
 import { BORDER_NOTE } from '../../../src/check/specs/polygon.ts';
-import { vmCaller } from '../../check-utils.ts';
-
-const check = (name: string, code: string, cases = 300) => runCheck(specByName(name)!, vmCaller(code, name), { cases });
+import { checkCode as check } from '../../check-utils.ts';
 
 const EDGES = `function edges(points) {
   return points.map(([x0, y0], i) => { const [x1, y1] = points[(i + 1) % points.length]; return [y0 - y1, -x0 + x1, x0 * y1 - x1 * y0]; });

@@ -1,15 +1,6 @@
 // The checks of lab 5 held against right and deliberately broken solutions (written here, not in the app).
 import { describe, expect, it } from 'vitest';
-import { runCheck } from '../../../src/check/runner.ts';
-import { specByName } from '../../../src/check/index.ts';
-import type { CheckSpec } from '../../../src/check/types.ts';
-import { vmCaller } from '../../check-utils.ts';
-
-const spec = (name: string): CheckSpec => {
-  const s = specByName(name);
-  if (!s) throw new Error(`no check ${name}`);
-  return s;
-};
+import { checkCode } from '../../check-utils.ts';
 
 /** T of 5.6 built as the assignment says; ALPHA_VERTICAL and the T5 line are replaced by the broken versions. */
 const VIEW = `
@@ -51,21 +42,19 @@ function project(eye, gaze, point) {
 const RIGHT_PROJECT = PROJECT('if (!(e[2] > 0)) return null;\n  return [e[0] * H / e[2], e[1] * H / e[2]];');
 
 describe('viewMatrix check', () => {
-  const s = spec('viewMatrix');
-
   it('passes a right solution on every case', async () => {
-    const v = await runCheck(s, vmCaller(view(), 'viewMatrix'), { cases: 300 });
+    const v = await checkCode('viewMatrix', view(), 300);
     expect(v).toMatchObject({ cases: 300, passed: 300, failed: 0, note: null, firstFailure: null });
   });
 
   it('accepts another α for an eye straight above or below the gaze, with a note', async () => {
-    const v = await runCheck(s, vmCaller(view('1', '0'), 'viewMatrix'), { cases: 300 });
+    const v = await checkCode('viewMatrix', view('1', '0'), 300);
     expect(v).toMatchObject({ passed: 300, failed: 0 });
     expect(v.note).toMatch(/α undefined/);
   });
 
   it('fails a T without T5’s mirror, shrunk to an eye one step from the gaze', async () => {
-    const v = await runCheck(s, vmCaller(view().replace('[[-1,0,0,0]', '[[1,0,0,0]'), 'viewMatrix'), { cases: 100 });
+    const v = await checkCode('viewMatrix', view().replace('[[-1,0,0,0]', '[[1,0,0,0]'), 100);
     expect(v.failed).toBe(100);
     const [eye, gaze] = v.firstFailure!.input as number[][];
     expect([...eye, ...gaze].reduce((a, x) => a + Math.abs(x), 0)).toBe(1);
@@ -73,7 +62,7 @@ describe('viewMatrix check', () => {
   });
 
   it('fails an eye above the gaze whose α is NaN (0/0), and a transposed T, saying what was wrong', async () => {
-    const nan = await runCheck(s, vmCaller(view('NaN', 'NaN'), 'viewMatrix'), { cases: 20 });
+    const nan = await checkCode('viewMatrix', view('NaN', 'NaN'), 20);
     expect(nan.firstFailure).toMatchObject({
       input: [
         [0, 0, 1],
@@ -82,28 +71,24 @@ describe('viewMatrix check', () => {
     });
     expect(nan.firstFailure!.why).toMatch(/NaN at \[0\]\[0\].*take any α/);
     const tr = wrap('return T[0].map(function (_, j) { return T.map(function (r) { return r[j]; }); });');
-    const v = await runCheck(s, vmCaller(tr, 'viewMatrix'), { cases: 20 });
+    const v = await checkCode('viewMatrix', tr, 20);
     expect(v.firstFailure!.why).toMatch(/transposed/);
   });
 
   it('says when T is given as 16 numbers', async () => {
-    const v = await runCheck(s, vmCaller(wrap('return T.flat();'), 'viewMatrix'), { cases: 5 });
+    const v = await checkCode('viewMatrix', wrap('return T.flat();'), 5);
     expect(v.firstFailure!.why).toMatch(/4 rows/);
   });
 });
 
 describe('project check', () => {
-  const s = spec('project');
-
   it('passes a right solution on every case', async () => {
-    const v = await runCheck(s, vmCaller(RIGHT_PROJECT, 'project'), { cases: 300 });
+    const v = await checkCode('project', RIGHT_PROJECT, 300);
     expect(v).toMatchObject({ cases: 300, passed: 300, failed: 0, firstFailure: null });
   });
 
   it('fails a projection without H, shrunk to a small case with H ≠ 1', async () => {
-    const v = await runCheck(s, vmCaller(PROJECT('if (!(e[2] > 0)) return null;\n  return [e[0] / e[2], e[1] / e[2]];'), 'project'), {
-      cases: 200,
-    });
+    const v = await checkCode('project', PROJECT('if (!(e[2] > 0)) return null;\n  return [e[0] / e[2], e[1] / e[2]];'), 200);
     expect(v.failed).toBeGreaterThan(0);
     const [eye, gaze, p] = v.firstFailure!.input as number[][];
     const H = Math.hypot(eye[0] - gaze[0], eye[1] - gaze[1], eye[2] - gaze[2]);
@@ -113,19 +98,17 @@ describe('project check', () => {
   });
 
   it('fails a projection that divides points behind the eye, and one that returns NaN', async () => {
-    const behind = await runCheck(s, vmCaller(PROJECT('return [e[0] * H / e[2], e[1] * H / e[2]];'), 'project'), { cases: 100 });
+    const behind = await checkCode('project', PROJECT('return [e[0] * H / e[2], e[1] * H / e[2]];'), 100);
     const [eye, , p] = behind.firstFailure!.input as number[][];
     expect(p).toEqual(eye); // at the eye: 0 / 0
     expect(behind.firstFailure!.why).toMatch(/NaN at \[0\].*expected null/);
-    const origin = await runCheck(s, vmCaller(PROJECT('return e[2] > 0 ? [e[0] * H / e[2], e[1] * H / e[2]] : [0, 0];'), 'project'), {
-      cases: 10,
-    });
+    const origin = await checkCode('project', PROJECT('return e[2] > 0 ? [e[0] * H / e[2], e[1] * H / e[2]] : [0, 0];'), 10);
     expect(origin.firstFailure).toMatchObject({
       expected: null,
       got: [0, 0],
       why: 'the point is at or behind the eye (z_o ≤ 0): expected null',
     });
-    const nan = await runCheck(s, vmCaller(PROJECT('return [NaN, 0];'), 'project'), { cases: 10 });
+    const nan = await checkCode('project', PROJECT('return [NaN, 0];'), 10);
     expect(nan.firstFailure!.why).toMatch(/returned NaN at \[0\]/);
   });
 });

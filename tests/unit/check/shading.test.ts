@@ -1,15 +1,6 @@
 // The checks of lab 7 held against right and deliberately broken solutions (written here, not in the app).
 import { describe, expect, it } from 'vitest';
-import { runCheck } from '../../../src/check/runner.ts';
-import { specByName } from '../../../src/check/index.ts';
-import type { CheckSpec } from '../../../src/check/types.ts';
-import { vmCaller } from '../../check-utils.ts';
-
-const spec = (name: string): CheckSpec => {
-  const s = specByName(name);
-  if (!s) throw new Error(`no check ${name}`);
-  return s;
-};
+import { checkCode } from '../../check-utils.ts';
 
 /** The angle test of 7.1: n = (b − a) × (c − a) against the vector from the centre to the eye; TEST is replaced by broken ones. */
 const BACK = `
@@ -34,18 +25,16 @@ function intensity(N, L, { Ia, ka, Ii, kd }) {
 const intensity = (clamp = 'Math.min(255, I)') => INTENSITY.replace('CLAMP', clamp);
 
 describe('backFacing check', () => {
-  const s = spec('backFacing');
-
   it('passes a right solution on every case, with a note for the eye in the triangle’s plane when it says false there', async () => {
-    const v = await runCheck(s, vmCaller(back(), 'backFacing'), { cases: 300 });
+    const v = await checkCode('backFacing', back(), 300);
     expect(v).toMatchObject({ cases: 300, passed: 300, failed: 0, note: null, firstFailure: null });
-    const strict = await runCheck(s, vmCaller(back('cos < 0'), 'backFacing'), { cases: 300 });
+    const strict = await checkCode('backFacing', back('cos < 0'), 300);
     expect(strict).toMatchObject({ passed: 300, failed: 0 });
     expect(strict.note).toMatch(/edge-on/);
   });
 
   it('fails an inverted test on the assignment’s first example', async () => {
-    const v = await runCheck(s, vmCaller(back('cos > 0'), 'backFacing'), { cases: 100 });
+    const v = await checkCode('backFacing', back('cos > 0'), 100);
     expect(v.failed).toBeGreaterThan(90);
     const { input, expected, got, why } = v.firstFailure!;
     expect(got).toBe(!expected);
@@ -55,7 +44,7 @@ describe('backFacing check', () => {
 
   it('fails a test of the eye against the origin instead of the triangle (n·O), shrunk to a small case', async () => {
     const wrong = back().replace('var w = [eye[0] - m[0], eye[1] - m[1], eye[2] - m[2]]', 'var w = eye');
-    const v = await runCheck(s, vmCaller(wrong, 'backFacing'), { cases: 300 });
+    const v = await checkCode('backFacing', wrong, 300);
     expect(v.failed).toBeGreaterThan(0);
     // a small case where n·O and n·(O − a) differ in sign: the plane does not pass through the origin
     const [a, b, c, eye] = v.firstFailure!.input as number[][];
@@ -68,21 +57,19 @@ describe('backFacing check', () => {
   });
 
   it('fails a number for a boolean, saying what was wrong', async () => {
-    const v = await runCheck(s, vmCaller(back('cos > 0 ? 0 : 1'), 'backFacing'), { cases: 5 });
+    const v = await checkCode('backFacing', back('cos > 0 ? 0 : 1'), 5);
     expect(v.firstFailure!.why).toMatch(/^returned [01], expected true or false$/);
   });
 });
 
 describe('intensity check', () => {
-  const s = spec('intensity');
-
   it('passes a right solution on every case', async () => {
-    const v = await runCheck(s, vmCaller(intensity(), 'intensity'), { cases: 300 });
+    const v = await checkCode('intensity', intensity(), 300);
     expect(v).toMatchObject({ cases: 300, passed: 300, failed: 0, note: null, firstFailure: null });
   });
 
   it('fails an intensity that is not clamped, shrunk to a case above 255', async () => {
-    const v = await runCheck(s, vmCaller(intensity('I'), 'intensity'), { cases: 300 });
+    const v = await checkCode('intensity', intensity('I'), 300);
     expect(v.failed).toBeGreaterThan(0);
     expect(v.firstFailure!.expected).toBe(255);
     expect(v.firstFailure!.got as number).toBeGreaterThan(255);
@@ -90,15 +77,15 @@ describe('intensity check', () => {
   });
 
   it('fails a diffuse part that goes negative when L·N < 0', async () => {
-    const v = await runCheck(s, vmCaller(intensity().replace('(ln > 0 ? ln : 0)', 'ln'), 'intensity'), { cases: 300 });
+    const v = await checkCode('intensity', intensity().replace('(ln > 0 ? ln : 0)', 'ln'), 300);
     expect(v.firstFailure!.input).toEqual([[0, 0, 1], [0, 0, -1], { Ia: 0, ka: 0, Ii: 1, kd: 0.01 }]);
     expect(v.firstFailure!.why).toMatch(/L·N = .* < 0/);
   });
 
   it('fails NaN and a string, saying what was wrong', async () => {
-    const nan = await runCheck(s, vmCaller(intensity('NaN'), 'intensity'), { cases: 5 });
+    const nan = await checkCode('intensity', intensity('NaN'), 5);
     expect(nan.firstFailure!.why).toBe('returned NaN');
-    const str = await runCheck(s, vmCaller(intensity('String(I)'), 'intensity'), { cases: 5 });
+    const str = await checkCode('intensity', intensity('String(I)'), 5);
     expect(str.firstFailure!.why).toBe('returned a string, expected a number');
   });
 });

@@ -1,10 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { judgeOutcome, runCheck } from '../../../src/check/runner.ts';
-import { specByName, specsOf } from '../../../src/check/index.ts';
+import { specsOf } from '../../../src/check/index.ts';
 import { closeNumber, matrix, numberList, pixelSet } from '../../../src/check/compare.ts';
-import { vmCaller } from '../../check-utils.ts';
-
-const check = (name: string, code: string, cases = 300) => runCheck(specByName(name)!, vmCaller(code, name), { cases });
+import { checkCode as check, expectStartersFail } from '../../check-utils.ts';
 
 // Cramer's rule: a right solution written another way than ours.
 const SOLVE = `function solve(A, b) {
@@ -107,15 +104,6 @@ describe('the starters of labs 1–4', () => {
   });
 
   it('load in the sandbox and fail their check (a body that does nothing useful)', async () => {
-    for (const s of specs) {
-      const caller = vmCaller(s.starter, s.name);
-      const results = await Promise.all(
-        s.examples.map(async (c) => judgeOutcome(s, c, await caller.call(s.style, s.args ? s.args(c) : c))),
-      );
-      expect(
-        results.some((r) => !r.ok),
-        s.name,
-      ).toBe(true);
-    }
+    await expectStartersFail(specs);
   });
 });

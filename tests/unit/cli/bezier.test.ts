@@ -1,16 +1,8 @@
 import { describe, it, expect } from 'vitest';
-import { runCli, expectClose } from '../../test-utils.ts';
+import { runCli, expectClose, tempFolder } from '../../test-utils.ts';
 import { bernstein } from '../../../src/geometry/bezier.ts';
-import { writeFileSync, mkdtempSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 
-const dir = mkdtempSync(join(tmpdir(), 'icg-bezier-'));
-function file(name: string, text: string): string {
-  const p = join(dir, name);
-  writeFileSync(p, text);
-  return p;
-}
+const { file, path } = tempFolder('icg-bezier-');
 
 const cubic = [
   [0, 0, 0],
@@ -92,7 +84,7 @@ describe('icg bezier', () => {
     const one = await runCli(['bezier', '--file', file('one.txt', 'v 1 2 3\n')]);
     expect(one.code).toBe(1);
     expect(one.err).toMatch(/at least two control points/);
-    const missing = await runCli(['bezier', '--file', join(dir, 'nope.txt')]);
+    const missing = await runCli(['bezier', '--file', path('nope.txt')]);
     expect(missing.code).toBe(1);
   });
 

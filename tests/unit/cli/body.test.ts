@@ -1,23 +1,18 @@
-import { describe, it, expect, beforeAll } from 'vitest';
-import { mkdtempSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { runCli, expectClose } from '../../test-utils.ts';
+import { describe, it, expect } from 'vitest';
+import { runCli, expectClose, tempFolder } from '../../test-utils.ts';
 import { CUBE_OBJ, loadBundledBody } from '../../../src/geometry/bodies.ts';
 import { parseObj } from '../../../src/formats/obj.ts';
 import { createBody } from '../../../src/geometry/body.ts';
 
-let dir = '';
-beforeAll(() => {
-  dir = mkdtempSync(join(tmpdir(), 'icg-body-'));
-  writeFileSync(join(dir, 'cube.obj'), CUBE_OBJ);
-  writeFileSync(join(dir, 'inward.obj'), CUBE_OBJ.replace(/^f (\d+) (\d+) (\d+)$/gm, 'f $1 $3 $2'));
-  writeFileSync(join(dir, 'bad.obj'), 'v 0 0 0\nv 1 0 0\n# c\nv 0 1 0\nf 1 2 4\n');
+const { file, path } = tempFolder('icg-body-', {
+  'cube.obj': CUBE_OBJ,
+  'inward.obj': CUBE_OBJ.replace(/^f (\d+) (\d+) (\d+)$/gm, 'f $1 $3 $2'),
+  'bad.obj': 'v 0 0 0\nv 1 0 0\n# c\nv 0 1 0\nf 1 2 4\n',
 });
 
 describe('icg body', () => {
   it("the assignment's cube file: 8 vertices, 12 outward planes in face order, convex, centre inside", async () => {
-    const r = await runCli(['body', join(dir, 'cube.obj'), '--json']);
+    const r = await runCli(['body', path('cube.obj'), '--json']);
     expect(r.code).toBe(0);
     const j = JSON.parse(r.out);
     expect([j.vertices, j.faces, j.convex, j.test]).toEqual([8, 12, true, 'inside']);
@@ -27,11 +22,11 @@ describe('icg body', () => {
   });
   it('the bundled name gives the same as the file', async () => {
     const a = JSON.parse((await runCli(['body', 'cube', '--json'])).out);
-    const b = JSON.parse((await runCli(['body', join(dir, 'cube.obj'), '--json'])).out);
+    const b = JSON.parse((await runCli(['body', path('cube.obj'), '--json'])).out);
     expect(a.planes).toEqual(b.planes);
   });
   it('an inward-wound file gives the same outward planes and says it was flipped', async () => {
-    const j = JSON.parse((await runCli(['body', join(dir, 'inward.obj'), '--json'])).out);
+    const j = JSON.parse((await runCli(['body', path('inward.obj'), '--json'])).out);
     expect(j.flipped).toBe(true);
     expectClose(j.planes[0], [0, -1, 0, 0]);
   });
@@ -42,14 +37,14 @@ describe('icg body', () => {
     expect([t.test, t.method, t.convex]).toEqual(['outside', 'ray-casting', false]);
   });
   it('a malformed file exits 1 with FILE:LINE: what is wrong', async () => {
-    const f = join(dir, 'bad.obj');
+    const f = path('bad.obj');
     const r = await runCli(['body', f]);
     expect(r.code).toBe(1);
     expect(r.out).toBe('');
     expect(r.err).toBe(`icg: ${f}:5: vertex index 4 is out of range: the file has 3 vertices\n`);
   });
   it('a missing file and a bad --test exit 1; no argument is a usage error', async () => {
-    const m = await runCli(['body', join(dir, 'nope.obj')]);
+    const m = await runCli(['body', path('nope.obj')]);
     expect([m.code, m.err]).toEqual([1, expect.stringMatching(/^icg: .*nope\.obj: no such file \(and not a bundled body: cube/)]);
     expect((await runCli(['body', 'cube', '--test', '1,2'])).code).toBe(1);
     expect((await runCli(['body'])).code).toBe(2);
@@ -68,8 +63,7 @@ describe('issue 11 item 19: --json planes carry full precision', () => {
   );
   const exact = (planes: Float64Array) => Array.from(planes, (x) => x + 0); // -0 is written as 0
   it('the planes parsed back from the JSON are the computed doubles, bit for bit', async () => {
-    const f = join(dir, 'small.obj');
-    writeFileSync(f, small);
+    const f = file('small.obj', small);
     const j = JSON.parse((await runCli(['body', f, '--json'])).out);
     const r = parseObj(small);
     if (!r.ok) throw new Error(r.error);

@@ -1,24 +1,18 @@
 // icg check NAME --code FILE.js: exit codes, the JSON contract, and the sandbox (issue 13). The
 // students' solutions are written to a temporary folder, as a student's file would be.
-import { afterAll, describe, expect, it } from 'vitest';
-import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { runCli } from '../../test-utils.ts';
+import { describe, expect, it } from 'vitest';
+import { existsSync, mkdirSync } from 'node:fs';
+import { runCli, tempFolder } from '../../test-utils.ts';
+import { ESCAPE_FROM_1, ESCAPE_RIGHT, LINE_261, LINE_RIGHT } from '../../check-utils.ts';
 import { startSandbox } from '../../../src/cli/check-sandbox.ts';
 import { specByName } from '../../../src/check/index.ts';
 import { TIE_NOTE } from '../../../src/check/specs/line.ts';
 import { bresenham } from '../../../src/raster/line.ts';
 
-const dir = mkdtempSync(join(tmpdir(), 'icg-check-'));
-afterAll(() => rmSync(dir, { recursive: true, force: true }));
+const tmp = tempFolder('icg-check-');
 let n = 0;
 /** Writes a solution to its own file and returns the path. */
-const file = (code: string, name = `solution-${++n}.js`) => {
-  const p = join(dir, name);
-  writeFileSync(p, code);
-  return p;
-};
+const file = (code: string, name = `solution-${++n}.js`) => tmp.file(name, code);
 
 // Lab 1's solve(A, b), right: Gauss-Jordan elimination with partial pivoting.
 const SOLVE = `export function solve(A, b) {
@@ -142,63 +136,13 @@ describe('icg check: verdicts and exit codes', () => {
   });
 });
 
-// Lab 2's line, right (integer D, every octant, ties to the left as ours), and the same loop one
-// pixel short (i < dx: the last pixel is never drawn).
-const LINE = `function line(x1, y1, x2, y2, setPixel) {
-  const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
-  const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
-  let x = x1, y = y1;
-  if (dx >= dy) {
-    let e = 2 * dy - dx; const tie = sx > 0 ? -1 : 0;
-    for (let i = 0; i <= dx; i++) { setPixel(x, y); if (e > tie) { y += sy; e -= 2 * dx; } e += 2 * dy; x += sx; }
-  } else {
-    let e = 2 * dx - dy; const tie = sx < 0 ? -1 : 0;
-    for (let i = 0; i <= dy; i++) { setPixel(x, y); if (e > tie) { x += sx; e -= 2 * dy; } e += 2 * dx; y += sy; }
-  }
-}
-`;
-// The assignment's 2.6.1 as written (float D, a step only when D > 0): ties the other way.
-const LINE_261 = `function line(x1, y1, x2, y2, setPixel) {
-  const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
-  const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
-  const steep = dy > dx, major = steep ? dy : dx, minor = steep ? dx : dy;
-  let x = x1, y = y1, D = major ? minor / major - 0.5 : -0.5;
-  for (let i = 0; i <= major; i++) {
-    setPixel(x, y);
-    if (D > 0) { if (steep) x += sx; else y += sy; D -= 1; }
-    if (steep) y += sy; else x += sx;
-    D += major ? minor / major : 0;
-  }
-}
-`;
-// Lab 8's procedure of 8.3, right, and counted from 1 (a while loop that tests before it iterates).
-const ESCAPE = `function escape(cRe, cIm, z0Re, z0Im, eps, m) {
-  let k = -1, x = z0Re, y = z0Im, r;
-  do {
-    k = k + 1;
-    const t = x * x - y * y + cRe;
-    y = 2 * x * y + cIm;
-    x = t;
-    r = Math.sqrt(x * x + y * y);
-  } while (r < eps && k < m);
-  return k;
-}
-`;
-const ESCAPE_FROM_1 = `function escape(cRe, cIm, z0Re, z0Im, eps, m) {
-  let k = 0, x = z0Re, y = z0Im;
-  while (Math.sqrt(x * x + y * y) < eps && k < m) {
-    const t = x * x - y * y + cRe;
-    y = 2 * x * y + cIm;
-    x = t;
-    k++;
-  }
-  return k;
-}
-`;
+// Lab 2's line (LINE_RIGHT: integer D, every octant, ties to the left as ours; LINE_261: the assignment's
+// 2.6.1 as written, ties the other way) and lab 8's procedure of 8.3 (ESCAPE_RIGHT; ESCAPE_FROM_1
+// counts from 1) are the check tests' own (tests/check-utils.ts).
 
 describe('icg check on the labs’ own checks: line (pixels) and escape (a value)', () => {
   it('line: a right Bresenham passes the default 300 cases; the assignment’s ties pass with the note', async () => {
-    const r = await runCli(['check', 'line', '--code', file(LINE), '--json']);
+    const r = await runCli(['check', 'line', '--code', file(LINE_RIGHT), '--json']);
     expect(r.code).toBe(0);
     expect(json(r.out)).toEqual({ function: 'line', cases: 300, passed: 300, failed: 0, note: null, firstFailure: null });
     const ties = await runCli(['check', 'line', '--code', file(LINE_261), '--json']);
@@ -209,7 +153,7 @@ describe('icg check on the labs’ own checks: line (pixels) and escape (a value
   });
 
   it('line: one pixel short fails (exit 3) with the shrunk case [x1, y1, x2, y2], our pixels and theirs', async () => {
-    const f = file(LINE.replaceAll('i <= d', 'i < d'));
+    const f = file(LINE_RIGHT.replaceAll('i <= d', 'i < d'));
     const r = await runCli(['check', 'line', '--code', f, '--json']);
     expect(r.code).toBe(3);
     const v = json(r.out);
@@ -231,7 +175,7 @@ describe('icg check on the labs’ own checks: line (pixels) and escape (a value
     // Only on the first example, so that shrinking it costs no more million-pixel runs.
     const first = JSON.stringify(specByName('line')!.examples[0]);
     const f = file(
-      LINE.replace('{\n  const dx', `{\n  if (JSON.stringify([x1, y1, x2, y2]) === '${first}') for (;;) setPixel(0, 0);\n  const dx`),
+      LINE_RIGHT.replace('{\n  const dx', `{\n  if (JSON.stringify([x1, y1, x2, y2]) === '${first}') for (;;) setPixel(0, 0);\n  const dx`),
     );
     const r = await runCli(['check', 'line', '--code', f, '--cases', '2', '--timeout', '30000', '--json']);
     expect(r.code).toBe(3);
@@ -243,7 +187,7 @@ describe('icg check on the labs’ own checks: line (pixels) and escape (a value
   });
 
   it('escape: the procedure of 8.3 passes; counting from 1 fails with got one more than expected', async () => {
-    const ok = await runCli(['check', 'escape', '--code', file(ESCAPE), '--json']);
+    const ok = await runCli(['check', 'escape', '--code', file(ESCAPE_RIGHT), '--json']);
     expect(ok.code).toBe(0);
     expect(json(ok.out)).toMatchObject({ function: 'escape', cases: 300, passed: 300, failed: 0, firstFailure: null });
     const r = await runCli(['check', 'escape', '--code', file(ESCAPE_FROM_1), '--json']);
@@ -292,7 +236,7 @@ describe('icg check: the sandbox', () => {
   });
 
   it('a solution that tries to reach the file system passes or fails as any other, and writes nothing', async () => {
-    const marker = join(dir, 'escaped.txt');
+    const marker = tmp.path('escaped.txt');
     const m = JSON.stringify(marker);
     // Every way out it knows, each writing the marker file if it gets through.
     const escape = `
@@ -321,10 +265,10 @@ describe('icg check: the sandbox', () => {
 
 describe('icg check: the file and the command line', () => {
   it('exits 1 with one line "icg: …" when the file is missing, a folder, or defines no such function', async () => {
-    const folder = join(dir, 'a-folder.js');
+    const folder = tmp.path('a-folder.js');
     mkdirSync(folder, { recursive: true });
     const cases: [string, RegExp][] = [
-      [join(dir, 'nope.js'), /nope\.js: no such file$/],
+      [tmp.path('nope.js'), /nope\.js: no such file$/],
       [folder, /a-folder\.js: is a directory$/],
       [file('function solveIt(A, b) { return null; }'), /the code defines no function named solve$/],
       [file('function solve(A, b) {\n  return [0, 0, 0;\n}\n'), /SyntaxError/],

@@ -1,10 +1,7 @@
 // Issue 11 items 20 and 25: extreme numbers are refused with a message that names the real problem
 // (never NaN or Infinity in the plain output), and models are judged relative to their own size.
 import { describe, it, expect, beforeAll } from 'vitest';
-import { mkdtempSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { runCli } from '../../test-utils.ts';
+import { runCli, tempFolder } from '../../test-utils.ts';
 import { CUBE_OBJ } from '../../../src/geometry/bodies.ts';
 
 /** The assignment's cube (coordinates 0 and 1) with every coordinate c mapped by f. */
@@ -18,18 +15,17 @@ const cubeMap = (f: (c: number) => number) =>
         .join(' ')}`,
   );
 const cube = (scale: number) => cubeMap((c) => c * scale);
-let dir = '';
-const file = (n: string) => join(dir, n);
+const tmp = tempFolder('icg-extremes-');
+const file = tmp.path;
 beforeAll(() => {
-  dir = mkdtempSync(join(tmpdir(), 'icg-extremes-'));
-  writeFileSync(
-    file('huge.obj'),
+  tmp.file(
+    'huge.obj',
     cubeMap((c) => (c ? 1e308 : -1e308)),
   ); // ±1e308: the size overflows
-  writeFileSync(file('h200.obj'), cube(1e200)); // finite size, planes overflow
-  writeFileSync(file('tiny.obj'), cube(1e-200)); // the planes underflow to 0
-  writeFileSync(file('sub.obj'), cube(1e-310)); // subnormal coordinates
-  writeFileSync(file('small.obj'), cube(1e-12)); // small but computable
+  tmp.file('h200.obj', cube(1e200)); // finite size, planes overflow
+  tmp.file('tiny.obj', cube(1e-200)); // the planes underflow to 0
+  tmp.file('sub.obj', cube(1e-310)); // subnormal coordinates
+  tmp.file('small.obj', cube(1e-12)); // small but computable
 });
 const noNaN = (s: string) => expect(s).not.toMatch(/NaN|Infinity/);
 

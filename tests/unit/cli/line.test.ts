@@ -1,7 +1,6 @@
 import { describe, it, expect } from 'vitest';
-import { runCli } from '../../test-utils.ts';
+import { decodePng, darkPixels, runCli } from '../../test-utils.ts';
 import { bresenham } from '../../../src/raster/line.ts';
-import { decodePng, darkPixels } from './line-helpers.ts';
 
 describe('icg line', () => {
   it('--json gives the pixels in drawing order from (x1, y1)', async () => {

@@ -1,6 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { runCli } from '../../test-utils.ts';
-import { decodePng } from './line-helpers.ts';
+import { decodePng, runCli } from '../../test-utils.ts';
 import { edgeCoefficients, coversPixel, type Point } from '../../../src/raster/polygon.ts';
 
 const EX = '50,200 150,350 300,150 100,50';

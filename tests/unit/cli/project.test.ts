@@ -1,15 +1,10 @@
-import { describe, it, expect, beforeAll } from 'vitest';
-import { mkdtempSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { describe, it, expect } from 'vitest';
 import { mat4 } from 'gl-matrix';
-import { runCli, expectClose } from '../../test-utils.ts';
+import { runCli, expectClose, tempFolder } from '../../test-utils.ts';
 
-let dir = '';
-beforeAll(() => {
-  dir = mkdtempSync(join(tmpdir(), 'icg-project-'));
-  writeFileSync(join(dir, 'scene.txt'), '# a triangle\neye 1 1 3\ngaze 0 0 0\nv 0 0 0\nv 1 0 0\n0 0 1\n');
-  writeFileSync(join(dir, 'bad-scene.txt'), 'eye 1 1 3\ngaze 0 0\nv 0 0 0\n');
+const { path } = tempFolder('icg-project-', {
+  'scene.txt': '# a triangle\neye 1 1 3\ngaze 0 0 0\nv 0 0 0\nv 1 0 0\n0 0 1\n',
+  'bad-scene.txt': 'eye 1 1 3\ngaze 0 0\nv 0 0 0\n',
 });
 
 describe('icg project', () => {
@@ -50,7 +45,7 @@ describe('icg project', () => {
     }
   });
   it('a scene file gives the eye, the gaze and the points', async () => {
-    const a = JSON.parse((await runCli(['project', join(dir, 'scene.txt'), '--json'])).out);
+    const a = JSON.parse((await runCli(['project', path('scene.txt'), '--json'])).out);
     const b = JSON.parse((await runCli(['project', '--eye', '1,1,3', '--gaze', '0,0,0', '--points', '0,0,0 1,0,0 0,0,1', '--json'])).out);
     expect(a).toEqual(b);
   });
@@ -61,7 +56,7 @@ describe('icg project', () => {
   it('errors: eye on the gaze, a malformed scene line, missing --eye', async () => {
     const same = await runCli(['project', '--eye', '1,1,1', '--gaze', '1,1,1', '--points', '0,0,0']);
     expect([same.code, same.out, same.err]).toEqual([1, '', expect.stringMatching(/^icg: the eye and the gaze are the same point/)]);
-    const f = join(dir, 'bad-scene.txt');
+    const f = path('bad-scene.txt');
     const bad = await runCli(['project', f]);
     expect([bad.code, bad.err]).toEqual([1, `icg: ${f}:2: gaze needs 3 coordinates x y z, this one has 2\n`]);
     expect((await runCli(['project', '--points', '0,0,0'])).code).toBe(2);

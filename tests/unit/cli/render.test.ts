@@ -1,26 +1,13 @@
 import { describe, it, expect } from 'vitest';
-import { inflateSync } from 'node:zlib';
-import { writeFileSync, mkdtempSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { runCli } from '../../test-utils.ts';
+import { decodePng, runCli, tempFolder } from '../../test-utils.ts';
 
-/** Width, height and RGBA rows (top row first) of a PNG written by encodePng (filter 0). */
+/** Width, height and a pixel's RGB (rows top-down) of a PNG written by encodePng. */
 function decode(png: Uint8Array): { w: number; h: number; px: (x: number, yTop: number) => number[] } {
-  const dv = new DataView(png.buffer, png.byteOffset);
-  const w = dv.getUint32(16),
-    h = dv.getUint32(20);
-  let o = 8;
-  const idat: Uint8Array[] = [];
-  while (o < png.length) {
-    const len = dv.getUint32(o);
-    const type = String.fromCharCode(...png.subarray(o + 4, o + 8));
-    if (type === 'IDAT') idat.push(png.subarray(o + 8, o + 8 + len));
-    o += 12 + len;
-  }
-  const raw = inflateSync(Buffer.concat(idat));
-  return { w, h, px: (x, y) => Array.from(raw.subarray(y * (4 * w + 1) + 1 + 4 * x, y * (4 * w + 1) + 1 + 4 * x + 3)) };
+  const img = decodePng(png);
+  const at = (x: number, y: number) => (y * img.width + x) * 4;
+  return { w: img.width, h: img.height, px: (x, y) => Array.from(img.rgba.subarray(at(x, y), at(x, y) + 3)) };
 }
+const tmp = tempFolder('icg-render-');
 
 describe('icg render', () => {
   it('defaults: the cube from O = (1, 1, 3), Gouraud, 512×512; only the top is visible, the rest is background', async () => {
@@ -74,9 +61,7 @@ describe('icg render', () => {
   });
 
   it('a malformed file exits 1 with one line naming the line; nothing on stdout', async () => {
-    const dir = mkdtempSync(join(tmpdir(), 'icg-render-'));
-    const f = join(dir, 'bad.obj');
-    writeFileSync(f, 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n');
+    const f = tmp.file('bad.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n');
     const r = await runCli(['render', f, '--out', 'x.png']);
     expect(r.code).toBe(1);
     expect(r.out).toBe('');

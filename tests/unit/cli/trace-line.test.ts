@@ -1,14 +1,7 @@
 import { describe, it, expect } from 'vitest';
-import { runCli } from '../../test-utils.ts';
+import { runCli, runCliJson as json } from '../../test-utils.ts';
 import { bresenham } from '../../../src/raster/line.ts';
 import { bresenhamFloat } from '../../../src/raster/line-float.ts';
-
-const json = async (argv: string[]) => {
-  const r = await runCli(argv);
-  expect(r.err).toBe('');
-  expect(r.code).toBe(0);
-  return JSON.parse(r.out);
-};
 
 describe('icg line --trace', () => {
   it('--json: the pixels of bresenham and one step per pixel with x, y, d, stepped', async () => {

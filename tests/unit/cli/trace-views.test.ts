@@ -1,16 +1,9 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { runCli, expectClose } from '../../test-utils.ts';
+import { runCli, runCliOk as ok, runCliJson as json, expectClose } from '../../test-utils.ts';
 import { bezierPoint } from '../../../src/geometry/bezier.ts';
 import { escapeCount } from '../../../src/fractal/escape.ts';
 
-const ok = async (argv: string[]) => {
-  const r = await runCli(argv);
-  expect(r.err).toBe('');
-  expect(r.code).toBe(0);
-  return r;
-};
-const json = async (argv: string[]) => JSON.parse((await ok(argv)).out);
 /** [x y z 1] M for a 4x4 given as rows. */
 const times = (p: number[], M: number[][]) => [0, 1, 2].map((j) => p[0] * M[0][j] + p[1] * M[1][j] + p[2] * M[2][j] + M[3][j]);
 

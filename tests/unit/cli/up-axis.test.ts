@@ -1,17 +1,10 @@
 // --up y|z of icg body, project and render: a y-up file (a tall box 0.2 × 1 × 0.2 along y) stands
 // upright (tall along z) with --up y and lies with the default --up z, which leaves today's outputs as they were.
 import { describe, it, expect } from 'vitest';
-import { writeFileSync, mkdtempSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { runCli, TALL_BOX_Y_UP_OBJ } from '../../test-utils.ts';
-import { decodePng } from './line-helpers.ts';
+import { decodePng, runCli, tempFolder, TALL_BOX_Y_UP_OBJ } from '../../test-utils.ts';
 
-const file = () => {
-  const f = join(mkdtempSync(join(tmpdir(), 'icg-up-')), 'tall.obj');
-  writeFileSync(f, TALL_BOX_Y_UP_OBJ + '\n');
-  return f;
-};
+const tmp = tempFolder('icg-up-');
+const file = () => tmp.file('tall.obj', TALL_BOX_Y_UP_OBJ + '\n');
 
 /** Width and height of the box around the pixels that are not the background (black). */
 function extent(png: Uint8Array): { w: number; h: number } {
