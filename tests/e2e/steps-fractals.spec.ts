@@ -227,3 +227,18 @@ test('#/fractals: a link’s orbit= traces its pixel; on a wider view the eps ci
     await page.screenshot({ path: 'docs/screenshots/fractals-steps.png', fullPage: true, clip });
   }
 });
+
+test('#/fractals: past float64 the orbit is the exact one of the pixel’s exact point', async ({ page }) => {
+  // width 1e-30 about i: pixel (40, 120) is c = −2.5e-31 + (1 + 2.5e-31)i (fractals-deep.spec.ts)
+  await page.goto('#/fractals?mre=0&mim=1&mw=1e-30&mm=300&meps=2&msize=160x160&jm=40&jsize=100x100&orbit=m:40,120');
+  await expect(panel(page, 'mandelbrot')).toHaveAttribute('data-state', 'done', { timeout: 60_000 });
+  await expect(page.locator('#orbit-point')).toContainText(
+    'Traced: Mandelbrot pixel (40, 120): c = -2.5e-31 + 1.00000000000000000000000000000025i (exact, past float64)',
+  );
+  await expect(page.locator('#orbit-note')).toContainText('computed exactly (BigInt fixed point)');
+  expect(await ks(page)).toEqual(['81', '81']); // the image's perturbation agrees with the exact orbit here
+  await page.locator('#orbit-step-next').click();
+  await page.locator('#orbit-step-next').click();
+  await expect(live(page)).toContainText('k = 0: z_1 = −2.5e-31 + 1i');
+  await expect(page.locator('body')).not.toContainText('NaN');
+});

@@ -40,7 +40,7 @@ interface Traced {
 export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, FractalPanel>): OrbitSteps {
   const p = kit.p;
   let cur: Traced | null = null;
-  let hover: { kind: FractalKind; x: number; y: number } | null = null;
+  let hover: { kind: FractalKind; x: number; y: number; key: string } | null = null; // key: the view it was on
   let written = p.orbit; // what we wrote into the link: anything else came from a link
 
   const viewKey = (kind: FractalKind) => {
@@ -215,8 +215,8 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
           'pointermove',
           (e) => {
             const q = panel.cv.toPixel(e);
-            const next = q.inside && !e.buttons ? { kind, x: q.x, y: q.y } : null;
-            if (next?.x === hover?.x && next?.y === hover?.y && next?.kind === hover?.kind) return;
+            const next = q.inside && !e.buttons ? { kind, x: q.x, y: q.y, key: viewKey(kind) } : null;
+            if (next?.x === hover?.x && next?.y === hover?.y && next?.kind === hover?.kind && next?.key === hover?.key) return;
             hover = next;
             showHint();
             panel.refreshOverlay();
@@ -239,6 +239,13 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
       if (doTrace(kind, x0, y0)) setLink(formatOrbitParam(kind, x0, y0));
     },
     sync() {
+      if (hover && viewKey(hover.kind) !== hover.key) {
+        // the view moved under a still mouse: no ring until it moves again
+        const kind = hover.kind;
+        hover = null;
+        showHint();
+        panels[kind].refreshOverlay();
+      }
       const fromLink = p.orbit !== written;
       written = p.orbit;
       const want = parseOrbitParam(p.orbit);
