@@ -23,6 +23,8 @@ export interface FragmentProgram {
   readonly varyings: number;
   /** The colour of a fragment of `face` at pixel (x, y) from the interpolated `v` (packed RGBA). */
   fragment(v: Float64Array, face: number, x: number, y: number): number;
+  /** The program's face step, which the mesh rasterizer calls (when asked) before the face's first fragment. */
+  face?(f: number): void;
 }
 
 export interface RasterState {
@@ -59,30 +61,47 @@ export type TriangleRasterizer = (
 
 /**
  * Window vertices shared by the faces of a mesh (src/shading/render.ts projects every vertex once
- * per frame): per vertex its snapped window position X = round(S·x), Y = round(S·y) and its eye
- * depth z; the varyings of vertex i are vary[nv·i …] of the mesh rasterizer's caller.
+ * per frame): per vertex its snapped window position X = round(S·x), Y = round(S·y) and 1/z of
+ * its eye depth z (one division per vertex, not per face corner); the varyings of vertex i are
+ * vary[nv·i …] of the mesh rasterizer's caller.
  */
 export interface WindowVertices {
   X: Float64Array;
   Y: Float64Array;
-  z: Float64Array;
+  iz: Float64Array;
 }
 
 /**
- * A rasterizer of one mesh face (vertices a, b, c of `w`, varyings nv per vertex in `vary`),
- * exactly what the triangle rasterizer does with the same vertices written out one by one, but
- * without copying them: the vertices must lie within the guard band (the caller checks).
+ * A mesh's faces (3 vertex indices each), which to draw (visible[f] ≠ 0) and per vertex its
+ * outcode: bit q < 5 set outside clip plane q, a higher bit beyond the guard band (src/shading/clip.ts).
+ */
+export interface MeshFaces {
+  faces: ArrayLike<number>;
+  visible: Uint8Array;
+  codes: Uint8Array;
+  /** Out: where the last call stopped: a face for the caller to clip, or the end. */
+  stop: number;
+}
+export const PLANE_BITS = 31; // the outcode bits of the clip planes
+
+/**
+ * Draws faces from … to − 1 of a mesh in order, exactly as the triangle rasterizer draws each, but
+ * without copying its vertices or a call per face (most faces of a big body paint a pixel or two,
+ * or none). Faces not visible or wholly outside one clip plane are passed over; one that crosses a
+ * plane or the guard band ends the call (m.stop) for the caller to clip. Face f is f + faceBase to
+ * the program; with `prepare`, program.face is called before the face's first fragment only.
  */
 export type MeshRasterizer = (
   fb: Framebuffer,
   w: WindowVertices,
-  a: number,
-  b: number,
-  c: number,
+  m: MeshFaces,
+  from: number,
+  to: number,
   vary: Float64Array,
   program: FragmentProgram,
-  face: number,
   state: RasterState,
+  prepare: boolean,
+  faceBase: number,
 ) => number;
 
 /**
@@ -93,175 +112,183 @@ export type MeshRasterizer = (
  * mesh rasterizer: one inner loop for both.
  */
 export function createTriangleRasterizer(): TriangleRasterizer {
-  const rasterizeFace = createMeshRasterizer();
-  const w: WindowVertices = { X: new Float64Array(3), Y: new Float64Array(3), z: new Float64Array(3) };
+  const rasterizeMesh = createMeshRasterizer();
+  const w: WindowVertices = { X: new Float64Array(3), Y: new Float64Array(3), iz: new Float64Array(3) };
+  const one: MeshFaces = { faces: Uint32Array.of(0, 1, 2), visible: Uint8Array.of(1), codes: new Uint8Array(3), stop: 0 };
   let vary = new Float64Array(3 * 8);
   return function rasterize(fb: Framebuffer, tri: ArrayLike<number>, program: FragmentProgram, face: number, state: RasterState): number {
     const nv = program.varyings;
     const stride = 3 + nv;
-    const S = SUBPIXEL;
+    if (vary.length < 3 * nv) vary = new Float64Array(3 * nv);
     for (let k = 0; k < 3; k++) {
       const x = tri[k * stride],
         y = tri[k * stride + 1];
       if (!(Math.abs(x) <= GUARD_BAND && Math.abs(y) <= GUARD_BAND)) return 0; // caller clips; NaN lands here too
-    }
-    if (vary.length < 3 * nv) vary = new Float64Array(3 * nv);
-    for (let k = 0; k < 3; k++) {
-      w.X[k] = Math.round(tri[k * stride] * S);
-      w.Y[k] = Math.round(tri[k * stride + 1] * S);
-      w.z[k] = tri[k * stride + 2];
+      w.X[k] = Math.round(x * SUBPIXEL);
+      w.Y[k] = Math.round(y * SUBPIXEL);
+      w.iz[k] = 1 / tri[k * stride + 2];
       for (let j = 0; j < nv; j++) vary[k * nv + j] = tri[k * stride + 3 + j];
     }
-    return rasterizeFace(fb, w, 0, 1, 2, vary, program, face, state);
+    return rasterizeMesh(fb, w, one, 0, 1, vary, program, state, false, face);
   };
 }
 
 /** A mesh rasterizer instance (one per shading program, as createTriangleRasterizer). */
 export function createMeshRasterizer(): MeshRasterizer {
   const vary = new Float64Array(64);
-  return function rasterizeFace(fb, w, a, b, c, src, program, face, state): number {
-    const S = SUBPIXEL;
-    const X = w.X,
-      Y = w.Y;
-    const X0 = X[a],
-      Y0 = Y[a];
-    let X1 = X[b],
-      Y1 = Y[b],
-      X2 = X[c],
-      Y2 = Y[c];
-    // Scissor ∩ bounding box, in pixels whose centres S·x + S/2 can be inside: the usual exit of
-    // a face below a pixel, before anything else is read.
-    // (×1/S is ÷S exactly: S is a power of two)
-    const half = S / 2;
-    const xmin = Math.max(state.x0, Math.ceil((Math.min(X0, X1, X2) - half) * INV_SUBPIXEL));
-    const xmax = Math.min(state.x1, Math.floor((Math.max(X0, X1, X2) - half) * INV_SUBPIXEL));
-    if (xmin > xmax) return 0;
-    const ymin = Math.max(state.y0, Math.ceil((Math.min(Y0, Y1, Y2) - half) * INV_SUBPIXEL));
-    const ymax = Math.min(state.y1, Math.floor((Math.max(Y0, Y1, Y2) - half) * INV_SUBPIXEL));
-    if (ymin > ymax) return 0;
-    let area2 = (X1 - X0) * (Y2 - Y0) - (Y1 - Y0) * (X2 - X0);
-    if (area2 === 0) return 0; // degenerate after snapping: no pixel centre is strictly inside
-    if (area2 < 0) {
-      // make it counter-clockwise (y up) so that "inside" is E ≥ 0 for all three edges
-      let t = X1;
-      X1 = X2;
-      X2 = t;
-      t = Y1;
-      Y1 = Y2;
-      Y2 = t;
-      t = b;
-      b = c;
-      c = t;
-      area2 = -area2;
-    }
-
-    // Edge functions E_ab(p) = (b − a) × (p − a): edge 0 is v1→v2 (weight of v0), 1 is v2→v0, 2 is v0→v1.
-    const ax0 = X2 - X1,
-      ay0 = Y2 - Y1;
-    const ax1 = X0 - X2,
-      ay1 = Y0 - Y2;
-    const ax2 = X1 - X0,
-      ay2 = Y1 - Y0;
-    // top-left rule in y-up window coordinates, counter-clockwise: left edges go down, top edges go left
-    const b0 = ay0 < 0 || (ay0 === 0 && ax0 < 0) ? 0 : -1;
-    const b1 = ay1 < 0 || (ay1 === 0 && ax1 < 0) ? 0 : -1;
-    const b2 = ay2 < 0 || (ay2 === 0 && ax2 < 0) ? 0 : -1;
-    const dx0 = -ay0 * S,
-      dx1 = -ay1 * S,
-      dx2 = -ay2 * S; // change of E per pixel step in x
-
-    const iz0 = 1 / w.z[a],
-      iz1 = 1 / w.z[b],
-      iz2 = 1 / w.z[c];
-    const invArea = 1 / area2;
-    const nv = program.varyings;
-    const s0 = nv * a,
-      s1 = nv * b,
-      s2 = nv * c;
-    const persp = state.perspective;
-    const depthTest = state.depthTest;
-    const depth = fb.depth;
+  return function rasterizeMesh(fb, w, m, from, to, src, program, state, prepare, faceBase): number {
+    const S = SUBPIXEL,
+      half = S / 2;
+    const { X, Y, iz } = w;
+    const { faces, visible, codes: code } = m;
+    const { perspective: persp, depthTest } = state;
+    const { depth, color } = fb;
     if (depthTest && !depth) throw new Error('the z-buffer is on but the framebuffer has no depth buffer');
-    const color = fb.color;
-    const v = vary;
+    const nv = program.varyings,
+      v = vary;
     let painted = 0;
-
-    // A narrow box (a face of a few pixels, most faces of a big body) is tested pixel by pixel;
-    // a wider one row by row from the span where the three edge values are ≥ 0. Both paint exactly
-    // the pixels whose biased edge values are all ≥ 0 (exact integers either way), left to right.
-    const narrow = xmax - xmin < NARROW;
-    for (let y = ymin; y <= ymax; y++) {
-      const py = y * S + half;
-      const px = xmin * S + half;
-      // biased edge values at the first pixel of the row (exact integers)
-      const r0 = ax0 * (py - Y1) - ay0 * (px - X1) + b0;
-      const r1 = ax1 * (py - Y2) - ay1 * (px - X2) + b1;
-      const r2 = ax2 * (py - Y0) - ay2 * (px - X0) + b2;
-      let lo = 0,
-        hi = xmax - xmin;
-      if (!narrow) {
-        // The span of x where all three are ≥ 0. Exact: r and dx are integers below 2^48, so a
-        // quotient that is an integer comes out exactly, and one that is not stays ≥ 1/|dx| away.
-        if (dx0 > 0) lo = Math.max(lo, Math.ceil(-r0 / dx0));
-        else if (dx0 < 0) hi = Math.min(hi, Math.floor(r0 / -dx0));
-        else if (r0 < 0) continue;
-        if (dx1 > 0) lo = Math.max(lo, Math.ceil(-r1 / dx1));
-        else if (dx1 < 0) hi = Math.min(hi, Math.floor(r1 / -dx1));
-        else if (r1 < 0) continue;
-        if (dx2 > 0) lo = Math.max(lo, Math.ceil(-r2 / dx2));
-        else if (dx2 < 0) hi = Math.min(hi, Math.floor(r2 / -dx2));
-        else if (r2 < 0) continue;
-        if (lo > hi) continue;
+    for (let f = from; f < to; f++) {
+      if (!visible[f]) continue; // a rear face: removed before any work
+      const a = faces[3 * f];
+      let b = faces[3 * f + 1],
+        c = faces[3 * f + 2];
+      const ca = code[a],
+        cb = code[b],
+        cc = code[c];
+      if (ca | cb | cc) {
+        if (ca & cb & cc & PLANE_BITS) continue; // wholly outside one clip plane: nothing to draw
+        m.stop = f; // across a clip plane: the caller clips it
+        return painted;
       }
-      let e0 = r0 + lo * dx0 - b0,
-        e1 = r1 + lo * dx1 - b1,
-        e2 = r2 + lo * dx2 - b2; // unbiased
-      let idx = fb.rowStart(y) + xmin + lo;
-      for (let x = xmin + lo, xe = xmin + hi; x <= xe; x++, idx++, e0 += dx0, e1 += dx1, e2 += dx2) {
-        if (narrow && !(e0 + b0 >= 0 && e1 + b1 >= 0 && e2 + b2 >= 0)) continue; // the centre is outside
-        const q0 = e0 * iz0,
-          q1 = e1 * iz1,
-          q2 = e2 * iz2;
-        const qs = q0 + q1 + q2;
-        if (depthTest) {
-          const z = area2 / qs; // 1 / Σ l_i / z_i
-          if (!(z < depth![idx])) continue;
-          depth![idx] = z;
+      const face = f + faceBase;
+      let needFace = prepare;
+      const X0 = X[a],
+        Y0 = Y[a];
+      let X1 = X[b],
+        Y1 = Y[b],
+        X2 = X[c],
+        Y2 = Y[c];
+      // Scissor ∩ bounding box, in pixels whose centres S·x + S/2 can be inside: the usual exit of a
+      // face below a pixel, before anything else is read (×1/S is ÷S exactly: S is a power of two).
+      const xmin = Math.max(state.x0, Math.ceil((Math.min(X0, X1, X2) - half) * INV_SUBPIXEL));
+      const xmax = Math.min(state.x1, Math.floor((Math.max(X0, X1, X2) - half) * INV_SUBPIXEL));
+      if (xmin > xmax) continue;
+      const ymin = Math.max(state.y0, Math.ceil((Math.min(Y0, Y1, Y2) - half) * INV_SUBPIXEL));
+      const ymax = Math.min(state.y1, Math.floor((Math.max(Y0, Y1, Y2) - half) * INV_SUBPIXEL));
+      if (ymin > ymax) continue;
+      let area2 = (X1 - X0) * (Y2 - Y0) - (Y1 - Y0) * (X2 - X0);
+      if (area2 === 0) continue; // degenerate after snapping: no pixel centre is strictly inside
+      if (area2 < 0) {
+        // make it counter-clockwise (y up) so that "inside" is E ≥ 0 for all three edges
+        const t = b;
+        b = c;
+        c = t;
+        X1 = X[b];
+        Y1 = Y[b];
+        X2 = X[c];
+        Y2 = Y[c];
+        area2 = -area2;
+      }
+
+      // Edge functions E_ab(p) = (b − a) × (p − a): edge 0 is v1→v2 (weight of v0), 1 is v2→v0, 2 is v0→v1.
+      const ax0 = X2 - X1,
+        ay0 = Y2 - Y1;
+      const ax1 = X0 - X2,
+        ay1 = Y0 - Y2;
+      const ax2 = X1 - X0,
+        ay2 = Y1 - Y0;
+      // top-left rule in y-up window coordinates, counter-clockwise: left edges go down, top edges go left
+      // (as numbers, not branches: which edges are left or top changes from face to face)
+      const b0 = (+(ay0 < 0) | (+(ay0 === 0) & +(ax0 < 0))) - 1;
+      const b1 = (+(ay1 < 0) | (+(ay1 === 0) & +(ax1 < 0))) - 1;
+      const b2 = (+(ay2 < 0) | (+(ay2 === 0) & +(ax2 < 0))) - 1;
+      const dx0 = -ay0 * S,
+        dx1 = -ay1 * S,
+        dx2 = -ay2 * S; // change of E per pixel step in x
+      const iz0 = iz[a],
+        iz1 = iz[b],
+        iz2 = iz[c];
+      const invArea = persp ? 0 : 1 / area2; // (used by linear interpolation only)
+      const s0 = nv * a,
+        s1 = nv * b,
+        s2 = nv * c;
+
+      // A narrow box (a face of a few pixels, most faces of a big body) is tested pixel by pixel;
+      // a wider one row by row from the span where the three edge values are ≥ 0. Both paint exactly
+      // the pixels whose biased edge values are all ≥ 0 (exact integers either way), left to right.
+      const narrow = xmax - xmin < NARROW;
+      for (let y = ymin; y <= ymax; y++) {
+        const py = y * S + half;
+        const px = xmin * S + half;
+        // biased edge values at the first pixel of the row (exact integers)
+        const r0 = ax0 * (py - Y1) - ay0 * (px - X1) + b0;
+        const r1 = ax1 * (py - Y2) - ay1 * (px - X2) + b1;
+        const r2 = ax2 * (py - Y0) - ay2 * (px - X0) + b2;
+        let lo = 0,
+          hi = xmax - xmin;
+        if (!narrow) {
+          // The span of x where all three are ≥ 0. Exact: r and dx are integers below 2^48, so a
+          // quotient that is an integer comes out exactly, and one that is not stays ≥ 1/|dx| away.
+          if (dx0 > 0) lo = Math.max(lo, Math.ceil(-r0 / dx0));
+          else if (dx0 < 0) hi = Math.min(hi, Math.floor(r0 / -dx0));
+          else if (r0 < 0) continue;
+          if (dx1 > 0) lo = Math.max(lo, Math.ceil(-r1 / dx1));
+          else if (dx1 < 0) hi = Math.min(hi, Math.floor(r1 / -dx1));
+          else if (r1 < 0) continue;
+          if (dx2 > 0) lo = Math.max(lo, Math.ceil(-r2 / dx2));
+          else if (dx2 < 0) hi = Math.min(hi, Math.floor(r2 / -dx2));
+          else if (r2 < 0) continue;
+          if (lo > hi) continue;
         }
-        if (nv === 3) {
-          // (Gouraud's three intensities, written out: the same sums as the loop below)
-          let w0: number, w1: number, w2: number;
-          if (persp) {
-            const s = 1 / qs;
-            w0 = q0 * s;
-            w1 = q1 * s;
-            w2 = q2 * s;
-          } else {
-            w0 = e0 * invArea;
-            w1 = e1 * invArea;
-            w2 = e2 * invArea;
+        let e0 = r0 + lo * dx0 - b0,
+          e1 = r1 + lo * dx1 - b1,
+          e2 = r2 + lo * dx2 - b2; // unbiased
+        let idx = fb.rowStart(y) + xmin + lo;
+        for (let x = xmin + lo, xe = xmin + hi; x <= xe; x++, idx++, e0 += dx0, e1 += dx1, e2 += dx2) {
+          // the centre is outside (one branch for the three edges: which fails is unpredictable)
+          if (narrow && (+(e0 + b0 >= 0) & +(e1 + b1 >= 0) & +(e2 + b2 >= 0)) === 0) continue;
+          const q0 = e0 * iz0,
+            q1 = e1 * iz1,
+            q2 = e2 * iz2;
+          const qs = q0 + q1 + q2;
+          if (depthTest) {
+            const z = area2 / qs; // 1 / Σ l_i / z_i
+            if (!(z < depth![idx])) continue;
+            depth![idx] = z;
           }
-          v[0] = w0 * src[s0] + w1 * src[s1] + w2 * src[s2];
-          v[1] = w0 * src[s0 + 1] + w1 * src[s1 + 1] + w2 * src[s2 + 1];
-          v[2] = w0 * src[s0 + 2] + w1 * src[s1 + 2] + w2 * src[s2 + 2];
-        } else if (nv > 0) {
-          if (persp) {
-            const s = 1 / qs;
-            const w0 = q0 * s,
-              w1 = q1 * s,
+          if (needFace) {
+            program.face!(face); // the program's face step, before its first fragment (the varyings are read below)
+            needFace = false;
+          }
+          if (nv === 3) {
+            // (Gouraud's three intensities, written out: the same sums as the loop below)
+            let w0: number, w1: number, w2: number;
+            if (persp) {
+              const s = 1 / qs;
+              w0 = q0 * s;
+              w1 = q1 * s;
               w2 = q2 * s;
-            for (let j = 0; j < nv; j++) v[j] = w0 * src[s0 + j] + w1 * src[s1 + j] + w2 * src[s2 + j];
-          } else {
-            const w0 = e0 * invArea,
-              w1 = e1 * invArea,
+            } else {
+              w0 = e0 * invArea;
+              w1 = e1 * invArea;
               w2 = e2 * invArea;
+            }
+            v[0] = w0 * src[s0] + w1 * src[s1] + w2 * src[s2];
+            v[1] = w0 * src[s0 + 1] + w1 * src[s1 + 1] + w2 * src[s2 + 1];
+            v[2] = w0 * src[s0 + 2] + w1 * src[s1 + 2] + w2 * src[s2 + 2];
+          } else if (nv > 0) {
+            const s = persp ? 1 / qs : 0;
+            const w0 = persp ? q0 * s : e0 * invArea,
+              w1 = persp ? q1 * s : e1 * invArea,
+              w2 = persp ? q2 * s : e2 * invArea;
             for (let j = 0; j < nv; j++) v[j] = w0 * src[s0 + j] + w1 * src[s1 + j] + w2 * src[s2 + j];
           }
+          color[idx] = program.fragment(v, face, x, y);
+          painted++;
         }
-        color[idx] = program.fragment(v, face, x, y);
-        painted++;
       }
     }
+    m.stop = to;
     return painted;
   };
 }

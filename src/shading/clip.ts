@@ -18,6 +18,7 @@ import {
   type TriangleRasterizer,
   type WindowVertices,
 } from '../raster/triangle.ts';
+import { roundHalfUp } from './round.ts';
 
 /** Eye system → window coordinates (continuous, y up, pixel (x, y) centred at (x + ½, y + ½)). */
 export interface EyeToWindow {
@@ -121,8 +122,8 @@ export const OUT_OF_RANGE = 1 << 5;
 /**
  * Every vertex of a mesh once (the eye-system vertices `eyeV`, 3 per vertex): its outcode (bit q
  * set when it is outside clip plane q, tested as drawEyeTriangle tests it, and OUT_OF_RANGE) and,
- * for the mesh rasterizer, its window position snapped as the triangle rasterizer snaps it and its
- * depth. A face whose three outcodes are 0 is drawn by drawEyeTriangle without clipping, from
+ * for the mesh rasterizer, its window position snapped as the triangle rasterizer snaps it and 1/z
+ * of its depth. A face whose three outcodes are 0 is drawn by drawEyeTriangle without clipping, from
  * exactly these numbers; one whose outcodes share a plane bit lies wholly outside that plane.
  */
 export function projectVertices(eyeV: Float64Array, n: number, p: EyeToWindow, w: WindowVertices, code: Uint8Array): void {
@@ -132,7 +133,7 @@ export function projectVertices(eyeV: Float64Array, n: number, p: EyeToWindow, w
     OUT = OUT_OF_RANGE;
   const X = w.X,
     Y = w.Y,
-    Z = w.z;
+    IZ = w.iz;
   const cx = p.cx,
     cy = p.cy,
     k = p.k;
@@ -173,9 +174,9 @@ export function projectVertices(eyeV: Float64Array, n: number, p: EyeToWindow, w
     const wx = cx + (k * x) / z,
       wy = cy + (k * y) / z;
     if (!(Math.abs(wx) <= G && Math.abs(wy) <= G)) c |= OUT;
-    X[i] = Math.round(wx * S);
-    Y[i] = Math.round(wy * S);
-    Z[i] = z;
+    X[i] = roundHalfUp(wx * S); // Math.round, without its unpredictable branch
+    Y[i] = roundHalfUp(wy * S);
+    IZ[i] = 1 / z;
     code[i] = c;
   }
 }

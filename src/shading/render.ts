@@ -9,11 +9,11 @@ import {
   fullState,
   createTriangleRasterizer,
   createMeshRasterizer,
-  SUBPIXEL,
   type RasterState,
   type WindowVertices,
   type TriangleRasterizer,
   type MeshRasterizer,
+  type MeshFaces,
 } from '../raster/triangle.ts';
 import { viewTransform } from '../view/transform.ts';
 import type { ShadingMode, SceneBody, SceneOptions, PixelRect, SceneStats } from './scene.ts';
@@ -40,10 +40,8 @@ let eyeV: Float64Array = new Float64Array(0);
 let visible = new Uint8Array(0);
 let projScratch = new Float64Array(0);
 let codes = new Uint8Array(0);
-const win: WindowVertices = { X: new Float64Array(0), Y: new Float64Array(0), z: new Float64Array(0) };
+const win: WindowVertices = { X: new Float64Array(0), Y: new Float64Array(0), iz: new Float64Array(0) };
 const eyeTri = new Float64Array(3 * 16);
-const HALF = SUBPIXEL / 2,
-  INV_S = 1 / SUBPIXEL;
 
 // Speed (issue 14): a big body's faces mostly cover a pixel or less, so the cost is per face.
 // Every vertex is transformed, projected, snapped and classified against the clip planes once per
@@ -124,7 +122,7 @@ export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): 
   if (win.X.length < n) {
     win.X = new Float64Array(n);
     win.Y = new Float64Array(n);
-    win.z = new Float64Array(n);
+    win.iz = new Float64Array(n);
     codes = new Uint8Array(n);
   }
   projectVertices(eyeV, n, proj, win, codes);
@@ -188,40 +186,19 @@ function drawFaces(
   proj: EyeToWindow,
 ): number {
   const stride = 3 + program.varyings;
-  const wx = win.X,
-    wy = win.Y,
-    code = codes,
-    eye = eyeV;
+  const eye = eyeV;
   const perVertex = program.perVertex; // (after begin: a program may replace its arrays there)
+  mesh.faces = faces;
+  mesh.visible = vis;
+  mesh.codes = codes;
   let pixels = 0;
   for (let f = 0; f < m; f++) {
-    if (!vis[f]) continue; // a rear face: removed before any work
-    const a = faces[3 * f],
-      b = faces[3 * f + 1],
-      c = faces[3 * f + 2];
-    const ca = code[a],
-      cb = code[b],
-      cc = code[c];
-    if (ca & cb & cc & 31) continue; // wholly outside one clip plane: nothing to draw
-    if ((ca | cb | cc) === 0) {
-      // The quick exit of a face that covers no pixel centre (the rasterizer's bounding box, in
-      // the scissor): most faces of a big body, before the program or the rasterizer is called.
-      const X0 = wx[a],
-        X1 = wx[b],
-        X2 = wx[c];
-      const lo = X0 < X1 ? (X0 < X2 ? X0 : X2) : X1 < X2 ? X1 : X2,
-        hi = X0 > X1 ? (X0 > X2 ? X0 : X2) : X1 > X2 ? X1 : X2;
-      if (Math.ceil((lo - HALF) * INV_S) > Math.floor((hi - HALF) * INV_S)) continue;
-      const Y0 = wy[a],
-        Y1 = wy[b],
-        Y2 = wy[c];
-      const bottom = Y0 < Y1 ? (Y0 < Y2 ? Y0 : Y2) : Y1 < Y2 ? Y1 : Y2,
-        top = Y0 > Y1 ? (Y0 > Y2 ? Y0 : Y2) : Y1 > Y2 ? Y1 : Y2;
-      if (Math.ceil((bottom - HALF) * INV_S) > Math.floor((top - HALF) * INV_S)) continue;
-      program.face(f);
-      pixels += meshRaster(fb, win, a, b, c, perVertex, program, f, state);
-      continue;
-    }
+    // The faces inside every clip plane straight from the shared vertices, up to the next face
+    // across a clip plane; the rasterizer leaves a face at once when it covers no pixel centre,
+    // and calls the program's face step (lighting its vertices by 7.7) only before its first pixel.
+    pixels += meshRaster(fb, win, mesh, f, m, perVertex, program, state, true, 0);
+    f = mesh.stop;
+    if (f >= m) break;
     // across a clip plane (or beyond the rasterizer's range): clipped in the eye system
     program.face(f);
     for (let k = 0; k < 3; k++) {
@@ -235,6 +212,7 @@ function drawFaces(
   }
   return pixels;
 }
+const mesh: MeshFaces = { faces: new Uint32Array(0), visible: new Uint8Array(0), codes: new Uint8Array(0), stop: 0 };
 
 function clearDepthRect(fb: Framebuffer, r: PixelRect): void {
   if (!fb.depth) fb.depth = new Float32Array(fb.width * fb.height);
@@ -245,11 +223,21 @@ function clearDepthRect(fb: Framebuffer, r: PixelRect): void {
 }
 
 // Each of the frame's loops over vertices or faces runs once per frame, so V8 compiles it by
-// on-stack replacement, in the middle of the loop; code after the loop that has never run then has
-// no type feedback, and the compiled code was thrown away at that point at every frame (seen with
-// --trace-deopt). One run of each over nothing, here, gives that code its feedback first.
+// on-stack replacement, in the middle of the loop; code after the loop that has never run with
+// type feedback then deoptimises, at every frame (seen with --trace-deopt: about a tenth of the
+// frame's time). V8 keeps feedback only for a function called several times, so each of them
+// runs here a dozen times over a small made-up mesh (one vertex behind the eye, so that both
+// ways through each loop are taken) before any frame.
 {
-  const none = new Float64Array(0);
-  projectedBounds(none, 0, 1, 0.01, makeViewport(1, 1, 1));
-  backFacesShared(new Uint32Array(0), none, none, none, [0, 0, 0], 1, 'angle', new Uint8Array(0), none);
+  const eyeV = Float64Array.of(0.1, 0.2, 2, -0.3, 0.1, 2.5, 0.2, -0.4, 3, 0.1, 0.1, -1);
+  const faces = Uint32Array.of(0, 1, 2, 0, 2, 3, 0, 3, 1, 1, 3, 2);
+  const planes = Float64Array.of(0, 0, 1, -0.5, 1, 0, 0, 0.2, 0, 1, 0, -0.1, -1, -1, -1, 1);
+  const centres = Float64Array.of(0.1, 0, 0.3, 0, 0.1, 0.2, 0.2, 0, 0.1, 0, 0, 0);
+  const vp = makeViewport(8, 8, 1),
+    out = new Uint8Array(4),
+    scratch = new Float64Array(12);
+  for (let i = 0; i < 12; i++) {
+    projectedBounds(eyeV, 4, 1, 0.01, vp);
+    backFacesShared(faces, planes, centres, eyeV, [0.5, 0.25, 3.5], 1, 'angle', out, scratch);
+  }
 }

@@ -2,6 +2,7 @@
 // (src/raster/triangle.ts): a vertex step that writes what is interpolated, a face step, and a
 // fragment step that returns the colour. Constant, Gouraud and Phong differ only here.
 import { rgba } from '../raster/color.ts';
+import { roundHalfUp } from './round.ts';
 import type { FragmentProgram } from '../raster/triangle.ts';
 import { illuminate, illuminateAt, type Lighting } from './illumination.ts';
 
@@ -35,7 +36,8 @@ export interface ShaderProgram extends FragmentProgram {
   readonly perVertex: Float64Array;
 }
 
-const pack = (r: number, g: number, b: number): number => rgba(Math.round(r), Math.round(g), Math.round(b));
+// (roundHalfUp is Math.round, without its unpredictable branch: the same colours)
+const pack = (r: number, g: number, b: number): number => rgba(roundHalfUp(r), roundHalfUp(g), roundHalfUp(b));
 const I = new Float64Array(3);
 
 /** Constant shading (step 5, 6): one intensity per face from its normal and L from its centre, (7.7). */

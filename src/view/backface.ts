@@ -92,53 +92,59 @@ export function visibleFacesByProjection(
   const m = faces.length / 3;
   const p = scratch;
   for (let f = 0; f < m; f++) {
-    let allInFront = true;
-    for (let k = 0; k < 3; k++) {
-      const i = faces[3 * f + k] * 3;
-      const x = vertices[i],
-        y = vertices[i + 1],
-        z = vertices[i + 2];
-      const xo = x * T[0] + y * T[4] + z * T[8] + T[12];
-      const yo = x * T[1] + y * T[5] + z * T[9] + T[13];
-      const zo = x * T[2] + y * T[6] + z * T[10] + T[14];
-      p[3 * k] = xo;
-      p[3 * k + 1] = yo;
-      p[3 * k + 2] = zo / H; // (x_p' y_p' h_p') of (5.10)
-      if (!(zo > 0)) allInFront = false;
-    }
-    let s: number;
-    if (allInFront) {
-      // (5.9), then (7.3) with the edge line B through V1 V2: B·V3 is twice the signed area.
-      const x1 = p[0] / p[2],
-        y1 = p[1] / p[2];
-      const x2 = p[3] / p[5],
-        y2 = p[4] / p[5];
-      const x3 = p[6] / p[8],
-        y3 = p[7] / p[8];
-      // twice the signed area, against the squared size of the projection (an edge seen end-on
-      // makes one side tiny, so the sine at a vertex would not do)
-      const ax = x2 - x1,
-        ay = y2 - y1,
-        bx = x3 - x1,
-        by = y3 - y1;
-      s = ax * by - ay * bx;
-      s = s > EDGE_ON * (ax * ax + ay * ay + bx * bx + by * by) ? 1 : 0;
-    } else {
-      s = p[0] * (p[4] * p[8] - p[5] * p[7]) - p[1] * (p[3] * p[8] - p[5] * p[6]) + p[2] * (p[3] * p[7] - p[4] * p[6]);
-      s =
-        s >
-        EDGE_ON *
-          Math.sqrt(
-            (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) *
-              (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]) *
-              (p[6] * p[6] + p[7] * p[7] + p[8] * p[8]),
-          )
-          ? 1
-          : 0;
-    }
-    out[f] = s; // counter-clockwise in the y-up projection plane: a front face
+    out[f] = homogeneousCorners(vertices, faces, f, T, H, p) // counter-clockwise in the y-up projection plane: a front face
+      ? frontByArea(p[0] / p[2], p[1] / p[2], p[3] / p[5], p[4] / p[5], p[6] / p[8], p[7] / p[8]) // (5.9)
+      : frontByDeterminant(p);
   }
   return out;
+}
+
+/**
+ * The corners of face f as the homogeneous projected points (x_o, y_o, z_o / H) of (5.10) into
+ * p[0 … 8], [x_o y_o z_o] = [x y z 1] T (5.1); true when all three are in front of the eye (z_o > 0).
+ */
+export function homogeneousCorners(
+  vertices: ArrayLike<number>,
+  faces: ArrayLike<number>,
+  f: number,
+  T: ArrayLike<number>,
+  H: number,
+  p: Float64Array,
+): boolean {
+  let allInFront = true;
+  for (let k = 0; k < 3; k++) {
+    const i = faces[3 * f + k] * 3;
+    const x = vertices[i],
+      y = vertices[i + 1],
+      z = vertices[i + 2];
+    const zo = x * T[2] + y * T[6] + z * T[10] + T[14];
+    p[3 * k] = x * T[0] + y * T[4] + z * T[8] + T[12];
+    p[3 * k + 1] = x * T[1] + y * T[5] + z * T[9] + T[13];
+    p[3 * k + 2] = zo / H;
+    if (!(zo > 0)) allInFront = false;
+  }
+  return allInFront;
+}
+
+/**
+ * (7.3) with the edge line B through V1 V2 of the projected triangle: B·V3 is twice the signed
+ * area; 1 (a front face) when it is above EDGE_ON times the squared size of the projection (an
+ * edge seen end-on makes one side tiny, so the sine at a vertex would not do), else 0.
+ */
+export function frontByArea(x1: number, y1: number, x2: number, y2: number, x3: number, y3: number): number {
+  const ax = x2 - x1,
+    ay = y2 - y1,
+    bx = x3 - x1,
+    by = y3 - y1;
+  return +(ax * by - ay * bx > EDGE_ON * (ax * ax + ay * ay + bx * bx + by * by));
+}
+
+/** The orientation when a corner is at or behind the eye: the sign of det of the homogeneous corners p (5.10), 1 or 0. */
+function frontByDeterminant(p: Float64Array): number {
+  const s = p[0] * (p[4] * p[8] - p[5] * p[7]) - p[1] * (p[3] * p[8] - p[5] * p[6]) + p[2] * (p[3] * p[7] - p[4] * p[6]);
+  const size =
+    (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]) * (p[6] * p[6] + p[7] * p[7] + p[8] * p[8]);
+  return +(s > EDGE_ON * Math.sqrt(size));
 }
 const scratch = new Float64Array(9);
 
@@ -214,7 +220,7 @@ export function backFacesShared(
     const h = zo / H;
     proj[3 * i] = eyeV[3 * i] / h;
     proj[3 * i + 1] = eyeV[3 * i + 1] / h;
-    proj[3 * i + 2] = zo > 0 ? 1 : 0;
+    proj[3 * i + 2] = +(zo > 0);
   }
   const ox = eye[0],
     oy = eye[1],
@@ -225,6 +231,10 @@ export function backFacesShared(
     rq = 0,
     disagree = 0;
   const p = scratch;
+  const sel = use === 'angle' ? 0 : use === 'plane' ? 1 : 2;
+  // Each verdict is taken as a number, +(a > b), not by branching on it: which way a face faces
+  // changes from face to face on a bumpy body, and a branch there is mispredicted about every
+  // other time (that cost about half of this loop).
   for (let f = 0; f < m; f++) {
     // (7.1), as visibleFacesByAngle
     const vx = ox - centres[3 * f],
@@ -236,58 +246,41 @@ export function backFacesShared(
       D = planes[4 * f + 3];
     // cos α > EDGE_ON decided without the root and the division where the answer is certain:
     // n·v ≤ 0 gives cos ≤ 0 (or 0 for a zero length), and (n·v)² > 4·EDGE_ON²·|n|²|v|², far from
-    // rounding and from under- and overflow, gives cos > 2·EDGE_ON; otherwise cos as computed there
+    // rounding and from under- and overflow, gives cos > 2·EDGE_ON; otherwise (rarely) cos as
+    // computed there
     const P = (A * A + B * B + C * C) * (vx * vx + vy * vy + vz * vz);
     const dot = A * vx + B * vy + C * vz;
-    let a: number;
-    if (dot <= 0) a = 0;
-    else if (P > 1e-300 && P < 1e300 && dot * dot > SURE_COS2 * P) a = 1;
-    else {
+    const pos = +(dot > 0),
+      sure = +(P > 1e-300 && P < 1e300 && dot * dot > SURE_COS2 * P);
+    let a = pos & sure;
+    if (pos > sure) {
       const len = Math.sqrt(P);
-      const cos = len > 0 ? dot / len : 0;
-      a = cos > EDGE_ON ? 1 : 0;
+      a = +((len > 0 ? dot / len : 0) > EDGE_ON);
     }
     // (4.9), as visibleFacesByPlane
     const r = A * ox + B * oy + C * oz + D;
-    const pl = r > EDGE_ON * (Math.abs(A * ox) + Math.abs(B * oy) + Math.abs(C * oz) + Math.abs(D)) ? 1 : 0;
+    const pl = +(r > EDGE_ON * (Math.abs(A * ox) + Math.abs(B * oy) + Math.abs(C * oz) + Math.abs(D)));
     // (7.2)/(7.3), as visibleFacesByProjection
     const i1 = 3 * faces[3 * f],
       i2 = 3 * faces[3 * f + 1],
       i3 = 3 * faces[3 * f + 2];
     let q: number;
-    if (proj[i1 + 2] + proj[i2 + 2] + proj[i3 + 2] === 3) {
-      const x1 = proj[i1],
-        y1 = proj[i1 + 1];
-      const ax = proj[i2] - x1,
-        ay = proj[i2 + 1] - y1,
-        bx = proj[i3] - x1,
-        by = proj[i3 + 1] - y1;
-      const s = ax * by - ay * bx;
-      q = s > EDGE_ON * (ax * ax + ay * ay + bx * bx + by * by) ? 1 : 0;
-    } else {
+    if (proj[i1 + 2] + proj[i2 + 2] + proj[i3 + 2] === 3)
+      q = frontByArea(proj[i1], proj[i1 + 1], proj[i2], proj[i2 + 1], proj[i3], proj[i3 + 1]);
+    else {
       for (let k = 0; k < 3; k++) {
         const i = 3 * faces[3 * f + k];
         p[3 * k] = eyeV[i];
         p[3 * k + 1] = eyeV[i + 1];
         p[3 * k + 2] = eyeV[i + 2] / H;
       }
-      const s = p[0] * (p[4] * p[8] - p[5] * p[7]) - p[1] * (p[3] * p[8] - p[5] * p[6]) + p[2] * (p[3] * p[7] - p[4] * p[6]);
-      q =
-        s >
-        EDGE_ON *
-          Math.sqrt(
-            (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) *
-              (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]) *
-              (p[6] * p[6] + p[7] * p[7] + p[8] * p[8]),
-          )
-          ? 1
-          : 0;
+      q = frontByDeterminant(p);
     }
     ra += 1 - a;
     rp += 1 - pl;
     rq += 1 - q;
-    if (a !== pl || a !== q) disagree++;
-    out[f] = use === 'angle' ? a : use === 'plane' ? pl : q;
+    disagree += (a ^ pl) | (a ^ q);
+    out[f] = sel === 0 ? a : sel === 1 ? pl : q;
   }
   return { faces: m, angle: ra, plane: rp, projection: rq, disagree };
 }
