@@ -5,7 +5,7 @@
 // the pixel's exact point (deep/view.ts pixelCenter) is iterated in BigInt fixed point by the deep
 // reference code (deepReference) and the values kept as doubles.
 import type { FractalKind, FractalView } from '../../fractal/index.ts';
-import { pixelCenter, deepReference, type DeepView } from '../../fractal/deep/index.ts';
+import { pixelCenter, deepReference, type DeepView, type DeepReference } from '../../fractal/deep/index.ts';
 
 export interface OrbitTrace {
   kind: FractalKind;
@@ -87,8 +87,20 @@ export function traceFloat(v: FractalView, x0: number, y0: number): OrbitTrace {
  * was outside), the procedure goes on in doubles: z_{m+1}, computed before the test k < m.
  */
 export function traceDeep(d: DeepView, x0: number, y0: number): OrbitTrace {
+  const at = pixelView(d, x0, y0);
+  return traceFromReference(d, x0, y0, deepReference(at));
+}
+
+/** The deep view centred on pixel (x0, y0)'s exact point: its reference orbit is that pixel's orbit (the page computes it in a worker). */
+export function pixelView(d: DeepView, x0: number, y0: number): DeepView {
   const p = pixelCenter(d, x0, y0);
-  const ref = deepReference({ ...d, centerRe: p.re, centerIm: p.im });
+  return { ...d, centerRe: p.re, centerIm: p.im };
+}
+
+/** traceDeep's orbit from the reference orbit of pixelView(d, x0, y0). */
+export function traceFromReference(d: DeepView, x0: number, y0: number, ref: DeepReference): OrbitTrace {
+  const at = pixelView(d, x0, y0);
+  const p = { re: at.centerRe, im: at.centerIm };
   const { eps, m } = d;
   const mandel = d.kind === 'mandelbrot';
   const cRe = mandel ? Number(p.re) : Number(d.cRe ?? 0),

@@ -5,19 +5,28 @@
 // view, for its centre. The orbit is drawn on the panel's overlay (orbit-draw.ts) and listed in a
 // table that keeps a window of rows (orbits run to m = 1e6). The traced pixel is in the link as
 // orbit=m:x0,y0 (or j:…); a view change of its panel ends the trace. The data: orbit-trace.ts.
-import type { FractalKind, FractalView } from '../../fractal/index.ts';
+import type { FractalKind } from '../../fractal/index.ts';
 import { storageIndex } from '../../fractal/index.ts';
 import type { Kit } from '../../app/page-kit.ts';
 import { stepThrough } from '../../app/step-through.ts';
 import { h } from '../../ui/dom.ts';
 import type { FractalPanel } from './panel.ts';
 import type { schema } from './params.ts';
-import { traceFloat, traceDeep, stepSentence, verdictText, parseOrbitParam, formatOrbitParam, type OrbitTrace } from './orbit-trace.ts';
-import { drawOrbit, drawHover, epsCircleWhere, toWindow, onView, DRAWN_POINTS } from './orbit-draw.ts';
+import {
+  traceFloat,
+  traceFromReference,
+  pixelView,
+  stepSentence,
+  verdictText,
+  parseOrbitParam,
+  formatOrbitParam,
+  type OrbitTrace,
+} from './orbit-trace.ts';
+import { describeTrace, NAMES } from './orbit-text.ts';
+import { drawOrbit, drawHover } from './orbit-draw.ts';
 import { orbitTable } from './orbit-table.ts';
+import { referenceWorker, type ReferenceWorker } from './workers.ts';
 import './orbit.css';
-
-const NAMES: Record<FractalKind, string> = { mandelbrot: 'Mandelbrot', julia: 'Julia' };
 
 export interface OrbitSteps {
   readonly el: HTMLElement;
@@ -42,6 +51,10 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
   let cur: Traced | null = null;
   let hover: { kind: FractalKind; x: number; y: number; key: string } | null = null; // key: the view it was on
   let written = p.orbit; // what we wrote into the link: anything else came from a link
+  // past float64 the exact orbit is computed in a worker (BigInt, long at great depth): the one asked for
+  let pending: { kind: FractalKind; x0: number; y0: number; key: string } | null = null;
+  let refWorker: ReferenceWorker | null = null;
+  kit.onCleanup(() => refWorker?.dispose());
 
   const viewKey = (kind: FractalKind) => {
     const v = panels[kind].current;
@@ -105,53 +118,15 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
   };
 
   const describe = () => {
-    if (!cur) {
-      point.textContent = 'No pixel traced yet.';
-      verdict.textContent = note.textContent = '';
-      delete verdict.dataset.k;
-      delete verdict.dataset.imageK;
-      return;
-    }
-    const t = cur.t;
-    const where = t.exact
-      ? `${t.kind === 'mandelbrot' ? 'c' : 'z_0'} = ${cut(t.exact.re)} + ${cut(t.exact.im)}i (exact, past float64)`
-      : t.kind === 'mandelbrot'
-        ? `c = u0 + i·v0 = ${t.c[0]} + ${t.c[1]}i by formula (1), z_0 = 0`
-        : `z_0 = u0 + i·v0 = ${t.z0[0]} + ${t.z0[1]}i by formula (1), c = ${t.c[0]} + ${t.c[1]}i`;
-    point.textContent = `Traced: ${NAMES[t.kind]} pixel (${t.x0}, ${t.y0}): ${where}; eps = ${t.eps}, m = ${t.m}.`;
-    const k = cur.imageK;
-    verdict.dataset.k = String(t.k);
-    if (k === null) delete verdict.dataset.imageK;
-    else verdict.dataset.imageK = String(k);
-    const image =
-      k === null
-        ? ' (the image is still rendering)'
-        : k === t.k
-          ? `; the image has the same k = ${k} at this pixel`
-          : `; the image has k = ${k} here (perturbation)`;
-    verdict.textContent = `Verdict: ${verdictText(t)}${image}.`;
-    const v = panels[t.kind].current;
-    const circle = epsCircleWhere(v, t.eps);
-    const notes = [
-      circle === 'crosses'
-        ? `The dashed circle is |z| = eps = ${t.eps}.`
-        : circle === 'encloses'
-          ? `The eps circle |z| = ${t.eps} lies outside the view (it encloses the whole view).`
-          : `The eps circle |z| = ${t.eps} lies outside the view (the view is outside it).`,
-    ];
-    if (t.exact)
-      notes.push(
-        'The orbit is computed exactly (BigInt fixed point) from the pixel’s exact point; its values are shown and drawn as doubles.',
-      );
-    if (t.n > DRAWN_POINTS) notes.push(`Only the last ${DRAWN_POINTS} points up to the current step are drawn.`);
-    const off = countOutside(t, v);
-    if (off)
-      notes.push(
-        `${off} of the ${t.n} points ${off === 1 ? 'lies' : 'lie'} outside the view: the current one is then shown by an arrow at the border.`,
-      );
-    note.textContent = notes.join(' ');
+    const d = cur ? describeTrace(cur.t, panels[cur.t.kind].current, cur.imageK) : null;
+    point.textContent = d?.point ?? 'No pixel traced yet.';
+    verdict.textContent = d?.verdict ?? '';
+    note.textContent = d?.note ?? '';
+    if (cur) verdict.dataset.k = String(cur.t.k);
+    else delete verdict.dataset.k;
+    if (cur && cur.imageK !== null) verdict.dataset.imageK = String(cur.imageK);
+    else delete verdict.dataset.imageK;
   };
-  const cut = (s: string) => (s.length > 40 ? `${s.slice(0, 40)}…` : s);
 
   const setLink = (text: string) => {
     if (p.orbit === text) return;
@@ -163,22 +138,40 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
     const panel = panels[kind];
     const v = panel.current;
     if (panel.state === 'invalid' || x0 < 0 || y0 < 0 || x0 >= v.width || y0 >= v.height) return false;
-    const t = panel.exact ? traceDeep(panel.exact, x0, y0) : traceFloat(v, x0, y0);
+    const key = viewKey(kind);
+    const deep = panel.exact;
+    pending = null;
+    if (!deep) show(kind, traceFloat(v, x0, y0), key);
+    else {
+      drop();
+      const asked = (pending = { kind, x0, y0, key });
+      point.textContent = `Computing the exact orbit of ${NAMES[kind]} pixel (${x0}, ${y0}) past float64…`;
+      refWorker ??= referenceWorker();
+      refWorker.compute(pixelView(deep, x0, y0), (ref) => {
+        if (pending !== asked || viewKey(kind) !== key) return; // another pixel or view since
+        pending = null;
+        show(kind, traceFromReference(deep, x0, y0, ref), key);
+      });
+    }
+    return true;
+  };
+  const show = (kind: FractalKind, t: OrbitTrace, key: string) => {
     const other = cur && cur.t.kind !== kind ? cur.t.kind : null;
-    cur = { t, key: viewKey(kind), imageK: panel.state === 'done' ? imageK(kind, x0, y0) : null };
+    const panel = panels[kind];
+    cur = { t, key, imageK: panel.state === 'done' ? imageK(kind, t.x0, t.y0) : null };
     st.reset();
     describe();
     if (other) panels[other].refreshOverlay();
     panel.refreshOverlay();
-    return true;
   };
   const drop = () => {
-    if (!cur) return;
-    const kind = cur.t.kind;
-    cur = null;
+    const was = pending !== null || cur !== null;
+    const kind = cur?.t.kind;
+    pending = cur = null;
+    if (!was) return;
     st.reset();
     describe();
-    panels[kind].refreshOverlay();
+    if (kind) panels[kind].refreshOverlay();
   };
 
   /** The fine pass has come in: the image's k at the traced pixel (and under the cursor). */
@@ -249,7 +242,8 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
       const fromLink = p.orbit !== written;
       written = p.orbit;
       const want = parseOrbitParam(p.orbit);
-      if (cur && viewKey(cur.t.kind) !== cur.key && !fromLink) {
+      const traced = cur ? { kind: cur.t.kind, key: cur.key } : pending;
+      if (traced && viewKey(traced.kind) !== traced.key && !fromLink) {
         drop(); // the traced panel's view (or c, eps, m) changed: its pixel is another point now
         setLink('');
         return;
@@ -258,22 +252,13 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
         if (p.orbit) setLink(''); // a link's bad orbit= is ignored
         return drop();
       }
-      const same = cur && cur.t.kind === want.kind && cur.t.x0 === want.x0 && cur.t.y0 === want.y0 && viewKey(want.kind) === cur.key;
+      const at = (q: { kind: FractalKind; x0: number; y0: number; key: string } | null) =>
+        !!q && q.kind === want.kind && q.x0 === want.x0 && q.y0 === want.y0 && viewKey(want.kind) === q.key;
+      const same = at(cur && { ...cur.t, key: cur.key }) || at(pending);
       if (!same && !doTrace(want.kind, want.x0, want.y0)) {
         drop();
         setLink('');
       }
     },
   };
-}
-
-/** How many of the orbit's points lie outside the view (stops counting at DRAWN_POINTS·50 for speed). */
-function countOutside(t: OrbitTrace, v: FractalView): number {
-  let n = 0;
-  const end = Math.min(t.n, DRAWN_POINTS * 50);
-  for (let i = 0; i < end; i++) {
-    const [fx, fy] = toWindow(v, t.re[i], t.im[i]);
-    if (!onView(fx, fy, v.width, v.height)) n++;
-  }
-  return n;
 }

@@ -18,6 +18,7 @@ import {
   outside,
 } from '../../../src/labs/fractals/orbit-trace.ts';
 import { epsCircleWhere, pullIn, borderPoint, toWindow, onView } from '../../../src/labs/fractals/orbit-draw.ts';
+import { describeTrace } from '../../../src/labs/fractals/orbit-text.ts';
 
 const M: FractalView = { ...example('mandelbrot'), width: 480, height: 480 };
 const J: FractalView = { ...example('julia'), width: 400, height: 480 };
@@ -160,5 +161,22 @@ describe('the table window, the link parameter and the overlay geometry', () => 
     expect(bx).toBeCloseTo(240, 3);
     expect(by).toBeCloseTo(10, 6);
     expect(pullIn(Infinity, -Infinity, 480, 480, 2)).toEqual([240 + 960, 240 - 960]);
+  });
+
+  it('says which point is traced, the verdict beside the image’s k, and where the eps circle and the points lie', () => {
+    const t = traceFloat(M, 134, 322);
+    const d = describeTrace(t, M, 10);
+    expect(d.point).toBe(
+      'Traced: Mandelbrot pixel (134, 322): c = u0 + i·v0 = -0.9416666666666667 + 0.34166666666666656i by formula (1), z_0 = 0; eps = 100, m = 16.',
+    );
+    expect(d.verdict).toMatch(/^Verdict: escaped at k = 10: \|z_11\| = [\d.]+ ≥ eps = 100; the image has the same k = 10 at this pixel\.$/);
+    expect(d.note).toContain('The eps circle |z| = 100 lies outside the view (it encloses the whole view).');
+    expect(d.note).toMatch(/ (\d+) of the 12 points lie outside the view/);
+    expect(describeTrace(t, M, 9).verdict).toContain('the image has k = 9 here');
+    expect(describeTrace(t, M, null).verdict).toContain('(the image is still rendering)');
+    const wide = { ...M, uMin: -2.5, uMax: 1.5, vMin: -2, vMax: 2, eps: 2 };
+    expect(describeTrace(traceFloat(wide, 245, 317), wide, 10).note).toMatch(
+      /^The dashed circle is \|z\| = eps = 2\. 1 of the 12 points lies outside the view/,
+    );
   });
 });
