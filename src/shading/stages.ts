@@ -7,7 +7,7 @@
 import type { Framebuffer } from '../raster/framebuffer.ts';
 import { rgba } from '../raster/color.ts';
 import { drawWireframe } from '../view/wireframe.ts';
-import { EDGE_ON } from '../view/backface.ts';
+import { EDGE_ON, frontByArea, homogeneousCorners } from '../view/backface.ts';
 import type { Viewport } from '../view/viewport.ts';
 import type { SceneBody, SceneOptions } from './render.ts';
 
@@ -129,26 +129,14 @@ export function faceInfo(
   const cos = eyeLen > 0 ? (normal[0] * toEye[0] + normal[1] * toEye[1] + normal[2] * toEye[2]) / eyeLen : 0;
   const plane = A * eye[0] + B * eye[1] + C * eye[2] + D;
   const planeTol = EDGE_ON * (Math.abs(A * eye[0]) + Math.abs(B * eye[1]) + Math.abs(C * eye[2]) + Math.abs(D));
-  const p: number[] = [];
-  let inFront = true;
-  for (let k = 0; k < 3; k++) {
-    const i = F[3 * f + k] * 3;
-    const x = v[i],
-      y = v[i + 1],
-      z = v[i + 2];
-    const zo = x * T[2] + y * T[6] + z * T[10] + T[14];
-    if (!(zo > 0)) inFront = false;
-    p.push(((x * T[0] + y * T[4] + z * T[8] + T[12]) * H) / zo, ((x * T[1] + y * T[5] + z * T[9] + T[13]) * H) / zo);
-  }
+  // (7.2)/(7.3) from the projected corners (5.9), as visibleFacesByProjection computes them
+  const h = new Float64Array(9);
   let area: number | null = null,
     areaVisible = false;
-  if (inFront) {
-    const ax = p[2] - p[0],
-      ay = p[3] - p[1],
-      bx = p[4] - p[0],
-      by = p[5] - p[1];
-    area = ax * by - ay * bx;
-    areaVisible = area > EDGE_ON * (ax * ax + ay * ay + bx * bx + by * by);
+  if (homogeneousCorners(v, F, f, T, H, h)) {
+    const p = [h[0] / h[2], h[1] / h[2], h[3] / h[5], h[4] / h[5], h[6] / h[8], h[7] / h[8]];
+    area = (p[2] - p[0]) * (p[5] - p[1]) - (p[3] - p[1]) * (p[4] - p[0]);
+    areaVisible = frontByArea(p[0], p[1], p[2], p[3], p[4], p[5]) === 1;
   }
   const l = [light[0] - c[0], light[1] - c[1], light[2] - c[2]];
   const ll = Math.hypot(l[0], l[1], l[2]) || 1;
@@ -193,19 +181,14 @@ export function pickFace(
     bestZ = Infinity;
   for (let j = 0; j < faces.length; j++) {
     const f = faces[j];
-    let ok = true;
+    if (!homogeneousCorners(v, F, f, T, H, P)) continue;
     for (let k = 0; k < 3; k++) {
-      const i = F[3 * f + k] * 3;
-      const X = v[i],
-        Y = v[i + 1],
-        Z = v[i + 2];
-      const zo = X * T[2] + Y * T[6] + Z * T[10] + T[14];
-      if (!(zo > 0)) ok = false;
-      P[3 * k] = ox + (((X * T[0] + Y * T[4] + Z * T[8] + T[12]) * H) / zo) * sc;
-      P[3 * k + 1] = oy + (((X * T[1] + Y * T[5] + Z * T[9] + T[13]) * H) / zo) * sc;
-      P[3 * k + 2] = zo;
+      // (x_o, y_o, z_o / H) → window position (5.9 and the viewport) and the depth z_o
+      const h = P[3 * k + 2];
+      P[3 * k] = ox + (P[3 * k] / h) * sc;
+      P[3 * k + 1] = oy + (P[3 * k + 1] / h) * sc;
+      P[3 * k + 2] = h * H;
     }
-    if (!ok) continue;
     const d = (P[4] - P[7]) * (P[0] - P[6]) + (P[6] - P[3]) * (P[1] - P[7]);
     if (d === 0) continue;
     const a = ((P[4] - P[7]) * (x - P[6]) + (P[6] - P[3]) * (y - P[7])) / d;
