@@ -50,6 +50,17 @@ export function borderPoint(fx: number, fy: number, w: number, h: number, inset:
   return Number.isFinite(t) ? [cx + dx * t, cy + dy * t] : [cx, cy];
 }
 
+/** Strokes the path `trace` makes twice: a wide dark line under a narrow light one (visible on every palette). */
+function haloStroke(o: CanvasRenderingContext2D, under: [number, string], over: [number, string], trace: () => void): void {
+  for (const [lw, col] of [under, over]) {
+    o.lineWidth = lw;
+    o.strokeStyle = col;
+    o.beginPath();
+    trace();
+    o.stroke();
+  }
+}
+
 function clamp(x: number, lo: number, hi: number): number {
   return Math.max(lo, Math.min(hi, x));
 }
@@ -80,35 +91,19 @@ export function drawOrbit(o: CanvasRenderingContext2D, cv: CanvasView, v: Fracta
     const r = Math.abs(ex - cx);
     if (Number.isFinite(r) && r < 1e7) {
       o.setLineDash([6, 5]);
-      for (const [lw, col] of [
-        [3, 'rgba(0,0,0,0.6)'],
-        [1.5, '#ffffff'],
-      ] as const) {
-        o.lineWidth = lw;
-        o.strokeStyle = col;
-        o.beginPath();
-        o.arc(cx, cy, r, 0, 2 * Math.PI);
-        o.stroke();
-      }
+      haloStroke(o, [3, 'rgba(0,0,0,0.6)'], [1.5, '#ffffff'], () => o.arc(cx, cy, r, 0, 2 * Math.PI));
       o.setLineDash([]);
     }
   }
   const from = Math.max(0, upto - DRAWN_POINTS + 1);
   // the lines z_j → z_{j+1}, dark under light so they show on every palette
-  for (const [lw, col] of [
-    [3.5, 'rgba(0,0,0,0.65)'],
-    [1.5, '#00e5ff'],
-  ] as const) {
-    o.lineWidth = lw;
-    o.strokeStyle = col;
-    o.beginPath();
+  haloStroke(o, [3.5, 'rgba(0,0,0,0.65)'], [1.5, '#00e5ff'], () => {
     for (let i = from; i <= upto; i++) {
       const [x, y] = css(i);
       if (i === from) o.moveTo(x, y);
       else o.lineTo(x, y);
     }
-    o.stroke();
-  }
+  });
   for (let i = from; i <= upto; i++) {
     const [fx, fy] = toWindow(v, t.re[i], t.im[i]);
     if (!onView(fx, fy, W, H)) continue;
