@@ -4,7 +4,7 @@
 // evaluated at pixel centres over the triangle's bounding box; a z-buffer (screen-linear 1/z);
 // one Lambert colour per face. No clipping (a face with a vertex at or behind the near plane is
 // skipped), no statistics, no fill rule for shared edges: only what a frame cannot do without.
-import type { Framebuffer } from '../src/raster/framebuffer.ts';
+import { Framebuffer } from '../src/raster/framebuffer.ts';
 import { rgba } from '../src/raster/color.ts';
 import { viewTransform } from '../src/view/transform.ts';
 import { nearPlane } from '../src/view/project.ts';
@@ -122,4 +122,18 @@ export function leanFlatFrame(
     }
   }
   return drawn;
+}
+
+// As renderScene (src/shading/render.ts) does for its loops: thirty frames of a small made-up
+// body first, so that V8 compiles the frame with type feedback for every part of it; otherwise
+// the loops compiled in the middle of the first big frame deoptimise after the loop at every
+// frame, and the baseline would be slower than it needs to be.
+{
+  const body: LeanBody = {
+    vertices: Float64Array.of(0, 0, 0.5, 0.5, 0, 0, 0, 0.5, 0, -0.3, -0.3, -0.3),
+    faces: Uint32Array.of(0, 1, 2, 0, 2, 3, 0, 3, 1, 1, 3, 2),
+    faceNormals: Float64Array.of(0, 0, 1, -1, 0, 0, 0, -1, 0, 0.6, 0.6, 0.5),
+  };
+  const fb = new Framebuffer(16, 16, { depth: true });
+  for (let i = 0; i < 30; i++) leanFlatFrame(fb, body, [0.4 + i / 10, 0.3, 2.5], [0, 0, 0], [1, 1.5, 3], 1);
 }

@@ -226,7 +226,7 @@ function clearDepthRect(fb: Framebuffer, r: PixelRect): void {
 // on-stack replacement, in the middle of the loop; code after the loop that has never run with
 // type feedback then deoptimises, at every frame (seen with --trace-deopt: about a tenth of the
 // frame's time). V8 keeps feedback only for a function called several times, so each of them
-// runs here a dozen times over a small made-up mesh (one vertex behind the eye, so that both
+// runs here thirty times over a small made-up mesh (one vertex behind the eye, so that both
 // ways through each loop are taken) before any frame.
 {
   const eyeV = Float64Array.of(0.1, 0.2, 2, -0.3, 0.1, 2.5, 0.2, -0.4, 3, 0.1, 0.1, -1);
@@ -236,7 +236,7 @@ function clearDepthRect(fb: Framebuffer, r: PixelRect): void {
   const vp = makeViewport(8, 8, 1),
     out = new Uint8Array(4),
     scratch = new Float64Array(12);
-  for (let i = 0; i < 12; i++) {
+  for (let i = 0; i < 30; i++) {
     projectedBounds(eyeV, 4, 1, 0.01, vp);
     backFacesShared(faces, planes, centres, eyeV, [0.5, 0.25, 3.5], 1, 'angle', out, scratch);
   }
