@@ -9,8 +9,7 @@
 // Fill rule: a pixel is painted when its centre is inside the triangle, or exactly on a left or a
 // top edge (the top-left rule, what WebGL does here). Vertices are snapped to 1/256 of a pixel so
 // that the edge functions are exact integers: two triangles that share an edge compute exactly
-// opposite values on it, so every pixel along it goes to exactly one of them — no gaps, none
-// painted twice.
+// opposite values on it, so every pixel along it goes to exactly one of them (no gaps, no overlap).
 //
 // Interpolation: with barycentric weights l_i from the edge functions, perspective-correct values
 // are Σ l_i a_i / z_i ÷ Σ l_i / z_i (what WebGL does with `smooth` varyings); with the option off,
@@ -23,8 +22,7 @@ export interface FragmentProgram {
   readonly varyings: number;
   /** The colour of a fragment of `face` at pixel (x, y) from the interpolated `v` (packed RGBA). */
   fragment(v: Float64Array, face: number, x: number, y: number): number;
-  /** The program's face step, which the mesh rasterizer calls (when asked) before the face's first fragment. */
-  face?(f: number): void;
+  face?(f: number): void; // the face step, which the mesh rasterizer may call before a face's first fragment
 }
 
 export interface RasterState {
@@ -45,7 +43,12 @@ export function fullState(fb: Framebuffer, perspective = true, depthTest = true)
 
 /** Sub-pixel steps per pixel. */
 export const SUBPIXEL = 256;
-const INV_SUBPIXEL = 1 / SUBPIXEL;
+const SUBPIXEL_BITS = 8,
+  HALF = SUBPIXEL / 2,
+  HALF_DOWN = HALF - 1; // ⌈(v − S/2) / S⌉ = (v + S/2 − 1) >> 8 for integers v
+// min, max of 32-bit integers by the difference's sign (Math.min of doubles branches on the data)
+const min2 = (a: number, b: number): number => b + ((a - b) & ((a - b) >> 31));
+const max2 = (a: number, b: number): number => a - ((a - b) & ((a - b) >> 31));
 /** Bounding boxes narrower than this many pixels are tested pixel by pixel (no span divisions). */
 const NARROW = 8;
 /** Vertices must lie within ±GUARD_BAND pixels (the callers clip to it): the integers stay exact. */
@@ -60,10 +63,8 @@ export type TriangleRasterizer = (
 ) => number;
 
 /**
- * Window vertices shared by the faces of a mesh (src/shading/render.ts projects every vertex once
- * per frame): per vertex its snapped window position X = round(S·x), Y = round(S·y) and 1/z of
- * its eye depth z (one division per vertex, not per face corner); the varyings of vertex i are
- * vary[nv·i …] of the mesh rasterizer's caller.
+ * Window vertices shared by the faces of a mesh (src/shading/render.ts projects each once a frame):
+ * snapped window positions X = round(S·x), Y = round(S·y) and 1/z of the eye depth z, per vertex.
  */
 export interface WindowVertices {
   X: Float64Array;
@@ -105,11 +106,9 @@ export type MeshRasterizer = (
 ) => number;
 
 /**
- * A rasterizer instance. Every instance runs the same code below; a shading program keeps its
- * own, so that the JavaScript engine sees one program type at the per-pixel `fragment` call of
- * each instance (a call site shared by three program types is several times slower in V8).
- * The triangle is written into the instance's own three window vertices and drawn by its own
- * mesh rasterizer: one inner loop for both.
+ * A rasterizer instance: a shading program keeps its own, so that each instance's `fragment` call
+ * sees one program type. The triangle is written into the instance's own three window vertices and
+ * drawn by its own mesh rasterizer: one inner loop for both.
  */
 export function createTriangleRasterizer(): TriangleRasterizer {
   const rasterizeMesh = createMeshRasterizer();
@@ -138,7 +137,7 @@ export function createMeshRasterizer(): MeshRasterizer {
   const vary = new Float64Array(64);
   return function rasterizeMesh(fb, w, m, from, to, src, program, state, prepare, faceBase): number {
     const S = SUBPIXEL,
-      half = S / 2;
+      half = HALF;
     const { X, Y, iz } = w;
     const { faces, visible, codes: code } = m;
     const { perspective: persp, depthTest } = state;
@@ -168,19 +167,19 @@ export function createMeshRasterizer(): MeshRasterizer {
         Y1 = Y[b],
         X2 = X[c],
         Y2 = Y[c];
-      // Scissor ∩ bounding box, in pixels whose centres S·x + S/2 can be inside: the usual exit of a
-      // face below a pixel, before anything else is read (×1/S is ÷S exactly: S is a power of two).
-      const xmin = Math.max(state.x0, Math.ceil((Math.min(X0, X1, X2) - half) * INV_SUBPIXEL));
-      const xmax = Math.min(state.x1, Math.floor((Math.max(X0, X1, X2) - half) * INV_SUBPIXEL));
+      // Scissor ∩ bounding box, the pixels whose centres S·x + S/2 can be inside, ⌈(min − S/2) / S⌉ …
+      // ⌊(max − S/2) / S⌋ in 32-bit integers (as snapped coordinates in the guard band are): the
+      // usual exit of a face below a pixel, before anything else is read.
+      const xmin = Math.max(state.x0, (min2(min2(X0 | 0, X1 | 0), X2 | 0) + HALF_DOWN) >> SUBPIXEL_BITS);
+      const xmax = Math.min(state.x1, (max2(max2(X0 | 0, X1 | 0), X2 | 0) - half) >> SUBPIXEL_BITS);
       if (xmin > xmax) continue;
-      const ymin = Math.max(state.y0, Math.ceil((Math.min(Y0, Y1, Y2) - half) * INV_SUBPIXEL));
-      const ymax = Math.min(state.y1, Math.floor((Math.max(Y0, Y1, Y2) - half) * INV_SUBPIXEL));
+      const ymin = Math.max(state.y0, (min2(min2(Y0 | 0, Y1 | 0), Y2 | 0) + HALF_DOWN) >> SUBPIXEL_BITS);
+      const ymax = Math.min(state.y1, (max2(max2(Y0 | 0, Y1 | 0), Y2 | 0) - half) >> SUBPIXEL_BITS);
       if (ymin > ymax) continue;
       let area2 = (X1 - X0) * (Y2 - Y0) - (Y1 - Y0) * (X2 - X0);
       if (area2 === 0) continue; // degenerate after snapping: no pixel centre is strictly inside
       if (area2 < 0) {
-        // make it counter-clockwise (y up) so that "inside" is E ≥ 0 for all three edges
-        const t = b;
+        const t = b; // counter-clockwise (y up), so that "inside" is E ≥ 0 for all three edges
         b = c;
         c = t;
         X1 = X[b];
@@ -197,8 +196,8 @@ export function createMeshRasterizer(): MeshRasterizer {
         ay1 = Y0 - Y2;
       const ax2 = X1 - X0,
         ay2 = Y1 - Y0;
-      // top-left rule in y-up window coordinates, counter-clockwise: left edges go down, top edges go left
-      // (as numbers, not branches: which edges are left or top changes from face to face)
+      // top-left rule in y-up window coordinates, counter-clockwise: left edges go down, top edges go
+      // left (as numbers, not branches: which edges are left or top changes from face to face)
       const b0 = (+(ay0 < 0) | (+(ay0 === 0) & +(ax0 < 0))) - 1;
       const b1 = (+(ay1 < 0) | (+(ay1 === 0) & +(ax1 < 0))) - 1;
       const b2 = (+(ay2 < 0) | (+(ay2 === 0) & +(ax2 < 0))) - 1;
