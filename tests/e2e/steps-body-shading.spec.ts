@@ -1,14 +1,36 @@
 // The step-throughs of #/body (4.12 plane by plane for a convex body, the parity ray's crossings
 // otherwise) and #/shading (a frame's stages: rear faces, triangles in order, the z-buffer) on the
-// kit's control set: Step, Back, Play (pausing at the last step), the keys, the live region.
+// kit's control set: Step, Back, Play (pausing at the last step), the keys, the live region, and
+// the walk's position in the link (#/body's step, #/shading's stage).
 // ICG_SHOTS=1 also writes docs/screenshots/body-steps.png and shading-steps.png.
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
+import { dropText, hashQuery, TET } from './helpers.ts';
 
 const pos = (page: Page, id: string) => page.locator(`#${id}-pos`);
 const live = (page: Page, id: string) => page.locator(`#${id}-live`);
 /** Our image's pixels (the canvas, without the overlay and whatever the page's scroll covers). */
 const pixels = (page: Page) => page.locator('#shading-ours').evaluate((c) => (c as HTMLCanvasElement).toDataURL());
+const linked = (page: Page, key: string) => expect.poll(async () => (await hashQuery(page)).get(key));
+/** Holds the bundled bunny's chunk back until the returned function is called (the bunny loads after the page drew). */
+async function holdBunny(page: Page): Promise<() => Promise<void>> {
+  let release: () => void = () => {};
+  const held = new Promise<void>((res) => (release = res));
+  let asked = false;
+  await page.route(/assets\/bunny-[^/]*\.js$/, async (route) => {
+    asked = true;
+    await held;
+    await route.continue();
+  });
+  return async () => {
+    await expect.poll(() => asked).toBe(true);
+    // two frames: the page drew the old body with the new link meanwhile
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    release();
+  };
+}
+/** n of the readout "step i of n" (or "stage i of n"). */
+const total = async (page: Page, id: string) => Number((await pos(page, id).textContent())!.match(/of (\d+)$/)![1]);
 
 test('#/body, convex cube: Step and Back walk the 12 planes, VR_i at V coloured, the row highlighted', async ({ page }) => {
   await page.goto('#/body');
@@ -159,4 +181,189 @@ test('#/shading: the rear faces first, then the triangles in order with the z-bu
   await page.keyboard.press('.');
   await page.locator('#shading-eye-x').fill('2.5');
   await expect(pos(page, 'shading-step')).toHaveText('the whole frame');
+});
+
+test('#/body: the link keeps the step (0 the first plane, or the ray): it reopens there, Step and Back update it', async ({ page }) => {
+  await page.goto('#/body?step=2');
+  await expect(pos(page, 'body-step')).toHaveText('step 3 of 12');
+  await expect(page.locator('#body-step-now')).toContainText('Plane 3 of 12 (face ');
+  await expect(page.locator('#planes tr.current td').first()).toHaveText('3');
+  await page.locator('#body-step-next').click();
+  await expect(page.locator('#planes tr.current td').first()).toHaveText('4');
+  await linked(page, 'step').toBe('3');
+  await page.locator('#body-step-prev').click();
+  await page.locator('#body-step-prev').click();
+  await linked(page, 'step').toBe('1');
+  // the link reproduces the walk: a reload opens it at the same plane
+  await page.reload();
+  await expect(pos(page, 'body-step')).toHaveText('step 2 of 12');
+  await expect(live(page, 'body-step')).toContainText('Plane 2 of 12 (face ');
+  // Play to the end: the link follows to the last plane
+  await page.locator('#body-step-speed').fill('30');
+  await page.locator('#body-step-play').click();
+  await expect(pos(page, 'body-step')).toHaveText('step 12 of 12');
+  await linked(page, 'step').toBe('11');
+  // leaving the walk, or a moved V, writes -1: not walking
+  await page.locator('#body-step-all').click();
+  await linked(page, 'step').toBe('-1');
+  await page.locator('#body-step-next').click();
+  await linked(page, 'step').toBe('0');
+  await page.locator('#vx').fill('0.2');
+  await expect(pos(page, 'body-step')).toHaveText('the verdict');
+  await linked(page, 'step').toBe('-1');
+  // Back to an entry whose body is still on its way (the bunny, held back): the walk waits for it
+  const release = await holdBunny(page);
+  await page.evaluate(() => (location.hash = '#/body?body=bunny&step=0')); // a pasted link: the page mounts again
+  await page.evaluate(() => (location.hash = '#/body?step=5'));
+  await expect(pos(page, 'body-step')).toHaveText('step 6 of 12');
+  await page.goBack(); // the page's own entry: the page stays, the cube drawn while the bunny loads
+  await linked(page, 'body').toBe('bunny');
+  await release();
+  await expect(page.locator('#body-status')).toContainText('bunny');
+  await expect(pos(page, 'body-step')).toHaveText(/^step 1 of \d+$/);
+  await expect(page.locator('#body-step-now')).toContainText('The ray from V along d = (');
+  await linked(page, 'step').toBe('0');
+  await page.evaluate(() => (location.hash = '#/body?body=torus&test=1,0,0&step=1'));
+  await expect(page.locator('#body-status')).toContainText('1024 faces');
+  await expect(pos(page, 'body-step')).toHaveText(/^step 2 of \d+$/);
+  await expect(page.locator('#body-step-now')).toContainText('Crossing 1 of ');
+  // Back to a link without a walk leaves it
+  await page.evaluate(() => (location.hash = '#/body?body=torus&test=1,0,0'));
+  await expect(pos(page, 'body-step')).toHaveText('the verdict');
+  await expect(page.locator('#body-step-now')).toBeHidden();
+});
+
+test('#/body: a step past the walk clamps to its last (it depends on the body and V); a bad step is named and ignored', async ({
+  page,
+}) => {
+  await page.goto('#/body?step=50');
+  await expect(pos(page, 'body-step')).toHaveText('step 12 of 12');
+  await expect(page.locator('#body-step-now')).toContainText('the last plane: every VR_i < 0: V is INSIDE (4.12)');
+  await linked(page, 'step').toBe('11');
+  await expect(page.locator('.notice', { hasText: 'bad parameter' })).toHaveCount(0);
+  // the torus with V in the tube: the ray's crossings, the last says the parity
+  await page.goto('#/body?body=torus&test=1,0,0&step=1000');
+  await expect(pos(page, 'body-step')).toHaveText(/^step \d+ of \d+$/);
+  const n = await total(page, 'body-step');
+  await expect(pos(page, 'body-step')).toHaveText(`step ${n} of ${n}`);
+  await expect(page.locator('#body-step-now')).toContainText(`${n - 1} crossing${n > 2 ? 's' : ''}, odd, so V is INSIDE the body.`);
+  await linked(page, 'step').toBe(String(n - 1));
+  for (const [bad, why] of [
+    ['-2', 'step: -2 is below -1; using the default'],
+    ['two', 'step: "two" is not a number; using the default'],
+    ['1.5', 'step: 1.5 is not a whole number; using the default'],
+    ['1500001', 'step: 1500001 is above 1500000; using the default'],
+  ]) {
+    await page.goto(`#/body?step=${bad}`);
+    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
+    await expect(page.locator('#body-status')).toContainText('12 faces');
+    await expect(pos(page, 'body-step')).toHaveText('the verdict');
+    await expect(page.locator('#body-step-now')).toBeHidden();
+  }
+});
+
+test('#/body: an opened file kept in the browser gets the link’s step after a reload', async ({ page }) => {
+  await page.goto('#/body');
+  await expect(page.locator('#body-status')).toContainText('12 faces');
+  await dropText(page, '.drop-zone', 'tet.obj', TET);
+  await expect(page.locator('#body-status')).toContainText('4 faces');
+  await linked(page, 'body').toBe('file');
+  await page.waitForTimeout(300); // the save to IndexedDB is asynchronous
+  const hash = await page.evaluate(() => location.hash);
+  await page.goto(`/${hash.replace(/&?step=[^&]*/, '')}&step=2`);
+  await page.reload(); // the file comes back from IndexedDB, after the page is built
+  await expect(page.locator('#body-status')).toContainText('4 faces');
+  await expect(pos(page, 'body-step')).toHaveText('step 3 of 4');
+  await expect(page.locator('#body-step-now')).toContainText('Plane 3 of 4 (face ');
+});
+
+const ICO = '#/shading?body=icosphere&gl=0';
+
+test('#/shading: the link keeps the stage (0 the rear faces): it reopens there with the same pixels, Step and Back update it', async ({
+  page,
+}) => {
+  await page.goto(ICO);
+  await expect(pos(page, 'shading-step')).toHaveText('the whole frame');
+  const whole = await pixels(page);
+  await page.goto(`${ICO}&stage=3`);
+  await expect(pos(page, 'shading-step')).toHaveText(/^stage 4 of \d+$/);
+  const n = await total(page, 'shading-step');
+  await expect(page.locator('#shading-step-now')).toContainText(/^Stage 4: triangles 1–\d+ of \d+ drawn/);
+  await expect(page.locator('#shading-depth-figure')).toBeVisible();
+  await expect.poll(() => pixels(page)).not.toBe(whole);
+  const stage4 = await pixels(page);
+  await page.locator('#shading-step-next').click();
+  await expect(pos(page, 'shading-step')).toHaveText(`stage 5 of ${n}`);
+  await linked(page, 'stage').toBe('4');
+  await page.locator('#shading-step-prev').click();
+  await page.locator('#shading-step-prev').click();
+  await linked(page, 'stage').toBe('2');
+  await page.locator('#shading-step-next').click();
+  await linked(page, 'stage').toBe('3');
+  // a reload reopens the same stage, pixel for pixel
+  await page.reload();
+  await expect(pos(page, 'shading-step')).toHaveText(`stage 4 of ${n}`);
+  await expect.poll(() => pixels(page)).toBe(stage4);
+  // stage 0: the rear faces
+  await page.evaluate((h) => (location.hash = `${h}&stage=0`), ICO);
+  await expect(pos(page, 'shading-step')).toHaveText(`stage 1 of ${n}`);
+  await expect(page.locator('#shading-step-now')).toContainText(/^Stage 1: \d+ of \d+ faces are rear faces by the angle test/);
+  // Play to the end: the link follows to the last stage
+  await page.locator('#shading-step-speed').fill('30');
+  await page.locator('#shading-step-play').click();
+  await expect(pos(page, 'shading-step')).toHaveText(`stage ${n} of ${n}`, { timeout: 30_000 });
+  await linked(page, 'stage').toBe(String(n - 1));
+  // leaving the walk, or a changed eye, writes -1: not walking
+  await page.locator('#shading-step-all').click();
+  await linked(page, 'stage').toBe('-1');
+  await expect.poll(() => pixels(page)).toBe(whole);
+  await page.locator('#shading-step-next').click();
+  await linked(page, 'stage').toBe('0');
+  await page.locator('#shading-eye-x').fill('2.5');
+  await expect(pos(page, 'shading-step')).toHaveText('the whole frame');
+  await linked(page, 'stage').toBe('-1');
+});
+
+test('#/shading: a stage past the frame clamps to its last (it depends on the body and the eye); a bad stage is named and ignored', async ({
+  page,
+}) => {
+  await page.goto(`${ICO}&stage=199`);
+  await expect(pos(page, 'shading-step')).toHaveText(/^stage \d+ of \d+$/);
+  const n = await total(page, 'shading-step');
+  expect(n).toBeLessThan(200);
+  await expect(pos(page, 'shading-step')).toHaveText(`stage ${n} of ${n}`);
+  await expect(page.locator('#shading-step-now')).toContainText(': the whole frame.');
+  await linked(page, 'stage').toBe(String(n - 1));
+  await expect(page.locator('.notice', { hasText: 'bad parameter' })).toHaveCount(0);
+  // Back to an entry whose body is still on its way (the bunny, held back): the walk waits for it
+  const release = await holdBunny(page);
+  await page.evaluate(() => (location.hash = '#/shading?gl=0&stage=1')); // a pasted link: the page mounts again
+  await page.evaluate((h) => (location.hash = `${h}&stage=0`), ICO);
+  await expect(pos(page, 'shading-step')).toHaveText(`stage 1 of ${n}`);
+  await page.goBack(); // the page's own entry: the page stays, the icosphere drawn while the bunny loads
+  await linked(page, 'body').toBe('bunny');
+  await release();
+  await expect(page.locator('#shading-stats')).toContainText('bunny: ');
+  await expect(page.locator('#shading-step-now')).toContainText(/^Stage 2: triangles 1–\d+ of \d+ drawn/);
+  await expect(pos(page, 'shading-step')).toHaveText(/^stage 2 of \d+$/);
+  expect(await total(page, 'shading-step')).not.toBe(n);
+  await linked(page, 'stage').toBe('1');
+  // the cube: 12 faces, fewer stages than the icosphere's
+  await page.evaluate(() => (location.hash = '#/shading?body=cube&gl=0&stage=199'));
+  await expect(pos(page, 'shading-step')).not.toHaveText(`stage ${n} of ${n}`);
+  await expect(pos(page, 'shading-step')).toHaveText(/^stage (\d+) of \1$/);
+  const m = await total(page, 'shading-step');
+  expect(m).toBeLessThanOrEqual(13); // the rear faces, then at most 12 triangles one by one
+  await expect(page.locator('#shading-step-now')).toContainText(`triangles 1–${m - 1} of ${m - 1} drawn: the whole frame.`);
+  await linked(page, 'stage').toBe(String(m - 1));
+  for (const [bad, why] of [
+    ['200', 'stage: 200 is above 199; using the default'],
+    ['-3', 'stage: -3 is below -1; using the default'],
+    ['first', 'stage: "first" is not a number; using the default'],
+  ]) {
+    await page.goto(`${ICO}&stage=${bad}`);
+    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
+    await expect(pos(page, 'shading-step')).toHaveText('the whole frame');
+    await expect(page.locator('#shading-depth-figure')).toBeHidden();
+  }
 });

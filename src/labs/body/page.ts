@@ -9,6 +9,7 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { drawOrthographic, orthoViewport, type DropAxis } from '../../view/ortho.ts';
 import type { Schema } from '../../formats/params.ts';
 import { parseNumberList, formatNumberList } from '../../formats/numlist.ts';
+import { MAX_OBJ_FACES } from '../../formats/obj-build.ts';
 import { definePage } from '../../app/page-kit.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { canvasKeys } from '../../ui/canvas-keys.ts';
@@ -40,6 +41,8 @@ export const schema = {
   page: { type: 'number', default: 0, min: 0, int: true },
   /** Orient the faces of a body not consistently wound (src/geometry/orient.ts); off: the planes follow the file. */
   orient: { type: 'bool', default: false },
+  /** The step-through's step, 0 = the first plane or the ray (-1: not walking); past the walk's last step it clamps. */
+  step: { type: 'number', default: -1, min: -1, max: MAX_OBJ_FACES, int: true },
 } satisfies Schema;
 
 const ORIENT_TITLE =
@@ -183,7 +186,7 @@ const page = definePage(schema, (kit) => {
     said = keyed;
     keyed = false;
     const axis = p.drop as DropAxis;
-    const hi = steps.update(s.body, v, axis, SIZE);
+    const hi = steps.update(s.body, v, axis, SIZE, !linked); // a link's step waits for the link's body
     p.page = renderPlanes(tableBox, s.body, v, p.page, (by) => ((p.page += by), kit.changed()), hi);
     drawOrthographic(fb, s.body, axis, orthoViewport(s.body, axis, SIZE, SIZE), v, r.verdict);
     view.present();

@@ -2,7 +2,8 @@
 // VR_i = A x + B y + C z + D at V (4.12), its sign coloured, the face outlined on the drawing and
 // its row of the planes table highlighted (the table turns to its page). Any other body: the ray
 // of the parity test (4.8) drawn from V, then one step per crossing along it, counted, the last
-// step saying the parity and the verdict.
+// step saying the parity and the verdict. The link's `step` is the index (0: the first plane, or
+// the ray before its first crossing; -1: not walking).
 import type { Body } from '../../geometry/body.ts';
 import { parityRay, type ParityRay } from '../../geometry/inside.ts';
 import { formatNumber } from '../../math/common.ts';
@@ -12,6 +13,7 @@ import type { CanvasView } from '../../ui/canvas-view.ts';
 import { h } from '../../ui/dom.ts';
 import { dashedLine } from '../../ui/overlay-marks.ts';
 import { stepThrough, towardsResult, type StepThrough } from '../../app/step-through.ts';
+import { stepLink, type StepLinkKit } from '../../app/step-link.ts';
 import { AXES } from './keys.ts';
 import './steps.css';
 
@@ -63,8 +65,7 @@ export function raySentence(r: ParityRay, i: number): string {
   return `Crossing ${i} of ${n}: face ${c.face + 1} at t = ${num(c.t)}, the point ${pt(c.point)}; count ${i} (${parity(i)}).${end}`;
 }
 
-export interface BodyStepsKit {
-  readonly signal: AbortSignal;
+export interface BodyStepsKit extends StepLinkKit<'step'> {
   redraw(): void;
 }
 
@@ -73,8 +74,11 @@ export interface BodySteps {
   /** The current step's sentence (hidden while not stepping). */
   readonly now: HTMLElement;
   readonly st: StepThrough;
-  /** The page's drawing calls this first with what it shows; returns the face whose row to highlight (convex, stepping), else -1. */
-  update(body: Body, v: readonly number[], axis: DropAxis, size: number): number;
+  /**
+   * The page's drawing calls this first with what it shows; returns the face whose row to highlight (convex, stepping), else -1.
+   * `settled`: false while a link's body is still on its way (the link's step then waits for it).
+   */
+  update(body: Body, v: readonly number[], axis: DropAxis, size: number, settled?: boolean): number;
   /** The face index of the current step's row (or -1), to turn the table's page to. */
   readonly face: number;
 }
@@ -102,10 +106,12 @@ export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
         now.hidden = i < 0; // the layout at rest stays as it was
         now.dataset.sign = i >= 0 && body && convex() ? String(planeValue(body, i, v).sign) : '';
         if (!inDraw) kit.redraw(); // the table's row and the overlay
+        link.moved(i);
         return { sentence: s };
       },
     }),
   );
+  const link = stepLink(kit, 'step', () => st.playing); // the link's `step`: a shared link reopens the walk there
   const idle = () =>
     !body
       ? ''
@@ -173,19 +179,22 @@ export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
     get face() {
       return body && convex() && st.index >= 0 ? st.index : -1;
     },
-    update(b, point, ax, sz) {
+    update(b, point, ax, sz, settled = true) {
       axis = ax;
       size = sz;
       const k = point.join(',');
-      if (b !== body || k !== key) {
+      const wanted = settled ? link.take() : null; // a link's step (at the start, Back / Forward), clamped to the walk's last
+      const fresh = b !== body || k !== key;
+      if (fresh) {
         body = b;
         v = [...point];
         key = k;
         ray = b.convex ? null : parityRay(b, point);
-        inDraw = true;
-        st.reset(); // a new body or V: leave the walk
-        inDraw = false;
       }
+      inDraw = true;
+      if (wanted !== null && wanted >= 0 && (fresh || wanted !== st.index)) st.set(wanted);
+      else if (fresh || (wanted === -1 && st.index >= 0)) st.reset(); // a new body or V (or a link without a step): leave the walk
+      inDraw = false;
       return this.face;
     },
   };

@@ -192,16 +192,18 @@ const page = definePage(schema, (kit) => {
     changed();
   }
 
+  let linked = false; // a link's body is on its way: the link's stage waits for it
   kit.onLink(() => {
     if (p.size !== built.size) resize();
     else if (p.gl !== built.gl) setupGl();
-    void source.sync(); // a new body or up axis comes through onBody
+    linked = true;
+    void source.sync().finally(() => (linked = false)); // a new body or up axis comes through onBody
     if (p.orient !== built.orient) reorient();
     else changed();
   });
 
   yourCode(kit, shadingCode(kit, { body: () => body }));
-  shadingSteps(kit, picture); // the frame's stages (steps.ts), after the drawing: it draws over it
+  shadingSteps(kit, picture, () => !linked); // the frame's stages (steps.ts), after the drawing: it draws over it
   setupGl();
   void source.sync();
 });

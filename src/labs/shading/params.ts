@@ -12,6 +12,8 @@ export const PAGE_EYE = [2.2, 1.4, 2.6];
 const round = (v: number[]) => v.map((x) => Math.round(x * 1000) / 1000);
 /** Largest |coordinate| of the eye, gaze and light a link may give (the body is in [−1, 1]). */
 export const MAX_SCENE_COORD = 1e4;
+/** Most stages of the step-through's walk of one frame (stage 1 the rear faces, then the triangles in chunks). */
+export const MAX_STAGES = 200;
 /** A point x,y,z of the scene; coordinates beyond ±MAX_SCENE_COORD are refused. */
 const point = (def: number[]) => {
   const q = numberListParam(def);
@@ -67,6 +69,8 @@ export const schema = {
   gl: { type: 'bool', default: true },
   /** A body whose faces are not consistently wound is shown with them oriented (src/geometry/orient.ts); 0: the file's own winding. */
   orient: { type: 'bool', default: true },
+  /** The step-through's stage, 0 = the rear faces, i the first i chunks of triangles (-1: not walking); past the frame's last it clamps. */
+  stage: { type: 'number', default: -1, min: -1, max: MAX_STAGES - 1, int: true },
 } satisfies Schema;
 export type Params = Values<typeof schema>;
 

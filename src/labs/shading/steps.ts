@@ -1,9 +1,11 @@
 // #/shading's step-through (issue 15) on the kit's control set: one frame as its stages. Step 1:
 // every face as a wireframe, the rear ones (found by the chosen test) in red under the others;
 // then the visible triangles in drawing order (step i draws the first i chunks, a chunk being as
-// many triangles as keep the walk within MAX_STEPS steps), the z-buffer as a grey image beside
+// many triangles as keep the walk within MAX_STAGES steps), the z-buffer as a grey image beside
 // the colour, and for the last triangle drawn (or the face under the pointer) its normal, L, the
-// three back-face tests' values and its intensity (7.7). The core is src/shading/stages.ts.
+// three back-face tests' values and its intensity (7.7). The core is src/shading/stages.ts. The
+// link's `stage` is the index (0: the rear faces; -1: not walking): with the rest of the link (the
+// body, the eye, …) it gives the same chunks, so the same triangles.
 import { renderScene, type SceneBody } from '../../shading/render.ts';
 import { prefixScene, drawOrder, chunkSize, drawRearStage, depthImage, faceInfo, pickFace } from '../../shading/stages.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
@@ -12,22 +14,21 @@ import { formatNumber } from '../../math/common.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h } from '../../ui/dom.ts';
 import { stepThrough, towardsResult, type StepThrough } from '../../app/step-through.ts';
+import { stepLink, type StepLinkKit } from '../../app/step-link.ts';
 import { BACKGROUND, WIRE, sceneOptions, type ShadingPicture } from './picture.ts';
-import type { Params } from './params.ts';
+import { MAX_STAGES, type Params } from './params.ts';
 import './steps.css';
 
-export const MAX_STEPS = 200;
-
-export interface ShadingStepsKit {
+export interface ShadingStepsKit extends StepLinkKit<'stage'> {
   readonly p: Params;
-  readonly signal: AbortSignal;
   draw(fn: () => void): void;
 }
 
 const num = (v: number) => formatNumber(v, 4);
 const vec = (v: ArrayLike<number>) => `(${num(v[0])}, ${num(v[1])}, ${num(v[2])})`;
 
-export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture): { el: HTMLElement; st: StepThrough } {
+/** `settled()`: false while a link's body is still on its way (the link's stage then waits for it). */
+export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture, settled = () => true): { el: HTMLElement; st: StepThrough } {
   const p = kit.p;
   let scene: SceneBody | null = null,
     key = '',
@@ -70,9 +71,13 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture): { e
       unit: 'stage',
       titles: { next: 'next stage (rear faces first, then the triangles in order)' },
       count,
-      show: (i) => ({ sentence: show(i) }),
+      show: (i) => {
+        link.moved(i);
+        return { sentence: show(i) };
+      },
     }),
   );
+  const link = stepLink(kit, 'stage', () => st.playing); // the link's `stage`: a shared link reopens the walk there
   const el = h(
     'section',
     { class: 'panel shading-steps', id: 'shading-steps', 'aria-label': 'Step through the frame' },
@@ -186,12 +191,14 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture): { e
       last = picture.lastStats;
     if (!s || !last?.ok) return;
     const k = JSON.stringify(options()) + `|${p.size}`;
-    if (s !== scene || k !== key) {
+    const wanted = settled() ? link.take() : null; // a link's stage (at the start, Back / Forward), clamped to the frame's last
+    const fresh = s !== scene || k !== key;
+    if (fresh) {
       scene = s;
       key = k;
       pending = last.visible;
       nVis = last.drawn;
-      chunk = chunkSize(nVis, MAX_STEPS - 1);
+      chunk = chunkSize(nVis, MAX_STAGES - 1);
       T = Float64Array.from(last.T);
       H = last.H;
       vp = last.viewport;
@@ -199,8 +206,11 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture): { e
         zfb = new Framebuffer(p.size, p.size);
         zview.setFramebuffer(zfb);
       }
+    }
+    if (wanted !== null && wanted >= 0) st.set(wanted);
+    else if (fresh || wanted === -1) {
       inDraw = true;
-      st.reset(); // a new frame: leave the walk
+      st.reset(); // a new frame (or a link without a stage): leave the walk
       inDraw = false;
     } else if (st.index >= 0) show(st.index); // the page drew the whole frame over the stage
   });
