@@ -15,9 +15,31 @@ export interface EscapeOrbit {
   orbit: [number, number][];
 }
 
-/** The procedure of 8.3 for one point (c and z_0 as the set prescribes), every z kept. */
+/** The orbit as two arrays (z_0 … z_{n−1}, n = k + 2): m up to 1e6 costs 16 MB and no garbage. */
+export interface OrbitArrays {
+  k: number;
+  n: number;
+  re: Float64Array;
+  im: Float64Array;
+  /** Whether z_{k+1} is outside the eps circle (false: k = m and it stayed). */
+  escaped: boolean;
+}
+
+/** The procedure of 8.3 for one point (c and z_0 as the set prescribes), every z kept, as [re, im] pairs. */
 export function escapeOrbit(cRe: number, cIm: number, z0Re: number, z0Im: number, eps: number, m: number): EscapeOrbit {
-  const orbit: [number, number][] = [[z0Re, z0Im]];
+  const { k, n, re, im } = orbitArrays(cRe, cIm, z0Re, z0Im, eps, m);
+  const orbit: [number, number][] = [];
+  for (let i = 0; i < n; i++) orbit.push([re[i], im[i]]);
+  return { k, orbit };
+}
+
+/** The same orbit in two Float64Arrays (the page's step-through keeps orbits of up to m = 1e6 steps). */
+export function orbitArrays(cRe: number, cIm: number, z0Re: number, z0Im: number, eps: number, m: number): OrbitArrays {
+  let cap = Math.min(m + 2, 1024);
+  let re: Float64Array = new Float64Array(cap),
+    im: Float64Array = new Float64Array(cap);
+  re[0] = z0Re;
+  im[0] = z0Im;
   let k = -1;
   let zr = z0Re,
     zi = z0Im,
@@ -27,8 +49,21 @@ export function escapeOrbit(cRe: number, cIm: number, z0Re: number, z0Im: number
     const t = zr * zr - zi * zi + cRe; // z_{n+1} = z_n² + c, formula (2); as in escapeCount
     zi = 2 * zr * zi + cIm;
     zr = t;
-    orbit.push([zr, zi]);
+    if (k + 1 >= cap) {
+      cap = Math.min(m + 2, cap * 4);
+      re = grow(re, cap);
+      im = grow(im, cap);
+    }
+    re[k + 1] = zr;
+    im[k + 1] = zi;
     r = Math.sqrt(zr * zr + zi * zi);
   } while (r < eps && k < m);
-  return { k, orbit };
+  const n = k + 2;
+  return { k, n, re: re.subarray(0, n), im: im.subarray(0, n), escaped: !(r < eps) };
+}
+
+function grow(a: Float64Array, cap: number): Float64Array {
+  const b = new Float64Array(cap);
+  b.set(a);
+  return b;
 }

@@ -6,6 +6,7 @@
 // reference code (deepReference) and the values kept as doubles.
 import type { FractalKind, FractalView } from '../../fractal/index.ts';
 import { pixelCenter, deepReference, type DeepView, type DeepReference } from '../../fractal/deep/index.ts';
+import { orbitArrays } from '../../fractal/orbit.ts';
 
 export interface OrbitTrace {
   kind: FractalKind;
@@ -34,48 +35,13 @@ export function pixelPoint(v: FractalView, x0: number, y0: number): [number, num
   return [((v.uMax - v.uMin) / v.width) * x0 + v.uMin, ((v.vMax - v.vMin) / v.height) * y0 + v.vMin];
 }
 
-/** The procedure of 8.3 from z_0 with c, every z kept (the loop of escapeCount, statement for statement). */
-export function orbitOf(cRe: number, cIm: number, z0Re: number, z0Im: number, eps: number, m: number) {
-  let cap = Math.min(m + 2, 1024);
-  let re: Float64Array = new Float64Array(cap),
-    im: Float64Array = new Float64Array(cap);
-  re[0] = z0Re;
-  im[0] = z0Im;
-  let k = -1,
-    zr = z0Re,
-    zi = z0Im,
-    r: number;
-  do {
-    k = k + 1;
-    const t = zr * zr - zi * zi + cRe; // z_{n+1} = z_n² + c, formula (2)
-    zi = 2 * zr * zi + cIm;
-    zr = t;
-    if (k + 1 >= cap) {
-      cap = Math.min(m + 2, cap * 4);
-      re = grow(re, cap);
-      im = grow(im, cap);
-    }
-    re[k + 1] = zr;
-    im[k + 1] = zi;
-    r = Math.sqrt(zr * zr + zi * zi);
-  } while (r < eps && k < m);
-  const n = k + 2;
-  return { k, n, re: re.subarray(0, n), im: im.subarray(0, n), escaped: !(r < eps) };
-}
-
-function grow(a: Float64Array, cap: number): Float64Array {
-  const b = new Float64Array(cap);
-  b.set(a);
-  return b;
-}
-
 /** The orbit of pixel (x0, y0) of a float view: Mandelbrot c = u0 + i·v0, z_0 = 0; Julia z_0 = u0 + i·v0, c the view's. */
 export function traceFloat(v: FractalView, x0: number, y0: number): OrbitTrace {
   const p = pixelPoint(v, x0, y0);
   const mandel = v.kind === 'mandelbrot';
   const c: [number, number] = mandel ? p : [v.cRe, v.cIm];
   const z0: [number, number] = mandel ? [0, 0] : p;
-  const o = orbitOf(c[0], c[1], z0[0], z0[1], v.eps, v.m);
+  const o = orbitArrays(c[0], c[1], z0[0], z0[1], v.eps, v.m);
   return { kind: v.kind, x0, y0, c, z0, exact: null, eps: v.eps, m: v.m, ...o };
 }
 
@@ -127,7 +93,7 @@ export function traceFromReference(d: DeepView, x0: number, y0: number, ref: Dee
     // z_1 … z_j all stayed (j = len − 1, at k = j − 1): the procedure goes on from z_j in doubles
     // (z_{m+1} when the reference did all m steps)
     const j = len - 1;
-    const rest = orbitOf(cRe, cIm, O[2 * j], O[2 * j + 1], eps, m - j);
+    const rest = orbitArrays(cRe, cIm, O[2 * j], O[2 * j + 1], eps, m - j);
     k = j + rest.k;
     n = j + rest.n;
     escaped = rest.escaped;

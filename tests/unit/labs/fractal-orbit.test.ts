@@ -4,12 +4,11 @@
 // link parameter and the geometry of the overlay.
 import { describe, it, expect } from 'vitest';
 import { example, pixelCount, renderTile, escapeCount, type FractalView } from '../../../src/fractal/index.ts';
-import { escapeOrbit } from '../../../src/fractal/orbit.ts';
+import { escapeOrbit, orbitArrays } from '../../../src/fractal/orbit.ts';
 import { deepFromFloatView, deepReference, renderDeepTile, pixelCenter, type DeepView } from '../../../src/fractal/deep/index.ts';
 import {
   traceFloat,
   traceDeep,
-  orbitOf,
   stepSentence,
   verdictText,
   rowWindow,
@@ -49,7 +48,7 @@ describe('the orbit of a pixel (float views)', () => {
   });
 
   it('keeps a million steps of an orbit that stays (c = −1, period 2) in two Float64Arrays', () => {
-    const o = orbitOf(-1, 0, 0, 0, 2, 1_000_000);
+    const o = orbitArrays(-1, 0, 0, 0, 2, 1_000_000);
     expect(o.k).toBe(1_000_000);
     expect(o.n).toBe(1_000_002);
     expect(o.re.length).toBe(1_000_002);
