@@ -118,3 +118,24 @@ export async function expectDroppedObjKept(page: Page, pg: ObjDropPage): Promise
   else await expect(page.locator('#projected tr')).toHaveCount(5); // the default square: 4 vertices
   await expect(page.locator(pg.status)).not.toContainText('tet.obj');
 }
+
+/** The position readout ("step i of n") and the polite live region of the step-through `id` (src/app/step-through.ts). */
+export const stepPos = (page: Page, id: string) => page.locator(`#${id}-pos`);
+export const stepLive = (page: Page, id: string) => page.locator(`#${id}-live`);
+
+/**
+ * Each bad value of a step-through's link parameter is named in the kit's notice and ignored: the
+ * page opens `url(bad)`, shows the notice `why` and then what `idle` checks (not walking).
+ */
+export async function expectBadStepLinks(
+  page: Page,
+  url: (bad: string) => string,
+  cases: [bad: string, why: string][],
+  idle: () => Promise<void>,
+): Promise<void> {
+  for (const [bad, why] of cases) {
+    await page.goto(url(bad));
+    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
+    await idle();
+  }
+}

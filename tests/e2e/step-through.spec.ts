@@ -3,12 +3,12 @@
 // ICG_SHOTS=1 also writes docs/screenshots/line-steps.png.
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
-import { hashQuery } from './helpers.ts';
+import { hashQuery, stepPos, stepLive, expectBadStepLinks } from './helpers.ts';
 
 // 7 pixels: (10,10) (11,11) (12,11) (13,12) (14,12) (15,13) (16,13); d = 0, −6, 0, −6, …
 const SHORT = '#/line?x1=10&y1=10&x2=16&y2=13&zoom=8';
-const pos = (page: Page, id: string) => page.locator(`#${id}-pos`);
-const live = (page: Page, id: string) => page.locator(`#${id}-live`);
+const pos = stepPos,
+  live = stepLive;
 const rows = (page: Page) => page.locator('#line-step-table tbody tr');
 
 test('#/line: Step and Back walk the pixels; the live region reads each step and the table grows', async ({ page }) => {
@@ -93,16 +93,19 @@ test('#/line: the link keeps the walk’s pixel (step, 0 = V1): it reopens there
 });
 
 test('#/line: a bad step in the link is named in a notice and ignored (the whole line)', async ({ page }) => {
-  for (const [bad, why] of [
-    ['abc', 'step: "abc" is not a number; using the default'],
-    ['400', 'step: 400 is above 399; using the default'],
-    ['2.5', 'step: 2.5 is not a whole number; using the default'],
-  ]) {
-    await page.goto(`${SHORT}&step=${bad}`);
-    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
-    await expect(pos(page, 'line-step')).toHaveText('the whole line');
-    await expect(page.locator('#line-canvas')).toBeVisible();
-  }
+  await expectBadStepLinks(
+    page,
+    (bad) => `${SHORT}&step=${bad}`,
+    [
+      ['abc', 'step: "abc" is not a number; using the default'],
+      ['400', 'step: 400 is above 399; using the default'],
+      ['2.5', 'step: 2.5 is not a whole number; using the default'],
+    ],
+    async () => {
+      await expect(pos(page, 'line-step')).toHaveText('the whole line');
+      await expect(page.locator('#line-canvas')).toBeVisible();
+    },
+  );
 });
 
 test('#/line: the keys of the step-through (→ ← . , Home End Escape, Space)', async ({ page }) => {

@@ -5,10 +5,10 @@
 // ICG_SHOTS=1 also writes docs/screenshots/body-steps.png and shading-steps.png.
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
-import { dropText, hashQuery, TET } from './helpers.ts';
+import { dropText, hashQuery, TET, stepPos, stepLive, expectBadStepLinks } from './helpers.ts';
 
-const pos = (page: Page, id: string) => page.locator(`#${id}-pos`);
-const live = (page: Page, id: string) => page.locator(`#${id}-live`);
+const pos = stepPos,
+  live = stepLive;
 /** Our image's pixels (the canvas, without the overlay and whatever the page's scroll covers). */
 const pixels = (page: Page) => page.locator('#shading-ours').evaluate((c) => (c as HTMLCanvasElement).toDataURL());
 const linked = (page: Page, key: string) => expect.poll(async () => (await hashQuery(page)).get(key));
@@ -248,18 +248,21 @@ test('#/body: a step past the walk clamps to its last (it depends on the body an
   await expect(pos(page, 'body-step')).toHaveText(`step ${n} of ${n}`);
   await expect(page.locator('#body-step-now')).toContainText(`${n - 1} crossing${n > 2 ? 's' : ''}, odd, so V is INSIDE the body.`);
   await linked(page, 'step').toBe(String(n - 1));
-  for (const [bad, why] of [
-    ['-2', 'step: -2 is below -1; using the default'],
-    ['two', 'step: "two" is not a number; using the default'],
-    ['1.5', 'step: 1.5 is not a whole number; using the default'],
-    ['1500001', 'step: 1500001 is above 1500000; using the default'],
-  ]) {
-    await page.goto(`#/body?step=${bad}`);
-    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
-    await expect(page.locator('#body-status')).toContainText('12 faces');
-    await expect(pos(page, 'body-step')).toHaveText('the verdict');
-    await expect(page.locator('#body-step-now')).toBeHidden();
-  }
+  await expectBadStepLinks(
+    page,
+    (bad) => `#/body?step=${bad}`,
+    [
+      ['-2', 'step: -2 is below -1; using the default'],
+      ['two', 'step: "two" is not a number; using the default'],
+      ['1.5', 'step: 1.5 is not a whole number; using the default'],
+      ['1500001', 'step: 1500001 is above 1500000; using the default'],
+    ],
+    async () => {
+      await expect(page.locator('#body-status')).toContainText('12 faces');
+      await expect(pos(page, 'body-step')).toHaveText('the verdict');
+      await expect(page.locator('#body-step-now')).toBeHidden();
+    },
+  );
 });
 
 test('#/body: an opened file kept in the browser gets the link’s step after a reload', async ({ page }) => {
@@ -356,14 +359,17 @@ test('#/shading: a stage past the frame clamps to its last (it depends on the bo
   expect(m).toBeLessThanOrEqual(13); // the rear faces, then at most 12 triangles one by one
   await expect(page.locator('#shading-step-now')).toContainText(`triangles 1–${m - 1} of ${m - 1} drawn: the whole frame.`);
   await linked(page, 'stage').toBe(String(m - 1));
-  for (const [bad, why] of [
-    ['200', 'stage: 200 is above 199; using the default'],
-    ['-3', 'stage: -3 is below -1; using the default'],
-    ['first', 'stage: "first" is not a number; using the default'],
-  ]) {
-    await page.goto(`${ICO}&stage=${bad}`);
-    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
-    await expect(pos(page, 'shading-step')).toHaveText('the whole frame');
-    await expect(page.locator('#shading-depth-figure')).toBeHidden();
-  }
+  await expectBadStepLinks(
+    page,
+    (bad) => `${ICO}&stage=${bad}`,
+    [
+      ['200', 'stage: 200 is above 199; using the default'],
+      ['-3', 'stage: -3 is below -1; using the default'],
+      ['first', 'stage: "first" is not a number; using the default'],
+    ],
+    async () => {
+      await expect(pos(page, 'shading-step')).toHaveText('the whole frame');
+      await expect(page.locator('#shading-depth-figure')).toBeHidden();
+    },
+  );
 });

@@ -6,10 +6,11 @@
 // docs/screenshots/polygon-point-steps.png.
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
+import { stepPos, stepLive } from './helpers.ts';
 
 const ID = 'poly-test-step';
-const pos = (page: Page, id = ID) => page.locator(`#${id}-pos`);
-const live = (page: Page, id = ID) => page.locator(`#${id}-live`);
+const pos = (page: Page, id = ID) => stepPos(page, id);
+const live = (page: Page, id = ID) => stepLive(page, id);
 /** The rows of the edges tested so far (the others are there, without a value). */
 const rows = (page: Page) => page.locator('#poly-test-step-table tr[data-sign]');
 const pending = (page: Page) => page.locator('#poly-test-step-table tr.pending');

@@ -4,10 +4,10 @@
 // ICG_SHOTS=1 also writes docs/screenshots/projection-steps.png and bezier-steps.png.
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
-import { hashQuery } from './helpers.ts';
+import { hashQuery, stepPos, stepLive, expectBadStepLinks } from './helpers.ts';
 
-const pos = (page: Page, id: string) => page.locator(`#${id}-pos`);
-const live = (page: Page, id: string) => page.locator(`#${id}-live`);
+const pos = stepPos,
+  live = stepLive;
 const shot = (page: Page) => page.locator('#proj-canvas').screenshot();
 const current = (page: Page) => page.locator('#proj-step-mats .proj-step-mat.current');
 
@@ -127,15 +127,18 @@ test('#/projection: the link keeps the step (0 the world, 1 … 5 after T1 … T
 });
 
 test('#/projection: a bad step in the link is named in a notice and ignored', async ({ page }) => {
-  for (const [bad, why] of [
-    ['7', 'step: 7 is above 6; using the default'],
-    ['T2', 'step: "T2" is not a number; using the default'],
-  ]) {
-    await page.goto(`#/projection?step=${bad}`);
-    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
-    await expect(pos(page, 'proj-step')).toHaveText('not stepping');
-    await expect(page.locator('#proj-step-mats')).toBeHidden();
-  }
+  await expectBadStepLinks(
+    page,
+    (bad) => `#/projection?step=${bad}`,
+    [
+      ['7', 'step: 7 is above 6; using the default'],
+      ['T2', 'step: "T2" is not a number; using the default'],
+    ],
+    async () => {
+      await expect(pos(page, 'proj-step')).toHaveText('not stepping');
+      await expect(page.locator('#proj-step-mats')).toBeHidden();
+    },
+  );
 });
 
 // four control points; at t = 0.5: level 1 (−4, 0, 1) (0, 4, 2) (4, 0, 1), level 2 (−2, 2, 1.5) (2, 2, 1.5), p(t) = (0, 2, 1.5)
@@ -199,16 +202,19 @@ test('#/bezier: the link keeps the level (0 the control polygon): it reopens the
   await page.locator('#casteljau-step-all').click();
   await expect.poll(async () => (await hashQuery(page)).get('level')).toBe('-1');
   // a bad level is named and ignored
-  for (const [bad, why] of [
-    ['100', 'level: 100 is above 99; using the default'],
-    ['-2', 'level: -2 is below -1; using the default'],
-    ['two', 'level: "two" is not a number; using the default'],
-  ]) {
-    await page.goto(`${CUBIC}&level=${bad}`);
-    await expect(page.locator('.notice', { hasText: why })).toBeVisible();
-    await expect(pos(page, 'casteljau-step')).toHaveText('not stepping');
-    await expect(page.locator('#casteljau-now')).toBeHidden();
-  }
+  await expectBadStepLinks(
+    page,
+    (bad) => `${CUBIC}&level=${bad}`,
+    [
+      ['100', 'level: 100 is above 99; using the default'],
+      ['-2', 'level: -2 is below -1; using the default'],
+      ['two', 'level: "two" is not a number; using the default'],
+    ],
+    async () => {
+      await expect(pos(page, 'casteljau-step')).toHaveText('not stepping');
+      await expect(page.locator('#casteljau-now')).toBeHidden();
+    },
+  );
 });
 
 test('#/bezier: the weight functions plot follows t and the degree, each curve named', async ({ page }) => {
