@@ -6,7 +6,7 @@
 // the counts are the procedure's (8.3), laid out as `--u/--v` lays them: row-major, top row first.
 // fractal.ts hands the command over here when --center or --width is given.
 import { deepViewProblem, isDeep, toFloatView, deepReference, formatDecimal, parseDecimal, type DeepView } from '../fractal/deep/index.ts';
-import { renderOnThreads } from './fractal-workers.ts';
+import { renderOnThreads, workerLostNote } from './fractal-workers.ts';
 import { fractalOutputFlags, writeFractalOutput } from './fractal-output.ts';
 import { example, type FractalKind } from '../fractal/index.ts';
 import { num, size, InputError, UsageError } from './args.ts';
@@ -87,11 +87,13 @@ export function deepViewFromFlags(kind: FractalKind, flags: Map<string, string |
  */
 export async function renderDeepCapable(
   v: DeepView,
+  io?: Io,
 ): Promise<{ counts: Uint32Array; deep: boolean; bits: number; referenceLength: number }> {
   const flat = toFloatView(v);
-  if (!isDeep(v)) return { counts: await renderOnThreads(flat), deep: false, bits: 52, referenceLength: 0 };
+  const onWorkerLost = (e: Error) => io?.err(workerLostNote(e));
+  if (!isDeep(v)) return { counts: await renderOnThreads(flat, { onWorkerLost }), deep: false, bits: 52, referenceLength: 0 };
   const ref = deepReference(v);
-  const counts = await renderOnThreads(flat, { deep: { view: v, ref } });
+  const counts = await renderOnThreads(flat, { deep: { view: v, ref }, onWorkerLost });
   return { counts, deep: true, bits: ref.bits, referenceLength: ref.length };
 }
 
@@ -99,7 +101,7 @@ export async function renderDeepCapable(
 export async function runDeepFractal(kind: FractalKind, flags: Map<string, string | true>, io: Io, limits: DeepCliLimits): Promise<void> {
   const v = deepViewFromFlags(kind, flags, limits);
   const output = await fractalOutputFlags(flags, io); // before any work
-  const r = await renderDeepCapable(v);
+  const r = await renderDeepCapable(v, io);
   const short = (s: string) => formatDecimal(parseDecimal(s), 20);
   await writeFractalOutput(io, output, { width: v.pixelsX, height: v.pixelsY, m: v.m }, r.counts, [
     `${kind} ${v.pixelsX}×${v.pixelsY}, eps = ${v.eps}, m = ${v.m}, centre ${short(v.centerRe)}, ${short(v.centerIm)}, width ${formatDecimal(parseDecimal(v.width), 6)}` +

@@ -32,6 +32,9 @@ export function threadCount(env: NodeJS.ProcessEnv = process.env): number {
 
 const DATA_JS = 'data:text/javascript,';
 
+/** The line the CLI writes to stderr when a worker fails (the counts are still whole: the main thread took its tiles). */
+export const workerLostNote = (e: Error): string => `icg: a fractal worker failed (${e.message}); the main thread rendered its tiles`;
+
 /**
  * The worker's code. Compiled (this module bundled into dist-cli/icg.cjs), the entry is the file
  * built beside it; run as TypeScript (tsx, vitest), a small ES module registers tsx in the thread
@@ -58,6 +61,10 @@ export interface ThreadOptions {
   mainThread?: boolean;
   /** Filled in with the tiles whose results were kept, by who rendered them. */
   stats?: { tiles: number; byMain: number; byWorkers: number };
+  /** Starts a worker (tests start one that fails); the fractal worker unless given. */
+  makeWorker?: () => Worker;
+  /** Told when a worker fails and the main thread takes its tiles over (the CLI writes it to stderr). */
+  onWorkerLost?: (e: Error) => void;
 }
 
 /**
@@ -115,8 +122,17 @@ export async function renderOnThreads(v: FractalView, opts: ThreadOptions = {}):
       placeTile(frame, v.width, v.height, res.tile, res.counts);
       if (--left === 0) finish();
     };
+    // A worker that fails is dropped: the main thread renders the tiles it held (it takes every tile
+    // not done once none is left to hand out). Without the main thread the frame fails with it.
+    const lost = (w: Worker, e: Error) => {
+      if (over) return;
+      if (!mainWorks) return finish(e);
+      w.removeAllListeners();
+      void w.terminate();
+      opts.onWorkerLost?.(e);
+    };
     for (let i = 1; i < threads; i++) {
-      const w = startWorker();
+      const w = (opts.makeWorker ?? startWorker)();
       let held = 0,
         sent = 0; // the first request to a worker carries the deep job's reference orbit
       const feed = () => {
@@ -127,8 +143,8 @@ export async function renderOnThreads(v: FractalView, opts: ThreadOptions = {}):
         take(res, false);
         if (!over) feed();
       });
-      w.on('error', (e: unknown) => finish(e instanceof Error ? e : new Error(String(e))));
-      w.on('exit', (code) => finish(new Error(`a fractal worker stopped (exit code ${code})`)));
+      w.on('error', (e: unknown) => lost(w, e instanceof Error ? e : new Error(String(e))));
+      w.on('exit', (code) => lost(w, new Error(`a fractal worker stopped (exit code ${code})`)));
       workers.push(w);
       feed();
     }

@@ -1,7 +1,7 @@
 // icg fractal mandelbrot|julia (lab 8): the assignment's procedure over a view; counts as JSON or
 // a PNG coloured by k (the fast kernel, which gives the same k as the procedure).
 import { example, viewProblem, float64Exhausted, MIN_STEPS_PER_ULP, type FractalKind } from '../../fractal/index.ts';
-import { renderOnThreads } from '../fractal-workers.ts';
+import { renderOnThreads, workerLostNote } from '../fractal-workers.ts';
 import { wantsDeep, runDeepFractal } from '../fractal-deep.ts';
 import { runFractalOrbit, ORBIT_USAGE } from './fractal-orbit.ts';
 import { fractalOutputFlags, writeFractalOutput } from '../fractal-output.ts';
@@ -64,7 +64,7 @@ export const fractalCommand: Command = {
     const output = await fractalOutputFlags(flags, io); // before any work
 
     // the fast kernel on every core (worker_threads); row-major, top row first: the top row is v_max
-    const counts = await renderOnThreads(v);
+    const counts = await renderOnThreads(v, { onWorkerLost: (e) => io.err(workerLostNote(e)) });
     const area = `${kind} ${v.width}×${v.height}, eps = ${v.eps}, m = ${v.m}, u ∈ (${v.uMin}, ${v.uMax}), v ∈ (${v.vMin}, ${v.vMax})`;
     const julia = kind === 'julia' ? `, c = ${v.cRe} ${v.cIm < 0 ? '−' : '+'} ${Math.abs(v.cIm)}i` : '';
     await writeFractalOutput(io, output, v, counts, [area + julia]);

@@ -1,6 +1,7 @@
 // Issue 14: `icg fractal` renders on worker_threads (src/cli/fractal-workers.ts); the counts must be
 // the one-thread render's, pixel for pixel, whatever the number of threads and the set.
 import { describe, it, expect } from 'vitest';
+import { Worker } from 'node:worker_threads';
 import { renderOnThreads, threadCount, THREADS_MIN_WORK } from '../../../src/cli/fractal-workers.ts';
 import { renderFast, renderPlain, example, type FractalView } from '../../../src/fractal/index.ts';
 import { deepReference, renderDeep, type DeepView } from '../../../src/fractal/deep/index.ts';
@@ -46,6 +47,21 @@ describe('icg fractal on several threads', () => {
     expect(stats.byMain).toBeGreaterThanOrEqual(1);
     expect(stats.byMain + stats.byWorkers).toBe(2);
     expect(differing(counts, renderFast(v))).toBe(0);
+  }, 60_000);
+
+  it('a worker that fails is dropped: the main thread renders its tiles, the counts are whole and right', async () => {
+    // a frame of some 0.3 s on one thread; the workers fail within milliseconds of their start
+    const v = { ...example('mandelbrot'), width: 640, height: 480, eps: 100, m: 2000, uMin: -0.8, uMax: -0.7, vMin: 0.05, vMax: 0.15 };
+    const failing = () => new Worker("throw new Error('boom')", { eval: true });
+    const stats = { tiles: 0, byMain: 0, byWorkers: 0 };
+    const lost: string[] = [];
+    const counts = await renderOnThreads(v, { threads: 3, makeWorker: failing, stats, onWorkerLost: (e) => lost.push(e.message) });
+    expect(lost.length).toBeGreaterThanOrEqual(1);
+    expect(stats.byWorkers).toBe(0);
+    expect(stats.byMain).toBe(stats.tiles);
+    expect(differing(counts, renderFast(v))).toBe(0);
+    // without the main thread the failure is the frame's
+    await expect(renderOnThreads(v, { threads: 2, makeWorker: failing, mainThread: false })).rejects.toThrow(/boom|exit code/);
   }, 60_000);
 
   it('a deep view (width 1e-20) on workers gives renderDeep’s counts', async () => {
