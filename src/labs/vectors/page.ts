@@ -11,6 +11,8 @@ import { drawTriangle } from './triangle-view.ts';
 import { glMatrixResults, rows3, fmt, cell, verdict } from './compare.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { vectorsCode } from './code.ts';
+import { baryStepsPanel, MAX_BARY_STEPS } from './steps.ts';
+import { baryVerdict } from './steps-text.ts';
 
 export { glMatrixResults, fmt, TOO_LARGE } from './compare.ts';
 
@@ -26,6 +28,8 @@ export const schema = {
   B: numberListParam(D.B.flat(), MAX_ENTRY),
   eq: numberListParam([1, 1, 1, 6, -1, -2, 1, -2, 2, 1, 3, 13], MAX_ENTRY),
   tri: numberListParam([1, 0, 0, 0, 1, 0, 0, 0, 1, 0.2, 0.3, 0.5], MAX_ENTRY),
+  /** The barycentric walk's step (steps.ts), 0 = the system (-1: not walking); past the walk's last step it clamps. */
+  bstep: { type: 'number', default: -1, min: -1, max: MAX_BARY_STEPS - 1, int: true },
 } satisfies Schema;
 type K = Kit<typeof schema>;
 
@@ -138,8 +142,14 @@ function part3(kit: K): HTMLElement {
       ),
     ),
   );
+  const corners = () => [0, 1, 2, 3].map((i) => kit.p.tri.slice(i * 3, i * 3 + 3));
+  const paint = () => {
+    const P = corners();
+    drawTriangle(canvas, P[0], P[1], P[2], P[3], steps.weights());
+  };
+  const steps = baryStepsPanel(kit, paint); // the walk through the computation; its kit.draw runs before this one's
   kit.draw(() => {
-    const P = [0, 1, 2, 3].map((i) => kit.p.tri.slice(i * 3, i * 3 + 3));
+    const P = corners();
     const r = barycentric(P[0], P[1], P[2], P[3]);
     clear(out);
     if (!r.ok) out.append(h('p', { class: 'result bad', text: `Cannot compute: ${r.error}.` }));
@@ -153,19 +163,15 @@ function part3(kit: K): HTMLElement {
               ? 'The matrix [A B C] is invertible: t = [A B C]⁻¹ T.'
               : `The matrix [A B C] is singular, so its ${'xyz'[r.replacedRow]} row was replaced by t1 + t2 + t3 = 1 (section 1.3).`,
         }),
-        h('p', {
-          id: 'bary-verdict',
-          text: !r.inPlane
-            ? 'T does not lie in the plane of the triangle.'
-            : `T lies in the plane of the triangle, ${r.inside ? 'inside' : 'outside'} the triangle.`,
-        }),
+        h('p', { id: 'bary-verdict', text: baryVerdict(r) }),
       );
-    drawTriangle(canvas, P[0], P[1], P[2], P[3]);
+    paint();
   });
   return h(
     'section',
     { class: 'panel', id: 'part3' },
     h('h2', { text: '1.4.3 Barycentric coordinates' }),
     h('div', { class: 'row' }, h('div', {}, fields, out), canvas),
+    steps.el,
   );
 }

@@ -1,8 +1,18 @@
 // A small picture of triangle ABC and point T: the view along the axis the triangle's normal is
-// closest to (so the triangle is never seen edge-on), scaled to fit.
+// closest to (so the triangle is never seen edge-on), scaled to fit. With `weights` (the
+// step-through's last step) T is joined to the corners and each sub-triangle carries its weight:
+// t1 the one opposite A (T B C), t2 opposite B, t3 opposite C.
 import * as vec3 from '../../math/vec3.ts';
+import { formatNumber } from '../../math/common.ts';
 
-export function drawTriangle(canvas: HTMLCanvasElement, A: number[], B: number[], C: number[], T: number[]): void {
+export function drawTriangle(
+  canvas: HTMLCanvasElement,
+  A: number[],
+  B: number[],
+  C: number[],
+  T: number[],
+  weights: readonly number[] | null = null,
+): void {
   const c = canvas.getContext('2d')!;
   const W = canvas.width,
     H = canvas.height;
@@ -35,6 +45,7 @@ export function drawTriangle(canvas: HTMLCanvasElement, A: number[], B: number[]
   c.closePath();
   c.fill();
   c.stroke();
+  if (weights) drawWeights(c, P, weights);
   c.font = '13px system-ui, sans-serif';
   ['A', 'B', 'C'].forEach((name, i) => {
     c.fillStyle = '#2458c6';
@@ -47,4 +58,34 @@ export function drawTriangle(canvas: HTMLCanvasElement, A: number[], B: number[]
   c.fillText('T', P[3][0] + 6, P[3][1] + 14);
   c.fillStyle = '#5b6675';
   c.fillText(`view along ${'xyz'[drop]}: ${'xyz'[axes[0]]} right, ${'xyz'[axes[1]]} up`, 8, H - 8);
+}
+
+/** T joined to the corners (dashed) and t_i written in the sub-triangle opposite corner i. */
+function drawWeights(c: CanvasRenderingContext2D, P: number[][], w: readonly number[]): void {
+  const [, , , T] = P;
+  c.save();
+  c.strokeStyle = '#b3261e';
+  c.lineWidth = 1.5;
+  c.setLineDash([4, 3]);
+  for (let i = 0; i < 3; i++) {
+    c.beginPath();
+    c.moveTo(T[0], T[1]);
+    c.lineTo(P[i][0], P[i][1]);
+    c.stroke();
+  }
+  c.setLineDash([]);
+  c.font = '600 12px system-ui, sans-serif';
+  c.textAlign = 'center';
+  for (let i = 0; i < 3; i++) {
+    const [u, v] = [0, 1, 2].filter((j) => j !== i);
+    const x = (T[0] + P[u][0] + P[v][0]) / 3,
+      y = (T[1] + P[u][1] + P[v][1]) / 3;
+    const text = `t${i + 1} = ${formatNumber(w[i], 3)}`;
+    const width = c.measureText(text).width;
+    c.fillStyle = 'rgba(255,255,255,0.85)';
+    c.fillRect(x - width / 2 - 2, y - 10, width + 4, 14);
+    c.fillStyle = '#7a1f14';
+    c.fillText(text, x, y);
+  }
+  c.restore();
 }

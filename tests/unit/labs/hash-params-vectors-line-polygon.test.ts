@@ -2,7 +2,7 @@
 // reading never throws and yields values in range (no NaN, no Infinity, points on the canvas).
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { readParams, type Schema } from '../../../src/formats/params.ts';
+import { readParams } from '../../../src/formats/params.ts';
 import { describeHashParams, NASTY, type PageParams } from './hash-params-shared.ts';
 import * as line from '../../../src/labs/line/page.ts';
 import * as polygon from '../../../src/labs/polygon/page.ts';
@@ -20,13 +20,18 @@ const text = fc.oneof(
     .map(([a, sep]) => a.join(sep)),
 );
 
+/** #/vectors' number-list keys (all but the step-through's `bstep`, a whole number). */
+const vectorLists = (Object.keys(vectors.schema) as (keyof typeof vectors.schema)[]).filter((k) => k !== 'bstep') as Exclude<
+  keyof typeof vectors.schema,
+  'bstep'
+>[];
+
 const pages: PageParams[] = [
   [
     'vectors',
     vectors.schema,
     (v) => {
-      for (const k of Object.keys(vectors.schema))
-        expect((v[k] as number[]).length).toBe((vectors.schema as Schema & Record<string, { default: number[] }>)[k].default.length);
+      for (const k of vectorLists) expect((v[k] as number[]).length).toBe(vectors.schema[k].default.length);
     },
   ],
   ['line', line.schema],
@@ -61,7 +66,7 @@ describe('polygon vertex list (the field and the pts key)', () => {
 
 describe('#/vectors entries stay within ±1e6 (issue 11 item 15)', () => {
   it('property: a link with an entry beyond ±MAX_ENTRY in any key falls back to the default and names the range', () => {
-    const keys = Object.keys(vectors.schema) as (keyof typeof vectors.schema)[];
+    const keys = vectorLists;
     fc.assert(
       fc.property(
         fc.constantFrom(...keys),

@@ -1,0 +1,115 @@
+// #/vectors' step-through (issue 15) on the kit's control set: how the page finds T's barycentric
+// coordinates (1.3, 1.4 task 3), in the steps barycentric() takes (src/math/barycentric-trace.ts):
+// the system [A B C | T], its determinant, the row replaced by t1 + t2 + t3 = 1 when [A B C] is
+// singular, the inverse by Gauss–Jordan one pivot per step, t = inverse · T term by term, and the
+// check with the page's verdict; at the last step the triangle view marks T's sub-triangles with
+// their weights. The link's `bstep` keeps the step (-1: not walking).
+import { barycentricTrace, type BarycentricTrace } from '../../math/barycentric-trace.ts';
+import { h, clear } from '../../ui/dom.ts';
+import { stepThrough, towardsResult, type StepThrough } from '../../app/step-through.ts';
+import { stepLink, type StepLinkKit } from '../../app/step-link.ts';
+import { baryWalk, num, type MatView, type WalkStep } from './steps-text.ts';
+import './steps.css';
+
+/** The most steps a walk has (a singular [A B C]: system, det, replace, three pivots, solve, check). */
+export const MAX_BARY_STEPS = 8;
+
+export interface VectorsStepsKit extends StepLinkKit<'bstep'> {
+  readonly p: { tri: number[]; bstep: number };
+  draw(fn: () => void): void;
+}
+
+export interface BaryStepsPanel {
+  readonly el: HTMLElement;
+  readonly st: StepThrough;
+  /** T's weights for the triangle view (at the walk's last step), else null. */
+  weights(): [number, number, number] | null;
+}
+
+function matTable(m: MatView): HTMLElement {
+  const t = h('table', { class: 'm' });
+  m.rows.forEach((row, i) =>
+    t.append(
+      h(
+        'tr',
+        { class: i === m.hiRow ? 'hi-row' : '' },
+        ...row.map((x, j) =>
+          h('td', {
+            class: [j === m.hiCol ? 'hi-col' : '', j === m.split ? 'bar' : ''].filter(Boolean).join(' '),
+            'data-value': String(x),
+            text: num(x),
+          }),
+        ),
+      ),
+    ),
+  );
+  return h('figure', { class: 'bary-step-mat' }, h('figcaption', { text: m.caption }), t);
+}
+
+/** The walk's panel; `repaint` draws the triangle view again (its weights change at the last step). */
+export function baryStepsPanel(kit: VectorsStepsKit, repaint: () => void): BaryStepsPanel {
+  const p = kit.p;
+  let tr: BarycentricTrace | null = null,
+    steps: WalkStep[] = [],
+    seen: string | null = null;
+  const corners = () => [0, 1, 2, 3].map((i) => p.tri.slice(i * 3, i * 3 + 3));
+  const compute = () => {
+    const P = corners();
+    tr = barycentricTrace(P[0], P[1], P[2], P[3]);
+    steps = tr ? baryWalk(tr, P) : [];
+  };
+  const title = h('h3', { id: 'bary-step-title', class: 'bary-step-title' });
+  const mats = h('div', { id: 'bary-step-mats', class: 'bary-step-mats' });
+  const lines = h('ul', { id: 'bary-step-lines', class: 'bary-step-lines mono' });
+  const body = h('div', { class: 'bary-step-body', id: 'bary-step-body' }, title, mats, lines);
+  const st = stepThrough(
+    kit,
+    towardsResult('result', {
+      id: 'bary-step',
+      label: 'barycentric walk',
+      titles: { next: 'next step (starts at the system)' },
+      count: () => steps.length,
+      show: (i) => {
+        paint(i);
+        link.moved(i);
+        repaint();
+        return { sentence: i < 0 ? 'the result' : `Step ${i + 1} of ${steps.length}, ${steps[i].sentence}` };
+      },
+    }),
+  );
+  const link = stepLink(kit, 'bstep', () => st.playing); // a shared link reopens the walk there
+  const paint = (i: number) => {
+    body.hidden = i < 0;
+    body.dataset.step = i < 0 ? '' : steps[i].name;
+    clear(mats);
+    clear(lines);
+    if (i < 0) return;
+    const s = steps[i];
+    title.textContent = `${i + 1}. ${s.title}`;
+    for (const m of s.mats) mats.append(matTable(m));
+    for (const l of s.lines) lines.append(h('li', { text: l }));
+  };
+  paint(-1);
+  kit.draw(() => {
+    const wanted = link.take(); // a link's step (at the start, Back / Forward), clamped to this walk's last step
+    const key = p.tri.join(',');
+    if (key === seen && wanted === null) return;
+    const changed = key !== seen;
+    seen = key;
+    if (changed) compute();
+    if (wanted !== null && wanted >= 0) st.set(wanted);
+    else if (changed || wanted !== null) st.reset(); // a new triangle or T (or a link without a step): leave the walk
+  });
+  const el = h(
+    'div',
+    { class: 'bary-steps', id: 'bary-steps', role: 'region', 'aria-label': 'Step through the barycentric coordinates' },
+    h('h3', { class: 'bary-steps-head', text: 'Step through: how t is computed' }),
+    st.el,
+    body,
+  );
+  return {
+    el,
+    st,
+    weights: () => (tr && st.index >= 0 && st.index === steps.length - 1 ? [tr.t[0], tr.t[1], tr.t[2]] : null),
+  };
+}

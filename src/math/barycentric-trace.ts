@@ -1,0 +1,154 @@
+// The steps of barycentric() (section 1.3) for #/vectors' step-through (issue 15): the matrix
+// [A B C] and the right side T, its determinant, the row replaced by t1 + t2 + t3 = 1 when it is
+// singular, the inverse by Gauss–Jordan one pivot at a time (as mat.invert computes it: the same
+// pivots, the same operations in the same order, so the same bits) and t = inverse · T term by term.
+import * as mat from './mat.ts';
+import { barycentric, type BarycentricResult } from './barycentric.ts';
+
+/** One pivot of Gauss–Jordan on [M | I], as mat.invert does it. */
+export interface GaussJordanPivot {
+  /** The pivot's column (0-based). */
+  col: number;
+  /** The row the pivot came from before the swap with row `col` (partial pivoting: the largest |entry|). */
+  from: number;
+  pivot: number;
+  /** Row r minus factors[r] × the pivot row (after it was divided by the pivot); null for the pivot row itself. */
+  factors: (number | null)[];
+  /** [M | I] after this pivot: the left and the right half, rows. */
+  left: number[][];
+  right: number[][];
+}
+
+export interface InvertTrace {
+  pivots: GaussJordanPivot[];
+  /** The column where no usable pivot was found (|pivot| ≤ SINGULAR_TOLERANCE × the largest entry), or null. */
+  singularAt: number | null;
+  /** The inverse, or null exactly when mat.invert returns null. */
+  inverse: number[][] | null;
+}
+
+const rowsOf = (m: ArrayLike<number>, n: number) => Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => m[i * n + j]));
+
+/** mat.invert's Gauss–Jordan elimination, recording [M | I] after each pivot. */
+export function invertTrace(a: mat.ReadonlyMat): InvertTrace {
+  const n = mat.order(a);
+  const m = Float64Array.from(a);
+  const inv = mat.identity(n);
+  const pivots: GaussJordanPivot[] = [];
+  let big = 0;
+  for (let i = 0; i < m.length; i++) big = Math.max(big, Math.abs(m[i]));
+  if (!(big > 0) || !Number.isFinite(big)) return { pivots, singularAt: 0, inverse: null };
+  for (let c = 0; c < n; c++) {
+    let p = c;
+    for (let r = c + 1; r < n; r++) if (Math.abs(m[r * n + c]) > Math.abs(m[p * n + c])) p = r;
+    const pivot = m[p * n + c];
+    if (Math.abs(pivot) <= mat.SINGULAR_TOLERANCE * big) return { pivots, singularAt: c, inverse: null };
+    if (p !== c)
+      for (let j = 0; j < n; j++) {
+        let t = m[c * n + j];
+        m[c * n + j] = m[p * n + j];
+        m[p * n + j] = t;
+        t = inv[c * n + j];
+        inv[c * n + j] = inv[p * n + j];
+        inv[p * n + j] = t;
+      }
+    for (let j = 0; j < n; j++) {
+      m[c * n + j] /= pivot;
+      inv[c * n + j] /= pivot;
+    }
+    const factors: (number | null)[] = [];
+    for (let r = 0; r < n; r++) {
+      if (r === c) {
+        factors.push(null);
+        continue;
+      }
+      const f = m[r * n + c];
+      factors.push(f);
+      if (f === 0) continue;
+      for (let j = 0; j < n; j++) {
+        m[r * n + j] -= f * m[c * n + j];
+        inv[r * n + j] -= f * inv[c * n + j];
+      }
+    }
+    pivots.push({ col: c, from: p, pivot, factors, left: rowsOf(m, n), right: rowsOf(inv, n) });
+  }
+  for (let i = 0; i < inv.length; i++) if (!Number.isFinite(inv[i])) return { pivots, singularAt: null, inverse: null };
+  return { pivots, singularAt: null, inverse: rowsOf(inv, n) };
+}
+
+/** The row replacement of section 1.3 as barycentric() makes it. */
+export interface RowReplacement {
+  /** The equation's scale: k t1 + k t2 + k t3 = k, k a power of two near the largest |entry| (1 for coordinates near 1). */
+  k: number;
+  /** |det| of the matrix with row 0, 1, 2 replaced; the largest wins (the first of equals). */
+  dets: number[];
+  row: number;
+  matrix: number[][];
+  rhs: number[];
+}
+
+export interface BarycentricTrace {
+  /** barycentric()'s own answer: the walk's numbers end on it. */
+  result: Extract<BarycentricResult, { ok: true }>;
+  /** [Ax Bx Cx; Ay By Cy; Az Bz Cz] and T. */
+  matrix: number[][];
+  rhs: number[];
+  /** mat.determinant of the matrix. */
+  det: number;
+  /** Gauss–Jordan on the matrix itself (it stops at singularAt when the matrix is singular). */
+  first: InvertTrace;
+  replacement: RowReplacement | null;
+  /** Gauss–Jordan on the matrix that is inverted: the replaced one, else `first`. */
+  solved: InvertTrace;
+  inverse: number[][];
+  /** t_i = Σ_j inverse[i][j] · rhs_j: terms[i][j] the products, in the order timesColumn adds them. */
+  terms: number[][];
+  t: number[];
+  /** t1 + t2 + t3. */
+  sum: number;
+}
+
+/** The trace of barycentric(A, B, C, T), or null when it gives no coordinates (a degenerate triangle, overflow). */
+export function barycentricTrace(
+  A: readonly number[],
+  B: readonly number[],
+  C: readonly number[],
+  T: readonly number[],
+): BarycentricTrace | null {
+  const result = barycentric(A, B, C, T);
+  if (!result.ok) return null;
+  const matrix = [0, 1, 2].map((i) => [A[i], B[i], C[i]]);
+  const rhs = [T[0], T[1], T[2]];
+  const m = mat.fromRows(matrix);
+  const first = invertTrace(m);
+  let replacement: RowReplacement | null = null;
+  let solved = first;
+  let usedRhs = rhs;
+  if (!first.inverse) {
+    const big = Math.max(...Array.from(m, Math.abs));
+    const k = big > 0 ? 2 ** Math.round(Math.log2(big)) : 1;
+    const dets: number[] = [];
+    let best = -1,
+      row = 0,
+      used: Float64Array = m;
+    for (let r = 0; r < 3; r++) {
+      const cand = Float64Array.from(m);
+      cand[r * 3] = cand[r * 3 + 1] = cand[r * 3 + 2] = k;
+      const d = Math.abs(mat.determinant(cand));
+      dets.push(d);
+      if (d > best) {
+        best = d;
+        row = r;
+        used = cand;
+      }
+    }
+    usedRhs = rhs.slice();
+    usedRhs[row] = k;
+    replacement = { k, dets, row, matrix: rowsOf(used, 3), rhs: usedRhs };
+    solved = invertTrace(used);
+  }
+  const inverse = solved.inverse!;
+  const terms = inverse.map((r) => r.map((x, j) => x * usedRhs[j]));
+  const t = terms.map((r) => r.reduce((s, x) => s + x, 0));
+  return { result, matrix, rhs, det: mat.determinant(m), first, replacement, solved, inverse, terms, t, sum: t[0] + t[1] + t[2] };
+}
