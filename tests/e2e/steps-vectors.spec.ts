@@ -2,6 +2,7 @@
 // step (the system, det, the row replacement when [A B C] is singular, Gauss–Jordan pivot by pivot,
 // t = inverse · T, the check): Step, Back, Play (pausing at the end), the keys, the live region, the
 // numbers against ones recomputed here by another method (Cramer's rule), the link's `bstep`.
+// The same for the elimination walk of 1.4.2 (the link's `estep`).
 // ICG_SHOTS=1 also writes docs/screenshots/vectors-steps.png.
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
@@ -180,6 +181,79 @@ test('#/vectors: a bad bstep in the link is named in a notice and ignored', asyn
     async () => {
       await expect(pos(page)).toHaveText('the result');
       await expect(body(page)).toBeHidden();
+    },
+  );
+});
+
+const EQ = [1, 1, 1, 6, -1, -2, 1, -2, 2, 1, 3, 13];
+test('#/vectors 1.4.2: the elimination walk, column by column, ends on the page’s solution; the keys; Play', async ({ page }) => {
+  await page.goto('#/vectors');
+  const S = 'solve-step';
+  await expect(stepPos(page, S)).toHaveText('the result');
+  await page.locator(`#${S}-next`).click();
+  await expect(stepPos(page, S)).toHaveText('step 1 of 5');
+  expect(await page.locator(`#${S}-mats td`).allTextContents()).toEqual(EQ.map(String));
+  await page.locator(`#${S}-next`).focus();
+  for (const k of [1, 2, 3]) {
+    await page.keyboard.press('.');
+    await expect(page.locator(`#${S}-body`)).toHaveAttribute('data-step', `col${k}`);
+    await expect(stepLive(page, S)).toContainText(`Step ${k + 1} of 5, column ${k}`);
+    await expect(page.locator(`#${S}-mats tr.hi-row td.hi-col`)).toHaveCount(1);
+  }
+  await page.keyboard.press('ArrowRight');
+  await expect(stepPos(page, S)).toHaveText('step 5 of 5');
+  // x, y, z against Cramer's rule on the inputs
+  const M = [0, 1, 2].map((i) => EQ.slice(4 * i, 4 * i + 3));
+  const d = det3(M);
+  const lines = await page.locator(`#${S}-lines li`).allTextContents();
+  for (const [j, name] of ['x', 'y', 'z'].entries()) {
+    const line = lines.find((l) => l.startsWith(`${name} = `))!;
+    near(Number(line.split(' = ').at(-1)), det3(M.map((row, i) => row.map((x, k) => (k === j ? EQ[4 * i + 3] : x)))) / d);
+  }
+  await expect(stepLive(page, S)).toContainText((await page.locator('#solve-result').textContent())!);
+  await page.keyboard.press('Home');
+  await expect(stepPos(page, S)).toHaveText('step 1 of 5');
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press(',');
+  await expect(stepPos(page, S)).toHaveText('step 1 of 5');
+  await page.keyboard.press('End');
+  await page.keyboard.press('Escape');
+  await expect(stepPos(page, S)).toHaveText('the result');
+  await expect(page.locator(`#${S}-body`)).toBeHidden();
+  await page.locator(`#${S}-speed`).fill('2');
+  await page.locator(`#${S}-play`).focus();
+  await page.keyboard.press(' ');
+  await expect(page.locator(`#${S}-play`)).toHaveAttribute('aria-pressed', 'true');
+  await expect(stepPos(page, S)).toHaveText('step 5 of 5');
+  await expect(page.locator(`#${S}-play`)).toHaveAttribute('aria-pressed', 'false');
+  // the barycentric walk is not moved by this one
+  await expect(pos(page)).toHaveText('the result');
+});
+
+test('#/vectors 1.4.2: a singular system skips the column without a pivot; the link keeps estep; a bad estep gives a notice', async ({
+  page,
+}) => {
+  await page.goto('#/vectors?eq=1,1,1,6,2,2,2,1,1,2,3,4&estep=4');
+  const S = 'solve-step';
+  await expect(stepPos(page, S)).toHaveText('step 5 of 5');
+  await expect(stepLive(page, S)).toContainText('The system is singular and inconsistent: it has no solution.');
+  await page.locator(`#${S}-prev`).click(); // column 3 (z): its row 3 has 0 there after columns 1 and 2
+  await expect(stepLive(page, S)).toContainText('Step 4 of 5, column 3 (z): no usable pivot');
+  await expect.poll(async () => (await hashQuery(page)).get('estep')).toBe('3');
+  await page.locator(`#${S}-prev`).click();
+  await expect.poll(async () => (await hashQuery(page)).get('estep')).toBe('2');
+  await page.reload();
+  await expect(stepPos(page, S)).toHaveText('step 3 of 5');
+  await expectBadStepLinks(
+    page,
+    (bad) => `#/vectors?estep=${bad}`,
+    [
+      ['5', 'estep: 5 is above 4; using the default'],
+      ['x', 'estep: "x" is not a number; using the default'],
+    ],
+    async () => {
+      await expect(stepPos(page, S)).toHaveText('the result');
+      await expect(page.locator(`#${S}-body`)).toBeHidden();
     },
   );
 });

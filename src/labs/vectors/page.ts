@@ -11,8 +11,8 @@ import { drawTriangle } from './triangle-view.ts';
 import { glMatrixResults, rows3, fmt, cell, verdict } from './compare.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { vectorsCode } from './code.ts';
-import { baryStepsPanel, MAX_BARY_STEPS } from './steps.ts';
-import { baryVerdict } from './steps-text.ts';
+import { baryStepsPanel, solveStepsPanel, MAX_BARY_STEPS, SOLVE_STEPS } from './steps.ts';
+import { baryVerdict, solveText } from './steps-text.ts';
 
 export { glMatrixResults, fmt, TOO_LARGE } from './compare.ts';
 
@@ -30,6 +30,8 @@ export const schema = {
   tri: numberListParam([1, 0, 0, 0, 1, 0, 0, 0, 1, 0.2, 0.3, 0.5], MAX_ENTRY),
   /** The barycentric walk's step (steps.ts), 0 = the system (-1: not walking); past the walk's last step it clamps. */
   bstep: { type: 'number', default: -1, min: -1, max: MAX_BARY_STEPS - 1, int: true },
+  /** The 1.4.2 walk's step, 0 = the system (-1: not walking). */
+  estep: { type: 'number', default: -1, min: -1, max: SOLVE_STEPS - 1, int: true },
 } satisfies Schema;
 type K = Kit<typeof schema>;
 
@@ -120,11 +122,17 @@ function part2(kit: K): HTMLElement {
   kit.draw(() => {
     const r = solveThreeEquations(kit.p.eq);
     out.classList.toggle('bad', r.kind !== 'unique');
-    if (r.kind === 'unique') out.textContent = `[x y z] = [${r.solution.map((x) => fmt(x)).join(' ')}]`;
-    else if (r.kind === 'none') out.textContent = 'The system is singular and inconsistent: it has no solution.';
-    else out.textContent = `The system is singular: it has infinitely many solutions (rank ${r.rank}).`;
+    out.textContent = solveText(r, fmt);
   });
-  return h('section', { class: 'panel', id: 'part2' }, h('h2', { text: '1.4.2 Three linear equations in x, y, z' }), rows, h('p', {}, out));
+  const steps = solveStepsPanel(kit); // the walk through the elimination (steps.ts)
+  return h(
+    'section',
+    { class: 'panel', id: 'part2' },
+    h('h2', { text: '1.4.2 Three linear equations in x, y, z' }),
+    rows,
+    h('p', {}, out),
+    steps.el,
+  );
 }
 
 /** 1.4.3: the barycentric coordinates of T in the triangle ABC, and a picture. */

@@ -1,7 +1,9 @@
-// The words and the small matrices of #/vectors' barycentric walk (issue 15), from the trace of
-// barycentric() (src/math/barycentric-trace.ts): no DOM, so the unit tests read them as they are.
+// The words and the small matrices of #/vectors' walks (issue 15), from the traces of barycentric()
+// (src/math/barycentric-trace.ts) and of solveLinearSystem() (src/math/solve-trace.ts): no DOM, so the unit tests read them as they are.
 import type { BarycentricTrace, GaussJordanPivot } from '../../math/barycentric-trace.ts';
 import type { BarycentricResult } from '../../math/barycentric.ts';
+import type { SolveTrace, SolveColumn } from '../../math/solve-trace.ts';
+import type { SolveResult } from '../../math/solve.ts';
 import { formatNumber } from '../../math/common.ts';
 
 /** A number as the walk prints it (five significant digits, never NaN: the trace is finite). */
@@ -37,6 +39,8 @@ export function baryVerdict(r: Extract<BarycentricResult, { ok: true }>): string
 }
 
 const term = (a: number, x: string) => `${num(a)}·${x}`;
+/** "− f" for row r − f × the pivot row, "+ |f|" for a negative f. */
+const minus = (f: number) => (f < 0 ? `+ ${num(-f)}` : `− ${num(f)}`);
 const ts = ['t1', 't2', 't3'];
 
 function pivotStep(p: GaussJordanPivot, last: boolean, name: string): WalkStep {
@@ -46,7 +50,7 @@ function pivotStep(p: GaussJordanPivot, last: boolean, name: string): WalkStep {
       ? `rows ${p.from + 1} and ${c} swapped (the largest |entry| of column ${c} is in row ${p.from + 1})`
       : `no swap (row ${c} has the largest |entry| of column ${c})`;
   const others = p.factors
-    .map((f, r) => (f === null ? '' : f === 0 ? `row ${r + 1} has 0 there already` : `row ${r + 1} − ${num(f)} × row ${c}`))
+    .map((f, r) => (f === null ? '' : f === 0 ? `row ${r + 1} has 0 there already` : `row ${r + 1} ${minus(f)} × row ${c}`))
     .filter(Boolean);
   const lines = [`column ${c}: ${swap}`, `pivot ${num(p.pivot)}: row ${c} ÷ ${num(p.pivot)}`, others.join('; ')];
   if (last) lines.push(`the left half is now I, so the right half is ${name}⁻¹`);
@@ -55,7 +59,7 @@ function pivotStep(p: GaussJordanPivot, last: boolean, name: string): WalkStep {
     title: `Gauss–Jordan, pivot ${c} of 3`,
     mats: [
       {
-        caption: `[${name} | I] after pivot ${c}`,
+        caption: `[${name === 'M' ? 'M' : 'A B C'} | I] after pivot ${c}`,
         rows: p.left.map((r, i) => [...r, ...p.right[i]]),
         split: 3,
         hiRow: p.col,
@@ -136,6 +140,87 @@ export function baryWalk(tr: BarycentricTrace, P: readonly (readonly number[])[]
     mats: [{ caption: 't', rows: t.map((x) => [x]) }],
     lines: checks,
     sentence: `${checks.join('; ')}`,
+  });
+  return steps;
+}
+
+/** The page's words for the solution of 1.4.2 (`f` prints a number); the walk's last step ends on them. */
+export function solveText(r: SolveResult, f: (x: number) => string): string {
+  if (r.kind === 'unique') return `[x y z] = [${r.solution.map((x) => f(x)).join(' ')}]`;
+  if (r.kind === 'none') return 'The system is singular and inconsistent: it has no solution.';
+  return `The system is singular: it has infinitely many solutions (rank ${r.rank}).`;
+}
+
+function columnStep(c: SolveColumn, rank: number, tol: number): WalkStep {
+  const k = c.col + 1;
+  const head = `column ${k} (${XYZ[c.col]})`;
+  if (c.row === null) {
+    const line = `${head}: no usable pivot (every |entry| from row ${rank + 1} down is at most ${num(tol)}): skipped, the rank stays ${rank}`;
+    return {
+      name: `col${k}`,
+      title: `Elimination, ${head}`,
+      mats: [{ caption: '[A | b]', rows: c.rows, split: 3, hiCol: c.col }],
+      lines: [line],
+      sentence: `${line}.`,
+    };
+  }
+  const r = c.row + 1;
+  const swap =
+    c.from !== c.row
+      ? `rows ${c.from + 1} and ${r} swapped (the largest |entry| of the column is in row ${c.from + 1})`
+      : `no swap (row ${r} has the largest |entry|)`;
+  const others = c.factors
+    .map((f, i) => (f === null ? '' : f === 0 ? `row ${i + 1} has 0 there already` : `row ${i + 1} ${minus(f)} × row ${r}`))
+    .filter(Boolean)
+    .join('; ');
+  const lines = [`${head}: ${swap}`, `pivot ${num(c.pivot)} in row ${r}`, others];
+  return {
+    name: `col${k}`,
+    title: `Elimination, ${head}`,
+    mats: [{ caption: `[A | b] after column ${k}`, rows: c.rows, split: 3, hiRow: c.row, hiCol: c.col }],
+    lines,
+    sentence: `${head}: ${swap}; pivot ${num(c.pivot)}; ${others}.`,
+  };
+}
+
+/** The walk through 1.4.2: the system, one step per column, the solution (or why there is none). */
+export function solveWalk(tr: SolveTrace): WalkStep[] {
+  const eqs = tr.start.map(
+    (row) =>
+      `${row
+        .slice(0, 3)
+        .map((a, j) => term(a, XYZ[j]))
+        .join(' + ')} = ${num(row[3])}`,
+  );
+  const steps: WalkStep[] = [
+    {
+      name: 'system',
+      title: 'The system [A | b]',
+      mats: [{ caption: '[A | b]', rows: tr.start, split: 3 }],
+      lines: eqs,
+      sentence: `the system, its coefficients and right sides as [A | b]: ${eqs.join('; ')}.`,
+    },
+  ];
+  let rank = 0;
+  for (const c of tr.columns) {
+    steps.push(columnStep(c, rank, tr.tol));
+    if (c.row !== null) rank++;
+  }
+  const rows = tr.columns.at(-1)!.rows;
+  const r = tr.result;
+  const lines =
+    r.kind === 'unique'
+      ? tr.pivotCol.map((c, i) => `${XYZ[c]} = ${num(rows[i][3])} / ${num(rows[i][c])} = ${num(r.solution[c])}`)
+      : r.kind === 'none'
+        ? rows.slice(rank).map((row, i) => `row ${rank + i + 1}: 0·x + 0·y + 0·z = ${num(row[3])}`)
+        : [`rank ${r.rank} < 3: the rows below the pivots read 0 = 0`];
+  lines.push(solveText(r, num));
+  steps.push({
+    name: 'solution',
+    title: 'The solution',
+    mats: [{ caption: '[A | b] eliminated', rows, split: 3 }],
+    lines,
+    sentence: `${lines.join('; ')}`,
   });
   return steps;
 }

@@ -3,16 +3,21 @@
 // the system [A B C | T], its determinant, the row replaced by t1 + t2 + t3 = 1 when [A B C] is
 // singular, the inverse by Gauss–Jordan one pivot per step, t = inverse · T term by term, and the
 // check with the page's verdict; at the last step the triangle view marks T's sub-triangles with
-// their weights. The link's `bstep` keeps the step (-1: not walking).
+// their weights. The link's `bstep` keeps the step (-1: not walking). The same panel walks 1.4.2:
+// elimination with partial pivoting column by column as solveLinearSystem() does it (src/math/
+// solve-trace.ts), then the solution or why there is none; the link's `estep` keeps its step.
 import { barycentricTrace, type BarycentricTrace } from '../../math/barycentric-trace.ts';
 import { h, clear } from '../../ui/dom.ts';
 import { stepThrough, towardsResult, type StepThrough } from '../../app/step-through.ts';
 import { stepLink, type StepLinkKit } from '../../app/step-link.ts';
-import { baryWalk, num, type MatView, type WalkStep } from './steps-text.ts';
+import { solveTrace } from '../../math/solve-trace.ts';
+import { baryWalk, solveWalk, num, type MatView, type WalkStep } from './steps-text.ts';
 import './steps.css';
 
 /** The most steps a walk has (a singular [A B C]: system, det, replace, three pivots, solve, check). */
 export const MAX_BARY_STEPS = 8;
+/** The steps of the 1.4.2 walk: the system, one per column, the solution. */
+export const SOLVE_STEPS = 5;
 
 export interface VectorsStepsKit extends StepLinkKit<'bstep'> {
   readonly p: { tri: number[]; bstep: number };
@@ -46,38 +51,44 @@ function matTable(m: MatView): HTMLElement {
   return h('figure', { class: 'bary-step-mat' }, h('figcaption', { text: m.caption }), t);
 }
 
-/** The walk's panel; `repaint` draws the triangle view again (its weights change at the last step). */
-export function baryStepsPanel(kit: VectorsStepsKit, repaint: () => void): BaryStepsPanel {
-  const p = kit.p;
-  let tr: BarycentricTrace | null = null,
-    steps: WalkStep[] = [],
+interface WalkSpec<K extends string> {
+  /** The controls' id prefix and the link's parameter. */
+  id: string;
+  key: K;
+  label: string;
+  heading: string;
+  /** The steps of the current input (recomputed when `inputKey` changes). */
+  compute(): WalkStep[];
+  inputKey(): string;
+  /** Called after each step is shown (the triangle view's weights). */
+  shown?: () => void;
+}
+
+/** A walk's panel on the kit's control set: a heading, the controls, and the step's matrices and lines. */
+function walkPanel<K extends string>(kit: StepLinkKit<K> & { draw(fn: () => void): void }, spec: WalkSpec<K>) {
+  const { id } = spec;
+  let steps: WalkStep[] = [],
     seen: string | null = null;
-  const corners = () => [0, 1, 2, 3].map((i) => p.tri.slice(i * 3, i * 3 + 3));
-  const compute = () => {
-    const P = corners();
-    tr = barycentricTrace(P[0], P[1], P[2], P[3]);
-    steps = tr ? baryWalk(tr, P) : [];
-  };
-  const title = h('h3', { id: 'bary-step-title', class: 'bary-step-title' });
-  const mats = h('div', { id: 'bary-step-mats', class: 'bary-step-mats' });
-  const lines = h('ul', { id: 'bary-step-lines', class: 'bary-step-lines mono' });
-  const body = h('div', { class: 'bary-step-body', id: 'bary-step-body' }, title, mats, lines);
+  const title = h('h3', { id: `${id}-title`, class: 'bary-step-title' });
+  const mats = h('div', { id: `${id}-mats`, class: 'bary-step-mats' });
+  const lines = h('ul', { id: `${id}-lines`, class: 'bary-step-lines mono' });
+  const body = h('div', { class: 'bary-step-body', id: `${id}-body` }, title, mats, lines);
   const st = stepThrough(
     kit,
     towardsResult('result', {
-      id: 'bary-step',
-      label: 'barycentric walk',
+      id,
+      label: spec.label,
       titles: { next: 'next step (starts at the system)' },
       count: () => steps.length,
       show: (i) => {
         paint(i);
         link.moved(i);
-        repaint();
+        spec.shown?.();
         return { sentence: i < 0 ? 'the result' : `Step ${i + 1} of ${steps.length}, ${steps[i].sentence}` };
       },
     }),
   );
-  const link = stepLink(kit, 'bstep', () => st.playing); // a shared link reopens the walk there
+  const link = stepLink(kit, spec.key, () => st.playing); // a shared link reopens the walk there
   const paint = (i: number) => {
     body.hidden = i < 0;
     body.dataset.step = i < 0 ? '' : steps[i].name;
@@ -92,24 +103,69 @@ export function baryStepsPanel(kit: VectorsStepsKit, repaint: () => void): BaryS
   paint(-1);
   kit.draw(() => {
     const wanted = link.take(); // a link's step (at the start, Back / Forward), clamped to this walk's last step
-    const key = p.tri.join(',');
+    const key = spec.inputKey();
     if (key === seen && wanted === null) return;
     const changed = key !== seen;
     seen = key;
-    if (changed) compute();
+    if (changed) steps = spec.compute();
     if (wanted !== null && wanted >= 0) st.set(wanted);
-    else if (changed || wanted !== null) st.reset(); // a new triangle or T (or a link without a step): leave the walk
+    else if (changed || wanted !== null) st.reset(); // a new input (or a link without a step): leave the walk
   });
   const el = h(
     'div',
-    { class: 'bary-steps', id: 'bary-steps', role: 'region', 'aria-label': 'Step through the barycentric coordinates' },
-    h('h3', { class: 'bary-steps-head', text: 'Step through: how t is computed' }),
+    { class: 'bary-steps', id: `${id}s`, role: 'region', 'aria-label': spec.heading },
+    h('h3', { class: 'bary-steps-head', text: spec.heading }),
     st.el,
     body,
   );
+  return { el, st, count: () => steps.length };
+}
+
+/** The barycentric walk's panel; `repaint` draws the triangle view again (its weights change at the last step). */
+export function baryStepsPanel(kit: VectorsStepsKit, repaint: () => void): BaryStepsPanel {
+  const p = kit.p;
+  let tr: BarycentricTrace | null = null;
+  const w = walkPanel(kit, {
+    id: 'bary-step',
+    key: 'bstep',
+    label: 'barycentric walk',
+    heading: 'Step through: how t is computed',
+    inputKey: () => p.tri.join(','),
+    compute: () => {
+      const P = [0, 1, 2, 3].map((i) => p.tri.slice(i * 3, i * 3 + 3));
+      tr = barycentricTrace(P[0], P[1], P[2], P[3]);
+      return tr ? baryWalk(tr, P) : [];
+    },
+    shown: repaint,
+  });
   return {
-    el,
-    st,
-    weights: () => (tr && st.index >= 0 && st.index === steps.length - 1 ? [tr.t[0], tr.t[1], tr.t[2]] : null),
+    el: w.el,
+    st: w.st,
+    weights: () => (tr && w.st.index >= 0 && w.st.index === w.count() - 1 ? [tr.t[0], tr.t[1], tr.t[2]] : null),
   };
+}
+
+/** The walk through the three equations of 1.4.2 (the link's `estep`). */
+export function solveStepsPanel(kit: StepLinkKit<'estep'> & { readonly p: { eq: number[] }; draw(fn: () => void): void }): {
+  el: HTMLElement;
+  st: StepThrough;
+} {
+  const p = kit.p;
+  const w = walkPanel(kit, {
+    id: 'solve-step',
+    key: 'estep',
+    label: 'elimination walk',
+    heading: 'Step through: how the system is solved',
+    inputKey: () => p.eq.join(','),
+    compute: () => {
+      const k = p.eq;
+      return solveWalk(
+        solveTrace(
+          [0, 1, 2].map((i) => [k[4 * i], k[4 * i + 1], k[4 * i + 2]]),
+          [0, 1, 2].map((i) => k[4 * i + 3]),
+        ),
+      );
+    },
+  });
+  return { el: w.el, st: w.st };
 }

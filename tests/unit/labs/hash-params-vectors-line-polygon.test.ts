@@ -20,11 +20,10 @@ const text = fc.oneof(
     .map(([a, sep]) => a.join(sep)),
 );
 
-/** #/vectors' number-list keys (all but the step-through's `bstep`, a whole number). */
-const vectorLists = (Object.keys(vectors.schema) as (keyof typeof vectors.schema)[]).filter((k) => k !== 'bstep') as Exclude<
-  keyof typeof vectors.schema,
-  'bstep'
->[];
+/** #/vectors' number-list keys (all but the step-throughs' `bstep` and `estep`, whole numbers). */
+const vectorLists = (Object.keys(vectors.schema) as (keyof typeof vectors.schema)[]).filter(
+  (k) => k !== 'bstep' && k !== 'estep',
+) as Exclude<keyof typeof vectors.schema, 'bstep' | 'estep'>[];
 
 const pages: PageParams[] = [
   [

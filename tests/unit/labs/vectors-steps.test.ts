@@ -1,11 +1,14 @@
 // #/vectors' barycentric walk (issue 15): the trace follows barycentric() and mat.invert bit for bit,
-// and the walk's steps say what the computation did (the row replaced, the pivots, t term by term).
+// and the walk's steps say what the computation did (the row replaced, the pivots, t term by term);
+// the same for solveLinearSystem (1.4.2) column by column.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import * as mat from '../../../src/math/mat.ts';
 import { barycentric } from '../../../src/math/barycentric.ts';
 import { invertTrace, barycentricTrace } from '../../../src/math/barycentric-trace.ts';
-import { baryWalk, baryVerdict } from '../../../src/labs/vectors/steps-text.ts';
+import { solveLinearSystem } from '../../../src/math/solve.ts';
+import { solveTrace } from '../../../src/math/solve-trace.ts';
+import { baryWalk, baryVerdict, solveWalk } from '../../../src/labs/vectors/steps-text.ts';
 
 const entry = fc.oneof(fc.integer({ min: -5, max: 5 }), fc.double({ min: -100, max: 100, noNaN: true }));
 const point = fc.tuple(entry, entry, entry);
@@ -122,5 +125,44 @@ describe('baryWalk', () => {
     const offP = [P[0], P[1], P[2], [5, 5, 5]];
     const off = baryWalk(barycentricTrace(offP[0], offP[1], offP[2], offP[3])!, offP);
     expect(off.at(-1)!.lines[2]).toBe('the sum is not 1: T does not lie in the plane of the triangle.');
+  });
+});
+
+describe('solveTrace and solveWalk (1.4.2)', () => {
+  const split = (k: number[]) =>
+    [[0, 1, 2].map((i) => [k[4 * i], k[4 * i + 1], k[4 * i + 2]]), [0, 1, 2].map((i) => k[4 * i + 3])] as const;
+  it('property: the eliminated rows give solveLinearSystem’s solution bit for bit, its kind and rank', () => {
+    const small = fc.integer({ min: -3, max: 3 });
+    fc.assert(
+      fc.property(fc.array(fc.oneof(small, entry), { minLength: 12, maxLength: 12 }), (k) => {
+        const [a, b] = split(k);
+        const tr = solveTrace(a, b);
+        const r = solveLinearSystem(a, b);
+        expect(tr.result).toEqual(r);
+        expect(tr.columns).toHaveLength(3);
+        const rows = tr.columns[2].rows;
+        if (r.kind === 'unique') tr.pivotCol.forEach((c, i) => expect(rows[i][3] / rows[i][c]).toBe(r.solution[c]));
+        else expect(tr.pivotCol.length).toBe(r.rank);
+      }),
+    );
+  });
+  it("the assignment's example: the system, three columns (row 3 swapped up first), x = 1, y = 2, z = 3", () => {
+    const w = solveWalk(solveTrace(...split([1, 1, 1, 6, -1, -2, 1, -2, 2, 1, 3, 13])));
+    expect(w.map((s) => s.name)).toEqual(['system', 'col1', 'col2', 'col3', 'solution']);
+    expect(w[0].lines[1]).toBe('-1·x + -2·y + 1·z = -2');
+    expect(w[1].sentence).toMatch(/^column 1 \(x\): rows 3 and 1 swapped .*; pivot 2; row 2 \+ 0\.5 × row 1; row 3 − 0\.5 × row 1\.$/);
+    expect(w[4].lines.at(-1)).toBe('[x y z] = [1 2 3]');
+    expect(w[4].lines[0]).toMatch(/^x = .* = 1$/);
+  });
+  it('a singular system: the column without a pivot is skipped; no solution or infinitely many', () => {
+    const none = solveWalk(solveTrace(...split([1, 1, 1, 6, 2, 2, 2, 1, 1, 2, 3, 4])));
+    expect(none.find((s) => s.sentence.includes('no usable pivot'))).toBeDefined();
+    expect(none.at(-1)!.lines.at(-1)).toBe('The system is singular and inconsistent: it has no solution.');
+    expect(none.at(-1)!.lines[0]).toMatch(/^row 3: 0·x \+ 0·y \+ 0·z = \S+$/);
+    const many = solveWalk(solveTrace(...split([1, 1, 1, 6, 2, 2, 2, 12, 1, 2, 3, 4])));
+    expect(many.at(-1)!.lines).toEqual([
+      'rank 2 < 3: the rows below the pivots read 0 = 0',
+      'The system is singular: it has infinitely many solutions (rank 2).',
+    ]);
   });
 });
