@@ -108,6 +108,11 @@ test('#/vectors: a singular [A B C] shows the row replaced by t1 + t2 + t3 = 1',
   await expect(pos(page)).toHaveText('step 8 of 8');
   await expect(live(page)).toContainText('T lies in the plane of the triangle, inside the triangle.');
   await expect(page.locator('#bary-t')).toHaveText('t1 = 0.5, t2 = 0.2, t3 = 0.3');
+  // a degenerate triangle (its vertices on one line) has nothing to walk: the controls are disabled
+  await page.goto('#/vectors?tri=0,0,0,1,1,1,2,2,2,1,1,1&bstep=2');
+  await expect(page.locator(`#${ID}-next`)).toBeDisabled();
+  await expect(pos(page)).toHaveText('the result');
+  await expect(body(page)).toBeHidden();
 });
 
 test('#/vectors: the keys and Play (pausing at the last step)', async ({ page }) => {
