@@ -5,16 +5,8 @@
 import * as mat from './mat.ts';
 import { barycentric, type BarycentricResult } from './barycentric.ts';
 
-/** One pivot of Gauss–Jordan on [M | I], as mat.invert does it. */
-export interface GaussJordanPivot {
-  /** The pivot's column (0-based). */
-  col: number;
-  /** The row the pivot came from before the swap with row `col` (partial pivoting: the largest |entry|). */
-  from: number;
-  pivot: number;
-  /** Row r minus factors[r] × the pivot row (after it was divided by the pivot); null for the pivot row itself. */
-  factors: (number | null)[];
-  /** [M | I] after this pivot: the left and the right half, rows. */
+/** One pivot of Gauss–Jordan on [M | I], as mat.invert does it: [M | I] after it, as rows. */
+export interface GaussJordanPivot extends Omit<mat.PivotStep, 'm' | 'inv'> {
   left: number[][];
   right: number[][];
 }
@@ -29,51 +21,12 @@ export interface InvertTrace {
 
 const rowsOf = (m: ArrayLike<number>, n: number) => Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => m[i * n + j]));
 
-/** mat.invert's Gauss–Jordan elimination, recording [M | I] after each pivot. */
+/** mat.invert's Gauss–Jordan elimination (mat.gaussJordan), recording [M | I] after each pivot. */
 export function invertTrace(a: mat.ReadonlyMat): InvertTrace {
   const n = mat.order(a);
-  const m = Float64Array.from(a);
-  const inv = mat.identity(n);
   const pivots: GaussJordanPivot[] = [];
-  let big = 0;
-  for (let i = 0; i < m.length; i++) big = Math.max(big, Math.abs(m[i]));
-  if (!(big > 0) || !Number.isFinite(big)) return { pivots, singularAt: 0, inverse: null };
-  for (let c = 0; c < n; c++) {
-    let p = c;
-    for (let r = c + 1; r < n; r++) if (Math.abs(m[r * n + c]) > Math.abs(m[p * n + c])) p = r;
-    const pivot = m[p * n + c];
-    if (Math.abs(pivot) <= mat.SINGULAR_TOLERANCE * big) return { pivots, singularAt: c, inverse: null };
-    if (p !== c)
-      for (let j = 0; j < n; j++) {
-        let t = m[c * n + j];
-        m[c * n + j] = m[p * n + j];
-        m[p * n + j] = t;
-        t = inv[c * n + j];
-        inv[c * n + j] = inv[p * n + j];
-        inv[p * n + j] = t;
-      }
-    for (let j = 0; j < n; j++) {
-      m[c * n + j] /= pivot;
-      inv[c * n + j] /= pivot;
-    }
-    const factors: (number | null)[] = [];
-    for (let r = 0; r < n; r++) {
-      if (r === c) {
-        factors.push(null);
-        continue;
-      }
-      const f = m[r * n + c];
-      factors.push(f);
-      if (f === 0) continue;
-      for (let j = 0; j < n; j++) {
-        m[r * n + j] -= f * m[c * n + j];
-        inv[r * n + j] -= f * inv[c * n + j];
-      }
-    }
-    pivots.push({ col: c, from: p, pivot, factors, left: rowsOf(m, n), right: rowsOf(inv, n) });
-  }
-  for (let i = 0; i < inv.length; i++) if (!Number.isFinite(inv[i])) return { pivots, singularAt: null, inverse: null };
-  return { pivots, singularAt: null, inverse: rowsOf(inv, n) };
+  const r = mat.gaussJordan(a, ({ m, inv, ...p }) => pivots.push({ ...p, left: rowsOf(m, n), right: rowsOf(inv, n) }));
+  return { pivots, singularAt: r.singularAt, inverse: r.inv ? rowsOf(r.inv, n) : null };
 }
 
 /** The row replacement of section 1.3 as barycentric() makes it. */

@@ -107,22 +107,36 @@ export function determinant(a: ReadonlyMat): number {
 /** Relative threshold under which a pivot counts as zero: the matrix is then singular. */
 export const SINGULAR_TOLERANCE = 1e-12;
 
+/** One pivot of Gauss–Jordan on [M | I] (gaussJordan's `each`): [M | I] as it is after the pivot. */
+export interface PivotStep {
+  /** The pivot's column. */
+  col: number;
+  /** The row the pivot came from before the swap with row `col` (partial pivoting: the largest |entry|). */
+  from: number;
+  pivot: number;
+  /** Row r minus factors[r] × the pivot row (after it was divided by the pivot); null for the pivot row. */
+  factors: (number | null)[];
+  m: Float64Array;
+  inv: Float64Array;
+}
+
 /**
- * The inverse by Gauss–Jordan elimination with partial pivoting, or null when the matrix is
- * singular (a pivot below SINGULAR_TOLERANCE times the largest entry): never Infinity entries.
+ * Gauss–Jordan elimination with partial pivoting on [a | I]: the inverse, or null when a pivot is
+ * below SINGULAR_TOLERANCE times the largest entry (singularAt: its column) or an entry is not
+ * finite (singularAt null). `each` sees every pivot (the #/vectors step-through); invert uses it.
  */
-export function invert(out: Mat, a: ReadonlyMat): Mat | null {
+export function gaussJordan(a: ReadonlyMat, each?: (step: PivotStep) => void): { inv: Float64Array | null; singularAt: number | null } {
   const n = order(a);
   const m = Float64Array.from(a);
   const inv = identity(n);
   let big = 0;
   for (let i = 0; i < m.length; i++) big = Math.max(big, Math.abs(m[i]));
-  if (!(big > 0) || !Number.isFinite(big)) return null;
+  if (!(big > 0) || !Number.isFinite(big)) return { inv: null, singularAt: 0 };
   for (let c = 0; c < n; c++) {
     let p = c;
     for (let r = c + 1; r < n; r++) if (Math.abs(m[r * n + c]) > Math.abs(m[p * n + c])) p = r;
     const pivot = m[p * n + c];
-    if (Math.abs(pivot) <= SINGULAR_TOLERANCE * big) return null;
+    if (Math.abs(pivot) <= SINGULAR_TOLERANCE * big) return { inv: null, singularAt: c };
     if (p !== c)
       for (let j = 0; j < n; j++) {
         let t = m[c * n + j];
@@ -136,17 +150,33 @@ export function invert(out: Mat, a: ReadonlyMat): Mat | null {
       m[c * n + j] /= pivot;
       inv[c * n + j] /= pivot;
     }
+    const factors: (number | null)[] | null = each ? [] : null;
     for (let r = 0; r < n; r++) {
-      if (r === c) continue;
+      if (r === c) {
+        factors?.push(null);
+        continue;
+      }
       const f = m[r * n + c];
+      factors?.push(f);
       if (f === 0) continue;
       for (let j = 0; j < n; j++) {
         m[r * n + j] -= f * m[c * n + j];
         inv[r * n + j] -= f * inv[c * n + j];
       }
     }
+    if (each) each({ col: c, from: p, pivot, factors: factors!, m, inv });
   }
-  for (let i = 0; i < inv.length; i++) if (!Number.isFinite(inv[i])) return null;
+  for (let i = 0; i < inv.length; i++) if (!Number.isFinite(inv[i])) return { inv: null, singularAt: null };
+  return { inv, singularAt: null };
+}
+
+/**
+ * The inverse by Gauss–Jordan elimination with partial pivoting, or null when the matrix is
+ * singular (a pivot below SINGULAR_TOLERANCE times the largest entry): never Infinity entries.
+ */
+export function invert(out: Mat, a: ReadonlyMat): Mat | null {
+  const { inv } = gaussJordan(a);
+  if (!inv) return null;
   out.set(inv);
   return out;
 }
