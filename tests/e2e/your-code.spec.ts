@@ -169,6 +169,8 @@ test('Export state carries the code; Import puts it back in the editor without r
   await page.locator('button[data-action="yc-reset"]').click();
   await expect.poll(() => editorText(page)).not.toContain('// exported');
   await page.locator('input[type=file][aria-label="import state file"]').setInputFiles(file);
+  // the import opens the page anew (its Your code panel closed): wait for that before opening it
+  await expect(page.locator('button[data-action="your-code"]')).toHaveAttribute('aria-expanded', 'false');
   await openYourCode(page);
   await expect.poll(() => editorText(page)).toBe(mine);
   await expect(page.locator('.notice.info').last()).toContainText('runs only when you press Run or Check');
