@@ -1,11 +1,31 @@
 // Systems of linear equations (assignment 1.4.2), by Gaussian elimination with partial pivoting.
 export type SolveResult = { kind: 'unique'; solution: number[] } | { kind: 'none'; rank: number } | { kind: 'infinite'; rank: number };
 
+/** One column of the elimination (solveLinearSystem's `each`): [A | b] as it is after it. */
+export interface EliminationStep {
+  col: number;
+  /** The row the pivot is put in (the rank so far), or null when the column has no usable pivot. */
+  row: number | null;
+  /** The row it came from (the largest |entry| at or below the rank so far). */
+  from: number;
+  pivot: number;
+  /** Row r minus factors[r] × the pivot row; null for the pivot row (and for every row of a skipped column). */
+  factors: (number | null)[];
+  /** Entries at or below it count as zero (1e-12 × the largest |entry|). */
+  tol: number;
+  rows: readonly (readonly number[])[];
+}
+
 /**
  * Solves A x = b for square A (rows of coefficients). A singular system is told apart by ranks:
  * rank(A) < rank([A | b]) has no solution, rank(A) = rank([A | b]) < n has infinitely many.
+ * `each` sees every column of the elimination (the #/vectors step-through).
  */
-export function solveLinearSystem(a: readonly (readonly number[])[], b: readonly number[]): SolveResult {
+export function solveLinearSystem(
+  a: readonly (readonly number[])[],
+  b: readonly number[],
+  each?: (step: EliminationStep) => void,
+): SolveResult {
   const n = a.length;
   const m = a.map((row, i) => [...row, b[i]]);
   let scale = 0;
@@ -16,13 +36,22 @@ export function solveLinearSystem(a: readonly (readonly number[])[], b: readonly
   for (let c = 0; c < n && rank < n; c++) {
     let p = rank;
     for (let r = rank + 1; r < n; r++) if (Math.abs(m[r][c]) > Math.abs(m[p][c])) p = r;
-    if (Math.abs(m[p][c]) <= tol) continue;
+    if (Math.abs(m[p][c]) <= tol) {
+      each?.({ col: c, row: null, from: p, pivot: m[p][c], factors: m.map(() => null), tol, rows: m });
+      continue;
+    }
     [m[rank], m[p]] = [m[p], m[rank]];
+    const factors: (number | null)[] | null = each ? [] : null;
     for (let r = 0; r < n; r++) {
-      if (r === rank) continue;
+      if (r === rank) {
+        factors?.push(null);
+        continue;
+      }
       const f = m[r][c] / m[rank][c];
+      factors?.push(f);
       if (f !== 0) for (let j = c; j <= n; j++) m[r][j] -= f * m[rank][j];
     }
+    each?.({ col: c, row: rank, from: p, pivot: m[rank][c], factors: factors!, tol, rows: m });
     pivotCol.push(c);
     rank++;
   }
