@@ -3,7 +3,7 @@
 // singular, the inverse by Gauss–Jordan one pivot at a time (as mat.invert computes it: the same
 // pivots, the same operations in the same order, so the same bits) and t = inverse · T term by term.
 import * as mat from './mat.ts';
-import { barycentric, type BarycentricResult } from './barycentric.ts';
+import { barycentric, replaceRowByOne, type BarycentricResult } from './barycentric.ts';
 
 /** One pivot of Gauss–Jordan on [M | I], as mat.invert does it: [M | I] after it, as rows. */
 export interface GaussJordanPivot extends Omit<mat.PivotStep, 'm' | 'inv'> {
@@ -78,26 +78,10 @@ export function barycentricTrace(
   let solved = first;
   let usedRhs = rhs;
   if (!first.inverse) {
-    const big = Math.max(...Array.from(m, Math.abs));
-    const k = big > 0 ? 2 ** Math.round(Math.log2(big)) : 1;
-    const dets: number[] = [];
-    let best = -1,
-      row = 0,
-      used: Float64Array = m;
-    for (let r = 0; r < 3; r++) {
-      const cand = Float64Array.from(m);
-      cand[r * 3] = cand[r * 3 + 1] = cand[r * 3 + 2] = k;
-      const d = Math.abs(mat.determinant(cand));
-      dets.push(d);
-      if (d > best) {
-        best = d;
-        row = r;
-        used = cand;
-      }
-    }
-    usedRhs = rhs.slice();
-    usedRhs[row] = k;
-    replacement = { k, dets, row, matrix: rowsOf(used, 3), rhs: usedRhs };
+    const rep = replaceRowByOne(m, rhs);
+    usedRhs = rep.rhs;
+    replacement = { k: rep.k, dets: rep.dets, row: rep.row, matrix: rowsOf(rep.matrix, 3), rhs: usedRhs };
+    const used = rep.matrix;
     solved = invertTrace(used);
   }
   const inverse = solved.inverse!;

@@ -30,6 +30,41 @@ const TOO_SMALL = 'the coordinates are too small to compute with: the products o
 const fail = (reason: BarycentricFailure, error: string): BarycentricResult => ({ ok: false, reason, error });
 const allFinite = (v: ArrayLike<number>) => Array.prototype.every.call(v, Number.isFinite) as boolean;
 
+/**
+ * The assignment's fallback for a singular [A B C]: replace the problematic row by t1 + t2 + t3 = 1.
+ * The row to replace is the one whose replacement leaves the best-conditioned matrix (largest |det|;
+ * `dets` has each row's). The equation is written k t1 + k t2 + k t3 = k with k a power of two at
+ * the coordinates' scale (exact, the same equation), so a triangle 1e-50 across is not singular next
+ * to the 1s.
+ */
+export function replaceRowByOne(
+  m: mat.ReadonlyMat,
+  rhs: readonly number[],
+): { k: number; dets: number[]; row: number; matrix: Float64Array; rhs: number[] } {
+  const big = Math.max(...Array.from(m, Math.abs));
+  const k = big > 0 ? 2 ** Math.round(Math.log2(big)) : 1;
+  const dets: number[] = [];
+  let best = -1,
+    row = 0,
+    matrix = Float64Array.from(m);
+  for (let r = 0; r < 3; r++) {
+    const cand = Float64Array.from(m);
+    cand[r * 3] = k;
+    cand[r * 3 + 1] = k;
+    cand[r * 3 + 2] = k;
+    const d = Math.abs(mat.determinant(cand));
+    dets.push(d);
+    if (d > best) {
+      best = d;
+      row = r;
+      matrix = cand;
+    }
+  }
+  const out = rhs.slice();
+  out[row] = k;
+  return { k, dets, row, matrix, rhs: out };
+}
+
 export function barycentric(A: vec3.ReadonlyVec3, B: vec3.ReadonlyVec3, C: vec3.ReadonlyVec3, T: vec3.ReadonlyVec3): BarycentricResult {
   const e1 = vec3.subtract(vec3.create(), B, A);
   const e2 = vec3.subtract(vec3.create(), C, A);
@@ -53,27 +88,10 @@ export function barycentric(A: vec3.ReadonlyVec3, B: vec3.ReadonlyVec3, C: vec3.
   let used = m;
   let usedRhs = rhs;
   if (!inv) {
-    // The assignment's fallback: replace the problematic row by t1 + t2 + t3 = 1. The row to replace
-    // is the one whose replacement leaves the best-conditioned matrix (largest |det|).
-    // The equation is written k t1 + k t2 + k t3 = k with k a power of two at the coordinates'
-    // scale (exact, the same equation), so a triangle 1e-50 across is not singular next to the 1s.
-    const big = Math.max(...Array.from(m, Math.abs));
-    const k = big > 0 ? 2 ** Math.round(Math.log2(big)) : 1;
-    let best = -1;
-    for (let r = 0; r < 3; r++) {
-      const cand = Float64Array.from(m);
-      cand[r * 3] = k;
-      cand[r * 3 + 1] = k;
-      cand[r * 3 + 2] = k;
-      const d = Math.abs(mat.determinant(cand));
-      if (d > best) {
-        best = d;
-        replacedRow = r;
-        used = cand;
-      }
-    }
-    usedRhs = rhs.slice();
-    usedRhs[replacedRow!] = k;
+    const rep = replaceRowByOne(m, rhs);
+    replacedRow = rep.row;
+    used = rep.matrix;
+    usedRhs = rep.rhs;
     inv = mat.invert(mat.create(3), used);
     if (!inv) return fail('degenerate', 'the triangle is degenerate: no row replacement makes the system solvable');
   }
