@@ -23,9 +23,14 @@ export function escapeCount(cRe: number, cIm: number, z0Re: number, z0Im: number
   return k;
 }
 
+/** u0 + i·v0 of pixel (x0, y0) by formula (1), with the kernel's arithmetic (renderTile's du · x0 + u_min). */
+export function pixelPoint(v: FractalView, x0: number, y0: number): [number, number] {
+  return [((v.uMax - v.uMin) / v.width) * x0 + v.uMin, ((v.vMax - v.vMin) / v.height) * y0 + v.vMin];
+}
+
 /** k of pixel (x0, y0) by the procedure: formula (1), then escapeCount. */
 export function pixelCount(v: FractalView, x0: number, y0: number): number {
-  const u0 = ((v.uMax - v.uMin) / v.width) * x0 + v.uMin; // formula (1)
+  const u0 = ((v.uMax - v.uMin) / v.width) * x0 + v.uMin; // formula (1), as pixelPoint (no array per pixel: renderPlain is a bench's baseline)
   const v0 = ((v.vMax - v.vMin) / v.height) * y0 + v.vMin;
   return v.kind === 'mandelbrot' ? escapeCount(u0, v0, 0, 0, v.eps, v.m) : escapeCount(v.cRe, v.cIm, u0, v0, v.eps, v.m);
 }

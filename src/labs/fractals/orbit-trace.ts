@@ -7,6 +7,7 @@
 import type { FractalKind, FractalView } from '../../fractal/index.ts';
 import { pixelCenter, deepReference, type DeepView, type DeepReference } from '../../fractal/deep/index.ts';
 import { orbitArrays } from '../../fractal/orbit.ts';
+import { pixelPoint } from '../../fractal/escape.ts';
 
 export interface OrbitTrace {
   kind: FractalKind;
@@ -28,11 +29,6 @@ export interface OrbitTrace {
   im: Float64Array;
   /** Whether z_{k+1} is outside the eps circle (false: k = m and it stayed). */
   escaped: boolean;
-}
-
-/** u0 + i·v0 of pixel (x0, y0) by formula (1), with the kernel's arithmetic (renderTile, pixelCount). */
-export function pixelPoint(v: FractalView, x0: number, y0: number): [number, number] {
-  return [((v.uMax - v.uMin) / v.width) * x0 + v.uMin, ((v.vMax - v.vMin) / v.height) * y0 + v.vMin];
 }
 
 /** The orbit of pixel (x0, y0) of a float view: Mandelbrot c = u0 + i·v0, z_0 = 0; Julia z_0 = u0 + i·v0, c the view's. */
