@@ -1,5 +1,7 @@
 // Colour by k (8.3 step 5): a palette is m + 1 packed RGBA colours, entry k for the pixels of
-// count k; entry m is the set itself (the sequence did not escape within m iterations).
+// count k; entry m is the set itself (the sequence did not escape within m iterations). Up to
+// m = CYCLE a ramp is spread over 0 … m (figure 8.2's look); past it the ramp goes back and forth
+// every CYCLE counts, so that a large m (deep views) still shows bands instead of one colour.
 import { rgba } from '../raster/color.ts';
 
 export const PALETTES = ['assignment', 'grey', 'fire', 'bands', 'bw'] as const;
@@ -41,11 +43,26 @@ const FIRE: Stop[] = [
   [1, 255, 255, 200],
 ];
 
+/** Counts per sweep of a ramp once m is larger: k / m up to it, then back and forth over CYCLE counts. */
+export const CYCLE = 256;
+
+/**
+ * Where count k < m lies on a ramp: k / m, or past CYCLE a triangle wave between 0 and (CYCLE − 1) / CYCLE
+ * (the first CYCLE counts as at m = CYCLE, no jump between neighbours, never the ramp's end that is
+ * the set's colour in the grey ramp).
+ */
+function rampAt(k: number, m: number): number {
+  if (m <= CYCLE) return m > 0 ? k / m : 0;
+  const top = CYCLE - 1,
+    r = k % (2 * top);
+  return (r <= top ? r : 2 * top - r) / CYCLE;
+}
+
 /** m + 1 colours for counts 0 … m. */
 export function palette(name: PaletteName, m: number): Uint32Array {
   const out = new Uint32Array(m + 1);
   for (let k = 0; k <= m; k++) {
-    const t = m > 0 ? k / m : 0;
+    const t = rampAt(k, m);
     switch (name) {
       case 'assignment':
         out[k] = k === m ? rgba(0, 0, 0) : ramp(ASSIGNMENT, t);
