@@ -57,7 +57,9 @@ test('#/fractals: a click traces the pixel; Step and Back walk the orbit, drawn 
   await expect.poll(() => overlay(page, 'mandelbrot')).not.toBe(bare);
   // near the boundary: c = 2/480·134 − 1.5 + i·(2/480·322 − 1), k = 10
   await clickPixel(page, 'mandelbrot', 134, 322);
-  await expect(page.locator('#orbit-point')).toContainText('Traced: Mandelbrot pixel (134, 322): c = u0 + i·v0 = ');
+  await expect(page.locator('#orbit-point')).toContainText(
+    'Traced: Mandelbrot pixel (134, 322): c = u0 + i·v0 ≈ −0.94 + 0.34i by formula (1)',
+  );
   expect(await ks(page)).toEqual(['10', '10']);
   await expect(verdict(page)).toContainText('Verdict: escaped at k = 10: |z_11| = ');
   await expect(verdict(page)).toContainText('the image has the same k = 10 at this pixel');
@@ -169,7 +171,7 @@ test('#/fractals: Julia’s orbit of the pixel’s z_0, by click and by Enter on
   // pixel (100, 240): z_0 = 2/400·100 − 1 + i·(2.4/480·240 − 1.2) = −0.5 + 0i, c = 0.32 + 0.043i: k = 10
   await clickPixel(page, 'julia', 100, 240);
   await expect(page.locator('#orbit-point')).toContainText(
-    'Traced: Julia pixel (100, 240): z_0 = u0 + i·v0 = -0.5 + 0i by formula (1), c = 0.32 + 0.043i',
+    'Traced: Julia pixel (100, 240): z_0 = u0 + i·v0 = −0.5 + 0i by formula (1), c = 0.32 + 0.043i',
   );
   expect(await ks(page)).toEqual(['10', '10']);
   await expect(page.locator('#c-re')).toHaveValue('0.32'); // a click on Julia does not pick c

@@ -1,6 +1,7 @@
 // The words of lab 8's orbit step-through (orbit.ts) about the traced pixel, DOM-free: which point it
 // is, the verdict beside the image's k, and the notes on the eps circle, precision and clipping.
 import type { FractalKind, FractalView } from '../../fractal/index.ts';
+import { shortestInPixel } from '../../fractal/pick.ts';
 import { verdictText, type OrbitTrace } from './orbit-trace.ts';
 import { epsCircleWhere, toWindow, onView, DRAWN_POINTS } from './orbit-draw.ts';
 
@@ -8,13 +9,29 @@ export const NAMES: Record<FractalKind, string> = { mandelbrot: 'Mandelbrot', ju
 
 const cut = (s: string) => (s.length > 40 ? `${s.slice(0, 40)}…` : s);
 
+const signed = (x: number) => String(x).replace('-', '−');
+/** re + im·i as text: "0.32 + 0.043i", "−1.083 − 0.583i". */
+const complex = (re: number, im: number) => `${signed(re)} ${im < 0 || Object.is(im, -0) ? '−' : '+'} ${signed(Math.abs(im))}i`;
+
+/**
+ * The pixel's point u0 + i·v0 as a student would write it: the shortest decimals that formula (1)
+ * maps back to the pixel (as a pick gives), "=" when they are the double itself, else "≈" (the
+ * double's own digits, −0.26249999999999996, are formula (1)'s rounding, not the point).
+ */
+function pixelPointText(v: FractalView, t: OrbitTrace, p: readonly number[]): string {
+  const re = shortestInPixel(v.uMin, v.uMax, v.width, t.x0),
+    im = shortestInPixel(v.vMin, v.vMax, v.height, t.y0);
+  const same = re === p[0] && im === p[1];
+  return `u0 + i·v0 ${same ? '=' : '≈'} ${complex(re, im)} by formula (1)${same ? '' : ' (the shortest decimals in the pixel, as a pick gives)'}`;
+}
+
 /** The lines about trace `t` on the view `v`; `imageK` is the image's k at the pixel (null: still rendering). */
 export function describeTrace(t: OrbitTrace, v: FractalView, imageK: number | null): { point: string; verdict: string; note: string } {
   const where = t.exact
     ? `${t.kind === 'mandelbrot' ? 'c' : 'z_0'} = ${cut(t.exact.re)} + ${cut(t.exact.im)}i (exact, past float64)`
     : t.kind === 'mandelbrot'
-      ? `c = u0 + i·v0 = ${t.c[0]} + ${t.c[1]}i by formula (1), z_0 = 0`
-      : `z_0 = u0 + i·v0 = ${t.z0[0]} + ${t.z0[1]}i by formula (1), c = ${t.c[0]} + ${t.c[1]}i`;
+      ? `c = ${pixelPointText(v, t, t.c)}, z_0 = 0`
+      : `z_0 = ${pixelPointText(v, t, t.z0)}, c = ${complex(t.c[0], t.c[1])}`;
   const point = `Traced: ${NAMES[t.kind]} pixel (${t.x0}, ${t.y0}): ${where}; eps = ${t.eps}, m = ${t.m}.`;
   const image =
     imageK === null

@@ -166,8 +166,13 @@ describe('the table window, the link parameter and the overlay geometry', () => 
     const t = traceFloat(M, 134, 322);
     const d = describeTrace(t, M, 10);
     expect(d.point).toBe(
-      'Traced: Mandelbrot pixel (134, 322): c = u0 + i·v0 = -0.9416666666666667 + 0.34166666666666656i by formula (1), z_0 = 0; eps = 100, m = 16.',
+      'Traced: Mandelbrot pixel (134, 322): c = u0 + i·v0 ≈ −0.94 + 0.34i by formula (1) (the shortest decimals in the pixel, as a pick gives), z_0 = 0; eps = 100, m = 16.',
     );
+    // not the doubles' digits (−0.26249999999999996 + 0.3374999999999999i), nor "+ −"
+    expect(describeTrace(traceFloat(M, 297, 321), M, null).point).toContain('c = u0 + i·v0 ≈ −0.262 + 0.337i by formula (1)');
+    expect(describeTrace(traceFloat(M, 100, 100), M, null).point).toContain('c = u0 + i·v0 ≈ −1.083 − 0.583i by formula (1)');
+    const j = describeTrace(traceFloat(J, 100, 240), J, null).point; // z_0 = −0.5 exactly
+    expect(j).toContain('z_0 = u0 + i·v0 = −0.5 + 0i by formula (1), c = 0.32 + 0.043i;');
     expect(d.verdict).toMatch(/^Verdict: escaped at k = 10: \|z_11\| = [\d.]+ ≥ eps = 100; the image has the same k = 10 at this pixel\.$/);
     expect(d.note).toContain('The eps circle |z| = 100 lies outside the view (it encloses the whole view).');
     expect(d.note).toMatch(/ (\d+) of the 12 points lie outside the view/);
