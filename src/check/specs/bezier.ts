@@ -18,6 +18,20 @@ function point(fc: typeof import('fast-check')): Arbitrary<V3> {
   return fc.tuple(c, c, c);
 }
 
+/** Steps of t from 0.5: t = 0.5 + k / 2000 (k = −1000 … 1000), so a failing t shrinks to 0.5 or to a short decimal near it. */
+const T_STEPS = 1000;
+function tValue(fc: typeof import('fast-check')): Arbitrary<number> {
+  const steps = fc.integer({ min: -T_STEPS, max: T_STEPS }).map(
+    (k) => (T_STEPS + k) / (2 * T_STEPS),
+    (t) => {
+      const k = Math.round((t as number) * 2 * T_STEPS) - T_STEPS;
+      if (typeof t !== 'number' || (T_STEPS + k) / (2 * T_STEPS) !== t) throw new Error('not a step of t');
+      return k;
+    },
+  );
+  return fc.oneof({ arbitrary: fc.constantFrom(0.5, 0, 1), weight: 1 }, { arbitrary: steps, weight: 4 });
+}
+
 const size = (points: readonly V3[]) => Math.max(0, ...points.flat().map(Math.abs));
 
 const bezier: CheckSpec<BezierCase> = {
@@ -36,11 +50,7 @@ function bezier(points, t) {
 }
 `,
   style: 'value',
-  arbitrary: (fc) =>
-    fc.tuple(
-      fc.array(point(fc), { minLength: 2, maxLength: 9 }),
-      fc.oneof(fc.constantFrom(0, 1, 0.5), fc.double({ min: 0, max: 1, noNaN: true })),
-    ),
+  arbitrary: (fc) => fc.tuple(fc.array(point(fc), { minLength: 2, maxLength: 9 }), tValue(fc)),
   examples: [
     // a cubic as in Figure 1 of 6.2, at the assignment's steps of t (6.3)
     [

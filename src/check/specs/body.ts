@@ -44,11 +44,19 @@ export const CUBE_FACES: V3[] = [
   [1, 5, 7],
 ];
 
-/** Templates with coordinates ±1 (and 0), so that t + s·T is an integer body centred at t. */
+/**
+ * Templates with integer coordinates, so that t + s·T is an integer body: the tetrahedron and the
+ * octahedron have coordinates ±1 (and 0), centred at t; the cube is the assignment's, 0 and 1
+ * (its corner at t), so that the assignment's cube is a generated body and shrinks too. Fewest
+ * faces first: a failing body shrinks from the cube (12 faces) to the octahedron (8) and the
+ * tetrahedron (4) as long as those still fail.
+ */
 const octaFaces: V3[] = [];
 for (const a of [0, 1]) for (const b of [2, 3]) for (const c of [4, 5]) octaFaces.push((a + b + c) % 2 === 0 ? [a, b, c] : [a, c, b]);
+const TETRAHEDRON = 0,
+  OCTAHEDRON = 1,
+  CUBE = 2;
 const TEMPLATES: { vertices: V3[]; faces: V3[] }[] = [
-  { vertices: CUBE_VERTICES.map((v) => v.map((c) => 2 * c - 1) as V3), faces: CUBE_FACES },
   {
     vertices: [
       [-1, -1, -1],
@@ -74,6 +82,7 @@ const TEMPLATES: { vertices: V3[]; faces: V3[] }[] = [
     ],
     faces: octaFaces,
   },
+  { vertices: CUBE_VERTICES, faces: CUBE_FACES },
 ];
 
 type Raw = [number, V3, V3];
@@ -89,10 +98,12 @@ function unplace(vertices: V3[], faces: V3[]): Raw {
   const s = [0, 0, 0] as V3,
     t = [0, 0, 0] as V3;
   for (let a = 0; a < 3; a++) {
-    const hi = T.findIndex((v) => v[a] === 1),
-      lo = T.findIndex((v) => v[a] === -1);
-    s[a] = (vertices[hi][a] - vertices[lo][a]) / 2;
-    t[a] = (vertices[hi][a] + vertices[lo][a]) / 2;
+    const top = Math.max(...T.map((v) => v[a])),
+      bottom = Math.min(...T.map((v) => v[a]));
+    const hi = T.findIndex((v) => v[a] === top),
+      lo = T.findIndex((v) => v[a] === bottom);
+    s[a] = (vertices[hi][a] - vertices[lo][a]) / (top - bottom);
+    t[a] = vertices[lo][a] - s[a] * bottom;
   }
   const raw: Raw = [k, s, t];
   if (JSON.stringify(place(raw)[0]) !== JSON.stringify(vertices)) throw new Error('not a generated body');
@@ -144,8 +155,8 @@ const planes: CheckSpec<PlanesCase> = {
   arbitrary: (fc) => raw(fc).map(place, (v) => unplace(...(v as PlanesCase))),
   examples: [
     [CUBE_VERTICES, CUBE_FACES], // the assignment's cube
-    place([1, [2, 3, 4], [1, -2, 5]]),
-    place([2, [5, 1, 2], [-3, 0, 7]]),
+    place([TETRAHEDRON, [2, 3, 4], [1, -2, 5]]),
+    place([OCTAHEDRON, [5, 1, 2], [-3, 0, 7]]),
     [
       [
         [0, 0, 0],
@@ -221,14 +232,14 @@ const insideBody: CheckSpec<InsideCase> = {
       },
     ),
   examples: [
-    [...place([0, [2, 2, 2], [0, 0, 0]]), [1, 1, 1]],
-    [...place([0, [2, 2, 2], [0, 0, 0]]), [3, 0, 0]],
-    [...place([0, [2, 2, 2], [0, 0, 0]]), [2, 1, 0]], // on a face
-    [...place([0, [2, 2, 2], [0, 0, 0]]), [-2, -2, -2]], // a vertex
-    [...place([1, [3, 3, 3], [0, 0, 0]]), [0, 0, 0]],
-    [...place([1, [3, 3, 3], [0, 0, 0]]), [1, 1, 1]], // just outside the slanted face
-    [...place([2, [4, 4, 4], [1, 1, 1]]), [2, 2, 2]],
-    [...place([2, [4, 4, 4], [1, 1, 1]]), [3, 3, 3]],
+    [...place([CUBE, [4, 4, 4], [-2, -2, -2]]), [1, 1, 1]],
+    [...place([CUBE, [4, 4, 4], [-2, -2, -2]]), [3, 0, 0]],
+    [...place([CUBE, [4, 4, 4], [-2, -2, -2]]), [2, 1, 0]], // on a face
+    [...place([CUBE, [4, 4, 4], [-2, -2, -2]]), [-2, -2, -2]], // a vertex
+    [...place([TETRAHEDRON, [3, 3, 3], [0, 0, 0]]), [0, 0, 0]],
+    [...place([TETRAHEDRON, [3, 3, 3], [0, 0, 0]]), [1, 1, 1]], // just outside the slanted face
+    [...place([OCTAHEDRON, [4, 4, 4], [1, 1, 1]]), [2, 2, 2]],
+    [...place([OCTAHEDRON, [4, 4, 4], [1, 1, 1]]), [3, 3, 3]],
     [CUBE_VERTICES, CUBE_FACES, [0.5, 0.5, 0.5]], // the assignment's cube
     [CUBE_VERTICES, CUBE_FACES, [0.5, 0.5, 1.5]],
   ],

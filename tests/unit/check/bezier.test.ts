@@ -43,6 +43,15 @@ describe('bezier check', () => {
     expect(v.firstFailure!.why).toMatch(/degree n = 4/);
   });
 
+  it('shrinks t to a short decimal (0.5 where it fails there), not to 2.2e-5', async () => {
+    const v = await checkCode('bezier', bernstein('(i === 0 || i === n ? 1 : n)'), 300);
+    const [points, t] = v.firstFailure!.input as [number[][], number];
+    expect(t).toBe(0.5);
+    expect(points.flat().every((c) => Number.isInteger(c))).toBe(true);
+    const short = await checkCode('bezier', bernstein().replace('Math.pow(t, i)', '(t < 0.25 ? 1.01 : 1) * Math.pow(t, i)'), 300);
+    expect(String(short.firstFailure!.input[1])).toMatch(/^0\.\d{1,4}$/);
+  });
+
   it('fails a degree taken as the number of points, shrunk to a segment (two control points)', async () => {
     const wrong = bernstein().replace('var n = points.length - 1', 'var n = points.length').replace('i <= n', 'i < n');
     const v = await checkCode('bezier', wrong, 100);

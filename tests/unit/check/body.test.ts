@@ -60,6 +60,13 @@ describe('planes', () => {
     expect(v.firstFailure?.why).toMatch(/^face \d+ \[.*\] is \[.*\], expected \[.*\] \(or a positive multiple\)$/);
   });
 
+  it('shrinks a failing body to the fewest faces that still fail: a tetrahedron, not the 12-face cube', async () => {
+    const v = await check('planes', PLANES.replace('-x1 * A - y1 * B - z1 * C', '-x1 * A - y1 * B'));
+    const [vertices, faces] = v.firstFailure!.input as number[][][];
+    expect(faces).toHaveLength(4);
+    expect(vertices).toHaveLength(4);
+  });
+
   it('fails NaN and a missing face, saying what was wrong', async () => {
     const nan = await check('planes', 'function planes(v, f) { return f.map(() => [0, 0, NaN, 0]); }', 3);
     expect(nan.firstFailure?.why).toBe('returned NaN at [0][2]');
