@@ -1,7 +1,10 @@
 // Runs one check: the spec's examples, then generated cases (seeded), each through the sandbox;
-// the first failing case is shrunk with fast-check to the smallest input that still fails.
+// the first failing case is shrunk with fast-check to the smallest input that still fails. The one
+// procedure of the page and of `icg check`: it ends at the first case that runs out of time or
+// memory (each further one would cost the whole limit), at Stop, and at the whole check's time
+// limit, which also ends the case running then; a case so interrupted is not counted.
 import * as fc from 'fast-check';
-import type { CaseResult, Caller, CheckOptions, CheckSpec, Failure, Json, Outcome, Verdict } from './types.ts';
+import type { CallStyle, CaseResult, Caller, CheckOptions, CheckSpec, Failure, Json, Outcome, Stopped, Verdict } from './types.ts';
 
 export const DEFAULT_CASES = 300;
 export const DEFAULT_DEADLINE_MS = 60_000;
@@ -18,6 +21,8 @@ export function judgeOutcome<I extends Json[]>(spec: CheckSpec<I>, input: I, out
   switch (outcome.kind) {
     case 'timeout':
       return { ok: false, why: `ran out of time (more than ${outcome.ms} ms)`, got: { timeout: outcome.ms } };
+    case 'memory':
+      return { ok: false, why: `ran out of memory (more than ${outcome.mb} MB)`, got: { error: 'the code ran out of memory' } };
     case 'error': {
       const at = outcome.line === null ? '' : ` (line ${outcome.line})`;
       return { ok: false, why: `threw ${outcome.message}${at}`, got: { error: outcome.message + at } };
@@ -39,18 +44,28 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
   const cases = checkCases(spec, o.cases ?? DEFAULT_CASES, seed);
   const deadline = Date.now() + (o.deadlineMs ?? DEFAULT_DEADLINE_MS);
   const args = (input: I) => (spec.args ? spec.args(input) : input);
-  const judge = async (input: I) => judgeOutcome(spec, input, await caller.call(spec.style, args(input)));
+  /** The case's result, or why it was interrupted (then it is not counted). */
+  const judge = async (input: I): Promise<Judged | Interrupted> => {
+    const ran = await bounded(caller, spec.style, args(input), deadline, o.signal);
+    if ('interrupted' in ran) return ran;
+    const kind = ran.outcome.kind;
+    return { ...judgeOutcome(spec, input, ran.outcome), cap: kind === 'timeout' || kind === 'memory' ? kind : null };
+  };
 
   let passed = 0;
   let failed = 0;
-  let stopped: Verdict['stopped'] = null;
+  let stopped: Stopped | null = null;
   const notes = new Set<string>();
-  let first: { input: I; result: CaseResult } | null = null;
+  let first: { input: I; result: Judged } | null = null;
   for (const input of cases) {
     if (o.signal?.aborted) stopped = 'aborted';
-    else if (Date.now() > deadline) stopped = 'deadline';
+    else if (Date.now() >= deadline) stopped = 'time';
     if (stopped) break;
     const result = await judge(input);
+    if ('interrupted' in result) {
+      stopped = result.interrupted;
+      break;
+    }
     if (result.ok) {
       passed++;
       if (result.note) notes.add(result.note);
@@ -59,11 +74,15 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
       first ??= { input, result };
     }
     o.onProgress?.(passed + failed, cases.length);
+    if (result.cap) {
+      stopped = result.cap;
+      break;
+    }
   }
 
   let firstFailure: Failure | null = null;
   if (first) {
-    const shrunk = isTimeout(first.result) ? first : await shrink(spec, first, judge, deadline, seed, o.signal);
+    const shrunk = first.result.cap ? first : await shrink(spec, first, judge, deadline, seed, o.signal);
     firstFailure = {
       input: args(shrunk.input),
       case: shrunk.input,
@@ -83,11 +102,53 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
   };
 }
 
+type Interrupted = { interrupted: 'time' | 'aborted' };
+/** A case's result, and whether it was stopped at the sandbox's time or memory cap (known from the outcome, never from the answer). */
+type Judged = CaseResult & { cap: 'timeout' | 'memory' | null };
+
+/**
+ * One call, ended at the deadline: the caller's signal is aborted then (the CLI kills its child) and
+ * the answer is not waited for. A case Stop interrupted (the signal aborted by the time it answers)
+ * is reported as such, unless it ran out of time or memory (the page stops on a time-out itself).
+ */
+async function bounded(
+  caller: Caller,
+  style: CallStyle,
+  args: Json[],
+  deadline: number,
+  signal?: AbortSignal,
+): Promise<{ outcome: Outcome } | Interrupted> {
+  const ac = new AbortController();
+  const onAbort = () => ac.abort();
+  signal?.addEventListener('abort', onAbort, { once: true });
+  let pastDeadline = false; // what answers after the deadline is not used, even an answer to the abort itself
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const expired = new Promise<'time'>((resolve) => {
+    timer = setTimeout(
+      () => {
+        pastDeadline = true;
+        resolve('time');
+        ac.abort();
+      },
+      Math.max(0, deadline - Date.now()),
+    );
+  });
+  try {
+    const r = await Promise.race([caller.call(style, args, ac.signal), expired]);
+    if (r === 'time' || pastDeadline) return { interrupted: 'time' };
+    if (r.kind !== 'timeout' && r.kind !== 'memory' && signal?.aborted) return { interrupted: 'aborted' };
+    return { outcome: r };
+  } finally {
+    clearTimeout(timer);
+    signal?.removeEventListener('abort', onAbort);
+  }
+}
+
 /** The smallest failing case fast-check finds from `first` (a time-out is not shrunk: each try would cost the whole limit). */
 async function shrink<I extends Json[]>(
   spec: CheckSpec<I>,
-  first: { input: I; result: CaseResult },
-  judge: (input: I) => Promise<CaseResult>,
+  first: { input: I; result: Judged },
+  judge: (input: I) => Promise<Judged | Interrupted>,
   deadline: number,
   seed: number,
   signal?: AbortSignal,
@@ -96,7 +157,7 @@ async function shrink<I extends Json[]>(
   const property = fc.asyncProperty(spec.arbitrary(fc), async (input) => {
     if (signal?.aborted) return true;
     const result = await judge(input);
-    if (isTimeout(result)) return true; // not a way to shrink: a smaller case must fail by itself
+    if ('interrupted' in result || result.cap) return true; // not a way to shrink: a smaller case must fail by itself
     if (!result.ok) last = { input, result };
     return result.ok;
   });
@@ -110,5 +171,3 @@ async function shrink<I extends Json[]>(
   });
   return last;
 }
-
-const isTimeout = (r: CaseResult) => !!r.got && typeof r.got === 'object' && 'timeout' in r.got;

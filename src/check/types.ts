@@ -1,6 +1,6 @@
 // The contract of "Your code, checked": a student's function held against ours. DOM-free, so the
-// same checks run on the page (the student's code in a Web Worker) and in `icg check` (in a
-// worker_thread with a fresh vm context).
+// same checks run on the page (the student's code in a Web Worker) and in `icg check` (in a child
+// process with a fresh vm context).
 import type { Arbitrary } from 'fast-check';
 
 /** A value that crosses the sandbox's wall: JSON, plus the markers `plain()` writes for what JSON cannot hold. */
@@ -35,12 +35,14 @@ export type CallStyle = 'value' | 'pixels';
  * that JSON cannot hold come as { nonFinite: 'NaN' | 'Infinity' | '-Infinity' }, undefined as
  * { undefined: true }, a function as { function: true }, typed arrays as arrays. `pixels` holds the
  * setPixel calls in order, each [x, y] passed through `plain()` (the spec checks they are integers).
+ * 'timeout' and 'memory' come from the sandbox's keeper (the case was stopped at its time or memory cap).
  */
 export type Outcome =
   | { kind: 'value'; value: Json }
   | { kind: 'pixels'; pixels: Json[] }
   | { kind: 'error'; message: string; line: number | null }
   | { kind: 'timeout'; ms: number }
+  | { kind: 'memory'; mb: number }
   | { kind: 'output'; limit: number };
 
 /** The verdict on one case. `got` is what `icg check --json` prints as "got" for it. */
@@ -79,9 +81,12 @@ export interface CheckSpec<I extends Json[] = Json[]> {
   judge(input: I, outcome: Outcome & { kind: 'value' | 'pixels' }): CaseResult;
 }
 
-/** Runs the student's function on one case; the sandbox behind it enforces the time and output limits. */
+/**
+ * Runs the student's function on one case; the sandbox behind it enforces the time and output limits.
+ * When `signal` aborts (the whole check's time is up) the case is ended at once: its answer is not used.
+ */
 export interface Caller {
-  call(style: CallStyle, args: Json[]): Promise<Outcome>;
+  call(style: CallStyle, args: Json[], signal?: AbortSignal): Promise<Outcome>;
 }
 
 export interface CheckOptions {
@@ -89,11 +94,13 @@ export interface CheckOptions {
   cases?: number;
   /** The seed of the generated cases (default 1): the same seed, the same cases. */
   seed?: number;
-  /** The whole check's time limit in ms (default 60 000); past it the verdict says it ran out of time. */
+  /** The whole check's time limit in ms (default 60 000), the case running at its end included: that case is stopped and not counted. */
   deadlineMs?: number;
   signal?: AbortSignal;
   onProgress?(done: number, total: number): void;
 }
+
+export type Stopped = 'timeout' | 'memory' | 'time' | 'aborted';
 
 export interface Failure {
   /** The (shrunk) case, as the spec's arguments (what the student's function got). */
@@ -105,7 +112,7 @@ export interface Failure {
   why: string;
 }
 
-/** The verdict of a check; `icg check --json` prints it without `why` and `stopped` (see src/cli/commands/check.ts). */
+/** The verdict of a check; `icg check --json` prints it without `why`, and `stopped` only when set (see src/cli/commands/check.ts). */
 export interface Verdict {
   function: FunctionName;
   cases: number;
@@ -114,6 +121,11 @@ export interface Verdict {
   /** The accepted alternative answers the student's code gave (the tie convention…), or null. */
   note: string | null;
   firstFailure: Failure | null;
-  /** Why the check stopped before running every case ('deadline', 'aborted'), or null. */
-  stopped: 'deadline' | 'aborted' | null;
+  /**
+   * Why the check ended before running every case, or null: 'timeout' or 'memory' (a case ran out of
+   * time or memory: it is the failure, and each further case would cost the whole limit), 'time' (the
+   * whole check's time limit; the case it interrupted is not counted), 'aborted' (Stop on the page;
+   * likewise). Cases not run are not counted in `cases`.
+   */
+  stopped: Stopped | null;
 }

@@ -50,7 +50,7 @@ export function verdictView(
   if (fTimedOut && f) say = `Out of time: ${callText(spec, f.input)} did not answer in time, so the check stopped there.`;
   else if (how.timedOut) say = `${v.passed} of ${v.cases} cases passed; then a case ran out of time, so the check stopped there.`;
   else if (how.stoppedByUser) say = `Stopped: ${v.passed} of ${v.cases} cases passed before you stopped the check.`;
-  else if (v.stopped === 'deadline') say = `Out of time: the check's time limit ran out after ${v.cases} cases (${v.passed} passed).`;
+  else if (v.stopped === 'time') say = `Out of time: the check's time limit ran out after ${v.cases} cases (${v.passed} passed).`;
   else if (!f) say = `${v.passed} of ${v.cases} cases passed.`;
   else say = `${v.passed} of ${v.cases} cases passed; ${v.failed} failed.`;
   head.textContent = say;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import type { CheckSpec } from '../../../src/check/types.ts';
+import type { Caller, CheckSpec, Outcome } from '../../../src/check/types.ts';
 import { checkCases, runCheck } from '../../../src/check/runner.ts';
 import { vmCaller } from '../../check-utils.ts';
 
@@ -37,7 +37,7 @@ describe('runCheck', () => {
     const thrown = await runCheck(add, vmCaller('function add(a, b) {\n  throw new Error("not yet");\n}', 'add'), { cases: 5 });
     expect(thrown.firstFailure?.got).toEqual({ error: 'Error: not yet (line 2)' });
     const endless = await runCheck(add, vmCaller('function add(a, b) { for (;;) {} }', 'add', 50), { cases: 3 });
-    expect(endless).toMatchObject({ failed: 3, firstFailure: { input: [1, 2], got: { timeout: 50 } } });
+    expect(endless).toMatchObject({ failed: 1, firstFailure: { input: [1, 2], got: { timeout: 50 } } });
   });
 
   it('gives the same cases for the same seed and other cases for another', () => {
@@ -45,4 +45,75 @@ describe('runCheck', () => {
     expect(checkCases(add, 30, 7)).not.toEqual(checkCases(add, 30, 8));
     expect(checkCases(add, 30, 7)[0]).toEqual([1, 2]);
   });
+});
+
+describe('runCheck: where a check stops', () => {
+  /** A caller that answers add's cases rightly, except as `special` says for the n-th call (from 1). */
+  const callerWith = (special: (n: number, signal?: AbortSignal) => Promise<Outcome> | null) => {
+    let n = 0;
+    const seen: (AbortSignal | undefined)[] = [];
+    const caller: Caller = {
+      call(_style, args, signal) {
+        seen.push(signal);
+        const s = special(++n, signal);
+        return s ?? Promise.resolve({ kind: 'value', value: (args[0] as number) + (args[1] as number) });
+      },
+    };
+    return { caller, seen, calls: () => n };
+  };
+
+  it('ends at the first case that runs out of time: that case failed, the cases after it not run nor counted', async () => {
+    const endless = await runCheck(add, vmCaller('function add(a, b) { for (;;) {} }', 'add', 50), { cases: 20 });
+    expect(endless).toMatchObject({
+      cases: 1,
+      passed: 0,
+      failed: 1,
+      stopped: 'timeout',
+      firstFailure: { input: [1, 2], got: { timeout: 50 } },
+    });
+    const late = callerWith((n) => (n === 4 ? Promise.resolve({ kind: 'timeout', ms: 50 }) : null));
+    const v = await runCheck(add, late.caller, { cases: 20 });
+    expect(v).toMatchObject({ cases: 4, passed: 3, failed: 1, stopped: 'timeout', firstFailure: { got: { timeout: 50 } } });
+    expect(late.calls()).toBe(4); // not shrunk: each try would cost the whole limit
+  });
+
+  it('ends at the first case that runs out of memory, which fails with "the code ran out of memory"', async () => {
+    const bomb = callerWith((n) => (n === 2 ? Promise.resolve({ kind: 'memory', mb: 512 }) : null));
+    const v = await runCheck(add, bomb.caller, { cases: 20 });
+    expect(v).toMatchObject({ cases: 2, passed: 1, failed: 1, stopped: 'memory' });
+    expect(v.firstFailure).toMatchObject({ got: { error: 'the code ran out of memory' }, why: 'ran out of memory (more than 512 MB)' });
+    expect(bomb.calls()).toBe(2);
+  });
+
+  it('a case interrupted by Stop is not counted: 10 passed, then Stop, reads 10 of 10, none failed', async () => {
+    const ac = new AbortController();
+    const stop = callerWith((n) => {
+      if (n !== 11) return null;
+      ac.abort(); // the user's Stop while case 11 runs: the sandbox answers "stopped"
+      return Promise.resolve({ kind: 'error', message: 'stopped', line: null });
+    });
+    const v = await runCheck(add, stop.caller, { cases: 20, signal: ac.signal });
+    expect(v).toMatchObject({ cases: 10, passed: 10, failed: 0, firstFailure: null, stopped: 'aborted' });
+  });
+
+  it(
+    'the whole check’s time limit stops the case running when it expires (its signal aborted), not counted',
+    { timeout: 10_000 },
+    async () => {
+      // The third case never answers unless its signal is aborted: without the limit the check would hang.
+      const hang = callerWith((n, signal) =>
+        n === 3
+          ? new Promise<Outcome>((resolve) =>
+              signal?.addEventListener('abort', () => resolve({ kind: 'error', message: 'stopped', line: null })),
+            )
+          : null,
+      );
+      const v = await runCheck(add, hang.caller, { cases: 20, deadlineMs: 300 });
+      expect(v).toMatchObject({ cases: 2, passed: 2, failed: 0, firstFailure: null, stopped: 'time' });
+      expect(hang.seen[2]?.aborted).toBe(true);
+      // A caller that ignores the signal does not hold the check either.
+      const deaf = callerWith((n) => (n === 2 ? new Promise<Outcome>(() => {}) : null));
+      expect(await runCheck(add, deaf.caller, { cases: 20, deadlineMs: 300 })).toMatchObject({ cases: 1, passed: 1, stopped: 'time' });
+    },
+  );
 });
