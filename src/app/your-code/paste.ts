@@ -4,7 +4,8 @@ import { h } from '../../ui/dom.ts';
 import type { Outcome } from '../../check/types.ts';
 import type { CodeHooks } from './types.ts';
 
-export function pastePart(paste: NonNullable<CodeHooks['paste']>, compare: (o: Outcome) => void): HTMLElement {
+/** `refused` is told when the pasted text cannot be read (the panel takes the last verdict away). */
+export function pastePart(paste: NonNullable<CodeHooks['paste']>, compare: (o: Outcome) => void, refused?: () => void): HTMLElement {
   const area = h('textarea', {
     class: 'yc-paste-text mono',
     rows: 6,
@@ -18,6 +19,7 @@ export function pastePart(paste: NonNullable<CodeHooks['paste']>, compare: (o: O
     problem.hidden = !('error' in r);
     if ('error' in r) {
       problem.textContent = `Cannot read the output: ${r.error}`;
+      refused?.();
       return;
     }
     compare(r);
