@@ -73,15 +73,25 @@ export function verdictView(
   return { el, say };
 }
 
+/** How many entries of a long list the JSON text shows (the pictures and counts use them all). */
+export const LISTED = 200;
+
 function rawPair(expected: Json, got: Json): HTMLElement {
   const clip = (v: Json) => {
     const s = JSON.stringify(v);
     return s.length > 4000 ? s.slice(0, 4000) + '…' : s;
   };
-  return h(
-    'div',
-    { class: 'yc-raw-pair' },
-    h('div', {}, h('strong', { text: 'expected' }), h('pre', { class: 'mono', text: clip(expected) })),
-    h('div', {}, h('strong', { text: 'got' }), h('pre', { class: 'mono', text: clip(got) })),
-  );
+  /** A list as text: its first LISTED entries, and a title that says so ("got, the first 200 of 251"). */
+  const part = (title: string, v: Json) => {
+    const long = Array.isArray(v) && v.length > LISTED;
+    const end = long ? v[v.length - 1] : null; // a check's got ends with { tooLong: n } past its first 200
+    const n = end && typeof end === 'object' && !Array.isArray(end) && typeof end.tooLong === 'number' ? end.tooLong : long ? v.length : 0;
+    return h(
+      'div',
+      {},
+      h('strong', { text: long ? `${title}, the first ${LISTED} of ${n}` : title }),
+      h('pre', { class: 'mono', text: clip(long ? v.slice(0, LISTED) : v) }),
+    );
+  };
+  return h('div', { class: 'yc-raw-pair' }, part('expected', expected), part('got', got));
 }
