@@ -1,8 +1,9 @@
 // From the scene to the projection plane: points to the eye system (A_o = A_s T, formula 5.1),
 // clipping against a near plane z_o = near > 0 in the eye system BEFORE the division, and the
 // perspective division of formula 5.9, x_p = x_o H / z_o, y_p = y_o H / z_o.
-// Nothing at or behind the eye (z_o ≤ 0) is divided: projectPoint gives null for it, and the
-// clippers cut segments and polygons at z_o = near so what remains is strictly in front.
+// Nothing at or behind the eye (z_o ≤ 0), nor in its plane but for rounding, is divided:
+// projectPoint gives null for it, and the clippers cut segments and polygons at z_o = near so what
+// remains is strictly in front.
 // Whether a point is at or behind the eye is decided from its depth computed from P − O (toEyeAt),
 // so a point exactly at the eye has z_o = 0 exactly and not the rounding left by [x y z 1] T.
 
@@ -47,11 +48,40 @@ export function transformVertices(vertices: ArrayLike<number>, T: ArrayLike<numb
   return o;
 }
 
-/** Formula 5.9 for an eye-system point: [x_p, y_p], or null at or behind the eye (z_o ≤ 0). */
+/**
+ * Below this share of its distance from the eye, a point's depth z_o counts as 0: the point is in
+ * the eye's plane (z_o = 0 through O), where 5.9 is undefined. Rounding leaves a depth of a few
+ * 1e-16 |P − O| for a point exactly in that plane, which 5.9 would turn into x_p of 1e16 H.
+ */
+export const EYE_PLANE = 1e-12;
+
+/**
+ * Formula 5.9 for an eye-system point: [x_p, y_p], or null at or behind the eye or in its plane
+ * (z_o ≤ EYE_PLANE |P − O|). x_o / z_o is then below 1 / EYE_PLANE, so only a huge H overflows.
+ */
 export function projectPoint(eyePoint: ArrayLike<number>, H: number): [number, number] | null {
-  const z = eyePoint[2];
-  if (!(z > 0)) return null;
-  return [(eyePoint[0] * H) / z + 0, (eyePoint[1] * H) / z + 0];
+  const x = eyePoint[0],
+    y = eyePoint[1],
+    z = eyePoint[2];
+  if (!inFront(x, y, z)) return null;
+  return [(x / z) * H + 0, (y / z) * H + 0]; // formula 5.9 in its own order, x_o / z_o · H
+}
+
+/** z_o > EYE_PLANE |P − O|; when |P − O| overflowed, z_o > 0 (5.9 then overflows too, for the caller to refuse). */
+function inFront(x: number, y: number, z: number): boolean {
+  const r = Math.hypot(x, y, z);
+  return z > EYE_PLANE * r || (r === Infinity && z > 0);
+}
+
+/** Why projectPoint gives null for an eye-system point, or null when it gives a point. */
+export function notProjected(eyePoint: ArrayLike<number>): 'at the eye' | "in the eye's plane" | 'behind the eye' | null {
+  const x = eyePoint[0],
+    y = eyePoint[1],
+    z = eyePoint[2];
+  if (inFront(x, y, z)) return null;
+  const r = Math.hypot(x, y, z);
+  if (r === 0) return 'at the eye';
+  return z < -EYE_PLANE * r || r === Infinity ? 'behind the eye' : "in the eye's plane";
 }
 
 /**

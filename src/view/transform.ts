@@ -5,12 +5,17 @@
 // The eye system is left-handed: x right, y up, z along the view, from O towards G. T equals
 // gl-matrix's lookAt(O, G, up = (0, 0, 1)) with its z column negated.
 //
-// Eye straight above or below the gaze (x_g1 = y_g1 = 0): α of formula 5.3 is undefined. We take
-// α = 0 (cos α = 1, sin α = 0), i.e. T2 = I. Then β = 180° (eye above) or 0 (eye below); looking
-// down, the scene's +x axis points up on the screen and +y to the left; looking up, −x points up.
-// It is the limit of the general case as the eye approaches the vertical from the −x side, rather
-// than an error. gl-matrix's lookAt(O, G, (0, 0, 1)) has no answer there (up ∥ view direction):
+// Eye straight above or below the gaze (x_g1 = y_g1 = 0 exactly): α of formula 5.3 is undefined. We
+// take α = 0 (cos α = 1, sin α = 0), i.e. T2 = I. Then β = 180° (eye above) or 0 (eye below);
+// looking down, the scene's +x axis points up on the screen and +y to the left; looking up, −x
+// points up. It is the limit of the general case as the eye approaches the vertical from the −x
+// side, rather than an error. Anywhere else, however close to the vertical, α is the assignment's:
+// snapping a near-vertical eye to α = 0 would turn the picture over as it crosses the threshold.
+// gl-matrix's lookAt(O, G, (0, 0, 1)) has no answer on the vertical (up ∥ view direction):
 // viewUp(T) gives the up vector that makes lookAt agree with T for every eye, vertical ones included.
+//
+// α and β depend on the direction of G − O only, so they are computed from G − O scaled by a power
+// of two (exact) into the middle of the doubles: eye and gaze may be 1e-300 apart, or 1e300.
 
 export type Vec3In = ArrayLike<number>;
 
@@ -24,7 +29,7 @@ export type ViewResult =
       T5: Float64Array;
       T: Float64Array;
       H: number;
-      /** The eye is straight above or below the gaze (x_g1 = y_g1 = 0): α of 5.3 is undefined and taken as 0. */
+      /** The eye is exactly above or below the gaze (x_g1 = y_g1 = 0): α of 5.3 is undefined and taken as 0. */
       vertical: boolean;
     }
   | { ok: false; error: string };
@@ -43,8 +48,13 @@ function mul(a: Float64Array, b: Float64Array): Float64Array {
   return o;
 }
 
-/** Relative size below which O and G count as the same point. */
-const SAME_POINT = 1e-12;
+/** A vector times a power of two that brings its largest component near 1: the same direction, exactly. */
+function unitScale(x: number, y: number, z: number): [number, number, number] {
+  const e = Math.floor(Math.log2(Math.max(Math.abs(x), Math.abs(y), Math.abs(z)))); // −1074 … 1023
+  const k1 = 2 ** -Math.trunc(e / 2),
+    k2 = 2 ** (Math.trunc(e / 2) - e); // 2^−e in two factors that are doubles (2^1074 is not)
+  return [x * k1 * k2, y * k1 * k2, z * k1 * k2];
+}
 
 /** T1..T5 and T = T1 T2 T3 T4 T5 (formulas 5.2 to 5.6) for eye O and gaze G; H = |O − G| (5.8). */
 export function viewTransform(eye: Vec3In, gaze: Vec3In): ViewResult {
@@ -52,21 +62,21 @@ export function viewTransform(eye: Vec3In, gaze: Vec3In): ViewResult {
   const [xg, yg, zg] = [gaze[0], gaze[1], gaze[2]];
   for (const c of [xo, yo, zo, xg, yg, zg])
     if (!Number.isFinite(c)) return { ok: false, error: 'the eye and the gaze need finite coordinates' };
+  if (xo === xg && yo === yg && zo === zg)
+    return { ok: false, error: 'the eye and the gaze are the same point: there is no view direction' };
   // formula 5.2
   const T1 = rows([1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [-xo, -yo, -zo, 1]);
-  const xg1 = xg - xo,
-    yg1 = yg - yo,
-    zg1 = zg - zo;
-  const H = Math.hypot(xg1, yg1, zg1); // formula 5.8
-  const scale = Math.max(1, Math.abs(xo), Math.abs(yo), Math.abs(zo), Math.abs(xg), Math.abs(yg), Math.abs(zg));
-  if (H <= SAME_POINT * scale) return { ok: false, error: 'the eye and the gaze are the same point: there is no view direction' };
-  // formula 5.3; α = 0 when the eye is straight above or below the gaze
+  const H = Math.hypot(xg - xo, yg - yo, zg - zo); // formula 5.8
+  if (!(1 / H < Infinity))
+    return { ok: false, error: `the eye and the gaze are too close together (H = ${H}): 1/H of P (formula 5.10) overflows` };
+  const [xg1, yg1, zg1] = unitScale(xg - xo, yg - yo, zg - zo); // the direction of G1 = G T1
+  // formula 5.3; α = 0 only when the eye is exactly above or below the gaze (α undefined there)
   const r1 = Math.hypot(xg1, yg1);
-  const straight = r1 <= SAME_POINT * scale;
+  const straight = r1 === 0;
   const sinA = straight ? 0 : yg1 / r1,
     cosA = straight ? 1 : xg1 / r1;
   const T2 = rows([cosA, -sinA, 0, 0], [sinA, cosA, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]);
-  const xg2 = straight ? 0 : r1,
+  const xg2 = r1,
     zg2 = zg1;
   // formula 5.4
   const r2 = Math.hypot(xg2, zg2);

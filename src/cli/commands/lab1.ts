@@ -2,7 +2,7 @@
 import { assignment1 } from '../../math/assignment1.ts';
 import { solveThreeEquations } from '../../math/solve.ts';
 import { barycentric } from '../../math/barycentric.ts';
-import { formatNumber, tidy } from '../../math/common.ts';
+import { formatNumber } from '../../math/common.ts';
 import { parseArgs, numbers, toJson, InputError } from '../args.ts';
 import type { Command } from '../command.ts';
 
@@ -44,7 +44,7 @@ export const solveCommand: Command = {
     const r = solveThreeEquations(k);
     if (r.kind === 'none') throw new InputError('the system is singular and has no solution');
     if (r.kind === 'infinite') throw new InputError('the system is singular and has infinitely many solutions');
-    const x = r.solution.map(tidy);
+    const x = r.solution; // unrounded in the JSON; formatNumber rounds the plain line for reading
     io.out(flags.has('json') ? toJson({ solution: x }) : `[x y z] = [${x.map((v) => formatNumber(v, 10)).join(' ')}]`);
   },
 };
@@ -58,7 +58,7 @@ export const barycentricCommand: Command = {
     const P = [0, 1, 2, 3].map((i) => k.slice(i * 3, i * 3 + 3));
     const r = barycentric(P[0], P[1], P[2], P[3]);
     if (!r.ok) throw new InputError(r.error);
-    const t = r.t.map(tidy);
+    const t = r.t; // unrounded in the JSON, as solve's
     if (flags.has('json')) io.out(toJson({ t, inPlane: r.inPlane, inside: r.inside }));
     else
       io.out(

@@ -7,9 +7,9 @@ import { parseScene, looksLikeScene } from '../../formats/scene.ts';
 import { isBodyName, loadBundledBody, BODY_NAMES } from '../../geometry/bodies.ts';
 import { yUpToZUp } from '../../geometry/up-axis.ts';
 import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
-import { projectScenePoints } from '../../view/project.ts';
+import { projectScenePoints, notProjected, toEyeAt } from '../../view/project.ts';
 import { viewStages } from '../../view/stages.ts';
-import { formatNumber, tidy } from '../../math/common.ts';
+import { formatNumber } from '../../math/common.ts';
 import { parseArgs, tuple, pointList, toJson, InputError, UsageError } from '../args.ts';
 import { shownName } from '../io.ts';
 import { readTextFile, upFlag } from '../shared.ts';
@@ -80,12 +80,22 @@ export const projectCommand: Command = {
       throw new InputError(
         'the coordinates of --eye / --gaze are too large to compute T and H (formulas 5.2–5.8 overflow); keep them within about ±1e150',
       );
-    const raw = projectScenePoints(points, v.T, v.H, eye);
+    const at = eye;
+    const raw = projectScenePoints(points, v.T, v.H, at);
     const far = raw.findIndex((q) => q !== null && !(Number.isFinite(q[0]) && Number.isFinite(q[1])));
     if (far >= 0) throw new InputError(`point ${far + 1} (${points[far].join(', ')}) is too large to project: formula 5.9 overflows`);
-    const projected = raw.map((q) => (q ? [tidy(q[0]), tidy(q[1])] : null));
-    const T = matrixRows(v.T).map((r) => r.map(tidy)),
-      P = matrixRows(perspective(v.H)).map((r) => r.map(tidy));
+    // the JSON carries the doubles as they are (JSON.stringify writes the shortest text that reads
+    // back to the same double); the plain output rounds for reading (formatNumber)
+    const projected = raw.map((q) => (q ? [q[0] + 0, q[1] + 0] : null));
+    const T = matrixRows(v.T).map((r) => r.map((x) => x + 0)),
+      P = matrixRows(perspective(v.H)).map((r) => r.map((x) => x + 0));
+    const o = [0, 0, 0];
+    const why = (i: number) => {
+      toEyeAt(o, v.T, at, points[i][0], points[i][1], points[i][2]);
+      return notProjected(o) ?? 'behind the eye';
+    };
+    const row = (q: readonly number[] | null, i: number) =>
+      `  ${String(i + 1).padStart(6)}: ${q ? q.map((x) => formatNumber(x, 8)).join(' ') : why(i)}`;
     const mat = (name: string, m: number[][]) => [
       `${name} =`,
       ...m.map((r) => '  [' + r.map((x) => formatNumber(x, 8).padStart(12)).join(' ') + ' ]'),
@@ -93,7 +103,11 @@ export const projectCommand: Command = {
     if (flags.has('steps')) {
       // each stage the previous times its matrix; the last is the eye coordinates, then P's (5.9, as above)
       const stages = [
-        ...viewStages(points, v).map((s) => ({ name: s.name, matrix: matrixRows(s.matrix).map((r) => r.map(tidy)), points: s.points })),
+        ...viewStages(points, v).map((s) => ({
+          name: s.name,
+          matrix: matrixRows(s.matrix).map((r) => r.map((x) => x + 0)),
+          points: s.points,
+        })),
         { name: 'P', matrix: P, points: projected },
       ];
       if (flags.has('json')) {
@@ -108,10 +122,7 @@ export const projectCommand: Command = {
           ...mat(s.name, s.matrix),
           s.name === 'P' ? 'projected (x_p, y_p):' : `after ${s.name === 'T1' ? 'T1' : 'T1 … ' + s.name}:`,
         );
-        for (let i = 0; i < shown; i++) {
-          const q = s.points[i];
-          lines.push(`  ${String(i + 1).padStart(6)}: ${q ? q.map((x) => formatNumber(x, 8)).join(' ') : 'behind the eye'}`);
-        }
+        for (let i = 0; i < shown; i++) lines.push(row(s.points[i], i));
       }
       io.out(lines.join('\n'));
       return;
@@ -120,14 +131,6 @@ export const projectCommand: Command = {
       io.out(toJson({ T, P, H: v.H, projected }));
       return;
     }
-    io.out(
-      [
-        ...mat('T', T),
-        ...mat('P', P),
-        `H = ${formatNumber(v.H, 10)}`,
-        'projected (x_p, y_p):',
-        ...projected.map((q, i) => `  ${String(i + 1).padStart(6)}: ${q ? q.map((x) => formatNumber(x, 8)).join(' ') : 'behind the eye'}`),
-      ].join('\n'),
-    );
+    io.out([...mat('T', T), ...mat('P', P), `H = ${formatNumber(v.H, 10)}`, 'projected (x_p, y_p):', ...projected.map(row)].join('\n'));
   },
 };

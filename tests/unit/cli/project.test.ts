@@ -41,7 +41,9 @@ describe('icg project', () => {
     for (const eye of ['3,-2,1.5', '0.698,-1.682,0.708', '-4.79,-1.354,3.048']) {
       const r = await runCli(['project', '--eye', eye, '--gaze', '0,0,0', '--points', `${eye} 0,0,0`, '--json']);
       expect(r.code, r.err).toBe(0);
-      expect(JSON.parse(r.out).projected).toEqual([null, [0, 0]]);
+      const [atEye, gaze] = JSON.parse(r.out).projected;
+      expect(atEye).toBeNull();
+      expectClose(gaze, [0, 0], 1e-15); // the gaze, with the rounding of T (the JSON is unrounded)
     }
   });
   it('a scene file gives the eye, the gaze and the points', async () => {

@@ -35,7 +35,7 @@ describe('icg project --steps', () => {
     const r = await ok([...args, '--steps']);
     for (const n of ['T1', 'T2', 'T3', 'T4', 'T5', 'P']) expect(r.out).toMatch(new RegExp(`^${n} =$`, 'm'));
     expect(r.out).toMatch(/after T1 … T5:/);
-    expect(r.out).toMatch(/behind the eye/);
+    expect(r.out).toMatch(/4: at the eye/); // point 4 is the eye itself
     const many = Array.from({ length: 30 }, (_, i) => `${i},1,0`).join(' ');
     const m = await ok(['project', '--eye', '3,4,1', '--gaze', '0,0,0', '--points', many, '--steps']);
     expect(m.out).toMatch(/30 points, the first 20 listed/);
