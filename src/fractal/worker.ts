@@ -28,7 +28,7 @@ scope.onmessage = (e) => {
     const t0 = performance.now();
     const ref = deepReference(req.view);
     const res: ReferenceResult = { type: 'reference', job: req.job, ref, ms: performance.now() - t0 };
-    scope.postMessage(res, [ref.orbit.buffer]);
+    scope.postMessage(res, ref.diff ? [ref.orbit.buffer, ref.excess.buffer, ref.diff.buffer] : [ref.orbit.buffer, ref.excess.buffer]);
     return;
   }
   const res = handleRequest(req);

@@ -17,7 +17,7 @@
 // delta is back in the double range (about 2^-800), where the plain double loop takes over.
 import type { Tile } from '../escape.ts';
 import { rowStartOf } from '../../raster/framebuffer.ts';
-import { ldexp } from './floatexp.ts';
+import { ldexp, exponentOf } from './floatexp.ts';
 import type { DeepReference } from './reference.ts';
 
 /** A deep view reduced to what the per-pixel loop needs (view.ts builds it). */
@@ -35,17 +35,33 @@ export interface PreparedDeep {
   extended: boolean;
 }
 
-/** Below this exponent of the width the extended-exponent path is used (2^-960 ≈ 1e-289). */
+/** Below this exponent of the deltas the extended-exponent path is used (2^-960 ≈ 1e-289). */
 export const EXTENDED_BELOW_EXP = -960;
 const RESCALE = 2 ** 100;
 const TO_DOUBLE_EXP = -800; // δ·2^S with S + 100 above this: plain doubles from there on
+/** A step whose result is this small in units of 2^S lost its terms (they cancelled, or δ² did not fit 2^S): it is redone with exponents. */
+const SHRUNK = 2 ** -60;
+/** |z|² within this relative distance of eps² is decided from the reference's exact |Z_n|² − eps² and the delta. */
+const BAND = 2 ** -40;
+
+/**
+ * Whether |Z + δ| ≥ eps, δ = (dr, di)·2^S, from e = |Z|² − eps² (exact but for one rounding):
+ * |Z + δ|² − eps² = e + 2 Re(conj(Z) δ) + |δ|², whose terms are all small where the doubles of
+ * |Z + δ|² cannot tell (Z on the eps circle, δ tiny), so its sign is right where theirs is noise.
+ */
+export function escapesExactly(e: number, Zr: number, Zi: number, dr: number, di: number, S: number): boolean {
+  return ldexp(e, -S) + 2 * (Zr * dr + Zi * di) + (dr * dr + di * di) * ldexp(1, S) >= 0;
+}
 
 /**
  * The plain double loop from state (n, k, δ); returns the procedure's k. Exported for tests.
- * orbit holds Z_0 … Z_last; dc is δc (0 for Julia).
+ * orbit holds Z_0 … Z_last, diff Z_n − Z_0 (the orbit itself when Z_0 = 0), excess |Z_n|² − eps²;
+ * dc is δc (0 for Julia).
  */
 export function iterateDouble(
   orbit: Float64Array,
+  diff: Float64Array,
+  excess: Float64Array,
   last: number,
   n: number,
   k: number,
@@ -56,8 +72,8 @@ export function iterateDouble(
   T: number,
   m: number,
 ): number {
-  const z0r = orbit[0],
-    z0i = orbit[1];
+  const lo = T * (1 - BAND),
+    hi = T * (1 + BAND);
   for (;;) {
     const Zr = orbit[2 * n],
       Zi = orbit[2 * n + 1];
@@ -67,13 +83,16 @@ export function iterateDouble(
     di = tr * di + ti * dr + ci;
     dr = nr;
     n++;
-    const zr = orbit[2 * n] + dr,
-      zi = orbit[2 * n + 1] + di; // z_{k+1}
+    const Yr = orbit[2 * n],
+      Yi = orbit[2 * n + 1];
+    const zr = Yr + dr,
+      zi = Yi + di; // z_{k+1}
     const r2 = zr * zr + zi * zi;
-    if (!(r2 < T)) return k; // |z_{k+1}| ≥ eps: the procedure stops with this k
+    // |z_{k+1}| ≥ eps: the procedure stops with this k (near eps², decided exactly)
+    if (!(r2 < lo) && (!(r2 < hi) || escapesExactly(excess[n], Yr, Yi, dr, di, 0))) return k;
     if (++k >= m) return m;
-    const er = zr - z0r,
-      ei = zi - z0i;
+    const er = diff[2 * n] + dr,
+      ei = diff[2 * n + 1] + di; // z − Z_0, from the exact Z_n − Z_0
     if (n >= last || er * er + ei * ei < dr * dr + di * di) {
       dr = er; // rebase: δ = z − Z_0, index 0
       di = ei;
@@ -82,12 +101,41 @@ export function iterateDouble(
   }
 }
 
+/** The result of stepExact: δ' = (r, i)·2^S. */
+const X = { r: 0, i: 0, S: 0 };
+
+/**
+ * δ' = 2Zδ + δ² + δc with each term at its own exponent (δ = d·2^S, δc = c·2^Sc), the result
+ * normalised into X: for a step whose terms cancelled, or Z ≈ 0 where δ² alone is left and
+ * d²·2^S underflows (Julia around z0 = 0).
+ */
+function stepExact(Zr: number, Zi: number, dr: number, di: number, S: number, cr: number, ci: number, Sc: number): void {
+  const lr = 2 * (Zr * dr - Zi * di),
+    li = 2 * (Zr * di + Zi * dr); // units 2^S
+  const sr = dr * dr - di * di,
+    si = 2 * dr * di; // units 2^(2S)
+  let E = -Infinity;
+  if (lr !== 0 || li !== 0) E = Math.max(E, S + exponentOf(Math.max(Math.abs(lr), Math.abs(li))));
+  if (sr !== 0 || si !== 0) E = Math.max(E, 2 * S + exponentOf(Math.max(Math.abs(sr), Math.abs(si))));
+  if (cr !== 0 || ci !== 0) E = Math.max(E, Sc + exponentOf(Math.max(Math.abs(cr), Math.abs(ci))));
+  if (E === -Infinity) {
+    X.r = X.i = 0;
+    X.S = S;
+    return;
+  }
+  X.r = ldexp(lr, S - E) + ldexp(sr, 2 * S - E) + ldexp(cr, Sc - E);
+  X.i = ldexp(li, S - E) + ldexp(si, 2 * S - E) + ldexp(ci, Sc - E);
+  X.S = E;
+}
+
 /**
  * The extended-exponent loop: δ = (dr, di) · 2^S, δc = (cr, ci) · 2^Sc. Runs while the delta is
  * below the double range, then hands over to iterateDouble. Returns the procedure's k.
  */
 export function iterateExtended(
   orbit: Float64Array,
+  diff: Float64Array,
+  excess: Float64Array,
   last: number,
   dr: number,
   di: number,
@@ -98,34 +146,45 @@ export function iterateExtended(
   T: number,
   m: number,
 ): number {
-  const z0r = orbit[0],
-    z0i = orbit[1];
+  const lo = T * (1 - BAND),
+    hi = T * (1 + BAND);
+  const noC = cr === 0 && ci === 0;
   let n = 0,
     k = 0;
-  let s = ldexp(1, S), // 2^S (0 when below the doubles: δ² is then negligible beside 2Zδ and δc)
-    q = ldexp(1, Sc - S); // 2^(Sc − S) ≤ 1
+  let s = ldexp(1, S), // 2^S (0 when below the doubles: δ² is then negligible beside 2Zδ and δc, else stepExact)
+    q = noC ? 0 : ldexp(1, Sc - S); // 2^(Sc − S)
   for (;;) {
     const Zr = orbit[2 * n],
       Zi = orbit[2 * n + 1];
     const tr = 2 * Zr + dr * s,
       ti = 2 * Zi + di * s;
-    const nr = tr * dr - ti * di + cr * q;
-    di = tr * di + ti * dr + ci * q;
-    dr = nr;
+    const nr = tr * dr - ti * di + cr * q,
+      ni = tr * di + ti * dr + ci * q;
+    if (Math.abs(nr) + Math.abs(ni) < SHRUNK) {
+      stepExact(Zr, Zi, dr, di, S, cr, ci, Sc);
+      dr = X.r;
+      di = X.i;
+      S = X.S;
+      s = ldexp(1, S);
+      q = noC ? 0 : ldexp(1, Sc - S);
+    } else {
+      dr = nr;
+      di = ni;
+    }
     n++;
-    const Zr1 = orbit[2 * n],
-      Zi1 = orbit[2 * n + 1];
-    const zr = Zr1 + dr * s,
-      zi = Zi1 + di * s;
+    const Yr = orbit[2 * n],
+      Yi = orbit[2 * n + 1];
+    const zr = Yr + dr * s,
+      zi = Yi + di * s;
     const r2 = zr * zr + zi * zi;
-    if (!(r2 < T)) return k;
+    if (!(r2 < lo) && (!(r2 < hi) || escapesExactly(excess[n], Yr, Yi, dr, di, S))) return k;
     if (++k >= m) return m;
-    // rebasing: |z − Z_0| < |δ| can hold only when z − Z_0 is itself tiny; compare in units of 2^S
-    const er = Zr1 - z0r,
-      ei = Zi1 - z0i;
+    // rebasing: |z − Z_0| < |δ| can hold only when Z_n − Z_0 is itself tiny; compare in units of 2^S
+    const er = diff[2 * n],
+      ei = diff[2 * n + 1];
     if (n >= last) {
       if (Math.abs(er) > 2 ** -500 || Math.abs(ei) > 2 ** -500)
-        return iterateDouble(orbit, last, 0, k, er + dr * s, ei + di * s, ldexp(cr, Sc), ldexp(ci, Sc), T, m);
+        return iterateDouble(orbit, diff, excess, last, 0, k, er + dr * s, ei + di * s, ldexp(cr, Sc), ldexp(ci, Sc), T, m);
       dr += ldexp(er, -S);
       di += ldexp(ei, -S);
       n = 0;
@@ -142,9 +201,10 @@ export function iterateExtended(
       dr /= RESCALE;
       di /= RESCALE;
       S += 100;
-      if (S > TO_DOUBLE_EXP) return iterateDouble(orbit, last, n, k, ldexp(dr, S), ldexp(di, S), ldexp(cr, Sc), ldexp(ci, Sc), T, m);
+      if (S > TO_DOUBLE_EXP)
+        return iterateDouble(orbit, diff, excess, last, n, k, ldexp(dr, S), ldexp(di, S), ldexp(cr, Sc), ldexp(ci, Sc), T, m);
       s = ldexp(1, S);
-      q = ldexp(1, Sc - S);
+      q = noC ? 0 : ldexp(1, Sc - S);
     }
   }
 }
@@ -156,7 +216,8 @@ export function iterateExtended(
  * so its offset from the centre is W·(2x0 − x_max)/(2x_max), W·(2y0 − y_max)/(2x_max).
  */
 export function perturbTile(p: PreparedDeep, ref: DeepReference, tile: Tile, out: Uint32Array): Uint32Array {
-  const { orbit } = ref;
+  const { orbit, excess } = ref;
+  const diff = ref.diff ?? orbit;
   const last = ref.length - 1;
   const { T, m, xMax, yMax, wM, wE, mandel } = p;
   const { x: tx, y: ty, w, h } = tile;
@@ -169,11 +230,15 @@ export function perturbTile(p: PreparedDeep, ref: DeepReference, tile: Tile, out
       const fu = wM * ((2 * (tx + i) - xMax) * inv);
       let k: number;
       if (p.extended) {
-        k = mandel ? iterateExtended(orbit, last, 0, 0, wE, fu, fv, wE, T, m) : iterateExtended(orbit, last, fu, fv, wE, 0, 0, wE, T, m);
+        k = mandel
+          ? iterateExtended(orbit, diff, excess, last, 0, 0, wE, fu, fv, wE, T, m)
+          : iterateExtended(orbit, diff, excess, last, fu, fv, wE, 0, 0, wE, T, m);
       } else {
         const du = ldexp(fu, wE),
           dv = ldexp(fv, wE);
-        k = mandel ? iterateDouble(orbit, last, 0, 0, 0, 0, du, dv, T, m) : iterateDouble(orbit, last, 0, 0, du, dv, 0, 0, T, m);
+        k = mandel
+          ? iterateDouble(orbit, diff, excess, last, 0, 0, 0, 0, du, dv, T, m)
+          : iterateDouble(orbit, diff, excess, last, 0, 0, du, dv, 0, 0, T, m);
       }
       out[row + i] = k;
     }

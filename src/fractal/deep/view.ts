@@ -117,19 +117,29 @@ function check(v: DeepView): Parsed {
 /**
  * Fractional bits of the reference's fixed point for this view: −log2(pixel step) + 64. For Julia
  * with the centre z0 near 0 the pixels' first differences are about 2|z0|·step + step² (the square
- * of the offsets), which must be resolved too: −log2 of that instead, up to twice the bits.
+ * of the offsets), which must be resolved too: −log2 of that instead, up to twice the bits. And at
+ * least the digits the centre (and Julia's c) were given with, plus 64: the reference is the orbit
+ * of that exact point, whose count can depend on every digit (a repelling point's orbit leaves it
+ * after as many steps as it has digits), and the pixels' offsets are taken from it.
  */
 export function deepBits(v: DeepView): number {
   const p = parse(v);
   return bitsOf(v, p);
 }
 
+/** Bits that hold a decimal's digits after the point (0 for an integer). */
+const placesBits = (d: Decimal): number => (d.exp < 0 ? Math.ceil(-d.exp * LOG2_10) : 0);
+
 function bitsOf(v: DeepView, p: Parsed): number {
-  const bits = precisionBits(p.w, v.pixelsX);
-  if (v.kind !== 'julia') return bits;
-  const step = log2Abs(p.w) - Math.log2(v.pixelsX);
-  const z0 = Math.max(log2Abs(p.re), log2Abs(p.im)) + 1; // log2 of about 2|z0|
-  return bits + Math.ceil(Math.max(0, -Math.max(z0, step)));
+  let bits = precisionBits(p.w, v.pixelsX);
+  const julia = v.kind === 'julia';
+  if (julia) {
+    const step = log2Abs(p.w) - Math.log2(v.pixelsX);
+    const z0 = Math.max(log2Abs(p.re), log2Abs(p.im)) + 1; // log2 of about 2|z0|
+    bits += Math.ceil(Math.max(0, -Math.max(z0, step)));
+  }
+  const given = Math.max(placesBits(p.re), placesBits(p.im), julia ? Math.max(placesBits(p.cRe), placesBits(p.cIm)) : 0);
+  return Math.max(bits, given + 64);
 }
 
 /**
@@ -190,15 +200,18 @@ function rationalToNumber([n, d, e]: [bigint, bigint, number]): number {
   return Number(e >= 0 ? formatRational(n * pow10(e), d, 30) : formatRational(n, d * pow10(-e), -e + 30));
 }
 
-/** The reference orbit of the view: from its centre, m steps or until it escapes (reference.ts). */
-export function deepReference(v: DeepView): DeepReference {
+/**
+ * The reference orbit of the view: from its centre, m steps or until it is well past the escape
+ * radius (reference.ts); `progress(n, m)` every few hundred steps (long orbits at great depths).
+ */
+export function deepReference(v: DeepView, progress?: (n: number, m: number) => void): DeepReference {
   const p = check(v);
   const bits = bitsOf(v, p);
   const re = toFixed(p.re, bits),
     im = toFixed(p.im, bits);
   return v.kind === 'mandelbrot'
-    ? referenceOrbit(0n, 0n, re, im, bits, v.m, v.eps)
-    : referenceOrbit(re, im, toFixed(p.cRe, bits), toFixed(p.cIm, bits), bits, v.m, v.eps);
+    ? referenceOrbit(0n, 0n, re, im, bits, v.m, v.eps, progress)
+    : referenceOrbit(re, im, toFixed(p.cRe, bits), toFixed(p.cIm, bits), bits, v.m, v.eps, progress);
 }
 
 /** What the per-pixel loop needs (parsed once per tile call; cheap beside the tile). */
@@ -223,8 +236,14 @@ export function prepareDeep(v: DeepView): PreparedDeep {
     yMax: v.pixelsY,
     wM: fe.m,
     wE: fe.e,
-    extended: fe.e < EXTENDED_BELOW_EXP,
+    extended: fe.e < EXTENDED_BELOW_EXP || (v.kind === 'julia' && firstDeltaLog2(p, fe.e) < EXTENDED_BELOW_EXP),
   };
+}
+
+/** log2 of a Julia pixel's first delta, about 2|z0|·W + W² (W = 2^wE): around z0 = 0 the square of the offsets. */
+function firstDeltaLog2(p: Parsed, wE: number): number {
+  const z0 = Math.max(log2Abs(p.re), log2Abs(p.im)) + 1;
+  return Math.max(z0 + wE, 2 * wE);
 }
 
 /**
