@@ -1,6 +1,6 @@
 // An OBJ text into a Body with the limits the 3D pages accept (no DOM: runs in the page and in
 // obj-worker.ts). The limits keep a page responsive on a 2-core machine: reading is done off the
-// main thread above WORKER_ABOVE_CHARS, and drawing a wireframe of MAX_OBJ_FACES triangles while
+// main thread (the pages read every file in a Web Worker), and drawing a wireframe of MAX_OBJ_FACES triangles while
 // orbiting still takes well under a second a frame.
 import { parseObj } from './obj.ts';
 import { createBody, type Body } from '../geometry/body.ts';
@@ -9,7 +9,7 @@ import { createBody, type Body } from '../geometry/body.ts';
 export const MAX_PAGE_OBJ_BYTES = 64 * 1024 * 1024;
 /** Most triangles (after fans are split) a page accepts. */
 export const MAX_OBJ_FACES = 1_500_000;
-/** Texts longer than this are parsed in a Web Worker, with a Cancel button. */
+/** Texts longer than this show their reading notice with a Cancel button at once (every text is read in a Web Worker). */
 export const WORKER_ABOVE_CHARS = 1024 * 1024;
 
 export type ObjBuild = { ok: true; body: Body; warnings: string[] } | { ok: false; line: number; error: string };

@@ -43,9 +43,11 @@ export function createBody(mesh: Mesh, name = 'body'): Body {
   return build(name, vertices, faces);
 }
 
-function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
-  const vertexCount = vertices.length / 3,
-    faceCount = faces.length / 3;
+type Box = Pick<Body, 'min' | 'max' | 'centre' | 'size'>;
+
+/** The bounding box, centre and size of section 7.2 from the minimax coordinates. */
+function boxOf(vertices: Float64Array): Box {
+  const vertexCount = vertices.length / 3;
   const min: [number, number, number] = [Infinity, Infinity, Infinity];
   const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < vertexCount; i++)
@@ -61,7 +63,22 @@ function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
   // section 7.2: size and centre from the minimax coordinates
   const size: [number, number, number] = [max[0] - min[0], max[1] - min[1], max[2] - min[2]];
   const centre: [number, number, number] = [mid(min[0], max[0]), mid(min[1], max[1]), mid(min[2], max[2])];
+  return { min, max, centre, size };
+}
 
+/** A, B, C, D of every face (step 2 of 4.10) and how many faces are degenerate. */
+function planesOf(vertices: Float64Array, faces: Uint32Array): { planes: Float64Array; degenerateFaces: number } {
+  const faceCount = faces.length / 3;
+  const planes = new Float64Array(faceCount * 4);
+  let degenerateFaces = 0;
+  for (let f = 0; f < faceCount; f++) if (!facePlane(vertices, faces, f, planes, f * 4)) degenerateFaces++;
+  return { planes, degenerateFaces };
+}
+
+function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
+  const vertexCount = vertices.length / 3,
+    faceCount = faces.length / 3;
+  const { min, max, centre, size } = boxOf(vertices);
   const { edges, faceEdges, consistent, closed } = buildEdges(faces, vertexCount);
 
   // Orientation: the signed volume (sum of v0 · (v1 × v2) / 6, about the centre) is positive when
@@ -82,10 +99,7 @@ function build(name: string, vertices: Float64Array, faces: Uint32Array): Body {
     flipped = true;
   }
 
-  const planes = new Float64Array(faceCount * 4);
-  let degenerateFaces = 0;
-  for (let f = 0; f < faceCount; f++) if (!facePlane(vertices, faces, f, planes, f * 4)) degenerateFaces++;
-
+  const { planes, degenerateFaces } = planesOf(vertices, faces);
   const convex =
     closed &&
     consistent &&
@@ -196,7 +210,8 @@ export function tripleProductAbout(v: ArrayLike<number>, a: number, b: number, d
 
 /**
  * Section 7.2: translate by −centre and scale by 2 / max(size), so the body fits [−1, 1]
- * (centred; the largest side spans exactly [−1, 1]). A new body; the input is unchanged.
+ * (centred; the largest side spans exactly [−1, 1]). A new body sharing the input's faces and
+ * edges (as withUpAxis does); the input is unchanged.
  */
 export function normalizeBody(body: Body): Body {
   const s = Math.max(body.size[0], body.size[1], body.size[2]);
@@ -218,7 +233,8 @@ export function normalizeBody(body: Body): Body {
     const half = Math.max(...[0, 1, 2].map((a) => body.max[a] / 2 - body.min[a] / 2)); // s / 2
     for (let i = 0; i < v.length; i++) v[i] = (src[i] / 2 - c[i % 3] / 2) / (half / 2); // (x − c) · 2 / s
   }
-  const out = build(body.name, v, Uint32Array.from(body.faces));
-  out.flipped = out.flipped || body.flipped;
-  return out;
+  // a similarity keeps the surface (edges, winding, closedness; convexity, judged relative to the
+  // size): only what depends on the coordinates is computed again, no edge is recounted
+  const box = boxOf(v);
+  return { ...body, vertices: v, ...box, ...planesOf(v, body.faces), volume: signedVolume(v, body.faces, box.centre) };
 }

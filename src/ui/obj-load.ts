@@ -1,6 +1,8 @@
-// Reading a user's OBJ text on a page: small files at once, large ones in a Web Worker while the
-// page shows "reading … [Cancel]" (the tab never freezes; Cancel or leaving the page stops the
-// worker). Resolves the Body, a line-numbered error, or 'cancelled'.
+// Reading a user's OBJ text on a page: always in a Web Worker (even a course model of a few hundred
+// kB stalls the page's thread for a second on a busy machine), so the tab never freezes; a file
+// above WORKER_ABOVE_CHARS shows "reading … [Cancel]" at once, a smaller one only if it is still
+// being read after NOTICE_AFTER_MS. Cancel or leaving the page stops the worker. Resolves the Body,
+// a line-numbered error, or 'cancelled'. Only where there is no Worker (Node) is it read here.
 import { h, button } from './dom.ts';
 import { buildObjBody, WORKER_ABOVE_CHARS, type ObjBuild } from '../formats/obj-build.ts';
 
@@ -13,10 +15,12 @@ export interface ObjLoadOptions {
   busy(el: HTMLElement | null): void;
 }
 
-const mb = (n: number) => `${(n / 1048576).toFixed(1)} MB`;
+const mb = (n: number) => (n >= 1048576 ? `${(n / 1048576).toFixed(1)} MB` : `${Math.ceil(n / 1024)} kB`);
+/** A small file's reading notice waits this long (most are read by then: no notice flashes by). */
+export const NOTICE_AFTER_MS = 400;
 
 export function loadObjBody(name: string, text: string, opts: ObjLoadOptions): Promise<ObjLoad> {
-  if (text.length <= WORKER_ABOVE_CHARS || typeof Worker === 'undefined') return Promise.resolve(buildObjBody(name, text));
+  if (typeof Worker === 'undefined') return Promise.resolve(buildObjBody(name, text));
   return new Promise<ObjLoad>((resolve) => {
     let w: Worker;
     try {
@@ -26,37 +30,46 @@ export function loadObjBody(name: string, text: string, opts: ObjLoadOptions): P
       return;
     }
     const t0 = performance.now();
-    const elapsed = h('span', { class: 'muted', text: '' });
-    let done = false;
+    let done = false,
+      shown = false,
+      timer: ReturnType<typeof setInterval> | undefined;
     const finish = (r: ObjLoad) => {
       if (done) return;
       done = true;
+      clearTimeout(later);
       clearInterval(timer);
       w.terminate();
       opts.signal.removeEventListener('abort', cancel);
-      opts.busy(null);
+      if (shown) opts.busy(null);
       resolve(r);
     };
     const cancel = () => finish({ ok: false, cancelled: true });
-    const timer = setInterval(() => {
-      elapsed.textContent = ` ${((performance.now() - t0) / 1000).toFixed(0)} s`;
-    }, 500);
+    const notice = () => {
+      if (done) return;
+      shown = true;
+      const elapsed = h('span', { class: 'muted', text: '' });
+      timer = setInterval(() => {
+        elapsed.textContent = ` ${((performance.now() - t0) / 1000).toFixed(0)} s`;
+      }, 500);
+      opts.busy(
+        h(
+          'div',
+          { class: 'notice info obj-busy', role: 'status' },
+          `Reading ${name} (${mb(text.length)}) in the background…`,
+          elapsed,
+          ' ',
+          button('Cancel', cancel, { class: 'small', 'data-action': 'cancel-obj' }),
+        ),
+      );
+    };
+    const later = text.length > WORKER_ABOVE_CHARS ? undefined : setTimeout(notice, NOTICE_AFTER_MS);
     opts.signal.addEventListener('abort', cancel);
     w.onmessage = (e: MessageEvent<ObjBuild>) => finish(e.data);
     w.onerror = (e) => {
       e.preventDefault();
       finish({ ok: false, line: 0, error: 'the background reader failed' });
     };
-    opts.busy(
-      h(
-        'div',
-        { class: 'notice info obj-busy', role: 'status' },
-        `Reading ${name} (${mb(text.length)}) in the background…`,
-        elapsed,
-        ' ',
-        button('Cancel', cancel, { class: 'small', 'data-action': 'cancel-obj' }),
-      ),
-    );
+    if (later === undefined) notice();
     w.postMessage({ name, text });
   });
 }
