@@ -14,14 +14,20 @@
 // - Time: vm's `timeout` stops a synchronous runaway case (and its microtasks: the context runs them
 //   itself); a watchdog on this side (the limit + WATCHDOG_MS) kills a child that does not answer
 //   (Atomics.wait, …) and the next case starts a fresh one, with the code loaded again. Either way
-//   the outcome is a time-out.
-// - Memory: the child's heap is capped (--max-old-space-size). A worker_thread with resourceLimits
-//   was tried first: one large allocation near its limit (new Array(1e7).fill(1.5) in a loop) is a
-//   fatal V8 error that ends the whole process, the CLI with it. A child that runs out of memory
-//   dies alone and the case fails with "the code ran out of memory".
+//   the outcome is a time-out. Loading has its own limit (LOAD_LIMIT_MS, as the page's), so a short
+//   --timeout does not fail the top level. An aborted call (the whole check's time is up) kills the
+//   child at once.
+// - Memory: the child's heap is capped (--max-old-space-size) and its whole resident memory too
+//   (./check-memory.ts: buffers live outside the heap). A worker_thread with resourceLimits was tried
+//   first: one large allocation near its limit (new Array(1e7).fill(1.5) in a loop) is a fatal V8
+//   error that ends the whole process, the CLI with it. A child that runs out of memory dies alone
+//   and the case's outcome is 'memory'; so is a failed buffer allocation, and a case stopped at its
+//   time limit while its memory grew by more than GROWTH_MB (a bomb meets the time limit first).
 import { spawn, type ChildProcess } from 'node:child_process';
 import { OUTPUT_LIMIT, SANDBOX_PROGRAM } from '../check/sandbox-program.ts';
 import type { Caller, CallStyle, Json, Outcome } from '../check/types.ts';
+import { CHILD_SOURCE } from './check-child.ts';
+import { MEMORY_MB, watchMemory } from './check-memory.ts';
 
 /** The time the child has on top of the case's limit to answer before it is killed. */
 export const WATCHDOG_MS = 500;
@@ -29,6 +35,8 @@ export const WATCHDOG_MS = 500;
 export const STARTUP_MS = 15_000;
 /** The child's heap (MB): a memory bomb dies well before it troubles the machine. */
 export const HEAP_MB = 256;
+/** The time the code's top level has to load (ms), whatever the case's limit (the page's LOAD_LIMIT_MS). */
+export const LOAD_LIMIT_MS = 10_000;
 
 /** What loading the student's code gave: ok, or the message (and line) of what went wrong. */
 export type LoadResult = { ok: true } | { ok: false; message: string; line: number | null };
@@ -38,68 +46,24 @@ export interface SandboxCaller extends Caller {
   dispose(): Promise<void>;
 }
 
-// The child's program: plain CommonJS (node -e), so it needs no TypeScript loader. Every answer to
-// this side is a string made inside the context, or a flag set here.
-const CHILD_SOURCE = String.raw`
-'use strict';
-const vm = require('node:vm');
-let program = null;
-// A promise the student's code rejects and leaves must not end the child; its reason is not touched.
-process.on('unhandledRejection', () => {});
-// The CLI gone (killed, crashed): nothing is left to answer.
-process.on('disconnect', () => process.exit(0));
-let ctx = null;
-let denied = null;
-function deny() { throw denied(); }
-function run(src, timeout) {
-  const script = new vm.Script(src, { filename: 'icg-sandbox.js', importModuleDynamically: deny });
-  const r = script.runInContext(ctx, timeout > 0 ? { timeout } : {});
-  return typeof r === 'string' ? r : null;
-}
-function fresh() {
-  ctx = vm.createContext(Object.create(null), { microtaskMode: 'afterEvaluate', codeGeneration: { strings: true, wasm: false } });
-  run(program, 0);
-  // An error of the context's own realm, for import(): its constructor leads nowhere outside. Made
-  // with the context's TypeError as it is now, before the student's code could replace it.
-  const make = '(function (E) { return function () { return new E("import() is not available in the check"); }; })(TypeError)';
-  denied = vm.runInContext(make, ctx);
-}
-// Calls __icg inside the context; whatever the student's code throws is caught there, so only
-// vm's time-out reaches this side.
-const guarded = (expr, failure) =>
-  '(function () { try { return ' + expr + '; } catch (e) { return ' + JSON.stringify(failure) + '; } })()';
-process.on('message', (m) => {
-  if (m.type === 'program') {
-    program = String(m.program);
-    return;
-  }
-  let json = null;
-  let timedOut = false;
-  try {
-    if (m.type === 'load') {
-      fresh();
-      const expr = '__icg.load(' + JSON.stringify(m.code) + ', ' + JSON.stringify(m.name) + ')';
-      json = run(guarded(expr, JSON.stringify({ ok: false, message: 'the code could not be loaded', line: null })), m.timeout);
-    } else {
-      const expr = '__icg.call(' + JSON.stringify(m.style) + ', ' + JSON.stringify(m.args) + ', ' + Number(m.limit) + ')';
-      json = run(guarded(expr, JSON.stringify({ kind: 'error', message: 'the answer could not be read', line: null })), m.timeout);
-    }
-  } catch {
-    // Only vm's time-out gets past the guard (its error is made in the context: it is not touched).
-    timedOut = true;
-  }
-  process.send({ id: m.id, json, timedOut });
-});
-`;
-
 interface Reply {
   id: number;
   json: string | null;
   timedOut: boolean;
 }
 
-/** How a request ended: the child's reply, its death (out of memory, …) or the watchdog. */
-type Ending = { reply: Reply } | { died: string } | { silent: true };
+/** How a request ended: the child's reply, its death, the watchdog or the caller's abort; and whether the child's memory grew by more than GROWTH_MB meanwhile. */
+type Ending = ({ reply: Reply } | { died: 'memory' | 'other' } | { silent: true } | { aborted: true }) & { full: boolean };
+
+/**
+ * A case stopped at its time limit while the child's resident memory had grown by more than this
+ * (MB) was filling memory without end: it is said to have run out of memory (a bomb that writes
+ * what it allocates meets the time limit first). A lab function needs a few MB.
+ */
+export const GROWTH_MB = 64;
+type DistributiveOmit<T, K extends PropertyKey> = T extends unknown ? Omit<T, K> : never;
+const MEMORY: Outcome = { kind: 'memory', mb: MEMORY_MB };
+const DIED = 'the sandbox stopped unexpectedly';
 
 /** The last of the child's stderr that is kept (to tell "out of memory" from other deaths). */
 const STDERR_KEEP = 4096;
@@ -114,6 +78,7 @@ class ChildSandbox implements SandboxCaller {
     private readonly code: string,
     private readonly name: string,
     private readonly timeoutMs: number,
+    private readonly loadMs: number,
   ) {}
 
   /** Starts a fresh child and loads the code in it. */
@@ -132,32 +97,39 @@ class ChildSandbox implements SandboxCaller {
     });
     child.on('error', () => {}); // a failed spawn also closes: request() sees it there
     child.send({ type: 'program', program: SANDBOX_PROGRAM });
-    const end = await this.request({ type: 'load', code: this.code, name: this.name, timeout: this.timeoutMs }, STARTUP_MS);
-    if ('silent' in end || ('reply' in end && end.reply.timedOut)) {
+    const end = await this.request({ type: 'load', code: this.code, name: this.name, timeout: this.loadMs }, this.loadMs, STARTUP_MS);
+    const stopped = 'silent' in end || ('reply' in end && end.reply.timedOut);
+    if ((stopped && end.full) || ('died' in end && end.died === 'memory')) {
       this.stop();
-      return { ok: false, message: `the code did not finish loading within ${this.timeoutMs} ms`, line: null };
+      return { ok: false, message: 'the code ran out of memory', line: null };
     }
-    if ('died' in end) return { ok: false, message: end.died, line: null };
+    if (stopped) {
+      this.stop();
+      return { ok: false, message: `the code did not finish loading within ${this.loadMs} ms`, line: null };
+    }
+    if (!('reply' in end)) return { ok: false, message: DIED, line: null };
     const r = parse(end.reply.json);
     if (!r || typeof r.ok !== 'boolean') return { ok: false, message: 'the code could not be loaded', line: null };
     return r.ok ? { ok: true } : { ok: false, message: String(r.message), line: typeof r.line === 'number' ? r.line : null };
   }
 
-  async call(style: CallStyle, args: Json[]): Promise<Outcome> {
+  async call(style: CallStyle, args: Json[], signal?: AbortSignal): Promise<Outcome> {
     if (this.disposed) return { kind: 'error', message: 'the check has ended', line: null };
     if (!this.child) {
       const again = await this.load();
-      if (!again.ok) return { kind: 'error', message: again.message, line: again.line };
+      if (!again.ok)
+        return again.message === 'the code ran out of memory' ? MEMORY : { kind: 'error', message: again.message, line: again.line };
     }
-    const end = await this.request({ type: 'call', style, args: JSON.stringify(args), limit: OUTPUT_LIMIT, timeout: this.timeoutMs });
-    if ('silent' in end) {
-      this.stop(); // the next case gets a fresh child
-      return { kind: 'timeout', ms: this.timeoutMs };
-    }
-    if ('died' in end) return { kind: 'error', message: end.died, line: null };
-    if (end.reply.timedOut) return { kind: 'timeout', ms: this.timeoutMs };
+    const message = { type: 'call', style, args: JSON.stringify(args), limit: OUTPUT_LIMIT, timeout: this.timeoutMs };
+    const end = await this.request(message, this.timeoutMs, 0, signal);
+    if ('aborted' in end) return { kind: 'error', message: 'stopped', line: null };
+    if ('silent' in end || end.full) this.stop(); // a fresh child for the next case
+    if ('silent' in end || ('reply' in end && end.reply.timedOut)) return end.full ? MEMORY : { kind: 'timeout', ms: this.timeoutMs };
+    if ('died' in end) return end.died === 'memory' ? MEMORY : { kind: 'error', message: DIED, line: null };
     const o = parse(end.reply.json);
-    return isOutcome(o) ? o : { kind: 'error', message: 'the answer could not be read', line: null };
+    if (!isOutcome(o)) return { kind: 'error', message: 'the answer could not be read', line: null };
+    // V8 could not get the memory for a buffer: the same cap, met by one allocation.
+    return o.kind === 'error' && /^RangeError: Array buffer allocation failed/.test(o.message) ? MEMORY : o;
   }
 
   async dispose(): Promise<void> {
@@ -171,29 +143,42 @@ class ChildSandbox implements SandboxCaller {
     if (c && c.exitCode === null && c.signalCode === null) c.kill('SIGKILL');
   }
 
-  /** Sends one request and waits for its answer, the child's death or the watchdog. */
-  private request(message: Record<string, unknown>, slackMs = 0): Promise<Ending> {
+  /**
+   * Sends one request and waits for its answer, the child's death or the watchdog (`limitMs` +
+   * WATCHDOG_MS + `slackMs`); the child's memory is watched meanwhile, and `signal` kills it.
+   */
+  private request(message: Record<string, unknown>, limitMs: number, slackMs = 0, signal?: AbortSignal): Promise<Ending> {
     const c = this.child!;
     const id = this.nextId++;
+    let overCap = false;
+    const watch = c.pid === undefined ? null : watchMemory(c.pid, MEMORY_MB, () => ((overCap = true), this.stop()));
     return new Promise<Ending>((resolve) => {
-      const done = (e: Ending) => {
+      const done = (e: DistributiveOmit<Ending, 'full'>) => {
         clearTimeout(timer);
+        watch?.stop();
+        signal?.removeEventListener('abort', onAbort);
         c.off('message', onMessage);
         c.off('close', onClose);
-        resolve(e);
+        resolve({ ...e, full: (watch?.grownMb() ?? 0) > GROWTH_MB } as Ending);
       };
       const onMessage = (r: Reply) => {
         if (r && r.id === id) done({ reply: r });
       };
       // 'close' comes after the child's stderr is read to its end.
       const onClose = () => {
-        const memory = /heap out of memory|allocation failed/i.test(this.stderr);
+        const memory = overCap || /out of memory|allocation failed/i.test(this.stderr);
         if (this.child === c) this.child = null;
-        done({ died: memory ? 'the code ran out of memory' : 'the sandbox stopped unexpectedly' });
+        done({ died: memory ? 'memory' : 'other' });
       };
-      const timer = setTimeout(() => done({ silent: true }), this.timeoutMs + WATCHDOG_MS + slackMs);
+      const onAbort = () => {
+        this.stop();
+        done({ aborted: true });
+      };
+      const timer = setTimeout(() => done({ silent: true }), limitMs + WATCHDOG_MS + slackMs);
       c.on('message', onMessage);
       c.on('close', onClose);
+      if (signal?.aborted) return onAbort();
+      signal?.addEventListener('abort', onAbort, { once: true });
       if (!c.connected) onClose();
       else c.send({ ...message, id }, (err) => err && onClose());
     });
@@ -227,15 +212,16 @@ function isOutcome(o: any): o is Outcome {
 
 /**
  * Loads `code` (the student's file) in a fresh sandbox and returns a Caller of its function `name`,
- * each case limited to `timeoutMs`; or, when the code does not load (a syntax error, a throw at the
+ * each case limited to `timeoutMs` (loading to `loadMs`, default LOAD_LIMIT_MS, or the case's limit if longer); or, when the code does not load (a syntax error, a throw at the
  * top level, no function of that name), what went wrong. Call dispose() at the end.
  */
 export async function startSandbox(
   code: string,
   name: string,
   timeoutMs: number,
+  o: { loadMs?: number } = {},
 ): Promise<{ ok: true; caller: SandboxCaller } | (LoadResult & { ok: false })> {
-  const sandbox = new ChildSandbox(code, name, timeoutMs);
+  const sandbox = new ChildSandbox(code, name, timeoutMs, Math.max(timeoutMs, o.loadMs ?? LOAD_LIMIT_MS));
   const loaded = await sandbox.load();
   if (!loaded.ok) {
     await sandbox.dispose();

@@ -1,10 +1,12 @@
-// icg check NAME --code FILE.js: a student's own function held against ours, headless (issue 13).
+// icg check NAME --code FILE.js: a student's own function held against ours, headless.
 // The same checks as the pages' "Your code" panel (src/check), the code in the sandbox of
-// ../check-sandbox.ts. Exit 0 when every case passed, 3 when one failed (the verdict is printed
-// either way), 1 when the file cannot be read or defines no such function, 2 for usage mistakes.
+// ../check-sandbox.ts. Exit 0 when every case passed, 3 when one failed, 4 when the check's time
+// limit ended it before every case ran and none failed (the verdict is printed in each case), 1 when
+// the file cannot be read or defines no such function, 2 for usage mistakes.
 import { SPECS, specByName } from '../../check/index.ts';
-import { runCheck } from '../../check/runner.ts';
-import type { Json, Verdict } from '../../check/types.ts';
+import { DEFAULT_DEADLINE_MS, runCheck } from '../../check/runner.ts';
+import type { Caller, Json, Verdict } from '../../check/types.ts';
+import { consoleLines } from '../../check/sandbox-program.ts';
 import { parseArgs, InputError, UsageError } from '../args.ts';
 import { escapeControls, readTextFile, shownName } from '../io.ts';
 import { startSandbox } from '../check-sandbox.ts';
@@ -14,8 +16,15 @@ import type { Command } from '../command.ts';
 export const MAX_CODE_BYTES = 1024 * 1024;
 export const MAX_CASES = 100_000;
 export const MAX_TIMEOUT_MS = 60_000;
+/** The smallest --timeout: below it a right solution can miss the limit on a busy machine (the first call compiles it). */
+export const MIN_TIMEOUT_MS = 100;
 /** Exit code of a check that ran and found a failing case. */
 export const EXIT_FAILED = 3;
+/** Exit code of a check that its time limit ended before every case ran, none failing: not all passed, none failed. */
+export const EXIT_STOPPED = 4;
+
+/** The exit code of a verdict: a failure first, then a check ended early, else 0. */
+export const checkExitCode = (v: Verdict): number => (v.failed > 0 ? EXIT_FAILED : v.stopped ? EXIT_STOPPED : 0);
 
 /** The whole number of flag `--name` in [min, max], or a usage error that says what it must be. */
 function wholeFlag(flag: string | true | undefined, name: string, fallback: number, min: number, max: number): number {
@@ -27,7 +36,10 @@ function wholeFlag(flag: string | true | undefined, name: string, fallback: numb
   return v;
 }
 
-/** What `--json` prints: the verdict without `why` and `stopped` (the issue's contract, exactly these keys). */
+/**
+ * What `--json` prints: the verdict without `why`, these keys in this order, and `stopped` after
+ * them only when the check ended before every case ran ('timeout', 'memory', 'time').
+ */
 export function verdictJson(v: Verdict): {
   function: string;
   cases: number;
@@ -35,6 +47,7 @@ export function verdictJson(v: Verdict): {
   failed: number;
   note: string | null;
   firstFailure: { input: Json[]; expected: Json; got: Json } | null;
+  stopped?: string;
 } {
   const f = v.firstFailure;
   return {
@@ -44,6 +57,7 @@ export function verdictJson(v: Verdict): {
     failed: v.failed,
     note: v.note,
     firstFailure: f ? { input: f.input, expected: f.expected, got: f.got } : null,
+    ...(v.stopped ? { stopped: v.stopped } : {}),
   };
 }
 
@@ -64,6 +78,13 @@ function shown(value: Json, max = 2000): string {
   return t.length > max ? `${t.slice(0, max)}… (${t.length} characters)` : t;
 }
 
+/** The plain output's `stopped:` line, after the verdict. */
+const STOP_LINES: Record<string, string> = {
+  timeout: 'the case ran out of time, so the check ended there (each further case would cost the whole limit)',
+  memory: 'the case ran out of memory, so the check ended there',
+  time: `the check's time limit (${DEFAULT_DEADLINE_MS / 1000} s) ran out before every case was run`,
+};
+
 /** The plain verdict: one line, then the failing case with expected and got, then the note. */
 export function verdictText(v: Verdict): string {
   const head = `${v.function}: ${v.passed} of ${v.cases} cases passed`;
@@ -75,7 +96,8 @@ export function verdictText(v: Verdict): string {
     lines.push(`  got:      ${shown(f.got)}`);
     if (f.why) lines.push(`  why:      ${escapeControls(f.why)}`);
   } else lines.push(head);
-  if (v.stopped === 'deadline') lines.push('stopped: the whole check ran out of time before every case was run');
+  const stop = STOP_LINES[v.stopped ?? ''];
+  if (stop) lines.push(`stopped: ${stop}`);
   if (v.note) lines.push(`note: ${escapeControls(v.note)}`);
   return lines.join('\n');
 }
@@ -85,7 +107,7 @@ const names = () => SPECS.map((s) => s.name).join(', ');
 export const checkCommand: Command = {
   name: 'check',
   usage:
-    'check NAME --code FILE.js [--cases N] [--seed S] [--timeout MS] [--json]   your function held against ours (exit 3 when a case fails)',
+    'check NAME --code FILE.js [--cases N] [--seed S] [--timeout MS] [--json]   your function held against ours (exit 3 when a case fails, 4 when the time limit ends it first)',
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['code', 'cases', 'seed', 'timeout'], ['json']);
     if (positionals.length === 0) throw new UsageError(`give the function to check: one of ${names()}`);
@@ -99,21 +121,33 @@ export const checkCommand: Command = {
     if (file === '') throw new UsageError('--code: the file name is empty');
     const cases = wholeFlag(flags.get('cases'), 'cases', 300, 1, MAX_CASES);
     const seed = wholeFlag(flags.get('seed'), 'seed', 1, -(2 ** 31), 2 ** 31 - 1);
-    const timeout = wholeFlag(flags.get('timeout'), 'timeout', 1000, 1, MAX_TIMEOUT_MS);
+    const timeout = wholeFlag(flags.get('timeout'), 'timeout', 1000, MIN_TIMEOUT_MS, MAX_TIMEOUT_MS);
 
     const code = await readTextFile(io, file, MAX_CODE_BYTES);
+    const start = Date.now(); // the time limit is the whole check's, loading included
     const started = await startSandbox(code, spec.name, timeout);
     if (!started.ok) {
       const at = started.line === null ? '' : `:${started.line}`;
       throw new InputError(`${shownName(file)}${at}: ${started.message}`);
     }
+    // what the code printed with console.log: its first lines, on stderr after the verdict
+    const printed = consoleLines();
+    const caller: Caller = {
+      async call(style, args, signal) {
+        const o = await started.caller.call(style, args, signal);
+        printed.add((o as { console?: unknown }).console);
+        return o;
+      },
+    };
     let verdict: Verdict;
     try {
-      verdict = await runCheck(spec, started.caller, { cases, seed });
+      verdict = await runCheck(spec, caller, { cases, seed, deadlineMs: DEFAULT_DEADLINE_MS - (Date.now() - start) });
     } finally {
       await started.caller.dispose();
     }
     io.out(flags.has('json') ? safeJson(verdictJson(verdict)) : verdictText(verdict));
-    return verdict.failed > 0 || verdict.stopped ? EXIT_FAILED : 0;
+    const lines = printed.all();
+    if (lines.length) io.err(`console: the first lines your code printed\n${lines.map((l) => `  ${escapeControls(l)}`).join('\n')}`);
+    return checkExitCode(verdict);
   },
 };

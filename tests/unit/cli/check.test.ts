@@ -100,11 +100,11 @@ describe('icg check: verdicts and exit codes', () => {
     expect(json(r.out)).toMatchObject({ cases: 5, passed: 0, failed: 5, firstFailure: { got: { error: 'Error: not yet (line 3)' } } });
   });
 
-  it('an endless loop is stopped: each case a time-out, and the command ends', async () => {
+  it('an endless loop is stopped: the case a time-out, the check ended there, and the command ends', async () => {
     const f = file('function solve(A, b) {\n  for (;;) {}\n}\n');
     const r = await runCli(['check', 'solve', '--code', f, '--timeout', '100', '--cases', '3', '--json']);
     expect(r.code).toBe(3);
-    expect(json(r.out)).toMatchObject({ cases: 3, passed: 0, failed: 3, firstFailure: { got: { timeout: 100 } } });
+    expect(json(r.out)).toMatchObject({ cases: 1, passed: 0, failed: 1, firstFailure: { got: { timeout: 100 } }, stopped: 'timeout' });
     const plain = await runCli(['check', 'solve', '--code', f, '--timeout', '100', '--cases', '2']);
     expect(plain.out).toMatch(/got: +\{"timeout":100\}/);
     expect(plain.out).toMatch(/ran out of time \(more than 100 ms\)/);
@@ -124,7 +124,13 @@ describe('icg check: verdicts and exit codes', () => {
     const r = await runCli(['check', 'solve', '--code', f, '--timeout', '60000', '--cases', '3', '--json']);
     expect(r.code).toBe(3);
     const v = json(r.out);
-    expect(v).toMatchObject({ cases: 3, passed: 2, failed: 1, firstFailure: { got: { error: 'the code ran out of memory' } } });
+    expect(v).toMatchObject({
+      cases: 1,
+      passed: 0,
+      failed: 1,
+      firstFailure: { got: { error: 'the code ran out of memory' } },
+      stopped: 'memory',
+    });
     expect(v.firstFailure.input).toEqual([
       [
         [1, 1, 1],
@@ -271,9 +277,8 @@ describe('icg check: the file and the command line', () => {
       [tmp.path('nope.js'), /nope\.js: no such file$/],
       [folder, /a-folder\.js: is a directory$/],
       [file('function solveIt(A, b) { return null; }'), /the code defines no function named solve$/],
-      [file('function solve(A, b) {\n  return [0, 0, 0;\n}\n'), /SyntaxError/],
+      [file('function solve(A, b) {\n  return [0, 0, 0;\n}\n'), /\.js:2: SyntaxError: Unexpected token ';'$/],
       [file('const x = 1;\nthrow new Error("at the top");\nfunction solve() {}\n'), /:2: Error: at the top$/],
-      [file('for (;;) {}\nfunction solve() {}\n'), /did not finish loading within 100 ms$/],
     ];
     for (const [path, message] of cases) {
       const r = await runCli(['check', 'solve', '--code', path, '--timeout', '100', '--json']);
