@@ -7,9 +7,10 @@
 // interpolate. Layout of `tri`: per vertex [x, y, z, v_0 … v_{n-1}], stride 3 + n.
 //
 // Fill rule: a pixel is painted when its centre is inside the triangle, or exactly on a left or a
-// top edge (the top-left rule, what WebGL does here). Vertices are snapped to 1/256 of a pixel so
-// that the edge functions are exact integers: two triangles that share an edge compute exactly
-// opposite values on it, so every pixel along it goes to exactly one of them (no gaps, no overlap).
+// bottom edge in these y-up coordinates: WebGL's (tests/e2e/fill-rule.spec.ts), the "top-left" rule
+// of y-down screens seen y-up, and lab 3's polygon fill. Vertices are snapped to 1/256 pixel so the
+// edge functions are exact integers: two triangles sharing an edge compute exactly opposite values
+// on it, so every pixel along it goes to exactly one of them (no gaps, no overlap).
 //
 // Interpolation: with barycentric weights l_i from the edge functions, perspective-correct values
 // are Σ l_i a_i / z_i ÷ Σ l_i / z_i (what WebGL does with `smooth` varyings); with the option off,
@@ -196,11 +197,11 @@ export function createMeshRasterizer(): MeshRasterizer {
         ay1 = Y0 - Y2;
       const ax2 = X1 - X0,
         ay2 = Y1 - Y0;
-      // top-left rule in y-up window coordinates, counter-clockwise: left edges go down, top edges go
-      // left (as numbers, not branches: which edges are left or top changes from face to face)
-      const b0 = (+(ay0 < 0) | (+(ay0 === 0) & +(ax0 < 0))) - 1;
-      const b1 = (+(ay1 < 0) | (+(ay1 === 0) & +(ax1 < 0))) - 1;
-      const b2 = (+(ay2 < 0) | (+(ay2 === 0) & +(ax2 < 0))) - 1;
+      // left-bottom rule in y-up window coordinates, counter-clockwise: left edges go down, bottom
+      // edges go right (as numbers, not branches: which edges own their centres changes per face)
+      const b0 = (+(ay0 < 0) | (+(ay0 === 0) & +(ax0 > 0))) - 1;
+      const b1 = (+(ay1 < 0) | (+(ay1 === 0) & +(ax1 > 0))) - 1;
+      const b2 = (+(ay2 < 0) | (+(ay2 === 0) & +(ax2 > 0))) - 1;
       const dx0 = -ay0 * S,
         dx1 = -ay1 * S,
         dx2 = -ay2 * S; // change of E per pixel step in x

@@ -79,7 +79,7 @@ describe('rasterizeTriangle', () => {
     );
   });
 
-  it('top-left rule: centres on a left or top edge are in, on a right or bottom edge out', () => {
+  it("WebGL's rule: centres on a left or bottom edge (y up) are in, on a right or top edge out", () => {
     const fb = new Framebuffer(8, 8);
     const { count, program } = counter(fb);
     // the square with corners at the centres of pixels (1,1) and (5,5), as two triangles
@@ -88,8 +88,9 @@ describe('rasterizeTriangle', () => {
     rasterizeTriangle(fb, tri(1.5, 1.5, 1, 5.5, 5.5, 1, 1.5, 5.5, 1), program, 1, st);
     for (let y = 0; y < 8; y++)
       for (let x = 0; x < 8; x++) {
-        // left column x = 1 and top row y = 5 are in; right column x = 5 and bottom row y = 1 are out
-        const want = x >= 1 && x <= 4 && y >= 2 && y <= 5 ? 1 : 0;
+        // left column x = 1 and bottom row y = 1 are in; right column x = 5 and top row y = 5 are out
+        // (tests/e2e/fill-rule.spec.ts shows WebGL doing this)
+        const want = x >= 1 && x <= 4 && y >= 1 && y <= 4 ? 1 : 0;
         expect(count[fb.index(x, y)], `${x},${y}`).toBe(want);
       }
   });

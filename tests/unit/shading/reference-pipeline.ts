@@ -110,10 +110,10 @@ function createTriangleRasterizer(): TriangleRasterizer {
       ay1 = Y0 - Y2;
     const ax2 = X1 - X0,
       ay2 = Y1 - Y0;
-    // top-left rule in y-up window coordinates, counter-clockwise: left edges go down, top edges go left
-    const b0 = ay0 < 0 || (ay0 === 0 && ax0 < 0) ? 0 : -1;
-    const b1 = ay1 < 0 || (ay1 === 0 && ax1 < 0) ? 0 : -1;
-    const b2 = ay2 < 0 || (ay2 === 0 && ax2 < 0) ? 0 : -1;
+    // left-bottom rule in y-up window coordinates (WebGL's), counter-clockwise: left edges go down, bottom edges go right
+    const b0 = ay0 < 0 || (ay0 === 0 && ax0 > 0) ? 0 : -1;
+    const b1 = ay1 < 0 || (ay1 === 0 && ax1 > 0) ? 0 : -1;
+    const b2 = ay2 < 0 || (ay2 === 0 && ax2 > 0) ? 0 : -1;
     const dx0 = -ay0 * S,
       dx1 = -ay1 * S,
       dx2 = -ay2 * S; // change of E per pixel step in x
