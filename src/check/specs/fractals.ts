@@ -27,6 +27,25 @@ function escapeOtherwise(c: EscapeCase, square: 'product' | 'sum', test: 'square
   return k;
 }
 
+/** The usual mistake of (2) written in place: x (or y) overwritten before the other part of z² + c uses it. */
+function escapeInPlace(c: EscapeCase, first: 'real' | 'imaginary'): number {
+  const [cRe, cIm, z0Re, z0Im, eps, m] = c;
+  let k = -1,
+    x = z0Re,
+    y = z0Im;
+  do {
+    k = k + 1;
+    if (first === 'real') {
+      x = x * x - y * y + cRe;
+      y = 2 * x * y + cIm;
+    } else {
+      y = 2 * x * y + cIm;
+      x = x * x - y * y + cRe;
+    }
+  } while (Math.sqrt(x * x + y * y) < eps && k < m);
+  return k;
+}
+
 /** Every k the equivalent ways give (ours first). */
 function accepted(c: EscapeCase): Set<number> {
   const out = new Set([escapeCount(...c)]);
@@ -90,8 +109,16 @@ function escape(cRe, cIm, z0Re, z0Im, eps, m) {
       );
     const m = c[5];
     let why = `returned ${g}, expected ${want}`;
+    const inPlace = (['real', 'imaginary'] as const).filter((part) => escapeInPlace(c, part) === g);
+    const part = inPlace.length === 2 ? 'one part' : `the ${inPlace[0]} part`;
+    const other = inPlace.length === 2 ? 'the other' : `the ${inPlace[0] === 'real' ? 'imaginary' : 'real'} part`;
+    const overwritten = inPlace.length
+      ? `${part} of z is overwritten before ${other} is computed (both parts of z² + c, formula (2), take the old z: t = x² − y² + cRe; y = 2xy + cIm; x = t)`
+      : '';
+    const fromOne = 'k starts at −1 and is the index of the first z_(k+1) with |z| ≥ eps (8.3)';
     if (g === want + 1 && want < m)
-      why += ': one more than ours; k starts at −1 and is the index of the first z_(k+1) with |z| ≥ eps (8.3)';
+      why += overwritten ? `: one more than ours: either ${overwritten}, or ${fromOne}` : `: one more than ours; ${fromOne}`;
+    else if (overwritten) why += `: ${overwritten}`;
     else if (g === want - 1) why += ': one less than ours; the loop runs while r < eps and k < m (8.3)';
     else if (g > m) why += `: k is at most m = ${m}`;
     return fail(why, got);

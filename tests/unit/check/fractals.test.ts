@@ -42,6 +42,15 @@ describe('escape check', () => {
     expect(f.expected).toBeLessThan(m); // one that escapes: the count is the index of the first z outside
   });
 
+  it('names the in-place update (x overwritten before y = 2xy + cIm is computed, or y before x)', async () => {
+    const realFirst = procedure().replace('var t = x * x - y * y + cRe;', 'x = x * x - y * y + cRe;').replace('x = t;', '');
+    const v = await checkCode('escape', realFirst, 300);
+    expect(v.firstFailure!.why).toMatch(/(the real|one) part of z is overwritten before (the imaginary part|the other) is computed/);
+    const imagFirst = procedure().replace('var t = x * x - y * y + cRe;', '').replace('x = t;', 'x = x * x - y * y + cRe;');
+    const w = await checkCode('escape', imagFirst, 300);
+    expect(w.firstFailure!.why).toMatch(/(the imaginary|one) part of z is overwritten before (the real part|the other) is computed/);
+  });
+
   it('fails an off-by-one at the end (k + 1 returned), shrunk to c = 0 and m = 1', async () => {
     const v = await checkCode('escape', procedure({ result: 'k + 1' }), 50);
     expect(v.failed).toBe(50);
