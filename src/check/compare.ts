@@ -109,61 +109,91 @@ export function firstDifference(got: readonly number[], want: readonly number[],
   return -1;
 }
 
-/** "x,y", the key of a pixel in a set. */
-export const pixelKey = (x: number, y: number) => `${x},${y}`;
+/**
+ * A set of pixels: the sorted, distinct keys (y + R)·S + (x + R) of its pixels in an Int32Array
+ * (R = PIXEL_RANGE, S = 2R + 1), so bottom row first, then left to right. No string and no object
+ * per pixel, and two sets are compared in one merge: judging a 300,000-pixel answer takes a sort
+ * of 300,000 integers (the page judges on its own thread). pixelSet refuses coordinates beyond ±R.
+ */
+export type Pixels = Int32Array;
+export const PIXEL_RANGE = 16383;
+const SPAN = 2 * PIXEL_RANGE + 1;
+const key = (x: number, y: number) => (y + PIXEL_RANGE) * SPAN + (x + PIXEL_RANGE);
+export const keyX = (k: number): number => (k % SPAN) - PIXEL_RANGE;
+export const keyY = (k: number): number => Math.floor(k / SPAN) - PIXEL_RANGE;
+
+/** Sorts keys and drops the repeated ones (a pixel set twice counts once). */
+function distinct(keys: Int32Array): Pixels {
+  keys.sort();
+  let n = 0;
+  for (let i = 0; i < keys.length; i++) if (i === 0 || keys[i] !== keys[i - 1]) keys[n++] = keys[i];
+  return keys.subarray(0, n);
+}
 
 /** The setPixel calls as a set of integer pixels (duplicates allowed), or why not ("setPixel(1.5, 2): pixels are integers"). */
-export function pixelSet(pixels: readonly Json[]): Set<string> | string {
-  const out = new Set<string>();
-  for (const p of pixels) {
+export function pixelSet(pixels: readonly Json[]): Pixels | string {
+  const keys = new Int32Array(pixels.length);
+  for (let i = 0; i < pixels.length; i++) {
+    const p = pixels[i];
     const [x, y] = Array.isArray(p) ? p : [p, undefined];
     if (typeof x !== 'number' || typeof y !== 'number' || !Number.isInteger(x) || !Number.isInteger(y))
       return `called setPixel(${describe(x ?? { undefined: true })}, ${describe(y ?? { undefined: true })}): a pixel is two integers`;
-    out.add(pixelKey(x === 0 ? 0 : x, y === 0 ? 0 : y));
+    if (Math.abs(x) > PIXEL_RANGE || Math.abs(y) > PIXEL_RANGE)
+      return `called setPixel(${x}, ${y}): far off every case (the check's pixels are within ±${PIXEL_RANGE})`;
+    keys[i] = key(x, y); // -0 and 0 give the same key
   }
-  return out;
+  return distinct(keys);
 }
 
-/** A set of pixels from [x, y] pairs. */
-export const pixelsOf = (list: Iterable<readonly [number, number]>) => new Set(Array.from(list, ([x, y]) => pixelKey(x, y)));
+/** A set of pixels from [x, y] pairs (within ±PIXEL_RANGE). */
+export function pixelsOf(list: readonly (readonly [number, number])[]): Pixels {
+  const keys = new Int32Array(list.length);
+  for (let i = 0; i < list.length; i++) keys[i] = key(list[i][0], list[i][1]);
+  return distinct(keys);
+}
+
+/** A set of pixels from scanline spans [y, x_from, x_to] (both ends included). */
+export function pixelsOfSpans(spans: readonly (readonly [number, number, number])[]): Pixels {
+  let n = 0;
+  for (const [, a, b] of spans) n += Math.max(0, b - a + 1);
+  const keys = new Int32Array(n);
+  let i = 0;
+  for (const [y, a, b] of spans) for (let x = a; x <= b; x++) keys[i++] = key(x, y);
+  return distinct(keys);
+}
+
+/** The pixels of `a` that are not in `b`, as keys (bottom row first). */
+export function pixelsOnlyIn(a: Pixels, b: Pixels): Int32Array {
+  const out = new Int32Array(a.length);
+  let n = 0,
+    j = 0;
+  for (let i = 0; i < a.length; i++) {
+    while (j < b.length && b[j] < a[i]) j++;
+    if (j >= b.length || b[j] !== a[i]) out[n++] = a[i];
+  }
+  return out.subarray(0, n);
+}
+
+/** How many pixels are in one of the sets and not in the other. */
+export const pixelsApart = (a: Pixels, b: Pixels): number => pixelsOnlyIn(a, b).length + pixelsOnlyIn(b, a).length;
+
+/** Whether two pixel sets hold the same pixels. */
+export const samePixels = (a: Pixels, b: Pixels): boolean => a.length === b.length && a.every((k, i) => k === b[i]);
 
 /** The first difference of two pixel sets as a message ("pixel (3, 2) is missing", "pixel (4, 1) should not be set"), or ''. */
-export function pixelDifference(
-  got: ReadonlySet<string>,
-  want: ReadonlySet<string>,
-  missing = 'is missing',
-  extra = 'should not be set',
-): string {
-  const show = (p: [number, number]) => `(${p[0]}, ${p[1]})`;
-  const lacking = [...want].filter((k) => !got.has(k));
-  const more = [...got].filter((k) => !want.has(k));
-  if (!lacking.length && !more.length) return '';
+export function pixelDifference(got: Pixels, want: Pixels, missing = 'is missing', extra = 'should not be set'): string {
+  const show = (k: number) => `(${keyX(k)}, ${keyY(k)})`;
+  const lacking = pixelsOnlyIn(want, got);
+  const more = pixelsOnlyIn(got, want);
   const parts: string[] = [];
   const and = (n: number) => (n > 1 ? ` (and ${n - 1} more)` : '');
-  if (lacking.length) parts.push(`pixel ${show(lowest(lacking))} ${missing}${and(lacking.length)}`);
-  if (more.length) parts.push(`pixel ${show(lowest(more))} ${extra}${and(more.length)}`);
+  if (lacking.length) parts.push(`pixel ${show(lacking[0])} ${missing}${and(lacking.length)}`);
+  if (more.length) parts.push(`pixel ${show(more[0])} ${extra}${and(more.length)}`);
   return parts.join('; ');
 }
 
-const parse = (k: string): [number, number] => {
-  const i = k.indexOf(',');
-  return [Number(k.slice(0, i)), Number(k.slice(i + 1))];
-};
-const byPixel = (a: readonly number[], b: readonly number[]) => a[1] - b[1] || a[0] - b[0];
-/** The bottom-left pixel of a non-empty list of keys (bottom row first, then left). */
-function lowest(keys: readonly string[]): [number, number] {
-  let best = parse(keys[0]);
-  for (let i = 1; i < keys.length; i++) {
-    const p = parse(keys[i]);
-    if (byPixel(p, best) < 0) best = p;
-  }
-  return best;
-}
-
-/** The sorted [x, y] list of a pixel set (bottom row first), for "expected" and "got". */
-export function pixelList(set: ReadonlySet<string>): [number, number][] {
-  return [...set].map(parse).sort(byPixel);
-}
+/** The [x, y] list of a pixel set, bottom row first, for "expected" and "got". */
+export const pixelList = (set: Pixels): [number, number][] => Array.from(set, (k) => [keyX(k), keyY(k)] as [number, number]);
 
 /** The value a 'value' outcome holds (null for a 'pixels' one). */
 export const valueOf = (o: Outcome & { kind: 'value' | 'pixels' }): Json => (o.kind === 'value' ? o.value : null);

@@ -4,6 +4,7 @@
 // differing entries marked.
 import { h } from '../../ui/dom.ts';
 import type { Json } from '../../check/types.ts';
+import { keyX, keyY, PIXEL_RANGE, pixelsOf } from '../../check/compare.ts';
 
 export const COLOURS = { both: '#4a4a4a', oursOnly: '#d71e1e', theirsOnly: '#246eeb', ring: '#d0009a' };
 /** Larger spans are not drawn (a stray pixel far away would shrink the rest to nothing). */
@@ -24,17 +25,27 @@ export interface PixelDiff {
   theirsOnly: [number, number][];
 }
 
+/** Ours against theirs, each list bottom row first (a pixel set twice counts once); one merge of two sorted key arrays. */
 export function diffPixels(ours: [number, number][], theirs: [number, number][]): PixelDiff {
-  const k = ([x, y]: [number, number]) => `${x},${y}`;
-  const o = new Map(ours.map((p) => [k(p), p]));
-  const t = new Map(theirs.map((p) => [k(p), p]));
+  const far = theirs.filter((p) => !inRange(p)); // far off: only theirs, whatever ours are
+  const a = pixelsOf(ours.every(inRange) ? ours : ours.filter(inRange)),
+    b = pixelsOf(far.length ? theirs.filter(inRange) : theirs);
   const both: [number, number][] = [],
     oursOnly: [number, number][] = [],
     theirsOnly: [number, number][] = [];
-  for (const [key, p] of o) (t.has(key) ? both : oursOnly).push(p);
-  for (const [key, p] of t) if (!o.has(key)) theirsOnly.push(p);
+  const xy = (k: number): [number, number] => [keyX(k), keyY(k)];
+  let i = 0,
+    j = 0;
+  while (i < a.length || j < b.length) {
+    if (j >= b.length || (i < a.length && a[i] < b[j])) oursOnly.push(xy(a[i++]));
+    else if (i >= a.length || b[j] < a[i]) theirsOnly.push(xy(b[j++]));
+    else (both.push(xy(a[i])), i++, j++);
+  }
+  theirsOnly.push(...far);
   return { both, oursOnly, theirsOnly };
 }
+
+const inRange = ([x, y]: readonly [number, number]) => Math.abs(x) <= PIXEL_RANGE && Math.abs(y) <= PIXEL_RANGE;
 
 const plural = (n: number, what: string) => `${n} ${what}${n === 1 ? '' : 's'}`;
 

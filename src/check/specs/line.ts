@@ -12,7 +12,20 @@
 // message is measured against when it is nearer to the student's pixels than ours is.
 import type { CheckSpec, Json } from '../types.ts';
 import { bresenham } from '../../raster/line.ts';
-import { fail, pass, pixelDifference, pixelList, pixelSet, pixelsOf, pixelsOfOutcome } from '../compare.ts';
+import {
+  fail,
+  keyX,
+  keyY,
+  pass,
+  pixelDifference,
+  pixelList,
+  pixelsApart,
+  pixelSet,
+  pixelsOf,
+  pixelsOfOutcome,
+  samePixels,
+  type Pixels,
+} from '../compare.ts';
 
 type LineCase = [number, number, number, number];
 
@@ -43,7 +56,7 @@ export function bresenham261(x1: number, y1: number, x2: number, y2: number, plo
   }
 }
 
-const collect = (draw: typeof bresenham, [x1, y1, x2, y2]: LineCase) => {
+const collect = (draw: typeof bresenham, [x1, y1, x2, y2]: LineCase): Pixels => {
   const out: [number, number][] = [];
   draw(x1, y1, x2, y2, (x, y) => out.push([x, y]));
   return pixelsOf(out);
@@ -51,7 +64,7 @@ const collect = (draw: typeof bresenham, [x1, y1, x2, y2]: LineCase) => {
 const ours = (c: LineCase) => collect(bresenham, c);
 
 /** Exactly one pixel per step of the major axis, each within half a pixel of the ideal line. */
-export function onLineEitherTie(got: ReadonlySet<string>, [x1, y1, x2, y2]: LineCase): boolean {
+export function onLineEitherTie(got: Pixels, [x1, y1, x2, y2]: LineCase): boolean {
   const xMajor = Math.abs(x2 - x1) >= Math.abs(y2 - y1);
   // in (u, v) the major axis is u
   const [u1, v1, u2, v2] = xMajor ? [x1, y1, x2, y2] : [y1, x1, y2, x2];
@@ -59,8 +72,10 @@ export function onLineEitherTie(got: ReadonlySet<string>, [x1, y1, x2, y2]: Line
     dv = v2 - v1;
   const seen = new Set<number>();
   for (const k of got) {
-    const [x, y] = k.split(',').map(Number);
-    const [u, v] = xMajor ? [x, y] : [y, x];
+    const x = keyX(k),
+      y = keyY(k);
+    const u = xMajor ? x : y,
+      v = xMajor ? y : x;
     if (u < Math.min(u1, u2) || u > Math.max(u1, u2) || seen.has(u)) return false;
     seen.add(u);
     if (du === 0) {
@@ -129,14 +144,13 @@ const line: CheckSpec<LineCase> = {
     const set = pixelSet(raw);
     if (typeof set === 'string') return fail(set, got);
     const want = ours(c);
-    const same = pixelDifference(set, want) === '';
+    const same = samePixels(set, want);
     if (same) return pass(got);
     if (onLineEitherTie(set, c)) return pass(got, TIE_NOTE);
     if (!raw.length) return fail(`never called setPixel: ${pixelDifference(set, want)}`, got);
     // measure the difference against the nearer reference: ours, or 2.6.1 from either end
     const refs = [want, collect(bresenham261, c), collect(bresenham261, [c[2], c[3], c[0], c[1]])];
-    const far = (r: ReadonlySet<string>) => [...r].filter((k) => !set.has(k)).length + [...set].filter((k) => !r.has(k)).length;
-    const nearest = refs.reduce((a, b) => (far(b) < far(a) ? b : a));
+    const nearest = refs.reduce((a, b) => (pixelsApart(set, b) < pixelsApart(set, a) ? b : a));
     return fail(pixelDifference(set, nearest, 'is missing', 'is not on the line'), got);
   },
 };

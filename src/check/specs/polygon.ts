@@ -18,9 +18,16 @@ import {
   firstDifference,
   matrix,
   pass,
+  keyX,
+  keyY,
   pixelDifference,
+  pixelsApart,
   pixelSet,
+  pixelsOnlyIn,
   pixelsOf,
+  pixelsOfSpans,
+  samePixels,
+  type Pixels,
   pixelsOfOutcome,
   valueOf,
 } from '../compare.ts';
@@ -182,7 +189,7 @@ function ourFillList([p]: FillCase): [number, number][] {
 }
 
 /** The assignment's border convention: every pixel whose centre is inside or on the polygon; and the same without the row of a pointed top or bottom vertex. */
-function closedFill([p]: FillCase): [Set<string>, Set<string>] {
+function closedFill([p]: FillCase): [Pixels, Pixels] {
   const e = analysePolygon(p).edges;
   const ys = p.map((q) => q[1]);
   const [x0, x1] = [Math.min(...p.map((q) => q[0])), Math.max(...p.map((q) => q[0]))];
@@ -212,12 +219,59 @@ const fillPolygon: CheckSpec<FillCase> = {
     const got: Json = raw.length > 200 ? [...raw.slice(0, 200), { tooLong: raw.length }] : raw;
     const set = pixelSet(raw);
     if (typeof set === 'string') return fail(set, got);
-    const want = pixelsOf(ourFillList(c));
-    if (!pixelDifference(set, want)) return pass(got);
-    if (closedFill(c).some((alt) => !pixelDifference(set, alt))) return pass(got, BORDER_NOTE);
+    const want = pixelsOfSpans(polygonSpans(analysePolygon(c[0]).vertices));
+    if (samePixels(set, want)) return pass(got);
+    const closed = closedFill(c);
+    if (closed.some((alt) => samePixels(set, alt))) return pass(got, BORDER_NOTE);
     if (!raw.length) return fail(`never called setPixel: ${pixelDifference(set, want)}`, got);
-    return fail(pixelDifference(set, want, 'is missing', 'is outside the polygon (or on its right or top edge)'), got);
+    return fail(fillDifference(c[0], set, [want, ...closed]), got);
   },
 };
+
+/** Where a pixel's centre lies on the polygon's border, in the case's own vertex order ("a vertex", "on edge V1 → V2"), or null. */
+function borderPlace(p: Pts, x: number, y: number): string | null {
+  if (p.some(([a, b]) => a === x && b === y)) return 'a vertex';
+  for (let i = 0; i < p.length; i++) {
+    const [ax, ay] = p[i],
+      [bx, by] = p[(i + 1) % p.length];
+    const onLine = (bx - ax) * (y - ay) - (by - ay) * (x - ax) === 0;
+    if (onLine && x >= Math.min(ax, bx) && x <= Math.max(ax, bx) && y >= Math.min(ay, by) && y <= Math.max(ay, by))
+      return `on edge V${i} → V${(i + 1) % p.length}`;
+  }
+  return null;
+}
+
+/**
+ * Why a fill differs, measured against the nearest accepted answer (ours or a closed border) and
+ * told by where the first differing pixels lie: outside the polygon, inside it, or on its border.
+ * When only border pixels differ, the fill keeps to neither border rule, and the message says so.
+ */
+function fillDifference(p: Pts, got: Pixels, accepted: Pixels[]): string {
+  const nearest = accepted.reduce((a, b) => (pixelsApart(got, b) < pixelsApart(got, a) ? b : a));
+  const and = (n: number) => (n > 1 ? ` (and ${n - 1} more)` : '');
+  const parts: string[] = [];
+  const lacking = pixelsOnlyIn(nearest, got),
+    more = pixelsOnlyIn(got, nearest);
+  if (lacking.length) {
+    const [x, y] = [keyX(lacking[0]), keyY(lacking[0])];
+    const at = borderPlace(p, x, y);
+    parts.push(`pixel (${x}, ${y}) is missing${and(lacking.length)}${at ? `: it is on the polygon’s border (${at})` : ''}`);
+  }
+  if (more.length) {
+    const [x, y] = [keyX(more[0]), keyY(more[0])];
+    const at = borderPlace(p, x, y);
+    parts.push(
+      at
+        ? `pixel (${x}, ${y}) should not be set${and(more.length)}: it is on the polygon’s border (${at})`
+        : `pixel (${x}, ${y}) is outside the polygon${and(more.length)}`,
+    );
+  }
+  let why = parts.join('; ');
+  const onBorder = (keys: Int32Array) => keys.every((k) => borderPlace(p, keyX(k), keyY(k)) !== null);
+  if (onBorder(lacking) && onBorder(more))
+    why +=
+      '. Only pixels on the border differ: keep to one rule for the whole border, every pixel whose centre is on it (the closed border of 3.6) or only those on its left and bottom edges (ours, as WebGL).';
+  return why;
+}
 
 export const specs: CheckSpec[] = [edges, insidePolygon, fillPolygon];

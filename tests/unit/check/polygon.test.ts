@@ -97,6 +97,23 @@ describe('fillPolygon', () => {
 
   it('fails a fill that paints beyond a right edge', async () => {
     const v = await check('fillPolygon', FILL.replace('x < D', 'x < D + 1'), 100);
-    expect(v.firstFailure?.why).toMatch(/is outside the polygon/);
+    expect(v.firstFailure?.why).toMatch(/is outside the polygon|is on the polygon’s border/);
+  });
+
+  it('tells a border pixel from one outside: a fill closed on the right but open at the top mixes the two border rules', async () => {
+    for (const mixed of [FILL.replace('x < D', 'x <= D'), FILL.replace('y < ymax', 'y <= ymax')]) {
+      const v = await check('fillPolygon', mixed, 300);
+      const why = v.firstFailure!.why;
+      expect(why).toMatch(
+        /^pixel \(-?\d+, -?\d+\) (should not be set|is missing)( \(and \d+ more\))?: it is on the polygon’s border \((a vertex|on edge V\d → V\d)\)/,
+      );
+      expect(why).toMatch(/one rule/);
+      expect(why).not.toMatch(/outside/);
+    }
+  });
+
+  it('says a pixel outside the polygon is outside', async () => {
+    const v = await check('fillPolygon', FILL.replace('setPixel(x, y)', 'setPixel(x, y), setPixel(x + 100, y)'), 20);
+    expect(v.firstFailure!.why).toMatch(/^pixel \(-?\d+, -?\d+\) is outside the polygon/);
   });
 });
