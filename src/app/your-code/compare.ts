@@ -39,7 +39,11 @@ export function diffPixels(ours: [number, number][], theirs: [number, number][])
   while (i < a.length || j < b.length) {
     if (j >= b.length || (i < a.length && a[i] < b[j])) oursOnly.push(xy(a[i++]));
     else if (i >= a.length || b[j] < a[i]) theirsOnly.push(xy(b[j++]));
-    else (both.push(xy(a[i])), i++, j++);
+    else {
+      both.push(xy(a[i]));
+      i++;
+      j++;
+    }
   }
   theirsOnly.push(...far);
   return { both, oursOnly, theirsOnly };
