@@ -41,8 +41,8 @@ export function judgeOutcome<I extends Json[]>(spec: CheckSpec<I>, input: I, out
 /** Runs the check of `spec` on the student's function behind `caller`. */
 export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Caller, o: CheckOptions = {}): Promise<Verdict> {
   const seed = o.seed ?? 1;
+  const deadline = Date.now() + (o.deadlineMs ?? DEFAULT_DEADLINE_MS); // making the cases counts too (100 000 take seconds)
   const cases = checkCases(spec, o.cases ?? DEFAULT_CASES, seed);
-  const deadline = Date.now() + (o.deadlineMs ?? DEFAULT_DEADLINE_MS);
   const args = (input: I) => (spec.args ? spec.args(input) : input);
   /** The case's result, or why it was interrupted (then it is not counted). */
   const judge = async (input: I): Promise<Judged | Interrupted> => {

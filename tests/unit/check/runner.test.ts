@@ -116,4 +116,22 @@ describe('runCheck: where a check stops', () => {
       expect(await runCheck(add, deaf.caller, { cases: 20, deadlineMs: 300 })).toMatchObject({ cases: 1, passed: 1, stopped: 'time' });
     },
   );
+
+  it('making the cases counts in the time limit (100 000 of them take seconds)', async () => {
+    // Each generated case takes 2 ms to make: 100 of them outlast a 50 ms limit before any case runs.
+    const slow: CheckSpec<[number, number]> = {
+      ...add,
+      examples: [],
+      arbitrary: (fc) =>
+        add.arbitrary(fc).map((c) => {
+          const t = Date.now();
+          while (Date.now() - t < 2) {
+            /* making this case is slow */
+          }
+          return c;
+        }),
+    };
+    const v = await runCheck(slow, callerWith(() => null).caller, { cases: 100, deadlineMs: 50 });
+    expect(v).toMatchObject({ cases: 0, passed: 0, failed: 0, stopped: 'time' });
+  });
 });
