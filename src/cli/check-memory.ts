@@ -44,7 +44,7 @@ export function watchMemory(pid: number, limitMb: number, over: () => void): Mem
   let reading = false;
   let stopped = false;
   const every = process.platform === 'linux' ? MEMORY_POLL_MS : 10 * MEMORY_POLL_MS; // ps is a process of its own
-  const timer = setInterval(async () => {
+  const tick = async () => {
     if (reading || stopped) return;
     reading = true;
     const mb = await residentMb(pid);
@@ -57,7 +57,9 @@ export function watchMemory(pid: number, limitMb: number, over: () => void): Mem
       clearInterval(timer);
       over();
     }
-  }, every);
+  };
+  void tick(); // the first reading at once: what the case grows from
+  const timer = setInterval(tick, every);
   return {
     grownMb: () => (first === null ? 0 : peak - first),
     stop() {
