@@ -20,18 +20,24 @@ export function checkCases<I extends Json[]>(spec: CheckSpec<I>, cases = DEFAULT
 export function judgeOutcome<I extends Json[]>(spec: CheckSpec<I>, input: I, outcome: Outcome): CaseResult {
   switch (outcome.kind) {
     case 'timeout':
-      return { ok: false, why: `ran out of time (more than ${outcome.ms} ms)`, got: { timeout: outcome.ms } };
+      return { ok: false, why: `ran out of time (more than ${outcome.ms} ms)`, got: { timeout: outcome.ms }, problem: 'timeout' };
     case 'memory':
-      return { ok: false, why: `ran out of memory (more than ${outcome.mb} MB)`, got: { error: 'the code ran out of memory' } };
+      return {
+        ok: false,
+        why: `ran out of memory (more than ${outcome.mb} MB)`,
+        got: { error: 'the code ran out of memory' },
+        problem: 'memory',
+      };
     case 'error': {
       const at = outcome.line === null ? '' : ` (line ${outcome.line})`;
-      return { ok: false, why: `threw ${outcome.message}${at}`, got: { error: outcome.message + at } };
+      return { ok: false, why: `threw ${outcome.message}${at}`, got: { error: outcome.message + at }, problem: 'error' };
     }
     case 'output':
       return {
         ok: false,
         why: `called setPixel more than ${outcome.limit} times`,
         got: { error: `setPixel called more than ${outcome.limit} times` },
+        problem: 'output',
       };
     default:
       return spec.judge(input, outcome);
@@ -89,6 +95,7 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
       expected: spec.expected(shrunk.input),
       got: shrunk.result.got,
       why: shrunk.result.why,
+      ...(shrunk.result.problem ? { problem: shrunk.result.problem } : {}),
     };
   }
   return {

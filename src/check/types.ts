@@ -53,7 +53,17 @@ export interface CaseResult {
   /** Set when the case passed by an answer the assignment also allows (the note names it). */
   note?: string;
   got: Json;
+  /**
+   * Set when the case gave no answer, by the runner (never by a spec): it ran out of time or memory,
+   * threw, or called setPixel too often; `got` then holds { timeout: ms } or { error: message }. A
+   * returned value never sets it, whatever its shape (a returned { timeout: 1 } is a wrong answer).
+   */
+  problem?: Problem;
+  /** Paste mode: per number of `got`, the precision it was printed with (see src/check/printed.ts), so the page marks it as agreeing. */
+  within?: Json;
 }
+
+export type Problem = 'timeout' | 'memory' | 'error' | 'output';
 
 /**
  * One checked function. `I` is the case: the arguments themselves as plain JSON (for `line`,
@@ -110,6 +120,8 @@ export interface Failure {
   expected: Json;
   got: Json;
   why: string;
+  /** As CaseResult.problem: the case gave no answer (absent for a returned value). */
+  problem?: Problem;
 }
 
 /** The verdict of a check; `icg check --json` prints it without `why`, and `stopped` only when set (see src/cli/commands/check.ts). */

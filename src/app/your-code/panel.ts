@@ -62,7 +62,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     const text = `${from} for ${callText(spec, input)}: ${r.ok ? 'the same as ours' : r.why}${r.note ? ` (${r.note})` : ''}.`;
     show(
       h('p', { class: `yc-verdict-line ${r.ok ? 'good' : 'bad'}`, 'data-testid': 'yc-run', text }),
-      sideBySide(spec, spec.expected(input), r.got ?? null, `ours and yours for ${callText(spec, input)}`),
+      sideBySide(spec, spec.expected(input), r.got ?? null, `ours and yours for ${callText(spec, input)}`, r),
     );
     say(text);
   };

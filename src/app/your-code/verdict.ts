@@ -1,7 +1,7 @@
 // The words of a check's verdict and of one answer: "300 of 300 cases passed", or the first failing
 // case (shrunk) with expected and got side by side and a button that puts it on the page.
 import { h } from '../../ui/dom.ts';
-import type { CheckSpec, Json, Verdict } from '../../check/types.ts';
+import type { CheckSpec, Json, Problem, Verdict } from '../../check/types.ts';
 import { pixelPairs, pixelView, valueView } from './compare.ts';
 
 /** The call as the student would write it: line(0, 0, 3, 1). */
@@ -10,19 +10,35 @@ export function callText(spec: CheckSpec, input: Json[]): string {
   return `${spec.name}(${args}${spec.style === 'pixels' ? (args ? ', setPixel' : 'setPixel') : ''})`;
 }
 
-/** What `got` says when it is not an answer: the student's error, or that it ran out of time. */
-export function gotProblem(got: Json): string | null {
-  if (got && typeof got === 'object' && !Array.isArray(got)) {
-    if ('timeout' in got)
+/** What a case that gave no answer says (the runner's problem: a time-out, a throw…), or null for an answer, whatever its shape. */
+export function gotProblem(r: { got: Json; problem?: Problem }): string | null {
+  const got = r.got && typeof r.got === 'object' && !Array.isArray(r.got) ? r.got : {};
+  switch (r.problem) {
+    case 'timeout':
       return `Your code ran out of time: no answer within ${String(got.timeout)} ms (an endless loop?). It was stopped.`;
-    if ('error' in got) return `Your code threw: ${String(got.error)}`;
+    case 'memory':
+      return 'Your code ran out of memory. It was stopped.';
+    case 'output':
+      return `Your code ${String(got.error).replace(/^setPixel called/, 'called setPixel')}. It was stopped.`;
+    case 'error':
+      return `Your code threw: ${String(got.error)}`;
+    default:
+      return null;
   }
-  return null;
 }
 
-/** Expected and got side by side: the pixel picture, or the value table. */
-export function sideBySide(spec: CheckSpec, expected: Json, got: Json, label: string): HTMLElement {
-  const problem = gotProblem(got);
+/**
+ * Expected and got side by side: the pixel picture, or the value table. `result` says whether the
+ * case gave no answer (its problem) and, in paste mode, the precision of each printed number.
+ */
+export function sideBySide(
+  spec: CheckSpec,
+  expected: Json,
+  got: Json,
+  label: string,
+  result: { problem?: Problem; within?: Json } = {},
+): HTMLElement {
+  const problem = gotProblem({ got, problem: result.problem });
   if (problem) return h('p', { class: 'yc-problem', 'data-testid': 'yc-problem', text: problem });
   const ours = spec.style === 'pixels' ? pixelPairs(expected) : null;
   const theirs = spec.style === 'pixels' ? pixelPairs(got) : null;
@@ -42,11 +58,12 @@ export function verdictView(
   v: Verdict,
   how: { stoppedByUser: boolean; timedOut: boolean; show(input: Json[]): void },
 ): VerdictView {
-  const f = v.firstFailure && !(how.stoppedByUser && /stopped/.test(JSON.stringify(v.firstFailure.got))) ? v.firstFailure : null;
+  const interrupted = (x: NonNullable<Verdict['firstFailure']>) => x.problem === 'error' && /stopped/.test(JSON.stringify(x.got));
+  const f = v.firstFailure && !(how.stoppedByUser && interrupted(v.firstFailure)) ? v.firstFailure : null;
   const head = h('p', { class: 'yc-verdict-line', 'data-testid': 'yc-verdict' });
   const el = h('div', { class: `yc-verdict ${f || v.stopped ? 'bad' : 'good'}` }, head);
   let say: string;
-  const fTimedOut = !!f && !!f.got && typeof f.got === 'object' && !Array.isArray(f.got) && 'timeout' in f.got;
+  const fTimedOut = f?.problem === 'timeout';
   if (fTimedOut && f) say = `Out of time: ${callText(spec, f.input)} did not answer in time, so the check stopped there.`;
   else if (how.timedOut) say = `${v.passed} of ${v.cases} cases passed; then a case ran out of time, so the check stopped there.`;
   else if (how.stoppedByUser) say = `Stopped: ${v.passed} of ${v.cases} cases passed before you stopped the check.`;
@@ -64,7 +81,7 @@ export function verdictView(
         h('code', { 'data-testid': 'yc-case', text: callText(spec, f.input) }),
       ),
       h('p', { class: 'yc-why', 'data-testid': 'yc-why', text: f.why }),
-      h('div', { class: 'yc-sides' }, sideBySide(spec, f.expected, f.got, `expected and got for ${callText(spec, f.input)}`)),
+      h('div', { class: 'yc-sides' }, sideBySide(spec, f.expected, f.got, `expected and got for ${callText(spec, f.input)}`, f)),
       h('details', { class: 'yc-raw' }, h('summary', { text: 'expected and got as JSON' }), rawPair(f.expected, f.got)),
       h('button', { type: 'button', class: 'small', 'data-action': 'show-case', text: 'Show this case', onclick: () => how.show(f.case) }),
     );
