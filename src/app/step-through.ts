@@ -41,8 +41,11 @@ export interface StepThrough {
   readonly playing: boolean;
   /** Goes to step i (clamped; -1 leaves the walk), shows it and reads its sentence. */
   set(i: number): void;
-  /** The page moved to step i itself (its own keys, a link): the readout follows, show() is not called. */
-  sync(i: number): void;
+  /**
+   * The page moved to step i itself (its own keys, a link, a reload): the readout follows, show()
+   * is not called. With `say`, a new step (not -1) is read in the live region: say() is its sentence.
+   */
+  sync(i: number, say?: () => string): void;
   /** The input changed: stop playing and leave the walk (show(-1) is called). */
   reset(): void;
   play(): void;
@@ -128,7 +131,7 @@ export function stepThrough(kit: { signal: AbortSignal }, src: StepSource): Step
     index = n === 0 ? -1 : Math.max(-1, Math.min(n - 1, Math.round(i)));
     const { sentence } = src.show(index);
     if (say) live.textContent = sentence;
-    if (playing && index >= n - 1) stopPlay();
+    if (playing && (index < 0 || index >= n - 1)) stopPlay(); // leaving the walk (Escape, the result) ends Play too
     readout();
   };
   const set = (i: number) => go(i, true);
@@ -198,10 +201,12 @@ export function stepThrough(kit: { signal: AbortSignal }, src: StepSource): Step
       return playing;
     },
     set,
-    sync(i: number) {
+    sync(i: number, say?: () => string) {
       const n = src.count();
+      const was = index;
       index = n === 0 ? -1 : Math.max(-1, Math.min(n - 1, i));
       if (playing && (index < 0 || index >= n - 1)) stopPlay();
+      if (say && index >= 0 && index !== was) live.textContent = say();
       readout();
     },
     reset() {

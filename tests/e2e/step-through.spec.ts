@@ -145,6 +145,38 @@ test('#/line: the keys of the step-through (→ ← . , Home End Escape, Space)'
   await expect(page.locator('#poly-step-play')).toBeVisible();
 });
 
+/** Waits `n` animation frames (Play steps on frames: at 30 steps per second a step comes every second frame). */
+const frames = (page: Page, n: number) =>
+  page.evaluate(
+    (n) =>
+      new Promise<void>((done) =>
+        (function f(k: number) {
+          if (k <= 0) done();
+          else requestAnimationFrame(() => f(k - 1));
+        })(n),
+      ),
+    n,
+  );
+
+test('#/line: Escape, or the “whole line” button, during Play stops Play: the walk does not start again at pixel 1', async ({ page }) => {
+  await page.goto('#/line?x1=10&y1=10&x2=200&y2=100'); // 191 pixels
+  await page.locator('#line-step-speed').fill('30');
+  for (const leave of ['Escape', 'button']) {
+    await page.locator('#line-step-play').click();
+    await expect(pos(page, 'line-step')).toHaveText(/^pixel \d+ of 191$/);
+    if (leave === 'Escape') {
+      await page.locator('#line-step-next').focus();
+      await page.keyboard.press('Escape');
+    } else await page.locator('#line-step-all').click();
+    await expect(page.locator('#line-step-play')).toHaveAttribute('aria-pressed', 'false');
+    await expect(page.locator('#line-step-play')).toHaveText('Play');
+    await frames(page, 20); // ten steps' time at 30 per second: still the whole line
+    await expect(pos(page, 'line-step')).toHaveText('the whole line');
+    await expect(page.locator('#line-step-table')).toBeHidden();
+    await expect.poll(async () => (await hashQuery(page)).get('step')).toBe('-1');
+  }
+});
+
 test('#/line: Play walks to the last pixel and pauses there; the float procedure shows its D', async ({ page }) => {
   await page.goto(SHORT);
   await page.locator('#line-step-speed').fill('30');

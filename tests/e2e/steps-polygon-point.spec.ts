@@ -233,3 +233,25 @@ test('one walk at a time; a polygon that is not convex is walked without a verdi
   await expect(pos(page)).toHaveText('');
   await expect(page.locator('#poly-test-step-next')).toBeDisabled();
 });
+
+test('a reload (or a link) into a walk reads the current step in the live region, for both walks', async ({ page }) => {
+  await page.goto('#/polygon?step=120');
+  await expect(pos(page, 'poly-step')).toHaveText(/^scanline \d+ of \d+$/);
+  await expect(live(page, 'poly-step')).toContainText('y = 120:');
+  await page.locator('#poly-step-next').click();
+  await expect(live(page, 'poly-step')).toContainText('y = 121:');
+  await page.reload();
+  await expect(live(page, 'poly-step')).toContainText('y = 121:');
+  // the canvas keys move the walk: the live region follows
+  await page.locator('#poly-canvas').focus();
+  await page.keyboard.press('[');
+  await expect(live(page, 'poly-step')).toContainText('y = 120:');
+  // the point test's walk
+  await page.goto('#/polygon?tx=150&ty=200&tstep=1');
+  await expect(pos(page)).toHaveText('edge 2 of 4');
+  await expect(live(page)).toContainText('b1');
+  const said = (await live(page).textContent())!;
+  await page.reload();
+  await expect(pos(page)).toHaveText('edge 2 of 4');
+  await expect(live(page)).toHaveText(said);
+});

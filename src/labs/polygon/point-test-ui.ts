@@ -76,7 +76,13 @@ export function pointTestWalk(kit: PolyKit, view: CanvasView, leaveOther: () => 
   const note = h('p', { id: 'poly-test-step-note', class: 'poly-test-note' });
   const table = h('table', { class: 'data poly-test-table', id: 'poly-test-step-table' });
   const verdict = h('p', { id: 'poly-test-step-verdict', class: 'poly-test-verdict' });
-  const body = h('div', { class: 'poly-test-body', hidden: true }, note, h('div', { class: 'poly-test-scroll' }, table), verdict);
+  const body = h(
+    'div',
+    { class: 'poly-test-body', hidden: true },
+    note,
+    h('div', { class: 'poly-test-scroll', tabindex: 0, role: 'region', 'aria-label': 'the point test’s table' }, table),
+    verdict,
+  );
   const el = h('div', { id: 'poly-test-steps', class: 'poly-test-steps' }, st.el, body);
 
   const showTable = (i: number) => {
@@ -185,7 +191,10 @@ export function pointTestWalk(kit: PolyKit, view: CanvasView, leaveOther: () => 
     },
     show() {
       const n = count();
-      st.sync(p.tstep);
+      st.sync(p.tstep, () => {
+        const a = walkable(); // a link's edge (a reload into the walk) is read too
+        return a ? stepSentence(a, p.tx, p.ty, p.tstep) : '';
+      });
       const a = analysis(p);
       why.textContent = n === 0 ? (a ? whyNoWalk(a) : whyNoWalk(null)) : p.tstep < 0 ? `${n} edges; ▶ starts at b0` : '';
       body.hidden = p.tstep < 0;

@@ -89,7 +89,7 @@ export function scanlineWalk(kit: PolyKit, edit: Edits, stepLine: HTMLElement, h
   });
   const show = () => {
     const r = walkRange(p);
-    st.sync(r && p.step >= 0 ? p.step - r[0] : -1);
+    st.sync(r && p.step >= 0 ? p.step - r[0] : -1, () => sentence(p)); // a link's or the canvas keys' scanline is read too
     clear(edges);
     if (r && p.step >= 0)
       for (const c of crossings(p, p.step)) edges.append(h('li', { class: c.wins ? 'wins' : '', text: crossingText(c) }));
