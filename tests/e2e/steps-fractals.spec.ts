@@ -180,12 +180,17 @@ test('#/fractals: Julia’s orbit of the pixel’s z_0, by click and by Enter on
   await expect(live(page)).toContainText('z_0 = −0.5 + 0i, |z_0| = 0.5: the start (z_0 = the pixel’s point).');
   await page.locator('#orbit-step-next').click();
   await expect(live(page)).toContainText('k = 0: z_1 = 0.57 + 0.043i');
-  // the link holds the traced pixel: reloading it traces it again
+  // the link holds the traced pixel and the step: reloading it traces it again, at the same step
   await expect.poll(async () => (await hashQuery(page)).get('orbit')).toBe('j:100,240');
+  await expect.poll(async () => (await hashQuery(page)).get('ostep')).toBe('1');
   await page.reload();
   await done(page);
   await expect(page.locator('#orbit-point')).toContainText('Traced: Julia pixel (100, 240)');
+  await expect(pos(page)).toHaveText('step 2 of 12');
+  await expect(live(page)).toContainText('k = 0: z_1 = 0.57 + 0.043i');
+  await page.locator('#orbit-step-all').click();
   await expect(pos(page)).toHaveText('the whole orbit');
+  await expect.poll(async () => (await hashQuery(page)).get('ostep')).toBe('-1');
   // keyboard: Tab to the Julia view and Enter traces its centre (200, 240): z_0 = 0, inside, k = 16
   await panel(page, 'julia').locator('canvas.fractal-canvas').focus();
   await page.keyboard.press('Enter');
@@ -243,4 +248,43 @@ test('#/fractals: past float64 the orbit is the exact one of the pixel’s exact
   await page.locator('#orbit-step-next').click();
   await expect(live(page)).toContainText('k = 0: z_1 = −2.5e-31 + 1i');
   await expect(page.locator('body')).not.toContainText('NaN');
+});
+
+test('#/fractals: the link keeps the orbit’s step (ostep, 0 = z_0): it reopens there, past the orbit it clamps, a bad one is named', async ({
+  page,
+}) => {
+  // Mandelbrot pixel (134, 322): k = 10, 12 points
+  await page.goto('#/fractals?orbit=m:134,322&ostep=3');
+  await done(page);
+  await expect(pos(page)).toHaveText('step 4 of 12');
+  await expect(live(page)).toContainText('k = 2: z_3 = ');
+  await expect(rows(page)).toHaveCount(4);
+  await page.locator('#orbit-step-next').click();
+  await expect.poll(async () => (await hashQuery(page)).get('ostep')).toBe('4');
+  // Back / Forward between steps of the same orbit move the walk
+  await page.evaluate(() => (location.hash = location.hash.replace(/ostep=\d+/, 'ostep=0')));
+  await expect(pos(page)).toHaveText('step 1 of 12');
+  // an old link (no ostep) opens the whole orbit; a step past the orbit's end clamps to its last z
+  await page.goto('#/fractals?orbit=m:134,322');
+  await done(page);
+  await expect(page.locator('#orbit-point')).toContainText('Traced: Mandelbrot pixel (134, 322)');
+  await expect(pos(page)).toHaveText('the whole orbit');
+  await page.goto('#/fractals?orbit=m:134,322&ostep=500');
+  await done(page);
+  await expect(pos(page)).toHaveText('step 12 of 12');
+  await expect.poll(async () => (await hashQuery(page)).get('ostep')).toBe('11');
+  await expect(page.locator('.notice', { hasText: 'bad parameter' })).toHaveCount(0);
+  // a new pixel starts at the whole orbit
+  await clickPixel(page, 'mandelbrot', 60, 240);
+  await expect(pos(page)).toHaveText('the whole orbit');
+  await expect.poll(async () => (await hashQuery(page)).get('ostep')).toBe('-1');
+  // a step without a traced pixel is dropped; a bad one is named and ignored
+  await page.goto('#/fractals?ostep=3');
+  await done(page);
+  await expect(pos(page)).toHaveText('the whole orbit');
+  await expect.poll(async () => (await hashQuery(page)).get('ostep')).toBe('-1');
+  await page.goto('#/fractals?orbit=m:134,322&ostep=two');
+  await expect(page.locator('.notice', { hasText: 'ostep: "two" is not a number; using the default' })).toBeVisible();
+  await done(page);
+  await expect(pos(page)).toHaveText('the whole orbit');
 });

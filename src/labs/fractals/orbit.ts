@@ -4,11 +4,13 @@
 // Mandelbrot view the click also picks it as Julia's c, as before), and so does Enter on a focused
 // view, for its centre. The orbit is drawn on the panel's overlay (orbit-draw.ts) and listed in a
 // table that keeps a window of rows (orbits run to m = 1e6). The traced pixel is in the link as
-// orbit=m:x0,y0 (or j:…); a view change of its panel ends the trace. The data: orbit-trace.ts.
+// orbit=m:x0,y0 (or j:…) and the walk's step as ostep (a reload or a shared link reopens the walk
+// there, once its orbit is traced); a view change of its panel ends the trace. The data: orbit-trace.ts.
 import type { FractalKind } from '../../fractal/index.ts';
 import { storageIndex } from '../../fractal/index.ts';
 import type { Kit } from '../../app/page-kit.ts';
 import { stepThrough } from '../../app/step-through.ts';
+import { stepLink } from '../../app/step-link.ts';
 import { h } from '../../ui/dom.ts';
 import type { FractalPanel } from './panel.ts';
 import type { schema } from './params.ts';
@@ -54,6 +56,7 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
   // past float64 the exact orbit is computed in a worker (BigInt, long at great depth): the one asked for
   let pending: { kind: FractalKind; x0: number; y0: number; key: string } | null = null;
   let refWorker: ReferenceWorker | null = null;
+  let linkStep: number | null = null; // a link's ostep, for the orbit of its orbit= once that is traced
   kit.onCleanup(() => refWorker?.dispose());
 
   const viewKey = (kind: FractalKind) => {
@@ -87,9 +90,18 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
       now.dataset.outside = String(!!cur && i >= 0 && i === cur.t.n - 1 && cur.t.escaped);
       showTable(i);
       if (cur) panels[cur.t.kind].refreshOverlay();
+      link.moved(cur ? i : -1);
       return { sentence: s };
     },
   });
+  const link = stepLink(kit, 'ostep', () => st.playing); // the link's `ostep`: a shared link reopens the walk there
+  /** The link's step, now that its orbit is on the page (clamped to the orbit's last z). */
+  const takeLinkStep = () => {
+    if (linkStep === null || !cur) return;
+    const s = linkStep;
+    linkStep = null;
+    if (s !== st.index) st.set(s);
+  };
 
   const el = h(
     'section',
@@ -163,6 +175,7 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
     describe();
     if (other) panels[other].refreshOverlay();
     panel.refreshOverlay();
+    takeLinkStep();
   };
   const drop = () => {
     const was = pending !== null || cur !== null;
@@ -229,6 +242,7 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
       }
     },
     trace(kind, x0, y0) {
+      linkStep = null; // a new pixel starts at the whole orbit
       if (doTrace(kind, x0, y0)) setLink(formatOrbitParam(kind, x0, y0));
     },
     sync() {
@@ -241,6 +255,8 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
       }
       const fromLink = p.orbit !== written;
       written = p.orbit;
+      const wantStep = link.take(); // a link's step (at the start, Back / Forward)
+      if (wantStep !== null) linkStep = wantStep;
       const want = parseOrbitParam(p.orbit);
       const traced = cur ? { kind: cur.t.kind, key: cur.key } : pending;
       if (traced && viewKey(traced.kind) !== traced.key && !fromLink) {
@@ -250,12 +266,16 @@ export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, 
       }
       if (!want) {
         if (p.orbit) setLink(''); // a link's bad orbit= is ignored
+        linkStep = null;
+        link.moved(-1); // no orbit, no step
         return drop();
       }
       const at = (q: { kind: FractalKind; x0: number; y0: number; key: string } | null) =>
         !!q && q.kind === want.kind && q.x0 === want.x0 && q.y0 === want.y0 && viewKey(want.kind) === q.key;
-      const same = at(cur && { ...cur.t, key: cur.key }) || at(pending);
-      if (!same && !doTrace(want.kind, want.x0, want.y0)) {
+      const shown = at(cur && { ...cur.t, key: cur.key });
+      if (shown) return takeLinkStep(); // the same orbit: only the step may have changed
+      if (at(pending)) return; // on its way: show() takes the step
+      if (!doTrace(want.kind, want.x0, want.y0)) {
         drop();
         setLink('');
       }

@@ -72,6 +72,8 @@ export const schema = {
   autom: { type: 'bool', default: false },
   /** The pixel the orbit step-through traces (issue 15): "m:x0,y0" or "j:x0,y0"; empty: none (orbit-trace.ts). */
   orbit: { type: 'string', default: '', maxLength: 40 },
+  /** The orbit walk's step, 0 = z_0 (-1: not walking, the whole orbit); past the orbit's end it clamps. */
+  ostep: { type: 'number', default: -1, min: -1, max: 100001, int: true },
 } satisfies Schema;
 export type Params = Values<typeof schema>;
 
