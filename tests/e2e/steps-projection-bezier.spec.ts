@@ -168,8 +168,8 @@ test("#/bezier: Step and Back walk de Casteljau's levels at t; the views draw th
   expect(last.equals(level1)).toBe(false);
   await page.locator('#casteljau-step-prev').click();
   await expect(pos(page, 'casteljau-step')).toHaveText('step 3 of 4');
-  // dragging t moves the construction: the walk stays at its level
-  await page.locator('#t').fill('0.25');
+  // the walk's own t moves the construction: the walk stays at its level
+  await page.locator('#casteljau-t').fill('0.25');
   await expect(page.locator('#casteljau-now')).toContainText('Step 3 of 4 at t = 0.25: r²');
   await expect(pos(page, 'casteljau-step')).toHaveText('step 3 of 4');
   await page.locator('#casteljau-step-all').click();
@@ -225,7 +225,7 @@ test('#/bezier: the weight functions plot follows t and the degree, each curve n
     'At t = 0.500: b0,3 = 0.125, b1,3 = 0.375, b2,3 = 0.375, b3,3 = 0.125; f0,3 = 1.000, f1,3 = 0.875, f2,3 = 0.500, f3,3 = 0.125.',
   );
   const before = await page.locator('#bernstein-plot').screenshot();
-  await page.locator('#t').fill('0.25');
+  await page.locator('#casteljau-t').fill('0.25');
   await expect(page.locator('#bernstein-plot')).toHaveAttribute('data-t', '0.25');
   await expect(page.locator('#weights-caption')).toContainText('b0,3 = 0.422');
   await expect(page.locator('#weights-caption')).toContainText('f1,3 = 0.578');
@@ -270,4 +270,44 @@ test('#/bezier: the keys and Play (pausing at p(t))', async ({ page }) => {
     for (let k = 0; k < 5; k++) await page.locator('#casteljau-step-next').click();
     await page.locator('#editor').screenshot({ path: 'docs/screenshots/bezier-steps.png' });
   }
+});
+
+test('#/bezier: the walk has its own t beside it, 0.5 by default, in the link (ct); the flight’s t does not move it; old links keep theirs', async ({
+  page,
+}) => {
+  // the default curve at the default t: level 1 lies between the control points, not on them
+  await page.goto('#/bezier');
+  await expect(page.locator('#casteljau-t')).toHaveValue('0.5');
+  await expect(page.locator('#t')).toHaveValue('0'); // the flight's t
+  await page.locator('#casteljau-step-next').click();
+  await page.locator('#casteljau-step-next').click();
+  await expect(page.locator('#casteljau-now')).toContainText('Step 2 of ');
+  await expect(page.locator('#casteljau-now')).toContainText(' at t = 0.5: r¹');
+  await expect.poll(async () => (await hashQuery(page)).get('ct')).toBe('0.5');
+  // the flight's t moves the camera, not the construction
+  const drawn = await top(page);
+  await page.locator('#t').fill('0.25');
+  await expect(page.locator('#casteljau-now')).toContainText(' at t = 0.5: r¹');
+  await expect(pos(page, 'casteljau-step')).toHaveText(/^step 2 of \d+$/);
+  // the walk's t in the link: a reload keeps it
+  await page.locator('#casteljau-t').fill('0.75');
+  await expect(page.locator('#casteljau-now')).toContainText(' at t = 0.75: r¹');
+  expect((await top(page)).equals(drawn)).toBe(false);
+  await expect.poll(async () => (await hashQuery(page)).get('ct')).toBe('0.75');
+  await page.reload();
+  await expect(page.locator('#casteljau-t')).toHaveValue('0.75');
+  await expect(page.locator('#casteljau-now')).toContainText(' at t = 0.75: r¹');
+  await expect(page.locator('#t')).toHaveValue('0.25');
+  // the cubic at t = 0.5 in the link: level 1 as computed by hand
+  await page.goto('#/bezier?pts=-4,-4,0;-4,4,2;4,4,2;4,-4,0&ct=0.5&level=1');
+  await expect(page.locator('#casteljau-now')).toContainText('(-4, 0, 1) (0, 4, 2) (4, 0, 1)');
+  // an old link walking at the page's t (no ct) keeps that t for the walk
+  await page.goto('#/bezier?pts=-4,-4,0;-4,4,2;4,4,2;4,-4,0&t=0.25&level=1');
+  await expect(page.locator('#casteljau-t')).toHaveValue('0.25');
+  await expect(page.locator('#casteljau-now')).toContainText('Step 2 of 4 at t = 0.25: r¹');
+  await expect.poll(async () => (await hashQuery(page)).get('ct')).toBe('0.25');
+  // a bad ct is named and ignored
+  await page.goto('#/bezier?ct=1.5&level=1');
+  await expect(page.locator('.notice', { hasText: 'ct: 1.5 is above 1; using the default' })).toBeVisible();
+  await expect(page.locator('#casteljau-now')).toContainText(' at t = 0.5: r¹');
 });

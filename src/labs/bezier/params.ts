@@ -77,6 +77,8 @@ export const schema = {
   path: { type: 'bool', default: true },
   /** de Casteljau's step-through at t: the level shown, 0 = the control polygon (-1: not walking); past the degree it clamps. */
   level: { type: 'number', default: -1, min: -1, max: MAX_POINTS - 1, int: true },
+  /** The t of de Casteljau's step-through (its own, beside it; the flight has t). */
+  ct: { type: 'number', default: 0.5, min: 0, max: 1 },
 } satisfies Schema;
 
 export type Params = Values<typeof schema>;

@@ -1,9 +1,10 @@
-// Lab 6's step-through (issue 15): de Casteljau's construction at the page's t, one level per
-// step. Level 0 (read "step 1 of n + 1") is the control polygon r_0 … r_n = r⁰, level j the n + 1 − j
-// points r^j_k = (1 − t)·r^(j−1)_k + t·r^(j−1)_k+1 (src/geometry/casteljau.ts), the last level the one
-// point rⁿ_0 = p(t); the link's `level` is j. Every level so far is drawn on both editor views; moving
-// t (the flight's slider, the keys) moves the construction with it. Beside it the weight functions'
-// plot (weights-plot.ts), always shown.
+// Lab 6's step-through: de Casteljau's construction at its own t (the link's `ct`, 0.5 by default:
+// at t = 0 or 1 every level collapses onto an end point; the flight's t moves only the camera), one
+// level per step. Level 0 (read "step 1 of n + 1") is the control polygon r_0 … r_n = r⁰, level j
+// the n + 1 − j points r^j_k = (1 − t)·r^(j−1)_k + t·r^(j−1)_k+1 (src/geometry/casteljau.ts), the
+// last level the one point rⁿ_0 = p(t); the link's `level` is j. Every level so far is drawn on both
+// editor views; moving the walk's t moves the construction with it. Beside it the weight functions'
+// plot (weights-plot.ts) at the same t, always shown.
 import { casteljauLevels, type Point3 } from '../../geometry/casteljau.ts';
 import { formatNumber } from '../../math/common.ts';
 import { h } from '../../ui/dom.ts';
@@ -33,10 +34,40 @@ export function bezierSteps(kit: BezierKit, views: EditorView[]): BezierSteps {
   const plot = weightsPlot();
   let levels: Point3[][] = [];
   let seen = '';
-  const compute = () => (levels = p.pts.length ? casteljauLevels(p.pts, p.t) : []);
+  const compute = () => (levels = p.pts.length ? casteljauLevels(p.pts, p.ct) : []);
+  // Links made before the walk had its own t walked at the flight's t: one that walks (level ≥ 0)
+  // without ct keeps that t, so it reopens the same construction.
+  const oldLinkT = () => {
+    const q = new URLSearchParams(location.hash.split('?')[1] ?? '');
+    if (q.has('ct') || p.level < 0 || p.ct === p.t) return;
+    p.ct = p.t;
+    kit.refresh(true);
+    kit.changed({ redraw: false });
+  };
+  oldLinkT();
+  kit.onLink(oldLinkT);
+  const tField = kit.number('ct', 't', { min: 0, max: 1, step: 0.05, id: 'casteljau-t', width: '4.5em' });
+  tField.input.title = 'the t of the construction (0 … 1); the flight’s t is under the camera view';
+  const tSlider = h('input', {
+    type: 'range',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    value: String(p.ct),
+    id: 'casteljau-t-slider',
+    'aria-label': 't of the construction',
+    style: 'width:8em;vertical-align:middle',
+  });
+  tSlider.addEventListener('input', () => {
+    p.ct = Number(tSlider.value);
+    kit.refresh();
+    kit.changed();
+  });
+  kit.onRefresh(() => (tSlider.value = String(p.ct)));
   const st = stepThrough(kit, {
     id: 'casteljau-step',
     label: 'de Casteljau at t',
+    extra: [h('span', { class: 'casteljau-t' }, tField.el, tSlider)],
     titles: { prev: 'previous level', next: 'next level (starts at the control polygon)', all: 'the curve only (leave the walk)' },
     count: () => p.pts.length,
     show: (i) => {
@@ -51,7 +82,7 @@ export function bezierSteps(kit: BezierKit, views: EditorView[]): BezierSteps {
   function sentence(i: number): string {
     if (i < 0 || !levels.length) return 'not stepping: the curve only';
     const n = levels.length - 1,
-      head = `Step ${i + 1} of ${n + 1} at t = ${formatNumber(p.t, 4)}: ${r(i)}`;
+      head = `Step ${i + 1} of ${n + 1} at t = ${formatNumber(p.ct, 4)}: ${r(i)}`;
     if (i === 0) return `${head}, the control polygon r_0 … r_${n}, ${n + 1} points.`;
     const pts = levels[i];
     if (i === n) return `${head}, one point: the curve's point p(t) = ${fmt(pts[0])}.`;
@@ -72,8 +103,9 @@ export function bezierSteps(kit: BezierKit, views: EditorView[]): BezierSteps {
     st,
     element,
     draw() {
-      const key = `${p.t} ${JSON.stringify(p.pts)}`;
-      plot.draw(Math.max(0, p.pts.length - 1), p.t);
+      const key = `${p.ct} ${JSON.stringify(p.pts)}`;
+      tSlider.value = String(p.ct);
+      plot.draw(Math.max(0, p.pts.length - 1), p.ct);
       const wanted = link.take(); // a link's level (at the start, Back / Forward), clamped to the degree
       if (key === seen && wanted === null) return; // the views drew again: their overlay callback still draws the levels
       seen = key;
