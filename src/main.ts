@@ -11,8 +11,14 @@ const nav = h('nav', { class: 'labs-nav', 'aria-label': 'labs' });
 nav.append(h('a', { href: '#/', class: 'home-link', text: 'ICG Lab' }));
 for (const l of labs)
   nav.append(h('a', { href: `#/${l.id}`, 'data-route': l.id, title: l.title, text: `${l.lab} ${l.title.split(/[ ,]/)[0]}` }));
-const main = h('main', { id: 'main' });
-app.append(h('header', {}, nav), main);
+const main = h('main', { id: 'main', tabindex: -1 });
+// the first Tab stop: past the header's nine links to the page (the hash is the router's, so the link only moves the focus)
+const skip = h('a', { href: '#main', class: 'skip-link', text: 'Skip to content' });
+skip.addEventListener('click', (e) => {
+  e.preventDefault();
+  main.focus();
+});
+app.append(skip, h('header', {}, nav), main);
 
 const router = new Router(
   main,

@@ -22,7 +22,8 @@ export function codeEditor(doc: string, opts: { label?: string; describedBy?: st
   let quiet = false;
   const el = document.createElement('div');
   el.className = 'code-editor';
-  const attrs: Record<string, string> = { 'aria-label': opts.label ?? 'your code' };
+  // tabindex: the editable text is focusable anyway; saying so lets checkers see that the scroller around it is reachable
+  const attrs: Record<string, string> = { 'aria-label': opts.label ?? 'your code', tabindex: '0' };
   if (opts.describedBy) attrs['aria-describedby'] = opts.describedBy;
   const view = new EditorView({
     doc,

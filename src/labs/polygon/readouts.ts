@@ -58,7 +58,10 @@ export function readouts(): Readouts {
       const why = `The polygon is ${a.reason}. It is drawn in outline only, not filled or tested as a convex polygon.`;
       say(shape, a.convex ? 'The polygon is convex.' : why, a.convex ? 'agree' : 'disagree');
     }
-    table.append(h('div', { style: 'overflow-x:auto;max-width:100%' }, edgeTable(a)));
+    // a region of its own in the Tab order: where the table is wider than the page, the keys scroll it
+    table.append(
+      h('div', { style: 'overflow-x:auto;max-width:100%', tabindex: 0, role: 'region', 'aria-label': 'the edge table' }, edgeTable(a)),
+    );
     if (a.convex) {
       const r = testPoint(a.edges, p.tx, p.ty);
       say(test, `V = (${p.tx}, ${p.ty}): ${pointMessage(r)}`);

@@ -77,7 +77,12 @@ function part1(kit: K): HTMLElement {
     const p = kit.p;
     const ours = assignment1({ a: p.a, b: p.b, c: p.c, A: rows3(p.A), B: rows3(p.B) });
     const theirs = glMatrixResults(p);
-    const head = h('tr', {}, ...['', 'ours', 'gl-matrix', 'agree'].map((t) => h('th', { text: t })));
+    const head = h(
+      'tr',
+      {},
+      h('th', {}, h('span', { class: 'visually-hidden', text: 'result' })),
+      ...['ours', 'gl-matrix', 'agree'].map((t) => h('th', { text: t })),
+    );
     const t = h('table', { class: 'data results-table' }, head);
     for (const k of RESULTS)
       t.append(
