@@ -5,8 +5,20 @@
 // (1)); below, every pixel is iterated by perturbation from one BigInt reference orbit. Either way
 // the counts are the procedure's (8.3), laid out as `--u/--v` lays them: row-major, top row first.
 // fractal.ts hands the command over here when --center or --width is given.
-import { deepViewProblem, isDeep, toFloatView, deepReference, formatDecimal, parseDecimal, type DeepView } from '../fractal/deep/index.ts';
+import {
+  deepViewProblem,
+  isDeep,
+  toFloatView,
+  deepReference,
+  deepBits,
+  formatDecimal,
+  parseDecimal,
+  type DeepView,
+} from '../fractal/deep/index.ts';
+import { quoteValue } from '../fractal/deep/decimal.ts';
+import { deepWorkProblem } from '../fractal/deep/work.ts';
 import { renderOnThreads, workerLostNote } from './fractal-workers.ts';
+import { progressLines, type ProgressTiming } from './fractal-progress.ts';
 import { fractalOutputFlags, writeFractalOutput } from './fractal-output.ts';
 import { example, type FractalKind } from '../fractal/index.ts';
 import { num, size, InputError, UsageError } from './args.ts';
@@ -29,7 +41,7 @@ export interface DeepCliLimits {
 function pair(text: string, what: string): [string, string] {
   const parts = text.split(',');
   if (parts.length !== 2 || parts.some((p) => p.trim() === ''))
-    throw new InputError(`${what} must be two decimal numbers separated by a comma (RE,IM), not "${text}"`);
+    throw new InputError(`${what} must be two decimal numbers separated by a comma (RE,IM), not "${quoteValue(text)}"`);
   return [parts[0].trim(), parts[1].trim()];
 }
 
@@ -74,7 +86,11 @@ export function deepViewFromFlags(kind: FractalKind, flags: Map<string, string |
   if (sz !== undefined) [v.pixelsX, v.pixelsY] = size(sz, limits.maxSide);
   const problem = deepViewProblem(v, { maxSide: limits.maxSide, maxPixels: limits.maxSide * limits.maxSide });
   if (problem) throw new InputError(problem.replace(/^the width\b/, '--width').replace(/^the centre’s/, '--center:'));
-  if (v.pixelsX * v.pixelsY * v.m > limits.maxWork)
+  // pixels × m at worst, and past float64 the reference orbit: m steps of BigInt products at the view's bits
+  if (isDeep(v)) {
+    const work = deepWorkProblem(v, limits.maxWork);
+    if (work) throw new InputError(work);
+  } else if (v.pixelsX * v.pixelsY * v.m > limits.maxWork)
     throw new InputError(
       `${v.pixelsX}×${v.pixelsY} pixels at m = ${v.m} is too much work: pixels × m must be ≤ ${limits.maxWork.toExponential()} (m up to ${Math.floor(limits.maxWork / (v.pixelsX * v.pixelsY))} at this size)`,
     );
@@ -84,16 +100,20 @@ export function deepViewFromFlags(kind: FractalKind, flags: Map<string, string |
 /**
  * Counts of a deep-capable view, on every core: the float kernel while float64 is exact,
  * perturbation from one reference orbit (computed on the main thread, sent once to each worker) below.
+ * Long work says how far it is on stderr (`timing`: when and how often).
  */
 export async function renderDeepCapable(
   v: DeepView,
   io?: Io,
+  timing?: Partial<ProgressTiming>,
 ): Promise<{ counts: Uint32Array; deep: boolean; bits: number; referenceLength: number }> {
   const flat = toFloatView(v);
   const onWorkerLost = (e: Error) => io?.err(workerLostNote(e));
-  if (!isDeep(v)) return { counts: await renderOnThreads(flat, { onWorkerLost }), deep: false, bits: 52, referenceLength: 0 };
-  const ref = deepReference(v);
-  const counts = await renderOnThreads(flat, { deep: { view: v, ref }, onWorkerLost });
+  const progress = io ? progressLines(io, timing) : () => {};
+  const onProgress = (done: number, total: number) => progress(() => `rendering: ${done} of ${total} tiles`);
+  if (!isDeep(v)) return { counts: await renderOnThreads(flat, { onWorkerLost, onProgress }), deep: false, bits: 52, referenceLength: 0 };
+  const ref = deepReference(v, (n, m) => progress(() => `reference orbit: ${n} of up to ${m} steps at ${deepBits(v)} bits`));
+  const counts = await renderOnThreads(flat, { deep: { view: v, ref }, onWorkerLost, onProgress });
   return { counts, deep: true, bits: ref.bits, referenceLength: ref.length };
 }
 

@@ -65,6 +65,8 @@ export interface ThreadOptions {
   makeWorker?: () => Worker;
   /** Told when a worker fails and the main thread takes its tiles over (the CLI writes it to stderr). */
   onWorkerLost?: (e: Error) => void;
+  /** Told after each tile: how many of how many are done (the CLI's progress on long work). */
+  onProgress?: (done: number, total: number) => void;
 }
 
 /**
@@ -121,6 +123,7 @@ export async function renderOnThreads(v: FractalView, opts: ThreadOptions = {}):
       if (stats) stats[byMain ? 'byMain' : 'byWorkers']++;
       placeTile(frame, v.width, v.height, res.tile, res.counts);
       if (--left === 0) finish();
+      else opts.onProgress?.(tiles.length - left, tiles.length);
     };
     // A worker that fails is dropped: the main thread renders the tiles it held (it takes every tile
     // not done once none is left to hand out). Without the main thread the frame fails with it.

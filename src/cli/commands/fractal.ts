@@ -5,6 +5,7 @@ import { renderOnThreads, workerLostNote } from '../fractal-workers.ts';
 import { wantsDeep, runDeepFractal } from '../fractal-deep.ts';
 import { runFractalOrbit, ORBIT_USAGE } from './fractal-orbit.ts';
 import { fractalOutputFlags, writeFractalOutput } from '../fractal-output.ts';
+import { progressLines } from '../fractal-progress.ts';
 import { parseArgs, num, tuple, size, InputError, UsageError } from '../args.ts';
 import type { Command } from '../command.ts';
 
@@ -15,7 +16,7 @@ export const CLI_MAX_WORK = 5e9;
 
 export const fractalCommand: Command = {
   name: 'fractal',
-  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 5e9, a pixel step of at least 16 units in the last place (float64); deep zoom past float64: --center re,im --width W instead of --u/--v, decimal strings of any length (--width 1e-50), --c re,im too; or ${ORBIT_USAGE}`,
+  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 5e9 (deep views: plus the reference orbit), a pixel step of at least 16 units in the last place (float64); deep zoom past float64: --center re,im --width W instead of --u/--v, decimal strings of any length (--width 1e-50), --c re,im too; or ${ORBIT_USAGE}`,
   async run(argv, io) {
     if (argv[0] === 'orbit') return runFractalOrbit(argv.slice(1), io); // src/cli/commands/fractal-orbit.ts
     const { positionals, flags } = parseArgs(argv, ['eps', 'max', 'u', 'v', 'c', 'size', 'out', 'palette', 'center', 'width']);
@@ -64,7 +65,11 @@ export const fractalCommand: Command = {
     const output = await fractalOutputFlags(flags, io); // before any work
 
     // the fast kernel on every core (worker_threads); row-major, top row first: the top row is v_max
-    const counts = await renderOnThreads(v, { onWorkerLost: (e) => io.err(workerLostNote(e)) });
+    const progress = progressLines(io); // long work says how far it is on stderr
+    const counts = await renderOnThreads(v, {
+      onWorkerLost: (e) => io.err(workerLostNote(e)),
+      onProgress: (done, total) => progress(() => `rendering: ${done} of ${total} tiles`),
+    });
     const area = `${kind} ${v.width}×${v.height}, eps = ${v.eps}, m = ${v.m}, u ∈ (${v.uMin}, ${v.uMax}), v ∈ (${v.vMin}, ${v.vMax})`;
     const julia = kind === 'julia' ? `, c = ${v.cRe} ${v.cIm < 0 ? '−' : '+'} ${Math.abs(v.cIm)}i` : '';
     await writeFractalOutput(io, output, v, counts, [area + julia]);

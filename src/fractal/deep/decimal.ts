@@ -9,24 +9,37 @@ export interface Decimal {
   exp: number;
 }
 
-/** Digits (and exponent digits) past which a decimal is refused: far beyond any zoom that fits in memory. */
+/** Digits past which a decimal is refused: far beyond any zoom that fits in memory. */
 export const MAX_DECIMAL_DIGITS = 20000;
-const DECIMAL_RE = /^([+-]?)(\d+(?:\.\d*)?|\.\d+)(?:[eE]([+-]?\d{1,6}))?$/;
+/** Characters past which a decimal's text is refused before it is read (the digits, a sign, a point, an exponent, some zeros). */
+export const MAX_DECIMAL_TEXT = MAX_DECIMAL_DIGITS + 100;
+/** Largest |exponent| read (the value's power of ten stays an exact integer; views bound it far tighter). */
+export const MAX_DECIMAL_EXPONENT = 999_999_999;
+const DECIMAL_RE = /^([+-]?)(\d+(?:\.\d*)?|\.\d+)(?:[eE]([+-]?\d+))?$/;
 
 /** Thrown for a string that is not a plain decimal number. */
 export class DecimalError extends Error {}
 
+/** A value for a message: itself when short, else its first characters and its length. */
+export function quoteValue(text: string): string {
+  const s = String(text);
+  return s.length <= 40 ? s : `${s.slice(0, 24)}… (${s.length} characters)`;
+}
+
 /**
  * Reads "−1.25", "1.5e-87", "3.2E-100", ".5", "7." exactly. Refuses anything else (hex, "1e",
- * "Infinity", "NaN", spaces, commas, two signs, more than MAX_DECIMAL_DIGITS digits) with a
- * message saying what was wrong.
+ * "Infinity", "NaN", spaces, commas, two signs), more than MAX_DECIMAL_DIGITS digits, a text longer
+ * than MAX_DECIMAL_TEXT and an exponent beyond MAX_DECIMAL_EXPONENT, with a message saying what was
+ * wrong that quotes at most a short prefix of the text.
  */
 export function parseDecimal(text: string, what = 'the number'): Decimal {
   const s = String(text).trim();
+  if (s.length > MAX_DECIMAL_TEXT)
+    throw new DecimalError(`${what} is ${s.length} characters long: a decimal here has at most ${MAX_DECIMAL_DIGITS} digits`);
   const m = DECIMAL_RE.exec(s);
   if (!m)
     throw new DecimalError(
-      `${what} must be a decimal number such as -0.7436438870371587 or 1.5e-87 (digits, one optional point, an optional exponent), not "${text}"`,
+      `${what} must be a decimal number such as -0.7436438870371587 or 1.5e-87 (digits, one optional point, an optional exponent), not "${quoteValue(text)}"`,
     );
   const [, sign, body, expText] = m;
   const dot = body.indexOf('.');
@@ -34,7 +47,10 @@ export function parseDecimal(text: string, what = 'the number'): Decimal {
   const fracPart = dot < 0 ? '' : body.slice(dot + 1);
   const digits = (intPart + fracPart).replace(/^0+(?=\d)/, '');
   if (digits.length > MAX_DECIMAL_DIGITS) throw new DecimalError(`${what} has more than ${MAX_DECIMAL_DIGITS} digits`);
-  const exp = (expText ? Number(expText) : 0) - fracPart.length;
+  const written = expText ? Number(expText) : 0;
+  if (!(Math.abs(written) <= MAX_DECIMAL_EXPONENT))
+    throw new DecimalError(`${what}'s exponent is out of range (at most ${MAX_DECIMAL_EXPONENT} either way), in "${quoteValue(s)}"`);
+  const exp = written - fracPart.length;
   let mant = BigInt(digits);
   if (sign === '-') mant = -mant;
   return normalize({ mant, exp });

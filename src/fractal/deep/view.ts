@@ -25,6 +25,8 @@ import {
   formatRational,
   pow10,
   LOG2_10,
+  MAX_DECIMAL_DIGITS,
+  quoteValue,
   type Decimal,
 } from './decimal.ts';
 import { normalizeFE } from './floatexp.ts';
@@ -94,17 +96,21 @@ export function deepViewProblem(v: DeepView, limits: { maxSide: number; maxPixel
   ] as const)
     if (!Number.isInteger(s) || s < 1 || s > limits.maxSide) return `${name} must be a whole number from 1 to ${limits.maxSide}, not ${s}`;
   if (v.pixelsX * v.pixelsY > limits.maxPixels) return `${v.pixelsX}×${v.pixelsY} has more than ${limits.maxPixels} pixels`;
-  if (p.w.mant <= 0n) return `the width must be > 0, not ${v.width}`;
+  const width = quoteValue(v.width.trim());
+  if (p.w.mant <= 0n) return `the width must be > 0, not ${width}`;
   const wLog10 = log2Abs(p.w) / LOG2_10;
-  if (wLog10 < DEEP_LIMITS.minWidthExp10) return `the width must be at least 1e${DEEP_LIMITS.minWidthExp10}, not ${v.width}`;
-  if (wLog10 > 100) return `the width must be at most 1e100, not ${v.width}`;
+  if (wLog10 < DEEP_LIMITS.minWidthExp10) return `the width must be at least 1e${DEEP_LIMITS.minWidthExp10}, not ${width}`;
+  if (wLog10 > 100) return `the width must be at most 1e100, not ${width}`;
   for (const [name, d] of [
-    ['the centre', p.re],
-    ['the centre', p.im],
-    ['c', p.cRe],
-    ['c', p.cIm],
-  ] as const)
-    if (log2Abs(d) > 300) return `${name} must be within 1e90 of 0`;
+    ['the centre’s real part', p.re],
+    ['the centre’s imaginary part', p.im],
+    ['c’s real part', p.cRe],
+    ['c’s imaginary part', p.cIm],
+  ] as const) {
+    if (log2Abs(d) > 300) return `${name.replace(/’s .*/, '')} must be within 1e90 of 0`;
+    // the reference carries every digit given (deepBits): bounded as the digits themselves are
+    if (-d.exp > MAX_DECIMAL_DIGITS) return `${name} has digits down to 1e${d.exp}: at most ${MAX_DECIMAL_DIGITS} after the point`;
+  }
   return null;
 }
 

@@ -1,5 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { runCli } from '../../test-utils.ts';
+import { renderDeepCapable } from '../../../src/cli/fractal-deep.ts';
+import { referenceWork } from '../../../src/fractal/deep/work.ts';
 import { renderDeep, deepReference, toFloatView, type DeepView } from '../../../src/fractal/deep/index.ts';
 import { renderFast } from '../../../src/fractal/index.ts';
 
@@ -86,6 +88,63 @@ describe('icg fractal --center --width (deep views)', () => {
     expect(r.out).toBe('');
     expect(r.err.trim().split('\n')).toHaveLength(1);
     expect(r.err).toMatch(msg);
+  });
+
+  it.each([
+    [['--width', '0.' + '0'.repeat(100000) + '1'], /^--width is 100003 characters long/],
+    [['--width', '1e-9999999'], /^--width must be at least 1e-10000, not 1e-9999999$/],
+    [['--width', '1e+9999999'], /^--width must be at most 1e100, not 1e\+9999999$/],
+    [['--center', '1e-9999999,0'], /^--center: real part has digits down to 1e-9999999: at most 20000 after the point/],
+    [['--center', `0.${'1'.repeat(20050)},0`], /^--center: real part has more than 20000 digits$/],
+    [['--center', `0.${'1'.repeat(30000)},0`], /^--center: real part is 30002 characters long/],
+    [['--width', `1${'x'.repeat(5000)}`], /not "1xxxxxxxxxxxxxxxxxxxxxxx… \(5001 characters\)"/],
+  ])('a long or far-out value %# is refused in one short line', async (args, msg) => {
+    const r = await runCli(['fractal', 'mandelbrot', ...args]);
+    expect(r.code).toBe(1);
+    expect(r.err.trim().split('\n')).toHaveLength(1);
+    expect(r.err.length).toBeLessThan(200);
+    expect(r.err.replace(/^icg: /, '').trim()).toMatch(msg);
+  });
+
+  it('the reference orbit is in the work limit: 1e-10000 at m = 1 000 000 is refused at once, naming the limit', async () => {
+    const r = await runCli(['fractal', 'mandelbrot', '--center', '-0.1,0.1', '--width', '1e-10000', '--max', '1000000', '--size', '2x2']);
+    expect(r.code).toBe(1);
+    expect(r.err.trim().split('\n')).toHaveLength(1);
+    expect(r.err).toMatch(/the reference orbit at 332\d\d bits for up to 1000000 steps is too much work/);
+    expect(r.err).toMatch(/pixels × m plus the reference orbit must be ≤ 5e\+9 iterations \(m up to \d+ here\)/);
+    // the m it offers is accepted
+    const m = Number(/m up to (\d+)/.exec(r.err)![1]);
+    const v: DeepView = { kind: 'mandelbrot', centerRe: '-0.1', centerIm: '0.1', width: '1e-10000', pixelsX: 2, pixelsY: 2, eps: 100, m };
+    expect(4 * m + referenceWork(v)).toBeLessThanOrEqual(5e9);
+    expect(4 * (m + 1) + referenceWork({ ...v, m: m + 1 })).toBeGreaterThan(5e9);
+  });
+
+  it('long work shows its progress on stderr: the reference orbit’s steps, then the tiles', async () => {
+    let err = '';
+    const io = {
+      out: () => {},
+      err: (t: string) => void (err += t + '\n'),
+      writeFile: async () => {},
+      readFile: async () => new Uint8Array(),
+    };
+    const v: DeepView = {
+      kind: 'mandelbrot',
+      centerRe: '-0.1',
+      centerIm: '0.1',
+      width: '1e-30',
+      pixelsX: 256,
+      pixelsY: 128,
+      eps: 2,
+      m: 1000,
+    };
+    const r = await renderDeepCapable(v, io, { afterMs: 0, everyMs: 0 });
+    expect(r.deep).toBe(true);
+    expect(err).toMatch(/^icg: reference orbit: 256 of up to 1000 steps at \d+ bits, \d+ s$/m);
+    expect(err).toMatch(/^icg: rendering: \d+ of \d+ tiles, \d+ s$/m);
+    // quick work says nothing
+    err = '';
+    await renderDeepCapable({ ...v, pixelsX: 8, pixelsY: 6, m: 300 }, io);
+    expect(err).toBe('');
   });
 
   it('--u/--v with --center/--width is a usage mistake', async () => {

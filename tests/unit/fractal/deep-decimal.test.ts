@@ -25,7 +25,26 @@ describe('decimal strings', () => {
 
   it('refuses absurd lengths and exponents', () => {
     expect(() => parseDecimal('1'.repeat(20001))).toThrow(/more than 20000 digits/);
-    expect(() => parseDecimal('1e1234567')).toThrow(DecimalError);
+    expect(() => parseDecimal('1e12345678901')).toThrow(/the number's exponent is out of range/);
+  });
+
+  it('bounds the text and the exponent; a message quotes at most a short prefix', () => {
+    const zeros = '0.' + '0'.repeat(100000) + '1';
+    const err = (s: string) => {
+      try {
+        parseDecimal(s, 'the width');
+      } catch (e) {
+        return (e as Error).message;
+      }
+      return '';
+    };
+    expect(err(zeros)).toMatch(/^the width is 100003 characters long/);
+    expect(err(zeros).length).toBeLessThan(200);
+    expect(err('x'.repeat(100000)).length).toBeLessThan(200);
+    expect(err('x'.repeat(10000))).toContain('not "xxxxxxxxxxxxxxxxxxxxxxxx… (10000 characters)"');
+    // an exponent of any reasonable size is read; the view's own limits then speak (deepViewProblem)
+    expect(parseDecimal('1e-9999999')).toEqual({ mant: 1n, exp: -9999999 });
+    expect(err('1e-12345678901')).toMatch(/^the width's exponent is out of range/);
   });
 
   it('formats back to strings that read back the same', () => {
