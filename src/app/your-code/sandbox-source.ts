@@ -1,91 +1,101 @@
-// The text of the sandbox worker and the checks on what it sends back, kept apart from the Worker
-// itself so that unit tests can read them. The page's Content-Security-Policy is inherited by a
-// worker made from a Blob: it forbids eval and new Function there (and any fetch or import() from
-// elsewhere, a welcome second wall). So the student's code is not evaluated by __icg.load: it is
-// written into the worker's own script, inside a function that is only called by __icg.load
-// (through a stand-in for `Function` while it loads), after the network and storage are gone.
-import { SANDBOX_PROGRAM, OUTPUT_LIMIT } from '../../check/sandbox-program.ts';
+// The text of the sandbox's worker and the checks on what it sends back, kept apart from the
+// frame and the worker so that unit tests can read them. The worker runs in the opaque origin of
+// the sandbox frame (public/sandbox.html), whose own CSP lets it compile code: the student's code
+// is not part of this text, it comes in a message and the sandbox program's load() compiles it
+// with new Function, so nothing it holds can close or reopen anything of ours around it.
+import { SANDBOX_PROGRAM, OUTPUT_LIMIT, CONSOLE_LINES, CONSOLE_CHARS } from '../../check/sandbox-program.ts';
 import { stripExports } from '../../check/strip-exports.ts';
 import type { Json, Outcome } from '../../check/types.ts';
-
-/** What the worker may no longer reach once it starts: network, storage, other workers, messages out. */
-export const REMOVED_GLOBALS = [
-  'fetch',
-  'XMLHttpRequest',
-  'WebSocket',
-  'WebSocketStream',
-  'WebTransport',
-  'EventSource',
-  'indexedDB',
-  'caches',
-  'cookieStore',
-  'importScripts',
-  'Worker',
-  'SharedWorker',
-  'BroadcastChannel',
-  'navigator',
-  'storageFoundation',
-  'FileSystemHandle',
-  'requestFileSystem',
-  'webkitRequestFileSystem',
-] as const;
-
-/** The sandbox program numbers the student's lines from the script's line 3 (its `lineOffset` of 2). */
-export const CODE_FIRST_LINE = 3;
 
 /** "export" is optional in the student's file: the rules the sandbox program's strip() applies too. */
 export { stripExports };
 
-const NAME = /^[A-Za-z_$][\w$]*$/;
+/** A message to the worker: load the code (id 0), or call its function. */
+export type Request =
+  { id: 0; op: 'load'; code: string; name: string; body: string } | { id: number; op: 'call'; style: string; args: string; limit: number };
 
-/**
- * The worker's script: line 1 takes the network and storage away, lines 2… hold the student's code
- * inside a function (not run yet), then the sandbox program and the message glue, which loads the
- * code and answers `{ id, style, args, limit }` with `{ id, json }` (id 0: the load's answer).
- */
-export function workerSource(code: string, name: string): string {
-  if (!NAME.test(name)) throw new Error(`bad function name ${name}`);
-  const removed = JSON.stringify(REMOVED_GLOBALS);
-  const line1 =
-    `(function(g){var n=${removed};for(var i=0;i<n.length;i++){try{Object.defineProperty(g,n[i],{value:undefined,writable:false,configurable:false});}catch(e){}}})(self);` +
-    `var __icgMake = function () {`;
-  const glue = String.raw`
+/** V8 puts a Function's body on its line 3: a syntax error's line there is the student's line + 2. */
+export const BODY_FIRST_LINE = 3;
+
+// The glue: answers each request (a JSON string) with {id, json}, json being the sandbox program's
+// answer. Whatever the code does to the globals it shares with the glue only spoils its own answers:
+// they are judged outside, and the frame takes one message for each request, no more.
+const GLUE = String.raw`
 (function (g) {
   'use strict';
-  var post = g.postMessage.bind(g);
-  var listen = g.addEventListener.bind(g);
-  var RealFunction = g.Function;
-  var make = __icgMake;
-  var loaded;
-  g.Function = function () { return make; };
-  try { loaded = g.__icg.load('', ${JSON.stringify(name)}); } finally { g.Function = RealFunction; }
-  ['postMessage', 'onmessage', 'addEventListener', 'removeEventListener'].forEach(function (k) {
-    try { Object.defineProperty(g, k, { value: undefined, writable: false, configurable: false }); } catch (e) { /* kept */ }
+  var icg = g.__icg, post = g.postMessage.bind(g), listen = g.addEventListener.bind(g);
+  var parse = JSON.parse, stringify = JSON.stringify, Compile = g.Function;
+  var later = g.setTimeout.bind(g), cancel = g.clearTimeout.bind(g);
+  var timers = [];
+  // The code's timers end with its answer: none of them runs into the next case. (Work left
+  // behind some other way makes the next case late; the page then retries it in a fresh worker.)
+  ['setTimeout', 'setInterval', 'requestAnimationFrame'].forEach(function (k) {
+    var make = g[k];
+    if (typeof make !== 'function') return;
+    g[k] = function () { var id = make.apply(g, arguments); timers.push([k, id]); return id; };
+  });
+  function clearTimers() {
+    for (var i = 0; i < timers.length; i++) {
+      if (timers[i][0] === 'requestAnimationFrame') g.cancelAnimationFrame(timers[i][1]);
+      else cancel(timers[i][1]);
+    }
+    timers = [];
+  }
+  function answer(id, json) { clearTimers(); post(stringify({ id: id, json: json })); }
+  var probe = null; // a syntax error's load answer, waiting for the line V8 gives only to the error event
+  listen('error', function (e) {
+    e.preventDefault(); // a timer's throw: no case waits for it
+    if (probe) { var p = probe; probe = null; p(e.lineno); }
   });
   listen('message', function (e) {
-    var d = e.data;
-    if (!d || typeof d.id !== 'number' || typeof d.args !== 'string') return;
-    post({ id: d.id, json: g.__icg.call(d.style === 'pixels' ? 'pixels' : 'value', d.args, d.limit) });
+    var d;
+    try { d = parse(String(e.data)); } catch (_) { return; }
+    if (!d || typeof d.id !== 'number') return;
+    if (d.op !== 'load') {
+      var json;
+      try { json = icg.call(d.style === 'pixels' ? 'pixels' : 'value', String(d.args), Number(d.limit)); }
+      catch (_) { json = stringify({ kind: 'error', message: 'the answer could not be read', line: null }); }
+      return answer(d.id, json);
+    }
+    var loaded = icg.load(String(d.code), String(d.name));
+    var r = parse(loaded);
+    if (r.ok || r.line !== null || !/^SyntaxError/.test(r.message)) return answer(d.id, loaded);
+    probe = function (lineno) {
+      var line = typeof lineno === 'number' ? lineno - ${BODY_FIRST_LINE - 1} : 0;
+      if (line > 0) r.line = line;
+      answer(d.id, stringify(r));
+    };
+    later(function () {
+      new Compile(String(d.body)); // throws the same syntax error, uncaught: the error event has its line
+      if (probe) probe(null);
+    }, 0);
   });
-  post({ id: 0, json: loaded });
 })(self);
 `;
-  return (
-    line1 +
-    '\n// your code, from the next line\n' +
-    stripExports(code) +
-    `\n;return typeof ${name} === 'function' ? ${name} : undefined;\n};\n` +
-    SANDBOX_PROGRAM +
-    glue +
-    '//# sourceURL=your-code.js\n'
-  );
-}
+
+/** The worker's whole script: the sandbox program and the glue, the same text for every run. */
+export const WORKER_SCRIPT = SANDBOX_PROGRAM + GLUE + '//# sourceURL=icg-sandbox.js\n';
 
 /** Largest answer taken from the worker (a million pixels as JSON, with room to spare). */
 export const MAX_ANSWER_CHARS = 40_000_000;
 export { OUTPUT_LIMIT };
 
 const bad = (what: string): Outcome => ({ kind: 'error', message: `the sandbox sent back ${what}`, line: null });
+
+const lineOf = (v: unknown): number | null => (typeof v === 'number' && Number.isInteger(v) && v > 0 && v < 1e7 ? v : null);
+
+/** The worker's message {id, json}, or null when it is not one. */
+export function readReply(text: unknown): { id: number; json: unknown } | null {
+  if (typeof text !== 'string' || text.length > MAX_ANSWER_CHARS + 100) return null;
+  try {
+    const d: unknown = JSON.parse(text);
+    if (!d || typeof d !== 'object') return null;
+    const r = d as Record<string, unknown>;
+    return typeof r.id === 'number' && Number.isInteger(r.id) ? { id: r.id, json: r.json } : null;
+  } catch {
+    return null;
+  }
+}
 
 /** The load's answer (message id 0): ok, or the student's error. */
 export function readLoad(json: unknown): { ok: true } | { ok: false; message: string; line: number | null } {
@@ -102,7 +112,20 @@ export function readLoad(json: unknown): { ok: true } | { ok: false; message: st
   return { ok: false, message: typeof r.message === 'string' ? r.message.slice(0, 600) : 'the code does not load', line: lineOf(r.line) };
 }
 
-const lineOf = (v: unknown): number | null => (typeof v === 'number' && Number.isInteger(v) && v > 0 && v < 1e7 ? v : null);
+/** The console lines an answer (of a load or a call) carries: strings, bounded as the program bounds them. */
+export function readConsole(json: unknown): string[] {
+  if (typeof json !== 'string' || !json.includes('"console"')) return [];
+  try {
+    const c = (JSON.parse(json) as { console?: unknown } | null)?.console;
+    if (!Array.isArray(c)) return [];
+    return c
+      .slice(0, CONSOLE_LINES + 1)
+      .filter((l): l is string => typeof l === 'string')
+      .map((l) => l.slice(0, CONSOLE_CHARS + 1));
+  } catch {
+    return [];
+  }
+}
 
 /** Checks one answer of the worker (its shape and size) and gives the outcome it stands for. */
 export function readOutcome(json: unknown, limit = OUTPUT_LIMIT): Outcome {
@@ -136,11 +159,4 @@ export function readOutcome(json: unknown, limit = OUTPUT_LIMIT): Outcome {
     default:
       return bad('an answer of an unknown kind');
   }
-}
-
-/** A syntax error reported by the worker's `error` event: the student's line, when it is in their code. */
-export function syntaxLine(lineno: unknown, code: string): number | null {
-  if (typeof lineno !== 'number') return null;
-  const line = lineno - (CODE_FIRST_LINE - 1);
-  return line >= 1 && line <= code.split('\n').length ? line : null;
 }

@@ -1,73 +1,97 @@
-// The browser's sandbox for a student's function: a dedicated Web Worker made from a Blob for the
-// run (its script: src/app/your-code/sandbox-source.ts), never the page's thread. Each case has a
-// time limit: a case that does not answer in time gets its worker terminated, the outcome
-// 'timeout', and the next case a fresh worker. Every answer is checked before use. The Blob URL is
-// revoked and the worker terminated at the end, and when the page is left.
+// The browser's sandbox for a student's function: a worker in the opaque origin of a sandbox frame
+// made for the run (sandbox-frame.ts), never the page's thread nor the app's origin. The code is
+// loaded once per worker and the worker answers case after case, its timers cleared after each.
+// Each case has a time limit: a case that does not answer in time gets its worker terminated and
+// the outcome 'timeout'. A time-out in a worker that had answered before may be work an earlier
+// case left behind (a promise that keeps it busy): the case is tried again in a fresh worker, whose
+// time-out is the case's own. Every answer is checked before use.
 import type { Caller, CallStyle, Json, Outcome } from '../../check/types.ts';
-import { workerSource, readLoad, readOutcome, syntaxLine, OUTPUT_LIMIT } from './sandbox-source.ts';
+import { consoleLines } from '../../check/sandbox-program.ts';
+import { WORKER_SCRIPT, readConsole, readLoad, readOutcome, readReply, stripExports, OUTPUT_LIMIT } from './sandbox-source.ts';
+import { sandboxFrame, type FrameWorker, type SandboxFrame } from './sandbox-frame.ts';
 
 export const CASE_LIMIT_MS = 1000;
-/** A fresh worker's start plus the code's top level (a loop there is stopped after this). */
+/** The frame's and a fresh worker's start plus the code's top level (a loop there is stopped after this). */
 export const LOAD_LIMIT_MS = 10_000;
 
 export interface Sandbox extends Caller {
-  /** Terminates the worker; a call still waiting is answered as stopped. Later calls start none. */
+  /** Ends the frame and its workers; a call still waiting is answered as stopped. Later calls start none. */
   dispose(): void;
+  /** The first lines the code printed with console.log so far (at most CONSOLE_LINES + 1, the last saying how many more). */
+  printed(): string[];
 }
 
 type Load = { ok: true } | { ok: false; message: string; line: number | null };
 
 interface Live {
-  w: Worker;
+  w: FrameWorker;
   ready: Promise<Load>;
-  waiting: Map<number, (o: Outcome) => void>;
+  /** Calls this worker answered. */
+  answered: number;
+  waiting: { id: number; done: (o: Outcome) => void } | null;
 }
 
-export function workerSandbox(code: string, name: string, o: { caseMs?: number; signal?: AbortSignal } = {}): Sandbox {
+const stopped: Outcome = { kind: 'error', message: 'stopped', line: null };
+
+export function workerSandbox(
+  code: string,
+  name: string,
+  o: { caseMs?: number; signal?: AbortSignal; frame?: () => SandboxFrame } = {},
+): Sandbox {
   const caseMs = o.caseMs ?? CASE_LIMIT_MS;
-  const url = URL.createObjectURL(new Blob([workerSource(code, name)], { type: 'text/javascript' }));
+  const frame = (o.frame ?? (() => sandboxFrame(WORKER_SCRIPT)))();
+  const printed = consoleLines();
   let live: Live | null = null;
   let loadError: Load | null = null; // the code does not load: every case gets this error, no new worker
   let disposed = false;
   let nextId = 1;
+  let queue: Promise<unknown> = Promise.resolve(); // one call at a time
 
   const start = (): Live => {
-    const w = new Worker(url, { name: 'your code' });
-    const waiting = new Map<number, (o: Outcome) => void>();
     let settle: (l: Load) => void = () => {};
     const ready = new Promise<Load>((res) => (settle = res));
-    w.addEventListener('message', (e: MessageEvent<unknown>) => {
-      const d = e.data as { id?: unknown; json?: unknown } | null;
-      if (!d || typeof d !== 'object' || typeof d.id !== 'number') return;
-      if (d.id === 0) return settle(readLoad(d.json));
-      const done = waiting.get(d.id);
-      if (!done) return;
-      waiting.delete(d.id);
-      done(readOutcome(d.json));
-    });
-    w.addEventListener('error', (e: ErrorEvent) => {
-      e.preventDefault();
-      // before the load's answer: the code does not parse (or the script failed); later: an error
-      // thrown outside the function's call (a timer), which no case waits for
-      settle({
-        ok: false,
-        message: String(e.message || 'the code does not load').replace(/^Uncaught /, ''),
-        line: syntaxLine(e.lineno, code),
-      });
-    });
-    return { w, ready, waiting };
+    let loaded = false;
+    const l: Live = { w: null as unknown as FrameWorker, ready, answered: 0, waiting: null };
+    const fail = (message: string) => {
+      if (!loaded) settle({ ok: false, message, line: null });
+      const waiting = l.waiting;
+      l.waiting = null;
+      waiting?.done({ kind: 'error', message, line: null });
+      end(l);
+    };
+    l.w = frame.start(
+      (text) => {
+        const reply = readReply(text);
+        if (!reply) return fail('the sandbox sent back a message that is not an answer');
+        if (!loaded && reply.id === 0) {
+          loaded = true;
+          const r = readLoad(reply.json);
+          if (!r.ok) printed.add(readConsole(reply.json));
+          return settle(r);
+        }
+        const waiting = l.waiting;
+        if (!waiting || reply.id !== waiting.id) return fail('the sandbox sent back an answer to another question');
+        l.waiting = null;
+        l.answered++;
+        printed.add(readConsole(reply.json));
+        waiting.done(readOutcome(reply.json));
+      },
+      (why) => fail(why),
+    );
+    l.w.send(JSON.stringify({ id: 0, op: 'load', code, name, body: stripExports(code) }));
+    return l;
   };
-  const stop = (answer: Outcome) => {
-    if (!live) return;
-    live.w.terminate();
-    for (const done of live.waiting.values()) done(answer);
-    live = null;
+  const end = (l: Live) => {
+    l.w.stop();
+    if (live === l) live = null;
   };
   const dispose = () => {
     if (disposed) return;
     disposed = true;
-    stop({ kind: 'error', message: 'stopped', line: null });
-    URL.revokeObjectURL(url);
+    const l = live;
+    live = null;
+    if (l?.waiting) l.waiting.done(stopped);
+    frame.dispose();
   };
   o.signal?.addEventListener('abort', dispose, { once: true });
 
@@ -78,40 +102,52 @@ export function workerSandbox(code: string, name: string, o: { caseMs?: number; 
       void p.then((v) => (clearTimeout(t), res(v)));
     });
 
+  /** One call on worker `l`: its load first (the load's own, longer limit), then the case's limit. */
+  async function callOn(l: Live, style: CallStyle, args: Json[]): Promise<Outcome> {
+    const loadMs = Math.max(caseMs, LOAD_LIMIT_MS);
+    const loaded = await timed(l.ready, loadMs, (): Load | null => null);
+    if (disposed) return stopped;
+    if (loaded === null) {
+      end(l);
+      return { kind: 'timeout', ms: loadMs };
+    }
+    if (!loaded.ok) {
+      loadError = loaded;
+      end(l);
+      return { kind: 'error', message: loaded.message, line: loaded.line };
+    }
+    const id = nextId++;
+    return timed(
+      new Promise<Outcome>((res) => {
+        l.waiting = { id, done: res };
+        l.w.send(JSON.stringify({ id, op: 'call', style, args: JSON.stringify(args), limit: OUTPUT_LIMIT }));
+      }),
+      caseMs,
+      () => {
+        l.waiting = null;
+        end(l);
+        return { kind: 'timeout', ms: caseMs };
+      },
+    );
+  }
+
+  async function call(style: CallStyle, args: Json[]): Promise<Outcome> {
+    if (disposed) return stopped;
+    if (loadError && !loadError.ok) return { kind: 'error', message: loadError.message, line: loadError.line };
+    const l = (live ??= start());
+    const outcome = await callOn(l, style, args);
+    // late in a worker that had answered before: this case's fault, or what an earlier one left?
+    if (outcome.kind === 'timeout' && l.answered > 0 && !disposed) return callOn((live = start()), style, args);
+    return outcome;
+  }
+
   return {
     dispose,
-    async call(style: CallStyle, args: Json[]): Promise<Outcome> {
-      if (disposed) return { kind: 'error', message: 'stopped', line: null };
-      if (loadError && !loadError.ok) return { kind: 'error', message: loadError.message, line: loadError.line };
-      const timeout: Outcome = { kind: 'timeout', ms: caseMs };
-      live ??= start();
-      const l = live;
-      const id = nextId++;
-      // A fresh worker's start and the code's top level get their own, longer limit (a busy
-      // machine can take a second just to start a worker); the call then gets the case's limit.
-      const loadMs = Math.max(caseMs, LOAD_LIMIT_MS);
-      const loaded = await timed(l.ready, loadMs, (): Load | null => null);
-      if (loaded === null) {
-        if (live === l) stop({ kind: 'timeout', ms: loadMs });
-        return { kind: 'timeout', ms: loadMs };
-      }
-      if (!loaded.ok) {
-        loadError = loaded;
-        stop(timeout);
-        return { kind: 'error', message: loaded.message, line: loaded.line };
-      }
-      if (live !== l) return { kind: 'error', message: 'stopped', line: null };
-      return timed(
-        new Promise<Outcome>((res) => {
-          l.waiting.set(id, res);
-          l.w.postMessage({ id, style, args: JSON.stringify(args), limit: OUTPUT_LIMIT });
-        }),
-        caseMs,
-        () => {
-          if (live === l) stop(timeout);
-          return timeout;
-        },
-      );
+    printed: () => printed.all(),
+    call(style, args) {
+      const next = queue.then(() => call(style, args));
+      queue = next.catch(() => {});
+      return next;
     },
   };
 }
