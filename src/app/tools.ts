@@ -1,10 +1,12 @@
 // The tools bar above every lab page: Reset to the assignment's example, Export state, Import
-// state… and “Earlier work”, the page's history of replaced states, each restorable. The state
-// file also carries the page's “Your code” sources; imported code goes into the editor and
-// storage, and never runs until the student presses Run or Check.
+// state… and “Earlier work”, the page's history of replaced states and of replaced “Your code”
+// versions, each restorable. The state file also carries the page's “Your code” sources; imported
+// code goes into the editor and storage (the code it replaces into Earlier work), and never runs
+// until the student presses Run or Check.
 import { h, clear, button } from '../ui/dom.ts';
 import { stateFile, parseStateFile } from '../formats/state-file.ts';
-import { codesOf, saveCode } from './your-code/store.ts';
+import { codesOf } from './your-code/store.ts';
+import { importCode, loadCodeHistory, onCodeHistory, restoreCode, CODE_REPLACED_TEXT, type CodeEntry } from './your-code/keep.ts';
 import { loadHistory, summarize, REPLACED_TEXT, HISTORY_MAX, type Replaced } from './persist.ts';
 
 export interface ToolsHost {
@@ -26,11 +28,9 @@ export function pageTools(path: string, host: ToolsHost): HTMLElement {
     const r = parseStateFile(await f.text(), path);
     if (!r.ok) return host.say(`Cannot import “${f.name}”: ${r.error}.`, 'error');
     const names = Object.keys(r.code);
-    for (const name of names) {
-      const refused = saveCode(path, name, r.code[name]);
-      if (refused) host.say(`The code of ${name} from “${f.name}” could not be kept (${refused}).`, 'error');
-    }
+    const problems = importCode(path, r.code);
     host.go(r.query, 'import');
+    for (const p of problems) host.say(`From “${f.name}”: ${p}.`, 'error');
     if (names.length)
       host.say(`Imported your code for ${names.join(', ')} into “Your code”; it runs only when you press Run or Check.`, 'info');
   });
@@ -63,51 +63,77 @@ export function pageTools(path: string, host: ToolsHost): HTMLElement {
   );
 }
 
-/** “Earlier work”: the page's history, newest first, each entry restorable (which keeps the current state in turn). */
+/** “Earlier work”: the page's states and code versions, newest first, each restorable (which keeps the current one in turn). */
 function earlierWork(path: string, host: ToolsHost): HTMLDetailsElement {
   const summary = h('summary', { class: 'small', 'data-action': 'history' });
   const body = h('div', { class: 'earlier-work-list' });
   const d = h('details', { class: 'earlier-work' }, summary, body);
   const fill = () => {
-    const list = loadHistory(path);
-    summary.textContent = `Earlier work (${list.length})`;
+    const states = loadHistory(path);
+    const codes = loadCodeHistory(path);
+    summary.textContent = `Earlier work (${states.length + codes.length})`;
     if (!d.open) return;
     clear(body);
-    if (list.length === 0) {
+    if (states.length + codes.length === 0) {
       body.append(
         h('p', {
           class: 'muted',
-          text: `Nothing yet. When a link, an import, a reset or another tab replaces this page’s work, it is kept here (the last ${HISTORY_MAX}).`,
+          text: `Nothing yet. When a link, an import, a reset or another tab replaces this page’s work or your code, it is kept here (the last ${HISTORY_MAX} of each).`,
         }),
       );
       return;
     }
     const base = host.defaults();
-    const ol = h('ol', {});
-    for (const e of list) {
-      const when = e.t > 0 ? new Date(e.t) : null;
-      ol.append(
-        h(
-          'li',
-          {},
-          when ? h('time', { datetime: when.toISOString(), text: formatWhen(when) }) : h('span', { text: 'earlier' }),
-          ' · ',
-          h('span', { class: 'muted', text: REPLACED_TEXT[e.why] }),
-          ' · ',
-          h('span', { class: 'mono', text: summarize(e.q, base), title: e.q.length > 400 ? e.q.slice(0, 399) + '…' : e.q }),
-          ' ',
-          button('Restore', () => host.go(new URLSearchParams(e.q), 'restore'), {
-            class: 'small',
-            'aria-label': `Restore the work ${REPLACED_TEXT[e.why]} ${when ? formatWhen(when) : 'earlier'}`,
-          }),
-        ),
-      );
+    const rows: { t: number; li: HTMLLIElement }[] = [];
+    for (const e of states) {
+      const why = REPLACED_TEXT[e.why];
+      const title = e.q.length > 400 ? e.q.slice(0, 399) + '…' : e.q;
+      const again = () => host.go(new URLSearchParams(e.q), 'restore');
+      rows.push({ t: e.t, li: row(e.t, why, summarize(e.q, base), title, again, `Restore the work ${why}`) });
     }
-    body.append(ol);
+    for (const e of codes) {
+      const why = `your code of ${e.name}, ${CODE_REPLACED_TEXT[e.why]}`;
+      rows.push({ t: e.t, li: row(e.t, why, codeSummary(e), e.code.slice(0, 400), () => restore(e), `Restore ${why}`) });
+    }
+    rows.sort((a, b) => b.t - a.t);
+    body.append(h('ol', {}, ...rows.map((r) => r.li)));
+  };
+  const restore = (e: CodeEntry) => {
+    const refused = restoreCode(path, e);
+    if (refused) host.say(`Your code of ${e.name} could not be restored (${refused}).`, 'error');
+    else host.say(`Your code of ${e.name} is the restored version now; the code it replaced is in Earlier work.`, 'info');
   };
   d.addEventListener('toggle', fill);
+  const off = onCodeHistory((route) => {
+    if (!d.isConnected)
+      off(); // the page was left
+    else if (route === path) fill();
+  });
   fill();
   return d;
+}
+
+/** One entry of Earlier work: when, why, what (one line) and its Restore button. */
+function row(t: number, why: string, what: string, title: string, again: () => void, label: string): HTMLLIElement {
+  const when = t > 0 ? new Date(t) : null;
+  return h(
+    'li',
+    {},
+    when ? h('time', { datetime: when.toISOString(), text: formatWhen(when) }) : h('span', { text: 'earlier' }),
+    ' · ',
+    h('span', { class: 'muted', text: why }),
+    ' · ',
+    h('span', { class: 'mono', text: what, title }),
+    ' ',
+    button('Restore', again, { class: 'small', 'aria-label': `${label} ${when ? formatWhen(when) : 'earlier'}` }),
+  );
+}
+
+/** A code version in one line: its first line with text, and how many lines it has. */
+function codeSummary(e: CodeEntry): string {
+  const lines = e.code.split('\n');
+  const first = lines.find((l) => l.trim() !== '')?.trim() ?? '(empty)';
+  return `${first.length > 60 ? first.slice(0, 59) + '…' : first} (${lines.length} ${lines.length === 1 ? 'line' : 'lines'})`;
 }
 
 /** A history entry's time: the clock time today, the date and time before. */

@@ -2,26 +2,22 @@
 // writes the lab's function in an editor (starting from the spec's starter), Runs it on the page's
 // current input (their answer drawn beside ours), or Checks it on a few hundred cases (in a Web
 // Worker, with a Stop button); a failing case, shrunk, can be put on the page. The code is kept per
-// lab and function in localStorage, never in the link, and never runs before Run or Check. The
-// editor and the runner are loaded when the panel is first opened (lazy.ts).
+// lab and function in localStorage (sync.ts), never in the link, and never runs before Run or Check.
+// The editor and the runner are loaded when the panel is first opened (lazy.ts).
 import { h, clear, button } from '../../ui/dom.ts';
 import type { CodeEditor } from '../../ui/code-editor.ts';
 import type { Caller, Json, Outcome } from '../../check/types.ts';
-import type { CodeHooks } from './types.ts';
+import type { CodeHooks, PanelKit } from './types.ts';
 import { workerSandbox } from './sandbox-worker.ts';
-import { consoleView } from './console-view.ts';
-import { loadCode, saveCode } from './store.ts';
+import { loadChosen } from './store.ts';
+import { editorSync } from './sync.ts';
 import { callText, sideBySide, verdictView } from './verdict.ts';
 import { pastePart } from './paste.ts';
 import { loadEditor, loadRunner, loadFailure, type RunnerPart } from './lazy.ts';
+import { runOnModEnter } from './keys.ts';
 import './panel.css';
 
-/** What the panel needs of the page kit (src/app/page-kit.ts). */
-export interface PanelKit {
-  readonly root: HTMLElement;
-  readonly signal: AbortSignal;
-  notice(key: string, text: string | null, kind?: 'info' | 'warn' | 'error'): void;
-}
+export type { PanelKit };
 
 export const CHECK_CASES = 300;
 export const CHECK_DEADLINE_MS = 60_000;
@@ -29,8 +25,8 @@ export const CHECK_DEADLINE_MS = 60_000;
 export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null {
   if (!hooks.length) return null;
   const route = hooks[0].spec.route;
-  let hook = hooks[0];
-  const codeOf = (hk: CodeHooks) => loadCode(route, hk.spec.name) ?? hk.spec.starter;
+  const chosen = loadChosen(route);
+  let hook = hooks.find((hk) => hk.spec.name === chosen) ?? hooks[0];
 
   const live = h('p', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite', 'data-testid': 'yc-live' });
   const say = (text: string) => {
@@ -41,14 +37,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   let editor: CodeEditor | null = null; // made when the panel is first opened
   let runner: RunnerPart | null = null;
   const slot = h('div', { class: 'yc-editor-slot' });
-  const keep = (text: string | null) => {
-    const refused = saveCode(route, hook.spec.name, text);
-    kit.notice(
-      'your-code',
-      refused ? `Your code could not be kept in this browser (${refused}); export the state to keep it.` : null,
-      'warn',
-    );
-  };
+  const sync = editorSync(kit, route, { hook: () => hook, editor: () => editor, choose: (name) => choose(name), say: (t) => say(t) });
 
   const progress = h('p', { class: 'yc-progress', 'data-testid': 'yc-progress' });
   const out = h('div', { class: 'yc-out', 'data-testid': 'yc-out' });
@@ -60,10 +49,13 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     if (typeof input === 'string') return show(h('p', { class: 'yc-problem', text: input }));
     const spec = hook.spec;
     const r = judgeOutcome(spec, input, outcome);
-    const text = `${from} for ${callText(spec, input)}: ${r.ok ? 'the same as ours' : r.why}${r.note ? ` (${r.note})` : ''}.`;
+    const call = callText(spec, spec.args ? spec.args(input) : input); // the arguments the function got
+    const text = `${from} for ${call}: ${r.ok ? 'the same as ours' : r.why}${r.note ? ` (${r.note})` : ''}.`;
+    // every pixel drawn and counted, as the verdict judged them (the case's got may hold the first 200 only)
+    const got = outcome.kind === 'pixels' ? outcome.pixels : (r.got ?? null);
     show(
       h('p', { class: `yc-verdict-line ${r.ok ? 'good' : 'bad'}`, 'data-testid': 'yc-run', text }),
-      sideBySide(spec, spec.expected(input), r.got ?? null, `ours and yours for ${callText(spec, input)}`, r),
+      sideBySide(spec, spec.expected(input), got, `ours and yours for ${call}`, r),
     );
     say(text);
   };
@@ -75,9 +67,9 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   const resetBtn = button(
     'Reset to starter',
     () => {
-      editor?.setValue(hook.spec.starter);
-      keep(null);
-      say('Your code is the starter again.');
+      if (!editor || !sync.reset(editor.getValue())) return;
+      editor.setValue(hook.spec.starter);
+      say('Your code is the starter again; the code it replaced is in Earlier work.');
     },
     { class: 'small', 'data-action': 'yc-reset' },
   );
@@ -101,7 +93,6 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     try {
       const outcome = await sandbox.call(hook.spec.style, hook.spec.args ? hook.spec.args(input) : input);
       if (!ac.signal.aborted) showAnswer(judgeOutcome, outcome, 'Your result');
-      out.append(...consoleView(sandbox.printed()));
       progress.textContent = ac.signal.aborted ? 'Stopped.' : '';
     } finally {
       sandbox.dispose();
@@ -121,9 +112,14 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     say(progress.textContent);
     const sandbox = workerSandbox(editor.getValue(), spec.name, { signal: ac.signal });
     let timedOut = false;
+    const seen = new Map<string, Outcome>(); // the last outcomes by arguments: the failing case's every pixel
     const caller: Caller = {
       async call(style, args) {
         const o = await sandbox.call(style, args);
+        const k = JSON.stringify(args);
+        seen.delete(k);
+        seen.set(k, o);
+        if (seen.size > 64) seen.delete(seen.keys().next().value as string);
         if (o.kind === 'timeout') {
           timedOut = true; // an endless loop: stop here
           ac.abort();
@@ -134,16 +130,19 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     let stoppedByUser = false;
     ac.signal.addEventListener('abort', () => (stoppedByUser = !timedOut), { once: true });
     try {
-      const v = await runCheck(spec, caller, {
+      let v = await runCheck(spec, caller, {
         cases: CHECK_CASES,
         deadlineMs: CHECK_DEADLINE_MS,
         signal: ac.signal,
         onProgress: (done, total) => (progress.textContent = `Checking ${spec.name}: case ${done} of ${total}…`),
       });
       if (kit.signal.aborted) return;
+      const f = v.firstFailure;
+      const full = f && seen.get(JSON.stringify(f.input));
+      if (f && full?.kind === 'pixels') v = { ...v, firstFailure: { ...f, got: full.pixels } };
       const view = verdictView(spec, v, { stoppedByUser, timedOut, show: (input) => hook.show(input) });
       progress.textContent = '';
-      show(view.el, ...consoleView(sandbox.printed()));
+      show(view.el);
       say(view.say);
     } catch (e) {
       show(h('p', { class: 'yc-problem', text: `The check failed: ${e instanceof Error ? e.message : String(e)}` }));
@@ -161,23 +160,26 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
           'select',
           {
             'data-action': 'yc-function',
-            onchange: (e: Event) => {
-              const name = (e.target as HTMLSelectElement).value;
-              hook = hooks.find((hk) => hk.spec.name === name) ?? hook;
-              editor?.setValue(codeOf(hook));
-              clear(out);
-              describe();
-            },
+            onchange: (e: Event) => choose((e.target as HTMLSelectElement).value),
           },
-          ...hooks.map((hk) => h('option', { value: hk.spec.name, text: hk.spec.signature })),
+          ...hooks.map((hk) => h('option', { value: hk.spec.name, text: hk.spec.signature, selected: hk === hook })),
         )
       : null;
+  function choose(name: string) {
+    hook = hooks.find((hk) => hk.spec.name === name) ?? hook;
+    if (chooserSelect) chooserSelect.value = hook.spec.name;
+    sync.chose(hook);
+    editor?.setValue(sync.code());
+    clear(out);
+    describe();
+  }
   const chooser = chooserSelect ? h('label', { class: 'yc-chooser' }, 'function ', chooserSelect) : null;
   const paste = h('div', { class: 'yc-paste-slot' });
   const describe = () => {
     signature.textContent = `Write ${hook.spec.signature} in plain JavaScript (export is optional). Run tries it on the page’s input; Check tries ${CHECK_CASES} cases.`;
     clear(paste);
-    if (hook.paste) paste.append(pastePart(hook.paste, (o) => void compareOutput(o)));
+    const unread = () => clear(out); // an unreadable paste: the last verdict no longer stands
+    if (hook.paste) paste.append(pastePart(hook.paste, (o) => void compareOutput(o), unread));
   };
   describe();
 
@@ -204,8 +206,8 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
       if (kit.signal.aborted) return;
       runner = rn;
       if (!editor) {
-        const made = (editor = ed.codeEditor(codeOf(hook), { label: 'your code', describedBy: 'yc-keys' }));
-        made.onChange((text) => keep(text));
+        const made = (editor = ed.codeEditor(sync.code(), { label: 'your code', describedBy: 'yc-keys' }));
+        made.onChange((text) => sync.keep(text));
         kit.signal.addEventListener('abort', () => made.destroy(), { once: true });
       }
       clear(slot);
@@ -234,7 +236,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   const body = h(
     'div',
     { class: 'yc-body', id: `yc-body-${route}`, hidden: true },
-    h('div', { class: 'yc-bar' }, chooser, runBtn, checkBtn, stopBtn, resetBtn),
+    chooser ? h('div', { class: 'yc-bar' }, chooser) : '',
     signature,
     h(
       'div',
@@ -243,13 +245,16 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
         'div',
         { class: 'yc-editor-col' },
         slot,
-        h('p', { class: 'yc-keys muted', id: 'yc-keys', text: 'Tab indents; Escape, then Tab, leaves the editor.' }),
+        // after the editor, so that Tab reaches them once the code is written
+        h('div', { class: 'yc-bar' }, runBtn, checkBtn, stopBtn, resetBtn),
+        h('p', { class: 'yc-keys muted', id: 'yc-keys', text: 'Tab indents; Escape, then Tab, leaves the editor. Ctrl+Enter runs.' }),
       ),
       h('div', { class: 'yc-result-col' }, progress, out),
     ),
     paste,
     live,
   );
+  runOnModEnter(body, () => void (runBtn.disabled || run()));
   const toggle = h('button', {
     type: 'button',
     class: 'yc-toggle',

@@ -1,7 +1,10 @@
 // The student's code, kept in the browser per lab page and function (never in the link): what the
-// editor shows again after a reload, and what Export state / Import state carry.
+// editor shows again after a reload, and what Export state / Import state carry. Also the function
+// the page's chooser shows. Writes report why the browser refused them; they never throw.
+import { storageProblemText } from '../persist.ts';
+
 const PREFIX = 'icg:code:';
-/** Largest source kept (and imported) per function. */
+/** Largest source kept (and imported) per function: a longer one is refused, never cut. */
 export const MAX_CODE_CHARS = 200_000;
 
 const key = (route: string, name: string) => `${PREFIX}${route}:${name}`;
@@ -13,25 +16,42 @@ function storage(): Storage | null {
   }
 }
 
-export function loadCode(route: string, name: string): string | null {
+export function readStorage(k: string): string | null {
   try {
-    return storage()?.getItem(key(route, name)) ?? null;
+    return storage()?.getItem(k) ?? null;
   } catch {
     return null;
   }
 }
-
-/** Keeps (or, with null, forgets) the code; returns why the browser refused, or null. */
-export function saveCode(route: string, name: string, code: string | null): string | null {
+/** Writes (or, with null, removes) one entry; returns why the browser refused, or null. */
+export function writeStorage(k: string, value: string | null): string | null {
   try {
     const s = storage();
     if (!s) return null;
-    if (code === null) s.removeItem(key(route, name));
-    else s.setItem(key(route, name), code.slice(0, MAX_CODE_CHARS));
+    if (value === null) s.removeItem(k);
+    else s.setItem(k, value);
     return null;
   } catch (e) {
-    return e instanceof Error ? `${e.name}: ${e.message}` : String(e);
+    return storageProblemText(e);
   }
+}
+
+/** Why `code` is too long to keep, or null. */
+export function tooLong(code: string): string | null {
+  const n = (x: number) => x.toLocaleString('en-US');
+  return code.length > MAX_CODE_CHARS ? `it is ${n(code.length)} characters long, over the ${n(MAX_CODE_CHARS)} this browser keeps` : null;
+}
+
+/** The localStorage key of a function's code (another tab's write is heard by it). */
+export const codeKey = key;
+
+export function loadCode(route: string, name: string): string | null {
+  return readStorage(key(route, name));
+}
+
+/** Keeps (or, with null, forgets) the code; returns why it was refused (too long, the browser refused), or null. */
+export function saveCode(route: string, name: string, code: string | null): string | null {
+  return (code !== null ? tooLong(code) : null) ?? writeStorage(key(route, name), code);
 }
 
 /** Every function's kept code of a page, { name: source } (empty when none). */
@@ -49,4 +69,12 @@ export function codesOf(route: string): Record<string, string> {
     /* storage blocked: nothing to export */
   }
   return out;
+}
+
+/** The function the page's chooser showed last (null: the first). */
+export function loadChosen(route: string): string | null {
+  return readStorage(`icg:code-chosen:${route}`);
+}
+export function saveChosen(route: string, name: string): void {
+  writeStorage(`icg:code-chosen:${route}`, name); // without it the chooser opens on the first function
 }

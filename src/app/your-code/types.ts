@@ -14,3 +14,10 @@ export interface CodeHooks<I extends Json[] = Json[]> {
    */
   paste?: { hint: string; parse(text: string): Outcome | { error: string } };
 }
+
+/** What the panel needs of the page kit (src/app/page-kit.ts). */
+export interface PanelKit {
+  readonly root: HTMLElement;
+  readonly signal: AbortSignal;
+  notice(key: string, text: string | null, kind?: 'info' | 'warn' | 'error'): void;
+}

@@ -67,6 +67,6 @@ describe('the code kept in the browser', () => {
       throw Object.assign(new Error('full'), { name: 'QuotaExceededError' });
     };
     (globalThis as { localStorage?: unknown }).localStorage = s;
-    expect(saveCode('line', 'line', 'A')).toBe('QuotaExceededError: full');
+    expect(saveCode('line', 'line', 'A')).toMatch(/full \(QuotaExceededError\)/);
   });
 });
