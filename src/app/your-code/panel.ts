@@ -9,6 +9,7 @@ import type { CodeEditor } from '../../ui/code-editor.ts';
 import type { Caller, Json, Outcome } from '../../check/types.ts';
 import type { CodeHooks, PanelKit } from './types.ts';
 import { workerSandbox } from './sandbox-worker.ts';
+import { consoleView } from './console-view.ts';
 import { loadChosen } from './store.ts';
 import { editorSync } from './sync.ts';
 import { callText, sideBySide, verdictView } from './verdict.ts';
@@ -93,6 +94,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     try {
       const outcome = await sandbox.call(hook.spec.style, hook.spec.args ? hook.spec.args(input) : input);
       if (!ac.signal.aborted) showAnswer(judgeOutcome, outcome, 'Your result');
+      out.append(...consoleView(sandbox.printed()));
       progress.textContent = ac.signal.aborted ? 'Stopped.' : '';
     } finally {
       sandbox.dispose();
@@ -142,7 +144,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
       if (f && full?.kind === 'pixels') v = { ...v, firstFailure: { ...f, got: full.pixels } };
       const view = verdictView(spec, v, { stoppedByUser, timedOut, show: (input) => hook.show(input) });
       progress.textContent = '';
-      show(view.el);
+      show(view.el, ...consoleView(sandbox.printed()));
       say(view.say);
     } catch (e) {
       show(h('p', { class: 'yc-problem', text: `The check failed: ${e instanceof Error ? e.message : String(e)}` }));
