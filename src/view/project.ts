@@ -50,10 +50,12 @@ export function transformVertices(vertices: ArrayLike<number>, T: ArrayLike<numb
 
 /**
  * Below this share of its distance from the eye, a point's depth z_o counts as 0: the point is in
- * the eye's plane (z_o = 0 through O), where 5.9 is undefined. Rounding leaves a depth of a few
- * 1e-16 |P − O| for a point exactly in that plane, which 5.9 would turn into x_p of 1e16 H.
+ * the eye's plane (z_o = 0 through O), where 5.9 is undefined. Rounding leaves a depth of up to a
+ * few 1e-16 |P − O| for a point exactly in that plane (at most about 8 ulps: the products of
+ * P − O with T's unit column), which 5.9 would turn into x_p of 1e16 H. A point 1e-13 |P − O|
+ * off the plane still projects, to within a few per cent.
  */
-export const EYE_PLANE = 1e-12;
+export const EYE_PLANE = 1e-14;
 
 /**
  * Formula 5.9 for an eye-system point: [x_p, y_p], or null at or behind the eye or in its plane

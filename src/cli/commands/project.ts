@@ -9,11 +9,16 @@ import { yUpToZUp } from '../../geometry/up-axis.ts';
 import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
 import { projectScenePoints, notProjected, toEyeAt } from '../../view/project.ts';
 import { viewStages } from '../../view/stages.ts';
-import { formatNumber } from '../../math/common.ts';
 import { parseArgs, tuple, pointList, toJson, InputError, UsageError } from '../args.ts';
 import { shownName } from '../io.ts';
 import { readTextFile, upFlag } from '../shared.ts';
 import type { Command } from '../command.ts';
+
+/** x to `digits` significant digits; 0 when it is rounding noise next to `scale` (|x| ≤ 1e-12 · scale; scale 0: exact). */
+function readable(x: number, scale: number, digits = 8): string {
+  if (Math.abs(x) <= 1e-12 * scale) return '0';
+  return String(Number(x.toPrecision(digits)) + 0);
+}
 
 /** Points per stage in the plain --steps output (--json lists them all). */
 export const STEPS_TABLE_POINTS = 20;
@@ -89,16 +94,23 @@ export const projectCommand: Command = {
     const projected = raw.map((q) => (q ? [q[0] + 0, q[1] + 0] : null));
     const T = matrixRows(v.T).map((r) => r.map((x) => x + 0)),
       P = matrixRows(perspective(v.H)).map((r) => r.map((x) => x + 0));
+    // The plain output: 8 digits, and rounding noise shown as 0 relative to the size of what it is
+    // next to (not to 1: at the 1e-100 scale every value is below 1e-12).
+    const size = (p: ArrayLike<number>) => Math.max(Math.abs(p[0]), Math.abs(p[1]), Math.abs(p[2]));
+    const eyeSize = size(eye);
     const o = [0, 0, 0];
-    const why = (i: number) => {
+    const row = (q: readonly number[] | null, i: number, projectedRow: boolean) => {
       toEyeAt(o, v.T, at, points[i][0], points[i][1], points[i][2]);
-      return notProjected(o) ?? 'behind the eye';
+      // x_p carries the rounding of x_o (≈ |P − O|) times H / z_o; a stage's point that of P and O
+      const scale = projectedRow ? (v.H * Math.hypot(o[0], o[1], o[2])) / o[2] : Math.max(eyeSize, size(points[i]));
+      return `  ${String(i + 1).padStart(6)}: ${q ? q.map((x) => readable(x, scale)).join(' ') : (notProjected(o) ?? 'behind the eye')}`;
     };
-    const row = (q: readonly number[] | null, i: number) =>
-      `  ${String(i + 1).padStart(6)}: ${q ? q.map((x) => formatNumber(x, 8)).join(' ') : why(i)}`;
+    // T (a product: noise) relative to 1 in its rotation and to |O| in its translation; the others exact
     const mat = (name: string, m: number[][]) => [
       `${name} =`,
-      ...m.map((r) => '  [' + r.map((x) => formatNumber(x, 8).padStart(12)).join(' ') + ' ]'),
+      ...m.map(
+        (r, i) => '  [' + r.map((x) => (name === 'T' ? readable(x, i < 3 ? 1 : eyeSize) : readable(x, 0)).padStart(12)).join(' ') + ' ]',
+      ),
     ];
     if (flags.has('steps')) {
       // each stage the previous times its matrix; the last is the eye coordinates, then P's (5.9, as above)
@@ -115,14 +127,14 @@ export const projectCommand: Command = {
         return;
       }
       const shown = Math.min(points.length, STEPS_TABLE_POINTS);
-      const lines = [`H = ${formatNumber(v.H, 10)}; ${points.length} points, the first ${shown} listed (--json lists them all)`];
+      const lines = [`H = ${readable(v.H, 0, 10)}; ${points.length} points, the first ${shown} listed (--json lists them all)`];
       for (const s of stages) {
         lines.push(
           '',
           ...mat(s.name, s.matrix),
           s.name === 'P' ? 'projected (x_p, y_p):' : `after ${s.name === 'T1' ? 'T1' : 'T1 … ' + s.name}:`,
         );
-        for (let i = 0; i < shown; i++) lines.push(row(s.points[i], i));
+        for (let i = 0; i < shown; i++) lines.push(row(s.points[i], i, s.name === 'P'));
       }
       io.out(lines.join('\n'));
       return;
@@ -131,6 +143,14 @@ export const projectCommand: Command = {
       io.out(toJson({ T, P, H: v.H, projected }));
       return;
     }
-    io.out([...mat('T', T), ...mat('P', P), `H = ${formatNumber(v.H, 10)}`, 'projected (x_p, y_p):', ...projected.map(row)].join('\n'));
+    io.out(
+      [
+        ...mat('T', T),
+        ...mat('P', P),
+        `H = ${readable(v.H, 0, 10)}`,
+        'projected (x_p, y_p):',
+        ...projected.map((q, i) => row(q, i, true)),
+      ].join('\n'),
+    );
   },
 };

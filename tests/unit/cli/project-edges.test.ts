@@ -22,6 +22,12 @@ describe('icg project at the edges', () => {
     const same = await runCli(['project', '--eye', '1e-100,0,0', '--gaze', '1e-100,0,0', '--points', '0,0,0']);
     expect([same.code, same.err]).toEqual([1, expect.stringMatching(/^icg: the eye and the gaze are the same point/)]);
   });
+  it('the plain output at the 1e-100 scale shows H and T as they are, not as 0', async () => {
+    const r = await runCli(['project', '--eye', '1e-100,2e-100,3e-100', '--gaze', '0,0,0', '--points', '0,0,0 1e-100,0,0']);
+    expect(r.out).toMatch(/^H = 3\.741657387e-100$/m);
+    expect(r.out).toMatch(/\[ +0 +0 +3\.7416574e-100 +1 \]/); // T's translation row, (0 0 H)
+    expect(r.out).toMatch(/1: 0 0\n +2: -9\.6322928e-101 -3\.8615078e-101/);
+  });
   it("a point exactly in the eye's plane is null in the JSON and named in the plain output", async () => {
     const j = await project('-3,0,4', '-2,5,0', '20,-15,-9 -2,5,0');
     expect(j.projected[0]).toBeNull();

@@ -79,6 +79,9 @@ describe('eye and gaze close together, or tiny', () => {
     expect(v.H).toBe(0.500000000001 - 0.5); // the doubles' own difference, 9.99978e-13
     expectClose(projectScenePoints([[0.5, 0.25, 1]], v.T, v.H, [0.500000000001, 0.25, 1]), [[0, 0]], 1e-24);
     expect(viewTransform([1, 2, 3], [1, 2, 3 + 2 ** -51]).ok).toBe(true);
+    // a point below the eye, 1e-12 along the view from its plane: in front, x_p = x_o / z_o · H ≈ −1
+    const [below] = projectScenePoints([[0.5, 0.25, 0]], v.T, v.H, [0.500000000001, 0.25, 1]);
+    expectClose(below!, [0, -1], 1e-12);
   });
   it('at the 1e-100 scale (and at subnormal sizes) the picture is the one at scale 1, scaled', () => {
     const one = view([1, 2, 3], [0, 0.5, 0]);
