@@ -1,7 +1,7 @@
 // Shared helpers of the checks (src/check/specs/*): validating what a student's function gave
 // (NaN, wrong shape, wrong type → a message saying what was wrong) and comparing it with ours.
 // Every validator returns either the validated value or a string: the reason it is not valid.
-import type { CaseResult, Json, Outcome } from './types.ts';
+import type { CaseResult, CheckSpec, Json, Outcome } from './types.ts';
 
 /** Relative tolerance of numbers (matrices, vectors, coordinates). */
 export const REL = 1e-9;
@@ -199,3 +199,28 @@ export const pixelList = (set: Pixels): [number, number][] => Array.from(set, (k
 export const valueOf = (o: Outcome & { kind: 'value' | 'pixels' }): Json => (o.kind === 'value' ? o.value : null);
 /** The pixels a 'pixels' outcome holds (empty for a 'value' one). */
 export const pixelsOfOutcome = (o: Outcome & { kind: 'value' | 'pixels' }): Json[] => (o.kind === 'pixels' ? o.pixels : []);
+
+/**
+ * Pasted output is compared within the precision it was printed with: each printed number within
+ * `within` (half a unit of its last digit, src/check/printed.ts) plus the usual tolerance of ours
+ * counts as ours, and the spec judges the rest as always. `got` stays the numbers as printed.
+ */
+export function withinPrinted(got: Json, want: Json, within: Json): Json {
+  if (typeof got === 'number' && typeof want === 'number' && typeof within === 'number')
+    return Math.abs(got - want) <= within + Math.max(REL * Math.abs(want), ABS) ? want : got;
+  if (Array.isArray(got) && Array.isArray(want) && Array.isArray(within))
+    return got.map((g, i) => (i < want.length && i < within.length ? withinPrinted(g, want[i], within[i]) : g));
+  return got;
+}
+
+/** The spec, with its judge taking pasted numbers within the precision they were printed with (withinPrinted). */
+export function acceptPrinted<I extends Json[]>(spec: CheckSpec<I>): CheckSpec<I> {
+  return {
+    ...spec,
+    judge(input, o) {
+      if (o.kind !== 'value' || o.within === undefined) return spec.judge(input, o);
+      const r = spec.judge(input, { kind: 'value', value: withinPrinted(o.value, spec.expected(input), o.within) });
+      return { ...r, got: o.value, within: o.within };
+    },
+  };
+}

@@ -38,7 +38,12 @@ export type CallStyle = 'value' | 'pixels';
  * 'timeout' and 'memory' come from the sandbox's keeper (the case was stopped at its time or memory cap).
  */
 export type Outcome =
-  | { kind: 'value'; value: Json }
+  | {
+      kind: 'value';
+      value: Json;
+      /** Pasted output only: per number of value, the precision it was printed with (readPrinted); the number is compared within it. */
+      within?: Json;
+    }
   | { kind: 'pixels'; pixels: Json[] }
   | { kind: 'error'; message: string; line: number | null }
   | { kind: 'timeout'; ms: number }
@@ -83,6 +88,8 @@ export interface CheckSpec<I extends Json[] = Json[]> {
   arbitrary(fc: typeof import('fast-check')): Arbitrary<I>;
   /** Always run first: the assignment's own example and the edge cases that catch the usual mistakes. */
   examples: I[];
+  /** How a case reads in messages, when not as name(arguments…): paste mode's whole curve of lab 6. */
+  call?(input: I): string;
   /** The arguments given to the student's function (setPixel is appended for 'pixels'). Default: the case itself. */
   args?(input: I): Json[];
   /** Our answer for the case, as printed in "expected". */

@@ -155,8 +155,9 @@ export function leaves(v: Json, path = '', out = new Map<string, Json>()): Map<s
   return out;
 }
 
-export function sameLeaf(a: Json | undefined, b: Json | undefined): boolean {
-  if (typeof a === 'number' && typeof b === 'number') return Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a), Math.abs(b));
+/** Whether two leaves agree: numbers within a relative 1e-9, or within `printed` more (the precision a pasted number was printed with). */
+export function sameLeaf(a: Json | undefined, b: Json | undefined, printed = 0): boolean {
+  if (typeof a === 'number' && typeof b === 'number') return Math.abs(a - b) <= printed + 1e-9 * Math.max(1, Math.abs(a), Math.abs(b));
   return JSON.stringify(a) === JSON.stringify(b);
 }
 
@@ -171,14 +172,16 @@ export function showLeaf(v: Json | undefined): string {
   return JSON.stringify(v);
 }
 
-/** Ours against theirs, entry by entry, the differing ones marked. */
-export function valueView(ours: Json, theirs: Json): HTMLElement {
+/** Ours against theirs, entry by entry, the differing ones marked; `within`: per entry of theirs, the precision it was printed with (paste mode). */
+export function valueView(ours: Json, theirs: Json, within?: Json): HTMLElement {
   const a = leaves(ours),
-    b = leaves(theirs);
+    b = leaves(theirs),
+    w = within === undefined ? null : leaves(within);
   const paths = [...new Set([...a.keys(), ...b.keys()])].slice(0, 200);
   let differ = 0;
   const rows = paths.map((p) => {
-    const same = sameLeaf(a.get(p), b.get(p));
+    const printed = w?.get(p);
+    const same = sameLeaf(a.get(p), b.get(p), typeof printed === 'number' ? printed : 0);
     if (!same) differ++;
     return h(
       'tr',

@@ -45,10 +45,15 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   const show = (...nodes: (Node | string)[]) => (clear(out), out.append(...nodes));
 
   /** Our answer beside the student's outcome for the page's current input. */
-  const showAnswer = (judgeOutcome: RunnerPart['judgeOutcome'], outcome: Outcome, from: string) => {
-    const input = hook.current();
+  const showAnswer = (
+    judgeOutcome: RunnerPart['judgeOutcome'],
+    outcome: Outcome,
+    from: string,
+    against: Pick<CodeHooks, 'spec' | 'current'> = hook, // paste mode may compare with another case (lab 6: the whole curve)
+  ) => {
+    const input = against.current();
     if (typeof input === 'string') return show(h('p', { class: 'yc-problem', text: input }));
-    const spec = hook.spec;
+    const spec = against.spec;
     const r = judgeOutcome(spec, input, outcome);
     const call = callText(spec, spec.args ? spec.args(input) : input); // the arguments the function got
     const text = `${from} for ${call}: ${r.ok ? 'the same as ours' : r.why}${r.note ? ` (${r.note})` : ''}.`;
@@ -192,7 +197,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     } catch (e) {
       return show(h('p', { class: 'yc-problem', role: 'alert', text: loadFailure('checker', e) }));
     }
-    if (!kit.signal.aborted) showAnswer(runner.judgeOutcome, o, 'Your program’s output');
+    if (!kit.signal.aborted) showAnswer(runner.judgeOutcome, o, 'Your program’s output', hook.paste?.against ?? hook);
   }
 
   /** Loads the editor and the runner (once): "Loading the editor…" until then, a clear message if it fails. */

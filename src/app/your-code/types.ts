@@ -12,7 +12,12 @@ export interface CodeHooks<I extends Json[] = Json[]> {
    * Paste mode, for students who write the lab in C++, Python or Java: what to paste (one sentence)
    * and how to read it into the outcome the check judges. Absent: the function has no paste mode.
    */
-  paste?: { hint: string; parse(text: string): Outcome | { error: string } };
+  paste?: {
+    hint: string;
+    parse(text: string): Outcome | { error: string };
+    /** What the output is compared with, when not this function's check on current(): lab 6 compares the whole curve. */
+    against?: { spec: CheckSpec; current(): Json[] | string };
+  };
 }
 
 /** What the panel needs of the page kit (src/app/page-kit.ts). */

@@ -6,6 +6,7 @@ import { pixelPairs, pixelView, valueView } from './compare.ts';
 
 /** The call as the student would write it: line(0, 0, 3, 1). */
 export function callText(spec: CheckSpec, input: Json[]): string {
+  if (spec.call) return spec.call(input);
   const args = input.map((a) => JSON.stringify(a)).join(', ');
   return `${spec.name}(${args}${spec.style === 'pixels' ? (args ? ', setPixel' : 'setPixel') : ''})`;
 }
@@ -44,7 +45,7 @@ export function sideBySide(
   const theirs = spec.style === 'pixels' ? pixelPairs(got) : null;
   if (ours && theirs)
     return pixelView(ours, theirs, label, Array.isArray(got) ? got.filter((p) => Array.isArray(p)).length : theirs.length);
-  return valueView(expected, got);
+  return valueView(expected, got, result.within);
 }
 
 export interface VerdictView {

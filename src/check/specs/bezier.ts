@@ -4,8 +4,8 @@
 // are a convex combination, so rounding is relative to the largest coordinate, not to the point).
 import type { Arbitrary } from 'fast-check';
 import type { CheckSpec } from '../types.ts';
-import { bezierPoint } from '../../geometry/bezier.ts';
-import { ABS, closeNumber, fail, numberList, pass, REL, valueOf } from '../compare.ts';
+import { bezierPoint, tValues } from '../../geometry/bezier.ts';
+import { ABS, acceptPrinted, closeNumber, fail, kindOf, numberList, pass, REL, valueOf } from '../compare.ts';
 
 type V3 = [number, number, number];
 type BezierCase = [V3[], number];
@@ -141,4 +141,47 @@ function bezier(points, t) {
   },
 };
 
-export const specs: CheckSpec[] = [bezier];
+export const specs: CheckSpec[] = [acceptPrinted(bezier)];
+
+type CurveCase = [V3[], number];
+const short = (t: number) => String(Number(t.toPrecision(12)));
+
+/**
+ * Paste mode of lab 6 (not a check of its own): a program's whole curve, one point a line for
+ * t = 0, step, …, 1 at the page's step (6.3), compared point by point with bezierPoint. The case is
+ * [control points, step].
+ */
+export const bezierCurveCheck: CheckSpec<CurveCase> = acceptPrinted<CurveCase>({
+  name: 'bezier',
+  lab: 6,
+  route: 'bezier',
+  signature: 'bezier(points, t) for t = 0, step, …, 1',
+  starter: bezier.starter,
+  style: 'value',
+  arbitrary: (fc) => fc.tuple(fc.array(point(fc), { minLength: 2, maxLength: 9 }), fc.constantFrom(0.5, 0.25, 0.1)),
+  examples: [],
+  call: ([points, step]) => `bezier(${JSON.stringify(points)}, t) for t = 0, ${short(step)}, …, 1`,
+  expected: ([points, step]) => tValues(step).reduce<V3[]>((out, t) => (out.push(bezierPoint(points, t)), out), []),
+  judge([points, step], o) {
+    const got = valueOf(o);
+    const ts = tValues(step);
+    const n = ts.length;
+    const steps = `t = 0, ${short(step)}, …, 1 (the page’s step), one point "x y z" a line`;
+    if (!Array.isArray(got)) return fail(`returned ${kindOf(got)}, expected the ${n} points of the curve for ${steps}`, got);
+    if (got.length !== n)
+      return fail(`${got.length} ${got.length === 1 ? 'point' : 'points'} printed, expected the ${n} of the curve for ${steps}`, got);
+    const s = size(points);
+    for (let k = 0; k < n; k++) {
+      const xyz = numberList(got[k], 3, 'a point [x, y, z]', `line ${k + 1}`);
+      if (typeof xyz === 'string') return fail(xyz, got);
+      const want = bezierPoint(points, ts[k]);
+      const at = [0, 1, 2].findIndex((i) => !closeNumber(xyz[i], want[i], REL, ABS, s));
+      if (at >= 0)
+        return fail(
+          `the point for t = ${short(ts[k])} (line ${k + 1}) is [${xyz.join(', ')}], expected [${want.join(', ')}]: ${'xyz'[at]} differs (degree n = ${points.length - 1}, ${points.length} control points)`,
+          got,
+        );
+    }
+    return pass(got);
+  },
+});

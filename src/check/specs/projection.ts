@@ -14,7 +14,7 @@ import type { Arbitrary } from 'fast-check';
 import type { CheckSpec } from '../types.ts';
 import { matrixRows, viewTransform } from '../../view/transform.ts';
 import { projectScenePoints } from '../../view/project.ts';
-import { closeNumber, describe, fail, firstDifference, matrix, numberList, pass, REL, valueOf } from '../compare.ts';
+import { acceptPrinted, closeNumber, describe, fail, firstDifference, matrix, numberList, pass, REL, valueOf } from '../compare.ts';
 
 type V3 = [number, number, number];
 type ViewCase = [V3, V3];
@@ -242,4 +242,4 @@ function project(eye, gaze, point) {
   },
 };
 
-export const specs: CheckSpec[] = [viewMatrix, project];
+export const specs: CheckSpec[] = [acceptPrinted(viewMatrix), acceptPrinted(project)];

@@ -4,7 +4,7 @@ import type { CheckSpec } from '../types.ts';
 import type { Arbitrary } from 'fast-check';
 import { solveLinearSystem } from '../../math/solve.ts';
 import { barycentric as ourBarycentric } from '../../math/barycentric.ts';
-import { describe, fail, firstDifference, numberList, pass, valueOf } from '../compare.ts';
+import { acceptPrinted, describe, fail, firstDifference, numberList, pass, valueOf } from '../compare.ts';
 
 type M3 = [number[], number[], number[]];
 type P3 = [number, number, number];
@@ -204,4 +204,4 @@ const barycentric: CheckSpec<BaryCase> = {
   },
 };
 
-export const specs: CheckSpec[] = [solve, barycentric];
+export const specs: CheckSpec[] = [acceptPrinted(solve), acceptPrinted(barycentric)];

@@ -1,28 +1,33 @@
-// Lab 6's function for the "Your code" panel: bezier (4, 5), the curve's point at the page's t for
-// the page's control points. "Show this case" writes the case's control points and t; paste mode
-// reads a plain list of points "x y z", one a line: one point (the curve at t) or the whole curve.
+// Lab 6's function for the "Your code" panel: bezier (4, 5), the curve's point for the page's
+// control points. Run calls it at the page's t when that is inside (0, 1), else at t = RUN_T (at
+// t = 0 or 1 the curve is a control point, and `return points[0]` would pass). "Show this case"
+// writes the case's control points and t; paste mode reads the whole curve a program printed,
+// "x y z" one a line for t = 0, step, …, 1 at the page's step, and compares every point.
 import { specByName } from '../../check/index.ts';
-import type { Json, Outcome } from '../../check/types.ts';
+import { bezierCurveCheck } from '../../check/specs/bezier.ts';
+import type { CheckSpec, Json, Outcome } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
-import { printedNumbers } from '../../check/printed.ts';
+import { PRECISION_HINT, readPrinted } from '../../check/printed.ts';
 import { MAX_COORD, MAX_POINTS, MIN_POINTS, type BezierKit } from './params.ts';
 
-/**
- * Points "x y z" one a line (blank lines skipped). One point is the curve at t; several are taken
- * as the curve at t = 0 … 1 in equal steps (the assignment's 6.3 prints t = 0, 0.01, …, 1), and
- * the one at `t` is compared (put t on one of those steps).
- */
-export function parseCurvePoints(text: string, t: number): Outcome | { error: string } {
+/** Run's t when the page's t is 0 or 1: inside (0, 1), and not the middle, so a curve read backwards fails too. */
+export const RUN_T = 0.3;
+
+/** Points "x y z" one a line (blank lines skipped): the curve as printed, each number with its precision. */
+export function parseCurvePoints(text: string): Outcome | { error: string } {
   const points: Json[][] = [];
   const lines = text.split(/\r?\n/);
   for (let i = 0; i < lines.length; i++) {
     if (lines[i].trim() === '') continue;
-    const v = printedNumbers(lines[i]);
-    if (v.length !== 3) return { error: `Line ${i + 1} is not a point "x y z" of three numbers: “${lines[i].trim().slice(0, 40)}”.` };
-    points.push(v);
+    const r = readPrinted(lines[i]);
+    if (r.values.length !== 3)
+      return { error: `Line ${i + 1} is not a point "x y z" of three numbers: “${lines[i].trim().slice(0, 40)}”.` };
+    points.push(r.values);
   }
   if (!points.length) return { error: 'No points: paste the lines "x y z" your program printed, one point a line.' };
-  return { kind: 'value', value: points[Math.round(t * (points.length - 1))] };
+  // each number's precision as the whole paste shows it (a short 0.5 beside six-digit numbers is 0.500000)
+  const all = readPrinted(lines.filter((l) => l.trim() !== '').join('\n')).within;
+  return { kind: 'value', value: points, within: points.map((_, k) => all.slice(3 * k, 3 * k + 3)) };
 }
 
 const point3 = (v: Json): number[] | null =>
@@ -38,7 +43,7 @@ export function bezierCode(kit: BezierKit, parts: { linked(): void }[]): CodeHoo
   return [
     {
       spec,
-      current: () => [p.pts.map((q) => [...q]), p.t],
+      current: () => [p.pts.map((q) => [...q]), p.t > 0 && p.t < 1 ? p.t : RUN_T],
       show: ([points, t]) => {
         const pts = Array.isArray(points) ? points.map(point3) : [];
         const ok = pts.length >= MIN_POINTS && pts.length <= MAX_POINTS && pts.every((q) => q !== null);
@@ -54,8 +59,9 @@ export function bezierCode(kit: BezierKit, parts: { linked(): void }[]): CodeHoo
         kit.changed();
       },
       paste: {
-        hint: 'Paste the points your program printed for the control points on the page, "x y z" one a line: the curve at the page’s t, or the whole curve for t = 0 … 1 in equal steps (the one at t is compared).',
-        parse: (text) => parseCurvePoints(text, p.t),
+        hint: `Paste the curve your program printed for the control points on the page, one point "x y z" a line for t = 0, step, …, 1 at the page’s step (6.3): every point is compared. ${PRECISION_HINT}`,
+        parse: parseCurvePoints,
+        against: { spec: bezierCurveCheck as unknown as CheckSpec, current: () => [p.pts.map((q) => [...q]), p.step] },
       },
     },
   ];

@@ -8,15 +8,15 @@ import { withSpecs } from '../../app/your-code/hooks.ts';
 import type { Kit } from '../../app/page-kit.ts';
 import type { Body } from '../../geometry/body.ts';
 import { MAX_SCENE_COORD } from '../../formats/scene.ts';
-import { printedNumbers } from '../../check/printed.ts';
+import { PRECISION_HINT, printedNumbers, readPrinted } from '../../check/printed.ts';
 import type { schema } from './params.ts';
 
 /** T printed last (after T1 … T5, P or the scene), row by row: the last 16 numbers as 4 rows of 4. */
 export function parseViewMatrix(text: string): Outcome | { error: string } {
-  const v = printedNumbers(text);
-  if (v.length < 16) return { error: `Found ${v.length} numbers in the text; T is 4 rows of 4, 16 numbers.` };
-  const t = v.slice(-16);
-  return { kind: 'value', value: [0, 1, 2, 3].map((r) => t.slice(r * 4, r * 4 + 4)) };
+  const { values, within } = readPrinted(text);
+  if (values.length < 16) return { error: `Found ${values.length} numbers in the text; T is 4 rows of 4, 16 numbers.` };
+  const rows = <T>(v: T[]) => [0, 1, 2, 3].map((r) => v.slice(-16).slice(r * 4, r * 4 + 4));
+  return { kind: 'value', value: rows(values), within: rows(within) };
 }
 
 /** The words a program prints for a point it cannot project (at or behind the eye). */
@@ -26,9 +26,10 @@ const NOT_PROJECTED = /\b(behind|null|none|cannot|not visible|invisible)\b/i;
 export function parseProjected(text: string): Outcome | { error: string } {
   const word = NOT_PROJECTED.exec(text);
   if (word && printedNumbers(text.slice(word.index)).length < 2) return { kind: 'value', value: null };
-  const v = printedNumbers(text);
-  if (v.length < 2) return { error: `Found ${v.length} number${v.length === 1 ? '' : 's'} in the text; the projection is xp and yp.` };
-  return { kind: 'value', value: v.slice(-2) };
+  const { values, within } = readPrinted(text);
+  if (values.length < 2)
+    return { error: `Found ${values.length} number${values.length === 1 ? '' : 's'} in the text; the projection is xp and yp.` };
+  return { kind: 'value', value: values.slice(-2), within: within.slice(-2) };
 }
 
 const point3 = (v: Json): number[] | null => {
@@ -72,7 +73,7 @@ export function projectionCode(kit: Kit<typeof schema>, body: () => Body | null)
         current: () => [[...p.eye], [...p.gaze]],
         show: ([eye, gaze]) => show(eye, gaze),
         paste: {
-          hint: 'Paste what your program printed for the eye and gaze on the page: its last 16 numbers are taken as T (5.6), row by row.',
+          hint: `Paste what your program printed for the eye and gaze on the page: its last 16 numbers are taken as T (5.6), row by row. ${PRECISION_HINT}`,
           parse: parseViewMatrix,
         },
       },
@@ -83,7 +84,7 @@ export function projectionCode(kit: Kit<typeof schema>, body: () => Body | null)
         current: () => [[...p.eye], [...p.gaze], firstVertex()],
         show: ([eye, gaze, point]) => show(eye, gaze, point),
         paste: {
-          hint: 'Paste what your program printed for the first vertex of the scene on the page: its last two numbers are taken as xp, yp (5.9).',
+          hint: `Paste what your program printed for the first vertex of the scene on the page: its last two numbers are taken as xp, yp (5.9). ${PRECISION_HINT}`,
           parse: parseProjected,
         },
       },

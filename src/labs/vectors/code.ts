@@ -5,7 +5,7 @@
 import type { Json } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
 import { withSpecs } from '../../app/your-code/hooks.ts';
-import { lastNumbers, printedNumbers } from '../../check/printed.ts';
+import { lastNumbers, PRECISION_HINT, printedNumbers } from '../../check/printed.ts';
 
 /** The system has no single solution: words a program prints for it (English or Croatian). */
 const NO_SOLUTION = /\b(no (single |unique )?solution|singular|infinit|inconsistent|none|null|nema|beskona)/i;
@@ -37,7 +37,7 @@ export function vectorsCode(kit: VectorsKit): CodeHooks[] {
           put();
         },
         paste: {
-          hint: 'Paste what your program printed for the equations on the page: the solution "[x y z] = [1 2 3]", or its words for no single solution.',
+          hint: `Paste what your program printed for the equations on the page: the solution "[x y z] = [1 2 3]", or its words for no single solution. ${PRECISION_HINT}`,
           parse: (text) => {
             const r = lastNumbers(text, 3, 'the solution x, y, z');
             if (NO_SOLUTION.test(text) && ('error' in r || printedNumbers(text).length !== 3)) return { kind: 'value', value: null };
@@ -56,7 +56,7 @@ export function vectorsCode(kit: VectorsKit): CodeHooks[] {
           put();
         },
         paste: {
-          hint: 'Paste what your program printed for A, B, C and T on the page: its last three numbers are taken as t1, t2, t3.',
+          hint: `Paste what your program printed for A, B, C and T on the page: its last three numbers are taken as t1, t2, t3. ${PRECISION_HINT}`,
           parse: (text) => lastNumbers(text, 3, 'the coordinates t1, t2, t3'),
         },
       },

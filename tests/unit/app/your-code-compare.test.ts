@@ -53,6 +53,11 @@ describe('values, entry by entry', () => {
     expect(showLeaf({ nonFinite: 'Infinity' })).toBe('Infinity');
     expect(showLeaf(0.1 + 0.2)).toBe('0.3');
   });
+  it('marks a pasted number as agreeing within the precision it was printed with', () => {
+    expect(sameLeaf(-0.7071067811865475, -0.707107)).toBe(false);
+    expect(sameLeaf(-0.7071067811865475, -0.707107, 5e-7)).toBe(true);
+    expect(sameLeaf(-0.7071067811865475, -0.707109, 5e-7)).toBe(false);
+  });
 });
 
 describe('#/line: pasted output and cases on the canvas', () => {
