@@ -21,8 +21,10 @@
 //   (./check-memory.ts: buffers live outside the heap). A worker_thread with resourceLimits was tried
 //   first: one large allocation near its limit (new Array(1e7).fill(1.5) in a loop) is a fatal V8
 //   error that ends the whole process, the CLI with it. A child that runs out of memory dies alone
-//   and the case's outcome is 'memory'; so is a failed buffer allocation, and a case stopped at its
-//   time limit while its memory grew by more than GROWTH_MB (a bomb meets the time limit first).
+//   and the case's outcome is 'memory'; so is a failed buffer allocation. A bomb often meets the
+//   time limit first (on a busy machine it fills little in 1 s): a case whose memory is growing at
+//   its limit (GROWING_MB) gets GRACE_MS more to reach the cap, and is out of memory when it does
+//   or has grown by GROWTH_MB by then; a case that is not growing is killed at its limit.
 import { spawn, type ChildProcess } from 'node:child_process';
 import { OUTPUT_LIMIT, SANDBOX_PROGRAM } from '../check/sandbox-program.ts';
 import type { Caller, CallStyle, Json, Outcome } from '../check/types.ts';
@@ -52,8 +54,11 @@ interface Reply {
   timedOut: boolean;
 }
 
-/** How a request ended: the child's reply, its death, the watchdog or the caller's abort; and whether the child's memory grew by more than GROWTH_MB meanwhile. */
-type Ending = ({ reply: Reply } | { died: 'memory' | 'other' } | { silent: true } | { aborted: true }) & { full: boolean };
+/**
+ * How a request ended: the child's reply (late: after the limit, in the grace), its death, the
+ * watchdog or the caller's abort; and whether the child's memory grew by more than GROWTH_MB meanwhile.
+ */
+type Ending = ({ reply: Reply; late: boolean } | { died: 'memory' | 'other' } | { silent: true } | { aborted: true }) & { full: boolean };
 
 /**
  * A case stopped at its time limit while the child's resident memory had grown by more than this
@@ -61,6 +66,10 @@ type Ending = ({ reply: Reply } | { died: 'memory' | 'other' } | { silent: true 
  * what it allocates meets the time limit first). A lab function needs a few MB.
  */
 export const GROWTH_MB = 64;
+/** A case whose memory has grown by more than this (MB) at its time limit is filling it: it gets GRACE_MS more. */
+export const GROWING_MB = 16;
+/** The time a growing case has past its limit to reach the memory cap (ms). */
+export const GRACE_MS = 3000;
 type DistributiveOmit<T, K extends PropertyKey> = T extends unknown ? Omit<T, K> : never;
 const MEMORY: Outcome = { kind: 'memory', mb: MEMORY_MB };
 const DIED = 'the sandbox stopped unexpectedly';
@@ -97,7 +106,9 @@ class ChildSandbox implements SandboxCaller {
     });
     child.on('error', () => {}); // a failed spawn also closes: request() sees it there
     child.send({ type: 'program', program: SANDBOX_PROGRAM });
-    const end = await this.request({ type: 'load', code: this.code, name: this.name, timeout: this.loadMs }, this.loadMs, STARTUP_MS);
+    const end = await this.request({ type: 'load', code: this.code, name: this.name, timeout: this.loadMs }, this.loadMs, {
+      slackMs: STARTUP_MS,
+    });
     const stopped = 'silent' in end || ('reply' in end && end.reply.timedOut);
     if ((stopped && end.full) || ('died' in end && end.died === 'memory')) {
       this.stop();
@@ -120,11 +131,13 @@ class ChildSandbox implements SandboxCaller {
       if (!again.ok)
         return again.message === 'the code ran out of memory' ? MEMORY : { kind: 'error', message: again.message, line: again.line };
     }
-    const message = { type: 'call', style, args: JSON.stringify(args), limit: OUTPUT_LIMIT, timeout: this.timeoutMs };
-    const end = await this.request(message, this.timeoutMs, 0, signal);
+    // vm's own limit in the child is the grace's end: up to the case's limit this side decides
+    const message = { type: 'call', style, args: JSON.stringify(args), limit: OUTPUT_LIMIT, timeout: this.timeoutMs + GRACE_MS };
+    const end = await this.request(message, this.timeoutMs, { graceMs: GRACE_MS, signal });
     if ('aborted' in end) return { kind: 'error', message: 'stopped', line: null };
-    if ('silent' in end || end.full) this.stop(); // a fresh child for the next case
-    if ('silent' in end || ('reply' in end && end.reply.timedOut)) return end.full ? MEMORY : { kind: 'timeout', ms: this.timeoutMs };
+    const outOfTime = 'silent' in end || ('reply' in end && (end.reply.timedOut || end.late));
+    if (outOfTime || end.full) this.stop(); // a fresh child for the next case
+    if (outOfTime) return end.full ? MEMORY : { kind: 'timeout', ms: this.timeoutMs };
     if ('died' in end) return end.died === 'memory' ? MEMORY : { kind: 'error', message: DIED, line: null };
     const o = parse(end.reply.json);
     if (!isOutcome(o)) return { kind: 'error', message: 'the answer could not be read', line: null };
@@ -144,12 +157,20 @@ class ChildSandbox implements SandboxCaller {
   }
 
   /**
-   * Sends one request and waits for its answer, the child's death or the watchdog (`limitMs` +
-   * WATCHDOG_MS + `slackMs`); the child's memory is watched meanwhile, and `signal` kills it.
+   * Sends one request and waits for its answer, the child's death or the watchdog; the child's
+   * memory is watched meanwhile, and `signal` kills it. The watchdog: with `graceMs`, at `limitMs`
+   * unless the memory is growing, else `graceMs` + WATCHDOG_MS later; without, at `limitMs` +
+   * WATCHDOG_MS + `slackMs` (the child's vm limit stops it first).
    */
-  private request(message: Record<string, unknown>, limitMs: number, slackMs = 0, signal?: AbortSignal): Promise<Ending> {
+  private request(
+    message: Record<string, unknown>,
+    limitMs: number,
+    o: { slackMs?: number; graceMs?: number; signal?: AbortSignal } = {},
+  ): Promise<Ending> {
+    const { signal, graceMs = 0 } = o;
     const c = this.child!;
     const id = this.nextId++;
+    const started = Date.now();
     let overCap = false;
     const watch = c.pid === undefined ? null : watchMemory(c.pid, MEMORY_MB, () => ((overCap = true), this.stop()));
     return new Promise<Ending>((resolve) => {
@@ -162,7 +183,7 @@ class ChildSandbox implements SandboxCaller {
         resolve({ ...e, full: (watch?.grownMb() ?? 0) > GROWTH_MB } as Ending);
       };
       const onMessage = (r: Reply) => {
-        if (r && r.id === id) done({ reply: r });
+        if (r && r.id === id) done({ reply: r, late: Date.now() - started > limitMs });
       };
       // 'close' comes after the child's stderr is read to its end.
       const onClose = () => {
@@ -174,7 +195,13 @@ class ChildSandbox implements SandboxCaller {
         this.stop();
         done({ aborted: true });
       };
-      const timer = setTimeout(() => done({ silent: true }), limitMs + WATCHDOG_MS + slackMs);
+      let timer = setTimeout(
+        () => {
+          if (graceMs > 0 && (watch?.grownMb() ?? 0) > GROWING_MB) timer = setTimeout(() => done({ silent: true }), graceMs + WATCHDOG_MS);
+          else done({ silent: true });
+        },
+        limitMs + (graceMs > 0 ? 0 : WATCHDOG_MS + (o.slackMs ?? 0)),
+      );
       c.on('message', onMessage);
       c.on('close', onClose);
       if (signal?.aborted) return onAbort();
