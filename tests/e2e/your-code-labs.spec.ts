@@ -234,6 +234,13 @@ test('#/projection: the pasted console output of a program is read as T and comp
   await page.getByTestId('yc-paste').fill(print('T1', identity) + print('T', T));
   await page.locator('[data-action="yc-compare"]').click();
   await expect(page.getByTestId('yc-run')).toContainText('the same as ours');
+  // printed the usual way, six decimals (printf("%f"), Python "%.6f"): within the precision printed, and said so
+  await expect(page.locator('details.yc-paste')).toContainText('within the precision it was printed with');
+  const six = (name: string, M: number[][]) => `${name} =\n${M.map((r) => r.map((x) => x.toFixed(6)).join('  ')).join('\n')}\n`;
+  await page.getByTestId('yc-paste').fill(six('T', T));
+  await page.locator('[data-action="yc-compare"]').click();
+  await expect(page.getByTestId('yc-run')).toContainText('the same as ours');
+  await expect(page.locator('.yc-out .yc-counts')).toHaveText('All 16 entries agree');
   // a program without T5: the first column has the wrong sign
   await page.getByTestId('yc-paste').fill(
     print(
@@ -275,16 +282,43 @@ test('#/vectors: the console output "[x y z] = [1 2 3]" is read as the solution,
   await expect(page.getByTestId('yc-run')).toContainText('null');
 });
 
-test('#/bezier: a pasted curve "x y z" a line is compared at the page’s t', async ({ page }) => {
-  // a quadratic curve; t = 0.5 is the middle of the three printed points (t = 0, 0.5, 1)
-  await page.goto('/#/bezier?pts=0,0,0;2,4,0;4,0,2&t=0.5');
+test('#/bezier: a pasted curve "x y z" a line is compared point by point at the page’s step; Run calls bezier inside (0, 1)', async ({
+  page,
+}) => {
+  // a quadratic curve at step 0.5: the points for t = 0, 0.5, 1
+  await page.goto('/#/bezier?pts=0,0,0;2,4,0;4,0,2&t=0&step=0.5');
   await openYourCode(page);
   await page.locator('details.yc-paste summary').click();
-  const mid = [0, 1, 2].map((i) => 0.25 * [0, 0, 0][i] + 0.5 * [2, 4, 0][i] + 0.25 * [4, 0, 2][i]); // (5): b = (1/4, 1/2, 1/4)
+  const r = [
+    [0, 0, 0],
+    [2, 4, 0],
+    [4, 0, 2],
+  ];
+  const mid = [0, 1, 2].map((i) => 0.25 * r[0][i] + 0.5 * r[1][i] + 0.25 * r[2][i]); // (5): b = (1/4, 1/2, 1/4)
   await page.getByTestId('yc-paste').fill(`0 0 0\n${mid.join(' ')}\n4 0 2\n`);
   await page.locator('[data-action="yc-compare"]').click();
   await expect(page.getByTestId('yc-run')).toContainText('the same as ours');
-  await page.getByTestId('yc-paste').fill(`0 0 0\n${mid.map((x) => x + 0.5).join(' ')}\n4 0 2\n`);
+  // without the binomial coefficient of (5): b = (1/4, 1/4, 1/4) at t = 0.5; right at t = 0 and 1
+  const wrong = [0, 1, 2].map((i) => 0.25 * (r[0][i] + r[1][i] + r[2][i]));
+  await page
+    .getByTestId('yc-paste')
+    .fill(`0.000000 0.000000 0.000000\n${wrong.map((x) => x.toFixed(6)).join(' ')}\n4.000000 0.000000 2.000000\n`);
   await page.locator('[data-action="yc-compare"]').click();
-  await expect(page.getByTestId('yc-run')).not.toContainText('the same as ours');
+  await expect(page.getByTestId('yc-run')).toContainText('the point for t = 0.5 (line 2)');
+  // one point is not the curve
+  await page.getByTestId('yc-paste').fill(`${mid.join(' ')}\n`);
+  await page.locator('[data-action="yc-compare"]').click();
+  await expect(page.getByTestId('yc-run')).toContainText('1 point printed, expected the 3');
+  // Run: the page's t is 0, where the curve is its first control point; Run calls bezier at 0.3, and the starter fails
+  await page.locator('button[data-action="yc-run"]').click();
+  await expect(page.getByTestId('yc-run')).toHaveText(/^Your result for bezier\(.*, 0\.3\): x is 0, expected/);
+});
+
+test('#/fractals: a returned { timeout: 1 } is a wrong answer, not a time-out', async ({ page }) => {
+  await page.goto('/#/fractals');
+  await openYourCode(page);
+  await putCode(page, 'function escape() {\n  return { timeout: 1 };\n}\n');
+  await expect(run(page)).resolves.toContain('returned an object, expected a number');
+  await expect(page.locator('.yc-out')).not.toContainText('ran out of time');
+  await expect(page.locator('.yc-out table')).toContainText('timeout');
 });
