@@ -20,8 +20,8 @@ export interface OrbitControlOptions {
   set(eye: number[], dragging: boolean): void;
   /** Largest |elevation| of the eye over the gaze (radians); MAX_ELEVATION (89°) by default. */
   maxElevation?: number;
-  /** The wheel; by default it scales the eye's distance (wheelZoom). */
-  wheel?(e: WheelEvent): void;
+  /** The wheel; by default it scales the eye's distance (wheelZoom); null leaves the wheel to the page (it scrolls). */
+  wheel?: ((e: WheelEvent) => void) | null;
   /** The orbit keys (orbitKey); false when the page keys the view itself. Default true. */
   keys?: boolean;
   handle?: OrbitHandle;
@@ -66,14 +66,15 @@ export function attachOrbitControl(target: HTMLElement, o: OrbitControlOptions):
             return !!k;
           },
   });
-  target.addEventListener(
-    'wheel',
-    (e) => {
-      e.preventDefault();
-      if (o.wheel) o.wheel(e);
-      else turn(0, 0, wheelZoom(e.deltaY), false);
-    },
-    { signal: o.signal, passive: false },
-  );
+  if (o.wheel !== null)
+    target.addEventListener(
+      'wheel',
+      (e) => {
+        e.preventDefault();
+        if (o.wheel) o.wheel(e);
+        else turn(0, 0, wheelZoom(e.deltaY), false);
+      },
+      { signal: o.signal, passive: false },
+    );
   return { draggingHandle: () => drag.held === 'handle' };
 }

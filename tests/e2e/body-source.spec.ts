@@ -1,5 +1,5 @@
 // The body source of labs 4–7 (src/ui/body-source.ts) and its up axis: a y-up OBJ file (a tall
-// box, 0.2 × 1 × 0.2 along y) opened on #/projection, #/bezier and #/shading stands upright (its
+// box, 0.2 × 1 × 0.2 along y) opened on #/body, #/projection, #/bezier and #/shading stands upright (its
 // drawing is taller than wide) with up = y, the default for an opened file, and lies with up = z;
 // the link and the exported state carry `up`, and a reload brings the file back turned as it was.
 import { test, expect } from './fixtures.ts';
@@ -36,6 +36,17 @@ const extent = (page: Page, selector: string, ink: number[] | null) =>
   }, ink);
 
 const pages = [
+  // #/body's drawing seen from the eye, its direction along +x a little above (the scene's z up on screen)
+  {
+    route: 'body',
+    link: 'eye=4,0,0.5',
+    drop: '.drop-zone',
+    canvas: '#body-canvas',
+    select: '#body-select',
+    ink: [36, 88, 198], // the edges, not V's mark
+    key: 'body',
+    up: '#body-up',
+  },
   // the eye looks along −x from a little above, so the scene's z is up on screen
   {
     route: 'projection',

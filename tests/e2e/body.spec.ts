@@ -1,8 +1,8 @@
 import { test, expect } from './fixtures.ts';
 import { dropText, expectDroppedObjKept, hashQuery, tabTo } from './helpers.ts';
 
-test("the assignment's cube: counts, outward planes, the centre is inside; canvas", async ({ page }) => {
-  await page.goto('#/body');
+test("the assignment's cube: counts, outward planes, the centre is inside; canvas (with z = 0, as step 3)", async ({ page }) => {
+  await page.goto('#/body?drop=z'); // a link from before the eye view: the drawing with z = 0, as it was
   await expect(page.locator('#body-status')).toContainText('8 vertices, 12 faces');
   await expect(page.locator('#body-verdict')).toContainText('INSIDE');
   await expect(page.locator('#body-verdict')).toContainText('4.12');
@@ -13,7 +13,7 @@ test("the assignment's cube: counts, outward planes, the centre is inside; canva
 });
 
 test('the torus by ray casting: the hole is outside; the link keeps the point', async ({ page }) => {
-  await page.goto('#/body?body=torus');
+  await page.goto('#/body?body=torus&drop=z');
   await expect(page.locator('#body-status')).toContainText('512 vertices, 1024 faces');
   await expect(page.locator('tr[data-key="convex"]')).toContainText('no');
   for (const [id, v] of [
@@ -31,6 +31,7 @@ test('the torus by ray casting: the hole is outside; the link keeps the point', 
   await expect(page.locator('#planes-page')).toContainText('of 1024');
   await page.locator('#planes-next').click();
   await expect(page.locator('#planes-page')).toContainText('faces 26–50');
+  await page.evaluate(() => window.scrollTo(0, 0)); // the drawing clear of the sticky header
   await expect(page.locator('#body-canvas')).toHaveScreenshot('body-torus.png');
 });
 
@@ -111,9 +112,10 @@ test('#/body: a 2 MB OBJ is read by the background worker (the CSP allows it); t
   await expect(page.locator('#body-status')).toContainText(`grid.obj: ${n * n} vertices, ${2 * (n - 1) * (n - 1)} faces`, {
     timeout: 30_000,
   });
-  // the keyboard on the drawing: arrows move V in the drawn plane, Page Up along z, Home back to the centre
+  // the keyboard on the drawing with z = 0: arrows move V in the drawn plane, Page Up along z, Home back to the centre
   await page.locator('button[data-action="reset"]').click();
   await expect(page.locator('#body-status')).toContainText('8 vertices');
+  await page.locator('#body-drop').selectOption('z');
   await tabTo(page, '#body-canvas');
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('Shift+ArrowUp');
@@ -129,7 +131,7 @@ test('#/body: a 2 MB OBJ is read by the background worker (the CSP allows it); t
 test('#/body: after the keys moved V and another body is chosen, no readout keeps the old verdict, and the frame fits the drawing', async ({
   page,
 }) => {
-  await page.goto('#/body');
+  await page.goto('#/body?drop=z');
   await expect(page.locator('#body-status')).toContainText('8 vertices');
   const frame = page.locator('.body-page .fb-stack');
   const canvas = page.locator('#body-canvas');
@@ -167,4 +169,56 @@ test('#/body: Back and Forward to the page’s own entries show V in a focused f
   await expect(page.locator('#body-status')).toContainText('512 vertices');
   await expect(page.locator('#vx')).toHaveValue('0.2');
   await expect(page.locator('#body-verdict')).toContainText('V = (0.2, 0, 0) is OUTSIDE');
+});
+
+test('#/body: the body stands on its up axis by default; a drag and the arrow keys turn it as on #/projection, the link keeps the eye', async ({
+  page,
+}) => {
+  await page.goto('#/body');
+  await expect(page.locator('#body-status')).toContainText('8 vertices');
+  await expect(page.locator('#body-drop')).toHaveValue('eye');
+  const canvas = page.locator('#body-canvas');
+  await expect(canvas).toHaveScreenshot('body-cube-standing.png');
+  const pixels = () => canvas.evaluate((c) => (c as HTMLCanvasElement).toDataURL());
+  const before = await pixels();
+  // a drag turns the eye about the body's centre (right: the eye goes left, as #/projection)
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.move(box.x + 200, box.y + 200);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 260, box.y + 230, { steps: 5 });
+  await page.mouse.up();
+  await expect.poll(async () => (await hashQuery(page)).get('eye')).not.toBeNull();
+  const dragged = (await hashQuery(page)).get('eye')!.split(',').map(Number);
+  expect(Math.hypot(...dragged)).toBeCloseTo(Math.sqrt(6), 4); // the same distance, only the direction turned
+  expect(Math.atan2(dragged[1], dragged[0])).toBeLessThan(Math.atan2(-2, 1)); // turned clockwise seen from above
+  expect(await pixels()).not.toBe(before);
+  // the keys on the drawing: ← → ↑ ↓ turn it (5° a press), X / Shift+X move V along x
+  await tabTo(page, '#body-canvas');
+  await page.keyboard.press('ArrowUp');
+  await expect.poll(async () => (await hashQuery(page)).get('eye')).not.toBe(dragged.join(','));
+  const up = (await hashQuery(page)).get('eye')!.split(',').map(Number);
+  expect(Math.asin(up[2] / Math.hypot(...up)) - Math.asin(dragged[2] / Math.hypot(...dragged))).toBeCloseTo((5 * Math.PI) / 180, 4);
+  await page.keyboard.press('x');
+  await page.keyboard.press('x');
+  await page.keyboard.press('Shift+Z');
+  await expect(page.locator('#body-verdict')).toContainText('V = (0.52, 0.5, 0.49)');
+  // a reload keeps the view; the link's drawing with z = 0 still reads, and a drag on it turns from above
+  const eye = (await hashQuery(page)).get('eye');
+  await page.reload();
+  await expect(page.locator('#body-status')).toContainText('8 vertices');
+  expect((await hashQuery(page)).get('eye')).toBe(eye);
+  await page.goto('#/body?drop=z');
+  await expect(page.locator('#body-drop')).toHaveValue('z');
+  await expect(canvas).toHaveScreenshot('body-cube.png');
+  await page.mouse.move(box.x + 200, box.y + 200);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 230, box.y + 200, { steps: 3 });
+  await page.mouse.up();
+  await expect(page.locator('#body-drop')).toHaveValue('eye');
+  const fromAbove = (await hashQuery(page)).get('eye')!.split(',').map(Number);
+  expect(Math.asin(fromAbove[2] / Math.hypot(...fromAbove))).toBeGreaterThan((85 * Math.PI) / 180);
+  // a zero direction is refused with the kit's notice
+  await page.goto('#/body?eye=0,0,0');
+  await expect(page.locator('.notice.warn')).toContainText('eye: "0,0,0" is no direction (0, 0, 0)');
+  await expect(page.locator('body')).not.toContainText('NaN');
 });

@@ -1,12 +1,13 @@
 // Lab 4, #/body: a body from an OBJ file (assignment 4.10). Choose a bundled body or drop an .obj;
 // see its counts, orientation and convexity, the plane equation of every face (step 2), test a
-// point V (4.12/4.13 for a convex body, ray casting otherwise) and see the body drawn with z = 0.
+// point V (4.12/4.13 for a convex body, ray casting otherwise) and see the body drawn: standing on
+// its up axis, seen from an eye that a drag or the arrow keys turn, or with z = 0 (step 3), y = 0, x = 0.
 import type { Body } from '../../geometry/body.ts';
 import { orientBody, type Orientation } from '../../geometry/orient.ts';
 import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { UP_AXES } from '../../geometry/up-axis.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
-import { drawOrthographic, orthoViewport, type DropAxis } from '../../view/ortho.ts';
+import { drawOrthographic, orthoProjection, type DropAxis } from '../../view/ortho.ts';
 import type { Schema } from '../../formats/params.ts';
 import { parseNumberList, formatNumberList } from '../../formats/numlist.ts';
 import { MAX_OBJ_FACES } from '../../formats/obj-build.ts';
@@ -22,6 +23,7 @@ import { showVerdict, testPointFields } from './test-point.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { bodyCode } from './code.ts';
 import { bodySteps } from './steps.ts';
+import { attachBodyOrbit, direction, eyeParam, keyTurn, type BodyView } from './view-control.ts';
 import './body.css';
 
 const SIZE = 420;
@@ -37,7 +39,10 @@ export const schema = {
     parse: (t: string) => (t === 'centre' || t === '' ? [] : parseNumberList(t, 3)),
     format: (v: number[]) => (v.length === 3 ? formatNumberList(v) : 'centre'),
   },
-  drop: { type: 'enum', default: 'z', options: ['z', 'y', 'x'] },
+  /** How the body is drawn: from the eye (standing, z up; the default) or with z = 0, y = 0, x = 0 (the links from before the eye view). */
+  drop: { type: 'enum', default: 'eye', options: ['eye', 'z', 'y', 'x'] },
+  /** The eye's direction from the body's centre (only the direction counts: the drawing is a parallel projection scaled to fit). */
+  eye: eyeParam,
   page: { type: 'number', default: 0, min: 0, int: true },
   /** Orient the faces of a body not consistently wound (src/geometry/orient.ts); off: the planes follow the file. */
   orient: { type: 'bool', default: false },
@@ -67,7 +72,7 @@ const page = definePage(schema, (kit) => {
   };
 
   const fb = new Framebuffer(SIZE, SIZE);
-  const view = new CanvasView(fb, { label: 'the body drawn with z = 0', exportName: 'icg-body.png', zooms: [1, 2] });
+  const view = new CanvasView(fb, { label: 'the body drawn', exportName: 'icg-body.png', zooms: [1, 2] });
   view.canvas.id = 'body-canvas';
   const status = h('p', { class: 'muted', id: 'body-status', text: 'loading…' });
   const message = h('div', { id: 'body-message' });
@@ -78,11 +83,17 @@ const page = definePage(schema, (kit) => {
 
   const bodySel = h('select', { 'aria-label': 'body', id: 'body-select', onchange: () => source.choose(bodySel.value) });
   for (const n of BODY_NAMES) bodySel.append(h('option', { value: n, text: n }));
-  const drop = kit.select('drop', 'draw with', [
-    ['z', 'z = 0 (x, y)'],
-    ['y', 'y = 0 (x, z)'],
-    ['x', 'x = 0 (y, z)'],
-  ]);
+  const drop = kit.select(
+    'drop',
+    'draw',
+    [
+      ['eye', 'standing, from the eye (drag to turn)'],
+      ['z', 'with z = 0 (x, y)'],
+      ['y', 'with y = 0 (x, z)'],
+      ['x', 'with x = 0 (y, z)'],
+    ],
+    { id: 'body-drop' },
+  );
   const orient = kit.check('orient', 'orient faces consistently', { id: 'body-orient' });
   orient.el.title = ORIENT_TITLE;
   const fields = testPointFields(kit, testPoint);
@@ -122,7 +133,7 @@ const page = definePage(schema, (kit) => {
       h('h1', { text: 'Lab 4: a body from an OBJ file, its planes, a point inside it' }),
       h('p', {
         class: 'lead',
-        text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). Drop an .obj file anywhere on the panel below; Tab to the drawing to move V with the keys listed under “About this lab”.',
+        text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). The drawing shows the body standing on its up axis: drag it to turn it, or draw it with z = 0 as step 3 asks. Drop an .obj file anywhere on the panel below; Tab to the drawing to turn it and move V with the keys listed under “About this lab”.',
       }),
       h(
         'section',
@@ -151,9 +162,11 @@ const page = definePage(schema, (kit) => {
     ),
   );
 
-  // Keyboard on the drawing: arrows move V in the drawn plane, Page Up / Page Down along the
-  // dropped axis (Shift: ten steps), Home puts V back at the centre. The line under the drawing
-  // says the verdict a key led to, until V or the body changes otherwise.
+  // Keyboard on the drawing: in the eye view the arrows turn it (as on #/projection), X / Y / Z move
+  // V along that axis (Shift: back), Page Up / Page Down along z; in an axis drawing the arrows move
+  // V in the drawn plane and Page Up / Page Down along the dropped axis (Shift: ten steps). Home puts
+  // V back at the centre. The line under the drawing says the verdict a key led to, until V or the
+  // body changes otherwise.
   let keyed = false,
     said = false;
   const keyMove = (d: [number, number, number] | null) => {
@@ -164,15 +177,37 @@ const page = definePage(schema, (kit) => {
     moved();
     return true;
   };
+  /** V one step along the axis i (0 1 2 = x y z) by `by` steps, whichever drawing is shown. */
+  const axisMove = (i: number, by: number) => {
+    const b = current()?.body;
+    if (!b) return false;
+    const d: [number, number, number] = [0, 0, 0];
+    d[i] = by;
+    p.test = moveTestPoint(testPoint()!, d, 'z', testStep(b.size)); // along 'z' the key's axes are x, y, z themselves
+    keyed = true;
+    moved();
+    return true;
+  };
   const keys = canvasKeys(view, {
     signal: kit.signal,
-    onArrow: (dx, dy) => keyMove([dx, dy, 0]),
+    onArrow: (dx, dy) => {
+      if (p.drop !== 'eye') return void keyMove([dx, dy, 0]);
+      const e = keyTurn(p.eye, dx, dy);
+      if (!e) return;
+      p.eye = e;
+      kit.changed();
+      keys.announce(`eye direction ${e.join(', ')}`);
+    },
     onKey: (e) => {
-      if (e.key === 'PageUp' || e.key === 'PageDown') return keyMove([0, 0, (e.key === 'PageUp' ? 1 : -1) * (e.shiftKey ? 10 : 1)]);
+      const page = e.key === 'PageUp' ? 1 : e.key === 'PageDown' ? -1 : 0;
+      if (page) return p.drop === 'eye' ? axisMove(2, page * (e.shiftKey ? 10 : 1)) : keyMove([0, 0, page * (e.shiftKey ? 10 : 1)]);
+      const axis = 'xyz'.indexOf(e.key.toLowerCase());
+      if (axis >= 0 && e.key.length === 1) return axisMove(axis, e.shiftKey ? -1 : 1);
       if (e.key === 'Home' || e.key === 'c') return keyMove(null);
       return false;
     },
   });
+  attachBodyOrbit(view.canvas, { p, changed: () => (kit.refresh(), kit.changed()), signal: kit.signal }); // the select follows an axis drawing turned into the eye view
 
   let factsOf: object | null = null;
   kit.draw(() => {
@@ -185,10 +220,14 @@ const page = definePage(schema, (kit) => {
     if (keyed || said) keys.announce(keyed ? r.text : '');
     said = keyed;
     keyed = false;
-    const axis = p.drop as DropAxis;
-    const hi = steps.update(s.body, v, axis, SIZE, !linked); // a link's step waits for the link's body
+    const proj = orthoProjection(s.body, direction(p.drop as BodyView, p.eye), SIZE, SIZE);
+    const hi = steps.update(s.body, v, proj, !linked); // a link's step waits for the link's body
     p.page = renderPlanes(tableBox, s.body, v, p.page, (by) => ((p.page += by), kit.changed()), hi);
-    drawOrthographic(fb, s.body, axis, orthoViewport(s.body, axis, SIZE, SIZE), v, r.verdict);
+    drawOrthographic(fb, s.body, proj, v, r.verdict);
+    view.canvas.setAttribute(
+      'aria-label',
+      p.drop === 'eye' ? `the body standing, seen from (${p.eye.join(', ')})` : `the body drawn with ${p.drop} = 0`,
+    );
     view.present();
   });
 

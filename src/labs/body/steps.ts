@@ -7,14 +7,12 @@
 import type { Body } from '../../geometry/body.ts';
 import { parityRay, type ParityRay } from '../../geometry/inside.ts';
 import { formatNumber } from '../../math/common.ts';
-import { orthoViewport, type DropAxis } from '../../view/ortho.ts';
-import { pixelX, pixelY } from '../../view/viewport.ts';
+import { orthoPixel, type OrthoProjection } from '../../view/ortho.ts';
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import { h } from '../../ui/dom.ts';
 import { dashedLine } from '../../ui/overlay-marks.ts';
 import { stepThrough, towardsResult, type StepThrough } from '../../app/step-through.ts';
 import { stepLink, type StepLinkKit } from '../../app/step-link.ts';
-import { AXES } from './keys.ts';
 import './steps.css';
 
 const num = (v: number) => formatNumber(v, 4);
@@ -78,7 +76,7 @@ export interface BodySteps {
    * The page's drawing calls this first with what it shows; returns the face whose row to highlight (convex, stepping), else -1.
    * `settled`: false while a link's body is still on its way (the link's step then waits for it).
    */
-  update(body: Body, v: readonly number[], axis: DropAxis, size: number, settled?: boolean): number;
+  update(body: Body, v: readonly number[], proj: OrthoProjection, settled?: boolean): number;
   /** The face index of the current step's row (or -1), to turn the table's page to. */
   readonly face: number;
 }
@@ -86,8 +84,7 @@ export interface BodySteps {
 export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
   let body: Body | null = null,
     v: readonly number[] = [0, 0, 0],
-    axis: DropAxis = 'z',
-    size = 0,
+    proj: OrthoProjection | null = null,
     ray: ParityRay | null = null,
     key = '',
     inDraw = false;
@@ -122,9 +119,8 @@ export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
   const el = h('div', { class: 'body-steps', id: 'body-steps' }, st.el, now);
 
   const toCss = (q: ArrayLike<number>): [number, number] => {
-    const vp = orthoViewport(body!, axis, size, size);
-    const [a, b] = AXES[axis];
-    return view.toCss(pixelX(vp, q[a] - body!.centre[a]) + 0.5, pixelY(vp, q[b] - body!.centre[b]) + 0.5);
+    const [x, y] = orthoPixel(proj!, q); // the drawing's own map (an axis drawing or the eye view)
+    return view.toCss(x + 0.5, y + 0.5);
   };
   view.addOverlay((o) => {
     const i = st.index;
@@ -179,9 +175,8 @@ export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
     get face() {
       return body && convex() && st.index >= 0 ? st.index : -1;
     },
-    update(b, point, ax, sz, settled = true) {
-      axis = ax;
-      size = sz;
+    update(b, point, m, settled = true) {
+      proj = m;
       const k = point.join(',');
       const wanted = settled ? link.take() : null; // a link's step (at the start, Back / Forward), clamped to the walk's last
       const fresh = b !== body || k !== key;

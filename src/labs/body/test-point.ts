@@ -19,7 +19,7 @@ export function testPointFields(b: Binding<{ test: number[] }>, point: () => num
         b.p.test[i] = v;
         b.changed();
       },
-      { id: `v${'xyz'[i]}`, width: '6em' },
+      { id: `v${'xyz'[i]}`, width: '7.5em' },
     );
     const set = (v: number, force = false) => {
       if (!force && document.activeElement === f.input) return;
