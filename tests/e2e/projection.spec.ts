@@ -269,3 +269,28 @@ test('#/projection: a link opened while the eye field has focus: the field, the 
   await expect(page.locator('#extent')).toHaveValue('3');
   await expect.poll(() => page.evaluate(() => localStorage.getItem('icg-lab:v1:projection') ?? '')).toMatch(/eye=3(,|%2C)0(,|%2C)4/);
 });
+
+test('#/projection: after an orbit the eye fields show their whole values (9 digits of the distance), and the WebGL view shows its focus ring', async ({
+  page,
+}) => {
+  for (const width of [1280, 390]) {
+    await page.setViewportSize({ width, height: 900 });
+    await page.goto('#/projection?show=cube&eye=1,1,3');
+    await expect(page.locator('#H-value')).toContainText('3.3166248');
+    await tabTo(page, '#gl-canvas');
+    const ring = await page.evaluate(() => getComputedStyle(document.getElementById('gl-canvas')!).outlineStyle);
+    expect(ring, 'the WebGL view has a focus ring').toBe('solid');
+    for (const k of ['ArrowRight', 'ArrowUp', 'ArrowRight', 'PageDown']) await page.keyboard.press(k);
+    await expect.poll(async () => (await hashQuery(page)).get('eye')).not.toBe('1,1,3');
+    const shown = await eye(page);
+    expect(Math.hypot(...shown)).toBeCloseTo(Math.sqrt(11) / 0.9, 7);
+    await expect(page.locator('#H-value')).toContainText(String(Number((Math.sqrt(11) / 0.9).toPrecision(8))));
+    expect((await hashQuery(page)).get('eye')).toBe(shown.join(','));
+    for (const id of ['eyex', 'eyey', 'eyez']) {
+      const f = page.locator(`#${id}`);
+      expect((await f.inputValue()).replace(/^-?0\.|[-.]/g, '').length, `${id} = ${await f.inputValue()}`).toBeLessThanOrEqual(9);
+      const fits = await f.evaluate((e) => e.scrollWidth <= e.clientWidth);
+      expect(fits, `${id} = ${await f.inputValue()} fits its field at ${width} px`).toBe(true);
+    }
+  }
+});

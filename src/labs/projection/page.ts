@@ -121,7 +121,7 @@ const page = definePage(schema, (kit) => {
       signal: kit.signal,
       get: () => ({ eye: p.eye, gaze: p.gaze }),
       set: (eye) => {
-        p.eye = eye;
+        p.eye = orbitRound(eye, p.gaze); // what the fields can show whole (and the link keeps)
         kit.refresh();
         kit.changed();
       },
@@ -140,9 +140,20 @@ const page = definePage(schema, (kit) => {
 });
 export const mount = page.mount;
 
-/** The three fields of the eye (O) or the gaze (G), ids eyex … gazez. */
+/**
+ * An orbited eye to 9 significant digits of its distance from the gaze (8 decimals at the default
+ * distance 3.3): short enough for its field ("1.08335(" was cut from 10 digits of each coordinate),
+ * while H = |O − G| moves by under 1e-8 of itself, so the 8 digits it is shown with stay.
+ */
+function orbitRound(eye: readonly number[], gaze: readonly number[]): number[] {
+  const r = Math.hypot(eye[0] - gaze[0], eye[1] - gaze[1], eye[2] - gaze[2]);
+  const d = r > 0 ? Math.max(0, Math.min(12, 8 - Math.floor(Math.log10(r)))) : 8;
+  return eye.map((x) => Number(x.toFixed(d)) + 0);
+}
+
+/** The three fields of the eye (O) or the gaze (G), ids eyex … gazez: wide enough for an orbited eye (a sign and 9 digits). */
 function vecFields(kit: K, key: 'eye' | 'gaze', name: string): HTMLElement {
-  const range = { width: '5.5em', min: -MAX_SCENE_COORD, max: MAX_SCENE_COORD };
+  const range = { width: '9em', min: -MAX_SCENE_COORD, max: MAX_SCENE_COORD };
   return h('div', {}, ...[0, 1, 2].map((i) => kit.numberAt(key, i, `${name}${'xyz'[i]}`, { id: `${key}${'xyz'[i]}`, ...range }).el));
 }
 
