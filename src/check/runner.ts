@@ -30,7 +30,7 @@ export function judgeOutcome<I extends Json[]>(spec: CheckSpec<I>, input: I, out
       };
     case 'error': {
       const at = outcome.line === null ? '' : ` (line ${outcome.line})`;
-      return { ok: false, why: `threw ${outcome.message}${at}`, got: { error: outcome.message + at }, problem: 'error' };
+      return { ok: false, why: `${outcome.crash ? '' : 'threw '}${outcome.message}${at}`, got: { error: outcome.message + at }, problem: 'error' };
     }
     case 'output':
       return {

@@ -45,7 +45,13 @@ export type Outcome =
       within?: Json;
     }
   | { kind: 'pixels'; pixels: Json[] }
-  | { kind: 'error'; message: string; line: number | null }
+  | {
+      kind: 'error';
+      message: string;
+      line: number | null;
+      /** Set by `icg check --exec`: the program itself crashed, printed garbage or would not start; the message says so in full (no "threw"). */
+      crash?: true;
+    }
   | { kind: 'timeout'; ms: number }
   | { kind: 'memory'; mb: number }
   | { kind: 'output'; limit: number };
