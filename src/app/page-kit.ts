@@ -81,11 +81,13 @@ async function mountPage<S extends Schema>(
     notices.delete(key);
     if (text !== null) notices.set(key, ctx.notice(text, kind));
   };
+  let badLink = false; // the link just read had a bad value: it is rewritten with what was used instead
   /** The link's bad values, one notice each; they go away when a later link is read cleanly. */
   const linkProblems = (q: URLSearchParams) => {
     const { values, problems } = readParams(schema, q);
     for (const k of [...notices.keys()]) if (k.startsWith('link:')) notice(k, null);
     problems.forEach((pr, i) => notice(`link:${i}`, `The link has a bad parameter: ${pr}.`));
+    badLink = problems.length > 0;
     return values;
   };
   linkProblems(ctx.query);
@@ -157,8 +159,10 @@ async function mountPage<S extends Schema>(
     kit.refresh(true);
     for (const fn of linkHooks) fn();
     schedule(true);
+    if (badLink) kit.changed({ redraw: false });
   });
 
   await build(kit);
   if (!ctx.signal.aborted) for (const fn of drawers) fn(); // the first picture at once
+  if (badLink && !ctx.signal.aborted) kit.changed({ redraw: false }); // the link shows the values in use, not the refused ones
 }

@@ -16,6 +16,14 @@ export interface ReferenceResult {
   ref: ReturnType<typeof deepReference>;
   ms: number;
 }
+/** How far a long reference orbit is (at most every PROGRESS_MS). */
+export interface ReferenceProgress {
+  type: 'reference-progress';
+  job: number;
+  n: number;
+  m: number;
+}
+const PROGRESS_MS = 250;
 
 const scope = self as unknown as {
   onmessage: ((e: MessageEvent<TileRequest | ReferenceRequest>) => void) | null;
@@ -26,7 +34,14 @@ scope.onmessage = (e) => {
   const req = e.data;
   if (req.type === 'reference') {
     const t0 = performance.now();
-    const ref = deepReference(req.view);
+    let told = t0;
+    const ref = deepReference(req.view, (n, m) => {
+      const t = performance.now();
+      if (t - told < PROGRESS_MS) return;
+      told = t;
+      const msg: ReferenceProgress = { type: 'reference-progress', job: req.job, n, m };
+      scope.postMessage(msg, []);
+    });
     const res: ReferenceResult = { type: 'reference', job: req.job, ref, ms: performance.now() - t0 };
     scope.postMessage(res, ref.diff ? [ref.orbit.buffer, ref.excess.buffer, ref.diff.buffer] : [ref.orbit.buffer, ref.excess.buffer]);
     return;

@@ -95,3 +95,33 @@ test("picking Julia's c on a deep view takes the pixel's exact point", async ({ 
   await expect(page.locator('#c-im')).toHaveValue('1');
   await expect(page.locator('.fractal-panel[data-kind="julia"]')).toHaveAttribute('data-state', 'done');
 });
+
+test('bad deep-view and orbit= values in a link get the kit’s notice, and the link is rewritten without them', async ({ page }) => {
+  const cases: [query: string, key: string, notice: RegExp][] = [
+    ['mre=0&mim=1&mw=1e-100000', 'mw', /mw: "1e-100000" is refused: the width must be at least 1e-10000/],
+    ['mre=1e91&mim=0&mw=1e-30', 'mre', /mre: "1e91" is refused: the centre must be within 1e90 of 0/],
+    [`mre=0&mim=1&mw=0.${'0'.repeat(100000)}1`, 'mw', /mw: "0\.0+…" is refused: the width is 100003 characters long/],
+    ['jre=0&jim=0&jw=abc', 'jw', /jw: "abc" is refused: the width must be a decimal number/],
+    ['cre=0x1&cim=1', 'cre', /cre: "0x1" is refused: c’s real part must be a decimal number/],
+    ['orbit=abc', 'orbit', /orbit: "abc" is not a pixel to trace \(m:x0,y0 or j:x0,y0\)/],
+  ];
+  for (const [query, key, notice] of cases) {
+    await page.goto('about:blank');
+    await page.goto(`#/fractals?${query}&mm=40&msize=80x80&jm=40&jsize=80x80`);
+    await expect(page.locator('.notice', { hasText: notice })).toBeVisible();
+    // the link now holds what the page uses (empty: the float area of mu/mv, no trace)
+    await expect.poll(() => new URLSearchParams(page.url().split('?')[1]).get(key)).toBe('');
+    expect(page.url().length).toBeLessThan(2000);
+    await expect(mandel(page)).toHaveAttribute('data-state', 'done');
+    await expect(status(page)).not.toContainText('perturbation');
+  }
+});
+
+test('a long reference orbit says how far it is in the status', async ({ page }) => {
+  // 1e-10000: 33 000-bit fixed point, about 3 ms a step; the status counts the steps
+  await page.goto('#/fractals?mre=-0.1&mim=0.1&mw=1e-10000&mm=4000&msize=40x30&jm=40&jsize=40x30');
+  await expect(status(page)).toContainText(/computing the reference orbit \(332\d\d bits\)… \d+ of up to 4000 steps \(\d+ %\)/, {
+    timeout: 60_000,
+  });
+  await page.goto('about:blank'); // the orbit would take a while yet
+});

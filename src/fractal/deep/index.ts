@@ -3,3 +3,4 @@ export * from './view.ts';
 export { parseDecimal, formatDecimal, formatFixed, toFixed, precisionBits, DecimalError, type Decimal } from './decimal.ts';
 export { fixedToNumber } from './reference.ts';
 export { deepZoomAbout, deepPanBy, deepFromFloatView } from './explore.ts';
+export { deepWidthProblem, deepCoordinateProblem } from './limits.ts';

@@ -25,10 +25,9 @@ import {
   formatRational,
   pow10,
   LOG2_10,
-  MAX_DECIMAL_DIGITS,
-  quoteValue,
   type Decimal,
 } from './decimal.ts';
+import { DEEP_LIMITS, widthValueProblem, coordinateValueProblem } from './limits.ts';
 import { normalizeFE } from './floatexp.ts';
 import { referenceOrbit, type DeepReference } from './reference.ts';
 import { perturbTile, EXTENDED_BELOW_EXP, type PreparedDeep } from './perturb.ts';
@@ -74,8 +73,7 @@ function parse(v: DeepView): Parsed {
   };
 }
 
-/** Limits of a deep view: the float views' pixel limits, and widths down to 1e-10000. */
-export const DEEP_LIMITS = { maxSide: 8192, maxPixels: 8192 * 8192, maxIterations: 1_000_000, minWidthExp10: -10000 } as const;
+export { DEEP_LIMITS };
 
 /** What is wrong with a deep view, in words, or null when it can be rendered. */
 export function deepViewProblem(v: DeepView, limits: { maxSide: number; maxPixels: number } = DEEP_LIMITS): string | null {
@@ -96,20 +94,16 @@ export function deepViewProblem(v: DeepView, limits: { maxSide: number; maxPixel
   ] as const)
     if (!Number.isInteger(s) || s < 1 || s > limits.maxSide) return `${name} must be a whole number from 1 to ${limits.maxSide}, not ${s}`;
   if (v.pixelsX * v.pixelsY > limits.maxPixels) return `${v.pixelsX}×${v.pixelsY} has more than ${limits.maxPixels} pixels`;
-  const width = quoteValue(v.width.trim());
-  if (p.w.mant <= 0n) return `the width must be > 0, not ${width}`;
-  const wLog10 = log2Abs(p.w) / LOG2_10;
-  if (wLog10 < DEEP_LIMITS.minWidthExp10) return `the width must be at least 1e${DEEP_LIMITS.minWidthExp10}, not ${width}`;
-  if (wLog10 > 100) return `the width must be at most 1e100, not ${width}`;
+  const wrong = widthValueProblem(p.w, v.width);
+  if (wrong) return wrong;
   for (const [name, d] of [
     ['the centre’s real part', p.re],
     ['the centre’s imaginary part', p.im],
     ['c’s real part', p.cRe],
     ['c’s imaginary part', p.cIm],
   ] as const) {
-    if (log2Abs(d) > 300) return `${name.replace(/’s .*/, '')} must be within 1e90 of 0`;
-    // the reference carries every digit given (deepBits): bounded as the digits themselves are
-    if (-d.exp > MAX_DECIMAL_DIGITS) return `${name} has digits down to 1e${d.exp}: at most ${MAX_DECIMAL_DIGITS} after the point`;
+    const bad = coordinateValueProblem(d, name);
+    if (bad) return bad;
   }
   return null;
 }

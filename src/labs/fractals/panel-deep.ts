@@ -33,9 +33,10 @@ export function gestureView(op: Exclude<GestureOp, { op: 'home' } | { op: 'resto
   return { float: approxFloat(d), deep: isDeep(d) ? d : null }; // not deep: zoomed out of the deep, float64 again
 }
 
-/** The status while the reference orbit is computed. */
-export function referenceStatus(deep: DeepView): string {
-  return `width ${widthText(deep)}: computing the reference orbit (${deepBits(deep)} bits)…`;
+/** The status while the reference orbit is computed; with `n`, how far a long one is (n of up to m steps). */
+export function referenceStatus(deep: DeepView, n?: number): string {
+  const head = `width ${widthText(deep)}: computing the reference orbit (${deepBits(deep)} bits)…`;
+  return n === undefined ? head : `${head} ${n} of up to ${deep.m} steps (${Math.floor((100 * n) / deep.m)} %)`;
 }
 
 /** The start of the status of a finished deep view. */

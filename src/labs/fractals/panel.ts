@@ -187,9 +187,12 @@ export class FractalPanel {
       this.refWorker ??= referenceWorker();
       const want = { ...deep };
       this.scheduler.cancel();
-      this.refWorker.compute(want, (ref, ms) => {
-        if (this.deep !== null && JSON.stringify(this.deep) === JSON.stringify(want)) this.renderTiles(v, { view: want, ref, ms });
-      });
+      const current = () => this.deep !== null && JSON.stringify(this.deep) === JSON.stringify(want);
+      this.refWorker.compute(
+        want,
+        (ref, ms) => current() && this.renderTiles(v, { view: want, ref, ms }),
+        (n) => current() && (this.status.textContent = referenceStatus(want, n)), // a long orbit says how far it is
+      );
       return;
     }
     this.renderTiles(v, null);

@@ -3,7 +3,8 @@
 import { example, type FractalKind, type FractalView, PALETTES } from '../../fractal/index.ts';
 import type { Schema, Values } from '../../formats/params.ts';
 import { parseNumberList, formatNumberList } from '../../formats/numlist.ts';
-import { deepViewProblem, type DeepView } from '../../fractal/deep/index.ts';
+import { deepViewProblem, deepWidthProblem, deepCoordinateProblem, type DeepView } from '../../fractal/deep/index.ts';
+import { parseOrbitParam } from './orbit-trace.ts';
 
 /** Page resolution limits (the PNG export goes further, up to EXPORT_MAX_SIDE). */
 export const PAGE_MAX_SIDE = 2048;
@@ -35,8 +36,20 @@ const sizeParam = (def: [number, number]) => ({
   format: (v: [number, number]) => `${v[0]}x${v[1]}`,
 });
 
-/** A decimal string of a deep view (checked when the view is made: a bad one falls back to mu/mv). */
-const deepText = { type: 'string' as const, default: '', maxLength: 12000 };
+/**
+ * A decimal string of a deep view, empty when the view is a float one. A link's bad value (not a
+ * decimal, a width beyond 1e-10000 … 1e100, a coordinate beyond 1e90) gets the kit's notice and
+ * falls back to empty (the float area of mu/mv rules); the whole view is checked again when it is made.
+ */
+const deepText = (problem: (t: string) => string | null) => ({
+  type: 'custom' as const,
+  default: '' as string,
+  parse: (t: string) => (t === '' || problem(t) === null ? t : null),
+  explain: (t: string) => `is refused: ${problem(t)}`,
+  format: (v: string) => v,
+});
+const width = deepText((t) => deepWidthProblem(t));
+const coordinate = (what: string) => deepText((t) => deepCoordinateProblem(t, what));
 
 const M = example('mandelbrot'),
   J = example('julia');
@@ -59,19 +72,25 @@ export const schema = {
   smooth: { type: 'bool', default: false },
   // deep views (issue 14): the centre and width as exact decimal strings (mre=-0.74364…&mw=3.2e-87),
   // set while a view is past float64 (then mu/mv hold only the nearest doubles); empty: mu/mv rule
-  mre: deepText,
-  mim: deepText,
-  mw: deepText,
-  jre: deepText,
-  jim: deepText,
-  jw: deepText,
+  mre: coordinate('the centre’s real part'),
+  mim: coordinate('the centre’s imaginary part'),
+  mw: width,
+  jre: coordinate('the centre’s real part'),
+  jim: coordinate('the centre’s imaginary part'),
+  jw: width,
   /** Julia's c exactly, when it was picked on a deep Mandelbrot view (c holds the nearest doubles). */
-  cre: deepText,
-  cim: deepText,
+  cre: coordinate('c’s real part'),
+  cim: coordinate('c’s imaginary part'),
   /** Raise m as the zoom deepens. */
   autom: { type: 'bool', default: false },
   /** The pixel the orbit step-through traces (issue 15): "m:x0,y0" or "j:x0,y0"; empty: none (orbit-trace.ts). */
-  orbit: { type: 'string', default: '', maxLength: 40 },
+  orbit: {
+    type: 'custom',
+    default: '' as string,
+    parse: (t: string) => (t === '' || parseOrbitParam(t) ? t : null),
+    explain: () => 'is not a pixel to trace (m:x0,y0 or j:x0,y0)',
+    format: (v: string) => v,
+  },
   /** The orbit walk's step, 0 = z_0 (-1: not walking, the whole orbit); past the orbit's end it clamps. */
   ostep: { type: 'number', default: -1, min: -1, max: 100001, int: true },
 } satisfies Schema;

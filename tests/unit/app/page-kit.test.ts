@@ -18,12 +18,12 @@ const runFrames = () => {
   for (const fn of due) fn(0);
 };
 
-async function mounted() {
+async function mounted(query = '') {
   const saves: { query: string; push: boolean }[] = [];
   const cleanups: (() => void)[] = [];
   const abort = new AbortController();
   const ctx: PageContext = {
-    query: new URLSearchParams(),
+    query: new URLSearchParams(query),
     setQuery: (q, options) => saves.push({ query: q.toString(), push: !!options?.push }),
     onQueryChange: () => {},
     onCleanup: (fn) => cleanups.push(fn),
@@ -133,6 +133,14 @@ describe('the page kit saves a change at the next frame or after SAVE_AFTER_MS, 
     runFrames();
     expect(saves).toHaveLength(1);
     expect(draws()).toBe(drawn);
+  });
+
+  it('a link with a bad value is rewritten once with the value used instead (the notice names the bad one)', async () => {
+    const { kit, saves } = await mounted('x=abc');
+    expect(kit.p.x).toBe(1);
+    runFrames();
+    vi.advanceTimersByTime(10 * SAVE_AFTER_MS);
+    expect(saves).toEqual([{ query: 'x=1', push: false }]);
   });
 
   it('nothing changed: neither a frame nor the timer saves', async () => {
