@@ -14,9 +14,9 @@ export function vmCaller(code: string, name: string, timeoutMs = 1000): Caller {
   const loaded = JSON.parse(vm.runInContext(`__icg.load(${JSON.stringify(code)}, ${JSON.stringify(name)})`, ctx));
   if (!loaded.ok) throw new Error(`the test's solution does not load: ${loaded.message}`);
   return {
-    async call(style, args) {
+    async call(style, args, _signal, limit = OUTPUT_LIMIT) {
       try {
-        const src = `__icg.call(${JSON.stringify(style)}, ${JSON.stringify(JSON.stringify(args))}, ${OUTPUT_LIMIT})`;
+        const src = `__icg.call(${JSON.stringify(style)}, ${JSON.stringify(JSON.stringify(args))}, ${limit})`;
         return JSON.parse(vm.runInContext(src, ctx, { timeout: timeoutMs })) as Outcome;
       } catch {
         return { kind: 'timeout', ms: timeoutMs };

@@ -1,9 +1,11 @@
 // Runs one check: the spec's examples, then generated cases (seeded), each through the sandbox;
-// the first failing case is shrunk with fast-check to the smallest input that still fails. The one
+// the first case of each distinct failure (up to three: a wrong answer, an error by its place, a
+// time-out…) is shrunk with fast-check to the smallest input that still fails the same way. The one
 // procedure of the page and of `icg check`: it ends at the first case that runs out of time or
-// memory (each further one would cost the whole limit), at Stop, and at the whole check's time
+// memory or calls setPixel past its cap (each further one would cost as much), at Stop, and at the whole check's time
 // limit, which also ends the case running then; a case so interrupted is not counted.
 import * as fc from 'fast-check';
+import { OUTPUT_LIMIT } from './sandbox-program.ts';
 import type { CallStyle, CaseResult, Caller, CheckOptions, CheckSpec, Failure, Json, Outcome, Stopped, Verdict } from './types.ts';
 
 export const DEFAULT_CASES = 300;
@@ -30,7 +32,12 @@ export function judgeOutcome<I extends Json[]>(spec: CheckSpec<I>, input: I, out
       };
     case 'error': {
       const at = outcome.line === null ? '' : ` (line ${outcome.line})`;
-      return { ok: false, why: `${outcome.crash ? '' : 'threw '}${outcome.message}${at}`, got: { error: outcome.message + at }, problem: 'error' };
+      return {
+        ok: false,
+        why: `${outcome.crash ? '' : 'threw '}${outcome.message}${at}`,
+        got: { error: outcome.message + at },
+        problem: 'error',
+      };
     }
     case 'output':
       return {
@@ -44,6 +51,31 @@ export function judgeOutcome<I extends Json[]>(spec: CheckSpec<I>, input: I, out
   }
 }
 
+/** The most distinct failures a verdict lists (Verdict.failures). */
+export const MAX_FAILURES = 3;
+/** A case may call setPixel this many times its expected pixels, and at least OUTPUT_CAP_MIN times (a line has a few hundred). */
+export const OUTPUT_CAP_FACTOR = 10;
+export const OUTPUT_CAP_MIN = 10_000;
+
+/**
+ * The setPixel cap of one case: ten times its expected pixels, at least 10 000, at most the
+ * sandbox's OUTPUT_LIMIT. Generous for any answer worth judging (a line drawn twice over is judged
+ * as the wrong answer it is), and reached in milliseconds by a loop that never ends: at the
+ * sandbox's 1 000 000 such a loop ran out of time (or memory) instead, slowly.
+ */
+export function outputCap<I extends Json[]>(spec: CheckSpec<I>, input: I): number {
+  const expected = spec.style === 'pixels' ? spec.expected(input) : null;
+  const n = Array.isArray(expected) ? expected.length : 0;
+  return Math.min(OUTPUT_LIMIT, Math.max(OUTPUT_CAP_MIN, OUTPUT_CAP_FACTOR * n));
+}
+
+/** What a failure is told apart by: its problem, a thrown error by its type and line (else its message, numbers aside). */
+function kindOf(outcome: Outcome, result: CaseResult): string {
+  if (outcome.kind !== 'error') return result.problem ?? 'wrong';
+  const type = /^([\w$.]+): /.exec(outcome.message)?.[1];
+  return outcome.line !== null && type ? `error ${type} @${outcome.line}` : `error ${outcome.message.replace(/\d+/g, '#')}`;
+}
+
 /** Runs the check of `spec` on the student's function behind `caller`. */
 export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Caller, o: CheckOptions = {}): Promise<Verdict> {
   const seed = o.seed ?? 1;
@@ -52,17 +84,18 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
   const args = (input: I) => (spec.args ? spec.args(input) : input);
   /** The case's result, or why it was interrupted (then it is not counted). */
   const judge = async (input: I): Promise<Judged | Interrupted> => {
-    const ran = await bounded(caller, spec.style, args(input), deadline, o.signal);
+    const ran = await bounded(caller, spec.style, args(input), deadline, o.signal, outputCap(spec, input));
     if ('interrupted' in ran) return ran;
-    const kind = ran.outcome.kind;
-    return { ...judgeOutcome(spec, input, ran.outcome), cap: kind === 'timeout' || kind === 'memory' ? kind : null };
+    const k = ran.outcome.kind;
+    const result = judgeOutcome(spec, input, ran.outcome);
+    return { ...result, cap: k === 'timeout' || k === 'memory' || k === 'output' ? k : null, kind: kindOf(ran.outcome, result) };
   };
 
   let passed = 0;
   let failed = 0;
   let stopped: Stopped | null = null;
   const notes = new Set<string>();
-  let first: { input: I; result: Judged } | null = null;
+  const found: Found<I>[] = []; // the first case of each distinct failure
   for (const input of cases) {
     if (o.signal?.aborted) stopped = 'aborted';
     else if (Date.now() >= deadline) stopped = 'time';
@@ -77,7 +110,9 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
       if (result.note) notes.add(result.note);
     } else {
       failed++;
-      first ??= { input, result };
+      // the failure that ends the check is always listed (it is why the check stopped), in the last place if need be
+      if (!found.some((f) => f.result.kind === result.kind) && (found.length < MAX_FAILURES || result.cap))
+        found.splice(Math.min(found.length, MAX_FAILURES - 1), 1, { input, result });
     }
     o.onProgress?.(passed + failed, cases.length);
     if (result.cap) {
@@ -86,17 +121,17 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
     }
   }
 
-  let firstFailure: Failure | null = null;
-  if (first) {
-    const shrunk = first.result.cap ? first : await shrink(spec, first, judge, deadline, seed, o.signal);
-    firstFailure = {
+  const failures: Failure[] = [];
+  for (const f of found) {
+    const shrunk = f.result.cap ? f : await shrink(spec, f, judge, deadline, seed, o.signal);
+    failures.push({
       input: args(shrunk.input),
       case: shrunk.input,
       expected: spec.expected(shrunk.input),
       got: shrunk.result.got,
       why: shrunk.result.why,
       ...(shrunk.result.problem ? { problem: shrunk.result.problem } : {}),
-    };
+    });
   }
   return {
     function: spec.name,
@@ -104,14 +139,16 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
     passed,
     failed,
     note: notes.size ? [...notes].join(' ') : null,
-    firstFailure,
+    firstFailure: failures[0] ?? null,
+    failures,
     stopped,
   };
 }
 
 type Interrupted = { interrupted: 'time' | 'aborted' };
 /** A case's result, and whether it was stopped at the sandbox's time or memory cap (known from the outcome, never from the answer). */
-type Judged = CaseResult & { cap: 'timeout' | 'memory' | null };
+type Judged = CaseResult & { cap: 'timeout' | 'memory' | 'output' | null; kind: string };
+type Found<I> = { input: I; result: Judged };
 
 /**
  * One call, ended at the deadline: the caller's signal is aborted then (the CLI kills its child) and
@@ -123,7 +160,8 @@ async function bounded(
   style: CallStyle,
   args: Json[],
   deadline: number,
-  signal?: AbortSignal,
+  signal: AbortSignal | undefined,
+  limit: number,
 ): Promise<{ outcome: Outcome } | Interrupted> {
   const ac = new AbortController();
   const onAbort = () => ac.abort();
@@ -141,9 +179,9 @@ async function bounded(
     );
   });
   try {
-    const r = await Promise.race([caller.call(style, args, ac.signal), expired]);
+    const r = await Promise.race([caller.call(style, args, ac.signal, limit), expired]);
     if (r === 'time' || pastDeadline) return { interrupted: 'time' };
-    if (r.kind !== 'timeout' && r.kind !== 'memory' && signal?.aborted) return { interrupted: 'aborted' };
+    if (r.kind !== 'timeout' && r.kind !== 'memory' && r.kind !== 'output' && signal?.aborted) return { interrupted: 'aborted' };
     return { outcome: r };
   } finally {
     clearTimeout(timer);
@@ -151,10 +189,13 @@ async function bounded(
   }
 }
 
-/** The smallest failing case fast-check finds from `first` (a time-out is not shrunk: each try would cost the whole limit). */
+/**
+ * The smallest case fast-check finds from `first` that fails the same way (a thrown error does not
+ * shrink to a smaller wrong answer). One that ended the check is not shrunk: each try would cost as much.
+ */
 async function shrink<I extends Json[]>(
   spec: CheckSpec<I>,
-  first: { input: I; result: Judged },
+  first: Found<I>,
   judge: (input: I) => Promise<Judged | Interrupted>,
   deadline: number,
   seed: number,
@@ -165,8 +206,9 @@ async function shrink<I extends Json[]>(
     if (signal?.aborted) return true;
     const result = await judge(input);
     if ('interrupted' in result || result.cap) return true; // not a way to shrink: a smaller case must fail by itself
-    if (!result.ok) last = { input, result };
-    return result.ok;
+    if (result.ok || result.kind !== first.result.kind) return true;
+    last = { input, result };
+    return false;
   });
   const remaining = Math.max(1, deadline - Date.now());
   await fc.check(property, {

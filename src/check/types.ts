@@ -109,7 +109,8 @@ export interface CheckSpec<I extends Json[] = Json[]> {
  * When `signal` aborts (the whole check's time is up) the case is ended at once: its answer is not used.
  */
 export interface Caller {
-  call(style: CallStyle, args: Json[], signal?: AbortSignal): Promise<Outcome>;
+  /** `limit`: the most setPixel calls this case may make (the runner's outputCap); default the sandbox's OUTPUT_LIMIT. */
+  call(style: CallStyle, args: Json[], signal?: AbortSignal, limit?: number): Promise<Outcome>;
 }
 
 export interface CheckOptions {
@@ -123,7 +124,7 @@ export interface CheckOptions {
   onProgress?(done: number, total: number): void;
 }
 
-export type Stopped = 'timeout' | 'memory' | 'time' | 'aborted';
+export type Stopped = 'timeout' | 'memory' | 'output' | 'time' | 'aborted';
 
 export interface Failure {
   /** The (shrunk) case, as the spec's arguments (what the student's function got). */
@@ -147,8 +148,16 @@ export interface Verdict {
   note: string | null;
   firstFailure: Failure | null;
   /**
-   * Why the check ended before running every case, or null: 'timeout' or 'memory' (a case ran out of
-   * time or memory: it is the failure, and each further case would cost the whole limit), 'time' (the
+   * The distinct failures, at most MAX_FAILURES, in the order they were found (firstFailure is the
+   * first): a wrong answer, a time-out, running out of memory, the setPixel cap, and each thrown
+   * error by its type and line (its message, numbers aside, when it has no line). Each is shrunk to
+   * a smaller case failing the same way; one that ended the check is not shrunk.
+   */
+  failures: Failure[];
+  /**
+   * Why the check ended before running every case, or null: 'timeout', 'memory' or 'output' (a case
+   * ran out of time or memory or called setPixel past its cap: it is the failure, and each further
+   * case would cost as much), 'time' (the
    * whole check's time limit; the case it interrupted is not counted), 'aborted' (Stop on the page;
    * likewise). Cases not run are not counted in `cases`.
    */

@@ -124,7 +124,7 @@ class ChildSandbox implements SandboxCaller {
     return r.ok ? { ok: true } : { ok: false, message: String(r.message), line: typeof r.line === 'number' ? r.line : null };
   }
 
-  async call(style: CallStyle, args: Json[], signal?: AbortSignal): Promise<Outcome> {
+  async call(style: CallStyle, args: Json[], signal?: AbortSignal, limit = OUTPUT_LIMIT): Promise<Outcome> {
     if (this.disposed) return { kind: 'error', message: 'the check has ended', line: null };
     if (!this.child) {
       const again = await this.load();
@@ -132,7 +132,7 @@ class ChildSandbox implements SandboxCaller {
         return again.message === 'the code ran out of memory' ? MEMORY : { kind: 'error', message: again.message, line: again.line };
     }
     // vm's own limit in the child is the grace's end: up to the case's limit this side decides
-    const message = { type: 'call', style, args: JSON.stringify(args), limit: OUTPUT_LIMIT, timeout: this.timeoutMs + GRACE_MS };
+    const message = { type: 'call', style, args: JSON.stringify(args), limit, timeout: this.timeoutMs + GRACE_MS };
     const end = await this.request(message, this.timeoutMs, { graceMs: GRACE_MS, signal });
     if ('aborted' in end) return { kind: 'error', message: 'stopped', line: null };
     const outOfTime = 'silent' in end || ('reply' in end && (end.reply.timedOut || end.late));

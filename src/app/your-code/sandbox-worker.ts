@@ -103,7 +103,7 @@ export function workerSandbox(
     });
 
   /** One call on worker `l`: its load first (the load's own, longer limit), then the case's limit. */
-  async function callOn(l: Live, style: CallStyle, args: Json[]): Promise<Outcome> {
+  async function callOn(l: Live, style: CallStyle, args: Json[], limit: number): Promise<Outcome> {
     const loadMs = Math.max(caseMs, LOAD_LIMIT_MS);
     const loaded = await timed(l.ready, loadMs, (): Load | null => null);
     if (disposed) return stopped;
@@ -120,7 +120,7 @@ export function workerSandbox(
     return timed(
       new Promise<Outcome>((res) => {
         l.waiting = { id, done: res };
-        l.w.send(JSON.stringify({ id, op: 'call', style, args: JSON.stringify(args), limit: OUTPUT_LIMIT }));
+        l.w.send(JSON.stringify({ id, op: 'call', style, args: JSON.stringify(args), limit }));
       }),
       caseMs,
       () => {
@@ -131,21 +131,21 @@ export function workerSandbox(
     );
   }
 
-  async function call(style: CallStyle, args: Json[]): Promise<Outcome> {
+  async function call(style: CallStyle, args: Json[], limit: number): Promise<Outcome> {
     if (disposed) return stopped;
     if (loadError && !loadError.ok) return { kind: 'error', message: loadError.message, line: loadError.line };
     const l = (live ??= start());
-    const outcome = await callOn(l, style, args);
+    const outcome = await callOn(l, style, args, limit);
     // late in a worker that had answered before: this case's fault, or what an earlier one left?
-    if (outcome.kind === 'timeout' && l.answered > 0 && !disposed) return callOn((live = start()), style, args);
+    if (outcome.kind === 'timeout' && l.answered > 0 && !disposed) return callOn((live = start()), style, args, limit);
     return outcome;
   }
 
   return {
     dispose,
     printed: () => printed.all(),
-    call(style, args) {
-      const next = queue.then(() => call(style, args));
+    call(style, args, _signal, limit = OUTPUT_LIMIT) {
+      const next = queue.then(() => call(style, args, limit));
       queue = next.catch(() => {});
       return next;
     },

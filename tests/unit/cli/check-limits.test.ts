@@ -145,6 +145,7 @@ describe('icg check: the whole check’s time limit', () => {
     failed,
     note: null,
     firstFailure: null,
+    failures: [],
     stopped: 'time',
   });
 
