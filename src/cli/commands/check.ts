@@ -10,6 +10,7 @@ import { consoleLines } from '../../check/sandbox-program.ts';
 import { parseArgs, InputError, UsageError } from '../args.ts';
 import { escapeControls, readTextFile, shownName } from '../io.ts';
 import { startSandbox } from '../check-sandbox.ts';
+import { startExec } from '../exec-caller.ts';
 import type { Command } from '../command.ts';
 
 /** Largest student file read (a lab function is a few kB). */
@@ -107,9 +108,9 @@ const names = () => SPECS.map((s) => s.name).join(', ');
 export const checkCommand: Command = {
   name: 'check',
   usage:
-    'check NAME --code FILE.js [--cases N] [--seed S] [--timeout MS] [--json]   your function held against ours (exit 3 when a case fails, 4 when the time limit ends it first)',
+    'check NAME (--code FILE.js | --exec "CMD") [--cases N] [--seed S] [--timeout MS] [--json]   your function (or your program, see icg harness) held against ours (exit 3 when a case fails, 4 when the time limit ends it first)',
   async run(argv, io) {
-    const { positionals, flags } = parseArgs(argv, ['code', 'cases', 'seed', 'timeout'], ['json']);
+    const { positionals, flags } = parseArgs(argv, ['code', 'exec', 'cases', 'seed', 'timeout'], ['json']);
     if (positionals.length === 0) throw new UsageError(`give the function to check: one of ${names()}`);
     if (positionals.length > 1)
       throw new UsageError(`one function at a time, not "${escapeControls(positionals.slice(1).join(' ').slice(0, 60))}"`);
@@ -117,18 +118,35 @@ export const checkCommand: Command = {
     const spec = specByName(name);
     if (!spec) throw new UsageError(`no check named "${escapeControls(name.slice(0, 40))}": the functions are ${names()}`);
     const file = flags.get('code');
-    if (typeof file !== 'string') throw new UsageError('--code FILE.js is missing: the file with your function');
+    const exec = flags.get('exec');
+    if (file !== undefined && exec !== undefined) throw new UsageError('--code or --exec, not both');
+    if (exec === undefined && typeof file !== 'string')
+      throw new UsageError('--code FILE.js (the file with your function) or --exec "CMD" (your program) is missing');
     if (file === '') throw new UsageError('--code: the file name is empty');
+    if (exec !== undefined && (typeof exec !== 'string' || exec.trim() === '')) throw new UsageError('--exec: the command is empty');
     const cases = wholeFlag(flags.get('cases'), 'cases', 300, 1, MAX_CASES);
     const seed = wholeFlag(flags.get('seed'), 'seed', 1, -(2 ** 31), 2 ** 31 - 1);
     const timeout = wholeFlag(flags.get('timeout'), 'timeout', 1000, MIN_TIMEOUT_MS, MAX_TIMEOUT_MS);
+    if (typeof exec === 'string') {
+      // the program's own start-up (a JVM's) is not the check's 60 s
+      const started = await startExec(exec, spec.name, timeout);
+      if (!started.ok) throw new InputError(escapeControls(started.message));
+      let verdict: Verdict;
+      try {
+        verdict = await runCheck(spec, started.caller, { cases, seed });
+      } finally {
+        await started.caller.dispose();
+      }
+      io.out(flags.has('json') ? safeJson(verdictJson(verdict)) : verdictText(verdict));
+      return checkExitCode(verdict);
+    }
 
-    const code = await readTextFile(io, file, MAX_CODE_BYTES);
+    const code = await readTextFile(io, file as string, MAX_CODE_BYTES);
     const start = Date.now(); // the time limit is the whole check's, loading included
     const started = await startSandbox(code, spec.name, timeout);
     if (!started.ok) {
       const at = started.line === null ? '' : `:${started.line}`;
-      throw new InputError(`${shownName(file)}${at}: ${started.message}`);
+      throw new InputError(`${shownName(file as string)}${at}: ${started.message}`);
     }
     // what the code printed with console.log: its first lines, on stderr after the verdict
     const printed = consoleLines();

@@ -10,6 +10,7 @@ import { bodyCommand } from './body.ts';
 import { projectCommand } from './project.ts';
 import { renderCommand } from './render.ts';
 import { checkCommand } from './check.ts';
+import { harnessCommand } from './harness.ts';
 
 export const commands: Command[] = [
   vectorsCommand,
@@ -29,4 +30,5 @@ export const commands: Command[] = [
   fractalCommand,
   // issue 13: your code, checked
   checkCommand,
+  harnessCommand,
 ];
