@@ -10,6 +10,7 @@ import { consoleLines } from '../../check/sandbox-program.ts';
 import { parseArgs, InputError, UsageError } from '../args.ts';
 import { escapeControls, readTextFile, shownName } from '../io.ts';
 import { startSandbox } from '../check-sandbox.ts';
+import { checkClass } from '../check-class.ts';
 import { startExec } from '../exec-caller.ts';
 import type { Command } from '../command.ts';
 
@@ -39,7 +40,9 @@ function wholeFlag(flag: string | true | undefined, name: string, fallback: numb
 
 /**
  * What `--json` prints: the verdict without `why`, these keys in this order, and `stopped` after
- * them only when the check ended before every case ran ('timeout', 'memory', 'time').
+ * them only when the check ended before every case ran ('timeout', 'memory', 'output', 'time').
+ * `failures` holds each distinct failure (firstFailure is the first), with its `problem` when the
+ * case gave no answer ('error', 'timeout', 'memory', 'output'; none for a wrong answer).
  */
 export function verdictJson(v: Verdict): {
   function: string;
@@ -48,6 +51,7 @@ export function verdictJson(v: Verdict): {
   failed: number;
   note: string | null;
   firstFailure: { input: Json[]; expected: Json; got: Json } | null;
+  failures: { input: Json[]; expected: Json; got: Json; problem?: string }[];
   stopped?: string;
 } {
   const f = v.firstFailure;
@@ -58,6 +62,7 @@ export function verdictJson(v: Verdict): {
     failed: v.failed,
     note: v.note,
     firstFailure: f ? { input: f.input, expected: f.expected, got: f.got } : null,
+    failures: v.failures.map((x) => ({ input: x.input, expected: x.expected, got: x.got, ...(x.problem ? { problem: x.problem } : {}) })),
     ...(v.stopped ? { stopped: v.stopped } : {}),
   };
 }
@@ -83,10 +88,11 @@ function shown(value: Json, max = 2000): string {
 const STOP_LINES: Record<string, string> = {
   timeout: 'the case ran out of time, so the check ended there (each further case would cost the whole limit)',
   memory: 'the case ran out of memory, so the check ended there',
+  output: 'the case called setPixel past its cap, so the check ended there',
   time: `the check's time limit (${DEFAULT_DEADLINE_MS / 1000} s) ran out before every case was run`,
 };
 
-/** The plain verdict: one line, then the failing case with expected and got, then the note. */
+/** The plain verdict: one line, then the failing case with expected and got, a line per other distinct failure, then the note. */
 export function verdictText(v: Verdict): string {
   const head = `${v.function}: ${v.passed} of ${v.cases} cases passed`;
   const lines: string[] = [];
@@ -96,6 +102,8 @@ export function verdictText(v: Verdict): string {
     lines.push(`  expected: ${shown(f.expected)}`);
     lines.push(`  got:      ${shown(f.got)}`);
     if (f.why) lines.push(`  why:      ${escapeControls(f.why)}`);
+    for (const x of v.failures.slice(1))
+      lines.push(`another failure (shrunk): ${v.function}(${x.input.map((a) => shown(a, 200)).join(', ')}): ${escapeControls(x.why)}`);
   } else lines.push(head);
   const stop = STOP_LINES[v.stopped ?? ''];
   if (stop) lines.push(`stopped: ${stop}`);
@@ -111,6 +119,7 @@ export const checkCommand: Command = {
     'check NAME (--code FILE.js | --exec "CMD") [--cases N] [--seed S] [--timeout MS] [--json]   your function (or your program, see icg harness) held against ours (exit 3 when a case fails, 4 when the time limit ends it first)',
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['code', 'exec', 'cases', 'seed', 'timeout'], ['json']);
+    const more = typeof flags.get('code') === 'string' ? positionals.splice(1) : []; // --code a.js b.js …: a class's files
     if (positionals.length === 0) throw new UsageError(`give the function to check: one of ${names()}`);
     if (positionals.length > 1)
       throw new UsageError(`one function at a time, not "${escapeControls(positionals.slice(1).join(' ').slice(0, 60))}"`);
@@ -127,6 +136,10 @@ export const checkCommand: Command = {
     const cases = wholeFlag(flags.get('cases'), 'cases', 300, 1, MAX_CASES);
     const seed = wholeFlag(flags.get('seed'), 'seed', 1, -(2 ** 31), 2 ** 31 - 1);
     const timeout = wholeFlag(flags.get('timeout'), 'timeout', 1000, MIN_TIMEOUT_MS, MAX_TIMEOUT_MS);
+    if (more.length) {
+      const o = { cases, seed, timeout, deadlineMs: DEFAULT_DEADLINE_MS, maxBytes: MAX_CODE_BYTES, json: flags.has('json') };
+      return checkClass(spec, [String(file), ...more], o, io, { json: verdictJson, text: safeJson, exit: checkExitCode });
+    }
     if (typeof exec === 'string') {
       // the program's own start-up (a JVM's) is not the check's 60 s
       const started = await startExec(exec, spec.name, timeout);
@@ -151,8 +164,8 @@ export const checkCommand: Command = {
     // what the code printed with console.log: its first lines, on stderr after the verdict
     const printed = consoleLines();
     const caller: Caller = {
-      async call(style, args, signal) {
-        const o = await started.caller.call(style, args, signal);
+      async call(style, args, signal, limit) {
+        const o = await started.caller.call(style, args, signal, limit);
         printed.add((o as { console?: unknown }).console);
         return o;
       },

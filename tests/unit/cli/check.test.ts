@@ -54,7 +54,7 @@ describe('icg check: verdicts and exit codes', () => {
     expect(plain.out).toBe('solve: 40 of 40 cases passed\n');
     const r = await runCli(['check', 'solve', '--code', f, '--cases', '40', '--json']);
     expect(r.code).toBe(0);
-    expect(json(r.out)).toEqual({ function: 'solve', cases: 40, passed: 40, failed: 0, note: null, firstFailure: null });
+    expect(json(r.out)).toEqual({ function: 'solve', cases: 40, passed: 40, failed: 0, note: null, firstFailure: null, failures: [] });
   });
 
   it('a broken solution exits 3, still printing the verdict with the shrunk case, expected and got', async () => {
@@ -150,7 +150,7 @@ describe('icg check on the labs’ own checks: line (pixels) and escape (a value
   it('line: a right Bresenham passes the default 300 cases; the assignment’s ties pass with the note', async () => {
     const r = await runCli(['check', 'line', '--code', file(LINE_RIGHT), '--json']);
     expect(r.code).toBe(0);
-    expect(json(r.out)).toEqual({ function: 'line', cases: 300, passed: 300, failed: 0, note: null, firstFailure: null });
+    expect(json(r.out)).toEqual({ function: 'line', cases: 300, passed: 300, failed: 0, note: null, firstFailure: null, failures: [] });
     const ties = await runCli(['check', 'line', '--code', file(LINE_261), '--json']);
     expect(ties.code).toBe(0);
     expect(json(ties.out)).toMatchObject({ passed: 300, note: TIE_NOTE, firstFailure: null });
