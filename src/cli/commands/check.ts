@@ -116,7 +116,7 @@ const names = () => SPECS.map((s) => s.name).join(', ');
 export const checkCommand: Command = {
   name: 'check',
   usage:
-    'check NAME (--code FILE.js | --exec "CMD") [--cases N] [--seed S] [--timeout MS] [--json]   your function (or your program, see icg harness) held against ours (exit 3 when a case fails, 4 when the time limit ends it first)',
+    'check NAME (--code FILE.js… | --exec "CMD") [--cases N] [--seed S] [--timeout MS] [--json]   your function (or your program, see icg harness) held against ours (exit 3 when a case fails, 4 when the time limit ends it first)',
   async run(argv, io) {
     const { positionals, flags } = parseArgs(argv, ['code', 'exec', 'cases', 'seed', 'timeout'], ['json']);
     const more = typeof flags.get('code') === 'string' ? positionals.splice(1) : []; // --code a.js b.js …: a class's files
