@@ -49,11 +49,11 @@ function mul(a: Float64Array, b: Float64Array): Float64Array {
 }
 
 /** A vector times a power of two that brings its largest component near 1: the same direction, exactly. */
-function unitScale(x: number, y: number, z: number): [number, number, number] {
-  const e = Math.floor(Math.log2(Math.max(Math.abs(x), Math.abs(y), Math.abs(z)))); // −1074 … 1023
+function unitScale(...v: number[]): number[] {
+  const e = Math.floor(Math.log2(Math.max(...v.map(Math.abs)))); // −1074 … 1023
   const k1 = 2 ** -Math.trunc(e / 2),
     k2 = 2 ** (Math.trunc(e / 2) - e); // 2^−e in two factors that are doubles (2^1074 is not)
-  return [x * k1 * k2, y * k1 * k2, z * k1 * k2];
+  return v.map((c) => c * k1 * k2);
 }
 
 /** T1..T5 and T = T1 T2 T3 T4 T5 (formulas 5.2 to 5.6) for eye O and gaze G; H = |O − G| (5.8). */
@@ -70,11 +70,14 @@ export function viewTransform(eye: Vec3In, gaze: Vec3In): ViewResult {
   if (!(1 / H < Infinity))
     return { ok: false, error: `the eye and the gaze are too close together (H = ${H}): 1/H of P (formula 5.10) overflows` };
   const [xg1, yg1, zg1] = unitScale(xg - xo, yg - yo, zg - zo); // the direction of G1 = G T1
-  // formula 5.3; α = 0 only when the eye is exactly above or below the gaze (α undefined there)
+  // formula 5.3; α = 0 only when the eye is exactly above or below the gaze (α undefined there).
+  // α is the direction of (x_g1, y_g1) alone, scaled on its own: 1e-300 beside z_g1 is subnormal.
   const r1 = Math.hypot(xg1, yg1);
-  const straight = r1 === 0;
-  const sinA = straight ? 0 : yg1 / r1,
-    cosA = straight ? 1 : xg1 / r1;
+  const straight = xg === xo && yg === yo;
+  const [xa, ya] = straight ? [1, 0] : unitScale(xg - xo, yg - yo);
+  const ra = Math.hypot(xa, ya);
+  const sinA = ya / ra,
+    cosA = xa / ra;
   const T2 = rows([cosA, -sinA, 0, 0], [sinA, cosA, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]);
   const xg2 = r1,
     zg2 = zg1;

@@ -6,7 +6,7 @@ import { pointInBody } from '../../geometry/inside.ts';
 import { formatNumber } from '../../math/common.ts';
 import { h, clear } from '../../ui/dom.ts';
 import { glPixel } from '../../view/gl-matrices.ts';
-import { toEyeAt, projectPoint } from '../../view/project.ts';
+import { toEyeAt, projectPoint, notProjected } from '../../view/project.ts';
 import { viewUp, perspective, matrixRows } from '../../view/transform.ts';
 import { toPixel } from '../../view/viewport.ts';
 import { FIRST_SHAPE_VERTEX, type Drawn } from './picture.ts';
@@ -82,7 +82,7 @@ export class ProjectionReadout {
               String(i - 3),
               `${f(x)}, ${f(y)}, ${f(z)}`,
               `${f(e[0])}, ${f(e[1])}, ${f(e[2])}`,
-              pp ? `${f(pp[0])}, ${f(pp[1])}` : 'behind the eye',
+              pp ? `${f(pp[0])}, ${f(pp[1])}` : (notProjected(e) ?? 'behind the eye'), // at the eye, in its plane or behind it
               pp ? `${px(ours[0])}, ${px(ours[1])}` : '—',
               gp ? `${px(gp[0])}, ${px(gp[1])}` : '—',
               Number.isNaN(dist) ? '—' : dist4(dist),
@@ -119,7 +119,8 @@ export class ProjectionReadout {
     this.mats.append(
       ...(['T1', 'T2', 'T3', 'T4', 'T5', 'T'] as const).map((k) => mt(k, v[k])),
       mt('P', perspective(v.H)),
-      h('div', { class: 'mono', id: 'H-value', text: `H = |O − G| = ${formatNumber(v.H, 8)}` }),
+      // 8 digits at any size: H may be 1e-12 (formatNumber shows what is below 1e-12 as 0)
+      h('div', { class: 'mono', id: 'H-value', text: `H = |O − G| = ${Number(v.H.toPrecision(8))}` }),
     );
   }
 }

@@ -127,3 +127,29 @@ describe("points in the eye's plane (z_o = 0 through the eye)", () => {
     );
   });
 });
+
+describe('an eye a subnormal distance off the vertical', () => {
+  it('T2 is still a rotation (cos² α + sin² α = 1) by the assignment’s α', () => {
+    for (const [O, G] of [
+      [
+        [-1e-323, 1e-323, 0],
+        [0, 0, 2],
+      ],
+      [
+        [5e-324, 0, 3],
+        [0, 0, 0],
+      ],
+      [
+        [1e-310, -3e-310, 1],
+        [0, 0, -1e10],
+      ],
+    ]) {
+      const v = view(O, G);
+      const [c, s] = [v.T2[0], v.T2[4]];
+      expect(c * c + s * s).toBeCloseTo(1, 15);
+      const x = G[0] - O[0],
+        y = G[1] - O[1];
+      expect(Math.atan2(s, c)).toBeCloseTo(Math.atan2(y, x), 12);
+    }
+  });
+});
