@@ -105,17 +105,18 @@ export function iterateDouble(
 const X = { r: 0, i: 0, S: 0 };
 
 /**
- * δ' = 2Zδ + δ² + δc with each term at its own exponent (δ = d·2^S, δc = c·2^Sc), the result
- * normalised into X: for a step whose terms cancelled, or Z ≈ 0 where δ² alone is left and
- * d²·2^S underflows (Julia around z0 = 0).
+ * δ' = 2Zδ + δ² + δc with each term at its own exponent (Z = z·2^SZ, δ = d·2^S, δc = c·2^Sc), the
+ * result normalised into X: for a step whose terms cancelled, or Z ≈ 0 where δ² alone is left and
+ * d²·2^S underflows (Julia around z0 = 0), or a start Z_0 below the doubles (SZ ≪ 0).
  */
-function stepExact(Zr: number, Zi: number, dr: number, di: number, S: number, cr: number, ci: number, Sc: number): void {
+function stepExact(Zr: number, Zi: number, SZ: number, dr: number, di: number, S: number, cr: number, ci: number, Sc: number): void {
   const lr = 2 * (Zr * dr - Zi * di),
-    li = 2 * (Zr * di + Zi * dr); // units 2^S
+    li = 2 * (Zr * di + Zi * dr); // units 2^(SZ + S)
   const sr = dr * dr - di * di,
     si = 2 * dr * di; // units 2^(2S)
+  const SL = SZ + S;
   let E = -Infinity;
-  if (lr !== 0 || li !== 0) E = Math.max(E, S + exponentOf(Math.max(Math.abs(lr), Math.abs(li))));
+  if (lr !== 0 || li !== 0) E = Math.max(E, SL + exponentOf(Math.max(Math.abs(lr), Math.abs(li))));
   if (sr !== 0 || si !== 0) E = Math.max(E, 2 * S + exponentOf(Math.max(Math.abs(sr), Math.abs(si))));
   if (cr !== 0 || ci !== 0) E = Math.max(E, Sc + exponentOf(Math.max(Math.abs(cr), Math.abs(ci))));
   if (E === -Infinity) {
@@ -123,19 +124,24 @@ function stepExact(Zr: number, Zi: number, dr: number, di: number, S: number, cr
     X.S = S;
     return;
   }
-  X.r = ldexp(lr, S - E) + ldexp(sr, 2 * S - E) + ldexp(cr, Sc - E);
-  X.i = ldexp(li, S - E) + ldexp(si, 2 * S - E) + ldexp(ci, Sc - E);
+  X.r = ldexp(lr, SL - E) + ldexp(sr, 2 * S - E) + ldexp(cr, Sc - E);
+  X.i = ldexp(li, SL - E) + ldexp(si, 2 * S - E) + ldexp(ci, Sc - E);
   X.S = E;
 }
 
+/** Below this exponent a start Z_0 is taken from the reference's `start` (its double would be subnormal or 0). */
+const TINY_START_EXP = -900;
+
 /**
  * The extended-exponent loop: δ = (dr, di) · 2^S, δc = (cr, ci) · 2^Sc. Runs while the delta is
- * below the double range, then hands over to iterateDouble. Returns the procedure's k.
+ * below the double range, then hands over to iterateDouble. Returns the procedure's k. `start` is
+ * Z_0 as mantissas and an exponent (the reference's), for a Z_0 too small for a double.
  */
 export function iterateExtended(
   orbit: Float64Array,
   diff: Float64Array,
   excess: Float64Array,
+  start: { re: number; im: number; exp: number },
   last: number,
   dr: number,
   di: number,
@@ -149,6 +155,7 @@ export function iterateExtended(
   const lo = T * (1 - BAND),
     hi = T * (1 + BAND);
   const noC = cr === 0 && ci === 0;
+  const tinyStart = start.exp < TINY_START_EXP && (start.re !== 0 || start.im !== 0);
   let n = 0,
     k = 0;
   let s = ldexp(1, S), // 2^S (0 when below the doubles: δ² is then negligible beside 2Zδ and δc, else stepExact)
@@ -160,8 +167,9 @@ export function iterateExtended(
       ti = 2 * Zi + di * s;
     const nr = tr * dr - ti * di + cr * q,
       ni = tr * di + ti * dr + ci * q;
-    if (Math.abs(nr) + Math.abs(ni) < SHRUNK) {
-      stepExact(Zr, Zi, dr, di, S, cr, ci, Sc);
+    if (Math.abs(nr) + Math.abs(ni) < SHRUNK || (n === 0 && tinyStart)) {
+      if (n === 0 && tinyStart) stepExact(start.re, start.im, start.exp, dr, di, S, cr, ci, Sc);
+      else stepExact(Zr, Zi, 0, dr, di, S, cr, ci, Sc);
       dr = X.r;
       di = X.i;
       S = X.S;
@@ -216,7 +224,7 @@ export function iterateExtended(
  * so its offset from the centre is W·(2x0 − x_max)/(2x_max), W·(2y0 − y_max)/(2x_max).
  */
 export function perturbTile(p: PreparedDeep, ref: DeepReference, tile: Tile, out: Uint32Array): Uint32Array {
-  const { orbit, excess } = ref;
+  const { orbit, excess, start } = ref;
   const diff = ref.diff ?? orbit;
   const last = ref.length - 1;
   const { T, m, xMax, yMax, wM, wE, mandel } = p;
@@ -231,8 +239,8 @@ export function perturbTile(p: PreparedDeep, ref: DeepReference, tile: Tile, out
       let k: number;
       if (p.extended) {
         k = mandel
-          ? iterateExtended(orbit, diff, excess, last, 0, 0, wE, fu, fv, wE, T, m)
-          : iterateExtended(orbit, diff, excess, last, fu, fv, wE, 0, 0, wE, T, m);
+          ? iterateExtended(orbit, diff, excess, start, last, 0, 0, wE, fu, fv, wE, T, m)
+          : iterateExtended(orbit, diff, excess, start, last, fu, fv, wE, 0, 0, wE, T, m);
       } else {
         const du = ldexp(fu, wE),
           dv = ldexp(fv, wE);

@@ -23,6 +23,8 @@ export interface DeepReference {
   excess: Float64Array;
   /** re, im of Z_n − Z_0, exact before the rounding; null when Z_0 = 0 (Mandelbrot), where it is the orbit. */
   diff: Float64Array | null;
+  /** Z_0 = (re, im)·2^exp with |re|, |im| < 2: a start too small for a double (Julia around 0) keeps its digits. */
+  start: { re: number; im: number; exp: number };
   /** Number of orbit points (Z_0 included). */
   length: number;
   /** Fractional bits of the fixed point the orbit was computed in. */
@@ -97,7 +99,17 @@ export function referenceOrbit(
   }
   const length = n + 1;
   const cut = <T extends Float64Array | null>(a: T, per: number): T => (a && a.length > per * length ? (a.slice(0, per * length) as T) : a);
-  return { orbit: cut(orbit, 2), excess: cut(excess, 1), diff: cut(diff, 2), length, bits, escapedAt };
+  return { orbit: cut(orbit, 2), excess: cut(excess, 1), diff: cut(diff, 2), start: scaled(z0Re, z0Im, bits), length, bits, escapedAt };
+}
+
+/** (x, y) / 2^bits as (re, im)·2^exp, |re|, |im| < 2, without underflow however small. */
+function scaled(x: bigint, y: bigint, bits: number): { re: number; im: number; exp: number } {
+  const ax = x < 0n ? -x : x,
+    ay = y < 0n ? -y : y;
+  const big = ax > ay ? ax : ay;
+  if (big === 0n) return { re: 0, im: 0, exp: 0 };
+  const exp = big.toString(2).length - 1 - bits; // |Z_0| ≥ 2^exp
+  return { re: fixedToNumber(x, bits + exp), im: fixedToNumber(y, bits + exp), exp };
 }
 
 /** R² · 2^shift as a BigInt (R a positive double; exact: a double is a dyadic rational). */

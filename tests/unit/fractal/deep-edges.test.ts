@@ -43,10 +43,15 @@ describe('deep views at the edges: the procedure’s k pixel for pixel', () => {
     expect(got).toEqual(want);
   });
 
-  // Around z0 = 0 the first step squares the offsets: z1 − Z1 = δ0², below the doubles from a width
-  // of about 1e-162 (a subnormal), and δ0 itself is below them past 1e-308.
-  it.each(['1e-165', '1e-200', '1e-330'])('Julia c = i around 0 at width %s: δ0² is kept with its own exponent', (width) => {
-    const v: DeepView = { kind: 'julia', cRe: '0', cIm: '1', centerRe: '0', centerIm: '0', width, pixelsX: 9, pixelsY: 7, eps: 2, m: 3000 };
+  // Around z0 = 0 the first step squares the offsets: z1 − Z1 = 2 Z0 δ0 + δ0², below the doubles from
+  // a width of about 1e-162 (a subnormal); past 1e-308 δ0 is below them too, and so may be Z0.
+  it.each([
+    ['1e-165', '0', '0'],
+    ['1e-200', '0', '0'],
+    ['1e-330', '0', '0'],
+    ['1e-400', '1e-401', '3e-401'],
+  ])('Julia c = i around 0 at width %s (centre %s, %s): the first delta keeps its own exponent', (width, re, im) => {
+    const v: DeepView = { kind: 'julia', cRe: '0', cIm: '1', centerRe: re, centerIm: im, width, pixelsX: 9, pixelsY: 7, eps: 2, m: 3000 };
     const { got, want } = against(v);
     expect(new Set(want).size).toBeGreaterThan(5);
     expect(got).toEqual(want);
