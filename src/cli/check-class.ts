@@ -31,6 +31,19 @@ export interface VerdictShown {
   exit(v: Verdict): number;
 }
 
+/**
+ * The class's further files: the words right after `--code FILE` up to the next option, taken out
+ * of argv (so `check solve barycentric --code a.js` still names two functions, a usage mistake).
+ */
+export function splitFiles(argv: string[]): { rest: string[]; more: string[] } {
+  const at = argv.findIndex((a) => a === '--code' || a.startsWith('--code='));
+  if (at < 0) return { rest: argv, more: [] };
+  const from = at + (argv[at] === '--code' ? 2 : 1);
+  let to = from;
+  while (to < argv.length && !argv[to].startsWith('--')) to++;
+  return { rest: [...argv.slice(0, from), ...argv.slice(to)], more: argv.slice(from, to) };
+}
+
 /** One file's result: its verdict (and what its code printed), or why it could not be checked. */
 type Checked = { ok: true; verdict: Verdict; printed: string[] } | { ok: false; error: string };
 

@@ -10,7 +10,7 @@ import { consoleLines } from '../../check/sandbox-program.ts';
 import { parseArgs, InputError, UsageError } from '../args.ts';
 import { escapeControls, readTextFile, shownName } from '../io.ts';
 import { startSandbox } from '../check-sandbox.ts';
-import { checkClass } from '../check-class.ts';
+import { checkClass, splitFiles } from '../check-class.ts';
 import { startExec } from '../exec-caller.ts';
 import type { Command } from '../command.ts';
 
@@ -118,8 +118,8 @@ export const checkCommand: Command = {
   usage:
     'check NAME (--code FILE.js… | --exec "CMD") [--cases N] [--seed S] [--timeout MS] [--json]   your function (or your program, see icg harness) held against ours (exit 3 when a case fails, 4 when the time limit ends it first)',
   async run(argv, io) {
-    const { positionals, flags } = parseArgs(argv, ['code', 'exec', 'cases', 'seed', 'timeout'], ['json']);
-    const more = typeof flags.get('code') === 'string' ? positionals.splice(1) : []; // --code a.js b.js …: a class's files
+    const { rest, more } = splitFiles(argv); // --code a.js b.js …: a class's files
+    const { positionals, flags } = parseArgs(rest, ['code', 'exec', 'cases', 'seed', 'timeout'], ['json']);
     if (positionals.length === 0) throw new UsageError(`give the function to check: one of ${names()}`);
     if (positionals.length > 1)
       throw new UsageError(`one function at a time, not "${escapeControls(positionals.slice(1).join(' ').slice(0, 60))}"`);

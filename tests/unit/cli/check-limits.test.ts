@@ -56,6 +56,7 @@ describe('icg check: a case’s caps end the check', () => {
       failed: 1,
       note: null,
       firstFailure: { input: expect.any(Array), expected: expect.any(Array), got: { timeout: 100 } },
+      failures: [{ input: expect.any(Array), expected: expect.any(Array), got: { timeout: 100 }, problem: 'timeout' }],
       stopped: 'timeout',
     });
   });

@@ -63,7 +63,7 @@ describe('icg check: verdicts and exit codes', () => {
     expect(r.code).toBe(3);
     expect(r.err).toBe('');
     const v = json(r.out);
-    expect(Object.keys(v)).toEqual(['function', 'cases', 'passed', 'failed', 'note', 'firstFailure']);
+    expect(Object.keys(v)).toEqual(['function', 'cases', 'passed', 'failed', 'note', 'firstFailure', 'failures']);
     expect(Object.keys(v.firstFailure)).toEqual(['input', 'expected', 'got']);
     expect(v).toMatchObject({ function: 'solve', cases: 60 });
     expect(v.failed).toBeGreaterThan(0);
@@ -177,18 +177,22 @@ describe('icg check on the labs’ own checks: line (pixels) and escape (a value
     expect(plain.out.split('\n')[0]).toBe(`line: ${v.passed} of 300 cases passed; first failing case (shrunk): line(${input.join(', ')})`);
   });
 
-  it('line: a setPixel loop that never ends is stopped by the output cap', { timeout: 60_000 }, async () => {
-    // Only on the first example, so that shrinking it costs no more million-pixel runs.
-    const first = JSON.stringify(specByName('line')!.examples[0]);
+  it('line: a setPixel loop that never ends is stopped by the output cap, which ends the check', async () => {
+    const second = JSON.stringify(specByName('line')!.examples[1]);
     const f = file(
-      LINE_RIGHT.replace('{\n  const dx', `{\n  if (JSON.stringify([x1, y1, x2, y2]) === '${first}') for (;;) setPixel(0, 0);\n  const dx`),
+      LINE_RIGHT.replace(
+        '{\n  const dx',
+        `{\n  if (JSON.stringify([x1, y1, x2, y2]) === '${second}') for (;;) setPixel(0, 0);\n  const dx`,
+      ),
     );
-    const r = await runCli(['check', 'line', '--code', f, '--cases', '2', '--timeout', '30000', '--json']);
+    const r = await runCli(['check', 'line', '--code', f, '--json']);
     expect(r.code).toBe(3);
     expect(json(r.out)).toMatchObject({
+      cases: 2,
       passed: 1,
       failed: 1,
-      firstFailure: { input: JSON.parse(first), got: { error: 'setPixel called more than 1000000 times' } },
+      stopped: 'output',
+      firstFailure: { input: JSON.parse(second), got: { error: 'setPixel called more than 10000 times' } },
     });
   });
 
@@ -312,7 +316,7 @@ describe('icg check: the file and the command line', () => {
       const r = await runCli(argv);
       expect(r.code, argv.join(' ')).toBe(2);
       expect(r.out).toBe('');
-      expect(r.err).toMatch(/^icg: .*\nusage: icg check NAME --code FILE\.js/);
+      expect(r.err).toMatch(/^icg: .*\nusage: icg check NAME \(--code FILE\.js… \| --exec "CMD"\)/);
     }
     const cases = await runCli(['check', 'solve', '--code', f, '--cases', '0']);
     expect(cases.err).toMatch(/--cases must be a whole number from 1 to 100000, not "0"/);
