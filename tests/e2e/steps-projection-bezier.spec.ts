@@ -306,6 +306,9 @@ test('#/bezier: the walk has its own t beside it, 0.5 by default, in the link (c
   await expect(page.locator('#casteljau-t')).toHaveValue('0.25');
   await expect(page.locator('#casteljau-now')).toContainText('Step 2 of 4 at t = 0.25: r¹');
   await expect.poll(async () => (await hashQuery(page)).get('ct')).toBe('0.25');
+  // a link that walks with neither t nor ct: the default 0.5
+  await page.goto('#/bezier?pts=-4,-4,0;-4,4,2;4,4,2;4,-4,0&level=1');
+  await expect(page.locator('#casteljau-now')).toContainText('Step 2 of 4 at t = 0.5: r¹');
   // a bad ct is named and ignored
   await page.goto('#/bezier?ct=1.5&level=1');
   await expect(page.locator('.notice', { hasText: 'ct: 1.5 is above 1; using the default' })).toBeVisible();

@@ -35,11 +35,11 @@ export function bezierSteps(kit: BezierKit, views: EditorView[]): BezierSteps {
   let levels: Point3[][] = [];
   let seen = '';
   const compute = () => (levels = p.pts.length ? casteljauLevels(p.pts, p.ct) : []);
-  // Links made before the walk had its own t walked at the flight's t: one that walks (level ≥ 0)
-  // without ct keeps that t, so it reopens the same construction.
+  // A link that walks (level ≥ 0) with a t but no ct walked at the flight's t: it keeps that t, so
+  // it reopens the same construction.
   const oldLinkT = () => {
     const q = new URLSearchParams(location.hash.split('?')[1] ?? '');
-    if (q.has('ct') || p.level < 0 || p.ct === p.t) return;
+    if (q.has('ct') || !q.has('t') || p.level < 0 || p.ct === p.t) return;
     p.ct = p.t;
     kit.refresh(true);
     kit.changed({ redraw: false });
