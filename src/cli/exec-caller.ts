@@ -150,6 +150,16 @@ class Program {
     this.wake?.();
   }
 
+  /** Resolves when the shell has exited and been reaped (or after a second). */
+  gone(): Promise<void> {
+    const c = this.child;
+    if (c.exitCode !== null || c.signalCode !== null || c.pid === undefined) return Promise.resolve();
+    return new Promise((resolve) => {
+      const t = setTimeout(resolve, 1000);
+      c.once('exit', () => (clearTimeout(t), resolve()));
+    });
+  }
+
   /** The last lines of its stderr, bounded, for a failure's words. */
   stderrTail(): string {
     const lines = this.stderr.trimEnd().split('\n').slice(-STDERR_LINES).join('\n');
@@ -167,6 +177,8 @@ export interface ExecCaller extends Caller {
 class ExecProgramCaller implements ExecCaller {
   private program: Program | null = null;
   private disposed = false;
+  /** The programs killed so far: dispose() waits until each is reaped. */
+  private killed: Program[] = [];
 
   constructor(
     private readonly cmd: string,
@@ -193,7 +205,12 @@ class ExecProgramCaller implements ExecCaller {
     if (this.disposed) return { kind: 'error', message: 'the check has ended', line: null };
     const on = `${this.name}(${args.map((a) => JSON.stringify(a)).join(', ')})`;
     const shownOn = on.length > 200 ? `${on.slice(0, 200)}…)` : on;
-    const crash = (words: string): Outcome => ({ kind: 'error', message: `the program ${words} on ${shownOn}`, line: null, crash: true });
+    const crash = (words: string, tail = ''): Outcome => ({
+      kind: 'error',
+      message: `the program ${words} on ${shownOn}${tail}`,
+      line: null,
+      crash: true,
+    });
     if (!this.program) {
       const why = await this.start();
       if (why) return { kind: 'error', message: why, line: null, crash: true };
@@ -213,16 +230,22 @@ class ExecProgramCaller implements ExecCaller {
     if ('over' in got) return { kind: 'output', limit: OUTPUT_LIMIT };
     if ('aborted' in got) return { kind: 'error', message: 'stopped', line: null };
     if ('garbage' in got) return crash(`printed what cannot be read: ${got.garbage}`);
-    return crash(`${got.died}${tail}`);
+    return crash(got.died, tail);
   }
 
+  /** Kills the program's group and waits (at most a second) until its shell is reaped. */
   async dispose(): Promise<void> {
     this.disposed = true;
     this.stop();
+    await Promise.all(this.killed.map((p) => p.gone()));
+    this.killed = [];
   }
 
   private stop() {
-    this.program?.kill();
+    if (this.program) {
+      this.program.kill();
+      this.killed.push(this.program);
+    }
     this.program = null;
   }
 

@@ -4,6 +4,7 @@
 import type { CheckSpec } from '../types.ts';
 import { BEGINS, ENDS, headLines, type HarnessGenerator } from './common.ts';
 import type { FunctionProtocol, ParamKind } from './protocol.ts';
+import { OUTPUT_LIMIT } from '../sandbox-program.ts';
 
 /** How the harness reads one parameter from the token reader `t`. */
 const READ: Record<ParamKind, string> = {
@@ -36,6 +37,8 @@ function generate(spec: CheckSpec, proto: FunctionProtocol): string {
 ${spec.starter.trimEnd()}
 // ---- ${ENDS} ----
 
+// The harness, in a block of its own: its names do not meet yours.
+{
 const out = process.stdout;
 console.log = console.info = console.debug = console.error;
 const fmt = (v) => {
@@ -47,8 +50,13 @@ const fmt = (v) => {
 const fmtLine = (v) => (v !== null && typeof v === 'object' ? Array.from(v, fmt).join(' ') : fmt(v));
 const answer = (kind, v) =>
   kind === 'rows' && v !== null && typeof v === 'object' ? Array.from(v, (r) => fmtLine(r) + '\\n').join('') : (kind === 'vec' ? fmtLine(v) : fmt(v)) + '\\n';
+// Node's writes to a full pipe wait for the event loop, which an endless setPixel loop never
+// gives back: so the harness itself stops at the cap and says \`overflow\`.
+const OVER = {};
 let chunk = [];
+let calls = 0;
 const setPixel = (x, y) => {
+  if (++calls > ${OUTPUT_LIMIT}) throw OVER;
   chunk.push(fmt(x) + ' ' + fmt(y) + '\\n');
   if (chunk.length >= 4096) flush();
 };
@@ -74,15 +82,17 @@ const where = (e) => {
   const m = e && typeof e.stack === 'string' ? /:(\\d+):\\d+\\)?$/m.exec(e.stack.split('\\n').slice(1).join('\\n')) : null;
   return m ? \` (line \${m[1]})\` : '';
 };
-function handle(line) {
-  const tokens = line.trim().split(/\\s+/);
+function handle(text) {
+  const tokens = text.trim().split(/\\s+/);
+  calls = 0;
   try {
-    if (tokens[0] !== ${JSON.stringify(name)}) throw new Error(\`this program checks ${name}, not \${line.slice(0, 40)}\`);
+    if (tokens[0] !== ${JSON.stringify(name)}) throw new Error(\`this program checks ${name}, not \${text.slice(0, 40)}\`);
     const t = reader(tokens.slice(1));
     const a = (${args})(${read});
     ${pixels ? `${name}(...a, setPixel);\n    flush();` : `out.write(answer(${JSON.stringify(proto.answer)}, ${name}(...a)));`}
   } catch (e) {
     chunk = [];
+    if (e === OVER) return void out.write('overflow\\nend\\n');
     const message = (e instanceof Error ? \`\${e.name}: \${e.message}\` : \`\${String(e)}\`).replace(/[\\r\\n]+/g, ' ');
     out.write(\`error \${message}\${where(e)}\\n\`);
   }
@@ -97,6 +107,7 @@ process.stdin.on('data', (text) => {
   for (const l of lines) handle(l);
 });
 process.stdin.on('end', () => process.exit(0));
+}
 `;
 }
 

@@ -3,6 +3,7 @@
 // The table below is the one description of each function's arguments and answer: the encoder and
 // decoder here and every language's harness generator (./python.ts, ./js.ts, …) are built from it.
 import type { FunctionName, Json, Outcome } from '../types.ts';
+import { OUTPUT_LIMIT } from '../sandbox-program.ts';
 
 /**
  * How one parameter is written on the line: a number (int: always whole), a point of 2 or 3
@@ -127,6 +128,8 @@ const ERROR_LINE = /^error(?:\s+(.*))?$/;
  */
 export function decodeAnswer(name: FunctionName, lines: string[]): Decoded {
   const proto = PROTOCOL[name];
+  if (proto.answer === 'pixels' && lines.some((l) => l.trim() === 'overflow'))
+    return { ok: true, outcome: { kind: 'output', limit: OUTPUT_LIMIT } };
   for (const l of lines) {
     const m = ERROR_LINE.exec(l.trim());
     if (m) {

@@ -127,23 +127,27 @@ def _where(e):
     return " (line %d)" % frames[-1].lineno if frames else ""
 
 
+def _main():
+    _out.write("ready\\n")
+    _out.flush()
+    for line in sys.stdin:
+        t = iter(line.split())
+        try:
+            if next(t, None) != ${JSON.stringify(name)}:
+                raise ValueError("this program checks ${name}, not %r" % line[:40])
+            text = _call(_read(t))
+        except Exception as e:
+            message = ("%s: %s" % (type(e).__name__, e)).replace("\\n", " ").replace("\\r", " ")
+            _out.write("error " + message + _where(e) + "\\n")
+        else:
+            _out.write(text)
+        _out.write("end\\n")
+        _out.flush()
+
+
 _out = sys.stdout
 sys.stdout = sys.stderr
-_out.write("ready\\n")
-_out.flush()
-for _line in sys.stdin:
-    t = iter(_line.split())
-    try:
-        if next(t, None) != ${JSON.stringify(name)}:
-            raise ValueError("this program checks ${name}, not %r" % _line[:40])
-        _text = _call(_read(t))
-    except Exception as e:
-        message = ("%s: %s" % (type(e).__name__, e)).replace("\\n", " ").replace("\\r", " ")
-        _out.write("error " + message + _where(e) + "\\n")
-    else:
-        _out.write(_text)
-    _out.write("end\\n")
-    _out.flush()
+_main()
 `;
 }
 
