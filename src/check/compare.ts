@@ -219,7 +219,8 @@ export function acceptPrinted<I extends Json[]>(spec: CheckSpec<I>): CheckSpec<I
     ...spec,
     judge(input, o) {
       if (o.kind !== 'value' || o.within === undefined) return spec.judge(input, o);
-      const r = spec.judge(input, { kind: 'value', value: withinPrinted(o.value, spec.expected(input), o.within) });
+      // `within` goes along, so that a spec can hold the printed numbers to another answer too (viewMatrix's hints)
+      const r = spec.judge(input, { kind: 'value', value: withinPrinted(o.value, spec.expected(input), o.within), within: o.within });
       return { ...r, got: o.value, within: o.within };
     },
   };

@@ -14,7 +14,19 @@ import type { Arbitrary } from 'fast-check';
 import type { CheckSpec } from '../types.ts';
 import { matrixRows, viewTransform } from '../../view/transform.ts';
 import { projectScenePoints } from '../../view/project.ts';
-import { acceptPrinted, closeNumber, describe, fail, firstDifference, matrix, numberList, pass, REL, valueOf } from '../compare.ts';
+import {
+  acceptPrinted,
+  closeNumber,
+  describe,
+  fail,
+  firstDifference,
+  matrix,
+  numberList,
+  pass,
+  REL,
+  valueOf,
+  withinPrinted,
+} from '../compare.ts';
 
 type V3 = [number, number, number];
 type ViewCase = [V3, V3];
@@ -133,9 +145,11 @@ function viewMatrix(eye, gaze) {
     const [r, c] = [Math.floor(at / 4), at % 4];
     let why = `T[${r}][${c}] is ${describe(M[r][c])}, expected ${want[r][c]}`;
     const tr = want[0].map((_, j) => want.map((row) => row[j]));
-    if (firstDifference(M.flat(), tr.flat()) < 0) why += ': your T is transposed (5.1 uses row vectors, A_o = A_s T)';
-    else if (firstDifference(M.flat(), want.map((row) => [-row[0], ...row.slice(1)]).flat()) < 0)
-      why += ': column 0 has the wrong sign; T5 (5.5) changes the sign of x';
+    // a pasted T is held to these answers within the precision it was printed with, as to ours
+    const is = (alt: number[][]) =>
+      firstDifference((withinPrinted(M, alt, (o.kind === 'value' && o.within) || null) as number[][]).flat(), alt.flat()) < 0;
+    if (is(tr)) why += ': your T is transposed (5.1 uses row vectors, A_o = A_s T)';
+    else if (is(want.map((row) => [-row[0], ...row.slice(1)]))) why += ': column 0 has the wrong sign; T5 (5.5) changes the sign of x';
     else if (v.vertical)
       why += ' (with the eye straight above or below the gaze any α is accepted, but this T is no view transform for it)';
     return fail(why, got);

@@ -62,6 +62,14 @@ describe('paste mode compares within the precision printed', () => {
     expect(r.why).toMatch(/^T\[0\]\[0\] is -0\.70710[0-9], expected -0\.7071067811865475/);
   });
 
+  it('names the usual mistakes of a T printed with six decimals too (no T5, transposed)', () => {
+    const paste = (M: number[][]) => parseViewMatrix(M.map((row) => row.map(fixed).join(' ')).join('\n')) as never;
+    const noT5 = judgeOutcome(view, [eye, gaze], paste(T.map((row) => [-row[0], ...row.slice(1)])));
+    expect(noT5.why).toMatch(/T5 \(5\.5\) changes the sign of x/);
+    const transposed = judgeOutcome(view, [eye, gaze], paste(T[0].map((_, j) => T.map((row) => row[j]))));
+    expect(transposed.why).toMatch(/your T is transposed/);
+  });
+
   it('accepts xp, yp printed with 6 decimals', () => {
     const project = specNamed('project');
     const c: Json = [eye, gaze, [1, -1, 0]];
