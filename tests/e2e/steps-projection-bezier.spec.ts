@@ -265,7 +265,7 @@ test('#/bezier: the keys and Play (pausing at p(t))', async ({ page }) => {
   await expect(live(page, 'casteljau-step')).toContainText('p(t) = (0, 2, 1.5)');
   if (process.env.ICG_SHOTS) {
     await page.setViewportSize({ width: 1280, height: 1500 }); // the whole section below the sticky header
-    await page.goto('#/bezier?t=0.4');
+    await page.goto('#/bezier?ct=0.4');
     await page.locator('#casteljau-step-next').click();
     for (let k = 0; k < 5; k++) await page.locator('#casteljau-step-next').click();
     await page.locator('#editor').screenshot({ path: 'docs/screenshots/bezier-steps.png' });
