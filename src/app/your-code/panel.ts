@@ -121,8 +121,8 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     let timedOut = false;
     const seen = new Map<string, Outcome>(); // the last outcomes by arguments: the failing case's every pixel
     const caller: Caller = {
-      async call(style, args) {
-        const o = await sandbox.call(style, args);
+      async call(style, args, signal, limit) {
+        const o = await sandbox.call(style, args, signal, limit);
         const k = JSON.stringify(args);
         seen.delete(k);
         seen.set(k, o);

@@ -66,6 +66,8 @@ export function verdictView(
   let say: string;
   const fTimedOut = f?.problem === 'timeout';
   if (fTimedOut && f) say = `Out of time: ${callText(spec, f.input)} did not answer in time, so the check stopped there.`;
+  else if (f?.problem === 'output' && v.stopped === 'output')
+    say = `Too many pixels: ${callText(spec, f.input)} ${String((f.got as { error?: Json }).error).replace(/^setPixel called/, 'called setPixel')}, so the check stopped there.`;
   else if (how.timedOut) say = `${v.passed} of ${v.cases} cases passed; then a case ran out of time, so the check stopped there.`;
   else if (how.stoppedByUser) say = `Stopped: ${v.passed} of ${v.cases} cases passed before you stopped the check.`;
   else if (v.stopped === 'time') say = `Out of time: the check's time limit ran out after ${v.cases} cases (${v.passed} passed).`;
@@ -86,9 +88,31 @@ export function verdictView(
       h('details', { class: 'yc-raw' }, h('summary', { text: 'expected and got as JSON' }), rawPair(f.expected, f.got)),
       h('button', { type: 'button', class: 'small', 'data-action': 'show-case', text: 'Show this case', onclick: () => how.show(f.case) }),
     );
-    say += ` First failing case ${callText(spec, f.input)}: ${f.why}`;
+    if (!(f.problem === 'output' && v.stopped === 'output')) say += ` First failing case ${callText(spec, f.input)}: ${f.why}`;
+    const others = v.failures.slice(1).filter((x) => !(how.stoppedByUser && interrupted(x)));
+    if (others.length) el.append(othersView(spec, others, how.show));
   }
   return { el, say };
+}
+
+/** The other distinct failures, a line each: the shrunk case, why, and Show this case. */
+function othersView(spec: CheckSpec, others: Verdict['failures'], show: (input: Json[]) => void): HTMLElement {
+  const title = others.length === 1 ? 'Another failure, shrunk the same way:' : 'Other failures, each shrunk the same way:';
+  const row = (x: Verdict['failures'][number]) =>
+    h(
+      'li',
+      {},
+      h('code', { text: callText(spec, x.input) }),
+      `: ${gotProblem(x) ?? x.why} `,
+      h('button', {
+        type: 'button',
+        class: 'small',
+        'data-action': 'show-other-case',
+        text: 'Show this case',
+        onclick: () => show(x.case),
+      }),
+    );
+  return h('div', { class: 'yc-others', 'data-testid': 'yc-others' }, h('p', { text: title }), h('ul', {}, ...others.map(row)));
 }
 
 /** How many entries of a long list the JSON text shows (the pictures and counts use them all). */
