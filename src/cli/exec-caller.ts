@@ -201,7 +201,8 @@ class ExecProgramCaller implements ExecCaller {
     return 'the program was stopped before it was ready';
   }
 
-  async call(style: CallStyle, args: Json[], signal?: AbortSignal): Promise<Outcome> {
+  /** `limit`: the most setPixel calls (pixel lines) the case may make. */
+  async call(style: CallStyle, args: Json[], signal?: AbortSignal, limit = OUTPUT_LIMIT): Promise<Outcome> {
     if (this.disposed) return { kind: 'error', message: 'the check has ended', line: null };
     const on = `${this.name}(${args.map((a) => JSON.stringify(a)).join(', ')})`;
     const shownOn = on.length > 200 ? `${on.slice(0, 200)}…)` : on;
@@ -217,17 +218,17 @@ class ExecProgramCaller implements ExecCaller {
     }
     const p = this.program!;
     p.send(encodeCase(this.name, args));
-    const got = await this.collect(p, this.timeoutMs, signal, style === 'pixels' ? 'pixels' : 'value');
+    const got = await this.collect(p, this.timeoutMs, signal, style === 'pixels' ? 'pixels' : 'value', limit);
     if ('lines' in got) {
       const d = decodeAnswer(this.name, got.lines);
-      if (d.ok) return d.outcome;
+      if (d.ok) return d.outcome.kind === 'output' ? { kind: 'output', limit } : d.outcome;
       this.stop(); // out of step with the protocol: a fresh start for the next case
       return crash(`printed what cannot be read: ${d.why}`);
     }
     const tail = 'died' in got ? p.stderrTail() : '';
     this.stop();
     if ('timeout' in got) return { kind: 'timeout', ms: this.timeoutMs };
-    if ('over' in got) return { kind: 'output', limit: OUTPUT_LIMIT };
+    if ('over' in got) return { kind: 'output', limit };
     if ('aborted' in got) return { kind: 'error', message: 'stopped', line: null };
     if ('garbage' in got) return crash(`printed what cannot be read: ${got.garbage}`);
     return crash(got.died, tail);
@@ -250,7 +251,13 @@ class ExecProgramCaller implements ExecCaller {
   }
 
   /** The lines up to `end` (or, at start, the `ready` line), or what came instead, within `ms`. */
-  private async collect(p: Program, ms: number, signal: AbortSignal | undefined, what: 'ready' | CallStyle): Promise<Got> {
+  private async collect(
+    p: Program,
+    ms: number,
+    signal: AbortSignal | undefined,
+    what: 'ready' | CallStyle,
+    cap = OUTPUT_LIMIT,
+  ): Promise<Got> {
     let result: Got | null = null;
     const timer = setTimeout(() => ((result ??= { timeout: true }), p.kill()), ms);
     const onAbort = () => ((result ??= { aborted: true }), p.kill());
@@ -258,7 +265,7 @@ class ExecProgramCaller implements ExecCaller {
     if (signal?.aborted) onAbort();
     const lines: string[] = [];
     const ready = what === 'ready';
-    const limit = what === 'pixels' ? OUTPUT_LIMIT : MAX_LINES;
+    const limit = what === 'pixels' ? cap : MAX_LINES;
     try {
       for (;;) {
         const next = p.take();
