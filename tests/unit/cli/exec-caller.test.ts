@@ -86,7 +86,7 @@ describe('icg check --exec: a program that misbehaves', () => {
     const before = descendants().length;
     const r = await check(lineProgram('if (x1 !== x2) for (;;) setPixel(x1, y1);'), '--timeout', '20000');
     expect(r.code).toBe(3);
-    expect(JSON.parse(r.out).firstFailure.got).toEqual({ error: 'setPixel called more than 1000000 times' });
+    expect(JSON.parse(r.out).firstFailure.got).toEqual({ error: 'setPixel called more than 10000 times' });
     expect(descendants().length).toBe(before);
   }, 60_000);
 
