@@ -39,7 +39,21 @@ ${spec.starter.trimEnd()}
 
 // The harness, in a block of its own: its names do not meet yours.
 {
-const out = process.stdout;
+// Written synchronously (waiting out a full pipe): an endless setPixel loop never gives the event
+// loop back, so writes queued for it would never leave.
+const fs = process.getBuiltinModule ? process.getBuiltinModule('node:fs') : require('node:fs');
+const out = {
+  write(text) {
+    const b = Buffer.from(text);
+    for (let at = 0; at < b.length; ) {
+      try {
+        at += fs.writeSync(1, b, at);
+      } catch (e) {
+        if (e.code !== 'EAGAIN') throw e;
+      }
+    }
+  },
+};
 console.log = console.info = console.debug = console.error;
 const fmt = (v) => {
   if (v === null || v === undefined) return 'null';
@@ -50,8 +64,7 @@ const fmt = (v) => {
 const fmtLine = (v) => (v !== null && typeof v === 'object' ? Array.from(v, fmt).join(' ') : fmt(v));
 const answer = (kind, v) =>
   kind === 'rows' && v !== null && typeof v === 'object' ? Array.from(v, (r) => fmtLine(r) + '\\n').join('') : (kind === 'vec' ? fmtLine(v) : fmt(v)) + '\\n';
-// Node's writes to a full pipe wait for the event loop, which an endless setPixel loop never
-// gives back: so the harness itself stops at the cap and says \`overflow\`.
+// The cap of the sandbox: past it the harness stops the function and says \`overflow\`.
 const OVER = {};
 let chunk = [];
 let calls = 0;
