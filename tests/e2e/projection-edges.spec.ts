@@ -28,4 +28,5 @@ test("a vertex exactly in the eye's plane is named so in the table, not projecte
   const first = page.locator('#projected tr').filter({ hasText: '20, -15, -9' });
   await expect(first).toContainText("in the eye's plane");
   await expect(page.locator('#projected')).not.toContainText('e+16');
+  await expect(page.locator('#gl-distance')).toContainText('over 2 vertices (under half a pixel); 1 not in front of the eye');
 });

@@ -92,7 +92,7 @@ export class ProjectionReadout {
     }
     const c = this.compare;
     c.textContent = compared
-      ? `Largest distance between our projected vertices and WebGL's: ${dist4(worst)} px over ${compared} vertices${worst < 0.5 ? ' (under half a pixel)' : ''}${behind ? `; ${behind} behind the eye` : ''}.`
+      ? `Largest distance between our projected vertices and WebGL's: ${dist4(worst)} px over ${compared} vertices${worst < 0.5 ? ' (under half a pixel)' : ''}${behind ? `; ${behind} not in front of the eye` : ''}.`
       : 'No vertex is in front of the eye.';
     c.dataset.worst = String(worst);
     c.classList.toggle('bad', worst >= 0.5);
