@@ -3,7 +3,7 @@
 // is started again for the next case, and no process is left behind. The programs are the
 // JavaScript harness (node is always there) with a line() that misbehaves on some cases.
 import { describe, expect, it } from 'vitest';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import { runCli, tempFolder } from '../../test-utils.ts';
 import { decodeAnswer, encodeCase } from '../../../src/check/harness/protocol.ts';
 import { deathWords, startExec } from '../../../src/cli/exec-caller.ts';
@@ -173,4 +173,32 @@ describe('the line protocol', () => {
     expect(deathWords(136, null)).toBe('died with SIGFPE (arithmetic error)');
     expect(deathWords(1, null)).toBe('exited with code 1');
   });
+});
+
+describe('icg check --exec: interrupted', () => {
+  it('Ctrl+C (SIGINT) to icg kills the program’s whole group before icg exits', async () => {
+    const { spawn } = await import('node:child_process');
+    const icg = spawn(process.execPath, ['bin/icg.js', 'check', 'line', '--exec', 'echo ready; exec sleep 61', '--timeout', '60000'], {
+      stdio: 'ignore',
+    });
+    // wait until the program runs: a sleep among icg's descendants
+    let group: number | undefined;
+    for (let i = 0; i < 300 && group === undefined; i++) {
+      await new Promise((r) => setTimeout(r, 100));
+      for (const pid of descendants(icg.pid)) {
+        try {
+          const cmd = readFileSync(`/proc/${pid}/cmdline`, 'utf8');
+          if (cmd.startsWith('sleep\0')) group = pid;
+        } catch {
+          // gone
+        }
+      }
+    }
+    expect(group).toBeDefined();
+    const exited = new Promise<number | null>((r) => icg.once('exit', (code) => r(code)));
+    icg.kill('SIGINT');
+    expect(await exited).toBe(130);
+    await new Promise((r) => setTimeout(r, 200));
+    expect(groupMembers(group!)).toEqual([]);
+  }, 60_000);
 });
