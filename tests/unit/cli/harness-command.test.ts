@@ -10,21 +10,28 @@ import { main } from '../../../src/cli/main.ts';
 const tmp = tempFolder('icg-harness-command-');
 
 describe('icg harness', () => {
-  it('prints a program with run: in its first comment lines and the starter between the markers, for every function and language there is', async () => {
-    for (const lang of Object.keys(HARNESSES))
+  it('prints a program with build: and run: in its first comment lines and the starter between the markers, for every function and language there is', async () => {
+    for (const [lang, g] of Object.entries(HARNESSES))
       for (const spec of SPECS) {
         const r = await runCli(['harness', spec.name, '--lang', lang]);
         expect(r.code).toBe(0);
-        const head = r.out.split('\n').slice(0, 2).join('\n');
-        expect(head).toMatch(lang === 'python' ? /^# run: python3 \w+\.py$/m : /^\/\/ run: node \w+\.js$/m);
+        const head = r.out.split('\n').slice(0, 3).join('\n');
+        const build = g!.build(spec.name);
+        if (build) expect(head).toContain(`build: ${build}`);
+        expect(head).toContain(`run: ${g!.run(spec.name)}`);
         const lines = r.out.split('\n');
         const begin = lines.findIndex((l) => l.includes('YOUR CODE BEGINS'));
         const end = lines.findIndex((l) => l.includes('YOUR CODE ENDS'));
         expect(begin).toBeGreaterThan(0);
         expect(end).toBeGreaterThan(begin);
         const part = lines.slice(begin + 1, end).join('\n');
-        expect(part).toContain(lang === 'python' ? `def ${spec.name}(` : `function ${spec.name}(`);
-        expect(part).toContain(spec.starter.split('\n')[0].replace(/^\/\/ /, '')); // the starter's comment
+        expect(part).toContain(`${spec.name}(`);
+        expect(part).toContain(
+          spec.starter
+            .split('\n')[0]
+            .replace(/^\/\/ /, '')
+            .slice(0, 12),
+        ); // the starter's comment
       }
   });
 
