@@ -84,6 +84,7 @@ export function deepViewFromFlags(kind: FractalKind, flags: Map<string, string |
     [v.cRe, v.cIm] = pair(c, '--c');
   }
   if (sz !== undefined) [v.pixelsX, v.pixelsY] = size(sz, limits.maxSide);
+  if (flags.has('no-bla') || /^(0|off|no|false)$/i.test(process.env.ICG_BLA ?? '')) v.bla = false;
   const problem = deepViewProblem(v, { maxSide: limits.maxSide, maxPixels: limits.maxSide * limits.maxSide });
   if (problem) throw new InputError(problem.replace(/^the width\b/, '--width').replace(/^the centre’s/, '--center:'));
   // pixels × m at worst, and past float64 the reference orbit: m steps of BigInt products at the view's bits
@@ -106,15 +107,18 @@ export async function renderDeepCapable(
   v: DeepView,
   io?: Io,
   timing?: Partial<ProgressTiming>,
-): Promise<{ counts: Uint32Array; deep: boolean; bits: number; referenceLength: number }> {
+): Promise<{ counts: Uint32Array; deep: boolean; bits: number; referenceLength: number; skipped: number }> {
   const flat = toFloatView(v);
   const onWorkerLost = (e: Error) => io?.err(workerLostNote(e));
   const progress = io ? progressLines(io, timing) : () => {};
   const onProgress = (done: number, total: number) => progress(() => `rendering: ${done} of ${total} tiles`);
-  if (!isDeep(v)) return { counts: await renderOnThreads(flat, { onWorkerLost, onProgress }), deep: false, bits: 52, referenceLength: 0 };
+  if (!isDeep(v))
+    return { counts: await renderOnThreads(flat, { onWorkerLost, onProgress }), deep: false, bits: 52, referenceLength: 0, skipped: 0 };
   const ref = deepReference(v, (n, m) => progress(() => `reference orbit: ${n} of up to ${m} steps at ${deepBits(v)} bits`));
-  const counts = await renderOnThreads(flat, { deep: { view: v, ref }, onWorkerLost, onProgress });
-  return { counts, deep: true, bits: ref.bits, referenceLength: ref.length };
+  const deepStats = { iterations: 0, skipped: 0 };
+  const counts = await renderOnThreads(flat, { deep: { view: v, ref }, onWorkerLost, onProgress, deepStats });
+  const skipped = deepStats.iterations > 0 ? deepStats.skipped / deepStats.iterations : 0;
+  return { counts, deep: true, bits: ref.bits, referenceLength: ref.length, skipped };
 }
 
 /** The --center/--width form of icg fractal (flags already parsed by fractal.ts). */
@@ -123,11 +127,16 @@ export async function runDeepFractal(kind: FractalKind, flags: Map<string, strin
   const output = await fractalOutputFlags(flags, io); // before any work
   const r = await renderDeepCapable(v, io);
   const short = (s: string) => formatDecimal(parseDecimal(s), 20);
-  await writeFractalOutput(io, output, { width: v.pixelsX, height: v.pixelsY, m: v.m }, r.counts, [
+  const skipped = Math.round(r.skipped * 1e4) / 1e4;
+  const extra = r.deep ? { skipped } : {};
+  await writeFractalOutput(io, output, { width: v.pixelsX, height: v.pixelsY, m: v.m }, r.counts, extra, [
     `${kind} ${v.pixelsX}×${v.pixelsY}, eps = ${v.eps}, m = ${v.m}, centre ${short(v.centerRe)}, ${short(v.centerIm)}, width ${formatDecimal(parseDecimal(v.width), 6)}` +
       (kind === 'julia' ? `, c = ${short(v.cRe!)}, ${short(v.cIm!)}` : ''),
     r.deep
-      ? `perturbation from a reference orbit of ${r.referenceLength} points at ${r.bits} bits (below float64)`
+      ? `perturbation from a reference orbit of ${r.referenceLength} points at ${r.bits} bits (below float64), ` +
+        (v.bla === false
+          ? 'every step iterated (--no-bla)'
+          : `${(r.skipped * 100).toFixed(1)} % of the iterations jumped by linear approximation`)
       : 'float64 kernel (the view is within float64)',
   ]);
 }

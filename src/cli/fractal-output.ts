@@ -31,6 +31,7 @@ export async function writeFractalOutput(
   o: FractalOutput,
   size: { width: number; height: number; m: number },
   counts: Uint32Array,
+  extra: Record<string, unknown>,
   header: string[],
 ): Promise<void> {
   const { width, height, m } = size;
@@ -40,7 +41,7 @@ export async function writeFractalOutput(
     await writePng(io, o.out, fb);
   }
   if (o.json) {
-    io.out(toJson({ width, height, counts }));
+    io.out(toJson({ width, height, ...extra, counts }));
     return;
   }
   // k ranges over 0..m: a counting array (a Map costs more than the render at 1920×1080, eps = 2)

@@ -59,6 +59,8 @@ export interface ThreadOptions {
   deep?: { view: DeepView; ref: DeepReference };
   /** false: the main thread only hands out tiles (tests use it to see the workers' counts). */
   mainThread?: boolean;
+  /** Deep views: Σ (k + 1) of the frame and the iterations of it jumped by linear approximation, added to. */
+  deepStats?: { iterations: number; skipped: number };
   /** Filled in with the tiles whose results were kept, by who rendered them. */
   stats?: { tiles: number; byMain: number; byWorkers: number };
   /** Starts a worker (tests start one that fails); the fractal worker unless given. */
@@ -82,7 +84,14 @@ export async function renderOnThreads(v: FractalView, opts: ThreadOptions = {}):
   if (!deep && !small) warmUpKernel();
   if (threads <= 1 || small) {
     if (stats) Object.assign(stats, { tiles: 1, byMain: 1, byWorkers: 0 });
-    return deep ? renderDeep(deep.view, deep.ref) : renderFast(v);
+    if (!deep) return renderFast(v);
+    const ds = { skipped: 0 },
+      counts = renderDeep(deep.view, deep.ref, undefined, ds);
+    if (opts.deepStats) {
+      opts.deepStats.skipped += ds.skipped;
+      for (let i = 0; i < counts.length; i++) opts.deepStats.iterations += counts[i] + 1;
+    }
+    return counts;
   }
   const [tw, th] = deep ? DEEP_TILE : defaultTileShape(v);
   const tiles = planTiles(v.width, v.height, tw, th);
@@ -121,6 +130,10 @@ export async function renderOnThreads(v: FractalView, opts: ThreadOptions = {}):
       if (over || done[res.id]) return; // a tile both threads rendered: the first result counts
       done[res.id] = 1;
       if (stats) stats[byMain ? 'byMain' : 'byWorkers']++;
+      if (opts.deepStats) {
+        opts.deepStats.iterations += res.iterations;
+        opts.deepStats.skipped += res.skipped ?? 0;
+      }
       placeTile(frame, v.width, v.height, res.tile, res.counts);
       if (--left === 0) finish();
       else opts.onProgress?.(tiles.length - left, tiles.length);

@@ -34,6 +34,8 @@ export interface TileResult {
   smooth: Float32Array | null;
   /** Iterations of the procedure for this tile (Σ (k + 1) over the computed points). */
   iterations: number;
+  /** Deep tiles: how many of those iterations were jumped by linear approximation (not done one by one). */
+  skipped?: number;
 }
 
 /** What a worker does with a request (also used directly by Node benchmarks and tests). */
@@ -52,10 +54,11 @@ let deepRef: { job: number; ref: DeepReference } | null = null;
 function handleDeep(req: TileRequest, view: DeepView, ref: DeepReference | undefined): TileResult {
   if (ref) deepRef = { job: req.job, ref };
   if (!deepRef || deepRef.job !== req.job) throw new Error(`no reference orbit for job ${req.job}`);
-  const counts = renderDeepTile(view, deepRef.ref, req.tile);
+  const stats = { skipped: 0 };
+  const counts = renderDeepTile(view, deepRef.ref, req.tile, undefined, stats);
   let iterations = 0;
   for (let i = 0; i < counts.length; i++) iterations += counts[i] + 1;
-  return { type: 'tile', job: req.job, id: req.id, tile: req.tile, step: 1, counts, smooth: null, iterations };
+  return { type: 'tile', job: req.job, id: req.id, tile: req.tile, step: 1, counts, smooth: null, iterations, skipped: stats.skipped };
 }
 
 /** Tiles covering width × height, the top rows first (they appear where the eye starts). */

@@ -16,10 +16,14 @@ export const CLI_MAX_WORK = 5e9;
 
 export const fractalCommand: Command = {
   name: 'fractal',
-  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 5e9 (deep views: plus the reference orbit), a pixel step of at least 16 units in the last place (float64); deep zoom past float64: --center re,im --width W instead of --u/--v, decimal strings of any length (--width 1e-50), --c re,im too; or ${ORBIT_USAGE}`,
+  usage: `fractal mandelbrot|julia [--eps 100] [--max 16] [--u min,max] [--v min,max] [--c re,im] [--size WxH] [--palette name] [--json] [--out FILE.png]   sides up to ${CLI_MAX_SIDE}, pixels × m ≤ 5e9 (deep views: plus the reference orbit), a pixel step of at least 16 units in the last place (float64); deep zoom past float64: --center re,im --width W instead of --u/--v, decimal strings of any length (--width 1e-50), --c re,im too, --no-bla (or ICG_BLA=off) iterates every step instead of jumping by linear approximation; or ${ORBIT_USAGE}`,
   async run(argv, io) {
     if (argv[0] === 'orbit') return runFractalOrbit(argv.slice(1), io); // src/cli/commands/fractal-orbit.ts
-    const { positionals, flags } = parseArgs(argv, ['eps', 'max', 'u', 'v', 'c', 'size', 'out', 'palette', 'center', 'width']);
+    const { positionals, flags } = parseArgs(
+      argv,
+      ['eps', 'max', 'u', 'v', 'c', 'size', 'out', 'palette', 'center', 'width'],
+      ['json', 'no-bla'],
+    );
     if (positionals.length !== 1)
       throw new UsageError(positionals.length ? `expected one set, got "${positionals.join(' ')}"` : 'name the set: mandelbrot or julia');
     const kind = positionals[0];
@@ -72,6 +76,6 @@ export const fractalCommand: Command = {
     });
     const area = `${kind} ${v.width}×${v.height}, eps = ${v.eps}, m = ${v.m}, u ∈ (${v.uMin}, ${v.uMax}), v ∈ (${v.vMin}, ${v.vMax})`;
     const julia = kind === 'julia' ? `, c = ${v.cRe} ${v.cIm < 0 ? '−' : '+'} ${Math.abs(v.cIm)}i` : '';
-    await writeFractalOutput(io, output, v, counts, [area + julia]);
+    await writeFractalOutput(io, output, v, counts, {}, [area + julia]);
   },
 };

@@ -19,6 +19,10 @@ import type { Tile } from '../escape.ts';
 import { rowStartOf } from '../../raster/framebuffer.ts';
 import { ldexp, exponentOf } from './floatexp.ts';
 import type { DeepReference } from './reference.ts';
+import { blaFor, type BlaTable } from './bla.ts';
+
+/** The BLA table the plain loop jumps with (null: step by step), and the iterations it jumped (bla.ts). */
+export const bla: { table: BlaTable | null; skipped: number } = { table: null, skipped: 0 };
 
 /** A deep view reduced to what the per-pixel loop needs (view.ts builds it). */
 export interface PreparedDeep {
@@ -33,6 +37,10 @@ export interface PreparedDeep {
   wE: number;
   /** Keep deltas as mantissa · 2^S (the pixel step is below the double range). */
   extended: boolean;
+  /** Jump ahead by bivariate linear approximation (bla.ts) where it is valid. */
+  bla: boolean;
+  /** The largest |δc| of the view (half its diagonal; 0 for Julia), for the BLA radii. */
+  dcMax: number;
 }
 
 /** Below this exponent of the deltas the extended-exponent path is used (2^-960 ≈ 1e-289). */
@@ -74,15 +82,37 @@ export function iterateDouble(
 ): number {
   const lo = T * (1 - BAND),
     hi = T * (1 + BAND);
+  const L = bla.table?.levels;
   for (;;) {
-    const Zr = orbit[2 * n],
-      Zi = orbit[2 * n + 1];
-    const tr = 2 * Zr + dr,
-      ti = 2 * Zi + di;
-    const nr = tr * dr - ti * di + cr; // δ' = (2Z + δ)δ + δc
-    di = tr * di + ti * dr + ci;
-    dr = nr;
-    n++;
+    let lev = 0;
+    if (L !== undefined && n < L[0].length / 5 && dr * dr + di * di < L[0][5 * n + 4]) {
+      // the longest valid step from n (bla.ts): 2^lev iterations, n a multiple of 2^lev, within m
+      const d2 = dr * dr + di * di;
+      for (let i = n; lev + 1 < L.length && (i & 1) === 0 && k + (2 << lev) <= m; lev++, i >>= 1) {
+        const up = L[lev + 1],
+          j = 5 * (i >> 1);
+        if (!(j < up.length && d2 < up[j + 4])) break;
+      }
+    }
+    if (lev > 0) {
+      const t = L![lev],
+        e = 5 * (n >> lev);
+      const nr = t[e] * dr - t[e + 1] * di + t[e + 2] * cr - t[e + 3] * ci; // δ' = Aδ + Bδc
+      di = t[e] * di + t[e + 1] * dr + t[e + 2] * ci + t[e + 3] * cr;
+      dr = nr;
+      n += 1 << lev;
+      k += (1 << lev) - 1;
+      bla.skipped += (1 << lev) - 1;
+    } else {
+      const Zr = orbit[2 * n],
+        Zi = orbit[2 * n + 1];
+      const tr = 2 * Zr + dr,
+        ti = 2 * Zi + di;
+      const nr = tr * dr - ti * di + cr; // δ' = (2Z + δ)δ + δc
+      di = tr * di + ti * dr + ci;
+      dr = nr;
+      n++;
+    }
     const Yr = orbit[2 * n],
       Yi = orbit[2 * n + 1];
     const zr = Yr + dr,
@@ -230,6 +260,8 @@ export function perturbTile(p: PreparedDeep, ref: DeepReference, tile: Tile, out
   const { T, m, xMax, yMax, wM, wE, mandel } = p;
   const { x: tx, y: ty, w, h } = tile;
   const inv = 1 / (2 * xMax);
+  bla.table = p.bla && last > 1 ? blaFor(orbit, diff, last, T, mandel, p.dcMax) : null;
+  bla.skipped = 0;
   for (let j = 0; j < h; j++) {
     const y0 = ty + j;
     const fv = wM * ((2 * y0 - yMax) * inv); // offset in units of 2^wE
@@ -251,5 +283,6 @@ export function perturbTile(p: PreparedDeep, ref: DeepReference, tile: Tile, out
       out[row + i] = k;
     }
   }
+  bla.table = null;
   return out;
 }

@@ -28,9 +28,9 @@ import {
   type Decimal,
 } from './decimal.ts';
 import { DEEP_LIMITS, widthValueProblem, coordinateValueProblem } from './limits.ts';
-import { normalizeFE } from './floatexp.ts';
+import { normalizeFE, ldexp } from './floatexp.ts';
 import { referenceOrbit, type DeepReference } from './reference.ts';
-import { perturbTile, EXTENDED_BELOW_EXP, type PreparedDeep } from './perturb.ts';
+import { perturbTile, bla, EXTENDED_BELOW_EXP, type PreparedDeep } from './perturb.ts';
 
 export interface DeepView {
   kind: FractalKind;
@@ -47,6 +47,8 @@ export interface DeepView {
   /** Julia's c as decimal strings (ignored for Mandelbrot). */
   cRe?: string;
   cIm?: string;
+  /** false: no jumps by bivariate linear approximation (the same counts, step by step); on unless false. */
+  bla?: boolean;
 }
 
 export type { DeepReference } from './reference.ts';
@@ -237,6 +239,8 @@ export function prepareDeep(v: DeepView): PreparedDeep {
     wM: fe.m,
     wE: fe.e,
     extended: fe.e < EXTENDED_BELOW_EXP || (v.kind === 'julia' && firstDeltaLog2(p, fe.e) < EXTENDED_BELOW_EXP),
+    bla: v.bla !== false,
+    dcMax: v.kind === 'mandelbrot' ? ldexp(fe.m * 0.5 * Math.hypot(1, v.pixelsY / v.pixelsX) * (1 + 2 ** -20), fe.e) : 0,
   };
 }
 
@@ -251,13 +255,26 @@ function firstDeltaLog2(p: Parsed, wE: number): number {
  * row-major with the tile's top row first, as renderTile and placeTile expect; returns `out`.
  * Every count is the procedure's k (8.3) by perturbation from `ref` (deepReference(view)).
  */
-export function renderDeepTile(v: DeepView, ref: DeepReference, tile: Tile, out = new Uint32Array(tile.w * tile.h)): Uint32Array {
-  return perturbTile(prepareDeep(v), ref, tile, out);
+export function renderDeepTile(
+  v: DeepView,
+  ref: DeepReference,
+  tile: Tile,
+  out = new Uint32Array(tile.w * tile.h),
+  stats?: { skipped: number },
+): Uint32Array {
+  perturbTile(prepareDeep(v), ref, tile, out);
+  if (stats) stats.skipped += bla.skipped; // iterations jumped by BLA, not done one by one
+  return out;
 }
 
 /** The counts of the whole view (row-major, top row first). */
-export function renderDeep(v: DeepView, ref = deepReference(v), out = new Uint32Array(v.pixelsX * v.pixelsY)): Uint32Array {
-  return renderDeepTile(v, ref, { x: 0, y: 0, w: v.pixelsX, h: v.pixelsY }, out);
+export function renderDeep(
+  v: DeepView,
+  ref = deepReference(v),
+  out = new Uint32Array(v.pixelsX * v.pixelsY),
+  stats?: { skipped: number },
+): Uint32Array {
+  return renderDeepTile(v, ref, { x: 0, y: 0, w: v.pixelsX, h: v.pixelsY }, out, stats);
 }
 
 /**

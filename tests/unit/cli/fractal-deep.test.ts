@@ -13,10 +13,29 @@ describe('icg fractal --center --width (deep views)', () => {
     const r = await runCli(['fractal', 'mandelbrot', '--center', '0,1', '--width', '1e-25', '--size', '9x7', '--max', '500', '--json']);
     expect(r.code).toBe(0);
     const j = JSON.parse(r.out);
-    expect(Object.keys(j)).toEqual(['width', 'height', 'counts']);
+    expect(Object.keys(j)).toEqual(['width', 'height', 'skipped', 'counts']);
     const v: DeepView = { kind: 'mandelbrot', centerRe: '0', centerIm: '1', width: '1e-25', pixelsX: 9, pixelsY: 7, eps: 100, m: 500 };
     expect(j.counts).toEqual(Array.from(renderDeep(v, deepReference(v))));
     expect(new Set(j.counts).size).toBeGreaterThan(5);
+  });
+
+  it('--json says the share of iterations jumped by BLA ("skipped"); --no-bla and ICG_BLA=off jump none, with the same counts', async () => {
+    const args = ['fractal', 'mandelbrot', '--center', '0,1', '--width', '1e-80', '--size', '9x7', '--max', '500', '--json'];
+    const on = JSON.parse((await runCli(args)).out);
+    expect(on.skipped).toBeGreaterThan(0.5);
+    expect(on.skipped).toBeLessThan(1);
+    const off = JSON.parse((await runCli([...args, '--no-bla'])).out);
+    expect(off.skipped).toBe(0);
+    expect(off.counts).toEqual(on.counts);
+    process.env.ICG_BLA = 'off';
+    try {
+      expect(JSON.parse((await runCli(args)).out).skipped).toBe(0);
+    } finally {
+      delete process.env.ICG_BLA;
+    }
+    const text = (await runCli(args.slice(0, -1))).out;
+    expect(text).toMatch(/% of the iterations jumped by linear approximation/);
+    expect((await runCli([...args.slice(0, -1), '--no-bla'])).out).toMatch(/every step iterated \(--no-bla\)/);
   });
 
   it('julia takes --c as decimal strings; the text says perturbation and the bits', async () => {
