@@ -73,7 +73,9 @@ export function outputCap<I extends Json[]>(spec: CheckSpec<I>, input: I): numbe
 function kindOf(outcome: Outcome, result: CaseResult): string {
   if (outcome.kind !== 'error') return result.problem ?? 'wrong';
   const type = /^([\w$.]+): /.exec(outcome.message)?.[1];
-  return outcome.line !== null && type ? `error ${type} @${outcome.line}` : `error ${outcome.message.replace(/\d+/g, '#')}`;
+  return outcome.line !== null && type
+    ? `error ${type} @${outcome.line}`
+    : `error ${outcome.message.replace(/[-+]?\d+(\.\d+)?(e[-+]?\d+)?/gi, '#')}`;
 }
 
 /** Runs the check of `spec` on the student's function behind `caller`. */

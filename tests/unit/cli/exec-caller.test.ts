@@ -44,6 +44,8 @@ describe('icg check --exec: a program that misbehaves', () => {
     const v = JSON.parse(r.out);
     expect(r.code).toBe(3);
     expect(v.passed).toBeGreaterThan(0); // the cases after a crash ran in a fresh process
+    // one failure, whatever the case's numbers in its words (line(2, -1, 2, 0) and line(3, 0, 3, 0) alike)
+    expect(v.failures).toHaveLength(1);
     const plain = await runCli([
       'check',
       'line',
