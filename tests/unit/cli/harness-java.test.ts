@@ -35,6 +35,7 @@ const ODD: Record<string, string> = {
   ),
   solve: 'static double[] solve(double[][] A, double[] b) {\n    return solve(A, b);\n}',
   project: 'static double[] project(double[] eye, double[] gaze, double[] point) {\n    return null;\n}',
+  fillPolygon: 'static void fillPolygon(int[][] points) {\n    for (;;) setPixel(0, 0);\n}',
 };
 
 /** Writes the harness of every function of `solutions` (all 14 when undefined: the starters) into DIR and compiles them in one javac call. */
@@ -110,6 +111,23 @@ describe.skipIf(!java)('the Java harness, through icg check --exec', () => {
     expect(p.firstFailure.got).toBeNull();
     expect(p.firstFailure.expected).not.toBeNull();
   }, 60_000);
+
+  it('a setPixel loop that never ends stops the check at its first case', async () => {
+    const r = await check('fillPolygon', dirs.odd);
+    expect(r.code).toBe(3);
+    const v = JSON.parse(r.out);
+    expect(v).toMatchObject({ cases: 1, failed: 1, stopped: 'output' });
+    expect(v.firstFailure.got.error).toMatch(/^setPixel called more than \d+ times$/);
+  }, 30_000);
+
+  it('the harness itself stops setPixel past 1,000,000 calls and says overflow', async () => {
+    const run = promisify(execFile)('java', ['-cp', dirs.odd, 'FillPolygon'], { maxBuffer: 64 << 20, timeout: 30_000 });
+    run.child.stdin!.end('fillPolygon 3 0 0 1 0 0 1\n');
+    const lines = (await run).stdout.split('\n');
+    expect(lines.slice(0, 2)).toEqual(['ready', '0 0']);
+    expect(lines.length).toBe(1 + 1_000_000 + 3); // ready, the pixels, overflow, end and the last newline
+    expect(lines.slice(-3)).toEqual(['overflow', 'end', '']);
+  }, 30_000);
 
   it('the file is ASCII (javac of JDK 17 reads it in the locale charset) and starts with its build and run lines', () => {
     for (const spec of SPECS) {
