@@ -4,9 +4,10 @@ import type { CheckSpec } from '../types.ts';
 import { headLines, LANGS, PROTOCOL, type HarnessGenerator, type Lang } from './common.ts';
 import { python } from './python.ts';
 import { js } from './js.ts';
+import { cpp } from './cpp.ts';
 import { java } from './java.ts';
 
-export const HARNESSES: Partial<Record<Lang, HarnessGenerator>> = { python, js, java };
+export const HARNESSES: Partial<Record<Lang, HarnessGenerator>> = { python, js, cpp, java };
 
 /** The program of spec's function in `lang`, its file name and its build and run commands; null when that language has no harness yet. */
 export function harnessFor(spec: CheckSpec, lang: Lang): { file: string; build: string | null; run: string; text: string } | null {
