@@ -1,7 +1,7 @@
-// icg check --exec: the time of a 300-case check of a right line() in Python (and in the JavaScript
-// harness), through the kept-alive process, beside the program's own time for the same 300 case
+// icg check --exec: the time of a 300-case check of a right line() in Python, C++ (built first with
+// the harness's build: line; not timed) and the JavaScript harness, through the kept-alive process, beside the program's own time for the same 300 case
 // lines piped in at once (no waiting for each answer): the difference is what the protocol costs.
-import { execFileSync, spawnSync } from 'node:child_process';
+import { execFileSync, execSync, spawnSync } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -12,6 +12,7 @@ import { encodeCase } from '../src/check/harness/protocol.ts';
 import type { CheckSpec } from '../src/check/types.ts';
 import { startExec } from '../src/cli/exec-caller.ts';
 import { JAVASCRIPT, PYTHON } from '../tests/unit/cli/harness-solutions.ts';
+import { CPP } from '../tests/unit/cli/harness-solutions-cpp.ts';
 import { splice } from '../tests/unit/cli/harness-utils.ts';
 
 const spec = specByName('line') as CheckSpec;
@@ -23,18 +24,21 @@ const lines = checkCases(spec, 300, 1)
 const has = (cmd: string) => spawnSync(cmd, ['--version'], { stdio: 'ignore' }).status === 0;
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-async function measure(lang: Lang, interpreter: string, solution: string) {
+/** `interpreter` null: the program is the file built by the harness's build: line. */
+async function measure(lang: Lang, interpreter: string | null, solution: string) {
   const h = harnessFor(spec, lang)!;
   const file = join(dir, h.file);
   writeFileSync(file, splice(h.text, solution));
+  if (h.build) execSync(h.build, { cwd: dir, stdio: 'inherit' });
+  const [exe, args] = interpreter ? [interpreter, [file]] : [join(dir, h.run), []];
   const own: number[] = [];
   const check: number[] = [];
   for (let i = 0; i < 3; i++) {
     const t0 = performance.now();
-    execFileSync(interpreter, [file], { input: `${lines}\n`, stdio: ['pipe', 'ignore', 'ignore'] });
+    execFileSync(exe, args, { input: `${lines}\n`, stdio: ['pipe', 'ignore', 'ignore'] });
     own.push(performance.now() - t0);
     const t1 = performance.now();
-    const s = await startExec(`${interpreter} ${file}`, 'line', 1000);
+    const s = await startExec([exe, ...args].join(' '), 'line', 1000);
     if (!s.ok) throw new Error(s.message);
     const v = await runCheck(spec, s.caller, { cases: 300 });
     await s.caller.dispose();
@@ -50,6 +54,8 @@ async function measure(lang: Lang, interpreter: string, solution: string) {
 try {
   if (has('python3')) await measure('python', 'python3', PYTHON.line.right);
   else console.log('python3 was not found: the Python figure is left out');
+  if (has('g++')) await measure('cpp', null, CPP.line.right);
+  else console.log('g++ was not found: the C++ figure is left out');
   await measure('js', 'node', JAVASCRIPT.line.right);
 } finally {
   rmSync(dir, { recursive: true, force: true });
