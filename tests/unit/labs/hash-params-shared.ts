@@ -53,8 +53,10 @@ export function checkValue(key: string, spec: ParamSpec, v: unknown): void {
       expect(typeof v).toBe('string');
       break;
     case 'custom':
-      if (typeof v === 'string')
-        expect(v, key).toMatch(/^#[0-9a-f]{6}$/); // colours are the only text-valued custom parameters
+      // text-valued custom parameters: colours, and the deep views' exact decimals ('' when unset)
+      if (typeof v === 'string' && typeof spec.default === 'string' && spec.default.startsWith('#'))
+        expect(v, key).toMatch(/^#[0-9a-f]{6}$/);
+      else if (typeof v === 'string') expect(v, key).toMatch(/^(|[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?)$/i);
       else for (const x of (Array.isArray(v) ? v.flat(3) : [v]) as unknown[]) expect(finite(x), `${key} holds ${String(x)}`).toBe(true);
   }
 }
