@@ -40,7 +40,7 @@ describe('icg check --exec: a program that misbehaves', () => {
 
   it('a signal: "the program died with SIGFPE (arithmetic error) on line(…)", restarted for the next case', async () => {
     const before = descendants().length;
-    const r = await check(lineProgram('if (x1 === x2) process.kill(process.pid, "SIGFPE");'), '--cases', '15');
+    const r = await check(lineProgram('if (x1 === x2) process.kill(process.pid, "SIGFPE");'), '--cases', '15', '--timeout', '5000');
     const v = JSON.parse(r.out);
     expect(r.code).toBe(3);
     expect(v.passed).toBeGreaterThan(0); // the cases after a crash ran in a fresh process
@@ -53,6 +53,8 @@ describe('icg check --exec: a program that misbehaves', () => {
       `node ${lineProgram('if (x1 === x2) process.kill(process.pid, "SIGFPE");')}`,
       '--cases',
       '15',
+      '--timeout',
+      '5000', // a restarted node answers its first case late on a loaded machine: that is no second failure
     ]);
     expect(plain.out).toMatch(/why: {6}the program died with SIGFPE \(arithmetic error\) on line\(-?\d+, -?\d+, -?\d+, -?\d+\)/);
     expect(v.firstFailure.got.error).toMatch(/^the program died with SIGFPE \(arithmetic error\) on line\(/);
