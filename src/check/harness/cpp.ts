@@ -109,37 +109,39 @@ const long kMaxPixels = ${OUTPUT_LIMIT};
 long calls = 0;
 std::ostringstream answer;
 
-void put(double v) { answer << v; }
-void put(int v) { answer << v; }
-void put(bool v) { answer << (v ? "true" : "false"); }
+// A number of any arithmetic type (a float, a long, a size_t too), or a yes/no.
+template <class T>
+void put(T v) {
+  if constexpr (std::is_same_v<T, bool>) answer << (v ? "true" : "false");
+  else if constexpr (std::is_integral_v<T>) answer << static_cast<long long>(v);
+  else answer << static_cast<double>(v);
+}
+template <class C>
+void row(const C& r) {
+  const char* sep = "";
+  for (const auto& x : r) answer << sep, put(x), sep = " ";
+  answer << '\\n';
+}
+// What the function returned: a number or yes/no (a line), numbers (a line), rows (a line each),
+// or an optional of those (null).
+template <class T, std::enable_if_t<std::is_arithmetic_v<T>, int> = 0>
+void give(T v) {
+  put(v);
+  answer << '\\n';
+}
+template <class C>
+void rows(const C& v) {
+  if constexpr (std::is_arithmetic_v<typename C::value_type>) row(v);
+  else for (const auto& r : v) row(r);
+}
 template <class T, std::size_t N>
-void row(const std::array<T, N>& r) {
-  for (std::size_t i = 0; i < N; i++) answer << (i ? " " : "") << r[i];
-  answer << '\\n';
-}
-void row(const std::vector<double>& r) {
-  for (std::size_t i = 0; i < r.size(); i++) answer << (i ? " " : "") << r[i];
-  answer << '\\n';
-}
-// One overload per return type: a number, a yes/no, a point, a point or null, rows.
-void give(double v) { put(v), answer << '\\n'; }
-void give(int v) { put(v), answer << '\\n'; }
-void give(bool v) { put(v), answer << '\\n'; }
-template <std::size_t N>
-void give(const std::array<double, N>& v) { row(v); }
-void give(const std::vector<double>& v) { row(v); }
+void give(const std::array<T, N>& v) { rows(v); }
+template <class T>
+void give(const std::vector<T>& v) { rows(v); }
 template <class V>
 void give(const std::optional<V>& v) {
   if (v) give(*v);
   else answer << "null\\n";
-}
-template <std::size_t N, std::size_t M>
-void give(const std::array<std::array<double, N>, M>& rows) {
-  for (const auto& r : rows) row(r);
-}
-template <class R>
-void give(const std::vector<R>& rows) {
-  for (const auto& r : rows) row(r);
 }
 
 // The numbers of one case line, read in turn.

@@ -70,6 +70,7 @@ describe.skipIf(!gpp)('the C++ harness, built with g++ and run through icg check
     }
     add('throws', 'line', THROWS);
     add('loops', 'line', LOOPS);
+    add('types', 'escape', CPP.escape.right.replace('int escape(', 'long escape(').replace('int k =', 'long k ='));
     await buildAll(jobs);
   }, 240_000);
 
@@ -110,6 +111,12 @@ describe.skipIf(!gpp)('the C++ harness, built with g++ and run through icg check
     expect(r.code).toBe(3);
     const errors = JSON.parse(r.out).failures.map((f: { got: { error?: string } }) => f.got.error);
     expect(errors).toContain('std::invalid_argument: left-going lines are not done yet');
+  }, 30_000);
+
+  it('a return type of its own (long for int) is read as well', async () => {
+    const r = await runCli(['check', 'escape', '--exec', program('types', 'escape'), '--cases', '30']);
+    expect(r.out).toMatch(/^escape: 30 of 30 cases passed/);
+    expect(r.code).toBe(0);
   }, 30_000);
 
   it('a setPixel loop that never ends stops the check at its first case', async () => {
