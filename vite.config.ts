@@ -1,8 +1,10 @@
 import { defineConfig } from 'vitest/config';
+import { pyodideFiles } from './scripts/pyodide-plugin.ts';
 
 // One config for the app build (vite build / preview) and the unit tests (vitest).
 export default defineConfig({
   base: './',
+  plugins: [pyodideFiles()],
   build: {
     outDir: process.env.ICG_OUT_DIR ?? 'dist',
     target: 'es2022',

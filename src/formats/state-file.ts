@@ -13,7 +13,8 @@ export interface StateFile {
 
 /** Largest source taken from a state file per function. */
 export const MAX_FILE_CODE_CHARS = 200_000;
-const NAME = /^[A-Za-z_$][\w$]{0,63}$/;
+// a function name, with .py for the Python code kept beside the JavaScript
+const NAME = /^[A-Za-z_$][\w$]{0,63}(\.py)?$/;
 
 export function stateFile(route: string, query: URLSearchParams, code?: Record<string, string>): StateFile {
   const f: StateFile = { app: 'icg-lab', version: 1, route, params: Object.fromEntries(query.entries()) };

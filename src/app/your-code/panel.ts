@@ -8,7 +8,9 @@ import { h, clear, button } from '../../ui/dom.ts';
 import type { CodeEditor } from '../../ui/code-editor.ts';
 import type { Caller, Json, Outcome } from '../../check/types.ts';
 import type { CodeHooks, PanelKit } from './types.ts';
-import { workerSandbox } from './sandbox-worker.ts';
+import { openSandbox, loadPython } from './python-bundle.ts';
+import { languageSelect, loadLanguage, saveLanguage, starterOf, type Language } from './language.ts';
+import { panelToggle } from './toggle.ts';
 import { consoleView } from './console-view.ts';
 import { loadChosen } from './store.ts';
 import { editorSync } from './sync.ts';
@@ -28,6 +30,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   const route = hooks[0].spec.route;
   const chosen = loadChosen(route);
   let hook = hooks.find((hk) => hk.spec.name === chosen) ?? hooks[0];
+  let lang: Language = loadLanguage(route);
 
   const live = h('p', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite', 'data-testid': 'yc-live' });
   const say = (text: string) => {
@@ -38,7 +41,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   let editor: CodeEditor | null = null; // made when the panel is first opened
   let runner: RunnerPart | null = null;
   const slot = h('div', { class: 'yc-editor-slot' });
-  const sync = editorSync(kit, route, { hook: () => hook, editor: () => editor, choose: (name) => choose(name), say: (t) => say(t) });
+  const sync = editorSync(kit, route, { hook: () => hook, editor: () => editor, choose, say, lang: () => lang });
 
   const progress = h('p', { class: 'yc-progress', 'data-testid': 'yc-progress' });
   const out = h('div', { class: 'yc-out', 'data-testid': 'yc-out' });
@@ -74,7 +77,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     'Reset to starter',
     () => {
       if (!editor || !sync.reset(editor.getValue())) return;
-      editor.setValue(hook.spec.starter);
+      editor.setValue(starterOf(hook.spec, lang));
       say('Your code is the starter again; the code it replaced is in Earlier work.');
     },
     { class: 'small', 'data-action': 'yc-reset' },
@@ -83,10 +86,18 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     runBtn.disabled = checkBtn.disabled = resetBtn.disabled = on || !editor || !runner;
     stopBtn.disabled = !on;
     if (chooserSelect) chooserSelect.disabled = on; // the function stays the one being checked
+    langSelect.disabled = on;
   };
   const stop = () => running?.abort();
   kit.signal.addEventListener('abort', stop, { once: true });
 
+  const sandboxOf = async (signal: AbortSignal) => {
+    const sb = await openSandbox(lang, editor!.getValue(), hook.spec.name, signal, (t) => (progress.textContent = t));
+    if (typeof sb !== 'string') return sb;
+    progress.textContent = '';
+    show(h('p', { class: 'yc-problem', role: 'alert', text: sb }));
+    return null;
+  };
   async function run() {
     const input = hook.current();
     if (typeof input === 'string') return show(h('p', { class: 'yc-problem', text: input }));
@@ -95,7 +106,8 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     const ac = (running = new AbortController());
     busy(true);
     progress.textContent = 'Running your code…';
-    const sandbox = workerSandbox(editor.getValue(), hook.spec.name, { signal: ac.signal });
+    const sandbox = await sandboxOf(ac.signal);
+    if (!sandbox) return void ((running = null), busy(false));
     try {
       const outcome = await sandbox.call(hook.spec.style, hook.spec.args ? hook.spec.args(input) : input);
       if (!ac.signal.aborted) showAnswer(judgeOutcome, outcome, 'Your result');
@@ -117,7 +129,8 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     clear(out);
     progress.textContent = `Checking ${spec.name} on ${CHECK_CASES} cases…`;
     say(progress.textContent);
-    const sandbox = workerSandbox(editor.getValue(), spec.name, { signal: ac.signal });
+    const sandbox = await sandboxOf(ac.signal);
+    if (!sandbox) return void ((running = null), busy(false));
     let timedOut = false;
     const seen = new Map<string, Outcome>(); // the last outcomes by arguments: the failing case's every pixel
     const caller: Caller = {
@@ -181,9 +194,17 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     describe();
   }
   const chooser = chooserSelect ? h('label', { class: 'yc-chooser' }, 'function ', chooserSelect) : null;
+  const langSelect = languageSelect(lang, (l) => chooseLanguage(l));
+  function chooseLanguage(l: Language) {
+    lang = l;
+    saveLanguage(route, l);
+    choose(hook.spec.name);
+    if (l === 'python')
+      void loadPython((f) => (progress.textContent = f < 1 ? `Loading Python… ${Math.round(f * 100)} %` : '')).catch(() => {});
+  }
   const paste = h('div', { class: 'yc-paste-slot' });
   const describe = () => {
-    signature.textContent = `Write ${hook.spec.signature} in plain JavaScript (export is optional). Run tries it on the page’s input; Check tries ${CHECK_CASES} cases.`;
+    signature.textContent = `Write ${lang === 'python' ? `def ${hook.spec.name}(…) in Python 3` : `${hook.spec.signature} in plain JavaScript (export is optional)`}. Run tries it on the page’s input; Check tries ${CHECK_CASES} cases.`;
     clear(paste);
     const unread = () => clear(out); // an unreadable paste: the last verdict no longer stands
     if (hook.paste) paste.append(pastePart(hook.paste, (o) => void compareOutput(o), unread));
@@ -243,7 +264,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   const body = h(
     'div',
     { class: 'yc-body', id: `yc-body-${route}`, hidden: true },
-    chooser ? h('div', { class: 'yc-bar' }, chooser) : '',
+    h('div', { class: 'yc-bar' }, chooser ?? '', h('label', { class: 'yc-chooser' }, 'Language ', langSelect)),
     signature,
     h(
       'div',
@@ -262,29 +283,13 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     live,
   );
   runOnModEnter(body, () => void (runBtn.disabled || run()));
-  const toggle = h('button', {
-    type: 'button',
-    class: 'yc-toggle',
-    'aria-expanded': 'false',
-    'aria-controls': body.id,
-    'data-action': 'your-code',
-    text: 'Your code',
-  });
-  toggle.addEventListener('click', () => {
-    const open = body.hidden;
-    body.hidden = !open;
-    hint.hidden = open;
-    toggle.setAttribute('aria-expanded', String(open));
-    if (open && editor && runner) editor.focus();
-    else if (open) void openEditor();
-  });
-  const hint = h('span', {
-    class: 'yc-hint muted',
-    text:
-      hooks.length > 1
-        ? `Write your own ${hooks.map((hk) => hk.spec.name).join(', ')} and check them against ours.`
-        : `Write your own ${hook.spec.signature} and check it against ours.`,
-  });
+  const { toggle, hint } = panelToggle(
+    body,
+    hooks.length > 1
+      ? `Write your own ${hooks.map((hk) => hk.spec.name).join(', ')} and check them against ours.`
+      : `Write your own ${hook.spec.signature} and check it against ours.`,
+    () => (editor && runner ? editor.focus() : void openEditor()),
+  );
   const section = h('section', { class: 'panel your-code', 'aria-label': 'your code panel' }, toggle, hint, body);
   kit.root.append(section);
   return section;

@@ -40,8 +40,11 @@ function readFrame(data: unknown): FromFrame | null {
   return null;
 }
 
+/** Bytes every worker of the frame gets before its first request (Pyodide's runtime), copied into each. */
+export type FrameFiles = Record<string, ArrayBuffer | string>;
+
 /** Makes the frame; `program` is the workers' script (src/app/your-code/sandbox-source.ts), handed in as text. */
-export function sandboxFrame(program: string, doc: Document = document): SandboxFrame {
+export function sandboxFrame(program: string, doc: Document = document, files: FrameFiles | null = null): SandboxFrame {
   const frame = doc.createElement('iframe');
   frame.setAttribute('sandbox', 'allow-scripts');
   frame.setAttribute('aria-hidden', 'true');
@@ -69,6 +72,7 @@ export function sandboxFrame(program: string, doc: Document = document): Sandbox
       if (ready) return;
       ready = true;
       frame.contentWindow!.postMessage(JSON.stringify({ t: 'program', w: 0, src: program }), '*');
+      if (files) frame.contentWindow!.postMessage({ t: 'files', files }, '*');
       for (const text of queue.splice(0)) frame.contentWindow!.postMessage(text, '*');
       return;
     }

@@ -36,9 +36,10 @@ const stopped: Outcome = { kind: 'error', message: 'stopped', line: null };
 export function workerSandbox(
   code: string,
   name: string,
-  o: { caseMs?: number; signal?: AbortSignal; frame?: () => SandboxFrame } = {},
+  o: { caseMs?: number; loadMs?: number; signal?: AbortSignal; frame?: () => SandboxFrame } = {},
 ): Sandbox {
   const caseMs = o.caseMs ?? CASE_LIMIT_MS;
+  const loadMs = Math.max(caseMs, o.loadMs ?? LOAD_LIMIT_MS);
   const frame = (o.frame ?? (() => sandboxFrame(WORKER_SCRIPT)))();
   const printed = consoleLines();
   let live: Live | null = null;
@@ -104,7 +105,6 @@ export function workerSandbox(
 
   /** One call on worker `l`: its load first (the load's own, longer limit), then the case's limit. */
   async function callOn(l: Live, style: CallStyle, args: Json[], limit: number): Promise<Outcome> {
-    const loadMs = Math.max(caseMs, LOAD_LIMIT_MS);
     const loaded = await timed(l.ready, loadMs, (): Load | null => null);
     if (disposed) return stopped;
     if (loaded === null) {

@@ -6,6 +6,7 @@ import type { CodeEditor } from '../../ui/code-editor.ts';
 import type { CodeHooks, PanelKit } from './types.ts';
 import { codeKey, saveChosen } from './store.ts';
 import { codeKeeper, onCodeRestored, type CodeKeeper } from './keep.ts';
+import { keptName, starterOf, type Language } from './language.ts';
 
 export interface EditorSync {
   /** What the editor shows for the current function: the kept code, or the starter. */
@@ -21,11 +22,13 @@ export interface EditorSync {
 export function editorSync(
   kit: PanelKit,
   route: string,
-  o: { hook(): CodeHooks; editor(): CodeEditor | null; choose(name: string): void; say(text: string): void },
+  o: { hook(): CodeHooks; editor(): CodeEditor | null; choose(name: string): void; say(text: string): void; lang?(): Language },
 ): EditorSync {
-  const keeperOf = (hk: CodeHooks) => codeKeeper(route, hk.spec.name, hk.spec.starter);
+  const lang = () => o.lang?.() ?? 'js';
+  const starter = () => starterOf(o.hook().spec, lang());
+  const keeperOf = (hk: CodeHooks) => codeKeeper(route, keptName(hk.spec.name, lang()), starterOf(hk.spec, lang()));
   let keeper: CodeKeeper = keeperOf(o.hook());
-  const shown = () => keeper.kept ?? o.hook().spec.starter;
+  const shown = () => keeper.kept ?? starter();
 
   const keep = (text: string) => {
     const refused = keeper.save(text);
@@ -45,10 +48,10 @@ export function editorSync(
   const heard = (e: StorageEvent) => {
     const hook = o.hook();
     const ed = o.editor();
-    if (e.key !== codeKey(route, hook.spec.name) || !ed || e.newValue === keeper.kept) return;
+    if (e.key !== codeKey(route, keptName(hook.spec.name, lang())) || !ed || e.newValue === keeper.kept) return;
     const name = hook.spec.name;
     if (ed.getValue() === shown()) {
-      ed.setValue(e.newValue ?? hook.spec.starter);
+      ed.setValue(e.newValue ?? starter());
       keeper.heard(e.newValue);
       kit.notice('your-code-tab', `Your code of ${name} was changed in another tab: the editor shows that version now.`, 'info');
     } else

@@ -31,6 +31,11 @@ describe('the state file carries the code', () => {
     const r = parseStateFile(JSON.stringify(f), 'line');
     expect(r).toEqual({ ok: true, query: new URLSearchParams('x1=3'), code });
   });
+  it('round-trips the Python code kept beside the JavaScript (line.py)', () => {
+    const code = { line: 'function line() {}\n', 'line.py': 'def line(x1, y1, x2, y2, setPixel):\n    pass\n' };
+    const r = parseStateFile(JSON.stringify(stateFile('line', new URLSearchParams(''), code)), 'line');
+    expect(r).toEqual({ ok: true, query: new URLSearchParams(''), code });
+  });
   it('leaves "code" out when there is none, and reads old files without it', () => {
     expect(stateFile('line', new URLSearchParams('x1=3'), {})).not.toHaveProperty('code');
     const old = '{"app":"icg-lab","version":1,"route":"line","params":{"x1":"3"}}';

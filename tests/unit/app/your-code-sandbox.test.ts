@@ -120,10 +120,10 @@ describe('the sandbox frame (public/sandbox.html)', () => {
   const script = /<script>([\s\S]*?)<\/script>/.exec(html)![1];
   const csp = /http-equiv="Content-Security-Policy"\s+content="([^"]+)"/.exec(html)![1];
 
-  it('has its own CSP: no network, no source but its own script, which is the one it runs', () => {
+  it('has its own CSP: no network, no source but its own script, which is the one it runs; WebAssembly may compile (Pyodide)', () => {
     const hash = createHash('sha256').update(script).digest('base64');
     expect(csp).toBe(
-      `default-src 'none'; script-src 'sha256-${hash}' 'unsafe-eval'; worker-src blob:; base-uri 'none'; form-action 'none'`,
+      `default-src 'none'; script-src 'sha256-${hash}' 'unsafe-eval' 'wasm-unsafe-eval'; worker-src blob:; base-uri 'none'; form-action 'none'`,
     );
     expect(html.match(/<script/g)).toHaveLength(1);
   });
