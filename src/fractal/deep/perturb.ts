@@ -82,12 +82,13 @@ export function iterateDouble(
 ): number {
   const lo = T * (1 - BAND),
     hi = T * (1 + BAND);
-  const L = bla.table?.levels;
+  const L = bla.table?.levels,
+    L0 = L?.[0];
+  let d2 = dr * dr + di * di; // |δ|², kept from the rebase test
   for (;;) {
     let lev = 0;
-    if (L !== undefined && n < L[0].length / 5 && dr * dr + di * di < L[0][5 * n + 4]) {
+    if (L0 !== undefined && n < last && d2 < L0[5 * n + 4]) {
       // the longest valid step from n (bla.ts): 2^lev iterations, n a multiple of 2^lev, within m
-      const d2 = dr * dr + di * di;
       for (let i = n; lev + 1 < L.length && (i & 1) === 0 && k + (2 << lev) <= m; lev++, i >>= 1) {
         const up = L[lev + 1],
           j = 5 * (i >> 1);
@@ -123,9 +124,12 @@ export function iterateDouble(
     if (++k >= m) return m;
     const er = diff[2 * n] + dr,
       ei = diff[2 * n + 1] + di; // z − Z_0, from the exact Z_n − Z_0
-    if (n >= last || er * er + ei * ei < dr * dr + di * di) {
+    const e2 = er * er + ei * ei;
+    d2 = dr * dr + di * di;
+    if (n >= last || e2 < d2) {
       dr = er; // rebase: δ = z − Z_0, index 0
       di = ei;
+      d2 = e2;
       n = 0;
     }
   }
