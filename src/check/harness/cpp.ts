@@ -79,6 +79,7 @@ function generate(spec: CheckSpec, proto: FunctionProtocol): string {
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
@@ -250,6 +251,8 @@ ${reads}
 
 int run() {
   std::ios::sync_with_stdio(false);
+  // a printf of the student's then comes out at once, before its case's answer, and is told as such
+  std::setvbuf(stdout, nullptr, _IONBF, 0);
   std::cin.tie(nullptr);
   std::ostream out(std::cout.rdbuf());
   std::cout.rdbuf(std::cerr.rdbuf());  // the student's std::cout goes to stderr

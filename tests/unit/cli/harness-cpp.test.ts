@@ -70,6 +70,7 @@ describe.skipIf(!gpp)('the C++ harness, built with g++ and run through icg check
     }
     add('throws', 'line', THROWS);
     add('loops', 'line', LOOPS);
+    add('prints', 'line', CPP.line.right.replace('{\n', '{\n  std::printf("x1 = %d\\n", x1);\n'));
     add('types', 'escape', CPP.escape.right.replace('int escape(', 'long escape(').replace('int k =', 'long k ='));
     await buildAll(jobs);
   }, 240_000);
@@ -111,6 +112,12 @@ describe.skipIf(!gpp)('the C++ harness, built with g++ and run through icg check
     expect(r.code).toBe(3);
     const errors = JSON.parse(r.out).failures.map((f: { got: { error?: string } }) => f.got.error);
     expect(errors).toContain('std::invalid_argument: left-going lines are not done yet');
+  }, 30_000);
+
+  it('a printf on standard output is told at its first case, as what cannot be read (std::cout goes to stderr)', async () => {
+    const r = await runCli(['check', 'line', '--exec', program('prints', 'line'), '--cases', CASES, '--json']);
+    expect(r.code).toBe(3);
+    expect(JSON.parse(r.out).firstFailure.got.error).toMatch(/^the program printed what cannot be read: "x1" is not a number/);
   }, 30_000);
 
   it('a return type of its own (long for int) is read as well', async () => {
