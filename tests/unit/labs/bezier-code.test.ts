@@ -23,7 +23,8 @@ const printed = (step: number, point = (t: number) => bezierPoint(PTS, t)) =>
       .join(' '),
   ).join('\n');
 /** Formula (4) without the binomial coefficient of (5). */
-const noBinomial = (t: number) => [0, 1, 2].map((c) => PTS.reduce((s, p, i) => s + p[c] * t ** i * (1 - t) ** (PTS.length - 1 - i), 0));
+const noBinomial = (t: number) =>
+  [0, 1, 2].map((c) => PTS.reduce((s, p, i) => s + p[c] * t ** i * (1 - t) ** (PTS.length - 1 - i), 0)) as [number, number, number];
 const judgeCurve = (text: string, step: number) => judgeOutcome(bezierCurveCheck, [PTS, step] as never, parseCurvePoints(text) as Outcome);
 
 describe('#/bezier paste mode: the whole curve at the page’s step', () => {
