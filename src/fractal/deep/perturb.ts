@@ -82,8 +82,8 @@ export function iterateDouble(
 ): number {
   const lo = T * (1 - BAND),
     hi = T * (1 + BAND);
-  const L = bla.table?.levels,
-    L0 = L?.[0];
+  const L: Float64Array[] = bla.table?.levels ?? [],
+    L0: Float64Array | undefined = L[0];
   let d2 = dr * dr + di * di; // |δ|², kept from the rebase test
   for (;;) {
     let lev = 0;
@@ -96,7 +96,7 @@ export function iterateDouble(
       }
     }
     if (lev > 0) {
-      const t = L![lev],
+      const t = L[lev],
         e = 5 * (n >> lev);
       const nr = t[e] * dr - t[e + 1] * di + t[e + 2] * cr - t[e + 3] * ci; // δ' = Aδ + Bδc
       di = t[e] * di + t[e + 1] * dr + t[e + 2] * ci + t[e + 3] * cr;
