@@ -41,6 +41,7 @@ test('a link with mre, mim, mw at 1e-30 draws structure, the status gives the wi
   await expect(mandel(page)).toHaveAttribute('data-state', 'done', { timeout: 60_000 });
   await expect(status(page)).toContainText('width 1e-30');
   await expect(status(page)).toContainText(/\d+-bit/);
+  await expect(status(page)).toContainText(/\d+\.\d % of the iterations jumped by linear approximation/);
   expect(await distinctColours(page)).toBeGreaterThan(8); // not a flat image
   // the WebGL comparison says it does not go that deep instead of drawing float32's blocks
   await page.locator('#compare-section button', { hasText: 'Compare now' }).click();

@@ -39,7 +39,8 @@ export function referenceStatus(deep: DeepView, n?: number): string {
   return n === undefined ? head : `${head} ${n} of up to ${deep.m} steps (${Math.floor((100 * n) / deep.m)} %)`;
 }
 
-/** The start of the status of a finished deep view. */
-export function deepDoneStatus(d: DeepView, ref: DeepReference, ms: number): string {
-  return `width ${widthText(d)}, past float64: perturbation from one reference orbit (${ref.bits}-bit fixed point, ${ref.length - 1} steps, ${Math.round(ms)} ms), every pixel a float64 delta from it. `;
+/** The start of the status of a finished deep view; `skipped` the share of the iterations jumped by linear approximation. */
+export function deepDoneStatus(d: DeepView, ref: DeepReference, ms: number, skipped = 0): string {
+  const jumped = d.bla === false ? '' : ` (${(100 * skipped).toFixed(1)} % of the iterations jumped by linear approximation)`;
+  return `width ${widthText(d)}, past float64: perturbation from one reference orbit (${ref.bits}-bit fixed point, ${ref.length - 1} steps, ${Math.round(ms)} ms), every pixel a float64 delta from it${jumped}. `;
 }

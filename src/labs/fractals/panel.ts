@@ -201,12 +201,14 @@ export class FractalPanel {
   private renderTiles(v: FractalView, deep: { view: DeepView; ref: DeepReference; ms: number } | null): void {
     const tileFb = { w: 0, h: 0, color: new Uint32Array(0) };
     const smooth = this.smooth && !deep; // perturbation gives counts only
+    let skipped = 0; // iterations the deep tiles jumped (BLA)
     this.scheduler.render(this.view, {
       smooth,
       coarseStep: 8,
       deep: deep ? { view: deep.view, ref: deep.ref } : undefined,
       onTile: (res) => {
         const { tile } = res;
+        skipped += res.skipped ?? 0;
         const n = tile.w * tile.h;
         if (tileFb.color.length < n) tileFb.color = new Uint32Array(n);
         const col = tileFb.color.subarray(0, n);
@@ -224,7 +226,9 @@ export class FractalPanel {
         this.presenter.presentNow(); // the finished image is on the canvas before the state says 'done'
         const it = s.iterations >= 1e6 ? `${(s.iterations / 1e6).toFixed(1)} M` : `${Math.round(s.iterations / 1e3)} k`;
         this.status.textContent = `${v.width}×${v.height} in ${Math.round(s.ms)} ms on ${this.scheduler.size} worker${this.scheduler.size > 1 ? 's' : ''} (${s.tiles} tiles, ${it} iterations of the procedure)`;
-        if (deep) this.status.textContent = deepDoneStatus(deep.view, deep.ref, deep.ms) + this.status.textContent;
+        if (deep)
+          this.status.textContent =
+            deepDoneStatus(deep.view, deep.ref, deep.ms, skipped / Math.max(1, s.iterations)) + this.status.textContent;
         else if (float64Exhausted(v)) {
           this.status.textContent +=
             '. Beyond float64: neighbouring pixels here share a point, so the blocks are a precision limit, not the set.';
