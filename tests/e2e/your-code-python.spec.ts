@@ -97,3 +97,26 @@ test('a Python error names its line; an endless loop runs out of time; print goe
   await putCode(page, 'def line(x1, y1, x2, y2, setPixel):\n    while True:\n        setPixel(x1, y1)\n');
   expect(await check(page, 120_000)).toMatch(/Too many pixels|setPixel/);
 });
+
+test('Earlier work restores Python code into Python, the JavaScript left as it was', async ({ page }) => {
+  await page.goto('#/line');
+  await openYourCode(page);
+  const js = await editorText(page);
+  await page.locator('select[data-action="yc-language"]').selectOption('python');
+  await putCode(page, '# mine before the reset\n');
+  await page.locator('button[data-action="yc-reset"]').click();
+  await expect.poll(() => editorText(page)).toContain('def line(');
+  await page.locator('select[data-action="yc-language"]').selectOption('js');
+  await expect.poll(() => editorText(page)).toBe(js);
+  const d = page.locator('details.earlier-work');
+  if ((await d.getAttribute('open')) === null) await d.locator('summary').click();
+  await d
+    .locator('li')
+    .filter({ hasText: '# mine before the reset' })
+    .getByRole('button', { name: /Restore/ })
+    .click();
+  await expect(page.locator('select[data-action="yc-language"]')).toHaveValue('python');
+  await expect.poll(() => editorText(page)).toBe('# mine before the reset\n');
+  await page.locator('select[data-action="yc-language"]').selectOption('js');
+  await expect.poll(() => editorText(page)).toBe(js);
+});

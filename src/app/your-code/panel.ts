@@ -41,7 +41,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   let editor: CodeEditor | null = null; // made when the panel is first opened
   let runner: RunnerPart | null = null;
   const slot = h('div', { class: 'yc-editor-slot' });
-  const sync = editorSync(kit, route, { hook: () => hook, editor: () => editor, choose, say, lang: () => lang });
+  const sync = editorSync(kit, route, { hook: () => hook, editor: () => editor, choose, say, lang: () => lang, language: chooseLanguage });
 
   const progress = h('p', { class: 'yc-progress', 'data-testid': 'yc-progress' });
   const out = h('div', { class: 'yc-out', 'data-testid': 'yc-out' });
@@ -196,7 +196,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
   const chooser = chooserSelect ? h('label', { class: 'yc-chooser' }, 'function ', chooserSelect) : null;
   const langSelect = languageSelect(lang, (l) => chooseLanguage(l));
   function chooseLanguage(l: Language) {
-    lang = l;
+    lang = langSelect.value = l;
     saveLanguage(route, l);
     choose(hook.spec.name);
     if (l === 'python')

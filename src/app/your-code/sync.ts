@@ -22,7 +22,14 @@ export interface EditorSync {
 export function editorSync(
   kit: PanelKit,
   route: string,
-  o: { hook(): CodeHooks; editor(): CodeEditor | null; choose(name: string): void; say(text: string): void; lang?(): Language },
+  o: {
+    hook(): CodeHooks;
+    editor(): CodeEditor | null;
+    choose(name: string): void;
+    say(text: string): void;
+    lang?(): Language;
+    language?(l: Language): void;
+  },
 ): EditorSync {
   const lang = () => o.lang?.() ?? 'js';
   const starter = () => starterOf(o.hook().spec, lang());
@@ -65,8 +72,12 @@ export function editorSync(
   kit.signal.addEventListener('abort', () => removeEventListener('storage', heard), { once: true });
 
   // a version restored from Earlier work (the tools bar)
-  const off = onCodeRestored((r, name, code) => {
+  const off = onCodeRestored((r, kept, code) => {
     if (r !== route) return;
+    // Python's code is kept as NAME.py: restored into Python, the JavaScript's left as it was
+    const name = kept.replace(/\.py$/, '');
+    const l: Language = name === kept ? 'js' : 'python';
+    if (l !== lang()) o.language?.(l);
     if (name !== o.hook().spec.name) o.choose(name);
     o.editor()?.setValue(code);
     keeper.heard(code);
