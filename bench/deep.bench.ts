@@ -1,10 +1,13 @@
-// Lab 8 past float64 (issue 14): a 1920×1080 frame at width 1e-60, m = 2000, by perturbation on
-// every core (worker_threads; the reference orbit in BigInt included in the frame's time), against
-// a plain double-precision loop doing the same number of iterations on one core: the same Σ (k + 1)
-// z = z² + c steps with the escape test, for a c inside the set capped at each pixel's k + 1.
-// Target: the deep frame costs no more than about twice the plain loop. Then the same frame as the
-// whole command a user types, `icg fractal mandelbrot --center … --width 1e-60 …` (compiled CLI: start-up,
-// the reference, every core through src/cli/fractal-workers.ts, the summary), against the same loop.
+// Lab 8 past float64: deep frames by perturbation on every core (worker_threads; the reference orbit
+// in BigInt included in the frame's time), with bivariate linear approximation (BLA) and without it,
+// against a plain double-precision loop doing the same number of iterations on one core: the same
+// Σ (k + 1) z = z² + c steps with the escape test, for a c inside the set capped at each pixel's k + 1.
+// Two views: 1920×1080 at width 1e-60 around M(4,1), m = 2000, and 640×360 at width 1e-100 on the
+// spiral around the Misiurewicz point M(24,1) near −0.7757 + 0.1365i, m = 12 000. For each: the
+// share of iterations BLA jumped, the whole command a user types (`icg fractal mandelbrot --center …
+// --width …`, compiled CLI: start-up, the reference, every core, the summary) with and without
+// --no-bla, and a 40×30 version of the view against the BigInt procedure (its exact share).
+// Target: the whole command at 1e-100 within a quarter of the plain loop.
 import { Worker } from 'node:worker_threads';
 import { availableParallelism } from 'node:os';
 import { spawnSync } from 'node:child_process';
@@ -12,10 +15,11 @@ import { fileURLToPath } from 'node:url';
 import { formatRate } from './harness.ts';
 import { deepReference, renderDeep, deepBits, type DeepView, type DeepReference } from '../src/fractal/deep/index.ts';
 import { escapeThreshold, placeTile, procedureIterations, type Tile } from '../src/fractal/index.ts';
+import { exactPixel } from '../tests/unit/fractal/deep-procedure.ts';
 
 // M(4,1), the Misiurewicz point near −0.1011 + 0.9563i (z_5 = z_4), to 130 digits
 // (tests/unit/fractal/deep.test.ts): structure at every scale, counts around 500 at 1e-60.
-const VIEW: DeepView = {
+const M41: DeepView = {
   kind: 'mandelbrot',
   centerRe:
     '-0.1010963638456221610257854457386225654638054428262534838769311776607808407404705842748212198105167790334045319085567411939715461443',
@@ -27,7 +31,24 @@ const VIEW: DeepView = {
   eps: 2,
   m: 2000,
 };
+// M(24,1) (z_25 = z_24), the centre of the spiral near −0.77568377 + 0.13646737i, refined by Newton's
+// method at 1200 bits (misiurewicz() in tests/unit/fractal/deep-procedure.ts) to 130 digits: counts
+// from about 5 900 to 7 700 at 1e-100, the reference escaping after 7 745 steps.
+const SPIRAL: DeepView = {
+  kind: 'mandelbrot',
+  centerRe:
+    '-0.7756837680090537974694835039347410457282465046158003947949520014006660172228195898948831593687822550282522966890509725089429917908',
+  centerIm:
+    '0.1364673682946901247332744096178487651977721115924676964078001954008356659748155008754486112441786566257068230597598360099024693926',
+  width: '1e-100',
+  pixelsX: 640,
+  pixelsY: 360,
+  eps: 2,
+  m: 12000,
+};
 const RUNS = Number(process.env.DEEP_RUNS ?? 3);
+const threads = Math.max(2, availableParallelism());
+const root = fileURLToPath(new URL('..', import.meta.url));
 
 /** CPU time (user + system, every thread of the process) since c, in ms. */
 const cpuMs = (c: NodeJS.CpuUsage) => {
@@ -37,21 +58,13 @@ const cpuMs = (c: NodeJS.CpuUsage) => {
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 const line = (name: string, ms: number, runs: number, iterations: number) =>
   console.log(
-    `${name.padEnd(56)} median ${ms.toFixed(1).padStart(9)} ms  (${runs} runs)  ${formatRate((iterations / ms) * 1000)}iterations/s`,
+    `${name.padEnd(60)} median ${ms.toFixed(1).padStart(9)} ms  (${runs} runs)  ${formatRate((iterations / ms) * 1000)}iterations/s`,
   );
-
-// --- the counts once, and the plain loop doing as many iterations ---------------------------
-const t0 = performance.now();
-const reference = renderDeep(VIEW);
-const oneCoreMs = performance.now() - t0;
-const iterations = procedureIterations(reference);
-console.log(
-  `deep frame ${VIEW.pixelsX}×${VIEW.pixelsY}, width ${VIEW.width}, m = ${VIEW.m}, eps = ${VIEW.eps}: ${formatRate(iterations)}iterations (Σ (k + 1)), reference at ${deepBits(VIEW)} bits`,
-);
+const ratio = (name: string, r: number) => console.log(`${name.padEnd(60)} ratio  ${r.toFixed(3).padStart(9)}`);
 
 /** The plain loop: for each pixel k + 1 steps of z = z² + c with the escape test (c inside the set: it never fires). */
-function plainLoop(counts: Uint32Array): number {
-  const T = escapeThreshold(VIEW.eps);
+function plainLoop(counts: Uint32Array, eps: number): number {
+  const T = escapeThreshold(eps);
   const cr = -0.1,
     ci = 0.1;
   let sink = 0;
@@ -73,20 +86,7 @@ function plainLoop(counts: Uint32Array): number {
   }
   return sink;
 }
-plainLoop(reference); // warm-up
-const plainTimes: number[] = [],
-  plainCpu: number[] = [];
-for (let i = 0; i < RUNS; i++) {
-  const t = performance.now(),
-    c = process.cpuUsage();
-  if (plainLoop(reference) !== iterations) throw new Error('the plain loop did not do the same iterations');
-  plainTimes.push(performance.now() - t);
-  plainCpu.push(cpuMs(c));
-}
-const plainMs = median(plainTimes);
-line('plain double loop, same iterations, 1 thread', plainMs, RUNS, iterations);
 
-// --- perturbation on every core ---------------------------------------------------------------
 const TSX_API = import.meta.resolve('tsx/esm/api');
 function startWorker(): Worker {
   const url = new URL('./deep-worker.ts', import.meta.url).href;
@@ -94,26 +94,37 @@ function startWorker(): Worker {
   return new Worker(new URL('data:text/javascript,' + encodeURIComponent(boot)));
 }
 
+interface Frame {
+  ms: number;
+  cpu: number;
+  counts: Uint32Array;
+  refMs: number;
+  skipped: number;
+}
+
 /** One whole frame: the reference orbit, then bands of rows handed out to the workers as they finish. */
-function frame(workers: Worker[]): Promise<{ ms: number; counts: Uint32Array; refMs: number }> {
+function frame(workers: Worker[], view: DeepView): Promise<Frame> {
   return new Promise((resolve) => {
-    const t = performance.now();
-    const ref: DeepReference = deepReference(VIEW);
+    const t = performance.now(),
+      c = process.cpuUsage();
+    const ref: DeepReference = deepReference(view);
     const refMs = performance.now() - t;
-    const { pixelsX: W, pixelsY: H } = VIEW;
+    const { pixelsX: W, pixelsY: H } = view;
     const tiles: Tile[] = [];
     for (let y = 0; y < H; y += 24) tiles.push({ x: 0, y, w: W, h: Math.min(24, H - y) });
     const counts = new Uint32Array(W * H);
     let next = 0,
-      left = tiles.length;
+      left = tiles.length,
+      skipped = 0;
     const send = (w: Worker) => {
-      if (next < tiles.length) w.postMessage({ id: next, view: VIEW, ref: null, tile: tiles[next++] });
+      if (next < tiles.length) w.postMessage({ id: next, view, ref: null, tile: tiles[next++] });
     };
     for (const w of workers) {
       w.removeAllListeners('message');
-      w.on('message', (res: { tile: Tile; counts: Uint32Array }) => {
+      w.on('message', (res: { tile: Tile; counts: Uint32Array; skipped: number }) => {
         placeTile(counts, W, H, res.tile, res.counts);
-        if (--left === 0) resolve({ ms: performance.now() - t, counts, refMs });
+        skipped += res.skipped;
+        if (--left === 0) resolve({ ms: performance.now() - t, cpu: cpuMs(c), counts, refMs, skipped });
         else send(w);
       });
       w.postMessage({ ref });
@@ -123,63 +134,110 @@ function frame(workers: Worker[]): Promise<{ ms: number; counts: Uint32Array; re
   });
 }
 
-const threads = Math.max(2, availableParallelism());
-const workers = Array.from({ length: threads }, startWorker);
-await frame(workers); // warm-up: worker start and JIT
-const times: number[] = [],
-  refTimes: number[] = [],
-  deepCpu: number[] = [];
-for (let i = 0; i < RUNS; i++) {
-  const c = process.cpuUsage();
-  const f = await frame(workers);
-  deepCpu.push(cpuMs(c));
-  for (let p = 0; p < f.counts.length; p++) if (f.counts[p] !== reference[p]) throw new Error(`the threaded frame differs at ${p}`);
-  times.push(f.ms);
-  refTimes.push(f.refMs);
+/** Median wall and CPU time of RUNS frames (after a warm-up one), each checked against `want`. */
+async function frames(
+  workers: Worker[],
+  view: DeepView,
+  want: Uint32Array,
+): Promise<{ ms: number; cpu: number; refMs: number; skipped: number }> {
+  await frame(workers, view);
+  const fs: Frame[] = [];
+  for (let i = 0; i < RUNS; i++) {
+    const f = await frame(workers, view);
+    for (let p = 0; p < f.counts.length; p++) if (f.counts[p] !== want[p]) throw new Error(`the threaded frame differs at ${p}`);
+    fs.push(f);
+  }
+  return {
+    ms: median(fs.map((f) => f.ms)),
+    cpu: median(fs.map((f) => f.cpu)),
+    refMs: median(fs.map((f) => f.refMs)),
+    skipped: fs[0].skipped,
+  };
 }
-for (const w of workers) void w.terminate();
-const deepMs = median(times);
-line('perturbation, 1 thread (first frame, reference included)', oneCoreMs, 1, iterations);
-line(`perturbation, ${threads} worker_threads (reference included)`, deepMs, RUNS, iterations);
-console.log(`${'  of which the reference orbit (BigInt, main thread)'.padEnd(56)} median ${median(refTimes).toFixed(1).padStart(9)} ms`);
-console.log(`${'deep frame / plain loop, wall time (target ≤ ~2)'.padEnd(56)} ratio  ${(deepMs / plainMs).toFixed(2).padStart(9)}`);
-// On a shared machine wall times wait for a core; CPU time does not: the frame's CPU time over
-// `threads` cores against the plain loop's on one is the ratio an idle machine would show.
-const plainCpuMs = median(plainCpu),
-  deepCpuMs = median(deepCpu);
-console.log(
-  `${'CPU time: plain loop / deep frame (all threads)'.padEnd(56)}        ${plainCpuMs.toFixed(1)} ms / ${deepCpuMs.toFixed(1)} ms`,
-);
-console.log(
-  `${`deep frame CPU / ${threads} cores ÷ plain loop CPU (target ≤ ~2)`.padEnd(56)} ratio  ${(deepCpuMs / threads / plainCpuMs).toFixed(2).padStart(9)}`,
-);
 
-// --- the whole command ------------------------------------------------------------------------
-const root = fileURLToPath(new URL('..', import.meta.url));
+/** The whole command, compiled CLI, RUNS times: median wall time, and CPU time of the child (user + system). */
+function command(view: DeepView, extra: string[]): { ms: number; out: string } {
+  const args = ['bin/icg.js', 'fractal', 'mandelbrot', '--center', `${view.centerRe},${view.centerIm}`, '--width', view.width];
+  args.push('--size', `${view.pixelsX}x${view.pixelsY}`, '--max', String(view.m), '--eps', String(view.eps), ...extra);
+  const ts: number[] = [];
+  let out = '';
+  for (let i = 0; i < RUNS; i++) {
+    const t = performance.now();
+    const r = spawnSync(process.execPath, args, { cwd: root, encoding: 'utf8', maxBuffer: 1 << 26 });
+    ts.push(performance.now() - t);
+    if (r.status !== 0 || !/perturbation from a reference orbit/.test(r.stdout)) throw new Error(`icg fractal failed: ${r.stderr}`);
+    out = r.stdout;
+  }
+  return { ms: median(ts), out };
+}
+
+/** A 40×30 version of the view: the share of counts equal to the BigInt procedure's, and the largest difference. */
+function exactShare(view: DeepView): [number, number] {
+  const v = { ...view, pixelsX: 40, pixelsY: 30 };
+  const got = renderDeep(v);
+  const bits = deepBits(v) + 64;
+  let same = 0,
+    worst = 0;
+  for (let i = 0; i < got.length; i++) {
+    const want = exactPixel(v, i % 40, 29 - Math.floor(i / 40), bits);
+    if (want === got[i]) same++;
+    worst = Math.max(worst, Math.abs(want - got[i]));
+  }
+  return [same / got.length, worst];
+}
+
 const built = spawnSync(process.execPath, ['scripts/build-cli.js'], { cwd: root, encoding: 'utf8' });
 if (built.status !== 0) throw new Error(`build-cli failed: ${built.stderr}`);
-const args = [
-  'bin/icg.js',
-  'fractal',
-  'mandelbrot',
-  '--center',
-  `${VIEW.centerRe},${VIEW.centerIm}`,
-  '--width',
-  VIEW.width,
-  '--size',
-  `${VIEW.pixelsX}x${VIEW.pixelsY}`,
-  '--max',
-  String(VIEW.m),
-  '--eps',
-  String(VIEW.eps),
-];
-const cmdTimes: number[] = [];
-for (let i = 0; i < RUNS; i++) {
-  const t = performance.now();
-  const r = spawnSync(process.execPath, args, { cwd: root, encoding: 'utf8' });
-  cmdTimes.push(performance.now() - t);
-  if (r.status !== 0 || !/perturbation from a reference orbit/.test(r.stdout)) throw new Error(`icg fractal failed: ${r.stderr}`);
+const workers = Array.from({ length: threads }, startWorker);
+for (const view of [M41, SPIRAL]) {
+  const counts = renderDeep(view);
+  const iterations = procedureIterations(counts);
+  console.log(
+    `\ndeep frame ${view.pixelsX}×${view.pixelsY}, width ${view.width}, m = ${view.m}, eps = ${view.eps}: ${formatRate(iterations)}iterations (Σ (k + 1)), reference at ${deepBits(view)} bits`,
+  );
+  plainLoop(counts, view.eps); // warm-up
+  const plain: number[] = [],
+    plainCpu: number[] = [];
+  for (let i = 0; i < RUNS; i++) {
+    const t = performance.now(),
+      c = process.cpuUsage();
+    if (plainLoop(counts, view.eps) !== iterations) throw new Error('the plain loop did not do the same iterations');
+    plain.push(performance.now() - t);
+    plainCpu.push(cpuMs(c));
+  }
+  const plainMs = median(plain),
+    plainCpuMs = median(plainCpu);
+  line('plain double loop, same iterations, 1 thread', plainMs, RUNS, iterations);
+  const on = await frames(workers, view, counts);
+  // step by step the counts can differ where a pixel is chaotic (its orbit passes so near 0 that
+  // doubles lose it, with or without jumps): counted here, and both against BigInt below
+  const offCounts = renderDeep({ ...view, bla: false });
+  let differ = 0;
+  for (let p = 0; p < counts.length; p++) if (offCounts[p] !== counts[p]) differ++;
+  const off = await frames(workers, { ...view, bla: false }, offCounts);
+  line(`perturbation + BLA, ${threads} worker_threads (reference included)`, on.ms, RUNS, iterations);
+  line(`perturbation without BLA, ${threads} worker_threads`, off.ms, RUNS, iterations);
+  console.log(`${'  of which the reference orbit (BigInt, main thread)'.padEnd(60)} median ${on.refMs.toFixed(1).padStart(9)} ms`);
+  console.log(`${'  share of the iterations jumped by BLA'.padEnd(60)}        ${((on.skipped / iterations) * 100).toFixed(1)} %`);
+  console.log(`${'  pixels whose count differs with BLA and without'.padEnd(60)}        ${differ} of ${counts.length}`);
+  // On a shared machine wall times wait for a core; CPU time does not: the frame's CPU time over
+  // `threads` cores against the plain loop's on one is the ratio an idle machine would show.
+  console.log(
+    `${'CPU time: plain loop / frame with BLA / without (all threads)'.padEnd(60)}        ${plainCpuMs.toFixed(0)} / ${on.cpu.toFixed(0)} / ${off.cpu.toFixed(0)} ms`,
+  );
+  ratio(`frame with BLA, CPU / ${threads} cores ÷ plain loop CPU`, on.cpu / threads / plainCpuMs);
+  ratio(`frame without BLA, CPU / ${threads} cores ÷ plain loop CPU`, off.cpu / threads / plainCpuMs);
+  ratio('frame with BLA / without, CPU', on.cpu / off.cpu);
+  const cmd = command(view, []),
+    cmdOff = command(view, ['--no-bla']);
+  line(`icg fractal … --width ${view.width} (whole command)`, cmd.ms, RUNS, iterations);
+  line(`icg fractal … --width ${view.width} --no-bla (whole command)`, cmdOff.ms, RUNS, iterations);
+  ratio('whole command / plain loop, wall time (target at 1e-100 ≤ 0.25)', cmd.ms / plainMs);
+  ratio('whole command --no-bla / plain loop, wall time', cmdOff.ms / plainMs);
+  for (const bla of [true, false]) {
+    const [share, worst] = exactShare({ ...view, bla });
+    const name = `40×30 version against the BigInt procedure, ${bla ? 'BLA' : 'no BLA'}`;
+    console.log(`${name.padEnd(60)}        ${(share * 100).toFixed(2)} % exact, worst ${worst}`);
+  }
 }
-const cmdMs = median(cmdTimes);
-line('icg fractal mandelbrot --center … --width 1e-60 (whole command)', cmdMs, RUNS, iterations);
-console.log(`${'whole command / plain loop, wall time (target ≤ ~2)'.padEnd(56)} ratio  ${(cmdMs / plainMs).toFixed(2).padStart(9)}`);
+for (const w of workers) void w.terminate();
