@@ -47,6 +47,8 @@ export function workerSandbox(
   let disposed = false;
   let nextId = 1;
   let queue: Promise<unknown> = Promise.resolve(); // one call at a time
+  let onDispose = () => {};
+  const whenDisposed = new Promise<null>((res) => (onDispose = () => res(null))); // Stop ends a wait for a load too
 
   const start = (): Live => {
     let settle: (l: Load) => void = () => {};
@@ -92,6 +94,7 @@ export function workerSandbox(
     const l = live;
     live = null;
     if (l?.waiting) l.waiting.done(stopped);
+    onDispose();
     frame.dispose();
   };
   o.signal?.addEventListener('abort', dispose, { once: true });
@@ -105,7 +108,7 @@ export function workerSandbox(
 
   /** One call on worker `l`: its load first (the load's own, longer limit), then the case's limit. */
   async function callOn(l: Live, style: CallStyle, args: Json[], limit: number): Promise<Outcome> {
-    const loaded = await timed(l.ready, loadMs, (): Load | null => null);
+    const loaded = await timed(Promise.race([l.ready, whenDisposed]), loadMs, (): Load | null => null);
     if (disposed) return stopped;
     if (loaded === null) {
       end(l);

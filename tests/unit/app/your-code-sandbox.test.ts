@@ -249,6 +249,17 @@ describe('workerSandbox', () => {
     expect(s.printed()).toEqual(['before']);
   });
 
+  it('Stop (dispose) while a worker is still loading answers the waiting case at once, not at the load limit', async () => {
+    const frame = fakeFrame(() => {}); // never loads
+    const s = workerSandbox('', 'f', { caseMs: 30, loadMs: 60_000, frame: () => frame });
+    let answer: unknown = null;
+    void s.call('value', []).then((o) => (answer = o));
+    await new Promise((r) => setTimeout(r, 5));
+    s.dispose();
+    await new Promise((r) => setTimeout(r, 5)); // a few ms, where the load limit is a minute
+    expect(answer).toEqual({ kind: 'error', message: 'stopped', line: null });
+  });
+
   it('an answer to another question fails the case', async () => {
     const frame = fakeFrame((req, reply) => (req.op === 'load' ? reply('{"ok":true}') : reply('{"kind":"value","value":1}')));
     const lying = {
