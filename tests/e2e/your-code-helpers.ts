@@ -49,3 +49,28 @@ export async function run(page: Page): Promise<string> {
   await expect(line).toBeVisible();
   return (await line.textContent()) ?? '';
 }
+
+/** The body of a right Bresenham for every octant, ties to the pixel left of the line as ours (in the tests, not in the app). */
+export const RIGHT_LINE_BODY = `  const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
+  const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
+  let x = x1, y = y1;
+  if (dx >= dy) {
+    const tie = sx > 0 ? -1 : 0;
+    let e = 2 * dy - dx;
+    for (let i = 0; i <= dx; i++) {
+      setPixel(x, y);
+      if (e > tie) { y += sy; e -= 2 * dx; }
+      e += 2 * dy; x += sx;
+    }
+  } else {
+    const tie = sx < 0 ? -1 : 0;
+    let e = 2 * dx - dy;
+    for (let i = 0; i <= dy; i++) {
+      setPixel(x, y);
+      if (e > tie) { x += sx; e -= 2 * dy; }
+      e += 2 * dx; y += sy;
+    }
+  }
+`;
+/** That Bresenham as the whole function line(). */
+export const RIGHT_LINE = `function line(x1, y1, x2, y2, setPixel) {\n${RIGHT_LINE_BODY}}\n`;

@@ -4,35 +4,10 @@
 // full storage: the replaced code is in "Earlier work" or still kept).
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures.ts';
-import { check, editorText, openYourCode, putCode, run } from './your-code-helpers.ts';
+import { check, editorText, openYourCode, putCode, run, RIGHT_LINE } from './your-code-helpers.ts';
 import { writeFileSync } from 'node:fs';
 
 test.use({ viewport: { width: 1280, height: 1400 } });
-
-/** A right Bresenham for every octant, ties to the pixel left of the line as ours. */
-const RIGHT_LINE = `function line(x1, y1, x2, y2, setPixel) {
-  const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
-  const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
-  let x = x1, y = y1;
-  if (dx >= dy) {
-    const tie = sx > 0 ? -1 : 0;
-    let e = 2 * dy - dx;
-    for (let i = 0; i <= dx; i++) {
-      setPixel(x, y);
-      if (e > tie) { y += sy; e -= 2 * dx; }
-      e += 2 * dy; x += sx;
-    }
-  } else {
-    const tie = sx < 0 ? -1 : 0;
-    let e = 2 * dx - dy;
-    for (let i = 0; i <= dy; i++) {
-      setPixel(x, y);
-      if (e > tie) { x += sx; e -= 2 * dy; }
-      e += 2 * dx; y += sy;
-    }
-  }
-}
-`;
 
 const earlierItems = async (page: Page) => {
   const d = page.locator('details.earlier-work');

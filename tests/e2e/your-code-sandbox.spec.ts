@@ -5,33 +5,9 @@
 // Function at the top level, console.log.
 import { test as base, expect, type Page } from '@playwright/test';
 import { test } from './fixtures.ts';
-import { check, checkCode, openYourCode, putCode, run } from './your-code-helpers.ts';
+import { check, checkCode, openYourCode, putCode, run, RIGHT_LINE, RIGHT_LINE_BODY } from './your-code-helpers.ts';
 
 test.use({ viewport: { width: 1280, height: 1400 } });
-
-/** A right Bresenham for every octant (as in your-code.spec.ts); its body is spliced into the attack codes below. */
-const RIGHT_BODY = `  const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
-  const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
-  let x = x1, y = y1;
-  if (dx >= dy) {
-    const tie = sx > 0 ? -1 : 0;
-    let e = 2 * dy - dx;
-    for (let i = 0; i <= dx; i++) {
-      setPixel(x, y);
-      if (e > tie) { y += sy; e -= 2 * dx; }
-      e += 2 * dy; x += sx;
-    }
-  } else {
-    const tie = sx < 0 ? -1 : 0;
-    let e = 2 * dx - dy;
-    for (let i = 0; i <= dy; i++) {
-      setPixel(x, y);
-      if (e > tie) { x += sx; e -= 2 * dy; }
-      e += 2 * dx; y += sy;
-    }
-  }
-`;
-const RIGHT_LINE = `function line(x1, y1, x2, y2, setPixel) {\n${RIGHT_BODY}}\n`;
 
 // ---------------------------------------------------------------------------------------------
 // The attacks. Each runs on #/line with a wrong line() (only the first pixel), under a guard that
@@ -242,7 +218,7 @@ attack(
 test('a timer left by one case does not make the next case run out of time', async ({ page }) => {
   await page.goto('#/line');
   const busy = `  setTimeout(function () { var t = Date.now(); while (Date.now() - t < 1500) {} }, 0);\n`;
-  const verdict = await checkCode(page, `function line(x1, y1, x2, y2, setPixel) {\n${busy}${RIGHT_BODY}}\n`);
+  const verdict = await checkCode(page, `function line(x1, y1, x2, y2, setPixel) {\n${busy}${RIGHT_LINE_BODY}}\n`);
   expect(verdict).toContain('300 of 300 cases passed');
 });
 
@@ -250,7 +226,7 @@ test('work left behind that no timer holds (a promise) does not make the next ca
   await page.goto('#/line');
   // one of the assignment's examples leaves its worker busy after answering
   const busy = `  if (x2 - x1 === 7 && y2 - y1 === 3) Promise.resolve().then(function () { var t = Date.now(); while (Date.now() - t < 1500) {} });\n`;
-  const verdict = await checkCode(page, `function line(x1, y1, x2, y2, setPixel) {\n${busy}${RIGHT_BODY}}\n`);
+  const verdict = await checkCode(page, `function line(x1, y1, x2, y2, setPixel) {\n${busy}${RIGHT_LINE_BODY}}\n`);
   expect(verdict).toContain('300 of 300 cases passed');
 });
 
@@ -277,7 +253,7 @@ test('console.log output shows in a Console block, the first lines only', async 
   await openYourCode(page);
   await putCode(
     page,
-    `console.log('loaded');\nfunction line(x1, y1, x2, y2, setPixel) {\n  console.log('from', [x1, y1], { to: [x2, y2] });\n${RIGHT_BODY}}\n`,
+    `console.log('loaded');\nfunction line(x1, y1, x2, y2, setPixel) {\n  console.log('from', [x1, y1], { to: [x2, y2] });\n${RIGHT_LINE_BODY}}\n`,
   );
   await run(page);
   const block = page.locator('[data-testid="yc-console"]');

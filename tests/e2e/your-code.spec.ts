@@ -1,36 +1,14 @@
 // "Your code" on the lab pages: the student's function in the editor, Run and Check in a Web
 // Worker sandbox, the shrunk failing case put on the page, the code kept per lab (not in the link).
 import { test, expect } from './fixtures.ts';
-import { checkCode, editorText, openYourCode, putCode, run } from './your-code-helpers.ts';
+import { checkCode, editorText, openYourCode, putCode, run, RIGHT_LINE as RIGHT_FUNCTION } from './your-code-helpers.ts';
 import { hashQuery } from './helpers.ts';
 import { readFileSync, writeFileSync } from 'node:fs';
 
 test.use({ viewport: { width: 1280, height: 1400 } });
 
-/** A right Bresenham for every octant, ties to the pixel left of the line as ours (in the test, not in the app). */
-const RIGHT_LINE = `export function line(x1, y1, x2, y2, setPixel) {
-  const dx = Math.abs(x2 - x1), dy = Math.abs(y2 - y1);
-  const sx = x2 >= x1 ? 1 : -1, sy = y2 >= y1 ? 1 : -1;
-  let x = x1, y = y1;
-  if (dx >= dy) {
-    const tie = sx > 0 ? -1 : 0;
-    let e = 2 * dy - dx;
-    for (let i = 0; i <= dx; i++) {
-      setPixel(x, y);
-      if (e > tie) { y += sy; e -= 2 * dx; }
-      e += 2 * dy; x += sx;
-    }
-  } else {
-    const tie = sx < 0 ? -1 : 0;
-    let e = 2 * dx - dy;
-    for (let i = 0; i <= dy; i++) {
-      setPixel(x, y);
-      if (e > tie) { x += sx; e -= 2 * dy; }
-      e += 2 * dx; y += sy;
-    }
-  }
-}
-`;
+/** The right line() as a student may write it, with the optional "export". */
+const RIGHT_LINE = `export ${RIGHT_FUNCTION}`;
 /** 2.6.1's own tie convention (step only when D > 0): accepted, with a note. */
 const TIES_261 = RIGHT_LINE.replace(/const tie = sx [<>] 0 \? -1 : 0;/g, 'const tie = 0;');
 /** The same, one pixel short: it stops before the last pixel. */
