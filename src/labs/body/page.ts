@@ -5,12 +5,8 @@
 import type { Body } from '../../geometry/body.ts';
 import { orientBody, type Orientation } from '../../geometry/orient.ts';
 import { BODY_NAMES } from '../../geometry/bodies.ts';
-import { UP_AXES } from '../../geometry/up-axis.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { drawOrthographic, orthoProjection, type DropAxis } from '../../view/ortho.ts';
-import type { Schema } from '../../formats/params.ts';
-import { parseNumberList, formatNumberList } from '../../formats/numlist.ts';
-import { MAX_OBJ_FACES } from '../../formats/obj-build.ts';
 import { definePage } from '../../app/page-kit.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { canvasKeys } from '../../ui/canvas-keys.ts';
@@ -23,32 +19,11 @@ import { showVerdict, testPointFields } from './test-point.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { bodyCode } from './code.ts';
 import { bodySteps } from './steps.ts';
-import { attachBodyOrbit, direction, eyeParam, keyTurn, type BodyView } from './view-control.ts';
+import { attachBodyOrbit, direction, keyTurn, type BodyView } from './view-control.ts';
+import { schema } from './params.ts';
 import './body.css';
 
 const SIZE = 420;
-
-export const schema = {
-  body: { type: 'enum', default: 'cube', options: [...BODY_NAMES, 'file'] },
-  /** The body's up axis (src/geometry/up-axis.ts): z as the assignment, y as OBJ files (opened files start with y). */
-  up: { type: 'enum', default: 'z', options: UP_AXES },
-  /** The test point V; "centre" = the body's centre. */
-  test: {
-    type: 'custom',
-    default: [] as number[],
-    parse: (t: string) => (t === 'centre' || t === '' ? [] : parseNumberList(t, 3)),
-    format: (v: number[]) => (v.length === 3 ? formatNumberList(v) : 'centre'),
-  },
-  /** How the body is drawn: from the eye (standing, z up; the default) or with z = 0, y = 0, x = 0 (the links from before the eye view). */
-  drop: { type: 'enum', default: 'eye', options: ['eye', 'z', 'y', 'x'] },
-  /** The eye's direction from the body's centre (only the direction counts: the drawing is a parallel projection scaled to fit). */
-  eye: eyeParam,
-  page: { type: 'number', default: 0, min: 0, int: true },
-  /** Orient the faces of a body not consistently wound (src/geometry/orient.ts); off: the planes follow the file. */
-  orient: { type: 'bool', default: false },
-  /** The step-through's step, 0 = the first plane or the ray (-1: not walking); past the walk's last step it clamps. */
-  step: { type: 'number', default: -1, min: -1, max: MAX_OBJ_FACES, int: true },
-} satisfies Schema;
 
 const ORIENT_TITLE =
   'a body whose faces are not consistently wound: turn faces to agree with their neighbours across shared edges, then outward by the signed volume; off, the planes are those of the file';
@@ -207,7 +182,7 @@ const page = definePage(schema, (kit) => {
       return false;
     },
   });
-  attachBodyOrbit(view.canvas, { p, changed: () => (kit.refresh(), kit.changed()), signal: kit.signal }); // the select follows an axis drawing turned into the eye view
+  attachBodyOrbit(view.canvas, { p, changed: (live) => (kit.refresh(), kit.changed({ live })), signal: kit.signal }); // the select follows an axis drawing turned into the eye view
 
   let factsOf: object | null = null;
   kit.draw(() => {

@@ -6,26 +6,8 @@
 import type { DropAxis, OrthoDirection } from '../../view/ortho.ts';
 import { orbitEye, orbitKey } from '../../view/orbit.ts';
 import { attachOrbitControl } from '../../ui/orbit-control.ts';
-import { numberListParam } from '../../formats/numlist.ts';
-import { MAX_ORBIT_COORD } from '../../view/orbit.ts';
 
 export type BodyView = 'eye' | DropAxis;
-
-/** The default direction of the eye from the body's centre: in front, to the right, a little above (elevation 24°). */
-export const DEFAULT_EYE = [1, -2, 1];
-
-/** The link's `eye`: three numbers within ±1e6, not all zero (a zero direction is refused with a message). */
-export const eyeParam = (() => {
-  const base = numberListParam(DEFAULT_EYE, MAX_ORBIT_COORD);
-  return {
-    ...base,
-    parse: (t: string) => {
-      const v = base.parse(t);
-      return v && v.some((x) => x !== 0) ? v : null;
-    },
-    explain: (t: string) => (base.parse(t) ? 'is no direction (0, 0, 0)' : base.explain(t)),
-  };
-})();
 
 /**
  * The direction an axis drawing is seen from, as an eye: z = 0 from above with x right and y up
@@ -48,7 +30,8 @@ export function keyTurn(eye: readonly number[], dx: number, dy: number): number[
 
 export interface BodyViewState {
   p: { drop: string; eye: number[] };
-  changed(): void;
+  /** `live`: a drag still going on (saved at the kit's live rate). */
+  changed(live: boolean): void;
   signal: AbortSignal;
 }
 
@@ -57,10 +40,10 @@ export function attachBodyOrbit(canvas: HTMLElement, s: BodyViewState): void {
   attachOrbitControl(canvas, {
     signal: s.signal,
     get: () => ({ eye: s.p.drop === 'eye' ? s.p.eye : AXIS_EYE[s.p.drop as DropAxis], gaze: [0, 0, 0] }),
-    set: (eye) => {
+    set: (eye, dragging) => {
       s.p.drop = 'eye';
       s.p.eye = eye.map(short);
-      s.changed();
+      s.changed(dragging);
     },
     keys: false, // the page's keys (canvasKeys): the arrows turn the eye view, move V in an axis drawing
     wheel: null, // a parallel drawing scaled to fit: nearer or farther would change nothing

@@ -5,7 +5,7 @@ import { specByName } from '../../check/index.ts';
 import type { CheckSpec } from '../../check/types.ts';
 import type { CodeHooks } from '../../app/your-code/types.ts';
 import { parsePixels } from '../../check/printed.ts';
-import { WIDTH, HEIGHT } from './picture.ts';
+import { WIDTH, HEIGHT } from './params.ts';
 
 type LineCase = [number, number, number, number];
 

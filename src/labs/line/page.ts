@@ -3,30 +3,16 @@
 // pixels marked and counted.
 import { CanvasView } from '../../ui/canvas-view.ts';
 import { h } from '../../ui/dom.ts';
-import type { Schema } from '../../formats/params.ts';
 import { definePage, type Kit } from '../../app/page-kit.ts';
 import { createGlLine } from '../../gl/window.ts';
-import { LinePicture, WIDTH, HEIGHT, GL_OFFSET, type Selection } from './picture.ts';
+import { LinePicture, type Selection } from './picture.ts';
+import { schema, WIDTH, HEIGHT, GL_OFFSET } from './params.ts';
 import { LineReadout } from './readout.ts';
 import { lineInput } from './pointer.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { lineCodeHooks } from './code.ts';
 import { lineSteps } from './steps.ts';
 
-export { WIDTH, HEIGHT, GL_OFFSET } from './picture.ts';
-
-export const schema = {
-  x1: { type: 'number', default: 10, min: 0, max: WIDTH - 1, int: true },
-  y1: { type: 'number', default: 10, min: 0, max: HEIGHT - 1, int: true },
-  x2: { type: 'number', default: 200, min: 0, max: WIDTH - 1, int: true },
-  y2: { type: 'number', default: 100, min: 0, max: HEIGHT - 1, int: true },
-  algo: { type: 'enum', default: 'integer', options: ['integer', 'float'] },
-  view: { type: 'enum', default: 'offset', options: ['offset', 'overlay'] },
-  zoom: { type: 'number', default: 2, min: 1, max: 16, int: true },
-  grid: { type: 'bool', default: false },
-  /** The step-through's pixel, 0 = V1 (-1: not walking); a line has at most max(W, H) pixels, a longer walk clamps. */
-  step: { type: 'number', default: -1, min: -1, max: Math.max(WIDTH, HEIGHT) - 1, int: true },
-} satisfies Schema;
 type K = Kit<typeof schema>;
 
 const page = definePage(schema, (kit) => {
@@ -84,7 +70,7 @@ const page = definePage(schema, (kit) => {
   lineInput(view, sel, {
     p,
     signal: kit.signal,
-    moved: () => (kit.refresh(), kit.redraw()),
+    moved: () => (kit.refresh(), kit.changed({ live: true })),
     changed: () => (kit.refresh(), kit.changed()),
   });
   kit.draw(() => {

@@ -8,11 +8,7 @@ import { rgba, WHITE } from '../../raster/color.ts';
 import { compareLines, type LineComparison } from '../../raster/diff.ts';
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import type { GlLine } from '../../gl/window.ts';
-
-export const WIDTH = 400,
-  HEIGHT = 250;
-/** Step 3 of 2.5: WebGL draws from (x1, y1 + 20) to (x2, y2 + 20). */
-export const GL_OFFSET = 20;
+import { WIDTH, HEIGHT, GL_OFFSET } from './params.ts';
 
 export const INK = rgba(20, 24, 30),
   GL_INK = rgba(36, 110, 235),

@@ -4,14 +4,15 @@
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import { canvasKeys } from '../../ui/canvas-keys.ts';
 import { attachDrag } from '../../ui/drag.ts';
-import { WIDTH, HEIGHT, type LineParams, type Selection } from './picture.ts';
+import type { LineParams, Selection } from './picture.ts';
+import { WIDTH, HEIGHT } from './params.ts';
 
 const clampX = (x: number) => Math.max(0, Math.min(WIDTH - 1, x)),
   clampY = (y: number) => Math.max(0, Math.min(HEIGHT - 1, y));
 
 export interface LineInput {
   readonly p: LineParams;
-  /** The end points moved during a drag: show them and draw, the link is written at the end. */
+  /** The end points moved during a drag: show them and draw (a live change: the link follows at the kit's live rate). */
   moved(): void;
   /** The end points changed for good: save and draw. */
   changed(): void;

@@ -3,7 +3,8 @@
 import { floatProcedureLimit } from '../../raster/line-float.ts';
 import type { LineComparison } from '../../raster/diff.ts';
 import { h, clear } from '../../ui/dom.ts';
-import { INK, GL_INK, BOTH, OURS_ONLY, GL_OFFSET, type LineParams } from './picture.ts';
+import { INK, GL_INK, BOTH, OURS_ONLY, type LineParams } from './picture.ts';
+import { GL_OFFSET } from './params.ts';
 
 const css = (c: number) => `rgb(${c & 255},${(c >>> 8) & 255},${(c >>> 16) & 255})`;
 const swatch = (c: number, text: string) =>

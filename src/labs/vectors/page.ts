@@ -1,38 +1,21 @@
 // Lab 1, #/vectors: assignment 1.4.1 (vector and matrix results, ours beside gl-matrix),
 // 1.4.2 (three linear equations) and 1.4.3 (barycentric coordinates).
-import { assignment1, ASSIGNMENT1_DEFAULTS, type Assignment1Result } from '../../math/assignment1.ts';
+import { assignment1, type Assignment1Result } from '../../math/assignment1.ts';
 import { solveThreeEquations } from '../../math/solve.ts';
 import { barycentric } from '../../math/barycentric.ts';
 import { h, clear } from '../../ui/dom.ts';
-import type { Schema } from '../../formats/params.ts';
-import { numberListParam } from '../../formats/numlist.ts';
 import { definePage, type Kit } from '../../app/page-kit.ts';
 import { drawTriangle } from './triangle-view.ts';
 import { glMatrixResults, rows3, fmt, cell, verdict } from './compare.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { vectorsCode } from './code.ts';
-import { baryStepsPanel, solveStepsPanel, MAX_BARY_STEPS, SOLVE_STEPS } from './steps.ts';
+import { baryStepsPanel, solveStepsPanel } from './steps.ts';
+import { schema, MAX_ENTRY } from './params.ts';
 import { baryVerdict, solveText } from './steps-text.ts';
 
 export { glMatrixResults, fmt, TOO_LARGE } from './compare.ts';
 
-const D = ASSIGNMENT1_DEFAULTS;
-/** Largest |entry| a field or a link may give (as the CLI's coordinates): products and sums of such stay far from overflow. */
-export const MAX_ENTRY = 1e6;
 const range = { min: -MAX_ENTRY, max: MAX_ENTRY } as const;
-export const schema = {
-  a: numberListParam(D.a, MAX_ENTRY),
-  b: numberListParam(D.b, MAX_ENTRY),
-  c: numberListParam(D.c, MAX_ENTRY),
-  A: numberListParam(D.A.flat(), MAX_ENTRY),
-  B: numberListParam(D.B.flat(), MAX_ENTRY),
-  eq: numberListParam([1, 1, 1, 6, -1, -2, 1, -2, 2, 1, 3, 13], MAX_ENTRY),
-  tri: numberListParam([1, 0, 0, 0, 1, 0, 0, 0, 1, 0.2, 0.3, 0.5], MAX_ENTRY),
-  /** The barycentric walk's step (steps.ts), 0 = the system (-1: not walking); past the walk's last step it clamps. */
-  bstep: { type: 'number', default: -1, min: -1, max: MAX_BARY_STEPS - 1, int: true },
-  /** The 1.4.2 walk's step, 0 = the system (-1: not walking). */
-  estep: { type: 'number', default: -1, min: -1, max: SOLVE_STEPS - 1, int: true },
-} satisfies Schema;
 type K = Kit<typeof schema>;
 
 const RESULTS: (keyof Assignment1Result)[] = ['v1', 's', 'v2', 'v3', 'v4', 'M1', 'M2', 'M3'];

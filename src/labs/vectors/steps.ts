@@ -1,4 +1,4 @@
-// #/vectors' step-through (issue 15) on the kit's control set: how the page finds T's barycentric
+// #/vectors' step-through on the kit's control set: how the page finds T's barycentric
 // coordinates (1.3, 1.4 task 3), in the steps barycentric() takes (src/math/barycentric-trace.ts):
 // the system [A B C | T], its determinant, the row replaced by t1 + t2 + t3 = 1 when [A B C] is
 // singular, the inverse by Gauss–Jordan one pivot per step, t = inverse · T term by term, and the
@@ -13,11 +13,6 @@ import { stepLink, type StepLinkKit } from '../../app/step-link.ts';
 import { solveTrace } from '../../math/solve-trace.ts';
 import { baryWalk, solveWalk, num, type MatView, type WalkStep } from './steps-text.ts';
 import './steps.css';
-
-/** The most steps a walk has (a singular [A B C]: system, det, replace, three pivots, solve, check). */
-export const MAX_BARY_STEPS = 8;
-/** The steps of the 1.4.2 walk: the system, one per column, the solution. */
-export const SOLVE_STEPS = 5;
 
 export interface VectorsStepsKit extends StepLinkKit<'bstep'> {
   readonly p: { tri: number[]; bstep: number };

@@ -5,7 +5,7 @@ import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { readParams, type Schema } from '../../../src/formats/params.ts';
 import { describeHashParams, NASTY, type PageParams } from './hash-params-shared.ts';
-import * as body from '../../../src/labs/body/page.ts';
+import * as body from '../../../src/labs/body/params.ts';
 import * as projection from '../../../src/labs/projection/page.ts';
 import * as bezier from '../../../src/labs/bezier/page.ts';
 import { MAX_POINTS, MIN_POINTS } from '../../../src/labs/bezier/params.ts';
@@ -81,7 +81,7 @@ describe('#/bezier pts in the link', () => {
   });
 });
 
-describe('#/projection and #/bezier: coordinates beyond ±1e6 in the link (issue 11 item 15)', () => {
+describe('#/projection and #/bezier: coordinates beyond ±1e6 in the link', () => {
   it('fall back to the default and name the range; ±1e6 itself is kept', () => {
     const cases: [Schema, string, string][] = [
       [projection.schema, 'eye', '1e308,0,0'],

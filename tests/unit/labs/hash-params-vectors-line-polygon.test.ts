@@ -4,9 +4,9 @@ import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { readParams } from '../../../src/formats/params.ts';
 import { describeHashParams, NASTY, type PageParams } from './hash-params-shared.ts';
-import * as line from '../../../src/labs/line/page.ts';
-import * as polygon from '../../../src/labs/polygon/page.ts';
-import * as vectors from '../../../src/labs/vectors/page.ts';
+import * as line from '../../../src/labs/line/params.ts';
+import * as polygon from '../../../src/labs/polygon/params.ts';
+import * as vectors from '../../../src/labs/vectors/params.ts';
 
 /** Text a link may hold: anything, number-like text, lists, and the values that break naive parsers. */
 const nasty = fc.constantFrom(...NASTY, '10,10 20,20 30,10');
@@ -63,7 +63,7 @@ describe('polygon vertex list (the field and the pts key)', () => {
   });
 });
 
-describe('#/vectors entries stay within ±1e6 (issue 11 item 15)', () => {
+describe('#/vectors entries stay within ±1e6', () => {
   it('property: a link with an entry beyond ±MAX_ENTRY in any key falls back to the default and names the range', () => {
     const keys = vectorLists;
     fc.assert(

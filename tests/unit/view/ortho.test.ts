@@ -1,5 +1,5 @@
-// #/body's drawing (src/view/ortho.ts): the assignment's z = 0 drawing (x right, y up, as before the
-// eye view), and the view from a direction with the scene's z up, in which a body opened y-up and
+// #/body's drawing (src/view/ortho.ts): the assignment's z = 0 drawing (x right, y up, seen from
+// above), and the view from a direction with the scene's z up, in which a body opened y-up and
 // turned z-up stands on its up axis; the scale stays while the view turns.
 import { describe, it, expect } from 'vitest';
 import { createBody } from '../../../src/geometry/body.ts';
@@ -8,7 +8,7 @@ import { withUpAxis } from '../../../src/geometry/up-axis.ts';
 import { Framebuffer } from '../../../src/raster/framebuffer.ts';
 import { drawOrthographic, orthoProjection, orthoPixel, orthoViewport, eyeBasis, EDGE } from '../../../src/view/ortho.ts';
 import { pixelX, pixelY } from '../../../src/view/viewport.ts';
-import { schema } from '../../../src/labs/body/page.ts';
+import { schema } from '../../../src/labs/body/params.ts';
 import { AXIS_EYE, keyTurn } from '../../../src/labs/body/view-control.ts';
 import { orbitEye } from '../../../src/view/orbit.ts';
 
