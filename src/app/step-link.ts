@@ -1,12 +1,8 @@
-// A step-through's position in the page's link (issue 15), as #/polygon keeps its scanline: one
+// A step-through's position in the page's link, as #/polygon keeps its scanline: one
 // whole-number parameter whose default, -1, means "not walking", so that a shared link reopens the
-// walk at its step and an old link without it opens as before. The link is written through the
-// kit (kit.changed, which saves once per frame); while Play runs it is written at most every
-// PLAY_SAVE_MS and once more after the last step, so a walk at 30 steps per second does not write
-// the hash 30 times a second (Chromium allows 200 history replacements in 10 s).
-
-/** While playing, the link follows the walk at most this often (ms); a step within it is saved at its end. */
-export const PLAY_SAVE_MS = 500;
+// walk at its step and a link without it opens the page not walking. The link is written through the
+// kit; a step Play takes is a live change (kit.changed({ live: true }): saved at most every
+// LIVE_SAVE_MS, Chromium allows 200 history replacements in 10 s), a step taken by hand a plain one.
 
 export interface StepLinkKit<K extends string> {
   readonly p: { [k in K]: number };

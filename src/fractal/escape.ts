@@ -106,7 +106,7 @@ function prevDouble(x: number): number {
  * Below eps = 2 the skip is off: points of the cardioid such as c = −0.7 reach |z| ≥ eps.
  */
 export const SKIP_MIN_EPS = 2;
-export const SKIP_MULTIPLIER = 0.995; // 0.98 before issue 14: a quarter of the eps = 2 frame's time
+export const SKIP_MULTIPLIER = 0.995; // as near 1 as the argument above allows: a quarter off an eps = 2 frame against 0.98
 /** Whether the kernel may skip points of the cardioid and bulb (Mandelbrot only) at this eps. */
 export function skipAllowed(eps: number): boolean {
   return eps >= SKIP_MIN_EPS;

@@ -1,4 +1,4 @@
-// The orbit behind one k of the procedure of 8.3 (issue 15, lab 8's step-through and
+// The orbit behind one k of the procedure of 8.3 (lab 8's step-through and
 // `icg fractal orbit`): z_0 and every z the procedure computes, with the same arithmetic as
 // escapeCount (escape.ts), so k is the same.
 //

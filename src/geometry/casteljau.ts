@@ -1,4 +1,4 @@
-// De Casteljau's construction at one t, every level kept (issue 15, lab 6's step-through and
+// De Casteljau's construction at one t, every level kept (lab 6's step-through and
 // `icg bezier --casteljau-at`): level 0 is the control polygon, level j + 1 the points
 // (1 − t)·P_i + t·P_i+1 of level j, and the last level is the one point p(t). The arithmetic is
 // the one BezierCurve.point uses for 'casteljau' (s·q_i + t·q_i+1, s = 1 − t), so the last point

@@ -1,4 +1,4 @@
-// The steps of barycentric() (section 1.3) for #/vectors' step-through (issue 15): the matrix
+// The steps of barycentric() (section 1.3) for #/vectors' step-through: the matrix
 // [A B C] and the right side T, its determinant, the row replaced by t1 + t2 + t3 = 1 when it is
 // singular, the inverse by Gauss–Jordan one pivot at a time (as mat.invert computes it: the same
 // pivots, the same operations in the same order, so the same bits) and t = inverse · T term by term.

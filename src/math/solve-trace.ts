@@ -1,4 +1,4 @@
-// The steps of solveLinearSystem() (assignment 1.4.2) for #/vectors' step-through (issue 15):
+// The steps of solveLinearSystem() (assignment 1.4.2) for #/vectors' step-through:
 // Gaussian elimination with partial pivoting on [A | b], one column at a time, as solve.ts does it
 // (the same pivots and operations in the same order, so the same bits), then the solution or why
 // there is none.

@@ -1,4 +1,4 @@
-// Traced versions of the two line procedures of lab 2 (issue 15): the same pixels as `bresenham`
+// Traced versions of the two line procedures of lab 2: the same pixels as `bresenham`
 // (line.ts) and `bresenhamFloat` (line-float.ts), plus, for every pixel, what the procedure knew
 // when it drew it. Separate loops, so that the untraced functions stay as fast as they are; the
 // tests check that the pixels are the same.

@@ -43,13 +43,13 @@ let codes = new Uint8Array(0);
 const win: WindowVertices = { X: new Float64Array(0), Y: new Float64Array(0), iz: new Float64Array(0) };
 const eyeTri = new Float64Array(3 * 16);
 
-// Speed (issue 14): a big body's faces mostly cover a pixel or less, so the cost is per face.
+// Speed: a big body's faces mostly cover a pixel or less, so the cost is per face.
 // Every vertex is transformed, projected, snapped and classified against the clip planes once per
 // frame and shared by its faces; the three back-face tests run in one pass from those values; a
 // face inside every clip plane goes to the mesh rasterizer straight from the shared vertices (no
 // copy, no clipping), which leaves at once when no pixel centre can be covered; only faces across
-// a clip plane take drawEyeTriangle. Every number is computed as before, so the picture is the same
-// (tests/unit/shading/frame-equal.test.ts keeps the previous pipeline to compare).
+// a clip plane take drawEyeTriangle. Every number is the one the straightforward pipeline computes, so
+// the picture is the same (tests/unit/shading/frame-equal.test.ts keeps that pipeline to compare).
 export function renderScene(fb: Framebuffer, body: SceneBody, o: SceneOptions): SceneStats {
   const view = viewTransform(o.eye, o.gaze);
   if (!view.ok) return { ok: false, error: view.error };

@@ -1,4 +1,4 @@
-// Math.round without its cost in a hot loop (issue 14). V8 compiles Math.round(x) as ceil(x)
+// Math.round without its cost in a hot loop. V8 compiles Math.round(x) as ceil(x)
 // followed by a branch on the fraction, which the processor cannot predict for numbers such as
 // snapped window coordinates or interpolated intensities: about half of the calls pay a
 // misprediction. roundHalfUp gives exactly Math.round's number (the same bits, −0 and NaN

@@ -1,4 +1,4 @@
-// One frame of lab 7 as its stages (issue 15), beside renderScene and without touching its hot
+// One frame of lab 7 as its stages, beside renderScene and without touching its hot
 // path: the rear faces found by the chosen test drawn in another colour first, then the visible
 // triangles in drawing order, the first k of them (renderScene on the body cut after a face:
 // every number is the frame's own, only the later faces are missing), the z-buffer as a grey

@@ -1,8 +1,8 @@
 // Keyboard use of a CanvasView's canvas (it is focusable: tabindex 0). Arrow keys move by one
 // pixel (Shift: ten) in window coordinates, so ↑ is +y; other keys go to the page. "Active" means
 // the canvas has the focus and the keyboard is in use (reached by Tab or a key was pressed on it):
-// pages draw their keyboard cursor / selection only then, so a mouse user sees the same picture
-// as before. A polite live region repeats what a key did for screen readers.
+// pages draw their keyboard cursor / selection only then, so a mouse user sees no keyboard marks
+// on the picture. A polite live region repeats what a key did for screen readers.
 import { h } from './dom.ts';
 import type { CanvasView } from './canvas-view.ts';
 import './canvas-keys.css';

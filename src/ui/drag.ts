@@ -29,7 +29,7 @@ export interface DragOptions<H> {
   end?(h: H, at: DragPoint, cancelled: boolean): void;
   /** Whether a press at (x, y) would grab a handle: the hover cursor is then `grab`. */
   over?(x: number, y: number): boolean;
-  /** Cursors: elsewhere (idle; default: as before the drag), over a handle (grab), while dragging (grabbing). */
+  /** Cursors: elsewhere (idle; default: the cursor it had before the drag), over a handle (grab), while dragging (grabbing). */
   cursor?: { idle?: string; grab?: string; grabbing?: string | ((h: H) => string) };
   /** Keyboard equivalents on the same element: return true when the key was used (its default is then prevented). */
   key?(e: KeyboardEvent): boolean;

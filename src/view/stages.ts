@@ -1,4 +1,4 @@
-// The view transformation one matrix at a time (issue 15, lab 5's step-through and
+// The view transformation one matrix at a time (lab 5's step-through and
 // `icg project --steps`): the points after T1, after T1 T2, …, after T1 … T5 = T (eye coordinates,
 // formulas 5.2–5.6), each stage the previous one times its matrix (row vectors, A' = A M).
 import type { Vec3In } from './transform.ts';

@@ -1,4 +1,4 @@
-// Lab 5's step-through as a scene in 3D (issue 15): step 0 the scene in world coordinates, steps
+// Lab 5's step-through as a scene in 3D: step 0 the scene in world coordinates, steps
 // 1…5 the scene after T1, T1 T2, …, T1 … T5 (viewStages), step 6 the points projected by P onto
 // the plane z = H of the eye system (5.9: x_p = x H / z, y_p = y H / z). The eye's own axes (from O,
 // along x_e, y_e, z_e) and the gaze G go through the same stages, so at step 5 they lie on the

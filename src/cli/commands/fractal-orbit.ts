@@ -1,4 +1,4 @@
-// icg fractal orbit (lab 8, issue 15): the orbit behind one k of the procedure of 8.3, z_0 and
+// icg fractal orbit (lab 8): the orbit behind one k of the procedure of 8.3, z_0 and
 // every z it computes (k + 2 points, see src/fractal/orbit.ts). Mandelbrot: --c re,im (z_0 = 0);
 // Julia: --julia re,im (its c) and --z0 re,im. `icg fractal orbit …` reaches it through one line
 // at the top of fractal.ts.

@@ -28,7 +28,7 @@ export const commands: Command[] = [
   renderCommand,
   // lab 8
   fractalCommand,
-  // issue 13: your code, checked
+  // your code, checked against ours (every lab)
   checkCommand,
   harnessCommand,
 ];

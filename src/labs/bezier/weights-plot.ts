@@ -1,4 +1,4 @@
-// Lab 6's plot of the weight functions over t ∈ [0, 1] (issue 15): on the left the Bernstein
+// Lab 6's plot of the weight functions over t ∈ [0, 1]: on the left the Bernstein
 // polynomials b_i,n(t) (6.1), on the right the assignment's f_i,n(t) (recursion 3, f_0,n = 1), each
 // curve named at its label, the current t marked by a vertical line and each curve's value at t by
 // a dot. Always shown, under the editor views; it follows t and the number of control points.

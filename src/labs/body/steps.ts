@@ -1,4 +1,4 @@
-// #/body's step-through (issue 15) on the kit's control set. A convex body: one step per plane,
+// #/body's step-through on the kit's control set. A convex body: one step per plane,
 // VR_i = A x + B y + C z + D at V (4.12), its sign coloured, the face outlined on the drawing and
 // its row of the planes table highlighted (the table turns to its page). Any other body: the ray
 // of the parity test (4.8) drawn from V, then one step per crossing along it, counted, the last

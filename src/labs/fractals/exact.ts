@@ -1,4 +1,4 @@
-// The page's deep views (issue 14): a view past float64 is kept as its centre and width in exact
+// The page's deep views: a view past float64 is kept as its centre and width in exact
 // decimal strings (DeepView, src/fractal/deep), moved by the core's exact gestures (deep/explore.ts).
 // Here only what the page adds: the nearest doubles for the fields, the width for the status, auto m.
 // DOM-free (unit-tested).

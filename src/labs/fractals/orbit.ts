@@ -1,7 +1,7 @@
-// #/fractals' step-through (issue 15, lab 8): the escape procedure of 8.3 for one pixel, z_0 … z_i
+// #/fractals' step-through (lab 8): the escape procedure of 8.3 for one pixel, z_0 … z_i
 // one per step on the kit's control set (Step, Back, Play with a speed, the keys, a polite live
 // region). Hovering a view rings the pixel a click would trace; a click traces it (on the
-// Mandelbrot view the click also picks it as Julia's c, as before), and so does Enter on a focused
+// Mandelbrot view the click also picks it as Julia's c, as any click there does), and so does Enter on a focused
 // view, for its centre. The orbit is drawn on the panel's overlay (orbit-draw.ts) and listed in a
 // table that keeps a window of rows (orbits run to m = 1e6). The traced pixel is in the link as
 // orbit=m:x0,y0 (or j:…) and the walk's step as ostep (a reload or a shared link reopens the walk

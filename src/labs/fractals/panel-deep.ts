@@ -1,5 +1,5 @@
-// A panel's views past float64 (issue 14): a gesture's new view — in float64 while it is exact
-// there (the same arithmetic as before deep views), in exact decimals past it (and from a deep view,
+// A panel's views past float64: a gesture's new view — in float64 while it is exact
+// there (the float view's own arithmetic, so a shallow view is unchanged by the deep path), in exact decimals past it (and from a deep view,
 // the core's deep/explore.ts), back to float64 when zoomed out again — and the deep status lines.
 // DOM-free.
 import { float64Exhausted, zoomAbout, panBy, zoomToRect } from '../../fractal/index.ts';

@@ -2,7 +2,7 @@
 // first, cancelled when the view changes), wheel zoom about the cursor, drag to pan, shift-drag a
 // rectangle to zoom into it, click to pick a point. Pure view arithmetic lives in src/fractal/view.ts;
 // the gestures are in panel-gestures.ts, the workers in workers.ts, the presenting of tiles in
-// panel-present.ts. Past float64 (issue 14) the view is a deep one (exact centre and width): the
+// panel-present.ts. Past float64 the view is a deep one (exact centre and width): the
 // gestures move it in decimals (panel-deep.ts), a worker computes its reference orbit once, and the
 // tile workers render it by perturbation; the switch is seamless both ways.
 import {

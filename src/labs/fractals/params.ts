@@ -70,7 +70,7 @@ export const schema = {
   c: pair([J.cRe, J.cIm], false),
   palette: { type: 'enum', default: 'assignment', options: PALETTES },
   smooth: { type: 'bool', default: false },
-  // deep views (issue 14): the centre and width as exact decimal strings (mre=-0.74364…&mw=3.2e-87),
+  // deep views: the centre and width as exact decimal strings (mre=-0.74364…&mw=3.2e-87),
   // set while a view is past float64 (then mu/mv hold only the nearest doubles); empty: mu/mv rule
   mre: coordinate('the centre’s real part'),
   mim: coordinate('the centre’s imaginary part'),
@@ -83,7 +83,7 @@ export const schema = {
   cim: coordinate('c’s imaginary part'),
   /** Raise m as the zoom deepens. */
   autom: { type: 'bool', default: false },
-  /** The pixel the orbit step-through traces (issue 15): "m:x0,y0" or "j:x0,y0"; empty: none (orbit-trace.ts). */
+  /** The pixel the orbit step-through traces: "m:x0,y0" or "j:x0,y0"; empty: none (orbit-trace.ts). */
   orbit: {
     type: 'custom',
     default: '' as string,

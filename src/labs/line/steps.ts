@@ -1,4 +1,4 @@
-// #/line's step-through (issue 15) on the kit's control set: one step per pixel of the chosen
+// #/line's step-through on the kit's control set: one step per pixel of the chosen
 // procedure (integer Bresenham of 2.7 or the float procedure of 2.6.1, whichever the page draws):
 // the current pixel, the two candidates for the next one with their distances d1 and d2 from the
 // ideal line (2.4.1) marked on the canvas, the decision variable (d, or the float procedure's D)

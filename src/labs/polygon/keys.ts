@@ -18,7 +18,7 @@ export function newCursor(kit: PolyKit): Cursor {
   return last ? { x: last[0], y: last[1], grab: -1 } : { x: Math.floor(WIDTH / 2), y: Math.floor(HEIGHT / 2), grab: -1 };
 }
 
-/** Enter and Backspace on the page itself (no control focused), as before the canvas took keys. */
+/** Enter (close) and Backspace (undo) on the page itself (no control focused): a mouse user clicking vertices needs no canvas focus. */
 export function pageKeys(kit: PolyKit, edit: Edits, cursor: Cursor): void {
   const onKey = (e: KeyboardEvent) => {
     const t = e.target as HTMLElement | null;
@@ -104,7 +104,7 @@ export function canvasCursorKeys(kit: PolyKit, view: CanvasView, edit: Edits, cu
     },
     onKey: (e, wasActive) => {
       const k = e.key.length === 1 ? e.key.toLowerCase() : e.key;
-      if (k === 'Enter' && !wasActive) return (edit.close(), 'handled'); // focused by the mouse: as before
+      if (k === 'Enter' && !wasActive) return (edit.close(), 'handled'); // focused by the mouse: Enter closes, as on the page
       if (k === 'Enter' || k === ' ') return (click(), true);
       if (k === 'Escape' && cur.grab >= 0) return (drop(), true);
       if (k === 't') return (test(), true);

@@ -1,4 +1,4 @@
-// Lab 5's step-through (issue 15): T1 … T5 applied one at a time, then P. Index 0 (read "step 1 of
+// Lab 5's step-through: T1 … T5 applied one at a time, then P. Index 0 (read "step 1 of
 // 7") is the scene in world coordinates, 1…5 the scene after T1, T1 T2, …, T (src/view/step-scene.ts),
 // 6 the points projected onto the plane z = H, drawn with the plane; the link's `step` is the index.
 // While walking, our view shows the steps through one fixed observer camera (the eye's axes and the

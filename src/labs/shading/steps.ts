@@ -1,4 +1,4 @@
-// #/shading's step-through (issue 15) on the kit's control set: one frame as its stages. Step 1:
+// #/shading's step-through on the kit's control set: one frame as its stages. Step 1:
 // every face as a wireframe, the rear ones (found by the chosen test) in red under the others;
 // then the visible triangles in drawing order (step i draws the first i chunks, a chunk being as
 // many triangles as keep the walk within MAX_STAGES steps), the z-buffer as a grey image beside

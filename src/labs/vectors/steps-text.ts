@@ -1,4 +1,4 @@
-// The words and the small matrices of #/vectors' walks (issue 15), from the traces of barycentric()
+// The words and the small matrices of #/vectors' walks, from the traces of barycentric()
 // (src/math/barycentric-trace.ts) and of solveLinearSystem() (src/math/solve-trace.ts): no DOM, so the unit tests read them as they are.
 import type { BarycentricTrace, GaussJordanPivot } from '../../math/barycentric-trace.ts';
 import type { BarycentricResult } from '../../math/barycentric.ts';
