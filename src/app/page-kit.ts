@@ -1,9 +1,9 @@
 // The page kit: what every lab page needs from the shell, written once. A page declares its
 // parameter schema and a mount function; the kit reads the parameters from the link (bad values
 // fall back with a notice), binds controls to them, saves after a change (at the next animation
-// frame or after SAVE_AFTER_MS, whichever comes first: a hidden tab runs no frames) and redraws on
-// the next animation frame, and takes link changes (Back/Forward to the app's own entries) for
-// every page, focused fields included.
+// frame or after SAVE_AFTER_MS, whichever comes first: a hidden tab runs no frames; a live change,
+// a drag or Play, at most every LIVE_SAVE_MS) and redraws on the next animation frame, and takes
+// link changes (Back/Forward to the app's own entries) for every page, focused fields included.
 import type { PageContext, PageModule } from './types.ts';
 import { readParams, writeParams, type Schema, type Values } from '../formats/params.ts';
 import { bindCheck, bindNumber, bindNumberAt, bindSelect, type Binding } from '../ui/widgets.ts';
@@ -17,6 +17,12 @@ type Kind = 'info' | 'warn' | 'error';
  * change, so a stream of changes is still saved at least this often.
  */
 export const SAVE_AFTER_MS = 150;
+/**
+ * A live change (a drag, Play) is drawn at the next frame but saved at most this often, and once
+ * when a plain change ends it: Chromium drops history writes past 200 in 10 s, which a drag saving
+ * every frame passes within a few seconds.
+ */
+export const LIVE_SAVE_MS = 300;
 
 export interface Kit<S extends Schema> extends Binding<Values<S>> {
   /** The page's parameters: one plain object, what the link stores and the controls edit. */
@@ -24,8 +30,12 @@ export interface Kit<S extends Schema> extends Binding<Values<S>> {
   readonly root: HTMLElement;
   readonly signal: AbortSignal;
   onCleanup(fn: () => void): void;
-  /** The parameters changed: save them (once, at the next frame or after SAVE_AFTER_MS) and redraw. `push` adds a history entry. */
-  changed(options?: { push?: boolean; redraw?: boolean }): void;
+  /**
+   * The parameters changed: save them (once, at the next frame or after SAVE_AFTER_MS) and redraw.
+   * `push` adds a history entry. `live`: a drag or Play still going on: redrawn every frame, saved
+   * at most every LIVE_SAVE_MS, never pushed; its end calls changed() without live, which saves at once.
+   */
+  changed(options?: { push?: boolean; redraw?: boolean; live?: boolean }): void;
   /** The page's drawing, called at most once per animation frame after a change. */
   draw(fn: () => void): void;
   /** Schedules a redraw without saving (a hover, an animation step). */
@@ -74,6 +84,7 @@ async function mountPage<S extends Schema>(
   let raf = 0,
     saveTimer: ReturnType<typeof setTimeout> | undefined,
     dirty = false,
+    eager = false, // an unsaved change that was not live: the next frame saves
     push = false;
 
   const notice = (key: string, text: string | null, kind: Kind = 'warn') => {
@@ -95,7 +106,7 @@ async function mountPage<S extends Schema>(
   let wantDraw = false;
   /** Saves the parameters once for everything changed since the last save; the other way of saving is called off. */
   const save = () => {
-    dirty = false;
+    dirty = eager = false;
     if (saveTimer !== undefined) clearTimeout(saveTimer);
     saveTimer = undefined;
     ctx.setQuery(writeParams(schema, p), { push });
@@ -104,7 +115,7 @@ async function mountPage<S extends Schema>(
   const frame = () => {
     raf = 0;
     if (ctx.signal.aborted) return;
-    if (dirty) save();
+    if (dirty && eager) save();
     if (!wantDraw) return;
     wantDraw = false;
     for (const fn of drawers) fn();
@@ -138,9 +149,11 @@ async function mountPage<S extends Schema>(
     signal: ctx.signal,
     onCleanup: (fn) => ctx.onCleanup(fn),
     changed(options) {
+      const live = !!options?.live;
       dirty = true;
-      push ||= !!options?.push;
-      if (saveTimer === undefined && !ctx.signal.aborted) saveTimer = setTimeout(saveLate, SAVE_AFTER_MS);
+      eager ||= !live;
+      push ||= !live && !!options?.push;
+      if (saveTimer === undefined && !ctx.signal.aborted) saveTimer = setTimeout(saveLate, live ? LIVE_SAVE_MS : SAVE_AFTER_MS);
       schedule(options?.redraw !== false);
     },
     draw: (fn) => drawers.push(fn),

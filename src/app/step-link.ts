@@ -7,7 +7,7 @@
 export interface StepLinkKit<K extends string> {
   readonly p: { [k in K]: number };
   readonly signal: AbortSignal;
-  changed(options?: { redraw?: boolean }): void;
+  changed(options?: { redraw?: boolean; live?: boolean }): void;
   onLink(fn: () => void): void;
 }
 
@@ -18,27 +18,15 @@ export interface StepLink {
   take(): number | null;
 }
 
-/** Keeps the walk's step in `kit.p[key]`; `playing` says whether the walk's Play runs (the link is then written less often). */
+/** Keeps the walk's step in `kit.p[key]`; `playing` says whether the walk's Play runs (its steps are then live changes). */
 export function stepLink<K extends string>(kit: StepLinkKit<K>, key: K, playing: () => boolean): StepLink {
   let wanted: number | null = kit.p[key];
-  let last = -Infinity;
-  let timer: ReturnType<typeof setTimeout> | undefined;
-  const save = () => {
-    timer = undefined;
-    last = performance.now();
-    if (!kit.signal.aborted) kit.changed({ redraw: false }); // the walk draws itself
-  };
   kit.onLink(() => (wanted = kit.p[key]));
-  kit.signal.addEventListener('abort', () => clearTimeout(timer));
   return {
     moved(i) {
-      if (kit.p[key] === i) return;
+      if (kit.p[key] === i || kit.signal.aborted) return;
       kit.p[key] = i;
-      const since = performance.now() - last;
-      if (!playing() || since >= PLAY_SAVE_MS) {
-        clearTimeout(timer);
-        save();
-      } else timer ??= setTimeout(save, PLAY_SAVE_MS - since); // the latest step, when it fires
+      kit.changed({ redraw: false, live: playing() }); // the walk draws itself
     },
     take() {
       const w = wanted;

@@ -1,6 +1,6 @@
 // Editing the control polygon: the selected point, adding, moving and removing points, and a whole
-// new list. Every edit marks the curve stale and tells the kit (a drag only redraws; its end
-// saves); the notice about the number of points belongs to the last refused edit and goes away
+// new list. Every edit marks the curve stale and tells the kit (a drag's moves are live changes;
+// its end saves at once); the notice about the number of points belongs to the last refused edit and goes away
 // with the next edit that succeeds.
 import { MIN_POINTS, MAX_POINTS, type BezierKit } from './params.ts';
 import type { CurveModel } from './curve-model.ts';
@@ -31,12 +31,11 @@ export class Editing {
     this.touch();
   }
 
-  /** The points changed: `save` writes the link (a drag saves only at its end). */
+  /** The points changed; `save` false: a drag still going on (a live change, saved at the kit's live rate). */
   edited(save = true): void {
     this.model.invalidate();
     this.revision++;
-    if (save) this.kit.changed();
-    else this.kit.redraw();
+    this.kit.changed({ live: !save });
   }
 
   add(pt: number[]): boolean {

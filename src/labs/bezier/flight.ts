@@ -18,8 +18,6 @@ const CAM = 480;
 const COLORS = { background: rgba(16, 21, 28), body: rgba(125, 224, 160), path: rgba(70, 92, 128) };
 /** Plane units from the centre of the camera view to its edge (the body fits [−1, 1]). */
 const HALF_EXTENT = 2.2;
-/** While playing, the link is written at most this often (ms). */
-const SAVE_EVERY = 1000;
 
 const mean = (xs: number[]) => (xs.reduce((a, b) => a + b, 0) / xs.length).toFixed(3);
 const keep60 = (xs: number[], x: number) => (xs.push(x), xs.length > 60 && xs.shift());
@@ -35,7 +33,6 @@ export class Flight implements Transport {
   edges: Float64Array | null = null;
   private exact: number | null = null; // t while playing, before rounding
   private lastTime: number | null = null;
-  private lastSave = 0;
   private lastStatus = -Infinity;
   private frames = 0;
   private readonly times: number[] = [];
@@ -106,12 +103,7 @@ export class Flight implements Transport {
     const now = performance.now();
     if (p.play) this.advance(now);
     this.drawCamera(now);
-    if (!p.play) return;
-    if (now - this.lastSave > SAVE_EVERY) {
-      this.lastSave = now;
-      this.kit.changed({ redraw: false });
-    }
-    this.kit.redraw();
+    if (p.play) this.kit.changed({ live: true }); // the next frame; the link is saved at the kit's live rate
   }
 
   /** Records how long a whole frame took (camera and editors), for the benchmark. */

@@ -117,7 +117,7 @@ const page = definePage(schema, (kit) => {
     if (!live) orbit.trace('mandelbrot', x0, y0);
     kit.refresh();
     show('julia');
-    kit.changed({ push: !live });
+    kit.changed(live ? { live } : { push: true }); // Alt-hover: saved at the live rate; a click: a history entry
   };
 
   const row = h('div', { class: 'fractal-row' });

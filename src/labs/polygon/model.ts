@@ -83,13 +83,12 @@ export function edits(kit: PolyKit) {
       setPolygon([...p.pts, [x, y]]);
       return null;
     },
-    /** Moves vertex i; `save` false while a drag is under way (it saves when it ends). */
+    /** Moves vertex i; `save` false while a drag is under way (a live change; its end saves). */
     move(i: number, x: number, y: number, save = true): void {
       if (p.pts[i][0] === x && p.pts[i][1] === y) return;
       p.pts = p.pts.map((pt, k) => (k === i ? [x, y] : pt));
       p.step = p.tstep = -1;
-      if (save) kit.changed();
-      else kit.redraw();
+      kit.changed({ live: !save });
     },
     test(x: number, y: number): void {
       p.tx = x;

@@ -67,7 +67,7 @@ export function pointTestWalk(kit: PolyKit, view: CanvasView, leaveOther: () => 
       leaveOther();
       p.step = -1;
       p.tstep = i;
-      kit.changed();
+      kit.changed({ live: st.playing }); // Play's steps are saved at the kit's live rate
       return { sentence: stepSentence(a, p.tx, p.ty, i) };
     },
     extra: [why],

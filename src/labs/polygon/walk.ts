@@ -81,7 +81,7 @@ export function scanlineWalk(kit: PolyKit, edit: Edits, stepLine: HTMLElement, h
       if (i < 0 || !r) edit.allScanlines();
       else {
         p.step = r[0] + i;
-        kit.changed();
+        kit.changed({ live: st.playing }); // Play's steps are saved at the kit's live rate
       }
       return { sentence: sentence(p) };
     },

@@ -120,10 +120,10 @@ const page = definePage(schema, (kit) => {
     attachOrbitControl(canvas, {
       signal: kit.signal,
       get: () => ({ eye: p.eye, gaze: p.gaze }),
-      set: (eye) => {
+      set: (eye, dragging) => {
         p.eye = orbitRound(eye, p.gaze); // what the fields can show whole (and the link keeps)
         kit.refresh();
-        kit.changed();
+        kit.changed({ live: dragging });
       },
     });
 

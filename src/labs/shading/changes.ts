@@ -1,12 +1,11 @@
 // Lab 7's changes: while dragging only our image follows (every frame); WebGL and the difference
 // catch up when the pointer rests for a moment or is released — SwiftShader's frame and the
-// read-back would otherwise cost more than a frame. The link is saved by the kit (kit.changed)
-// at those same moments, not at every move of a drag: Chromium ignores history writes beyond
-// 200 in 10 seconds, which a drag saving every frame passes within a few seconds.
+// read-back would otherwise cost more than a frame. The drag's moves are the kit's live changes
+// (saved at most every LIVE_SAVE_MS), its release a plain change (saved at once).
 import type { Kit } from '../../app/page-kit.ts';
 import type { schema } from './params.ts';
 
-/** While dragging, the WebGL comparison and the save run once the pointer has rested this long (ours runs every frame). */
+/** While dragging, the WebGL comparison runs once the pointer has rested this long (ours runs every frame). */
 const REST_MS = 150;
 
 export class Changes {
@@ -23,8 +22,8 @@ export class Changes {
     this.dragging = isDrag;
     this.stop();
     if (!isDrag) return this.kit.changed();
-    this.restTimer = window.setTimeout(() => ((this.dragging = false), this.kit.changed()), REST_MS);
-    this.kit.redraw();
+    this.restTimer = window.setTimeout(() => ((this.dragging = false), this.kit.redraw()), REST_MS);
+    this.kit.changed({ live: true });
   }
 
   private stop(): void {

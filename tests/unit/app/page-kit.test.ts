@@ -3,7 +3,7 @@
 // whichever is first, the other called off; a change made just before leaving is saved on clean-up.
 // The animation frames are run by hand and the timers are Vitest's fake ones: nothing waits.
 import { describe, it, expect, vi, beforeEach, afterEach } from 'vitest';
-import { definePage, SAVE_AFTER_MS, type Kit } from '../../../src/app/page-kit.ts';
+import { definePage, SAVE_AFTER_MS, LIVE_SAVE_MS, type Kit } from '../../../src/app/page-kit.ts';
 import type { PageContext } from '../../../src/app/types.ts';
 import type { Schema } from '../../../src/formats/params.ts';
 
@@ -150,5 +150,47 @@ describe('the page kit saves a change at the next frame or after SAVE_AFTER_MS, 
     vi.advanceTimersByTime(10 * SAVE_AFTER_MS);
     leave();
     expect(saves).toEqual([]);
+  });
+});
+
+describe('live changes (a drag, Play) redraw every frame but save at most every LIVE_SAVE_MS and once at the end', () => {
+  it('100 live changes, one per 16 ms frame, are drawn 100 times and saved a few times, the last value at the end', async () => {
+    const { kit, saves, draws } = await mounted();
+    const drawn = draws();
+    for (let k = 1; k <= 100; k++) {
+      kit.p.x = 100 + k;
+      kit.changed({ live: true });
+      runFrames();
+      vi.advanceTimersByTime(16);
+    }
+    expect(draws()).toBe(drawn + 100);
+    // 1.6 s of dragging: at most one save per LIVE_SAVE_MS (Chromium drops history writes past 200 in 10 s)
+    expect(saves.length).toBeGreaterThanOrEqual(1);
+    expect(saves.length).toBeLessThanOrEqual(Math.ceil(1600 / LIVE_SAVE_MS));
+    kit.changed(); // the drag ends (pointerup) or Play stops: saved at once, at the next frame
+    runFrames();
+    expect(saves.at(-1)).toEqual({ query: 'x=200', push: false });
+    const n = saves.length;
+    vi.advanceTimersByTime(10 * LIVE_SAVE_MS);
+    runFrames();
+    expect(saves).toHaveLength(n);
+  });
+
+  it('a live change never adds a history entry, and a lone one is saved after LIVE_SAVE_MS', async () => {
+    const { kit, saves } = await mounted();
+    kit.p.x = 9;
+    kit.changed({ live: true, push: true });
+    runFrames();
+    expect(saves).toEqual([]);
+    vi.advanceTimersByTime(LIVE_SAVE_MS);
+    expect(saves).toEqual([{ query: 'x=9', push: false }]);
+  });
+
+  it('a live change just before leaving is saved on clean-up', async () => {
+    const { kit, saves, leave } = await mounted();
+    kit.p.x = 4;
+    kit.changed({ live: true });
+    leave();
+    expect(saves).toEqual([{ query: 'x=4', push: false }]);
   });
 });
