@@ -1,4 +1,4 @@
-// Issue 14, speed where users feel it: the CLI as a user runs it, a new process each time.
+// Speed where users feel it: the CLI as a user runs it, a new process each time.
 // 1. `icg fractal mandelbrot --eps 2 --max 1000 --size 1920x1080`, the whole command (start-up,
 //    every core, the summary printed) against a plain single-threaded loop (renderPlain, in this
 //    process) over the same view. Target: under a fifth.

@@ -1,4 +1,4 @@
-// In-browser part of bench/fractal-browser.ts, the heavy view (issue 14): the page's two fractal
+// In-browser part of bench/fractal-browser.ts, the heavy view: the page's two fractal
 // panels at 2048 × 2048 with m = 20 000 rendering on Web Workers while the main thread is watched:
 // the longest main-thread task (PerformanceObserver 'longtask'), their number and total, the
 // presents per second of each panel, and how late a 0 ms timer fires (the page answering input).

@@ -1,4 +1,4 @@
-// Lab 8's heavy view in the browser (issue 14), as part of `npm run bench`: both panels at
+// Lab 8's heavy view in the browser, as part of `npm run bench`: both panels at
 // 2048 × 2048, m = 20 000, rendering on Web Workers in the system Chromium while the main thread is
 // watched (bench/fractal-heavy-browser-entry.ts): the longest main-thread task (bound: about 250 ms),
 // tasks over 50 ms, presents per second and how late a 0 ms timer fires. The same part as

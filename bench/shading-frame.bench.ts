@@ -1,4 +1,4 @@
-// Lab 7 with a course-sized model (issue 14): a Gouraud frame of renderScene at the page's
+// Lab 7 with a course-sized model: a Gouraud frame of renderScene at the page's
 // 400 × 400 for a 50 000-face closed body (the course's dragon, skull and temple are not in the
 // repo: a bumpy torus of the same size, bench/shading-mesh.ts), beside the lean flat-shaded
 // pipeline of bench/shading-lean.ts, and their ratio. Frames orbit the body (eight eyes on a

@@ -1,4 +1,4 @@
-// Issue 14 on #/fractals: deep zoom past float64 (perturbation, exact centre and width in the
+// #/fractals' deep zoom past float64 (perturbation, exact centre and width in the
 // link), old u/v links, auto m, and a heavy view that leaves the page answering input.
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';

@@ -141,7 +141,7 @@ test('keyboard: + zooms about the centre, an arrow pans, Enter picks the centre 
   await done(page);
 });
 
-test('a picked c is the shortest decimal of its pixel, not float noise (issue 11 item 9)', async ({ page }) => {
+test('a picked c is the shortest decimal of its pixel, not float noise', async ({ page }) => {
   await page.goto('#/fractals');
   await done(page);
   const canvas = mandel(page).locator('canvas.fractal-canvas');
@@ -196,8 +196,8 @@ test('#/fractals: Tab reaches every control of the page, each with a visible foc
   await expectTabReachesEveryControl(page, { atLeast: 10, extraTabs: 15 });
 });
 
-// Issue 12: a link opened while a field has focus used to leave that field showing the old value
-// (the field's set() skipped a focused input) while the views used the new one.
+// A link opened while a field has focus: a field's set() must not skip a focused input, or the
+// field would show the old value while the views use the new one.
 test('a link opened while a field has focus: the fields show the link, the notice says so, the views follow it', async ({ page }) => {
   await page.goto('#/fractals');
   await done(page);

@@ -121,7 +121,7 @@ test('random lines: WebGL differs from ours in exactly one pixel, the end with t
   }
 });
 
-// Issue 11, item 8: the zoom goes to 16× (as the help says), and a zoom change keeps the line in view.
+// The zoom goes to 16× (as the help says), and a zoom change keeps the line in view.
 test('zoom up to 16×: the line stays in view and the overlay is drawn where it is, at bounded memory', async ({ page }) => {
   await page.goto('#/line?x1=330&y1=10&x2=370&y2=30'); // a short line near the bottom right corner
   const zoom = page.locator('.canvas-view:has(#line-canvas) select.zoom');
@@ -232,8 +232,8 @@ test('#/line: Tab reaches every control of the page, each with a visible focus',
   await expectTabReachesEveryControl(page, { atLeast: 5, extraTabs: 10 });
 });
 
-// Issue 12, bug 3: a link pasted (or location.hash set) while a field has focus used to leave that
-// field showing the old value while the drawing used the new one, with no notice and no save.
+// A link pasted (or location.hash set) while a field has focus must not leave that field showing
+// the old value while the drawing uses the new one, with no notice and no save.
 test('a link opened while a field has focus: the field shows the link, the notice says so, the link is kept', async ({ page }) => {
   await page.goto('#/line');
   await page.locator('#line-x1').fill('77');

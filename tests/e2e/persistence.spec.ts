@@ -66,7 +66,7 @@ test('export and import of a page’s state as a JSON file', async ({ page }, in
   await expect(page.locator('#solve-result')).toHaveText(mine!);
 });
 
-// Issue 11 items 11–14: every state a link, an import, a reset or another tab replaced is kept in a
+// Every state a link, an import, a reset or another tab replaced is kept in a
 // short per-page history, “Earlier work” in the tools bar; storage that refuses a write is said once.
 const earlier = (page: Page) => page.locator('details.earlier-work');
 async function openEarlier(page: Page) {
@@ -75,7 +75,7 @@ async function openEarlier(page: Page) {
   return d.locator('li');
 }
 
-test('two links in turn lose nothing: each replaced state is in “Earlier work”, restorable (issue 11 item 11)', async ({ page }) => {
+test('two links in turn lose nothing: each replaced state is in “Earlier work”, restorable', async ({ page }) => {
   await page.goto('#/line');
   await page.locator('#line-x1').fill('77');
   await expect(page).toHaveURL(/x1=77/);
@@ -109,7 +109,7 @@ test('two links in turn lose nothing: each replaced state is in “Earlier work�
   await expect(page.locator('body')).not.toContainText(/NaN|Infinity|undefined|Invalid Date/);
 });
 
-test('Import state and Reset keep the work they replace in “Earlier work” (issue 11 item 12)', async ({ page }, info) => {
+test('Import state and Reset keep the work they replace in “Earlier work”', async ({ page }, info) => {
   await page.goto('#/vectors');
   const eight = await solveWith(page, '8');
   const download = page.waitForEvent('download');
@@ -133,7 +133,7 @@ test('Import state and Reset keep the work they replace in “Earlier work” (i
   await expect(page.locator('#solve-result')).toHaveText(five!);
 });
 
-test('two tabs on one page: a reload is not “a link”, and neither tab’s work is lost (issue 11 item 13)', async ({ context }) => {
+test('two tabs on one page: a reload is not “a link”, and neither tab’s work is lost', async ({ context }) => {
   const a = await context.newPage(),
     b = await context.newPage();
   await a.goto('#/vectors');
@@ -188,7 +188,7 @@ for (const [what, init, reason] of [
     'blocks',
   ],
 ] as const) {
-  test(`storage ${what}: an edit that cannot be saved says so once, and the page keeps working (issue 11 item 14)`, async ({ page }) => {
+  test(`storage ${what}: an edit that cannot be saved says so once, and the page keeps working`, async ({ page }) => {
     await page.addInitScript(init);
     await page.goto('#/vectors');
     await page.locator('#eq03').fill('7');

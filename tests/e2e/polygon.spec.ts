@@ -162,7 +162,7 @@ test('random convex polygons: WebGL fills exactly our pixels', async ({ page }) 
   expect(tried).toBeGreaterThan(30);
 });
 
-// Issue 11, item 3: after a counter-clockwise list is reversed, the canvas calls V0 the vertex the
+// After a counter-clockwise list is reversed, the canvas calls V0 the vertex the
 // table calls V0 (row b0 starts there): the overlay is the one drawn for the clockwise list itself.
 test('a reversed counter-clockwise list: the canvas labels name the vertices as the edge table does', async ({ page }) => {
   const overlay = () => page.evaluate(() => (document.querySelector('.poly-page canvas.fb-overlay') as HTMLCanvasElement).toDataURL());
@@ -181,7 +181,7 @@ test('a reversed counter-clockwise list: the canvas labels name the vertices as 
   expect((await overlay()) === clockwise).toBe(false);
 });
 
-// Issue 11, item 4: a concave polygon is not reported as satisfying criterion 3.2.
+// A concave polygon is not reported as satisfying criterion 3.2.
 test('a concave polygon: the message names the edge that breaks criterion 3.2, the one the table marks', async ({ page }) => {
   await page.goto('#/polygon');
   await page.locator('#poly-vertices').fill('50,50 150,250 250,50 150,120');
@@ -195,7 +195,7 @@ test('a concave polygon: the message names the edge that breaks criterion 3.2, t
   await expect(page.locator('#poly-edges tr[data-edge="2"] td').last()).toHaveClass(/disagree/);
 });
 
-// Issue 11, item 5a: a vertex file in the assignment's own layout (the count n first) is read.
+// A vertex file in the assignment's own layout (the count n first) is read.
 test('a vertex file in the assignment layout (n, then n lines "x y", then V) opens; a foreign one says what is understood', async ({
   page,
 }) => {
@@ -339,7 +339,7 @@ test('#/polygon: a malformed vertex file names its line and changes nothing; too
   await expect(page.locator('#poly-test')).toContainText('V = (150, 200)');
 });
 
-// Issue 12: a link opened while a field has focus shows the link in that field (the drawing uses it too),
+// A link opened while a field has focus shows the link in that field (the drawing uses it too),
 // also over half-typed, refused text.
 test('#/polygon: a link opened while the vertex list or a test-point field has focus shows the link in the field', async ({ page }) => {
   await page.goto('#/polygon');

@@ -255,7 +255,7 @@ test('#/projection: a large OBJ shows "reading in the background" with Cancel; c
   expect((await hashQuery(page)).get('show')).toBe('cube');
 });
 
-// Issue 12, bug 3 on this page: a link opened (or location.hash set) while a field has focus shows
+// A link opened (or location.hash set) while a field has focus shows
 // the link's values in the fields, draws them and keeps them.
 test('#/projection: a link opened while the eye field has focus: the field, the drawing and the saved link follow it', async ({ page }) => {
   await page.goto('#/projection');

@@ -149,7 +149,7 @@ test('the image size can be changed; both paths follow', async ({ page }) => {
   await expect.poll(async () => (await hashQuery(page)).get('size')).toBe('256');
 });
 
-// --- issue 11 item 6: the light swings around the body; the body colour does something
+// --- the light swings around the body; the body colour does something
 const vec = async (page: Page, key: string) =>
   Promise.all(['x', 'y', 'z'].map(async (c) => Number(await page.locator(`#shading-${key}-${c}`).inputValue())));
 const cosine = (a: number[], b: number[]) => (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / Math.hypot(...a) / Math.hypot(...b);
@@ -197,7 +197,7 @@ test('picking a body colour shows it: RGB is switched on and the image changes',
   await expect.poll(async () => (await hashQuery(page)).get('rgb')).toBe('1');
 });
 
-// --- issue 11 item 7: a body whose faces are not consistently wound is oriented for display
+// --- a body whose faces are not consistently wound is oriented for display
 /** The assignment's cube with one triangle of each of the three walls seen from the default eye reversed. */
 const TEMPLE =
   [
@@ -250,8 +250,8 @@ test('a body not consistently wound is shown oriented (as the consistent file), 
   await expect.poll(async () => (await hashQuery(page)).get('orient')).toBe('0');
 });
 
-// Issue 11, item 1 carried to lab 7: with the eye straight above (or below) the gaze, WebGL's
-// lookAt gets our T's up vector (viewUp), so the comparison is drawn instead of refused.
+// With the eye straight above (or below) the gaze the scene's (0 0 1) is parallel to the view and
+// cannot be lookAt's up, so WebGL's lookAt gets our T's up vector (viewUp): the comparison is drawn.
 for (const eye of ['0,0,4', '0,0,-4']) {
   test(`the eye straight ${eye.startsWith('0,0,-') ? 'below' : 'above'} the gaze: WebGL draws it and agrees with ours`, async ({
     page,

@@ -1,4 +1,4 @@
-// #/fractals' step-through (issue 15, lab 8): the escape procedure of 8.3 for one pixel on the kit's
+// #/fractals' step-through (lab 8): the escape procedure of 8.3 for one pixel on the kit's
 // control set: a click (or Enter on a focused view) traces the pixel, Step / Back / Play walk
 // z_0 … z_{k+1} drawn on the panel's overlay with the eps circle, the table lists i, z_i, |z_i| and
 // the test against eps, the live region reads each step, and k is the image's k at that pixel.

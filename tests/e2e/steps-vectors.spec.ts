@@ -1,4 +1,4 @@
-// #/vectors' step-through (issue 15): how the barycentric coordinates of 1.4.3 are computed, step by
+// #/vectors' step-through: how the barycentric coordinates of 1.4.3 are computed, step by
 // step (the system, det, the row replacement when [A B C] is singular, Gauss–Jordan pivot by pivot,
 // t = inverse · T, the check): Step, Back, Play (pausing at the end), the keys, the live region, the
 // numbers against ones recomputed here by another method (Cramer's rule), the link's `bstep`.

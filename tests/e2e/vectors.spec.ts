@@ -45,7 +45,7 @@ test('a degenerate triangle says so', async ({ page }) => {
   await expect(page.locator('#bary-result')).toContainText('degenerate');
 });
 
-test('huge inputs never show NaN or Infinity: links beyond ±1e6 are refused, fields marked, overflowing results say so (issue 11 item 15)', async ({
+test('huge inputs never show NaN or Infinity: links beyond ±1e6 are refused, fields marked, overflowing results say so', async ({
   page,
 }) => {
   await page.goto('#/vectors?a=1e308,1e308,1e308');
@@ -65,7 +65,7 @@ test('huge inputs never show NaN or Infinity: links beyond ±1e6 are refused, fi
   await expect(page.locator('body')).not.toContainText(/NaN|Infinity|undefined/);
 });
 
-test('a decimal comma in a field is a decimal point: "3,5" is 3.5 (issue 11 item 10)', async ({ page }) => {
+test('a decimal comma in a field is a decimal point: "3,5" is 3.5', async ({ page }) => {
   await page.goto('#/vectors');
   await page.locator('#a0').fill('3,5');
   await expect(page.locator('#a0')).not.toHaveClass(/invalid/);

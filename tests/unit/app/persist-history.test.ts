@@ -1,4 +1,4 @@
-// Issue 11 items 11–14: the per-page history of replaced states ("Earlier work") and storage that
+// The per-page history of replaced states ("Earlier work") and storage that
 // refuses writes, against an in-memory localStorage that can be made full or blocked.
 import { describe, it, expect, beforeEach, afterEach } from 'vitest';
 import fc from 'fast-check';

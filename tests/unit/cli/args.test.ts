@@ -1,4 +1,4 @@
-// Issue 11 item 23: a flag's value that is one of the command's own options is a usage error.
+// A flag's value that is one of the command's own options is a usage error.
 import { describe, it, expect } from 'vitest';
 import { parseArgs, UsageError } from '../../../src/cli/args.ts';
 import { runCli } from '../../test-utils.ts';

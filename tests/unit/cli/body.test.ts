@@ -56,7 +56,7 @@ describe('icg body', () => {
   });
 });
 
-describe('issue 11 item 19: --json planes carry full precision', () => {
+describe('--json planes carry full precision', () => {
   // A small tetrahedron near (1, 1, 1): coefficients ~1e-12 (below tidy's 1e-9) and D within 1e-9 of an integer.
   const small = ['v 1 1 1', 'v 1.000001 1 1', 'v 1 1.000001 1', 'v 1 1 1.000001', 'f 1 3 2', 'f 1 2 4', 'f 1 4 3', 'f 2 3 4', ''].join(
     '\n',

@@ -1,4 +1,4 @@
-// icg check NAME --code FILE.js: exit codes, the JSON contract, and the sandbox (issue 13). The
+// icg check NAME --code FILE.js: exit codes, the JSON contract, and the sandbox. The
 // students' solutions are written to a temporary folder, as a student's file would be.
 import { describe, expect, it } from 'vitest';
 import { existsSync, mkdirSync } from 'node:fs';

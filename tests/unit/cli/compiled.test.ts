@@ -1,4 +1,4 @@
-// Issue 14: the compiled CLI (scripts/build-cli.js → dist-cli/, run by bin/icg.js while current).
+// The compiled CLI (scripts/build-cli.js → dist-cli/, run by bin/icg.js while current).
 // Built here into a temporary folder (ICG_DIST_CLI), so the tree's own build is left alone.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { spawnSync, type SpawnSyncReturns } from 'node:child_process';

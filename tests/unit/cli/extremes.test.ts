@@ -1,4 +1,4 @@
-// Issue 11 items 20 and 25: extreme numbers are refused with a message that names the real problem
+// Extreme numbers are refused with a message that names the real problem
 // (never NaN or Infinity in the plain output), and models are judged relative to their own size.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { runCli, tempFolder } from '../../test-utils.ts';

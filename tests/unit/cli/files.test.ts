@@ -1,4 +1,4 @@
-// Issue 11 items 17, 21, 24, 25: the CLI's files through the real Io (nodeIo): special files, size
+// The CLI's files through the real Io (nodeIo): special files, size
 // limits, control characters from a file's contents, the output checked before any work, and
 // file errors in words.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';

@@ -80,7 +80,7 @@ describe('icg fractal', () => {
   });
 });
 
-describe('issue 11 item 16: the page’s float64 limit', () => {
+describe('the page’s float64 limit', () => {
   it('a view whose pixel step is below 16 units in the last place exits 1 at once, naming the limit', async () => {
     const r = await runCli(['fractal', 'mandelbrot', '--v', '0.75,0.7500000000000003', '--size', '4x3', '--json']);
     expect([r.code, r.out]).toEqual([1, '']);

@@ -1,4 +1,4 @@
-// Issue 11 item 22: the CLI's work limits, refused at once and written in each command's --help.
+// The CLI's work limits, refused at once and written in each command's --help.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { runCli } from '../../test-utils.ts';
 

@@ -1,4 +1,4 @@
-// Issue 11, item 4 in the CLI: a concave polygon is not reported as passing criterion 3.2.
+// In the CLI, a concave polygon is not reported as passing criterion 3.2.
 import { describe, it, expect } from 'vitest';
 import { runCli } from '../../test-utils.ts';
 

@@ -1,4 +1,4 @@
-// Issue 11 item 5b: `icg project FILE` reads a scene of plain numbers (5.3: the eye, the gaze,
+// `icg project FILE` reads a scene of plain numbers (5.3: the eye, the gaze,
 // then the vertices, one x y z a line) as it reads the app's own scene format.
 import { describe, it, expect } from 'vitest';
 import { runCli, tempFolder } from '../../test-utils.ts';

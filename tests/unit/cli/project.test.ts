@@ -37,7 +37,7 @@ describe('icg project', () => {
     expect(j.projected[1]).toBeNull();
     expect(j.projected[2]).not.toBeNull();
   });
-  it('a point exactly at the eye is null, whatever the rounding of T (issue 11 item 18)', async () => {
+  it('a point exactly at the eye is null, whatever the rounding of T', async () => {
     for (const eye of ['3,-2,1.5', '0.698,-1.682,0.708', '-4.79,-1.354,3.048']) {
       const r = await runCli(['project', '--eye', eye, '--gaze', '0,0,0', '--points', `${eye} 0,0,0`, '--json']);
       expect(r.code, r.err).toBe(0);

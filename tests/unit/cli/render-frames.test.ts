@@ -1,4 +1,4 @@
-// icg render … --frames N (issue 14): the scene rendered N times, the median frame time in the
+// icg render … --frames N: the scene rendered N times, the median frame time in the
 // JSON as frameMs; no PNG unless --out. The time itself is never asserted (only its shape).
 import { describe, it, expect } from 'vitest';
 import { runCli } from '../../test-utils.ts';

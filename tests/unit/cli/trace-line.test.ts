@@ -55,7 +55,7 @@ describe('icg line --trace', () => {
     expect(v.steps[0].d).toBeNull();
   });
 
-  it('without --json a table, capped with a note; without --trace the output is as before', async () => {
+  it('without --json a table, capped with a note; without --trace the output has no trace', async () => {
     const r = await runCli(['line', '0', '0', '7', '3', '--trace']);
     expect(r.code).toBe(0);
     expect(r.out).toMatch(/^\s+i\s+x\s+y\s+e\s+y steps\s+d1\s+d2$/m);

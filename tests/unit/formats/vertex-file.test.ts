@@ -47,7 +47,7 @@ describe('polygon vertex file', () => {
       }
     }
   });
-  // Issue 11, item 5a: the layout the assignment's programs read (3.6, steps 1, 2 and 6).
+  // The layout the assignment's programs read (3.6, steps 1, 2 and 6).
   it('reads the assignment layout: the vertex count n on the first line, n lines "x y", then V', () => {
     expect(parseVertexFile('4\n50 200\n150 350\n300 150\n100 50\n150 200\n', LIM)).toEqual({
       ok: true,

@@ -1,4 +1,4 @@
-// Issue 14: the cardioid and bulb skip from eps = 2 on (it was eps > 2.1). The fast kernel must
+// The cardioid and bulb skip from eps = 2 on (r < 2 holds on the region, so eps = 2 never stops it). The fast kernel must
 // still give the procedure's k pixel for pixel, and the float orbits of skipped points must stay
 // below r = 2 (the argument is in src/fractal/escape.ts, above insideCardioidOrBulb).
 import { describe, it, expect } from 'vitest';

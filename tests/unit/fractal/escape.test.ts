@@ -248,7 +248,7 @@ describe('the fast kernel returns the same k as the procedure', () => {
   });
 });
 
-describe('issue 11 item 16: the mirrored-row lookup terminates at any depth', () => {
+describe('the mirrored-row lookup terminates at any depth', () => {
   // v_min > 0 with a row step of one or two units in the last place: the row guess for the mirror
   // is about −2·v_min / dv, beyond 2^53, where g++ no longer changes g. A hang in synchronous code
   // cannot be stopped by vitest's timeout, so the views are rendered in a child process with a time limit.

@@ -1,4 +1,4 @@
-// Issue 11 item 9: a c picked on the Mandelbrot view is the shortest decimal that maps back to
+// A c picked on the Mandelbrot view is the shortest decimal that maps back to
 // the picked pixel, not formula (1)'s float noise.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';

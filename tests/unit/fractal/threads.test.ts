@@ -1,4 +1,4 @@
-// Issue 14: `icg fractal` renders on worker_threads (src/cli/fractal-workers.ts); the counts must be
+// `icg fractal` renders on worker_threads (src/cli/fractal-workers.ts); the counts must be
 // the one-thread render's, pixel for pixel, whatever the number of threads and the set.
 import { describe, it, expect } from 'vitest';
 import { Worker } from 'node:worker_threads';

@@ -214,7 +214,7 @@ describe('convexity of large bodies (local test)', () => {
   });
 });
 
-describe('issue 11 items 20, 25: bodies judged at their own size', () => {
+describe('bodies judged at their own size', () => {
   const cubeAt = (f: (c: number) => number) => {
     const r = parseObj(
       CUBE_OBJ.replace(

@@ -1,4 +1,4 @@
-// The words of the step-throughs (issue 15): #/line's sentence for a step of either procedure, and
+// The words of the step-throughs: #/line's sentence for a step of either procedure, and
 // #/polygon's intersections of the edges with the walk's scanline (3.4, steps 11–14).
 import { describe, it, expect } from 'vitest';
 import { bresenhamTrace, bresenhamFloatTrace } from '../../../src/raster/line-trace.ts';

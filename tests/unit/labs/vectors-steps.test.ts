@@ -1,4 +1,4 @@
-// #/vectors' barycentric walk (issue 15): the trace follows barycentric() and mat.invert bit for bit,
+// #/vectors' barycentric walk: the trace follows barycentric() and mat.invert bit for bit,
 // and the walk's steps say what the computation did (the row replaced, the pivots, t term by term);
 // the same for solveLinearSystem (1.4.2) column by column.
 import { describe, it, expect } from 'vitest';

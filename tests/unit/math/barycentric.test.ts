@@ -1,4 +1,4 @@
-// Issue 11 item 25: barycentric says why it cannot answer: a degenerate triangle, or coordinates
+// barycentric says why it cannot answer: a degenerate triangle, or coordinates
 // too large (overflow) or too small (underflow) for the determinants of section 1.3.
 import { describe, it, expect } from 'vitest';
 import { barycentric } from '../../../src/math/barycentric.ts';

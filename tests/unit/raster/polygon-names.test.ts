@@ -1,4 +1,4 @@
-// Issue 11, items 3 and 4: the analysis names vertices and edges the way its own table does (the
+// The analysis names vertices and edges the way its own table does (the
 // order used, after a reversal), and says which edges break criterion (3.2).
 import { describe, it, expect } from 'vitest';
 import * as polygon from '../../../src/raster/polygon.ts';

@@ -1,4 +1,4 @@
-// Item 26 of issue 11: `npm test` gets a browser itself where it can: the system's Chromium, else
+// `npm test` gets a browser itself where it can: the system's Chromium, else
 // Playwright's managed Chromium (installed with Playwright's installer when missing); only when
 // neither can be had does it stop with one line.
 import { describe, it, expect } from 'vitest';

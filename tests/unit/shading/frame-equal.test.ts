@@ -1,6 +1,6 @@
-// The optimised lab 7 frame (src/shading/render.ts, issue 14: vertices projected once and shared
+// The optimised lab 7 frame (src/shading/render.ts: vertices projected once and shared
 // by their faces, a quick exit for triangles that cover no pixel centre, the back-face statistics
-// from shared values) draws exactly the picture of the previous implementation, kept in
+// from shared values) draws exactly the picture of the straightforward pipeline in
 // reference-pipeline.ts: every pixel, every depth and every statistic, for several bodies, eyes
 // (far, near with vertices behind the near plane, beside the image), modes and options.
 import { describe, it, expect } from 'vitest';

@@ -1,4 +1,4 @@
-// The light's handle on lab 7 (issue 11 item 6): dragging across the image swings the light on a
+// The light's handle on lab 7: dragging across the image swings the light on a
 // sphere about the body's centre — from the eye at the image centre, from the side half-way to
 // the corner, from behind at the corner — so side and back lighting are reachable by mouse.
 import { describe, it, expect } from 'vitest';

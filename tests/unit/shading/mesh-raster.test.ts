@@ -1,4 +1,4 @@
-// The mesh rasterizer (src/raster/triangle.ts, issue 14) draws a run of a mesh's faces in one
+// The mesh rasterizer (src/raster/triangle.ts) draws a run of a mesh's faces in one
 // call: each face exactly as the triangle rasterizer draws it alone, faces not marked visible or
 // wholly outside one clip plane passed over, the first face across a clip plane handed back to
 // the caller, and the program's face step called once, before the face's first fragment, only

@@ -1,4 +1,4 @@
-// Lab 7's default picture (issue 11 item 6): with the page's default parameters the shading and a
+// Lab 7's default picture: with the page's default parameters the shading and a
 // highlight are visible — the body is not washed out to white (I_a k_a + I_i k_d must leave room),
 // and the default light is not at the eye, so the sphere shows a gradient from lit to dark.
 import { describe, it, expect } from 'vitest';

@@ -1,6 +1,6 @@
-// The lab 7 pipeline as it was before the issue 14 speed-up (renderScene, drawEyeTriangle, the
-// rasterizer and the three shading programs, copied unchanged but for imports and names), kept
-// as the straightforward reference that tests/unit/shading/frame-equal.test.ts compares the
+// The lab 7 pipeline in its straightforward form, without render.ts's speed-ups (renderScene,
+// drawEyeTriangle, the rasterizer and the three shading programs, under their own names), kept as
+// the reference that tests/unit/shading/frame-equal.test.ts compares the
 // optimised src/shading/render.ts against, pixel for pixel.
 import type { Framebuffer } from '../../../src/raster/framebuffer.ts';
 import { rgba } from '../../../src/raster/color.ts';

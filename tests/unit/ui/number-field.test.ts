@@ -127,7 +127,7 @@ describe('numberField', () => {
   });
 });
 
-describe('decimal comma (issue 11 item 10)', () => {
+describe('decimal comma', () => {
   it('a field holding one number takes "3,5" as 3.5, in every spelling a dot would have', () => {
     expect(parseFieldValue('3,5')).toEqual({ ok: true, value: 3.5 });
     expect(parseFieldValue(' -0,25 ')).toEqual({ ok: true, value: -0.25 });
