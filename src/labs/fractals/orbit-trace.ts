@@ -1,4 +1,4 @@
-// The orbit behind one pixel's k on #/fractals (issue 15, lab 8's step-through), DOM-free: z_0 and
+// The orbit behind one pixel's k on #/fractals (lab 8's step-through), DOM-free: z_0 and
 // every z the procedure of 8.3 computes, z_1 … z_{k+1} (k + 2 points), kept in two Float64Arrays so
 // that m up to 1e6 costs 16 MB and no garbage. The arithmetic is escapeCount's (escape.ts) and the
 // point is the pixel's by formula (1) as the kernel computes it, so k is the image's. Past float64
