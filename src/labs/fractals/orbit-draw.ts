@@ -4,7 +4,7 @@
 // the pixel's centre, as the marker of c is (verdict.ts). The geometry helpers are pure (tested).
 import type { FractalView } from '../../fractal/index.ts';
 import type { CanvasView } from '../../ui/canvas-view.ts';
-import type { OrbitTrace } from './orbit-trace.ts';
+import type { OrbitTrace } from '../../fractal/orbit-trace.ts';
 
 /** At most this many points (the last ones up to the current step) are drawn. */
 export const DRAWN_POINTS = 2000;

@@ -2,9 +2,16 @@
 // up to the current step. Orbits run to m = 1e6 points, so the table keeps a window of the last
 // TABLE_ROWS rows (rebuilt per step, never the whole orbit) and says which rows it shows.
 import { h, clear } from '../../ui/dom.ts';
-import { modulus, outside, numText, rowWindow, type OrbitTrace } from './orbit-trace.ts';
+import { modulus, outside, type OrbitTrace } from '../../fractal/orbit-trace.ts';
+import { numText } from './orbit-text.ts';
 
 export const TABLE_ROWS = 100;
+
+/** The window of table rows to show for step `upto` (all of them up to `most`; else the last `most` ending there). */
+export function rowWindow(n: number, upto: number, most: number): [number, number] {
+  const end = Math.max(0, Math.min(n - 1, upto));
+  return [Math.max(0, end - most + 1), end];
+}
 
 export interface OrbitTable {
   readonly el: HTMLElement;

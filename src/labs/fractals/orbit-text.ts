@@ -2,8 +2,35 @@
 // is, the verdict beside the image's k, and the notes on the eps circle, precision and clipping.
 import type { FractalKind, FractalView } from '../../fractal/index.ts';
 import { shortestInPixel } from '../../fractal/pick.ts';
-import { verdictText, type OrbitTrace } from './orbit-trace.ts';
+import { modulus, outside, type OrbitTrace } from '../../fractal/orbit-trace.ts';
 import { epsCircleWhere, toWindow, onView, DRAWN_POINTS } from './orbit-draw.ts';
+
+const fmt = (x: number) => (Number.isFinite(x) ? String(Number(x.toPrecision(6))) : x > 0 ? '∞' : '−∞');
+/** z as text: "0.32 + 0.043i", "−1.25 − 0i". */
+export function complexText(re: number, im: number): string {
+  return `${fmt(re).replace('-', '−')} ${im < 0 || Object.is(im, -0) ? '−' : '+'} ${fmt(Math.abs(im))}i`;
+}
+export const numText = (x: number): string => fmt(x).replace('-', '−');
+
+/** The verdict of the whole orbit: "escaped at k = 2 …" or "did not escape in m = 16 iterations". */
+export function verdictText(t: OrbitTrace): string {
+  const last = t.n - 1;
+  return t.k < t.m
+    ? `escaped at k = ${t.k}: |z_${last}| = ${numText(modulus(t, last))} ≥ eps = ${numText(t.eps)}`
+    : `did not escape in m = ${t.m} iterations: k = m${t.escaped ? ` (z_${last}, computed before the test k < m, lies outside)` : ''}`;
+}
+
+/** Step i's sentence (step i shows z_i), for the live region and the line under the controls. */
+export function stepSentence(t: OrbitTrace, i: number): string {
+  const z = `z_${i} = ${complexText(t.re[i], t.im[i])}, |z_${i}| = ${numText(modulus(t, i))}`;
+  if (i === 0) return `${z}: the start (${t.kind === 'mandelbrot' ? 'z_0 = 0, c = the pixel’s point' : 'z_0 = the pixel’s point'}).`;
+  const head = `k = ${i - 1}: ${z}`;
+  const last = i === t.n - 1;
+  const out = outside(t, i);
+  if (last && t.k < t.m) return `${head} ≥ eps: escaped, k = ${t.k}.`;
+  if (last) return `${head} ${out ? '≥' : '<'} eps; k = m = ${t.m}: did not escape in ${t.m} iterations.`;
+  return `${head} < eps: go on.`;
+}
 
 export const NAMES: Record<FractalKind, string> = { mandelbrot: 'Mandelbrot', julia: 'Julia' };
 

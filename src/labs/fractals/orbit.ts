@@ -5,7 +5,7 @@
 // view, for its centre. The orbit is drawn on the panel's overlay (orbit-draw.ts) and listed in a
 // table that keeps a window of rows (orbits run to m = 1e6). The traced pixel is in the link as
 // orbit=m:x0,y0 (or j:…) and the walk's step as ostep (a reload or a shared link reopens the walk
-// there, once its orbit is traced); a view change of its panel ends the trace. The data: orbit-trace.ts.
+// there, once its orbit is traced); a view change of its panel ends the trace. The data: src/fractal/orbit-trace.ts.
 import type { FractalKind } from '../../fractal/index.ts';
 import { storageIndex } from '../../fractal/index.ts';
 import type { Kit } from '../../app/page-kit.ts';
@@ -13,18 +13,9 @@ import { stepThrough } from '../../app/step-through.ts';
 import { stepLink } from '../../app/step-link.ts';
 import { h } from '../../ui/dom.ts';
 import type { FractalPanel } from './panel.ts';
-import type { schema } from './params.ts';
-import {
-  traceFloat,
-  traceFromReference,
-  pixelView,
-  stepSentence,
-  verdictText,
-  parseOrbitParam,
-  formatOrbitParam,
-  type OrbitTrace,
-} from './orbit-trace.ts';
-import { describeTrace, NAMES } from './orbit-text.ts';
+import { parseOrbitParam, formatOrbitParam, type schema } from './params.ts';
+import { traceFloat, traceFromReference, pixelView, type OrbitTrace } from '../../fractal/orbit-trace.ts';
+import { describeTrace, stepSentence, verdictText, NAMES } from './orbit-text.ts';
 import { drawOrbit, drawHover } from './orbit-draw.ts';
 import { orbitTable } from './orbit-table.ts';
 import { referenceWorker, type ReferenceWorker } from './workers.ts';

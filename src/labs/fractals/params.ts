@@ -4,7 +4,6 @@ import { example, type FractalKind, type FractalView, PALETTES } from '../../fra
 import type { Schema, Values } from '../../formats/params.ts';
 import { parseNumberList, formatNumberList } from '../../formats/numlist.ts';
 import { deepViewProblem, deepWidthProblem, deepCoordinateProblem, type DeepView } from '../../fractal/deep/index.ts';
-import { parseOrbitParam } from './orbit-trace.ts';
 
 /** Page resolution limits (the PNG export goes further, up to EXPORT_MAX_SIDE). */
 export const PAGE_MAX_SIDE = 2048;
@@ -83,7 +82,7 @@ export const schema = {
   cim: coordinate('c’s imaginary part'),
   /** Raise m as the zoom deepens. */
   autom: { type: 'bool', default: false },
-  /** The pixel the orbit step-through traces: "m:x0,y0" or "j:x0,y0"; empty: none (orbit-trace.ts). */
+  /** The pixel the orbit step-through traces: "m:x0,y0" or "j:x0,y0"; empty: none (src/fractal/orbit-trace.ts). */
   orbit: {
     type: 'custom',
     default: '' as string,
@@ -147,3 +146,11 @@ export function setDeep(p: Params, kind: FractalKind, v: DeepView | null): void 
   p[im] = v?.centerIm ?? '';
   p[w] = v?.width ?? '';
 }
+
+/** The `orbit` link parameter: "m:x0,y0" or "j:x0,y0" (empty: no trace). */
+export function parseOrbitParam(text: string): { kind: FractalKind; x0: number; y0: number } | null {
+  const r = /^([mj]):(\d{1,4}),(\d{1,4})$/.exec(text.trim());
+  if (!r) return null;
+  return { kind: r[1] === 'm' ? 'mandelbrot' : 'julia', x0: Number(r[2]), y0: Number(r[3]) };
+}
+export const formatOrbitParam = (kind: FractalKind, x0: number, y0: number): string => `${kind === 'mandelbrot' ? 'm' : 'j'}:${x0},${y0}`;

@@ -1,13 +1,13 @@
-// The orbit behind one pixel's k on #/fractals (lab 8's step-through), DOM-free: z_0 and
+// The orbit behind one pixel's k (lab 8's step-through on #/fractals): z_0 and
 // every z the procedure of 8.3 computes, z_1 … z_{k+1} (k + 2 points), kept in two Float64Arrays so
 // that m up to 1e6 costs 16 MB and no garbage. The arithmetic is escapeCount's (escape.ts) and the
 // point is the pixel's by formula (1) as the kernel computes it, so k is the image's. Past float64
 // the pixel's exact point (deep/view.ts pixelCenter) is iterated in BigInt fixed point by the deep
 // reference code (deepReference) and the values kept as doubles.
-import type { FractalKind, FractalView } from '../../fractal/index.ts';
-import { pixelCenter, deepReference, type DeepView, type DeepReference } from '../../fractal/deep/index.ts';
-import { orbitArrays } from '../../fractal/orbit.ts';
-import { pixelPoint } from '../../fractal/escape.ts';
+import type { FractalKind, FractalView } from './index.ts';
+import { pixelCenter, deepReference, type DeepView, type DeepReference } from './deep/index.ts';
+import { orbitArrays } from './orbit.ts';
+import { pixelPoint } from './escape.ts';
 
 export interface OrbitTrace {
   kind: FractalKind;
@@ -118,44 +118,3 @@ export function traceFromReference(d: DeepView, x0: number, y0: number, ref: Dee
 export const modulus = (t: OrbitTrace, i: number): number => Math.hypot(t.re[i], t.im[i]);
 /** Whether z_i is outside the eps circle as the procedure tests it (r < eps false). */
 export const outside = (t: OrbitTrace, i: number): boolean => !(Math.sqrt(t.re[i] * t.re[i] + t.im[i] * t.im[i]) < t.eps);
-
-const fmt = (x: number) => (Number.isFinite(x) ? String(Number(x.toPrecision(6))) : x > 0 ? '∞' : '−∞');
-/** z as text: "0.32 + 0.043i", "−1.25 − 0i". */
-export function complexText(re: number, im: number): string {
-  return `${fmt(re).replace('-', '−')} ${im < 0 || Object.is(im, -0) ? '−' : '+'} ${fmt(Math.abs(im))}i`;
-}
-export const numText = (x: number): string => fmt(x).replace('-', '−');
-
-/** The verdict of the whole orbit: "escaped at k = 2 …" or "did not escape in m = 16 iterations". */
-export function verdictText(t: OrbitTrace): string {
-  const last = t.n - 1;
-  return t.k < t.m
-    ? `escaped at k = ${t.k}: |z_${last}| = ${numText(modulus(t, last))} ≥ eps = ${numText(t.eps)}`
-    : `did not escape in m = ${t.m} iterations: k = m${t.escaped ? ` (z_${last}, computed before the test k < m, lies outside)` : ''}`;
-}
-
-/** Step i's sentence (step i shows z_i), for the live region and the line under the controls. */
-export function stepSentence(t: OrbitTrace, i: number): string {
-  const z = `z_${i} = ${complexText(t.re[i], t.im[i])}, |z_${i}| = ${numText(modulus(t, i))}`;
-  if (i === 0) return `${z}: the start (${t.kind === 'mandelbrot' ? 'z_0 = 0, c = the pixel’s point' : 'z_0 = the pixel’s point'}).`;
-  const head = `k = ${i - 1}: ${z}`;
-  const last = i === t.n - 1;
-  const out = outside(t, i);
-  if (last && t.k < t.m) return `${head} ≥ eps: escaped, k = ${t.k}.`;
-  if (last) return `${head} ${out ? '≥' : '<'} eps; k = m = ${t.m}: did not escape in ${t.m} iterations.`;
-  return `${head} < eps: go on.`;
-}
-
-/** The window of table rows to show for step `upto` (all of them up to `most`; else the last `most` ending there). */
-export function rowWindow(n: number, upto: number, most: number): [number, number] {
-  const end = Math.max(0, Math.min(n - 1, upto));
-  return [Math.max(0, end - most + 1), end];
-}
-
-/** The `orbit` link parameter: "m:x0,y0" or "j:x0,y0" (empty: no trace). */
-export function parseOrbitParam(text: string): { kind: FractalKind; x0: number; y0: number } | null {
-  const r = /^([mj]):(\d{1,4}),(\d{1,4})$/.exec(text.trim());
-  if (!r) return null;
-  return { kind: r[1] === 'm' ? 'mandelbrot' : 'julia', x0: Number(r[2]), y0: Number(r[3]) };
-}
-export const formatOrbitParam = (kind: FractalKind, x0: number, y0: number): string => `${kind === 'mandelbrot' ? 'm' : 'j'}:${x0},${y0}`;
