@@ -46,22 +46,25 @@ function matTable(m: MatView): HTMLElement {
   return h('figure', { class: 'bary-step-mat' }, h('figcaption', { text: m.caption }), t);
 }
 
-interface WalkSpec<K extends string> {
-  /** The controls' id prefix and the link's parameter. */
-  id: string;
+/** Each walk's words, by the link parameter that keeps its step: the controls' id prefix, the controls' label, the heading. */
+const WALKS = {
+  bstep: { id: 'bary-step', label: 'barycentric walk', heading: 'Step through: how t is computed' },
+  estep: { id: 'solve-step', label: 'elimination walk', heading: 'Step through: how the system is solved' },
+} as const;
+
+interface WalkSpec<K extends keyof typeof WALKS> {
   key: K;
-  label: string;
-  heading: string;
-  /** The steps of the current input (recomputed when `inputKey` changes). */
-  compute(): WalkStep[];
-  inputKey(): string;
+  /** The page's numbers the walk reads (the steps are recomputed when they change). */
+  input(): readonly number[];
+  /** The steps for those numbers. */
+  compute(input: readonly number[]): WalkStep[];
   /** Called after each step is shown (the triangle view's weights). */
   shown?: () => void;
 }
 
 /** A walk's panel on the kit's control set: a heading, the controls, and the step's matrices and lines. */
-function walkPanel<K extends string>(kit: StepLinkKit<K> & { draw(fn: () => void): void }, spec: WalkSpec<K>) {
-  const { id } = spec;
+function walkPanel<K extends keyof typeof WALKS>(kit: StepLinkKit<K> & { draw(fn: () => void): void }, spec: WalkSpec<K>) {
+  const { id, label, heading } = WALKS[spec.key];
   let steps: WalkStep[] = [],
     seen: string | null = null;
   const title = h('h3', { id: `${id}-title`, class: 'bary-step-title' });
@@ -72,7 +75,7 @@ function walkPanel<K extends string>(kit: StepLinkKit<K> & { draw(fn: () => void
     kit,
     towardsResult('result', {
       id,
-      label: spec.label,
+      label,
       titles: { next: 'next step (starts at the system)' },
       count: () => steps.length,
       show: (i) => {
@@ -98,18 +101,19 @@ function walkPanel<K extends string>(kit: StepLinkKit<K> & { draw(fn: () => void
   paint(-1);
   kit.draw(() => {
     const wanted = link.take(); // a link's step (at the start, Back / Forward), clamped to this walk's last step
-    const key = spec.inputKey();
+    const input = spec.input();
+    const key = input.join(',');
     if (key === seen && wanted === null) return;
     const changed = key !== seen;
     seen = key;
-    if (changed) steps = spec.compute();
+    if (changed) steps = spec.compute(input);
     if (wanted !== null && wanted >= 0) st.set(wanted);
     else if (changed || wanted !== null) st.reset(); // a new input (or a link without a step): leave the walk
   });
   const el = h(
     'div',
-    { class: 'bary-steps', id: `${id}s`, role: 'region', 'aria-label': spec.heading },
-    h('h3', { class: 'bary-steps-head', text: spec.heading }),
+    { class: 'bary-steps', id: `${id}s`, role: 'region', 'aria-label': heading },
+    h('h3', { class: 'bary-steps-head', text: heading }),
     st.el,
     body,
   );
@@ -121,13 +125,10 @@ export function baryStepsPanel(kit: VectorsStepsKit, repaint: () => void): BaryS
   const p = kit.p;
   let tr: BarycentricTrace | null = null;
   const w = walkPanel(kit, {
-    id: 'bary-step',
     key: 'bstep',
-    label: 'barycentric walk',
-    heading: 'Step through: how t is computed',
-    inputKey: () => p.tri.join(','),
-    compute: () => {
-      const P = [0, 1, 2, 3].map((i) => p.tri.slice(i * 3, i * 3 + 3));
+    input: () => p.tri,
+    compute: (tri) => {
+      const P = [0, 1, 2, 3].map((i) => tri.slice(i * 3, i * 3 + 3));
       tr = barycentricTrace(P[0], P[1], P[2], P[3]);
       return tr ? baryWalk(tr, P) : [];
     },
@@ -147,20 +148,15 @@ export function solveStepsPanel(kit: StepLinkKit<'estep'> & { readonly p: { eq: 
 } {
   const p = kit.p;
   const w = walkPanel(kit, {
-    id: 'solve-step',
     key: 'estep',
-    label: 'elimination walk',
-    heading: 'Step through: how the system is solved',
-    inputKey: () => p.eq.join(','),
-    compute: () => {
-      const k = p.eq;
-      return solveWalk(
+    input: () => p.eq,
+    compute: (k) =>
+      solveWalk(
         solveTrace(
           [0, 1, 2].map((i) => [k[4 * i], k[4 * i + 1], k[4 * i + 2]]),
           [0, 1, 2].map((i) => k[4 * i + 3]),
         ),
-      );
-    },
+      ),
   });
   return { el: w.el, st: w.st };
 }
