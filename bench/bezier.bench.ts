@@ -2,7 +2,7 @@
 // camera flight (the wireframe with rear faces removed) for the cube and the bunny, in Node.
 import { bench } from './harness.ts';
 import { BezierCurve, BEZIER_METHODS, tValues } from '../src/geometry/bezier.ts';
-import { loadBundledBody } from '../src/geometry/bodies.ts';
+import { loadBundledBody } from '../src/formats/obj-build.ts';
 import { normalizeBody } from '../src/geometry/body.ts';
 import { Framebuffer } from '../src/raster/framebuffer.ts';
 import { rgba } from '../src/raster/color.ts';

@@ -1,7 +1,7 @@
 // The cases that run both in Node (bench/*.bench.ts) and in Chromium (bench/*-browser-entry.ts),
 // written once so the two measure the same frames: lab 8's fractal view and the timing of whole
 // tiled frames, lab 7's bodies, eye and scene options. Neither Node nor the DOM is used here.
-import { loadBundledBody } from '../src/geometry/bodies.ts';
+import { loadBundledBody } from '../src/formats/obj-build.ts';
 import { normalizeBody, type Body } from '../src/geometry/body.ts';
 import { rgba } from '../src/raster/color.ts';
 import { defaultLight, type SceneOptions, type ShadingMode } from '../src/shading/render.ts';

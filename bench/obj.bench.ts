@@ -4,7 +4,7 @@ import * as OBJLoader from 'webgl-obj-loader';
 import { bench } from './harness.ts';
 import { parseObj } from '../src/formats/obj.ts';
 import { pointInBody } from '../src/geometry/inside.ts';
-import { loadBundledBody } from '../src/geometry/bodies.ts';
+import { loadBundledBody } from '../src/formats/obj-build.ts';
 import { Framebuffer } from '../src/raster/framebuffer.ts';
 import { viewTransform } from '../src/view/transform.ts';
 import { makeViewport } from '../src/view/viewport.ts';

@@ -3,7 +3,7 @@
 // subdivided 3 times (235 136 triangles, under the limit) and 4 times (940 544, over it).
 //   npx tsx bench/run.ts shading-limit
 import { bench } from './harness.ts';
-import { loadBundledBody } from '../src/geometry/bodies.ts';
+import { loadBundledBody } from '../src/formats/obj-build.ts';
 import { normalizeBody } from '../src/geometry/body.ts';
 import { subdivide } from './subdivide.ts';
 import { Framebuffer } from '../src/raster/framebuffer.ts';

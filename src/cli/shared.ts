@@ -3,7 +3,8 @@
 import { deflateSync } from 'node:zlib';
 import { parseObj, MAX_OBJ_BYTES } from '../formats/obj.ts';
 import { createBody, type Body } from '../geometry/body.ts';
-import { BODY_NAMES, isBodyName, loadBundledBody } from '../geometry/bodies.ts';
+import { BODY_NAMES, isBodyName } from '../geometry/bodies.ts';
+import { loadBundledBody } from '../formats/obj-build.ts';
 import { parseUpAxis, type UpAxis } from '../geometry/up-axis.ts';
 import type { Framebuffer } from '../raster/framebuffer.ts';
 import { encodePng } from '../raster/png.ts';

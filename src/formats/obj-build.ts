@@ -4,6 +4,7 @@
 // orbiting still takes well under a second a frame.
 import { parseObj } from './obj.ts';
 import { createBody, type Body } from '../geometry/body.ts';
+import { bundledObjText, type BodyName } from '../geometry/bodies.ts';
 
 /** Largest OBJ file a page reads (checked on File.size before reading, and on the text). */
 export const MAX_PAGE_OBJ_BYTES = 64 * 1024 * 1024;
@@ -34,4 +35,20 @@ export function buildObjBody(name: string, text: string, limits = { maxChars: MA
 /** "name: line 5: what is wrong" (line 0: the file as a whole). */
 export function objErrorText(name: string, r: { line: number; error: string }): string {
   return r.line > 0 ? `${name}: line ${r.line}: ${r.error}` : `${name}: ${r.error}`;
+}
+
+const bundled = new Map<BodyName, Promise<Body>>();
+
+/** A bundled body, read by parseObj as a user's file is (cached: treat it as read-only). */
+export function loadBundledBody(name: BodyName): Promise<Body> {
+  let b = bundled.get(name);
+  if (!b) {
+    b = bundledObjText(name).then((text) => {
+      const r = parseObj(text);
+      if (!r.ok) throw new Error(`bundled body ${name}: line ${r.line}: ${r.error}`);
+      return createBody(r.mesh, name);
+    });
+    bundled.set(name, b);
+  }
+  return b;
 }

@@ -13,13 +13,7 @@
 
 import { isDecimal } from './number.ts';
 import { countObj, isBlank, IGNORED, UNSUPPORTED, HASH, LF } from './obj-lines.ts';
-
-export interface Mesh {
-  /** x, y, z per vertex. */
-  vertices: Float64Array;
-  /** Three zero-based vertex indices per triangle. */
-  faces: Uint32Array;
-}
+import type { Mesh } from '../geometry/body.ts';
 
 export type ObjResult = { ok: true; mesh: Mesh; warnings: string[] } | { ok: false; line: number; error: string };
 

@@ -1,9 +1,7 @@
-// The bundled bodies, by name. All of them go through the OBJ reader, as a user's file does; the
-// cube is exactly the file of assignment 4.6. The bunny comes from the npm package `bunny`, loaded
-// with a dynamic import so Vite puts it in its own chunk at build time (and Node reads it as is).
-import { parseObj, type Mesh } from '../formats/obj.ts';
-import { createBody, type Body } from './body.ts';
-
+// The bundled bodies, by name, as OBJ texts: all of them go through the OBJ reader, as a user's file
+// does (loadBundledBody in formats/obj-build.ts); the cube is exactly the file of assignment 4.6.
+// The bunny comes from the npm package `bunny`, loaded with a dynamic import so Vite puts it in its
+// own chunk at build time (and Node reads it as is).
 export const BODY_NAMES = ['cube', 'tetrahedron', 'icosphere', 'torus', 'bunny'] as const;
 export type BodyName = (typeof BODY_NAMES)[number];
 
@@ -206,21 +204,3 @@ export function bundledObjText(name: BodyName): Promise<string> {
   }
   return t;
 }
-
-const bodies = new Map<BodyName, Promise<Body>>();
-
-/** A bundled body, parsed by parseObj (cached: treat it as read-only). */
-export function loadBundledBody(name: BodyName): Promise<Body> {
-  let b = bodies.get(name);
-  if (!b) {
-    b = bundledObjText(name).then((text) => {
-      const r = parseObj(text);
-      if (!r.ok) throw new Error(`bundled body ${name}: line ${r.line}: ${r.error}`);
-      return createBody(r.mesh, name);
-    });
-    bodies.set(name, b);
-  }
-  return b;
-}
-
-export type { Mesh };

@@ -1,8 +1,15 @@
 // A body of assignment 4: triangles over shared vertices, with the plane of every face (step 2 of
 // 4.10), the bounding box, centre and size of section 7.2, the unique edges, and whether the
 // faces are consistently wound, point outward, close the surface and bound a convex body.
-import type { Mesh } from '../formats/obj.ts';
 import { buildEdges, isConvex, isLocallyConvex, EXACT_CONVEXITY_BUDGET } from './body-shape.ts';
+
+/** Triangles over shared vertices, as the OBJ reader gives them (formats/obj.ts) and a Body is built from. */
+export interface Mesh {
+  /** x, y, z per vertex. */
+  vertices: Float64Array;
+  /** Three zero-based vertex indices per triangle. */
+  faces: Uint32Array;
+}
 
 export interface Body {
   name: string;

@@ -4,7 +4,8 @@
 import { parseObj } from '../../formats/obj.ts';
 import { createBody, normalizeBody } from '../../geometry/body.ts';
 import { parseScene, looksLikeScene } from '../../formats/scene.ts';
-import { isBodyName, loadBundledBody, BODY_NAMES } from '../../geometry/bodies.ts';
+import { isBodyName, BODY_NAMES } from '../../geometry/bodies.ts';
+import { loadBundledBody } from '../../formats/obj-build.ts';
 import { yUpToZUp } from '../../geometry/up-axis.ts';
 import { viewTransform, perspective, matrixRows } from '../../view/transform.ts';
 import { projectScenePoints, notProjected, toEyeAt } from '../../view/project.ts';

@@ -1,6 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { runCli, expectClose, tempFolder } from '../../test-utils.ts';
-import { CUBE_OBJ, loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { CUBE_OBJ } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { parseObj } from '../../../src/formats/obj.ts';
 import { createBody } from '../../../src/geometry/body.ts';
 

@@ -4,7 +4,8 @@
 // is normalised on the page's thread in a few milliseconds. Every field equals a full build's.
 import { describe, it, expect } from 'vitest';
 import { createBody, normalizeBody, type Body } from '../../../src/geometry/body.ts';
-import { loadBundledBody, BODY_NAMES } from '../../../src/geometry/bodies.ts';
+import { BODY_NAMES } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { withUpAxis } from '../../../src/geometry/up-axis.ts';
 
 /** A body built from scratch on the normalised vertices (what normalizeBody did before). */

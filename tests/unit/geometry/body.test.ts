@@ -2,7 +2,8 @@ import { describe, it, expect } from 'vitest';
 import { parseObj } from '../../../src/formats/obj.ts';
 import { createBody, normalizeBody, bodyProblem, type Body } from '../../../src/geometry/body.ts';
 import { pointInBody } from '../../../src/geometry/inside.ts';
-import { CUBE_OBJ, BODY_NAMES, loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { CUBE_OBJ, BODY_NAMES } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { expectClose } from '../../test-utils.ts';
 
 const bodyOf = (text: string, name = 't') => {

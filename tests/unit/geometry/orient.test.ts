@@ -3,9 +3,10 @@
 // non-orientable meshes are handled and reported.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { parseObj, type Mesh } from '../../../src/formats/obj.ts';
-import { createBody } from '../../../src/geometry/body.ts';
-import { CUBE_OBJ, BODY_NAMES, loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { parseObj } from '../../../src/formats/obj.ts';
+import { createBody, type Mesh } from '../../../src/geometry/body.ts';
+import { CUBE_OBJ, BODY_NAMES } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { orientFaces, orientBody } from '../../../src/geometry/orient.ts';
 
 const meshOf = (text: string): Mesh => {

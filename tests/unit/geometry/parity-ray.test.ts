@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { parityRay, pointInBody } from '../../../src/geometry/inside.ts';
-import { loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 
 describe('parityRay (the ray of the parity test, 4.8)', () => {
   it('torus: inside the tube the ray crosses an odd number of faces, in the hole an even number; the parity is the verdict', async () => {

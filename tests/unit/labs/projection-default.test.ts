@@ -6,7 +6,8 @@ import { schema, VIEW_WIDTH, VIEW_HEIGHT } from '../../../src/labs/projection/pa
 import { viewTransform } from '../../../src/view/transform.ts';
 import { projectScenePoints } from '../../../src/view/project.ts';
 import { makeViewport, toPixel } from '../../../src/view/viewport.ts';
-import { BODY_NAMES, loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { BODY_NAMES } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { normalizeBody } from '../../../src/geometry/body.ts';
 
 const pointsOf = (flat: ArrayLike<number>) =>

@@ -6,7 +6,8 @@
 import { describe, it, expect } from 'vitest';
 import { Framebuffer } from '../../../src/raster/framebuffer.ts';
 import { rgba } from '../../../src/raster/color.ts';
-import { loadBundledBody, type BodyName } from '../../../src/geometry/bodies.ts';
+import { type BodyName } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { createBody, normalizeBody, type Body } from '../../../src/geometry/body.ts';
 import { shadeBody, renderScene, defaultLight, type SceneOptions, type ShadingMode, type SceneBody } from '../../../src/shading/render.ts';
 import { defaultLighting } from '../../../src/shading/illumination.ts';

@@ -4,7 +4,7 @@
 import { describe, it, expect } from 'vitest';
 import { Framebuffer } from '../../../src/raster/framebuffer.ts';
 import { rgba, red } from '../../../src/raster/color.ts';
-import { loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { normalizeBody } from '../../../src/geometry/body.ts';
 import { shadeBody, renderScene } from '../../../src/shading/render.ts';
 import { defaults } from '../../../src/formats/params.ts';

@@ -3,7 +3,7 @@
 // around the bodies, eyes in the planes of faces (edge-on), eyes near and behind faces.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { normalizeBody, type Body } from '../../../src/geometry/body.ts';
 import { viewTransform } from '../../../src/view/transform.ts';
 import { transformVertices } from '../../../src/view/project.ts';

@@ -1,7 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { Framebuffer } from '../../../src/raster/framebuffer.ts';
 import { rgba, red, green, blue } from '../../../src/raster/color.ts';
-import { loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { normalizeBody } from '../../../src/geometry/body.ts';
 import { viewTransform } from '../../../src/view/transform.ts';
 import { makeViewport } from '../../../src/view/viewport.ts';

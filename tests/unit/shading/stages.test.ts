@@ -1,7 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { Framebuffer } from '../../../src/raster/framebuffer.ts';
 import { rgba } from '../../../src/raster/color.ts';
-import { loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { normalizeBody } from '../../../src/geometry/body.ts';
 import { shadeBody, renderScene, type SceneOptions } from '../../../src/shading/render.ts';
 import { defaultLighting } from '../../../src/shading/illumination.ts';

@@ -122,7 +122,8 @@ describe('back faces (7.1, 4.9, 7.2/7.3)', () => {
 
 describe('the three tests agree for every bundled body', () => {
   it('on random eyes around each normalised body', async () => {
-    const { BODY_NAMES, loadBundledBody } = await import('../../../src/geometry/bodies.ts');
+    const { BODY_NAMES } = await import('../../../src/geometry/bodies.ts');
+    const { loadBundledBody } = await import('../../../src/formats/obj-build.ts');
     const { normalizeBody } = await import('../../../src/geometry/body.ts');
     const { viewTransform } = await import('../../../src/view/transform.ts');
     let s = 12345;

@@ -2,7 +2,8 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { BezierCurve, tValues } from '../../../src/geometry/bezier.ts';
-import { BODY_NAMES, loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { BODY_NAMES } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { normalizeBody, type Body } from '../../../src/geometry/body.ts';
 import { pointInBody } from '../../../src/geometry/inside.ts';
 import { Framebuffer } from '../../../src/raster/framebuffer.ts';

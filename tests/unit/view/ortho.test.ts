@@ -3,7 +3,7 @@
 // turned z-up stands on its up axis; the scale stays while the view turns.
 import { describe, it, expect } from 'vitest';
 import { createBody } from '../../../src/geometry/body.ts';
-import { loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { withUpAxis } from '../../../src/geometry/up-axis.ts';
 import { Framebuffer } from '../../../src/raster/framebuffer.ts';
 import { drawOrthographic, orthoProjection, orthoPixel, orthoViewport, eyeBasis, EDGE } from '../../../src/view/ortho.ts';

@@ -83,7 +83,7 @@ describe('viewport', () => {
 
 import { Framebuffer } from '../../../src/raster/framebuffer.ts';
 import { drawWireframe } from '../../../src/view/wireframe.ts';
-import { loadBundledBody } from '../../../src/geometry/bodies.ts';
+import { loadBundledBody } from '../../../src/formats/obj-build.ts';
 import { viewTransform } from '../../../src/view/transform.ts';
 
 describe('drawWireframe', () => {
