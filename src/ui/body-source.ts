@@ -6,9 +6,9 @@
 // parameters (p[key] and p.up) and calls save(); it says what happened in its own notices inside
 // `message` and replaces or removes them when the next load settles.
 import type { Body } from '../geometry/body.ts';
-import { isBodyName, type BodyName } from '../geometry/bodies.ts';
+import { isBodyName, loadBundledBody, type BodyName } from '../geometry/bodies.ts';
 import { withUpAxis, type UpAxis } from '../geometry/up-axis.ts';
-import { MAX_PAGE_OBJ_BYTES, loadBundledBody, objErrorText } from '../formats/obj-build.ts';
+import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../formats/obj-build.ts';
 import { h } from './dom.ts';
 import { attachFileDrop } from './file-drop.ts';
 import { loadObjBody } from './obj-load.ts';
@@ -79,199 +79,242 @@ const UP_CHOICES: [UpAxis, string][] = [
 ];
 
 export function bodySource(page: BodyPage, o: BodySourceOptions): BodySource {
-  const { key } = o;
-  const { signal } = page;
-  const p = page.p as { up?: unknown } & Record<string, unknown>;
-  const fallback = o.fallback ?? 'cube';
-  const save = () => page.changed(o.saveOnly ? { redraw: false } : undefined);
-  let token = 0;
-  let raw: Body | null = null; // as read, before the up axis
-  let shownValue = '';
-  let shownUp = '';
-  let fileName = '';
-  let note: HTMLElement | null = null;
-  let busy: HTMLElement | null = null;
-  let keepNote = false; // a fallback's load keeps the notice that says why
-  const value = () => String(p[key]);
-  const up = (): UpAxis => (p.up === 'y' ? 'y' : 'z');
+  return new Source(page, o);
+}
+
+class Source implements BodySource {
+  readonly el: HTMLElement;
+  readonly input: HTMLInputElement;
+  readonly upSelect: HTMLSelectElement;
+  private readonly p: { up?: unknown } & Record<string, unknown>;
+  private readonly page: BodyPage;
+  private readonly o: BodySourceOptions;
+  private readonly fallback: BodyName;
+  private token = 0;
+  private raw: Body | null = null; // as read, before the up axis
+  private shownValue = '';
+  private shownUp = '';
+  private file = ''; // the user's file's name while one is read
+  private note: HTMLElement | null = null;
+  private busy: HTMLElement | null = null;
+  private keepNote = false; // a fallback's load keeps the notice that says why
+
+  constructor(page: BodyPage, o: BodySourceOptions) {
+    this.page = page;
+    this.o = o;
+    this.p = page.p as { up?: unknown } & Record<string, unknown>;
+    this.fallback = o.fallback ?? 'cube';
+    const drop = attachFileDrop(o.dropTarget, (name, text) => (o.onText ?? ((n, t) => this.open(n, t)))(name, text), {
+      accept: o.picker.accept,
+      maxBytes: MAX_PAGE_OBJ_BYTES,
+      label: o.picker.label,
+      signal: page.signal,
+      onError: (m) => this.say(m),
+    });
+    if (o.picker.id) drop.input.id = o.picker.id;
+    this.input = drop.input;
+    this.upSelect = this.makeUpSelect();
+    const upField = h(
+      'label',
+      { class: 'field', title: "the file's axis that points up: +z is the assignment's eye system, +y the usual OBJ convention" },
+      h('span', { text: 'up' }),
+      this.upSelect,
+    );
+    this.el = h('span', { class: 'body-source', style: 'display:contents' }, drop.picker, upField);
+  }
+
+  /** The up-axis choice: a change turns the body shown. */
+  private makeUpSelect() {
+    const upSelect = h('select', { 'aria-label': 'up axis', id: `${this.o.slot}-up` });
+    for (const [v, t] of UP_CHOICES) upSelect.append(h('option', { value: v, text: t }));
+    upSelect.value = this.up();
+    const changed = () => {
+      this.p.up = upSelect.value;
+      this.save();
+      if (this.raw) this.present(false, true);
+    };
+    upSelect.addEventListener('change', changed, { signal: this.page.signal });
+    return upSelect;
+  }
+
+  get fileName() {
+    return this.shownValue === 'file' ? this.file : '';
+  }
+
+  open(name: string, text: string) {
+    void this.read(name, text, false);
+  }
+
+  choose(v: string) {
+    this.p[this.o.key] = v;
+    if (v !== 'file') this.p.up = 'z';
+    this.save();
+    void this.load(true);
+  }
+
+  async sync() {
+    const { shownValue, shownUp, file, raw } = this;
+    const value = this.value();
+    if (value === shownValue && this.up() === shownUp && (value !== 'file' || file)) return this.showSelect();
+    if (value === shownValue && value !== 'file' && raw) return this.present(false); // only the up axis changed
+    if (value === 'file' && file && raw) return this.present(false);
+    return this.load();
+  }
+
+  /** The page's select's value: a bundled body's name, "file", or what the page handles. */
+  private value() {
+    return String(this.p[this.o.key]);
+  }
+
+  /** The up axis the parameters say. */
+  private up(): UpAxis {
+    return this.p.up === 'y' ? 'y' : 'z';
+  }
+
+  /** Saves the parameters (no redraw when the page draws from onBody only). */
+  private save() {
+    this.page.changed(this.o.saveOnly ? { redraw: false } : undefined);
+  }
 
   /** The source's notice; replaces its previous one ('' removes it), or is added below it. */
-  function say(text: string, kind: 'error' | 'warn' | 'info' = 'error', add = false) {
+  private say(text: string, kind: 'error' | 'warn' | 'info' = 'error', add = false) {
     if (!add) {
-      note?.remove();
-      note = null;
+      this.note?.remove();
+      this.note = null;
     }
     if (!text) return;
     const el = h('div', { class: `notice ${kind}`, text });
-    o.message.append(el);
-    if (!add) note = el;
+    this.o.message.append(el);
+    if (!add) this.note = el;
   }
 
-  function fileOption(label: string | null) {
-    let opt = o.select.querySelector<HTMLOptionElement>('option[value="file"]');
+  /** The select's "your file: NAME" option (null removes it). */
+  private fileOption(label: string | null) {
+    const select = this.o.select;
+    let opt = select.querySelector<HTMLOptionElement>('option[value="file"]');
     if (label === null) {
       opt?.remove();
       return;
     }
-    if (!opt) o.select.append((opt = h('option', { value: 'file' })));
+    if (!opt) select.append((opt = h('option', { value: 'file' })));
     opt.textContent = label;
   }
 
-  function showSelect() {
-    fileOption(fileName ? `your file: ${fileName}` : null);
-    const v = value();
-    if (v !== 'file' || fileName) o.select.value = v;
-    upSelect.value = up();
+  /** The select and the up axis show the parameters. */
+  private showSelect() {
+    this.fileOption(this.file ? `your file: ${this.file}` : null);
+    const v = this.value();
+    if (v !== 'file' || this.file) this.o.select.value = v;
+    this.upSelect.value = this.up();
   }
 
-  function present(restored: boolean, fresh = false) {
-    shownValue = value();
-    shownUp = up();
-    showSelect();
-    const v = shownValue;
-    o.onBody(raw ? withUpAxis(raw, up()) : null, { name: v === 'file' ? fileName : v, file: v === 'file', restored, fresh });
+  /** Hands the body read (turned by the up axis) to the page. */
+  private present(restored: boolean, fresh = false) {
+    this.shownValue = this.value();
+    this.shownUp = this.up();
+    this.showSelect();
+    const v = this.shownValue;
+    const body = this.raw ? withUpAxis(this.raw, this.up()) : null;
+    this.o.onBody(body, { name: v === 'file' ? this.file : v, file: v === 'file', restored, fresh });
   }
 
   /** Back to the fallback body after a kept file could not be shown (or when nothing is shown yet). */
-  function fallBack(): Promise<void> {
-    keepNote = true;
-    p[key] = fallback;
-    p.up = 'z';
-    save();
-    return load();
+  private fallBack(): Promise<void> {
+    this.keepNote = true;
+    this.p[this.o.key] = this.fallback;
+    this.p.up = 'z';
+    this.save();
+    return this.load();
   }
 
-  function load(fresh = false): Promise<void> {
-    const v = value();
+  /** Shows what the select's value says: the file read, the kept file, a bundled body, or no body. */
+  private load(fresh = false): Promise<void> {
+    const v = this.value();
     if (v === 'file') {
-      if (!fileName || !raw) return restore();
-      present(false, fresh);
+      if (!this.file || !this.raw) return this.restore();
+      this.present(false, fresh);
       return Promise.resolve();
     }
-    const t = ++token;
-    fileName = '';
+    const t = ++this.token;
+    this.file = '';
     if (!isBodyName(v)) {
-      raw = null;
-      present(false, fresh);
+      this.raw = null;
+      this.present(false, fresh);
       return Promise.resolve();
     }
     return loadBundledBody(v).then(
       (b) => {
-        if (t !== token || signal.aborted) return;
-        raw = b;
-        if (!keepNote) say('');
-        keepNote = false;
-        present(false, fresh);
+        if (t !== this.token || this.page.signal.aborted) return;
+        this.raw = b;
+        if (!this.keepNote) this.say('');
+        this.keepNote = false;
+        this.present(false, fresh);
       },
       (e: unknown) => {
-        if (t === token) say(`The ${v} body could not be loaded: ${String(e)}`);
+        if (t === this.token) this.say(`The ${v} body could not be loaded: ${String(e)}`);
       },
     );
   }
 
-  async function restore(): Promise<void> {
-    const t = ++token;
-    const last = await loadLastObj(o.slot);
-    if (t !== token || signal.aborted || value() !== 'file') return;
+  /** The file kept in IndexedDB, read again (or the fallback when there is none). */
+  private async restore(): Promise<void> {
+    const t = ++this.token;
+    const last = await loadLastObj(this.o.slot);
+    if (t !== this.token || this.page.signal.aborted || this.value() !== 'file') return;
     if (!last) {
-      say(`The link shows an opened file, but this browser does not keep one any more; showing the ${fallback}.`, 'warn');
-      fileName = '';
-      return fallBack();
+      this.say(`The link shows an opened file, but this browser does not keep one any more; showing the ${this.fallback}.`, 'warn');
+      this.file = '';
+      return this.fallBack();
     }
-    return read(last.name, last.text, true);
+    return this.read(last.name, last.text, true);
   }
 
   /** A user's OBJ text: read (in the background when large), checked, shown, kept. */
-  async function read(name: string, text: string, restored: boolean): Promise<void> {
-    const t = ++token;
+  private async read(name: string, text: string, restored: boolean): Promise<void> {
+    const { o, page } = this;
+    const t = ++this.token;
     const r = await loadObjBody(name, text, {
-      signal,
+      signal: page.signal,
       busy: (el) => {
-        busy?.remove();
-        busy = el;
+        this.busy?.remove();
+        this.busy = el;
         if (el) o.message.append(el);
       },
     });
-    if (t !== token || signal.aborted) return;
-    const nothingShown = !shownValue;
-    const refuse = (why: string, kind: 'error' | 'info' = 'error') => {
-      say(`${why}. The body was not changed.`, kind);
-      if (restored || nothingShown) {
-        if (restored) fileName = '';
-        return fallBack();
+    if (t !== this.token || page.signal.aborted) return;
+    const refused = this.refusal(name, r);
+    if (refused || !r.ok) {
+      this.say(`${refused!.why}. The body was not changed.`, refused!.kind);
+      if (restored || !this.shownValue) {
+        if (restored) this.file = '';
+        return this.fallBack();
       }
-    };
-    if (!r.ok) {
-      return refuse('cancelled' in r ? `Reading ${name} was cancelled` : objErrorText(name, r), 'cancelled' in r ? 'info' : 'error');
+      return;
     }
-    const max = o.maxFaces;
-    if (max && r.body.faceCount > max.count) {
-      return refuse(
-        `${name}: it has ${r.body.faceCount.toLocaleString('en')} triangles; this page ${max.verb} at most ${max.count.toLocaleString('en')} so that it stays responsive${max.note ?? ''}`,
-      );
-    }
-    raw = r.body;
-    fileName = name;
-    p[key] = 'file';
-    if (!restored) p.up = 'y'; // an opened file is taken as the OBJ convention; a kept one keeps the link's choice
-    save();
+    this.raw = r.body;
+    this.file = name;
+    this.p[o.key] = 'file';
+    if (!restored) this.p.up = 'y'; // an opened file is taken as the OBJ convention; a kept one keeps the link's choice
+    this.save();
     const w = r.warnings.length && !restored ? `${name}: ${r.warnings.join('; ')}.` : '';
-    say(restored ? `${name}: your last file, kept in this browser.` : w || `${name} loaded.`, w ? 'warn' : 'info');
-    present(restored, !restored);
+    this.say(restored ? `${name}: your last file, kept in this browser.` : w || `${name} loaded.`, w ? 'warn' : 'info');
+    this.present(restored, !restored);
     if (!restored) {
       const kept = await saveLastObj(name, text, o.slot);
-      if (kept !== 'saved' && !signal.aborted && t === token) say(storeMessage(kept, name), 'warn', true);
+      if (kept !== 'saved' && !page.signal.aborted && t === this.token) this.say(storeMessage(kept, name), 'warn', true);
     }
   }
 
-  const drop = attachFileDrop(o.dropTarget, (name, text) => (o.onText ?? source.open)(name, text), {
-    accept: o.picker.accept,
-    maxBytes: MAX_PAGE_OBJ_BYTES,
-    label: o.picker.label,
-    signal,
-    onError: (m) => say(m),
-  });
-  if (o.picker.id) drop.input.id = o.picker.id;
-
-  const upSelect = h('select', { 'aria-label': 'up axis', id: `${o.slot}-up` });
-  for (const [v, t] of UP_CHOICES) upSelect.append(h('option', { value: v, text: t }));
-  upSelect.value = up();
-  upSelect.addEventListener(
-    'change',
-    () => {
-      p.up = upSelect.value;
-      save();
-      if (raw) present(false, true);
-    },
-    { signal },
-  );
-  const upField = h(
-    'label',
-    { class: 'field', title: "the file's axis that points up: +z is the assignment's eye system, +y the usual OBJ convention" },
-    h('span', { text: 'up' }),
-    upSelect,
-  );
-
-  const source: BodySource = {
-    el: h('span', { class: 'body-source', style: 'display:contents' }, drop.picker, upField),
-    input: drop.input,
-    upSelect,
-    open: (name, text) => void read(name, text, false),
-    choose(v) {
-      p[key] = v;
-      if (v !== 'file') p.up = 'z';
-      save();
-      void load(true);
-    },
-    async sync() {
-      if (value() === shownValue && up() === shownUp && (value() !== 'file' || fileName)) return showSelect();
-      if (value() === shownValue && value() !== 'file' && raw) return present(false); // only the up axis changed
-      if (value() === 'file' && fileName && raw) return present(false);
-      return load();
-    },
-    get fileName() {
-      return shownValue === 'file' ? fileName : '';
-    },
-  };
-  return source;
+  /** Why a file read is not shown (cancelled, unreadable, too many triangles), or null when it is shown. */
+  private refusal(name: string, r: Awaited<ReturnType<typeof loadObjBody>>): { why: string; kind: 'error' | 'info' } | null {
+    if (!r.ok)
+      return 'cancelled' in r ? { why: `Reading ${name} was cancelled`, kind: 'info' } : { why: objErrorText(name, r), kind: 'error' };
+    const max = this.o.maxFaces;
+    if (max && r.body.faceCount > max.count)
+      return {
+        why: `${name}: it has ${r.body.faceCount.toLocaleString('en')} triangles; this page ${max.verb} at most ${max.count.toLocaleString('en')} so that it stays responsive${max.note ?? ''}`,
+        kind: 'error',
+      };
+    return null;
+  }
 }
