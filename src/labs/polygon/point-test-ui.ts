@@ -11,7 +11,8 @@ import { h, clear } from '../../ui/dom.ts';
 import { stepThrough, type StepThrough } from '../../app/step-through.ts';
 import type { PolyKit } from './params.ts';
 import { analysis } from './model.ts';
-import { edgeTerms, legend, sideWords, stepSentence, verdictSentence, walkVerdict, whyNoWalk, type Sign } from './point-test.ts';
+import { edgeTerms, walkVerdict, type Sign } from '../../raster/polygon-trace.ts';
+import { legend, sideWords, stepSentence, verdictSentence, whyNoWalk } from './point-test.ts';
 
 export interface PointTestWalk {
   readonly el: HTMLElement;

@@ -1,57 +1,19 @@
-// Lab 3's point test (3.3, step 7 of 3.6) edge by edge, the words of the page's second walk: for
-// edge b_i of the edge table (the order used, clockwise once analysed) its coefficients a, b, c
-// (3.1) and the value a·x + b·y + c at V, with its sign. The edges go clockwise, so a value < 0 is
-// the inner side of b_i, > 0 the outer side (then V is outside: 3.3) and 0 its line; the last
-// step's verdict is the page's, testPoint of the raster core. A polygon that is not convex is
-// walked all the same (its edges in the order the page uses), but 3.3 gives it no verdict.
-import { edgeValue, testPoint, pointMessage, type PolygonAnalysis, type PointRelation } from '../../raster/polygon.ts';
+// Lab 3's point test (3.3, step 7 of 3.6) edge by edge in words, the page's second walk over the
+// terms of src/raster/polygon-trace.ts: for edge b_i of the edge table (the order used, clockwise
+// once analysed) its coefficients a, b, c (3.1) and the value a·x + b·y + c at V, with its sign. The
+// edges go clockwise, so a value < 0 is the inner side of b_i, > 0 the outer side (then V is
+// outside: 3.3) and 0 its line; the last step's verdict is the page's, testPoint of the raster core.
+// A polygon that is not convex is walked all the same (its edges in the order the page uses), but
+// 3.3 gives it no verdict.
+import { pointMessage, type PolygonAnalysis } from '../../raster/polygon.ts';
+import { edgeTerms, walkVerdict, type EdgeTerm, type Sign } from '../../raster/polygon-trace.ts';
 import { formatNumber } from '../../math/common.ts';
-
-export type Sign = -1 | 0 | 1;
-
-/** Edge b_i at V: its end points V_from → V_to, a, b, c and a·x + b·y + c at V. */
-export interface EdgeTerm {
-  edge: number;
-  from: readonly [number, number];
-  to: readonly [number, number];
-  a: number;
-  b: number;
-  c: number;
-  value: number;
-  sign: Sign;
-}
-
-/** The walk's verdict: the page's point test, or 'none' for a polygon that is not convex. */
-export type Verdict = PointRelation | 'none';
 
 /** Whether the walk has edges to step through: '' when it has, otherwise why not (in words). */
 export function whyNoWalk(a: PolygonAnalysis | null): string {
   if (!a) return 'Close the polygon to test V edge by edge.';
   if (a.shape === 'too-few' || a.shape === 'collinear') return `No point test: the polygon is degenerate (${a.reason}).`;
   return '';
-}
-
-/** Every edge of the table at V = (x, y), in the table's order (b0 … b_n−1). */
-export function edgeTerms(a: PolygonAnalysis, x: number, y: number): EdgeTerm[] {
-  const n = a.vertices.length;
-  return a.edges.map((e, i) => {
-    const value = edgeValue(e, x, y);
-    return {
-      edge: i,
-      from: a.vertices[i],
-      to: a.vertices[(i + 1) % n],
-      a: e[0],
-      b: e[1],
-      c: e[2],
-      value,
-      sign: value > 0 ? 1 : value < 0 ? -1 : 0,
-    };
-  });
-}
-
-/** The verdict at the last step: the page's (testPoint) for a convex polygon, 'none' otherwise. */
-export function walkVerdict(a: PolygonAnalysis, x: number, y: number): Verdict {
-  return a.convex ? testPoint(a.edges, x, y) : 'none';
 }
 
 const num = (v: number) => formatNumber(v);

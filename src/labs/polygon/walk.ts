@@ -3,21 +3,12 @@
 // with it and whether it counts for L (a left edge, step 13) or D (a right edge, step 14), or is
 // skipped (horizontal, step 11), with the edge that gives L and the one that gives D marked.
 import { scanlineRange } from '../../raster/polygon-fill.ts';
+import { scanlineCrossings, type Crossing } from '../../raster/polygon-trace.ts';
 import { formatNumber } from '../../math/common.ts';
 import { h, clear } from '../../ui/dom.ts';
 import { stepThrough, type StepThrough } from '../../app/step-through.ts';
 import type { Params, PolyKit } from './params.ts';
 import { analysis, stepText, type Edits } from './model.ts';
-
-export interface Crossing {
-  /** The edge b_i (from V_i to V_i+1 of the edge table). */
-  edge: number;
-  /** The intersection of the edge's line with the scanline (null: a horizontal edge, skipped). */
-  x: number | null;
-  kind: 'L' | 'D' | 'horizontal';
-  /** This edge gives the scanline's L (the largest left x) or D (the smallest right x). */
-  wins: boolean;
-}
 
 /** The walk's range [y0, y1] (inclusive), or null when there is nothing to walk (open or not convex). */
 export function walkRange(p: Params): [number, number] | null {
@@ -27,26 +18,10 @@ export function walkRange(p: Params): [number, number] | null {
   return r[1] >= r[0] ? r : null;
 }
 
-/** Steps 11–14 of 3.4 on scanline y: each edge's intersection and its kind. */
+/** Steps 11–14 of 3.4 on scanline y: each edge's intersection and its kind (none while the polygon is open or not convex). */
 export function crossings(p: Params, y: number): Crossing[] {
   const a = analysis(p);
-  if (!a?.convex) return [];
-  const out: Crossing[] = a.edges.map(([ea, eb, ec], i) =>
-    ea === 0
-      ? { edge: i, x: null, kind: 'horizontal', wins: false }
-      : { edge: i, x: (-eb * y - ec) / ea, kind: ea < 0 ? 'L' : 'D', wins: false },
-  );
-  const best = (kind: 'L' | 'D') => {
-    let k = -1;
-    out.forEach((c, i) => {
-      if (c.kind !== kind || c.x === null) return;
-      if (k < 0 || (kind === 'L' ? c.x > out[k].x! : c.x < out[k].x!)) k = i;
-    });
-    if (k >= 0) out[k].wins = true;
-  };
-  best('L');
-  best('D');
-  return out;
+  return a?.convex ? scanlineCrossings(a.edges, y) : [];
 }
 
 export function crossingText(c: Crossing): string {

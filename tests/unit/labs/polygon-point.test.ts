@@ -1,17 +1,10 @@
-// The words of #/polygon's point test walked edge by edge (3.3, step 7 of 3.6): each edge's a, b, c
+// #/polygon's point test walked edge by edge (3.3, step 7 of 3.6): each edge's a, b, c (src/raster/polygon-trace.ts)
 // and a·x + b·y + c at V with its sign, and the last step's verdict, which is the page's.
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { analysePolygon, pointMessage, testPoint, type Point } from '../../../src/raster/polygon.ts';
-import {
-  edgeTerms,
-  legend,
-  sideWords,
-  stepSentence,
-  verdictSentence,
-  walkVerdict,
-  whyNoWalk,
-} from '../../../src/labs/polygon/point-test.ts';
+import { edgeTerms, walkVerdict } from '../../../src/raster/polygon-trace.ts';
+import { legend, sideWords, stepSentence, verdictSentence, whyNoWalk } from '../../../src/labs/polygon/point-test.ts';
 
 const EXAMPLE: Point[] = [
   [50, 200],
