@@ -1,5 +1,4 @@
 // 3x3 matrices, row-major, row-vector convention. Thin names over the generic square-matrix module.
-import '../ui/dom.ts'; // throwaway: breaks the core rule on purpose, reverted at once
 import * as mat from './mat.ts';
 export type Mat3 = Float64Array;
 export const create = (): Mat3 => mat.create(3);
