@@ -3,7 +3,7 @@ import { describe, it, expect } from 'vitest';
 import { parseArgs, UsageError } from '../../../src/cli/args.ts';
 import { runCli } from '../../test-utils.ts';
 
-describe('item 23: a value that is an option', () => {
+describe('a value that is an option', () => {
   it('polygon --out --json exits 2 and writes nothing', async () => {
     const r = await runCli(['polygon', '--points', '0,0 0,3 3,3', '--out', '--json']);
     expect([r.code, r.out, r.files.size]).toEqual([2, '', 0]);

@@ -29,7 +29,7 @@ beforeAll(() => {
 });
 const noNaN = (s: string) => expect(s).not.toMatch(/NaN|Infinity/);
 
-describe('item 20: body and project refuse what overflows, in the plain output too', () => {
+describe('body and project refuse what overflows, in the plain output too', () => {
   it('body of ±1e308 coordinates: exit 1 naming the size, not "size Infinity" and NaN planes', async () => {
     for (const json of [[], ['--json']]) {
       const r = await runCli(['body', file('huge.obj'), ...json]);
@@ -58,7 +58,7 @@ describe('item 20: body and project refuse what overflows, in the plain output t
   });
 });
 
-describe('item 25: models judged relative to their size', () => {
+describe('models judged relative to their size', () => {
   it('body of a 1e-200 cube: exit 1 "too small", not planes 0 0 0 0 and "convex"', async () => {
     const r = await runCli(['body', file('tiny.obj')]);
     expect([r.code, r.out]).toEqual([1, '']);

@@ -39,7 +39,7 @@ beforeAll(() => {
   execFileSync('mkfifo', [fifo]);
 });
 afterAll(() => {
-  // Unblocks a reader still waiting on the FIFO (only the code before the fix waits there).
+  // Unblocks a reader still waiting on the FIFO (only a reader that opens it before checking its type waits there).
   try {
     closeSync(openSync(fifo, constants.O_WRONLY | constants.O_NONBLOCK));
   } catch {
@@ -47,7 +47,7 @@ afterAll(() => {
   }
 });
 
-describe('item 17: only regular files are read, and at most the limit', () => {
+describe('only regular files are read, and at most the limit', () => {
   it('body /dev/null (a device) is refused as not a regular file', async () => {
     const r = await runNode(['body', '/dev/null']);
     expect([r.code, r.out, r.err]).toEqual([1, '', 'icg: /dev/null: not a regular file (a device, pipe or socket): give a file\n']);
@@ -79,7 +79,7 @@ describe('item 17: only regular files are read, and at most the limit', () => {
   });
 });
 
-describe('item 25: file errors in words, the same for every command', () => {
+describe('file errors in words, the same for every command', () => {
   it('bezier --file of a directory or a missing file says so like body does', async () => {
     const d = await runNode(['bezier', '--file', path('sub')]);
     expect([d.code, d.err]).toEqual([1, `icg: ${path('sub')}: is a directory\n`]);
@@ -100,7 +100,7 @@ describe('item 25: file errors in words, the same for every command', () => {
   });
 });
 
-describe('item 24: the output is checked before any work', () => {
+describe('the output is checked before any work', () => {
   const bad = '/nonexistent-dir/x.png';
   it.each([
     ['line', ['line', '0', '0', '3', '1', '--size', '8x8']],
@@ -119,7 +119,7 @@ describe('item 24: the output is checked before any work', () => {
   });
 });
 
-describe('item 21: control characters from a file are shown escaped', () => {
+describe('control characters from a file are shown escaped', () => {
   it('body: the unknown statement of an OBJ line carries no raw ESC or BEL', async () => {
     const r = await runNode(['body', path('esc.obj')]);
     expect(r.code).toBe(1);

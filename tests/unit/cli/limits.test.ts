@@ -15,7 +15,7 @@ const timed = async (argv: string[]) => {
   return { ...r, ms: performance.now() - t };
 };
 
-describe('item 22: work limits', () => {
+describe('work limits', () => {
   beforeAll(() => runCli(['vectors'])); // loads the CLI's modules before the timed runs
   it('polygon: 20 000 vertices are refused at once; the limit is in --help', async () => {
     const r = await timed(['polygon', '--points', ring(20000)]);
@@ -44,7 +44,7 @@ describe('item 22: work limits', () => {
   });
 });
 
-describe('item 22: the fractal work budget', () => {
+describe('the fractal work budget', () => {
   it('m = 1e6 over 4096 × 4096 (1.7e13 iterations at worst) is refused at once; the limit is in --help', async () => {
     const r = await timed(['fractal', 'julia', '--max', '1000000', '--size', '4096x4096', '--json']);
     expect([r.code, r.out]).toEqual([1, '']);

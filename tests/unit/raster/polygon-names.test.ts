@@ -22,7 +22,7 @@ const orientationMessage = (a: polygon.PolygonAnalysis): string => {
   return (f as (a: polygon.PolygonAnalysis) => string)(a);
 };
 
-describe('vertex names after a reversal (item 3)', () => {
+describe('vertex names after a reversal', () => {
   it('source maps each vertex of the order used back to its place in the input', () => {
     const a = analysePolygon([...EXAMPLE].reverse());
     expect(a.vertices).toEqual(EXAMPLE);
@@ -67,7 +67,7 @@ describe('vertex names after a reversal (item 3)', () => {
   });
 });
 
-describe('what the page says about criterion 3.2 (item 4)', () => {
+describe('what the page says about criterion 3.2', () => {
   it('a clockwise convex polygon: 3.2 holds for every edge', () => {
     expect(orientationMessage(analysePolygon(EXAMPLE))).toBe(
       'The vertices are in clockwise order: criterion 3.2 holds (V_i+2 · b_i < 0 for every edge).',
