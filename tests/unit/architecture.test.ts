@@ -217,7 +217,8 @@ describe('the rules of the house (docs/architecture.md)', () => {
       );
     };
     for (const { m, c, name } of classes) {
-      if (!isRenderer(name) || !(ts.getModifiers(c) ?? []).some((x) => x.kind === ts.SyntaxKind.ExportKeyword)) continue;
+      const mods = (ts.getModifiers(c) ?? []).map((x) => x.kind);
+      if (!isRenderer(name) || !mods.includes(ts.SyntaxKind.ExportKeyword) || mods.includes(ts.SyntaxKind.AbstractKeyword)) continue;
       renderers.push(name);
       const factory = new RegExp(
         `export (const create${name} = \\([^)]*\\): GlResult<${name}>|function create${name}\\([^)]*\\): GlResult<${name}>)`,
