@@ -70,4 +70,18 @@ describe('comments', () => {
     }
     expect(found).toEqual([]);
   });
+
+  it('no doc (README.md, docs/) names an issue either', () => {
+    const docs = (dir: string): string[] =>
+      readdirSync(dir).flatMap((n) =>
+        statSync(join(dir, n)).isDirectory() ? docs(join(dir, n)) : n.endsWith('.md') ? [join(dir, n)] : [],
+      );
+    const found: string[] = [];
+    for (const file of [join(ROOT, 'README.md'), ...docs(join(ROOT, 'docs'))]) {
+      readFileSync(file, 'utf8')
+        .split('\n')
+        .forEach((line, i) => ISSUE.test(line) && found.push(`${relative(ROOT, file)}:${i + 1}`));
+    }
+    expect(found).toEqual([]);
+  });
 });
