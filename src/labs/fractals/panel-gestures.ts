@@ -49,7 +49,7 @@ export interface PanelGestures {
 }
 
 /** The rectangle of a shift-drag, widened to the view's aspect so that the area is not stretched. */
-export function aspectRect(view: FractalView, fx0: number, fy0: number, fx1: number, fy1: number): [number, number, number, number] {
+function aspectRect(view: FractalView, fx0: number, fy0: number, fx1: number, fy1: number): [number, number, number, number] {
   let w = Math.abs(fx1 - fx0),
     hh = Math.abs(fy1 - fy0);
   const aspect = view.width / view.height;
@@ -71,39 +71,17 @@ interface Gesture {
 }
 
 export function listenGestures(host: GestureHost): PanelGestures {
-  const { cv, coords } = host;
+  const { cv } = host;
   const c = cv.canvas;
   const abort = new AbortController(); // ends the drag helper's listeners
   let drag: Gesture | null = null;
   let rectEnd: [number, number] | null = null;
-  let wheelTimer = 0;
-  let wheelGesture = false;
   let livePan = 0;
   let pendingPan: GestureOp | null = null;
   let keyboard = false;
 
-  c.addEventListener(
-    'wheel',
-    (e) => {
-      e.preventDefault();
-      const p = cv.toPixel(e);
-      const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaMode === 2 ? e.deltaY * 400 : e.deltaY;
-      const factor = Math.exp(Math.max(-300, Math.min(300, dy)) * 0.002);
-      // one history entry per wheel gesture: the first event pushes, the ones that follow replace
-      host.propose({ op: 'zoom', fx: p.fx, fy: p.fy, factor }, 'zoom', !wheelGesture);
-      wheelGesture = true;
-      clearTimeout(wheelTimer);
-      wheelTimer = window.setTimeout(() => (wheelGesture = false), 400);
-    },
-    { passive: false },
-  );
-  c.addEventListener('pointermove', (e) => {
-    const p = cv.toPixel(e);
-    const [u, w] = planePoint(host.view(), p.fx, p.fy);
-    const text = host.coordsText?.(p.x, p.y, p.fx, p.fy) ?? `u = ${u.toPrecision(8)}, v = ${w.toPrecision(8)}`;
-    coords.textContent = p.inside ? `x0 = ${p.x}, y0 = ${p.y}   ${text}` : '\u00a0';
-    if (!drag && e.altKey && p.inside) host.onPick?.(p.x, p.y, true);
-  });
+  const stopWheel = listenWheel(host);
+  listenCoords(host, () => drag !== null);
   attachDrag<Gesture>(c, {
     signal: abort.signal,
     cursor: { idle: 'crosshair', grabbing: (d) => (d.rect ? 'crosshair' : 'grabbing') },
@@ -154,15 +132,73 @@ export function listenGestures(host: GestureHost): PanelGestures {
       }
     },
   });
-  // keyboard: + / − zoom about the centre, arrows pan by a tenth of the view (Shift: half),
-  // Enter picks the centre, R / Home back to the example; the centre is marked while in use
-  c.parentElement?.classList.add('kb-canvas');
+
   const setKeyboard = (on: boolean) => {
     if (on !== keyboard) {
       keyboard = on;
       cv.drawOverlay();
     }
   };
+  listenKeyboard(host, setKeyboard);
+
+  return {
+    get keyboard() {
+      return keyboard;
+    },
+    rect: () => (drag?.rect && rectEnd ? aspectRect(host.view(), drag.fx, drag.fy, rectEnd[0], rectEnd[1]) : null),
+    dispose: () => {
+      abort.abort();
+      cancelAnimationFrame(livePan);
+      stopWheel();
+    },
+  };
+}
+
+/** Wheel zoom about the cursor, one history entry per wheel gesture; returns what stops its timer. */
+function listenWheel(host: GestureHost): () => void {
+  const { cv } = host;
+  let wheelTimer = 0;
+  let wheelGesture = false;
+  cv.canvas.addEventListener(
+    'wheel',
+    (e) => {
+      e.preventDefault();
+      const p = cv.toPixel(e);
+      const dy = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaMode === 2 ? e.deltaY * 400 : e.deltaY;
+      const factor = Math.exp(Math.max(-300, Math.min(300, dy)) * 0.002);
+      // one history entry per wheel gesture: the first event pushes, the ones that follow replace
+      host.propose({ op: 'zoom', fx: p.fx, fy: p.fy, factor }, 'zoom', !wheelGesture);
+      wheelGesture = true;
+      clearTimeout(wheelTimer);
+      wheelTimer = window.setTimeout(() => (wheelGesture = false), 400);
+    },
+    { passive: false },
+  );
+  return () => clearTimeout(wheelTimer);
+}
+
+/** The coordinates under the pointer (and Alt-hover picks the point), blank once it leaves. */
+function listenCoords(host: GestureHost, dragging: () => boolean): void {
+  const { cv, coords } = host;
+  const c = cv.canvas;
+  c.addEventListener('pointermove', (e) => {
+    const p = cv.toPixel(e);
+    const [u, w] = planePoint(host.view(), p.fx, p.fy);
+    const text = host.coordsText?.(p.x, p.y, p.fx, p.fy) ?? `u = ${u.toPrecision(8)}, v = ${w.toPrecision(8)}`;
+    coords.textContent = p.inside ? `x0 = ${p.x}, y0 = ${p.y}   ${text}` : '\u00a0';
+    if (!dragging() && e.altKey && p.inside) host.onPick?.(p.x, p.y, true);
+  });
+  c.addEventListener('pointerleave', () => {
+    if (!dragging()) coords.textContent = '\u00a0';
+  });
+}
+
+/** The keyboard on the canvas, with its focus-visible cursor mode (setKeyboard). */
+function listenKeyboard(host: GestureHost, setKeyboard: (on: boolean) => void): void {
+  const c = host.cv.canvas;
+  // keyboard: + / − zoom about the centre, arrows pan by a tenth of the view (Shift: half),
+  // Enter picks the centre, R / Home back to the example; the centre is marked while in use
+  c.parentElement?.classList.add('kb-canvas');
   c.addEventListener('focus', () => {
     let v = false;
     try {
@@ -176,61 +212,52 @@ export function listenGestures(host: GestureHost): PanelGestures {
   c.addEventListener('pointerdown', () => setKeyboard(false));
   c.addEventListener('keydown', (e) => {
     if (e.altKey || e.ctrlKey || e.metaKey) return; // Ctrl + / − is the browser's zoom
-    const view = host.view();
-    const { width: w, height: hh } = view;
-    const f = e.shiftKey ? 2 : 10;
-    const pan = (dx: number, dy: number) => host.propose({ op: 'pan', from: host.state(), dx, dy }, 'pan', true);
-    switch (e.key) {
-      case '+':
-      case '=':
-        host.propose({ op: 'zoom', fx: w / 2, fy: hh / 2, factor: 0.8 }, 'zoom', true);
-        break;
-      case '-':
-      case '_':
-        host.propose({ op: 'zoom', fx: w / 2, fy: hh / 2, factor: 1.25 }, 'zoom', true);
-        break;
-      case 'ArrowLeft':
-        pan(w / f, 0);
-        break; // the content moves right: we look further left
-      case 'ArrowRight':
-        pan(-w / f, 0);
-        break;
-      case 'ArrowUp':
-        pan(0, -hh / f);
-        break;
-      case 'ArrowDown':
-        pan(0, hh / f);
-        break;
-      case 'Enter':
-        host.onPick?.(Math.floor(w / 2), Math.floor(hh / 2), false);
-        break;
-      case 'r':
-      case 'R':
-      case 'Home': {
-        const v = host.home?.();
-        if (!v) return;
-        host.propose({ op: 'home', view: v }, 'zoom', true);
-        break;
-      }
-      default:
-        return;
-    }
+    if (!keyGesture(host, e.key, e.shiftKey)) return;
     e.preventDefault();
     setKeyboard(true);
   });
-  c.addEventListener('pointerleave', () => {
-    if (!drag) coords.textContent = '\u00a0';
-  });
+}
 
-  return {
-    get keyboard() {
-      return keyboard;
-    },
-    rect: () => (drag?.rect && rectEnd ? aspectRect(host.view(), drag.fx, drag.fy, rectEnd[0], rectEnd[1]) : null),
-    dispose: () => {
-      abort.abort();
-      cancelAnimationFrame(livePan);
-      clearTimeout(wheelTimer);
-    },
-  };
+/** A key's gesture; false when the key is none of ours. */
+function keyGesture(host: GestureHost, key: string, shift: boolean): boolean {
+  const view = host.view();
+  const { width: w, height: hh } = view;
+  const f = shift ? 2 : 10;
+  const pan = (dx: number, dy: number) => host.propose({ op: 'pan', from: host.state(), dx, dy }, 'pan', true);
+  switch (key) {
+    case '+':
+    case '=':
+      host.propose({ op: 'zoom', fx: w / 2, fy: hh / 2, factor: 0.8 }, 'zoom', true);
+      break;
+    case '-':
+    case '_':
+      host.propose({ op: 'zoom', fx: w / 2, fy: hh / 2, factor: 1.25 }, 'zoom', true);
+      break;
+    case 'ArrowLeft':
+      pan(w / f, 0);
+      break; // the content moves right: we look further left
+    case 'ArrowRight':
+      pan(-w / f, 0);
+      break;
+    case 'ArrowUp':
+      pan(0, -hh / f);
+      break;
+    case 'ArrowDown':
+      pan(0, hh / f);
+      break;
+    case 'Enter':
+      host.onPick?.(Math.floor(w / 2), Math.floor(hh / 2), false);
+      break;
+    case 'r':
+    case 'R':
+    case 'Home': {
+      const v = host.home?.();
+      if (!v) return false;
+      host.propose({ op: 'home', view: v }, 'zoom', true);
+      break;
+    }
+    default:
+      return false;
+  }
+  return true;
 }
