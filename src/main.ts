@@ -18,7 +18,12 @@ skip.addEventListener('click', (e) => {
   e.preventDefault();
   main.focus();
 });
-app.append(skip, h('header', {}, nav), main);
+const header = h('header', {}, nav);
+app.append(skip, header, main);
+// the sticky header's height, for what a page keeps in view below it (a sticky panel): no page measures the shell
+new ResizeObserver(() =>
+  document.documentElement.style.setProperty('--app-header-height', `${Math.round(header.getBoundingClientRect().height)}px`),
+).observe(header);
 
 const router = new Router(
   main,
@@ -30,6 +35,7 @@ const router = new Router(
         title: `Lab ${lab.lab}: ${lab.title}`,
         load: lab.load,
         help: helpPanel(`lab ${lab.lab}, ${lab.title.toLowerCase()}`, lab.help, lab.keys),
+        header: { heading: lab.heading, lead: lab.lead },
       };
     return { title: 'Not found', load: () => import('./labs/not-found.ts') };
   },
@@ -39,13 +45,7 @@ const router = new Router(
   },
 );
 
-window.addEventListener('error', (e) => {
-  const root = main.querySelector('.page') as HTMLElement | null;
-  if (root) router.showError(root, e.error ?? e.message);
-});
-window.addEventListener('unhandledrejection', (e) => {
-  const root = main.querySelector('.page') as HTMLElement | null;
-  if (root) router.showError(root, e.reason);
-});
+window.addEventListener('error', (e) => router.fail(e.error ?? e.message));
+window.addEventListener('unhandledrejection', (e) => router.fail(e.reason));
 router.setLabRoutes((path) => findLab(path) !== undefined);
 router.start();

@@ -7,9 +7,13 @@
 import type { PageContext, PageModule } from './types.ts';
 import { readParams, writeParams, type Schema, type Values } from '../formats/params.ts';
 import { bindCheck, bindNumber, bindNumberAt, bindSelect, type Binding } from '../ui/widgets.ts';
-import type { NumberFieldOptions } from '../ui/dom.ts';
+import { h, type NumberFieldOptions } from '../ui/dom.ts';
 
 type Kind = 'info' | 'warn' | 'error';
+
+/** The named places of a page: the page puts each where its layout wants it, its parts fill them. */
+export type SlotName = 'controls' | 'views' | 'readouts' | 'walk' | 'code';
+const SLOTS: readonly SlotName[] = ['controls', 'views', 'readouts', 'walk', 'code'];
 
 /**
  * A change is saved at the next animation frame, or after this long if no frame came first (a
@@ -28,6 +32,12 @@ export interface Kit<S extends Schema> extends Binding<Values<S>> {
   /** The page's parameters: one plain object, what the link stores and the controls edit. */
   readonly p: Values<S>;
   readonly root: HTMLElement;
+  /**
+   * A named place on the page (a box without a layout of its own: display contents). The page puts
+   * it where it wants it; a part (a walk, Your code) appends to it instead of looking for its
+   * neighbours. A slot the page did not place is put at the end of the page, in SLOTS order.
+   */
+  slot(name: SlotName): HTMLElement;
   readonly signal: AbortSignal;
   onCleanup(fn: () => void): void;
   /**
@@ -81,6 +91,13 @@ async function mountPage<S extends Schema>(
   const drawers: (() => void)[] = [];
   const linkHooks: (() => void)[] = [];
   const notices = new Map<string, () => void>();
+  const slots = new Map<SlotName, HTMLElement>();
+  const slot = (name: SlotName) => {
+    let el = slots.get(name);
+    if (!el) slots.set(name, (el = h('div', { class: `slot slot-${name}`, style: 'display:contents' })));
+    return el;
+  };
+  if (ctx.header) root.append(h('h1', { text: ctx.header.heading }), h('p', { class: 'lead', text: ctx.header.lead }));
   let raf = 0,
     saveTimer: ReturnType<typeof setTimeout> | undefined,
     dirty = false,
@@ -146,6 +163,7 @@ async function mountPage<S extends Schema>(
   const kit: Kit<S> = {
     p,
     root,
+    slot,
     signal: ctx.signal,
     onCleanup: (fn) => ctx.onCleanup(fn),
     changed(options) {
@@ -176,6 +194,10 @@ async function mountPage<S extends Schema>(
   });
 
   await build(kit);
+  for (const name of SLOTS) {
+    const el = slots.get(name);
+    if (el && !el.parentNode) root.append(el);
+  }
   if (!ctx.signal.aborted) for (const fn of drawers) fn(); // the first picture at once
   if (badLink && !ctx.signal.aborted) kit.changed({ redraw: false }); // the link shows the values in use, not the refused ones
 }

@@ -8,7 +8,7 @@ export function restoreNotices(
   restored: Restored,
   replaced: string | null,
   restore: (q: URLSearchParams) => void,
-  outlet: HTMLElement,
+  showEarlier: () => void,
 ): HTMLElement[] {
   if (restored === 'stored')
     return [
@@ -18,12 +18,6 @@ export function restoreNotices(
       }),
     ];
   if (replaced === null || restored === null) return [];
-  const showEarlier = () => {
-    const d = outlet.querySelector<HTMLDetailsElement>('details.earlier-work');
-    if (!d) return;
-    d.open = true;
-    d.querySelector('summary')?.focus();
-  };
   const back = () => restore(new URLSearchParams(replaced));
   const [text, label] =
     restored === 'link'

@@ -20,9 +20,14 @@ import { defaults, writeParams, type Schema } from '../formats/params.ts';
 
 import { parseHash, OWN, isOwnEntry, type Route } from './hash.ts';
 
-export { parseHash, type Route } from './hash.ts';
+export { parseHash } from './hash.ts';
 
-export type Resolve = (path: string) => { title: string; load: () => Promise<PageModule>; help?: HTMLElement };
+export type Resolve = (path: string) => {
+  title: string;
+  load: () => Promise<PageModule>;
+  help?: HTMLElement;
+  header?: PageContext['header'];
+};
 
 export class Router {
   private current: {
@@ -35,6 +40,8 @@ export class Router {
   private generation = 0;
   /** The notices of the page on screen, and whether it was told this visit that storage refuses its work. */
   private notices: HTMLElement | null = null;
+  /** The element the page on screen is mounted into. */
+  private root: HTMLElement | null = null;
   private storageTold = false;
   private storageProblem: string | null = null;
   /** Each lab page's defaults as a query (known once its module is loaded): the history list shows what differs. */
@@ -127,12 +134,17 @@ export class Router {
     const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
     this.notices = notices;
     const root = h('div', { class: 'page' });
+    this.root = root;
     const isLab = route.path !== '' && this.isLab(route.path);
-    if (isLab) this.outlet.append(this.tools(route.path));
+    const tools = isLab ? this.tools(route.path) : null;
+    if (tools) this.outlet.append(tools.el);
     this.outlet.append(notices, root);
-    notices.append(...restoreNotices(restored, replaced, (q) => this.go(route.path, q, 'restore'), this.outlet));
+    const showEarlier = () => tools?.showEarlier();
+    notices.append(...restoreNotices(restored, replaced, (q) => this.go(route.path, q, 'restore'), showEarlier));
     this.tellStorageProblem();
+    const { title, load, help, header } = this.resolve(route.path);
     const ctx: PageContext = {
+      header,
       query: route.query,
       setQuery: (q, options) => {
         const next = `#/${route.path}${q.toString() ? '?' + q.toString() : ''}`;
@@ -152,7 +164,6 @@ export class Router {
       clearNotices: () => clear(notices),
       signal: state.abort.signal,
     };
-    const { title, load, help } = this.resolve(route.path);
     if (help) notices.before(help);
     document.title = `${title} · ICG Lab`;
     try {
@@ -180,9 +191,13 @@ export class Router {
     try {
       fn();
     } catch (e) {
-      const root = this.outlet.querySelector('.page') as HTMLElement | null;
-      if (root) this.showError(root, e);
+      this.fail(e);
     }
+  }
+
+  /** An error the page did not catch: its error panel, on the page on screen. */
+  fail(e: unknown): void {
+    if (this.root) this.showError(this.root, e);
   }
 
   showError(root: HTMLElement, e: unknown): void {
@@ -281,7 +296,7 @@ export class Router {
   }
 
   /** Reset / export / import / earlier work for a lab page. */
-  private tools(path: string): HTMLElement {
+  private tools(path: string): ReturnType<typeof pageTools> {
     return pageTools(path, {
       reset: () => this.reset(),
       go: (q, why) => this.go(path, q, why),

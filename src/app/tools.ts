@@ -18,7 +18,8 @@ export interface ToolsHost {
   say(text: string, kind: 'info' | 'warn' | 'error'): void;
 }
 
-export function pageTools(path: string, host: ToolsHost): HTMLElement {
+/** The tools bar; `showEarlier` opens its “Earlier work” and focuses it (the restore notices' button). */
+export function pageTools(path: string, host: ToolsHost): { el: HTMLElement; showEarlier(): void } {
   const file = h('input', { type: 'file', accept: '.json,application/json', class: 'visually-hidden', 'aria-label': 'import state file' });
   file.addEventListener('change', async () => {
     const f = file.files?.[0];
@@ -44,7 +45,8 @@ export function pageTools(path: string, host: ToolsHost): HTMLElement {
     a.remove();
     setTimeout(() => URL.revokeObjectURL(url), 1000);
   };
-  return h(
+  const earlier = earlierWork(path, host);
+  const el = h(
     'div',
     { class: 'page-tools' },
     button('Reset to the assignment’s example', () => host.reset(), { class: 'small', 'data-action': 'reset' }),
@@ -59,12 +61,13 @@ export function pageTools(path: string, host: ToolsHost): HTMLElement {
       title: 'load a JSON file saved with Export state',
     }),
     file,
-    earlierWork(path, host),
+    earlier.el,
   );
+  return { el, showEarlier: earlier.show };
 }
 
 /** “Earlier work”: the page's states and code versions, newest first, each restorable (which keeps the current one in turn). */
-function earlierWork(path: string, host: ToolsHost): HTMLDetailsElement {
+function earlierWork(path: string, host: ToolsHost): { el: HTMLDetailsElement; show(): void } {
   const summary = h('summary', { class: 'small', 'data-action': 'history' });
   const body = h('div', { class: 'earlier-work-list' });
   const d = h('details', { class: 'earlier-work' }, summary, body);
@@ -110,7 +113,11 @@ function earlierWork(path: string, host: ToolsHost): HTMLDetailsElement {
     else if (route === path) fill();
   });
   fill();
-  return d;
+  const show = () => {
+    d.open = true;
+    summary.focus();
+  };
+  return { el: d, show };
 }
 
 /** One entry of Earlier work: when, why, what (one line) and its Restore button. */

@@ -17,6 +17,8 @@ export interface PageContext {
   clearNotices(): void;
   /** An AbortSignal that fires when the page is left. */
   readonly signal: AbortSignal;
+  /** The page's heading and lead paragraph (a lab's about.json): the page kit puts them on top. */
+  readonly header?: { heading: string; lead: string };
 }
 
 export interface PageModule {

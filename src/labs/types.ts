@@ -2,10 +2,10 @@
 import type { PageModule } from '../app/types.ts';
 import type { LabHelp, LabKeys } from '../ui/help-panel.ts';
 import type { Thumbnail } from '../ui/thumbnail.ts';
-export type { PageContext, PageModule } from '../app/types.ts';
+export type { PageContext } from '../app/types.ts';
 
 /** A lab's words, kept as data in labs/<id>/about.json: title, card summary, help panel and keys. */
-export type LabAbout = Pick<LabEntry, 'id' | 'lab' | 'title' | 'summary' | 'help' | 'keys'>;
+export type LabAbout = Pick<LabEntry, 'id' | 'lab' | 'title' | 'summary' | 'heading' | 'lead' | 'help' | 'keys'>;
 
 /** A lab's facts, in its labs/<id>/lab.ts (the words from about.json beside it): the manifest, the home page and the help panel read them. */
 export interface LabEntry {
@@ -15,6 +15,9 @@ export interface LabEntry {
   lab: number;
   title: string;
   summary: string;
+  /** The page's own heading and the paragraph under it (the page kit shows them). */
+  heading: string;
+  lead: string;
   /** The "About this lab" panel: what is asked, the formulas, what to try, the controls. */
   help: LabHelp;
   /** The keyboard, listed once (the help panel shows it). */

@@ -76,7 +76,7 @@ export function yourCode(kit: PanelKit, hooks: CodeHooks[]): HTMLElement | null 
     () => (p.editor && p.runner ? p.editor.focus() : void openEditor()),
   );
   const section = h('section', { class: 'panel your-code', 'aria-label': 'your code panel' }, toggle, hint, body);
-  kit.root.append(section);
+  kit.slot('code').append(section);
   return section;
 }
 

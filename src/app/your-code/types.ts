@@ -22,7 +22,8 @@ export interface CodeHooks<I extends Json[] = Json[]> {
 
 /** What the panel needs of the page kit (src/app/page-kit.ts). */
 export interface PanelKit {
-  readonly root: HTMLElement;
+  /** The page's 'code' slot: where the panel goes. */
+  slot(name: 'code'): HTMLElement;
   readonly signal: AbortSignal;
   notice(key: string, text: string | null, kind?: 'info' | 'warn' | 'error'): void;
 }

@@ -23,9 +23,6 @@ import './bezier.css';
 
 export { schema };
 
-const LEAD =
-  'Click in the top view to add a control point, drag a point to move it (its height in the side view), Delete or Backspace removes the selected one; with the keyboard, Tab to a view and use the keys listed under “About this lab”. The curve is sampled for t = 0, step, …, 1 by the chosen method; the camera flies along it.';
-
 const page = definePage(schema, async (kit) => {
   const model = new CurveModel(kit.p);
   const ed = new Editing(kit, model);
@@ -39,12 +36,7 @@ const page = definePage(schema, async (kit) => {
   const steps = bezierSteps(kit, [views.top, views.side]); // de Casteljau at t and the weights' plot (steps.ts)
   editor.element.append(steps.element);
 
-  kit.root.append(
-    h('h1', { text: 'Lab 6: Bezier curves and a camera flight' }),
-    h('p', { class: 'lead', text: LEAD }),
-    h('div', { class: 'bezier-row' }, editor.element, flying.element),
-    points.element,
-  );
+  kit.root.append(h('div', { class: 'bezier-row' }, editor.element, flying.element), points.element);
   const draw = frame(kit, model, ed, views, points, flight, flying, editor.readouts);
   kit.draw(() => {
     draw();

@@ -105,11 +105,6 @@ const page = definePage(schema, (kit) => {
     h(
       'div',
       { class: 'body-page' },
-      h('h1', { text: 'Lab 4: a body from an OBJ file, its planes, a point inside it' }),
-      h('p', {
-        class: 'lead',
-        text: 'A body is read from a Wavefront .obj file in two passes (count, allocate, fill; assignment 4.10). Each triangle gives a plane Ax + By + Cz + D = 0 (step 2); a point V is inside a convex body when every VR_i < 0 (4.12). The drawing shows the body standing on its up axis: drag it to turn it, or draw it with z = 0 as step 3 asks. Drop an .obj file anywhere on the panel below; Tab to the drawing to turn it and move V with the keys listed under “About this lab”.',
-      }),
       h(
         'section',
         { class: 'panel' },

@@ -30,14 +30,7 @@ const TITLES = {
 const page = definePage(schema, (kit) => {
   const p = kit.p;
   const pal = () => p.palette as PaletteName;
-  kit.root.append(
-    h('h1', { text: 'Lab 8: Mandelbrot and Julia sets' }),
-    h('p', {
-      class: 'lead',
-      text: 'Each pixel (x0, y0) is mapped to u0 + i·v0 by formula (1), y0 counted from the bottom row, and coloured by k from the procedure of 8.3 (k = m: the sequence stayed below eps). Wheel: zoom about the cursor. Drag: pan. Shift-drag: zoom into a rectangle. Click on the Mandelbrot view (or hold Alt and hover) to pick Julia’s c. Keyboard: Tab to a view; the keys are listed under “About this lab”. Back/Forward walk the views.',
-    }),
-    toolbar(kit),
-  );
+  kit.root.append(toolbar(kit));
 
   const panels = {} as Record<FractalKind, FractalPanel>;
   const compare = compareSection(panels, pal);

@@ -43,12 +43,8 @@ const page = definePage(schema, (kit) => {
   view.addOverlay((o, v) => picture.overlay(o, v, p, sel));
 
   kit.root.append(
-    h('h1', { text: 'Lab 2: Bresenham line and WebGL gl.LINES' }),
-    h('p', {
-      class: 'lead',
-      text: 'Press at V1, drag and release at V2 (or type the end points, or Tab to the canvas and use the keys listed under “About this lab”). Our line is drawn pixel by pixel into a framebuffer; WebGL draws the same line with gl.LINES, and its pixels are read back and compared with ours.',
-    }),
     controls(kit, readout),
+    kit.slot('walk'), // the step-through, above the canvas (steps.ts)
     h(
       'div',
       { class: 'row' },
@@ -65,7 +61,7 @@ const page = definePage(schema, (kit) => {
   );
 
   yourCode(kit, lineCodeHooks(kit));
-  lineSteps(kit, view); // the step-through above the canvas (steps.ts)
+  lineSteps(kit, view);
 
   lineInput(view, sel, {
     p,

@@ -16,9 +16,10 @@ import './steps.css';
 export interface LineStepsKit extends StepLinkKit<'step'> {
   readonly p: LineParams & { step: number };
   draw(fn: () => void): void;
+  slot(name: 'walk'): HTMLElement;
 }
 
-export function traceOf(p: LineParams): LineTrace {
+function traceOf(p: LineParams): LineTrace {
   return (p.algo === 'float' ? bresenhamFloatTrace : bresenhamTrace)(p.x1, p.y1, p.x2, p.y2);
 }
 
@@ -54,7 +55,7 @@ export interface LineSteps {
   overlay(o: CanvasRenderingContext2D, v: CanvasView): void;
 }
 
-/** The step-through section; it places itself above the canvas and adds its overlay layer. */
+/** The step-through section, in the page's walk slot (above the canvas), and its overlay layer. */
 export function lineSteps(kit: LineStepsKit, view: CanvasView): LineSteps {
   const p = kit.p;
   let tr = traceOf(p),
@@ -138,20 +139,13 @@ export function lineSteps(kit: LineStepsKit, view: CanvasView): LineSteps {
     view.reveal(s.x - 1, s.y - 1, s.x + 1, s.y + 1);
     const [, cy] = view.pixelCentre(s.x, s.y);
     const top = view.canvas.getBoundingClientRect().top + cy - view.zoom * 2;
-    stickBelowHeader();
     const below = el.getBoundingClientRect().bottom + 8;
     if (top < below) window.scrollBy(0, top - below);
   };
 
-  /** The panel sticks below the app's own sticky header, whatever its height. */
-  const stickBelowHeader = () => {
-    const header = document.querySelector('body > header, header');
-    el.style.setProperty('--line-steps-top', `${header ? Math.round(header.getBoundingClientRect().height) : 0}px`);
-  };
   kit.draw(() => {
     const wanted = link.take(); // a link's step (at the start, Back / Forward), clamped to the line's last pixel
     if (keyOf() === key && wanted === null) return;
-    stickBelowHeader();
     if (keyOf() !== key) tr = traceOf(p);
     key = keyOf();
     if (wanted !== null && wanted >= 0) st.set(wanted);
@@ -161,7 +155,7 @@ export function lineSteps(kit: LineStepsKit, view: CanvasView): LineSteps {
   const overlay = (o: CanvasRenderingContext2D, v: CanvasView) => {
     const i = st.index;
     if (i < 0 || i >= tr.steps.length) return;
-    const z = v.zoom;
+    const z = v.scale; // one pixel's side as shown
     const box = (x: number, y: number): [number, number, number, number] => {
       const [l, t] = v.toCss(x, y + 1);
       return [l, t, z, z];
@@ -214,8 +208,7 @@ export function lineSteps(kit: LineStepsKit, view: CanvasView): LineSteps {
     o.fill();
   };
   view.addOverlay(overlay);
-  const row = view.element.closest('.row');
-  if (row) row.before(el);
+  kit.slot('walk').append(el);
   return { el, st, overlay };
 }
 

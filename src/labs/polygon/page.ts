@@ -81,11 +81,6 @@ const page = definePage(schema, (kit) => {
 
   kit.root.classList.add('poly-page');
   kit.root.append(
-    h('h1', { text: 'Lab 3: convex polygon — edges, point test, scanline fill' }),
-    h('p', {
-      class: 'lead',
-      text: 'Click to add vertices; close the polygon by clicking the first vertex, double-clicking or pressing Enter. Drag a vertex to move it, Backspace removes the last one. Shift-click (or switch the click mode) to place the test point V. With the keyboard: Tab to the canvas; the keys are listed under “About this lab”.',
-    }),
     h('section', { class: 'panel' }, ...ui.el, ptest.el, files.el, files.message),
     h(
       'div',

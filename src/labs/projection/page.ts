@@ -22,9 +22,6 @@ export { schema } from './params.ts';
 export { VIEW_WIDTH, VIEW_HEIGHT } from './picture.ts';
 type K = Kit<typeof schema>;
 
-const LEAD =
-  'The eye O looks at the gaze G. T = T1 T2 T3 T4 T5 (5.6) takes the scene into the eye system, P (5.10) projects it onto the plane at H = |O − G|, x_p = x_o H / z_o, y_p = y_o H / z_o (5.9). Left: our Bresenham lines; right: WebGL with gl-matrix lookAt and perspective. Drag a view to orbit the eye around G, use the wheel to move it closer or farther; or Tab to a view and use the keys listed under “About this lab”. A scene file or an .obj can be dropped on this page.';
-
 const page = definePage(schema, (kit) => {
   const p = kit.p;
   const picture = new ProjectionPicture(p.gl, kit.onCleanup);
@@ -73,15 +70,7 @@ const page = definePage(schema, (kit) => {
     void source.sync(); // a body the scene names comes through onBody
   }
 
-  kit.root.append(
-    h(
-      'div',
-      { class: 'proj-page' },
-      h('h1', { text: 'Lab 5: view transformation and perspective projection' }),
-      h('p', { class: 'lead', text: LEAD }),
-      zone,
-    ),
-  );
+  kit.root.append(h('div', { class: 'proj-page' }, zone));
   zone.append(
     h(
       'section',

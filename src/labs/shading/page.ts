@@ -33,14 +33,12 @@ export { BACKGROUND } from './picture.ts';
  */
 export const MAX_SHADING_FACES = 300_000;
 
-const LEAD =
-  'The body is placed into [−1, 1] (7.2) and seen from the eye through T and P of lab 5. Rear faces are removed before any work; the rest is shaded with Phong’s illumination model (7.7, optionally 7.9 and 7.10) and drawn with a z-buffer. Drag the image to orbit; drag the yellow light marker to swing the light around the body (at the centre of the image it shines from the eye, on the dashed circle from the side, out at the corners from behind: the marker is then hollow); use the wheel to zoom; drop an .obj file on the images. Keyboard: Tab to our image; the keys are listed under “About this lab”.';
 const RGB_ON =
   'RGB is now on: the body colour scales k_a and k_d per channel, the light colour I_i (without RGB the assignment’s single intensity is drawn grey).';
 
 const page = definePage(schema, (kit) => {
   const p = kit.p;
-  const picture = new ShadingPicture(p.size, kit.signal);
+  const picture = new ShadingPicture(p.size);
   const message = h('div', { id: 'shading-message' });
   const eyeNote = new EyeNote();
   const stats = statsPanel();
@@ -89,13 +87,11 @@ const page = definePage(schema, (kit) => {
     onBody: (b, info) => b && use(b, info.name),
   });
 
-  zone.append(picture.views());
+  zone.append(picture.views(kit.slot('views')));
   kit.root.append(
     h(
       'div',
       { class: 'shading-page' },
-      h('h1', { text: 'Lab 7: back faces, constant, Gouraud and Phong shading' }),
-      h('p', { class: 'lead', text: LEAD }),
       h(
         'section',
         { class: 'panel' },
@@ -122,6 +118,7 @@ const page = definePage(schema, (kit) => {
       ),
       zone,
       stats.element,
+      kit.slot('walk'),
     ),
   );
 

@@ -44,11 +44,20 @@ export class ShadingPicture {
   lastStats: SceneStats | null = null;
   lastDiff: DiffResult | null = null;
 
-  constructor(size: number, signal: AbortSignal) {
+  constructor(size: number) {
     this.fb = new Framebuffer(size, size, { depth: true });
     this.glFb = new Framebuffer(size, size);
     this.diffFb = new Framebuffer(size, size);
-    this.ours = new CanvasView(this.fb, { label: 'our rasterizer', exportName: 'icg-shading.png', zooms: [1, 2] });
+    this.ours = new CanvasView(this.fb, {
+      label: 'our rasterizer',
+      exportName: 'icg-shading.png',
+      zooms: [1, 2],
+      // the zoom of our view sets the other two panels' (CSS size only)
+      onZoom: (z) => {
+        if (this.mesh) setGlZoom(this.mesh.view, z);
+        this.diffView.setZoom(z);
+      },
+    });
     this.ours.canvas.id = 'shading-ours';
     this.diffView = new CanvasView(this.diffFb, {
       label: 'difference between ours and WebGL',
@@ -62,25 +71,17 @@ export class ShadingPicture {
       h('figcaption', { text: 'difference (magenta: > 2/255)' }),
       this.diffView.element,
     );
-    // the zoom of our view sets the other two panels' (CSS size only)
-    this.ours.element.querySelector('select.zoom')?.addEventListener(
-      'change',
-      () => {
-        if (this.mesh) setGlZoom(this.mesh.view, this.ours.zoom);
-        this.diffView.setZoom(this.ours.zoom);
-      },
-      { signal },
-    );
   }
 
-  /** The three figures side by side. */
-  views(): HTMLElement {
+  /** The three figures side by side, and `more` after them (the walk's z-buffer). */
+  views(...more: HTMLElement[]): HTMLElement {
     return h(
       'div',
       { class: 'views' },
       h('figure', {}, h('figcaption', { text: 'ours: software rasterizer, z-buffer' }), this.ours.element),
       this.glFigure,
       this.diffFigure,
+      ...more,
     );
   }
 

@@ -22,6 +22,7 @@ import './steps.css';
 export interface ShadingStepsKit extends StepLinkKit<'stage'> {
   readonly p: Params;
   draw(fn: () => void): void;
+  slot(name: 'views' | 'walk'): HTMLElement;
 }
 
 const num = (v: number) => formatNumber(v, 4);
@@ -53,7 +54,7 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture, sett
     h('figcaption', { text: 'z-buffer (white: nearest, black: no face)' }),
     zview.element,
   );
-  picture.ours.element.closest('.views')?.append(zfig);
+  kit.slot('views').append(zfig);
   const now = h('p', { id: 'shading-step-now', class: 'shading-step-now' });
   const info = h('div', { id: 'shading-step-face', class: 'shading-step-face mono' });
   const count = () => (scene && vp ? 1 + Math.ceil(nVis / chunk) : 0);
@@ -87,7 +88,7 @@ export function shadingSteps(kit: ShadingStepsKit, picture: ShadingPicture, sett
     info,
   );
   kit.signal.addEventListener('abort', () => el.remove());
-  picture.ours.element.closest('.shading-page')?.append(el);
+  kit.slot('walk').append(el);
 
   const options = () => sceneOptions(p);
   const faceText = (f: number, hovered: boolean) => {

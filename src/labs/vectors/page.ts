@@ -22,16 +22,7 @@ const RESULTS: (keyof Assignment1Result)[] = ['v1', 's', 'v2', 'v3', 'v4', 'M1',
 const XYZ = ['x', 'y', 'z'];
 
 const page = definePage(schema, (kit) => {
-  kit.root.append(
-    h('h1', { text: 'Lab 1: vectors, matrices, linear systems, barycentric coordinates' }),
-    h('p', {
-      class: 'lead',
-      text: 'Each result is computed by our own math module (row vectors, row-major matrices) and, beside it, by gl-matrix. Edit any operand; the results follow.',
-    }),
-    part1(kit),
-    part2(kit),
-    part3(kit),
-  );
+  kit.root.append(part1(kit), part2(kit), part3(kit));
   yourCode(kit, vectorsCode(kit));
 });
 export const mount = page.mount;
