@@ -20,13 +20,15 @@
 // the reference's last point or past m.
 
 /** The ε of the radii: the dropped δ² relative to the linear term 2Zδ. */
-export const BLA_EPSILON = 2 ** -54;
+const BLA_EPSILON = 2 ** -54;
 
 /** The table: level L holds steps of 2^L iterations from n = i·2^L, five doubles each: Ar, Ai, Br, Bi, r². */
 export interface BlaTable {
   levels: Float64Array[];
   /** Number of level-0 steps (the reference's last index: steps n → n + 1 for n < last). */
   count: number;
+  /** The largest r² of level 0: a delta at least this large jumps nowhere (the loop then steps until a rebase). */
+  reach2: number;
 }
 
 /**
@@ -37,6 +39,7 @@ export function buildBla(orbit: Float64Array, diff: Float64Array, last: number, 
   const b = mandel ? 1 : 0;
   const l0 = new Float64Array(5 * last);
   const near = T * (1 - 2 ** -20); // below it |z_n| ≤ |Z_n|(1 + 2ε) < eps
+  let reach2 = 0;
   for (let n = 0; n < last; n++) {
     const zr = orbit[2 * n],
       zi = orbit[2 * n + 1];
@@ -51,6 +54,7 @@ export function buildBla(orbit: Float64Array, diff: Float64Array, last: number, 
     l0[e + 2] = b;
     l0[e + 3] = 0;
     l0[e + 4] = r * r;
+    reach2 = Math.max(reach2, r * r);
   }
   const levels = [l0];
   for (let prev = l0, len = last >> 1; len >= 1; len >>= 1) {
@@ -80,7 +84,7 @@ export function buildBla(orbit: Float64Array, diff: Float64Array, last: number, 
     levels.push(cur);
     prev = cur;
   }
-  return { levels, count: last };
+  return { levels, count: last, reach2 };
 }
 
 const cache = new WeakMap<Float64Array, { key: string; table: BlaTable }>();

@@ -40,11 +40,47 @@ export function iterateDouble(
   m: number,
 ): number {
   return bla.table
-    ? iterateJumping(orbit, diff, excess, last, n, k, dr, di, cr, ci, T, m)
-    : iterateSteps(orbit, diff, excess, last, n, k, dr, di, cr, ci, T, m);
+    ? iterateBla(orbit, diff, excess, last, n, k, dr, di, cr, ci, T, m, bla.table.reach2)
+    : iterateSteps(orbit, diff, excess, last, n, k, dr, di, cr, ci, T, m, -1);
 }
 
-/** The double loop step by step (no BLA table). */
+/**
+ * With a BLA table: the jumping loop while the delta is within the table's reach, then the step
+ * loop until the end or a rebase back within reach. The jumping loop steps about half as fast as
+ * the step loop (measured), and the last stretch of a pixel before its escape, beyond every
+ * radius, is most of what is left to do.
+ */
+function iterateBla(
+  orbit: Float64Array,
+  diff: Float64Array,
+  excess: Float64Array,
+  last: number,
+  n: number,
+  k: number,
+  dr: number,
+  di: number,
+  cr: number,
+  ci: number,
+  T: number,
+  m: number,
+  reach2: number,
+): number {
+  for (;;) {
+    k = iterateJumping(orbit, diff, excess, last, n, k, dr, di, cr, ci, T, m);
+    if (k >= 0) return k;
+    k = iterateSteps(orbit, diff, excess, last, back.n, back.k, back.dr, back.di, cr, ci, T, m, reach2);
+    if (k >= 0) return k;
+    ({ n, k, dr, di } = back);
+  }
+}
+
+/** Where a loop left a pixel that the other loop goes on with (its return value then is −1). */
+const back = { n: 0, k: 0, dr: 0, di: 0 };
+
+/**
+ * The double loop step by step. A rebase to |δ|² < reach2 ends it with −1, the state in `back`
+ * (n = 0): the jumping loop goes on from there (reach2 < 0, no BLA: never).
+ */
 function iterateSteps(
   orbit: Float64Array,
   diff: Float64Array,
@@ -58,6 +94,7 @@ function iterateSteps(
   ci: number,
   T: number,
   m: number,
+  reach2: number,
 ): number {
   const lo = T * (1 - BAND),
     hi = T * (1 + BAND);
@@ -84,6 +121,13 @@ function iterateSteps(
       dr = er; // rebase: δ = z − Z_0, index 0
       di = ei;
       n = 0;
+      if (er * er + ei * ei < reach2) {
+        back.n = 0;
+        back.k = k;
+        back.dr = dr;
+        back.di = di;
+        return -1;
+      }
     }
   }
 }
@@ -110,9 +154,18 @@ function iterateJumping(
   const lo = T * (1 - BAND),
     hi = T * (1 + BAND);
   const L: Float64Array[] = bla.table?.levels ?? [],
-    L0: Float64Array | undefined = L[0];
+    L0: Float64Array | undefined = L[0],
+    reach2 = bla.table?.reach2 ?? 0;
   let d2 = dr * dr + di * di; // |δ|², kept from the rebase test
   for (;;) {
+    if (!(d2 < reach2)) {
+      // no step of the table takes this delta: the quick step loop goes on (iterateDouble)
+      back.n = n;
+      back.k = k;
+      back.dr = dr;
+      back.di = di;
+      return -1;
+    }
     let lev = 0;
     if (L0 !== undefined && n < last && d2 < L0[5 * n + 4]) {
       // the longest valid step from n (bla.ts): 2^lev iterations, n a multiple of 2^lev, within m

@@ -147,4 +147,13 @@ describe('the BLA table', () => {
       else expect(Math.sqrt(t.levels[0][5 * n + 4])).toBeLessThanOrEqual(2 ** -53 * Math.sqrt(z2));
     }
   });
+
+  it('its reach is the largest radius of level 0: a delta at least that large jumps nowhere (the step loop goes on)', () => {
+    let most = 0;
+    for (let n = 0; n < last; n++) most = Math.max(most, t.levels[0][5 * n + 4]);
+    expect(most).toBeGreaterThan(0);
+    expect(t.reach2).toBe(most);
+    for (let L = 1; L < t.levels.length; L++)
+      for (let i = 0; 5 * i < t.levels[L].length; i++) expect(t.levels[L][5 * i + 4]).toBeLessThanOrEqual(t.reach2);
+  });
 });
