@@ -17,7 +17,7 @@ import { compareSection } from './compare.ts';
 import { exportSection } from './export-section.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { fractalsCode } from './code.ts';
-import { orbitSteps } from './orbit.ts';
+import { orbitSteps } from './steps.ts';
 
 export { schema }; // tests/e2e/garbage.spec.ts feeds garbage to each of its keys
 

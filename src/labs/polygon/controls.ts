@@ -1,11 +1,11 @@
 // The controls above the canvas, bound to the page's parameters: the vertex list, Close and
 // Clear, the test point V, the click mode, the view, the fill, and the scanline walk
-// (the kit's step-through controls, walk.ts).
+// (the kit's step-through controls, steps.ts).
 import { h, button } from '../../ui/dom.ts';
 import type { Widget } from '../../ui/widgets.ts';
 import { WIDTH, HEIGHT, VERTEX_BOUNDS, parseVertexList, formatVertices, type PolyKit } from './params.ts';
 import type { Edits } from './model.ts';
-import { scanlineWalk, type Walk } from './walk.ts';
+import { scanlineWalk, type Walk } from './steps.ts';
 
 export interface Controls {
   el: HTMLElement[];

@@ -18,7 +18,7 @@ import { canvasCursorKeys, newCursor, pageKeys } from './keys.ts';
 import { vertexFileControls } from './file-ui.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { polygonCode } from './code.ts';
-import { pointTestWalk } from './point-test-ui.ts';
+import { pointTestWalk } from './steps.ts';
 import './polygon.css';
 
 export { schema, WIDTH, HEIGHT, MAX_VERTICES, EXAMPLE, parseVertexList } from './params.ts';
