@@ -52,7 +52,7 @@ export interface StepThrough {
   pause(): void;
 }
 
-export const SPEED_MIN = 1,
+const SPEED_MIN = 1,
   SPEED_MAX = 30;
 
 /**
@@ -69,19 +69,161 @@ export function stepThrough(kit: { signal: AbortSignal }, src: StepSource): Step
   const id = src.id;
   const unit = src.unit ?? 'step';
   let index = -1,
-    playing = false,
-    raf = 0,
-    last = 0,
     speed = clampSpeed(src.speed ?? 4);
+  const b = stepButtons(src, unit, {
+    back: () => back(),
+    step: () => step(),
+    play: () => (loop.on ? pause() : play()),
+    all: () => set(-1),
+  });
+  const { slider, label: speedLabel } = speedControl(id, unit, speed, (v) => (speed = v));
+  const pos = h('span', { id: `${id}-pos`, class: 'mono step-pos', 'aria-live': 'off' });
+  const live = h('span', { id: `${id}-live`, class: 'visually-hidden', role: 'status', 'aria-live': 'polite' });
+  const el = stepGroup(src.label, [b.prev, b.next, b.play, speedLabel, b.all, ' ', pos, ' ', ...(src.extra ?? []), live]);
+  const loop = playLoop(
+    kit.signal,
+    el,
+    () => speed,
+    () => step(),
+  );
+  const stopPlay = () => loop.stop();
+  const readout = () => showReadout(b, pos, { src, unit, index, playing: loop.on });
+  const go = (i: number, say: boolean) => {
+    const n = src.count();
+    index = n === 0 ? -1 : Math.max(-1, Math.min(n - 1, Math.round(i)));
+    const { sentence } = src.show(index);
+    if (say) live.textContent = sentence;
+    if (loop.on && (index < 0 || index >= n - 1)) stopPlay(); // leaving the walk (Escape, the result) ends Play too
+    readout();
+  };
+  const set = (i: number) => go(i, true);
+  const step = () => set(index < 0 ? 0 : index + 1);
+  const back = () => set(index < 0 ? 0 : index - 1 < 0 ? 0 : index - 1);
+  const play = () => {
+    const n = src.count();
+    if (n === 0 || kit.signal.aborted) return;
+    loop.on = true;
+    if (index < 0 || index >= n - 1) set(0); // from the start (again)
+    loop.start();
+    readout();
+  };
+  const pause = () => {
+    stopPlay();
+    readout();
+  };
+  kit.signal.addEventListener('abort', stopPlay);
+
+  listenStepKeys(el, slider, kit.signal, { step, back, play: () => b.play.click(), set, count: src.count });
+  readout();
+
+  return {
+    el,
+    get index() {
+      return index;
+    },
+    get playing() {
+      return loop.on;
+    },
+    set,
+    sync(i: number, say?: () => string) {
+      const n = src.count();
+      const was = index;
+      index = n === 0 ? -1 : Math.max(-1, Math.min(n - 1, i));
+      if (loop.on && (index < 0 || index >= n - 1)) stopPlay();
+      if (say && index >= 0 && index !== was) live.textContent = say();
+      readout();
+    },
+    reset() {
+      stopPlay();
+      go(-1, false);
+    },
+    play,
+    pause,
+  };
+}
+
+/** The control set's group: its label, then the parts. */
+function stepGroup(label: string, parts: (Node | string)[]): HTMLElement {
+  const keys = `${label}: ← → or , . step, Space plays, Home / End, Escape shows all`;
+  return h(
+    'div',
+    { class: 'step-through', role: 'group', 'aria-label': keys },
+    h('span', { class: 'muted', text: `${label}: ` }),
+    ...parts,
+  );
+}
+
+/** Where the walk is ("step 3 of 9"), which buttons can act, and Play or Pause. */
+function showReadout(
+  b: Record<'prev' | 'next' | 'play', HTMLButtonElement>,
+  pos: HTMLElement,
+  at: { src: StepSource; unit: string; index: number; playing: boolean },
+): void {
+  const { src, unit, index, playing } = at;
+  const n = src.count();
+  pos.textContent = index < 0 ? (src.idleText ?? 'not stepping') : `${unit} ${index + 1} of ${n}`;
+  // not disabled at the ends (a focused button that is disabled loses the keys); aria-disabled says it
+  b.prev.disabled = b.next.disabled = b.play.disabled = n === 0;
+  b.prev.setAttribute('aria-disabled', String(n > 0 && index === 0));
+  b.next.setAttribute('aria-disabled', String(n > 0 && index >= n - 1));
+  b.play.textContent = playing ? 'Pause' : 'Play';
+  b.play.setAttribute('aria-pressed', String(playing));
+}
+
+/** Play's frame loop: one step every 1/speed s while `on`, until the page is left or `el` is removed. */
+function playLoop(signal: AbortSignal, el: HTMLElement, speed: () => number, step: () => void) {
+  let raf = 0,
+    last = 0;
+  const loop = {
+    on: false,
+    stop() {
+      loop.on = false;
+      if (raf) cancelAnimationFrame(raf);
+      raf = 0;
+    },
+    start() {
+      last = performance.now();
+      if (!raf && loop.on) raf = requestAnimationFrame(tick);
+    },
+  };
+  const tick = (t: number) => {
+    raf = 0;
+    if (!loop.on || signal.aborted || !el.isConnected) return loop.stop();
+    if (t - last >= 1000 / speed()) {
+      last = t;
+      step();
+      if (!loop.on) return;
+    }
+    raf = requestAnimationFrame(tick);
+  };
+  return loop;
+}
+
+/** ◀, ▶, Play and the button that leaves the walk. */
+function stepButtons(
+  src: StepSource,
+  unit: string,
+  on: { back(): void; step(): void; play(): void; all(): void },
+): Record<'prev' | 'next' | 'play' | 'all', HTMLButtonElement> {
   const small = (text: string, suffix: string, title: string | undefined, fn: () => void) =>
-    button(text, fn, { class: 'small', id: `${id}-${suffix}`, title });
-  const prev = small('◀', 'prev', src.titles?.prev ?? `previous ${unit}`, () => back());
-  const next = small('▶', 'next', src.titles?.next ?? `next ${unit}`, () => step());
+    button(text, fn, { class: 'small', id: `${src.id}-${suffix}`, title });
+  const prev = small('◀', 'prev', src.titles?.prev ?? `previous ${unit}`, on.back);
+  const next = small('▶', 'next', src.titles?.next ?? `next ${unit}`, on.step);
   prev.setAttribute('aria-keyshortcuts', 'ArrowLeft');
   next.setAttribute('aria-keyshortcuts', 'ArrowRight');
-  const playBtn = small('Play', 'play', 'play / pause (Space)', () => (playing ? pause() : play()));
-  playBtn.setAttribute('aria-pressed', 'false');
-  const all = small(src.allText ?? 'all', 'all', src.titles?.all, () => set(-1));
+  const play = small('Play', 'play', 'play / pause (Space)', on.play);
+  play.setAttribute('aria-pressed', 'false');
+  const all = small(src.allText ?? 'all', 'all', src.titles?.all, on.all);
+  return { prev, next, play, all };
+}
+
+/** The speed slider (units per second) with its readout; `onSpeed` gets each new speed. */
+function speedControl(
+  id: string,
+  unit: string,
+  speed: number,
+  onSpeed: (v: number) => void,
+): { slider: HTMLInputElement; label: HTMLElement } {
   const slider = h('input', {
     type: 'range',
     id: `${id}-speed`,
@@ -94,128 +236,43 @@ export function stepThrough(kit: { signal: AbortSignal }, src: StepSource): Step
   });
   const speedText = h('span', { class: 'muted mono step-speed', text: `${speed}/s` });
   slider.addEventListener('input', () => {
-    speed = clampSpeed(Number(slider.value));
-    speedText.textContent = `${speed}/s`;
-    slider.setAttribute('aria-valuetext', `${speed} ${unit}s per second`);
+    const v = clampSpeed(Number(slider.value));
+    onSpeed(v);
+    speedText.textContent = `${v}/s`;
+    slider.setAttribute('aria-valuetext', `${v} ${unit}s per second`);
   });
-  const pos = h('span', { id: `${id}-pos`, class: 'mono step-pos', 'aria-live': 'off' });
-  const live = h('span', { id: `${id}-live`, class: 'visually-hidden', role: 'status', 'aria-live': 'polite' });
-  const el = h(
-    'div',
-    { class: 'step-through', role: 'group', 'aria-label': `${src.label}: ← → or , . step, Space plays, Home / End, Escape shows all` },
-    h('span', { class: 'muted', text: `${src.label}: ` }),
-    prev,
-    next,
-    playBtn,
-    h('label', { class: 'step-speed-label muted' }, ' speed ', slider, speedText),
-    all,
-    ' ',
-    pos,
-    ' ',
-    ...(src.extra ?? []),
-    live,
-  );
+  return { slider, label: h('label', { class: 'step-speed-label muted' }, ' speed ', slider, speedText) };
+}
 
-  const readout = () => {
-    const n = src.count();
-    pos.textContent = index < 0 ? (src.idleText ?? 'not stepping') : `${unit} ${index + 1} of ${n}`;
-    // not disabled at the ends (a focused button that is disabled loses the keys); aria-disabled says it
-    prev.disabled = next.disabled = playBtn.disabled = n === 0;
-    prev.setAttribute('aria-disabled', String(n > 0 && index === 0));
-    next.setAttribute('aria-disabled', String(n > 0 && index >= n - 1));
-    playBtn.textContent = playing ? 'Pause' : 'Play';
-    playBtn.setAttribute('aria-pressed', String(playing));
-  };
-  const go = (i: number, say: boolean) => {
-    const n = src.count();
-    index = n === 0 ? -1 : Math.max(-1, Math.min(n - 1, Math.round(i)));
-    const { sentence } = src.show(index);
-    if (say) live.textContent = sentence;
-    if (playing && (index < 0 || index >= n - 1)) stopPlay(); // leaving the walk (Escape, the result) ends Play too
-    readout();
-  };
-  const set = (i: number) => go(i, true);
-  const step = () => set(index < 0 ? 0 : index + 1);
-  const back = () => set(index < 0 ? 0 : index - 1 < 0 ? 0 : index - 1);
-  const stopPlay = () => {
-    playing = false;
-    if (raf) cancelAnimationFrame(raf);
-    raf = 0;
-  };
-  const tick = (t: number) => {
-    raf = 0;
-    if (!playing || kit.signal.aborted || !el.isConnected) return stopPlay();
-    if (t - last >= 1000 / speed) {
-      last = t;
-      step();
-      if (!playing) return;
-    }
-    raf = requestAnimationFrame(tick);
-  };
-  const play = () => {
-    const n = src.count();
-    if (n === 0 || kit.signal.aborted) return;
-    playing = true;
-    if (index < 0 || index >= n - 1) set(0); // from the start (again)
-    last = performance.now();
-    if (!raf && playing) raf = requestAnimationFrame(tick);
-    readout();
-  };
-  const pause = () => {
-    stopPlay();
-    readout();
-  };
-  kit.signal.addEventListener('abort', stopPlay);
-
+/** The control set's keys: . and → step, , and ← back, Space plays, Home / End, Escape leaves the walk (the arrows move the slider on it). */
+function listenStepKeys(
+  el: HTMLElement,
+  slider: HTMLInputElement,
+  signal: AbortSignal,
+  on: { step(): void; back(): void; play(): void; set(i: number): void; count(): number },
+): void {
   el.addEventListener(
     'keydown',
     (e) => {
       if (e.altKey || e.ctrlKey || e.metaKey) return;
       const onSlider = e.target === slider;
-      const n = src.count();
       let used = true;
-      if (e.key === '.' || (e.key === 'ArrowRight' && !onSlider)) step();
-      else if (e.key === ',' || (e.key === 'ArrowLeft' && !onSlider)) back();
-      else if (e.key === ' ' && !onSlider) playBtn.click();
-      else if (e.key === 'Home' && !onSlider) set(0);
-      else if (e.key === 'End' && !onSlider) set(n - 1);
-      else if (e.key === 'Escape') set(-1);
+      if (e.key === '.' || (e.key === 'ArrowRight' && !onSlider)) on.step();
+      else if (e.key === ',' || (e.key === 'ArrowLeft' && !onSlider)) on.back();
+      else if (e.key === ' ' && !onSlider) on.play();
+      else if (e.key === 'Home' && !onSlider) on.set(0);
+      else if (e.key === 'End' && !onSlider) on.set(on.count() - 1);
+      else if (e.key === 'Escape') on.set(-1);
       else used = false;
       if (used) {
         e.preventDefault();
         e.stopPropagation();
       }
     },
-    { signal: kit.signal },
+    { signal },
   );
   // a button's own Space (a click on keyup) would act a second time
-  el.addEventListener('keyup', (e) => e.key === ' ' && e.target !== slider && e.preventDefault(), { signal: kit.signal });
-  readout();
-
-  return {
-    el,
-    get index() {
-      return index;
-    },
-    get playing() {
-      return playing;
-    },
-    set,
-    sync(i: number, say?: () => string) {
-      const n = src.count();
-      const was = index;
-      index = n === 0 ? -1 : Math.max(-1, Math.min(n - 1, i));
-      if (playing && (index < 0 || index >= n - 1)) stopPlay();
-      if (say && index >= 0 && index !== was) live.textContent = say();
-      readout();
-    },
-    reset() {
-      stopPlay();
-      go(-1, false);
-    },
-    play,
-    pause,
-  };
+  el.addEventListener('keyup', (e) => e.key === ' ' && e.target !== slider && e.preventDefault(), { signal });
 }
 
 function clampSpeed(v: number): number {
