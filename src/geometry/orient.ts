@@ -35,8 +35,37 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
     m = sides / 3;
   let vertexCount = 0;
   for (let h = 0; h < sides; h++) if (faces[h] + 1 > vertexCount) vertexCount = faces[h] + 1;
+  const edges = edgeTable(faces, sides, vertexCount);
+  const pieces = walkPieces(faces, m, edges);
+  const open = openPieces(edges, pieces);
+  const { turn, closedComponents, nonOrientable } = outwardTurns(vertices, faces, pieces, open, boxCentre(vertices, vertexCount));
+  const { flip, comp } = pieces;
+  const out = new Uint32Array(sides);
+  let flipped = 0;
+  for (let f = 0; f < m; f++) {
+    const r = flip[f] ^ turn[comp[f]];
+    flip[f] = r;
+    flipped += r;
+    out[3 * f] = faces[3 * f];
+    out[3 * f + 1] = faces[3 * f + (r ? 2 : 1)];
+    out[3 * f + 2] = faces[3 * f + (r ? 1 : 2)];
+  }
+  const { nonManifoldEdges } = edges;
+  const consistent = nonManifoldEdges === 0 && isConsistent(faces, edges, flip);
+  return { faces: out, flipped, components: pieces.components, closedComponents, nonOrientable, nonManifoldEdges, consistent };
+}
 
-  // --- edges: every side (a, b), a ≠ b, bucketed under min(a, b), grouped by the other end
+/** The mesh's edges: each side's edge (NONE for a side a → a), and each edge's sides in CSR form. */
+interface Edges {
+  sideEdge: Uint32Array;
+  eStart: Uint32Array;
+  eSide: Uint32Array;
+  edgeCount: number;
+  nonManifoldEdges: number;
+}
+
+/** The edges: every side (a, b), a ≠ b, bucketed under min(a, b), grouped by the other end. */
+function edgeTable(faces: ArrayLike<number>, sides: number, vertexCount: number): Edges {
   const start = new Uint32Array(vertexCount + 1);
   for (let h = 0; h < sides; h++) {
     const a = faces[h],
@@ -76,9 +105,21 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
   for (let h = 0; h < sides; h++) if (sideEdge[h] !== NONE) eSide[eFill[sideEdge[h]]++] = h;
   let nonManifoldEdges = 0;
   for (let e = 0; e < edgeCount; e++) if (eStart[e + 1] - eStart[e] > 2) nonManifoldEdges++;
-  const forward = (h: number) => faces[h] < faces[next(h)]; // the side's direction in the file
+  return { sideEdge, eStart, eSide, edgeCount, nonManifoldEdges };
+}
 
-  // --- breadth-first across edges of exactly two faces: flip[g] = flip[f] xor (same direction)
+/** The connected pieces with each face's flip relative to its piece's first face, and the pieces that cannot be wound. */
+interface Pieces {
+  flip: Int8Array;
+  comp: Uint32Array;
+  conflict: boolean[];
+  components: number;
+}
+
+/** Breadth-first across edges of exactly two faces: flip[g] = flip[f] xor (same direction). */
+function walkPieces(faces: ArrayLike<number>, m: number, edges: Edges): Pieces {
+  const { sideEdge, eStart, eSide } = edges;
+  const forward = (h: number) => faces[h] < faces[next(h)]; // the side's direction in the file
   const flip = new Int8Array(m).fill(-1); // -1 not reached yet, 0 kept, 1 reversed
   const comp = new Uint32Array(m);
   const queue = new Uint32Array(m);
@@ -110,9 +151,14 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
       }
     }
   }
+  return { flip, comp, conflict, components };
+}
 
-  // --- closed pieces: every edge of the piece holds an even number (≥ 2) of the piece's sides
-  const open = new Uint8Array(components);
+/** The open pieces (1): a closed piece's every edge holds an even number (≥ 2) of the piece's sides. */
+function openPieces(edges: Edges, pieces: Pieces): Uint8Array {
+  const { eStart, eSide, edgeCount } = edges;
+  const { comp } = pieces;
+  const open = new Uint8Array(pieces.components);
   for (let e = 0; e < edgeCount; e++) {
     const a = eStart[e],
       b = eStart[e + 1];
@@ -124,26 +170,36 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
       if (n % 2 === 1) open[c] = 1;
     }
   }
+  return open;
+}
 
-  // --- outward: the signed volume (sum of v0 · (v1 × v2) / 6 about the box centre) of each
-  // closed piece must be positive; an open piece keeps the file's majority winding
+/** The centre of the vertices' bounding box (the volumes are summed about it, for precision). */
+function boxCentre(vertices: ArrayLike<number>, vertexCount: number): number[] {
   const ref = [0, 0, 0];
-  if (vertexCount > 0) {
-    for (let k = 0; k < 3; k++) {
-      let lo = Infinity,
-        hi = -Infinity;
-      for (let i = k; i < 3 * vertexCount; i += 3) {
-        const x = vertices[i];
-        if (x < lo) lo = x;
-        if (x > hi) hi = x;
-      }
-      ref[k] = (lo + hi) / 2;
+  if (vertexCount === 0) return ref;
+  for (let k = 0; k < 3; k++) {
+    let lo = Infinity,
+      hi = -Infinity;
+    for (let i = k; i < 3 * vertexCount; i += 3) {
+      const x = vertices[i];
+      if (x < lo) lo = x;
+      if (x > hi) hi = x;
     }
+    ref[k] = (lo + hi) / 2;
   }
+  return ref;
+}
+
+/**
+ * Outward: the signed volume (sum of v0 · (v1 × v2) / 6 about the box centre) of each closed piece
+ * must be positive; an open piece keeps the file's majority winding. turn[c] = 1 reverses piece c.
+ */
+function outwardTurns(vertices: ArrayLike<number>, faces: ArrayLike<number>, pieces: Pieces, open: Uint8Array, ref: number[]) {
+  const { flip, comp, conflict, components } = pieces;
   const volume = new Float64Array(components),
     reversed = new Uint32Array(components),
     size = new Uint32Array(components);
-  for (let f = 0; f < m; f++) {
+  for (let f = 0; f < flip.length; f++) {
     const c = comp[f];
     size[c]++;
     reversed[c] += flip[f];
@@ -161,28 +217,21 @@ export function orientFaces(vertices: ArrayLike<number>, faces: ArrayLike<number
       turn[c] = volume[c] < 0 ? 1 : 0;
     } else turn[c] = 2 * reversed[c] > size[c] ? 1 : 0; // fewer faces changed
   }
+  return { turn, closedComponents, nonOrientable };
+}
 
-  const out = new Uint32Array(sides);
-  let flipped = 0;
-  for (let f = 0; f < m; f++) {
-    const r = flip[f] ^ turn[comp[f]];
-    flip[f] = r;
-    flipped += r;
-    out[3 * f] = faces[3 * f];
-    out[3 * f + 1] = faces[3 * f + (r ? 2 : 1)];
-    out[3 * f + 2] = faces[3 * f + (r ? 1 : 2)];
-  }
-
-  // --- the result, checked as Body checks it: each edge at most twice, in opposite directions
-  let consistent = nonManifoldEdges === 0;
-  for (let e = 0; consistent && e < edgeCount; e++) {
+/** The result, checked as Body checks it: each edge of two sides runs in opposite directions once the flips are applied. */
+function isConsistent(faces: ArrayLike<number>, edges: Edges, flip: Int8Array): boolean {
+  const { eStart, eSide, edgeCount } = edges;
+  const forward = (h: number) => faces[h] < faces[next(h)];
+  for (let e = 0; e < edgeCount; e++) {
     if (eStart[e + 1] - eStart[e] !== 2) continue;
     // the file's side h runs the other way once its face is reversed
     const h = eSide[eStart[e]],
       h2 = eSide[eStart[e] + 1];
-    if ((forward(h) !== (flip[(h / 3) | 0] === 1)) === (forward(h2) !== (flip[(h2 / 3) | 0] === 1))) consistent = false;
+    if ((forward(h) !== (flip[(h / 3) | 0] === 1)) === (forward(h2) !== (flip[(h2 / 3) | 0] === 1))) return false;
   }
-  return { faces: out, flipped, components, closedComponents, nonOrientable, nonManifoldEdges, consistent };
+  return true;
 }
 
 /** A new body whose faces are oriented consistently (see orientFaces); the input body is unchanged. */
