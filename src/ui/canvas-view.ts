@@ -6,6 +6,7 @@
 import { Framebuffer } from '../raster/framebuffer.ts';
 import { h, button } from './dom.ts';
 import { WindowedOverlay } from './canvas-overlay.ts';
+import { clearOfStickyBars } from './sticky.ts';
 
 export { MAX_OVERLAY_PIXELS } from './canvas-overlay.ts';
 
@@ -61,6 +62,7 @@ export class CanvasView {
   private zoomValue: number;
   private gridOn: boolean;
   private overlayFns: ((ctx: CanvasRenderingContext2D, view: CanvasView) => void)[] = [];
+  private watchers: ((view: CanvasView) => void)[] = [];
   private readonly opts: CanvasViewOptions;
   private zoomSelect: HTMLSelectElement | null = null;
   private gridBox: HTMLInputElement | null = null;
@@ -123,6 +125,13 @@ export class CanvasView {
   get zoom(): number {
     return this.zoomValue;
   }
+  get grid(): boolean {
+    return this.gridOn;
+  }
+  /** Told whenever the zoom or the grid changes (by the toolbar or by setZoom / setGrid): views that follow this one. */
+  watch(fn: (view: CanvasView) => void): void {
+    this.watchers.push(fn);
+  }
 
   setFramebuffer(fb: Framebuffer): void {
     this.fb = fb;
@@ -134,11 +143,13 @@ export class CanvasView {
     this.zoomValue = Math.min(most, Math.max(1, Math.round(z)));
     if (this.zoomSelect) this.zoomSelect.value = String(this.zoomValue);
     this.layout();
+    for (const fn of this.watchers) fn(this);
   }
   setGrid(on: boolean): void {
     this.gridOn = on;
     if (this.gridBox) this.gridBox.checked = on;
     this.drawOverlay();
+    for (const fn of this.watchers) fn(this);
   }
 
   /** Adds a layer drawn over the pixels after each present (handles, labels, markers). */
@@ -172,6 +183,7 @@ export class CanvasView {
     Object.assign(m.style, { left: `${l}px`, top: `${t}px`, width: `${w}px`, height: `${hh}px` });
     this.stack.append(m);
     m.scrollIntoView(fits ? { block: 'nearest', inline: 'nearest' } : { block: 'center', inline: 'center' });
+    if (fits) clearOfStickyBars(m);
     m.remove();
     if (this.overlay.place()) this.drawOverlay(); // at once, not a frame later
   }

@@ -1,7 +1,6 @@
 // Lab 2, #/line: Bresenham's line (integer, every octant; or the float procedure of 2.6.1) beside
 // WebGL gl.LINES drawn 20 pixels higher (step 3 of 2.5), or both at one place with the differing
 // pixels marked and counted.
-import { CanvasView } from '../../ui/canvas-view.ts';
 import { h } from '../../ui/dom.ts';
 import { definePage, type Kit } from '../../app/page-kit.ts';
 import { createGlLine } from '../../gl/window.ts';
@@ -17,28 +16,29 @@ type K = Kit<typeof schema>;
 
 const page = definePage(schema, (kit) => {
   const p = kit.p;
-  const gl = createGlLine(WIDTH, HEIGHT);
-  if (gl.ok) kit.onCleanup(() => gl.value.dispose());
-  else kit.notice('webgl', gl.error);
-  const picture = new LinePicture(gl.ok ? gl.value : null);
   const readout = new LineReadout();
   const sel: Selection = { end: 'v2', keyboard: false };
-  const view = new CanvasView(picture.display, {
-    zoom: p.zoom,
-    grid: p.grid,
-    label: 'line canvas: our line and the WebGL line',
-    exportName: 'line.png',
-    // a zoom change keeps our line (and WebGL's copy 20 pixels higher) on screen
-    keepInView: () => [
-      Math.min(p.x1, p.x2),
-      Math.min(p.y1, p.y2),
-      Math.max(p.x1, p.x2),
-      Math.min(HEIGHT - 1, Math.max(p.y1, p.y2) + (p.view === 'offset' ? GL_OFFSET : 0)),
-    ],
-    onZoom: (z) => ((p.zoom = z), kit.changed({ redraw: false })),
-    onGrid: (on) => ((p.grid = on), kit.changed({ redraw: false })),
-  });
-  view.canvas.id = 'line-canvas';
+  const picture = new LinePicture(
+    createGlLine(WIDTH, HEIGHT),
+    {
+      zoom: p.zoom,
+      grid: p.grid,
+      label: 'line canvas: our line and the WebGL line',
+      exportName: 'line.png',
+      // a zoom change keeps our line (and WebGL's copy 20 pixels higher) on screen
+      keepInView: () => [
+        Math.min(p.x1, p.x2),
+        Math.min(p.y1, p.y2),
+        Math.max(p.x1, p.x2),
+        Math.min(HEIGHT - 1, Math.max(p.y1, p.y2) + (p.view === 'offset' ? GL_OFFSET : 0)),
+      ],
+      onZoom: (z) => ((p.zoom = z), kit.changed({ redraw: false })),
+      onGrid: (on) => ((p.grid = on), kit.changed({ redraw: false })),
+    },
+    kit.signal,
+    () => readout.show(p, picture.px, picture.cmp),
+  );
+  const view = picture.view;
   view.canvas.style.cursor = 'crosshair';
   view.addOverlay((o, v) => picture.overlay(o, v, p, sel));
 
@@ -48,7 +48,7 @@ const page = definePage(schema, (kit) => {
     h(
       'div',
       { class: 'row' },
-      view.element,
+      picture.comparison.figures.ours,
       h(
         'section',
         { class: 'panel grow', style: 'max-width:430px' },
@@ -58,6 +58,7 @@ const page = definePage(schema, (kit) => {
         h('details', {}, h('summary', { text: 'our pixels in drawing order' }), readout.pixels),
       ),
     ),
+    picture.comparison.others,
   );
 
   yourCode(kit, lineCodeHooks(kit));

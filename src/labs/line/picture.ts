@@ -5,9 +5,11 @@ import { bresenham } from '../../raster/line.ts';
 import { bresenhamFloat } from '../../raster/line-float.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba, WHITE } from '../../raster/color.ts';
-import { compareLines, type LineComparison } from '../../raster/diff.ts';
-import type { CanvasView } from '../../ui/canvas-view.ts';
+import type { LineComparison } from '../../raster/diff.ts';
+import type { CanvasView, CanvasViewOptions } from '../../ui/canvas-view.ts';
+import { ComparisonView } from '../../ui/comparison.ts';
 import type { GlLine } from '../../gl/window.ts';
+import type { GlResult } from '../../gl/program.ts';
 import { WIDTH, HEIGHT, GL_OFFSET } from './params.ts';
 
 export const INK = rgba(20, 24, 30),
@@ -40,35 +42,74 @@ export function plotOurs(p: LineParams): [number, number][] {
 export class LinePicture {
   readonly display = new Framebuffer(WIDTH, HEIGHT);
   private readonly ours = new Framebuffer(WIDTH, HEIGHT); // white where our line is, for the comparison
-  /** The last comparison with WebGL (null without WebGL). */
-  cmp: LineComparison | null = null;
+  /** Ours (the working canvas), WebGL's read-back and the difference. */
+  readonly comparison: ComparisonView<GlLine>;
+  /** Our pixels of the last drawing, in drawing order. */
+  px: [number, number][] = [];
+  private p: LineParams | null = null;
 
-  constructor(private readonly gl: GlLine | null) {}
+  /** `rested`: a comparison made once a drag's pointer rested (the readout shows it). */
+  constructor(gl: GlResult<GlLine>, view: CanvasViewOptions, signal: AbortSignal, rested: () => void) {
+    this.comparison = new ComparisonView({
+      display: this.display,
+      view,
+      renderer: gl,
+      policy: { kind: 'coverage' },
+      compare: (g) => this.compareWith(g),
+      rested,
+      captions: { gl: 'gl.LINES from centre to centre, read back' },
+      ids: { ours: 'line-canvas', gl: 'line-gl-canvas', diff: 'line-diff-canvas' },
+      signal,
+    });
+  }
 
-  /** Draws the line of `p` (and WebGL's) into `display`; returns our pixels. */
+  /** The working canvas (our line; WebGL's beside it or over it once compared). */
+  get view(): CanvasView {
+    return this.comparison.ours;
+  }
+
+  /** The last comparison with WebGL: null without WebGL, 'waiting' while a drag goes on. */
+  get cmp(): LineComparison | 'waiting' | null {
+    const r = this.comparison.result;
+    return r.state === 'done' ? r.diff : r.state === 'waiting' ? 'waiting' : null;
+  }
+
+  /** Draws the line of `p` into `display` and compares it with WebGL's (now or once a drag rests); returns our pixels. */
   draw(p: LineParams): [number, number][] {
-    const px = plotOurs(p);
-    const { ours, display, gl } = this;
+    this.p = p;
+    const px = (this.px = plotOurs(p));
+    const { ours, display } = this;
     ours.clear(0);
     for (const [x, y] of px) ours.setPixel(x, y, WHITE);
     display.clear(WHITE);
     const dc = display.color,
       oc = ours.color;
-    this.cmp = null;
-    if (gl) {
-      const g = gl.draw(p.x1, p.y1, p.x2, p.y2);
-      this.cmp = compareLines(ours, g);
-      const gc = p.view === 'overlay' ? g.color : gl.draw(p.x1, p.y1 + GL_OFFSET, p.x2, p.y2 + GL_OFFSET).color;
+    for (let i = 0; i < dc.length; i++) if (oc[i] >>> 24 > 127) dc[i] = INK;
+    this.comparison.setCaption(
+      'ours',
+      p.view === 'overlay' ? 'our line and WebGL’s at one place, differences marked' : `our line, WebGL’s ${GL_OFFSET} px higher (blue)`,
+    );
+    this.comparison.update();
+    return px;
+  }
+
+  /** WebGL's line into `display` (20 px higher, or overlaid), and its read-back at our line's place. */
+  private compareWith(gl: GlLine): { ours: Framebuffer; gl: Framebuffer } {
+    const p = this.p!;
+    const dc = this.display.color,
+      oc = this.ours.color;
+    if (p.view !== 'overlay') {
+      const up = gl.draw(p.x1, p.y1 + GL_OFFSET, p.x2, p.y2 + GL_OFFSET).color;
+      for (let i = 0; i < dc.length; i++) if (up[i] >>> 24 > 127 && !(oc[i] >>> 24 > 127)) dc[i] = GL_INK;
+    }
+    const g = gl.draw(p.x1, p.y1, p.x2, p.y2); // last, so WebGL's canvas shows the line compared
+    if (p.view === 'overlay')
       for (let i = 0; i < dc.length; i++) {
         const o = oc[i] >>> 24 > 127,
-          w = gc[i] >>> 24 > 127;
-        if (p.view !== 'overlay') {
-          if (w) dc[i] = GL_INK;
-        } else if (o || w) dc[i] = o && w ? BOTH : o ? OURS_ONLY : GL_INK;
+          w = g.color[i] >>> 24 > 127;
+        if (o || w) dc[i] = o && w ? BOTH : o ? OURS_ONLY : GL_INK;
       }
-    }
-    if (p.view === 'offset' || !this.cmp) for (let i = 0; i < dc.length; i++) if (oc[i] >>> 24 > 127) dc[i] = INK;
-    return px;
+    return { ours: this.ours, gl: g };
   }
 
   /** The overlay: the ideal line from 4×, rings around differing pixels, the end-point handles. */
@@ -84,7 +125,8 @@ export class LinePicture {
       o.lineTo(bx, by);
       o.stroke();
     }
-    if (this.cmp) {
+    const cmp = this.cmp;
+    if (cmp && cmp !== 'waiting') {
       const dy = p.view === 'offset' ? GL_OFFSET : 0;
       o.strokeStyle = '#d0009a';
       o.lineWidth = 2;
@@ -94,8 +136,8 @@ export class LinePicture {
         o.arc(cx, cy, Math.max(6, z * 1.2), 0, Math.PI * 2);
         o.stroke();
       };
-      for (const [x, y] of this.cmp.oursOnly) ring(x, y);
-      for (const [x, y] of this.cmp.glOnly) ring(x, y + dy);
+      for (const [x, y] of cmp.oursOnly) ring(x, y);
+      for (const [x, y] of cmp.glOnly) ring(x, y + dy);
     }
     o.font = '12px system-ui, sans-serif';
     for (const [name, x, y] of [

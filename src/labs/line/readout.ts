@@ -25,7 +25,7 @@ export class LineReadout {
   readonly warning = h('p', { id: 'line-warning', class: 'result bad', style: 'display:none' });
   readonly pixels = h('p', { class: 'mono', style: 'font-size:12px;max-width:70em;word-break:break-word' });
 
-  show(p: LineParams, px: [number, number][], cmp: LineComparison | null): void {
+  show(p: LineParams, px: [number, number][], cmp: LineComparison | 'waiting' | null): void {
     clear(this.legend);
     if (p.view === 'offset')
       this.legend.append(
@@ -48,11 +48,15 @@ export class LineReadout {
     this.pixels.textContent = px.map(([x, y]) => `(${x},${y})`).join(' ');
   }
 
-  private showDiff(p: LineParams, cmp: LineComparison | null): void {
+  private showDiff(p: LineParams, cmp: LineComparison | 'waiting' | null): void {
     const out = this.diff;
     clear(out);
     if (!cmp) {
       out.append(h('p', { class: 'muted', text: 'WebGL2 is not available, so there is no comparison.' }));
+      return;
+    }
+    if (cmp === 'waiting') {
+      out.append(h('p', { class: 'muted', text: 'Pixels where WebGL differs: counted when the pointer rests.' }));
       return;
     }
     out.append(h('p', {}, 'Pixels where WebGL differs: ', h('strong', { id: 'line-diff-count', text: String(cmp.count) })));
