@@ -2,6 +2,7 @@
 // pixel-exactly (pixel (x, y) has its centre at (x + 0.5, y + 0.5)), a read-back into a
 // Framebuffer for diffs, and freeing the context. Programs and buffers: program.ts.
 import { Framebuffer } from '../raster/framebuffer.ts';
+import { sizeCanvas } from './canvas-size.ts';
 
 export interface GlView {
   canvas: HTMLCanvasElement;
@@ -24,10 +25,9 @@ export function createGlView(width: number, height: number, label = 'WebGL view'
   return { canvas, gl, width, height };
 }
 
-/** Sets the CSS size of a GL canvas to match a CanvasView zoom. */
+/** Sets the CSS size of a GL canvas to match a CanvasView zoom (shrunk to a narrow box as ours is). */
 export function setGlZoom(view: GlView, zoom: number): void {
-  view.canvas.style.width = `${view.width * zoom}px`;
-  view.canvas.style.height = `${view.height * zoom}px`;
+  sizeCanvas(view.canvas, view.width, view.height, zoom);
 }
 
 /** Reads the GL canvas back into a Framebuffer (GL rows are bottom-up; ours top-down). */

@@ -5,8 +5,9 @@
 // covers only the part of the view that is on screen and follows the scrolling.
 import { Framebuffer } from '../raster/framebuffer.ts';
 import { h, button } from './dom.ts';
-import { WindowedOverlay } from './canvas-overlay.ts';
+import { WindowedOverlay, devicePixels } from './canvas-overlay.ts';
 import { clearOfStickyBars } from './sticky.ts';
+import { sizeCanvas } from '../gl/canvas-size.ts';
 
 export { MAX_OVERLAY_PIXELS } from './canvas-overlay.ts';
 
@@ -60,6 +61,8 @@ export class CanvasView {
   private image: ImageData | null = null;
   private fb: Framebuffer;
   private zoomValue: number;
+  /** CSS pixels per pixel as shown: the zoom, or less where the view shrinks to a narrow box (canvas-size.ts). */
+  private scaleValue = 1;
   private gridOn: boolean;
   private overlayFns: ((ctx: CanvasRenderingContext2D, view: CanvasView) => void)[] = [];
   private watchers: ((view: CanvasView) => void)[] = [];
@@ -116,6 +119,8 @@ export class CanvasView {
     this.element = h('div', { class: 'canvas-view' }, stack, bar);
     this.canvas.addEventListener('pointermove', (e) => this.showCoords(e));
     this.canvas.addEventListener('pointerleave', () => (this.coords.textContent = '\u00a0'));
+    // the box's width changes the shown scale: the overlay follows (on a phone turned sideways, say)
+    if (typeof ResizeObserver === 'function') new ResizeObserver(() => this.drawOverlay()).observe(this.canvas);
     this.layout();
   }
 
@@ -124,6 +129,10 @@ export class CanvasView {
   }
   get zoom(): number {
     return this.zoomValue;
+  }
+  /** CSS pixels per framebuffer pixel as shown (overlays draw and hit-test at this scale). */
+  get scale(): number {
+    return this.scaleValue;
   }
   get grid(): boolean {
     return this.gridOn;
@@ -162,10 +171,21 @@ export class CanvasView {
     const z = this.zoomValue;
     this.canvas.width = width;
     this.canvas.height = height;
-    this.canvas.style.width = `${width * z}px`;
-    this.canvas.style.height = `${height * z}px`;
-    this.overlay.layout(width, height, z);
+    sizeCanvas(this.canvas, width, height, z);
+    this.measureScale();
+    this.overlay.layout(width, height, this.scaleValue);
     this.present();
+  }
+
+  /** Reads the shown scale (a narrow box shrinks the view); true when it changed. */
+  private measureScale(): boolean {
+    const w = this.canvas.isConnected ? this.canvas.getBoundingClientRect().width : 0;
+    const s = w > 0 ? w / this.fb.width : this.zoomValue;
+    if (s === this.scaleValue) return false;
+    this.scaleValue = s;
+    // below one device pixel per pixel, nearest-neighbour sampling would drop rows of a thin line
+    this.canvas.style.imageRendering = s * devicePixels() < 1 ? 'auto' : '';
+    return true;
   }
 
   /**
@@ -204,9 +224,10 @@ export class CanvasView {
 
   drawOverlay(): void {
     const ov = this.overlay;
-    if (ov.windowed) ov.place(); // the page may have scrolled or laid out since
+    if (this.measureScale()) ov.layout(this.fb.width, this.fb.height, this.scaleValue);
+    else if (ov.windowed) ov.place(); // the page may have scrolled or laid out since
     const o = ov.ctx;
-    const z = this.zoomValue;
+    const z = this.scaleValue;
     o.clearRect(ov.x, ov.y, ov.w, ov.h);
     if (this.gridOn && z >= 4) {
       o.strokeStyle = 'rgba(128,128,128,0.35)';
@@ -238,7 +259,7 @@ export class CanvasView {
 
   /** CSS position (in the overlay) of a point in continuous window coordinates. */
   toCss(fx: number, fy: number): [number, number] {
-    const z = this.zoomValue;
+    const z = this.scaleValue;
     return [fx * z, (this.fb.height - fy) * z];
   }
   /** CSS position of the centre of pixel (x, y). */

@@ -155,7 +155,7 @@ export function lineSteps(kit: LineStepsKit, view: CanvasView): LineSteps {
   const overlay = (o: CanvasRenderingContext2D, v: CanvasView) => {
     const i = st.index;
     if (i < 0 || i >= tr.steps.length) return;
-    const z = v.zoom;
+    const z = v.scale; // one pixel's side as shown
     const box = (x: number, y: number): [number, number, number, number] => {
       const [l, t] = v.toCss(x, y + 1);
       return [l, t, z, z];
