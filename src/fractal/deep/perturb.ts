@@ -19,7 +19,7 @@ import type { Tile } from '../escape.ts';
 import { rowStartOf } from '../../raster/framebuffer.ts';
 import { ldexp, exponentOf } from './floatexp.ts';
 import type { DeepReference } from './reference.ts';
-import { blaFor } from './bla.ts';
+import { blaFor, type BlaTable } from './bla.ts';
 import { bla, BAND, escapesExactly, iterateDouble } from './double-loop.ts';
 
 export { bla };
@@ -85,7 +85,7 @@ const TINY_START_EXP = -900;
  * below the double range, then hands over to iterateDouble. Returns the procedure's k. `start` is
  * Z_0 as mantissas and an exponent (the reference's), for a Z_0 too small for a double.
  */
-export function iterateExtended(
+function iterateExtended(
   orbit: Float64Array,
   diff: Float64Array,
   excess: Float64Array,
@@ -165,6 +165,14 @@ export function iterateExtended(
   }
 }
 
+/** The view's BLA table, or null: BLA off, or no step of the table valid anywhere (it would not pay). */
+export function tableFor(p: PreparedDeep, ref: DeepReference): BlaTable | null {
+  const last = ref.length - 1;
+  if (!p.bla || last <= 1) return null;
+  const t = blaFor(ref.orbit, ref.diff ?? ref.orbit, last, p.T, p.mandel, p.dcMax);
+  return t.reach2 > 0 ? t : null;
+}
+
 /**
  * Counts of one tile of pixels, x0 ∈ [x, x + w), y0 ∈ [y, y + h) (y0 from the bottom row), into
  * `out` row-major with the tile's top row first, as renderTile lays them out.
@@ -178,7 +186,7 @@ export function perturbTile(p: PreparedDeep, ref: DeepReference, tile: Tile, out
   const { T, m, xMax, yMax, wM, wE, mandel } = p;
   const { x: tx, y: ty, w, h } = tile;
   const inv = 1 / (2 * xMax);
-  bla.table = p.bla && last > 1 ? blaFor(orbit, diff, last, T, mandel, p.dcMax) : null;
+  bla.table = tableFor(p, ref);
   bla.skipped = 0;
   for (let j = 0; j < h; j++) {
     const y0 = ty + j;

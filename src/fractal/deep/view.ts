@@ -75,8 +75,6 @@ function parse(v: DeepView): Parsed {
   };
 }
 
-export { DEEP_LIMITS };
-
 /** What is wrong with a deep view, in words, or null when it can be rendered. */
 export function deepViewProblem(v: DeepView, limits: { maxSide: number; maxPixels: number } = DEEP_LIMITS): string | null {
   if (v.kind !== 'mandelbrot' && v.kind !== 'julia') return `the set must be mandelbrot or julia, not "${String(v.kind)}"`;

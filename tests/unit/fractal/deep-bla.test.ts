@@ -4,6 +4,8 @@
 import { describe, it, expect } from 'vitest';
 import { renderDeep, deepReference, deepBits, type DeepView } from '../../../src/fractal/deep/index.ts';
 import { buildBla } from '../../../src/fractal/deep/bla.ts';
+import { tableFor } from '../../../src/fractal/deep/perturb.ts';
+import { prepareDeep } from '../../../src/fractal/deep/view.ts';
 import { escapeThreshold } from '../../../src/fractal/index.ts';
 import { exactPixel } from './deep-procedure.ts';
 
@@ -95,6 +97,14 @@ describe('deep views with BLA: the counts of step-by-step perturbation', () => {
       expect(on.skipped / iterationsOf(counts), name).toBeGreaterThan(0.4);
       expect(off.skipped).toBe(0);
     }
+  });
+
+  it('a view whose table has no valid step anywhere (the tip −2: |Z_n| = 2 from n = 1) runs the step loop, without a table', () => {
+    const tip = views.find(([name]) => name.startsWith('eps = 2 at the tip'))![1];
+    const c = views.find(([name]) => name === 'c = i, 1e-100')![1];
+    expect(tableFor(prepareDeep(tip), deepReference(tip))).toBeNull();
+    expect(tableFor(prepareDeep(c), deepReference(c))).not.toBeNull();
+    expect(tableFor(prepareDeep({ ...c, bla: false }), deepReference(c))).toBeNull();
   });
 
   it('a jump never passes m: with m below the pixels’ counts every pixel gets m, as the procedure does', () => {
