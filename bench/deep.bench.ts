@@ -2,11 +2,13 @@
 // in BigInt included in the frame's time), with bivariate linear approximation (BLA) and without it,
 // against a plain double-precision loop doing the same number of iterations on one core: the same
 // Σ (k + 1) z = z² + c steps with the escape test, for a c inside the set capped at each pixel's k + 1.
-// Two views: 1920×1080 at width 1e-60 around M(4,1), m = 2000, and 640×360 at width 1e-100 on the
-// spiral around the Misiurewicz point M(24,1) near −0.7757 + 0.1365i, m = 12 000. For each: the
+// Three views: 1920×1080 at width 1e-60 around M(4,1), m = 2000, 640×360 at width 1e-100 on the
+// spiral around the Misiurewicz point M(24,1) near −0.7757 + 0.1365i, m = 12 000, and 320×180 at
+// 1e-300 on the same point, m = 40 000. For each: the
 // share of iterations BLA jumped, the whole command a user types (`icg fractal mandelbrot --center …
 // --width …`, compiled CLI: start-up, the reference, every core, the summary) with and without
-// --no-bla, and a 40×30 version of the view against the BigInt procedure (its exact share).
+// --no-bla (wall and CPU time), and a 40×30 version of the view (20×15 at 1e-300) against the
+// BigInt procedure (its exact share). Then views where BLA has little to jump, with and without it.
 // Target: the whole command at 1e-100 within a quarter of the plain loop.
 import { Worker } from 'node:worker_threads';
 import { availableParallelism } from 'node:os';
@@ -46,6 +48,29 @@ const SPIRAL: DeepView = {
   eps: 2,
   m: 12000,
 };
+// The same point to 330 digits (Newton at 1600 bits) for a view at 1e-300: counts about 18 000 to
+// 22 000, m = 40 000. Smaller (320×180) and checked on 20×15 pixels: the BigInt procedure takes
+// about 80 ms of CPU a pixel there (1225 bits, 18 000 steps).
+const SPIRAL_300: DeepView = {
+  ...SPIRAL,
+  centerRe:
+    '-0.775683768009053797469483503934741045728246504615800394794952001400666017222819589894883159368782255028252296689050972508942991790804637379375064948277466851397737639988597830060096399129865894739475697095406364503221246672424856704985538399732979983625775760983818477478281146623356755410282100970882005954993857674353811678733249',
+  centerIm:
+    '0.136467368294690124733274409617848765197772111592467696407800195400835665974815500875448611244178656625706823059759836009902469392551108149827753781145286649993814296666641015839865443932434240927700827323224648372086850408983014272362032382603194379430368984828366221324643855381738246127277999868022375912037454263877367158069353',
+  width: '1e-300',
+  pixelsX: 320,
+  pixelsY: 180,
+  m: 40000,
+};
+/** The size of the version checked against the BigInt procedure, per view. */
+const CHECK = new Map<DeepView, [number, number]>([[SPIRAL_300, [20, 15]]]);
+// Views where BLA has little or nothing to jump: the tip −2 (|Z_n| = 2 from n = 1, no step of the
+// table is valid: the pixels run without a table) and a centre outside the set (the reference
+// escapes after 30 steps, as the pixels do).
+const EARLY: [string, DeepView][] = [
+  ['tip −2, 1e-20, m = 3000', { ...M41, centerRe: '-2', centerIm: '0', width: '1e-20', m: 3000 }],
+  ['outside at 0.26, 1e-20, m = 2000', { ...M41, centerRe: '0.26', centerIm: '0', width: '1e-20', m: 2000 }],
+];
 const RUNS = Number(process.env.DEEP_RUNS ?? 3);
 const threads = Math.max(2, availableParallelism());
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -155,41 +180,76 @@ async function frames(
   };
 }
 
-/** The whole command, compiled CLI, RUNS times: median wall time, and CPU time of the child (user + system). */
-function command(view: DeepView, extra: string[]): { ms: number; out: string } {
+/** The whole command, compiled CLI, RUNS times: median wall time and CPU time of the child (user + system, bash's time). */
+function command(view: DeepView, extra: string[]): { ms: number; cpu: number } {
   const args = ['bin/icg.js', 'fractal', 'mandelbrot', '--center', `${view.centerRe},${view.centerIm}`, '--width', view.width];
   args.push('--size', `${view.pixelsX}x${view.pixelsY}`, '--max', String(view.m), '--eps', String(view.eps), ...extra);
-  const ts: number[] = [];
-  let out = '';
+  const ts: number[] = [],
+    cs: number[] = [];
+  const timed = 'TIMEFORMAT="cpu %3U %3S"; time "$0" "$@"';
   for (let i = 0; i < RUNS; i++) {
     const t = performance.now();
-    const r = spawnSync(process.execPath, args, { cwd: root, encoding: 'utf8', maxBuffer: 1 << 26 });
+    const r = spawnSync('/bin/bash', ['-c', timed, process.execPath, ...args], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 26 });
     ts.push(performance.now() - t);
     if (r.status !== 0 || !/perturbation from a reference orbit/.test(r.stdout)) throw new Error(`icg fractal failed: ${r.stderr}`);
-    out = r.stdout;
+    const cpu = /cpu ([\d.]+) ([\d.]+)\s*$/.exec(r.stderr);
+    cs.push(cpu ? (Number(cpu[1]) + Number(cpu[2])) * 1000 : NaN);
   }
-  return { ms: median(ts), out };
+  return { ms: median(ts), cpu: median(cs) };
 }
 
-/** A 40×30 version of the view: the share of counts equal to the BigInt procedure's, and the largest difference. */
-function exactShare(view: DeepView): [number, number] {
-  const v = { ...view, pixelsX: 40, pixelsY: 30 };
-  const got = renderDeep(v);
+/**
+ * A small version of the view (40×30 unless CHECK says): the share of counts equal to the BigInt
+ * procedure's, BLA on and off, the largest difference, and the procedure's CPU time.
+ */
+function exactShares(view: DeepView): { size: string; ms: number; on: [number, number]; off: [number, number] } {
+  const [w, h] = CHECK.get(view) ?? [40, 30];
+  const v = { ...view, pixelsX: w, pixelsY: h };
   const bits = deepBits(v) + 64;
-  let same = 0,
-    worst = 0;
-  for (let i = 0; i < got.length; i++) {
-    const want = exactPixel(v, i % 40, 29 - Math.floor(i / 40), bits);
-    if (want === got[i]) same++;
-    worst = Math.max(worst, Math.abs(want - got[i]));
+  const c = process.cpuUsage();
+  const want = Array.from({ length: w * h }, (_, i) => exactPixel(v, i % w, h - 1 - Math.floor(i / w), bits));
+  const ms = cpuMs(c);
+  const share = (got: Uint32Array): [number, number] => {
+    let same = 0,
+      worst = 0;
+    for (let i = 0; i < got.length; i++) {
+      if (want[i] === got[i]) same++;
+      worst = Math.max(worst, Math.abs(want[i] - got[i]));
+    }
+    return [same / got.length, worst];
+  };
+  return { size: `${w}×${h}`, ms, on: share(renderDeep(v)), off: share(renderDeep({ ...v, bla: false })) };
+}
+
+/** Frame CPU time on one thread (reference included), BLA on and off interleaved, medians of RUNS after a warm-up. */
+function earlyViews(): void {
+  console.log('\nviews where BLA has little to jump (1920×1080, one thread, CPU time, reference included)');
+  for (const [name, view] of EARLY) {
+    const on: number[] = [],
+      off: number[] = [];
+    let jumped = 0,
+      iterations = 0;
+    for (let r = 0; r <= RUNS; r++)
+      for (const bla of [true, false]) {
+        const stats = { skipped: 0 },
+          c = process.cpuUsage();
+        const counts = renderDeep({ ...view, bla }, undefined, undefined, stats);
+        const ms = cpuMs(c);
+        if (r > 0) (bla ? on : off).push(ms);
+        if (bla) [jumped, iterations] = [stats.skipped, procedureIterations(counts)];
+      }
+    const share = ((jumped / iterations) * 100).toFixed(1);
+    console.log(
+      `${('  ' + name).padEnd(60)} with BLA ${median(on).toFixed(0)} ms, without ${median(off).toFixed(0)} ms, ${share} % jumped`,
+    );
+    ratio(`  ${name}: with BLA / without, CPU`, median(on) / median(off));
   }
-  return [same / got.length, worst];
 }
 
 const built = spawnSync(process.execPath, ['scripts/build-cli.js'], { cwd: root, encoding: 'utf8' });
 if (built.status !== 0) throw new Error(`build-cli failed: ${built.stderr}`);
 const workers = Array.from({ length: threads }, startWorker);
-for (const view of [M41, SPIRAL]) {
+for (const view of [M41, SPIRAL, SPIRAL_300]) {
   const counts = renderDeep(view);
   const iterations = procedureIterations(counts);
   console.log(
@@ -234,10 +294,18 @@ for (const view of [M41, SPIRAL]) {
   line(`icg fractal … --width ${view.width} --no-bla (whole command)`, cmdOff.ms, RUNS, iterations);
   ratio('whole command / plain loop, wall time (target at 1e-100 ≤ 0.25)', cmd.ms / plainMs);
   ratio('whole command --no-bla / plain loop, wall time', cmdOff.ms / plainMs);
-  for (const bla of [true, false]) {
-    const [share, worst] = exactShare({ ...view, bla });
-    const name = `40×30 version against the BigInt procedure, ${bla ? 'BLA' : 'no BLA'}`;
-    console.log(`${name.padEnd(60)}        ${(share * 100).toFixed(2)} % exact, worst ${worst}`);
-  }
+  console.log(`${'CPU time: whole command with BLA / without'.padEnd(60)}        ${cmd.cpu.toFixed(0)} / ${cmdOff.cpu.toFixed(0)} ms`);
+  ratio(`whole command, CPU / ${threads} cores ÷ plain loop CPU`, cmd.cpu / threads / plainCpuMs);
+  ratio(`whole command --no-bla, CPU / ${threads} cores ÷ plain loop CPU`, cmdOff.cpu / threads / plainCpuMs);
+  const ex = exactShares(view);
+  for (const [name, [share, worst]] of [
+    ['BLA', ex.on],
+    ['no BLA', ex.off],
+  ] as const)
+    console.log(
+      `${`${ex.size} version against the BigInt procedure, ${name}`.padEnd(60)}        ${(share * 100).toFixed(2)} % exact, worst ${worst}`,
+    );
+  console.log(`${`  the BigInt procedure on the ${ex.size} version, CPU`.padEnd(60)} ${ex.ms.toFixed(0).padStart(16)} ms`);
 }
+earlyViews();
 for (const w of workers) void w.terminate();
