@@ -3,7 +3,7 @@
 // its end saves at once); the notice about the number of points belongs to the last refused edit and goes away
 // with the next edit that succeeds.
 import { MIN_POINTS, MAX_POINTS, type BezierKit } from './params.ts';
-import type { CurveModel } from './curve-model.ts';
+import type { CurveModel } from '../../geometry/curve-model.ts';
 
 export class Editing {
   /** The selected control point, or null. */

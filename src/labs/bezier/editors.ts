@@ -3,7 +3,7 @@
 // view's plane (the link is written when the drag ends).
 import { EditorView, type EditorScene } from './editor-view.ts';
 import type { Editing } from './editing.ts';
-import type { CurveModel } from './curve-model.ts';
+import type { CurveModel } from '../../geometry/curve-model.ts';
 import type { BezierKit } from './params.ts';
 import type { Camera } from '../../view/flight.ts';
 

@@ -11,7 +11,7 @@ import { CanvasView } from '../../ui/canvas-view.ts';
 import { h } from '../../ui/dom.ts';
 import { flightCamera, renderFlight, type Camera } from '../../view/flight.ts';
 import { fmt, round4, type BezierKit } from './params.ts';
-import type { CurveModel } from './curve-model.ts';
+import type { CurveModel } from '../../geometry/curve-model.ts';
 import type { Transport } from './editor-keys.ts';
 
 const CAM = 480;

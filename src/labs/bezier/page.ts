@@ -1,7 +1,7 @@
 // Lab 6, #/bezier: a spatial Bezier curve edited by dragging its control points in a top view
 // (x, y) and a side view (x, z), evaluated by three methods that must agree, and flown by the
 // camera: the eye (or the gaze) moves along the curve while the body is drawn as a wireframe with
-// the rear faces removed by the angle test (7.1). The parts: the curve (curve-model.ts), editing
+// the rear faces removed by the angle test (7.1). The parts: the curve (src/geometry/curve-model.ts), editing
 // it (editing.ts, editors.ts, editor-keys.ts, points-panel.ts) and the flight (flight.ts,
 // flight-panel.ts); this file lays them out and draws them in one frame.
 import { METHOD_LABELS, BEZIER_METHODS } from '../../geometry/bezier.ts';
@@ -9,7 +9,7 @@ import { h } from '../../ui/dom.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
 import { definePage } from '../../app/page-kit.ts';
 import { schema, type BezierKit } from './params.ts';
-import { CurveModel } from './curve-model.ts';
+import { CurveModel } from '../../geometry/curve-model.ts';
 import { Editing } from './editing.ts';
 import { editors, type Editors } from './editors.ts';
 import { editorKeys } from './editor-keys.ts';

@@ -1,8 +1,14 @@
-// The curve the page shows, computed from the parameters: the control points as one flat array,
+// A Bezier curve kept sampled for a page that edits it (lab 6): the control points as one flat array,
 // the samples at t = 0, step, …, 1 by the chosen method, and how far the three methods disagree.
 // It is recomputed only when the points changed (invalidate), or the step or the method did.
-import { BezierCurve, tValues, maxMethodDifference, flatPoints, type BezierMethod } from '../../geometry/bezier.ts';
-import type { Params } from './params.ts';
+import { BezierCurve, tValues, maxMethodDifference, flatPoints, type BezierMethod } from './bezier.ts';
+
+/** What the samples depend on, read at each update (the page's parameters: the points may be edited in place). */
+interface CurveInput {
+  readonly pts: readonly (readonly number[])[];
+  readonly step: number;
+  readonly method: string;
+}
 
 export class CurveModel {
   readonly curve: BezierCurve;
@@ -18,7 +24,7 @@ export class CurveModel {
   private step = NaN;
   private method = '';
 
-  constructor(private readonly p: Params) {
+  constructor(private readonly p: CurveInput) {
     this.curve = new BezierCurve(p.pts);
   }
 
