@@ -76,7 +76,48 @@ function generate(spec: CheckSpec, proto: FunctionProtocol): string {
 // icg check ${name} --exec "${cpp.run(name)}" holds ${name} against ours (see "icg harness --help").
 // Write ${name} between the two marker lines; everything else is the harness. What you print on
 // std::cout goes to stderr (standard output carries the answers): use std::cout or std::cerr, not printf.
-#include <algorithm>
+${INCLUDES}
+// ---- ${BEGINS} ----
+${comment.join('\n')}
+${cppSignature(name, proto)} {
+${stub ? `  ${stub}\n` : ''}}
+// ---- ${ENDS} ----
+
+namespace icg_harness {
+
+${HELPERS}// One case: its answer's lines (without the end line). No name here is one of the 14 functions'.
+std::string handle(const std::string& text) {
+  answer.str(std::string());
+  answer.clear();
+  calls = 0;
+  try {
+    Reader in(text);
+    std::string fn = in.word();
+    if (fn != ${JSON.stringify(name)}) throw std::runtime_error("this program checks ${name}, not \\"" + fn.substr(0, 40) + "\\"");
+${reads}
+    ${pixels ? `${call};` : `give(${call});`}
+    if (calls > kMaxPixels) throw Overflow{};
+    return answer.str();
+  } catch (const Overflow&) {
+    return "overflow\\n";
+  } catch (const std::exception& e) {
+    return "error " + oneLine(describe(e)) + "\\n";
+  } catch (const char* s) {
+    return "error " + oneLine(s ? s : "a null const char*") + "\\n";
+  } catch (const std::string& s) {
+    return "error " + oneLine(s) + "\\n";
+  } catch (int v) {
+    return "error threw the int " + std::to_string(v) + "\\n";
+  } catch (...) {
+    return "error an exception that is not a std::exception\\n";
+  }
+}
+
+${RUN}`;
+}
+
+/** The headers the harness uses and setPixel's declaration (the student may use them too). */
+const INCLUDES = `#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -95,16 +136,10 @@ function generate(spec: CheckSpec, proto: FunctionProtocol): string {
 
 using Vec3 = std::array<double, 3>;
 void setPixel(int x, int y);
+`;
 
-// ---- ${BEGINS} ----
-${comment.join('\n')}
-${cppSignature(name, proto)} {
-${stub ? `  ${stub}\n` : ''}}
-// ---- ${ENDS} ----
-
-namespace icg_harness {
-
-// What setPixel throws past the cap: no std::exception, so a catch of those lets it through.
+/** The harness's helpers: the pixel cap, the answer's printing (put, row, give), the case Reader, an exception's description. */
+const HELPERS = `// What setPixel throws past the cap: no std::exception, so a catch of those lets it through.
 struct Overflow {};
 const long kMaxPixels = ${OUTPUT_LIMIT};
 long calls = 0;
@@ -221,35 +256,10 @@ std::string oneLine(std::string s) {
   return s.size() > 2000 ? s.substr(0, 2000) + "..." : s;
 }
 
-// One case: its answer's lines (without the end line). No name here is one of the 14 functions'.
-std::string handle(const std::string& text) {
-  answer.str(std::string());
-  answer.clear();
-  calls = 0;
-  try {
-    Reader in(text);
-    std::string fn = in.word();
-    if (fn != ${JSON.stringify(name)}) throw std::runtime_error("this program checks ${name}, not \\"" + fn.substr(0, 40) + "\\"");
-${reads}
-    ${pixels ? `${call};` : `give(${call});`}
-    if (calls > kMaxPixels) throw Overflow{};
-    return answer.str();
-  } catch (const Overflow&) {
-    return "overflow\\n";
-  } catch (const std::exception& e) {
-    return "error " + oneLine(describe(e)) + "\\n";
-  } catch (const char* s) {
-    return "error " + oneLine(s ? s : "a null const char*") + "\\n";
-  } catch (const std::string& s) {
-    return "error " + oneLine(s) + "\\n";
-  } catch (int v) {
-    return "error threw the int " + std::to_string(v) + "\\n";
-  } catch (...) {
-    return "error an exception that is not a std::exception\\n";
-  }
-}
+`;
 
-int run() {
+/** The program's loop (ready, then one answer and end per case line), setPixel and main. */
+const RUN = `int run() {
   std::ios::sync_with_stdio(false);
   // a printf of the student's then comes out at once, before its case's answer, and is told as such
   std::setvbuf(stdout, nullptr, _IONBF, 0);
@@ -272,7 +282,6 @@ void setPixel(int x, int y) {
 
 int main() { return icg_harness::run(); }
 `;
-}
 
 export const cpp: HarnessGenerator = {
   lang: 'cpp',

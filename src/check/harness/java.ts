@@ -125,7 +125,47 @@ ${comment.join('\n')}
 
     /** The harness: reads each case, calls ${name}, writes its answer and \`end\`. */
     private static final class Harness {
-        private static final Writer out =
+${HARNESS_IO}${tokensClass(name)}${PRINTERS}        /** " (line N)" of the innermost frame of the student's code, or "". */
+        private static String where(Throwable e) {
+            for (StackTraceElement f : e.getStackTrace())
+                if ("${cls}.java".equals(f.getFileName()) && !f.getClassName().startsWith("${cls}$Harness")
+                        && f.getLineNumber() > 0)
+                    return " (line " + f.getLineNumber() + ")";
+            return "";
+        }
+
+        private static void answer(String text) throws IOException {
+            calls = 0;
+            try {
+                Tokens tokens = new Tokens(text.trim().split("\\\\s+"));
+                if (!tokens.s[0].equals("${name}"))
+                    throw new IllegalArgumentException("this program checks ${name}, not " + text.substring(0, Math.min(40, text.length())));
+                ${answer}
+            } catch (Overflow e) {
+                out.write("overflow\\n");
+            } catch (Throwable e) { // StackOverflowError and OutOfMemoryError too
+                String m = e.getMessage();
+                String message = e.getClass().getSimpleName() + (m == null ? "" : ": " + m);
+                out.write("error " + message.replaceAll("[\\\\r\\\\n]+", " ") + where(e) + "\\n");
+            }
+            out.write("end\\n");
+            out.flush();
+        }
+
+        static void main() throws IOException {
+            System.setOut(System.err);
+            BufferedReader in = new BufferedReader(new InputStreamReader(System.in), 1 << 16);
+            out.write("ready\\n");
+            out.flush();
+            for (String text; (text = in.readLine()) != null; ) answer(text);
+        }
+    }
+}
+`;
+}
+
+/** The harness's output: the buffered standard output, setPixel's cap and its Overflow, a pixel's line. */
+const HARNESS_IO = `        private static final Writer out =
                 new BufferedWriter(new OutputStreamWriter(new FileOutputStream(FileDescriptor.out)), 1 << 16);
         private static final int CAP = ${OUTPUT_LIMIT};
         private static int calls = 0;
@@ -146,7 +186,11 @@ ${comment.join('\n')}
             }
         }
 
-        /** A case line's tokens, read in turn. */
+`;
+
+/** The Tokens class: a case line's numbers read in turn (`name` for the message of a line too long). */
+function tokensClass(name: string): string {
+  return `        /** A case line's tokens, read in turn. */
         private static final class Tokens {
             private final String[] s;
             private int i = 1;
@@ -201,7 +245,11 @@ ${comment.join('\n')}
             }
         }
 
-        private static String num(double v) {
+`;
+}
+
+/** The answer's printers: a number, a row of numbers (or null), rows. */
+const PRINTERS = `        private static String num(double v) {
             return Double.toString(v); // reads back to the same double (NaN, Infinity as they are)
         }
 
@@ -220,44 +268,7 @@ ${comment.join('\n')}
             else for (double[] r : v) row(r);
         }
 
-        /** " (line N)" of the innermost frame of the student's code, or "". */
-        private static String where(Throwable e) {
-            for (StackTraceElement f : e.getStackTrace())
-                if ("${cls}.java".equals(f.getFileName()) && !f.getClassName().startsWith("${cls}$Harness")
-                        && f.getLineNumber() > 0)
-                    return " (line " + f.getLineNumber() + ")";
-            return "";
-        }
-
-        private static void answer(String text) throws IOException {
-            calls = 0;
-            try {
-                Tokens tokens = new Tokens(text.trim().split("\\\\s+"));
-                if (!tokens.s[0].equals("${name}"))
-                    throw new IllegalArgumentException("this program checks ${name}, not " + text.substring(0, Math.min(40, text.length())));
-                ${answer}
-            } catch (Overflow e) {
-                out.write("overflow\\n");
-            } catch (Throwable e) { // StackOverflowError and OutOfMemoryError too
-                String m = e.getMessage();
-                String message = e.getClass().getSimpleName() + (m == null ? "" : ": " + m);
-                out.write("error " + message.replaceAll("[\\\\r\\\\n]+", " ") + where(e) + "\\n");
-            }
-            out.write("end\\n");
-            out.flush();
-        }
-
-        static void main() throws IOException {
-            System.setOut(System.err);
-            BufferedReader in = new BufferedReader(new InputStreamReader(System.in), 1 << 16);
-            out.write("ready\\n");
-            out.flush();
-            for (String text; (text = in.readLine()) != null; ) answer(text);
-        }
-    }
-}
 `;
-}
 
 export const java: HarnessGenerator = {
   lang: 'java',

@@ -39,7 +39,28 @@ ${spec.starter.trimEnd()}
 
 // The harness, in a block of its own: its names do not meet yours.
 {
-// Written synchronously (waiting out a full pipe): an endless setPixel loop never gives the event
+${HELPERS}function handle(text) {
+  const tokens = text.trim().split(/\\s+/);
+  calls = 0;
+  try {
+    if (tokens[0] !== ${JSON.stringify(name)}) throw new Error(\`this program checks ${name}, not \${text.slice(0, 40)}\`);
+    const t = reader(tokens.slice(1));
+    const a = (${args})(${read});
+    ${pixels ? `${name}(...a, setPixel);\n    flush();` : `out.write(answer(${JSON.stringify(proto.answer)}, ${name}(...a)));`}
+  } catch (e) {
+    chunk = [];
+    if (e === OVER) return void out.write('overflow\\nend\\n');
+    const message = (e instanceof Error ? \`\${e.name}: \${e.message}\` : \`\${String(e)}\`).replace(/[\\r\\n]+/g, ' ');
+    out.write(\`error \${message}\${where(e)}\\n\`);
+  }
+  out.write('end\\n');
+}
+${LOOP}}
+`;
+}
+
+/** The harness's helpers: the synchronous writer, the answer's format, setPixel with its cap, the token reader, the student's line of an error. */
+const HELPERS = `// Written synchronously (waiting out a full pipe): an endless setPixel loop never gives the event
 // loop back, so writes queued for it would never leave.
 const fs = process.getBuiltinModule ? process.getBuiltinModule('node:fs') : require('node:fs');
 const out = {
@@ -95,23 +116,10 @@ const where = (e) => {
   const m = e && typeof e.stack === 'string' ? /:(\\d+):\\d+\\)?$/m.exec(e.stack.split('\\n').slice(1).join('\\n')) : null;
   return m ? \` (line \${m[1]})\` : '';
 };
-function handle(text) {
-  const tokens = text.trim().split(/\\s+/);
-  calls = 0;
-  try {
-    if (tokens[0] !== ${JSON.stringify(name)}) throw new Error(\`this program checks ${name}, not \${text.slice(0, 40)}\`);
-    const t = reader(tokens.slice(1));
-    const a = (${args})(${read});
-    ${pixels ? `${name}(...a, setPixel);\n    flush();` : `out.write(answer(${JSON.stringify(proto.answer)}, ${name}(...a)));`}
-  } catch (e) {
-    chunk = [];
-    if (e === OVER) return void out.write('overflow\\nend\\n');
-    const message = (e instanceof Error ? \`\${e.name}: \${e.message}\` : \`\${String(e)}\`).replace(/[\\r\\n]+/g, ' ');
-    out.write(\`error \${message}\${where(e)}\\n\`);
-  }
-  out.write('end\\n');
-}
-let rest = '';
+`;
+
+/** The program's loop: ready, then one answer per case line read. */
+const LOOP = `let rest = '';
 out.write('ready\\n');
 process.stdin.setEncoding('utf8');
 process.stdin.on('data', (text) => {
@@ -120,9 +128,7 @@ process.stdin.on('data', (text) => {
   for (const l of lines) handle(l);
 });
 process.stdin.on('end', () => process.exit(0));
-}
 `;
-}
 
 export const js: HarnessGenerator = {
   lang: 'js',
