@@ -3,13 +3,13 @@
 // step mode showing L and D, and the point test walked edge by edge (point-test-ui.ts), beside
 // WebGL filling the same polygon as a triangle fan.
 import { Framebuffer } from '../../raster/framebuffer.ts';
-import { CanvasView } from '../../ui/canvas-view.ts';
+import { ComparisonView } from '../../ui/comparison.ts';
 import { h } from '../../ui/dom.ts';
 import { definePage } from '../../app/page-kit.ts';
-import { createGlFill } from '../../gl/window.ts';
+import { createGlFill, type GlFill } from '../../gl/window.ts';
 import { schema, WIDTH, HEIGHT, MAX_VERTICES, type PolyKit } from './params.ts';
 import { analysis, edits, stepInfo } from './model.ts';
-import { drawPicture } from './picture.ts';
+import { comparisonOf, drawPicture, glCompare } from './picture.ts';
 import { drawOverlay, type OverlayState } from './overlay.ts';
 import { readouts } from './readouts.ts';
 import { controls } from './controls.ts';
@@ -68,12 +68,13 @@ const page = definePage(schema, (kit) => {
     kit.refresh(); // the fields show what the mouse, the keys or a file did (a focused one keeps its text)
     ptest.resolve(); // one walk at a time
     const s = stepInfo(p);
-    const cmp = drawPicture(display, ours, gl, p, analysis(p), s);
+    drawPicture(display, ours, p, analysis(p), s);
     shown.step = s;
-    shown.diff = cmp.pixels;
     view.setZoom(p.zoom);
     view.setGrid(p.grid);
-    view.present();
+    const cmp = comparisonOf(cmpView.update());
+    shown.diff = cmp.pixels;
+    view.drawOverlay();
     out.show(p, cmp);
     ui.walk.show();
     ptest.show();
@@ -85,7 +86,7 @@ const page = definePage(schema, (kit) => {
     h(
       'div',
       { class: 'row' },
-      view.element,
+      cmpView.figures.ours,
       h(
         'section',
         { class: 'panel grow', style: 'max-width:520px' },
@@ -93,29 +94,43 @@ const page = definePage(schema, (kit) => {
         h('p', { class: 'muted', style: 'font-size:13px', text: FILL_RULE }),
       ),
     ),
+    cmpView.others,
   );
   yourCode(kit, polygonCode(kit));
 });
 export const mount = page.mount;
 
-/** The canvas at the link's zoom and grid; a zoom change keeps the polygon on screen. */
-function canvasView(kit: PolyKit, display: Framebuffer): CanvasView {
+/**
+ * Ours (the canvas at the link's zoom and grid; a zoom change keeps the polygon on screen), WebGL's
+ * triangle fan and the difference; `rested` is told of a comparison made once a drag rested.
+ */
+function comparison(kit: PolyKit, display: Framebuffer, ours: Framebuffer, rested: () => void): ComparisonView<GlFill> {
   const p = kit.p;
-  const view = new CanvasView(display, {
-    zoom: p.zoom,
-    grid: p.grid,
-    label: 'polygon canvas',
-    exportName: 'polygon.png',
-    keepInView: () => {
-      if (!p.pts.length) return null;
-      const xs = p.pts.map((q) => q[0]),
-        ys = p.pts.map((q) => q[1]);
-      return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+  const cmp = new ComparisonView<GlFill>({
+    display,
+    renderer: createGlFill(WIDTH, HEIGHT),
+    policy: { kind: 'coverage' },
+    compare: (gl) => glCompare(display, ours, gl, p, analysis(p)),
+    rested,
+    listLimit: 200,
+    captions: { ours: 'our scanline fill and outline', gl: 'triangle fan, read back' },
+    ids: { ours: 'poly-canvas', gl: 'poly-gl-canvas', diff: 'poly-diff-canvas' },
+    signal: kit.signal,
+    view: {
+      zoom: p.zoom,
+      grid: p.grid,
+      label: 'polygon canvas',
+      exportName: 'polygon.png',
+      keepInView: () => {
+        if (!p.pts.length) return null;
+        const xs = p.pts.map((q) => q[0]),
+          ys = p.pts.map((q) => q[1]);
+        return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+      },
+      onZoom: (z) => ((p.zoom = z), kit.changed({ redraw: false })),
+      onGrid: (on) => ((p.grid = on), kit.changed({ redraw: false })),
     },
-    onZoom: (z) => ((p.zoom = z), kit.changed({ redraw: false })),
-    onGrid: (on) => ((p.grid = on), kit.changed({ redraw: false })),
   });
-  view.canvas.id = 'poly-canvas';
-  view.canvas.style.cursor = 'crosshair';
-  return view;
+  cmp.ours.canvas.style.cursor = 'crosshair';
+  return cmp;
 }

@@ -81,6 +81,10 @@ function showDiff(out: HTMLElement, { count, pixels }: Comparison): void {
     out.append(h('p', { class: 'muted', text: 'WebGL2 is not available, so there is no comparison.' }));
     return;
   }
+  if (count === 'waiting') {
+    out.append(h('p', { class: 'muted', text: 'Pixels where WebGL’s triangle fan differs from our fill: counted when the pointer rests.' }));
+    return;
+  }
   out.append(
     h('p', {}, 'Pixels where WebGL’s triangle fan differs from our fill: ', h('strong', { id: 'poly-diff-count', text: String(count) })),
   );
