@@ -30,11 +30,13 @@ const page = definePage(schema, (kit) => {
   const p = kit.p;
   const display = new Framebuffer(WIDTH, HEIGHT),
     ours = new Framebuffer(WIDTH, HEIGHT);
-  const view = canvasView(kit, display);
-  const glr = createGlFill(WIDTH, HEIGHT);
-  if (glr.ok) kit.onCleanup(() => glr.value.dispose());
-  else kit.notice('webgl', glr.error, 'warn');
-  const gl = glr.ok ? glr.value : null;
+  const cmpView = comparison(kit, display, ours, () => {
+    const c = comparisonOf(cmpView.result); // compared once a drag rested
+    shown.diff = c.pixels;
+    view.drawOverlay();
+    out.show(p, c);
+  });
+  const view = cmpView.ours;
 
   const edit = edits(kit);
   const out = readouts();
