@@ -7,7 +7,7 @@ import { CanvasView } from '../../ui/canvas-view.ts';
 import { h, clear, select, button } from '../../ui/dom.ts';
 import { createGlFractal, type GlFractal } from '../../gl/fractal.ts';
 import type { FractalPanel } from './panel.ts';
-import { widthText } from './exact.ts';
+import { widthText } from '../../fractal/deep/approx.ts';
 
 /** Iterations (an upper bound, pixels × m) above which the software WebGL comparison waits for a click. */
 const GL_AUTO_BUDGET = 2e7;

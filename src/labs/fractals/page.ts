@@ -7,7 +7,7 @@ import { h, button } from '../../ui/dom.ts';
 import { defaults } from '../../formats/params.ts';
 import { definePage, type Kit } from '../../app/page-kit.ts';
 import { schema, viewOf, setView, deepOf, setDeep, type Params } from './params.ts';
-import { isDeep, approxFloat, toFloatView, autoM, type DeepView } from './exact.ts';
+import { isDeep, approxFloat, toFloatView, autoM, type DeepView } from '../../fractal/deep/approx.ts';
 import { pixelCenter } from '../../fractal/deep/index.ts';
 import { FractalPanel, type ViewChange } from './panel.ts';
 import { shortestInPixel } from '../../fractal/pick.ts';

@@ -3,7 +3,7 @@
 // rectangle to zoom into it, click to pick a point. Pure view arithmetic lives in src/fractal/view.ts;
 // the gestures are in panel-gestures.ts, the workers in workers.ts, the presenting of tiles in
 // panel-present.ts. Past float64 the view is a deep one (exact centre and width): the
-// gestures move it in decimals (panel-deep.ts), a worker computes its reference orbit once, and the
+// gestures move it in decimals (fractal/deep/gestures.ts), a worker computes its reference orbit once, and the
 // tile workers render it by perturbation; the switch is seamless both ways.
 import {
   TileScheduler,
@@ -23,7 +23,7 @@ import { h } from '../../ui/dom.ts';
 import { listenGestures, type GestureOp, type PanelGestures, type ViewChange } from './panel-gestures.ts';
 import { webWorker, workerCount, referenceWorker, type ReferenceWorker } from './workers.ts';
 import { TilePresenter } from './panel-present.ts';
-import { gestureView, referenceStatus, deepDoneStatus } from './panel-deep.ts';
+import { gestureView, referenceStatus, deepDoneStatus } from '../../fractal/deep/gestures.ts';
 import { pixelCenter, type DeepReference, type DeepView } from '../../fractal/deep/index.ts';
 
 export type { ViewChange } from './panel-gestures.ts';
@@ -262,7 +262,7 @@ export class FractalPanel {
     this.cv.drawOverlay();
   }
 
-  /** A gesture's new view (panel-deep.ts), handed to onView. */
+  /** A gesture's new view (fractal/deep/gestures.ts), handed to onView. */
   private propose(op: GestureOp, how: ViewChange, commit: boolean): void {
     if (op.op === 'restore') return this.opts.onView(op.from.float, op.from.deep, how, commit);
     if (op.op === 'home') return this.opts.onView(op.view, null, how, commit);

@@ -3,7 +3,7 @@
 import { describe, it, expect } from 'vitest';
 import { TileScheduler, handleRequest, placeTile, type TileRequest, type TileResult, type TileWorker } from '../../../src/fractal/index.ts';
 import { deepReference, renderDeep, type DeepView } from '../../../src/fractal/deep/index.ts';
-import { approxFloat } from '../../../src/labs/fractals/exact.ts';
+import { approxFloat } from '../../../src/fractal/deep/approx.ts';
 
 describe('deep tiles through the scheduler', () => {
   it('assemble to renderDeep, each worker getting the reference once', async () => {

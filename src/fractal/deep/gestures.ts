@@ -1,15 +1,26 @@
-// A panel's views past float64: a gesture's new view — in float64 while it is exact
+// A fractal panel's views past float64: a gesture's new view — in float64 while it is exact
 // there (the float view's own arithmetic, so a shallow view is unchanged by the deep path), in exact decimals past it (and from a deep view,
 // the core's deep/explore.ts), back to float64 when zoomed out again — and the deep status lines.
 // DOM-free.
-import { float64Exhausted, zoomAbout, panBy, zoomToRect } from '../../fractal/index.ts';
-import { deepZoomAbout, deepPanBy, deepZoomToRect, deepFromFloatView } from '../../fractal/deep/explore.ts';
-import type { DeepReference } from '../../fractal/deep/index.ts';
-import type { GestureOp, ViewState } from './panel-gestures.ts';
-import { approxFloat, widthText, isDeep, deepBits, type DeepView } from './exact.ts';
+import { float64Exhausted, zoomAbout, panBy, zoomToRect, type FractalView } from '../view.ts';
+import { deepZoomAbout, deepPanBy, deepZoomToRect, deepFromFloatView } from './explore.ts';
+import type { DeepReference } from './reference.ts';
+import { approxFloat, widthText, isDeep, deepBits, type DeepView } from './approx.ts';
+
+/** What a panel shows: the float view, and the exact one while past float64. */
+export interface ViewState {
+  float: FractalView;
+  deep: DeepView | null;
+}
+
+/** A zoom about a point, a pan, or a zoom into a rectangle, in the panel's pixel units. */
+export type ViewGesture =
+  | { op: 'zoom'; fx: number; fy: number; factor: number }
+  | { op: 'pan'; dx: number; dy: number }
+  | { op: 'rect'; r: [number, number, number, number] };
 
 /** The view a zoom, pan or rectangle gesture leads to from `from`; null when there is none (degenerate, or zoomed far out). */
-export function gestureView(op: Exclude<GestureOp, { op: 'home' } | { op: 'restore' }>, from: ViewState): ViewState | null {
+export function gestureView(op: ViewGesture, from: ViewState): ViewState | null {
   if (!from.deep) {
     const v =
       op.op === 'zoom'

@@ -1,18 +1,9 @@
-// The page's deep views: a view past float64 is kept as its centre and width in exact
-// decimal strings (DeepView, src/fractal/deep), moved by the core's exact gestures (deep/explore.ts).
-// Here only what the page adds: the nearest doubles for the fields, the width for the status, auto m.
-// DOM-free (unit-tested).
-import {
-  parseDecimal,
-  formatDecimal,
-  isDeep,
-  deepViewProblem,
-  toFloatView,
-  deepBits,
-  type DeepView,
-  type Decimal,
-} from '../../fractal/deep/index.ts';
-import type { FractalView } from '../../fractal/index.ts';
+// What the fractals page needs of a deep view besides its rendering: the nearest doubles for the
+// fields, the width for the status, auto m. A view past float64 is kept as its centre and width in
+// exact decimal strings (DeepView, view.ts), moved by the exact gestures (explore.ts, gestures.ts).
+import { parseDecimal, formatDecimal, type Decimal } from './decimal.ts';
+import { isDeep, deepViewProblem, toFloatView, deepBits, type DeepView } from './view.ts';
+import type { FractalView } from '../view.ts';
 
 /** The nearest doubles of a deep view's area (for the fields and u/v of the link), always min < max. */
 export function approxFloat(v: DeepView): FractalView {

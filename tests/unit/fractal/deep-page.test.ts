@@ -1,13 +1,12 @@
-// The page's deep views (src/labs/fractals/exact.ts, panel-deep.ts): the nearest doubles for the
-// fields, the width for the status, auto m, the switch between float64 and exact gestures, and the
-// deep strings in the link. The exact gestures themselves: tests/unit/fractal/deep-explore.test.ts.
+// What the fractals page needs of deep views (src/fractal/deep/approx.ts, gestures.ts): the nearest
+// doubles for the fields, the width for the status, auto m, the switch between float64 and exact
+// gestures. The exact gestures themselves: deep-explore.test.ts; the deep strings in the link:
+// tests/unit/labs/fractal-deep-link.test.ts.
 import { describe, it, expect } from 'vitest';
-import { readParams, writeParams } from '../../../src/formats/params.ts';
 import { example, float64Exhausted, zoomAbout } from '../../../src/fractal/index.ts';
 import { type DeepView } from '../../../src/fractal/deep/index.ts';
-import { approxFloat, autoM, widthText } from '../../../src/labs/fractals/exact.ts';
-import { gestureView } from '../../../src/labs/fractals/panel-deep.ts';
-import { schema, deepOf, setDeep } from '../../../src/labs/fractals/params.ts';
+import { approxFloat, autoM, widthText } from '../../../src/fractal/deep/approx.ts';
+import { gestureView } from '../../../src/fractal/deep/gestures.ts';
 
 const base: DeepView = { kind: 'mandelbrot', centerRe: '0', centerIm: '1', width: '1e-30', pixelsX: 200, pixelsY: 100, eps: 2, m: 500 };
 
@@ -43,23 +42,5 @@ describe('the page around the exact gestures', () => {
     expect(c.float.uMax - c.float.uMin).toBeCloseTo(1e-10, 15);
     expect(gestureView({ op: 'rect', r: [1, 1, 2, 2] }, b)).toBeNull();
     expect(gestureView({ op: 'zoom', fx: 100, fy: 50, factor: 1e9 }, { float: f, deep: null })).toBeNull(); // far out
-  });
-});
-
-describe('deep views in the link', () => {
-  it('mre, mim, mw read back as the deep view; empty or bad strings leave the float area in charge', () => {
-    const q = new URLSearchParams({ mre: '0', mim: '1', mw: '1e-30', mm: '300', msize: '100x80' });
-    const p = readParams(schema, q).values;
-    expect(deepOf(p, 'mandelbrot')).toMatchObject({ centerRe: '0', centerIm: '1', width: '1e-30', m: 300, pixelsX: 100, pixelsY: 80 });
-    const again = readParams(schema, writeParams(schema, p)).values;
-    expect(deepOf(again, 'mandelbrot')).toEqual(deepOf(p, 'mandelbrot'));
-    expect(deepOf(readParams(schema, new URLSearchParams({ mre: 'x', mim: '1', mw: '1e-30' })).values, 'mandelbrot')).toBeNull();
-    expect(deepOf(readParams(schema, new URLSearchParams({ mu: '-1,0' })).values, 'mandelbrot')).toBeNull();
-    setDeep(p, 'mandelbrot', null);
-    expect([p.mre, p.mim, p.mw]).toEqual(['', '', '']);
-  });
-  it("Julia's exact c (cre, cim) goes into the Julia deep view", () => {
-    const p = readParams(schema, new URLSearchParams({ jre: '0', jim: '0', jw: '1e-20', cre: '-0.1', cim: '0.9', c: '5,5' })).values;
-    expect(deepOf(p, 'julia')).toMatchObject({ cRe: '-0.1', cIm: '0.9' });
   });
 });
