@@ -9,8 +9,6 @@ import { WindowedOverlay, devicePixels } from './canvas-overlay.ts';
 import { clearOfStickyBars } from './sticky.ts';
 import { sizeCanvas } from '../gl/canvas-size.ts';
 
-export { MAX_OVERLAY_PIXELS } from './canvas-overlay.ts';
-
 export interface PixelPoint {
   /** Pixel column, 0 at the left. */
   x: number;
@@ -49,7 +47,7 @@ export interface CanvasViewOptions {
  * The largest side of a zoomed view in CSS pixels. The view itself is CSS-scaled (no memory per
  * zoom); this keeps the page's layout sane. 16× of the 400 × 250 line canvas is 6400 pixels wide.
  */
-export const MAX_VIEW_PX = 8192;
+const MAX_VIEW_PX = 8192;
 
 export class CanvasView {
   readonly element: HTMLDivElement;
