@@ -9,7 +9,7 @@ export interface ExportRule {
   readonly by: string;
 }
 
-export const EXPORT_RULES: readonly ExportRule[] = [
+const EXPORT_RULES: readonly ExportRule[] = [
   // export default function f / export default async function f / export default class C
   { re: /^([ \t]*)export[ \t]+default[ \t]+(?=(async[ \t]+)?function|class)/gm, by: '$1' },
   // export function f / export const a / let / var / class

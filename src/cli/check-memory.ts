@@ -10,7 +10,7 @@ import { readFile } from 'node:fs/promises';
 /** The child's whole resident memory (MB): the 256 MB heap, Node itself (~45 MB) and room for buffers. */
 export const MEMORY_MB = 512;
 /** How often the resident memory is read while a case runs (ms); between two reads a bomb gains at most a few tens of MB. */
-export const MEMORY_POLL_MS = 20;
+const MEMORY_POLL_MS = 20;
 
 /** The resident memory of process `pid` in MB, or null when it cannot be read. */
 async function residentMb(pid: number): Promise<number | null> {

@@ -32,13 +32,13 @@ import { CHILD_SOURCE } from './check-child.ts';
 import { MEMORY_MB, watchMemory } from './check-memory.ts';
 
 /** The time the child has on top of the case's limit to answer before it is killed. */
-export const WATCHDOG_MS = 500;
+const WATCHDOG_MS = 500;
 /** The time a fresh child has to start, on top of the watchdog of loading the code. */
-export const STARTUP_MS = 15_000;
+const STARTUP_MS = 15_000;
 /** The child's heap (MB): a memory bomb dies well before it troubles the machine. */
-export const HEAP_MB = 256;
+const HEAP_MB = 256;
 /** The time the code's top level has to load (ms), whatever the case's limit (the page's LOAD_LIMIT_MS). */
-export const LOAD_LIMIT_MS = 10_000;
+const LOAD_LIMIT_MS = 10_000;
 
 /** What loading the student's code gave: ok, or the message (and line) of what went wrong. */
 export type LoadResult = { ok: true } | { ok: false; message: string; line: number | null };
@@ -65,11 +65,11 @@ type Ending = ({ reply: Reply; late: boolean } | { died: 'memory' | 'other' } | 
  * (MB) was filling memory without end: it is said to have run out of memory (a bomb that writes
  * what it allocates meets the time limit first). A lab function needs a few MB.
  */
-export const GROWTH_MB = 64;
+const GROWTH_MB = 64;
 /** A case whose memory has grown by more than this (MB) at its time limit is filling it: it gets GRACE_MS more. */
-export const GROWING_MB = 16;
+const GROWING_MB = 16;
 /** The time a growing case has past its limit to reach the memory cap (ms). */
-export const GRACE_MS = 3000;
+const GRACE_MS = 3000;
 type DistributiveOmit<T, K extends PropertyKey> = T extends unknown ? Omit<T, K> : never;
 const MEMORY: Outcome = { kind: 'memory', mb: MEMORY_MB };
 const DIED = 'the sandbox stopped unexpectedly';

@@ -13,9 +13,9 @@ import { MAX_LINE, Program } from './exec-program.ts';
 export { deathWords } from './exec-program.ts';
 
 /** The time the program has to print `ready` (a JVM's start-up is not the first case's time). */
-export const READY_MS = 10_000;
+const READY_MS = 10_000;
 /** The lines of a value answer read at most (a pixel answer has OUTPUT_LIMIT). */
-export const MAX_LINES = 100_000;
+const MAX_LINES = 100_000;
 /** What ends the wait for one answer. */
 type Got = { lines: string[] } | { garbage: string } | { over: true } | { died: string } | { timeout: true } | { aborted: true };
 

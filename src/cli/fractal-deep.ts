@@ -25,7 +25,7 @@ import { num, size, InputError, UsageError } from './args.ts';
 import type { Io } from './io.ts';
 
 /** The flags that make a view deep-capable (decimal centre and width). */
-export const DEEP_FLAGS = ['center', 'width'] as const;
+const DEEP_FLAGS = ['center', 'width'] as const;
 
 export function wantsDeep(flags: Map<string, string | true>): boolean {
   return DEEP_FLAGS.some((f) => flags.has(f));
@@ -46,7 +46,7 @@ function pair(text: string, what: string): [string, string] {
 }
 
 /** The deep view the flags describe (defaults: the assignment's example's centre, width, eps, m, c, 600 × 600). */
-export function deepViewFromFlags(kind: FractalKind, flags: Map<string, string | true>, limits: DeepCliLimits): DeepView {
+function deepViewFromFlags(kind: FractalKind, flags: Map<string, string | true>, limits: DeepCliLimits): DeepView {
   const str = (name: string) => {
     const f = flags.get(name);
     if (f === true) throw new UsageError(`--${name} needs a value`);

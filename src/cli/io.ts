@@ -37,7 +37,7 @@ const mb = (b: number, exact = false) =>
   b >= 1048576 ? `${exact ? (b / 1048576).toFixed(1) : +(b / 1048576).toFixed(1)} MB` : `${b} bytes`;
 
 /** An error with a Node-style code, as the Io functions throw. */
-export function codedError(code: string, message: string, extra: Record<string, unknown> = {}): Error {
+function codedError(code: string, message: string, extra: Record<string, unknown> = {}): Error {
   return Object.assign(new Error(message), { code, ...extra });
 }
 

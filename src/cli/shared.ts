@@ -14,9 +14,9 @@ import { readTextFile as readText, shownName, writeOutput, type Io } from './io.
 /** Largest |coordinate| of a 2D command (a line has at most 2·LIMIT + 1 pixels). */
 export const COORD_LIMIT = 100000;
 /** Largest side of a PNG a 2D command sizes itself. */
-export const PNG_LIMIT = 8192;
+const PNG_LIMIT = 8192;
 
-export const deflate = (raw: Uint8Array): Uint8Array => new Uint8Array(deflateSync(raw));
+const deflate = (raw: Uint8Array): Uint8Array => new Uint8Array(deflateSync(raw));
 
 /** The framebuffer as a PNG at `path` (the path was checked by checkOutput before any work). */
 export async function writePng(io: Io, path: string, fb: Framebuffer): Promise<void> {

@@ -35,10 +35,10 @@ export const UNSUPPORTED = new Set([
   'csh',
 ]);
 
-export const SPACE = 32,
+const SPACE = 32,
   TAB = 9,
-  CR = 13,
-  LF = 10,
+  CR = 13;
+export const LF = 10,
   HASH = 35;
 export const isBlank = (c: number) => c === SPACE || c === TAB || c === CR || c === 11 || c === 12;
 

@@ -137,7 +137,7 @@ const restIsEmpty = () => {
 };
 
 /** The message for a file over the limit (also used by pages that check File.size first). */
-export function tooLarge(bytes: number, maxBytes = MAX_OBJ_BYTES): string {
+function tooLarge(bytes: number, maxBytes = MAX_OBJ_BYTES): string {
   const mb = (b: number) => (b >= 1048576 ? `${(b / 1048576).toFixed(1)} MB` : `${b} bytes`);
   return `the file is too large: ${mb(bytes)}, the limit is ${mb(maxBytes)}`;
 }

@@ -38,7 +38,7 @@ function structuredCloneSafe<T>(v: T): T {
   return typeof v === 'object' && v !== null ? (JSON.parse(JSON.stringify(v)) as T) : v;
 }
 
-export function parseParam(spec: ParamSpec, raw: string): { value: unknown } | { error: string } {
+function parseParam(spec: ParamSpec, raw: string): { value: unknown } | { error: string } {
   switch (spec.type) {
     case 'number': {
       const v = parseNumber(raw);
@@ -97,7 +97,7 @@ export function readParams<S extends Schema>(schema: S, query: URLSearchParams):
   return { values: values as Values<S>, problems };
 }
 
-export function formatParam(spec: ParamSpec, value: unknown): string {
+function formatParam(spec: ParamSpec, value: unknown): string {
   switch (spec.type) {
     case 'number':
       return String(Number.isFinite(value as number) ? value : spec.default);

@@ -86,7 +86,7 @@ export function parsePointList(text: string): PointListResult {
 }
 
 /** The two scene formats, for the messages. */
-export const SCENE_FORMATS =
+const SCENE_FORMATS =
   'a scene is either this app\'s format ("eye x y z", "gaze x y z", then "v x y z" lines and/or "body NAME") ' +
   'or plain numbers as 5.3 reads them (one "x y z" a line: the eye, the gaze, then the polygon\'s vertices, optionally after a line with their number)';
 

@@ -12,7 +12,7 @@ export interface StateFile {
 }
 
 /** Largest source taken from a state file per function. */
-export const MAX_FILE_CODE_CHARS = 200_000;
+const MAX_FILE_CODE_CHARS = 200_000;
 // a function name, with .py for the Python code kept beside the JavaScript
 const NAME = /^[A-Za-z_$][\w$]{0,63}(\.py)?$/;
 

@@ -35,7 +35,7 @@ export const MAX_FILE_BYTES = 256 * 1024;
 const show = (s: string) => (s.length > 24 ? `"${s.slice(0, 21)}…"` : `"${s}"`);
 
 /** Appended to a message about a line that fits neither layout. */
-export const LAYOUTS_UNDERSTOOD =
+const LAYOUTS_UNDERSTOOD =
   'understood: one vertex "x y" per line (with "T x y" for the test point V and "open" if it is not closed), or the assignment\'s: the vertex count n on the first line, then n lines "x y" and optionally the "x y" of V';
 
 export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFileResult {

@@ -105,7 +105,7 @@ function prevDouble(x: number): number {
  * still deep inside M, so the closed inequality (≤) is kept; no further margin is needed.
  * Below eps = 2 the skip is off: points of the cardioid such as c = −0.7 reach |z| ≥ eps.
  */
-export const SKIP_MIN_EPS = 2;
+const SKIP_MIN_EPS = 2;
 export const SKIP_MULTIPLIER = 0.995; // as near 1 as the argument above allows: a quarter off an eps = 2 frame against 0.98
 /** Whether the kernel may skip points of the cardioid and bulb (Mandelbrot only) at this eps. */
 export function skipAllowed(eps: number): boolean {
@@ -252,7 +252,7 @@ export function renderTile(v: FractalView, tile: Tile, out: Uint32Array, step = 
 }
 
 /** ν = k + 1 − log2(ln|z| / ln eps): continuous across the bands of k, in (k, k + 1] for large eps. */
-function smoothValue(k: number, m: number, r2: number, logEps: number, stayed: boolean): number {
+export function smoothValue(k: number, m: number, r2: number, logEps: number, stayed: boolean): number {
   if (stayed || k >= m || !(r2 > 1) || !(logEps > 0)) return k;
   const nu = k + 1 - Math.log2((0.5 * Math.log(r2)) / logEps);
   return nu < 0 ? 0 : nu > m ? m : nu;

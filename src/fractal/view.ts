@@ -24,7 +24,7 @@ export interface FractalView {
 }
 
 /** The assignment's first example (Mandelbrot) at 600 × 600. */
-export const MANDELBROT_EXAMPLE: Readonly<FractalView> = Object.freeze({
+const MANDELBROT_EXAMPLE: Readonly<FractalView> = Object.freeze({
   kind: 'mandelbrot',
   eps: 100,
   m: 16,
@@ -38,7 +38,7 @@ export const MANDELBROT_EXAMPLE: Readonly<FractalView> = Object.freeze({
   cIm: 0,
 });
 /** The assignment's second example (Julia, c = 0.32 + 0.043i) at 600 × 600. */
-export const JULIA_EXAMPLE: Readonly<FractalView> = Object.freeze({
+const JULIA_EXAMPLE: Readonly<FractalView> = Object.freeze({
   kind: 'julia',
   eps: 100,
   m: 16,
@@ -132,7 +132,7 @@ export function zoomToRect(v: FractalView, fx0: number, fy0: number, fx1: number
  * of doubles (or floats) near the area. Below ~16 neighbouring pixels start to share a point and
  * the image turns blocky; that is where the precision runs out.
  */
-export function stepsPerUlp(v: FractalView, mantissaBits = 52): number {
+function stepsPerUlp(v: FractalView, mantissaBits = 52): number {
   const mag = Math.max(Math.abs(v.uMin), Math.abs(v.uMax), Math.abs(v.vMin), Math.abs(v.vMax), 2 ** -1000);
   const ulp = 2 ** (Math.floor(Math.log2(mag)) - mantissaBits);
   const step = Math.min((v.uMax - v.uMin) / v.width, (v.vMax - v.vMin) / v.height);

@@ -42,7 +42,7 @@ export function binomialRow(n: number): Float64Array {
 }
 
 /** ln C(n, 0..n) by the multiplicative formula C(n, i) = C(n, i-1) · (n - i + 1) / i, in logs. */
-export function logBinomialRow(n: number): Float64Array {
+function logBinomialRow(n: number): Float64Array {
   if (n !== logN) {
     logBinom = new Float64Array(n + 1);
     for (let i = 1; i <= n; i++) logBinom[i] = logBinom[i - 1] + Math.log(n - i + 1) - Math.log(i);

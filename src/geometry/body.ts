@@ -143,7 +143,7 @@ function mid(a: number, b: number): number {
 }
 
 /** Below this size (the largest side of the bounding box) the products of formula 4.1 underflow. */
-export const MIN_PLANE_EXTENT = 1e-150;
+const MIN_PLANE_EXTENT = 1e-150;
 
 /**
  * What keeps the body's numbers from being computed in float64, in words, or null: a size or a

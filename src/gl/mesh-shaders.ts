@@ -56,7 +56,7 @@ void main() {
 }`;
 
 /** (7.7), (7.9), (7.10) with clamping into 0..255, as illuminate() in src/shading/illumination.ts. */
-export const ILLUMINATE_GLSL = `
+const ILLUMINATE_GLSL = `
 uniform vec3 u_light;
 uniform vec3 u_eye;
 uniform float u_Ia, u_ka, u_Ii, u_kd, u_ks, u_n, u_k;

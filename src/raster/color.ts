@@ -2,10 +2,6 @@
 export function rgba(r: number, g: number, b: number, a = 255): number {
   return (((a & 255) << 24) | ((b & 255) << 16) | ((g & 255) << 8) | (r & 255)) >>> 0;
 }
-export function grey(i: number): number {
-  const v = Math.max(0, Math.min(255, Math.round(i)));
-  return rgba(v, v, v);
-}
 export function red(c: number): number {
   return c & 255;
 }
@@ -31,4 +27,3 @@ export function toHexColor(c: number): string {
 }
 export const BLACK = rgba(0, 0, 0);
 export const WHITE = rgba(255, 255, 255);
-export const TRANSPARENT = 0;

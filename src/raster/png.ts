@@ -19,7 +19,7 @@ function crc32(bytes: Uint8Array, start: number, end: number): number {
 }
 
 /** zlib stream with stored (uncompressed) deflate blocks. */
-export function zlibStore(data: Uint8Array): Uint8Array {
+function zlibStore(data: Uint8Array): Uint8Array {
   const blocks = Math.max(1, Math.ceil(data.length / 65535));
   const out = new Uint8Array(2 + data.length + blocks * 5 + 4);
   out[0] = 0x78;

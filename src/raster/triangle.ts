@@ -84,7 +84,7 @@ export interface MeshFaces {
   /** Out: where the last call stopped: a face for the caller to clip, or the end. */
   stop: number;
 }
-export const PLANE_BITS = 31; // the outcode bits of the clip planes
+const PLANE_BITS = 31; // the outcode bits of the clip planes
 
 /**
  * Draws faces from … to − 1 of a mesh in order, exactly as the triangle rasterizer draws each, but

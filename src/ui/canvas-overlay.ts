@@ -6,7 +6,7 @@
  * The most device pixels the overlay canvas gets (64 MB of RGBA). A view whose whole overlay would
  * be larger gets an overlay of the visible part only, moved and redrawn as the page scrolls.
  */
-export const MAX_OVERLAY_PIXELS = 4096 * 4096;
+const MAX_OVERLAY_PIXELS = 4096 * 4096;
 
 /** The device pixel ratio, 1 when there is none. */
 export function devicePixels(): number {

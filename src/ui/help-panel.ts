@@ -17,7 +17,7 @@ export interface LabKeys {
 }
 
 /** The "Keyboard" part of the panel: the focus sentence and a table of keys. */
-export function keyTable(keys: LabKeys): HTMLElement {
+function keyTable(keys: LabKeys): HTMLElement {
   return h(
     'div',
     { class: 'help-keys' },

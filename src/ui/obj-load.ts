@@ -17,7 +17,7 @@ export interface ObjLoadOptions {
 
 const mb = (n: number) => (n >= 1048576 ? `${(n / 1048576).toFixed(1)} MB` : `${Math.ceil(n / 1024)} kB`);
 /** A small file's reading notice waits this long (most are read by then: no notice flashes by). */
-export const NOTICE_AFTER_MS = 400;
+const NOTICE_AFTER_MS = 400;
 
 export function loadObjBody(name: string, text: string, opts: ObjLoadOptions): Promise<ObjLoad> {
   if (typeof Worker === 'undefined') return Promise.resolve(buildObjBody(name, text));

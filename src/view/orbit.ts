@@ -9,7 +9,7 @@ export const KEY_ANGLE = (5 * Math.PI) / 180;
 /** Distance factor per + / − press. */
 export const KEY_ZOOM = 0.9;
 /** Orbit angle per CSS pixel of a drag (radians). */
-export const DRAG_ANGLE = 0.01;
+const DRAG_ANGLE = 0.01;
 /** Largest |coordinate| the orbit gives the eye (the scene coordinate limit of the pages, ±1e6). */
 export const MAX_ORBIT_COORD = 1e6;
 

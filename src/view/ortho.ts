@@ -38,9 +38,9 @@ const UNIT: Record<DropAxis, [[number, number, number], [number, number, number]
   ],
 };
 
-export const BACKGROUND = rgba(255, 255, 255);
+const BACKGROUND = rgba(255, 255, 255);
 export const EDGE = rgba(36, 88, 198);
-export const MARK: Record<Verdict, number> = { inside: rgba(27, 127, 59), outside: rgba(179, 38, 30), surface: rgba(214, 120, 0) };
+const MARK: Record<Verdict, number> = { inside: rgba(27, 127, 59), outside: rgba(179, 38, 30), surface: rgba(214, 120, 0) };
 
 /** The two kept coordinates for a dropped axis: z → (x, y), y → (x, z), x → (y, z). */
 const kept = (axis: DropAxis): [number, number] => (axis === 'z' ? [0, 1] : axis === 'y' ? [0, 2] : [1, 2]);

@@ -8,7 +8,7 @@
 // so a point exactly at the eye has z_o = 0 exactly and not the rounding left by [x y z 1] T.
 
 /** The near plane used by the drawing code, as a fraction of H (z_o = H · NEAR_FRACTION). */
-export const NEAR_FRACTION = 0.01;
+const NEAR_FRACTION = 0.01;
 export const nearPlane = (H: number): number => H * NEAR_FRACTION;
 
 /** [x y z 1] T for an affine T (last column 0 0 0 1): writes x_o y_o z_o into out at o. */
@@ -55,7 +55,7 @@ export function transformVertices(vertices: ArrayLike<number>, T: ArrayLike<numb
  * P − O with T's unit column), which 5.9 would turn into x_p of 1e16 H. A point 1e-13 |P − O|
  * off the plane still projects, to within a few per cent.
  */
-export const EYE_PLANE = 1e-14;
+const EYE_PLANE = 1e-14;
 
 /**
  * Formula 5.9 for an eye-system point: [x_p, y_p], or null at or behind the eye or in its plane

@@ -19,13 +19,19 @@ export interface ImportEdge {
   line: number;
 }
 
+export interface ExportInfo {
+  line: number;
+  /** An interface or a type alias (no value at run time). */
+  type: boolean;
+}
+
 export interface Module {
   /** Repository path, '/'-separated. */
   path: string;
   sf: ts.SourceFile;
   imports: ImportEdge[];
-  /** Names this file exports from its own declarations ('default' included), with their lines. */
-  exports: Map<string, number>;
+  /** Names this file exports from its own declarations ('default' included). */
+  exports: Map<string, ExportInfo>;
 }
 
 const CODE = /\.(ts|mts|js|mjs)$/;
@@ -91,7 +97,7 @@ function bindingNames(name: ts.BindingName, out: string[]): string[] {
   return out;
 }
 
-function topLevel(sf: ts.SourceFile, path: string, imports: ImportEdge[], exports: Map<string, number>): void {
+function topLevel(sf: ts.SourceFile, path: string, imports: ImportEdge[], exports: Map<string, ExportInfo>): void {
   for (const st of sf.statements) {
     const line = lineOf(sf, st);
     if (ts.isImportDeclaration(st) && ts.isStringLiteral(st.moduleSpecifier)) {
@@ -118,13 +124,15 @@ function topLevel(sf: ts.SourceFile, path: string, imports: ImportEdge[], export
             line,
           });
         }
-      } else if (clause && ts.isNamedExports(clause)) for (const e of clause.elements) exports.set(e.name.getText(), line);
-    } else if (ts.isExportAssignment(st)) exports.set('default', line);
+      } else if (clause && ts.isNamedExports(clause))
+        for (const e of clause.elements) exports.set(e.name.getText(), { line, type: st.isTypeOnly || e.isTypeOnly });
+    } else if (ts.isExportAssignment(st)) exports.set('default', { line, type: false });
     else if (hasModifier(st, ts.SyntaxKind.ExportKeyword)) {
-      if (hasModifier(st, ts.SyntaxKind.DefaultKeyword)) exports.set('default', line);
+      const type = ts.isInterfaceDeclaration(st) || ts.isTypeAliasDeclaration(st);
+      if (hasModifier(st, ts.SyntaxKind.DefaultKeyword)) exports.set('default', { line, type });
       else if (ts.isVariableStatement(st))
-        for (const d of st.declarationList.declarations) for (const n of bindingNames(d.name, [])) exports.set(n, line);
-      else if ('name' in st && st.name && ts.isIdentifier(st.name as ts.Node)) exports.set((st.name as ts.Identifier).text, line);
+        for (const d of st.declarationList.declarations) for (const n of bindingNames(d.name, [])) exports.set(n, { line, type });
+      else if ('name' in st && st.name && ts.isIdentifier(st.name as ts.Node)) exports.set((st.name as ts.Identifier).text, { line, type });
     }
   }
 }
@@ -159,7 +167,7 @@ function nested(sf: ts.SourceFile, path: string, imports: ImportEdge[]): void {
 export function readModule(path: string, text = readFileSync(join(REPO, path), 'utf8')): Module {
   const sf = ts.createSourceFile(path, text, ts.ScriptTarget.Latest, true, /\.m?js$/.test(path) ? ts.ScriptKind.JS : ts.ScriptKind.TS);
   const imports: ImportEdge[] = [];
-  const exports = new Map<string, number>();
+  const exports = new Map<string, ExportInfo>();
   topLevel(sf, path, imports, exports);
   nested(sf, path, imports);
   return { path, sf, imports, exports };

@@ -6,7 +6,7 @@ import { h } from '../../ui/dom.ts';
 import type { Json } from '../../check/types.ts';
 import { keyX, keyY, PIXEL_RANGE, pixelsOf } from '../../check/compare.ts';
 
-export const COLOURS = { both: '#4a4a4a', oursOnly: '#d71e1e', theirsOnly: '#246eeb', ring: '#d0009a' };
+const COLOURS = { both: '#4a4a4a', oursOnly: '#d71e1e', theirsOnly: '#246eeb', ring: '#d0009a' };
 /** Larger spans are not drawn (a stray pixel far away would shrink the rest to nothing). */
 const MAX_SPAN = 1200;
 

@@ -6,7 +6,7 @@
 import { loadCode, saveCode, writeStorage, readStorage, tooLong } from './store.ts';
 
 /** How many replaced versions a page keeps (newest first, each function's text once). */
-export const CODE_HISTORY_MAX = 20;
+const CODE_HISTORY_MAX = 20;
 
 export type CodeReplaced = 'import' | 'reset' | 'other-tab' | 'restore' | 'cleared';
 export const CODE_REPLACED_TEXT: Record<CodeReplaced, string> = {

@@ -9,7 +9,7 @@ import { readStorage, writeStorage } from './store.ts';
 import { h } from '../../ui/dom.ts';
 
 export type Language = 'js' | 'python';
-export const LANGUAGE_NAMES: Record<Language, string> = { js: 'JavaScript', python: 'Python' };
+const LANGUAGE_NAMES: Record<Language, string> = { js: 'JavaScript', python: 'Python' };
 
 /** The name a function's code is kept under in this language. */
 export const keptName = (name: string, lang: Language): string => (lang === 'python' ? `${name}.py` : name);

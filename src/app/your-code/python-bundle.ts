@@ -9,7 +9,7 @@ import { sandboxFrame, type FrameFiles } from './sandbox-frame.ts';
 import { workerSandbox, type Sandbox } from './sandbox-worker.ts';
 
 /** Pyodide's start in a fresh worker (the wasm compiled, the standard library unpacked) plus the code's top level. */
-export const PYTHON_LOAD_LIMIT_MS = 60_000;
+const PYTHON_LOAD_LIMIT_MS = 60_000;
 
 export interface PythonBundle {
   program: string;
@@ -47,7 +47,7 @@ export function classicRuntime(asm: string): string {
 }
 // Pyodide's loader refuses a classic worker (one where importScripts works); ours is one, but loads
 // no script by importScripts: it is taken away, and the loader is given its runtime instead.
-export const PRELUDE = "self.importScripts = function () { throw new TypeError('the sandbox loads no scripts'); };\n";
+const PRELUDE = "self.importScripts = function () { throw new TypeError('the sandbox loads no scripts'); };\n";
 const noSourceMap = (js: string) => js.replace(/\/\/# sourceMappingURL=\S+/g, '');
 
 /** Each function's parameter kinds, as the Python harness reads them (ints stay ints). */
@@ -114,7 +114,7 @@ export function loadPython(onProgress: (fraction: number) => void = () => {}, ba
 }
 
 /** A sandbox running the student's Python function `name` (the same frame, limits and answers as JavaScript's). */
-export function pythonSandbox(b: PythonBundle, code: string, name: string, o: { signal?: AbortSignal } = {}): Sandbox {
+function pythonSandbox(b: PythonBundle, code: string, name: string, o: { signal?: AbortSignal } = {}): Sandbox {
   const sb = workerSandbox(code, name, { ...o, loadMs: PYTHON_LOAD_LIMIT_MS, frame: () => sandboxFrame(b.program, document, b.files) });
   const proto = PROTOCOL[name as FunctionName];
   return {

@@ -15,7 +15,7 @@ const CHECK_DEADLINE_MS = 60_000;
 type Sandbox = Exclude<Awaited<ReturnType<typeof openSandbox>>, string>;
 
 /** Our answer beside the student's outcome for the page's current input. */
-export function showAnswer(
+function showAnswer(
   p: PanelState,
   judgeOutcome: RunnerPart['judgeOutcome'],
   outcome: Outcome,

@@ -6,7 +6,7 @@
 import { MAX_ANSWER_CHARS } from './sandbox-source.ts';
 
 /** The file of the sandbox frame, beside index.html (the app's base is './'). */
-export const FRAME_FILE = 'sandbox.html';
+const FRAME_FILE = 'sandbox.html';
 
 /** One worker in the frame. */
 export interface FrameWorker {

@@ -10,12 +10,8 @@ import type { Json, Outcome } from '../../check/types.ts';
 /** "export" is optional in the student's file: the rules the sandbox program's strip() applies too. */
 export { stripExports };
 
-/** A message to the worker: load the code (id 0), or call its function. */
-export type Request =
-  { id: 0; op: 'load'; code: string; name: string; body: string } | { id: number; op: 'call'; style: string; args: string; limit: number };
-
 /** V8 puts a Function's body on its line 3: a syntax error's line there is the student's line + 2. */
-export const BODY_FIRST_LINE = 3;
+const BODY_FIRST_LINE = 3;
 
 // The glue: answers each request (a JSON string) with {id, json}, json being the sandbox program's
 // answer. Whatever the code does to the globals it shares with the glue only spoils its own answers:

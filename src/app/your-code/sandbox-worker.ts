@@ -10,9 +10,9 @@ import { consoleLines } from '../../check/sandbox-program.ts';
 import { WORKER_SCRIPT, readConsole, readLoad, readOutcome, readReply, stripExports, OUTPUT_LIMIT } from './sandbox-source.ts';
 import { sandboxFrame, type FrameWorker, type SandboxFrame } from './sandbox-frame.ts';
 
-export const CASE_LIMIT_MS = 1000;
+const CASE_LIMIT_MS = 1000;
 /** The frame's and a fresh worker's start plus the code's top level (a loop there is stopped after this). */
-export const LOAD_LIMIT_MS = 10_000;
+const LOAD_LIMIT_MS = 10_000;
 
 export interface Sandbox extends Caller {
   /** Ends the frame and its workers; a call still waiting is answered as stopped. Later calls start none. */

@@ -116,7 +116,7 @@ function othersView(spec: CheckSpec, others: Verdict['failures'], show: (input: 
 }
 
 /** How many entries of a long list the JSON text shows (the pictures and counts use them all). */
-export const LISTED = 200;
+const LISTED = 200;
 
 function rawPair(expected: Json, got: Json): HTMLElement {
   const clip = (v: Json) => {

@@ -55,7 +55,7 @@ const PARTS: Record<FunctionName, { returns: string; stub: string }> = {
 };
 
 /** The function's signature as the student writes it (documented in docs/your-code.md). */
-export function cppSignature(name: FunctionName, proto: FunctionProtocol): string {
+function cppSignature(name: FunctionName, proto: FunctionProtocol): string {
   return `${PARTS[name].returns} ${name}(${proto.params.map((q) => `${TYPE[q.kind]} ${q.name}`).join(', ')})`;
 }
 

@@ -1,7 +1,7 @@
 // The harness of each language, by its --lang name. A language is added by writing its generator
 // (see ./common.ts: HarnessGenerator, built from ./protocol.ts's PROTOCOL table) and listing it here.
 import type { CheckSpec } from '../types.ts';
-import { headLines, LANGS, PROTOCOL, type HarnessGenerator, type Lang } from './common.ts';
+import { LANGS, PROTOCOL, type HarnessGenerator, type Lang } from './common.ts';
 import { python } from './python.ts';
 import { js } from './js.ts';
 import { cpp } from './cpp.ts';
@@ -16,4 +16,4 @@ export function harnessFor(spec: CheckSpec, lang: Lang): { file: string; build: 
   return { file: g.file(spec.name), build: g.build(spec.name), run: g.run(spec.name), text: g.generate(spec, PROTOCOL[spec.name]) };
 }
 
-export { LANGS, headLines, type Lang, type HarnessGenerator };
+export { LANGS, type Lang, type HarnessGenerator };

@@ -8,12 +8,12 @@ import { parseArgs, num, pointList, toJson, InputError, UsageError } from '../ar
 import type { Command } from '../command.ts';
 
 /** Most control points (the page's limit). */
-export const MAX_CONTROL_POINTS = 100;
+const MAX_CONTROL_POINTS = 100;
 /** Work budget: control points² × intervals of t (de Casteljau is O(n²) per point: about 1 s at the budget). */
-export const MAX_BEZIER_WORK = 1e8;
+const MAX_BEZIER_WORK = 1e8;
 
 /** Levels the plain --casteljau-at output lists before the last one (--json lists them all). */
-export const CASTELJAU_TABLE_LEVELS = 8;
+const CASTELJAU_TABLE_LEVELS = 8;
 
 export const bezierCommand: Command = {
   name: 'bezier',

@@ -15,11 +15,11 @@ import { startExec } from '../exec-caller.ts';
 import type { Command } from '../command.ts';
 
 /** Largest student file read (a lab function is a few kB). */
-export const MAX_CODE_BYTES = 1024 * 1024;
-export const MAX_CASES = 100_000;
-export const MAX_TIMEOUT_MS = 60_000;
+const MAX_CODE_BYTES = 1024 * 1024;
+const MAX_CASES = 100_000;
+const MAX_TIMEOUT_MS = 60_000;
 /** The smallest --timeout: below it a right solution can miss the limit on a busy machine (the first call compiles it). */
-export const MIN_TIMEOUT_MS = 100;
+const MIN_TIMEOUT_MS = 100;
 /** Exit code of a check that ran and found a failing case. */
 export const EXIT_FAILED = 3;
 /** Exit code of a check that its time limit ended before every case ran, none failing: not all passed, none failed. */

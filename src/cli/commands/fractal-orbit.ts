@@ -12,7 +12,7 @@ export const ORBIT_USAGE =
   'fractal orbit (--c re,im | --julia re,im --z0 re,im) [--eps 100] [--max 16] [--json]   z_0 … z_k+1 of the procedure of 8.3 for one point, and its k';
 
 /** Rows the plain table lists before the last one (--json lists them all). */
-export const ORBIT_TABLE_ROWS = 40;
+const ORBIT_TABLE_ROWS = 40;
 
 /**
  * A coordinate for JSON: numbers as they are; "Infinity" / "-Infinity" / "NaN" strings where z² + c

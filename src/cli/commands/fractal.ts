@@ -10,9 +10,9 @@ import { parseArgs, num, tuple, size, InputError, UsageError } from '../args.ts'
 import type { Command } from '../command.ts';
 
 /** Largest side of the CLI's image (the JSON of 4096² counts is already ~50 MB). */
-export const CLI_MAX_SIDE = 4096;
+const CLI_MAX_SIDE = 4096;
 /** Work budget: pixels × m, the procedure's iterations at worst (every pixel in the set); a few seconds on two cores. */
-export const CLI_MAX_WORK = 5e9;
+const CLI_MAX_WORK = 5e9;
 
 export const fractalCommand: Command = {
   name: 'fractal',

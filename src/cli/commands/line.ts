@@ -11,7 +11,7 @@ import { COORD_LIMIT, pngSize, writePng } from '../shared.ts';
 import type { Command } from '../command.ts';
 
 /** Whole-number coordinates within ±COORD_LIMIT. */
-export function pixelCoordinates(texts: string[], count: number, what: string): number[] {
+function pixelCoordinates(texts: string[], count: number, what: string): number[] {
   const v = numbers(texts, count, what);
   v.forEach((x, i) => {
     if (!Number.isInteger(x))
@@ -22,7 +22,7 @@ export function pixelCoordinates(texts: string[], count: number, what: string): 
 }
 
 /** Most steps the plain --trace table lists (--json has them all). */
-export const TRACE_TABLE_ROWS = 40;
+const TRACE_TABLE_ROWS = 40;
 
 const fmt = (v: number | null) => (v === null ? '—' : formatNumber(v, 6));
 

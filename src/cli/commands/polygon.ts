@@ -12,7 +12,7 @@ import type { Command } from '../command.ts';
 
 const FILL = rgba(120, 170, 240);
 /** Most vertices accepted: the convexity test is O(n²) (85 ms at 2000 on the build machine; the page allows 64). */
-export const MAX_POLYGON_VERTICES = 2000;
+const MAX_POLYGON_VERTICES = 2000;
 
 export const polygonCommand: Command = {
   name: 'polygon',

@@ -12,9 +12,9 @@ export interface Decimal {
 /** Digits past which a decimal is refused: far beyond any zoom that fits in memory. */
 export const MAX_DECIMAL_DIGITS = 20000;
 /** Characters past which a decimal's text is refused before it is read (the digits, a sign, a point, an exponent, some zeros). */
-export const MAX_DECIMAL_TEXT = MAX_DECIMAL_DIGITS + 100;
+const MAX_DECIMAL_TEXT = MAX_DECIMAL_DIGITS + 100;
 /** Largest |exponent| read (the value's power of ten stays an exact integer; views bound it far tighter). */
-export const MAX_DECIMAL_EXPONENT = 999_999_999;
+const MAX_DECIMAL_EXPONENT = 999_999_999;
 const DECIMAL_RE = /^([+-]?)(\d+(?:\.\d*)?|\.\d+)(?:[eE]([+-]?\d+))?$/;
 
 /** Thrown for a string that is not a plain decimal number. */
@@ -57,7 +57,7 @@ export function parseDecimal(text: string, what = 'the number'): Decimal {
 }
 
 /** The same value with trailing zeros of the mantissa moved into the exponent (0 is 0·10^0). */
-export function normalize(d: Decimal): Decimal {
+function normalize(d: Decimal): Decimal {
   if (d.mant === 0n) return { mant: 0n, exp: 0 };
   let { mant, exp } = d;
   while (mant % 10n === 0n) {

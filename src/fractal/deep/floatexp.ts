@@ -44,8 +44,3 @@ export function normalizeFE(m: number, e: number): FloatExp {
   const s = exponentOf(m);
   return { m: ldexp(m, -s), e: e + s };
 }
-
-/** The nearest double to m · 2^e (0 or ±Infinity past the double range). */
-export function feToNumber(f: FloatExp): number {
-  return ldexp(f.m, f.e);
-}

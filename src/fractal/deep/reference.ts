@@ -45,7 +45,7 @@ export function fixedToNumber(x: bigint, bits: number): number {
 }
 
 /** Reports progress every this many steps (a step at 33 000 bits takes milliseconds). */
-export const PROGRESS_EVERY = 256;
+const PROGRESS_EVERY = 256;
 
 /**
  * Z_0 = (z0Re, z0Im), Z_{n+1} = Z_n² + (cRe, cIm), all fixed point with `bits` fractional bits,

@@ -6,7 +6,7 @@
 import { deepBits, type DeepView } from './view.ts';
 
 /** One reference step at `bits` bits, in pixel-loop iterations. */
-export function referenceStepWork(bits: number): number {
+function referenceStepWork(bits: number): number {
   return 1000 + 50 * (bits / 64) ** 1.585;
 }
 

@@ -16,10 +16,10 @@ import type { BezierKit } from './params.ts';
 import './steps.css';
 
 /** Level j's name as the assignment's r_i with the level as a superscript: r⁰ (the control polygon), r¹, …, r¹². */
-export const r = (j: number): string => `r${[...String(j)].map((d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]).join('')}`;
+const r = (j: number): string => `r${[...String(j)].map((d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]).join('')}`;
 
 /** The colours of levels 1, 2, … (cycled); level 0 is the control polygon as the views draw it. */
-export const LEVEL_COLORS = ['#e07000', '#1b8f3a', '#8a3cc8', '#c0306a', '#00879a', '#7a6a00'];
+const LEVEL_COLORS = ['#e07000', '#1b8f3a', '#8a3cc8', '#c0306a', '#00879a', '#7a6a00'];
 
 export interface BezierSteps {
   st: StepThrough;

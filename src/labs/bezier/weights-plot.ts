@@ -11,7 +11,7 @@ const W = 230,
 const SAMPLES = 80;
 /** Labels only up to this degree (beyond it the curves crowd each other). */
 const MAX_LABELLED = 10;
-export const CURVE_COLORS = ['#2458c6', '#e07000', '#1b8f3a', '#8a3cc8', '#c0306a', '#00879a', '#7a6a00', '#555'];
+const CURVE_COLORS = ['#2458c6', '#e07000', '#1b8f3a', '#8a3cc8', '#c0306a', '#00879a', '#7a6a00', '#555'];
 
 export interface WeightsPlot {
   element: HTMLElement;

@@ -8,7 +8,7 @@ import type { Body } from '../../geometry/body.ts';
 import { meshToObj } from '../../formats/obj.ts';
 
 /** Most faces of a body handed to the student's function on Run (each is a row of JSON both ways). */
-export const MAX_RUN_FACES = 5000;
+const MAX_RUN_FACES = 5000;
 
 /** What the hooks need of the page kit (page.ts's schema holds `test`; not imported, page.ts imports this file). */
 interface BodyKit {
@@ -35,7 +35,7 @@ const rowsOf = (a: ArrayLike<number>, n: number): number[][] => {
 };
 
 /** Vertices and faces of a case as an OBJ text that the page, which opens files with up = y, turns back into the case exactly. */
-export function caseObj(vertices: Json, faces: Json): string | null {
+function caseObj(vertices: Json, faces: Json): string | null {
   if (!Array.isArray(vertices) || !Array.isArray(faces) || !faces.length) return null;
   const v: number[] = [];
   for (const q of vertices) {

@@ -9,7 +9,7 @@ const v3 = (v: readonly number[]) => `(${v.map((x) => formatNumber(x, 5)).join('
 const yes = (x: boolean) => (x ? 'yes' : 'no');
 
 /** How the faces are wound, and what was done about it. */
-export function windingText(b: Body, o: Orientation | null): string {
+function windingText(b: Body, o: Orientation | null): string {
   if (o)
     return `not consistently wound in the file; ${o.flipped} ${o.flipped === 1 ? 'face was' : 'faces were'} turned to agree with their neighbours${o.closedComponents ? ', outward by the sign of the volume' : ''}${b.consistent ? '' : ' (some edges still disagree: an edge of more than two faces, or a twist like a Möbius strip)'}; the planes below are of the turned faces`;
   if (!b.consistent)

@@ -189,7 +189,7 @@ export function drawHover(o: CanvasRenderingContext2D, cv: CanvasView, x0: numbe
 
 const SUB = '₀₁₂₃₄₅₆₇₈₉';
 /** 12 → "₁₂". */
-export const subscript = (i: number): string =>
+const subscript = (i: number): string =>
   String(i)
     .split('')
     .map((c) => SUB[Number(c)])

@@ -5,7 +5,7 @@ import { h, clear } from '../../ui/dom.ts';
 import { modulus, outside, type OrbitTrace } from '../../fractal/orbit-trace.ts';
 import { numText } from './orbit-text.ts';
 
-export const TABLE_ROWS = 100;
+const TABLE_ROWS = 100;
 
 /** The window of table rows to show for step `upto` (all of them up to `most`; else the last `most` ending there). */
 export function rowWindow(n: number, upto: number, most: number): [number, number] {

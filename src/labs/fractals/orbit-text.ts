@@ -7,7 +7,7 @@ import { epsCircleWhere, toWindow, onView, DRAWN_POINTS } from './orbit-draw.ts'
 
 const fmt = (x: number) => (Number.isFinite(x) ? String(Number(x.toPrecision(6))) : x > 0 ? '∞' : '−∞');
 /** z as text: "0.32 + 0.043i", "−1.25 − 0i". */
-export function complexText(re: number, im: number): string {
+function complexText(re: number, im: number): string {
   return `${fmt(re).replace('-', '−')} ${im < 0 || Object.is(im, -0) ? '−' : '+'} ${fmt(Math.abs(im))}i`;
 }
 export const numText = (x: number): string => fmt(x).replace('-', '−');

@@ -53,7 +53,7 @@ const coordinate = (what: string) => deepText((t) => deepCoordinateProblem(t, wh
 const M = example('mandelbrot'),
   J = example('julia');
 /** The views' default on-screen resolutions: the height shared, the width from the area's aspect. */
-export const DEFAULT_SIZE = { mandelbrot: [480, 480] as [number, number], julia: [400, 480] as [number, number] };
+const DEFAULT_SIZE = { mandelbrot: [480, 480] as [number, number], julia: [400, 480] as [number, number] };
 
 export const schema = {
   meps: { type: 'number', default: M.eps, min: 1e-300, max: MAX_EPS },

@@ -33,7 +33,7 @@ export interface Selection {
 }
 
 /** Our pixels in drawing order, by the chosen procedure. */
-export function plotOurs(p: LineParams): [number, number][] {
+function plotOurs(p: LineParams): [number, number][] {
   const px: [number, number][] = [];
   (p.algo === 'float' ? bresenhamFloat : bresenham)(p.x1, p.y1, p.x2, p.y2, (x, y) => px.push([x, y]));
   return px;

@@ -25,7 +25,7 @@ export interface PointTestWalk {
 }
 
 /** The colours of the signs, the same on the canvas and in the table (polygon.css). */
-export const SIGN_COLOURS: Record<Sign, string> = { [-1]: '#1b7f3b', 0: '#d67800', 1: '#b3261e' };
+const SIGN_COLOURS: Record<Sign, string> = { [-1]: '#1b7f3b', 0: '#d67800', 1: '#b3261e' };
 const signClass = (s: Sign) => (s < 0 ? 'sign-neg' : s > 0 ? 'sign-pos' : 'sign-zero');
 const PAD = 'padding:2px 5px';
 

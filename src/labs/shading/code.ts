@@ -23,7 +23,7 @@ const clamp = (x: unknown, lo: number, hi: number, def: number) =>
 const hundredths = (k: number) => Number((k * 100).toPrecision(12));
 
 /** The first face of a body: its vertices, its centre and its unit normal (from the plane of 4.10), or null. */
-export function firstFace(b: Body | null): { abc: V3[]; centre: V3; N: V3 } | null {
+function firstFace(b: Body | null): { abc: V3[]; centre: V3; N: V3 } | null {
   if (!b || b.faceCount < 1) return null;
   const abc = [0, 1, 2].map((k) => Array.from(b.vertices.subarray(3 * b.faces[k], 3 * b.faces[k] + 3)) as V3);
   const N = unit(Array.from(b.planes.subarray(0, 3)));

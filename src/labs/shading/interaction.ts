@@ -25,7 +25,7 @@ export interface Interaction {
 
 const HIT = 14; // CSS pixels: larger than the drawn marker
 /** The page's elevation limit, for the pointer and the keys (lab 5 goes to 89°). */
-export const MAX_ELEVATION = (85 * Math.PI) / 180;
+const MAX_ELEVATION = (85 * Math.PI) / 180;
 
 /** Distance of the light from the body's centre; a light at the centre is dragged out to the eye's distance. */
 function lightRadius(s: InteractionState): number {

@@ -8,7 +8,7 @@ import { type Schema, type Values } from '../../formats/params.ts';
 import { numberListParam } from '../../formats/numlist.ts';
 
 /** The page's default eye: three sides of the cube in view (the CLI keeps the assignment's (1, 1, 3)). */
-export const PAGE_EYE = [2.2, 1.4, 2.6];
+const PAGE_EYE = [2.2, 1.4, 2.6];
 const round = (v: number[]) => v.map((x) => Math.round(x * 1000) / 1000);
 /** Largest |coordinate| of the eye, gaze and light a link may give (the body is in [−1, 1]). */
 export const MAX_SCENE_COORD = 1e4;
@@ -75,7 +75,7 @@ export const schema = {
 export type Params = Values<typeof schema>;
 
 /** "#rrggbb" → [r, g, b] in 0..1. */
-export function hexToUnit(hex: string): [number, number, number] {
+function hexToUnit(hex: string): [number, number, number] {
   const v = parseInt(hex.slice(1), 16);
   return [((v >> 16) & 255) / 255, ((v >> 8) & 255) / 255, (v & 255) / 255];
 }

@@ -29,7 +29,7 @@ export function glMatrixResults(p: { a: number[]; b: number[]; c: number[]; A: n
 
 type Value = number[] | number[][] | number | null;
 
-export function close(a: Value, b: Value): boolean {
+function close(a: Value, b: Value): boolean {
   if (a === null || b === null) return a === b;
   const fa = ([a] as unknown[]).flat(2) as number[],
     fb = ([b] as unknown[]).flat(2) as number[];
@@ -41,8 +41,7 @@ export const TOO_LARGE = 'too large';
 export function fmt(x: number, digits = 6): string {
   return Number.isFinite(x) ? formatNumber(x, digits) : TOO_LARGE;
 }
-export const finiteAll = (v: unknown): boolean =>
-  typeof v === 'number' ? Number.isFinite(v) : Array.isArray(v) ? v.every(finiteAll) : true;
+const finiteAll = (v: unknown): boolean => (typeof v === 'number' ? Number.isFinite(v) : Array.isArray(v) ? v.every(finiteAll) : true);
 
 function matTable(m: number[][] | null): HTMLElement {
   if (!m) return h('span', { class: 'disagree', text: 'B is singular: no inverse' });
