@@ -201,3 +201,18 @@ export function parityRay(body: Body, p: ArrayLike<number>): ParityRay {
   }
   return { direction: null, grazed, crossings: [], verdict };
 }
+
+/**
+ * VR_i = A x + B y + C z + D of face f's plane at p (4.12) and its sign: −1 below the plane, +1
+ * above, 0 in it within the tolerance pointInBody uses, so that the signs of every face give
+ * pointInBody's verdict for a convex body (the step-through's planes and the planes table).
+ */
+export function planeSide(body: Body, f: number, p: ArrayLike<number>): { vr: number; sign: -1 | 0 | 1 } {
+  const [A, B, C, D] = body.planes.subarray(f * 4, f * 4 + 4);
+  const vr = A * p[0] + B * p[1] + C * p[2] + D;
+  const len = Math.hypot(A, B, C);
+  if (len === 0) return { vr, sign: -1 }; // a degenerate face has no plane and decides nothing, as in pointInBody
+  const tol = 1e-9 * (Math.max(body.size[0], body.size[1], body.size[2]) || 1); // pointInBody's, a distance
+  const d = vr / len;
+  return { vr, sign: d > tol ? 1 : d < -tol ? -1 : 0 };
+}

@@ -1,6 +1,7 @@
 // The plane equations of the faces (step 2 of 4.10), a page of PAGE_ROWS at a time, each with
 // VR_i at the test point V: negative (green) below the plane, positive (red) above, zero in it.
 import type { Body } from '../../geometry/body.ts';
+import { planeSide } from '../../geometry/inside.ts';
 import { formatNumber } from '../../math/common.ts';
 import { h, clear, button } from '../../ui/dom.ts';
 
@@ -53,14 +54,13 @@ export function renderPlanes(
 
 function planeRow(b: Body, f: number, v: readonly number[]): HTMLElement {
   const [A, B, C, D] = b.planes.subarray(f * 4, f * 4 + 4);
-  const vr = A * v[0] + B * v[1] + C * v[2] + D;
-  const tol = 1e-9 * Math.max(1, ...b.size) * Math.hypot(A, B, C);
+  const { vr, sign } = planeSide(b, f, v); // the signs the point test decides by
   return h(
     'tr',
     {},
     h('td', { text: String(f + 1) }),
     h('td', { text: `${b.faces[f * 3] + 1} ${b.faces[f * 3 + 1] + 1} ${b.faces[f * 3 + 2] + 1}` }),
     ...[A, B, C, D].map((x) => h('td', { text: formatNumber(x, 6) })),
-    h('td', { class: vr > tol ? 'pos' : vr < -tol ? 'neg' : 'zero', text: formatNumber(vr, 6) }),
+    h('td', { class: sign > 0 ? 'pos' : sign < 0 ? 'neg' : 'zero', text: formatNumber(vr, 6) }),
   );
 }

@@ -5,7 +5,7 @@
 // step saying the parity and the verdict. The link's `step` is the index (0: the first plane, or
 // the ray before its first crossing; -1: not walking).
 import type { Body } from '../../geometry/body.ts';
-import { parityRay, type ParityRay } from '../../geometry/inside.ts';
+import { parityRay, planeSide, type ParityRay } from '../../geometry/inside.ts';
 import { formatNumber } from '../../math/common.ts';
 import { orthoPixel, type OrthoProjection } from '../../view/ortho.ts';
 import type { CanvasView } from '../../ui/canvas-view.ts';
@@ -18,26 +18,18 @@ import './steps.css';
 const num = (v: number) => formatNumber(v, 4);
 const pt = (v: ArrayLike<number>) => `(${num(v[0])}, ${num(v[1])}, ${num(v[2])})`;
 
-/** VR_i at v with its sign: −1 below the plane, +1 above, 0 in it (the planes table's tolerance). */
-export function planeValue(b: Body, f: number, v: readonly number[]): { vr: number; sign: -1 | 0 | 1 } {
-  const [A, B, C, D] = b.planes.subarray(f * 4, f * 4 + 4);
-  const vr = A * v[0] + B * v[1] + C * v[2] + D;
-  const tol = 1e-9 * Math.max(1, ...b.size) * Math.hypot(A, B, C);
-  return { vr, sign: vr > tol ? 1 : vr < -tol ? -1 : 0 };
-}
-
 const verdictWord = (v: string) => (v === 'surface' ? 'ON THE SURFACE' : v.toUpperCase());
 
 /** Step i's sentence for a convex body (one plane per step). */
 export function planeSentence(b: Body, v: readonly number[], i: number): string {
-  const { vr, sign } = planeValue(b, i, v);
+  const { vr, sign } = planeSide(b, i, v);
   const F = b.faces;
   const head = `Plane ${i + 1} of ${b.faceCount} (face ${F[i * 3] + 1} ${F[i * 3 + 1] + 1} ${F[i * 3 + 2] + 1}): VR_${i + 1} = ${num(vr)}`;
   const where =
     sign < 0 ? ' < 0, V is below this plane' : sign > 0 ? ' > 0, V is above this plane: outside (4.13)' : ' = 0, V is in this plane';
   if (i < b.faceCount - 1) return `${head}${where}.`;
   let worst = -1;
-  for (let f = 0; f < b.faceCount; f++) worst = Math.max(worst, planeValue(b, f, v).sign);
+  for (let f = 0; f < b.faceCount; f++) worst = Math.max(worst, planeSide(b, f, v).sign);
   const end =
     worst < 0
       ? 'every VR_i < 0: V is INSIDE (4.12)'
@@ -101,7 +93,7 @@ export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
         const s = sentence(i);
         now.textContent = i < 0 ? idle() : s;
         now.hidden = i < 0; // the layout at rest stays as it was
-        now.dataset.sign = i >= 0 && body && convex() ? String(planeValue(body, i, v).sign) : '';
+        now.dataset.sign = i >= 0 && body && convex() ? String(planeSide(body, i, v).sign) : '';
         if (!inDraw) kit.redraw(); // the table's row and the overlay
         link.moved(i);
         return { sentence: s };
@@ -129,7 +121,7 @@ export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
     if (convex()) {
       const F = body.faces,
         V = body.vertices;
-      const sign = planeValue(body, i, v).sign;
+      const sign = planeSide(body, i, v).sign;
       const colour = sign < 0 ? '27,127,59' : sign > 0 ? '179,38,30' : '214,120,0';
       o.beginPath();
       for (let k = 0; k < 3; k++) {
