@@ -22,7 +22,7 @@ function readable(x: number, scale: number, digits = 8): string {
 }
 
 /** Points per stage in the plain --steps output (--json lists them all). */
-export const STEPS_TABLE_POINTS = 20;
+const STEPS_TABLE_POINTS = 20;
 
 export const projectCommand: Command = {
   name: 'project',

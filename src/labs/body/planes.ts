@@ -5,7 +5,7 @@ import { planeSide } from '../../geometry/inside.ts';
 import { formatNumber } from '../../math/common.ts';
 import { h, clear, button } from '../../ui/dom.ts';
 
-export const PAGE_ROWS = 25;
+const PAGE_ROWS = 25;
 
 const NOTE =
   'Indices as in the file (from 1); A B C D by step 2 of 4.10, normals outward. VR_i = A x + B y + C z + D at V: negative (green) below the plane, positive (red) above.';

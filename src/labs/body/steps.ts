@@ -21,7 +21,7 @@ const pt = (v: ArrayLike<number>) => `(${num(v[0])}, ${num(v[1])}, ${num(v[2])})
 const verdictWord = (v: string) => (v === 'surface' ? 'ON THE SURFACE' : v.toUpperCase());
 
 /** Step i's sentence for a convex body (one plane per step). */
-export function planeSentence(b: Body, v: readonly number[], i: number): string {
+function planeSentence(b: Body, v: readonly number[], i: number): string {
   const { vr, sign } = planeSide(b, i, v);
   const F = b.faces;
   const head = `Plane ${i + 1} of ${b.faceCount} (face ${F[i * 3] + 1} ${F[i * 3 + 1] + 1} ${F[i * 3 + 2] + 1}): VR_${i + 1} = ${num(vr)}`;
@@ -40,7 +40,7 @@ export function planeSentence(b: Body, v: readonly number[], i: number): string 
 }
 
 /** Step i's sentence for the parity test (step 0: the ray, step k: its k-th crossing). */
-export function raySentence(r: ParityRay, i: number): string {
+function raySentence(r: ParityRay, i: number): string {
   const n = r.crossings.length;
   if (!r.direction) return `V is on the surface: no ray is cast; V is ${verdictWord(r.verdict)} the body.`;
   const parity = (k: number) => (k % 2 ? 'odd' : 'even');

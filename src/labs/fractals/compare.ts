@@ -12,7 +12,7 @@ import { widthText } from '../../fractal/deep/approx.ts';
 /** Iterations (an upper bound, pixels × m) above which the software WebGL comparison waits for a click. */
 const GL_AUTO_BUDGET = 2e7;
 
-export const VIEW_CHOICES: [string, string][] = [
+const VIEW_CHOICES: [string, string][] = [
   ['mandelbrot', 'Mandelbrot view'],
   ['julia', 'Julia view'],
 ];

@@ -41,7 +41,7 @@ export type Drawn =
   { ok: true; view: Extract<ViewResult, { ok: true }>; vp: Viewport; glm: GlMatrices; scene: Scene } | { ok: false; error: string };
 
 /** The axes (4 vertices, 3 segments) and then the body's edges, or the closed polygon. */
-export function sceneGeometry(body: Body | null, poly: readonly number[]): Scene {
+function sceneGeometry(body: Body | null, poly: readonly number[]): Scene {
   const axes = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1];
   const shape = body ? body.vertices : poly;
   const verts = new Float64Array(12 + shape.length);
