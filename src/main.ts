@@ -42,6 +42,9 @@ const router = new Router(
   (path) => {
     for (const a of nav.querySelectorAll('a'))
       a.classList.toggle('active', a.getAttribute('data-route') === path || (path === '' && a.classList.contains('home-link')));
+    // a narrow window's nav is one line that scrolls sideways: the current lab in its middle
+    const on = nav.querySelector<HTMLElement>('a.active');
+    if (on && nav.scrollWidth > nav.clientWidth) nav.scrollLeft = on.offsetLeft - (nav.clientWidth - on.offsetWidth) / 2;
   },
 );
 
