@@ -6,9 +6,9 @@
 // parameters (p[key] and p.up) and calls save(); it says what happened in its own notices inside
 // `message` and replaces or removes them when the next load settles.
 import type { Body } from '../geometry/body.ts';
-import { isBodyName, loadBundledBody, type BodyName } from '../geometry/bodies.ts';
+import { isBodyName, type BodyName } from '../geometry/bodies.ts';
 import { withUpAxis, type UpAxis } from '../geometry/up-axis.ts';
-import { MAX_PAGE_OBJ_BYTES, objErrorText } from '../formats/obj-build.ts';
+import { MAX_PAGE_OBJ_BYTES, loadBundledBody, objErrorText } from '../formats/obj-build.ts';
 import { h } from './dom.ts';
 import { attachFileDrop } from './file-drop.ts';
 import { loadObjBody } from './obj-load.ts';
