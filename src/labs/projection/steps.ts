@@ -97,78 +97,14 @@ export function projectionSteps(kit: StepLinkKit<'step'> & { redraw(): void }, p
         paint(i, from);
       }
       shown = to;
-      return { sentence: sentence(i) };
+      return { sentence: sentence(scene, i) };
     },
   });
   const link = stepLink(kit, 'step', () => st.playing); // the link's `step`: a shared link reopens the walk there
 
-  function sentence(i: number): string {
-    const g = scene!.points[i][scene!.eyeStart + 4];
-    return `Step ${i + 1} of ${STEP_COUNT}, ${NAMES[i]}: ${WHAT[i]}. G at (${g.map((x) => formatNumber(x, 4)).join(', ')}).`;
-  }
-
   /** Step i's picture with the points `pts` (the step's own, or on the way to them). */
-  function paint(i: number, pts: readonly P3[]) {
-    if (!last?.ok || !scene) return;
-    picture.view.canvas.dataset.step = String(i);
-    const fb = picture.fb;
-    fb.clear(BG);
-    const obs = observerFor(scene);
-    const v = viewTransform(obs.eye, obs.gaze);
-    if (!v.ok) return picture.view.present();
-    const vp = makeViewport(VIEW_WIDTH, VIEW_HEIGHT, obs.extent);
-    const line = (a: readonly number[], b: readonly number[], c: number) =>
-      drawSceneSegment(fb, v.T, v.H, vp, a[0], a[1], a[2], b[0], b[1], b[2], c);
-    const R = 1.3 * scene.axisLength;
-    for (let a = 0; a < 3; a++) line([0, 0, 0], [R * +(a === 0), R * +(a === 1), R * +(a === 2)], FRAME);
-    const o = scene.eyeStart;
-    if (i === 6) {
-      const { halfX, halfY } = last.vp,
-        H = scene.H;
-      const c = [
-        [-halfX, -halfY, H],
-        [halfX, -halfY, H],
-        [halfX, halfY, H],
-        [-halfX, halfY, H],
-      ];
-      for (let k = 0; k < 4; k++) line(c[k], c[(k + 1) % 4], PLANE);
-      const n = o - 4; // the shape's points (after the scene's four axis points)
-      const every = Math.max(1, Math.ceil(n / MAX_RAYS));
-      for (let k = 4; k < o; k += every) line(pts[o], pts[k], RAY);
-    }
-    const segs = last.scene.segs;
-    for (let k = 0; k < segs.length; k += 2) line(pts[segs[k]], pts[segs[k + 1]], k < 6 ? AXES[k / 2] : SHAPE);
-    line(pts[o], pts[o + 4], GAZE);
-    for (let a = 0; a < 3; a++) line(pts[o], pts[o + 1 + a], EYE_AXES[a]);
-    picture.view.present();
-  }
-
-  function table(i: number) {
-    if (!last?.ok) return;
-    clear(mats);
-    const m = last.view;
-    const list: [string, Float64Array][] = [
-      ['T1', m.T1],
-      ['T2', m.T2],
-      ['T3', m.T3],
-      ['T4', m.T4],
-      ['T5', m.T5],
-      ['P', perspective(m.H)],
-    ];
-    list.forEach(([name, M], k) => {
-      const cls = k + 1 === i ? 'current' : k + 1 < i ? 'applied' : '';
-      const body = h('tbody');
-      for (let r = 0; r < 4; r++) body.append(h('tr', {}, ...[0, 1, 2, 3].map((c) => h('td', { text: formatNumber(M[r * 4 + c], 3) }))));
-      mats.append(
-        h(
-          'figure',
-          { class: `proj-step-mat ${cls}`, 'data-name': name, 'aria-current': k + 1 === i ? 'step' : undefined },
-          h('figcaption', { text: name }),
-          h('table', { class: 'm' }, body),
-        ),
-      );
-    });
-  }
+  const paint = (i: number, pts: readonly P3[]) => last?.ok && scene && paintStep(picture, last, scene, i, pts);
+  const table = (i: number) => last?.ok && matrixTable(mats, last, i);
 
   return {
     st,
@@ -192,4 +128,74 @@ export function projectionSteps(kit: StepLinkKit<'step'> & { redraw(): void }, p
       paint(i, shown);
     },
   };
+}
+
+/** What step i does, and where G is after it. */
+function sentence(scene: StepScene, i: number): string {
+  const g = scene.points[i][scene.eyeStart + 4];
+  return `Step ${i + 1} of ${STEP_COUNT}, ${NAMES[i]}: ${WHAT[i]}. G at (${g.map((x) => formatNumber(x, 4)).join(', ')}).`;
+}
+
+type OkDrawn = Extract<Drawn, { ok: true }>;
+
+/** Step i's picture with the points `pts` (the step's own, or on the way to them). */
+function paintStep(picture: ProjectionPicture, last: OkDrawn, scene: StepScene, i: number, pts: readonly P3[]): void {
+  picture.view.canvas.dataset.step = String(i);
+  const fb = picture.fb;
+  fb.clear(BG);
+  const obs = observerFor(scene);
+  const v = viewTransform(obs.eye, obs.gaze);
+  if (!v.ok) return picture.view.present();
+  const vp = makeViewport(VIEW_WIDTH, VIEW_HEIGHT, obs.extent);
+  const line = (a: readonly number[], b: readonly number[], c: number) =>
+    drawSceneSegment(fb, v.T, v.H, vp, a[0], a[1], a[2], b[0], b[1], b[2], c);
+  const R = 1.3 * scene.axisLength;
+  for (let a = 0; a < 3; a++) line([0, 0, 0], [R * +(a === 0), R * +(a === 1), R * +(a === 2)], FRAME);
+  const o = scene.eyeStart;
+  if (i === 6) {
+    const { halfX, halfY } = last.vp,
+      H = scene.H;
+    const c = [
+      [-halfX, -halfY, H],
+      [halfX, -halfY, H],
+      [halfX, halfY, H],
+      [-halfX, halfY, H],
+    ];
+    for (let k = 0; k < 4; k++) line(c[k], c[(k + 1) % 4], PLANE);
+    const n = o - 4; // the shape's points (after the scene's four axis points)
+    const every = Math.max(1, Math.ceil(n / MAX_RAYS));
+    for (let k = 4; k < o; k += every) line(pts[o], pts[k], RAY);
+  }
+  const segs = last.scene.segs;
+  for (let k = 0; k < segs.length; k += 2) line(pts[segs[k]], pts[segs[k + 1]], k < 6 ? AXES[k / 2] : SHAPE);
+  line(pts[o], pts[o + 4], GAZE);
+  for (let a = 0; a < 3; a++) line(pts[o], pts[o + 1 + a], EYE_AXES[a]);
+  picture.view.present();
+}
+
+/** The small table of T1 … T5 and P, the matrix of step i marked (those before it applied). */
+function matrixTable(mats: HTMLElement, last: OkDrawn, i: number): void {
+  clear(mats);
+  const m = last.view;
+  const list: [string, Float64Array][] = [
+    ['T1', m.T1],
+    ['T2', m.T2],
+    ['T3', m.T3],
+    ['T4', m.T4],
+    ['T5', m.T5],
+    ['P', perspective(m.H)],
+  ];
+  list.forEach(([name, M], k) => {
+    const cls = k + 1 === i ? 'current' : k + 1 < i ? 'applied' : '';
+    const body = h('tbody');
+    for (let r = 0; r < 4; r++) body.append(h('tr', {}, ...[0, 1, 2, 3].map((c) => h('td', { text: formatNumber(M[r * 4 + c], 3) }))));
+    mats.append(
+      h(
+        'figure',
+        { class: `proj-step-mat ${cls}`, 'data-name': name, 'aria-current': k + 1 === i ? 'step' : undefined },
+        h('figcaption', { text: name }),
+        h('table', { class: 'm' }, body),
+      ),
+    );
+  });
 }
