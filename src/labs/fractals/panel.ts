@@ -21,6 +21,7 @@ import { CanvasView } from '../../ui/canvas-view.ts';
 import { drawKeyboardCursor } from '../../ui/canvas-keys.ts';
 import { h } from '../../ui/dom.ts';
 import { listenGestures, type GestureOp, type PanelGestures, type ViewChange } from './panel-gestures.ts';
+import { listenPinch } from './panel-pinch.ts';
 import { webWorker, workerCount, referenceWorker, type ReferenceWorker } from './workers.ts';
 import { TilePresenter } from './panel-present.ts';
 import { gestureView, referenceStatus, deepDoneStatus } from '../../fractal/deep/gestures.ts';
@@ -60,6 +61,7 @@ export class FractalPanel {
   private smooth: boolean;
   private readonly presenter: TilePresenter;
   private readonly gestures: PanelGestures;
+  private readonly pinchStop = new AbortController();
   /** 'rendering' | 'done' | 'invalid': e2e tests wait for 'done'. */
   state = 'rendering';
   /** Counts of the last complete fine pass (for the WebGL comparison). */
@@ -119,6 +121,14 @@ export class FractalPanel {
       onPick: (x0, y0, live) => this.opts.onPick?.(x0, y0, live),
       home: () => this.opts.home?.(),
     });
+    listenPinch(
+      {
+        cv: this.cv,
+        state: () => ({ float: { ...this.view }, deep: this.deep }),
+        propose: (op, how, commit) => this.propose(op, how, commit),
+      },
+      this.pinchStop.signal,
+    );
   }
 
   /** Presents so far (the browser bench counts them per second). */
@@ -273,6 +283,7 @@ export class FractalPanel {
   dispose(): void {
     this.presenter.clear();
     this.gestures.dispose();
+    this.pinchStop.abort();
     this.presenter.cancel();
     this.scheduler.dispose();
     this.refWorker?.dispose();

@@ -28,7 +28,7 @@ export function lineInput(view: CanvasView, sel: Selection, input: LineInput): v
       const q = view.toPixel(event);
       if (!q.inside) return null;
       const ends = [view.pixelCentre(p.x2, p.y2), view.pixelCentre(p.x1, p.y1)];
-      const r = Math.max(8, view.zoom * 1.5);
+      const r = Math.max(event.pointerType === 'touch' ? 20 : 8, view.scale * 1.5); // a finger is wider than a cursor
       const i = ends.findIndex(([cx, cy]) => Math.hypot(cx - x, cy - y) <= r); // V2 first
       const drag = i === 1 ? 'v1' : 'v2';
       if (i < 0) {

@@ -10,12 +10,12 @@ const clamp = (v: number, hi: number) => Math.max(0, Math.min(hi, v));
 
 export function attachPointer(kit: PolyKit, view: CanvasView, edit: Edits, cursor: Cursor, hint: (text: string) => void): void {
   const p = kit.p;
-  const hit = (x: number, y: number): number =>
+  const hit = (x: number, y: number, touch: boolean): number =>
     nearestHandle(
       p.pts.map(([px, py]) => view.pixelCentre(px, py)),
       x,
       y,
-      Math.max(8, view.zoom * 2),
+      Math.max(touch ? 20 : 8, view.scale * 2), // a finger is wider than a cursor
     );
   attachDrag<number>(view.canvas, {
     signal: kit.signal,
@@ -30,7 +30,7 @@ export function attachPointer(kit: PolyKit, view: CanvasView, edit: Edits, curso
         edit.test(q.x, q.y);
         return null;
       }
-      const i = hit(x, y);
+      const i = hit(x, y, event.pointerType === 'touch');
       if (i === 0 && edit.canClose()) {
         edit.close();
         return null;
