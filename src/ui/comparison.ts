@@ -54,7 +54,8 @@ export class ComparisonView<R extends Renderer> {
   result: Compared = { state: 'none' };
   private r: R | null = null;
   private diffFb: Framebuffer;
-  private readonly diffView: CanvasView;
+  /** The difference: follows our view's zoom and grid. */
+  readonly diffView: CanvasView;
   private readonly glBox = h('div', { class: 'cmp-gl' });
   private readonly diffDetail = h('span', { class: 'cmp-detail' });
   private readonly oursDetail = h('span', { class: 'cmp-detail' });

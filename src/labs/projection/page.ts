@@ -24,7 +24,7 @@ type K = Kit<typeof schema>;
 
 const page = definePage(schema, (kit) => {
   const p = kit.p;
-  const picture = new ProjectionPicture(p.gl, kit.onCleanup);
+  const picture = new ProjectionPicture(p.gl, kit.signal);
   const readout = new ProjectionReadout();
   const message = h('div', { id: 'proj-message' });
   const say = notices(message);
@@ -97,7 +97,14 @@ const page = definePage(schema, (kit) => {
       'section',
       { class: 'panel views' },
       steps.st.el,
-      h('div', { class: 'row' }, picture.view.element, picture.glBox, steps.mats),
+      h(
+        'div',
+        { class: 'row' },
+        picture.comparison.figures.ours,
+        picture.comparison.figures.gl,
+        picture.comparison.figures.diff,
+        steps.mats,
+      ),
       steps.legend,
       readout.compare,
     ),

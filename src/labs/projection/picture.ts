@@ -4,8 +4,9 @@
 import type { Body } from '../../geometry/body.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
-import { CanvasView } from '../../ui/canvas-view.ts';
-import { h } from '../../ui/dom.ts';
+import type { CanvasView } from '../../ui/canvas-view.ts';
+import { ComparisonView } from '../../ui/comparison.ts';
+import { readFramebuffer } from '../../gl/glview.ts';
 import { createGlLines, type GlLines } from '../../gl/lines.ts';
 import { glMatrices, type GlMatrices } from '../../view/gl-matrices.ts';
 import { viewTransform, type ViewResult } from '../../view/transform.ts';
@@ -61,23 +62,34 @@ function sceneGeometry(body: Body | null, poly: readonly number[]): Scene {
 
 export class ProjectionPicture {
   readonly fb = new Framebuffer(VIEW_WIDTH, VIEW_HEIGHT);
-  readonly view = new CanvasView(this.fb, { label: 'our projection (Bresenham lines)', exportName: 'icg-projection.png', zooms: [1, 2] });
-  /** WebGL's view, or its message when there is none. */
-  readonly glBox = h('div', { class: 'gl-box' });
-  readonly lines: GlLines | null;
+  private readonly glFb = new Framebuffer(VIEW_WIDTH, VIEW_HEIGHT);
+  /** Ours, WebGL's (gl.LINES through lookAt + perspective) and where they differ. */
+  readonly comparison: ComparisonView<GlLines>;
   /** What the WebGL view holds, the body or the polygon's numbers (uploaded again when it changes). */
   private uploaded: Body | string | null = null;
+  /** What WebGL draws next: its matrices and the scene (null: T cannot be built, the view stays blank). */
+  private next: { glm: GlMatrices; scene: Scene; key: Body | string } | null = null;
 
-  constructor(gl: boolean, onCleanup: (fn: () => void) => void) {
-    this.view.canvas.id = 'proj-canvas';
-    const glr = gl ? createGlLines(VIEW_WIDTH, VIEW_HEIGHT) : ({ ok: false, error: 'The WebGL view is switched off.' } as const);
-    this.lines = glr.ok ? glr.value : null;
-    if (!glr.ok) this.glBox.append(h('p', { class: 'muted', text: glr.error }));
-    else {
-      glr.value.view.canvas.id = 'gl-canvas';
-      this.glBox.append(glr.value.view.canvas);
-      onCleanup(() => glr.value.dispose());
-    }
+  constructor(gl: boolean, signal: AbortSignal) {
+    this.comparison = new ComparisonView<GlLines>({
+      display: this.fb,
+      view: { label: 'our projection (Bresenham lines)', exportName: 'icg-projection.png', zooms: [1, 2] },
+      renderer: gl ? createGlLines(VIEW_WIDTH, VIEW_HEIGHT) : { ok: false, error: 'The WebGL view is switched off.' },
+      policy: { kind: 'exact' },
+      live: (r) => this.drawGl(r),
+      compare: (r) => (this.drawGl(r), { ours: this.fb, gl: readFramebuffer(r.view, this.glFb) }),
+      captions: { ours: 'Bresenham lines through T and P', gl: 'gl.LINES through gl-matrix lookAt and perspective' },
+      ids: { ours: 'proj-canvas', gl: 'gl-canvas', diff: 'proj-diff-canvas' },
+      signal,
+    });
+  }
+
+  /** Our view (the step-through draws its stages into it). */
+  get view(): CanvasView {
+    return this.comparison.ours;
+  }
+  get lines(): GlLines | null {
+    return this.comparison.renderer;
   }
 
   /** The views the eye orbits from: ours and, when there is one, WebGL's. */
@@ -89,9 +101,9 @@ export class ProjectionPicture {
   draw(p: SceneParams, body: Body | null): Drawn {
     const v = viewTransform(p.eye, p.gaze);
     this.fb.clear(BG);
-    this.lines?.clear([1, 1, 1]);
     if (!v.ok) {
-      this.view.present();
+      this.next = null;
+      this.comparison.update();
       return v;
     }
     const { T, H } = v;
@@ -106,18 +118,22 @@ export class ProjectionPicture {
           b = segs[i + 1] * 3;
         drawSceneSegment(this.fb, T, H, vp, verts[a], verts[a + 1], verts[a + 2], verts[b], verts[b + 1], verts[b + 2], SHAPE);
       }
-    this.view.present();
-
     const glm = glMatrices(p.eye, p.gaze, H, vp);
-    if (this.lines) {
-      const key = body ?? p.poly.join(',');
-      if (key !== this.uploaded) {
-        this.lines.setGeometry(verts, segs);
-        this.uploaded = key;
-      }
-      for (let a = 0; a < 3; a++) this.lines.draw(glm, toGl(AXES[a]), a * 2, 2);
-      this.lines.draw(glm, toGl(SHAPE), 6, segs.length - 6);
-    }
+    this.next = { glm, scene, key: body ?? p.poly.join(',') };
+    this.comparison.update();
     return { ok: true, view: v, vp, glm, scene };
+  }
+
+  /** The same scene by WebGL: the axes, then the body or the polygon. */
+  private drawGl(r: GlLines): void {
+    r.clear([1, 1, 1]);
+    const n = this.next;
+    if (!n) return;
+    if (n.key !== this.uploaded) {
+      r.setGeometry(n.scene.verts, n.scene.segs);
+      this.uploaded = n.key;
+    }
+    for (let a = 0; a < 3; a++) r.draw(n.glm, toGl(AXES[a]), a * 2, 2);
+    r.draw(n.glm, toGl(SHAPE), 6, n.scene.segs.length - 6);
   }
 }
