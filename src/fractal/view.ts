@@ -100,6 +100,19 @@ export function planePoint(v: FractalView, fx: number, fy: number): [number, num
   return [((v.uMax - v.uMin) / v.width) * fx + v.uMin, ((v.vMax - v.vMin) / v.height) * fy + v.vMin];
 }
 
+/** Formula (1) backwards: the continuous window position (fx, fy), y up, of re + i·im, where u0 of pixel x0 lies at its centre x0 + 0.5. */
+export function windowPoint(v: FractalView, re: number, im: number): [number, number] {
+  return [(re - v.uMin) / ((v.uMax - v.uMin) / v.width) + 0.5, (im - v.vMin) / ((v.vMax - v.vMin) / v.height) + 0.5];
+}
+
+/** Where the eps circle |z| = eps lies against the view's area: 'crosses' it, 'encloses' it, or 'apart' (the area outside it). */
+export function epsCircleWhere(v: FractalView, eps: number): 'crosses' | 'encloses' | 'apart' {
+  const clamp = (x: number, lo: number, hi: number) => Math.max(lo, Math.min(hi, x));
+  const near = Math.hypot(clamp(0, v.uMin, v.uMax), clamp(0, v.vMin, v.vMax));
+  const far = Math.hypot(Math.max(-v.uMin, v.uMax), Math.max(-v.vMin, v.vMax));
+  return far < eps ? 'encloses' : near > eps ? 'apart' : 'crosses';
+}
+
 /** The area scaled by `factor` (< 1 zooms in) about the window point (fx, fy), which stays put. */
 export function zoomAbout(v: FractalView, fx: number, fy: number, factor: number): FractalView {
   const [u, w] = planePoint(v, fx, fy);

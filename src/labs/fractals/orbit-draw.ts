@@ -2,24 +2,12 @@
 // highlighted (an arrow at the border when it lies outside the view), the eps circle |z| = eps, and
 // the pixel under the cursor. The mapping is formula (1) backwards: point u0 of pixel x0 is drawn at
 // the pixel's centre, as the marker of c is (verdict.ts). The geometry helpers are pure (tested).
-import type { FractalView } from '../../fractal/index.ts';
+import { windowPoint, epsCircleWhere, type FractalView } from '../../fractal/view.ts';
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import type { OrbitTrace } from '../../fractal/orbit-trace.ts';
 
 /** At most this many points (the last ones up to the current step) are drawn. */
 export const DRAWN_POINTS = 2000;
-
-/** Continuous window coordinates (fx, fy), y up, of the point re + i·im. */
-export function toWindow(v: FractalView, re: number, im: number): [number, number] {
-  return [(re - v.uMin) / ((v.uMax - v.uMin) / v.width) + 0.5, (im - v.vMin) / ((v.vMax - v.vMin) / v.height) + 0.5];
-}
-
-/** Where the eps circle |z| = eps lies against the view's area: 'crosses' it, 'encloses' it, or 'apart' (the area outside it). */
-export function epsCircleWhere(v: FractalView, eps: number): 'crosses' | 'encloses' | 'apart' {
-  const near = Math.hypot(clamp(0, v.uMin, v.uMax), clamp(0, v.vMin, v.vMax));
-  const far = Math.hypot(Math.max(-v.uMin, v.uMax), Math.max(-v.vMin, v.vMax));
-  return far < eps ? 'encloses' : near > eps ? 'apart' : 'crosses';
-}
 
 /** Whether window point (fx, fy) is on the view (w × h). */
 export const onView = (fx: number, fy: number, w: number, h: number): boolean => fx >= 0 && fy >= 0 && fx <= w && fy <= h;
@@ -61,10 +49,6 @@ function haloStroke(o: CanvasRenderingContext2D, under: [number, string], over: 
   }
 }
 
-function clamp(x: number, lo: number, hi: number): number {
-  return Math.max(lo, Math.min(hi, x));
-}
-
 export interface OrbitDrawing {
   trace: OrbitTrace;
   /** The last point drawn (the current step; n − 1 for the whole orbit). */
@@ -79,15 +63,15 @@ export function drawOrbit(o: CanvasRenderingContext2D, cv: CanvasView, v: Fracta
   const W = v.width,
     H = v.height;
   const css = (i: number): [number, number] => {
-    const [fx, fy] = toWindow(v, t.re[i], t.im[i]);
+    const [fx, fy] = windowPoint(v, t.re[i], t.im[i]);
     const [px, py] = pullIn(fx, fy, W, H, 50);
     return cv.toCss(px, py);
   };
   o.save();
   // the eps circle: dashed, white on a dark line, only where it crosses the view
   if (epsCircleWhere(v, t.eps) === 'crosses') {
-    const [cx, cy] = cv.toCss(...toWindow(v, 0, 0));
-    const [ex] = cv.toCss(...toWindow(v, t.eps, 0));
+    const [cx, cy] = cv.toCss(...windowPoint(v, 0, 0));
+    const [ex] = cv.toCss(...windowPoint(v, t.eps, 0));
     const r = Math.abs(ex - cx);
     if (Number.isFinite(r) && r < 1e7) {
       o.setLineDash([6, 5]);
@@ -105,7 +89,7 @@ export function drawOrbit(o: CanvasRenderingContext2D, cv: CanvasView, v: Fracta
     }
   });
   for (let i = from; i <= upto; i++) {
-    const [fx, fy] = toWindow(v, t.re[i], t.im[i]);
+    const [fx, fy] = windowPoint(v, t.re[i], t.im[i]);
     if (!onView(fx, fy, W, H)) continue;
     const [x, y] = cv.toCss(fx, fy);
     o.fillStyle = 'rgba(0,0,0,0.75)';
@@ -120,7 +104,7 @@ export function drawOrbit(o: CanvasRenderingContext2D, cv: CanvasView, v: Fracta
 function drawCurrent(o: CanvasRenderingContext2D, cv: CanvasView, v: FractalView, t: OrbitTrace, i: number): void {
   const W = v.width,
     H = v.height;
-  const [fx, fy] = toWindow(v, t.re[i], t.im[i]);
+  const [fx, fy] = windowPoint(v, t.re[i], t.im[i]);
   const label = `z${subscript(i)}`;
   o.font = '13px system-ui, sans-serif';
   o.lineWidth = 3;

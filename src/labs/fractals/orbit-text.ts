@@ -3,7 +3,8 @@
 import type { FractalKind, FractalView } from '../../fractal/index.ts';
 import { shortestInPixel } from '../../fractal/pick.ts';
 import { modulus, outside, type OrbitTrace } from '../../fractal/orbit-trace.ts';
-import { epsCircleWhere, toWindow, onView, DRAWN_POINTS } from './orbit-draw.ts';
+import { epsCircleWhere, windowPoint } from '../../fractal/view.ts';
+import { onView, DRAWN_POINTS } from './orbit-draw.ts';
 
 const fmt = (x: number) => (Number.isFinite(x) ? String(Number(x.toPrecision(6))) : x > 0 ? '∞' : '−∞');
 /** z as text: "0.32 + 0.043i", "−1.25 − 0i". */
@@ -91,7 +92,7 @@ export function describeTrace(t: OrbitTrace, v: FractalView, imageK: number | nu
 function countOutside(t: OrbitTrace, v: FractalView): number {
   let n = 0;
   for (let i = 0; i < t.n; i++) {
-    const [fx, fy] = toWindow(v, t.re[i], t.im[i]);
+    const [fx, fy] = windowPoint(v, t.re[i], t.im[i]);
     if (!onView(fx, fy, v.width, v.height)) n++;
   }
   return n;

@@ -8,6 +8,8 @@ import {
   float64Exhausted,
   float32Exhausted,
   viewProblem,
+  windowPoint,
+  epsCircleWhere,
 } from '../../../src/fractal/index.ts';
 import { expectClose } from '../../test-utils.ts';
 
@@ -46,5 +48,16 @@ describe('exploring the view', () => {
     expect(viewProblem({ ...v, eps: 0 })).toMatch(/eps/);
     expect(viewProblem({ ...v, uMin: 1 })).toMatch(/u_min/);
     expect(viewProblem({ ...v, width: 1.5 })).toMatch(/x_max/);
+  });
+});
+
+describe('the plane on the view', () => {
+  const M = { ...example('mandelbrot'), width: 480, height: 480 };
+  it('puts u0 + i·v0 of pixel (x0, y0) at its centre (formula (1) backwards), and places the eps circle against the area', () => {
+    expect(windowPoint(M, -1.5, -1)).toEqual([0.5, 0.5]);
+    expectClose(windowPoint(M, planePoint(M, 123, 45)[0], planePoint(M, 123, 45)[1]), [123.5, 45.5], 1e-9);
+    expect(epsCircleWhere(M, 100)).toBe('encloses');
+    expect(epsCircleWhere(M, 1)).toBe('crosses');
+    expect(epsCircleWhere({ ...M, uMin: 10, uMax: 11, vMin: 10, vMax: 11 }, 2)).toBe('apart');
   });
 });

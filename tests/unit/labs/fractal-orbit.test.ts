@@ -7,7 +7,8 @@ import { traceFloat, outside } from '../../../src/fractal/orbit-trace.ts';
 import { stepSentence, verdictText, describeTrace } from '../../../src/labs/fractals/orbit-text.ts';
 import { rowWindow } from '../../../src/labs/fractals/orbit-table.ts';
 import { parseOrbitParam, formatOrbitParam } from '../../../src/labs/fractals/params.ts';
-import { epsCircleWhere, pullIn, borderPoint, toWindow, onView } from '../../../src/labs/fractals/orbit-draw.ts';
+import { windowPoint } from '../../../src/fractal/view.ts';
+import { pullIn, borderPoint, onView } from '../../../src/labs/fractals/orbit-draw.ts';
 
 const M: FractalView = { ...example('mandelbrot'), width: 480, height: 480 };
 const J: FractalView = { ...example('julia'), width: 400, height: 480 };
@@ -41,13 +42,9 @@ describe('the table window, the link parameter and the overlay geometry', () => 
     for (const bad of ['', 'x:1,2', 'm:1', 'm:-1,2', 'm:1.5,2', 'm:1,2,3', 'm:99999,1', 'NaN']) expect(parseOrbitParam(bad)).toBeNull();
   });
 
-  it('places the eps circle against the view and pulls far points in along their direction', () => {
-    expect(epsCircleWhere(M, 100)).toBe('encloses');
-    expect(epsCircleWhere(M, 1)).toBe('crosses');
-    expect(epsCircleWhere({ ...M, uMin: 10, uMax: 11, vMin: 10, vMax: 11 }, 2)).toBe('apart');
-    expect(toWindow(M, -1.5, -1)).toEqual([0.5, 0.5]); // u0 of pixel 0 at the pixel's centre
-    expect(onView(...toWindow(M, 0.4, 0.9), 480, 480)).toBe(true);
-    expect(onView(...toWindow(M, 161, 0), 480, 480)).toBe(false);
+  it('pulls far points in along their direction', () => {
+    expect(onView(...windowPoint(M, 0.4, 0.9), 480, 480)).toBe(true);
+    expect(onView(...windowPoint(M, 161, 0), 480, 480)).toBe(false);
     const [x, y] = pullIn(1e300, 240, 480, 480, 50);
     expect([x, y]).toEqual([240 + 50 * 480, 240]);
     const [bx, by] = borderPoint(240, -1e9, 480, 480, 10);
