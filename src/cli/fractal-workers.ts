@@ -82,30 +82,11 @@ export async function renderOnThreads(v: FractalView, opts: ThreadOptions = {}):
   const mainWorks = opts.mainThread ?? true;
   const small = v.width * v.height * v.m < THREADS_MIN_WORK;
   if (!deep && !small) warmUpKernel();
-  if (threads <= 1 || small) {
-    if (stats) Object.assign(stats, { tiles: 1, byMain: 1, byWorkers: 0 });
-    if (!deep) return renderFast(v);
-    const ds = { skipped: 0 },
-      counts = renderDeep(deep.view, deep.ref, undefined, ds);
-    if (opts.deepStats) {
-      opts.deepStats.skipped += ds.skipped;
-      for (let i = 0; i < counts.length; i++) opts.deepStats.iterations += counts[i] + 1;
-    }
-    return counts;
-  }
+  if (threads <= 1 || small) return renderAlone(v, opts);
   const [tw, th] = deep ? DEEP_TILE : defaultTileShape(v);
   const tiles = planTiles(v.width, v.height, tw, th);
   const job = ++jobs;
-  const request = (id: number, withRef: boolean): TileRequest => ({
-    type: 'render',
-    job,
-    id,
-    view: v,
-    tile: tiles[id],
-    step: 1,
-    smooth: false,
-    ...(deep ? { deep: { view: deep.view, ...(withRef ? { ref: deep.ref } : {}) } } : {}),
-  });
+  const request = (id: number, withRef: boolean) => tileRequest(v, deep, job, id, tiles[id], withRef);
   const frame = new Uint32Array(v.width * v.height);
   const done = new Uint8Array(tiles.length);
   let left = tiles.length;
@@ -129,11 +110,7 @@ export async function renderOnThreads(v: FractalView, opts: ThreadOptions = {}):
     const take = (res: TileResult, byMain: boolean) => {
       if (over || done[res.id]) return; // a tile both threads rendered: the first result counts
       done[res.id] = 1;
-      if (stats) stats[byMain ? 'byMain' : 'byWorkers']++;
-      if (opts.deepStats) {
-        opts.deepStats.iterations += res.iterations;
-        opts.deepStats.skipped += res.skipped ?? 0;
-      }
+      tally(opts, res, byMain);
       placeTile(frame, v.width, v.height, res.tile, res.counts);
       if (--left === 0) finish();
       else opts.onProgress?.(tiles.length - left, tiles.length);
@@ -182,4 +159,48 @@ export async function renderOnThreads(v: FractalView, opts: ThreadOptions = {}):
     };
     if (mainWorks) setImmediate(step);
   });
+}
+
+/** The whole view on the main thread (one thread, or a small view). */
+function renderAlone(v: FractalView, opts: ThreadOptions): Uint32Array {
+  const { deep, stats } = opts;
+  if (stats) Object.assign(stats, { tiles: 1, byMain: 1, byWorkers: 0 });
+  if (!deep) return renderFast(v);
+  const ds = { skipped: 0 },
+    counts = renderDeep(deep.view, deep.ref, undefined, ds);
+  if (opts.deepStats) {
+    opts.deepStats.skipped += ds.skipped;
+    for (let i = 0; i < counts.length; i++) opts.deepStats.iterations += counts[i] + 1;
+  }
+  return counts;
+}
+
+/** The request for tile `id` of job `job`; `withRef`: the deep job's reference orbit goes with it (a thread's first request). */
+function tileRequest(
+  v: FractalView,
+  deep: ThreadOptions['deep'],
+  job: number,
+  id: number,
+  tile: TileRequest['tile'],
+  withRef: boolean,
+): TileRequest {
+  return {
+    type: 'render',
+    job,
+    id,
+    view: v,
+    tile,
+    step: 1,
+    smooth: false,
+    ...(deep ? { deep: { view: deep.view, ...(withRef ? { ref: deep.ref } : {}) } } : {}),
+  };
+}
+
+/** A kept tile in the stats: who rendered it, and a deep tile's iterations and those it jumped. */
+function tally(opts: ThreadOptions, res: TileResult, byMain: boolean): void {
+  if (opts.stats) opts.stats[byMain ? 'byMain' : 'byWorkers']++;
+  if (opts.deepStats) {
+    opts.deepStats.iterations += res.iterations;
+    opts.deepStats.skipped += res.skipped ?? 0;
+  }
 }
