@@ -6,8 +6,18 @@
 // link changes (Back/Forward to the app's own entries) for every page, focused fields included.
 import type { PageContext, PageModule } from './types.ts';
 import { readParams, writeParams, type Schema, type Values } from '../formats/params.ts';
-import { bindCheck, bindNumber, bindNumberAt, bindSelect, type Binding } from '../ui/widgets.ts';
+import {
+  bindCheck,
+  bindNumber,
+  bindNumberAt,
+  bindSelect,
+  bindVector,
+  type Binding,
+  type VectorField,
+  type VectorFieldOptions,
+} from '../ui/widgets.ts';
 import { h, type NumberFieldOptions } from '../ui/dom.ts';
+import { download } from '../ui/download.ts';
 
 type Kind = 'info' | 'warn' | 'error';
 
@@ -56,6 +66,12 @@ export interface Kit<S extends Schema> extends Binding<Values<S>> {
   refresh(force?: boolean): void;
   /** One notice per cause: a new text replaces the key's notice, null removes it. */
   notice(key: string, text: string | null, kind?: Kind): void;
+  /** The same notices (one per cause) inside `box`, next to the controls they are about. */
+  noticesIn(box: HTMLElement): (key: string, text: string | null, kind?: Kind) => void;
+  /** Says what a key or a drag on a canvas did, in the page's one polite live region (id page-said). */
+  say(text: string): void;
+  /** Saves `data` as the downloaded file `name` (text as UTF-8 of `type`, text/plain by default). */
+  download(name: string, data: Blob | string, type?: string): void;
   number(key: Extract<NumberKeys<S>, string>, label: string, opts?: NumberFieldOptions): ReturnType<typeof bindNumber>;
   select(
     key: Extract<StringKeys<S>, string>,
@@ -66,10 +82,23 @@ export interface Kit<S extends Schema> extends Binding<Values<S>> {
   /** A number field bound to entry `index` of a list parameter. */
   numberAt(key: Extract<keyof S, string>, index: number, label: string, opts?: NumberFieldOptions): ReturnType<typeof bindNumberAt>;
   check(key: Extract<BoolKeys<S>, string>, label: string, attrs?: { id?: string }): ReturnType<typeof bindCheck>;
+  /** Three fields x, y, z bound to a list parameter (an eye, a gaze, a light). */
+  vector(key: Extract<keyof S, string>, opts: VectorFieldOptions): VectorField;
 }
 type NumberKeys<S extends Schema> = { [K in keyof S]: S[K] extends { type: 'number' } ? K : never }[keyof S];
 type StringKeys<S extends Schema> = { [K in keyof S]: S[K] extends { type: 'enum' } | { type: 'string' } ? K : never }[keyof S];
 type BoolKeys<S extends Schema> = { [K in keyof S]: S[K] extends { type: 'bool' } ? K : never }[keyof S];
+
+/** One notice per key: `show` puts a notice up and returns how to take it down. */
+function keyedNotices(show: (text: string, kind: Kind) => () => void) {
+  const shown = new Map<string, () => void>();
+  const notice = (key: string, text: string | null, kind: Kind = 'warn') => {
+    shown.get(key)?.();
+    shown.delete(key);
+    if (text !== null) shown.set(key, show(text, kind));
+  };
+  return Object.assign(notice, { keys: () => [...shown.keys()] });
+}
 
 export interface DefinedPage<S extends Schema> extends PageModule {
   schema: S;
@@ -90,30 +119,30 @@ async function mountPage<S extends Schema>(
   const refreshers: ((force: boolean) => void)[] = [];
   const drawers: (() => void)[] = [];
   const linkHooks: (() => void)[] = [];
-  const notices = new Map<string, () => void>();
   const slots = new Map<SlotName, HTMLElement>();
   const slot = (name: SlotName) => {
     let el = slots.get(name);
     if (!el) slots.set(name, (el = h('div', { class: `slot slot-${name}`, style: 'display:contents' })));
     return el;
   };
-  if (ctx.header) root.append(h('h1', { text: ctx.header.heading }), h('p', { class: 'lead', text: ctx.header.lead }));
+  // the lab page's frame: its heading, its lead and the one polite live region of what the canvas did
+  let said: HTMLElement | null = null;
+  if (ctx.header) {
+    said = h('p', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite', id: 'page-said' });
+    root.append(h('h1', { text: ctx.header.heading }), h('p', { class: 'lead', text: ctx.header.lead }), said);
+  }
   let raf = 0,
     saveTimer: ReturnType<typeof setTimeout> | undefined,
     dirty = false,
     eager = false, // an unsaved change that was not live: the next frame saves
     push = false;
 
-  const notice = (key: string, text: string | null, kind: Kind = 'warn') => {
-    notices.get(key)?.();
-    notices.delete(key);
-    if (text !== null) notices.set(key, ctx.notice(text, kind));
-  };
+  const notice = keyedNotices(ctx.notice);
   let badLink = false; // the link just read had a bad value: it is rewritten with what was used instead
   /** The link's bad values, one notice each; they go away when a later link is read cleanly. */
   const linkProblems = (q: URLSearchParams) => {
     const { values, problems } = readParams(schema, q);
-    for (const k of [...notices.keys()]) if (k.startsWith('link:')) notice(k, null);
+    for (const k of notice.keys()) if (k.startsWith('link:')) notice(k, null);
     problems.forEach((pr, i) => notice(`link:${i}`, `The link has a bad parameter: ${pr}.`));
     badLink = problems.length > 0;
     return values;
@@ -180,10 +209,18 @@ async function mountPage<S extends Schema>(
     refresh: (force = false) => refreshers.forEach((fn) => fn(force)),
     onRefresh: (fn) => refreshers.push(fn),
     notice,
+    noticesIn: (box) =>
+      keyedNotices((text, kind) => {
+        const el = box.appendChild(h('div', { class: `notice ${kind}`, text }));
+        return () => el.remove();
+      }),
+    download,
+    say: (text) => void (said && (said.textContent = text)),
     number: (key, label, opts) => bindNumber(kit, key as never, label, opts),
     select: (key, label, options, attrs) => bindSelect(kit, key as never, label, options, attrs),
     numberAt: (key, index, label, opts) => bindNumberAt(kit, key as never, index, label, opts),
     check: (key, label, attrs) => bindCheck(kit, key as never, label, attrs),
+    vector: (key, opts) => bindVector(kit, key as never, opts),
   };
   ctx.onQueryChange((q) => {
     Object.assign(p, linkProblems(q));

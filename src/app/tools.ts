@@ -4,6 +4,7 @@
 // code goes into the editor and storage (the code it replaces into Earlier work), and never runs
 // until the student presses Run or Check.
 import { h, clear, button } from '../ui/dom.ts';
+import { download } from '../ui/download.ts';
 import { stateFile, parseStateFile } from '../formats/state-file.ts';
 import { codesOf } from './your-code/store.ts';
 import { importCode, loadCodeHistory, onCodeHistory, restoreCode, CODE_REPLACED_TEXT, type CodeEntry } from './your-code/keep.ts';
@@ -37,13 +38,7 @@ export function pageTools(path: string, host: ToolsHost): { el: HTMLElement; sho
   });
   const exportState = () => {
     const q = new URLSearchParams(location.hash.includes('?') ? location.hash.slice(location.hash.indexOf('?') + 1) : '');
-    const blob = new Blob([JSON.stringify(stateFile(path, q, codesOf(path)), null, 2) + '\n'], { type: 'application/json' });
-    const url = URL.createObjectURL(blob);
-    const a = h('a', { href: url, download: `icg-${path}.json` });
-    document.body.append(a);
-    a.click();
-    a.remove();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
+    download(`icg-${path}.json`, JSON.stringify(stateFile(path, q, codesOf(path)), null, 2) + '\n', 'application/json');
   };
   const earlier = earlierWork(path, host);
   const el = h(

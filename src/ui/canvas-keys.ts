@@ -2,13 +2,14 @@
 // pixel (Shift: ten) in window coordinates, so ↑ is +y; other keys go to the page. "Active" means
 // the canvas has the focus and the keyboard is in use (reached by Tab or a key was pressed on it):
 // pages draw their keyboard cursor / selection only then, so a mouse user sees no keyboard marks
-// on the picture. A polite live region repeats what a key did for screen readers.
-import { h } from './dom.ts';
+// on the picture. What a key did is said in the page's polite live region (the kit's say).
 import type { CanvasView } from './canvas-view.ts';
 import './canvas-keys.css';
 
 export interface CanvasKeysOptions {
   signal: AbortSignal;
+  /** The page's live region (kit.say): what a key did, for screen readers. */
+  say(text: string): void;
   /** Arrow keys: dx, dy in pixels, y up. */
   onArrow: (dx: number, dy: number) => void;
   /**
@@ -33,8 +34,6 @@ const ARROWS: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRigh
 export function canvasKeys(view: CanvasView, opts: CanvasKeysOptions): CanvasKeys {
   const canvas = view.canvas;
   canvas.parentElement?.classList.add('kb-canvas');
-  const live = h('span', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite' });
-  view.element.append(live);
   let active = false;
   const set = (on: boolean) => {
     if (on === active) return;
@@ -84,7 +83,7 @@ export function canvasKeys(view: CanvasView, opts: CanvasKeysOptions): CanvasKey
       return active;
     },
     announce(text: string) {
-      live.textContent = text;
+      opts.say(text);
       view.coords.textContent = text;
     },
   };

@@ -5,6 +5,7 @@
 // covers only the part of the view that is on screen and follows the scrolling.
 import { Framebuffer } from '../raster/framebuffer.ts';
 import { h, button } from './dom.ts';
+import { download } from './download.ts';
 import { WindowedOverlay, devicePixels } from './canvas-overlay.ts';
 import { clearOfStickyBars } from './sticky.ts';
 import { sizeCanvas } from '../gl/canvas-size.ts';
@@ -278,14 +279,6 @@ export class CanvasView {
     const img = new ImageData(this.fb.width, this.fb.height);
     img.data.set(this.fb.bytes);
     c.getContext('2d')!.putImageData(img, 0, 0);
-    c.toBlob((blob) => {
-      if (!blob) return;
-      const url = URL.createObjectURL(blob);
-      const a = h('a', { href: url, download: name });
-      document.body.append(a);
-      a.click();
-      a.remove();
-      setTimeout(() => URL.revokeObjectURL(url), 1000);
-    }, 'image/png');
+    c.toBlob((blob) => blob && download(name, blob), 'image/png');
   }
 }

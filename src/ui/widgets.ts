@@ -105,3 +105,29 @@ function showNumber(input: HTMLInputElement, v: number, force: boolean, opts: Nu
   input.title = '';
   opts.onInvalid?.(null);
 }
+
+export interface VectorFieldOptions extends Omit<NumberFieldOptions, 'id'> {
+  /** Each field's id, from its axis ('x', 'y', 'z') and index (0, 1, 2). */
+  id(axis: string, index: number): string;
+  /** Each field's label (default: its axis). */
+  label?(axis: string): string;
+  /** Shown before the three fields: a text ("a = ", muted) or an element. */
+  caption?: string | HTMLElement;
+  /** The class of the element around them. */
+  class?: string;
+  /** Where x is in the list (a triangle's second vertex: 3). */
+  offset?: number;
+}
+
+export interface VectorField {
+  el: HTMLElement;
+  fields: Widget<HTMLInputElement, number>[];
+}
+
+/** Three number fields x, y, z bound to entries offset … offset + 2 of a list parameter (an eye, a gaze, a light, a vertex). */
+export function bindVector<P extends object>(b: Binding<P>, key: KeysOf<P, number[]>, opts: VectorFieldOptions): VectorField {
+  const { id, label = (a: string) => a, caption, offset = 0, class: cls, ...field } = opts;
+  const fields = [...'xyz'].map((a, i) => bindNumberAt(b, key, offset + i, label(a), { ...field, id: id(a, i) }));
+  const before = caption === undefined ? [] : [typeof caption === 'string' ? h('span', { class: 'muted', text: caption }) : caption];
+  return { el: h('div', { class: cls }, ...before, ...fields.map((f) => f.el)), fields };
+}

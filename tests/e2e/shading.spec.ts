@@ -347,7 +347,7 @@ test('#/shading: keyboard only — orbit, light, zoom, mode, rear faces and z-bu
   await expect.poll(async () => (await hashQuery(page)).get('zbuffer')).toBe('0');
   await page.keyboard.press('z');
   await expect(page.locator('#shading-zbuffer')).toBeChecked();
-  await expect(page.locator('#shading-key-said')).toHaveText('z-buffer on');
+  await expect(page.locator('#page-said')).toHaveText('z-buffer on');
   // the eye and the light are in the link, as the pointer's orbit puts them
   const q = await hashQuery(page);
   expect(q.get('eye')?.split(',').map(Number)).toEqual(await vec(page, 'eye'));

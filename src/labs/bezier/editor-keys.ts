@@ -62,6 +62,7 @@ export function editorKeys(kit: BezierKit, ed: Editing, views: Editors, camera: 
     const isTop = ev === views.top;
     const keys: CanvasKeys = canvasKeys(ev.view, {
       signal,
+      say: kit.say,
       onArrow: (dx, dy) => {
         const i = ed.selected;
         if (i !== null) {

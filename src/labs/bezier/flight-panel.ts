@@ -33,12 +33,8 @@ export function flightPanel(kit: BezierKit, flight: Flight, onBody: () => void):
   };
 
   const fixedFields = (key: 'gaze' | 'eye', label: string) =>
-    h(
-      'div',
-      { class: 'fixed-point' },
-      h('span', { class: 'muted', text: label }),
-      ...[0, 1, 2].map((c) => kit.numberAt(key, c, 'xyz'[c], { id: `${key}${c}`, width: '4.5em', min: -MAX_COORD, max: MAX_COORD }).el),
-    );
+    kit.vector(key, { id: (_, i) => `${key}${i}`, caption: label, class: 'fixed-point', width: '4.5em', min: -MAX_COORD, max: MAX_COORD })
+      .el;
 
   const bodySelect = kit.select('body', 'body', BODY_NAMES);
   const bodyMessage = h('div', { id: 'bezier-body-message' });

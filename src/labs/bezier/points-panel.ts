@@ -4,7 +4,6 @@
 // 'points', which the next list that is taken removes.
 import { h, numberField, button } from '../../ui/dom.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
-import { downloadText } from '../../ui/download.ts';
 import { formatPointFile, parsePointList } from '../../formats/scene.ts';
 import { fmt, MIN_POINTS, MAX_POINTS, MAX_COORD, type BezierKit } from './params.ts';
 import type { Editing } from './editing.ts';
@@ -57,7 +56,7 @@ export function pointsPanel(kit: BezierKit, ed: Editing): PointsPanel {
     onError: (m) => kit.notice('points', m, 'error'),
     signal: kit.signal,
   });
-  const save = button('Save points…', () => downloadText('icg-control-points.txt', formatPointFile(kit.p.pts)), {
+  const save = button('Save points…', () => kit.download('icg-control-points.txt', formatPointFile(kit.p.pts)), {
     id: 'save-points',
     class: 'small',
     title: 'download the control points as a point-list text file',

@@ -160,6 +160,7 @@ const page = definePage(schema, (kit) => {
   };
   const keys = canvasKeys(view, {
     signal: kit.signal,
+    say: kit.say,
     onArrow: (dx, dy) => {
       if (p.drop !== 'eye') return void keyMove([dx, dy, 0]);
       const e = keyTurn(p.eye, dx, dy);

@@ -3,7 +3,8 @@
 import type { FractalKind, PaletteName } from '../../fractal/index.ts';
 import { h, numberField, button } from '../../ui/dom.ts';
 import { EXPORT_MAX_SIDE } from './params.ts';
-import { exportPng, download, type ExportJob } from './export.ts';
+import { exportPng, type ExportJob } from './export.ts';
+import { download } from '../../ui/download.ts';
 import { section, viewSelect } from './compare.ts';
 import type { FractalPanel } from './panel.ts';
 
@@ -52,7 +53,7 @@ export function exportSection(
           return;
         }
         status.textContent = `saved ${v.width}×${v.height} (${(r.blob.size / 1e6).toFixed(1)} MB) in ${((performance.now() - t0) / 1000).toFixed(1)} s`;
-        download(r.blob, `${v.kind}-${v.width}x${v.height}.png`);
+        download(`${v.kind}-${v.width}x${v.height}.png`, r.blob);
       },
     );
   }

@@ -69,6 +69,7 @@ const page = definePage(schema, (kit) => {
     signal: kit.signal,
     moved: () => (kit.refresh(), kit.changed({ live: true })),
     changed: () => (kit.refresh(), kit.changed()),
+    say: kit.say,
   });
   kit.draw(() => {
     const px = picture.draw(p);

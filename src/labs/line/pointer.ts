@@ -17,6 +17,8 @@ export interface LineInput {
   /** The end points changed for good: save and draw. */
   changed(): void;
   signal: AbortSignal;
+  /** The page's live region (kit.say). */
+  say(text: string): void;
 }
 
 export function lineInput(view: CanvasView, sel: Selection, input: LineInput): void {
@@ -56,6 +58,7 @@ export function lineInput(view: CanvasView, sel: Selection, input: LineInput): v
     keys.announce(`${sel.end === 'v1' ? 'V1' : 'V2'} = (${sel.end === 'v1' ? p.x1 : p.x2}, ${sel.end === 'v1' ? p.y1 : p.y2})`);
   const keys = canvasKeys(view, {
     signal,
+    say: input.say,
     onActiveChange: (on) => {
       sel.keyboard = on;
       view.drawOverlay();

@@ -3,6 +3,7 @@
 // says which line is wrong.
 import { h, button } from '../../ui/dom.ts';
 import { attachFileDrop } from '../../ui/file-drop.ts';
+import { download } from '../../ui/download.ts';
 import { parseVertexFile, formatVertexFile, MAX_FILE_BYTES, type VertexFile, type VertexFileLimits } from '../../formats/vertex-file.ts';
 
 export interface VertexFileControls {
@@ -50,13 +51,7 @@ export function vertexFileControls(opts: {
   const save = button(
     'Save vertices',
     () => {
-      const blob = new Blob([formatVertexFile(opts.get())], { type: 'text/plain' });
-      const url = URL.createObjectURL(blob);
-      const a = h('a', { href: url, download: 'polygon.txt' });
-      document.body.append(a);
-      a.click();
-      a.remove();
-      setTimeout(() => URL.revokeObjectURL(url), 1000);
+      download('polygon.txt', formatVertexFile(opts.get()));
       say('Saved polygon.txt (one "x y" per line, "T x y" is the test point).', false);
     },
     { id: 'poly-file-save', title: 'download the vertex list and the test point as a text file' },

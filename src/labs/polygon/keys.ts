@@ -87,6 +87,7 @@ export function canvasCursorKeys(kit: PolyKit, view: CanvasView, edit: Edits, cu
   };
   const keys = canvasKeys(view, {
     signal: kit.signal,
+    say: kit.say,
     onActiveChange: (on) => {
       if (!on && cur.grab >= 0) drop();
       view.drawOverlay();

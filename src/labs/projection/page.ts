@@ -27,7 +27,7 @@ const page = definePage(schema, (kit) => {
   const picture = new ProjectionPicture(p.gl, kit.signal);
   const readout = new ProjectionReadout();
   const message = h('div', { id: 'proj-message' });
-  const say = notices(message);
+  const say = kit.noticesIn(message);
   const steps = projectionSteps(kit, picture); // the T1 … T5, P walk (steps.ts)
 
   let raw: Body | null = null; // as loaded (turned by the up axis)
@@ -127,7 +127,7 @@ const page = definePage(schema, (kit) => {
     if (p.show !== 'polygon' && !raw) return; // the body is on its way (onBody draws it)
     const body = current();
     const drawn = picture.draw(p, body);
-    say('view', drawn.ok ? null : `Cannot build T: ${drawn.error}. Move the eye away from the gaze.`);
+    say('view', drawn.ok ? null : `Cannot build T: ${drawn.error}. Move the eye away from the gaze.`, 'error');
     readout.show(drawn, p.eye, p.gaze, body);
     steps.drawn(drawn, p.eye, p.gaze);
   });
@@ -150,15 +150,5 @@ function orbitRound(eye: readonly number[], gaze: readonly number[]): number[] {
 /** The three fields of the eye (O) or the gaze (G), ids eyex … gazez: wide enough for an orbited eye (a sign and 9 digits). */
 function vecFields(kit: K, key: 'eye' | 'gaze', name: string): HTMLElement {
   const range = { width: '9em', min: -MAX_SCENE_COORD, max: MAX_SCENE_COORD };
-  return h('div', {}, ...[0, 1, 2].map((i) => kit.numberAt(key, i, `${name}${'xyz'[i]}`, { id: `${key}${'xyz'[i]}`, ...range }).el));
-}
-
-/** Notices inside `box`, one per cause: a new text replaces the cause's notice, null removes it. */
-function notices(box: HTMLElement) {
-  const shown = new Map<string, HTMLElement>();
-  return (key: string, text: string | null, kind: 'error' | 'info' = 'error') => {
-    shown.get(key)?.remove();
-    shown.delete(key);
-    if (text !== null) shown.set(key, box.appendChild(h('div', { class: `notice ${kind}`, text })));
-  };
+  return kit.vector(key, { id: (a) => `${key}${a}`, label: (a) => `${name}${a}`, ...range }).el;
 }

@@ -3,7 +3,7 @@
 // scene…" downloads the page's scene as such a file.
 import { parseScene, formatScene, pointsOf, MAX_SCENE_POINTS } from '../../formats/scene.ts';
 import { BODY_NAMES, isBodyName } from '../../geometry/bodies.ts';
-import { downloadText } from '../../ui/download.ts';
+import { download } from '../../ui/download.ts';
 import type { BodySource } from '../../ui/body-source.ts';
 
 /** The parameters a scene file sets. */
@@ -49,5 +49,5 @@ export function saveScene(p: ScenePage, source: BodySource): void {
     p.show === 'file'
       ? `the page showed the dropped body ${source.fileName}; a scene file names only bundled bodies, so the polygon is saved`
       : undefined;
-  downloadText('icg-scene.txt', formatScene(p.eye, p.gaze, pointsOf(p.poly), bundled, note));
+  download('icg-scene.txt', formatScene(p.eye, p.gaze, pointsOf(p.poly), bundled, note));
 }

@@ -91,7 +91,7 @@ export function toggles(kit: K, hooks: ControlHooks): HTMLElement[] {
 
 /** The three fields of the eye, the gaze or the light, ids shading-eye-x … */
 export function vecFields(kit: K, key: 'eye' | 'gaze' | 'light'): HTMLElement[] {
-  return [0, 1, 2].map((i) => kit.numberAt(key, i, `${key} ${'xyz'[i]}`, { id: `shading-${key}-${'xyz'[i]}`, width: '4.5em' }).el);
+  return kit.vector(key, { id: (a) => `shading-${key}-${a}`, label: (a) => `${key} ${a}`, width: '4.5em' }).fields.map((f) => f.el);
 }
 
 /** The illumination model's numbers and the viewport's extent (shown to 3 decimals: the wheel sets any). */

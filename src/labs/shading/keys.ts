@@ -2,7 +2,6 @@
 // interaction.ts) and the main switches, 1–4 for the mode, B for the rear faces, Z for the z-buffer.
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import type { ShadingMode } from '../../shading/render.ts';
-import { h } from '../../ui/dom.ts';
 import '../../ui/canvas-keys.css';
 import type { Params } from './params.ts';
 import { keyAction } from './interaction.ts';
@@ -12,15 +11,20 @@ import { round3 } from './eye-note.ts';
 const MODE_KEYS: Record<string, ShadingMode> = { 1: 'wire', 2: 'flat', 3: 'gouraud', 4: 'phong' };
 
 /** Hooks the keys on `ours`; `onKey` follows each change of p (`moved`: the eye, light or extent). */
-export function attachKeys(ours: CanvasView, diffView: CanvasView, p: Params, onKey: (moved: boolean) => void, signal: AbortSignal): void {
+export function attachKeys(
+  ours: CanvasView,
+  diffView: CanvasView,
+  p: Params,
+  onKey: (moved: boolean) => void,
+  signal: AbortSignal,
+  say: (text: string) => void, // the page's live region (kit.say)
+): void {
   ours.canvas.parentElement?.classList.add('kb-canvas'); // the focus ring goes on the stack (canvas-keys.css)
   diffView.canvas.parentElement?.classList.add('kb-canvas');
   ours.canvas.setAttribute(
     'aria-keyshortcuts',
     'ArrowLeft ArrowRight ArrowUp ArrowDown Shift+ArrowLeft Shift+ArrowRight Shift+ArrowUp Shift+ArrowDown + - 1 2 3 4 B Z',
   );
-  const live = h('span', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite', id: 'shading-key-said' });
-  ours.element.append(live);
   let lastBackfaces: Params['backfaces'] = p.backfaces === 'off' ? 'angle' : p.backfaces;
   ours.canvas.addEventListener(
     'keydown',
@@ -43,7 +47,7 @@ export function attachKeys(ours: CanvasView, diffView: CanvasView, p: Params, on
         said = `z-buffer ${p.zbuffer ? 'on' : 'off'}`;
       } else return;
       e.preventDefault();
-      live.textContent = said;
+      say(said);
       ours.coords.textContent = said;
       onKey(!!k);
     },

@@ -19,7 +19,6 @@ const range = { min: -MAX_ENTRY, max: MAX_ENTRY } as const;
 type K = Kit<typeof schema>;
 
 const RESULTS: (keyof Assignment1Result)[] = ['v1', 's', 'v2', 'v3', 'v4', 'M1', 'M2', 'M3'];
-const XYZ = ['x', 'y', 'z'];
 
 const page = definePage(schema, (kit) => {
   kit.root.append(part1(kit), part2(kit), part3(kit));
@@ -30,12 +29,7 @@ export const mount = page.mount;
 /** 1.4.1: the operands a, b, c, A, B and the results, ours beside gl-matrix. */
 function part1(kit: K): HTMLElement {
   const vec = (key: 'a' | 'b' | 'c') =>
-    h(
-      'div',
-      { class: 'vec-fields' },
-      h('span', { class: 'muted', text: `${key} = ` }),
-      ...XYZ.map((c, i) => kit.numberAt(key, i, c, { id: `${key}${i}`, width: '4.5em', ...range }).el),
-    );
+    kit.vector(key, { id: (_, i) => `${key}${i}`, caption: `${key} = `, class: 'vec-fields', width: '4.5em', ...range }).el;
   const mat = (key: 'A' | 'B') => {
     const t = h('table', { class: 'matrix-input' });
     for (let r = 0; r < 3; r++) {
@@ -121,12 +115,13 @@ function part3(kit: K): HTMLElement {
   const fields = h('div', {});
   ['A', 'B', 'C', 'T'].forEach((name, i) =>
     fields.append(
-      h(
-        'div',
-        {},
-        h('span', { class: 'mono', text: `${name} = ` }),
-        ...XYZ.map((c, j) => kit.numberAt('tri', i * 3 + j, c, { id: `tri${name}${j}`, width: '4.5em', ...range }).el),
-      ),
+      kit.vector('tri', {
+        offset: i * 3,
+        id: (_, j) => `tri${name}${j}`,
+        caption: h('span', { class: 'mono', text: `${name} = ` }),
+        width: '4.5em',
+        ...range,
+      }).el,
     ),
   );
   const corners = () => [0, 1, 2, 3].map((i) => kit.p.tri.slice(i * 3, i * 3 + 3));
