@@ -2,7 +2,7 @@
 import { BEZIER_METHODS } from '../../geometry/bezier.ts';
 import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { UP_AXES } from '../../geometry/up-axis.ts';
-import { type Schema, type Values } from '../../formats/params.ts';
+import { type Schema } from '../../formats/params.ts';
 import type { Kit } from '../../app/page-kit.ts';
 import { parseNumber } from '../../formats/number.ts';
 import { numberListParam } from '../../formats/numlist.ts';
@@ -81,6 +81,5 @@ export const schema = {
   ct: { type: 'number', default: 0.5, min: 0, max: 1 },
 } satisfies Schema;
 
-export type Params = Values<typeof schema>;
 /** The page kit of #/bezier (src/app/page-kit.ts). */
 export type BezierKit = Kit<typeof schema>;
