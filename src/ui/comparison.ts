@@ -128,15 +128,17 @@ export class ComparisonView<R extends Renderer> {
 
   /**
    * The page drew `display`: shows it, and compares with WebGL's now or, during a drag, once the
-   * pointer rests (WebGL's canvas drawn live by `live` meanwhile).
+   * pointer rests (WebGL's canvas drawn live by `live` meanwhile). `now`: at once, drag or not (a
+   * page that waits for the rest itself); `ours`: our picture only, no comparison.
    */
-  update(): Compared {
+  update(when: 'auto' | 'now' | 'ours' = 'auto'): Compared {
     this.follow();
     const r = this.r;
-    if (!r) {
+    if (!r || when === 'ours') {
       this.ours.present();
       return this.result;
     }
+    if (when === 'now') this.gate.stop();
     this.updating = true;
     try {
       if (!this.gate.request()) {
@@ -168,6 +170,7 @@ export class ComparisonView<R extends Renderer> {
     this.diffView.canvas.dataset.differing = this.result.state === 'done' ? String(this.result.diff.count) : '';
     this.diffView.present();
     this.ours.present();
+    this.follow(); // a renderer may have resized its canvas to the picture
     if (!this.updating) this.opts.rested?.();
   }
 

@@ -38,7 +38,7 @@ const RGB_ON =
 
 const page = definePage(schema, (kit) => {
   const p = kit.p;
-  const picture = new ShadingPicture(p.size);
+  const picture = new ShadingPicture(p.size, kit.signal);
   const message = h('div', { id: 'shading-message' });
   const eyeNote = new EyeNote();
   const stats = statsPanel();

@@ -2,12 +2,13 @@
 // marker drawn over it), WebGL's image of the same scene, and where the two differ.
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
-import { diffFramebuffers, type DiffResult } from '../../raster/diff.ts';
+import type { DiffResult } from '../../raster/diff.ts';
 import { renderScene, type SceneBody, type SceneOptions, type SceneStats, type ShadingMode } from '../../shading/render.ts';
-import { readFramebuffer, setGlZoom } from '../../gl/glview.ts';
+import { readFramebuffer } from '../../gl/glview.ts';
 import { createMeshRenderer, type MeshRenderer } from '../../gl/mesh-renderer.ts';
-import { CanvasView } from '../../ui/canvas-view.ts';
-import { h, clear } from '../../ui/dom.ts';
+import type { CanvasView } from '../../ui/canvas-view.ts';
+import { ComparisonView } from '../../ui/comparison.ts';
+import { h } from '../../ui/dom.ts';
 import { lightingOf, type Params } from './params.ts';
 import type { Interaction } from './interaction.ts';
 
@@ -33,90 +34,60 @@ export function sceneOptions(p: Params): SceneOptions {
 export class ShadingPicture {
   fb: Framebuffer;
   private glFb: Framebuffer;
-  private diffFb: Framebuffer;
-  readonly ours: CanvasView;
-  readonly diffView: CanvasView;
-  readonly glBox = h('div', { id: 'shading-gl-box' });
-  readonly glFigure = h('figure', {}, h('figcaption', { text: 'WebGL: gl-matrix lookAt + perspective, GLSL shading' }), this.glBox);
-  readonly diffFigure: HTMLElement;
-  private mesh: MeshRenderer | null = null;
+  /** Ours, WebGL's (gl-matrix lookAt + perspective, GLSL shading) and where they differ. */
+  readonly comparison: ComparisonView<MeshRenderer>;
   private scene: SceneBody | null = null;
+  private next: { o: SceneOptions; visible: Uint8Array } | null = null;
+  private glError: string | null = null;
   lastStats: SceneStats | null = null;
   lastDiff: DiffResult | null = null;
 
-  constructor(size: number) {
+  constructor(size: number, signal = new AbortController().signal) {
     this.fb = new Framebuffer(size, size, { depth: true });
     this.glFb = new Framebuffer(size, size);
-    this.diffFb = new Framebuffer(size, size);
-    this.ours = new CanvasView(this.fb, {
-      label: 'our rasterizer',
-      exportName: 'icg-shading.png',
-      zooms: [1, 2],
-      // the zoom of our view sets the other two panels' (CSS size only)
-      onZoom: (z) => {
-        if (this.mesh) setGlZoom(this.mesh.view, z);
-        this.diffView.setZoom(z);
-      },
+    this.comparison = new ComparisonView<MeshRenderer>({
+      display: this.fb,
+      view: { label: 'our rasterizer', exportName: 'icg-shading.png', zooms: [1, 2] },
+      renderer: null,
+      policy: { kind: 'tolerance', perChannel: 2 },
+      compare: (mesh) => this.compareWith(mesh),
+      listLimit: 0,
+      captions: { ours: 'software rasterizer, z-buffer', gl: 'gl-matrix lookAt + perspective, GLSL shading' },
+      ids: { ours: 'shading-ours', gl: 'shading-gl-canvas', diff: 'shading-diff' },
+      signal,
     });
-    this.ours.canvas.id = 'shading-ours';
-    this.diffView = new CanvasView(this.diffFb, {
-      label: 'difference between ours and WebGL',
-      exportName: 'icg-shading-diff.png',
-      zooms: [1, 2],
-    });
-    this.diffView.canvas.id = 'shading-diff';
-    this.diffFigure = h(
-      'figure',
-      { id: 'shading-diff-figure' },
-      h('figcaption', { text: 'difference (magenta: > 2/255)' }),
-      this.diffView.element,
-    );
+  }
+
+  /** Our view: the pointer, the keys and the overlays are on it. */
+  get ours(): CanvasView {
+    return this.comparison.ours;
+  }
+  get diffView(): CanvasView {
+    return this.comparison.diffView;
   }
 
   /** The three figures side by side, and `more` after them (the walk's z-buffer). */
   views(...more: HTMLElement[]): HTMLElement {
-    return h(
-      'div',
-      { class: 'views' },
-      h('figure', {}, h('figcaption', { text: 'ours: software rasterizer, z-buffer' }), this.ours.element),
-      this.glFigure,
-      this.diffFigure,
-      ...more,
-    );
+    const f = this.comparison.figures;
+    return h('div', { class: 'comparison views' }, f.ours, f.gl, f.diff, ...more);
   }
 
-  /** Builds (or removes) the WebGL side. */
+  /** Builds (or removes) the WebGL side; the old renderer is freed. */
   setupGl(on: boolean, size: number): void {
-    this.mesh?.dispose();
-    this.mesh = null;
-    clear(this.glBox);
-    this.glFigure.hidden = !on;
-    this.diffFigure.hidden = !on;
-    if (!on) return;
-    const r = createMeshRenderer(size, size);
-    if (!r.ok) {
-      this.glBox.append(h('p', { class: 'notice warn', text: r.error }));
-      return;
-    }
-    this.mesh = r.value;
-    this.mesh.view.canvas.id = 'shading-gl-canvas';
-    setGlZoom(this.mesh.view, this.ours.zoom);
-    this.glBox.append(this.mesh.view.canvas);
-    if (this.scene) this.mesh.setBody(this.scene);
+    this.comparison.setRenderer(on ? createMeshRenderer(size, size) : null);
+    if (this.scene) this.comparison.renderer?.setBody(this.scene);
   }
 
   resize(size: number, gl: boolean): void {
     this.fb = new Framebuffer(size, size, { depth: true });
     this.glFb = new Framebuffer(size, size);
-    this.diffFb = new Framebuffer(size, size);
-    this.ours.setFramebuffer(this.fb);
-    this.diffView.setFramebuffer(this.diffFb);
+    this.comparison.setDisplay(this.fb);
     this.setupGl(gl, size);
   }
 
   setBody(scene: SceneBody): void {
     this.scene = scene;
-    this.mesh?.setBody(scene);
+    this.comparison.renderer?.setBody(scene);
   }
 
   /** The scene being drawn (the step-through draws its stages from it). */
@@ -134,23 +105,28 @@ export class ShadingPicture {
     const st = renderScene(this.fb, this.scene!, o);
     const ms = performance.now() - t0;
     this.lastStats = st;
-    this.ours.present();
-    let glError: string | null = null;
-    if (!st.ok || !compare || !this.mesh) return { st, ms, compared: false, glError };
-    const r = this.mesh.render(o, st.visible);
-    if (!r.ok) {
-      glError = r.error;
-      this.lastDiff = null;
-    } else {
-      readFramebuffer(this.mesh.view, this.glFb);
-      this.lastDiff = diffFramebuffers(this.fb, this.glFb, { tolerance: 2, out: this.diffFb, listLimit: 0 });
+    if (!st.ok || !compare || !this.comparison.renderer) {
+      this.comparison.update('ours');
+      return { st, ms, compared: false, glError: null };
     }
-    this.diffView.present();
-    return { st, ms, compared: true, glError };
+    this.next = { o, visible: st.visible };
+    const r = this.comparison.update('now'); // the page's drags wait for the rest themselves (changes.ts)
+    this.lastDiff = r.state === 'done' ? r.diff : null;
+    return { st, ms, compared: r.state !== 'waiting', glError: this.glError };
   }
 
+  /** WebGL's image of the scene our image was drawn from, read back (null when WebGL could not draw it). */
+  private compareWith(mesh: MeshRenderer): { ours: Framebuffer; gl: Framebuffer } | null {
+    const n = this.next;
+    if (!n) return null;
+    const r = mesh.render(n.o, n.visible);
+    this.glError = r.ok ? null : r.error;
+    return r.ok ? { ours: this.fb, gl: readFramebuffer(mesh.view, this.glFb) } : null;
+  }
+
+  /** Frees WebGL's side (the page is left). */
   dispose(): void {
-    this.mesh?.dispose();
+    this.comparison.setRenderer(null);
   }
 
   /** The minimax rectangle and the light's marker over our image. */
