@@ -55,10 +55,13 @@ function handleDeep(req: TileRequest, view: DeepView, ref: DeepReference | undef
   if (ref) deepRef = { job: req.job, ref };
   if (!deepRef || deepRef.job !== req.job) throw new Error(`no reference orbit for job ${req.job}`);
   const stats = { skipped: 0 };
-  const counts = renderDeepTile(view, deepRef.ref, req.tile, undefined, stats);
+  const n = req.tile.w * req.tile.h;
+  const smooth = req.smooth ? new Float32Array(n) : null;
+  const counts = renderDeepTile(view, deepRef.ref, req.tile, new Uint32Array(n), stats, req.step, smooth);
   let iterations = 0;
   for (let i = 0; i < counts.length; i++) iterations += counts[i] + 1;
-  return { type: 'tile', job: req.job, id: req.id, tile: req.tile, step: 1, counts, smooth: null, iterations, skipped: stats.skipped };
+  const { job, id, tile, step } = req;
+  return { type: 'tile', job, id, tile, step, counts, smooth, iterations, skipped: stats.skipped };
 }
 
 /** Tiles covering width × height, the top rows first (they appear where the eye starts). */
@@ -107,7 +110,7 @@ export interface RenderOptions {
   onTile(res: TileResult): void;
   /** All fine tiles of the job are in. */
   onDone?(stats: { job: number; ms: number; iterations: number; tiles: number }): void;
-  /** A deep view and its reference orbit: every tile by perturbation (no coarse pass). */
+  /** A deep view and its reference orbit: every tile by perturbation (the coarse pass too). */
   deep?: { view: DeepView; ref: DeepReference };
 }
 
@@ -160,14 +163,14 @@ export class TileScheduler {
     this.opts = opts;
     const [tw, th] = defaultTileShape(view, opts.tileW, opts.tileH);
     const tiles = planTiles(view.width, view.height, tw, th);
-    const step = opts.deep ? 1 : (opts.coarseStep ?? 8);
+    const step = opts.coarseStep ?? 8;
     const smooth = opts.smooth ?? false;
     const v = { ...view };
     this.queue = [];
     this.deep = opts.deep ?? null;
     this.refSent = this.workers.map(() => false);
     const deep = opts.deep ? { view: opts.deep.view } : undefined;
-    if (step > 1) tiles.forEach((tile, id) => this.queue.push({ type: 'render', job, id, view: v, tile, step, smooth }));
+    if (step > 1) tiles.forEach((tile, id) => this.queue.push({ type: 'render', job, id, view: v, tile, step, smooth, deep }));
     tiles.forEach((tile, id) => this.queue.push({ type: 'render', job, id, view: v, tile, step: 1, smooth, deep }));
     this.fineLeft = tiles.length;
     this.fineDone = new Set();

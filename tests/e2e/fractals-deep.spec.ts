@@ -126,3 +126,34 @@ test('a long reference orbit says how far it is in the status', async ({ page })
   });
   await page.goto('about:blank'); // the orbit would take a while yet
 });
+
+test('a deep view shows a coarse preview first, then every pixel; smooth colouring works past float64', async ({ page }) => {
+  // every change of the panel's data-pass, with the status at that moment
+  await page.addInitScript(() => {
+    const seen: string[] = [];
+    (window as unknown as { passes: string[] }).passes = seen;
+    new MutationObserver((list) => {
+      for (const r of list) {
+        const el = r.target as HTMLElement;
+        if (el.dataset.kind === 'mandelbrot' && el.dataset.pass)
+          seen.push(`${el.dataset.pass}: ${el.querySelector('.fractal-status')?.textContent ?? ''}`);
+      }
+    }).observe(document, { attributes: true, attributeFilter: ['data-pass'], subtree: true });
+  });
+  // the spiral around the Misiurewicz point M(24,1) near −0.7757 + 0.1365i (bench/deep.bench.ts)
+  const re = '-0.7756837680090537974694835039347410457282465046158003947949',
+    im = '0.1364673682946901247332744096178487651977721115924676964078';
+  const spiral = `mre=${re}&mim=${im}&mw=1e-40`;
+  await page.goto(`#/fractals?${spiral}&mm=4000&meps=2&msize=320x180&jm=40&jsize=40x30`);
+  await expect(mandel(page)).toHaveAttribute('data-state', 'done', { timeout: 60_000 });
+  await expect(mandel(page)).toHaveAttribute('data-pass', 'full');
+  const passes = await page.evaluate(() => (window as unknown as { passes: string[] }).passes);
+  expect(passes[0]).toMatch(/^preview: width 1e-40: a preview at 1\/8 of the resolution/);
+  expect(passes.at(-1)).toMatch(/^full: width 1e-40, past float64/);
+  const flat = await distinctColours(page);
+  await page.locator('label', { hasText: 'smooth colouring' }).locator('input').check();
+  await expect(mandel(page)).toHaveAttribute('data-state', 'done', { timeout: 60_000 });
+  await expect(status(page)).toContainText('past float64');
+  expect(await distinctColours(page)).toBeGreaterThan(2 * flat); // ν between the bands of k
+  await expect(page.locator('body')).not.toContainText('NaN');
+});

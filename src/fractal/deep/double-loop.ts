@@ -9,6 +9,9 @@ import type { BlaTable } from './bla.ts';
 /** The BLA table the double loop jumps with (null: step by step), and the iterations it jumped (bla.ts). */
 export const bla: { table: BlaTable | null; skipped: number } = { table: null, skipped: 0 };
 
+/** |z|² at the escape of the pixel a loop last returned for (smooth colouring; not set when k = m). */
+export const escaped = { r2: 0 };
+
 /** |z|² within this relative distance of eps² is decided from the reference's exact |Z_n|² − eps² and the delta. */
 export const BAND = 2 ** -40;
 
@@ -113,7 +116,10 @@ function iterateSteps(
       zi = Yi + di; // z_{k+1}
     const r2 = zr * zr + zi * zi;
     // |z_{k+1}| ≥ eps: the procedure stops with this k (near eps², decided exactly)
-    if (!(r2 < lo) && (!(r2 < hi) || escapesExactly(excess[n], Yr, Yi, dr, di, 0))) return k;
+    if (!(r2 < lo) && (!(r2 < hi) || escapesExactly(excess[n], Yr, Yi, dr, di, 0))) {
+      escaped.r2 = r2;
+      return k;
+    }
     if (++k >= m) return m;
     const er = diff[2 * n] + dr,
       ei = diff[2 * n + 1] + di; // z − Z_0, from the exact Z_n − Z_0
@@ -200,7 +206,10 @@ function iterateJumping(
       zi = Yi + di; // z_{k+1}
     const r2 = zr * zr + zi * zi;
     // |z_{k+1}| ≥ eps: the procedure stops with this k (near eps², decided exactly)
-    if (!(r2 < lo) && (!(r2 < hi) || escapesExactly(excess[n], Yr, Yi, dr, di, 0))) return k;
+    if (!(r2 < lo) && (!(r2 < hi) || escapesExactly(excess[n], Yr, Yi, dr, di, 0))) {
+      escaped.r2 = r2;
+      return k;
+    }
     if (++k >= m) return m;
     const er = diff[2 * n] + dr,
       ei = diff[2 * n + 1] + di; // z − Z_0, from the exact Z_n − Z_0

@@ -50,6 +50,11 @@ export function referenceStatus(deep: DeepView, n?: number): string {
   return n === undefined ? head : `${head} ${n} of up to ${deep.m} steps (${Math.floor((100 * n) / deep.m)} %)`;
 }
 
+/** The status while the coarse preview of a deep view is drawn and every pixel is still to come. */
+export function deepPreviewStatus(deep: DeepView): string {
+  return `width ${widthText(deep)}: a preview at 1/8 of the resolution; every pixel next, by perturbation from the reference orbit…`;
+}
+
 /** The start of the status of a finished deep view; `skipped` the share of the iterations jumped by linear approximation. */
 export function deepDoneStatus(d: DeepView, ref: DeepReference, ms: number, skipped = 0): string {
   const jumped = d.bla === false ? '' : ` (${(100 * skipped).toFixed(1)} % of the iterations jumped by linear approximation)`;

@@ -15,12 +15,12 @@
 // Below a width of about 1e-290 the deltas would underflow doubles; they are then kept as a double
 // mantissa times 2^S (floatexp.ts), S shared by re and im and raised as the delta grows, until the
 // delta is back in the double range (about 2^-800), where the plain double loop takes over.
-import type { Tile } from '../escape.ts';
+import { smoothValue, type Tile } from '../escape.ts';
 import { rowStartOf } from '../../raster/framebuffer.ts';
 import { ldexp, exponentOf } from './floatexp.ts';
 import type { DeepReference } from './reference.ts';
 import { blaFor, type BlaTable } from './bla.ts';
-import { bla, BAND, escapesExactly, iterateDouble } from './double-loop.ts';
+import { bla, escaped, BAND, escapesExactly, iterateDouble } from './double-loop.ts';
 
 export { bla };
 
@@ -41,6 +41,8 @@ export interface PreparedDeep {
   bla: boolean;
   /** The largest |δc| of the view (half its diagonal; 0 for Julia), for the BLA radii. */
   dcMax: number;
+  /** The escape radius (smooth colouring). */
+  eps: number;
 }
 
 /** Below this exponent of the deltas the extended-exponent path is used (2^-960 ≈ 1e-289). */
@@ -133,7 +135,10 @@ function iterateExtended(
     const zr = Yr + dr * s,
       zi = Yi + di * s;
     const r2 = zr * zr + zi * zi;
-    if (!(r2 < lo) && (!(r2 < hi) || escapesExactly(excess[n], Yr, Yi, dr, di, S))) return k;
+    if (!(r2 < lo) && (!(r2 < hi) || escapesExactly(excess[n], Yr, Yi, dr, di, S))) {
+      escaped.r2 = r2;
+      return k;
+    }
     if (++k >= m) return m;
     // rebasing: |z − Z_0| < |δ| can hold only when Z_n − Z_0 is itself tiny; compare in units of 2^S
     const er = diff[2 * n],
@@ -178,21 +183,30 @@ export function tableFor(p: PreparedDeep, ref: DeepReference): BlaTable | null {
  * `out` row-major with the tile's top row first, as renderTile lays them out.
  * Pixel (x0, y0) is u = RE − W/2 + x0·W/x_max, v = IM − H/2 + y0·H/y_max with H = W·y_max/x_max,
  * so its offset from the centre is W·(2x0 − x_max)/(2x_max), W·(2y0 − y_max)/(2x_max).
+ * `step` > 1 is the coarse preview: one pixel per step × step block, copied over the block (as
+ * renderTile does). `smooth`: the continuous escape value of each pixel (from |z| at its escape).
  */
-export function perturbTile(p: PreparedDeep, ref: DeepReference, tile: Tile, out: Uint32Array): Uint32Array {
+export function perturbTile(
+  p: PreparedDeep,
+  ref: DeepReference,
+  tile: Tile,
+  out: Uint32Array,
+  step = 1,
+  smooth: Float32Array | null = null,
+): Uint32Array {
   const { orbit, excess, start } = ref;
   const diff = ref.diff ?? orbit;
   const last = ref.length - 1;
   const { T, m, xMax, yMax, wM, wE, mandel } = p;
   const { x: tx, y: ty, w, h } = tile;
   const inv = 1 / (2 * xMax);
+  const logEps = Math.log(p.eps);
   bla.table = tableFor(p, ref);
   bla.skipped = 0;
-  for (let j = 0; j < h; j++) {
+  for (let j = 0; j < h; j += step) {
     const y0 = ty + j;
     const fv = wM * ((2 * y0 - yMax) * inv); // offset in units of 2^wE
-    const row = rowStartOf(w, h, j);
-    for (let i = 0; i < w; i++) {
+    for (let i = 0; i < w; i += step) {
       const fu = wM * ((2 * (tx + i) - xMax) * inv);
       let k: number;
       if (p.extended) {
@@ -206,7 +220,14 @@ export function perturbTile(p: PreparedDeep, ref: DeepReference, tile: Tile, out
           ? iterateDouble(orbit, diff, excess, last, 0, 0, 0, 0, du, dv, T, m)
           : iterateDouble(orbit, diff, excess, last, 0, 0, du, dv, 0, 0, T, m);
       }
-      out[row + i] = k;
+      const nu = smooth ? smoothValue(k, m, escaped.r2, logEps, false) : 0;
+      for (let jj = j; jj < Math.min(h, j + step); jj++) {
+        const row = rowStartOf(w, h, jj);
+        for (let ii = i; ii < Math.min(w, i + step); ii++) {
+          out[row + ii] = k;
+          if (smooth) smooth[row + ii] = nu;
+        }
+      }
     }
   }
   bla.table = null;

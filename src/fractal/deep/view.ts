@@ -239,6 +239,7 @@ export function prepareDeep(v: DeepView): PreparedDeep {
     extended: fe.e < EXTENDED_BELOW_EXP || (v.kind === 'julia' && firstDeltaLog2(p, fe.e) < EXTENDED_BELOW_EXP),
     bla: v.bla !== false,
     dcMax: v.kind === 'mandelbrot' ? ldexp(fe.m * 0.5 * Math.hypot(1, v.pixelsY / v.pixelsX) * (1 + 2 ** -20), fe.e) : 0,
+    eps: v.eps,
   };
 }
 
@@ -250,8 +251,8 @@ function firstDeltaLog2(p: Parsed, wE: number): number {
 
 /**
  * The counts of one tile (x0 ∈ [x, x + w), y0 ∈ [y, y + h), y0 from the bottom row) into `out`,
- * row-major with the tile's top row first, as renderTile and placeTile expect; returns `out`.
- * Every count is the procedure's k (8.3) by perturbation from `ref` (deepReference(view)).
+ * row-major, top row first (as renderTile); each the procedure's k (8.3) by perturbation from `ref`.
+ * `step` > 1: one pixel per step × step block (the coarse preview); `smooth`: continuous escape values.
  */
 export function renderDeepTile(
   v: DeepView,
@@ -259,8 +260,10 @@ export function renderDeepTile(
   tile: Tile,
   out = new Uint32Array(tile.w * tile.h),
   stats?: { skipped: number },
+  step = 1,
+  smooth: Float32Array | null = null,
 ): Uint32Array {
-  perturbTile(prepareDeep(v), ref, tile, out);
+  perturbTile(prepareDeep(v), ref, tile, out, step, smooth);
   if (stats) stats.skipped += bla.skipped; // iterations jumped by BLA, not done one by one
   return out;
 }

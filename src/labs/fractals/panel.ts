@@ -24,7 +24,7 @@ import { listenGestures, type GestureOp, type PanelGestures, type ViewChange } f
 import { listenPinch } from './panel-pinch.ts';
 import { webWorker, workerCount, referenceWorker, type ReferenceWorker } from './workers.ts';
 import { TilePresenter } from './panel-present.ts';
-import { gestureView, referenceStatus, deepDoneStatus } from '../../fractal/deep/gestures.ts';
+import { gestureView, referenceStatus, deepPreviewStatus, deepDoneStatus } from '../../fractal/deep/gestures.ts';
 import { pixelCenter, type DeepReference, type DeepView } from '../../fractal/deep/index.ts';
 
 export type { ViewChange } from './panel-gestures.ts';
@@ -188,6 +188,7 @@ export class FractalPanel {
     this.doneCounts = null;
     this.setState('rendering');
     this.status.textContent = 'rendering…';
+    delete this.element.dataset.pass;
     if (deep)
       this.element.dataset.limit = 'float64'; // past float64: drawn by perturbation
     else delete this.element.dataset.limit;
@@ -210,7 +211,7 @@ export class FractalPanel {
 
   private renderTiles(v: FractalView, deep: { view: DeepView; ref: DeepReference; ms: number } | null): void {
     const tileFb = { w: 0, h: 0, color: new Uint32Array(0) };
-    const smooth = this.smooth && !deep; // perturbation gives counts only
+    const smooth = this.smooth; // deep views too: |z| at the escape comes out of the perturbation loop
     let skipped = 0; // iterations the deep tiles jumped (BLA)
     this.scheduler.render(this.view, {
       smooth,
@@ -218,7 +219,11 @@ export class FractalPanel {
       deep: deep ? { view: deep.view, ref: deep.ref } : undefined,
       onTile: (res) => {
         const { tile } = res;
-        skipped += res.skipped ?? 0;
+        if (res.step === 1) skipped += res.skipped ?? 0; // the preview's jumps are no part of the frame's iterations
+        if (res.step > 1 && !this.element.dataset.pass) {
+          this.element.dataset.pass = 'preview'; // the coarse pass (one pixel per 8 × 8 block) is coming in
+          if (deep) this.status.textContent = deepPreviewStatus(deep.view);
+        }
         const n = tile.w * tile.h;
         if (tileFb.color.length < n) tileFb.color = new Uint32Array(n);
         const col = tileFb.color.subarray(0, n);
@@ -245,6 +250,7 @@ export class FractalPanel {
           this.status.classList.add('bad');
           this.element.dataset.limit = 'float64';
         }
+        this.element.dataset.pass = 'full';
         this.setState('done');
         this.opts.onRendered?.();
       },
