@@ -50,40 +50,7 @@ export function workerSandbox(
   let onDispose = () => {};
   const whenDisposed = new Promise<null>((res) => (onDispose = () => res(null))); // Stop ends a wait for a load too
 
-  const start = (): Live => {
-    let settle: (l: Load) => void = () => {};
-    const ready = new Promise<Load>((res) => (settle = res));
-    let loaded = false;
-    const l: Live = { w: null as unknown as FrameWorker, ready, answered: 0, waiting: null };
-    const fail = (message: string) => {
-      if (!loaded) settle({ ok: false, message, line: null });
-      const waiting = l.waiting;
-      l.waiting = null;
-      waiting?.done({ kind: 'error', message, line: null });
-      end(l);
-    };
-    l.w = frame.start(
-      (text) => {
-        const reply = readReply(text);
-        if (!reply) return fail('the sandbox sent back a message that is not an answer');
-        if (!loaded && reply.id === 0) {
-          loaded = true;
-          const r = readLoad(reply.json);
-          if (!r.ok) printed.add(readConsole(reply.json));
-          return settle(r);
-        }
-        const waiting = l.waiting;
-        if (!waiting || reply.id !== waiting.id) return fail('the sandbox sent back an answer to another question');
-        l.waiting = null;
-        l.answered++;
-        printed.add(readConsole(reply.json));
-        waiting.done(readOutcome(reply.json));
-      },
-      (why) => fail(why),
-    );
-    l.w.send(JSON.stringify({ id: 0, op: 'load', code, name, body: stripExports(code) }));
-    return l;
-  };
+  const start = (): Live => startLive(frame, printed, { code, name }, end);
   const end = (l: Live) => {
     l.w.stop();
     if (live === l) live = null;
@@ -98,13 +65,6 @@ export function workerSandbox(
     frame.dispose();
   };
   o.signal?.addEventListener('abort', dispose, { once: true });
-
-  /** `p`, or onTime() when it has not settled within `ms`. */
-  const timed = <T>(p: Promise<T>, ms: number, onTime: () => T): Promise<T> =>
-    new Promise<T>((res) => {
-      const t = setTimeout(() => res(onTime()), ms);
-      void p.then((v) => (clearTimeout(t), res(v)));
-    });
 
   /** One call on worker `l`: its load first (the load's own, longer limit), then the case's limit. */
   async function callOn(l: Live, style: CallStyle, args: Json[], limit: number): Promise<Outcome> {
@@ -153,4 +113,53 @@ export function workerSandbox(
       return next;
     },
   };
+}
+
+/** `p`, or onTime() when it has not settled within `ms`. */
+function timed<T>(p: Promise<T>, ms: number, onTime: () => T): Promise<T> {
+  return new Promise<T>((res) => {
+    const t = setTimeout(() => res(onTime()), ms);
+    void p.then((v) => (clearTimeout(t), res(v)));
+  });
+}
+
+/** A worker on the frame with the student's code loading in it; `end` stops it (after a failure too). */
+function startLive(
+  frame: SandboxFrame,
+  printed: ReturnType<typeof consoleLines>,
+  { code, name }: { code: string; name: string },
+  end: (l: Live) => void,
+): Live {
+  let settle: (l: Load) => void = () => {};
+  const ready = new Promise<Load>((res) => (settle = res));
+  let loaded = false;
+  const l: Live = { w: null as unknown as FrameWorker, ready, answered: 0, waiting: null };
+  const fail = (message: string) => {
+    if (!loaded) settle({ ok: false, message, line: null });
+    const waiting = l.waiting;
+    l.waiting = null;
+    waiting?.done({ kind: 'error', message, line: null });
+    end(l);
+  };
+  l.w = frame.start(
+    (text) => {
+      const reply = readReply(text);
+      if (!reply) return fail('the sandbox sent back a message that is not an answer');
+      if (!loaded && reply.id === 0) {
+        loaded = true;
+        const r = readLoad(reply.json);
+        if (!r.ok) printed.add(readConsole(reply.json));
+        return settle(r);
+      }
+      const waiting = l.waiting;
+      if (!waiting || reply.id !== waiting.id) return fail('the sandbox sent back an answer to another question');
+      l.waiting = null;
+      l.answered++;
+      printed.add(readConsole(reply.json));
+      waiting.done(readOutcome(reply.json));
+    },
+    (why) => fail(why),
+  );
+  l.w.send(JSON.stringify({ id: 0, op: 'load', code, name, body: stripExports(code) }));
+  return l;
 }
