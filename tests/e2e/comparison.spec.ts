@@ -67,3 +67,13 @@ for (const [route, ours] of [
     await expect(page.locator('.cmp-diff figcaption')).toContainText(/\d+ of \d+ pixels differ/);
   });
 }
+
+test('#/fractals: the shader comparison is the same view, ours in k colours beside WebGL and the difference', async ({ page }) => {
+  await page.goto('#/fractals');
+  await expect(page.locator('#gl-compare')).toHaveAttribute('data-differing', /^\d+$/, { timeout: 30_000 });
+  const section = page.locator('#compare-section');
+  await expect(section.locator('.cmp-figure figcaption .cmp-word')).toHaveText(['ours', 'WebGL', 'difference']);
+  await expect(section.locator('canvas.gl')).toHaveCount(1);
+  const differing = await page.locator('#gl-compare').getAttribute('data-differing');
+  await expect(section.locator('.cmp-diff figcaption')).toContainText(`${differing} of`);
+});

@@ -2,9 +2,8 @@
 // pixels where it differs from ours (float64), and why they differ.
 import { palette, colorize, float32Exhausted, type FractalKind, type PaletteName } from '../../fractal/index.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
-import { diffFramebuffers } from '../../raster/diff.ts';
-import { CanvasView } from '../../ui/canvas-view.ts';
-import { h, clear, select, button } from '../../ui/dom.ts';
+import { ComparisonView } from '../../ui/comparison.ts';
+import { h, select, button } from '../../ui/dom.ts';
 import { createGlFractal, type GlFractal } from '../../gl/fractal.ts';
 import type { FractalPanel } from './panel.ts';
 import { widthText } from '../../fractal/deep/approx.ts';
@@ -33,12 +32,23 @@ export interface CompareSection {
 }
 
 export function compareSection(panels: Record<FractalKind, FractalPanel>, pal: () => PaletteName): CompareSection {
-  let gl: GlFractal | null = null;
-  let glError: string | null = null;
+  let made = false; // the renderer is made at the first comparison (a software shader costs its start-up)
   let kind: FractalKind = 'mandelbrot';
   let timer = 0;
-  const glHolder = h('div', { class: 'fractal-gl' });
-  const diffHolder = h('div', { class: 'fractal-gl' });
+  let colours: Uint32Array | null = null;
+  const life = new AbortController();
+  let ours = new Framebuffer(1, 1); // our image of the view compared, in k colours
+  const cmp = new ComparisonView<GlFractal>({
+    display: ours,
+    view: { toolbar: false, label: 'our image in k colours' },
+    renderer: null,
+    policy: { kind: 'exact' },
+    compare: (gl) => ({ ours, gl: gl.render(panels[kind].current, colours!) }),
+    captions: { ours: 'float64, k colours (no smoothing)', gl: 'float32 fragment shader' },
+    signal: life.signal,
+  });
+  const row = cmp.element;
+  row.hidden = true; // until there is something compared
   const text = h('div', { id: 'gl-compare', class: 'fractal-compare-text' });
 
   function compare(force: boolean): void {
@@ -47,8 +57,7 @@ export function compareSection(panels: Record<FractalKind, FractalPanel>, pal: (
     const v = panel.current;
     if (panel.exact) {
       // past float64 the shader (float32) has nothing to offer: say so rather than draw its blocks
-      clear(glHolder);
-      clear(diffHolder);
+      row.hidden = true;
       delete text.dataset.differing;
       text.dataset.deep = 'true';
       text.textContent = `This view is ${widthText(panel.exact)} wide, past float64 (drawn by perturbation) and far past float32: the shader does not go that deep (its 24 significant bits cannot tell the pixels apart), so it is not compared here.`;
@@ -63,27 +72,21 @@ export function compareSection(panels: Record<FractalKind, FractalPanel>, pal: (
       text.textContent = `This view is a lot of work for WebGL here (software rendering, up to ${((v.width * v.height * v.m) / 1e6).toFixed(0)} M iterations), so it is not compared automatically: press “Compare now”.`;
       return;
     }
-    if (!gl && !glError) {
-      const g = createGlFractal(v.width, v.height);
-      if (g.ok) gl = g.value;
-      else glError = g.error;
+    if (!made) {
+      made = true;
+      cmp.setRenderer(createGlFractal(v.width, v.height));
     }
-    if (!gl) {
-      text.textContent = glError ?? 'WebGL2 is not available.';
+    if (cmp.result.state === 'off') {
+      text.textContent = cmp.result.error;
       return;
     }
-    const colours = palette(pal(), v.m);
-    const ours = new Framebuffer(v.width, v.height);
+    colours = palette(pal(), v.m);
+    if (ours.width !== v.width || ours.height !== v.height) cmp.setDisplay((ours = new Framebuffer(v.width, v.height)));
     colorize(counts, colours, ours.color); // k colours (smooth colouring off for the comparison)
-    const theirs = gl.render(v, colours);
-    const diffFb = new Framebuffer(v.width, v.height);
-    const d = diffFramebuffers(ours, theirs, { out: diffFb });
-    clear(glHolder);
-    gl.view.canvas.style.width = `${v.width}px`;
-    gl.view.canvas.style.height = `${v.height}px`;
-    glHolder.append(gl.view.canvas);
-    clear(diffHolder);
-    diffHolder.append(new CanvasView(diffFb, { toolbar: false, label: 'difference image' }).element);
+    const r = cmp.update();
+    if (r.state !== 'done') return;
+    const d = r.diff;
+    row.hidden = false;
     text.dataset.differing = String(d.count);
     text.textContent =
       `${d.count} of ${v.width * v.height} pixels differ (${(d.share * 100).toFixed(2)} %) between our float64 kernel and the shader. ` +
@@ -105,12 +108,7 @@ export function compareSection(panels: Record<FractalKind, FractalPanel>, pal: (
       button('Compare now', () => compare(true), { class: 'small' }),
     ),
     text,
-    h(
-      'div',
-      { class: 'fractal-row' },
-      h('figure', {}, glHolder, h('figcaption', { class: 'muted', text: 'WebGL (float32)' })),
-      h('figure', {}, diffHolder, h('figcaption', { class: 'muted', text: 'differing pixels in magenta' })),
-    ),
+    row,
   );
   return {
     el,
@@ -122,7 +120,7 @@ export function compareSection(panels: Record<FractalKind, FractalPanel>, pal: (
     },
     dispose() {
       clearTimeout(timer);
-      gl?.dispose();
+      life.abort(); // frees the renderer
     },
   };
 }
