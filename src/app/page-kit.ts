@@ -119,23 +119,12 @@ async function mountPage<S extends Schema>(
   const refreshers: ((force: boolean) => void)[] = [];
   const drawers: (() => void)[] = [];
   const linkHooks: (() => void)[] = [];
-  const slots = new Map<SlotName, HTMLElement>();
-  const slot = (name: SlotName) => {
-    let el = slots.get(name);
-    if (!el) slots.set(name, (el = h('div', { class: `slot slot-${name}`, style: 'display:contents' })));
-    return el;
-  };
-  // the lab page's frame: its heading, its lead and the one polite live region of what the canvas did
-  let said: HTMLElement | null = null;
-  if (ctx.header) {
-    said = h('p', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite', id: 'page-said' });
-    root.append(h('h1', { text: ctx.header.heading }), h('p', { class: 'lead', text: ctx.header.lead }), said);
-  }
-  let raf = 0,
-    saveTimer: ReturnType<typeof setTimeout> | undefined,
-    dirty = false,
-    eager = false, // an unsaved change that was not live: the next frame saves
-    push = false;
+  const frame = pageFrame(root, ctx.header);
+  const saves = saving(
+    ctx,
+    () => writeParams(schema, p),
+    () => drawers.forEach((fn) => fn()),
+  );
 
   const notice = keyedNotices(ctx.notice);
   let badLink = false; // the link just read had a bad value: it is rewritten with what was used instead
@@ -149,13 +138,88 @@ async function mountPage<S extends Schema>(
   };
   linkProblems(ctx.query);
 
-  let wantDraw = false;
+  const kit: Kit<S> = {
+    p,
+    root,
+    slot: frame.slot,
+    signal: ctx.signal,
+    onCleanup: (fn) => ctx.onCleanup(fn),
+    changed: saves.changed,
+    draw: (fn) => drawers.push(fn),
+    redraw: () => saves.schedule(true),
+    onLink: (fn) => linkHooks.push(fn),
+    refresh: (force = false) => refreshers.forEach((fn) => fn(force)),
+    onRefresh: (fn) => refreshers.push(fn),
+    notice,
+    noticesIn: (box) =>
+      keyedNotices((text, kind) => {
+        const el = box.appendChild(h('div', { class: `notice ${kind}`, text }));
+        return () => el.remove();
+      }),
+    download,
+    say: frame.say,
+    number: (key, label, opts) => bindNumber(kit, key as never, label, opts),
+    select: (key, label, options, attrs) => bindSelect(kit, key as never, label, options, attrs),
+    numberAt: (key, index, label, opts) => bindNumberAt(kit, key as never, index, label, opts),
+    check: (key, label, attrs) => bindCheck(kit, key as never, label, attrs),
+    vector: (key, opts) => bindVector(kit, key as never, opts),
+  };
+  ctx.onQueryChange((q) => {
+    Object.assign(p, linkProblems(q));
+    kit.refresh(true);
+    for (const fn of linkHooks) fn();
+    saves.schedule(true);
+    if (badLink) kit.changed({ redraw: false });
+  });
+
+  await build(kit);
+  frame.placeSlots();
+  if (!ctx.signal.aborted) for (const fn of drawers) fn(); // the first picture at once
+  if (badLink && !ctx.signal.aborted) kit.changed({ redraw: false }); // the link shows the values in use, not the refused ones
+}
+
+/** A lab page's frame: its heading, its lead, the one polite live region of what the canvas did, and the slots. */
+function pageFrame(root: HTMLElement, header: PageContext['header']) {
+  const slots = new Map<SlotName, HTMLElement>();
+  let said: HTMLElement | null = null;
+  if (header) {
+    said = h('p', { class: 'visually-hidden', role: 'status', 'aria-live': 'polite', id: 'page-said' });
+    root.append(h('h1', { text: header.heading }), h('p', { class: 'lead', text: header.lead }), said);
+  }
+  return {
+    slot(name: SlotName): HTMLElement {
+      let el = slots.get(name);
+      if (!el) slots.set(name, (el = h('div', { class: `slot slot-${name}`, style: 'display:contents' })));
+      return el;
+    },
+    say: (text: string) => void (said && (said.textContent = text)),
+    /** The slots the page did not place go at its end. */
+    placeSlots() {
+      for (const name of SLOTS) {
+        const el = slots.get(name);
+        if (el && !el.parentNode) root.append(el);
+      }
+    },
+  };
+}
+
+/**
+ * The save rate: a change is saved at the next animation frame or after SAVE_AFTER_MS (a live one
+ * after LIVE_SAVE_MS, not at the frame), once for all changes before it; the frame also draws.
+ */
+function saving(ctx: PageContext, query: () => URLSearchParams, draw: () => void) {
+  let raf = 0,
+    saveTimer: ReturnType<typeof setTimeout> | undefined,
+    dirty = false,
+    eager = false, // an unsaved change that was not live: the next frame saves
+    push = false,
+    wantDraw = false;
   /** Saves the parameters once for everything changed since the last save; the other way of saving is called off. */
   const save = () => {
     dirty = eager = false;
     if (saveTimer !== undefined) clearTimeout(saveTimer);
     saveTimer = undefined;
-    ctx.setQuery(writeParams(schema, p), { push });
+    ctx.setQuery(query(), { push });
     push = false;
   };
   const frame = () => {
@@ -164,7 +228,7 @@ async function mountPage<S extends Schema>(
     if (dirty && eager) save();
     if (!wantDraw) return;
     wantDraw = false;
-    for (const fn of drawers) fn();
+    draw();
   };
   /** The timer came before a frame: save now; the frame is still wanted only for a drawing. */
   const saveLate = () => {
@@ -177,8 +241,8 @@ async function mountPage<S extends Schema>(
     }
   };
   /** One animation frame does the saving and, when asked, the drawing of everything changed before it. */
-  const schedule = (draw: boolean) => {
-    wantDraw ||= draw;
+  const schedule = (wanted: boolean) => {
+    wantDraw ||= wanted;
     if (!raf && !ctx.signal.aborted) raf = requestAnimationFrame(frame);
   };
   ctx.onCleanup(() => {
@@ -188,53 +252,13 @@ async function mountPage<S extends Schema>(
     saveTimer = undefined;
     if (dirty) save(); // a change made just before leaving is kept
   });
-
-  const kit: Kit<S> = {
-    p,
-    root,
-    slot,
-    signal: ctx.signal,
-    onCleanup: (fn) => ctx.onCleanup(fn),
-    changed(options) {
-      const live = !!options?.live;
-      dirty = true;
-      eager ||= !live;
-      push ||= !live && !!options?.push;
-      if (saveTimer === undefined && !ctx.signal.aborted) saveTimer = setTimeout(saveLate, live ? LIVE_SAVE_MS : SAVE_AFTER_MS);
-      schedule(options?.redraw !== false);
-    },
-    draw: (fn) => drawers.push(fn),
-    redraw: () => schedule(true),
-    onLink: (fn) => linkHooks.push(fn),
-    refresh: (force = false) => refreshers.forEach((fn) => fn(force)),
-    onRefresh: (fn) => refreshers.push(fn),
-    notice,
-    noticesIn: (box) =>
-      keyedNotices((text, kind) => {
-        const el = box.appendChild(h('div', { class: `notice ${kind}`, text }));
-        return () => el.remove();
-      }),
-    download,
-    say: (text) => void (said && (said.textContent = text)),
-    number: (key, label, opts) => bindNumber(kit, key as never, label, opts),
-    select: (key, label, options, attrs) => bindSelect(kit, key as never, label, options, attrs),
-    numberAt: (key, index, label, opts) => bindNumberAt(kit, key as never, index, label, opts),
-    check: (key, label, attrs) => bindCheck(kit, key as never, label, attrs),
-    vector: (key, opts) => bindVector(kit, key as never, opts),
+  const changed = (options?: { push?: boolean; redraw?: boolean; live?: boolean }) => {
+    const live = !!options?.live;
+    dirty = true;
+    eager ||= !live;
+    push ||= !live && !!options?.push;
+    if (saveTimer === undefined && !ctx.signal.aborted) saveTimer = setTimeout(saveLate, live ? LIVE_SAVE_MS : SAVE_AFTER_MS);
+    schedule(options?.redraw !== false);
   };
-  ctx.onQueryChange((q) => {
-    Object.assign(p, linkProblems(q));
-    kit.refresh(true);
-    for (const fn of linkHooks) fn();
-    schedule(true);
-    if (badLink) kit.changed({ redraw: false });
-  });
-
-  await build(kit);
-  for (const name of SLOTS) {
-    const el = slots.get(name);
-    if (el && !el.parentNode) root.append(el);
-  }
-  if (!ctx.signal.aborted) for (const fn of drawers) fn(); // the first picture at once
-  if (badLink && !ctx.signal.aborted) kit.changed({ redraw: false }); // the link shows the values in use, not the refused ones
+  return { changed, schedule };
 }

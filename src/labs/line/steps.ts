@@ -63,10 +63,7 @@ export function lineSteps(kit: LineStepsKit, view: CanvasView): LineSteps {
   const keyOf = () => `${p.x1},${p.y1},${p.x2},${p.y2},${p.algo}`;
   const dName = () => (p.algo === 'float' ? 'D' : 'd');
   const now = h('p', { id: 'line-step-now', class: 'line-step-now' });
-  const head = h('tr', {});
-  const body = h('tbody', {});
-  const table = h('table', { class: 'data line-step-table', id: 'line-step-table' }, h('thead', {}, head), body);
-  const box = h('div', { class: 'line-step-box', tabindex: '0', role: 'region', 'aria-label': 'the steps so far' }, table);
+  const table = stepTable();
   const st = stepThrough(
     kit,
     towardsResult('whole line', {
@@ -76,72 +73,22 @@ export function lineSteps(kit: LineStepsKit, view: CanvasView): LineSteps {
       titles: { prev: 'previous pixel', next: 'next pixel (starts at V1)' },
       count: () => tr.steps.length,
       show: (i) => {
-        showStep(i);
+        table.show(tr, i, dName());
+        now.textContent =
+          i < 0
+            ? `${tr.steps.length} pixels; Step or Play walks them from V1 by ${p.algo === 'float' ? 'the float procedure of 2.6.1 (its D)' : 'integer Bresenham (2.7, its d)'}.`
+            : stepSentence(tr, i, dName());
         view.drawOverlay();
-        if (i >= 0) reveal(i);
+        if (i >= 0) revealBelow(view, tr.steps[i], el);
         link.moved(i);
         return { sentence: i < 0 ? 'the whole line' : stepSentence(tr, i, dName()) };
       },
     }),
   );
   const link = stepLink(kit, 'step', () => st.playing); // the link's `step`: a shared link reopens the walk there
-  const inner = h('div', {}, h('h2', { text: 'Step through', style: 'font-size:15px;margin:0 0 4px' }), st.el, now, box);
+  const inner = h('div', {}, h('h2', { text: 'Step through', style: 'font-size:15px;margin:0 0 4px' }), st.el, now, table.box);
   const el = h('section', { class: 'panel line-steps', id: 'line-steps', 'aria-label': 'Step through the procedure' }, inner);
-  // a whole number of pixels high, so that the canvas below stays on whole pixels (crisp, and its screenshots one size)
-  const whole = new ResizeObserver(() => {
-    const cs = getComputedStyle(el);
-    const pad = ['paddingTop', 'paddingBottom', 'borderTopWidth', 'borderBottomWidth'].reduce(
-      (a, k) => a + parseFloat(cs[k as 'paddingTop']),
-      0,
-    );
-    el.style.height = `${Math.ceil(inner.getBoundingClientRect().height + pad)}px`;
-  });
-  whole.observe(inner);
-  kit.signal.addEventListener('abort', () => whole.disconnect());
-
-  const showStep = (i: number) => {
-    const name = dName(),
-      minor = tr.major === 'x' ? 'y' : 'x';
-    clear(head);
-    for (const t of ['k', 'pixel', `${name} before`, `${minor} stepped`, `${name} after`, 'd1', 'd2'])
-      head.append(h('th', { text: t, scope: 'col' }));
-    clear(body);
-    box.style.display = i < 0 ? 'none' : '';
-    if (i < 0) {
-      now.textContent = `${tr.steps.length} pixels; Step or Play walks them from V1 by ${p.algo === 'float' ? 'the float procedure of 2.6.1 (its D)' : 'integer Bresenham (2.7, its d)'}.`;
-      return;
-    }
-    now.textContent = stepSentence(tr, i, name);
-    let cur: HTMLElement | null = null;
-    for (let k = 0; k <= i; k++) {
-      const s = tr.steps[k];
-      const row = h(
-        'tr',
-        { class: k === i ? 'current' : '', 'aria-current': k === i ? 'step' : undefined },
-        h('td', { text: String(k + 1) }),
-        h('td', { text: at([s.x, s.y]) }),
-        h('td', { class: 'num', text: num(s.d) }),
-        h('td', { text: s.d === null ? '—' : s.stepped ? 'yes' : 'no' }),
-        h('td', { class: 'num', text: num(s.dAfter) }),
-        h('td', { class: 'num', text: k < tr.steps.length - 1 ? num(s.d1, 3) : '—' }),
-        h('td', { class: 'num', text: k < tr.steps.length - 1 ? num(s.d2, 3) : '—' }),
-      );
-      body.append(row);
-      if (k === i) cur = row;
-    }
-    if (cur) box.scrollTop = Math.max(0, cur.offsetTop - box.clientHeight + cur.offsetHeight + 4); // the current row in view
-  };
-
-  /** Keeps the current pixel on screen at a high zoom, below this (sticky) panel. */
-  const reveal = (i: number) => {
-    if (view.zoom < 4) return;
-    const s = tr.steps[i];
-    view.reveal(s.x - 1, s.y - 1, s.x + 1, s.y + 1);
-    const [, cy] = view.pixelCentre(s.x, s.y);
-    const top = view.canvas.getBoundingClientRect().top + cy - view.zoom * 2;
-    const below = el.getBoundingClientRect().bottom + 8;
-    if (top < below) window.scrollBy(0, top - below);
-  };
+  wholePixelsHigh(el, inner, kit.signal);
 
   kit.draw(() => {
     const wanted = link.take(); // a link's step (at the start, Back / Forward), clamped to the line's last pixel
@@ -152,64 +99,129 @@ export function lineSteps(kit: LineStepsKit, view: CanvasView): LineSteps {
     else st.reset(); // a new line (or a link without a step): leave the walk
   });
 
-  const overlay = (o: CanvasRenderingContext2D, v: CanvasView) => {
-    const i = st.index;
-    if (i < 0 || i >= tr.steps.length) return;
-    const z = v.scale; // one pixel's side as shown
-    const box = (x: number, y: number): [number, number, number, number] => {
-      const [l, t] = v.toCss(x, y + 1);
-      return [l, t, z, z];
-    };
-    o.fillStyle = 'rgba(255,255,255,0.72)'; // not drawn yet
-    for (let k = i + 1; k < tr.steps.length; k++) o.fillRect(...box(tr.steps[k].x, tr.steps[k].y));
-    const s = tr.steps[i];
-    o.strokeStyle = '#e06a00';
-    o.lineWidth = Math.max(2, z / 6);
-    o.strokeRect(...box(s.x, s.y));
-    if (i >= tr.steps.length - 1 || s.d1 === null || s.d2 === null) return;
-    const [ix, iy] = idealAt(p, tr.major, s.straight);
-    const [ax, ay] = v.pixelCentre(...s.straight),
-      [bx, by] = v.pixelCentre(...s.diagonal),
-      [px, py] = v.toCss(ix + 0.5, iy + 0.5);
-    o.setLineDash([Math.max(2, z / 5), Math.max(2, z / 5)]);
-    o.lineWidth = Math.max(1.5, z / 10);
-    for (const [c, taken] of [
-      [s.straight, !s.stepped],
-      [s.diagonal, s.stepped],
-    ] as const) {
-      o.strokeStyle = taken ? '#0b6b3a' : '#7a4fc4';
-      o.strokeRect(...box(c[0], c[1]));
-    }
-    o.setLineDash([]);
-    if (z < 4) return;
-    o.lineWidth = 2;
-    o.font = `${Math.min(14, Math.max(11, z * 0.7))}px system-ui, sans-serif`;
-    for (const [name, value, cx, cy] of [
-      ['d1', s.d1, ax, ay],
-      ['d2', s.d2, bx, by],
-    ] as const) {
-      o.strokeStyle = '#c01870';
-      o.beginPath();
-      o.moveTo(px, py);
-      o.lineTo(cx, cy);
-      o.stroke();
-      // the label beside its candidate, away from the line: right of it (x major) or below it (y major)
-      const text = `${name} = ${formatNumber(value, 3)}`,
-        w = o.measureText(text).width;
-      const [tx, ty] = tr.major === 'x' ? [cx + z * 0.6 + 3, cy + 4] : [cx - w / 2, cy + z * 0.6 + 12];
-      o.fillStyle = 'rgba(255,255,255,0.85)';
-      o.fillRect(tx - 2, ty - 11, w + 4, 14);
-      o.fillStyle = '#c01870';
-      o.fillText(text, tx, ty);
-    }
-    o.fillStyle = '#c01870';
-    o.beginPath();
-    o.arc(px, py, Math.max(2.5, z / 8), 0, Math.PI * 2);
-    o.fill();
-  };
+  const overlay = (o: CanvasRenderingContext2D, v: CanvasView) => drawWalk(o, v, p, tr, st.index);
   view.addOverlay(overlay);
   kit.slot('walk').append(el);
   return { el, st, overlay };
+}
+
+/** The panel a whole number of pixels high, so that the canvas below stays on whole pixels (crisp, and its screenshots one size). */
+function wholePixelsHigh(el: HTMLElement, inner: HTMLElement, signal: AbortSignal): void {
+  const whole = new ResizeObserver(() => {
+    const cs = getComputedStyle(el);
+    const pad = ['paddingTop', 'paddingBottom', 'borderTopWidth', 'borderBottomWidth'].reduce(
+      (a, k) => a + parseFloat(cs[k as 'paddingTop']),
+      0,
+    );
+    el.style.height = `${Math.ceil(inner.getBoundingClientRect().height + pad)}px`;
+  });
+  whole.observe(inner);
+  signal.addEventListener('abort', () => whole.disconnect());
+}
+
+/** The table of the steps so far (hidden while not walking), the current row scrolled into its box. */
+function stepTable(): { box: HTMLElement; show(tr: LineTrace, i: number, name: string): void } {
+  const head = h('tr', {});
+  const body = h('tbody', {});
+  const table = h('table', { class: 'data line-step-table', id: 'line-step-table' }, h('thead', {}, head), body);
+  const box = h('div', { class: 'line-step-box', tabindex: '0', role: 'region', 'aria-label': 'the steps so far' }, table);
+  const show = (tr: LineTrace, i: number, name: string) => {
+    const minor = tr.major === 'x' ? 'y' : 'x';
+    clear(head);
+    for (const t of ['k', 'pixel', `${name} before`, `${minor} stepped`, `${name} after`, 'd1', 'd2'])
+      head.append(h('th', { text: t, scope: 'col' }));
+    clear(body);
+    box.style.display = i < 0 ? 'none' : '';
+    let cur: HTMLElement | null = null;
+    for (let k = 0; k <= i; k++) {
+      const s = tr.steps[k],
+        last = k === tr.steps.length - 1;
+      const row = h(
+        'tr',
+        { class: k === i ? 'current' : '', 'aria-current': k === i ? 'step' : undefined },
+        h('td', { text: String(k + 1) }),
+        h('td', { text: at([s.x, s.y]) }),
+        h('td', { class: 'num', text: num(s.d) }),
+        h('td', { text: s.d === null ? '—' : s.stepped ? 'yes' : 'no' }),
+        h('td', { class: 'num', text: num(s.dAfter) }),
+        h('td', { class: 'num', text: last ? '—' : num(s.d1, 3) }),
+        h('td', { class: 'num', text: last ? '—' : num(s.d2, 3) }),
+      );
+      body.append(row);
+      if (k === i) cur = row;
+    }
+    if (cur) box.scrollTop = Math.max(0, cur.offsetTop - box.clientHeight + cur.offsetHeight + 4); // the current row in view
+  };
+  return { box, show };
+}
+
+/** Keeps the current pixel on screen at a high zoom, below the (sticky) panel `el`. */
+function revealBelow(view: CanvasView, s: LineStep, el: HTMLElement): void {
+  if (view.zoom < 4) return;
+  view.reveal(s.x - 1, s.y - 1, s.x + 1, s.y + 1);
+  const [, cy] = view.pixelCentre(s.x, s.y);
+  const top = view.canvas.getBoundingClientRect().top + cy - view.zoom * 2;
+  const below = el.getBoundingClientRect().bottom + 8;
+  if (top < below) window.scrollBy(0, top - below);
+}
+
+/** The walk on the overlay at step i: the pixels not drawn yet dimmed, the current one, the two candidates and their distances. */
+function drawWalk(o: CanvasRenderingContext2D, v: CanvasView, p: LineParams, tr: LineTrace, i: number): void {
+  if (i < 0 || i >= tr.steps.length) return;
+  const z = v.scale; // one pixel's side as shown
+  const box = (x: number, y: number): [number, number, number, number] => {
+    const [l, t] = v.toCss(x, y + 1);
+    return [l, t, z, z];
+  };
+  o.fillStyle = 'rgba(255,255,255,0.72)'; // not drawn yet
+  for (let k = i + 1; k < tr.steps.length; k++) o.fillRect(...box(tr.steps[k].x, tr.steps[k].y));
+  const s = tr.steps[i];
+  o.strokeStyle = '#e06a00';
+  o.lineWidth = Math.max(2, z / 6);
+  o.strokeRect(...box(s.x, s.y));
+  if (i >= tr.steps.length - 1 || s.d1 === null || s.d2 === null) return;
+  o.setLineDash([Math.max(2, z / 5), Math.max(2, z / 5)]);
+  o.lineWidth = Math.max(1.5, z / 10);
+  for (const [c, taken] of [
+    [s.straight, !s.stepped],
+    [s.diagonal, s.stepped],
+  ] as const) {
+    o.strokeStyle = taken ? '#0b6b3a' : '#7a4fc4';
+    o.strokeRect(...box(c[0], c[1]));
+  }
+  o.setLineDash([]);
+  if (z >= 4) drawDistances(o, v, tr.major, s, idealAt(p, tr.major, s.straight));
+}
+
+/** d1 and d2 from the ideal line's point to each candidate, labelled beside the candidate. */
+function drawDistances(o: CanvasRenderingContext2D, v: CanvasView, major: 'x' | 'y', s: LineStep, [ix, iy]: [number, number]): void {
+  const z = v.scale;
+  const [px, py] = v.toCss(ix + 0.5, iy + 0.5);
+  o.lineWidth = 2;
+  o.font = `${Math.min(14, Math.max(11, z * 0.7))}px system-ui, sans-serif`;
+  for (const [name, value, c] of [
+    ['d1', s.d1, s.straight],
+    ['d2', s.d2, s.diagonal],
+  ] as const) {
+    const [cx, cy] = v.pixelCentre(...c);
+    o.strokeStyle = '#c01870';
+    o.beginPath();
+    o.moveTo(px, py);
+    o.lineTo(cx, cy);
+    o.stroke();
+    // the label beside its candidate, away from the line: right of it (x major) or below it (y major)
+    const text = `${name} = ${formatNumber(value ?? 0, 3)}`,
+      w = o.measureText(text).width;
+    const [tx, ty] = major === 'x' ? [cx + z * 0.6 + 3, cy + 4] : [cx - w / 2, cy + z * 0.6 + 12];
+    o.fillStyle = 'rgba(255,255,255,0.85)';
+    o.fillRect(tx - 2, ty - 11, w + 4, 14);
+    o.fillStyle = '#c01870';
+    o.fillText(text, tx, ty);
+  }
+  o.fillStyle = '#c01870';
+  o.beginPath();
+  o.arc(px, py, Math.max(2.5, z / 8), 0, Math.PI * 2);
+  o.fill();
 }
 
 /** The ideal line's point at the candidates' major coordinate (pixel coordinates, centres at + 0.5). */
