@@ -2,7 +2,7 @@
 // fields, the width for the status, auto m. A view past float64 is kept as its centre and width in
 // exact decimal strings (DeepView, view.ts), moved by the exact gestures (explore.ts, gestures.ts).
 import { parseDecimal, formatDecimal, type Decimal } from './decimal.ts';
-import { isDeep, deepViewProblem, toFloatView, deepBits, type DeepView } from './view.ts';
+import { isDeep, toFloatView, deepBits, type DeepView } from './view.ts';
 import type { FractalView } from '../view.ts';
 
 /** The nearest doubles of a deep view's area (for the fields and u/v of the link), always min < max. */
@@ -53,4 +53,4 @@ export function autoM(m: number, width: string, most = 100000): number {
   return Math.min(most, Math.max(m, Math.round(250 * (1 + depth))));
 }
 
-export { isDeep, deepViewProblem, toFloatView, deepBits, type DeepView };
+export { isDeep, toFloatView, deepBits, type DeepView };
