@@ -4,7 +4,7 @@
 // asked for to see single pixels, so it keeps its size and scrolls inside its own box.
 
 /** The largest zoom that shrinks to fit a narrow box (the pages open at 1× or 2×). */
-export const FIT_ZOOM = 2;
+const FIT_ZOOM = 2;
 
 /** Sizes `canvas` (width × height pixels) in CSS for `zoom`: exact, or at most its box's width. */
 export function sizeCanvas(canvas: HTMLCanvasElement, width: number, height: number, zoom: number): void {

@@ -12,8 +12,6 @@ import { h, clear } from './dom.ts';
 import { diffByPolicy, policyLegend, RestGate, type DiffPolicy, type Difference } from './compare-policy.ts';
 import './comparison.css';
 
-export { type DiffPolicy, type Difference } from './compare-policy.ts';
-
 /** The state of the comparison: compared, waiting for the pointer to rest, nothing to compare, or no WebGL (why). */
 export type Compared = { state: 'done'; diff: Difference } | { state: 'waiting' } | { state: 'none' } | { state: 'off'; error: string };
 

@@ -2,7 +2,7 @@
 // scrollIntoView put at the top of the viewport: scroll such a target down out from under them.
 
 /** How far down from the viewport's top sticky or fixed bars cover the page at x (CSS pixels). */
-export function coveredTop(x: number): number {
+function coveredTop(x: number): number {
   let bottom = 0;
   for (let guard = 0; guard < 8; guard++) {
     let el = document.elementFromPoint(x, bottom + 1);
