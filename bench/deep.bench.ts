@@ -11,7 +11,9 @@
 // BigInt procedure (its exact share). Then views where BLA has little to jump, with and without it.
 // Target: the whole command at 1e-100 within a quarter of the plain loop.
 import { Worker } from 'node:worker_threads';
-import { availableParallelism } from 'node:os';
+import { availableParallelism, tmpdir } from 'node:os';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { join } from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { formatRate } from './harness.ts';
@@ -182,7 +184,8 @@ async function frames(
 
 /** The whole command, compiled CLI, RUNS times: median wall time and CPU time of the child (user + system, bash's time). */
 function command(view: DeepView, extra: string[]): { ms: number; cpu: number } {
-  const args = ['bin/icg.js', 'fractal', 'mandelbrot', '--center', `${view.centerRe},${view.centerIm}`, '--width', view.width];
+  const args = ['bench/deep-cli.mjs', cliDir, 'fractal', 'mandelbrot', '--center', `${view.centerRe},${view.centerIm}`];
+  args.push('--width', view.width);
   args.push('--size', `${view.pixelsX}x${view.pixelsY}`, '--max', String(view.m), '--eps', String(view.eps), ...extra);
   const ts: number[] = [],
     cs: number[] = [];
@@ -246,7 +249,9 @@ function earlyViews(): void {
   }
 }
 
-const built = spawnSync(process.execPath, ['scripts/build-cli.js'], { cwd: root, encoding: 'utf8' });
+// the CLI built for this run alone (bench/deep-cli.mjs runs it)
+const cliDir = mkdtempSync(join(tmpdir(), 'icg-deep-bench-'));
+const built = spawnSync(process.execPath, ['scripts/build-cli.js', '--out', cliDir], { cwd: root, encoding: 'utf8' });
 if (built.status !== 0) throw new Error(`build-cli failed: ${built.stderr}`);
 const workers = Array.from({ length: threads }, startWorker);
 for (const view of [M41, SPIRAL, SPIRAL_300]) {
@@ -309,3 +314,4 @@ for (const view of [M41, SPIRAL, SPIRAL_300]) {
 }
 earlyViews();
 for (const w of workers) void w.terminate();
+rmSync(cliDir, { recursive: true, force: true });
