@@ -40,6 +40,24 @@ export function attachFileDrop(target: HTMLElement, onText: (name: string, text:
     shown = null;
     onText(name, text);
   };
+  const { picker, input } = filePicker(opts);
+  const sig = opts.signal ? { signal: opts.signal } : {};
+  const take = (files: FileList | null | undefined) => readOne(files, { maxBytes, signal: opts.signal, onError, accept });
+
+  input.addEventListener(
+    'change',
+    () => {
+      take(input.files);
+      input.value = '';
+    },
+    sig,
+  );
+  listenDrops(target, sig, take);
+  return { picker, input };
+}
+
+/** The picker: a label (reached with Tab, opened with Enter or Space) wrapping a hidden file input. */
+function filePicker(opts: FileDropOptions): FileDrop {
   const input = h('input', { type: 'file', accept: opts.accept, class: 'visually-hidden' });
   const picker = h(
     'label',
@@ -62,40 +80,40 @@ export function attachFileDrop(target: HTMLElement, onText: (name: string, text:
     },
     opts.signal ? { signal: opts.signal } : {},
   );
-  const sig = opts.signal ? { signal: opts.signal } : {};
+  return { picker, input };
+}
 
-  const take = (files: FileList | null | undefined) => {
-    if (!files || files.length === 0) return;
-    if (files.length > 1) {
-      onError(`Drop one file at a time (${files.length} were dropped).`);
-      return;
-    }
-    const f = files[0];
-    if (f.size > maxBytes) {
-      onError(`${f.name} is too large: ${mb(f.size)}, the limit is ${mb(maxBytes)}.`);
-      return;
-    }
-    f.text().then(
-      (text) => {
-        if (opts.signal?.aborted) return;
-        if (text.includes('\u0000')) {
-          onError(`${f.name} is not a text file.`);
-          return;
-        }
-        accept(f.name, text);
-      },
-      () => onError(`${f.name} could not be read.`),
-    );
-  };
-
-  input.addEventListener(
-    'change',
-    () => {
-      take(input.files);
-      input.value = '';
+/** One file of `files`, refused when there are several, it is too large or it is not text; else its text to `accept`. */
+function readOne(
+  files: FileList | null | undefined,
+  o: { maxBytes: number; signal?: AbortSignal; onError(m: string): void; accept(name: string, text: string): void },
+): void {
+  const { maxBytes, onError, accept } = o;
+  if (!files || files.length === 0) return;
+  if (files.length > 1) {
+    onError(`Drop one file at a time (${files.length} were dropped).`);
+    return;
+  }
+  const f = files[0];
+  if (f.size > maxBytes) {
+    onError(`${f.name} is too large: ${mb(f.size)}, the limit is ${mb(maxBytes)}.`);
+    return;
+  }
+  f.text().then(
+    (text) => {
+      if (o.signal?.aborted) return;
+      if (text.includes('\u0000')) {
+        onError(`${f.name} is not a text file.`);
+        return;
+      }
+      accept(f.name, text);
     },
-    sig,
+    () => onError(`${f.name} could not be read.`),
   );
+}
+
+/** Drag and drop onto `target`: highlighted while files are over it, the dropped files to `take`. */
+function listenDrops(target: HTMLElement, sig: AddEventListenerOptions, take: (files: FileList | null | undefined) => void): void {
   let depth = 0;
   target.addEventListener(
     'dragenter',
@@ -136,7 +154,6 @@ export function attachFileDrop(target: HTMLElement, onText: (name: string, text:
     },
     sig,
   );
-  return { picker, input };
 }
 
 function hasFiles(e: DragEvent): boolean {
