@@ -27,9 +27,9 @@ export interface PointsPanel {
   applyText(text: string, what: string): void;
 }
 
-export function pointsPanel(kit: BezierKit, ed: Editing): PointsPanel {
-  const title = h('span', { id: 'selected-title', text: 'no point selected' });
-  const fields = [0, 1, 2].map((c) =>
+/** The selected point's x, y and z fields. */
+function coordFields(ed: Editing) {
+  return [0, 1, 2].map((c) =>
     numberField(
       'xyz'[c],
       0,
@@ -39,6 +39,11 @@ export function pointsPanel(kit: BezierKit, ed: Editing): PointsPanel {
       { id: `p${'xyz'[c]}`, width: '5em', min: -MAX_COORD, max: MAX_COORD },
     ),
   );
+}
+
+export function pointsPanel(kit: BezierKit, ed: Editing): PointsPanel {
+  const title = h('span', { id: 'selected-title', text: 'no point selected' });
+  const fields = coordFields(ed);
   const removeBtn = button('Remove point', () => ed.selected !== null && ed.remove(ed.selected), { id: 'remove-point', class: 'small' });
   const text = h('textarea', { id: 'points-text', rows: 10, cols: 36, spellcheck: 'false', 'aria-label': 'control points, one a line' });
 

@@ -46,24 +46,7 @@ export function bezierSteps(kit: BezierKit, views: EditorView[]): BezierSteps {
   };
   oldLinkT();
   kit.onLink(oldLinkT);
-  const tField = kit.number('ct', 't', { min: 0, max: 1, step: 0.05, id: 'casteljau-t', width: '4.5em' });
-  tField.input.title = 'the t of the construction (0 … 1); the flight’s t is under the camera view';
-  const tSlider = h('input', {
-    type: 'range',
-    min: 0,
-    max: 1,
-    step: 0.01,
-    value: String(p.ct),
-    id: 'casteljau-t-slider',
-    'aria-label': 't of the construction',
-    style: 'width:8em;vertical-align:middle',
-  });
-  tSlider.addEventListener('input', () => {
-    p.ct = Number(tSlider.value);
-    kit.refresh();
-    kit.changed();
-  });
-  kit.onRefresh(() => (tSlider.value = String(p.ct)));
+  const { field: tField, slider: tSlider } = tControls(kit);
   const st = stepThrough(kit, {
     id: 'casteljau-step',
     label: 'de Casteljau at t',
@@ -78,16 +61,7 @@ export function bezierSteps(kit: BezierKit, views: EditorView[]): BezierSteps {
     },
   });
   const link = stepLink(kit, 'level', () => st.playing); // the link's `level`: a shared link reopens the walk there
-  const fmt = (q: readonly number[]) => `(${q.map((x) => formatNumber(x, 4)).join(', ')})`;
-  function sentence(i: number): string {
-    if (i < 0 || !levels.length) return 'not stepping: the curve only';
-    const n = levels.length - 1,
-      head = `Step ${i + 1} of ${n + 1} at t = ${formatNumber(p.ct, 4)}: ${r(i)}`;
-    if (i === 0) return `${head}, the control polygon r_0 … r_${n}, ${n + 1} points.`;
-    const pts = levels[i];
-    if (i === n) return `${head}, one point: the curve's point p(t) = ${fmt(pts[0])}.`;
-    return `${head}, ${pts.length} points ${r(i)}_k = (1 − t)·${r(i - 1)}_k + t·${r(i - 1)}_k+1: ${pts.map(fmt).join(' ')}.`;
-  }
+  const sentence = (i: number) => levelSentence(levels, p.ct, i);
   function paint(i: number) {
     const shown = i < 0 ? null : levels.slice(0, i + 1);
     for (const v of views) {
@@ -117,6 +91,43 @@ export function bezierSteps(kit: BezierKit, views: EditorView[]): BezierSteps {
       link.moved(i); // fewer points: the last level
     },
   };
+}
+
+/** The construction's t: a number field and a slider, both bound to p.ct. */
+function tControls(kit: BezierKit): { field: ReturnType<BezierKit['number']>; slider: HTMLInputElement } {
+  const p = kit.p;
+  const field = kit.number('ct', 't', { min: 0, max: 1, step: 0.05, id: 'casteljau-t', width: '4.5em' });
+  field.input.title = 'the t of the construction (0 … 1); the flight’s t is under the camera view';
+  const slider = h('input', {
+    type: 'range',
+    min: 0,
+    max: 1,
+    step: 0.01,
+    value: String(p.ct),
+    id: 'casteljau-t-slider',
+    'aria-label': 't of the construction',
+    style: 'width:8em;vertical-align:middle',
+  });
+  slider.addEventListener('input', () => {
+    p.ct = Number(slider.value);
+    kit.refresh();
+    kit.changed();
+  });
+  kit.onRefresh(() => (slider.value = String(p.ct)));
+  return { field, slider };
+}
+
+const fmt = (q: readonly number[]) => `(${q.map((x) => formatNumber(x, 4)).join(', ')})`;
+
+/** What level i of the construction at t = ct is (the live region's and the readout's sentence). */
+function levelSentence(levels: Point3[][], ct: number, i: number): string {
+  if (i < 0 || !levels.length) return 'not stepping: the curve only';
+  const n = levels.length - 1,
+    head = `Step ${i + 1} of ${n + 1} at t = ${formatNumber(ct, 4)}: ${r(i)}`;
+  if (i === 0) return `${head}, the control polygon r_0 … r_${n}, ${n + 1} points.`;
+  const pts = levels[i];
+  if (i === n) return `${head}, one point: the curve's point p(t) = ${fmt(pts[0])}.`;
+  return `${head}, ${pts.length} points ${r(i)}_k = (1 − t)·${r(i - 1)}_k + t·${r(i - 1)}_k+1: ${pts.map(fmt).join(' ')}.`;
 }
 
 /** Levels 1 … of the construction: each a polyline with its points; the last level's one point large. */
