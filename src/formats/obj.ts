@@ -66,39 +66,56 @@ function readNumber(): number {
   }
   let exp = 0;
   if (sawDigit && (c === 101 || c === 69)) {
-    let j = i + 1,
-      eneg = false,
-      ed = 0;
-    let e = src.charCodeAt(j);
-    if (e === 45 || e === 43) {
-      eneg = e === 45;
-      e = src.charCodeAt(++j);
-    }
-    while (e >= 48 && e <= 57) {
-      exp = exp * 10 + (e - 48);
-      ed++;
-      e = src.charCodeAt(++j);
-    }
-    if (ed === 0) return NaN;
-    if (eneg) exp = -exp;
-    i = j;
-    c = e;
+    exp = readExponent(i);
+    if (Number.isNaN(exp)) return NaN;
+    i = scanned;
+    c = src.charCodeAt(i);
   }
   // The token must end here.
-  if (!sawDigit || (i < end && !isBlank(c) && c !== HASH)) {
-    while (pos < end && !isBlank(src.charCodeAt(pos)) && src.charCodeAt(pos) !== HASH) pos++;
-    const tok = src.slice(start, pos);
-    if (!isDecimal(tok)) return NaN; // Number() would take "0x10", "Infinity", "1_0" is NaN anyway
-    const v = Number(tok);
-    return Number.isFinite(v) ? v : NaN;
-  }
+  if (!sawDigit || (i < end && !isBlank(c) && c !== HASH)) return slowToken(start);
   pos = i;
-  const e10 = exp - frac;
+  return scaled(mant, exp - frac, neg, start, i);
+}
+
+/** mant · 10^e10 (negated when neg): one exact operation when both are exact (Clinger), else Number() of the token start … i. */
+function scaled(mant: number, e10: number, neg: boolean, start: number, i: number): number {
   if (mant <= 9007199254740991 && e10 >= -22 && e10 <= 22) {
     const v = e10 < 0 ? mant / POW10[-e10] : mant * POW10[e10];
     return neg ? -v : v;
   }
   const v = Number(src.slice(start, i)); // the slice has the sign
+  return Number.isFinite(v) ? v : NaN;
+}
+
+let scanned = 0; // where readExponent stopped
+
+/** The exponent after the `e` at i (a sign, digits), NaN when it has no digits; `scanned` is set to the index after it. */
+function readExponent(i: number): number {
+  let j = i + 1,
+    eneg = false,
+    ed = 0,
+    exp = 0;
+  let e = src.charCodeAt(j);
+  if (e === 45 || e === 43) {
+    eneg = e === 45;
+    e = src.charCodeAt(++j);
+  }
+  while (e >= 48 && e <= 57) {
+    exp = exp * 10 + (e - 48);
+    ed++;
+    e = src.charCodeAt(++j);
+  }
+  scanned = j;
+  if (ed === 0) return NaN;
+  return eneg ? -exp : exp;
+}
+
+/** The token at `start` (= pos) read by Number() when it is a decimal, pos moved to its end; NaN otherwise. */
+function slowToken(start: number): number {
+  while (pos < end && !isBlank(src.charCodeAt(pos)) && src.charCodeAt(pos) !== HASH) pos++;
+  const tok = src.slice(start, pos);
+  if (!isDecimal(tok)) return NaN; // Number() would take "0x10", "Infinity", "1_0" is NaN anyway
+  const v = Number(tok);
   return Number.isFinite(v) ? v : NaN;
 }
 
@@ -156,16 +173,17 @@ export function parseObj(text: string, maxBytes = MAX_OBJ_BYTES): ObjResult {
 
   // First pass: count `v` lines and the triangles of `f` lines, so the arrays are allocated once.
   const { vCount, triCount } = countObj(text);
-
-  const vertices = new Float64Array(vCount * 3);
-  const faces = new Uint32Array(triCount * 3);
-  const warnings: string[] = [];
+  const st: Filling = {
+    vertices: new Float64Array(vCount * 3),
+    faces: new Uint32Array(triCount * 3),
+    vCount,
+    vi: 0,
+    fi: 0,
+    degenerate: 0,
+    firstDegenerate: 0,
+  };
   const unsupported = new Map<string, { count: number; first: number }>();
-  let vi = 0,
-    fi = 0,
-    lineNo = 0,
-    degenerate = 0,
-    firstDegenerate = 0;
+  let lineNo = 0;
 
   // Second pass: parse and check every line.
   for (let ls = 0; ls < n;) {
@@ -180,77 +198,123 @@ export function parseObj(text: string, maxBytes = MAX_OBJ_BYTES): ObjResult {
     const c0 = src.charCodeAt(pos);
     if (c0 === HASH) continue;
     const c1 = pos + 1 < end ? src.charCodeAt(pos + 1) : LF;
-    if (c0 === 118 && (isBlank(c1) || c1 === LF)) {
-      pos++;
-      let k = 0;
-      while (!restIsEmpty()) {
-        const v = readNumber();
-        if (Number.isNaN(v)) return fail(lineNo, `vertex coordinate ${k + 1} is not a finite number`);
-        if (k < 3) vertices[vi * 3 + k] = v;
-        k++;
-      }
-      if (k < 3) return fail(lineNo, `a vertex needs x y z, this one has ${k} number${k === 1 ? '' : 's'}`);
-      if (k > 7) return fail(lineNo, `a vertex has at most 7 numbers (x y z [w] or x y z r g b), this one has ${k}`);
-      vi++;
-    } else if (c0 === 102 && (isBlank(c1) || c1 === LF)) {
-      pos++;
-      let k = 0,
-        first = 0,
-        prev = 0;
-      while (!restIsEmpty()) {
-        let idx = readIndex();
-        if (Number.isNaN(idx)) return fail(lineNo, `face vertex ${k + 1} is not an index like 3, 3/1, 3/1/2 or 3//2`);
-        // Optional /vt and /vn parts: checked for form, otherwise ignored.
-        for (let part = 0; part < 2 && pos < end && src.charCodeAt(pos) === 47; part++) {
-          pos++;
-          if (pos < end && src.charCodeAt(pos) === 47) continue; // i//k: empty texture index
-          const s = pos;
-          const t = readIndex();
-          if (Number.isNaN(t) && !(part === 1 && pos === s && atTokenEnd()))
-            return fail(lineNo, `face vertex ${k + 1} has a malformed texture or normal index`);
-        }
-        if (!atTokenEnd()) return fail(lineNo, `face vertex ${k + 1} is not an index like 3, 3/1, 3/1/2 or 3//2`);
-        if (idx === 0) return fail(lineNo, 'vertex index 0: OBJ indices start at 1 (or are negative, counting back)');
-        if (idx < 0) {
-          if (-idx > vi) return fail(lineNo, `relative vertex index ${idx} points before the first vertex (${vi} read so far)`);
-          idx = vi + idx;
-        } else {
-          if (idx > vCount) return fail(lineNo, `vertex index ${idx} is out of range: the file has ${vCount} vertices`);
-          idx = idx - 1;
-        }
-        if (k === 0) first = idx;
-        else if (k >= 2) {
-          faces[fi * 3] = first;
-          faces[fi * 3 + 1] = prev;
-          faces[fi * 3 + 2] = idx; // fan from the first vertex
-          if (first === prev || prev === idx || first === idx) {
-            if (!degenerate++) firstDegenerate = lineNo;
-          }
-          fi++;
-        }
-        prev = idx;
-        k++;
-      }
-      if (k < 3) return fail(lineNo, `a face needs at least 3 vertices, this one has ${k}`);
-    } else {
-      const kw = keywordAt();
-      if (IGNORED.has(kw)) continue;
-      if (UNSUPPORTED.has(kw)) {
-        const u = unsupported.get(kw);
-        if (u) u.count++;
-        else unsupported.set(kw, { count: 1, first: lineNo });
-        continue;
-      }
-      const shown = kw.length > 20 ? kw.slice(0, 20) + '…' : kw;
-      return fail(lineNo, `unknown statement "${shown}" (expected v, f, a comment, or one of vn vt g o s usemtl mtllib)`);
-    }
+    const statement = isBlank(c1) || c1 === LF;
+    let error: string | null;
+    if (c0 === 118 && statement) error = readVertex(st);
+    else if (c0 === 102 && statement) error = readFace(st, lineNo);
+    else error = otherStatement(unsupported, lineNo);
+    if (error !== null) return fail(lineNo, error);
   }
   src = '';
-  if (fi === 0) return { ok: false, line: Math.max(1, lineNo), error: 'the file has no faces' };
+  if (st.fi === 0) return { ok: false, line: Math.max(1, lineNo), error: 'the file has no faces' };
+  return { ok: true, mesh: { vertices: st.vertices, faces: st.faces }, warnings: objWarnings(unsupported, st) };
+}
+
+/** The arrays being filled by the second pass, and what it has counted. */
+interface Filling {
+  vertices: Float64Array;
+  faces: Uint32Array;
+  /** The `v` lines of the file (the first pass's count). */
+  vCount: number;
+  /** Vertices and triangles read so far. */
+  vi: number;
+  fi: number;
+  /** Triangles that repeat a vertex, and the line of the first. */
+  degenerate: number;
+  firstDegenerate: number;
+}
+
+/** A `v` line after its keyword: x y z (and w or r g b, ignored) into the vertices; an error, or null. */
+function readVertex(st: Filling): string | null {
+  pos++;
+  let k = 0;
+  while (!restIsEmpty()) {
+    const v = readNumber();
+    if (Number.isNaN(v)) return `vertex coordinate ${k + 1} is not a finite number`;
+    if (k < 3) st.vertices[st.vi * 3 + k] = v;
+    k++;
+  }
+  if (k < 3) return `a vertex needs x y z, this one has ${k} number${k === 1 ? '' : 's'}`;
+  if (k > 7) return `a vertex has at most 7 numbers (x y z [w] or x y z r g b), this one has ${k}`;
+  st.vi++;
+  return null;
+}
+
+/** An `f` line after its keyword: its vertices as a fan of triangles into the faces; an error, or null. */
+function readFace(st: Filling, lineNo: number): string | null {
+  pos++;
+  let k = 0,
+    first = 0,
+    prev = 0;
+  while (!restIsEmpty()) {
+    const idx = faceVertex(st, k);
+    if (idx < 0) return faceError;
+    if (k === 0) first = idx;
+    else if (k >= 2) {
+      const f = st.faces,
+        fi = st.fi;
+      f[fi * 3] = first;
+      f[fi * 3 + 1] = prev;
+      f[fi * 3 + 2] = idx; // fan from the first vertex
+      if (first === prev || prev === idx || first === idx) {
+        if (!st.degenerate++) st.firstDegenerate = lineNo;
+      }
+      st.fi++;
+    }
+    prev = idx;
+    k++;
+  }
+  if (k < 3) return `a face needs at least 3 vertices, this one has ${k}`;
+  return null;
+}
+
+let faceError = ''; // why faceVertex gave -1
+
+/** Face vertex k at pos (i, i/j, i/j/k or i//k): its vertex's 0-based index, or -1 with the error in `faceError`. */
+function faceVertex(st: Filling, k: number): number {
+  const idx = readIndex();
+  if (Number.isNaN(idx)) return ((faceError = `face vertex ${k + 1} is not an index like 3, 3/1, 3/1/2 or 3//2`), -1);
+  // Optional /vt and /vn parts: checked for form, otherwise ignored.
+  for (let part = 0; part < 2 && pos < end && src.charCodeAt(pos) === 47; part++) {
+    pos++;
+    if (pos < end && src.charCodeAt(pos) === 47) continue; // i//k: empty texture index
+    const s = pos;
+    const t = readIndex();
+    if (Number.isNaN(t) && !(part === 1 && pos === s && atTokenEnd()))
+      return ((faceError = `face vertex ${k + 1} has a malformed texture or normal index`), -1);
+  }
+  if (!atTokenEnd()) return ((faceError = `face vertex ${k + 1} is not an index like 3, 3/1, 3/1/2 or 3//2`), -1);
+  if (idx === 0) return ((faceError = 'vertex index 0: OBJ indices start at 1 (or are negative, counting back)'), -1);
+  if (idx < 0) {
+    if (-idx > st.vi) return ((faceError = `relative vertex index ${idx} points before the first vertex (${st.vi} read so far)`), -1);
+    return st.vi + idx;
+  }
+  if (idx > st.vCount) return ((faceError = `vertex index ${idx} is out of range: the file has ${st.vCount} vertices`), -1);
+  return idx - 1;
+}
+
+/** A line that is neither `v` nor `f`: ignored, counted for a warning, or the error of an unknown statement. */
+function otherStatement(unsupported: Map<string, { count: number; first: number }>, lineNo: number): string | null {
+  const kw = keywordAt();
+  if (IGNORED.has(kw)) return null;
+  if (UNSUPPORTED.has(kw)) {
+    const u = unsupported.get(kw);
+    if (u) u.count++;
+    else unsupported.set(kw, { count: 1, first: lineNo });
+    return null;
+  }
+  const shown = kw.length > 20 ? kw.slice(0, 20) + '…' : kw;
+  return `unknown statement "${shown}" (expected v, f, a comment, or one of vn vt g o s usemtl mtllib)`;
+}
+
+/** The warnings of a file read: the statements ignored, the triangles that repeat a vertex. */
+function objWarnings(unsupported: Map<string, { count: number; first: number }>, st: Filling): string[] {
+  const warnings: string[] = [];
   for (const [kw, u] of unsupported)
     warnings.push(`${u.count} "${kw}" statement${u.count > 1 ? 's' : ''} ignored (first on line ${u.first})`);
+  const { degenerate, firstDegenerate } = st;
   if (degenerate) warnings.push(`${degenerate} triangle${degenerate > 1 ? 's' : ''} repeat a vertex (first on line ${firstDegenerate})`);
-  return { ok: true, mesh: { vertices, faces }, warnings };
+  return warnings;
 }
 
 /** A mesh as OBJ text (one `v` per vertex, one `f` per triangle), e.g. to save or re-read it. */
