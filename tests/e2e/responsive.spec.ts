@@ -106,6 +106,24 @@ for (const size of SIZES) {
       }
     });
 
+    test('#/line at 4×: the pixels keep their zoom and scroll inside their own box, the page does not', async ({ page }) => {
+      await page.goto('#/line?zoom=4');
+      const c = page.locator('#line-canvas');
+      await expect(c).toBeVisible();
+      const m = await c.evaluate((el: HTMLCanvasElement) => {
+        const box = el.closest('.fb-stack')!;
+        return {
+          css: el.getBoundingClientRect().width,
+          fb: el.width,
+          right: box.getBoundingClientRect().right,
+          scrolls: box.scrollWidth > box.clientWidth,
+        };
+      });
+      expect(m).toEqual({ css: 1600, fb: 400, right: m.right, scrolls: true });
+      expect(m.right).toBeLessThanOrEqual(size.width);
+      expect((await widths(page)).doc).toBeLessThanOrEqual(size.width);
+    });
+
     test('#/polygon: a tap adds the vertex at the pixel under the finger, the canvas scaled to fit', async ({ page }) => {
       await page.goto('#/polygon?pts=&closed=0');
       const c = page.locator('#poly-canvas');

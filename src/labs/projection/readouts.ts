@@ -5,6 +5,7 @@ import type { Body } from '../../geometry/body.ts';
 import { pointInBody } from '../../geometry/inside.ts';
 import { formatNumber } from '../../math/common.ts';
 import { h, clear } from '../../ui/dom.ts';
+import { scrollRegion } from '../../ui/scroll-region.ts';
 import { glPixel } from '../../view/gl-matrices.ts';
 import { toEyeAt, projectPoint, notProjected } from '../../view/project.ts';
 import { viewUp, perspective, matrixRows } from '../../view/transform.ts';
@@ -102,7 +103,10 @@ export class ProjectionReadout {
         class: 'muted',
         text: `Scene → eye system (x_o, y_o, z_o) = [x y z 1] T → plane (x_p, y_p) by 5.9 → pixels by the shared viewport (y up, integer = pixel centre; ${formatNumber(d.vp.scale, 5)} px per plane unit). ${shapes > MAX_ROWS ? `First ${MAX_ROWS} of ${shapes} vertices.` : ''}`,
       }),
-      h('table', { class: 'data pv' }, h('tr', {}, ...HEAD.map((t) => h('th', { text: t }))), ...rows),
+      scrollRegion(
+        h('table', { class: 'data pv' }, h('tr', {}, ...HEAD.map((t) => h('th', { text: t }))), ...rows),
+        'the projected vertices',
+      ),
     );
   }
 

@@ -4,6 +4,7 @@ import { assignment1, type Assignment1Result } from '../../math/assignment1.ts';
 import { solveThreeEquations } from '../../math/solve.ts';
 import { barycentric } from '../../math/barycentric.ts';
 import { h, clear } from '../../ui/dom.ts';
+import { scrollRegion } from '../../ui/scroll-region.ts';
 import { definePage, type Kit } from '../../app/page-kit.ts';
 import { drawTriangle } from './triangle-view.ts';
 import { glMatrixResults, rows3, fmt, cell, verdict } from './compare.ts';
@@ -64,7 +65,7 @@ function part1(kit: K): HTMLElement {
         ),
       );
     clear(results);
-    results.append(t);
+    results.append(scrollRegion(t, 'the results table'));
   });
   return h(
     'section',
