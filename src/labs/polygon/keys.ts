@@ -71,20 +71,7 @@ export function canvasCursorKeys(kit: PolyKit, view: CanvasView, edit: Edits, cu
     else if (why) say(why);
     else keys.announce(`V${p.pts.length - 1} = (${x}, ${y})`);
   };
-  /** Keys that work on the polygon whether or not the cursor is shown ('handled'). */
-  const edits: Record<string, () => void> = {
-    c: () => (edit.close(), keys.announce(p.closed ? 'polygon closed' : 'a polygon needs three vertices')),
-    Backspace: () => {
-      if (!p.pts.length) return;
-      cur.grab = -1;
-      edit.undo();
-      keys.announce(`${p.pts.length} vertices`);
-    },
-    Delete: () => ((cur.grab = -1), edit.clear(), keys.announce('cleared')),
-    ']': () => (edit.step(1), keys.announce(stepText(p))),
-    '[': () => (edit.step(-1), keys.announce(stepText(p))),
-    '\\': () => (edit.allScanlines(), keys.announce('all scanlines')),
-  };
+  const edits = editKeys(p, edit, cur, (t) => keys.announce(t));
   const keys = canvasKeys(view, {
     signal: kit.signal,
     say: kit.say,
@@ -122,4 +109,21 @@ export function canvasCursorKeys(kit: PolyKit, view: CanvasView, edit: Edits, cu
     },
   });
   return keys;
+}
+
+/** Keys that work on the polygon whether or not the cursor is shown ('handled'). */
+function editKeys(p: PolyKit['p'], edit: Edits, cur: Cursor, announce: (text: string) => void): Record<string, () => void> {
+  return {
+    c: () => (edit.close(), announce(p.closed ? 'polygon closed' : 'a polygon needs three vertices')),
+    Backspace: () => {
+      if (!p.pts.length) return;
+      cur.grab = -1;
+      edit.undo();
+      announce(`${p.pts.length} vertices`);
+    },
+    Delete: () => ((cur.grab = -1), edit.clear(), announce('cleared')),
+    ']': () => (edit.step(1), announce(stepText(p))),
+    '[': () => (edit.step(-1), announce(stepText(p))),
+    '\\': () => (edit.allScanlines(), announce('all scanlines')),
+  };
 }
