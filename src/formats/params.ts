@@ -40,18 +40,8 @@ function structuredCloneSafe<T>(v: T): T {
 
 function parseParam(spec: ParamSpec, raw: string): { value: unknown } | { error: string } {
   switch (spec.type) {
-    case 'number': {
-      const v = parseNumber(raw);
-      if (v === null) {
-        // Links are written with "." (a comma separates list items), so a decimal comma is refused, with the fix.
-        const comma = /^\s*[+-]?\d*,\d+\s*$/.test(raw) ? parseNumber(raw, { decimalComma: true }) : null;
-        return { error: `"${shorten(raw)}" is not a number${comma !== null ? ` (a link writes the decimal point as ".": ${comma})` : ''}` };
-      }
-      if (spec.int && !Number.isInteger(v)) return { error: `${raw} is not a whole number` };
-      if (spec.min !== undefined && v < spec.min) return { error: `${raw} is below ${spec.min}` };
-      if (spec.max !== undefined && v > spec.max) return { error: `${raw} is above ${spec.max}` };
-      return { value: v };
-    }
+    case 'number':
+      return parseNumberParam(spec, raw);
     case 'bool':
       if (raw === '1' || raw === 'true' || raw === 'on') return { value: true };
       if (raw === '0' || raw === 'false' || raw === 'off') return { value: false };
@@ -60,23 +50,41 @@ function parseParam(spec: ParamSpec, raw: string): { value: unknown } | { error:
       return spec.options.includes(raw) ? { value: raw } : { error: `"${raw}" is not one of ${spec.options.join(', ')}` };
     case 'string':
       return raw.length <= (spec.maxLength ?? 2000) ? { value: raw } : { error: 'the text is too long' };
-    case 'custom': {
-      let v: unknown = null;
-      try {
-        v = spec.parse(raw);
-      } catch {
-        v = null;
-      }
-      if (v !== null && v !== undefined) return { value: v };
-      let why = 'cannot be read';
-      try {
-        why = spec.explain?.(raw) ?? why;
-      } catch {
-        /* keep the plain reason */
-      }
-      return { error: `"${shorten(raw)}" ${why}` };
-    }
+    case 'custom':
+      return parseCustomParam(spec, raw);
   }
+}
+
+/** A number parameter: a number within the spec's range (and whole when it says so). */
+function parseNumberParam(spec: Extract<ParamSpec, { type: 'number' }>, raw: string): { value: unknown } | { error: string } {
+  const v = parseNumber(raw);
+  if (v === null) {
+    // Links are written with "." (a comma separates list items), so a decimal comma is refused, with the fix.
+    const comma = /^\s*[+-]?\d*,\d+\s*$/.test(raw) ? parseNumber(raw, { decimalComma: true }) : null;
+    return { error: `"${shorten(raw)}" is not a number${comma !== null ? ` (a link writes the decimal point as ".": ${comma})` : ''}` };
+  }
+  if (spec.int && !Number.isInteger(v)) return { error: `${raw} is not a whole number` };
+  if (spec.min !== undefined && v < spec.min) return { error: `${raw} is below ${spec.min}` };
+  if (spec.max !== undefined && v > spec.max) return { error: `${raw} is above ${spec.max}` };
+  return { value: v };
+}
+
+/** A custom parameter: the spec's parse, and its explain (or "cannot be read") when that gives nothing; neither may throw out. */
+function parseCustomParam(spec: Extract<ParamSpec, { type: 'custom' }>, raw: string): { value: unknown } | { error: string } {
+  let v: unknown = null;
+  try {
+    v = spec.parse(raw);
+  } catch {
+    v = null;
+  }
+  if (v !== null && v !== undefined) return { value: v };
+  let why = 'cannot be read';
+  try {
+    why = spec.explain?.(raw) ?? why;
+  } catch {
+    /* keep the plain reason */
+  }
+  return { error: `"${shorten(raw)}" ${why}` };
 }
 
 function shorten(s: string): string {

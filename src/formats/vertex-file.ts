@@ -40,83 +40,106 @@ const LAYOUTS_UNDERSTOOD =
 
 export function parseVertexFile(text: string, lim: VertexFileLimits): VertexFileResult {
   const lines = text.replace(/^\uFEFF/, '').split(/\r\n|\r|\n/);
-  const pts: Point[] = [];
-  let test: Point | null = null,
-    open = false;
-  let count = -1,
-    countLine = 0,
-    testLine = 0; // the assignment layout: n from line countLine
-  let first = true; // no data line read yet
+  const st: Reading = { pts: [], test: null, open: false, count: -1, countLine: 0, testLine: 0, first: true };
   const fail = (line: number, message: string): VertexFileResult => ({ ok: false, line, message });
   for (let i = 0; i < lines.length; i++) {
-    const n = i + 1;
-    const raw = lines[i];
-    if (raw.length > MAX_LINE_LENGTH) return fail(n, `the line is longer than ${MAX_LINE_LENGTH} characters`);
-    const body = raw.replace(/#.*$/, '').trim();
-    if (body === '') continue;
-    const words = body.split(/[\s,;]+/).filter((w) => w !== '');
-    if (words.length === 0) return fail(n, `expected two numbers "x y", found only separators`);
-    const wasFirst = first;
-    first = false;
-    const head = words[0].toLowerCase();
-    if (head === 'open' || head === 'closed') {
-      if (words.length > 1) return fail(n, `"${words[0]}" stands alone on its line`);
-      open = head === 'open';
-      continue;
-    }
-    if (wasFirst && words.length === 1 && isDecimal(words[0])) {
-      // the vertex count n of the assignment layout
-      const v = Number(words[0]);
-      if (!Number.isInteger(v)) return fail(n, `the vertex count ${words[0]} is not a whole number`);
-      if (v < 1 || v > lim.maxVertices) return fail(n, `the vertex count ${words[0]} is not 1 … ${lim.maxVertices}`);
-      count = v;
-      countLine = n;
-      continue;
-    }
-    const isTest = head === 't' || head === 'v' || head === 'test';
-    const nums = isTest ? words.slice(1) : words;
-    if (nums.length !== 2) {
-      return fail(
-        n,
-        nums.length === 0 && isTest
-          ? `"${words[0]}" needs the test point's x y`
-          : `expected two numbers "x y"${isTest ? ' after T' : ''}, found ${nums.length} item${nums.length === 1 ? '' : 's'}${nums.length === 1 && !isTest ? ' (a vertex count is read only on the first line)' : ''}; ${LAYOUTS_UNDERSTOOD}`,
-      );
-    }
-    const xy: number[] = [];
-    for (const [k, w] of nums.entries()) {
-      const axis = k === 0 ? 'x' : 'y';
-      if (!isDecimal(w)) return fail(n, `${axis} = ${show(w)} is not a number`);
-      const v = Number(w);
-      if (!Number.isFinite(v)) return fail(n, `${axis} = ${show(w)} is too large`);
-      if (!Number.isInteger(v)) return fail(n, `${axis} = ${w} is not a whole number (vertices are pixel centres)`);
-      const max = (k === 0 ? lim.width : lim.height) - 1;
-      if (v < 0 || v > max) return fail(n, `${axis} = ${w} is outside the canvas (0 … ${max})`);
-      xy.push(v);
-    }
-    // In the assignment layout the pair after the n vertices is the test point V (step 6 of 3.6).
-    const afterCount = count >= 0 && !isTest && pts.length === count;
-    if (afterCount && testLine)
-      return fail(
-        n,
-        `line ${countLine} counts ${count} vertices; after them one "x y" is the test point V (line ${testLine}), so this line is one too many`,
-      );
-    if (isTest || afterCount) {
-      if (test) return fail(n, 'a second test point (only one T line is allowed)');
-      test = [xy[0], xy[1]];
-      testLine = n;
-    } else {
-      if (pts.length >= lim.maxVertices) return fail(n, `more than ${lim.maxVertices} vertices; the page takes at most ${lim.maxVertices}`);
-      pts.push([xy[0], xy[1]]);
-    }
+    const why = readLine(st, lines[i], i + 1, lim);
+    if (why !== null) return fail(i + 1, why);
   }
+  const { pts, test, count, countLine } = st;
   if (count >= 0 && pts.length < count)
     return fail(
       lines.length,
       `the vertex count on line ${countLine} is ${count}, but only ${pts.length} vert${pts.length === 1 ? 'ex follows' : 'ices follow'}`,
     );
   if (pts.length === 0 && !test) return fail(lines.length, `the file has no vertices; ${LAYOUTS_UNDERSTOOD}`);
-  return { ok: true, pts, closed: !open && pts.length >= 3, test };
+  return { ok: true, pts, closed: !st.open && pts.length >= 3, test };
+}
+
+/** What the lines read so far gave. */
+interface Reading {
+  pts: Point[];
+  test: Point | null;
+  open: boolean;
+  /** The assignment layout: n (-1: not that layout), from line countLine; the test point's line. */
+  count: number;
+  countLine: number;
+  testLine: number;
+  /** No data line read yet. */
+  first: boolean;
+}
+
+/** Line n into the reading: a comment, "open" / "closed", the vertex count, a vertex or the test point; why not, or null. */
+function readLine(st: Reading, raw: string, n: number, lim: VertexFileLimits): string | null {
+  if (raw.length > MAX_LINE_LENGTH) return `the line is longer than ${MAX_LINE_LENGTH} characters`;
+  const body = raw.replace(/#.*$/, '').trim();
+  if (body === '') return null;
+  const words = body.split(/[\s,;]+/).filter((w) => w !== '');
+  if (words.length === 0) return `expected two numbers "x y", found only separators`;
+  const wasFirst = st.first;
+  st.first = false;
+  const head = words[0].toLowerCase();
+  if (head === 'open' || head === 'closed') {
+    if (words.length > 1) return `"${words[0]}" stands alone on its line`;
+    st.open = head === 'open';
+    return null;
+  }
+  if (wasFirst && words.length === 1 && isDecimal(words[0])) return readCount(st, words[0], n, lim);
+  const isTest = head === 't' || head === 'v' || head === 'test';
+  const nums = isTest ? words.slice(1) : words;
+  if (nums.length !== 2) return pairProblem(words[0], nums.length, isTest);
+  const xy: number[] = [];
+  for (const [k, w] of nums.entries()) {
+    const v = readCoordinate(w, k, lim);
+    if (typeof v === 'string') return v;
+    xy.push(v);
+  }
+  return placePoint(st, [xy[0], xy[1]], isTest, n, lim);
+}
+
+/** Why a data line is not one pair "x y" (`count` items after the T, if it is a T line). */
+function pairProblem(first: string, count: number, isTest: boolean): string {
+  return count === 0 && isTest
+    ? `"${first}" needs the test point's x y`
+    : `expected two numbers "x y"${isTest ? ' after T' : ''}, found ${count} item${count === 1 ? '' : 's'}${count === 1 && !isTest ? ' (a vertex count is read only on the first line)' : ''}; ${LAYOUTS_UNDERSTOOD}`;
+}
+
+/** The vertex count n of the assignment layout, alone on the first data line. */
+function readCount(st: Reading, word: string, n: number, lim: VertexFileLimits): string | null {
+  const v = Number(word);
+  if (!Number.isInteger(v)) return `the vertex count ${word} is not a whole number`;
+  if (v < 1 || v > lim.maxVertices) return `the vertex count ${word} is not 1 … ${lim.maxVertices}`;
+  st.count = v;
+  st.countLine = n;
+  return null;
+}
+
+/** Coordinate k (0: x, 1: y) of a pair: a whole number on the canvas, or why not. */
+function readCoordinate(w: string, k: number, lim: VertexFileLimits): number | string {
+  const axis = k === 0 ? 'x' : 'y';
+  if (!isDecimal(w)) return `${axis} = ${show(w)} is not a number`;
+  const v = Number(w);
+  if (!Number.isFinite(v)) return `${axis} = ${show(w)} is too large`;
+  if (!Number.isInteger(v)) return `${axis} = ${w} is not a whole number (vertices are pixel centres)`;
+  const max = (k === 0 ? lim.width : lim.height) - 1;
+  if (v < 0 || v > max) return `${axis} = ${w} is outside the canvas (0 … ${max})`;
+  return v;
+}
+
+/** A pair read on line n: the test point (a T line, or the pair after the n vertices of the assignment layout, step 6 of 3.6) or a vertex. */
+function placePoint(st: Reading, xy: Point, isTest: boolean, n: number, lim: VertexFileLimits): string | null {
+  const afterCount = st.count >= 0 && !isTest && st.pts.length === st.count;
+  if (afterCount && st.testLine)
+    return `line ${st.countLine} counts ${st.count} vertices; after them one "x y" is the test point V (line ${st.testLine}), so this line is one too many`;
+  if (isTest || afterCount) {
+    if (st.test) return 'a second test point (only one T line is allowed)';
+    st.test = xy;
+    st.testLine = n;
+  } else {
+    if (st.pts.length >= lim.maxVertices) return `more than ${lim.maxVertices} vertices; the page takes at most ${lim.maxVertices}`;
+    st.pts.push(xy);
+  }
+  return null;
 }
 
 export function formatVertexFile(f: VertexFile): string {
