@@ -20,6 +20,15 @@ const ORBIT_TABLE_ROWS = 40;
  */
 const jsonNumber = (v: number): number | string => (Number.isFinite(v) ? v : String(v));
 
+/** One of --c (Mandelbrot, z_0 = 0) and --julia with its --z0. */
+function checkStart(c: string | undefined, julia: string | undefined, z0: string | undefined): void {
+  if (c !== undefined && julia !== undefined) throw new UsageError('give --c re,im (Mandelbrot) or --julia re,im --z0 re,im, not both');
+  if (c === undefined && julia === undefined)
+    throw new UsageError('fractal orbit needs --c re,im (Mandelbrot) or --julia re,im --z0 re,im');
+  if (c !== undefined && z0 !== undefined) throw new UsageError('--z0 is for --julia; the Mandelbrot set starts at z_0 = 0');
+  if (julia !== undefined && z0 === undefined) throw new UsageError('--julia re,im needs the starting point --z0 re,im');
+}
+
 /** Runs `icg fractal orbit` (argv without "fractal orbit"). */
 export function runFractalOrbit(argv: string[], io: Io): void {
   const { positionals, flags } = parseArgs(argv, ['c', 'julia', 'z0', 'eps', 'max']);
@@ -34,11 +43,7 @@ export function runFractalOrbit(argv: string[], io: Io): void {
     z0 = str('z0'),
     epsText = str('eps'),
     maxText = str('max');
-  if (c !== undefined && julia !== undefined) throw new UsageError('give --c re,im (Mandelbrot) or --julia re,im --z0 re,im, not both');
-  if (c === undefined && julia === undefined)
-    throw new UsageError('fractal orbit needs --c re,im (Mandelbrot) or --julia re,im --z0 re,im');
-  if (c !== undefined && z0 !== undefined) throw new UsageError('--z0 is for --julia; the Mandelbrot set starts at z_0 = 0');
-  if (julia !== undefined && z0 === undefined) throw new UsageError('--julia re,im needs the starting point --z0 re,im');
+  checkStart(c, julia, z0);
   const [cRe, cIm] = tuple((c ?? julia)!, 2, c !== undefined ? '--c' : '--julia');
   const [zRe, zIm] = z0 !== undefined ? tuple(z0, 2, '--z0') : [0, 0];
   const eps = epsText !== undefined ? num(epsText, '--eps') : 100;
