@@ -206,3 +206,4 @@ const page = definePage(schema, (kit) => {
   void source.sync();
 });
 export const mount = page.mount;
+export { schema }; // the router reads it: the page's defaults for Earlier work, its parameter names for tests

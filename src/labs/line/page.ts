@@ -80,6 +80,7 @@ const page = definePage(schema, (kit) => {
   });
 });
 export const mount = page.mount;
+export { schema }; // the router reads it: the page's defaults for Earlier work, its parameter names for tests
 
 /** The end-point fields (refused values named under them), the algorithm and the view. */
 function controls(kit: K, readout: LineReadout): HTMLElement {

@@ -26,6 +26,7 @@ const page = definePage(schema, (kit) => {
   yourCode(kit, vectorsCode(kit));
 });
 export const mount = page.mount;
+export { schema }; // the router reads it: the page's defaults for Earlier work, its parameter names for tests
 
 /** 1.4.1: the operands a, b, c, A, B and the results, ours beside gl-matrix. */
 function part1(kit: K): HTMLElement {
