@@ -5,7 +5,7 @@
 // while the pointer drags, once it rests (compare-policy.ts RestGate): a drag draws ours live.
 // The renderer is freed through its own dispose when the page is left or it is replaced.
 import { Framebuffer } from '../raster/framebuffer.ts';
-import { setGlZoom } from '../gl/glview.ts';
+import { readFramebuffer, setGlZoom } from '../gl/glview.ts';
 import type { GlResult, Renderer } from '../gl/program.ts';
 import { CanvasView, type CanvasViewOptions } from './canvas-view.ts';
 import { h, clear } from './dom.ts';
@@ -23,8 +23,11 @@ export interface ComparisonOptions<R extends Renderer> {
   /** WebGL's renderer as created: a value, or the reason there is none (shown in its panel). */
   renderer: GlResult<R> | null;
   policy: DiffPolicy;
-  /** Draws WebGL's picture and reads it back: the two framebuffers to compare (null: nothing to compare). */
-  compare(r: R): { ours: Framebuffer; gl: Framebuffer } | null;
+  /**
+   * Draws WebGL's picture: the two framebuffers to compare, WebGL's as the renderer read it back or,
+   * without `gl`, read back from its canvas here (null: nothing to compare).
+   */
+  compare(r: R): { ours: Framebuffer; gl?: Framebuffer } | null;
   /** Draws WebGL's picture without a read-back while a drag goes on, so its canvas stays live. */
   live?(r: R): void;
   /** A comparison made once the pointer rested (not during `update`): show what depends on it. */
@@ -52,6 +55,7 @@ export class ComparisonView<R extends Renderer> {
   result: Compared = { state: 'none' };
   private r: R | null = null;
   private diffFb: Framebuffer;
+  private glFb: Framebuffer | null = null;
   /** The difference: follows our view's zoom and grid. */
   readonly diffView: CanvasView;
   private readonly glBox = h('div', { class: 'cmp-gl' });
@@ -160,7 +164,8 @@ export class ComparisonView<R extends Renderer> {
       this.diffFb.clear(0);
       this.diffDetail.textContent = '';
     } else {
-      const diff = diffByPolicy(pair.ours, pair.gl, this.opts.policy, this.diffFb, this.opts.listLimit);
+      const gl = pair.gl ?? readFramebuffer(r.view, this.readBack());
+      const diff = diffByPolicy(pair.ours, gl, this.opts.policy, this.diffFb, this.opts.listLimit);
       this.result = { state: 'done', diff };
       const n = pair.ours.width * pair.ours.height;
       this.diffDetail.textContent = `: ${diff.count} of ${n} pixels differ (${policyLegend(this.opts.policy)})`;
@@ -170,6 +175,13 @@ export class ComparisonView<R extends Renderer> {
     this.ours.present();
     this.follow(); // a renderer may have resized its canvas to the picture
     if (!this.updating) this.opts.rested?.();
+  }
+
+  /** A framebuffer of the renderer's size for its read-back (kept while the size stays). */
+  private readBack(): Framebuffer {
+    const { width, height } = this.r!.view;
+    if (this.glFb?.width !== width || this.glFb.height !== height) this.glFb = new Framebuffer(width, height);
+    return this.glFb;
   }
 
   /** WebGL's canvas and the difference at our zoom and grid. */

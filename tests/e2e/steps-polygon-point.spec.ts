@@ -35,7 +35,7 @@ function expected(pts: [number, number][], i: number, x: number, y: number) {
 
 /** The overlay's pixel at the CSS point of window point (fx, fy) at zoom z (the canvas is 380 rows). */
 async function overlayPixel(page: Page, fx: number, fy: number, z = 2): Promise<number[]> {
-  return page.locator('.poly-page .fb-overlay').evaluate(
+  return page.locator('#poly-canvas + .fb-overlay').evaluate(
     (c, [cx, cy]) => {
       const cv = c as HTMLCanvasElement;
       const s = cv.width / cv.getBoundingClientRect().width;

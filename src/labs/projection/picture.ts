@@ -6,7 +6,6 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import { ComparisonView } from '../../ui/comparison.ts';
-import { readFramebuffer } from '../../gl/glview.ts';
 import { createGlLines, type GlLines } from '../../gl/lines.ts';
 import { glMatrices, type GlMatrices } from '../../view/gl-matrices.ts';
 import { viewTransform, type ViewResult } from '../../view/transform.ts';
@@ -62,7 +61,6 @@ function sceneGeometry(body: Body | null, poly: readonly number[]): Scene {
 
 export class ProjectionPicture {
   readonly fb = new Framebuffer(VIEW_WIDTH, VIEW_HEIGHT);
-  private readonly glFb = new Framebuffer(VIEW_WIDTH, VIEW_HEIGHT);
   /** Ours, WebGL's (gl.LINES through lookAt + perspective) and where they differ. */
   readonly comparison: ComparisonView<GlLines>;
   /** What the WebGL view holds, the body or the polygon's numbers (uploaded again when it changes). */
@@ -77,7 +75,7 @@ export class ProjectionPicture {
       renderer: gl ? createGlLines(VIEW_WIDTH, VIEW_HEIGHT) : { ok: false, error: 'The WebGL view is switched off.' },
       policy: { kind: 'exact' },
       live: (r) => this.drawGl(r),
-      compare: (r) => (this.drawGl(r), { ours: this.fb, gl: readFramebuffer(r.view, this.glFb) }),
+      compare: (r) => (this.drawGl(r), { ours: this.fb }),
       captions: { ours: 'Bresenham lines through T and P', gl: 'gl.LINES through gl-matrix lookAt and perspective' },
       ids: { ours: 'proj-canvas', gl: 'gl-canvas', diff: 'proj-diff-canvas' },
       signal,

@@ -4,7 +4,6 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
 import type { DiffResult } from '../../raster/diff.ts';
 import { renderScene, type SceneBody, type SceneOptions, type SceneStats, type ShadingMode } from '../../shading/render.ts';
-import { readFramebuffer } from '../../gl/glview.ts';
 import { createMeshRenderer, type MeshRenderer } from '../../gl/mesh-renderer.ts';
 import type { CanvasView } from '../../ui/canvas-view.ts';
 import { ComparisonView } from '../../ui/comparison.ts';
@@ -33,7 +32,6 @@ export function sceneOptions(p: Params): SceneOptions {
 
 export class ShadingPicture {
   fb: Framebuffer;
-  private glFb: Framebuffer;
   /** Ours, WebGL's (gl-matrix lookAt + perspective, GLSL shading) and where they differ. */
   readonly comparison: ComparisonView<MeshRenderer>;
   private scene: SceneBody | null = null;
@@ -44,7 +42,6 @@ export class ShadingPicture {
 
   constructor(size: number, signal = new AbortController().signal) {
     this.fb = new Framebuffer(size, size, { depth: true });
-    this.glFb = new Framebuffer(size, size);
     this.comparison = new ComparisonView<MeshRenderer>({
       display: this.fb,
       view: { label: 'our rasterizer', exportName: 'icg-shading.png', zooms: [1, 2] },
@@ -80,7 +77,6 @@ export class ShadingPicture {
 
   resize(size: number, gl: boolean): void {
     this.fb = new Framebuffer(size, size, { depth: true });
-    this.glFb = new Framebuffer(size, size);
     this.comparison.setDisplay(this.fb);
     this.setupGl(gl, size);
   }
@@ -116,12 +112,12 @@ export class ShadingPicture {
   }
 
   /** WebGL's image of the scene our image was drawn from, read back (null when WebGL could not draw it). */
-  private compareWith(mesh: MeshRenderer): { ours: Framebuffer; gl: Framebuffer } | null {
+  private compareWith(mesh: MeshRenderer): { ours: Framebuffer } | null {
     const n = this.next;
     if (!n) return null;
     const r = mesh.render(n.o, n.visible);
     this.glError = r.ok ? null : r.error;
-    return r.ok ? { ours: this.fb, gl: readFramebuffer(mesh.view, this.glFb) } : null;
+    return r.ok ? { ours: this.fb } : null;
   }
 
   /** Frees WebGL's side (the page is left). */
