@@ -118,45 +118,8 @@ export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
     const i = st.index;
     if (!body || i < 0) return;
     o.save();
-    if (convex()) {
-      const F = body.faces,
-        V = body.vertices;
-      const sign = planeSide(body, i, v).sign;
-      const colour = sign < 0 ? '27,127,59' : sign > 0 ? '179,38,30' : '214,120,0';
-      o.beginPath();
-      for (let k = 0; k < 3; k++) {
-        const [x, y] = toCss(V.subarray(F[i * 3 + k] * 3, F[i * 3 + k] * 3 + 3));
-        if (k) o.lineTo(x, y);
-        else o.moveTo(x, y);
-      }
-      o.closePath();
-      o.fillStyle = `rgba(${colour},0.25)`;
-      o.fill();
-      o.strokeStyle = `rgb(${colour})`;
-      o.lineWidth = 3;
-      o.stroke();
-    } else if (ray?.direction) {
-      const d = ray.direction;
-      const far = 4 * Math.max(...body.size, 1e-9);
-      dashedLine(o, toCss(v), toCss([v[0] + far * d[0], v[1] + far * d[1], v[2] + far * d[2]]), {
-        color: '#e06a00',
-        width: 2,
-        dash: [6, 4],
-      });
-      o.font = '12px system-ui, sans-serif';
-      for (let k = 0; k < i && k < ray.crossings.length; k++) {
-        const [x, y] = toCss(ray.crossings[k].point);
-        const current = k === i - 1;
-        o.fillStyle = current ? '#c01870' : '#7a4fc4';
-        o.beginPath();
-        o.arc(x, y, current ? 6 : 4, 0, Math.PI * 2);
-        o.fill();
-        o.fillStyle = 'rgba(255,255,255,0.85)';
-        o.fillRect(x + 6, y - 17, o.measureText(String(k + 1)).width + 4, 14);
-        o.fillStyle = current ? '#c01870' : '#7a4fc4';
-        o.fillText(String(k + 1), x + 8, y - 6);
-      }
-    }
+    if (convex()) drawPlane(o, body, i, v, toCss);
+    else if (ray?.direction) drawRay(o, body, ray, i, v, toCss);
     o.restore();
   });
 
@@ -185,4 +148,50 @@ export function bodySteps(kit: BodyStepsKit, view: CanvasView): BodySteps {
       return this.face;
     },
   };
+}
+
+type ToCss = (q: ArrayLike<number>) => [number, number];
+
+/** The convex walk's step i: face i filled in its plane's sign colour (green: V inside, red: outside, orange: on it). */
+function drawPlane(o: CanvasRenderingContext2D, body: Body, i: number, v: readonly number[], toCss: ToCss): void {
+  const F = body.faces,
+    V = body.vertices;
+  const sign = planeSide(body, i, v).sign;
+  const colour = sign < 0 ? '27,127,59' : sign > 0 ? '179,38,30' : '214,120,0';
+  o.beginPath();
+  for (let k = 0; k < 3; k++) {
+    const [x, y] = toCss(V.subarray(F[i * 3 + k] * 3, F[i * 3 + k] * 3 + 3));
+    if (k) o.lineTo(x, y);
+    else o.moveTo(x, y);
+  }
+  o.closePath();
+  o.fillStyle = `rgba(${colour},0.25)`;
+  o.fill();
+  o.strokeStyle = `rgb(${colour})`;
+  o.lineWidth = 3;
+  o.stroke();
+}
+
+/** The parity walk's step i: the ray from V, and its first i crossings numbered (the last one current). */
+function drawRay(o: CanvasRenderingContext2D, body: Body, ray: ParityRay, i: number, v: readonly number[], toCss: ToCss): void {
+  const d = ray.direction!;
+  const far = 4 * Math.max(...body.size, 1e-9);
+  dashedLine(o, toCss(v), toCss([v[0] + far * d[0], v[1] + far * d[1], v[2] + far * d[2]]), {
+    color: '#e06a00',
+    width: 2,
+    dash: [6, 4],
+  });
+  o.font = '12px system-ui, sans-serif';
+  for (let k = 0; k < i && k < ray.crossings.length; k++) {
+    const [x, y] = toCss(ray.crossings[k].point);
+    const current = k === i - 1;
+    o.fillStyle = current ? '#c01870' : '#7a4fc4';
+    o.beginPath();
+    o.arc(x, y, current ? 6 : 4, 0, Math.PI * 2);
+    o.fill();
+    o.fillStyle = 'rgba(255,255,255,0.85)';
+    o.fillRect(x + 6, y - 17, o.measureText(String(k + 1)).width + 4, 14);
+    o.fillStyle = current ? '#c01870' : '#7a4fc4';
+    o.fillText(String(k + 1), x + 8, y - 6);
+  }
 }
