@@ -6,7 +6,7 @@ import { normalizeBody, type Body } from '../../geometry/body.ts';
 import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { MAX_SCENE_COORD } from '../../formats/scene.ts';
 import { h, button } from '../../ui/dom.ts';
-import { bodySource } from '../../ui/body-source.ts';
+import { bodySource, type BodySource } from '../../ui/body-source.ts';
 import { attachOrbitControl } from '../../ui/orbit-control.ts';
 import { definePage, type Kit } from '../../app/page-kit.ts';
 import { schema } from './params.ts';
@@ -15,7 +15,7 @@ import { ProjectionReadout } from './readouts.ts';
 import { isObjText, readSceneFile, saveScene } from './scene-file.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { projectionCode } from './code.ts';
-import { projectionSteps } from './steps.ts';
+import { projectionSteps, type ProjectionSteps } from './steps.ts';
 import './projection.css';
 
 export { schema } from './params.ts';
@@ -71,7 +71,47 @@ const page = definePage(schema, (kit) => {
   }
 
   kit.root.append(h('div', { class: 'proj-page' }, zone));
-  zone.append(
+  zone.append(...pagePanels(kit, { showSel: showSel.el, source, message, readout, picture, steps }));
+
+  for (const canvas of picture.canvases)
+    attachOrbitControl(canvas, {
+      signal: kit.signal,
+      get: () => ({ eye: p.eye, gaze: p.gaze }),
+      set: (eye, dragging) => {
+        p.eye = orbitRound(eye, p.gaze); // what the fields can show whole (and the link keeps)
+        kit.refresh();
+        kit.changed({ live: dragging });
+      },
+    });
+
+  kit.draw(() => {
+    if (p.show !== 'polygon' && !raw) return; // the body is on its way (onBody draws it)
+    const body = current();
+    const drawn = picture.draw(p, body);
+    say('view', drawn.ok ? null : `Cannot build T: ${drawn.error}. Move the eye away from the gaze.`, 'error');
+    readout.show(drawn, p.eye, p.gaze, body);
+    steps.drawn(drawn, p.eye, p.gaze);
+  });
+  yourCode(kit, projectionCode(kit, current));
+  void source.sync();
+});
+export const mount = page.mount;
+
+/** The page's panels: the eye, the gaze and what is drawn; the views with the walk; T1 … T5, T and P; the projected vertices. */
+function pagePanels(
+  kit: K,
+  o: {
+    showSel: HTMLElement;
+    source: BodySource;
+    message: HTMLElement;
+    readout: ProjectionReadout;
+    picture: ProjectionPicture;
+    steps: ProjectionSteps;
+  },
+): HTMLElement[] {
+  const { showSel, source, message, readout, picture, steps } = o;
+  const p = kit.p;
+  return [
     h(
       'section',
       { class: 'panel' },
@@ -79,7 +119,7 @@ const page = definePage(schema, (kit) => {
       h(
         'div',
         { class: 'row' },
-        showSel.el,
+        showSel,
         source.el,
         button('Save scene…', () => saveScene(p, source), {
           class: 'small',
@@ -110,31 +150,8 @@ const page = definePage(schema, (kit) => {
     ),
     h('section', { class: 'panel' }, h('h2', { text: 'T1 … T5, T and P' }), readout.mats),
     h('section', { class: 'panel' }, h('h2', { text: 'Projected vertices' }), readout.table),
-  );
-
-  for (const canvas of picture.canvases)
-    attachOrbitControl(canvas, {
-      signal: kit.signal,
-      get: () => ({ eye: p.eye, gaze: p.gaze }),
-      set: (eye, dragging) => {
-        p.eye = orbitRound(eye, p.gaze); // what the fields can show whole (and the link keeps)
-        kit.refresh();
-        kit.changed({ live: dragging });
-      },
-    });
-
-  kit.draw(() => {
-    if (p.show !== 'polygon' && !raw) return; // the body is on its way (onBody draws it)
-    const body = current();
-    const drawn = picture.draw(p, body);
-    say('view', drawn.ok ? null : `Cannot build T: ${drawn.error}. Move the eye away from the gaze.`, 'error');
-    readout.show(drawn, p.eye, p.gaze, body);
-    steps.drawn(drawn, p.eye, p.gaze);
-  });
-  yourCode(kit, projectionCode(kit, current));
-  void source.sync();
-});
-export const mount = page.mount;
+  ];
+}
 
 /**
  * An orbited eye to 9 significant digits of its distance from the gaze (8 decimals at the default
