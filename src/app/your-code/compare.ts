@@ -101,30 +101,7 @@ export function pixelView(ours: [number, number][], theirs: [number, number][], 
     'aria-label': label,
   });
   const g = c.getContext('2d');
-  if (g) {
-    g.fillStyle = '#fff';
-    g.fillRect(0, 0, c.width, c.height);
-    const at = (x: number, y: number): [number, number] => [pad + (x - x0) * z, pad + (y1 - y) * z];
-    const cells = (list: [number, number][], colour: string) => {
-      g.fillStyle = colour;
-      const gap = z >= 4 ? 1 : 0;
-      for (const [x, y] of list) {
-        const [px, py] = at(x, y);
-        g.fillRect(px + gap / 2, py + gap / 2, z - gap, z - gap);
-      }
-    };
-    cells(d.both, COLOURS.both);
-    cells(d.oursOnly, COLOURS.oursOnly);
-    cells(d.theirsOnly, COLOURS.theirsOnly);
-    g.strokeStyle = COLOURS.ring;
-    g.lineWidth = 2;
-    for (const [x, y] of [...d.oursOnly, ...d.theirsOnly].slice(0, 500)) {
-      const [px, py] = at(x, y);
-      g.beginPath();
-      g.arc(px + z / 2, py + z / 2, Math.max(5, z * 0.8 + 2), 0, Math.PI * 2);
-      g.stroke();
-    }
-  }
+  if (g) paintDiff(g, d, { x0, y1, z, pad });
   const list = [
     ...d.oursOnly.slice(0, 5).map(([x, y]) => `(${x}, ${y}) only ours`),
     ...d.theirsOnly.slice(0, 5).map(([x, y]) => `(${x}, ${y}) only yours`),
@@ -139,6 +116,38 @@ export function pixelView(ours: [number, number][], theirs: [number, number][], 
     h('div', { class: 'yc-canvas-wrap' }, c),
     list.length ? h('p', { class: 'yc-pixel-list mono', text: list.join(' · ') }) : '',
   );
+}
+
+/** The pixels on the canvas: both, only ours and only yours in their colours, each differing pixel ringed (the first 500). */
+function paintDiff(
+  g: CanvasRenderingContext2D,
+  d: ReturnType<typeof diffPixels>,
+  o: { x0: number; y1: number; z: number; pad: number },
+): void {
+  const { x0, y1, z, pad } = o;
+  const c = g.canvas;
+  g.fillStyle = '#fff';
+  g.fillRect(0, 0, c.width, c.height);
+  const at = (x: number, y: number): [number, number] => [pad + (x - x0) * z, pad + (y1 - y) * z];
+  const cells = (list: [number, number][], colour: string) => {
+    g.fillStyle = colour;
+    const gap = z >= 4 ? 1 : 0;
+    for (const [x, y] of list) {
+      const [px, py] = at(x, y);
+      g.fillRect(px + gap / 2, py + gap / 2, z - gap, z - gap);
+    }
+  };
+  cells(d.both, COLOURS.both);
+  cells(d.oursOnly, COLOURS.oursOnly);
+  cells(d.theirsOnly, COLOURS.theirsOnly);
+  g.strokeStyle = COLOURS.ring;
+  g.lineWidth = 2;
+  for (const [x, y] of [...d.oursOnly, ...d.theirsOnly].slice(0, 500)) {
+    const [px, py] = at(x, y);
+    g.beginPath();
+    g.arc(px + z / 2, py + z / 2, Math.max(5, z * 0.8 + 2), 0, Math.PI * 2);
+    g.stroke();
+  }
 }
 
 /** A leaf of a returned value: numbers, text, true/false, null and the sandbox's markers. */
