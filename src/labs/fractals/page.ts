@@ -39,22 +39,10 @@ const page = definePage(schema, (kit) => {
 
   // what each panel shows: it renders again only when its view or the colouring changed
   const shown: Record<FractalKind, string> = { mandelbrot: '', julia: '' };
-  /** The view of one set: the float area, or past float64 the exact centre and width of the link. */
-  const resolve = (kind: FractalKind): { v: ReturnType<typeof viewOf>; deep: DeepView | null } => {
-    const d = deepOf(p, kind);
-    if (!d) return { v: viewOf(p, kind), deep: null };
-    return isDeep(d) ? { v: approxFloat(d), deep: d } : { v: toFloatView(d), deep: null };
-  };
+  const resolve = (kind: FractalKind) => resolveView(p, kind);
   const show = (kind: FractalKind) => {
     const { v, deep } = resolve(kind);
-    const key = JSON.stringify({
-      ...v,
-      cRe: kind === 'julia' ? v.cRe : 0,
-      cIm: kind === 'julia' ? v.cIm : 0,
-      deep,
-      pal: p.palette,
-      s: p.smooth,
-    });
+    const key = shownKey(p, kind, v, deep);
     if (key === shown[kind] && panels[kind].state !== 'invalid') return;
     shown[kind] = key;
     panels[kind].setPaletteQuiet(pal(), p.smooth);
@@ -79,13 +67,7 @@ const page = definePage(schema, (kit) => {
 
   // a gesture renders its view at once; the fields follow, the link is written on the next frame
   const onView = (kind: FractalKind) => (v: ReturnType<typeof viewOf>, deep: DeepView | null, how: ViewChange, commit: boolean) => {
-    if (p.autom && how !== 'live-pan') {
-      // auto m: m grows with the zoom's depth (never lowered)
-      const w = deep ? deep.width : String(v.uMax - v.uMin);
-      const m = autoM(v.m, w);
-      v = { ...v, m };
-      if (deep) deep = { ...deep, m };
-    }
+    if (p.autom && how !== 'live-pan') ({ v, deep } = withAutoM(v, deep));
     setView(p, v);
     setDeep(p, kind, deep);
     kit.refresh();
@@ -94,19 +76,7 @@ const page = definePage(schema, (kit) => {
     else kit.changed({ push: commit });
   };
   const pickC = (x0: number, y0: number, live: boolean) => {
-    const mv = panels.mandelbrot.current;
-    const deep = panels.mandelbrot.exact;
-    if (deep) {
-      // past float64: the pixel's exact point (formula (1) in decimals), c holds its nearest doubles
-      const c = pixelCenter(deep, x0, y0);
-      p.cre = c.re;
-      p.cim = c.im;
-      p.c = [Number(c.re), Number(c.im)];
-    } else {
-      // formula (1): c is the point of that pixel, written as the shortest decimal that maps back to it
-      p.c = [shortestInPixel(mv.uMin, mv.uMax, mv.width, x0), shortestInPixel(mv.vMin, mv.vMax, mv.height, y0)];
-      p.cre = p.cim = '';
-    }
+    setC(p, panels.mandelbrot, x0, y0);
     if (!live) orbit.trace('mandelbrot', x0, y0);
     kit.refresh();
     show('julia');
@@ -125,16 +95,7 @@ const page = definePage(schema, (kit) => {
       overlay: mandelbrot ? (o, cv, v) => drawCMarker(o, cv, v, p.c) : undefined,
     });
     panels[kind] = panel;
-    row.append(
-      h(
-        'section',
-        { class: 'panel fractal-view', id: `${kind}-section` },
-        h('h2', { text: TITLES[kind] }),
-        viewFields(kit, kind),
-        mandelbrot ? null : verdict,
-        panel.element,
-      ),
-    );
+    row.append(viewSection(kit, kind, panel, mandelbrot ? null : verdict));
   }
   orbit.attach();
   const exporter = exportSection(panels, () => ({ palette: pal(), smooth: p.smooth }), p.msize);
@@ -150,6 +111,54 @@ const page = definePage(schema, (kit) => {
   });
 });
 export const mount = page.mount;
+
+/** What a panel shows, as a key: it renders again only when this changed (Mandelbrot's ignores c). */
+function shownKey(p: Params, kind: FractalKind, v: ReturnType<typeof viewOf>, deep: DeepView | null): string {
+  const julia = kind === 'julia';
+  return JSON.stringify({ ...v, cRe: julia ? v.cRe : 0, cIm: julia ? v.cIm : 0, deep, pal: p.palette, s: p.smooth });
+}
+
+/** A set's section: its title, its area's fields, (Julia's) verdict and the panel. */
+function viewSection(kit: Kit<typeof schema>, kind: FractalKind, panel: FractalPanel, verdict: HTMLElement | null): HTMLElement {
+  return h(
+    'section',
+    { class: 'panel fractal-view', id: `${kind}-section` },
+    h('h2', { text: TITLES[kind] }),
+    viewFields(kit, kind),
+    verdict,
+    panel.element,
+  );
+}
+
+/** The view of one set: the float area, or past float64 the exact centre and width of the link. */
+function resolveView(p: Params, kind: FractalKind): { v: ReturnType<typeof viewOf>; deep: DeepView | null } {
+  const d = deepOf(p, kind);
+  if (!d) return { v: viewOf(p, kind), deep: null };
+  return isDeep(d) ? { v: approxFloat(d), deep: d } : { v: toFloatView(d), deep: null };
+}
+
+/** Auto m: m grows with the zoom's depth (never lowered). */
+function withAutoM(v: ReturnType<typeof viewOf>, deep: DeepView | null): { v: ReturnType<typeof viewOf>; deep: DeepView | null } {
+  const m = autoM(v.m, deep ? deep.width : String(v.uMax - v.uMin));
+  return { v: { ...v, m }, deep: deep ? { ...deep, m } : null };
+}
+
+/** Julia's c from pixel (x0, y0) of the Mandelbrot panel. */
+function setC(p: Params, panel: FractalPanel, x0: number, y0: number): void {
+  const mv = panel.current;
+  const deep = panel.exact;
+  if (deep) {
+    // past float64: the pixel's exact point (formula (1) in decimals), c holds its nearest doubles
+    const c = pixelCenter(deep, x0, y0);
+    p.cre = c.re;
+    p.cim = c.im;
+    p.c = [Number(c.re), Number(c.im)];
+  } else {
+    // formula (1): c is the point of that pixel, written as the shortest decimal that maps back to it
+    p.c = [shortestInPixel(mv.uMin, mv.uMax, mv.width, x0), shortestInPixel(mv.vMin, mv.vMax, mv.height, y0)];
+    p.cre = p.cim = '';
+  }
+}
 
 /** The palette, smooth colouring and Reset (back to the assignment's two examples, one history entry). */
 function toolbar(kit: Kit<typeof schema>): HTMLElement {
