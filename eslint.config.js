@@ -20,4 +20,47 @@ export default tseslint.config(
       'no-useless-assignment': 'off',
     },
   },
+  // A function in src/ reads at once: at most 80 lines and a cyclomatic complexity of 25 (a switch of
+  // a parser or a procedure of the assignment step by step fits; past that it is split into named
+  // parts). Tests are exempt: a describe block is long by nature.
+  {
+    files: ['src/**/*.ts'],
+    rules: {
+      'max-lines-per-function': ['error', { max: 80, skipBlankLines: true, skipComments: true }],
+      complexity: ['error', 25],
+    },
+  },
+  // The exceptions, each with its own bound and reason.
+  {
+    // rasterizeMesh (and createMeshRasterizer around it): the per-pixel loop keeps its edge and
+    // attribute increments in locals and allocates nothing per pixel; split, it would pass them around
+    files: ['src/raster/triangle.ts'],
+    rules: { 'max-lines-per-function': ['error', { max: 145, skipBlankLines: true, skipComments: true }], complexity: ['error', 40] },
+  },
+  {
+    // renderTile: the escape loop's fast kernel over a tile (a coarse pass, then the fine one), state in locals
+    files: ['src/fractal/escape.ts'],
+    rules: { 'max-lines-per-function': ['error', { max: 100, skipBlankLines: true, skipComments: true }], complexity: ['error', 32] },
+  },
+  {
+    // drawLine: Bresenham's octants and clipping in one integer loop, nothing allocated per pixel
+    files: ['src/raster/line.ts'],
+    rules: { complexity: ['error', 32] },
+  },
+  {
+    // iterateExtended: the deep zoom's perturbation loop in extended-range numbers, per pixel and per iteration
+    files: ['src/fractal/deep/perturb.ts'],
+    rules: { 'max-lines-per-function': ['error', { max: 85, skipBlankLines: true, skipComments: true }], complexity: ['error', 27] },
+  },
+  // Not split yet (each is being rewritten around the page kit's shared parts; the bound only shrinks):
+  {
+    // the page closures of #/shading (still mounted by hand, not through the kit's slots) and #/body
+    files: ['src/labs/shading/page.ts', 'src/labs/body/page.ts'],
+    rules: { 'max-lines-per-function': ['error', { max: 165, skipBlankLines: true, skipComments: true }] },
+  },
+  {
+    // compareSection: #/fractals' own comparison, to be replaced by the shared comparison view
+    files: ['src/labs/fractals/compare.ts'],
+    rules: { 'max-lines-per-function': ['error', { max: 90, skipBlankLines: true, skipComments: true }] },
+  },
 );
