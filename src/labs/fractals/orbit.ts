@@ -39,6 +39,9 @@ interface Traced {
   imageK: number | null;
 }
 
+/** A pixel on a panel, with the panel's view (`key`) it was on. */
+type At = { kind: FractalKind; key: string };
+
 export function orbitSteps(kit: Kit<typeof schema>, panels: Record<FractalKind, FractalPanel>): OrbitSteps {
   return new OrbitWalk(kit, panels);
 }
