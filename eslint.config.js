@@ -54,9 +54,9 @@ export default tseslint.config(
   },
   // Not split yet (each is being rewritten around the page kit's shared parts; the bound only shrinks):
   {
-    // the page closures of #/shading (still mounted by hand, not through the kit's slots) and #/body
-    files: ['src/labs/shading/page.ts', 'src/labs/body/page.ts'],
-    rules: { 'max-lines-per-function': ['error', { max: 165, skipBlankLines: true, skipComments: true }] },
+    // #/shading's page closure: the page is still mounted by hand, not through the kit's slots
+    files: ['src/labs/shading/page.ts'],
+    rules: { 'max-lines-per-function': ['error', { max: 160, skipBlankLines: true, skipComments: true }] },
   },
   {
     // compareSection: #/fractals' own comparison, to be replaced by the shared comparison view

@@ -7,9 +7,9 @@ import { orientBody, type Orientation } from '../../geometry/orient.ts';
 import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { drawOrthographic, orthoProjection, type DropAxis } from '../../view/ortho.ts';
-import { definePage } from '../../app/page-kit.ts';
+import { definePage, type Kit } from '../../app/page-kit.ts';
 import { CanvasView } from '../../ui/canvas-view.ts';
-import { canvasKeys } from '../../ui/canvas-keys.ts';
+import { canvasKeys, type CanvasKeys } from '../../ui/canvas-keys.ts';
 import { bodySource } from '../../ui/body-source.ts';
 import { h, button } from '../../ui/dom.ts';
 import { moveTestPoint, testStep } from './keys.ts';
@@ -32,45 +32,16 @@ const page = definePage(schema, (kit) => {
   const p = kit.p;
   /** The body as read (and turned by the up axis); shown with its faces oriented when it is not consistently wound and "orient" is ticked. */
   let raw: Body | null = null;
-  let shown: { raw: Body; orient: boolean; body: Body; orientation: Orientation | null } | null = null;
-  const current = () => {
-    if (!raw) return null;
-    if (shown?.raw !== raw || shown.orient !== p.orient) {
-      const o = !raw.consistent && p.orient ? orientBody(raw) : { body: raw, orientation: null };
-      shown = { raw, orient: p.orient, ...o };
-    }
-    return shown;
-  };
+  const current = orientedBody({ raw: () => raw, orient: () => p.orient });
   const testPoint = (): number[] | null => {
     const b = current()?.body;
     return b ? (p.test.length === 3 ? p.test : [...b.centre]) : null;
   };
 
-  const fb = new Framebuffer(SIZE, SIZE);
-  const view = new CanvasView(fb, { label: 'the body drawn', exportName: 'icg-body.png', zooms: [1, 2] });
-  view.canvas.id = 'body-canvas';
-  const status = h('p', { class: 'muted', id: 'body-status', text: 'loading…' });
-  const message = h('div', { id: 'body-message' });
-  const facts = h('div', { id: 'body-facts' });
-  const verdict = h('p', { class: 'result verdict', id: 'body-verdict' });
-  const tableBox = h('div', { id: 'planes' });
+  const { fb, view, status, message, facts, verdict, tableBox } = pageParts();
   const steps = bodySteps(kit, view); // 4.12 plane by plane, or the parity ray's crossings (steps.ts)
 
-  const bodySel = h('select', { 'aria-label': 'body', id: 'body-select', onchange: () => source.choose(bodySel.value) });
-  for (const n of BODY_NAMES) bodySel.append(h('option', { value: n, text: n }));
-  const drop = kit.select(
-    'drop',
-    'draw',
-    [
-      ['eye', 'standing, from the eye (drag to turn)'],
-      ['z', 'with z = 0 (x, y)'],
-      ['y', 'with y = 0 (x, z)'],
-      ['x', 'with x = 0 (y, z)'],
-    ],
-    { id: 'body-drop' },
-  );
-  const orient = kit.check('orient', 'orient faces consistently', { id: 'body-orient' });
-  orient.el.title = ORIENT_TITLE;
+  const { bodySel, drop, orient } = bodyControls(kit, (v) => source.choose(v));
   const fields = testPointFields(kit, testPoint);
   /** V moved by the fields' owner (centre, a key, a new body): the fields show it again. */
   const moved = () => (kit.changed(), kit.refresh());
@@ -101,36 +72,19 @@ const page = definePage(schema, (kit) => {
     void source.sync().finally(() => (linked = false));
   });
 
-  kit.root.append(
-    h(
-      'div',
-      { class: 'body-page' },
-      h(
-        'section',
-        { class: 'panel' },
-        h('div', { class: 'row' }, h('label', { class: 'field' }, h('span', { text: 'body' }), bodySel), source.el, drop.el, orient.el),
-        message,
-      ),
-      zone,
-      h('section', { class: 'panel' }, h('h2', { text: 'Plane equations of the faces' }), tableBox),
-    ),
-  );
-  zone.append(
-    h('div', {}, view.element),
-    h(
-      'div',
-      { class: 'grow' },
-      h('section', { class: 'panel' }, status, facts),
-      h(
-        'section',
-        { class: 'panel' },
-        h('div', { class: 'body-step-head' }, h('h2', { text: 'Test point V' }), steps.el), // the controls beside the heading
-        h('div', {}, ...fields.map((f) => f.el), centre),
-        verdict,
-        steps.now, // shown while stepping
-      ),
-    ),
-  );
+  bodyLayout(kit.root, zone, {
+    controls: [h('label', { class: 'field' }, h('span', { text: 'body' }), bodySel), source.el, drop.el, orient.el],
+    message,
+    tableBox,
+    view: view.element,
+    about: [status, facts],
+    test: [
+      h('div', { class: 'body-step-head' }, h('h2', { text: 'Test point V' }), steps.el),
+      h('div', {}, ...fields.map((f) => f.el), centre),
+      verdict,
+      steps.now,
+    ],
+  });
 
   // Keyboard on the drawing: in the eye view the arrows turn it (as on #/projection), X / Y / Z move
   // V along that axis (Shift: back), Page Up / Page Down along z; in an axis drawing the arrows move
@@ -139,26 +93,134 @@ const page = definePage(schema, (kit) => {
   // body changes otherwise.
   let keyed = false,
     said = false;
+  const keys = bodyKeys(kit, view, {
+    body: () => current()?.body ?? null,
+    testPoint: () => testPoint()!,
+    moved: () => ((keyed = true), moved()),
+  });
+  attachBodyOrbit(view.canvas, { p, changed: (live) => (kit.refresh(), kit.changed({ live })), signal: kit.signal }); // the select follows an axis drawing turned into the eye view
+
+  let factsOf: object | null = null;
+  kit.draw(() => {
+    const s = current();
+    if (!s) return;
+    if (factsOf !== s) renderFacts(status, facts, s.body, s.orientation);
+    factsOf = s;
+    const v = testPoint()!;
+    const r = showVerdict(verdict, s.body, v);
+    if (keyed || said) keys.announce(keyed ? r.text : '');
+    said = keyed;
+    keyed = false;
+    const proj = orthoProjection(s.body, direction(p.drop as BodyView, p.eye), SIZE, SIZE);
+    const hi = steps.update(s.body, v, proj, !linked); // a link's step waits for the link's body
+    p.page = renderPlanes(tableBox, s.body, v, p.page, (by) => ((p.page += by), kit.changed()), hi);
+    drawOrthographic(fb, s.body, proj, v, r.verdict);
+    view.canvas.setAttribute('aria-label', drawingLabel(p));
+    view.present();
+  });
+
+  yourCode(kit, bodyCode(kit, { body: () => current()?.body ?? null, point: testPoint, open: source.open }));
+  void source.sync();
+});
+export const mount = page.mount;
+
+/** The body shown: the one read, its faces oriented when it is not consistently wound and `orient` says so (kept until either changes). */
+function orientedBody({ raw, orient }: { raw: () => Body | null; orient: () => boolean }) {
+  let shown: { raw: Body; orient: boolean; body: Body; orientation: Orientation | null } | null = null;
+  return () => {
+    const r = raw(),
+      o = orient();
+    if (!r) return null;
+    if (shown?.raw !== r || shown.orient !== o)
+      shown = { raw: r, orient: o, ...(!r.consistent && o ? orientBody(r) : { body: r, orientation: null }) };
+    return shown;
+  };
+}
+
+/** The drawing, and the elements the page writes into: the status, notices, facts, verdict and plane table. */
+function pageParts() {
+  const fb = new Framebuffer(SIZE, SIZE);
+  const view = new CanvasView(fb, { label: 'the body drawn', exportName: 'icg-body.png', zooms: [1, 2] });
+  view.canvas.id = 'body-canvas';
+  return {
+    fb,
+    view,
+    status: h('p', { class: 'muted', id: 'body-status', text: 'loading…' }),
+    message: h('div', { id: 'body-message' }),
+    facts: h('div', { id: 'body-facts' }),
+    verdict: h('p', { class: 'result verdict', id: 'body-verdict' }),
+    tableBox: h('div', { id: 'planes' }),
+  };
+}
+
+/** The body select (`choose` gets a pick), the drawing's select and the orient box. */
+function bodyControls(kit: Kit<typeof schema>, choose: (value: string) => void) {
+  const bodySel = h('select', { 'aria-label': 'body', id: 'body-select', onchange: () => choose(bodySel.value) });
+  for (const n of BODY_NAMES) bodySel.append(h('option', { value: n, text: n }));
+  const drop = kit.select(
+    'drop',
+    'draw',
+    [
+      ['eye', 'standing, from the eye (drag to turn)'],
+      ['z', 'with z = 0 (x, y)'],
+      ['y', 'with y = 0 (x, z)'],
+      ['x', 'with x = 0 (y, z)'],
+    ],
+    { id: 'body-drop' },
+  );
+  const orient = kit.check('orient', 'orient faces consistently', { id: 'body-orient' });
+  orient.el.title = ORIENT_TITLE;
+  return { bodySel, drop, orient };
+}
+
+/** The drawing's accessible name: from the eye, or the axis dropped. */
+function drawingLabel(p: Kit<typeof schema>['p']): string {
+  return p.drop === 'eye' ? `the body standing, seen from (${p.eye.join(', ')})` : `the body drawn with ${p.drop} = 0`;
+}
+
+/** The page: the body's controls, the drawing beside what it is and the test point V (with the walk), the plane table. */
+function bodyLayout(
+  root: HTMLElement,
+  zone: HTMLElement,
+  o: { controls: HTMLElement[]; message: HTMLElement; tableBox: HTMLElement; view: HTMLElement; about: HTMLElement[]; test: HTMLElement[] },
+): void {
+  root.append(
+    h(
+      'div',
+      { class: 'body-page' },
+      h('section', { class: 'panel' }, h('div', { class: 'row' }, ...o.controls), o.message),
+      zone,
+      h('section', { class: 'panel' }, h('h2', { text: 'Plane equations of the faces' }), o.tableBox),
+    ),
+  );
+  // the walk's controls beside the test point's heading; steps.now is shown while stepping
+  zone.append(
+    h('div', {}, o.view),
+    h('div', { class: 'grow' }, h('section', { class: 'panel' }, ...o.about), h('section', { class: 'panel' }, ...o.test)),
+  );
+}
+
+/** The drawing's keys (see the comment at their call): V moved by the keys, the eye turned by the arrows in the eye view. */
+function bodyKeys(kit: Kit<typeof schema>, view: CanvasView, o: { body(): Body | null; testPoint(): number[]; moved(): void }): CanvasKeys {
+  const p = kit.p;
   const keyMove = (d: [number, number, number] | null) => {
-    const b = current()?.body;
+    const b = o.body();
     if (!b) return false;
-    p.test = d ? moveTestPoint(testPoint()!, d, p.drop as DropAxis, testStep(b.size)) : [];
-    keyed = true;
-    moved();
+    p.test = d ? moveTestPoint(o.testPoint(), d, p.drop as DropAxis, testStep(b.size)) : [];
+    o.moved();
     return true;
   };
   /** V one step along the axis i (0 1 2 = x y z) by `by` steps, whichever drawing is shown. */
   const axisMove = (i: number, by: number) => {
-    const b = current()?.body;
+    const b = o.body();
     if (!b) return false;
     const d: [number, number, number] = [0, 0, 0];
     d[i] = by;
-    p.test = moveTestPoint(testPoint()!, d, 'z', testStep(b.size)); // along 'z' the key's axes are x, y, z themselves
-    keyed = true;
-    moved();
+    p.test = moveTestPoint(o.testPoint(), d, 'z', testStep(b.size)); // along 'z' the key's axes are x, y, z themselves
+    o.moved();
     return true;
   };
-  const keys = canvasKeys(view, {
+  const keys: CanvasKeys = canvasKeys(view, {
     signal: kit.signal,
     say: kit.say,
     onArrow: (dx, dy) => {
@@ -178,32 +240,6 @@ const page = definePage(schema, (kit) => {
       return false;
     },
   });
-  attachBodyOrbit(view.canvas, { p, changed: (live) => (kit.refresh(), kit.changed({ live })), signal: kit.signal }); // the select follows an axis drawing turned into the eye view
-
-  let factsOf: object | null = null;
-  kit.draw(() => {
-    const s = current();
-    if (!s) return;
-    if (factsOf !== s) renderFacts(status, facts, s.body, s.orientation);
-    factsOf = s;
-    const v = testPoint()!;
-    const r = showVerdict(verdict, s.body, v);
-    if (keyed || said) keys.announce(keyed ? r.text : '');
-    said = keyed;
-    keyed = false;
-    const proj = orthoProjection(s.body, direction(p.drop as BodyView, p.eye), SIZE, SIZE);
-    const hi = steps.update(s.body, v, proj, !linked); // a link's step waits for the link's body
-    p.page = renderPlanes(tableBox, s.body, v, p.page, (by) => ((p.page += by), kit.changed()), hi);
-    drawOrthographic(fb, s.body, proj, v, r.verdict);
-    view.canvas.setAttribute(
-      'aria-label',
-      p.drop === 'eye' ? `the body standing, seen from (${p.eye.join(', ')})` : `the body drawn with ${p.drop} = 0`,
-    );
-    view.present();
-  });
-
-  yourCode(kit, bodyCode(kit, { body: () => current()?.body ?? null, point: testPoint, open: source.open }));
-  void source.sync();
-});
-export const mount = page.mount;
+  return keys;
+}
 export { schema }; // the router reads it: the page's defaults for Earlier work, its parameter names for tests
