@@ -1,5 +1,5 @@
 import { test, expect } from './fixtures.ts';
-import { dropText, expectDroppedObjKept, hashQuery, tabTo } from './helpers.ts';
+import { dropText, expectDroppedObjKept, hashQuery, nextFrame, tabTo } from './helpers.ts';
 
 test("the assignment's cube: counts, outward planes, the centre is inside; canvas (with z = 0, as step 3)", async ({ page }) => {
   await page.goto('#/body?drop=z'); // a link from before the eye view: the drawing with z = 0, as it was
@@ -185,10 +185,15 @@ test('#/body: the body stands on its up axis by default; a drag and the arrow ke
   const box = (await canvas.boundingBox())!;
   await page.mouse.move(box.x + 200, box.y + 200);
   await page.mouse.down();
-  await page.mouse.move(box.x + 260, box.y + 230, { steps: 5 });
-  await page.mouse.up();
+  await page.mouse.move(box.x + 230, box.y + 215, { steps: 3 });
+  // a drag's moves are saved at the kit's live rate; wait for one save while the pointer is down
   await expect.poll(async () => (await hashQuery(page)).get('eye')).not.toBeNull();
+  const during = (await hashQuery(page)).get('eye');
+  await page.mouse.move(box.x + 260, box.y + 230, { steps: 3 });
+  await page.mouse.up();
+  await nextFrame(page); // the release is saved at the next frame: a link copied then has the final eye
   const dragged = (await hashQuery(page)).get('eye')!.split(',').map(Number);
+  expect(dragged.join(',')).not.toBe(during);
   expect(Math.hypot(...dragged)).toBeCloseTo(Math.sqrt(6), 4); // the same distance, only the direction turned
   expect(Math.atan2(dragged[1], dragged[0])).toBeLessThan(Math.atan2(-2, 1)); // turned clockwise seen from above
   expect(await pixels()).not.toBe(before);
@@ -214,6 +219,7 @@ test('#/body: the body stands on its up axis by default; a drag and the arrow ke
   await page.mouse.down();
   await page.mouse.move(box.x + 230, box.y + 200, { steps: 3 });
   await page.mouse.up();
+  await nextFrame(page);
   await expect(page.locator('#body-drop')).toHaveValue('eye');
   const fromAbove = (await hashQuery(page)).get('eye')!.split(',').map(Number);
   expect(Math.asin(fromAbove[2] / Math.hypot(...fromAbove))).toBeGreaterThan((85 * Math.PI) / 180);

@@ -76,6 +76,12 @@ export async function press(page: Page, key: string, times: number): Promise<voi
 export const hashQuery = async (page: Page): Promise<URLSearchParams> =>
   new URLSearchParams((await page.evaluate(() => location.hash)).split('?')[1] ?? '');
 
+/**
+ * Waits one animation frame: the page kit saves a plain change (a drag's end) at its next frame,
+ * which runs before this frame's callback, so the link then holds it.
+ */
+export const nextFrame = (page: Page): Promise<void> => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => r())));
+
 /** What differs between the pages that take a dropped OBJ, for `expectDroppedObjKept`. */
 export interface ObjDropPage {
   route: string;

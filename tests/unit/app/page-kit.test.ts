@@ -176,6 +176,29 @@ describe('live changes (a drag, Play) redraw every frame but save at most every 
     expect(saves).toHaveLength(n);
   });
 
+  it("a plain change after live ones (a drag's release) is saved at the next frame, not when the live wait runs out", async () => {
+    const { kit, saves } = await mounted();
+    kit.p.x = 2;
+    kit.changed({ live: true });
+    runFrames();
+    vi.advanceTimersByTime(LIVE_SAVE_MS); // a save during the drag
+    expect(saves).toEqual([{ query: 'x=2', push: false }]);
+    kit.p.x = 3;
+    kit.changed({ live: true });
+    runFrames();
+    vi.advanceTimersByTime(LIVE_SAVE_MS / 2); // the next live save is not due yet
+    kit.p.x = 4;
+    kit.changed(); // pointerup
+    runFrames();
+    expect(saves).toEqual([
+      { query: 'x=2', push: false },
+      { query: 'x=4', push: false },
+    ]);
+    vi.advanceTimersByTime(10 * LIVE_SAVE_MS);
+    runFrames();
+    expect(saves).toHaveLength(2);
+  });
+
   it('a live change never adds a history entry, and a lone one is saved after LIVE_SAVE_MS', async () => {
     const { kit, saves } = await mounted();
     kit.p.x = 9;
