@@ -4,18 +4,14 @@
 // scene with gl-matrix lookAt + perspective, and a third panel shows where the two differ.
 import { normalizeBody, type Body } from '../../geometry/body.ts';
 import { orientBody, type Orientation } from '../../geometry/orient.ts';
-import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { shadeBody } from '../../shading/render.ts';
 import { h } from '../../ui/dom.ts';
-import { bodySource } from '../../ui/body-source.ts';
 import { definePage } from '../../app/page-kit.ts';
 import { schema } from './params.ts';
-import { attachInteraction } from './interaction.ts';
 import { statsPanel } from './stats.ts';
-import { ShadingPicture, sceneOptions } from './picture.ts';
-import { EyeNote, round3 } from './eye-note.ts';
-import { attachKeys } from './keys.ts';
-import { colourInput, modeSelects, numberFields, sizeSelect, toggles, vecFields } from './controls.ts';
+import { ShadingPicture } from './picture.ts';
+import { EyeNote } from './eye-note.ts';
+import { bodySelect, noticeOnce, shadingDrawing, shadingLayout, shadingPointerAndKeys, shadingSource } from './page-parts.ts';
 import { Changes } from './changes.ts';
 import { yourCode } from '../../app/your-code/panel.ts';
 import { shadingCode } from './code.ts';
@@ -53,126 +49,41 @@ const page = definePage(schema, (kit) => {
   kit.onCleanup(() => picture.dispose());
 
   // --- controls
-  const bodyInput = h('select', { 'aria-label': 'body', id: 'shading-body' });
-  for (const b of BODY_NAMES) bodyInput.append(h('option', { value: b, text: b }));
-  bodyInput.value = p.body === 'file' ? 'bunny' : p.body;
-  bodyInput.addEventListener('change', () => source.choose(bodyInput.value), { signal: kit.signal });
+  const bodyInput = bodySelect(kit, (name) => source.choose(name));
   const resize = () => ((built.size = p.size), (built.gl = p.gl), picture.resize(p.size, p.gl));
   const setupGl = () => ((built.gl = p.gl), picture.setupGl(p.gl, p.size));
   const reorient = () => {
     built.orient = p.orient;
     if (rawBody) use(rawBody, rawLabel);
   };
-  let rgbNote: HTMLElement | null = null;
-  const hooks = {
-    resize,
-    gl: setupGl,
-    orient: reorient,
-    rgbOn: () => {
-      rgbNote?.remove();
-      rgbNote = message.appendChild(h('div', { class: 'notice info', text: RGB_ON }));
-    },
-  };
+  const hooks = { resize, gl: setupGl, orient: reorient, rgbOn: noticeOnce(message, RGB_ON) };
   const zone = h('div', { class: 'drop-zone' });
-  const source = bodySource(kit, {
-    key: 'body',
-    saveOnly: true,
-    select: bodyInput,
-    dropTarget: zone,
-    picker: { label: 'Open .obj…', accept: '.obj,text/plain', id: 'shading-file' },
-    message,
-    slot: 'shading',
-    fallback: 'bunny',
-    maxFaces: { count: MAX_SHADING_FACES, verb: 'shades', note: ' (#/body and #/projection draw larger files as wireframes)' },
-    onBody: (b, info) => b && use(b, info.name),
-  });
+  const source = shadingSource(kit, { bodyInput, zone, message, maxFaces: MAX_SHADING_FACES, onBody: use });
 
   zone.append(picture.views(kit.slot('views')));
-  kit.root.append(
-    h(
-      'div',
-      { class: 'shading-page' },
-      h(
-        'section',
-        { class: 'panel' },
-        h(
-          'div',
-          { class: 'row' },
-          h('label', { class: 'field' }, h('span', { text: 'body' }), bodyInput),
-          source.el,
-          ...modeSelects(kit).map((w) => w.el),
-          sizeSelect(kit, resize).el,
-        ),
-        h('div', { class: 'row' }, ...toggles(kit, hooks)),
-        h('div', {}, ...vecFields(kit, 'eye'), ...vecFields(kit, 'gaze')),
-        h(
-          'div',
-          {},
-          ...vecFields(kit, 'light'),
-          colourInput(kit, 'colour', 'body colour', hooks.rgbOn),
-          colourInput(kit, 'lightColour', 'light colour', hooks.rgbOn),
-        ),
-        h('div', {}, ...numberFields(kit)),
-        message,
-        eyeNote.element,
-      ),
-      zone,
-      stats.element,
-      kit.slot('walk'),
-    ),
-  );
+  shadingLayout(kit, { bodyInput, sourceEl: source.el, hooks, message, eyeNote, zone, stats });
 
   // --- the pointer and the keys on our view
-  const interaction = attachInteraction(
-    picture.ours,
-    () => p,
-    (what, isDrag) => {
-      if (what !== 'extent') p[what] = p[what].map(round3);
-      fieldsDirty = true;
-      changed(isDrag);
-    },
-    kit.signal,
-  );
-  picture.addOverlay(p, () => interaction);
-  attachKeys(
-    picture.ours,
-    picture.diffView,
-    p,
-    () => {
-      kit.refresh();
-      changed();
-    },
-    kit.signal,
-    kit.say,
+  shadingPointerAndKeys(
+    kit,
+    picture,
+    (isDrag) => ((fieldsDirty = true), changed(isDrag)),
+    () => changed(),
   );
 
   // --- the drawing
-  let compared = 0,
-    frames = 0,
-    frameMs = 0,
-    lastStatsAt = 0;
-  kit.draw(() => {
-    if (!picture.hasScene) return;
-    const t0 = performance.now();
-    const r = picture.render(sceneOptions(p), !changes.dragging);
-    frames++;
-    eyeNote.check(r.st.ok ? null : r.st.error, p.eye, body, bodyGen);
-    if (!r.st.ok) return stats.update(r.st, r.ms, null, null);
-    if (r.compared) stats.element.dataset.compared = String(++compared); // for tests: a fresh comparison is on screen
-    // the numbers follow at most 5 times a second while dragging (a relayout per frame costs frames)
-    const now = performance.now();
-    if (!changes.dragging || now - lastStatsAt > 200) {
-      stats.update(r.st, r.ms, p.gl ? picture.lastDiff : null, r.glError);
-      lastStatsAt = now;
+  shadingDrawing(kit, {
+    picture,
+    changes,
+    eyeNote,
+    stats,
+    body: () => ({ body, gen: bodyGen }),
+    afterStats: () => {
       if (fieldsDirty) {
         fieldsDirty = false;
         kit.refresh();
       }
-    }
-    const whole = performance.now() - t0;
-    frameMs = frameMs ? frameMs * 0.9 + whole * 0.1 : whole;
-    stats.element.dataset.frames = String(frames); // for the browser benchmark
-    stats.element.dataset.ms = frameMs.toFixed(2); // running mean of the whole frame (ours + comparison when due)
+    },
   });
 
   /** The body as read (before orientation) and its label, to show it again when "orient faces" changes. */
