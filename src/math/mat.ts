@@ -120,6 +120,37 @@ export interface PivotStep {
   inv: Float64Array;
 }
 
+/** Swaps rows c and p of both m and inv (n columns each). */
+function swapRows(m: Float64Array, inv: Float64Array, n: number, c: number, p: number): void {
+  for (let j = 0; j < n; j++) {
+    let t = m[c * n + j];
+    m[c * n + j] = m[p * n + j];
+    m[p * n + j] = t;
+    t = inv[c * n + j];
+    inv[c * n + j] = inv[p * n + j];
+    inv[p * n + j] = t;
+  }
+}
+
+/** Clears column c of every row but c (whose pivot is 1 by now) in m and inv; the factors used when `record`, else null. */
+function eliminateColumn(m: Float64Array, inv: Float64Array, n: number, c: number, record: boolean): (number | null)[] | null {
+  const factors: (number | null)[] | null = record ? [] : null;
+  for (let r = 0; r < n; r++) {
+    if (r === c) {
+      factors?.push(null);
+      continue;
+    }
+    const f = m[r * n + c];
+    factors?.push(f);
+    if (f === 0) continue;
+    for (let j = 0; j < n; j++) {
+      m[r * n + j] -= f * m[c * n + j];
+      inv[r * n + j] -= f * inv[c * n + j];
+    }
+  }
+  return factors;
+}
+
 /**
  * Gauss–Jordan elimination with partial pivoting on [a | I]: the inverse, or null when a pivot is
  * below SINGULAR_TOLERANCE times the largest entry (singularAt: its column) or an entry is not
@@ -137,33 +168,12 @@ export function gaussJordan(a: ReadonlyMat, each?: (step: PivotStep) => void): {
     for (let r = c + 1; r < n; r++) if (Math.abs(m[r * n + c]) > Math.abs(m[p * n + c])) p = r;
     const pivot = m[p * n + c];
     if (Math.abs(pivot) <= SINGULAR_TOLERANCE * big) return { inv: null, singularAt: c };
-    if (p !== c)
-      for (let j = 0; j < n; j++) {
-        let t = m[c * n + j];
-        m[c * n + j] = m[p * n + j];
-        m[p * n + j] = t;
-        t = inv[c * n + j];
-        inv[c * n + j] = inv[p * n + j];
-        inv[p * n + j] = t;
-      }
+    if (p !== c) swapRows(m, inv, n, c, p);
     for (let j = 0; j < n; j++) {
       m[c * n + j] /= pivot;
       inv[c * n + j] /= pivot;
     }
-    const factors: (number | null)[] | null = each ? [] : null;
-    for (let r = 0; r < n; r++) {
-      if (r === c) {
-        factors?.push(null);
-        continue;
-      }
-      const f = m[r * n + c];
-      factors?.push(f);
-      if (f === 0) continue;
-      for (let j = 0; j < n; j++) {
-        m[r * n + j] -= f * m[c * n + j];
-        inv[r * n + j] -= f * inv[c * n + j];
-      }
-    }
+    const factors = eliminateColumn(m, inv, n, c, !!each);
     if (each) each({ col: c, from: p, pivot, factors: factors!, m, inv });
   }
   for (let i = 0; i < inv.length; i++) if (!Number.isFinite(inv[i])) return { inv: null, singularAt: null };

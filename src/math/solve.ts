@@ -16,6 +16,22 @@ export interface EliminationStep {
   rows: readonly (readonly number[])[];
 }
 
+/** Clears column c of every row of [A | b] but the pivot row; the factors used when `record`, else null. */
+function eliminateColumn(m: number[][], pivotRow: number, c: number, record: boolean): (number | null)[] | null {
+  const n = m.length;
+  const factors: (number | null)[] | null = record ? [] : null;
+  for (let r = 0; r < n; r++) {
+    if (r === pivotRow) {
+      factors?.push(null);
+      continue;
+    }
+    const f = m[r][c] / m[pivotRow][c];
+    factors?.push(f);
+    if (f !== 0) for (let j = c; j <= n; j++) m[r][j] -= f * m[pivotRow][j];
+  }
+  return factors;
+}
+
 /**
  * Solves A x = b for square A (rows of coefficients). A singular system is told apart by ranks:
  * rank(A) < rank([A | b]) has no solution, rank(A) = rank([A | b]) < n has infinitely many.
@@ -41,16 +57,7 @@ export function solveLinearSystem(
       continue;
     }
     [m[rank], m[p]] = [m[p], m[rank]];
-    const factors: (number | null)[] | null = each ? [] : null;
-    for (let r = 0; r < n; r++) {
-      if (r === rank) {
-        factors?.push(null);
-        continue;
-      }
-      const f = m[r][c] / m[rank][c];
-      factors?.push(f);
-      if (f !== 0) for (let j = c; j <= n; j++) m[r][j] -= f * m[rank][j];
-    }
+    const factors = eliminateColumn(m, rank, c, !!each);
     each?.({ col: c, row: rank, from: p, pivot: m[rank][c], factors: factors!, tol, rows: m });
     pivotCol.push(c);
     rank++;
