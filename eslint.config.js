@@ -52,15 +52,4 @@ export default tseslint.config(
     files: ['src/fractal/deep/perturb.ts'],
     rules: { 'max-lines-per-function': ['error', { max: 85, skipBlankLines: true, skipComments: true }], complexity: ['error', 27] },
   },
-  // Not split yet (each is being rewritten around the page kit's shared parts; the bound only shrinks):
-  {
-    // #/shading's page closure: the page is still mounted by hand, not through the kit's slots
-    files: ['src/labs/shading/page.ts'],
-    rules: { 'max-lines-per-function': ['error', { max: 160, skipBlankLines: true, skipComments: true }] },
-  },
-  {
-    // compareSection: #/fractals' own comparison, to be replaced by the shared comparison view
-    files: ['src/labs/fractals/compare.ts'],
-    rules: { 'max-lines-per-function': ['error', { max: 90, skipBlankLines: true, skipComments: true }] },
-  },
 );

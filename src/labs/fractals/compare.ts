@@ -1,6 +1,8 @@
 // The WebGL comparison: the same procedure in a float32 fragment shader, its image beside the
 // pixels where it differs from ours (float64), and why they differ.
-import { palette, colorize, float32Exhausted, type FractalKind, type PaletteName } from '../../fractal/index.ts';
+import { palette, colorize, float32Exhausted, type FractalKind, type FractalView, type PaletteName } from '../../fractal/index.ts';
+import type { DeepView } from '../../fractal/deep/index.ts';
+import type { DiffResult } from '../../raster/diff.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { ComparisonView } from '../../ui/comparison.ts';
 import { h, select, button } from '../../ui/dom.ts';
@@ -23,6 +25,29 @@ export const section = (id: string, title: string, ...children: (HTMLElement | s
 /** A choice of the Mandelbrot or the Julia view. */
 export const viewSelect = (label: string, onPick: (kind: FractalKind) => void) =>
   select(label, VIEW_CHOICES, 'mandelbrot', (v) => onPick(v as FractalKind)).el;
+
+/** Why a view past float64 is not compared: the shader's float32 cannot go that deep. */
+const deepText = (exact: DeepView) =>
+  `This view is ${widthText(exact)} wide, past float64 (drawn by perturbation) and far past float32: the shader does not go that deep (its 24 significant bits cannot tell the pixels apart), so it is not compared here.`;
+
+/** Why a view that costs more than GL_AUTO_BUDGET iterations is compared only on a click. */
+const budgetText = (v: FractalView) =>
+  `This view is a lot of work for WebGL here (software rendering, up to ${((v.width * v.height * v.m) / 1e6).toFixed(0)} M iterations), so it is not compared automatically: press “Compare now”.`;
+
+/** How many pixels differ between our image and the shader's, and why they differ. */
+const diffText = (d: DiffResult, v: FractalView) =>
+  `${d.count} of ${v.width * v.height} pixels differ (${(d.share * 100).toFixed(2)} %) between our float64 kernel and the shader. ` +
+  'The shader runs the same procedure in float32: 24 significant bits (about 7 decimal digits) instead of 53, so u0, v0 and every z are rounded about 5·10⁸ times more coarsely. ' +
+  'Near the boundary of the set an orbit amplifies such differences at every step, so there the rounded orbit reaches eps at another k, or not at all; far from the boundary both agree. ' +
+  (float32Exhausted(v)
+    ? 'At this zoom float32 cannot even tell neighbouring pixels apart (the pixel step is below its spacing), so the shader’s image turns blocky while ours stays sharp.'
+    : 'Zoom in far enough (pixel steps below about 10⁻⁷·|u|) and float32 cannot tell neighbouring pixels apart: the shader’s image turns blocky.');
+
+/** The section: the view to compare, "Compare now", the text and the images. */
+function compareLayout(pick: (kind: FractalKind) => void, now: () => void, text: HTMLElement, row: HTMLElement): HTMLElement {
+  const choice = h('div', {}, viewSelect('compare', pick), button('Compare now', now, { class: 'small' }));
+  return section('compare-section', 'WebGL fragment shader, the same procedure in float32', choice, text, row);
+}
 
 export interface CompareSection {
   el: HTMLElement;
@@ -60,7 +85,7 @@ export function compareSection(panels: Record<FractalKind, FractalPanel>, pal: (
       row.hidden = true;
       delete text.dataset.differing;
       text.dataset.deep = 'true';
-      text.textContent = `This view is ${widthText(panel.exact)} wide, past float64 (drawn by perturbation) and far past float32: the shader does not go that deep (its 24 significant bits cannot tell the pixels apart), so it is not compared here.`;
+      text.textContent = deepText(panel.exact);
       return;
     }
     delete text.dataset.deep;
@@ -69,7 +94,7 @@ export function compareSection(panels: Record<FractalKind, FractalPanel>, pal: (
       return;
     }
     if (!force && v.width * v.height * v.m > GL_AUTO_BUDGET) {
-      text.textContent = `This view is a lot of work for WebGL here (software rendering, up to ${((v.width * v.height * v.m) / 1e6).toFixed(0)} M iterations), so it is not compared automatically: press “Compare now”.`;
+      text.textContent = budgetText(v);
       return;
     }
     if (!made) {
@@ -85,33 +110,14 @@ export function compareSection(panels: Record<FractalKind, FractalPanel>, pal: (
     colorize(counts, colours, ours.color); // k colours (smooth colouring off for the comparison)
     const r = cmp.update();
     if (r.state !== 'done') return;
-    const d = r.diff;
     row.hidden = false;
-    text.dataset.differing = String(d.count);
-    text.textContent =
-      `${d.count} of ${v.width * v.height} pixels differ (${(d.share * 100).toFixed(2)} %) between our float64 kernel and the shader. ` +
-      'The shader runs the same procedure in float32: 24 significant bits (about 7 decimal digits) instead of 53, so u0, v0 and every z are rounded about 5·10⁸ times more coarsely. ' +
-      'Near the boundary of the set an orbit amplifies such differences at every step, so there the rounded orbit reaches eps at another k, or not at all; far from the boundary both agree. ' +
-      (float32Exhausted(v)
-        ? 'At this zoom float32 cannot even tell neighbouring pixels apart (the pixel step is below its spacing), so the shader’s image turns blocky while ours stays sharp.'
-        : 'Zoom in far enough (pixel steps below about 10⁻⁷·|u|) and float32 cannot tell neighbouring pixels apart: the shader’s image turns blocky.');
+    text.dataset.differing = String(r.diff.count);
+    text.textContent = diffText(r.diff, v);
   }
 
   const pick = (k: FractalKind) => ((kind = k), compare(true));
-  const el = section(
-    'compare-section',
-    'WebGL fragment shader, the same procedure in float32',
-    h(
-      'div',
-      {},
-      viewSelect('compare', pick),
-      button('Compare now', () => compare(true), { class: 'small' }),
-    ),
-    text,
-    row,
-  );
   return {
-    el,
+    el: compareLayout(pick, () => compare(true), text, row),
     // the (synchronous, software) WebGL comparison waits until the view has been still for a moment
     onRendered(k) {
       if (k !== kind) return;
