@@ -49,17 +49,20 @@ export function parseStateFile(
       return { ok: false, error: `parameter "${k}" is not a plain value` };
     q.set(k, String(v));
   }
+  const code = parseCode(o.code);
+  return typeof code === 'string' ? { ok: false, error: code } : { ok: true, query: q, code };
+}
+
+/** A state file's "code" ({} when absent), or what is wrong with it. */
+function parseCode(c: unknown): Record<string, string> | string {
   const code: Record<string, string> = {};
-  if (o.code !== undefined) {
-    if (!o.code || typeof o.code !== 'object' || Array.isArray(o.code))
-      return { ok: false, error: '"code" is not a list of { function name: source }' };
-    for (const [name, src] of Object.entries(o.code)) {
-      if (!NAME.test(name)) return { ok: false, error: `"code" names a function "${name.slice(0, 40)}" that is not a JavaScript name` };
-      if (typeof src !== 'string') return { ok: false, error: `the code of "${name}" is not text` };
-      if (src.length > MAX_FILE_CODE_CHARS)
-        return { ok: false, error: `the code of "${name}" is too long (over ${MAX_FILE_CODE_CHARS} characters)` };
-      code[name] = src;
-    }
+  if (c === undefined) return code;
+  if (!c || typeof c !== 'object' || Array.isArray(c)) return '"code" is not a list of { function name: source }';
+  for (const [name, src] of Object.entries(c)) {
+    if (!NAME.test(name)) return `"code" names a function "${name.slice(0, 40)}" that is not a JavaScript name`;
+    if (typeof src !== 'string') return `the code of "${name}" is not text`;
+    if (src.length > MAX_FILE_CODE_CHARS) return `the code of "${name}" is too long (over ${MAX_FILE_CODE_CHARS} characters)`;
+    code[name] = src;
   }
-  return { ok: true, query: q, code };
+  return code;
 }
