@@ -2,6 +2,7 @@
 // and the difference, captioned; and a drag reads WebGL's pixels back only once the pointer rests.
 import { test, expect } from './fixtures.ts';
 import type { Page } from '@playwright/test';
+import { hashQuery } from './helpers.ts';
 
 test.use({ viewport: { width: 1280, height: 1400 } });
 
@@ -77,3 +78,28 @@ test('#/fractals: the shader comparison is the same view, ours in k colours besi
   const differing = await page.locator('#gl-compare').getAttribute('data-differing');
   await expect(section.locator('.cmp-diff figcaption')).toContainText(`${differing} of`);
 });
+
+for (const [route, ours] of [
+  ['#/projection', '#proj-canvas'],
+  ['#/shading', '#shading-ours'],
+]) {
+  test(`${route}: the link's zoom and grid open the comparison zoomed, and the toolbar writes them back`, async ({ page }) => {
+    await page.goto(`${route}?zoom=2&grid=1`);
+    const canvas = page.locator(ours);
+    const zoom = page.locator('.cmp-figure').first().locator('select.zoom');
+    await expect(zoom).toHaveValue('2');
+    await expect(page.locator('.cmp-figure').first().getByLabel('pixel grid')).toBeChecked();
+    const size = await canvas.evaluate((c) => [(c as HTMLCanvasElement).width, c.getBoundingClientRect().width]);
+    expect(size[1]).toBeCloseTo(2 * size[0], 0); // 2 CSS pixels a pixel
+    await zoom.selectOption('1');
+    await expect.poll(async () => (await hashQuery(page)).get('zoom')).toBe('1');
+    await page.locator('.cmp-figure').first().getByLabel('pixel grid').uncheck();
+    await zoom.selectOption('2');
+    await expect.poll(async () => (await hashQuery(page)).get('zoom')).toBe('2');
+    expect((await hashQuery(page)).get('grid')).toBe('0');
+    // a link without them (here one with only gl) opens as before: 1×, no grid
+    await page.goto(`${route}?gl=1`);
+    await expect(zoom).toHaveValue('1');
+    await expect(page.locator('.cmp-figure').first().getByLabel('pixel grid')).not.toBeChecked();
+  });
+}

@@ -24,7 +24,13 @@ type K = Kit<typeof schema>;
 
 const page = definePage(schema, (kit) => {
   const p = kit.p;
-  const picture = new ProjectionPicture(p.gl, kit.signal);
+  const picture = new ProjectionPicture(p.gl, kit.signal, {
+    zoom: p.zoom,
+    grid: p.grid,
+    onZoom: (z) => ((p.zoom = z), kit.changed({ redraw: false })),
+    onGrid: (on) => ((p.grid = on), kit.changed({ redraw: false })),
+  });
+  kit.onLink(() => (picture.view.setZoom(p.zoom), picture.view.setGrid(p.grid))); // Back / Forward, Import state
   const readout = new ProjectionReadout();
   const message = h('div', { id: 'proj-message' });
   const say = kit.noticesIn(message);

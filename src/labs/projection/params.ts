@@ -1,6 +1,7 @@
 // Lab 5's parameters, as the link stores them: the eye and the gaze, what is drawn (the scene
 // polygon, a bundled body or the user's file) and its up axis, the polygon, normalising, the
-// plane's half-width, whether WebGL draws beside ours and the step-through's step.
+// plane's half-width, whether WebGL draws beside ours, the comparison's zoom and grid and the
+// step-through's step.
 import { parseScene, DEFAULT_SCENE, MAX_SCENE_COORD } from '../../formats/scene.ts';
 import { BODY_NAMES } from '../../geometry/bodies.ts';
 import { UP_AXES } from '../../geometry/up-axis.ts';
@@ -39,6 +40,9 @@ export const schema = {
   // plane units from the centre, so the example of 5.3 is seen whole (1.5 cropped it)
   extent: { type: 'number', default: 2, min: 0.01, max: 1000 },
   gl: { type: 'bool', default: true },
+  /** The comparison's zoom (CSS pixels a pixel; the toolbar offers 1× and 2×) and its pixel grid, as #/line's. */
+  zoom: { type: 'number', default: 1, min: 1, max: 16, int: true },
+  grid: { type: 'bool', default: false },
   /** The step-through's step: 0 the world, 1 … 5 after T1 … T5, 6 P (-1: not walking). */
   step: { type: 'number', default: -1, min: -1, max: STEP_COUNT - 1, int: true },
 } satisfies Schema;

@@ -4,7 +4,7 @@
 import type { Body } from '../../geometry/body.ts';
 import { Framebuffer } from '../../raster/framebuffer.ts';
 import { rgba } from '../../raster/color.ts';
-import type { CanvasView } from '../../ui/canvas-view.ts';
+import type { CanvasView, CanvasViewOptions } from '../../ui/canvas-view.ts';
 import { ComparisonView } from '../../ui/comparison.ts';
 import { createGlLines, type GlLines } from '../../gl/lines.ts';
 import { glMatrices, type GlMatrices } from '../../view/gl-matrices.ts';
@@ -68,10 +68,11 @@ export class ProjectionPicture {
   /** What WebGL draws next: its matrices and the scene (null: T cannot be built, the view stays blank). */
   private next: { glm: GlMatrices; scene: Scene; key: Body | string } | null = null;
 
-  constructor(gl: boolean, signal: AbortSignal) {
+  /** `bound`: the link's zoom and grid for our panel, and where the toolbar writes them back. */
+  constructor(gl: boolean, signal: AbortSignal, bound: Pick<CanvasViewOptions, 'zoom' | 'grid' | 'onZoom' | 'onGrid'> = {}) {
     this.comparison = new ComparisonView<GlLines>({
       display: this.fb,
-      view: { label: 'our projection (Bresenham lines)', exportName: 'icg-projection.png', zooms: [1, 2] },
+      view: { label: 'our projection (Bresenham lines)', exportName: 'icg-projection.png', zooms: [1, 2], ...bound },
       renderer: gl ? createGlLines(VIEW_WIDTH, VIEW_HEIGHT) : { ok: false, error: 'The WebGL view is switched off.' },
       policy: { kind: 'exact' },
       live: (r) => this.drawGl(r),

@@ -34,7 +34,13 @@ const RGB_ON =
 
 const page = definePage(schema, (kit) => {
   const p = kit.p;
-  const picture = new ShadingPicture(p.size, kit.signal);
+  const picture = new ShadingPicture(p.size, kit.signal, {
+    zoom: p.zoom,
+    grid: p.grid,
+    onZoom: (z) => ((p.zoom = z), kit.changed({ redraw: false })),
+    onGrid: (on) => ((p.grid = on), kit.changed({ redraw: false })),
+  });
+  kit.onLink(() => (picture.ours.setZoom(p.zoom), picture.ours.setGrid(p.grid))); // Back / Forward, Import state
   const message = h('div', { id: 'shading-message' });
   const eyeNote = new EyeNote();
   const stats = statsPanel();

@@ -67,6 +67,9 @@ export const schema = {
   },
   size: { type: 'number', default: 400, min: 64, max: 1024, int: true },
   gl: { type: 'bool', default: true },
+  /** The comparison's zoom (CSS pixels a pixel; the toolbar offers 1× and 2×) and its pixel grid, as #/line's. */
+  zoom: { type: 'number', default: 1, min: 1, max: 16, int: true },
+  grid: { type: 'bool', default: false },
   /** A body whose faces are not consistently wound is shown with them oriented (src/geometry/orient.ts); 0: the file's own winding. */
   orient: { type: 'bool', default: true },
   /** The step-through's stage, 0 = the rear faces, i the first i chunks of triangles (-1: not walking); past the frame's last it clamps. */

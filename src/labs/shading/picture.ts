@@ -5,7 +5,7 @@ import { rgba } from '../../raster/color.ts';
 import type { DiffResult } from '../../raster/diff.ts';
 import { renderScene, type SceneBody, type SceneOptions, type SceneStats, type ShadingMode } from '../../shading/render.ts';
 import { createMeshRenderer, type MeshRenderer } from '../../gl/mesh-renderer.ts';
-import type { CanvasView } from '../../ui/canvas-view.ts';
+import type { CanvasView, CanvasViewOptions } from '../../ui/canvas-view.ts';
 import { ComparisonView } from '../../ui/comparison.ts';
 import { h } from '../../ui/dom.ts';
 import { lightingOf, type Params } from './params.ts';
@@ -40,11 +40,16 @@ export class ShadingPicture {
   lastStats: SceneStats | null = null;
   lastDiff: DiffResult | null = null;
 
-  constructor(size: number, signal = new AbortController().signal) {
+  /** `bound`: the link's zoom and grid for our panel, and where the toolbar writes them back. */
+  constructor(
+    size: number,
+    signal = new AbortController().signal,
+    bound: Pick<CanvasViewOptions, 'zoom' | 'grid' | 'onZoom' | 'onGrid'> = {},
+  ) {
     this.fb = new Framebuffer(size, size, { depth: true });
     this.comparison = new ComparisonView<MeshRenderer>({
       display: this.fb,
-      view: { label: 'our rasterizer', exportName: 'icg-shading.png', zooms: [1, 2] },
+      view: { label: 'our rasterizer', exportName: 'icg-shading.png', zooms: [1, 2], ...bound },
       renderer: null,
       policy: { kind: 'tolerance', perChannel: 2 },
       compare: (mesh) => this.compareWith(mesh),
