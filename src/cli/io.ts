@@ -41,45 +41,34 @@ function codedError(code: string, message: string, extra: Record<string, unknown
   return Object.assign(new Error(message), { code, ...extra });
 }
 
+/** The problems of a failed read or write that read the same for both, by Node error code. */
+const FILE_PROBLEMS: Record<string, string> = {
+  ENOTDIR: 'a part of the path is not a directory',
+  EISDIR: 'is a directory',
+  EACCES: 'permission denied',
+  EPERM: 'permission denied',
+  EROFS: 'read-only file system',
+  ENOSPC: 'no space left on the device',
+  EDQUOT: 'disk quota exceeded',
+  ENOTREG: 'not a regular file (a device, pipe or socket): give a file',
+  ELOOP: 'too many symbolic links',
+  ENAMETOOLONG: 'the name is too long',
+  EMFILE: 'too many open files',
+  ENFILE: 'too many open files',
+  EIO: 'input/output error',
+  EBUSY: 'busy',
+  ETXTBSY: 'busy (a running program)',
+};
+
 /** The problem of a failed read or write in words (from its Node error code). */
 export function fileProblem(e: unknown, op: 'read' | 'write', maxBytes?: number): string {
   const err = e as NodeJS.ErrnoException & { size?: number };
-  switch (err?.code) {
-    case 'ENOENT':
-      return op === 'read' ? 'no such file' : 'no such directory';
-    case 'ENOTDIR':
-      return 'a part of the path is not a directory';
-    case 'EISDIR':
-      return 'is a directory';
-    case 'EACCES':
-    case 'EPERM':
-      return 'permission denied';
-    case 'EROFS':
-      return 'read-only file system';
-    case 'ENOSPC':
-      return 'no space left on the device';
-    case 'EDQUOT':
-      return 'disk quota exceeded';
-    case 'ENOTREG':
-      return 'not a regular file (a device, pipe or socket): give a file';
-    case 'EFBIG':
-      return `the file is too large: ${typeof err.size === 'number' ? `${mb(err.size, true)}, ` : 'over '}the limit is ${mb(maxBytes ?? 0)}`;
-    case 'ELOOP':
-      return 'too many symbolic links';
-    case 'ENAMETOOLONG':
-      return 'the name is too long';
-    case 'EMFILE':
-    case 'ENFILE':
-      return 'too many open files';
-    case 'EIO':
-      return 'input/output error';
-    case 'EBUSY':
-      return 'busy';
-    case 'ETXTBSY':
-      return 'busy (a running program)';
-    default:
-      return `cannot be ${op === 'read' ? 'read' : 'written'}${err?.code ? ` (${err.code})` : ''}`;
-  }
+  const code = err?.code;
+  if (code === 'ENOENT') return op === 'read' ? 'no such file' : 'no such directory';
+  if (code === 'EFBIG')
+    return `the file is too large: ${typeof err.size === 'number' ? `${mb(err.size, true)}, ` : 'over '}the limit is ${mb(maxBytes ?? 0)}`;
+  if (code && Object.hasOwn(FILE_PROBLEMS, code)) return FILE_PROBLEMS[code];
+  return `cannot be ${op === 'read' ? 'read' : 'written'}${code ? ` (${code})` : ''}`;
 }
 
 /** A text file of at most `maxBytes` bytes, or an InputError "FILE: what is wrong". */

@@ -59,14 +59,22 @@ export function example(kind: FractalKind): FractalView {
 /** Limits shared by the page and the CLI. */
 export const LIMITS = { maxIterations: 1_000_000, maxSide: 8192, maxPixels: 8192 * 8192 } as const;
 
-/** What is wrong with a view, in words, or null when it can be rendered. */
-export function viewProblem(v: FractalView, limits: { maxSide: number; maxPixels: number } = LIMITS): string | null {
+/** What is wrong with the view's eps, m or area, in words, or null. */
+function procedureProblem(v: FractalView): string | null {
   const fin = (x: number) => Number.isFinite(x);
   if (!fin(v.eps) || v.eps <= 0) return `eps must be a number > 0, not ${v.eps}`;
   if (!Number.isInteger(v.m) || v.m < 1 || v.m > LIMITS.maxIterations)
     return `m must be a whole number from 1 to ${LIMITS.maxIterations}, not ${v.m}`;
   if (!fin(v.uMin) || !fin(v.uMax) || !(v.uMin < v.uMax)) return `u_min must be less than u_max (got ${v.uMin}, ${v.uMax})`;
   if (!fin(v.vMin) || !fin(v.vMax) || !(v.vMin < v.vMax)) return `v_min must be less than v_max (got ${v.vMin}, ${v.vMax})`;
+  return null;
+}
+
+/** What is wrong with a view, in words, or null when it can be rendered. */
+export function viewProblem(v: FractalView, limits: { maxSide: number; maxPixels: number } = LIMITS): string | null {
+  const fin = (x: number) => Number.isFinite(x);
+  const procedure = procedureProblem(v);
+  if (procedure) return procedure;
   for (const [name, s] of [
     ['x_max', v.width],
     ['y_max', v.height],
