@@ -43,16 +43,9 @@ function readTriple(toks: string[], what: string): [number, number, number] | st
 function parse(text: string, allowBody: boolean): PointListResult {
   if (typeof text !== 'string') return { ok: false, line: 0, error: 'not text' };
   if (text.length > MAX_SCENE_CHARS) return { ok: false, line: 0, error: `the file is too large (over ${MAX_SCENE_CHARS / 1048576} MB)` };
-  const lines = text.split(/\r?\n|\r/);
   const points: number[][] = [];
   let eye: [number, number, number] | undefined, gaze: [number, number, number] | undefined, body: string | undefined;
-  for (let i = 0; i < lines.length; i++) {
-    const line = i + 1;
-    const hash = lines[i].indexOf('#');
-    const content = (hash >= 0 ? lines[i].slice(0, hash) : lines[i]).trim();
-    if (!content) continue;
-    const toks = content.split(/[\s,]+/).filter(Boolean);
-    if (toks.length === 0) continue; // a line of commas only
+  for (const { line, toks } of contentLines(text)) {
     const kw = toks[0].toLowerCase();
     if (kw === 'eye' || kw === 'gaze') {
       if ((kw === 'eye' ? eye : gaze) !== undefined) return { ok: false, line, error: `a second "${kw}" line` };
