@@ -97,7 +97,7 @@ for (const [route, ours] of [
     await zoom.selectOption('2');
     await expect.poll(async () => (await hashQuery(page)).get('zoom')).toBe('2');
     expect((await hashQuery(page)).get('grid')).toBe('0');
-    // a link without them (here one with only gl) opens as before: 1×, no grid
+    // a link without them (here one with only gl) opens at the defaults: 1×, no grid
     await page.goto(`${route}?gl=1`);
     await expect(zoom).toHaveValue('1');
     await expect(page.locator('.cmp-figure').first().getByLabel('pixel grid')).not.toBeChecked();
