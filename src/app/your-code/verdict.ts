@@ -54,6 +54,23 @@ export interface VerdictView {
   say: string;
 }
 
+/** The verdict's first sentence: how many cases passed, or why the check stopped. */
+function verdictSentence(
+  spec: CheckSpec,
+  v: Verdict,
+  f: NonNullable<Verdict['firstFailure']> | null,
+  how: { stoppedByUser: boolean; timedOut: boolean },
+): string {
+  if (f?.problem === 'timeout') return `Out of time: ${callText(spec, f.input)} did not answer in time, so the check stopped there.`;
+  if (f?.problem === 'output' && v.stopped === 'output')
+    return `Too many pixels: ${callText(spec, f.input)} ${String((f.got as { error?: Json }).error).replace(/^setPixel called/, 'called setPixel')}, so the check stopped there.`;
+  if (how.timedOut) return `${v.passed} of ${v.cases} cases passed; then a case ran out of time, so the check stopped there.`;
+  if (how.stoppedByUser) return `Stopped: ${v.passed} of ${v.cases} cases passed before you stopped the check.`;
+  if (v.stopped === 'time') return `Out of time: the check's time limit ran out after ${v.cases} cases (${v.passed} passed).`;
+  if (!f) return `${v.passed} of ${v.cases} cases passed.`;
+  return `${v.passed} of ${v.cases} cases passed; ${v.failed} failed.`;
+}
+
 export function verdictView(
   spec: CheckSpec,
   v: Verdict,
@@ -63,16 +80,7 @@ export function verdictView(
   const f = v.firstFailure && !(how.stoppedByUser && interrupted(v.firstFailure)) ? v.firstFailure : null;
   const head = h('p', { class: 'yc-verdict-line', 'data-testid': 'yc-verdict' });
   const el = h('div', { class: `yc-verdict ${f || v.stopped ? 'bad' : 'good'}` }, head);
-  let say: string;
-  const fTimedOut = f?.problem === 'timeout';
-  if (fTimedOut && f) say = `Out of time: ${callText(spec, f.input)} did not answer in time, so the check stopped there.`;
-  else if (f?.problem === 'output' && v.stopped === 'output')
-    say = `Too many pixels: ${callText(spec, f.input)} ${String((f.got as { error?: Json }).error).replace(/^setPixel called/, 'called setPixel')}, so the check stopped there.`;
-  else if (how.timedOut) say = `${v.passed} of ${v.cases} cases passed; then a case ran out of time, so the check stopped there.`;
-  else if (how.stoppedByUser) say = `Stopped: ${v.passed} of ${v.cases} cases passed before you stopped the check.`;
-  else if (v.stopped === 'time') say = `Out of time: the check's time limit ran out after ${v.cases} cases (${v.passed} passed).`;
-  else if (!f) say = `${v.passed} of ${v.cases} cases passed.`;
-  else say = `${v.passed} of ${v.cases} cases passed; ${v.failed} failed.`;
+  let say = verdictSentence(spec, v, f, how);
   head.textContent = say;
   if (v.note && !f) el.append(h('p', { class: 'yc-note', 'data-testid': 'yc-note', text: `Note: ${v.note}` }));
   if (f) {
