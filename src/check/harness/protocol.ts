@@ -122,14 +122,8 @@ export type Decoded = { ok: true; outcome: Outcome } | { ok: false; why: string 
 
 const ERROR_LINE = /^error(?:\s+(.*))?$/;
 
-/**
- * The outcome of one answer's lines (without the `end`): the same value a JavaScript function would
- * have returned, so the spec judges it unchanged; an `error` line is a thrown error.
- */
-export function decodeAnswer(name: FunctionName, lines: string[]): Decoded {
-  const proto = PROTOCOL[name];
-  if (proto.answer === 'pixels' && lines.some((l) => l.trim() === 'overflow'))
-    return { ok: true, outcome: { kind: 'output', limit: OUTPUT_LIMIT } };
+/** The thrown error of an answer's first `error` line (its message and the line it names), or null. */
+function errorOutcome(lines: string[]): Decoded | null {
   for (const l of lines) {
     const m = ERROR_LINE.exec(l.trim());
     if (m) {
@@ -141,14 +135,34 @@ export function decodeAnswer(name: FunctionName, lines: string[]): Decoded {
       };
     }
   }
+  return null;
+}
+
+/** The answer's lines as rows of values, or which token is not a number. */
+function readRows(lines: string[]): Json[][] | string {
   const rows: Json[][] = [];
   for (const l of lines) {
     const tokens = l.trim() === '' ? [] : l.trim().split(/\s+/);
     const values = tokens.map(token);
     const bad = values.findIndex((v) => v === undefined);
-    if (bad >= 0) return { ok: false, why: `${quote(tokens[bad])} is not a number (in the line ${quote(l)})` };
+    if (bad >= 0) return `${quote(tokens[bad])} is not a number (in the line ${quote(l)})`;
     rows.push(values as Json[]);
   }
+  return rows;
+}
+
+/**
+ * The outcome of one answer's lines (without the `end`): the same value a JavaScript function would
+ * have returned, so the spec judges it unchanged; an `error` line is a thrown error.
+ */
+export function decodeAnswer(name: FunctionName, lines: string[]): Decoded {
+  const proto = PROTOCOL[name];
+  if (proto.answer === 'pixels' && lines.some((l) => l.trim() === 'overflow'))
+    return { ok: true, outcome: { kind: 'output', limit: OUTPUT_LIMIT } };
+  const thrown = errorOutcome(lines);
+  if (thrown) return thrown;
+  const rows = readRows(lines);
+  if (typeof rows === 'string') return { ok: false, why: rows };
   const one = (what: string): Decoded =>
     rows.length === 1 && rows[0].length === 1
       ? { ok: true, outcome: { kind: 'value', value: rows[0][0] } }
