@@ -112,9 +112,7 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
       if (result.note) notes.add(result.note);
     } else {
       failed++;
-      // the failure that ends the check is always listed (it is why the check stopped), in the last place if need be
-      if (!found.some((f) => f.result.kind === result.kind) && (found.length < MAX_FAILURES || result.cap))
-        found.splice(Math.min(found.length, MAX_FAILURES - 1), 1, { input, result });
+      keepFailure(found, input, result);
     }
     o.onProgress?.(passed + failed, cases.length);
     if (result.cap) {
@@ -126,14 +124,7 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
   const failures: Failure[] = [];
   for (const f of found) {
     const shrunk = f.result.cap ? f : await shrink(spec, f, judge, deadline, seed, o.signal);
-    failures.push({
-      input: args(shrunk.input),
-      case: shrunk.input,
-      expected: spec.expected(shrunk.input),
-      got: shrunk.result.got,
-      why: shrunk.result.why,
-      ...(shrunk.result.problem ? { problem: shrunk.result.problem } : {}),
-    });
+    failures.push(failureOf(spec, shrunk, args));
   }
   return {
     function: spec.name,
@@ -144,6 +135,24 @@ export async function runCheck<I extends Json[]>(spec: CheckSpec<I>, caller: Cal
     firstFailure: failures[0] ?? null,
     failures,
     stopped,
+  };
+}
+
+/** Lists a failing case if its kind of failure is new and there is room; the failure that ends the check is always listed (it is why the check stopped), in the last place if need be. */
+function keepFailure<I>(found: Found<I>[], input: I, result: Judged): void {
+  if (!found.some((f) => f.result.kind === result.kind) && (found.length < MAX_FAILURES || result.cap))
+    found.splice(Math.min(found.length, MAX_FAILURES - 1), 1, { input, result });
+}
+
+/** A (shrunk) failing case as the verdict lists it. */
+function failureOf<I extends Json[]>(spec: CheckSpec<I>, shrunk: { input: I; result: CaseResult }, args: (input: I) => Json[]): Failure {
+  return {
+    input: args(shrunk.input),
+    case: shrunk.input,
+    expected: spec.expected(shrunk.input),
+    got: shrunk.result.got,
+    why: shrunk.result.why,
+    ...(shrunk.result.problem ? { problem: shrunk.result.problem } : {}),
   };
 }
 
