@@ -37,24 +37,29 @@ export async function main(argv: string[], io?: Io): Promise<number> {
     for (const t of outBuf) sink.out(t);
     return typeof code === 'number' ? code : 0;
   } catch (e) {
-    // Messages may quote a file's contents or an argument: control characters are shown escaped.
-    if (e instanceof UsageError) {
-      sink.err(`icg: ${escapeControls(e.message)}\nusage: icg ${cmd.usage}`);
-      return 2;
-    }
-    if (e instanceof InputError) {
-      sink.err(`icg: ${escapeControls(e.message)}`);
-      return 1;
-    }
-    // A file error that a command did not turn into words itself (the helpers of io.ts do).
-    const err = e as NodeJS.ErrnoException;
-    if (typeof err?.code === 'string' && /^E[A-Z]+$/.test(err.code)) {
-      sink.err(
-        `icg: ${escapeControls(`${err.path ? `${shownName(err.path)}: ` : ''}${fileProblem(err, err.syscall === 'open' || err.syscall === 'read' ? 'read' : 'write')}`)}`,
-      );
-      return 1;
-    }
-    sink.err(`icg: internal error: ${escapeControls(e instanceof Error ? e.message : String(e))}`);
+    return reportFailure(e, cmd.usage, sink);
+  }
+}
+
+/** Says why a command failed, on stderr; the exit code (2 a usage mistake, 1 bad input or anything else). */
+function reportFailure(e: unknown, cmdUsage: string, sink: Io): number {
+  // Messages may quote a file's contents or an argument: control characters are shown escaped.
+  if (e instanceof UsageError) {
+    sink.err(`icg: ${escapeControls(e.message)}\nusage: icg ${cmdUsage}`);
+    return 2;
+  }
+  if (e instanceof InputError) {
+    sink.err(`icg: ${escapeControls(e.message)}`);
     return 1;
   }
+  // A file error that a command did not turn into words itself (the helpers of io.ts do).
+  const err = e as NodeJS.ErrnoException;
+  if (typeof err?.code === 'string' && /^E[A-Z]+$/.test(err.code)) {
+    sink.err(
+      `icg: ${escapeControls(`${err.path ? `${shownName(err.path)}: ` : ''}${fileProblem(err, err.syscall === 'open' || err.syscall === 'read' ? 'read' : 'write')}`)}`,
+    );
+    return 1;
+  }
+  sink.err(`icg: internal error: ${escapeControls(e instanceof Error ? e.message : String(e))}`);
+  return 1;
 }
