@@ -20,14 +20,14 @@ export default tseslint.config(
       'no-useless-assignment': 'off',
     },
   },
-  // A function in src/ reads at once: at most 80 lines and a cyclomatic complexity of 25 (a switch of
+  // A function in src/ reads at once: at most 80 lines and a cyclomatic complexity of 20 (a switch of
   // a parser or a procedure of the assignment step by step fits; past that it is split into named
   // parts). Tests are exempt: a describe block is long by nature.
   {
     files: ['src/**/*.ts'],
     rules: {
       'max-lines-per-function': ['error', { max: 80, skipBlankLines: true, skipComments: true }],
-      complexity: ['error', 25],
+      complexity: ['error', 20],
     },
   },
   // The exceptions, each with its own bound and reason.
@@ -51,5 +51,10 @@ export default tseslint.config(
     // iterateExtended: the deep zoom's perturbation loop in extended-range numbers, per pixel and per iteration
     files: ['src/fractal/deep/perturb.ts'],
     rules: { 'max-lines-per-function': ['error', { max: 85, skipBlankLines: true, skipComments: true }], complexity: ['error', 27] },
+  },
+  {
+    // iterateJumping: the deep zoom's double loop that jumps by the BLA table, per pixel and per iteration
+    files: ['src/fractal/deep/double-loop.ts'],
+    rules: { complexity: ['error', 22] },
   },
 );
