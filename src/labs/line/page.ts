@@ -3,6 +3,8 @@
 // pixels marked and counted.
 import { h } from '../../ui/dom.ts';
 import { definePage, type Kit } from '../../app/page-kit.ts';
+import type { CanvasView } from '../../ui/canvas-view.ts';
+import { zoomInLink } from '../../app/zoom-link.ts';
 import { createGlLine } from '../../gl/window.ts';
 import { LinePicture, type Selection } from './picture.ts';
 import { schema, WIDTH, HEIGHT, GL_OFFSET } from './params.ts';
@@ -18,11 +20,10 @@ const page = definePage(schema, (kit) => {
   const p = kit.p;
   const readout = new LineReadout();
   const sel: Selection = { end: 'v2', keyboard: false };
-  const picture = new LinePicture(
+  const picture: LinePicture = new LinePicture(
     createGlLine(WIDTH, HEIGHT),
     {
-      zoom: p.zoom,
-      grid: p.grid,
+      ...zoomInLink(kit, (): CanvasView => view),
       label: 'line canvas: our line and the WebGL line',
       exportName: 'line.png',
       // a zoom change keeps our line (and WebGL's copy 20 pixels higher) on screen
@@ -32,8 +33,6 @@ const page = definePage(schema, (kit) => {
         Math.max(p.x1, p.x2),
         Math.min(HEIGHT - 1, Math.max(p.y1, p.y2) + (p.view === 'offset' ? GL_OFFSET : 0)),
       ],
-      onZoom: (z) => ((p.zoom = z), kit.changed({ redraw: false })),
-      onGrid: (on) => ((p.grid = on), kit.changed({ redraw: false })),
     },
     kit.signal,
     () => readout.show(p, picture.px, picture.cmp),

@@ -6,6 +6,8 @@ import { Framebuffer } from '../../raster/framebuffer.ts';
 import { ComparisonView } from '../../ui/comparison.ts';
 import { h } from '../../ui/dom.ts';
 import { definePage } from '../../app/page-kit.ts';
+import type { CanvasView } from '../../ui/canvas-view.ts';
+import { zoomInLink } from '../../app/zoom-link.ts';
 import { createGlFill, type GlFill } from '../../gl/window.ts';
 import { schema, WIDTH, HEIGHT, MAX_VERTICES, type PolyKit } from './params.ts';
 import { analysis, edits, stepInfo } from './model.ts';
@@ -108,7 +110,7 @@ export const mount = page.mount;
  */
 function comparison(kit: PolyKit, display: Framebuffer, ours: Framebuffer, rested: () => void): ComparisonView<GlFill> {
   const p = kit.p;
-  const cmp = new ComparisonView<GlFill>({
+  const cmp: ComparisonView<GlFill> = new ComparisonView<GlFill>({
     display,
     renderer: createGlFill(WIDTH, HEIGHT),
     policy: { kind: 'coverage' },
@@ -119,8 +121,7 @@ function comparison(kit: PolyKit, display: Framebuffer, ours: Framebuffer, reste
     ids: { ours: 'poly-canvas', gl: 'poly-gl-canvas', diff: 'poly-diff-canvas' },
     signal: kit.signal,
     view: {
-      zoom: p.zoom,
-      grid: p.grid,
+      ...zoomInLink(kit, (): CanvasView => cmp.ours),
       label: 'polygon canvas',
       exportName: 'polygon.png',
       keepInView: () => {
@@ -129,8 +130,6 @@ function comparison(kit: PolyKit, display: Framebuffer, ours: Framebuffer, reste
           ys = p.pts.map((q) => q[1]);
         return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
       },
-      onZoom: (z) => ((p.zoom = z), kit.changed({ redraw: false })),
-      onGrid: (on) => ((p.grid = on), kit.changed({ redraw: false })),
     },
   });
   cmp.ours.canvas.style.cursor = 'crosshair';

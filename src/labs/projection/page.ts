@@ -9,6 +9,7 @@ import { h, button } from '../../ui/dom.ts';
 import { bodySource, type BodySource } from '../../ui/body-source.ts';
 import { attachOrbitControl } from '../../ui/orbit-control.ts';
 import { definePage, type Kit } from '../../app/page-kit.ts';
+import { zoomInLink } from '../../app/zoom-link.ts';
 import { schema } from './params.ts';
 import { ProjectionPicture } from './picture.ts';
 import { ProjectionReadout } from './readouts.ts';
@@ -24,13 +25,8 @@ type K = Kit<typeof schema>;
 
 const page = definePage(schema, (kit) => {
   const p = kit.p;
-  const picture = new ProjectionPicture(p.gl, kit.signal, {
-    zoom: p.zoom,
-    grid: p.grid,
-    onZoom: (z) => ((p.zoom = z), kit.changed({ redraw: false })),
-    onGrid: (on) => ((p.grid = on), kit.changed({ redraw: false })),
-  });
-  kit.onLink(() => (picture.view.setZoom(p.zoom), picture.view.setGrid(p.grid))); // Back / Forward, Import state
+  const zoom = zoomInLink(kit, () => picture.view);
+  const picture = new ProjectionPicture(p.gl, kit.signal, zoom);
   const readout = new ProjectionReadout();
   const message = h('div', { id: 'proj-message' });
   const say = kit.noticesIn(message);

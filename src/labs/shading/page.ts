@@ -7,6 +7,8 @@ import { orientBody, type Orientation } from '../../geometry/orient.ts';
 import { shadeBody } from '../../shading/render.ts';
 import { h } from '../../ui/dom.ts';
 import { definePage } from '../../app/page-kit.ts';
+import type { CanvasView } from '../../ui/canvas-view.ts';
+import { zoomInLink } from '../../app/zoom-link.ts';
 import { schema } from './params.ts';
 import { statsPanel } from './stats.ts';
 import { ShadingPicture } from './picture.ts';
@@ -34,13 +36,11 @@ const RGB_ON =
 
 const page = definePage(schema, (kit) => {
   const p = kit.p;
-  const picture = new ShadingPicture(p.size, kit.signal, {
-    zoom: p.zoom,
-    grid: p.grid,
-    onZoom: (z) => ((p.zoom = z), kit.changed({ redraw: false })),
-    onGrid: (on) => ((p.grid = on), kit.changed({ redraw: false })),
-  });
-  kit.onLink(() => (picture.ours.setZoom(p.zoom), picture.ours.setGrid(p.grid))); // Back / Forward, Import state
+  const picture = new ShadingPicture(
+    p.size,
+    kit.signal,
+    zoomInLink(kit, (): CanvasView => picture.ours),
+  );
   const message = h('div', { id: 'shading-message' });
   const eyeNote = new EyeNote();
   const stats = statsPanel();
