@@ -82,7 +82,9 @@ function showDiff(out: HTMLElement, { count, pixels }: Comparison): void {
     return;
   }
   if (count === 'waiting') {
-    out.append(h('p', { class: 'muted', text: 'Pixels where WebGL’s triangle fan differs from our fill: counted when the pointer rests.' }));
+    out.append(
+      h('p', { class: 'muted', text: 'Pixels where WebGL’s triangle fan differs from our fill: counted when the pointer rests.' }),
+    );
     return;
   }
   out.append(
