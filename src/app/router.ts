@@ -149,7 +149,9 @@ export class Router {
       setQuery: (q, options) => {
         const next = `#/${route.path}${q.toString() ? '?' + q.toString() : ''}`;
         if (isLab && gen === this.generation) this.save(route.path, q.toString());
-        if (next === location.hash) return;
+        // A page being left (its clean-up saves a last change) keeps that change in storage; the
+        // address is the next page's, so it is not rewritten back to the page left.
+        if (state.abort.signal.aborted || next === location.hash) return;
         state.lastHash = next;
         if (options?.push) history.pushState(OWN, '', next);
         else history.replaceState(OWN, '', next);
