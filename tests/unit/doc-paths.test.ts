@@ -2,20 +2,8 @@
 // moved or renamed without its docs fails here rather than misleading a reader.
 import { describe, it, expect } from 'vitest';
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
-import { dirname, join, relative, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
-
-const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
-
-function markdownFiles(dir: string): string[] {
-  const out: string[] = [];
-  for (const name of readdirSync(dir)) {
-    const p = join(dir, name);
-    if (statSync(p).isDirectory()) out.push(...markdownFiles(p));
-    else if (name.endsWith('.md')) out.push(p);
-  }
-  return out;
-}
+import { dirname, join, relative } from 'node:path';
+import { DOCS, ROOT } from './doc-files.ts';
 
 /** The `src/…` paths a text names, trailing punctuation dropped; placeholders such as `src/labs/<id>/` are left out. */
 export function sourcePaths(md: string): string[] {
@@ -41,7 +29,7 @@ describe('paths named in the docs', () => {
 
   it('every src/ path in README.md and docs/ exists', () => {
     const missing: string[] = [];
-    for (const file of [join(ROOT, 'README.md'), ...markdownFiles(join(ROOT, 'docs'))]) {
+    for (const file of DOCS) {
       for (const p of sourcePaths(readFileSync(file, 'utf8'))) if (!pathExists(ROOT, p)) missing.push(`${relative(ROOT, file)}: ${p}`);
     }
     expect(missing).toEqual([]);
