@@ -10,6 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { build } from 'vite';
 import { chromium, type Page } from '@playwright/test';
 import { chromiumPath, chromiumArgs } from '../scripts/chromium.js';
+import { RIGHT_LINE } from '../tests/python-line.ts';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const outDir = process.env.ICG_BENCH_OUT ?? '/tmp/icg-python-bench';
@@ -20,33 +21,6 @@ const types: Record<string, string> = {
   '.css': 'text/css',
   '.wasm': 'application/wasm',
 };
-
-const RIGHT_LINE = `def line(x1, y1, x2, y2, setPixel):
-    dx, dy = abs(x2 - x1), abs(y2 - y1)
-    sx = 1 if x2 >= x1 else -1
-    sy = 1 if y2 >= y1 else -1
-    x, y = x1, y1
-    if dx >= dy:
-        tie = -1 if sx > 0 else 0
-        e = 2 * dy - dx
-        for i in range(dx + 1):
-            setPixel(x, y)
-            if e > tie:
-                y += sy
-                e -= 2 * dx
-            e += 2 * dy
-            x += sx
-    else:
-        tie = -1 if sx < 0 else 0
-        e = 2 * dx - dy
-        for i in range(dy + 1):
-            setPixel(x, y)
-            if e > tie:
-                x += sx
-                e -= 2 * dy
-            e += 2 * dx
-            y += sy
-`;
 
 async function timed(page: Page, action: string, result: string): Promise<number> {
   await page.evaluate(() => document.querySelectorAll('.yc-out > *').forEach((n) => n.remove()));

@@ -3,6 +3,7 @@
 import { test, expect } from './fixtures.ts';
 import { check, editorText, openYourCode, putCode } from './your-code-helpers.ts';
 import type { Page } from '@playwright/test';
+import { RIGHT_LINE } from '../python-line.ts';
 
 /** Presses Run and returns the sentence about the result (each Run starts Pyodide in a fresh worker: seconds). */
 async function run(page: Page): Promise<string> {
@@ -14,33 +15,6 @@ async function run(page: Page): Promise<string> {
 
 test.use({ viewport: { width: 1280, height: 1400 } });
 
-/** A right Bresenham for every octant, ties to the pixel left of the line as ours. */
-const RIGHT_LINE = `def line(x1, y1, x2, y2, setPixel):
-    dx, dy = abs(x2 - x1), abs(y2 - y1)
-    sx = 1 if x2 >= x1 else -1
-    sy = 1 if y2 >= y1 else -1
-    x, y = x1, y1
-    if dx >= dy:
-        tie = -1 if sx > 0 else 0
-        e = 2 * dy - dx
-        for i in range(dx + 1):
-            setPixel(x, y)
-            if e > tie:
-                y += sy
-                e -= 2 * dx
-            e += 2 * dy
-            x += sx
-    else:
-        tie = -1 if sx < 0 else 0
-        e = 2 * dx - dy
-        for i in range(dy + 1):
-            setPixel(x, y)
-            if e > tie:
-                x += sx
-                e -= 2 * dy
-            e += 2 * dx
-            y += sy
-`;
 /** The same, one pixel short. */
 const SHORT_LINE = RIGHT_LINE.replace('range(dx + 1)', 'range(dx)').replace('range(dy + 1)', 'range(dy)');
 
